@@ -1,0 +1,29 @@
+# The two commands a user needs (see README.md):
+#   make demo   set up, build, and run the main job on the bundled robot
+#   make test   set up, build, and run the whole test suite
+BUILD ?= build
+JOBS  ?= 2
+
+.PHONY: demo test bench deps configure build clean
+
+deps:
+	@bash cmake/install_deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+demo: build
+	$(BUILD)/generator/bipedgen verify --model generator/models/paper_biped.yaml
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+bench: build
+	@cmake --build $(BUILD) -j$(JOBS) --target bipedgen_bench
+	$(BUILD)/bench/bipedgen_bench
+
+clean:
+	rm -rf $(BUILD) $(BUILD).configure.log

@@ -1,0 +1,92 @@
+#pragma once
+// The robot as data: parameters, coordinates, derived angles, points, bodies
+// and the model views (which bodies and coordinates each dynamic model uses).
+// Geometry is defined once; stance_torso, swing and full_ss are views of it.
+#include <ginac/ginac.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "bipedgen/trig_ring.hpp"
+
+namespace bipedgen {
+
+using Vec2 = std::array<GiNaC::ex, 2>;
+
+enum class ParameterKind { mass, inertia, length, angle, acceleration };
+const char* to_string(ParameterKind kind);
+// Masses, inertias, lengths and gravity must be positive; angles are free.
+bool must_be_positive(ParameterKind kind);
+
+struct Parameter {
+  std::string name;
+  ParameterKind kind;
+  GiNaC::symbol symbol;
+  std::string doc;
+};
+
+struct Coordinate {
+  std::string name;
+  bool is_angle;
+  GiNaC::symbol q, qd, qdd;   // q, q', q'' (named name, name_dot, name_ddot)
+  std::string doc;
+};
+
+struct DerivedAngle {        // e.g. th1L = d1L / R, the rolling constraint (1)
+  std::string name;
+  GiNaC::symbol angle;
+  GiNaC::ex definition;      // in coordinates and parameters
+  std::string coordinate;
+};
+
+struct NamedPoint {
+  std::string name;
+  Vec2 position;             // functions of coordinates (sin/cos allowed)
+};
+
+struct Body {
+  std::string name;
+  GiNaC::ex mass;
+  GiNaC::ex inertia;         // 0 for a point mass
+  bool rotates;              // has an absolute angle (and so rotational energy)
+  Vec2 com;
+  GiNaC::ex angle;           // absolute angle from the vertical (0 if !rotates)
+};
+
+struct ModelView {
+  std::string name;
+  std::string doc;
+  std::vector<std::string> coordinates;
+  std::vector<std::string> bodies;
+  std::string origin;                   // point held fixed (positions relative to it), or ""
+  std::vector<std::string> constraints;  // points that must stay on the ground (double support)
+};
+
+struct RobotDescription {
+  std::string file;
+  std::string name;
+  std::string gravity;  // name of the gravity parameter
+  std::vector<Parameter> parameters;
+  std::vector<Coordinate> coordinates;
+  std::vector<DerivedAngle> derived_angles;
+  std::vector<NamedPoint> points;
+  std::vector<Body> bodies;
+  std::vector<ModelView> models;
+
+  const Parameter& parameter(const std::string& name) const;
+  const Coordinate& coordinate(const std::string& name) const;
+  const Body& body(const std::string& name) const;
+  const NamedPoint& point(const std::string& name) const;
+  const ModelView& model(const std::string& name) const;
+  bool has_parameter(const std::string& name) const;
+
+  // Name -> expression: parameters, coordinates with _dot/_ddot, and derived
+  // angles (th1L -> d1L/R), for parsing expressions against this robot.
+  GiNaC::symtab symbols() const;
+  // The trigonometric ring of this robot: base angles are the derived angles,
+  // the angle coordinates and the angle parameters, in file order.
+  TrigRing ring() const;
+};
+
+}  // namespace bipedgen

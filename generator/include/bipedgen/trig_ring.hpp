@@ -1,0 +1,67 @@
+#pragma once
+// Trigonometric canonical form.
+//
+// GiNaC does not apply sin^2 + cos^2 = 1 or the angle-sum identities by
+// itself, so equality of two trigonometric expressions is not decidable by
+// subtraction alone. TrigRing maps every sin/cos of an integer combination of
+// the model's base angles to a polynomial in s_j = sin(x_j), c_j = cos(x_j),
+// reduced modulo s_j^2 + c_j^2 - 1 (c_j appears at most to the first power).
+// In that ring the representation is unique, so "a == b" is decided exactly
+// by "reduce(a - b) == 0". All symbolic mechanics is done inside the ring.
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace bipedgen {
+
+struct BaseAngle {
+  std::string name;
+  GiNaC::symbol angle;          // the angle as a symbol (for display: th1L)
+  GiNaC::symbol s;              // ring variable sin(angle)
+  GiNaC::symbol c;              // ring variable cos(angle)
+  GiNaC::ex in_coordinates;     // the angle as a function of coordinates/parameters
+};
+
+class TrigRing {
+ public:
+  // Registers a base angle. `in_coordinates` must be linear in at most one
+  // coordinate (e.g. th1L = d1L/R) or a plain symbol (th2L, beta).
+  void add_angle(const std::string& name, const GiNaC::symbol& angle,
+                 const GiNaC::ex& in_coordinates,
+                 const GiNaC::symbol* coordinate = nullptr);
+
+  // sin/cos of arbitrary integer combinations -> reduced ring polynomial.
+  // Throws std::invalid_argument for an argument that is not such a combination.
+  GiNaC::ex from_expression(const GiNaC::ex& e) const;
+  // Expands and reduces c_j^2 -> 1 - s_j^2 for every angle.
+  GiNaC::ex reduce(const GiNaC::ex& e) const;
+  // Partial derivative with respect to a coordinate, inside the ring.
+  GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& q) const;
+  // Exact zero test (also for rational functions of ring variables).
+  bool is_zero(const GiNaC::ex& e) const;
+
+  // Back to functions: s_j -> sin(x_j(q)) for numeric evaluation.
+  GiNaC::ex to_trig(const GiNaC::ex& e) const;
+  // Product-to-sum form, sum of a_k cos(k.x) + b_k sin(k.x) over base-angle
+  // symbols; unique and close to how the paper prints its formulas.
+  GiNaC::ex to_harmonic(const GiNaC::ex& e) const;
+
+  const std::vector<BaseAngle>& angles() const { return angles_; }
+  // True when e contains a ring variable (a sin or cos).
+  bool depends_on_angles(const GiNaC::ex& e) const;
+  // Ring variables s_j, c_j, in angle order.
+  GiNaC::lst ring_variables() const;
+
+ private:
+  std::pair<GiNaC::ex, GiNaC::ex> sin_cos(const GiNaC::ex& argument) const;
+  std::vector<int> decompose(const GiNaC::ex& argument) const;
+  GiNaC::ex harmonic_term(const std::vector<int>& k) const;
+
+  std::vector<BaseAngle> angles_;
+  GiNaC::exmap coordinate_to_angle_;   // d1L -> R*th1L, used on arguments only
+  mutable std::map<std::vector<int>, std::pair<GiNaC::ex, GiNaC::ex>> cache_;
+};
+
+}  // namespace bipedgen

@@ -1,0 +1,49 @@
+#include "bipedgen/kinematics.hpp"
+
+namespace bipedgen {
+using GiNaC::ex;
+
+ex ModelKinematics::time_derivative(const ex& e) const {
+  ex d = 0;
+  for (size_t i = 0; i < q.size(); ++i) {
+    d += partial(e, i) * q[i].qd + e.diff(q[i].qd) * q[i].qdd;
+  }
+  return ring->reduce(d);
+}
+
+namespace {
+Vec2 relative(const TrigRing& ring, const Vec2& p, const Vec2& origin) {
+  return {ring.from_expression(p[0] - origin[0]), ring.from_expression(p[1] - origin[1])};
+}
+}  // namespace
+
+ModelKinematics build_kinematics(const RobotDescription& robot, const std::string& model,
+                                 const TrigRing& ring) {
+  const ModelView& view = robot.model(model);
+  ModelKinematics k;
+  k.model = model;
+  k.ring = &ring;
+  k.gravity = robot.parameter(robot.gravity).symbol;
+  for (const std::string& name : view.coordinates) k.q.push_back(robot.coordinate(name));
+  const Vec2 origin = view.origin.empty() ? Vec2{0, 0} : robot.point(view.origin).position;
+
+  for (const std::string& name : view.bodies) {
+    const Body& b = robot.body(name);
+    BodyKinematics body{b.name, b.mass, b.inertia, b.rotates, relative(ring, b.com, origin), {}, {}, 0, 0};
+    for (int a = 0; a < 2; ++a) {
+      body.velocity[a] = k.time_derivative(body.position[a]);
+      body.acceleration[a] = k.time_derivative(body.velocity[a]);
+    }
+    if (b.rotates) {
+      body.omega = k.time_derivative(ring.from_expression(b.angle));
+      body.omega_dot = k.time_derivative(body.omega);
+    }
+    k.bodies.push_back(body);
+  }
+  for (const std::string& name : view.constraints) {
+    k.constraints.push_back({name, relative(ring, robot.point(name).position, origin)});
+  }
+  return k;
+}
+
+}  // namespace bipedgen
