@@ -1,6 +1,7 @@
 #include "bipedgen/trig_ring.hpp"
 
 #include "bipedgen/expression_text.hpp"
+#include "bipedgen/monomial_split.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -82,21 +83,41 @@ ex TrigRing::from_expression(const ex& e) const {
   return reduce(convert(e));
 }
 
+namespace {
+// c^k -> c^(k mod 2) (1 - s^2)^(k div 2) for every angle, in one term.
+ex reduce_factor(const ex& f, const std::map<ex, ex, ex_is_less>& sine_of) {
+  if (!is_a<power>(f)) return f;
+  const auto hit = sine_of.find(f.op(0));
+  if (hit == sine_of.end() || !is_a<numeric>(f.op(1))) return f;
+  const numeric k = ex_to<numeric>(f.op(1));
+  if (!k.is_pos_integer() || k < 2) return f;
+  const int n = k.to_int();
+  return pow(f.op(0), n % 2) * pow(1 - pow(hit->second, 2), n / 2);
+}
+}  // namespace
+
 ex TrigRing::reduce(const ex& e) const {
-  ex r = expand(e);
-  for (const BaseAngle& a : angles_) {
-    if (r.ldegree(a.c) < 0) continue;  // a cosine in a denominator: leave it
-    const int deg = r.degree(a.c);
-    if (deg < 2) continue;
-    ex out = 0;
-    for (int k = 0; k <= deg; ++k) {
-      const ex co = r.coeff(a.c, k);
-      if (co.is_zero()) continue;
-      out += co * pow(a.c, k % 2) * pow(1 - pow(a.s, 2), k / 2);
+  std::map<ex, ex, ex_is_less> sine_of;
+  for (const BaseAngle& a : angles_) sine_of[a.c] = a.s;
+  const auto reduce_term = [&](const ex& t) -> ex {
+    if (is_a<mul>(t)) {
+      exvector factors;
+      bool changed = false;
+      for (const ex& f : t) {
+        factors.push_back(reduce_factor(f, sine_of));
+        changed = changed || !are_ex_trivially_equal(factors.back(), f);
+      }
+      return changed ? expand(mul(factors)) : t;
     }
-    r = expand(out);
-  }
-  return r;
+    const ex r = reduce_factor(t, sine_of);
+    return are_ex_trivially_equal(r, t) ? t : expand(r);
+  };
+  const ex x = expand(e);
+  if (!is_a<add>(x)) return reduce_term(x);
+  exvector terms;
+  terms.reserve(x.nops());
+  for (const ex& t : x) terms.push_back(reduce_term(t));
+  return add(terms);
 }
 
 ex TrigRing::diff(const ex& e, const symbol& q) const {
@@ -109,9 +130,25 @@ ex TrigRing::diff(const ex& e, const symbol& q) const {
   return reduce(d);
 }
 
+namespace {
+// A reduced, expanded expression whose denominators are all monomials is
+// zero only if it is literally 0; a sum in a denominator needs normal().
+bool has_sum_in_denominator(const ex& e) {
+  if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative() &&
+      is_a<add>(e.op(0))) {
+    return true;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) {
+    if (has_sum_in_denominator(e.op(i))) return true;
+  }
+  return false;
+}
+}  // namespace
+
 bool TrigRing::is_zero(const ex& e) const {
   const ex r = reduce(e);
   if (r.is_zero()) return true;
+  if (!has_sum_in_denominator(r)) return false;
   const ex n = numer(normal(r));
   return reduce(n).is_zero() || normal(reduce(n)).is_zero();
 }
@@ -147,8 +184,8 @@ ex TrigRing::harmonic_term(const std::vector<int>& k) const {
   return arg;
 }
 
-ex TrigRing::to_harmonic(const ex& e) const {
-  // s = (z - 1/z)/(2i), c = (z + 1/z)/2; group z^k with z^-k.
+std::vector<TrigRing::Harmonic> TrigRing::harmonics_of(const ex& monomial) const {
+  // s = (z - 1/z)/(2i), c = (z + 1/z)/2; group z^k with z^-k
   std::vector<symbol> z;
   exmap m;
   for (const BaseAngle& a : angles_) {
@@ -156,39 +193,53 @@ ex TrigRing::to_harmonic(const ex& e) const {
     m[a.s] = (z.back() - pow(z.back(), -1)) / (2 * I);
     m[a.c] = (z.back() + pow(z.back(), -1)) / 2;
   }
-  const ex laurent = expand(e.subs(m));
-  std::map<std::vector<int>, ex> coefficient;  // by exponent vector
+  const ex laurent = expand(monomial.subs(m));
+  std::map<std::vector<int>, ex> coefficient;
   const auto add_term = [&](const ex& term) {
     std::vector<int> k(z.size(), 0);
     ex rest = term;
     for (size_t j = 0; j < z.size(); ++j) {
       const int d = term.degree(z[j]);
-      const int l = term.ldegree(z[j]);
-      k[j] = d != 0 ? d : l;
+      k[j] = d != 0 ? d : term.ldegree(z[j]);
       rest = rest.subs(z[j] == 1);
     }
     coefficient[k] += rest;
   };
   if (is_a<add>(laurent)) {
     for (const ex& t : laurent) add_term(t);
-  } else if (!laurent.is_zero()) {
+  } else {
     add_term(laurent);
   }
-  ex out = 0;
+  std::vector<Harmonic> out;
   for (const auto& [k, ck] : coefficient) {
-    // canonical direction: first non-zero exponent positive
     auto first = std::find_if(k.begin(), k.end(), [](int v) { return v != 0; });
-    if (first == k.end()) {
-      out += normal(ck);
-      continue;
-    }
     std::vector<int> mirror(k.size());
     for (size_t j = 0; j < k.size(); ++j) mirror[j] = -k[j];
-    const bool has_mirror = coefficient.count(mirror) > 0;
-    if (*first < 0 && has_mirror) continue;  // handled with its mirror
-    const ex cm = has_mirror ? coefficient.at(mirror) : ex(0);
+    if (first != k.end() && *first < 0) continue;  // taken with its mirror
+    const ex cm = first == k.end() ? ex(0) : (coefficient.count(mirror) ? coefficient.at(mirror) : ex(0));
+    if (first == k.end()) {
+      out.push_back({k, ck, 0});
+    } else {
+      out.push_back({k, expand(ck + cm), expand(I * (ck - cm))});
+    }
+  }
+  return out;
+}
+
+ex TrigRing::to_harmonic(const ex& e) const {
+  // Convert each distinct ring monomial once, then collect by frequency.
+  std::map<std::vector<int>, std::pair<ex, ex>> by_frequency;
+  for (const auto& [monomial, coefficient] : split_monomials(reduce(e), ring_variables())) {
+    for (const Harmonic& h : harmonics_of(monomial)) {
+      auto& [a, b] = by_frequency[h.k];
+      a += coefficient * h.cos_coefficient;
+      b += coefficient * h.sin_coefficient;
+    }
+  }
+  ex out = 0;
+  for (const auto& [k, ab] : by_frequency) {
     const ex arg = harmonic_term(k);
-    out += normal(ck + cm) * cos(arg) + normal(I * (ck - cm)) * sin(arg);
+    out += expand(ab.first) * cos(arg) + expand(ab.second) * sin(arg);
   }
   return out;
 }

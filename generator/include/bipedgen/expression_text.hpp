@@ -1,16 +1,15 @@
 #pragma once
-// GiNaC expressions as text, in GiNaC's own input syntax (so the text parses back).
+// Deterministic text of GiNaC expressions. GiNaC orders the operands of sums
+// and products by hash values that depend on type-info addresses, so its own
+// printing can change from run to run; this printer sorts operands by their
+// text, so the same expression always gives the same characters. The output
+// is GiNaC input syntax (it parses back).
 #include <ginac/ginac.h>
 
-#include <sstream>
 #include <string>
 
 namespace bipedgen {
 
-inline std::string to_text(const GiNaC::ex& e) {
-  std::ostringstream out;
-  out << e;
-  return out.str();
-}
+std::string to_text(const GiNaC::ex& e);
 
 }  // namespace bipedgen

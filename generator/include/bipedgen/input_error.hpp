@@ -1,6 +1,7 @@
 #pragma once
 // One error type for every bad input: it names the file, the key (a dotted
 // path such as "bodies.torso.mass"), the line where known, and the problem.
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -15,10 +16,12 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, const std::string& key,
                             int line, const std::string& problem) {
-    std::string where = file;
-    if (line > 0) where += ":" + std::to_string(line);
-    if (!key.empty()) where += ": key '" + key + "'";
-    return where + ": " + problem;
+    std::ostringstream out;
+    out << file;
+    if (line > 0) out << ':' << line;
+    if (!key.empty()) out << ": key '" << key << '\'';
+    out << ": " << problem;
+    return out.str();
   }
 };
 

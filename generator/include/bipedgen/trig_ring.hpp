@@ -48,6 +48,10 @@ class TrigRing {
   // symbols; unique and close to how the paper prints its formulas.
   GiNaC::ex to_harmonic(const GiNaC::ex& e) const;
 
+  // For display: derived-angle coordinates written through their angle
+  // (d1L -> R*th1L), so printed and derived formulas read like the paper.
+  GiNaC::ex in_angles(const GiNaC::ex& e) const { return e.subs(coordinate_to_angle_); }
+
   const std::vector<BaseAngle>& angles() const { return angles_; }
   // True when e contains a ring variable (a sin or cos).
   bool depends_on_angles(const GiNaC::ex& e) const;
@@ -58,6 +62,11 @@ class TrigRing {
   std::pair<GiNaC::ex, GiNaC::ex> sin_cos(const GiNaC::ex& argument) const;
   std::vector<int> decompose(const GiNaC::ex& argument) const;
   GiNaC::ex harmonic_term(const std::vector<int>& k) const;
+  struct Harmonic {
+    std::vector<int> k;          // frequency vector, first non-zero entry positive
+    GiNaC::ex cos_coefficient, sin_coefficient;
+  };
+  std::vector<Harmonic> harmonics_of(const GiNaC::ex& monomial) const;
 
   std::vector<BaseAngle> angles_;
   GiNaC::exmap coordinate_to_angle_;   // d1L -> R*th1L, used on arguments only

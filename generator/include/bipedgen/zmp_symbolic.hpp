@@ -1,0 +1,18 @@
+#pragma once
+// The zero-moment point from first principles: the point (x, 0) on the ground
+// about which the moment of the gravity-plus-inertia forces of all bodies,
+// F_i = m_i (g_vec - r_i''), M_i = -I_i w_i', vanishes. Solved for x by
+// GiNaC from the moment balance, not from a remembered formula.
+#include "bipedgen/kinematics.hpp"
+
+namespace bipedgen {
+
+struct ZmpExpression {
+  GiNaC::ex numerator;    // ring polynomial
+  GiNaC::ex denominator;  // ring polynomial (the vertical ground force)
+  GiNaC::ex value() const { return numerator / denominator; }
+};
+
+ZmpExpression zmp_first_principles(const ModelKinematics& k);
+
+}  // namespace bipedgen

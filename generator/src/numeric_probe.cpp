@@ -1,0 +1,72 @@
+#include "bipedgen/numeric_probe.hpp"
+
+#include <cstdint>
+#include <set>
+#include <string>
+
+namespace bipedgen {
+using namespace GiNaC;
+
+namespace {
+// FNV-1a: a stable value per symbol name, independent of traversal order.
+std::uint64_t name_hash(const std::string& name, int index) {
+  std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint64_t>(index + 1) * 0x9E3779B97F4A7C15ull;
+  for (unsigned char ch : name) h = (h ^ ch) * 1099511628211ull;
+  return h;
+}
+
+void collect_symbols(const ex& e, std::set<std::string>& names, exmap& symbols) {
+  if (is_a<symbol>(e)) {
+    const std::string n = ex_to<symbol>(e).get_name();
+    if (names.insert(n).second) symbols[e] = 0;
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), names, symbols);
+}
+}  // namespace
+
+ex NumericProbe::at_point(const ex& e, int index) const {
+  std::set<std::string> names;
+  exmap values;
+  collect_symbols(e, names, values);
+  for (auto& [s, v] : values) {
+    // a rational in [0.5, 1.5]: positive, so masses and lengths stay physical
+    const std::uint64_t h = name_hash(ex_to<symbol>(s).get_name(), index);
+    v = numeric(500 + static_cast<long>(h % 1000), 1000);
+  }
+  return e.subs(values);
+}
+
+ex NumericProbe::value_at(const ex& e, int index) const {
+  const long saved = Digits;
+  Digits = digits_;
+  const ex v = evalf(at_point(e, index));
+  Digits = saved;
+  return v;
+}
+
+bool NumericProbe::close(const ex& a, const ex& b) const {
+  const long saved = Digits;
+  Digits = digits_;
+  const ex d = evalf(abs(a - b)), scale = evalf(abs(a) + abs(b) + 1);
+  Digits = saved;
+  if (!is_a<numeric>(d) || !is_a<numeric>(scale)) return false;
+  return ex_to<numeric>(d) <= ex_to<numeric>(scale) * numeric(1, 10).power(digits_ - 10);
+}
+
+bool NumericProbe::equal(const ex& a, const ex& b) const {
+  for (int p = 0; p < points_; ++p) {
+    if (!close(cached_value(a, p), cached_value(b, p))) return false;
+  }
+  return true;
+}
+
+ex NumericProbe::cached_value(const ex& e, int index) const {
+  auto& slot = cache_[index];
+  if (auto hit = slot.find(e); hit != slot.end()) return hit->second;
+  const ex v = value_at(e, index);
+  slot.emplace(e, v);
+  return v;
+}
+
+}  // namespace bipedgen

@@ -1,0 +1,418 @@
+#include "bipedgen/paper_check.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "bipedgen/correction_search.hpp"
+#include "bipedgen/expression_parser.hpp"
+#include "bipedgen/expression_text.hpp"
+#include "bipedgen/kinematics.hpp"
+#include "bipedgen/lagrange.hpp"
+#include "bipedgen/monomial_split.hpp"
+#include "bipedgen/numeric_probe.hpp"
+#include "bipedgen/zmp_symbolic.hpp"
+
+namespace bipedgen {
+using namespace GiNaC;
+
+namespace {
+
+std::string matrix_text(const matrix& m, const std::function<ex(const ex&)>& show) {
+  if (m.rows() == 1 && m.cols() == 1) return to_text(show(m(0, 0)));
+  std::string out = "[";
+  for (unsigned i = 0; i < m.rows(); ++i) {
+    if (i) out += ", ";
+    if (m.cols() > 1) out += "[";
+    for (unsigned j = 0; j < m.cols(); ++j) out += (j ? ", " : "") + to_text(show(m(i, j)));
+    if (m.cols() > 1) out += "]";
+  }
+  return out + "]";
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+class GroupCheck {
+ public:
+  GroupCheck(const RobotDescription& robot, const PrintedGroup& group)
+      : robot_(robot), group_(group), ring_(robot.ring()),
+        kinematics_(build_kinematics(robot, group.model, ring_)),
+        mechanics_(derive_mechanics(kinematics_)) {
+    for (const ex& s : ring_.ring_variables()) state_.append(s);
+    for (const Coordinate& c : robot.coordinates) state_.append(c.q).append(c.qd).append(c.qdd);
+    for (const PrintedCoefficient& c : group.coefficients) printed_defs_[c.symbol] = c.definition;
+    for (const std::string& name : group.unknown_symbols) {
+      for (const Parameter& p : robot.parameters) {
+        if (lower(p.name) == lower(name)) symbol_candidates_.emplace_back(group.table.at(name), p.symbol);
+      }
+    }
+    implied_ = implied_coefficients(judged_formulas());
+  }
+  GroupCheck(const GroupCheck&) = delete;
+
+  std::vector<CheckResult> run() const {
+    std::vector<CheckResult> out;
+    for (const PrintedCoefficient& c : group_.coefficients) out.push_back(check_coefficient(c));
+    for (const PrintedFormula& f : group_.formulas) {
+      out.push_back(f.quantity == "x_zmp" ? check_zmp(f) : check_formula(f));
+    }
+    return out;
+  }
+
+ private:
+  // ---- values -------------------------------------------------------------
+  matrix derived_of(const PrintedFormula& f) const {
+    if (f.quantity == "T") return matrix{{mechanics_.T}};
+    if (f.quantity == "P") return matrix{{mechanics_.P}};
+    if (f.quantity == "H") return mechanics_.H;
+    if (f.quantity == "C") return mechanics_.c;
+    if (f.quantity == "G") return mechanics_.G;
+    throw std::invalid_argument("printed formula " + f.id + ": unknown quantity '" + f.quantity + "'");
+  }
+
+  // The printed value with coefficients substituted; C is judged as C q'.
+  matrix printed_of(const PrintedFormula& f, const exmap& coefficients) const {
+    matrix p = ex_to<matrix>(f.value.subs(coefficients));
+    if (f.quantity != "C") return p;
+    matrix qd(p.cols(), 1);
+    for (unsigned j = 0; j < p.cols(); ++j) qd(j, 0) = kinematics_.q.at(j).qd;
+    return p.mul(qd);
+  }
+
+  ex entry_difference(const ex& derived, const ex& printed) const {
+    return ring_.reduce(derived - ring_.from_expression(printed));
+  }
+
+  bool same(const ex& derived, const ex& printed) const { return ring_.is_zero(entry_difference(derived, printed)); }
+
+  bool matches(const matrix& derived, const matrix& printed) const {
+    if (derived.rows() != printed.rows() || derived.cols() != printed.cols()) return false;
+    for (unsigned i = 0; i < derived.rows(); ++i)
+      for (unsigned j = 0; j < derived.cols(); ++j)
+        if (!same(derived(i, j), printed(i, j))) return false;
+    return true;
+  }
+
+  bool numeric_matches(const matrix& derived, const matrix& printed) const {
+    for (unsigned i = 0; i < derived.rows(); ++i)
+      for (unsigned j = 0; j < derived.cols(); ++j)
+        if (!probe_.equal(ring_.to_trig(derived(i, j)), printed(i, j))) return false;
+    return true;
+  }
+
+  ex show(const ex& e) const { return ring_.to_harmonic(ring_.reduce(e)); }
+
+  // ---- coefficients -------------------------------------------------------
+  std::vector<const PrintedFormula*> judged_formulas() const {
+    std::vector<const PrintedFormula*> fs;
+    for (const PrintedFormula& f : group_.formulas) {
+      if (std::find(group_.judged_in.begin(), group_.judged_in.end(), f.id) != group_.judged_in.end()) fs.push_back(&f);
+    }
+    return fs;
+  }
+
+  // The coefficient values that make the printed formulas equal to the
+  // derivation, found by matching coefficients of the state monomials.
+  std::optional<exmap> implied_coefficients(const std::vector<const PrintedFormula*>& fs) const {
+    lst equations, unknowns;
+    for (const PrintedCoefficient& c : group_.coefficients) unknowns.append(c.symbol);
+    if (unknowns.nops() == 0 || fs.empty()) return std::nullopt;
+    for (const PrintedFormula* f : fs) {
+      const matrix d = derived_of(*f), p = printed_of(*f, {});
+      for (unsigned i = 0; i < d.rows(); ++i)
+        for (unsigned j = 0; j < d.cols(); ++j)
+          for (const auto& [mono, coef] : split_monomials(entry_difference(d(i, j), p(i, j)), state_))
+            equations.append(coef == 0);
+    }
+    ex solution;
+    try {
+      solution = lsolve(equations, unknowns);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (solution.nops() == 0) return std::nullopt;
+    exmap values;
+    for (const ex& rel : solution) {
+      bool free = false;
+      for (const ex& u : unknowns) free = free || rel.rhs().has(u);
+      if (!free) values[rel.lhs()] = normal(rel.rhs());
+    }
+    return values;
+  }
+
+  CheckResult check_coefficient(const PrintedCoefficient& c) const {
+    CheckResult r{c.id, group_.name, false, c.text, "", "", {}, true};
+    if (!implied_ || !implied_->count(c.symbol)) {
+      r.derived = "(not determined)";
+      r.difference = "(not determined)";
+      r.notes.push_back("no value of " + c.id + " makes the printed formulas that use it agree with the derivation");
+      return r;
+    }
+    const ex implied = implied_->at(c.symbol);
+    const ex diff = normal(implied - c.definition);
+    r.match = diff.is_zero();
+    r.derived = to_text(implied);
+    r.difference = to_text(diff);
+    r.numeric_agrees = coefficient_numeric_verdict(c) == r.match;
+    if (!r.match) {
+      CorrectionSearch search;
+      search.matches = [&](const ex& candidate) { return normal(implied - candidate).is_zero(); };
+      search.solve_term = [&](const ex& with_z, const symbol& z) -> std::optional<ex> {
+        const ex slope = with_z.diff(z);
+        if (slope.is_zero() || !slope.diff(z).is_zero()) return std::nullopt;
+        return normal((implied - with_z.subs(z == 0)) / slope);
+      };
+      search.symbol_candidates = symbol_candidates_;
+      add_correction(r, search, c.definition, "(" + c.id + ")");
+      r.notes.push_back(c.id + " is judged where the printed " + join(group_.judged_in) + " use it");
+    }
+    return r;
+  }
+
+  // Independent of the symbolic verdict: put the printed A_k (and the implied
+  // values of the others) into the judging formulas and evaluate at random
+  // points with 50 digits.
+  bool coefficient_numeric_verdict(const PrintedCoefficient& c) const {
+    exmap values = *implied_;
+    values[c.symbol] = c.definition;
+    for (const PrintedFormula* f : judged_formulas()) {
+      if (!f->value.has(c.symbol)) continue;
+      if (!numeric_matches(derived_of(*f), printed_of(*f, values))) return false;
+    }
+    return true;
+  }
+
+  // ---- formulas -----------------------------------------------------------
+  CheckResult check_formula(const PrintedFormula& f) const {
+    const matrix d = derived_of(f);
+    const matrix p = printed_of(f, printed_defs_);
+    CheckResult r{f.id, group_.name, matches(d, p), f.text, matrix_text(d, [&](const ex& e) { return show(e); }), "", {}, true};
+    matrix diff(d.rows(), d.cols());
+    for (unsigned i = 0; i < d.rows(); ++i)
+      for (unsigned j = 0; j < d.cols(); ++j) diff(i, j) = entry_difference(d(i, j), p(i, j));
+    r.difference = matrix_text(diff, [&](const ex& e) { return ring_.to_harmonic(e); });
+    r.numeric_agrees = numeric_matches(d, p) == r.match;
+    if (!r.match) explain(f, d, r);
+    return r;
+  }
+
+  std::vector<std::string> used_coefficients(const PrintedFormula& f) const {
+    std::vector<std::string> used;
+    for (const PrintedCoefficient& c : group_.coefficients) if (f.value.has(c.symbol)) used.push_back(c.id);
+    return used;
+  }
+
+  void explain(const PrintedFormula& f, const matrix& d, CheckResult& r) const {
+    const std::vector<std::string> used = used_coefficients(f);
+    if (!used.empty() && implied_ && matches(d, printed_of(f, *implied_))) {
+      std::vector<std::string> wrong;
+      for (const PrintedCoefficient& c : group_.coefficients) {
+        if (f.value.has(c.symbol) && implied_->count(c.symbol) && !normal(implied_->at(c.symbol) - c.definition).is_zero()) wrong.push_back(c.id);
+      }
+      r.notes.push_back("the formula itself is right; it differs only through the printed " + join(wrong) +
+                        ": with the coefficients its H, C, G imply the difference is 0");
+      return;
+    }
+    if (!used.empty() && explain_by_renumbering(f, d, r)) return;
+    // One edit of the formula as printed (coefficients written out).
+    bool found = false;
+    const matrix p = printed_of(f, printed_defs_);
+    for (unsigned i = 0; i < d.rows(); ++i)
+      for (unsigned j = 0; j < d.cols(); ++j) {
+        if (same(d(i, j), p(i, j))) continue;
+        const ex printed_entry = f.quantity == "C" ? p(i, j) : f.value(i, j).subs(printed_defs_);
+        CorrectionSearch search = entry_search(d(i, j));
+        const std::string where = d.rows() * d.cols() == 1 ? "" : "entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "): ";
+        found = add_correction(r, search, printed_entry, where) || found;
+      }
+    if (!found) r.notes.push_back("no single edit of the printed formula explains the difference");
+  }
+
+  CorrectionSearch entry_search(const ex& derived) const {
+    CorrectionSearch search;
+    search.matches = [this, derived](const ex& candidate) { return same(derived, candidate); };
+    search.solve_term = [this, derived](const ex& with_z, const symbol& z) -> std::optional<ex> {
+      const ex slope = ring_.from_expression(with_z.diff(z));
+      if (slope.is_zero() || !with_z.diff(z).diff(z).is_zero()) return std::nullopt;
+      const ex value = normal((derived - ring_.from_expression(with_z.subs(z == 0))) / slope);
+      if (ring_.depends_on_angles(denom(value))) return std::nullopt;
+      return ring_.to_trig(value);
+    };
+    search.missing_term = [this, derived](const ex& printed) -> std::optional<ex> {
+      const ex missing = factor(ring_.to_harmonic(entry_difference(derived, printed)));
+      if (is_a<add>(missing)) return std::nullopt;
+      return ring_.to_trig(ring_.from_expression(missing.subs(angle_to_coordinates())));
+    };
+    search.symbol_candidates = symbol_candidates_;
+    return search;
+  }
+
+  exmap angle_to_coordinates() const {
+    exmap m;
+    for (const BaseAngle& a : ring_.angles()) m[a.angle] = a.in_coordinates;
+    return m;
+  }
+
+  // A formula whose own coefficients are consistent but numbered differently
+  // from the printed definitions (each of its A_k equals another printed A_j).
+  bool explain_by_renumbering(const PrintedFormula& f, const matrix& d, CheckResult& r) const {
+    const std::optional<exmap> own = implied_coefficients({&f});
+    if (!own) return false;
+    exmap renumbered;
+    std::string mapping;
+    for (const PrintedCoefficient& c : group_.coefficients) {
+      if (!f.value.has(c.symbol) || !own->count(c.symbol)) continue;
+      const ex value = own->at(c.symbol);
+      if (normal(value - c.definition).is_zero()) {
+        renumbered[c.symbol] = c.definition;
+        continue;
+      }
+      const PrintedCoefficient* other = nullptr;
+      for (const PrintedCoefficient& o : group_.coefficients) {
+        const ex reference = implied_ && implied_->count(o.symbol) ? implied_->at(o.symbol) : o.definition;
+        if (normal(value - reference).is_zero()) other = &o;
+      }
+      if (!other) return false;
+      renumbered[c.symbol] = other->symbol;
+      mapping += (mapping.empty() ? "" : ", ") + c.id + " stands where " + other->id + " belongs";
+    }
+    if (mapping.empty()) return false;
+    exmap corrected;
+    for (const auto& [from, to] : renumbered) corrected[from] = to.subs(*implied_);
+    if (!implied_ || !matches(d, printed_of(f, corrected))) return false;
+    r.notes.push_back("the coefficients are numbered differently from their definitions: " + mapping +
+                      "; renumbered (with the coefficients H, C, G imply) the difference is 0");
+    return true;
+  }
+
+  bool add_correction(CheckResult& r, const CorrectionSearch& search, const ex& printed, const std::string& where) const {
+    const std::optional<Correction> c = search.run(printed);
+    if (!c) return false;
+    r.notes.push_back(where + c->description + "; corrected: " + to_text(ring_.to_harmonic(ring_.from_expression(c->corrected))) +
+                      " (difference with the correction: 0)");
+    return true;
+  }
+
+  static std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
+    return out;
+  }
+
+  // ---- ZMP (20)-(22) ------------------------------------------------------
+  // Values of the printed per-body sums, written out over the bodies (ring
+  // polynomials). with_weight reads (21) as inertia force plus weight.
+  exmap zmp_sums(const PrintedFormula& f, bool with_weight) const {
+    exmap sums;
+    for (const BodySum& s : f.sums) {
+      ex total = 0;
+      for (const BodyKinematics& b : kinematics_.bodies) total += body_term(f, b, s.body_text, with_weight);
+      sums[s.placeholder] = ring_.reduce(total);
+    }
+    return sums;
+  }
+
+  ex body_term(const PrintedFormula& f, const BodyKinematics& b, const std::string& text, bool with_weight) const {
+    symtab t;
+    t["x"] = b.position[0];
+    t["y"] = b.position[1];
+    t["x_ddot"] = b.acceleration[0];
+    t["y_ddot"] = b.acceleration[1];
+    t["w"] = b.rotates ? b.omega : ex(0);
+    t["w_dot"] = b.rotates ? b.omega_dot : ex(0);
+    t["m_i"] = b.mass;
+    t["I_i"] = b.inertia;
+    const symtab base = t;
+    for (const auto& [name, definition] : f.per_body) {
+      ex value = parse_expression(definition, base, {"printed formula " + f.id, "per_body." + name, 0});
+      if (with_weight && name == "Fy") value += -b.mass * kinematics_.gravity;
+      t[name] = value;
+    }
+    return parse_expression(text, t, {"printed formula " + f.id, "sum", 0});
+  }
+
+  // numerator and denominator of a candidate (in the sum placeholders), as ring polynomials
+  std::pair<ex, ex> zmp_fraction(const ex& top, const exmap& sums) const {
+    const ex nd = numer_denom(top);
+    return {ring_.reduce(nd.op(0).subs(sums)), ring_.reduce(nd.op(1).subs(sums))};
+  }
+
+  CheckResult check_zmp(const PrintedFormula& f) const {
+    const ZmpExpression z = zmp_first_principles(kinematics_);
+    const auto cross_difference = [&](const ex& top, const exmap& sums) {
+      const auto [n, d] = zmp_fraction(top, sums);
+      return ring_.reduce(z.numerator * d - n * z.denominator);
+    };
+    const ex top = f.value(0, 0);
+    const exmap literal = zmp_sums(f, false);
+    const ex difference = cross_difference(top, literal);
+    const auto [n, d] = zmp_fraction(top, literal);
+    CheckResult r{f.id, group_.name, difference.is_zero(), f.text,
+                  to_text(ring_.to_harmonic(z.numerator)) + " / (" + to_text(ring_.to_harmonic(z.denominator)) + ")", "", {}, true};
+    r.difference = r.match ? "0" : "(" + to_text(ring_.to_harmonic(difference)) + ") / (" +
+                                       to_text(ring_.to_harmonic(ring_.reduce(z.denominator * d))) + ")";
+    r.numeric_agrees = probe_.equal(ring_.to_trig(z.numerator) * ring_.to_trig(d), ring_.to_trig(n) * ring_.to_trig(z.denominator)) == r.match;
+    if (r.match) return r;
+    r.notes.push_back("derived: the point on the ground about which the moment of the gravity-plus-inertia forces vanishes");
+    // Candidates are small formulas of the per-body sums: evaluate them at one
+    // probe point first, and run the exact test only on those that pass.
+    const ex zmp_at_point = probe_.value_at(ring_.to_trig(z.numerator) / ring_.to_trig(z.denominator), 0);
+    for (bool with_weight : {false, true}) {
+      const exmap sums = with_weight ? zmp_sums(f, true) : literal;
+      exmap sums_at_point;
+      for (const auto& [placeholder, value] : sums) sums_at_point[placeholder] = probe_.value_at(ring_.to_trig(value), 0);
+      const std::string reading = with_weight ? "reading (21) as the inertia force plus the weight, F_i = -m_i (r_gi'' + g j)"
+                                              : "with (21) as printed";
+      if (with_weight && cross_difference(top, sums).is_zero()) {
+        r.notes.push_back(reading + ", (20) is right: (21) as printed omits the weight");
+        return r;
+      }
+      CorrectionSearch search;
+      search.matches = [&](const ex& candidate) {
+        if (!probe_.close(evalf(candidate.subs(sums_at_point)), zmp_at_point)) return false;
+        return cross_difference(candidate, sums).is_zero();
+      };
+      if (const std::optional<Correction> c = search.run(top)) {
+        std::string desc = c->description;
+        for (const BodySum& s : f.sums) {
+          const std::string name = s.placeholder.get_name();
+          for (size_t at = desc.find(name); at != std::string::npos; at = desc.find(name)) desc.replace(at, name.size(), "sum(" + s.body_text + ")");
+        }
+        r.notes.push_back(reading + ": " + desc + " (difference with the correction: 0)");
+        if (with_weight) r.notes.push_back("with (21) as printed the denominator sum(Fy) = -sum(m_i y_gi'') vanishes for a robot at rest: (21) omits the weight");
+        return r;
+      }
+      r.notes.push_back(reading + ": no single edit of (20) explains the difference");
+    }
+    return r;
+  }
+
+  const RobotDescription& robot_;
+  const PrintedGroup& group_;
+  TrigRing ring_;
+  ModelKinematics kinematics_;
+  Mechanics mechanics_;
+  lst state_;
+  exmap printed_defs_;
+  std::vector<std::pair<ex, ex>> symbol_candidates_;
+  std::optional<exmap> implied_;
+  NumericProbe probe_;
+};
+
+}  // namespace
+
+std::vector<CheckResult> check_paper(const RobotDescription& robot, const PrintedPaper& paper) {
+  std::vector<CheckResult> out;
+  for (const PrintedGroup& g : paper.groups) {
+    const GroupCheck check(robot, g);
+    for (CheckResult& r : check.run()) out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace bipedgen
