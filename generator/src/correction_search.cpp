@@ -77,14 +77,46 @@ bool judged_match(const std::function<bool(const ex&)>& matches, const ex& candi
 }
 }  // namespace
 
+namespace {
+void functions_to_symbols(const ex& e, exmap& to_symbol, exmap& back) {
+  if (is_a<function>(e)) {
+    if (to_symbol.count(e) == 0) {
+      const symbol s("f" + std::to_string(to_symbol.size()));
+      to_symbol[e] = s;
+      back[s] = e;
+    }
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) functions_to_symbols(e.op(i), to_symbol, back);
+}
+}  // namespace
+
+ex factor_over_functions(const ex& e) {
+  exmap to_symbol, back;
+  functions_to_symbols(e, to_symbol, back);
+  return factor(e.subs(to_symbol)).subs(back);
+}
+
 std::optional<Correction> CorrectionSearch::symbol_fix(const ex& printed) const {
   for (const auto& [from, to] : symbol_candidates) {
     const ex candidate = printed.subs(from == to);
     if (judged_match(matches, candidate)) {
-      return Correction{"misprinted symbol: " + to_text(from) + " should be " + to_text(to), candidate};
+      return Correction{"misprinted symbol: " + shown(from) + " should be " + shown(to), candidate};
     }
   }
   return std::nullopt;
+}
+
+std::string CorrectionSearch::shown(const ex& e) const { return to_text(display ? display(e) : e); }
+
+// For an edit deep inside a term: " in <term as printed>, which should read <term edited>".
+std::string CorrectionSearch::in_context(const ex& printed, const std::vector<size_t>& path, const ex& replacement) const {
+  const size_t depth = is_a<add>(printed) ? 1 : 0;
+  if (path.size() <= depth) return "";
+  const std::vector<size_t> top(path.begin(), path.begin() + depth);
+  const std::vector<size_t> rest(path.begin() + depth, path.end());
+  const ex before = term_at(printed, top);
+  return " in " + shown(before) + ", which should read " + shown(replace_at(before, rest, replacement));
 }
 
 std::optional<Correction> CorrectionSearch::term_edit(const ex& printed) const {
@@ -94,12 +126,12 @@ std::optional<Correction> CorrectionSearch::term_edit(const ex& printed) const {
   for (const auto& path : paths) {
     const ex t = term_at(printed, path);
     const ex candidate = replace_at(printed, path, -t);
-    if (judged_match(matches, candidate)) return Correction{"wrong sign: term " + to_text(t) + " should be " + to_text(-t), candidate};
+    if (judged_match(matches, candidate)) return Correction{"wrong sign: " + shown(t) + " should be " + shown(-t) + in_context(printed, path, -t), candidate};
   }
   for (const auto& path : paths) {
     const ex t = term_at(printed, path);
     const ex candidate = replace_at(printed, path, 0);
-    if (judged_match(matches, candidate)) return Correction{"extra term: " + to_text(t) + " should not be there", candidate};
+    if (judged_match(matches, candidate)) return Correction{"extra term: " + shown(t) + " should not be there" + in_context(printed, path, 0), candidate};
   }
   if (!solve_term) return std::nullopt;
   for (const auto& path : paths) {
@@ -113,7 +145,7 @@ std::optional<Correction> CorrectionSearch::term_edit(const ex& printed) const {
     if (!value || value->is_zero() || (*value - t).expand().is_zero() || (*value + t).expand().is_zero()) continue;
     if (term_count(*value) > term_count(t)) continue;  // a correction is no longer than what it fixes
     const ex candidate = replace_at(printed, path, *value);
-    if (judged_match(matches, candidate)) return Correction{"wrong term: " + to_text(t) + " should be " + to_text(*value), candidate};
+    if (judged_match(matches, candidate)) return Correction{"wrong term: " + shown(t) + " should be " + shown(*value) + in_context(printed, path, *value), candidate};
   }
   return std::nullopt;
 }
@@ -124,7 +156,7 @@ std::optional<Correction> CorrectionSearch::run(const ex& printed) const {
   if (missing_term) {
     if (const std::optional<ex> m = missing_term(printed)) {
       const ex candidate = printed + *m;
-      if (judged_match(matches, candidate)) return Correction{"missing term: " + to_text(*m), candidate};
+      if (judged_match(matches, candidate)) return Correction{"missing term: " + shown(*m), candidate};
     }
   }
   return std::nullopt;

@@ -168,7 +168,7 @@ class GroupCheck {
         return normal((implied - with_z.subs(z == 0)) / slope);
       };
       search.symbol_candidates = symbol_candidates_;
-      add_correction(r, search, c.definition, "(" + c.id + ")");
+      add_correction(r, search, c.definition, "");
       r.notes.push_back(c.id + " is judged where the printed " + join(group_.judged_in) + " use it");
     }
     return r;
@@ -244,11 +244,12 @@ class GroupCheck {
       return ring_.to_trig(value);
     };
     search.missing_term = [this, derived](const ex& printed) -> std::optional<ex> {
-      const ex missing = factor(ring_.to_harmonic(entry_difference(derived, printed)));
+      const ex missing = factor_over_functions(ring_.to_harmonic(entry_difference(derived, printed)));
       if (is_a<add>(missing)) return std::nullopt;
-      return ring_.to_trig(ring_.from_expression(missing.subs(angle_to_coordinates())));
+      return missing.subs(angle_to_coordinates());
     };
     search.symbol_candidates = symbol_candidates_;
+    search.display = [this](const ex& e) { return ring_.in_angles(e); };
     return search;
   }
 
@@ -264,7 +265,7 @@ class GroupCheck {
     const std::optional<exmap> own = implied_coefficients({&f});
     if (!own) return false;
     exmap renumbered;
-    std::string mapping;
+    std::string mapping, misprinted;
     for (const PrintedCoefficient& c : group_.coefficients) {
       if (!f.value.has(c.symbol) || !own->count(c.symbol)) continue;
       const ex value = own->at(c.symbol);
@@ -279,6 +280,10 @@ class GroupCheck {
       }
       if (!other) return false;
       renumbered[c.symbol] = other->symbol;
+      if (other == &c) {
+        misprinted += (misprinted.empty() ? "" : ", ") + c.id;
+        continue;
+      }
       mapping += (mapping.empty() ? "" : ", ") + c.id + " stands where " + other->id + " belongs";
     }
     if (mapping.empty()) return false;
@@ -286,7 +291,8 @@ class GroupCheck {
     for (const auto& [from, to] : renumbered) corrected[from] = to.subs(*implied_);
     if (!implied_ || !matches(d, printed_of(f, corrected))) return false;
     r.notes.push_back("the coefficients are numbered differently from their definitions: " + mapping +
-                      "; renumbered (with the coefficients H, C, G imply) the difference is 0");
+                      (misprinted.empty() ? "" : "; and the printed " + misprinted + " is wrong (see " + misprinted + ")") +
+                      "; renumbered, with the coefficients H, C, G imply, the difference is 0");
     return true;
   }
 
@@ -327,6 +333,7 @@ class GroupCheck {
     t["w_dot"] = b.rotates ? b.omega_dot : ex(0);
     t["m_i"] = b.mass;
     t["I_i"] = b.inertia;
+    t["g"] = kinematics_.gravity;
     const symtab base = t;
     for (const auto& [name, definition] : f.per_body) {
       ex value = parse_expression(definition, base, {"printed formula " + f.id, "per_body." + name, 0});

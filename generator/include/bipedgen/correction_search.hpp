@@ -26,12 +26,16 @@ struct CorrectionSearch {
   // Optional: the whole difference derived - printed, as one readable term
   // when it is one (for "a term is missing").
   std::function<std::optional<GiNaC::ex>(const GiNaC::ex& printed)> missing_term;
+  // Optional: how expressions are shown in descriptions (e.g. d1L -> R*th1L).
+  std::function<GiNaC::ex(const GiNaC::ex&)> display;
   // Printed names the model does not know, with the model symbols they may stand for.
   std::vector<std::pair<GiNaC::ex, GiNaC::ex>> symbol_candidates;
 
   std::optional<Correction> run(const GiNaC::ex& printed) const;
 
  private:
+  std::string shown(const GiNaC::ex& e) const;
+  std::string in_context(const GiNaC::ex& printed, const std::vector<size_t>& path, const GiNaC::ex& replacement) const;
   std::optional<Correction> symbol_fix(const GiNaC::ex& printed) const;
   std::optional<Correction> term_edit(const GiNaC::ex& printed) const;
 };
@@ -41,5 +45,8 @@ std::vector<std::vector<size_t>> term_paths(const GiNaC::ex& e);
 GiNaC::ex term_at(const GiNaC::ex& e, const std::vector<size_t>& path);
 GiNaC::ex replace_at(const GiNaC::ex& e, const std::vector<size_t>& path, const GiNaC::ex& with);
 size_t term_count(const GiNaC::ex& e);
+// GiNaC's factor() works on polynomials only: factor with every function
+// call (sin, cos) standing in as a symbol.
+GiNaC::ex factor_over_functions(const GiNaC::ex& e);
 
 }  // namespace bipedgen

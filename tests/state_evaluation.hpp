@@ -1,0 +1,35 @@
+#pragma once
+// Test helper: evaluates ring polynomials of a model numerically at a state
+// (parameters, q, q', q'') with double precision.
+#include <Eigen/Dense>
+#include <ginac/ginac.h>
+
+#include <random>
+
+#include "bipedgen/lagrange.hpp"
+#include "bipedgen/robot_description.hpp"
+
+namespace bipedgen::test {
+
+struct State {
+  Eigen::VectorXd q, qd, qdd;
+};
+
+class StateEvaluator {
+ public:
+  StateEvaluator(const RobotDescription& robot, const Mechanics& m, unsigned seed);
+  // Random but physical parameters (masses, lengths > 0; R > 0).
+  void randomize_parameters();
+  State random_state();
+  double value(const GiNaC::ex& ring_polynomial, const State& s) const;
+  Eigen::MatrixXd value(const GiNaC::matrix& m, const State& s) const;
+
+ private:
+  const RobotDescription& robot_;
+  const Mechanics& mechanics_;
+  const TrigRing& ring_;
+  GiNaC::exmap parameters_;
+  std::mt19937 rng_;
+};
+
+}  // namespace bipedgen::test

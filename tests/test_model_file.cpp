@@ -1,0 +1,98 @@
+// Bad model files: each problem gets a message naming the file, the key and
+// (where yaml-cpp knows it) the line.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "bipedgen/input_error.hpp"
+#include "bipedgen/model_file.hpp"
+
+using namespace bipedgen;
+
+namespace {
+std::string model_text() {
+  std::ifstream in(BIPEDGEN_MODEL);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string t = model_text();
+  const size_t at = t.find(from);
+  REQUIRE(at != std::string::npos);
+  return t.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_robot(text, "robot.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  FAIL("no error raised");
+  return "";
+}
+
+int line_of(const std::string& text, const std::string& needle) {
+  const size_t at = text.find(needle);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+}  // namespace
+
+TEST_CASE("the bundled model loads with the paper's symbols", "[model]") {
+  const RobotDescription r = load_robot(BIPEDGEN_MODEL);
+  for (const char* p : {"m0", "m1", "m2", "m", "m3", "I1", "I2", "I3", "b1", "b2", "b3", "l1", "l2", "R", "beta", "g"}) {
+    CHECK(r.has_parameter(p));
+  }
+  CHECK(r.models.size() == 3);
+  CHECK(r.model("full_ss").coordinates.size() == 5);
+}
+
+TEST_CASE("malformed YAML names the file and line", "[model]") {
+  const std::string text = replaced("  m1:   {kind: mass, ", "  m1:   {kind: mass, [");
+  const std::string e = error_of(text);
+  CHECK_THAT(e, Catch::Contains("robot.yaml:"));
+  CHECK_THAT(e, Catch::Contains("malformed YAML"));
+}
+
+TEST_CASE("an unknown symbol in an expression names the key and line", "[model]") {
+  const std::string text = replaced("kneeL: {from: aL, length: l1,", "kneeL: {from: aL, length: l7,");
+  const std::string e = error_of(text);
+  CHECK_THAT(e, Catch::Contains("points.kneeL.length"));
+  CHECK_THAT(e, Catch::Contains("l7"));
+  CHECK_THAT(e, Catch::Contains("robot.yaml:" + std::to_string(line_of(text, "length: l7"))));
+}
+
+TEST_CASE("a missing key is named with its parent", "[model]") {
+  const std::string e = error_of(replaced("torso:  {mass: m3, inertia: I3, com:", "torso:  {inertia: I3, com:"));
+  CHECK_THAT(e, Catch::Contains("bodies.torso.mass"));
+  CHECK_THAT(e, Catch::Contains("missing required key"));
+}
+
+TEST_CASE("a body that depends on no coordinate of its model is rejected", "[model]") {
+  const std::string e = error_of(replaced("hipmass: {mass: m, com: {point: hip}}", "hipmass: {mass: m, com: {at: [0, l2]}}"));
+  CHECK_THAT(e, Catch::Contains("models.stance_torso.bodies"));
+  CHECK_THAT(e, Catch::Contains("depends on no coordinate"));
+}
+
+TEST_CASE("a body outside its model's coordinates is rejected", "[model]") {
+  const std::string e = error_of(replaced("bodies: [shankL, thighL, hipmass, torso]\n", "bodies: [shankL, thighL, hipmass, torso, footR]\n"));
+  CHECK_THAT(e, Catch::Contains("depends on coordinate"));
+}
+
+TEST_CASE("a non-positive literal mass is rejected", "[model]") {
+  const std::string e = error_of(replaced("hipmass: {mass: m,", "hipmass: {mass: -2,"));
+  CHECK_THAT(e, Catch::Contains("bodies.hipmass.mass"));
+  CHECK_THAT(e, Catch::Contains("positive"));
+}
+
+TEST_CASE("an unknown parameter kind and a bad derived angle are rejected", "[model]") {
+  CHECK_THAT(error_of(replaced("m0:   {kind: mass,", "m0:   {kind: weight,")), Catch::Contains("parameters.m0.kind"));
+  CHECK_THAT(error_of(replaced("th1L: d1L/R", "th1L: d1L^2/R")), Catch::Contains("constant multiple"));
+}
+
+TEST_CASE("a missing model file is reported by name", "[model]") {
+  CHECK_THROWS_WITH(load_robot("/nonexistent/robot.yaml"), Catch::Contains("/nonexistent/robot.yaml"));
+}

@@ -1,0 +1,54 @@
+// `bipedgen verify` as a program: the JSON contract of DESIGN.md and the
+// exit codes for bad input.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+struct Run {
+  int status;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(BIPEDGEN_EXE) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+}  // namespace
+
+TEST_CASE("verify --json follows the contract", "[cli]") {
+  const Run r = run(std::string("verify --json --model ") + BIPEDGEN_MODEL);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j.contains("checks"));
+  REQUIRE(j["checks"].size() == 27);
+  for (const auto& c : j["checks"]) {
+    for (const char* key : {"id", "verdict", "printed", "derived", "difference"}) CHECK(c.contains(key));
+    const std::string verdict = c["verdict"];
+    CHECK((verdict == "match" || verdict == "mismatch"));
+    const std::string diff = c["difference"];
+    CHECK((verdict == "match") == (diff.find_first_not_of("0[], ") == std::string::npos));
+  }
+}
+
+TEST_CASE("verify is deterministic: two runs, identical bytes", "[cli]") {
+  CHECK(run("verify --json").out == run("verify --json").out);
+}
+
+TEST_CASE("verify on a bad model file fails with nothing on stdout", "[cli]") {
+  const std::string path = std::string(BIPEDGEN_TEST_DATA) + "/../../build_missing_model.yaml";
+  const Run r = run("verify --model " + path);
+  CHECK(r.status != 0);
+  CHECK(r.out.empty());
+}
