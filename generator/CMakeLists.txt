@@ -17,7 +17,8 @@ add_library(bipedgen_core
 )
 target_include_directories(bipedgen_core PUBLIC include)
 target_link_libraries(bipedgen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(bipedgen_core PRIVATE -Wall -Wextra)
+# -Wno-restrict: a known false positive of GCC 12 in std::string concatenation
+target_compile_options(bipedgen_core PRIVATE -Wall -Wextra -Wno-restrict)
 
 add_executable(bipedgen src/main.cpp)
 target_link_libraries(bipedgen PRIVATE bipedgen_core CLI11::CLI11)

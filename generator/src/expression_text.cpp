@@ -15,15 +15,6 @@ std::string numeric_text(const numeric& n) {
   return out.str();
 }
 
-bool negative_coefficient(const ex& e) {
-  if (is_a<numeric>(e)) return ex_to<numeric>(e).is_real() && ex_to<numeric>(e).is_negative();
-  if (is_a<mul>(e)) {
-    const ex c = e.op(e.nops() - 1);  // GiNaC keeps the numeric coefficient last
-    return is_a<numeric>(c) && ex_to<numeric>(c).is_real() && ex_to<numeric>(c).is_negative();
-  }
-  return false;
-}
-
 std::string text(const ex& e);
 
 // A sum whose first term in text order is negative: printed as -(...) so

@@ -1,11 +1,18 @@
 #include "bipedgen/monomial_split.hpp"
 
+#include <set>
+
 namespace bipedgen {
 using namespace GiNaC;
 
 MonomialMap split_monomials(const ex& e, const lst& variables) {
   MonomialMap parts;
+  std::set<ex, ex_is_less> lookup(variables.begin(), variables.end());
   const auto is_variable = [&](const ex& f) {
+    // expanded terms are products of symbols and their powers: look them up
+    if (is_a<symbol>(f)) return lookup.count(f) > 0;
+    if (is_a<power>(f) && is_a<symbol>(f.op(0))) return lookup.count(f.op(0)) > 0;
+    if (is_a<numeric>(f)) return false;
     for (const ex& v : variables) if (f.has(v)) return true;
     return false;
   };

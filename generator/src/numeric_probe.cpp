@@ -15,26 +15,31 @@ std::uint64_t name_hash(const std::string& name, int index) {
   return h;
 }
 
-void collect_symbols(const ex& e, std::set<std::string>& names, exmap& symbols) {
+void collect_symbols(const ex& e, exset& symbols) {
   if (is_a<symbol>(e)) {
-    const std::string n = ex_to<symbol>(e).get_name();
-    if (names.insert(n).second) symbols[e] = 0;
+    symbols.insert(e);
     return;
   }
-  for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), names, symbols);
+  for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), symbols);
 }
 }  // namespace
 
-ex NumericProbe::at_point(const ex& e, int index) const {
-  std::set<std::string> names;
+ex NumericProbe::at_point(const ex& e, int index) const { return specialize(e, index, lst{}); }
+
+ex NumericProbe::specialize(const ex& e, int index, const lst& keep) const {
+  exset symbols;
+  collect_symbols(e, symbols);
+  std::set<std::string> kept;
+  for (const ex& k : keep) kept.insert(ex_to<symbol>(k).get_name());
   exmap values;
-  collect_symbols(e, names, values);
-  for (auto& [s, v] : values) {
+  for (const ex& s : symbols) {
+    const std::string& name = ex_to<symbol>(s).get_name();
+    if (kept.count(name)) continue;
     // a rational in [0.5, 1.5]: positive, so masses and lengths stay physical
-    const std::uint64_t h = name_hash(ex_to<symbol>(s).get_name(), index);
-    v = numeric(500 + static_cast<long>(h % 1000), 1000);
+    const std::uint64_t h = name_hash(name, index);
+    values[s] = numeric(500 + static_cast<long>(h % 1000), 1000);
   }
-  return e.subs(values);
+  return e.subs(values, subs_options::no_pattern);
 }
 
 ex NumericProbe::value_at(const ex& e, int index) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -37,12 +38,20 @@ std::string lower(std::string s) {
   return s;
 }
 
+// One derivation per model, shared by the groups that check it.
+struct DerivedModel {
+  TrigRing ring;
+  ModelKinematics kinematics;
+  Mechanics mechanics;
+  DerivedModel(const RobotDescription& robot, const std::string& model)
+      : ring(robot.ring()), kinematics(build_kinematics(robot, model, ring)), mechanics(derive_mechanics(kinematics)) {}
+  DerivedModel(const DerivedModel&) = delete;
+};
+
 class GroupCheck {
  public:
-  GroupCheck(const RobotDescription& robot, const PrintedGroup& group)
-      : robot_(robot), group_(group), ring_(robot.ring()),
-        kinematics_(build_kinematics(robot, group.model, ring_)),
-        mechanics_(derive_mechanics(kinematics_)) {
+  GroupCheck(const RobotDescription& robot, const PrintedGroup& group, const DerivedModel& model)
+      : group_(group), ring_(model.ring), kinematics_(model.kinematics), mechanics_(model.mechanics) {
     for (const ex& s : ring_.ring_variables()) state_.append(s);
     for (const Coordinate& c : robot.coordinates) state_.append(c.q).append(c.qd).append(c.qdd);
     for (const PrintedCoefficient& c : group.coefficients) printed_defs_[c.symbol] = c.definition;
@@ -191,10 +200,14 @@ class GroupCheck {
   CheckResult check_formula(const PrintedFormula& f) const {
     const matrix d = derived_of(f);
     const matrix p = printed_of(f, printed_defs_);
-    CheckResult r{f.id, group_.name, matches(d, p), f.text, matrix_text(d, [&](const ex& e) { return show(e); }), "", {}, true};
     matrix diff(d.rows(), d.cols());
+    bool all_zero = true;
     for (unsigned i = 0; i < d.rows(); ++i)
-      for (unsigned j = 0; j < d.cols(); ++j) diff(i, j) = entry_difference(d(i, j), p(i, j));
+      for (unsigned j = 0; j < d.cols(); ++j) {
+        diff(i, j) = entry_difference(d(i, j), p(i, j));
+        all_zero = all_zero && ring_.is_zero(diff(i, j));
+      }
+    CheckResult r{f.id, group_.name, all_zero, f.text, matrix_text(d, [&](const ex& e) { return show(e); }), "", {}, true};
     r.difference = matrix_text(diff, [&](const ex& e) { return ring_.to_harmonic(e); });
     r.numeric_agrees = numeric_matches(d, p) == r.match;
     if (!r.match) explain(f, d, r);
@@ -235,7 +248,11 @@ class GroupCheck {
 
   CorrectionSearch entry_search(const ex& derived) const {
     CorrectionSearch search;
-    search.matches = [this, derived](const ex& candidate) { return same(derived, candidate); };
+    const ex derived_value = probe_.value_at(ring_.to_trig(derived), 0);
+    // a numeric value at one probe point rules most candidates out cheaply
+    search.matches = [this, derived, derived_value](const ex& candidate) {
+      return probe_.close(probe_.value_at(candidate, 0), derived_value) && same(derived, candidate);
+    };
     search.solve_term = [this, derived](const ex& with_z, const symbol& z) -> std::optional<ex> {
       const ex slope = ring_.from_expression(with_z.diff(z));
       if (slope.is_zero() || !with_z.diff(z).diff(z).is_zero()) return std::nullopt;
@@ -311,13 +328,27 @@ class GroupCheck {
   }
 
   // ---- ZMP (20)-(22) ------------------------------------------------------
-  // Values of the printed per-body sums, written out over the bodies (ring
-  // polynomials). with_weight reads (21) as inertia force plus weight.
-  exmap zmp_sums(const PrintedFormula& f, bool with_weight) const {
+  // The same bodies with their COM coordinates, accelerations and angular
+  // accelerations as independent symbols ("atoms"). Two ZMP formulas equal as
+  // functions of the atoms are equal as functions of q; the converse needs the
+  // full check in q, which decides the verdict.
+  ModelKinematics atom_kinematics() const {
+    ModelKinematics atoms = kinematics_;
+    for (BodyKinematics& b : atoms.bodies) {
+      b.position = {symbol("x_" + b.name), symbol("y_" + b.name)};
+      b.acceleration = {symbol("x_" + b.name + "_ddot"), symbol("y_" + b.name + "_ddot")};
+      b.omega_dot = b.rotates ? ex(symbol("w_" + b.name + "_dot")) : ex(0);
+    }
+    return atoms;
+  }
+
+  // Values of the printed per-body sums over the bodies of `k`. with_weight
+  // reads (21) as inertia force plus weight.
+  exmap zmp_sums(const PrintedFormula& f, const ModelKinematics& k, bool with_weight) const {
     exmap sums;
     for (const BodySum& s : f.sums) {
       ex total = 0;
-      for (const BodyKinematics& b : kinematics_.bodies) total += body_term(f, b, s.body_text, with_weight);
+      for (const BodyKinematics& b : k.bodies) total += body_term(f, b, s.body_text, with_weight);
       sums[s.placeholder] = ring_.reduce(total);
     }
     return sums;
@@ -343,47 +374,68 @@ class GroupCheck {
     return parse_expression(text, t, {"printed formula " + f.id, "sum", 0});
   }
 
-  // numerator and denominator of a candidate (in the sum placeholders), as ring polynomials
-  std::pair<ex, ex> zmp_fraction(const ex& top, const exmap& sums) const {
+  // derived.numerator * printed.denominator - printed.numerator * derived.denominator
+  ex zmp_cross(const ZmpExpression& derived, const ex& top, const exmap& sums) const {
     const ex nd = numer_denom(top);
-    return {ring_.reduce(nd.op(0).subs(sums)), ring_.reduce(nd.op(1).subs(sums))};
+    const ex n = ring_.reduce(nd.op(0).subs(sums)), d = ring_.reduce(nd.op(1).subs(sums));
+    return ring_.reduce(derived.numerator * d - n * derived.denominator);
+  }
+
+  // Exact, in q. A non-zero cross difference after replacing every symbol but
+  // the sines and cosines by exact rationals proves a mismatch cheaply; only a
+  // zero there needs the full symbolic product.
+  bool zmp_equal_in_q(const ZmpExpression& derived, const ex& top, const exmap& sums) const {
+    const ex nd = numer_denom(top);
+    const lst keep = ring_.ring_variables();
+    const auto special = [&](const ex& e) { return ring_.reduce(probe_.specialize(e, 0, keep)); };
+    const ex n = special(nd.op(0).subs(sums)), d = special(nd.op(1).subs(sums));
+    if (!ring_.reduce(special(derived.numerator) * d - n * special(derived.denominator)).is_zero()) return false;
+    return zmp_cross(derived, top, sums).is_zero();
+  }
+
+  static std::string fraction_text(const ex& numerator, const ex& denominator) {
+    return "(" + to_text(numerator) + ") / (" + to_text(denominator) + ")";
   }
 
   CheckResult check_zmp(const PrintedFormula& f) const {
     const ZmpExpression z = zmp_first_principles(kinematics_);
-    const auto cross_difference = [&](const ex& top, const exmap& sums) {
-      const auto [n, d] = zmp_fraction(top, sums);
-      return ring_.reduce(z.numerator * d - n * z.denominator);
-    };
+    const ModelKinematics atoms = atom_kinematics();
+    const ZmpExpression z_atoms = zmp_first_principles(atoms);
     const ex top = f.value(0, 0);
-    const exmap literal = zmp_sums(f, false);
-    const ex difference = cross_difference(top, literal);
-    const auto [n, d] = zmp_fraction(top, literal);
-    CheckResult r{f.id, group_.name, difference.is_zero(), f.text,
-                  to_text(ring_.to_harmonic(z.numerator)) + " / (" + to_text(ring_.to_harmonic(z.denominator)) + ")", "", {}, true};
-    r.difference = r.match ? "0" : "(" + to_text(ring_.to_harmonic(difference)) + ") / (" +
-                                       to_text(ring_.to_harmonic(ring_.reduce(z.denominator * d))) + ")";
-    r.numeric_agrees = probe_.equal(ring_.to_trig(z.numerator) * ring_.to_trig(d), ring_.to_trig(n) * ring_.to_trig(z.denominator)) == r.match;
+    const exmap literal = zmp_sums(f, kinematics_, false);
+    const exmap literal_atoms = zmp_sums(f, atoms, false);
+    CheckResult r{f.id, group_.name, zmp_equal_in_q(z, top, literal), f.text, fraction_text(z_atoms.numerator, z_atoms.denominator), "", {}, true};
+    // Shown in the per-body quantities, where it is readable.
+    // (fractions are formed in the placeholders, where normal() is cheap, then filled in)
+    const ex nd = numer_denom(top);
+    r.difference = r.match ? "0" : fraction_text(zmp_cross(z_atoms, top, literal_atoms), expand(z_atoms.denominator * nd.op(1).subs(literal_atoms)));
+    r.numeric_agrees = probe_.equal(ring_.to_trig(z.numerator) * ring_.to_trig(nd.op(1).subs(literal)),
+                                    ring_.to_trig(nd.op(0).subs(literal)) * ring_.to_trig(z.denominator)) == r.match;
     if (r.match) return r;
-    r.notes.push_back("derived: the point on the ground about which the moment of the gravity-plus-inertia forces vanishes");
-    // Candidates are small formulas of the per-body sums: evaluate them at one
-    // probe point first, and run the exact test only on those that pass.
     const ex zmp_at_point = probe_.value_at(ring_.to_trig(z.numerator) / ring_.to_trig(z.denominator), 0);
+    r.notes.push_back("derived from first principles: the point on the ground about which the moment of the "
+                      "gravity-plus-inertia forces vanishes; shown in the per-body COM coordinates x_i, y_i, their "
+                      "accelerations and the angular accelerations w_i_dot");
     for (bool with_weight : {false, true}) {
-      const exmap sums = with_weight ? zmp_sums(f, true) : literal;
-      exmap sums_at_point;
-      for (const auto& [placeholder, value] : sums) sums_at_point[placeholder] = probe_.value_at(ring_.to_trig(value), 0);
+      const exmap sums = zmp_sums(f, kinematics_, with_weight);
+      const exmap sums_atoms = zmp_sums(f, atoms, with_weight);
       const std::string reading = with_weight ? "reading (21) as the inertia force plus the weight, F_i = -m_i (r_gi'' + g j)"
                                               : "with (21) as printed";
-      if (with_weight && cross_difference(top, sums).is_zero()) {
+      exmap sums_at_point;
+      for (const auto& [placeholder, value] : sums) sums_at_point[placeholder] = probe_.value_at(ring_.to_trig(value), 0);
+      // Equal in the atoms proves equality. Otherwise a numeric value at a probe
+      // point rules most candidates out, and the exact check in q decides the rest.
+      const auto matches = [&](const ex& candidate) {
+        if (zmp_cross(z_atoms, candidate, sums_atoms).is_zero()) return true;
+        if (!probe_.close(evalf(candidate.subs(sums_at_point)), zmp_at_point)) return false;
+        return zmp_equal_in_q(z, candidate, sums);
+      };
+      if (with_weight && matches(top)) {
         r.notes.push_back(reading + ", (20) is right: (21) as printed omits the weight");
         return r;
       }
       CorrectionSearch search;
-      search.matches = [&](const ex& candidate) {
-        if (!probe_.close(evalf(candidate.subs(sums_at_point)), zmp_at_point)) return false;
-        return cross_difference(candidate, sums).is_zero();
-      };
+      search.matches = matches;
       if (const std::optional<Correction> c = search.run(top)) {
         std::string desc = c->description;
         for (const BodySum& s : f.sums) {
@@ -399,11 +451,10 @@ class GroupCheck {
     return r;
   }
 
-  const RobotDescription& robot_;
   const PrintedGroup& group_;
-  TrigRing ring_;
-  ModelKinematics kinematics_;
-  Mechanics mechanics_;
+  const TrigRing& ring_;
+  const ModelKinematics& kinematics_;
+  const Mechanics& mechanics_;
   lst state_;
   exmap printed_defs_;
   std::vector<std::pair<ex, ex>> symbol_candidates_;
@@ -415,8 +466,11 @@ class GroupCheck {
 
 std::vector<CheckResult> check_paper(const RobotDescription& robot, const PrintedPaper& paper) {
   std::vector<CheckResult> out;
+  std::map<std::string, std::unique_ptr<DerivedModel>> derived;
   for (const PrintedGroup& g : paper.groups) {
-    const GroupCheck check(robot, g);
+    auto& model = derived[g.model];
+    if (!model) model = std::make_unique<DerivedModel>(robot, g.model);
+    const GroupCheck check(robot, g, *model);
     for (CheckResult& r : check.run()) out.push_back(std::move(r));
   }
   return out;

@@ -19,10 +19,11 @@ void TrigRing::add_angle(const std::string& name, const symbol& angle,
     coordinate_to_angle_[*coordinate] = angle / k;
   }
   cache_.clear();
+  harmonic_cache_.clear();
 }
 
 std::vector<int> TrigRing::decompose(const ex& argument) const {
-  ex rest = argument.subs(coordinate_to_angle_).expand();
+  ex rest = argument.subs(coordinate_to_angle_, subs_options::no_pattern).expand();
   std::vector<int> k(angles_.size(), 0);
   for (size_t j = 0; j < angles_.size(); ++j) {
     const ex kj = rest.coeff(angles_[j].angle, 1);
@@ -159,7 +160,7 @@ ex TrigRing::to_trig(const ex& e) const {
     m[a.s] = sin(a.in_coordinates);
     m[a.c] = cos(a.in_coordinates);
   }
-  return e.subs(m);
+  return e.subs(m, subs_options::no_pattern);
 }
 
 bool TrigRing::depends_on_angles(const ex& e) const {
@@ -185,6 +186,7 @@ ex TrigRing::harmonic_term(const std::vector<int>& k) const {
 }
 
 std::vector<TrigRing::Harmonic> TrigRing::harmonics_of(const ex& monomial) const {
+  if (auto hit = harmonic_cache_.find(monomial); hit != harmonic_cache_.end()) return hit->second;
   // s = (z - 1/z)/(2i), c = (z + 1/z)/2; group z^k with z^-k
   std::vector<symbol> z;
   exmap m;
@@ -193,7 +195,7 @@ std::vector<TrigRing::Harmonic> TrigRing::harmonics_of(const ex& monomial) const
     m[a.s] = (z.back() - pow(z.back(), -1)) / (2 * I);
     m[a.c] = (z.back() + pow(z.back(), -1)) / 2;
   }
-  const ex laurent = expand(monomial.subs(m));
+  const ex laurent = expand(monomial.subs(m, subs_options::no_pattern));
   std::map<std::vector<int>, ex> coefficient;
   const auto add_term = [&](const ex& term) {
     std::vector<int> k(z.size(), 0);
@@ -223,6 +225,7 @@ std::vector<TrigRing::Harmonic> TrigRing::harmonics_of(const ex& monomial) const
       out.push_back({k, expand(ck + cm), expand(I * (ck - cm))});
     }
   }
+  harmonic_cache_.emplace(monomial, out);
   return out;
 }
 

@@ -15,6 +15,8 @@ class NumericProbe {
   bool equal(const GiNaC::ex& a, const GiNaC::ex& b) const;
   // e with every symbol replaced by its value at probe point `index` (exact).
   GiNaC::ex at_point(const GiNaC::ex& e, int index) const;
+  // Only the symbols not in `keep` replaced (exactly, by rationals).
+  GiNaC::ex specialize(const GiNaC::ex& e, int index, const GiNaC::lst& keep) const;
   // The same, evaluated with the probe's precision.
   GiNaC::ex value_at(const GiNaC::ex& e, int index) const;
   // Two probe values agree to the probe's precision.

@@ -71,6 +71,7 @@ class TrigRing {
   std::vector<BaseAngle> angles_;
   GiNaC::exmap coordinate_to_angle_;   // d1L -> R*th1L, used on arguments only
   mutable std::map<std::vector<int>, std::pair<GiNaC::ex, GiNaC::ex>> cache_;
+  mutable std::map<GiNaC::ex, std::vector<Harmonic>, GiNaC::ex_is_less> harmonic_cache_;
 };
 
 }  // namespace bipedgen
