@@ -10,7 +10,35 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BipedgenDependencies)
+include(BipedgenGenerate)
+
+option(BIPEDGEN_REGENERATE "Regenerate the model headers at build time (needs GiNaC)" ${GINAC_FOUND})
+set(BIPEDGEN_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/generator/models/paper_biped.yaml)
+set(BIPEDGEN_MODELS stance_torso swing full_ss)
+
+if(GINAC_FOUND)
+  add_subdirectory(generator)
+endif()
+
+# The model headers: generated now from the model file, or the committed ones.
+if(BIPEDGEN_REGENERATE AND TARGET bipedgen::bipedgen)
+  bipedgen_generate(TARGET bipedgen_models MODEL ${BIPEDGEN_MODEL_FILE} MODELS ${BIPEDGEN_MODELS}
+                    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated PLAIN)
+else()
+  message(STATUS "bipedgen: using the committed headers in generated/")
+  add_library(bipedgen_models INTERFACE)
+  target_include_directories(bipedgen_models INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+  target_link_libraries(bipedgen_models INTERFACE Eigen3::Eigen)
+endif()
+
+add_subdirectory(runtime)
 
 enable_testing()
-add_subdirectory(generator)
-add_subdirectory(tests)
+if(Catch2_FOUND)
+  add_subdirectory(tests)
+endif()
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
+
+include(BipedgenInstall)

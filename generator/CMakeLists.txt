@@ -14,6 +14,12 @@ add_library(bipedgen_core
   src/correction_search.cpp
   src/paper_check.cpp
   src/verify_report.cpp
+  src/atomic_file.cpp
+  src/codegen/expression_dag.cpp
+  src/codegen/constant_pool.cpp
+  src/codegen/polynomial_emitter.cpp
+  src/codegen/cpp_expression.cpp
+  src/codegen/model_header.cpp
 )
 target_include_directories(bipedgen_core PUBLIC include)
 target_link_libraries(bipedgen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
@@ -23,3 +29,4 @@ target_compile_options(bipedgen_core PRIVATE -Wall -Wextra -Wno-restrict)
 add_executable(bipedgen src/main.cpp)
 target_link_libraries(bipedgen PRIVATE bipedgen_core CLI11::CLI11)
 target_compile_definitions(bipedgen PRIVATE BIPEDGEN_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_executable(bipedgen::bipedgen ALIAS bipedgen)

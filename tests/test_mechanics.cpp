@@ -60,9 +60,16 @@ TEST_CASE("T equals q'^T H q' / 2 and H' - 2C is skew-symmetric, exactly", "[mec
         const GiNaC::ex nji = m.kinematics.time_derivative(m.H(j, i)) - 2 * m.C(j, i);
         CHECK(d.ring.is_zero(nij + nji));
       }
-    // the Christoffel matrix reproduces the Coriolis vector: C q' = c
-    const GiNaC::matrix cq = m.C.mul(qd);
-    for (size_t i = 0; i < n; ++i) CHECK(d.ring.is_zero(cq(i, 0) - m.c(i, 0)));
+    // (11) by its own route: c = H' q' - dT/dq, from T rather than from the Christoffel symbols
+    for (size_t i = 0; i < n; ++i) {
+      GiNaC::ex hdot_qd = 0;
+      for (size_t j = 0; j < n; ++j) hdot_qd += m.kinematics.time_derivative(m.H(i, j)) * m.kinematics.q[j].qd;
+      const GiNaC::ex from_T = hdot_qd - m.kinematics.partial(m.T, i);
+      CHECK(d.ring.is_zero(from_T.subs(GiNaC::lst{}) - m.c(i, 0)));
+    }
+    // and H = d2T/dq'2 by differentiation, not by reading off coefficients
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) CHECK(d.ring.is_zero(m.T.diff(m.kinematics.q[i].qd).diff(m.kinematics.q[j].qd) - m.H(i, j)));
   }
 }
 

@@ -125,7 +125,10 @@ std::string text(const ex& e) {
   if (is_a<add>(e)) return add_text(e);
   if (is_a<mul>(e)) return mul_text(e);
   if (is_a<power>(e)) {
-    if (is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative()) return mul_text(mul(e, 1));
+    if (is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative()) {
+      const ex inverse = pow(e.op(0), -e.op(1));
+      return "1/" + (is_a<power>(inverse) ? power_text(inverse.op(0), inverse.op(1)) : factor_text(inverse));
+    }
     return power_text(e.op(0), e.op(1));
   }
   if (is_a<function>(e)) {

@@ -1,8 +1,11 @@
 #include "bipedgen/lagrange.hpp"
 
+#include "bipedgen/monomial_split.hpp"
+
 namespace bipedgen {
 using GiNaC::ex;
 using GiNaC::matrix;
+using GiNaC::lst;
 
 ex kinetic_energy(const ModelKinematics& k) {
   ex T = 0;
@@ -20,10 +23,29 @@ ex potential_energy(const ModelKinematics& k) {
 }
 
 namespace {
+// H from T = q'^T H q' / 2 by reading off the coefficients of q'_i q'_j
+// (one pass over T instead of n^2 second derivatives of it).
+matrix mass_matrix(const ModelKinematics& k, const ex& T) {
+  const size_t n = k.q.size();
+  lst rates;
+  for (const Coordinate& c : k.q) rates.append(c.qd);
+  const MonomialMap parts = split_monomials(T, rates);
+  const auto coefficient = [&](const ex& monomial) {
+    const auto hit = parts.find(monomial);
+    return hit == parts.end() ? ex(0) : hit->second;
+  };
+  matrix H(n, n);
+  for (size_t i = 0; i < n; ++i) {
+    H(i, i) = k.ring->reduce(2 * coefficient(GiNaC::pow(k.q[i].qd, 2)));
+    for (size_t j = i + 1; j < n; ++j) H(i, j) = H(j, i) = k.ring->reduce(coefficient(k.q[i].qd * k.q[j].qd));
+  }
+  return H;
+}
+
+// Christoffel matrix C_ij = sum_m (dH_ij/dq_m + dH_im/dq_j - dH_jm/dq_i) q'_m / 2.
 matrix christoffel(const ModelKinematics& k, const matrix& H) {
   const size_t n = k.q.size();
-  // dH[m](i,j) = dH_ij / dq_m, computed once
-  std::vector<matrix> dH(n, matrix(n, n));
+  std::vector<matrix> dH(n, matrix(n, n));  // dH[m](i,j) = dH_ij / dq_m, computed once
   for (size_t m = 0; m < n; ++m)
     for (size_t i = 0; i < n; ++i)
       for (size_t j = i; j < n; ++j) dH[m](i, j) = dH[m](j, i) = k.partial(H(i, j), m);
@@ -59,21 +81,15 @@ Mechanics derive_mechanics(const ModelKinematics& k) {
   const size_t n = k.q.size();
   Mechanics m{k, kinetic_energy(k), potential_energy(k), matrix(n, n), matrix(n, 1),
               matrix(n, n), matrix(n, 1), {}};
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i; j < n; ++j)
-      m.H(i, j) = m.H(j, i) = m.T.diff(k.q[i].qd).diff(k.q[j].qd);
+  m.H = mass_matrix(k, m.T);
+  m.C = christoffel(k, m.H);
+  // c = C q' (equal to H' q' - dT/dq, eq. 11; the tests check that route)
   for (size_t i = 0; i < n; ++i) {
-    // c_i = d/dt(dT/dq'_i) - H q'' - dT/dq_i = sum_j (dH_ij/dt) q'_j - dT/dq_i
-    ex hdot_qd = 0;
-    for (size_t j = 0; j < n; ++j) {
-      ex hdot = 0;
-      for (size_t l = 0; l < n; ++l) hdot += k.partial(m.H(i, j), l) * k.q[l].qd;
-      hdot_qd += hdot * k.q[j].qd;
-    }
-    m.c(i, 0) = k.ring->reduce(hdot_qd - k.partial(m.T, i));
+    ex ci = 0;
+    for (size_t j = 0; j < n; ++j) ci += m.C(i, j) * k.q[j].qd;
+    m.c(i, 0) = k.ring->reduce(ci);
     m.G(i, 0) = k.partial(m.P, i);
   }
-  m.C = christoffel(k, m.H);
   for (const PointKinematics& p : k.constraints) m.constraints.push_back(constraint(k, p));
   return m;
 }

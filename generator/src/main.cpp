@@ -1,8 +1,13 @@
 // bipedgen: the generator's command line. `verify` checks the paper's printed
-// formulas against the derivation.
+// formulas against the derivation; `emit` writes the C++ headers.
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
+
+#include "bipedgen/atomic_file.hpp"
+#include "bipedgen/codegen/model_header.hpp"
+#include "bipedgen/lagrange.hpp"
 
 #include "bipedgen/input_error.hpp"
 #include "bipedgen/model_file.hpp"
@@ -34,6 +39,34 @@ int run_verify(const std::string& model_path, const std::string& printed_path, b
   return 0;
 }
 
+int run_emit(const std::string& model_path, const std::string& out_dir, bool plain, std::vector<std::string> models) {
+  const bipedgen::RobotDescription robot = bipedgen::load_robot(model_path);
+  if (models.empty()) {
+    for (const bipedgen::ModelView& v : robot.models) models.push_back(v.name);
+  }
+  if (!std::filesystem::is_directory(out_dir)) {
+    throw bipedgen::InputError(out_dir, "--out", 0, "not a directory");
+  }
+  const bipedgen::TrigRing ring = robot.ring();
+  std::vector<bipedgen::FileContent> files;
+  for (const std::string& name : models) {
+    try {
+      robot.model(name);
+    } catch (const std::out_of_range&) {
+      throw bipedgen::InputError(model_path, "models", 0, "no model named '" + name + "'");
+    }
+    const bipedgen::ModelKinematics k = bipedgen::build_kinematics(robot, name, ring);
+    const bipedgen::Mechanics m = bipedgen::derive_mechanics(k);
+    const std::string file_name = std::filesystem::path(model_path).filename().string();
+    for (bool variant : plain ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
+      files.push_back({std::filesystem::path(out_dir) / bipedgen::codegen::header_file_name(name, variant),
+                       bipedgen::codegen::model_header(robot, m, {variant, file_name})});
+    }
+  }
+  bipedgen::write_files_atomically(files);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,9 +79,18 @@ int main(int argc, char** argv) {
   verify->add_option("--model", model, "model file (YAML)")->capture_default_str();
   verify->add_option("--printed", printed, "the paper's printed formulas (YAML)")->capture_default_str();
   verify->add_flag("--json", json, "print JSON instead of a table");
+  std::string out_dir;
+  bool plain = false;
+  std::vector<std::string> models;
+  CLI::App* emit = app.add_subcommand("emit", "write one optimised C++ header per model");
+  emit->add_option("--model", model, "model file (YAML)")->capture_default_str();
+  emit->add_option("--out", out_dir, "output directory")->required();
+  emit->add_flag("--plain", plain, "also write <model>_plain.hpp: no CSE, no hoisting (for benchmarks)");
+  emit->add_option("--models", models, "only these models (default: all)")->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   try {
     if (verify->parsed()) return run_verify(model, printed, json);
+    if (emit->parsed()) return run_emit(model, out_dir, plain, models);
   } catch (const bipedgen::InputError& e) {
     std::cerr << "bipedgen: " << e.what() << "\n";
     return 2;

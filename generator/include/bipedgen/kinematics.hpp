@@ -30,7 +30,10 @@ struct ModelKinematics {
   std::vector<BodyKinematics> bodies;
   std::vector<PointKinematics> constraints;
   GiNaC::ex gravity;
+  std::string origin;   // the point positions are measured from ("" : the ground frame)
   const TrigRing* ring = nullptr;
+
+  bool origin_fixed_to_ground() const { return origin.empty(); }
 
   // d/dt of a ring polynomial in q and q': sum dF/dq q' + dF/dq' q''.
   GiNaC::ex time_derivative(const GiNaC::ex& e) const;

@@ -1,8 +1,8 @@
 #pragma once
 // Lagrangian mechanics of one model view, eqs. (8)-(12):
 //   T by (9) from the COM velocities, P = sum m g y,
-//   H = d2T/dq'2, c = H' q' - dT/dq (the Coriolis/centrifugal vector),
-//   C the Christoffel matrix (C q' = c, H' - 2C skew-symmetric), G = dP/dq,
+//   H = d2T/dq'2 (read off T), C the Christoffel matrix (H' - 2C skew-symmetric),
+//   c = C q' = H' q' - dT/dq (the Coriolis/centrifugal vector), G = dP/dq,
 // and for constrained points r(q), its Jacobian J and J' q'.
 #include "bipedgen/kinematics.hpp"
 

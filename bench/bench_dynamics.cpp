@@ -1,0 +1,111 @@
+// Per-state cost of H + c + G: the generated code (optimised and plain) and
+// the paper's closed forms written by hand, on the same states, in one run.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "biped/models.hpp"
+#include "full_ss_plain.hpp"
+#include "paper_closed_form.hpp"
+#include "stance_torso_plain.hpp"
+#include "swing_plain.hpp"
+
+namespace {
+
+constexpr int kStates = 1024;
+
+biped::ParameterSet robot() { return biped::load_parameters(BIPEDGEN_ROBOT_FILE); }
+
+template <int N>
+struct States {
+  std::vector<Eigen::Matrix<double, N, 1>> q, qd;
+  States() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> angle(-0.5, 0.5), rate(-2.0, 2.0);
+    for (int i = 0; i < kStates; ++i) {
+      Eigen::Matrix<double, N, 1> a, b;
+      for (int j = 0; j < N; ++j) {
+        a(j) = angle(rng) * (j == 0 ? 0.1 : 1.0);
+        b(j) = rate(rng);
+      }
+      q.push_back(a);
+      qd.push_back(b);
+    }
+  }
+};
+
+template <class Model, class Ns>
+void run_generated(benchmark::State& state) {
+  const auto k = Model::constants(robot());
+  static const States<Model::dof> s;
+  typename Model::Matrix H;
+  typename Model::Vector c, G;
+  int i = 0;
+  for (auto _ : state) {
+    Model::dynamics(k, s.q[i], s.qd[i], H, c, G);
+    benchmark::DoNotOptimize(H.data());
+    benchmark::DoNotOptimize(c.data());
+    benchmark::DoNotOptimize(G.data());
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+#define PLAIN_BENCH(NS)                                                              \
+  void NS##_plain(benchmark::State& state) {                                         \
+    const auto p = bipedgen::NS##_plain::make_params<double>(robot());               \
+    static const States<bipedgen::NS##_plain::kDof> s;                               \
+    bipedgen::NS##_plain::Matrix<double> H;                                          \
+    bipedgen::NS##_plain::Vector<double> c, G;                                       \
+    int i = 0;                                                                       \
+    for (auto _ : state) {                                                           \
+      bipedgen::NS##_plain::dynamics(p, s.q[i], s.qd[i], H, c, G);                   \
+      benchmark::DoNotOptimize(H.data());                                            \
+      benchmark::DoNotOptimize(c.data());                                            \
+      benchmark::DoNotOptimize(G.data());                                            \
+      i = (i + 1) & (kStates - 1);                                                   \
+    }                                                                                \
+  }                                                                                  \
+  BENCHMARK(NS##_plain)->Name(#NS "/plain");
+PLAIN_BENCH(stance_torso)
+PLAIN_BENCH(swing)
+PLAIN_BENCH(full_ss)
+#undef PLAIN_BENCH
+
+void stance_torso_paper(benchmark::State& state) {
+  const auto a = bipedgen::paper::stance_coefficients(bipedgen::stance_torso::make_params<double>(robot()));
+  static const States<3> s;
+  Eigen::Matrix3d H;
+  Eigen::Vector3d c, G;
+  int i = 0;
+  for (auto _ : state) {
+    bipedgen::paper::stance_dynamics(a, s.q[i], s.qd[i], H, c, G);
+    benchmark::DoNotOptimize(H.data());
+    benchmark::DoNotOptimize(c.data());
+    benchmark::DoNotOptimize(G.data());
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+void swing_paper(benchmark::State& state) {
+  const auto b = bipedgen::paper::swing_coefficients(bipedgen::swing::make_params<double>(robot()));
+  static const States<2> s;
+  Eigen::Matrix2d H;
+  Eigen::Vector2d c, G;
+  int i = 0;
+  for (auto _ : state) {
+    bipedgen::paper::swing_dynamics(b, s.q[i], s.qd[i], H, c, G);
+    benchmark::DoNotOptimize(H.data());
+    benchmark::DoNotOptimize(c.data());
+    benchmark::DoNotOptimize(G.data());
+    i = (i + 1) & (kStates - 1);
+  }
+}
+
+}  // namespace
+
+BENCHMARK(run_generated<biped::StanceTorso, void>)->Name("stance_torso/generated");
+BENCHMARK(stance_torso_paper)->Name("stance_torso/paper_closed_form");
+BENCHMARK(run_generated<biped::Swing, void>)->Name("swing/generated");
+BENCHMARK(swing_paper)->Name("swing/paper_closed_form");
+BENCHMARK(run_generated<biped::FullSingleSupport, void>)->Name("full_ss/generated");

@@ -1,0 +1,46 @@
+#include "bipedgen/codegen/constant_pool.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "bipedgen/expression_text.hpp"
+
+namespace bipedgen::codegen {
+using namespace GiNaC;
+
+std::string numeric_literal(const numeric& n) {
+  if (!n.is_rational()) throw std::invalid_argument("only rational literals are emitted");
+  const auto integer = [](const numeric& v) {
+    std::ostringstream out;
+    out << v;
+    return "S(" + out.str() + ")";
+  };
+  if (n.is_integer()) return integer(n);
+  return "(" + integer(n.numer()) + " / " + integer(n.denom()) + ")";
+}
+
+Signed ConstantPool::intern(const ex& parameter_expression, Dag& dag) {
+  ex e = expand(parameter_expression);
+  if (is_a<numeric>(e)) {
+    const numeric n = ex_to<numeric>(e);
+    const int sign = n.is_negative() ? -1 : 1;
+    const numeric magnitude = abs(n);
+    if (magnitude == 1) return {sign, -1};
+    return {sign, dag.leaf(numeric_literal(magnitude))};
+  }
+  std::string text = to_text(e);
+  int sign = 1;
+  if (!text.empty() && text[0] == '-') {  // keep constants with a positive leading term
+    e = expand(-e);
+    text = to_text(e);
+    sign = -1;
+  }
+  auto hit = by_text_.find(text);
+  if (hit == by_text_.end()) {
+    hit = by_text_.emplace(text, constants_.size()).first;
+    constants_.push_back({"k" + std::to_string(constants_.size()), e});
+  }
+  return {sign, dag.leaf("k." + constants_[hit->second].name)};
+}
+
+}  // namespace bipedgen::codegen

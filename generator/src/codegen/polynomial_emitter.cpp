@@ -1,0 +1,134 @@
+#include "bipedgen/codegen/polynomial_emitter.hpp"
+
+#include <map>
+#include <stdexcept>
+
+#include "bipedgen/expression_text.hpp"
+
+namespace bipedgen::codegen {
+using namespace GiNaC;
+
+int to_node(Dag& dag, const Signed& s) {
+  const int magnitude = s.node < 0 ? dag.leaf("S(1)") : s.node;
+  return s.sign < 0 ? dag.neg(magnitude) : magnitude;
+}
+
+Signed PolynomialEmitter::times(int node, const Signed& s) {
+  return {s.sign, s.node < 0 ? node : dag_.mul(node, s.node)};
+}
+
+Signed PolynomialEmitter::sum(const std::vector<Signed>& parts) {
+  if (parts.empty()) return {1, dag_.leaf("S(0)")};
+  // start from a positive part where there is one: a - b rather than -b + a
+  size_t first = 0;
+  while (first < parts.size() && parts[first].sign < 0) ++first;
+  const bool all_negative = first == parts.size();
+  if (all_negative) first = 0;
+  const auto magnitude = [&](const Signed& s) { return s.node < 0 ? dag_.leaf("S(1)") : s.node; };
+  int acc = magnitude(parts[first]);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (i == first) continue;
+    const bool subtract = all_negative ? parts[i].sign > 0 : parts[i].sign < 0;
+    acc = subtract ? dag_.sub(acc, magnitude(parts[i])) : dag_.add(acc, magnitude(parts[i]));
+  }
+  return {all_negative ? -1 : 1, acc};
+}
+
+Signed PolynomialEmitter::monomial(const Term& t) {
+  int product = -1;
+  for (size_t v = 0; v < t.exponents.size(); ++v) {
+    for (int k = 0; k < t.exponents[v]; ++k) {
+      product = product < 0 ? variables_[v].node : dag_.mul(product, variables_[v].node);
+    }
+  }
+  if (product < 0) return t.coefficient;
+  return times(product, t.coefficient);
+}
+
+Signed PolynomialEmitter::horner(const std::vector<Term>& terms) {
+  if (terms.size() == 1) return monomial(terms[0]);
+  // the variable in most terms
+  size_t best = 0;
+  int best_count = 0;
+  for (size_t v = 0; v < variables_.size(); ++v) {
+    int count = 0;
+    for (const Term& t : terms) count += t.exponents[v] > 0 ? 1 : 0;
+    if (count > best_count) {
+      best = v;
+      best_count = count;
+    }
+  }
+  if (best_count <= 1) {
+    std::vector<Signed> parts;
+    for (const Term& t : terms) parts.push_back(monomial(t));
+    return sum(parts);
+  }
+  std::vector<Term> with, without;
+  for (const Term& t : terms) {
+    if (t.exponents[best] > 0) {
+      Term reduced = t;
+      --reduced.exponents[best];
+      with.push_back(reduced);
+    } else {
+      without.push_back(t);
+    }
+  }
+  const Signed factored = times(variables_[best].node, horner(with));
+  if (without.empty()) return factored;
+  return sum({factored, horner(without)});
+}
+
+Signed PolynomialEmitter::emit_signed(const ex& polynomial) {
+  std::map<Exponents, ex> grouped;  // ordered by exponents: deterministic
+  std::map<ex, size_t, ex_is_less> index;
+  for (size_t v = 0; v < variables_.size(); ++v) index.emplace(variables_[v].symbol, v);
+  const auto add_term = [&](const ex& term) {
+    Exponents e(variables_.size(), 0);
+    ex coefficient = 1;
+    const auto take = [&](const ex& f) {
+      const bool is_power = is_a<power>(f);
+      const ex& base = is_power ? f.op(0) : f;
+      if (is_a<symbol>(base)) {
+        const auto hit = index.find(base);
+        if (hit == index.end()) {
+          coefficient *= f;  // a parameter
+          return;
+        }
+        if (is_power && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer())) {
+          throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
+        }
+        e[hit->second] += is_power ? ex_to<numeric>(f.op(1)).to_int() : 1;
+        return;
+      }
+      if (!is_a<numeric>(f)) {
+        for (const StateVariable& v : variables_) {
+          if (f.has(v.symbol)) throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
+        }
+      }
+      coefficient *= f;
+    };
+    if (is_a<mul>(term)) {
+      for (const ex& f : term) take(f);
+    } else {
+      take(term);
+    }
+    grouped[e] += coefficient;
+  };
+  const ex x = expand(polynomial);
+  if (is_a<add>(x)) {
+    for (const ex& t : x) add_term(t);
+  } else if (!x.is_zero()) {
+    add_term(x);
+  }
+  std::vector<Term> terms;
+  for (const auto& [exponents, coefficient] : grouped) {
+    if (expand(coefficient).is_zero()) continue;
+    terms.push_back({exponents, pool_.intern(coefficient, dag_)});
+  }
+  if (terms.empty()) return {1, dag_.leaf("S(0)")};
+  return horner(terms);
+}
+
+int PolynomialEmitter::emit(const ex& polynomial) { return to_node(dag_, emit_signed(polynomial)); }
+
+}  // namespace bipedgen::codegen

@@ -1,0 +1,34 @@
+// biped: the runtime's command line.
+//   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "biped/eval_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"biped: dynamics, gait and ZMP of the rolling-foot biped, on the generated models"};
+  app.require_subcommand(1);
+  biped::EvalRequest request;
+  std::string params;
+  std::vector<double> qdd;
+  CLI::App* eval = app.add_subcommand("eval", "H, c, G, T, P (and x_zmp with --qdd) at one state, as JSON");
+  eval->add_option("--model", request.model, "stance_torso, swing or full_ss")->required();
+  eval->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
+  eval->add_option("--q", request.q, "coordinates, comma-separated")->required()->delimiter(',');
+  eval->add_option("--qd", request.qd, "velocities, comma-separated")->required()->delimiter(',');
+  CLI::Option* qdd_option = eval->add_option("--qdd", qdd, "accelerations, comma-separated")->delimiter(',');
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (eval->parsed()) {
+      request.parameters = biped::load_parameters(params);
+      if (qdd_option->count() > 0) request.qdd = qdd;
+      const std::string text = biped::evaluate(request).dump();
+      std::cout << text << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "biped: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

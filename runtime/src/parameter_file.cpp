@@ -1,0 +1,79 @@
+#include "biped/parameter_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+#include "stance_torso.hpp"  // the parameter names and kinds, as the generator emitted them
+
+namespace biped {
+namespace {
+
+namespace model = bipedgen::stance_torso;
+
+[[noreturn]] void fail(const std::string& file, const std::string& key, const YAML::Node& node, const std::string& problem) {
+  std::string where = file;
+  if (node.IsDefined() && node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
+  if (!key.empty()) where += ": key '" + key + "'";
+  throw ParameterError(where + ": " + problem);
+}
+
+int parameter_index(const std::string& name) {
+  for (int i = 0; i < model::kParameters; ++i) {
+    if (name == model::kParameterNames[i]) return i;
+  }
+  return -1;
+}
+
+double number(const std::string& file, const std::string& key, const YAML::Node& node) {
+  if (!node.IsScalar()) fail(file, key, node, "expected a number");
+  const std::string text = node.as<std::string>();
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(v)) fail(file, key, node, "expected a finite number, got '" + text + "'");
+    return v;
+  } catch (const std::logic_error&) {
+    fail(file, key, node, "expected a number, got '" + text + "'");
+  }
+}
+
+}  // namespace
+
+ParameterSet parse_parameters(const std::string& yaml_text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ParameterError(name + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) fail(name, "", root, "expected a mapping of parameter: value");
+  ParameterSet set{name, {}};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    const int index = parameter_index(key);
+    if (index < 0) fail(name, key, kv.first, "unknown parameter (expected the paper's symbols)");
+    const double v = number(name, key, kv.second);
+    if (std::string_view(model::kParameterKinds[index]) != "angle" && !(v > 0)) {
+      fail(name, key, kv.second, std::string("a ") + model::kParameterKinds[index] + " must be positive, got " + kv.second.as<std::string>());
+    }
+    set.values[key] = v;
+  }
+  for (int i = 0; i < model::kParameters; ++i) {
+    if (!set.values.count(model::kParameterNames[i])) fail(name, model::kParameterNames[i], root, "missing parameter");
+  }
+  return set;
+}
+
+ParameterSet load_parameters(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ParameterError(path + ": cannot open the parameter file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_parameters(text.str(), path);
+}
+
+}  // namespace biped
