@@ -3,19 +3,46 @@ include(Catch)
 add_library(bipedgen_test_main OBJECT test_main.cpp)
 target_link_libraries(bipedgen_test_main PUBLIC Catch2::Catch2)
 
-add_executable(generator_tests
-  test_trig_ring.cpp
-  test_mechanics.cpp
-  test_paper_check.cpp
-  test_model_file.cpp
-  test_verify_cli.cpp
-  state_evaluation.cpp
+# Runtime and generated-code tests: need no GiNaC.
+add_executable(runtime_tests
+  test_parameter_file.cpp
+  test_eval_cli.cpp
+  test_paper_closed_form.cpp
 )
-target_link_libraries(generator_tests PRIVATE bipedgen_test_main bipedgen_core Eigen3::Eigen)
-target_compile_definitions(generator_tests PRIVATE
-  BIPEDGEN_MODEL="${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml"
-  BIPEDGEN_PRINTED="${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml"
-  BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
-add_dependencies(generator_tests bipedgen)
-catch_discover_tests(generator_tests)
+target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(runtime_tests PRIVATE bipedgen_test_main biped_runtime)
+target_compile_definitions(runtime_tests PRIVATE
+  BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
+  BIPED_EXE="$<TARGET_FILE:biped>")
+add_dependencies(runtime_tests biped)
+catch_discover_tests(runtime_tests)
+
+if(TARGET bipedgen_core)
+  add_executable(generator_tests
+    test_trig_ring.cpp
+    test_mechanics.cpp
+    test_paper_check.cpp
+    test_model_file.cpp
+    test_verify_cli.cpp
+    test_generated_models.cpp
+    state_evaluation.cpp
+  )
+  target_link_libraries(generator_tests PRIVATE bipedgen_test_main bipedgen_core bipedgen_models Eigen3::Eigen)
+  target_compile_definitions(generator_tests PRIVATE
+    BIPEDGEN_MODEL="${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml"
+    BIPEDGEN_PRINTED="${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml"
+    BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
+  add_dependencies(generator_tests bipedgen)
+  catch_discover_tests(generator_tests)
+
+  add_test(NAME generated_headers_are_fresh
+           COMMAND ${CMAKE_COMMAND} -DBIPEDGEN=$<TARGET_FILE:bipedgen> -DMODEL=${BIPEDGEN_MODEL_FILE}
+                   -DCOMMITTED=${PROJECT_SOURCE_DIR}/generated -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fresh
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_fresh.cmake)
+endif()
+
+add_test(NAME consumer_project_builds_against_installed_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)
+set_tests_properties(consumer_project_builds_against_installed_package PROPERTIES TIMEOUT 600)

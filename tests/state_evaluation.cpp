@@ -41,6 +41,10 @@ double StateEvaluator::value(const ex& e, const State& s) const {
   return ex_to<numeric>(v).to_double();
 }
 
+double StateEvaluator::parameter(const char* name) const {
+  return ex_to<numeric>(parameters_.at(robot_.parameter(name).symbol)).to_double();
+}
+
 Eigen::MatrixXd StateEvaluator::value(const matrix& m, const State& s) const {
   Eigen::MatrixXd out(m.rows(), m.cols());
   for (unsigned i = 0; i < m.rows(); ++i)

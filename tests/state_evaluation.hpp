@@ -23,6 +23,8 @@ class StateEvaluator {
   State random_state();
   double value(const GiNaC::ex& ring_polynomial, const State& s) const;
   Eigen::MatrixXd value(const GiNaC::matrix& m, const State& s) const;
+  // The current value of a parameter, by the paper's name.
+  double parameter(const char* name) const;
 
  private:
   const RobotDescription& robot_;

@@ -2,6 +2,7 @@
 // (where yaml-cpp knows it) the line.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 

@@ -63,7 +63,7 @@ ParameterSet parse_parameters(const std::string& yaml_text, const std::string& n
     set.values[key] = v;
   }
   for (int i = 0; i < model::kParameters; ++i) {
-    if (!set.values.count(model::kParameterNames[i])) fail(name, model::kParameterNames[i], root, "missing parameter");
+    if (!set.values.count(model::kParameterNames[i])) fail(name, model::kParameterNames[i], YAML::Node(), "missing parameter");
   }
   return set;
 }

@@ -1,0 +1,21 @@
+# ctest: regenerate every header into a temporary folder and compare it byte
+# for byte with the committed generated/. Run as
+#   cmake -DBIPEDGEN=<exe> -DMODEL=<file> -DCOMMITTED=<dir> -DWORK=<dir> -P check_generated_fresh.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+execute_process(COMMAND "${BIPEDGEN}" emit --model "${MODEL}" --out "${WORK}" --plain RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bipedgen emit failed (${rc})")
+endif()
+file(GLOB fresh RELATIVE "${WORK}" "${WORK}/*.hpp")
+file(GLOB committed RELATIVE "${COMMITTED}" "${COMMITTED}/*.hpp")
+if(NOT fresh STREQUAL committed)
+  message(FATAL_ERROR "generated/ holds [${committed}] but the generator writes [${fresh}]")
+endif()
+foreach(f IN LISTS fresh)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/${f}" "${COMMITTED}/${f}" RESULT_VARIABLE differs)
+  if(differs)
+    message(FATAL_ERROR "generated/${f} is stale: regenerate with `bipedgen emit --model ${MODEL} --out generated --plain` and commit")
+  endif()
+endforeach()
+message(STATUS "generated/ is fresh (${fresh})")

@@ -1,0 +1,60 @@
+// Parameter files: every problem named with the file, the key and the line.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "biped/parameter_file.hpp"
+
+namespace {
+std::string robot_text() {
+  std::ifstream in(BIPED_ROBOT_FILE);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string t = robot_text();
+  const size_t at = t.find(from);
+  REQUIRE(at != std::string::npos);
+  return t.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    biped::parse_parameters(text, "robot.yaml");
+  } catch (const biped::ParameterError& e) {
+    return e.what();
+  }
+  FAIL("no error raised");
+  return "";
+}
+}  // namespace
+
+TEST_CASE("the shipped robot loads", "[params]") {
+  const biped::ParameterSet p = biped::load_parameters(BIPED_ROBOT_FILE);
+  CHECK(p.values.size() == 16);
+  CHECK(p("m3") > p("m2"));  // the heavy torso the paper asks for
+}
+
+TEST_CASE("bad parameter files are rejected with file, key and line", "[params]") {
+  CHECK_THAT(error_of(replaced("m3: 12.0", "m3: -12.0")), Catch::Contains("robot.yaml:") && Catch::Contains("'m3'") && Catch::Contains("positive"));
+  CHECK_THAT(error_of(replaced("R: 0.10", "R: 0")), Catch::Contains("'R'") && Catch::Contains("positive"));
+  CHECK_THAT(error_of(replaced("l2: 0.42", "l2: long")), Catch::Contains("'l2'") && Catch::Contains("number"));
+  CHECK_THAT(error_of(replaced("I3: 0.36\n", "")), Catch::Contains("'I3'") && Catch::Contains("missing"));
+  CHECK_THAT(error_of(replaced("g: 9.81", "g: 9.81\nmass: 3")), Catch::Contains("'mass'") && Catch::Contains("unknown"));
+  CHECK_THAT(error_of(replaced("b1: 0.22", "b1: [0.22]")), Catch::Contains("'b1'"));
+  CHECK_THAT(error_of("m0: [1, 2"), Catch::Contains("malformed YAML"));
+  CHECK_THAT(error_of(replaced("m1: 1.2", "m1: .nan")), Catch::Contains("'m1'"));
+  // angles may be negative
+  CHECK_NOTHROW(biped::parse_parameters(replaced("beta: 0.0", "beta: -0.1"), "robot.yaml"));
+}
+
+TEST_CASE("the line of the offending key is given", "[params]") {
+  const std::string text = replaced("m3: 12.0", "m3: -1");
+  const size_t at = text.find("m3: -1");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  CHECK_THAT(error_of(text), Catch::Contains("robot.yaml:" + std::to_string(line)));
+}
