@@ -13,6 +13,8 @@ inline constexpr int kDof = 5;
 inline constexpr int kBodies = 7;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1L", "th2L", "th3", "d1R", "th2R"};
 inline constexpr const char* kBodyNames[kBodies] = {"shankL", "thighL", "hipmass", "torso", "thighR", "shankR", "footR"};
+inline constexpr int kPoints = 6;
+inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip", "kneeR", "aR", "soleR"};
 
 /// The robot's parameters, the paper's symbols (SI units, radians).
 template <class S>
@@ -67,6 +69,7 @@ template <class S> using Vector = Eigen::Matrix<S, kDof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, kDof, kDof>;
 template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
+template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
@@ -896,6 +899,52 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   return out;
 }
 
+/// The named points of the model file that move with this model (columns in kPointNames order).
+/// Operations: 38 add/sub, 14 mul, 0 div, 8 sin/cos (60 in all).
+template <class S>
+Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Points<S> out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = t1 * k.k69;
+  const S t3 = cos(t0);
+  const S t4 = t3 * k.k68;
+  const S t5 = t3 * k.k69;
+  const S t6 = t1 * k.k68;
+  const S t7 = sin(q(1));
+  const S t8 = t7 * k.k70;
+  const S t9 = cos(q(1));
+  const S t10 = t9 * k.k70;
+  const S t11 = sin(q(4));
+  const S t12 = t11 * k.k70;
+  const S t13 = t8 + q(0) - t12;
+  const S t14 = cos(q(4));
+  const S t15 = t14 * k.k70;
+  const S t16 = t10 + k.k66 - t15;
+  const S t17 = k.k0 * q(3);
+  const S t18 = cos(t17);
+  const S t19 = t18 * k.k68;
+  const S t20 = sin(t17);
+  const S t21 = t20 * k.k69;
+  const S t22 = t20 * k.k68;
+  const S t23 = t18 * k.k69;
+  out(0, 0) = q(0);
+  out(1, 0) = k.k66;
+  out(0, 1) = t2 + q(0) + t4;
+  out(1, 1) = k.k66 + t5 - t6;
+  out(0, 2) = t2 + t4 + q(0) + t8;
+  out(1, 2) = t5 + k.k66 + t10 - t6;
+  out(0, 3) = t2 + t4 + t13;
+  out(1, 3) = t5 + t16 - t6;
+  out(0, 4) = t2 + t4 + t13 - t19 - t21;
+  out(1, 4) = t5 + t22 + t16 - t23 - t6;
+  out(0, 5) = t2 + t4 + t8 + q(0) - q(3) - t12 - t19 - t21;
+  out(1, 5) = t5 + t22 + t10 - t15 - t23 - t6;
+  return out;
+}
+
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes.
 /// Operations: 169 add/sub, 212 mul, 1 div, 10 sin/cos (392 in all).
 template <class S>
@@ -951,6 +1000,83 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t45 = qd(0) * qd(0);
   const S t46 = qd(3) * qd(3);
   out = (t1 * (qd(0) * qd(0) * (t2 - k.k117 - q(0) * k.k32 - t3 * k.k44 - t4 * k.k43 - t5 * k.k40 - t6 * k.k39 - t7 * k.k38 - t8 * k.k37 - t10 * k.k14) + qdd(0) * (t12 + t8 * k.k5 + t6 * k.k8 + t4 * k.k17 + q(0) * k.k57 - k.k116 - t13 - t3 * k.k18 - t5 * k.k9 - t7 * k.k6) + t8 * t15 + t7 * (t16 - t17) + t6 * t19 + t5 * (t20 - t21) + t4 * t23 + t3 * (t24 - t25) + qdd(3) * (k.k115 + t12) + k.k14 * qd(3) * t10 * qd(3) - k.k62) + t26 * (qd(0) * qd(0) * (t11 * k.k14 + t8 * k.k38 + t6 * k.k40 + t4 * k.k44 + q(0) * k.k34 - k.k107 - t27 - t3 * k.k43 - t5 * k.k39 - t7 * k.k37) + qdd(0) * (t28 + t8 * k.k6 + t7 * k.k5 + t6 * k.k9 + t5 * k.k8 + t4 * k.k18 + t3 * k.k17 + q(0) * k.k58 + k.k106 - t29) + t8 * (t17 - t16) + t7 * t15 + t6 * (t21 - t20) + t5 * t19 + t4 * (t25 - t24) + t3 * t23 + qdd(3) * (t28 - k.k105) - (k.k63 + k.k14 * qd(3) * t11 * qd(3))) + t11 * (qd(3) * qd(3) * (t4 * k.k35 + t3 * k.k36 - k.k103 - t2 - q(0) * k.k30 - t7 * k.k36 - t8 * k.k35) + qdd(3) * (t8 * k.k22 + t3 * k.k23 + q(0) * k.k11 + t13 - k.k102 - t4 * k.k22 - t7 * k.k23) + t8 * t30 + t7 * (t31 - t32) + t3 * (t33 - t34) - (k.k60 + qdd(0) * k.k104) - t4 * t35) + t10 * (qd(3) * qd(3) * (t8 * k.k36 + t3 * k.k35 + q(0) * k.k31 + t27 - k.k98 - t4 * k.k36 - t7 * k.k35) + qdd(3) * (t8 * k.k23 + t7 * k.k22 + q(0) * k.k12 + k.k97 + t29 - t3 * k.k22 - t4 * k.k23) + t8 * (t32 - t31) + t7 * t30 + t4 * (t34 - t33) + qdd(0) * k.k99 - k.k61 - t3 * t35) + t7 * (qd(1) * qd(1) * t37 + qdd(1) * t38 + k.k20 * t5 * qdd(2) + k.k24 * t3 * qdd(4) + qdd(0) * k.k4 - t39 - k.k24 * qd(4) * t4 * qd(4) - k.k20 * qd(2) * t6 * qd(2)) + t8 * (qdd(1) * t37 + t40 * k.k20 + t41 * k.k20 + t42 * k.k24 + t43 * k.k24 - k.k47 - qd(1) * qd(1) * t38) + t3 * (qd(4) * qd(4) * t44 + qdd(0) * k.k16 + t39 + qdd(4) * k.k94) + t4 * (qdd(4) * t44 - (k.k51 + k.k94 * t22)) + t6 * (k.k7 * q(0) * qdd(2) - k.k48 - k.k95 * t18) + t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k95 + qdd(0) * k.k7) + qdd(0) * k.k93 + q(3) * k.k90 - qdd(4) * k.k88 - qdd(3) * k.k89 - qdd(2) * k.k91 - qdd(1) * k.k92 - q(0) * k.k87) / (t1 * (qdd(0) * k.k57 - k.k32 * t45) + t26 * (qdd(0) * k.k58 + k.k34 * t45) + t11 * (qdd(3) * k.k11 - k.k30 * t46) + t10 * (qdd(3) * k.k12 + k.k31 * t46) + k.k4 * t8 * qdd(1) + k.k4 * qd(1) * t7 * qd(1) + k.k7 * t40 + k.k7 * t41 + k.k16 * t42 + k.k16 * t43 - k.k87);
+  return out;
+}
+
+/// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.)
+/// Operations: 155 add/sub, 189 mul, 0 div, 10 sin/cos (354 in all).
+template <class S>
+S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  S out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = q(3) * k.k41;
+  const S t3 = cos(q(4));
+  const S t4 = sin(q(4));
+  const S t5 = cos(q(2));
+  const S t6 = sin(q(2));
+  const S t7 = cos(q(1));
+  const S t8 = sin(q(1));
+  const S t9 = k.k0 * q(3);
+  const S t10 = cos(t9);
+  const S t11 = sin(t9);
+  const S t12 = t11 * k.k114;
+  const S t13 = q(3) * k.k13;
+  const S t14 = qd(1) * qd(1);
+  const S t15 = qdd(1) * k.k112 + k.k113 * t14;
+  const S t16 = k.k112 * t14;
+  const S t17 = qdd(1) * k.k113;
+  const S t18 = qd(2) * qd(2);
+  const S t19 = qdd(2) * k.k110 + k.k111 * t18;
+  const S t20 = k.k110 * t18;
+  const S t21 = qdd(2) * k.k111;
+  const S t22 = qd(4) * qd(4);
+  const S t23 = qdd(4) * k.k108 + k.k109 * t22;
+  const S t24 = k.k108 * t22;
+  const S t25 = qdd(4) * k.k109;
+  const S t26 = cos(t0);
+  const S t27 = q(3) * k.k42;
+  const S t28 = t10 * k.k114;
+  const S t29 = q(3) * k.k15;
+  const S t30 = qdd(1) * k.k100 + k.k101 * t14;
+  const S t31 = k.k100 * t14;
+  const S t32 = qdd(1) * k.k101;
+  const S t33 = qdd(4) * k.k101;
+  const S t34 = k.k100 * t22;
+  const S t35 = qdd(4) * k.k100 + k.k101 * t22;
+  const S t36 = q(3) * k.k21;
+  const S t37 = t6 * k.k20 + t4 * k.k24 + q(0) * k.k4 - t36;
+  const S t38 = t5 * k.k20 + k.k96 + t3 * k.k24;
+  const S t39 = qdd(3) * k.k21;
+  const S t40 = t36 + q(0) * k.k16;
+  out = t1 * (qd(0) * qd(0) * (t2 - k.k117 - q(0) * k.k32 - t3 * k.k44 - t4 * k.k43 - t5 * k.k40 - t6 * k.k39 - t7 * k.k38 - t8 * k.k37 - t10 * k.k14) + qdd(0) * (t12 + t8 * k.k5 + t6 * k.k8 + t4 * k.k17 + q(0) * k.k57 - k.k116 - t13 - t3 * k.k18 - t5 * k.k9 - t7 * k.k6) + t8 * t15 + t7 * (t16 - t17) + t6 * t19 + t5 * (t20 - t21) + t4 * t23 + t3 * (t24 - t25) + qdd(3) * (k.k115 + t12) + k.k14 * qd(3) * t10 * qd(3) - k.k62) + t26 * (qd(0) * qd(0) * (t11 * k.k14 + t8 * k.k38 + t6 * k.k40 + t4 * k.k44 + q(0) * k.k34 - k.k107 - t27 - t3 * k.k43 - t5 * k.k39 - t7 * k.k37) + qdd(0) * (t28 + t8 * k.k6 + t7 * k.k5 + t6 * k.k9 + t5 * k.k8 + t4 * k.k18 + t3 * k.k17 + q(0) * k.k58 + k.k106 - t29) + t8 * (t17 - t16) + t7 * t15 + t6 * (t21 - t20) + t5 * t19 + t4 * (t25 - t24) + t3 * t23 + qdd(3) * (t28 - k.k105) - (k.k63 + k.k14 * qd(3) * t11 * qd(3))) + t11 * (qd(3) * qd(3) * (t4 * k.k35 + t3 * k.k36 - k.k103 - t2 - q(0) * k.k30 - t7 * k.k36 - t8 * k.k35) + qdd(3) * (t8 * k.k22 + t3 * k.k23 + q(0) * k.k11 + t13 - k.k102 - t4 * k.k22 - t7 * k.k23) + t8 * t30 + t7 * (t31 - t32) + t3 * (t33 - t34) - (k.k60 + qdd(0) * k.k104) - t4 * t35) + t10 * (qd(3) * qd(3) * (t8 * k.k36 + t3 * k.k35 + q(0) * k.k31 + t27 - k.k98 - t4 * k.k36 - t7 * k.k35) + qdd(3) * (t8 * k.k23 + t7 * k.k22 + q(0) * k.k12 + k.k97 + t29 - t3 * k.k22 - t4 * k.k23) + t8 * (t32 - t31) + t7 * t30 + t4 * (t34 - t33) + qdd(0) * k.k99 - k.k61 - t3 * t35) + t7 * (qd(1) * qd(1) * t37 + qdd(1) * t38 + k.k20 * t5 * qdd(2) + k.k24 * t3 * qdd(4) + qdd(0) * k.k4 - t39 - k.k24 * qd(4) * t4 * qd(4) - k.k20 * qd(2) * t6 * qd(2)) + t8 * (qdd(1) * t37 + k.k20 * t6 * qdd(2) + k.k20 * qd(2) * t5 * qd(2) + k.k24 * t4 * qdd(4) + k.k24 * qd(4) * t3 * qd(4) - k.k47 - qd(1) * qd(1) * t38) + t3 * (qd(4) * qd(4) * t40 + qdd(0) * k.k16 + t39 + qdd(4) * k.k94) + t4 * (qdd(4) * t40 - (k.k51 + k.k94 * t22)) + t6 * (k.k7 * q(0) * qdd(2) - k.k48 - k.k95 * t18) + t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k95 + qdd(0) * k.k7) + qdd(0) * k.k93 + q(3) * k.k90 - qdd(4) * k.k88 - qdd(3) * k.k89 - qdd(2) * k.k91 - qdd(1) * k.k92 - q(0) * k.k87;
+  return out;
+}
+
+/// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g).
+/// Operations: 14 add/sub, 31 mul, 0 div, 10 sin/cos (55 in all).
+template <class S>
+S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  S out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = qd(0) * qd(0);
+  const S t3 = cos(t0);
+  const S t4 = k.k0 * q(3);
+  const S t5 = sin(t4);
+  const S t6 = qd(3) * qd(3);
+  const S t7 = cos(t4);
+  const S t8 = sin(q(1));
+  const S t9 = cos(q(1));
+  const S t10 = sin(q(2));
+  const S t11 = cos(q(2));
+  const S t12 = sin(q(4));
+  const S t13 = cos(q(4));
+  out = t1 * (qdd(0) * k.k57 - k.k32 * t2) + t3 * (qdd(0) * k.k58 + k.k34 * t2) + t5 * (qdd(3) * k.k11 - k.k30 * t6) + t7 * (qdd(3) * k.k12 + k.k31 * t6) + k.k4 * t8 * qdd(1) + k.k4 * qd(1) * t9 * qd(1) + k.k7 * t10 * qdd(2) + k.k7 * qd(2) * t11 * qd(2) + k.k16 * t12 * qdd(4) + k.k16 * qd(4) * t13 * qd(4) - k.k87;
   return out;
 }
 
@@ -1025,6 +1151,20 @@ Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Vector<S>& q, const 
   const S t9 = cos(q(1));
   out(0) = qd(3) * qd(3) * (t1 * k.k80 + t2 * k.k82) + k.k70 * qd(4) * t3 * qd(4) - k.k70 * qd(1) * t4 * qd(1) - qd(0) * qd(0) * (t6 * k.k80 + t7 * k.k82);
   out(1) = qd(0) * qd(0) * (t7 * k.k80 - t6 * k.k82) + qd(3) * qd(3) * (t1 * k.k82 - t2 * k.k80) + k.k70 * qd(4) * t8 * qd(4) - k.k70 * qd(1) * t9 * qd(1);
+  return out;
+}
+
+/// Masses of the bodies, in kBodyNames order.
+template <class S>
+Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
+  Eigen::Matrix<S, 1, kBodies> out;
+  out(0) = p.m1;  // shankL
+  out(1) = p.m2;  // thighL
+  out(2) = p.m;  // hipmass
+  out(3) = p.m3;  // torso
+  out(4) = p.m2;  // thighR
+  out(5) = p.m1;  // shankR
+  out(6) = p.m0;  // footR
   return out;
 }
 

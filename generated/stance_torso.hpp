@@ -13,6 +13,8 @@ inline constexpr int kDof = 3;
 inline constexpr int kBodies = 4;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1L", "th2L", "th3"};
 inline constexpr const char* kBodyNames[kBodies] = {"shankL", "thighL", "hipmass", "torso"};
+inline constexpr int kPoints = 3;
+inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip"};
 
 /// The robot's parameters, the paper's symbols (SI units, radians).
 template <class S>
@@ -67,6 +69,7 @@ template <class S> using Vector = Eigen::Matrix<S, kDof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, kDof, kDof>;
 template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
+template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
@@ -503,6 +506,31 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   return out;
 }
 
+/// The named points of the model file that move with this model (columns in kPointNames order).
+/// Operations: 10 add/sub, 7 mul, 0 div, 4 sin/cos (21 in all).
+template <class S>
+Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Points<S> out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = t1 * k.k36;
+  const S t3 = cos(t0);
+  const S t4 = t3 * k.k35;
+  const S t5 = t3 * k.k36;
+  const S t6 = t1 * k.k35;
+  const S t7 = sin(q(1));
+  const S t8 = cos(q(1));
+  out(0, 0) = q(0);
+  out(1, 0) = k.k33;
+  out(0, 1) = t2 + q(0) + t4;
+  out(1, 1) = k.k33 + t5 - t6;
+  out(0, 2) = t2 + t4 + q(0) + t7 * k.k37;
+  out(1, 2) = t5 + k.k33 + t8 * k.k37 - t6;
+  return out;
+}
+
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes.
 /// Operations: 70 add/sub, 96 mul, 1 div, 6 sin/cos (173 in all).
 template <class S>
@@ -530,6 +558,65 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t17 = k.k11 * t6;
   const S t18 = qd(0) * qd(0);
   out = (t1 * (qdd(0) * (t2 * k.k5 + t3 * k.k8 + q(0) * k.k26 - k.k58 - t4 * k.k9 - t5 * k.k6) + t2 * t7 + t5 * (t8 - t9) + t3 * t11 + t4 * (t12 - t13) - k.k29 - qd(0) * qd(0) * (t2 * k.k15 + t5 * k.k16 + t3 * k.k17 + t4 * k.k18 + k.k26 + q(0) * k.k13)) + t14 * (qd(0) * qd(0) * (t2 * k.k16 + t3 * k.k18 + q(0) * k.k14 - k.k27 - t4 * k.k17 - t5 * k.k15) + qdd(0) * (t2 * k.k6 + t5 * k.k5 + t3 * k.k9 + t4 * k.k8 + k.k53 + q(0) * k.k27) + t2 * (t9 - t8) + t5 * t7 + t3 * (t13 - t12) + t4 * t11 - k.k30) + t2 * (t3 * t15 + t4 * (t16 - t17) + k.k4 * q(0) * qdd(1) - k.k21 - k.k52 * t6) + t5 * (t3 * (t17 - t16) + t4 * t15 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4) + t3 * (k.k7 * q(0) * qdd(2) - k.k22 - k.k51 * t10) + t4 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7) - (q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49)) / (t1 * (qdd(0) * k.k26 - k.k13 * t18) + t14 * (qdd(0) * k.k27 + k.k14 * t18) + k.k4 * t2 * qdd(1) + k.k4 * qd(1) * t5 * qd(1) + k.k7 * t3 * qdd(2) + k.k7 * qd(2) * t4 * qd(2) - k.k47);
+  return out;
+}
+
+/// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.)
+/// Operations: 62 add/sub, 79 mul, 0 div, 6 sin/cos (147 in all).
+template <class S>
+S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  S out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = sin(q(1));
+  const S t3 = sin(q(2));
+  const S t4 = cos(q(2));
+  const S t5 = cos(q(1));
+  const S t6 = qd(1) * qd(1);
+  const S t7 = qdd(1) * k.k56 + k.k57 * t6;
+  const S t8 = k.k56 * t6;
+  const S t9 = qdd(1) * k.k57;
+  const S t10 = qd(2) * qd(2);
+  const S t11 = qdd(2) * k.k54 + k.k55 * t10;
+  const S t12 = k.k54 * t10;
+  const S t13 = qdd(2) * k.k55;
+  const S t14 = cos(t0);
+  const S t15 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  const S t16 = k.k11 * t10;
+  const S t17 = k.k11 * t6;
+  out = t1 * (qdd(0) * (t2 * k.k5 + t3 * k.k8 + q(0) * k.k26 - k.k58 - t4 * k.k9 - t5 * k.k6) + t2 * t7 + t5 * (t8 - t9) + t3 * t11 + t4 * (t12 - t13) - k.k29 - qd(0) * qd(0) * (t2 * k.k15 + t5 * k.k16 + t3 * k.k17 + t4 * k.k18 + k.k26 + q(0) * k.k13)) + t14 * (qd(0) * qd(0) * (t2 * k.k16 + t3 * k.k18 + q(0) * k.k14 - k.k27 - t4 * k.k17 - t5 * k.k15) + qdd(0) * (t2 * k.k6 + t5 * k.k5 + t3 * k.k9 + t4 * k.k8 + k.k53 + q(0) * k.k27) + t2 * (t9 - t8) + t5 * t7 + t3 * (t13 - t12) + t4 * t11 - k.k30) + t2 * (t3 * t15 + t4 * (t16 - t17) + k.k4 * q(0) * qdd(1) - k.k21 - k.k52 * t6) + t5 * (t3 * (t17 - t16) + t4 * t15 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4) + t3 * (k.k7 * q(0) * qdd(2) - k.k22 - k.k51 * t10) + t4 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7) - (q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49);
+  return out;
+}
+
+/// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g).
+/// Operations: 8 add/sub, 18 mul, 0 div, 6 sin/cos (32 in all).
+template <class S>
+S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  S out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = qd(0) * qd(0);
+  const S t3 = cos(t0);
+  const S t4 = sin(q(1));
+  const S t5 = cos(q(1));
+  const S t6 = sin(q(2));
+  const S t7 = cos(q(2));
+  out = t1 * (qdd(0) * k.k26 - k.k13 * t2) + t3 * (qdd(0) * k.k27 + k.k14 * t2) + k.k4 * t4 * qdd(1) + k.k4 * qd(1) * t5 * qd(1) + k.k7 * t6 * qdd(2) + k.k7 * qd(2) * t7 * qd(2) - k.k47;
+  return out;
+}
+
+/// Masses of the bodies, in kBodyNames order.
+template <class S>
+Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
+  Eigen::Matrix<S, 1, kBodies> out;
+  out(0) = p.m1;  // shankL
+  out(1) = p.m2;  // thighL
+  out(2) = p.m;  // hipmass
+  out(3) = p.m3;  // torso
   return out;
 }
 

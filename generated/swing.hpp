@@ -13,6 +13,8 @@ inline constexpr int kDof = 2;
 inline constexpr int kBodies = 3;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1R", "th2R"};
 inline constexpr const char* kBodyNames[kBodies] = {"thighR", "shankR", "footR"};
+inline constexpr int kPoints = 4;
+inline constexpr const char* kPointNames[kPoints] = {"hip", "kneeR", "aR", "soleR"};
 
 /// The robot's parameters, the paper's symbols (SI units, radians).
 template <class S>
@@ -67,6 +69,7 @@ template <class S> using Vector = Eigen::Matrix<S, kDof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, kDof, kDof>;
 template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
+template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
@@ -373,6 +376,45 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   out(1, 1) = t12 * (t10 - t8) + t14 - t7 * t13;
   out(0, 2) = qdd(0) * (t12 * k.k35 - S(1) - t7 * k.k33) + t11 + qd(0) * qd(0) * (t7 * k.k34 + t12 * k.k36);
   out(1, 2) = t12 * (qdd(0) * k.k33 - t9 * k.k34) + t14 + t7 * (qdd(0) * k.k35 + t9 * k.k36);
+  return out;
+}
+
+/// The named points of the model file that move with this model (columns in kPointNames order).
+/// Operations: 14 add/sub, 7 mul, 0 div, 4 sin/cos (25 in all).
+template <class S>
+Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Points<S> out;
+  const S t0 = sin(q(1));
+  const S t1 = t0 * k.k23;
+  const S t2 = cos(q(1));
+  const S t3 = t2 * k.k23;
+  const S t4 = q(0) * k.k0;
+  const S t5 = sin(t4);
+  const S t6 = t5 * k.k27;
+  const S t7 = cos(t4);
+  const S t8 = t7 * k.k26;
+  const S t9 = t5 * k.k26;
+  const S t10 = t7 * k.k27;
+  out(0, 0) = S(0);
+  out(1, 0) = S(0);
+  out(0, 1) = -t1;
+  out(1, 1) = -t3;
+  out(0, 2) = -(t6 + t1 + t8);
+  out(1, 2) = t9 - t3 - t10;
+  out(0, 3) = -(t6 + t8 + q(0) + t1);
+  out(1, 3) = t9 - k.k28 - t3 - t10;
+  return out;
+}
+
+/// Masses of the bodies, in kBodyNames order.
+template <class S>
+Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
+  Eigen::Matrix<S, 1, kBodies> out;
+  out(0) = p.m2;  // thighR
+  out(1) = p.m1;  // shankR
+  out(2) = p.m0;  // footR
   return out;
 }
 

@@ -13,6 +13,8 @@ inline constexpr int kDof = 2;
 inline constexpr int kBodies = 3;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1R", "th2R"};
 inline constexpr const char* kBodyNames[kBodies] = {"thighR", "shankR", "footR"};
+inline constexpr int kPoints = 4;
+inline constexpr const char* kPointNames[kPoints] = {"hip", "kneeR", "aR", "soleR"};
 
 /// The robot's parameters, the paper's symbols (SI units, radians).
 template <class S>
@@ -67,6 +69,7 @@ template <class S> using Vector = Eigen::Matrix<S, kDof, 1>;
 template <class S> using Matrix = Eigen::Matrix<S, kDof, kDof>;
 template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
+template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
 
 /// Mass matrix H(q) (symmetric positive definite).
@@ -188,6 +191,34 @@ BodyPoints<S> com_accelerations(const Params<S>& p, const Vector<S>& q, const Ve
   out(1, 1) = (((-S(1)) * (S(1) / (p.R * p.R)) * p.b1 * cos(p.beta) * cos(((S(1) / (p.R)) * q(0))) * (qd(0) * qd(0))) + ((-S(1)) * (S(1) / (p.R)) * p.b1 * cos(p.beta) * qdd(0) * sin(((S(1) / (p.R)) * q(0)))) + ((-S(1)) * (S(1) / (p.R)) * p.b1 * cos(((S(1) / (p.R)) * q(0))) * qdd(0) * sin(p.beta)) + ((-S(1)) * (S(1) / (p.R * p.R)) * (qd(0) * qd(0)) * p.l1 * sin(p.beta) * sin(((S(1) / (p.R)) * q(0)))) + ((S(1) / (p.R * p.R)) * p.b1 * (qd(0) * qd(0)) * sin(p.beta) * sin(((S(1) / (p.R)) * q(0)))) + ((S(1) / (p.R * p.R)) * cos(p.beta) * cos(((S(1) / (p.R)) * q(0))) * (qd(0) * qd(0)) * p.l1) + ((S(1) / (p.R)) * cos(p.beta) * qdd(0) * p.l1 * sin(((S(1) / (p.R)) * q(0)))) + ((S(1) / (p.R)) * cos(((S(1) / (p.R)) * q(0))) * qdd(0) * p.l1 * sin(p.beta)) + (cos(q(1)) * p.l2 * (qd(1) * qd(1))) + (p.l2 * sin(q(1)) * qdd(1)));
   out(0, 2) = (((-S(1)) * (S(1) / (p.R)) * cos(p.beta) * cos(((S(1) / (p.R)) * q(0))) * qdd(0) * p.l1) + ((-S(1)) * cos(q(1)) * p.l2 * qdd(1)) + ((-S(1)) * qdd(0)) + ((S(1) / (p.R * p.R)) * cos(p.beta) * (qd(0) * qd(0)) * p.l1 * sin(((S(1) / (p.R)) * q(0)))) + ((S(1) / (p.R * p.R)) * cos(((S(1) / (p.R)) * q(0))) * (qd(0) * qd(0)) * p.l1 * sin(p.beta)) + ((S(1) / (p.R)) * qdd(0) * p.l1 * sin(p.beta) * sin(((S(1) / (p.R)) * q(0)))) + (p.l2 * sin(q(1)) * (qd(1) * qd(1))));
   out(1, 2) = (((-S(1)) * (S(1) / (p.R * p.R)) * (qd(0) * qd(0)) * p.l1 * sin(p.beta) * sin(((S(1) / (p.R)) * q(0)))) + ((S(1) / (p.R * p.R)) * cos(p.beta) * cos(((S(1) / (p.R)) * q(0))) * (qd(0) * qd(0)) * p.l1) + ((S(1) / (p.R)) * cos(p.beta) * qdd(0) * p.l1 * sin(((S(1) / (p.R)) * q(0)))) + ((S(1) / (p.R)) * cos(((S(1) / (p.R)) * q(0))) * qdd(0) * p.l1 * sin(p.beta)) + (cos(q(1)) * p.l2 * (qd(1) * qd(1))) + (p.l2 * sin(q(1)) * qdd(1)));
+  return out;
+}
+
+/// The named points of the model file that move with this model (columns in kPointNames order).
+/// Operations: 10 add/sub, 44 mul, 8 div, 22 sin/cos (84 in all).
+template <class S>
+Points<S> point_positions(const Params<S>& p, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Points<S> out;
+  out(0, 0) = S(0);
+  out(1, 0) = S(0);
+  out(0, 1) = ((-S(1)) * p.l2 * sin(q(1)));
+  out(1, 1) = ((-S(1)) * cos(q(1)) * p.l2);
+  out(0, 2) = (((-S(1)) * cos(p.beta) * p.l1 * sin(((S(1) / (p.R)) * q(0)))) + ((-S(1)) * cos(((S(1) / (p.R)) * q(0))) * p.l1 * sin(p.beta)) + ((-S(1)) * p.l2 * sin(q(1))));
+  out(1, 2) = (((-S(1)) * cos(p.beta) * cos(((S(1) / (p.R)) * q(0))) * p.l1) + ((-S(1)) * cos(q(1)) * p.l2) + (p.l1 * sin(p.beta) * sin(((S(1) / (p.R)) * q(0)))));
+  out(0, 3) = (((-S(1)) * cos(p.beta) * p.l1 * sin(((S(1) / (p.R)) * q(0)))) + ((-S(1)) * cos(((S(1) / (p.R)) * q(0))) * p.l1 * sin(p.beta)) + ((-S(1)) * q(0)) + ((-S(1)) * p.l2 * sin(q(1))));
+  out(1, 3) = (((-S(1)) * p.R) + ((-S(1)) * cos(p.beta) * cos(((S(1) / (p.R)) * q(0))) * p.l1) + ((-S(1)) * cos(q(1)) * p.l2) + (p.l1 * sin(p.beta) * sin(((S(1) / (p.R)) * q(0)))));
+  return out;
+}
+
+/// Masses of the bodies, in kBodyNames order.
+template <class S>
+Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
+  Eigen::Matrix<S, 1, kBodies> out;
+  out(0) = p.m2;  // thighR
+  out(1) = p.m1;  // shankR
+  out(2) = p.m0;  // footR
   return out;
 }
 

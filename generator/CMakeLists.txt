@@ -14,7 +14,6 @@ add_library(bipedgen_core
   src/correction_search.cpp
   src/paper_check.cpp
   src/verify_report.cpp
-  src/atomic_file.cpp
   src/codegen/expression_dag.cpp
   src/codegen/constant_pool.cpp
   src/codegen/polynomial_emitter.cpp
@@ -27,6 +26,6 @@ target_link_libraries(bipedgen_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt nl
 target_compile_options(bipedgen_core PRIVATE -Wall -Wextra -Wno-restrict)
 
 add_executable(bipedgen src/main.cpp)
-target_link_libraries(bipedgen PRIVATE bipedgen_core CLI11::CLI11)
+target_link_libraries(bipedgen PRIVATE bipedgen_core biped_files CLI11::CLI11)
 target_compile_definitions(bipedgen PRIVATE BIPEDGEN_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(bipedgen::bipedgen ALIAS bipedgen)

@@ -1,10 +1,24 @@
 # The runtime: gait and ZMP computation on the generated model headers.
+
+# Atomic file output, shared with the generator (no other dependencies).
+add_library(biped_files src/atomic_file.cpp)
+target_include_directories(biped_files PUBLIC include)
+
 add_library(biped_runtime
   src/parameter_file.cpp
   src/eval_command.cpp
+  src/gait_spec.cpp
+  src/smooth_profile.cpp
+  src/lower_body.cpp
+  src/zmp_reference.cpp
+  src/torso_balance.cpp
+  src/joint_torques.cpp
+  src/walk.cpp
+  src/gait_output.cpp
+  src/gait_plots.cpp
 )
 target_include_directories(biped_runtime PUBLIC include)
-target_link_libraries(biped_runtime PUBLIC bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(biped_runtime PUBLIC biped_files bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(biped_runtime PRIVATE -Wall -Wextra)
 
 add_executable(biped src/biped_main.cpp)

@@ -1,5 +1,7 @@
 #include "bipedgen/kinematics.hpp"
 
+#include <algorithm>
+
 namespace bipedgen {
 using GiNaC::ex;
 
@@ -40,6 +42,15 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
       body.omega_dot = k.time_derivative(body.omega);
     }
     k.bodies.push_back(body);
+  }
+  for (const NamedPoint& p : robot.points) {
+    const Vec2 raw{(p.position[0] - origin[0]).expand(), (p.position[1] - origin[1]).expand()};
+    bool foreign = false;
+    for (const Coordinate& c : robot.coordinates) {
+      const bool in_view = std::find(view.coordinates.begin(), view.coordinates.end(), c.name) != view.coordinates.end();
+      foreign = foreign || (!in_view && (raw[0].has(c.q) || raw[1].has(c.q)));
+    }
+    if (!foreign) k.points.push_back({p.name, relative(ring, p.position, origin)});
   }
   for (const std::string& name : view.constraints) {
     k.constraints.push_back({name, relative(ring, robot.point(name).position, origin)});

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "bipedgen/atomic_file.hpp"
+#include "biped/atomic_file.hpp"
 #include "bipedgen/codegen/model_header.hpp"
 #include "bipedgen/lagrange.hpp"
 
@@ -48,7 +48,7 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
     throw bipedgen::InputError(out_dir, "--out", 0, "not a directory");
   }
   const bipedgen::TrigRing ring = robot.ring();
-  std::vector<bipedgen::FileContent> files;
+  std::vector<biped::FileContent> files;
   for (const std::string& name : models) {
     try {
       robot.model(name);
@@ -63,7 +63,7 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
                        bipedgen::codegen::model_header(robot, m, {variant, file_name})});
     }
   }
-  bipedgen::write_files_atomically(files);
+  biped::write_files_atomically(files);
   return 0;
 }
 

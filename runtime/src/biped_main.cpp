@@ -1,10 +1,14 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
+//   biped gait --params FILE --gait FILE --out DIR
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
 #include "biped/eval_command.hpp"
+#include "biped/gait_output.hpp"
+#include "biped/gait_spec.hpp"
+#include "biped/walk.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"biped: dynamics, gait and ZMP of the rolling-foot biped, on the generated models"};
@@ -18,6 +22,11 @@ int main(int argc, char** argv) {
   eval->add_option("--q", request.q, "coordinates, comma-separated")->required()->delimiter(',');
   eval->add_option("--qd", request.qd, "velocities, comma-separated")->required()->delimiter(',');
   CLI::Option* qdd_option = eval->add_option("--qdd", qdd, "accelerations, comma-separated")->delimiter(',');
+  std::string gait_file, out_dir;
+  CLI::App* gait = app.add_subcommand("gait", "plan a walk: lower body, periodic torso balance, ZMP, torques; CSV, JSON, plots");
+  gait->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
+  gait->add_option("--gait", gait_file, "gait file (YAML)")->required();
+  gait->add_option("--out", out_dir, "output directory")->required();
   CLI11_PARSE(app, argc, argv);
   try {
     if (eval->parsed()) {
@@ -25,6 +34,12 @@ int main(int argc, char** argv) {
       if (qdd_option->count() > 0) request.qdd = qdd;
       const std::string text = biped::evaluate(request).dump();
       std::cout << text << "\n";
+    }
+    if (gait->parsed()) {
+      const biped::Walk walk = biped::plan_walk(biped::load_parameters(params), biped::load_gait(gait_file));
+      const auto files = biped::write_walk(walk, out_dir);
+      std::cout << biped::summary_json(walk).dump(2) << "\n";
+      for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "biped: " << e.what() << "\n";

@@ -29,6 +29,7 @@ struct ModelKinematics {
   std::vector<Coordinate> q;
   std::vector<BodyKinematics> bodies;
   std::vector<PointKinematics> constraints;
+  std::vector<PointKinematics> points;   // every named point that moves with this model's coordinates only
   GiNaC::ex gravity;
   std::string origin;   // the point positions are measured from ("" : the ground frame)
   const TrigRing* ring = nullptr;

@@ -44,7 +44,7 @@ class HeaderWriter {
     for (const FunctionSpec& f : functions) bodies += options_.plain ? plain_function(f) : optimised_function(f);
     std::string out = banner() + includes() + "namespace bipedgen::" + ns() + " {\n\n" + declarations();
     if (!options_.plain) out += constants_struct() + constants_function();
-    out += bodies + wrappers() + "}  // namespace bipedgen::" + ns() + "\n";
+    out += bodies + body_masses() + wrappers() + "}  // namespace bipedgen::" + ns() + "\n";
     return out;
   }
 
@@ -70,8 +70,9 @@ class HeaderWriter {
   }
 
   std::string declarations() const {
-    std::string coords, bodies;
+    std::string coords, bodies, points;
     for (const Coordinate& c : k_.q) coords += (coords.empty() ? "" : ", ") + ("\"" + c.name + "\"");
+    for (const PointKinematics& p : k_.points) points += (points.empty() ? "" : ", ") + ("\"" + p.name + "\"");
     for (const BodyKinematics& b : k_.bodies) bodies += (bodies.empty() ? "" : ", ") + ("\"" + b.name + "\"");
     std::string params, names, kinds, setters;
     for (const Parameter& p : robot_.parameters) {
@@ -84,7 +85,9 @@ class HeaderWriter {
         "inline constexpr int kDof = {};\n"
         "inline constexpr int kBodies = {};\n"
         "inline constexpr const char* kCoordinateNames[kDof] = {{{}}};\n"
-        "inline constexpr const char* kBodyNames[kBodies] = {{{}}};\n\n"
+        "inline constexpr const char* kBodyNames[kBodies] = {{{}}};\n"
+        "inline constexpr int kPoints = {};\n"
+        "inline constexpr const char* kPointNames[kPoints] = {{{}}};\n\n"
         "/// The robot's parameters, the paper's symbols (SI units, radians).\n"
         "template <class S>\nstruct Params {{\n{}}};\n\n"
         "inline constexpr int kParameters = {};\n"
@@ -97,8 +100,9 @@ class HeaderWriter {
         "template <class S> using Matrix = Eigen::Matrix<S, kDof, kDof>;\n"
         "template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;\n"
         "template <class S> using Point = Eigen::Matrix<S, 2, 1>;\n"
+        "template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;\n"
         "template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;\n\n",
-        n(), k_.bodies.size(), coords, bodies, params, robot_.parameters.size(), names, kinds, setters);
+        n(), k_.bodies.size(), coords, bodies, k_.points.size(), points, params, robot_.parameters.size(), names, kinds, setters);
   }
 
   // ---- names ---------------------------------------------------------------
@@ -164,11 +168,21 @@ class HeaderWriter {
     }
     f.push_back(pos);
     f.push_back(acc);
+    FunctionSpec points{"The named points of the model file that move with this model (columns in kPointNames order).", "Points<S>",
+                        "point_positions", {vq}, "Points<S> out;", {}, {}};
+    for (size_t p = 0; p < k_.points.size(); ++p)
+      for (int a = 0; a < 2; ++a) points.outputs.emplace_back(fmt::format("out({}, {})", a, p), k_.points[p].position[static_cast<size_t>(a)]);
+    f.push_back(points);
     if (k_.origin_fixed_to_ground()) {
       const ZmpExpression z = zmp_first_principles(k_);
       f.push_back({"Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the "
                    "gravity-plus-inertia forces vanishes.",
                    "S", "x_zmp", {vq, vqd, vqdd}, "S out;", {}, {{"out", {z.numerator, z.denominator}}}});
+      f.push_back({"Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / "
+                   "zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.)",
+                   "S", "zmp_moment", {vq, vqd, vqdd}, "S out;", {{"out", z.numerator}}, {}});
+      f.push_back({"Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g).", "S", "zmp_vertical_force",
+                   {vq, vqd, vqdd}, "S out;", {{"out", z.denominator}}, {}});
     }
     for (const ConstraintMechanics& con : m_.constraints) {
       FunctionSpec r{"Position of point " + con.name + " (double support: it stays on the ground).", "Point<S>", con.name + "_position", {vq}, "Point<S> out;", {}, {}};
@@ -274,6 +288,17 @@ class HeaderWriter {
     }
     for (const std::string& l : body.lines) out += "  " + l + "\n";
     return out + "  return k;\n}\n\n";
+  }
+
+  std::string body_masses() const {
+    const SymbolNames names = parameter_names();
+    OpCount ops;
+    std::string lines;
+    for (size_t b = 0; b < k_.bodies.size(); ++b) {
+      lines += fmt::format("  out({}) = {};  // {}\n", b, to_plain_cpp(k_.bodies[b].mass, names, ops), k_.bodies[b].name);
+    }
+    return "/// Masses of the bodies, in kBodyNames order.\ntemplate <class S>\nEigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {\n"
+           "  Eigen::Matrix<S, 1, kBodies> out;\n" + lines + "  return out;\n}\n\n";
   }
 
   std::string wrappers() const {

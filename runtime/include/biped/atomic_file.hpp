@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace bipedgen {
+namespace biped {
 
 struct FileContent {
   std::filesystem::path path;
@@ -16,4 +16,4 @@ struct FileContent {
 // the temporaries are removed. Throws std::runtime_error naming the file.
 void write_files_atomically(const std::vector<FileContent>& files);
 
-}  // namespace bipedgen
+}  // namespace biped

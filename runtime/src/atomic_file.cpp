@@ -1,4 +1,4 @@
-#include "bipedgen/atomic_file.hpp"
+#include "biped/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace bipedgen {
+namespace biped {
 
 void write_files_atomically(const std::vector<FileContent>& files) {
   std::vector<std::filesystem::path> temporaries;
@@ -35,4 +35,4 @@ void write_files_atomically(const std::vector<FileContent>& files) {
   }
 }
 
-}  // namespace bipedgen
+}  // namespace biped

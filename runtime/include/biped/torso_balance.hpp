@@ -1,0 +1,48 @@
+#pragma once
+// Section 4: the torso angle theta3(t) that puts the ZMP on its reference,
+// with the lower body fixed. The ZMP equation at sample i, with the finite
+// differences (23)-(24), is
+//   r_i = M(q_i, q'_i, q''_i) - x_ref,i (F(q_i, q'_i, q''_i) + m0 g) = 0
+// (M, F: moment and vertical force of the full_ss bodies; the stance foot
+// adds its weight at x = 0). The paper marches it forward from a guessed start
+// angle; solve_periodic_torso instead solves the periodic boundary-value
+// problem theta3(0) = theta3(T), theta3'(0) = theta3'(T) by Newton on the
+// whole step (a sparse banded system, Eigen's SparseLU), derivatives of r by
+// automatic differentiation of the generated functions.
+#include <optional>
+#include <vector>
+
+#include "biped/lower_body.hpp"
+#include "biped/parameter_file.hpp"
+
+namespace biped {
+
+class BalanceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TorsoBalanceProblem {
+  const ParameterSet* parameters;
+  const FullConstants* k;
+  const std::vector<LowerBodySample>* lower_body;
+  std::vector<double> zmp_ref;   // per sample
+  double dt;
+  double fixed_foot_weight;      // m0 g of the stance foot
+};
+
+struct TorsoTrajectory {
+  std::vector<double> theta, rate, acceleration;  // per sample, plus the end of the step
+  double periodicity_residual = 0;                // |th(T) - th(0)| + T |th'(T) - th'(0)|
+  int iterations = 0;
+  bool diverged = false;                          // (marching only)
+  double diverged_at = 0;
+};
+
+TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p);
+// The paper's procedure: start from theta3(0) = start, theta3'(0) = 0, march.
+TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start);
+// The ZMP (whole robot, stance foot included) at sample i with the torso given.
+double zmp_at(const TorsoBalanceProblem& p, size_t i, double theta, double rate, double acceleration);
+
+}  // namespace biped

@@ -1,0 +1,59 @@
+#pragma once
+// A walk of several steps: the lower body of one step, the periodic torso
+// that balances it, the ZMP, kappa and the joint torques; then the step
+// repeated with the legs swapped (section 2.2: the same equations hold).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "biped/gait_spec.hpp"
+#include "biped/lower_body.hpp"
+#include "biped/parameter_file.hpp"
+#include "biped/torso_balance.hpp"
+
+namespace biped {
+
+struct WalkSample {
+  double t;        // since the start of the walk
+  int step;
+  Phase phase;
+  Q q, qd, qdd;    // [d1L, th2L, th3, d1R, th2R] of the physical left and right legs
+  double x_zmp, zmp_reference, kappa;  // world frame (x of the first stance sole = 0)
+  Q tau_decoupled, tau_coupled;        // same order as q; coupled is NaN in double support
+  double swing_x, swing_y;             // world frame
+  double stance_x;                     // world x of this step's stance sole centre
+};
+
+struct WalkSummary {
+  double zmp_margin_min = 0;              // m, > 0: inside the support polygon at every sample
+  double torso_periodicity_residual = 0;  // rad
+  double swing_clearance_min = 0;         // m, interior of single support
+  double knee_flexion_min = 0;            // rad, swing knee in single support (>= 0: no backward bending)
+  double q_jump_max = 0, qd_jump_max = 0; // at phase and step boundaries
+  std::array<double, 5> decoupling_torque_error{};  // per joint, single support
+  double planning_ms_per_step = 0;
+  int steps = 0, samples = 0;
+};
+
+struct TorsoMarch {
+  double start;
+  TorsoTrajectory trajectory;
+};
+
+struct Walk {
+  GaitSpec gait;
+  FullConstants full;                            // the full_ss model of this robot (for drawing)
+  double R = 0, beta = 0;
+  std::vector<LowerBodySample> step_lower_body;  // one step, stance-foot frame
+  TorsoTrajectory torso;                         // the periodic solution, one step
+  std::vector<TorsoMarch> marches;               // the paper's procedure from three start angles
+  std::vector<WalkSample> samples;
+  WalkSummary summary;
+};
+
+Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait);
+
+// The paper's three starting angles of Fig. 9 (degrees).
+inline constexpr std::array<double, 3> kMarchStartDegrees = {-4.0, -6.0, -7.0};
+
+}  // namespace biped

@@ -1,0 +1,121 @@
+#include "biped/gait_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+namespace biped {
+namespace {
+
+class GaitReader {
+ public:
+  explicit GaitReader(std::string file) : file_(std::move(file)) {}
+
+  GaitSpec read(const YAML::Node& root) {
+    if (!root.IsMap()) fail("", root, "expected a mapping of gait keys");
+    const std::set<std::string> known = {"step_length", "step_period", "double_support_fraction", "alpha_deg", "swing_clearance",
+                                         "sole_length", "sample_period", "steps", "zmp_reference"};
+    for (const auto& kv : root) {
+      if (!known.count(kv.first.as<std::string>())) fail(kv.first.as<std::string>(), kv.first, "unknown key");
+    }
+    GaitSpec g;
+    g.file = file_;
+    g.step_length = positive(root, "step_length");
+    g.step_period = positive(root, "step_period");
+    g.double_support_fraction = number(root, "double_support_fraction");
+    if (!(g.double_support_fraction > 0 && g.double_support_fraction < 1)) {
+      fail("double_support_fraction", root["double_support_fraction"], "must be between 0 and 1");
+    }
+    g.alpha = (root["alpha_deg"] ? number(root, "alpha_deg") : 14.0) * std::numbers::pi / 180;
+    if (!(g.alpha > 0 && g.alpha < std::numbers::pi / 2)) fail("alpha_deg", root["alpha_deg"], "must be between 0 and 90 degrees");
+    g.swing_clearance = positive(root, "swing_clearance");
+    g.sole_length = positive(root, "sole_length");
+    if (root["sample_period"]) g.sample_period = positive(root, "sample_period");
+    if (g.sample_period * 20 > g.double_support_time()) {
+      fail("sample_period", root["sample_period"], "too coarse: double support needs at least 20 samples");
+    }
+    const double steps = number(root, "steps");
+    if (steps < 1 || steps != std::floor(steps) || steps > 10000) fail("steps", root["steps"], "must be a whole number from 1 to 10000");
+    g.steps = static_cast<int>(steps);
+    if (root["zmp_reference"]) read_zmp(root["zmp_reference"], g);
+    return g;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& key, const YAML::Node& n, const std::string& problem) const {
+    std::string where = file_;
+    if (n.IsDefined() && n.Mark().line >= 0) where += ":" + std::to_string(n.Mark().line + 1);
+    if (!key.empty()) where += ": key '" + key + "'";
+    throw GaitError(where + ": " + problem);
+  }
+
+  double number(const YAML::Node& parent, const std::string& key) const {
+    const YAML::Node n = parent[key];
+    if (!n) fail(key, YAML::Node(), "missing key");
+    if (!n.IsScalar()) fail(key, n, "expected a number");
+    const std::string text = n.as<std::string>();
+    try {
+      size_t used = 0;
+      const double v = std::stod(text, &used);
+      if (used == text.size() && std::isfinite(v)) return v;
+    } catch (const std::logic_error&) {
+    }
+    fail(key, n, "expected a number, got '" + text + "'");
+  }
+
+  double positive(const YAML::Node& parent, const std::string& key) const {
+    const double v = number(parent, key);
+    if (!(v > 0)) fail(key, parent[key], "must be positive");
+    return v;
+  }
+
+  void read_zmp(const YAML::Node& n, GaitSpec& g) const {
+    if (!n.IsMap()) fail("zmp_reference", n, "expected {shape: smooth|linear, single_support_travel: m}");
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (key != "shape" && key != "single_support_travel") fail("zmp_reference." + key, kv.first, "unknown key");
+    }
+    if (n["shape"]) {
+      const std::string shape = n["shape"].as<std::string>();
+      if (shape == "smooth") g.zmp_shape = ZmpShape::smooth;
+      else if (shape == "linear") g.zmp_shape = ZmpShape::linear;
+      else fail("zmp_reference.shape", n["shape"], "expected smooth or linear, got '" + shape + "'");
+    }
+    if (n["single_support_travel"]) {
+      g.zmp_single_support_travel = number(n, "single_support_travel");
+      if (g.zmp_single_support_travel < 0 || g.zmp_single_support_travel >= g.sole_length) {
+        fail("zmp_reference.single_support_travel", n["single_support_travel"], "must be at least 0 and shorter than the sole");
+      }
+    }
+  }
+
+  std::string file_;
+};
+
+}  // namespace
+
+int GaitSpec::samples_per_step() const { return static_cast<int>(std::lround(step_period / sample_period)); }
+
+GaitSpec parse_gait(const std::string& yaml_text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw GaitError(name + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  return GaitReader(name).read(root);
+}
+
+GaitSpec load_gait(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw GaitError(path + ": cannot open the gait file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_gait(text.str(), path);
+}
+
+}  // namespace biped

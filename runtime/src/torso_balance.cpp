@@ -1,0 +1,203 @@
+#include "biped/torso_balance.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+#include <fmt/format.h>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <cmath>
+#include <numbers>
+
+namespace biped {
+namespace fs = bipedgen::full_ss;
+
+namespace {
+
+using AD = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+
+struct Residual {
+  double value;
+  double d_theta, d_rate, d_acceleration;
+};
+
+// r and its derivatives with respect to theta3, theta3', theta3''.
+Residual residual(const TorsoBalanceProblem& p, const fs::Constants<AD>& kad, size_t i, double th, double rate, double acc) {
+  const LowerBodySample& s = (*p.lower_body)[i];
+  fs::Vector<AD> q = s.q.cast<AD>(), qd = s.qd.cast<AD>(), qdd = s.qdd.cast<AD>();
+  q(th3) = AD(th, 3, 0);
+  qd(th3) = AD(rate, 3, 1);
+  qdd(th3) = AD(acc, 3, 2);
+  const AD r = fs::zmp_moment(kad, q, qd, qdd) - p.zmp_ref[i] * (fs::zmp_vertical_force(kad, q, qd, qdd) + p.fixed_foot_weight);
+  return {r.value(), r.derivatives()(0), r.derivatives()(1), r.derivatives()(2)};
+}
+
+// The constants with AD scalars (parameters are constant under differentiation).
+fs::Constants<AD> ad_constants(const TorsoBalanceProblem& p) {
+  return fs::constants(fs::make_params<AD>([&](const char* name) { return AD((*p.parameters)(name)); }));
+}
+
+double weight_scale(const TorsoBalanceProblem& p) {
+  const LowerBodySample& s = p.lower_body->front();
+  return std::abs(fs::zmp_vertical_force(*p.k, s.q, Q::Zero().eval(), Q::Zero().eval())) + p.fixed_foot_weight;
+}
+
+}  // namespace
+
+double zmp_at(const TorsoBalanceProblem& p, size_t i, double th, double rate, double acc) {
+  const LowerBodySample& s = (*p.lower_body)[i];
+  Q q = s.q, qd = s.qd, qdd = s.qdd;
+  q(th3) = th;
+  qd(th3) = rate;
+  qdd(th3) = acc;
+  return fs::zmp_moment(*p.k, q, qd, qdd) / (fs::zmp_vertical_force(*p.k, q, qd, qdd) + p.fixed_foot_weight);
+}
+
+namespace {
+
+// The periodic system at th: residual r (ZMP equation at the interior nodes,
+// periodicity at rows 0 and K) and, if wanted, its sparse Jacobian.
+struct PeriodicSystem {
+  const TorsoBalanceProblem& p;
+  const fs::Constants<AD>& kad;
+  int K;
+  double dt;
+
+  double evaluate(const Eigen::VectorXd& th, Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* jac, int* worst_at) const {
+    double worst = 0;
+    for (int i = 1; i < K; ++i) {
+      const double rate = (th(i + 1) - th(i - 1)) / (2 * dt), acc = (th(i + 1) - 2 * th(i) + th(i - 1)) / (dt * dt);
+      const Residual e = residual(p, kad, static_cast<size_t>(i), th(i), rate, acc);
+      r(i) = e.value;
+      if (std::abs(e.value) > worst) {
+        worst = std::abs(e.value);
+        if (worst_at) *worst_at = i;
+      }
+      if (jac) {
+        jac->emplace_back(i, i - 1, -e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
+        jac->emplace_back(i, i, e.d_theta - 2 * e.d_acceleration / (dt * dt));
+        jac->emplace_back(i, i + 1, e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
+      }
+    }
+    // periodicity: theta(T) = theta(0), theta'(T) = theta'(0) (one-sided differences at the ends)
+    r(0) = th(K) - th(0);
+    r(K) = ((th(K) - th(K - 1)) - (th(1) - th(0))) / dt;
+    if (jac) {
+      jac->emplace_back(0, K, 1.0);
+      jac->emplace_back(0, 0, -1.0);
+      jac->emplace_back(K, K, 1 / dt);
+      jac->emplace_back(K, K - 1, -1 / dt);
+      jac->emplace_back(K, 1, -1 / dt);
+      jac->emplace_back(K, 0, 1 / dt);
+    }
+    return worst;
+  }
+};
+
+}  // namespace
+
+TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
+  const int K = static_cast<int>(p.lower_body->size());  // nodes 0..K, node K is t = T
+  const double dt = p.dt, T = K * dt;
+  const fs::Constants<AD> kad = ad_constants(p);
+  const double scale = weight_scale(p), tolerance = 1e-10 * scale;
+  const PeriodicSystem system{p, kad, K, dt};
+  Eigen::VectorXd th = Eigen::VectorXd::Zero(K + 1), r(K + 1), trial_r(K + 1);
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  TorsoTrajectory out;
+  int worst_at = 0;
+  double worst = 0;
+  for (int it = 0; it < 60; ++it) {
+    std::vector<Eigen::Triplet<double>> jac;
+    jac.reserve(static_cast<size_t>(3 * K + 6));
+    worst = system.evaluate(th, r, &jac, &worst_at);
+    out.iterations = it;
+    if (worst < tolerance && std::abs(r(0)) < 1e-13 && std::abs(r(K)) * dt < 1e-13) break;
+    Eigen::SparseMatrix<double> J(K + 1, K + 1);
+    J.setFromTriplets(jac.begin(), jac.end());
+    if (it == 0) lu.analyzePattern(J);
+    lu.factorize(J);
+    if (lu.info() != Eigen::Success) {
+      throw BalanceError(fmt::format("torso balance: the Newton system is singular at iteration {}", it));
+    }
+    const Eigen::VectorXd step = lu.solve(r);
+    // damped Newton: halve the step until the residual decreases (and the torso stays upright)
+    const double merit = r.squaredNorm();
+    double lambda = 1;
+    for (; lambda > 1e-4; lambda /= 2) {
+      const Eigen::VectorXd trial = th - lambda * step;
+      if (!trial.allFinite() || trial.cwiseAbs().maxCoeff() > std::numbers::pi / 2) continue;
+      system.evaluate(trial, trial_r, nullptr, nullptr);
+      if (trial_r.squaredNorm() < merit) break;
+    }
+    if (lambda <= 1e-4) break;  // no descent: report below
+    th -= lambda * step;
+  }
+  if (!(worst < tolerance)) {
+    const double t = worst_at * dt;
+    throw BalanceError(fmt::format("torso balance: no torso motion found that holds the ZMP on its reference; worst at t = {:.4f} s, "
+                                   "moment residual {:.3g} N m (the ZMP {:.3g} m off its reference)", t, worst, worst / scale));
+  }
+  out.theta.assign(th.data(), th.data() + K + 1);
+  out.rate.resize(static_cast<size_t>(K + 1));
+  out.acceleration.resize(static_cast<size_t>(K + 1));
+  for (int i = 0; i <= K; ++i) {
+    // periodic neighbours: node -1 is node K-1, node K+1 is node 1
+    const double prev = th(i == 0 ? K - 1 : i - 1), next = th(i == K ? 1 : i + 1);
+    out.rate[static_cast<size_t>(i)] = (next - prev) / (2 * dt);
+    out.acceleration[static_cast<size_t>(i)] = (next - 2 * th(i) + prev) / (dt * dt);
+  }
+  out.periodicity_residual = std::abs(th(K) - th(0)) + T * std::abs((th(K) - th(K - 1)) / dt - (th(1) - th(0)) / dt);
+  return out;
+}
+
+TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start) {
+  const int K = static_cast<int>(p.lower_body->size());
+  const double dt = p.dt, T = K * dt;
+  const fs::Constants<AD> kad = ad_constants(p);
+  TorsoTrajectory out;
+  std::vector<double> th(static_cast<size_t>(K + 1), 0.0);
+  th[0] = start;
+  // solve r_i(th_{i-1}, th_i, th_{i+1}) = 0 for th_{i+1}; at i = 0, th'(0) = 0 means th_{-1} = th_1
+  double guess = start;
+  for (int i = 0; i < K; ++i) {
+    double next = guess;
+    bool converged = false;
+    for (int it = 0; it < 30 && std::isfinite(next); ++it) {
+      const double prev = i == 0 ? next : th[static_cast<size_t>(i - 1)];
+      const double rate = (next - prev) / (2 * dt), acc = (next - 2 * th[static_cast<size_t>(i)] + prev) / (dt * dt);
+      const Residual e = residual(p, kad, static_cast<size_t>(i), th[static_cast<size_t>(i)], rate, acc);
+      const double slope = i == 0 ? 2 * e.d_acceleration / (dt * dt) : e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt);
+      const double step = e.value / slope;
+      next -= step;
+      if (std::abs(step) < 1e-14) {
+        converged = true;
+        break;
+      }
+    }
+    if (!converged || !std::isfinite(next) || std::abs(next) > std::numbers::pi / 2) {
+      out.diverged = true;
+      out.diverged_at = (i + 1) * dt;
+      th.resize(static_cast<size_t>(i + 1));
+      break;
+    }
+    th[static_cast<size_t>(i + 1)] = next;
+    guess = 2 * next - th[static_cast<size_t>(i)];
+  }
+  out.theta = th;
+  const size_t n = th.size();
+  out.rate.assign(n, 0.0);
+  out.acceleration.assign(n, 0.0);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    out.rate[i] = (th[i + 1] - th[i - 1]) / (2 * dt);
+    out.acceleration[i] = (th[i + 1] - 2 * th[i] + th[i - 1]) / (dt * dt);
+  }
+  if (!out.diverged) {
+    const double end_rate = (th[n - 1] - th[n - 2]) / dt;
+    out.periodicity_residual = std::abs(th[n - 1] - th[0]) + T * std::abs(end_rate - 0.0);
+  } else {
+    out.periodicity_residual = std::numeric_limits<double>::infinity();
+  }
+  return out;
+}
+
+}  // namespace biped

@@ -1,0 +1,120 @@
+#include "biped/walk.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "biped/joint_torques.hpp"
+#include "biped/zmp_reference.hpp"
+
+namespace biped {
+namespace {
+
+Q swap_legs(const Q& v) {
+  Q w = v;
+  w(d1L) = v(d1R);
+  w(th2L) = v(th2R);
+  w(d1R) = v(d1L);
+  w(th2R) = v(th2L);
+  return w;
+}
+
+RobotGeometry geometry(const ParameterSet& p) { return {p("R"), p("beta"), p("l1"), p("l2")}; }
+
+double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }
+
+struct OneStep {
+  LowerBodyPlan lower;
+  TorsoTrajectory torso;
+  std::vector<double> zmp, kappa;
+  std::vector<Q> tau_decoupled, tau_coupled;
+};
+
+OneStep plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
+  OneStep s;
+  s.lower = plan_lower_body(models.full, geometry(robot), gait);
+  TorsoBalanceProblem problem{&robot, &models.full, &s.lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
+  for (const LowerBodySample& l : s.lower.samples) problem.zmp_ref.push_back(zmp_reference(gait, l.t));
+  s.torso = solve_periodic_torso(problem);
+  for (size_t i = 0; i < s.lower.samples.size(); ++i) {
+    LowerBodySample& l = s.lower.samples[i];
+    l.q(th3) = s.torso.theta[i];
+    l.qd(th3) = s.torso.rate[i];
+    l.qdd(th3) = s.torso.acceleration[i];
+    const bool ds = l.phase == Phase::double_support;
+    const double x = zmp_at(problem, i, l.q(th3), l.qd(th3), l.qdd(th3));
+    s.zmp.push_back(x);
+    s.kappa.push_back(kappa(x, -gait.step_length, ds));
+    s.tau_decoupled.push_back(decoupled_torques(models, l.q, l.qd, l.qdd, ds, s.kappa.back()));
+    s.tau_coupled.push_back(ds ? Q::Constant(std::numeric_limits<double>::quiet_NaN()) : coupled_torques(models, l.q, l.qd, l.qdd));
+  }
+  return s;
+}
+
+}  // namespace
+
+Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
+  const TorqueModels models{StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot)};
+  const auto started = std::chrono::steady_clock::now();
+  OneStep step = plan_one_step(robot, gait, models);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+
+  Walk walk;
+  walk.gait = gait;
+  walk.full = models.full;
+  walk.R = robot("R");
+  walk.beta = robot("beta");
+  walk.step_lower_body = step.lower.samples;
+  walk.torso = step.torso;
+  {
+    TorsoBalanceProblem problem{&robot, &models.full, &walk.step_lower_body, {}, gait.sample_period, robot("m0") * robot("g")};
+    for (const LowerBodySample& l : walk.step_lower_body) problem.zmp_ref.push_back(zmp_reference(gait, l.t));
+    for (double deg : kMarchStartDegrees) walk.marches.push_back({deg, march_torso(problem, deg * std::numbers::pi / 180)});
+  }
+
+  const RobotGeometry g = geometry(robot);
+  WalkSummary& sum = walk.summary;
+  sum.zmp_margin_min = std::numeric_limits<double>::infinity();
+  sum.swing_clearance_min = std::numeric_limits<double>::infinity();
+  sum.knee_flexion_min = std::numeric_limits<double>::infinity();
+  std::array<double, 5> diff_max{}, coupled_max{};
+  const double Tds = gait.double_support_time(), Tss = gait.step_period - Tds;
+  for (size_t i = 0; i < step.lower.samples.size(); ++i) {
+    const LowerBodySample& l = step.lower.samples[i];
+    const bool ds = l.phase == Phase::double_support;
+    sum.zmp_margin_min = std::min(sum.zmp_margin_min, support_margin(gait, step.zmp[i], ds));
+    if (!ds) {
+      const double tau = (l.t - Tds) / Tss;
+      if (tau > 0.1 && tau < 0.9) sum.swing_clearance_min = std::min(sum.swing_clearance_min, l.swing_y);
+      sum.knee_flexion_min = std::min(sum.knee_flexion_min, swing_knee_flexion(g, l.q));
+      for (int j = 0; j < 5; ++j) {
+        diff_max[static_cast<size_t>(j)] = std::max(diff_max[static_cast<size_t>(j)], std::abs(step.tau_decoupled[i](j) - step.tau_coupled[i](j)));
+        coupled_max[static_cast<size_t>(j)] = std::max(coupled_max[static_cast<size_t>(j)], std::abs(step.tau_coupled[i](j)));
+      }
+    }
+  }
+  for (size_t j = 0; j < 5; ++j) sum.decoupling_torque_error[j] = diff_max[j] / coupled_max[j];
+  sum.torso_periodicity_residual = step.torso.periodicity_residual;
+  sum.q_jump_max = step.lower.q_jump_max;
+  sum.qd_jump_max = step.lower.qd_jump_max;
+  sum.planning_ms_per_step = ms;
+  sum.steps = gait.steps;
+
+  // the walk: the same step, legs swapped on odd steps, shifted one step forward each time
+  for (int k = 0; k < gait.steps; ++k) {
+    const double offset = k * gait.step_length;
+    const bool swapped = k % 2 == 1;
+    for (size_t i = 0; i < step.lower.samples.size(); ++i) {
+      const LowerBodySample& l = step.lower.samples[i];
+      const auto physical = [&](const Q& v) { return swapped ? swap_legs(v) : v; };
+      walk.samples.push_back({k * gait.step_period + l.t, k, l.phase, physical(l.q), physical(l.qd), physical(l.qdd),
+                              step.zmp[i] + offset, zmp_reference(gait, l.t) + offset, step.kappa[i],
+                              physical(step.tau_decoupled[i]), physical(step.tau_coupled[i]), l.swing_x + offset, l.swing_y, offset});
+    }
+  }
+  sum.samples = static_cast<int>(walk.samples.size());
+  return walk;
+}
+
+}  // namespace biped
