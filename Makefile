@@ -3,6 +3,7 @@
 #   make test   set up, build, and run the whole test suite
 BUILD ?= build
 JOBS  ?= 2
+DEMO_OUT ?= $(BUILD)/demo
 
 .PHONY: demo test bench deps configure build clean
 
@@ -17,6 +18,8 @@ build: configure
 
 demo: build
 	$(BUILD)/generator/bipedgen verify --model generator/models/paper_biped.yaml
+	$(BUILD)/runtime/biped gait --params runtime/config/robot.yaml --gait runtime/config/gait.yaml --out $(DEMO_OUT)
+	@echo "bipedgen demo: the walk's gait.csv, summary.json and figures (SVG, PNG) are in $(DEMO_OUT)/"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)

@@ -541,23 +541,23 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t0 = q(0) * k.k0;
   const S t1 = sin(t0);
   const S t2 = sin(q(1));
-  const S t3 = sin(q(2));
-  const S t4 = cos(q(2));
-  const S t5 = cos(q(1));
-  const S t6 = qd(1) * qd(1);
-  const S t7 = qdd(1) * k.k56 + k.k57 * t6;
-  const S t8 = k.k56 * t6;
-  const S t9 = qdd(1) * k.k57;
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(2));
+  const S t5 = cos(q(2));
+  const S t6 = qdd(1) * k.k57;
+  const S t7 = qd(1) * qd(1);
+  const S t8 = k.k56 * t7;
+  const S t9 = qdd(2) * k.k55;
   const S t10 = qd(2) * qd(2);
-  const S t11 = qdd(2) * k.k54 + k.k55 * t10;
-  const S t12 = k.k54 * t10;
-  const S t13 = qdd(2) * k.k55;
+  const S t11 = k.k54 * t10;
+  const S t12 = qdd(2) * k.k54 + k.k55 * t10;
+  const S t13 = qdd(1) * k.k56 + k.k57 * t7;
   const S t14 = cos(t0);
-  const S t15 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  const S t15 = k.k11 * t7;
   const S t16 = k.k11 * t10;
-  const S t17 = k.k11 * t6;
+  const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
   const S t18 = qd(0) * qd(0);
-  out = (t1 * (qdd(0) * (t2 * k.k5 + t3 * k.k8 + q(0) * k.k26 - k.k58 - t4 * k.k9 - t5 * k.k6) + t2 * t7 + t5 * (t8 - t9) + t3 * t11 + t4 * (t12 - t13) - k.k29 - qd(0) * qd(0) * (t2 * k.k15 + t5 * k.k16 + t3 * k.k17 + t4 * k.k18 + k.k26 + q(0) * k.k13)) + t14 * (qd(0) * qd(0) * (t2 * k.k16 + t3 * k.k18 + q(0) * k.k14 - k.k27 - t4 * k.k17 - t5 * k.k15) + qdd(0) * (t2 * k.k6 + t5 * k.k5 + t3 * k.k9 + t4 * k.k8 + k.k53 + q(0) * k.k27) + t2 * (t9 - t8) + t5 * t7 + t3 * (t13 - t12) + t4 * t11 - k.k30) + t2 * (t3 * t15 + t4 * (t16 - t17) + k.k4 * q(0) * qdd(1) - k.k21 - k.k52 * t6) + t5 * (t3 * (t17 - t16) + t4 * t15 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4) + t3 * (k.k7 * q(0) * qdd(2) - k.k22 - k.k51 * t10) + t4 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7) - (q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49)) / (t1 * (qdd(0) * k.k26 - k.k13 * t18) + t14 * (qdd(0) * k.k27 + k.k14 * t18) + k.k4 * t2 * qdd(1) + k.k4 * qd(1) * t5 * qd(1) + k.k7 * t3 * qdd(2) + k.k7 * qd(2) * t4 * qd(2) - k.k47);
+  out = (t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k58 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k53 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k52 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k51 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7)) / (t1 * (k.k13 * t18 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t2 * qdd(1) - t14 * (qdd(0) * k.k27 + k.k14 * t18));
   return out;
 }
 
@@ -571,22 +571,22 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t0 = q(0) * k.k0;
   const S t1 = sin(t0);
   const S t2 = sin(q(1));
-  const S t3 = sin(q(2));
-  const S t4 = cos(q(2));
-  const S t5 = cos(q(1));
-  const S t6 = qd(1) * qd(1);
-  const S t7 = qdd(1) * k.k56 + k.k57 * t6;
-  const S t8 = k.k56 * t6;
-  const S t9 = qdd(1) * k.k57;
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(2));
+  const S t5 = cos(q(2));
+  const S t6 = qdd(1) * k.k57;
+  const S t7 = qd(1) * qd(1);
+  const S t8 = k.k56 * t7;
+  const S t9 = qdd(2) * k.k55;
   const S t10 = qd(2) * qd(2);
-  const S t11 = qdd(2) * k.k54 + k.k55 * t10;
-  const S t12 = k.k54 * t10;
-  const S t13 = qdd(2) * k.k55;
+  const S t11 = k.k54 * t10;
+  const S t12 = qdd(2) * k.k54 + k.k55 * t10;
+  const S t13 = qdd(1) * k.k56 + k.k57 * t7;
   const S t14 = cos(t0);
-  const S t15 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  const S t15 = k.k11 * t7;
   const S t16 = k.k11 * t10;
-  const S t17 = k.k11 * t6;
-  out = t1 * (qdd(0) * (t2 * k.k5 + t3 * k.k8 + q(0) * k.k26 - k.k58 - t4 * k.k9 - t5 * k.k6) + t2 * t7 + t5 * (t8 - t9) + t3 * t11 + t4 * (t12 - t13) - k.k29 - qd(0) * qd(0) * (t2 * k.k15 + t5 * k.k16 + t3 * k.k17 + t4 * k.k18 + k.k26 + q(0) * k.k13)) + t14 * (qd(0) * qd(0) * (t2 * k.k16 + t3 * k.k18 + q(0) * k.k14 - k.k27 - t4 * k.k17 - t5 * k.k15) + qdd(0) * (t2 * k.k6 + t5 * k.k5 + t3 * k.k9 + t4 * k.k8 + k.k53 + q(0) * k.k27) + t2 * (t9 - t8) + t5 * t7 + t3 * (t13 - t12) + t4 * t11 - k.k30) + t2 * (t3 * t15 + t4 * (t16 - t17) + k.k4 * q(0) * qdd(1) - k.k21 - k.k52 * t6) + t5 * (t3 * (t17 - t16) + t4 * t15 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4) + t3 * (k.k7 * q(0) * qdd(2) - k.k22 - k.k51 * t10) + t4 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7) - (q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49);
+  const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  out = t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k58 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k53 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k52 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k51 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7);
   return out;
 }
 
@@ -600,12 +600,12 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   const S t0 = q(0) * k.k0;
   const S t1 = sin(t0);
   const S t2 = qd(0) * qd(0);
-  const S t3 = cos(t0);
-  const S t4 = sin(q(1));
+  const S t3 = cos(q(2));
+  const S t4 = sin(q(2));
   const S t5 = cos(q(1));
-  const S t6 = sin(q(2));
-  const S t7 = cos(q(2));
-  out = t1 * (qdd(0) * k.k26 - k.k13 * t2) + t3 * (qdd(0) * k.k27 + k.k14 * t2) + k.k4 * t4 * qdd(1) + k.k4 * qd(1) * t5 * qd(1) + k.k7 * t6 * qdd(2) + k.k7 * qd(2) * t7 * qd(2) - k.k47;
+  const S t6 = sin(q(1));
+  const S t7 = cos(t0);
+  out = t1 * (k.k13 * t2 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * t3 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t6 * qdd(1) - t7 * (qdd(0) * k.k27 + k.k14 * t2);
   return out;
 }
 

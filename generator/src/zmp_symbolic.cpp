@@ -21,7 +21,9 @@ ZmpExpression zmp_first_principles(const ModelKinematics& k) {
   if (slope.has(x) || slope.is_zero()) {
     throw std::logic_error("the moment balance has no unique zero-moment point");
   }
-  return {k.ring->reduce(moment.subs(x == 0)), k.ring->reduce(-slope)};
+  // x = -moment(0) / slope: the moment of the ground reaction about the origin
+  // over the vertical ground reaction, sum m (y'' + g) > 0 for a robot on the ground
+  return {k.ring->reduce(-moment.subs(x == 0)), k.ring->reduce(slope)};
 }
 
 }  // namespace bipedgen

@@ -14,6 +14,8 @@ namespace {
 
 constexpr int kNewtonIterations = 30;
 constexpr double kTolerance = 1e-12;
+// Beyond this lean of a straight leg the rolling foot (|theta1| ~ lean) leaves any plausible rack travel.
+constexpr double kMaxLegLean = 0.6;
 
 double straight_thigh(const RobotGeometry& g, double d1) { return g.beta + d1 / g.R; }
 
@@ -143,9 +145,11 @@ double touchdown_front_d1(const RobotGeometry& g, double step_length) {
     if (std::abs(f) < 1e-14) break;
   }
   const double f = 2 * d + 2 * L * std::sin(g.beta + d / g.R) + step_length + 2 * g.beta * g.R;
-  if (!(std::abs(f) < 1e-9) || std::abs(g.beta + d / g.R) > 1.2) {
-    throw UnreachableError(fmt::format("touch-down at t = 0 s: no pose with both knees straight puts the feet {:.3f} m apart "
-                                       "(residual {:.3g} m)", step_length, std::abs(f)));
+  const double lean = std::abs(g.beta + d / g.R);
+  if (!(std::abs(f) < 1e-9) || lean > kMaxLegLean) {
+    throw UnreachableError(fmt::format("touch-down at t = 0 s: the step of {:.3f} m is out of reach: with both knees straight "
+                                       "the legs would lean {:.2f} rad from the vertical (at most {:.2f}; residual {:.3g} m)",
+                                       step_length, lean, kMaxLegLean, std::abs(f)));
   }
   return d;
 }

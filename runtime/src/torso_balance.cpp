@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace biped {
@@ -54,18 +55,22 @@ double zmp_at(const TorsoBalanceProblem& p, size_t i, double th, double rate, do
 
 namespace {
 
-// The periodic system at th: residual r (ZMP equation at the interior nodes,
-// periodicity at rows 0 and K) and, if wanted, its sparse Jacobian.
+// The periodic system: the ZMP equation at every node i = 0..K-1 with the
+// differences (23)-(24) taken cyclically (node -1 is node K-1, node K is node
+// 0), so theta3 and its rate are the same at the start and the end of the step.
 struct PeriodicSystem {
   const TorsoBalanceProblem& p;
   const fs::Constants<AD>& kad;
   int K;
   double dt;
 
+  int wrap(int i) const { return (i + K) % K; }
+
   double evaluate(const Eigen::VectorXd& th, Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* jac, int* worst_at) const {
     double worst = 0;
-    for (int i = 1; i < K; ++i) {
-      const double rate = (th(i + 1) - th(i - 1)) / (2 * dt), acc = (th(i + 1) - 2 * th(i) + th(i - 1)) / (dt * dt);
+    for (int i = 0; i < K; ++i) {
+      const int a = wrap(i - 1), b = wrap(i + 1);
+      const double rate = (th(b) - th(a)) / (2 * dt), acc = (th(b) - 2 * th(i) + th(a)) / (dt * dt);
       const Residual e = residual(p, kad, static_cast<size_t>(i), th(i), rate, acc);
       r(i) = e.value;
       if (std::abs(e.value) > worst) {
@@ -73,46 +78,52 @@ struct PeriodicSystem {
         if (worst_at) *worst_at = i;
       }
       if (jac) {
-        jac->emplace_back(i, i - 1, -e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
+        jac->emplace_back(i, a, -e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
         jac->emplace_back(i, i, e.d_theta - 2 * e.d_acceleration / (dt * dt));
-        jac->emplace_back(i, i + 1, e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
+        jac->emplace_back(i, b, e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
       }
-    }
-    // periodicity: theta(T) = theta(0), theta'(T) = theta'(0) (one-sided differences at the ends)
-    r(0) = th(K) - th(0);
-    r(K) = ((th(K) - th(K - 1)) - (th(1) - th(0))) / dt;
-    if (jac) {
-      jac->emplace_back(0, K, 1.0);
-      jac->emplace_back(0, 0, -1.0);
-      jac->emplace_back(K, K, 1 / dt);
-      jac->emplace_back(K, K - 1, -1 / dt);
-      jac->emplace_back(K, 1, -1 / dt);
-      jac->emplace_back(K, 0, 1 / dt);
     }
     return worst;
   }
 };
 
+// Solve r_i(prev, mid, x) = 0 for x: one step of the paper's marching.
+double march_one(const TorsoBalanceProblem& p, const fs::Constants<AD>& kad, size_t i, double prev, double mid, double guess, double dt,
+                 bool* converged) {
+  double x = guess;
+  *converged = false;
+  for (int it = 0; it < 30 && std::isfinite(x); ++it) {
+    const Residual e = residual(p, kad, i, mid, (x - prev) / (2 * dt), (x - 2 * mid + prev) / (dt * dt));
+    const double step = e.value / (e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
+    x -= step;
+    if (std::abs(step) < 1e-15 * (1 + std::abs(x))) {
+      *converged = true;
+      break;
+    }
+  }
+  return x;
+}
+
 }  // namespace
 
 TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
-  const int K = static_cast<int>(p.lower_body->size());  // nodes 0..K, node K is t = T
+  const int K = static_cast<int>(p.lower_body->size());
   const double dt = p.dt, T = K * dt;
   const fs::Constants<AD> kad = ad_constants(p);
   const double scale = weight_scale(p), tolerance = 1e-10 * scale;
   const PeriodicSystem system{p, kad, K, dt};
-  Eigen::VectorXd th = Eigen::VectorXd::Zero(K + 1), r(K + 1), trial_r(K + 1);
+  Eigen::VectorXd th = Eigen::VectorXd::Zero(K), r(K), trial_r(K);
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   TorsoTrajectory out;
   int worst_at = 0;
   double worst = 0;
   for (int it = 0; it < 60; ++it) {
     std::vector<Eigen::Triplet<double>> jac;
-    jac.reserve(static_cast<size_t>(3 * K + 6));
+    jac.reserve(static_cast<size_t>(3 * K));
     worst = system.evaluate(th, r, &jac, &worst_at);
     out.iterations = it;
-    if (worst < tolerance && std::abs(r(0)) < 1e-13 && std::abs(r(K)) * dt < 1e-13) break;
-    Eigen::SparseMatrix<double> J(K + 1, K + 1);
+    if (worst < tolerance) break;
+    Eigen::SparseMatrix<double> J(K, K);
     J.setFromTriplets(jac.begin(), jac.end());
     if (it == 0) lu.analyzePattern(J);
     lu.factorize(J);
@@ -129,7 +140,7 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
       system.evaluate(trial, trial_r, nullptr, nullptr);
       if (trial_r.squaredNorm() < merit) break;
     }
-    if (lambda <= 1e-4) break;  // no descent: report below
+    if (lambda <= 1e-4) break;  // no descent: reported below
     th -= lambda * step;
   }
   if (!(worst < tolerance)) {
@@ -137,16 +148,25 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
     throw BalanceError(fmt::format("torso balance: no torso motion found that holds the ZMP on its reference; worst at t = {:.4f} s, "
                                    "moment residual {:.3g} N m (the ZMP {:.3g} m off its reference)", t, worst, worst / scale));
   }
-  out.theta.assign(th.data(), th.data() + K + 1);
-  out.rate.resize(static_cast<size_t>(K + 1));
-  out.acceleration.resize(static_cast<size_t>(K + 1));
-  for (int i = 0; i <= K; ++i) {
-    // periodic neighbours: node -1 is node K-1, node K+1 is node 1
-    const double prev = th(i == 0 ? K - 1 : i - 1), next = th(i == K ? 1 : i + 1);
+  out.theta.assign(th.data(), th.data() + K);
+  out.rate.resize(static_cast<size_t>(K));
+  out.acceleration.resize(static_cast<size_t>(K));
+  for (int i = 0; i < K; ++i) {
+    const double prev = th(system.wrap(i - 1)), next = th(system.wrap(i + 1));
     out.rate[static_cast<size_t>(i)] = (next - prev) / (2 * dt);
     out.acceleration[static_cast<size_t>(i)] = (next - 2 * th(i) + prev) / (dt * dt);
   }
-  out.periodicity_residual = std::abs(th(K) - th(0)) + T * std::abs((th(K) - th(K - 1)) / dt - (th(1) - th(0)) / dt);
+  // Periodicity, checked by marching: from the last two nodes, the ZMP equation
+  // gives theta3(T) and then theta3(T + dt); they must close onto the start.
+  bool ok1 = false, ok2 = false;
+  const double end = march_one(p, kad, static_cast<size_t>(K - 1), th(K - 2), th(K - 1), th(0), dt, &ok1);
+  const double after = march_one(p, kad, 0, th(K - 1), end, th(1), dt, &ok2);
+  const double end_rate = (after - th(K - 1)) / (2 * dt), start_rate = (th(1) - th(K - 1)) / (2 * dt);
+  out.periodicity_residual = ok1 && ok2 ? std::abs(end - th(0)) + T * std::abs(end_rate - start_rate)
+                                        : std::numeric_limits<double>::infinity();
+  out.theta.push_back(end);  // theta3(T), for plotting
+  out.rate.push_back(end_rate);
+  out.acceleration.push_back(out.acceleration.front());
   return out;
 }
 

@@ -8,8 +8,8 @@
 namespace bipedgen {
 
 struct ZmpExpression {
-  GiNaC::ex numerator;    // ring polynomial
-  GiNaC::ex denominator;  // ring polynomial (the vertical ground force)
+  GiNaC::ex numerator;    // ring polynomial: sum m x (y'' + g) - m y x'' + I w' (moment of the ground reaction)
+  GiNaC::ex denominator;  // ring polynomial: sum m (y'' + g) (the vertical ground reaction)
   GiNaC::ex value() const { return numerator / denominator; }
 };
 

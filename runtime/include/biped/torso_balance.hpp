@@ -7,8 +7,9 @@
 // adds its weight at x = 0). The paper marches it forward from a guessed start
 // angle; solve_periodic_torso instead solves the periodic boundary-value
 // problem theta3(0) = theta3(T), theta3'(0) = theta3'(T) by Newton on the
-// whole step (a sparse banded system, Eigen's SparseLU), derivatives of r by
-// automatic differentiation of the generated functions.
+// whole step: the differences are taken cyclically, so the system is cyclic
+// tridiagonal (sparse, Eigen's SparseLU); derivatives of r by automatic
+// differentiation of the generated functions; damped by halving the step.
 #include <optional>
 #include <vector>
 
@@ -32,7 +33,7 @@ struct TorsoBalanceProblem {
 };
 
 struct TorsoTrajectory {
-  std::vector<double> theta, rate, acceleration;  // per sample, plus the end of the step
+  std::vector<double> theta, rate, acceleration;  // per sample; the periodic solution adds t = T at the end
   double periodicity_residual = 0;                // |th(T) - th(0)| + T |th'(T) - th'(0)|
   int iterations = 0;
   bool diverged = false;                          // (marching only)
