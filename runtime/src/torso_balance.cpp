@@ -117,10 +117,10 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
   TorsoTrajectory out;
   int worst_at = 0;
   double worst = 0;
+  std::vector<Eigen::Triplet<double>> jac, trial_jac;
+  jac.reserve(static_cast<size_t>(3 * K));
+  worst = system.evaluate(th, r, &jac, &worst_at);
   for (int it = 0; it < 60; ++it) {
-    std::vector<Eigen::Triplet<double>> jac;
-    jac.reserve(static_cast<size_t>(3 * K));
-    worst = system.evaluate(th, r, &jac, &worst_at);
     out.iterations = it;
     if (worst < tolerance) break;
     Eigen::SparseMatrix<double> J(K, K);
@@ -131,17 +131,25 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
       throw BalanceError(fmt::format("torso balance: the Newton system is singular at iteration {}", it));
     }
     const Eigen::VectorXd step = lu.solve(r);
-    // damped Newton: halve the step until the residual decreases (and the torso stays upright)
+    // damped Newton: halve the step until the residual decreases (and the torso stays upright);
+    // the accepted trial's residual and Jacobian serve the next iteration
     const double merit = r.squaredNorm();
     double lambda = 1;
+    int trial_worst_at = 0;
+    double trial_worst = 0;
     for (; lambda > 1e-4; lambda /= 2) {
       const Eigen::VectorXd trial = th - lambda * step;
       if (!trial.allFinite() || trial.cwiseAbs().maxCoeff() > std::numbers::pi / 2) continue;
-      system.evaluate(trial, trial_r, nullptr, nullptr);
+      trial_jac.clear();
+      trial_worst = system.evaluate(trial, trial_r, &trial_jac, &trial_worst_at);
       if (trial_r.squaredNorm() < merit) break;
     }
     if (lambda <= 1e-4) break;  // no descent: reported below
     th -= lambda * step;
+    r.swap(trial_r);
+    jac.swap(trial_jac);
+    worst = trial_worst;
+    worst_at = trial_worst_at;
   }
   if (!(worst < tolerance)) {
     const double t = worst_at * dt;
@@ -159,8 +167,9 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
   // Periodicity, checked by marching: from the last two nodes, the ZMP equation
   // gives theta3(T) and then theta3(T + dt); they must close onto the start.
   bool ok1 = false, ok2 = false;
-  const double end = march_one(p, kad, static_cast<size_t>(K - 1), th(K - 2), th(K - 1), th(0), dt, &ok1);
-  const double after = march_one(p, kad, 0, th(K - 1), end, th(1), dt, &ok2);
+  // (guesses by extrapolation, not the answer we expect)
+  const double end = march_one(p, kad, static_cast<size_t>(K - 1), th(K - 2), th(K - 1), 2 * th(K - 1) - th(K - 2), dt, &ok1);
+  const double after = march_one(p, kad, 0, th(K - 1), end, 2 * end - th(K - 1), dt, &ok2);
   const double end_rate = (after - th(K - 1)) / (2 * dt), start_rate = (th(1) - th(K - 1)) / (2 * dt);
   out.periodicity_residual = ok1 && ok2 ? std::abs(end - th(0)) + T * std::abs(end_rate - start_rate)
                                         : std::numeric_limits<double>::infinity();

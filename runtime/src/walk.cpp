@@ -24,15 +24,12 @@ RobotGeometry geometry(const ParameterSet& p) { return {p("R"), p("beta"), p("l1
 
 double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }
 
-struct OneStep {
-  LowerBodyPlan lower;
-  TorsoTrajectory torso;
-  std::vector<double> zmp, kappa;
-  std::vector<Q> tau_decoupled, tau_coupled;
-};
+TorqueModels torque_models(const ParameterSet& robot) {
+  return {StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot)};
+}
 
-OneStep plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
-  OneStep s;
+StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
+  StepPlan s;
   s.lower = plan_lower_body(models.full, geometry(robot), gait);
   TorsoBalanceProblem problem{&robot, &models.full, &s.lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
   for (const LowerBodySample& l : s.lower.samples) problem.zmp_ref.push_back(zmp_reference(gait, l.t));
@@ -54,10 +51,12 @@ OneStep plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const Tor
 
 }  // namespace
 
+StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait) { return plan_one_step(robot, gait, torque_models(robot)); }
+
 Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
-  const TorqueModels models{StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot)};
+  const TorqueModels models = torque_models(robot);
   const auto started = std::chrono::steady_clock::now();
-  OneStep step = plan_one_step(robot, gait, models);
+  StepPlan step = plan_one_step(robot, gait, models);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 
   Walk walk;

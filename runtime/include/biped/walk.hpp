@@ -53,6 +53,15 @@ struct Walk {
 
 Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait);
 
+// One step, everything the walk repeats: lower body, periodic torso, ZMP, kappa, torques.
+struct StepPlan {
+  LowerBodyPlan lower;
+  TorsoTrajectory torso;
+  std::vector<double> zmp, kappa;
+  std::vector<Q> tau_decoupled, tau_coupled;
+};
+StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait);
+
 // The paper's three starting angles of Fig. 9 (degrees).
 inline constexpr std::array<double, 3> kMarchStartDegrees = {-4.0, -6.0, -7.0};
 

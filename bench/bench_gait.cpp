@@ -1,0 +1,51 @@
+// One full step of planning at 1 ms sampling: lower body, periodic torso
+// balance, ZMP and torques (what must fit in a step to re-plan while walking),
+// beside the paper's own torso procedure (forward marching) on the same step.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "biped/models.hpp"
+#include "biped/walk.hpp"
+#include "biped/zmp_reference.hpp"
+
+namespace {
+
+void gait_plan_step(benchmark::State& state) {
+  const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
+  const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
+  for (auto _ : state) {
+    const biped::StepPlan plan = biped::plan_step(robot, gait);
+    benchmark::DoNotOptimize(plan.zmp.data());
+  }
+  state.counters["samples"] = gait.samples_per_step();
+}
+
+void gait_lower_body(benchmark::State& state) {
+  const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
+  const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
+  const auto k = biped::FullSingleSupport::constants(robot);
+  for (auto _ : state) {
+    const auto plan = biped::plan_lower_body(k, {robot("R"), robot("beta"), robot("l1"), robot("l2")}, gait);
+    benchmark::DoNotOptimize(plan.samples.data());
+  }
+}
+
+void gait_torso_march(benchmark::State& state) {
+  const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
+  const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
+  const auto k = biped::FullSingleSupport::constants(robot);
+  const auto lower = biped::plan_lower_body(k, {robot("R"), robot("beta"), robot("l1"), robot("l2")}, gait);
+  biped::TorsoBalanceProblem problem{&robot, &k, &lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
+  for (const auto& l : lower.samples) problem.zmp_ref.push_back(biped::zmp_reference(gait, l.t));
+  for (auto _ : state) {
+    const auto march = biped::march_torso(problem, -6 * std::numbers::pi / 180);
+    benchmark::DoNotOptimize(march.theta.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(gait_plan_step)->Name("gait/plan_one_step")->Unit(benchmark::kMillisecond);
+BENCHMARK(gait_lower_body)->Name("gait/lower_body_only")->Unit(benchmark::kMillisecond);
+BENCHMARK(gait_torso_march)->Name("gait/paper_marching_one_start")->Unit(benchmark::kMillisecond);
