@@ -1,5 +1,5 @@
 # Default robot: the paper gives no numbers, so these are chosen to be
-# plausible for a 1.4 m, 26 kg walker with a heavy torso (the paper's
+# plausible for a 1.5 m, 20.7 kg walker with a heavy torso (the paper's
 # premise: the torso balances the robot). Inertias are about each COM
 # (slender rods: m l^2 / 12). SI units, radians.
 m0: 0.4      # foot, at the sole centre
