@@ -11,3 +11,7 @@ if(TARGET bipedgen_core)
     BIPEDGEN_MODEL_FILE="${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml"
     BIPEDGEN_PRINTED_FILE="${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml")
 endif()
+if(TARGET biped_mujoco)
+  target_sources(bipedgen_bench PRIVATE bench_mujoco.cpp)
+  target_link_libraries(bipedgen_bench PRIVATE biped_mujoco)
+endif()

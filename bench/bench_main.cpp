@@ -32,13 +32,21 @@ class RecordingReporter : public benchmark::ConsoleReporter {
 
 void print_ratios(const std::map<std::string, double>& ns) {
   const auto get = [&](const std::string& k) { auto it = ns.find(k); return it == ns.end() ? -1.0 : it->second; };
+  const auto cell = [](double v, const char* f) { return v < 0 ? std::string("-") : fmt::format(fmt::runtime(f), v); };
   fmt::print("\nH + c + G per state (ns), and generated / peer (below 1: the generated code is faster)\n");
-  fmt::print("{:<14} {:>10} {:>10} {:>12} {:>14} {:>18}\n", "model", "generated", "plain", "paper", "gen/plain", "gen/paper");
+  fmt::print("{:<13} {:>9} {:>8} {:>8} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9}\n", "model", "generated", "plain", "paper", "mj_min", "mj_fwd",
+             "/plain", "/paper", "/mj_min", "/mj_fwd");
   for (const char* model : {"stance_torso", "swing", "full_ss"}) {
-    const double g = get(std::string(model) + "/generated"), p = get(std::string(model) + "/plain"),
-                 h = get(std::string(model) + "/paper_closed_form");
-    fmt::print("{:<14} {:>10.1f} {:>10.1f} {:>12} {:>14.3f} {:>18}\n", model, g, p, h < 0 ? "-" : fmt::format("{:.1f}", h), g / p,
-               h < 0 ? "-" : fmt::format("{:.3f}", g / h));
+    const std::string m = model;
+    const double g = get(m + "/generated"), p = get(m + "/plain"), h = get(m + "/paper_closed_form"), mn = get(m + "/mujoco_minimal"),
+                 mf = get(m + "/mujoco_forward");
+    fmt::print("{:<13} {:>9.1f} {:>8.1f} {:>8} {:>10} {:>10} {:>9.3f} {:>9} {:>9} {:>9}\n", model, g, p, cell(h, "{:.1f}"), cell(mn, "{:.1f}"),
+               cell(mf, "{:.1f}"), g / p, cell(h < 0 ? -1 : g / h, "{:.3f}"), cell(mn < 0 ? -1 : g / mn, "{:.3f}"), cell(mf < 0 ? -1 : g / mf, "{:.3f}"));
+  }
+  const double step = get("gait/plan_one_step");
+  if (step > 0) {
+    fmt::print("\none gait step planned (1 ms sampling): {:.2f} ms (lower body {:.2f} ms); the paper's forward march of the torso: {:.2f} ms\n",
+               step / 1e6, get("gait/lower_body_only") / 1e6, get("gait/paper_marching_one_start") / 1e6);
   }
   const double e2e = get("generator/end_to_end");
   if (e2e > 0) {

@@ -5,7 +5,7 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config
           libginac-dev libcln-dev libyaml-cpp-dev libeigen3-dev libfmt-dev
-          catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox)
+          catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox libmujoco-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

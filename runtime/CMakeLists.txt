@@ -16,6 +16,7 @@ add_library(biped_runtime
   src/walk.cpp
   src/gait_output.cpp
   src/gait_plots.cpp
+  src/mujoco_model.cpp
 )
 target_include_directories(biped_runtime PUBLIC include)
 target_link_libraries(biped_runtime PUBLIC biped_files bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
@@ -23,3 +24,17 @@ target_compile_options(biped_runtime PRIVATE -Wall -Wextra)
 
 add_executable(biped src/biped_main.cpp)
 target_link_libraries(biped PRIVATE biped_runtime CLI11::CLI11)
+
+# MuJoCo as an independent engine (cross-check, benchmark). Debian's 2.2.2
+# package config lists a non-existent qhull include directory, so the
+# library and header are used directly.
+find_library(MUJOCO_LIBRARY mujoco)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
+  add_library(biped_mujoco src/mujoco_dynamics.cpp)
+  target_include_directories(biped_mujoco PUBLIC include ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(biped_mujoco PUBLIC biped_runtime ${MUJOCO_LIBRARY})
+  target_compile_options(biped_mujoco PRIVATE -Wall -Wextra)
+else()
+  message(STATUS "bipedgen: MuJoCo not found: the MuJoCo cross-check is not built")
+endif()

@@ -20,6 +20,12 @@ target_compile_definitions(runtime_tests PRIVATE
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests)
 
+if(TARGET biped_mujoco)
+  add_executable(mujoco_tests test_mujoco_crosscheck.cpp)
+  target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco)
+  catch_discover_tests(mujoco_tests)
+endif()
+
 if(TARGET bipedgen_core)
   add_executable(generator_tests
     test_trig_ring.cpp

@@ -1,0 +1,93 @@
+// The generated H, c and G against MuJoCo's on the same robot (the MJCF
+// written from the same parameters), for 1000 random parameter sets and
+// states per model; and a negative control that must fail.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "biped/models.hpp"
+#include "biped/mujoco_dynamics.hpp"
+
+using namespace biped;
+
+namespace {
+
+ParameterSet random_robot(std::mt19937& rng) {
+  std::uniform_real_distribution<double> mass(0.2, 15.0), length(0.05, 0.6), inertia(0.001, 0.5), angle(-0.2, 0.2);
+  ParameterSet p{"random", {}};
+  for (const char* n : {"m0", "m1", "m2", "m", "m3"}) p.values[n] = mass(rng);
+  for (const char* n : {"I1", "I2", "I3"}) p.values[n] = inertia(rng);
+  for (const char* n : {"b1", "b2", "b3", "l1", "l2"}) p.values[n] = length(rng);
+  p.values["R"] = std::uniform_real_distribution<double>(0.03, 0.2)(rng);
+  p.values["beta"] = angle(rng);
+  p.values["g"] = 9.81;
+  return p;
+}
+
+double scaled_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+struct Worst {
+  double H = 0, c = 0, G = 0;
+};
+
+template <class Model>
+Worst compare(const char* name, int trials, double rolling_sign) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> angle(-0.8, 0.8), rack(-0.05, 0.05), rate(-3, 3);
+  Worst worst;
+  for (int t = 0; t < trials; ++t) {
+    const ParameterSet p = random_robot(rng);
+    MujocoDynamics mj(mujoco_model(p, name, rolling_sign));
+    const auto k = Model::constants(p);
+    typename Model::Vector q, qd;
+    for (int i = 0; i < Model::dof; ++i) {
+      const bool is_rack = i == 0 || (Model::dof == 5 && i == 3);  // d1L (and d1R) are rack travels
+      q(i) = is_rack ? rack(rng) : angle(rng);
+      qd(i) = rate(rng);
+    }
+    if (Model::dof == 2) q(0) = rack(rng);  // swing: [d1R, th2R]
+    typename Model::Matrix H;
+    typename Model::Vector c, G;
+    Model::dynamics(k, q, qd, H, c, G);
+    const MujocoDynamics::Result r = mj.evaluate(q, qd);
+    worst.H = std::max(worst.H, scaled_error(r.H, H));
+    worst.c = std::max(worst.c, scaled_error(r.c, c));
+    worst.G = std::max(worst.G, scaled_error(r.G, G));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("MuJoCo agrees with the generated stance_torso to 1e-12", "[mujoco]") {
+  const Worst w = compare<StanceTorso>("stance_torso", 1000, 1.0);
+  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
+  CHECK(w.H < 1e-12);
+  CHECK(w.c < 1e-12);
+  CHECK(w.G < 1e-12);
+}
+
+TEST_CASE("MuJoCo agrees with the generated swing to 1e-12", "[mujoco]") {
+  const Worst w = compare<Swing>("swing", 1000, 1.0);
+  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
+  CHECK(w.H < 1e-12);
+  CHECK(w.c < 1e-12);
+  CHECK(w.G < 1e-12);
+}
+
+TEST_CASE("MuJoCo agrees with the generated full_ss to 1e-12", "[mujoco]") {
+  const Worst w = compare<FullSingleSupport>("full_ss", 1000, 1.0);
+  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
+  CHECK(w.H < 1e-12);
+  CHECK(w.c < 1e-12);
+  CHECK(w.G < 1e-12);
+}
+
+TEST_CASE("negative control: the rolling constraint reversed in the map fails the cross-check", "[mujoco]") {
+  for (const Worst& w : {compare<StanceTorso>("stance_torso", 20, -1.0), compare<Swing>("swing", 20, -1.0),
+                         compare<FullSingleSupport>("full_ss", 20, -1.0)}) {
+    CHECK(w.H > 1e-3);
+  }
+}
