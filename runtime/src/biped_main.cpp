@@ -9,6 +9,10 @@
 #include "biped/gait_output.hpp"
 #include "biped/gait_spec.hpp"
 #include "biped/walk.hpp"
+#ifdef BIPED_HAVE_MUJOCO
+#include "biped/simulation_output.hpp"
+#include "biped/walking_simulation.hpp"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"biped: dynamics, gait and ZMP of the rolling-foot biped, on the generated models"};
@@ -27,6 +31,15 @@ int main(int argc, char** argv) {
   gait->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
   gait->add_option("--gait", gait_file, "gait file (YAML)")->required();
   gait->add_option("--out", out_dir, "output directory")->required();
+#ifdef BIPED_HAVE_MUJOCO
+  std::string sim_out;
+  int sim_steps = 10;
+  CLI::App* simulate = app.add_subcommand("simulate", "replay the planned walk in MuJoCo with contacts (and with the torso fixed)");
+  simulate->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
+  simulate->add_option("--gait", gait_file, "gait file (YAML)")->required();
+  simulate->add_option("--out", sim_out, "output directory")->required();
+  simulate->add_option("--steps", sim_steps, "steps to walk (at least 10 by default)")->capture_default_str();
+#endif
   CLI11_PARSE(app, argc, argv);
   try {
     if (eval->parsed()) {
@@ -41,6 +54,21 @@ int main(int argc, char** argv) {
       std::cout << biped::summary_json(walk).dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
+#ifdef BIPED_HAVE_MUJOCO
+    if (simulate->parsed()) {
+      const biped::ParameterSet robot = biped::load_parameters(params);
+      biped::GaitSpec spec = biped::load_gait(gait_file);
+      spec.steps = std::max(spec.steps, sim_steps);
+      const biped::Walk walk = biped::plan_walk(robot, spec);
+      const biped::SimulationResult tracked = biped::simulate_walk(robot, walk, {});
+      biped::SimulationOptions fixed;
+      fixed.torso_fixed = true;
+      const biped::SimulationResult ablation = biped::simulate_walk(robot, walk, fixed);
+      const auto files = biped::write_simulation(walk, tracked, ablation, sim_out);
+      std::cout << biped::simulation_summary(tracked, ablation).dump(2) << "\n";
+      for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+    }
+#endif
   } catch (const std::exception& e) {
     std::cerr << "biped: " << e.what() << "\n";
     return 2;

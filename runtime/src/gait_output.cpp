@@ -30,6 +30,9 @@ nlohmann::ordered_json summary_json(const Walk& w) {
   nlohmann::ordered_json err;
   for (size_t i = 0; i < 5; ++i) err[kJoints[i]] = s.decoupling_torque_error[i];
   j["decoupling_torque_error"] = err;
+  nlohmann::ordered_json blend;
+  for (size_t i = 0; i < 5; ++i) blend[kJoints[i]] = s.blend_torque_error[i];
+  j["kappa_blend_torque_error"] = blend;
   j["steps"] = s.steps;
   j["samples"] = s.samples;
   j["planning_ms_per_step"] = s.planning_ms_per_step;

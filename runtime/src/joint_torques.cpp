@@ -26,8 +26,15 @@ Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd
   return tau;
 }
 
-Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd) {
-  return bipedgen::full_ss::inverse_dynamics(m.full, q, qd, qdd);
+Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {
+  namespace fs = bipedgen::full_ss;
+  const Q free = fs::inverse_dynamics(m.full, q, qd, qdd);
+  if (!double_support) return free;
+  const fs::BodyPoints<double> a = fs::com_accelerations(m.full, q, qd, qdd);
+  Eigen::Vector2d ground(0, m.foot_weight);
+  for (int b = 0; b < fs::kBodies; ++b) ground += m.masses(b) * Eigen::Vector2d(a(0, b), a(1, b) + m.g);
+  const Eigen::Vector2d lambda = (1 - kappa) * ground;
+  return free - fs::soleR_jacobian(m.full, q).transpose() * lambda;
 }
 
 }  // namespace biped

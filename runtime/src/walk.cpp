@@ -25,7 +25,8 @@ RobotGeometry geometry(const ParameterSet& p) { return {p("R"), p("beta"), p("l1
 double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }
 
 TorqueModels torque_models(const ParameterSet& robot) {
-  return {StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot)};
+  return {StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot),
+          bipedgen::full_ss::body_masses(bipedgen::full_ss::make_params<double>(robot)), robot("m0") * robot("g"), robot("g")};
 }
 
 StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
@@ -44,7 +45,7 @@ StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const To
     s.zmp.push_back(x);
     s.kappa.push_back(kappa(x, -gait.step_length, ds));
     s.tau_decoupled.push_back(decoupled_torques(models, l.q, l.qd, l.qdd, ds, s.kappa.back()));
-    s.tau_coupled.push_back(ds ? Q::Constant(std::numeric_limits<double>::quiet_NaN()) : coupled_torques(models, l.q, l.qd, l.qdd));
+    s.tau_coupled.push_back(coupled_torques(models, l.q, l.qd, l.qdd, ds, s.kappa.back()));
   }
   return s;
 }
@@ -77,13 +78,18 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
   sum.zmp_margin_min = std::numeric_limits<double>::infinity();
   sum.swing_clearance_min = std::numeric_limits<double>::infinity();
   sum.knee_flexion_min = std::numeric_limits<double>::infinity();
-  std::array<double, 5> diff_max{}, coupled_max{};
+  std::array<double, 5> diff_max{}, coupled_max{}, ds_diff_max{}, ds_coupled_max{};
   const double Tds = gait.double_support_time(), Tss = gait.step_period - Tds;
   for (size_t i = 0; i < step.lower.samples.size(); ++i) {
     const LowerBodySample& l = step.lower.samples[i];
     const bool ds = l.phase == Phase::double_support;
     sum.zmp_margin_min = std::min(sum.zmp_margin_min, support_margin(gait, step.zmp[i], ds));
-    if (!ds) {
+    if (ds) {
+      for (size_t j = 0; j < 5; ++j) {
+        ds_diff_max[j] = std::max(ds_diff_max[j], std::abs(step.tau_decoupled[i](static_cast<int>(j)) - step.tau_coupled[i](static_cast<int>(j))));
+        ds_coupled_max[j] = std::max(ds_coupled_max[j], std::abs(step.tau_coupled[i](static_cast<int>(j))));
+      }
+    } else {
       const double tau = (l.t - Tds) / Tss;
       if (tau > 0.1 && tau < 0.9) sum.swing_clearance_min = std::min(sum.swing_clearance_min, l.swing_y);
       sum.knee_flexion_min = std::min(sum.knee_flexion_min, swing_knee_flexion(g, l.q));
@@ -93,7 +99,10 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
       }
     }
   }
-  for (size_t j = 0; j < 5; ++j) sum.decoupling_torque_error[j] = diff_max[j] / coupled_max[j];
+  for (size_t j = 0; j < 5; ++j) {
+    sum.decoupling_torque_error[j] = diff_max[j] / coupled_max[j];
+    sum.blend_torque_error[j] = ds_diff_max[j] / ds_coupled_max[j];
+  }
   sum.torso_periodicity_residual = step.torso.periodicity_residual;
   sum.q_jump_max = step.lower.q_jump_max;
   sum.qd_jump_max = step.lower.qd_jump_max;

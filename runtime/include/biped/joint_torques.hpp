@@ -12,11 +12,19 @@ struct TorqueModels {
   StanceTorso::Constants stance;
   Swing::Constants swing;
   FullConstants full;
+  Eigen::Matrix<double, 1, bipedgen::full_ss::kBodies> masses;
+  double foot_weight;  // m0 g of the stance foot
+  double g;
 };
 
 // [F1L, T2L, T3, F1R, T2R] (full_ss order), the decoupled / blended torques.
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa);
-// The coupled single-support torques of full_ss.
-Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd);
+// The coupled torques of full_ss. In single support: its inverse dynamics.
+// In double support the rear sole is held by the ground force lambda too,
+// H q'' + c + G = tau + J^T lambda, and the system is redundant; lambda is
+// taken as the rear foot's share (1 - kappa) of the whole ground reaction
+// sum m (a + g) (the paper's kappa, applied consistently), then
+// tau = H q'' + c + G - J^T lambda.
+Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support = false, double kappa = 1);
 
 }  // namespace biped

@@ -19,7 +19,7 @@ struct WalkSample {
   Phase phase;
   Q q, qd, qdd;    // [d1L, th2L, th3, d1R, th2R] of the physical left and right legs
   double x_zmp, zmp_reference, kappa;  // world frame (x of the first stance sole = 0)
-  Q tau_decoupled, tau_coupled;        // same order as q; coupled is NaN in double support
+  Q tau_decoupled, tau_coupled;        // same order as q (coupled: full_ss, with the rear foot's share in double support)
   double swing_x, swing_y;             // world frame
   double stance_x;                     // world x of this step's stance sole centre
 };
@@ -30,7 +30,8 @@ struct WalkSummary {
   double swing_clearance_min = 0;         // m, interior of single support
   double knee_flexion_min = 0;            // rad, swing knee in single support (>= 0: no backward bending)
   double q_jump_max = 0, qd_jump_max = 0; // at phase and step boundaries
-  std::array<double, 5> decoupling_torque_error{};  // per joint, single support
+  std::array<double, 5> decoupling_torque_error{};  // per joint, single support (the paper's decoupling)
+  std::array<double, 5> blend_torque_error{};       // per joint, double support (the paper's kappa-blend)
   double planning_ms_per_step = 0;
   int steps = 0, samples = 0;
 };
