@@ -5,6 +5,7 @@ add_library(biped_files src/atomic_file.cpp)
 target_include_directories(biped_files PUBLIC include)
 
 add_library(biped_runtime
+  src/yaml_input.cpp
   src/parameter_file.cpp
   src/eval_command.cpp
   src/gait_spec.cpp
@@ -20,7 +21,7 @@ add_library(biped_runtime
 )
 target_include_directories(biped_runtime PUBLIC include)
 target_link_libraries(biped_runtime PUBLIC biped_files bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(biped_runtime PRIVATE -Wall -Wextra)
+target_compile_options(biped_runtime PRIVATE -Wall -Wextra -Wno-restrict)  # -Wrestrict: GCC 12 false positive
 
 add_executable(biped src/biped_main.cpp)
 target_link_libraries(biped PRIVATE biped_runtime CLI11::CLI11)

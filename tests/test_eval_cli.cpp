@@ -10,28 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-namespace {
-struct Run {
-  int status;
-  std::string out, err;
-};
+#include "run_command.hpp"
 
-Run run(const std::string& args) {
-  const auto err_file = std::filesystem::temp_directory_path() / ("biped_eval_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(BIPED_EXE) + " " + args + " 2>" + err_file.string();
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  std::ifstream e(err_file);
-  std::stringstream err;
-  err << e.rdbuf();
-  std::filesystem::remove(err_file);
-  return {WEXITSTATUS(status), out, err.str()};
-}
+namespace {
+using Run = test::CommandResult;
+
+Run run(const std::string& args) { return test::run_command(std::string(BIPED_EXE) + " " + args); }
 
 std::string with_robot(const std::string& args) { return "eval --params " + std::string(BIPED_ROBOT_FILE) + " " + args; }
 

@@ -8,23 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace {
-struct Run {
-  int status;
-  std::string out;
-};
+#include "run_command.hpp"
 
-Run run(const std::string& args) {
-  const std::string cmd = std::string(BIPEDGEN_EXE) + " " + args + " 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+namespace {
+using Run = test::CommandResult;
+
+Run run(const std::string& args) { return test::run_command(std::string(BIPEDGEN_EXE) + " " + args); }
 }  // namespace
 
 TEST_CASE("verify --json follows the contract", "[cli]") {

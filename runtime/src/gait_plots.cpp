@@ -49,8 +49,7 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
     const int every = std::max(1, static_cast<int>(std::lround(0.1 / g.sample_period)));
     for (size_t i = 0; i < w.samples.size(); i += static_cast<size_t>(every)) {
       const WalkSample& s = w.samples[i];
-      Q q = s.q;
-      if (s.step % 2 == 1) std::swap(q(d1L), q(d1R)), std::swap(q(th2L), q(th2R));
+      const Q q = s.step % 2 == 1 ? swap_legs(s.q) : s.q;
       const fs::Points<double> p = fs::point_positions(w.full, q);
       const fs::BodyPoints<double> c = fs::com_positions(w.full, q);
       const auto pt = [&](int col) { return fmt::format("{} {}\n", 100 * (p(0, col) + s.stance_x), 100 * p(1, col)); };

@@ -1,5 +1,7 @@
 #include "biped/gait_spec.hpp"
 
+#include "biped/yaml_input.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -47,10 +49,7 @@ class GaitReader {
 
  private:
   [[noreturn]] void fail(const std::string& key, const YAML::Node& n, const std::string& problem) const {
-    std::string where = file_;
-    if (n.IsDefined() && n.Mark().line >= 0) where += ":" + std::to_string(n.Mark().line + 1);
-    if (!key.empty()) where += ": key '" + key + "'";
-    throw GaitError(where + ": " + problem);
+    throw GaitError(input_location(file_, key, n) + ": " + problem);
   }
 
   double number(const YAML::Node& parent, const std::string& key) const {
@@ -58,12 +57,7 @@ class GaitReader {
     if (!n) fail(key, YAML::Node(), "missing key");
     if (!n.IsScalar()) fail(key, n, "expected a number");
     const std::string text = n.as<std::string>();
-    try {
-      size_t used = 0;
-      const double v = std::stod(text, &used);
-      if (used == text.size() && std::isfinite(v)) return v;
-    } catch (const std::logic_error&) {
-    }
+    if (const auto v = finite_number(text)) return *v;
     fail(key, n, "expected a number, got '" + text + "'");
   }
 
@@ -101,21 +95,9 @@ class GaitReader {
 int GaitSpec::samples_per_step() const { return static_cast<int>(std::lround(step_period / sample_period)); }
 
 GaitSpec parse_gait(const std::string& yaml_text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw GaitError(name + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
-  return GaitReader(name).read(root);
+  return GaitReader(name).read(parse_input_yaml<GaitError>(yaml_text, name));
 }
 
-GaitSpec load_gait(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw GaitError(path + ": cannot open the gait file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_gait(text.str(), path);
-}
+GaitSpec load_gait(const std::string& path) { return parse_gait(read_input_file<GaitError>(path, "gait file"), path); }
 
 }  // namespace biped

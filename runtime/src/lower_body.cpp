@@ -132,6 +132,15 @@ class SwingSolver {
 
 }  // namespace
 
+Q swap_legs(const Q& v) {
+  Q w = v;
+  w(d1L) = v(d1R);
+  w(th2L) = v(th2R);
+  w(d1R) = v(d1L);
+  w(th2R) = v(th2L);
+  return w;
+}
+
 double touchdown_front_d1(const RobotGeometry& g, double step_length) {
   // both legs straight, hips meeting: front d0, rear d_r = -d0 - 2 beta R, and
   // 2 d0 + 2 L sin(beta + d0/R) = -step - 2 beta R
@@ -218,16 +227,8 @@ LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& g, co
   {
     Q qT = q, qdT = qd, qddT = qdd;
     single_support_state(T, qT, qdT, qddT);
-    const auto swapped = [](const Q& v) {
-      Q w = v;
-      w(d1L) = v(d1R);
-      w(th2L) = v(th2R);
-      w(d1R) = v(d1L);
-      w(th2R) = v(th2L);
-      return w;
-    };
-    plan.q_jump_max = std::max(plan.q_jump_max, (swapped(qT) - next.q).cwiseAbs().maxCoeff());
-    plan.qd_jump_max = std::max(plan.qd_jump_max, (swapped(qdT) - next.qd).cwiseAbs().maxCoeff());
+    plan.q_jump_max = std::max(plan.q_jump_max, (swap_legs(qT) - next.q).cwiseAbs().maxCoeff());
+    plan.qd_jump_max = std::max(plan.qd_jump_max, (swap_legs(qdT) - next.qd).cwiseAbs().maxCoeff());
   }
   return plan;
 }

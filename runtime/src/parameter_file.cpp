@@ -2,11 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string_view>
 
+#include "biped/yaml_input.hpp"
 #include "stance_torso.hpp"  // the parameter names and kinds, as the generator emitted them
 
 namespace biped {
@@ -15,10 +13,7 @@ namespace {
 namespace model = bipedgen::stance_torso;
 
 [[noreturn]] void fail(const std::string& file, const std::string& key, const YAML::Node& node, const std::string& problem) {
-  std::string where = file;
-  if (node.IsDefined() && node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
-  if (!key.empty()) where += ": key '" + key + "'";
-  throw ParameterError(where + ": " + problem);
+  throw ParameterError(input_location(file, key, node) + ": " + problem);
 }
 
 int parameter_index(const std::string& name) {
@@ -31,25 +26,14 @@ int parameter_index(const std::string& name) {
 double number(const std::string& file, const std::string& key, const YAML::Node& node) {
   if (!node.IsScalar()) fail(file, key, node, "expected a number");
   const std::string text = node.as<std::string>();
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used != text.size() || !std::isfinite(v)) fail(file, key, node, "expected a finite number, got '" + text + "'");
-    return v;
-  } catch (const std::logic_error&) {
-    fail(file, key, node, "expected a number, got '" + text + "'");
-  }
+  if (const auto v = finite_number(text)) return *v;
+  fail(file, key, node, "expected a finite number, got '" + text + "'");
 }
 
 }  // namespace
 
 ParameterSet parse_parameters(const std::string& yaml_text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ParameterError(name + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_input_yaml<ParameterError>(yaml_text, name);
   if (!root.IsMap()) fail(name, "", root, "expected a mapping of parameter: value");
   ParameterSet set{name, {}};
   for (const auto& kv : root) {
@@ -69,11 +53,7 @@ ParameterSet parse_parameters(const std::string& yaml_text, const std::string& n
 }
 
 ParameterSet load_parameters(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParameterError(path + ": cannot open the parameter file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_parameters(text.str(), path);
+  return parse_parameters(read_input_file<ParameterError>(path, "parameter file"), path);
 }
 
 }  // namespace biped

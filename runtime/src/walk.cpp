@@ -11,15 +11,6 @@
 namespace biped {
 namespace {
 
-Q swap_legs(const Q& v) {
-  Q w = v;
-  w(d1L) = v(d1R);
-  w(th2L) = v(th2R);
-  w(d1R) = v(d1L);
-  w(th2R) = v(th2L);
-  return w;
-}
-
 RobotGeometry geometry(const ParameterSet& p) { return {p("R"), p("beta"), p("l1"), p("l2")}; }
 
 double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }

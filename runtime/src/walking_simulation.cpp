@@ -48,8 +48,7 @@ Targets targets(const ParameterSet& p, const FullConstants& k, const WalkSample&
   const double R = p("R"), beta = p("beta");
   Targets t{};
   const auto fill = [&](const WalkSample& w, double* q, double th3) {
-    Q local = w.q;
-    if (w.step % 2 == 1) std::swap(local(d1L), local(d1R)), std::swap(local(th2L), local(th2R));
+    const Q local = w.step % 2 == 1 ? swap_legs(w.q) : w.q;
     const fs::Points<double> pts = fs::point_positions(k, local);
     q[root_x] = pts(0, 2) + w.stance_x;
     q[root_z] = pts(1, 2);

@@ -34,6 +34,10 @@ enum Coordinate { d1L = 0, th2L = 1, th3 = 2, d1R = 3, th2R = 4 };
 
 enum class Phase { double_support, single_support };
 
+// The same state with the legs' roles exchanged (stance <-> rear / swing): the
+// next step in its own frame, or the physical legs on odd steps.
+Q swap_legs(const Q& v);
+
 struct LowerBodySample {
   double t;
   Phase phase;
