@@ -36,7 +36,7 @@ void gait_torso_march(benchmark::State& state) {
   const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
   const auto k = biped::FullSingleSupport::constants(robot);
   const auto lower = biped::plan_lower_body(k, {robot("R"), robot("beta"), robot("l1"), robot("l2")}, gait);
-  biped::TorsoBalanceProblem problem{&robot, &k, &lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
+  biped::TorsoBalanceProblem problem{&k, &lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
   for (const auto& l : lower.samples) problem.zmp_ref.push_back(biped::zmp_reference(gait, l.t));
   for (auto _ : state) {
     const auto march = biped::march_torso(problem, -6 * std::numbers::pi / 180);

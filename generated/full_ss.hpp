@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 
 namespace bipedgen::full_ss {
@@ -71,6 +72,11 @@ template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
 template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
+
+/// The balance coordinate of zmp_split, and its monomials: exponents of (sin, cos, rate, acceleration).
+inline constexpr int kBalanceCoordinate = 2;
+inline constexpr int kZmpSplitTerms = 8;
+inline constexpr int kZmpSplitExponents[kZmpSplitTerms][4] = {{0, 0, 0, 0}, {0, 0, 0, 1}, {0, 1, 0, 0}, {0, 1, 0, 1}, {0, 1, 2, 0}, {1, 0, 0, 0}, {1, 0, 0, 1}, {1, 0, 2, 0}};
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
 template <class S>
@@ -162,37 +168,37 @@ struct Constants {
   S k84;  // b1*s_beta/R^2 - l1*s_beta/R^2
   S k85;  // b1*s_beta/R - l1*s_beta/R
   S k86;  // b1*c_beta/R^2 - c_beta*l1/R^2
-  S k87;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
-  S k88;  // 2*b2*l2*m2 + I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
-  S k89;  // 2*b1*l1*m1/R + I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k90;  // g*m0
-  S k91;  // I3 - b3^2*m3
-  S k92;  // I2 - b2^2*m2 - l2^2*m - l2^2*m0 - l2^2*m1 - l2^2*m2 - l2^2*m3
-  S k93;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R - I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
-  S k94;  // R*b2*m2 - R*l2*m1 - R*l2*m2
-  S k95;  // R*b3*m3
-  S k96;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
-  S k97;  // b1*c_beta*m1 + c_beta*l1*m0 - c_beta*l1*m1
-  S k98;  // b1*m1*s_beta/R - l1*m1*s_beta/R
-  S k99;  // b1*c_beta*m1 - c_beta*l1*m0 - c_beta*l1*m1
-  S k100;  // b1*c_beta*l2*m1 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1
-  S k101;  // b1*l2*m1*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta
-  S k102;  // b1*m1*s_beta + l1*m0*s_beta - l1*m1*s_beta
-  S k103;  // b1*c_beta*m1/R - c_beta*l1*m1/R
-  S k104;  // b1*m1*s_beta - l1*m0*s_beta - l1*m1*s_beta
-  S k105;  // c_beta*l1*m0
-  S k106;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m1 + 2*c_beta*l1*m3 + 4*c_beta*l1*m2 + c_beta*l1*m0
-  S k107;  // 2*l1*m2*s_beta/R + b1*m1*s_beta/R + l1*m*s_beta/R + l1*m1*s_beta/R + l1*m3*s_beta/R
-  S k108;  // b2*c_beta*l1*m2 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1 - c_beta*l1*l2*m2
-  S k109;  // b2*l1*m2*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta - l1*l2*m2*s_beta
-  S k110;  // b3*c_beta*l1*m3
-  S k111;  // b3*l1*m3*s_beta
-  S k112;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m0 + c_beta*l1*l2*m1 + c_beta*l1*l2*m2 + c_beta*l1*l2*m3
-  S k113;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m0*s_beta + l1*l2*m1*s_beta + l1*l2*m2*s_beta + l1*l2*m3*s_beta
-  S k114;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k115;  // l1*m0*s_beta
-  S k116;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m1*s_beta + 2*l1*m3*s_beta + 4*l1*m2*s_beta + l1*m0*s_beta
-  S k117;  // 2*c_beta*l1*m2/R + b1*c_beta*m1/R + c_beta*l1*m/R + c_beta*l1*m1/R + c_beta*l1*m3/R
+  S k87;  // 2*b2*l2*m2 + I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
+  S k88;  // 2*b1*l1*m1/R + I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k89;  // g*m0
+  S k90;  // I2 - b2^2*m2 - l2^2*m - l2^2*m0 - l2^2*m1 - l2^2*m2 - l2^2*m3
+  S k91;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R - I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
+  S k92;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
+  S k93;  // R*b2*m2 - R*l2*m1 - R*l2*m2
+  S k94;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
+  S k95;  // b1*c_beta*m1 + c_beta*l1*m0 - c_beta*l1*m1
+  S k96;  // b1*m1*s_beta/R - l1*m1*s_beta/R
+  S k97;  // b1*c_beta*m1 - c_beta*l1*m0 - c_beta*l1*m1
+  S k98;  // b1*c_beta*l2*m1 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1
+  S k99;  // b1*l2*m1*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta
+  S k100;  // b1*m1*s_beta + l1*m0*s_beta - l1*m1*s_beta
+  S k101;  // b1*c_beta*m1/R - c_beta*l1*m1/R
+  S k102;  // b1*m1*s_beta - l1*m0*s_beta - l1*m1*s_beta
+  S k103;  // c_beta*l1*m0
+  S k104;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m1 + 2*c_beta*l1*m3 + 4*c_beta*l1*m2 + c_beta*l1*m0
+  S k105;  // 2*l1*m2*s_beta/R + b1*m1*s_beta/R + l1*m*s_beta/R + l1*m1*s_beta/R + l1*m3*s_beta/R
+  S k106;  // b2*c_beta*l1*m2 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1 - c_beta*l1*l2*m2
+  S k107;  // b2*l1*m2*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta - l1*l2*m2*s_beta
+  S k108;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m0 + c_beta*l1*l2*m1 + c_beta*l1*l2*m2 + c_beta*l1*l2*m3
+  S k109;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m0*s_beta + l1*l2*m1*s_beta + l1*l2*m2*s_beta + l1*l2*m3*s_beta
+  S k110;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k111;  // l1*m0*s_beta
+  S k112;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m1*s_beta + 2*l1*m3*s_beta + 4*l1*m2*s_beta + l1*m0*s_beta
+  S k113;  // 2*c_beta*l1*m2/R + b1*c_beta*m1/R + c_beta*l1*m/R + c_beta*l1*m1/R + c_beta*l1*m3/R
+  S k114;  // I3 - b3^2*m3
+  S k115;  // R*b3*m3
+  S k116;  // b3*c_beta*l1*m3
+  S k117;  // b3*l1*m3*s_beta
 };
 
 /// The constants for one set of parameters.
@@ -372,12 +378,12 @@ Constants<S> constants(const Params<S>& p) {
   const S t165 = t159 / t2;
   const S t166 = t159 / p.R;
   const S t167 = t35 / t2;
-  const S t168 = p.m0 * p.g;
-  const S t169 = -t76;
-  const S t170 = t5 / p.R;
-  const S t171 = t8 / p.R;
-  const S t172 = t10 / p.R;
-  const S t173 = p.I1 / p.R;
+  const S t168 = -t76;
+  const S t169 = t5 / p.R;
+  const S t170 = t8 / p.R;
+  const S t171 = t10 / p.R;
+  const S t172 = p.I1 / p.R;
+  const S t173 = p.m0 * p.g;
   const S t174 = p.R * p.l2;
   const S t175 = p.m1 * t174;
   const S t176 = p.m2 * t174;
@@ -471,37 +477,37 @@ Constants<S> constants(const Params<S>& p) {
   k.k84 = t161 + -t165;
   k.k85 = t162 + -t166;
   k.k86 = t163 + -t167;
-  k.k87 = p.m1 * t113 + p.m2 * t113 + p.m * p.g + t168 + p.m3 * p.g;
-  k.k88 = p.I2 + t89 + t169 - t79 - t80 - t81;
-  k.k89 = -t170 - t171 - t172 + t88 / p.R + t173;
-  k.k90 = t168;
-  k.k91 = p.I3 + -t87;
-  k.k92 = p.I2 + t169 - t78 - t79 - t80 - t81 - t82;
-  k.k93 = t172 + t171 + t170 + -t173 + p.m1 * t155 + p.m2 * t155 + t1 / p.R + p.R * p.m + p.R * p.m3 + t7 / p.R + t12 / p.R;
-  k.k94 = -t175 - t176 + t177;
-  k.k95 = p.m3 * p.R * p.b3;
-  k.k96 = t176 + t175 + t177 + p.m * t174 + p.m3 * t174;
-  k.k97 = t58 + t63 + -t60;
-  k.k98 = t70 + -t68;
-  k.k99 = t63 + -t58 - t60;
-  k.k100 = t83 + t178;
-  k.k101 = t84 + t179;
-  k.k102 = t65 + t69 + -t67;
-  k.k103 = t64 + -t61;
-  k.k104 = t69 + -t65 - t67;
-  k.k105 = t58;
-  k.k106 = t58 + t21 + t20 + t19 + t14 + t17;
-  k.k107 = t154 + t68 + t153;
-  k.k108 = t33 + t178 - t42;
-  k.k109 = t45 + t179 - t53;
-  k.k110 = t56;
-  k.k111 = t57;
-  k.k112 = t44 + t42 + t40 + t38 + t33 + t37;
-  k.k113 = t55 + t53 + t51 + t49 + t45 + t48;
-  k.k114 = -t171 - t172 + t71 / p.R;
-  k.k115 = t65;
-  k.k116 = t65 + t28 + t27 + t26 + t22 + t24;
-  k.k117 = t152 + t61 + t151;
+  k.k87 = p.I2 + t89 + t168 - t79 - t80 - t81;
+  k.k88 = -t169 - t170 - t171 + t88 / p.R + t172;
+  k.k89 = t173;
+  k.k90 = p.I2 + t168 - t78 - t79 - t80 - t81 - t82;
+  k.k91 = t171 + t170 + t169 + -t172 + p.m1 * t155 + p.m2 * t155 + t1 / p.R + p.R * p.m + p.R * p.m3 + t7 / p.R + t12 / p.R;
+  k.k92 = t173 + p.m1 * t113 + p.m2 * t113 + p.m * p.g + p.m3 * p.g;
+  k.k93 = -t175 - t176 + t177;
+  k.k94 = t176 + t175 + t177 + p.m * t174 + p.m3 * t174;
+  k.k95 = t58 + t63 + -t60;
+  k.k96 = t70 + -t68;
+  k.k97 = t63 + -t58 - t60;
+  k.k98 = t83 + t178;
+  k.k99 = t84 + t179;
+  k.k100 = t65 + t69 + -t67;
+  k.k101 = t64 + -t61;
+  k.k102 = t69 + -t65 - t67;
+  k.k103 = t58;
+  k.k104 = t58 + t21 + t20 + t19 + t14 + t17;
+  k.k105 = t154 + t68 + t153;
+  k.k106 = t33 + t178 - t42;
+  k.k107 = t45 + t179 - t53;
+  k.k108 = t44 + t42 + t40 + t38 + t33 + t37;
+  k.k109 = t55 + t53 + t51 + t49 + t45 + t48;
+  k.k110 = -t170 - t171 + t71 / p.R;
+  k.k111 = t65;
+  k.k112 = t65 + t28 + t27 + t26 + t22 + t24;
+  k.k113 = t152 + t61 + t151;
+  k.k114 = p.I3 + -t87;
+  k.k115 = p.m3 * p.R * p.b3;
+  k.k116 = t56;
+  k.k117 = t57;
   return k;
 }
 
@@ -945,6 +951,74 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   return out;
 }
 
+/// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force).
+/// Operations: 163 add/sub, 198 mul, 0 div, 8 sin/cos (369 in all).
+template <class S>
+void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
+  using std::cos;
+  using std::sin;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = k.k0 * q(3);
+  const S t3 = cos(t2);
+  const S t4 = sin(q(1));
+  const S t5 = cos(q(1));
+  const S t6 = sin(q(4));
+  const S t7 = cos(q(4));
+  const S t8 = q(3) * k.k41;
+  const S t9 = q(3) * k.k13;
+  const S t10 = sin(t2);
+  const S t11 = t10 * k.k110;
+  const S t12 = qdd(1) * k.k109;
+  const S t13 = qd(1) * qd(1);
+  const S t14 = k.k108 * t13;
+  const S t15 = qdd(4) * k.k107;
+  const S t16 = qd(4) * qd(4);
+  const S t17 = k.k106 * t16;
+  const S t18 = qdd(4) * k.k106 + k.k107 * t16;
+  const S t19 = qdd(1) * k.k108 + k.k109 * t13;
+  const S t20 = cos(t0);
+  const S t21 = q(3) * k.k42;
+  const S t22 = q(3) * k.k15;
+  const S t23 = t3 * k.k110;
+  const S t24 = qdd(1) * k.k99;
+  const S t25 = k.k98 * t13;
+  const S t26 = qdd(4) * k.k98 + k.k99 * t16;
+  const S t27 = k.k98 * t16;
+  const S t28 = qdd(4) * k.k99;
+  const S t29 = qdd(1) * k.k98 + k.k99 * t13;
+  const S t30 = q(3) * k.k21;
+  const S t31 = t30 - q(0) * k.k4 - t6 * k.k24;
+  const S t32 = qdd(3) * k.k21;
+  const S t33 = t6 * qdd(4);
+  const S t34 = t30 + q(0) * k.k16;
+  const S t35 = qd(0) * qd(0);
+  const S t36 = qd(3) * qd(3);
+  const S t37 = qd(1) * t5 * qd(1);
+  const S t38 = t4 * qdd(1);
+  const S t39 = t1 * k.k117;
+  const S t40 = t5 * k.k20;
+  const S t41 = t20 * k.k116;
+  const S t42 = -(t1 * k.k116 + t20 * k.k117 + q(0) * k.k7 + t4 * k.k20);
+  const S t43 = -k.k7;
+  moment[0] = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k43 + t7 * k.k44 + q(0) * k.k32 + k.k113 - t8) + qdd(0) * (t5 * k.k6 + t7 * k.k18 + k.k112 + t9 - q(0) * k.k57 - t6 * k.k17 - t4 * k.k5 - t11) + t5 * (t12 - t14) + t7 * (t15 - t17) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k111 + t11) - t6 * t18 - t4 * t19) + t20 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k43 + k.k105 + t21 - q(0) * k.k34 - t6 * k.k44 - t4 * k.k38 - t10 * k.k14) + qdd(0) * (t22 - k.k104 - q(0) * k.k58 - t7 * k.k17 - t6 * k.k18 - t5 * k.k5 - t4 * k.k6 - t23) + t4 * (t14 - t12) + t6 * (t17 - t15) + qdd(3) * (k.k103 - t23) + k.k63 + k.k14 * qd(3) * t10 * qd(3) - t7 * t18 - t5 * t19) + t10 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k101 + t8 - t7 * k.k36 - t6 * k.k35) + qdd(3) * (t5 * k.k23 + t6 * k.k22 + k.k100 - t9 - q(0) * k.k11 - t7 * k.k23 - t4 * k.k22) + t5 * (t24 - t25) + t6 * t26 + t7 * (t27 - t28) + k.k60 + qdd(0) * k.k102 - t4 * t29) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t6 * k.k36 + k.k96 - t21 - q(0) * k.k31 - t7 * k.k35 - t4 * k.k36) + qdd(3) * (t6 * k.k23 + t7 * k.k22 - k.k95 - t22 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t25 - t24) + t6 * (t28 - t27) + t7 * t26 + k.k61 - qdd(0) * k.k97 - t5 * t29) + t5 * (qd(1) * qd(1) * t31 + k.k24 * qd(4) * t6 * qd(4) + t32 - qdd(1) * k.k94 - qdd(0) * k.k4 - t7 * (qdd(4) * k.k24 + qdd(1) * k.k24)) + t4 * (qdd(1) * t31 + t7 * (k.k24 * t13 - k.k24 * t16) + k.k47 + k.k94 * t13 - k.k24 * t33) + t6 * (k.k51 + k.k93 * t16 - qdd(4) * t34) + q(0) * k.k92 + qdd(1) * k.k90 + qdd(4) * k.k87 + qdd(3) * k.k88 - q(3) * k.k89 - qdd(0) * k.k91 - t7 * (qd(4) * qd(4) * t34 + qdd(0) * k.k16 + t32 + qdd(4) * k.k93);
+  force[0] = t1 * (k.k32 * t35 - qdd(0) * k.k57) + t10 * (k.k30 * t36 - qdd(3) * k.k11) + k.k92 - k.k16 * qd(4) * t7 * qd(4) - k.k16 * t33 - k.k4 * t37 - k.k4 * t38 - t3 * (qdd(3) * k.k12 + k.k31 * t36) - t20 * (qdd(0) * k.k58 + k.k34 * t35);
+  moment[1] = k.k114;
+  force[1] = S(0);
+  moment[2] = qdd(0) * (t1 * k.k9 - k.k7 - t20 * k.k8) + qd(0) * qd(0) * (t20 * k.k39 + t1 * k.k40) + k.k20 * qd(1) * t4 * qd(1) - k.k20 * t5 * qdd(1);
+  force[2] = S(0);
+  moment[3] = t39 - k.k115 - t40 - t41;
+  force[3] = S(0);
+  moment[4] = t42;
+  force[4] = t43;
+  moment[5] = t1 * (t35 * k.k39 - qdd(0) * k.k8) + k.k48 - t37 * k.k20 - t38 * k.k20 - t20 * (qdd(0) * k.k9 + t35 * k.k40);
+  force[5] = S(0);
+  moment[6] = t42;
+  force[6] = t43;
+  moment[7] = t41 + k.k115 + t40 - t39;
+  force[7] = S(0);
+}
+
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes.
 /// Operations: 169 add/sub, 212 mul, 1 div, 10 sin/cos (392 in all).
 template <class S>
@@ -965,33 +1039,33 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t10 = q(3) * k.k41;
   const S t11 = q(3) * k.k13;
   const S t12 = sin(t2);
-  const S t13 = t12 * k.k114;
-  const S t14 = qdd(1) * k.k113;
+  const S t13 = t12 * k.k110;
+  const S t14 = qdd(1) * k.k109;
   const S t15 = qd(1) * qd(1);
-  const S t16 = k.k112 * t15;
-  const S t17 = qdd(2) * k.k111;
+  const S t16 = k.k108 * t15;
+  const S t17 = qdd(2) * k.k117;
   const S t18 = qd(2) * qd(2);
-  const S t19 = k.k110 * t18;
-  const S t20 = qdd(4) * k.k109;
+  const S t19 = k.k116 * t18;
+  const S t20 = qdd(4) * k.k107;
   const S t21 = qd(4) * qd(4);
-  const S t22 = k.k108 * t21;
-  const S t23 = qdd(4) * k.k108 + k.k109 * t21;
-  const S t24 = qdd(2) * k.k110 + k.k111 * t18;
-  const S t25 = qdd(1) * k.k112 + k.k113 * t15;
+  const S t22 = k.k106 * t21;
+  const S t23 = qdd(4) * k.k106 + k.k107 * t21;
+  const S t24 = qdd(2) * k.k116 + k.k117 * t18;
+  const S t25 = qdd(1) * k.k108 + k.k109 * t15;
   const S t26 = cos(t0);
   const S t27 = q(3) * k.k42;
   const S t28 = q(3) * k.k15;
-  const S t29 = t3 * k.k114;
-  const S t30 = qdd(1) * k.k101;
-  const S t31 = k.k100 * t15;
-  const S t32 = qdd(4) * k.k100 + k.k101 * t21;
-  const S t33 = k.k100 * t21;
-  const S t34 = qdd(4) * k.k101;
-  const S t35 = qdd(1) * k.k100 + k.k101 * t15;
+  const S t29 = t3 * k.k110;
+  const S t30 = qdd(1) * k.k99;
+  const S t31 = k.k98 * t15;
+  const S t32 = qdd(4) * k.k98 + k.k99 * t21;
+  const S t33 = k.k98 * t21;
+  const S t34 = qdd(4) * k.k99;
+  const S t35 = qdd(1) * k.k98 + k.k99 * t15;
   const S t36 = q(3) * k.k21;
   const S t37 = t36 - q(0) * k.k4 - t8 * k.k24 - t6 * k.k20;
   const S t38 = qdd(3) * k.k21;
-  const S t39 = t7 * k.k20 + k.k96 + t9 * k.k24;
+  const S t39 = t7 * k.k20 + k.k94 + t9 * k.k24;
   const S t40 = qd(4) * t9 * qd(4);
   const S t41 = t8 * qdd(4);
   const S t42 = qd(2) * t7 * qd(2);
@@ -999,7 +1073,7 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t44 = t36 + q(0) * k.k16;
   const S t45 = qd(0) * qd(0);
   const S t46 = qd(3) * qd(3);
-  out = (t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k117 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k116 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k115 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k107 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k106 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k105 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k103 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k102 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k104 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k98 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k97 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k99 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - t40 * k.k24 - t41 * k.k24 - t42 * k.k20 - t43 * k.k20) + t8 * (k.k51 + k.k94 * t21 - qdd(4) * t44) + t6 * (k.k48 + k.k95 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k87 + qdd(1) * k.k92 + qdd(2) * k.k91 + qdd(4) * k.k88 + qdd(3) * k.k89 - q(3) * k.k90 - qdd(0) * k.k93 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k95 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t44 + qdd(0) * k.k16 + t38 + qdd(4) * k.k94)) / (t1 * (k.k32 * t45 - qdd(0) * k.k57) + t12 * (k.k30 * t46 - qdd(3) * k.k11) + k.k87 - k.k16 * t40 - k.k16 * t41 - k.k7 * t42 - k.k7 * t43 - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t4 * qdd(1) - t3 * (qdd(3) * k.k12 + k.k31 * t46) - t26 * (qdd(0) * k.k58 + k.k34 * t45));
+  out = (t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k113 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k112 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k111 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k105 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k104 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k103 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k101 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k100 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k102 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k96 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k95 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k97 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - t40 * k.k24 - t41 * k.k24 - t42 * k.k20 - t43 * k.k20) + t8 * (k.k51 + k.k93 * t21 - qdd(4) * t44) + t6 * (k.k48 + k.k115 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k92 + qdd(1) * k.k90 + qdd(2) * k.k114 + qdd(4) * k.k87 + qdd(3) * k.k88 - q(3) * k.k89 - qdd(0) * k.k91 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k115 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t44 + qdd(0) * k.k16 + t38 + qdd(4) * k.k93)) / (t1 * (k.k32 * t45 - qdd(0) * k.k57) + t12 * (k.k30 * t46 - qdd(3) * k.k11) + k.k92 - k.k16 * t40 - k.k16 * t41 - k.k7 * t42 - k.k7 * t43 - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t4 * qdd(1) - t3 * (qdd(3) * k.k12 + k.k31 * t46) - t26 * (qdd(0) * k.k58 + k.k34 * t45));
   return out;
 }
 
@@ -1023,35 +1097,35 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t10 = q(3) * k.k41;
   const S t11 = q(3) * k.k13;
   const S t12 = sin(t2);
-  const S t13 = t12 * k.k114;
-  const S t14 = qdd(1) * k.k113;
+  const S t13 = t12 * k.k110;
+  const S t14 = qdd(1) * k.k109;
   const S t15 = qd(1) * qd(1);
-  const S t16 = k.k112 * t15;
-  const S t17 = qdd(2) * k.k111;
+  const S t16 = k.k108 * t15;
+  const S t17 = qdd(2) * k.k117;
   const S t18 = qd(2) * qd(2);
-  const S t19 = k.k110 * t18;
-  const S t20 = qdd(4) * k.k109;
+  const S t19 = k.k116 * t18;
+  const S t20 = qdd(4) * k.k107;
   const S t21 = qd(4) * qd(4);
-  const S t22 = k.k108 * t21;
-  const S t23 = qdd(4) * k.k108 + k.k109 * t21;
-  const S t24 = qdd(2) * k.k110 + k.k111 * t18;
-  const S t25 = qdd(1) * k.k112 + k.k113 * t15;
+  const S t22 = k.k106 * t21;
+  const S t23 = qdd(4) * k.k106 + k.k107 * t21;
+  const S t24 = qdd(2) * k.k116 + k.k117 * t18;
+  const S t25 = qdd(1) * k.k108 + k.k109 * t15;
   const S t26 = cos(t0);
   const S t27 = q(3) * k.k42;
   const S t28 = q(3) * k.k15;
-  const S t29 = t3 * k.k114;
-  const S t30 = qdd(1) * k.k101;
-  const S t31 = k.k100 * t15;
-  const S t32 = qdd(4) * k.k100 + k.k101 * t21;
-  const S t33 = k.k100 * t21;
-  const S t34 = qdd(4) * k.k101;
-  const S t35 = qdd(1) * k.k100 + k.k101 * t15;
+  const S t29 = t3 * k.k110;
+  const S t30 = qdd(1) * k.k99;
+  const S t31 = k.k98 * t15;
+  const S t32 = qdd(4) * k.k98 + k.k99 * t21;
+  const S t33 = k.k98 * t21;
+  const S t34 = qdd(4) * k.k99;
+  const S t35 = qdd(1) * k.k98 + k.k99 * t15;
   const S t36 = q(3) * k.k21;
   const S t37 = t36 - q(0) * k.k4 - t8 * k.k24 - t6 * k.k20;
   const S t38 = qdd(3) * k.k21;
-  const S t39 = t7 * k.k20 + k.k96 + t9 * k.k24;
+  const S t39 = t7 * k.k20 + k.k94 + t9 * k.k24;
   const S t40 = t36 + q(0) * k.k16;
-  out = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k117 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k116 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k115 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k107 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k106 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k105 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k103 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k102 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k104 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k98 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k97 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k99 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - k.k24 * qd(4) * t9 * qd(4) - k.k24 * t8 * qdd(4) - k.k20 * qd(2) * t7 * qd(2) - k.k20 * t6 * qdd(2)) + t8 * (k.k51 + k.k94 * t21 - qdd(4) * t40) + t6 * (k.k48 + k.k95 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k87 + qdd(1) * k.k92 + qdd(2) * k.k91 + qdd(4) * k.k88 + qdd(3) * k.k89 - q(3) * k.k90 - qdd(0) * k.k93 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k95 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t40 + qdd(0) * k.k16 + t38 + qdd(4) * k.k94);
+  out = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k113 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k112 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k111 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k105 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k104 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k103 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k101 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k100 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k102 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k96 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k95 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k97 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - k.k24 * qd(4) * t9 * qd(4) - k.k24 * t8 * qdd(4) - k.k20 * qd(2) * t7 * qd(2) - k.k20 * t6 * qdd(2)) + t8 * (k.k51 + k.k93 * t21 - qdd(4) * t40) + t6 * (k.k48 + k.k115 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k92 + qdd(1) * k.k90 + qdd(2) * k.k114 + qdd(4) * k.k87 + qdd(3) * k.k88 - q(3) * k.k89 - qdd(0) * k.k91 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k115 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t40 + qdd(0) * k.k16 + t38 + qdd(4) * k.k93);
   return out;
 }
 
@@ -1076,7 +1150,7 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   const S t11 = sin(q(1));
   const S t12 = cos(t3);
   const S t13 = cos(t0);
-  out = t1 * (k.k32 * t2 - qdd(0) * k.k57) + t4 * (k.k30 * t5 - qdd(3) * k.k11) + k.k87 - k.k16 * qd(4) * t6 * qd(4) - k.k16 * t7 * qdd(4) - k.k7 * qd(2) * t8 * qd(2) - k.k7 * t9 * qdd(2) - k.k4 * qd(1) * t10 * qd(1) - k.k4 * t11 * qdd(1) - t12 * (qdd(3) * k.k12 + k.k31 * t5) - t13 * (qdd(0) * k.k58 + k.k34 * t2);
+  out = t1 * (k.k32 * t2 - qdd(0) * k.k57) + t4 * (k.k30 * t5 - qdd(3) * k.k11) + k.k92 - k.k16 * qd(4) * t6 * qd(4) - k.k16 * t7 * qdd(4) - k.k7 * qd(2) * t8 * qd(2) - k.k7 * t9 * qdd(2) - k.k4 * qd(1) * t10 * qd(1) - k.k4 * t11 * qdd(1) - t12 * (qdd(3) * k.k12 + k.k31 * t5) - t13 * (qdd(0) * k.k58 + k.k34 * t2);
   return out;
 }
 

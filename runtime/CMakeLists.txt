@@ -12,6 +12,7 @@ add_library(biped_runtime
   src/smooth_profile.cpp
   src/lower_body.cpp
   src/zmp_reference.cpp
+  src/cyclic_tridiagonal.cpp
   src/torso_balance.cpp
   src/joint_torques.cpp
   src/walk.cpp

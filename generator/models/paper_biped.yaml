@@ -67,3 +67,4 @@ models:              # views of the one description above
     coordinates: [d1L, th2L, th3, d1R, th2R]
     bodies: [shankL, thighL, hipmass, torso, thighR, shankR, footR]
     constraints: [soleR]
+    balance: th3             # the torso balances the ZMP (section 4): emit the ZMP split on it

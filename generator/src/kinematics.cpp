@@ -27,6 +27,7 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
   k.ring = &ring;
   k.gravity = robot.parameter(robot.gravity).symbol;
   k.origin = view.origin;
+  k.balance = view.balance;
   for (const std::string& name : view.coordinates) k.q.push_back(robot.coordinate(name));
   const Vec2 origin = view.origin.empty() ? Vec2{0, 0} : robot.point(view.origin).position;
 

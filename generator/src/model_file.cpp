@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -225,7 +226,7 @@ class ModelReader {
       if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, doc]}");
       ModelView view{name, m["doc"] ? m["doc"].as<std::string>() : "",
                      name_list(required(m, "coordinates", key), join(key, "coordinates")),
-                     name_list(required(m, "bodies", key), join(key, "bodies")), "", {}};
+                     name_list(required(m, "bodies", key), join(key, "bodies")), "", {}, ""};
       for (size_t i = 0; i < view.coordinates.size(); ++i) {
         if (!table_.count(view.coordinates[i]) || !is_coordinate(view.coordinates[i])) {
           fail(join(key, "coordinates"), m["coordinates"][i], "unknown coordinate '" + view.coordinates[i] + "'");
@@ -242,6 +243,13 @@ class ModelReader {
         view.constraints = name_list(m["constraints"], join(key, "constraints"));
         for (size_t i = 0; i < view.constraints.size(); ++i) {
           known_point(m["constraints"][i], join(key, "constraints"));
+        }
+      }
+      if (m["balance"]) {
+        view.balance = m["balance"].as<std::string>();
+        if (std::find(view.coordinates.begin(), view.coordinates.end(), view.balance) == view.coordinates.end() ||
+            !robot_.coordinate(view.balance).is_angle) {
+          fail(join(key, "balance"), m["balance"], "'" + view.balance + "' is not an angle coordinate of model '" + name + "'");
         }
       }
       robot_.models.push_back(view);

@@ -185,7 +185,7 @@ LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& g, co
   for (; i < n && i * dt < Tds - 1e-12; ++i) {
     const double t = i * dt;
     const DoubleSupportState s = ds.solve(guess, flex_at(t), t);
-    guess = s.q;
+    guess = s.q + s.qd * dt + s.qdd * (dt * dt / 2);  // warm start the next sample by Taylor extrapolation
     const Eigen::Vector2d sole = fs::soleR_position(k, s.q);
     out.push_back({t, Phase::double_support, s.q, s.qd, s.qdd, sole.x(), sole.y()});
   }
@@ -220,6 +220,9 @@ LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& g, co
   }
   for (; i < n; ++i) {
     const double t = i * dt;
+    // warm start the swing leg by Taylor extrapolation from the last sample
+    q(d1R) += qd(d1R) * dt + qdd(d1R) * dt * dt / 2;
+    q(th2R) += qd(th2R) * dt + qdd(th2R) * dt * dt / 2;
     const Eigen::Vector2d p = single_support_state(t, q, qd, qdd);
     plan.samples.push_back({t, Phase::single_support, q, qd, qdd, p.x(), p.y()});
   }

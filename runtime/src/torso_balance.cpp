@@ -1,10 +1,10 @@
 #include "biped/torso_balance.hpp"
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseLU>
-#include <fmt/format.h>
-#include <unsupported/Eigen/AutoDiff>
+#include "biped/cyclic_tridiagonal.hpp"
 
+#include <fmt/format.h>
+
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -14,27 +14,72 @@ namespace fs = bipedgen::full_ss;
 
 namespace {
 
-using AD = Eigen::AutoDiffScalar<Eigen::Vector3d>;
-
 struct Residual {
   double value;
   double d_theta, d_rate, d_acceleration;
 };
 
-// r and its derivatives with respect to theta3, theta3', theta3''.
-Residual residual(const TorsoBalanceProblem& p, const fs::Constants<AD>& kad, size_t i, double th, double rate, double acc) {
-  const LowerBodySample& s = (*p.lower_body)[i];
-  fs::Vector<AD> q = s.q.cast<AD>(), qd = s.qd.cast<AD>(), qdd = s.qdd.cast<AD>();
-  q(th3) = AD(th, 3, 0);
-  qd(th3) = AD(rate, 3, 1);
-  qdd(th3) = AD(acc, 3, 2);
-  const AD r = fs::zmp_moment(kad, q, qd, qdd) - p.zmp_ref[i] * (fs::zmp_vertical_force(kad, q, qd, qdd) + p.fixed_foot_weight);
-  return {r.value(), r.derivatives()(0), r.derivatives()(1), r.derivatives()(2)};
+// Per sample, the ZMP equation as a polynomial in the torso's sin, cos, rate
+// and acceleration (the generated zmp_split): r = sum_m w_m monomial_m + w_0.
+struct ZmpEquation {
+  std::array<double, fs::kZmpSplitTerms> w, moment, force;
+  double constant;
+};
+
+// The ZMP itself from the split: moment / (force + the fixed foot's weight).
+double zmp_from_split(const ZmpEquation& e, double foot_weight, double th, double rate, double acc);
+
+std::vector<ZmpEquation> zmp_equations(const TorsoBalanceProblem& p) {
+  std::vector<ZmpEquation> out;
+  out.reserve(p.lower_body->size());
+  std::array<double, fs::kZmpSplitTerms> moment, force;
+  for (size_t i = 0; i < p.lower_body->size(); ++i) {
+    const LowerBodySample& s = (*p.lower_body)[i];
+    fs::zmp_split(*p.k, s.q, s.qd, s.qdd, moment, force);
+    ZmpEquation e{};
+    e.moment = moment;
+    e.force = force;
+    for (int m = 0; m < fs::kZmpSplitTerms; ++m) e.w[static_cast<size_t>(m)] = moment[static_cast<size_t>(m)] - p.zmp_ref[i] * force[static_cast<size_t>(m)];
+    e.constant = -p.zmp_ref[i] * p.fixed_foot_weight;
+    out.push_back(e);
+  }
+  return out;
 }
 
-// The constants with AD scalars (parameters are constant under differentiation).
-fs::Constants<AD> ad_constants(const TorsoBalanceProblem& p) {
-  return fs::constants(fs::make_params<AD>([&](const char* name) { return AD((*p.parameters)(name)); }));
+double power(double x, int n) {
+  double r = 1;
+  for (int k = 0; k < n; ++k) r *= x;
+  return r;
+}
+
+double zmp_from_split(const ZmpEquation& e, double foot_weight, double th, double rate, double acc) {
+  const double s = std::sin(th), c = std::cos(th);
+  double moment = 0, force = foot_weight;
+  for (int m = 0; m < fs::kZmpSplitTerms; ++m) {
+    const int* x = fs::kZmpSplitExponents[m];
+    const double mono = power(s, x[0]) * power(c, x[1]) * power(rate, x[2]) * power(acc, x[3]);
+    moment += e.moment[static_cast<size_t>(m)] * mono;
+    force += e.force[static_cast<size_t>(m)] * mono;
+  }
+  return moment / force;
+}
+
+// r and its derivatives with respect to theta3, theta3', theta3''.
+Residual residual(const ZmpEquation& e, double th, double rate, double acc) {
+  const double s = std::sin(th), c = std::cos(th);
+  Residual r{e.constant, 0, 0, 0};
+  for (int m = 0; m < fs::kZmpSplitTerms; ++m) {
+    const int* x = fs::kZmpSplitExponents[m];
+    const double w = e.w[static_cast<size_t>(m)];
+    const double ps = power(s, x[0]), pc = power(c, x[1]), pr = power(rate, x[2]), pa = power(acc, x[3]);
+    r.value += w * ps * pc * pr * pa;
+    // d(s^a c^b)/dth = a s^(a-1) c^(b+1) - b s^(a+1) c^(b-1)
+    const double dtrig = (x[0] ? x[0] * power(s, x[0] - 1) * power(c, x[1] + 1) : 0) - (x[1] ? x[1] * power(s, x[0] + 1) * power(c, x[1] - 1) : 0);
+    r.d_theta += w * dtrig * pr * pa;
+    if (x[2]) r.d_rate += w * ps * pc * x[2] * power(rate, x[2] - 1) * pa;
+    if (x[3]) r.d_acceleration += w * ps * pc * pr * x[3] * power(acc, x[3] - 1);
+  }
+  return r;
 }
 
 double weight_scale(const TorsoBalanceProblem& p) {
@@ -59,28 +104,37 @@ namespace {
 // differences (23)-(24) taken cyclically (node -1 is node K-1, node K is node
 // 0), so theta3 and its rate are the same at the start and the end of the step.
 struct PeriodicSystem {
-  const TorsoBalanceProblem& p;
-  const fs::Constants<AD>& kad;
+  const std::vector<ZmpEquation>& equations;
   int K;
   double dt;
 
   int wrap(int i) const { return (i + K) % K; }
 
-  double evaluate(const Eigen::VectorXd& th, Eigen::VectorXd& r, std::vector<Eigen::Triplet<double>>* jac, int* worst_at) const {
+  // r, and the Jacobian's three cyclic diagonals when `band` is given
+  struct Band {
+    Eigen::VectorXd lower, diag, upper;
+  };
+
+  double evaluate(const Eigen::VectorXd& th, Eigen::VectorXd& r, Band* jac, int* worst_at) const {
+    if (jac) {
+      jac->lower.resize(K);
+      jac->diag.resize(K);
+      jac->upper.resize(K);
+    }
     double worst = 0;
     for (int i = 0; i < K; ++i) {
       const int a = wrap(i - 1), b = wrap(i + 1);
       const double rate = (th(b) - th(a)) / (2 * dt), acc = (th(b) - 2 * th(i) + th(a)) / (dt * dt);
-      const Residual e = residual(p, kad, static_cast<size_t>(i), th(i), rate, acc);
+      const Residual e = residual(equations[static_cast<size_t>(i)], th(i), rate, acc);
       r(i) = e.value;
       if (std::abs(e.value) > worst) {
         worst = std::abs(e.value);
         if (worst_at) *worst_at = i;
       }
       if (jac) {
-        jac->emplace_back(i, a, -e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
-        jac->emplace_back(i, i, e.d_theta - 2 * e.d_acceleration / (dt * dt));
-        jac->emplace_back(i, b, e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
+        jac->lower(i) = -e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt);
+        jac->diag(i) = e.d_theta - 2 * e.d_acceleration / (dt * dt);
+        jac->upper(i) = e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt);
       }
     }
     return worst;
@@ -88,12 +142,11 @@ struct PeriodicSystem {
 };
 
 // Solve r_i(prev, mid, x) = 0 for x: one step of the paper's marching.
-double march_one(const TorsoBalanceProblem& p, const fs::Constants<AD>& kad, size_t i, double prev, double mid, double guess, double dt,
-                 bool* converged) {
+double march_one(const ZmpEquation& eq, double prev, double mid, double guess, double dt, bool* converged) {
   double x = guess;
   *converged = false;
   for (int it = 0; it < 30 && std::isfinite(x); ++it) {
-    const Residual e = residual(p, kad, i, mid, (x - prev) / (2 * dt), (x - 2 * mid + prev) / (dt * dt));
+    const Residual e = residual(eq, mid, (x - prev) / (2 * dt), (x - 2 * mid + prev) / (dt * dt));
     const double step = e.value / (e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
     x -= step;
     if (std::abs(step) < 1e-15 * (1 + std::abs(x))) {
@@ -109,28 +162,21 @@ double march_one(const TorsoBalanceProblem& p, const fs::Constants<AD>& kad, siz
 TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
   const int K = static_cast<int>(p.lower_body->size());
   const double dt = p.dt, T = K * dt;
-  const fs::Constants<AD> kad = ad_constants(p);
+  const std::vector<ZmpEquation> equations = zmp_equations(p);
   const double scale = weight_scale(p), tolerance = 1e-10 * scale;
-  const PeriodicSystem system{p, kad, K, dt};
-  Eigen::VectorXd th = Eigen::VectorXd::Zero(K), r(K), trial_r(K);
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  const PeriodicSystem system{equations, K, dt};
+  Eigen::VectorXd th = Eigen::VectorXd::Zero(K), r(K), trial_r(K), step(K);
   TorsoTrajectory out;
   int worst_at = 0;
   double worst = 0;
-  std::vector<Eigen::Triplet<double>> jac, trial_jac;
-  jac.reserve(static_cast<size_t>(3 * K));
+  PeriodicSystem::Band jac, trial_jac;
   worst = system.evaluate(th, r, &jac, &worst_at);
   for (int it = 0; it < 60; ++it) {
     out.iterations = it;
     if (worst < tolerance) break;
-    Eigen::SparseMatrix<double> J(K, K);
-    J.setFromTriplets(jac.begin(), jac.end());
-    if (it == 0) lu.analyzePattern(J);
-    lu.factorize(J);
-    if (lu.info() != Eigen::Success) {
+    if (!solve_cyclic_tridiagonal(jac.lower, jac.diag, jac.upper, r, step)) {
       throw BalanceError(fmt::format("torso balance: the Newton system is singular at iteration {}", it));
     }
-    const Eigen::VectorXd step = lu.solve(r);
     // damped Newton: halve the step until the residual decreases (and the torso stays upright);
     // the accepted trial's residual and Jacobian serve the next iteration
     const double merit = r.squaredNorm();
@@ -140,14 +186,13 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
     for (; lambda > 1e-4; lambda /= 2) {
       const Eigen::VectorXd trial = th - lambda * step;
       if (!trial.allFinite() || trial.cwiseAbs().maxCoeff() > std::numbers::pi / 2) continue;
-      trial_jac.clear();
       trial_worst = system.evaluate(trial, trial_r, &trial_jac, &trial_worst_at);
       if (trial_r.squaredNorm() < merit) break;
     }
     if (lambda <= 1e-4) break;  // no descent: reported below
     th -= lambda * step;
     r.swap(trial_r);
-    jac.swap(trial_jac);
+    std::swap(jac, trial_jac);
     worst = trial_worst;
     worst_at = trial_worst_at;
   }
@@ -168,11 +213,15 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
   // gives theta3(T) and then theta3(T + dt); they must close onto the start.
   bool ok1 = false, ok2 = false;
   // (guesses by extrapolation, not the answer we expect)
-  const double end = march_one(p, kad, static_cast<size_t>(K - 1), th(K - 2), th(K - 1), 2 * th(K - 1) - th(K - 2), dt, &ok1);
-  const double after = march_one(p, kad, 0, th(K - 1), end, 2 * end - th(K - 1), dt, &ok2);
+  const double end = march_one(equations[static_cast<size_t>(K - 1)], th(K - 2), th(K - 1), 2 * th(K - 1) - th(K - 2), dt, &ok1);
+  const double after = march_one(equations[0], th(K - 1), end, 2 * end - th(K - 1), dt, &ok2);
   const double end_rate = (after - th(K - 1)) / (2 * dt), start_rate = (th(1) - th(K - 1)) / (2 * dt);
   out.periodicity_residual = ok1 && ok2 ? std::abs(end - th(0)) + T * std::abs(end_rate - start_rate)
                                         : std::numeric_limits<double>::infinity();
+  for (int i = 0; i < K; ++i) {
+    const size_t u = static_cast<size_t>(i);
+    out.zmp.push_back(zmp_from_split(equations[u], p.fixed_foot_weight, out.theta[u], out.rate[u], out.acceleration[u]));
+  }
   out.theta.push_back(end);  // theta3(T), for plotting
   out.rate.push_back(end_rate);
   out.acceleration.push_back(out.acceleration.front());
@@ -182,7 +231,7 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
 TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start) {
   const int K = static_cast<int>(p.lower_body->size());
   const double dt = p.dt, T = K * dt;
-  const fs::Constants<AD> kad = ad_constants(p);
+  const std::vector<ZmpEquation> equations = zmp_equations(p);
   TorsoTrajectory out;
   std::vector<double> th(static_cast<size_t>(K + 1), 0.0);
   th[0] = start;
@@ -194,7 +243,7 @@ TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start) {
     for (int it = 0; it < 30 && std::isfinite(next); ++it) {
       const double prev = i == 0 ? next : th[static_cast<size_t>(i - 1)];
       const double rate = (next - prev) / (2 * dt), acc = (next - 2 * th[static_cast<size_t>(i)] + prev) / (dt * dt);
-      const Residual e = residual(p, kad, static_cast<size_t>(i), th[static_cast<size_t>(i)], rate, acc);
+      const Residual e = residual(equations[static_cast<size_t>(i)], th[static_cast<size_t>(i)], rate, acc);
       const double slope = i == 0 ? 2 * e.d_acceleration / (dt * dt) : e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt);
       const double step = e.value / slope;
       next -= step;

@@ -23,7 +23,7 @@ TorqueModels torque_models(const ParameterSet& robot) {
 StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
   StepPlan s;
   s.lower = plan_lower_body(models.full, geometry(robot), gait);
-  TorsoBalanceProblem problem{&robot, &models.full, &s.lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
+  TorsoBalanceProblem problem{&models.full, &s.lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
   for (const LowerBodySample& l : s.lower.samples) problem.zmp_ref.push_back(zmp_reference(gait, l.t));
   s.torso = solve_periodic_torso(problem);
   for (size_t i = 0; i < s.lower.samples.size(); ++i) {
@@ -32,7 +32,7 @@ StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const To
     l.qd(th3) = s.torso.rate[i];
     l.qdd(th3) = s.torso.acceleration[i];
     const bool ds = l.phase == Phase::double_support;
-    const double x = zmp_at(problem, i, l.q(th3), l.qd(th3), l.qdd(th3));
+    const double x = s.torso.zmp[i];
     s.zmp.push_back(x);
     s.kappa.push_back(kappa(x, -gait.step_length, ds));
     s.tau_decoupled.push_back(decoupled_torques(models, l.q, l.qd, l.qdd, ds, s.kappa.back()));
@@ -59,7 +59,7 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
   walk.step_lower_body = step.lower.samples;
   walk.torso = step.torso;
   {
-    TorsoBalanceProblem problem{&robot, &models.full, &walk.step_lower_body, {}, gait.sample_period, robot("m0") * robot("g")};
+    TorsoBalanceProblem problem{&models.full, &walk.step_lower_body, {}, gait.sample_period, robot("m0") * robot("g")};
     for (const LowerBodySample& l : walk.step_lower_body) problem.zmp_ref.push_back(zmp_reference(gait, l.t));
     for (double deg : kMarchStartDegrees) walk.marches.push_back({deg, march_torso(problem, deg * std::numbers::pi / 180)});
   }

@@ -32,6 +32,7 @@ struct ModelKinematics {
   std::vector<PointKinematics> points;   // every named point that moves with this model's coordinates only
   GiNaC::ex gravity;
   std::string origin;   // the point positions are measured from ("" : the ground frame)
+  std::string balance;  // the coordinate that balances the ZMP, or 
   const TrigRing* ring = nullptr;
 
   bool origin_fixed_to_ground() const { return origin.empty(); }

@@ -61,6 +61,7 @@ struct ModelView {
   std::vector<std::string> bodies;
   std::string origin;                   // point held fixed (positions relative to it), or ""
   std::vector<std::string> constraints;  // points that must stay on the ground (double support)
+  std::string balance;                   // coordinate that balances the ZMP (the torso), or ""
 };
 
 struct RobotDescription {

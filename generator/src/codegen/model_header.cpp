@@ -2,11 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
+#include <map>
+
 #include "bipedgen/codegen/constant_pool.hpp"
 #include "bipedgen/codegen/cpp_expression.hpp"
 #include "bipedgen/codegen/expression_dag.hpp"
 #include "bipedgen/codegen/polynomial_emitter.hpp"
 #include "bipedgen/expression_text.hpp"
+#include "bipedgen/monomial_split.hpp"
 #include "bipedgen/zmp_symbolic.hpp"
 
 namespace bipedgen::codegen {
@@ -42,7 +47,7 @@ class HeaderWriter {
     std::vector<FunctionSpec> functions = function_specs();
     std::string bodies;
     for (const FunctionSpec& f : functions) bodies += options_.plain ? plain_function(f) : optimised_function(f);
-    std::string out = banner() + includes() + "namespace bipedgen::" + ns() + " {\n\n" + declarations();
+    std::string out = banner() + includes() + "namespace bipedgen::" + ns() + " {\n\n" + declarations() + extra_declarations_;
     if (!options_.plain) out += constants_struct() + constants_function();
     out += bodies + body_masses() + wrappers() + "}  // namespace bipedgen::" + ns() + "\n";
     return out;
@@ -66,7 +71,7 @@ class HeaderWriter {
   }
 
   static std::string includes() {
-    return "#include <Eigen/Cholesky>\n#include <Eigen/Core>\n#include <cmath>\n\n";
+    return "#include <Eigen/Cholesky>\n#include <Eigen/Core>\n#include <array>\n#include <cmath>\n\n";
   }
 
   std::string declarations() const {
@@ -129,7 +134,7 @@ class HeaderWriter {
   }
 
   // ---- function specifications -------------------------------------------
-  std::vector<FunctionSpec> function_specs() const {
+  std::vector<FunctionSpec> function_specs() {
     const std::string vq = "const Vector<S>& q", vqd = "const Vector<S>& qd", vqdd = "const Vector<S>& qdd";
     std::vector<FunctionSpec> f;
     FunctionSpec H{"Mass matrix H(q) (symmetric positive definite).", "Matrix<S>", "H", {vq}, "Matrix<S> out;", {}, {}};
@@ -175,6 +180,7 @@ class HeaderWriter {
     f.push_back(points);
     if (k_.origin_fixed_to_ground()) {
       const ZmpExpression z = zmp_first_principles(k_);
+      if (!k_.balance.empty()) f.push_back(zmp_split(z));
       f.push_back({"Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the "
                    "gravity-plus-inertia forces vanishes.",
                    "S", "x_zmp", {vq, vqd, vqdd}, "S out;", {}, {{"out", {z.numerator, z.denominator}}}});
@@ -197,6 +203,46 @@ class HeaderWriter {
       f.push_back(J);
       f.push_back(Jd);
     }
+    return f;
+  }
+
+  // The ZMP's moment and vertical force as polynomials in the balance
+  // coordinate's sin, cos, rate and acceleration, with coefficients in the rest
+  // of the state: the torso solve then costs a few flops per sample.
+  FunctionSpec zmp_split(const ZmpExpression& z) {
+    const Coordinate& b = *std::find_if(k_.q.begin(), k_.q.end(), [&](const Coordinate& c) { return c.name == k_.balance; });
+    const BaseAngle& a = *std::find_if(ring_.angles().begin(), ring_.angles().end(), [&](const BaseAngle& x) { return x.name == k_.balance; });
+    const GiNaC::lst vars{a.s, a.c, b.qd, b.qdd};
+    std::map<std::array<int, 4>, std::pair<ex, ex>> terms;
+    const auto add = [&](const ex& poly, bool moment) {
+      for (const auto& [monomial, coefficient] : split_monomials(poly, vars)) {
+        std::array<int, 4> e{};
+        for (size_t v = 0; v < 4; ++v) e[v] = monomial.degree(vars.op(v));
+        (moment ? terms[e].first : terms[e].second) += coefficient;
+      }
+    };
+    add(z.numerator, true);
+    add(z.denominator, false);
+    FunctionSpec f{"The ZMP's moment and vertical force split on the balance coordinate " + b.name + ": zmp_moment = sum_i moment[i] * "
+                   "sin^e0 cos^e1 rate^e2 acceleration^e3 of " + b.name + " with e = kZmpSplitExponents[i] (the same for the force).",
+                   "", "zmp_split",
+                   {"const Vector<S>& q", "const Vector<S>& qd", "const Vector<S>& qdd", "std::array<S, kZmpSplitTerms>& moment",
+                    "std::array<S, kZmpSplitTerms>& force"},
+                   "", {}, {}};
+    std::string exponents;
+    size_t i = 0;
+    for (const auto& [e, coefficients] : terms) {
+      exponents += fmt::format("{}{{{}, {}, {}, {}}}", exponents.empty() ? "" : ", ", e[0], e[1], e[2], e[3]);
+      f.outputs.emplace_back(fmt::format("moment[{}]", i), coefficients.first);
+      f.outputs.emplace_back(fmt::format("force[{}]", i), coefficients.second);
+      ++i;
+    }
+    extra_declarations_ = fmt::format(
+        "/// The balance coordinate of zmp_split, and its monomials: exponents of (sin, cos, rate, acceleration).\n"
+        "inline constexpr int kBalanceCoordinate = {};\n"
+        "inline constexpr int kZmpSplitTerms = {};\n"
+        "inline constexpr int kZmpSplitExponents[kZmpSplitTerms][4] = {{{}}};\n\n",
+        static_cast<int>(&b - k_.q.data()), terms.size(), exponents);
     return f;
   }
 
@@ -320,6 +366,7 @@ class HeaderWriter {
   const TrigRing& ring_;
   HeaderOptions options_;
   ConstantPool pool_;
+  std::string extra_declarations_;
 };
 
 }  // namespace

@@ -8,13 +8,14 @@
 // angle; solve_periodic_torso instead solves the periodic boundary-value
 // problem theta3(0) = theta3(T), theta3'(0) = theta3'(T) by Newton on the
 // whole step: the differences are taken cyclically, so the system is cyclic
-// tridiagonal (sparse, Eigen's SparseLU); derivatives of r by automatic
-// differentiation of the generated functions; damped by halving the step.
+// tridiagonal (solved in O(n), cyclic_tridiagonal.hpp); damped by halving the step. r comes
+// from the generated zmp_split (the ZMP as a polynomial in the torso's sin,
+// cos, rate and acceleration, coefficients per sample), so each evaluation and
+// its derivatives cost a few flops.
 #include <optional>
 #include <vector>
 
 #include "biped/lower_body.hpp"
-#include "biped/parameter_file.hpp"
 
 namespace biped {
 
@@ -24,7 +25,6 @@ class BalanceError : public std::runtime_error {
 };
 
 struct TorsoBalanceProblem {
-  const ParameterSet* parameters;
   const FullConstants* k;
   const std::vector<LowerBodySample>* lower_body;
   std::vector<double> zmp_ref;   // per sample
@@ -34,6 +34,7 @@ struct TorsoBalanceProblem {
 
 struct TorsoTrajectory {
   std::vector<double> theta, rate, acceleration;  // per sample; the periodic solution adds t = T at the end
+  std::vector<double> zmp;                        // the ZMP it achieves, per sample (periodic solution)
   double periodicity_residual = 0;                // |th(T) - th(0)| + T |th'(T) - th'(0)|
   int iterations = 0;
   bool diverged = false;                          // (marching only)
