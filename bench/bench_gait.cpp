@@ -7,7 +7,6 @@
 
 #include "biped/models.hpp"
 #include "biped/walk.hpp"
-#include "biped/zmp_reference.hpp"
 
 namespace {
 
@@ -36,8 +35,7 @@ void gait_torso_march(benchmark::State& state) {
   const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
   const auto k = biped::FullSingleSupport::constants(robot);
   const auto lower = biped::plan_lower_body(k, {robot("R"), robot("beta"), robot("l1"), robot("l2")}, gait);
-  biped::TorsoBalanceProblem problem{&k, &lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
-  for (const auto& l : lower.samples) problem.zmp_ref.push_back(biped::zmp_reference(gait, l.t));
+  const biped::TorsoBalanceProblem problem = biped::balance_problem(k, lower.samples, gait, robot("m0") * robot("g"));
   for (auto _ : state) {
     const auto march = biped::march_torso(problem, -6 * std::numbers::pi / 180);
     benchmark::DoNotOptimize(march.theta.data());

@@ -89,15 +89,6 @@ double weight_scale(const TorsoBalanceProblem& p) {
 
 }  // namespace
 
-double zmp_at(const TorsoBalanceProblem& p, size_t i, double th, double rate, double acc) {
-  const LowerBodySample& s = (*p.lower_body)[i];
-  Q q = s.q, qd = s.qd, qdd = s.qdd;
-  q(th3) = th;
-  qd(th3) = rate;
-  qdd(th3) = acc;
-  return fs::zmp_moment(*p.k, q, qd, qdd) / (fs::zmp_vertical_force(*p.k, q, qd, qdd) + p.fixed_foot_weight);
-}
-
 namespace {
 
 // The periodic system: the ZMP equation at every node i = 0..K-1 with the

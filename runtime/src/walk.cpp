@@ -23,9 +23,7 @@ TorqueModels torque_models(const ParameterSet& robot) {
 StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
   StepPlan s;
   s.lower = plan_lower_body(models.full, geometry(robot), gait);
-  TorsoBalanceProblem problem{&models.full, &s.lower.samples, {}, gait.sample_period, robot("m0") * robot("g")};
-  for (const LowerBodySample& l : s.lower.samples) problem.zmp_ref.push_back(zmp_reference(gait, l.t));
-  s.torso = solve_periodic_torso(problem);
+  s.torso = solve_periodic_torso(balance_problem(models.full, s.lower.samples, gait, models.foot_weight));
   for (size_t i = 0; i < s.lower.samples.size(); ++i) {
     LowerBodySample& l = s.lower.samples[i];
     l.q(th3) = s.torso.theta[i];
@@ -43,6 +41,13 @@ StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const To
 
 }  // namespace
 
+TorsoBalanceProblem balance_problem(const FullConstants& k, const std::vector<LowerBodySample>& lower_body, const GaitSpec& gait,
+                                    double foot_weight) {
+  TorsoBalanceProblem p{&k, &lower_body, {}, gait.sample_period, foot_weight};
+  for (const LowerBodySample& l : lower_body) p.zmp_ref.push_back(zmp_reference(gait, l.t));
+  return p;
+}
+
 StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait) { return plan_one_step(robot, gait, torque_models(robot)); }
 
 Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
@@ -54,13 +59,10 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
   Walk walk;
   walk.gait = gait;
   walk.full = models.full;
-  walk.R = robot("R");
-  walk.beta = robot("beta");
   walk.step_lower_body = step.lower.samples;
   walk.torso = step.torso;
   {
-    TorsoBalanceProblem problem{&models.full, &walk.step_lower_body, {}, gait.sample_period, robot("m0") * robot("g")};
-    for (const LowerBodySample& l : walk.step_lower_body) problem.zmp_ref.push_back(zmp_reference(gait, l.t));
+    const TorsoBalanceProblem problem = balance_problem(models.full, walk.step_lower_body, gait, models.foot_weight);
     for (double deg : kMarchStartDegrees) walk.marches.push_back({deg, march_torso(problem, deg * std::numbers::pi / 180)});
   }
 

@@ -146,7 +146,6 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   r.cop_margin_min = 1e9;
   double stance_foot_start = 0;
   int last_step = -1;
-  const int soleL = mj_name2id(m, mjOBJ_GEOM, "soleL"), soleR = mj_name2id(m, mjOBJ_GEOM, "soleR");
   const int footL = mj_name2id(m, mjOBJ_BODY, "footL"), footR = mj_name2id(m, mjOBJ_BODY, "footR");
   const int every = static_cast<int>(std::lround(0.1 / o.timestep));
   for (int n = 0; d->time < end - plan_dt; ++n) {
@@ -214,8 +213,6 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
       r.stick_frames.push_back(frame);
     }
   }
-  (void)soleL;
-  (void)soleR;
   if (!r.fell) r.steps_completed = g.steps;
   r.cop_error_rms = contact_samples > 0 ? std::sqrt(err2 / contact_samples) : 0;
   mj_deleteData(d);

@@ -44,7 +44,5 @@ struct TorsoTrajectory {
 TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p);
 // The paper's procedure: start from theta3(0) = start, theta3'(0) = 0, march.
 TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start);
-// The ZMP (whole robot, stance foot included) at sample i with the torso given.
-double zmp_at(const TorsoBalanceProblem& p, size_t i, double theta, double rate, double acceleration);
 
 }  // namespace biped

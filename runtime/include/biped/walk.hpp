@@ -44,7 +44,6 @@ struct TorsoMarch {
 struct Walk {
   GaitSpec gait;
   FullConstants full;                            // the full_ss model of this robot (for drawing)
-  double R = 0, beta = 0;
   std::vector<LowerBodySample> step_lower_body;  // one step, stance-foot frame
   TorsoTrajectory torso;                         // the periodic solution, one step
   std::vector<TorsoMarch> marches;               // the paper's procedure from three start angles
@@ -53,6 +52,10 @@ struct Walk {
 };
 
 Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait);
+
+// The torso's problem for one step: the lower body, the ZMP reference, the stance foot's weight.
+TorsoBalanceProblem balance_problem(const FullConstants& k, const std::vector<LowerBodySample>& lower_body, const GaitSpec& gait,
+                                    double foot_weight);
 
 // One step, everything the walk repeats: lower body, periodic torso, ZMP, kappa, torques.
 struct StepPlan {
