@@ -39,12 +39,13 @@ std::string leg(const ParameterSet& p, const GaitSpec& g, const SimulationOption
 enum Joint { root_x, root_z, root_pitch, hipL, kneeL, levelL, rackL, hipR, kneeR, levelR, rackR, kJoints };
 
 struct Targets {
-  double q[kJoints], qd[kJoints];
+  double q[kJoints], qd[kJoints], qdd[kJoints];
 };
 
 // The plan in MuJoCo's joints: torso pitch th3, hip th2 - th3, knee beta + th1 - th2,
 // foot level -(beta + th1) (flat), rack -d1; the root at the hip.
-Targets targets(const ParameterSet& p, const FullConstants& k, const WalkSample& s, const WalkSample& next, double dt, double torso) {
+Targets targets(const ParameterSet& p, const FullConstants& k, const WalkSample& prev, const WalkSample& s, const WalkSample& next, double dt,
+                double torso) {
   const double R = p("R"), beta = p("beta");
   Targets t{};
   const auto fill = [&](const WalkSample& w, double* q, double th3) {
@@ -64,26 +65,96 @@ Targets targets(const ParameterSet& p, const FullConstants& k, const WalkSample&
     }
   };
   fill(s, t.q, torso < 1e9 ? torso : s.q(th3));
-  double ahead[kJoints];
+  double ahead[kJoints], behind[kJoints];
   fill(next, ahead, torso < 1e9 ? torso : next.q(th3));
-  for (int j = 0; j < kJoints; ++j) t.qd[j] = (ahead[j] - t.q[j]) / dt;
+  fill(prev, behind, torso < 1e9 ? torso : prev.q(th3));
+  for (int j = 0; j < kJoints; ++j) {
+    t.qd[j] = (ahead[j] - behind[j]) / (2 * dt);
+    t.qdd[j] = (ahead[j] - 2 * t.q[j] + behind[j]) / (dt * dt);
+  }
   return t;
 }
 
-// Feed-forward: actuator forces whose virtual work equals that of the planned
-// generalized forces tau (the paper's coordinates), tau = A^T f, with
-// A = d(actuated joints)/d(q) and f the least-norm solution.
-Eigen::Matrix<double, 6, 1> feed_forward(const ParameterSet& p, const WalkSample& s) {
-  const double r = 1 / p("R");
-  Eigen::Matrix<double, 6, 5> A = Eigen::Matrix<double, 6, 5>::Zero();  // rows: hipL kneeL rackL hipR kneeR rackR
-  A(0, th2L) = 1, A(0, th3) = -1;
-  A(1, d1L) = r, A(1, th2L) = -1;
-  A(2, d1L) = -1;
-  A(3, th2R) = 1, A(3, th3) = -1;
-  A(4, d1R) = r, A(4, th2R) = -1;
-  A(5, d1R) = -1;
-  return A.transpose().completeOrthogonalDecomposition().solve(s.tau_coupled);
-}
+// Feed-forward by floating-base inverse dynamics in MuJoCo's own model, at the
+// planned state and acceleration:
+//   M qacc + bias = S^T tau + J_eq^T lambda + sum_feet J_foot^T f_foot,
+// unknowns: the six actuator forces tau, the two rolling-equality forces, and
+// per foot on the ground a wrench f = (Fx, Fz, My) at its sole centre. In
+// single support this is square. In double support three more conditions make
+// it so: each sole's centre of pressure at its centre (My = 0) and the rear
+// foot's share 1 - kappa of the vertical force, as kappa (19) intends.
+class FeedForward {
+ public:
+  FeedForward(const mjModel* m, const ParameterSet& p) : m_(m), d_(mj_makeData(m)), R_(p("R")) {
+    footL_ = mj_name2id(m, mjOBJ_BODY, "footL");
+    footR_ = mj_name2id(m, mjOBJ_BODY, "footR");
+  }
+  ~FeedForward() { mj_deleteData(d_); }
+  FeedForward(const FeedForward&) = delete;
+  FeedForward& operator=(const FeedForward&) = delete;
+
+  // left_on_ground/right_on_ground: which soles carry; rear_share: of the vertical force, for the rear foot
+  Eigen::Matrix<double, 6, 1> torques(const double* qpos, const double* qvel, const double* qacc, bool left_on_ground,
+                                      bool right_on_ground, bool left_is_rear, double rear_share) {
+    const int nv = m_->nv;
+    for (int j = 0; j < nv; ++j) d_->qpos[j] = qpos[j], d_->qvel[j] = qvel[j];
+    mj_kinematics(m_, d_);
+    mj_comPos(m_, d_);
+    mj_crb(m_, d_);
+    mj_comVel(m_, d_);
+    Eigen::MatrixXd M(nv, nv);
+    Eigen::VectorXd bias(nv), a(nv);
+    mj_fullM(m_, M.data(), d_->qM);
+    mj_rne(m_, d_, 0, bias.data());
+    for (int j = 0; j < nv; ++j) a(j) = qacc[j];
+    const Eigen::VectorXd lhs = M * a + bias;
+    std::vector<Eigen::VectorXd> columns;
+    const int actuated[6] = {hipL, kneeL, rackL, hipR, kneeR, rackR};
+    for (int j : actuated) columns.push_back(Eigen::VectorXd::Unit(nv, j));
+    for (const auto& [rack, level] : {std::pair{rackL, levelL}, std::pair{rackR, levelR}}) {
+      Eigen::VectorXd g = Eigen::VectorXd::Zero(nv);
+      g(rack) = 1;
+      g(level) = -R_;
+      columns.push_back(g);
+    }
+    int first_foot_column[2] = {-1, -1};
+    for (int side = 0; side < 2; ++side) {
+      if (!(side == 0 ? left_on_ground : right_on_ground)) continue;
+      const int body = side == 0 ? footL_ : footR_;
+      mjtNum point[3];
+      for (int i = 0; i < 3; ++i) point[i] = d_->xpos[3 * body + i] - R_ * d_->xmat[9 * body + 3 * i + 2];  // sole centre
+      Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp(3, nv), jacr(3, nv);
+      mj_jac(m_, d_, jacp.data(), jacr.data(), point, body);
+      first_foot_column[side] = static_cast<int>(columns.size());
+      columns.push_back(jacp.row(0).transpose());  // Fx
+      columns.push_back(jacp.row(2).transpose());  // Fz
+      columns.push_back(jacr.row(1).transpose());  // My
+    }
+    const int n = static_cast<int>(columns.size());
+    const bool both = left_on_ground && right_on_ground;
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(nv + (both ? 3 : 0), n);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(B.rows());
+    for (int c = 0; c < n; ++c) B.block(0, c, nv, 1) = columns[static_cast<size_t>(c)];
+    rhs.head(nv) = lhs;
+    if (both) {
+      const int L = first_foot_column[0], Rr = first_foot_column[1];
+      B(nv, L + 2) = 1;       // My left = 0
+      B(nv + 1, Rr + 2) = 1;  // My right = 0
+      const int rear = left_is_rear ? L : Rr, front = left_is_rear ? Rr : L;
+      B(nv + 2, rear + 1) = 1 - rear_share;  // Fz_rear = share (Fz_rear + Fz_front)
+      B(nv + 2, front + 1) = -rear_share;
+    }
+    const auto decomposition = B.completeOrthogonalDecomposition();
+    const Eigen::VectorXd u = decomposition.solve(rhs);
+    return u.head<6>();
+  }
+
+ private:
+  const mjModel* m_;
+  mjData* d_;
+  double R_;
+  int footL_ = -1, footR_ = -1;
+};
 
 }  // namespace
 
@@ -119,21 +190,27 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   const FullConstants k = FullSingleSupport::constants(p);
   const GaitSpec& g = walk.gait;
   const double plan_dt = g.sample_period, torso_hold = o.torso_fixed ? walk.samples.front().q(th3) : 1e10;
-  const Targets start = targets(p, k, walk.samples[0], walk.samples[1], plan_dt, torso_hold);
+  const Targets start = targets(p, k, walk.samples[0], walk.samples[0], walk.samples[1], plan_dt, torso_hold);
+  FeedForward inverse(m, p);
+  const auto ff_at = [&](const Targets& t, const WalkSample& w) -> Eigen::Matrix<double, 6, 1> {
+    if (!o.feed_forward) return Eigen::Matrix<double, 6, 1>::Zero();
+    const bool ds = w.phase == Phase::double_support;
+    const bool left_stance = w.step % 2 == 0;  // the stance (front) leg of this step
+    return inverse.torques(t.q, t.qd, t.qdd, ds || left_stance, ds || !left_stance, !left_stance, 1 - w.kappa);
+  };
   for (int j = 0; j < kJoints; ++j) {
     d->qpos[j] = start.q[j];
-    d->qvel[j] = start.qd[j];
+    d->qvel[j] = 0;  // settle from rest; the plan's own rates come in with the tracking
   }
   mj_forward(m, d);
   // settle on the ground in the start pose (the plan starts at rest) before the clock starts
   const double settle = 0.3;
-  const Eigen::Matrix<double, 6, 1> ff0 = o.feed_forward ? feed_forward(p, walk.samples[0]) : Eigen::Matrix<double, 6, 1>::Zero();
-  while (d->time < settle) {
+  for (int n = 0; d->time < settle && n < static_cast<int>(settle / o.timestep) + 10; ++n) {
     const int actuated[6] = {hipL, kneeL, rackL, hipR, kneeR, rackR};
     for (int a = 0; a < 6; ++a) {
       const int j = actuated[a];
       const bool rack = j == rackL || j == rackR;
-      d->qfrc_applied[j] = ff0(a) + (rack ? o.kp_rack : o.kp) * (start.q[j] - d->qpos[j]);
+      d->qfrc_applied[j] = (rack ? o.kp_rack : o.kp) * (start.q[j] - d->qpos[j]);
     }
     mj_step(m, d);
   }
@@ -148,13 +225,14 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   int last_step = -1;
   const int footL = mj_name2id(m, mjOBJ_BODY, "footL"), footR = mj_name2id(m, mjOBJ_BODY, "footR");
   const int every = static_cast<int>(std::lround(0.1 / o.timestep));
-  for (int n = 0; d->time < end - plan_dt; ++n) {
+  const int max_steps = static_cast<int>(end / o.timestep) + 10;
+  for (int n = 0; d->time < end - plan_dt && n < max_steps; ++n) {
     const size_t i = std::min(walk.samples.size() - 2, static_cast<size_t>(d->time / plan_dt));
     const WalkSample& s = walk.samples[i];
-    const Targets t = targets(p, k, s, walk.samples[i + 1], plan_dt, torso_hold);
+    const Targets t = targets(p, k, walk.samples[i == 0 ? 0 : i - 1], s, walk.samples[i + 1], plan_dt, torso_hold);
     // joint PD: the damping part -kd q' is the joints' own damping (implicit in MuJoCo's integrator,
     // so stiff gains stay stable), the rest is applied here
-    const Eigen::Matrix<double, 6, 1> ff = o.feed_forward ? feed_forward(p, s) : Eigen::Matrix<double, 6, 1>::Zero();
+    const Eigen::Matrix<double, 6, 1> ff = ff_at(t, s);
     const int actuated[6] = {hipL, kneeL, rackL, hipR, kneeR, rackR};
     for (int a = 0; a < 6; ++a) {
       const int j = actuated[a];
@@ -163,6 +241,11 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
     }
     d->qfrc_applied[levelL] = d->qfrc_applied[levelR] = 0;  // passive: tied to the racks by the equality
     mj_step(m, d);
+    if (d->warning[mjWARN_BADQACC].number > 0) {  // MuJoCo reset the unstable simulation: that is a fall
+      r.fell = true;
+      r.fell_at = r.samples.empty() ? 0 : r.samples.back().t;
+      break;
+    }
     // centre of pressure from the contact forces
     double fz = 0, mx = 0;
     for (int c = 0; c < d->ncon; ++c) {

@@ -2,9 +2,11 @@
 // The planned walk replayed in MuJoCo with real contacts: a planar floating
 // robot (root slides x, z and the torso's pitch), two legs of hip, knee and
 // rolling foot (a slide and a hinge tied by the equality d = R theta), box
-// feet on a plane. Each actuated joint (hips, knees, racks) follows the plan
-// by the generated inverse-dynamics torques as feed-forward plus PD feedback.
-// The centre of pressure comes from the contact forces at every step.
+// feet on a plane. Each actuated joint (hips, knees, racks) follows the plan:
+// feed-forward by floating-base inverse dynamics at the planned state (with
+// the feet's wrenches split as kappa intends), plus PD feedback. The centre
+// of pressure comes from the contact forces at every step. (Work in progress:
+// the robot does not yet walk the planned steps; see README.)
 #include <string>
 #include <vector>
 
