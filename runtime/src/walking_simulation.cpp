@@ -81,8 +81,9 @@ Targets targets(const ParameterSet& p, const FullConstants& k, const WalkSample&
 // unknowns: the six actuator forces tau, the two rolling-equality forces, and
 // per foot on the ground a wrench f = (Fx, Fz, My) at its sole centre. In
 // single support this is square. In double support three more conditions make
-// it so: each sole's centre of pressure at its centre (My = 0) and the rear
-// foot's share 1 - kappa of the vertical force, as kappa (19) intends.
+// it so: each sole's centre of pressure at its centre (My = 0; this fixes the
+// vertical split, as kappa (19) intends) and the rear foot's share 1 - kappa
+// of the horizontal force.
 class FeedForward {
  public:
   FeedForward(const mjModel* m, const ParameterSet& p) : m_(m), d_(mj_makeData(m)), R_(p("R")) {
@@ -140,9 +141,12 @@ class FeedForward {
       const int L = first_foot_column[0], Rr = first_foot_column[1];
       B(nv, L + 2) = 1;       // My left = 0
       B(nv + 1, Rr + 2) = 1;  // My right = 0
+      // With both moments zero, the vertical split already follows from the
+      // motion (it is what kappa (19) measures); what is left free is the
+      // horizontal one: give the rear foot the same share of it.
       const int rear = left_is_rear ? L : Rr, front = left_is_rear ? Rr : L;
-      B(nv + 2, rear + 1) = 1 - rear_share;  // Fz_rear = share (Fz_rear + Fz_front)
-      B(nv + 2, front + 1) = -rear_share;
+      B(nv + 2, rear) = 1 - rear_share;  // Fx_rear = share (Fx_rear + Fx_front)
+      B(nv + 2, front) = -rear_share;
     }
     const auto decomposition = B.completeOrthogonalDecomposition();
     const Eigen::VectorXd u = decomposition.solve(rhs);
