@@ -45,6 +45,19 @@ std::string document(const std::string& name, const ParameterSet& p, const std::
       name, num(-p("g")), bodies);
 }
 
+// The swing leg's rows of the map: thighR = th2R - (parent's angle), shankR =
+// beta + d1R/R - th2R, footR_level = -(beta + d1R/R) (kept flat), footR_rack = -d1R.
+void swing_rows(MujocoModel& out, int row, int d1, int th2, int parent, double r, double beta) {
+  out.J(row, th2) = 1;
+  if (parent >= 0) out.J(row, parent) = -1;
+  out.J(row + 1, d1) = r;
+  out.J(row + 1, th2) = -1;
+  out.J(row + 2, d1) = -r;
+  out.J(row + 3, d1) = -1;
+  out.q0(row + 1) = beta;
+  out.q0(row + 2) = -beta;
+}
+
 }  // namespace
 
 MujocoModel mujoco_model(const ParameterSet& p, const std::string& model, double rolling_sign) {
@@ -73,31 +86,14 @@ MujocoModel mujoco_model(const ParameterSet& p, const std::string& model, double
     out.J(3, 2) = 1;
     out.q0(1) = beta;
     out.q0(2) = -beta;
-    if (full) {
-      // [thighR = th2R - th2L, shankR = beta + d1R/R - th2R, footR_level = -(beta + d1R/R), footR_rack = -d1R]
-      out.J(4, 1) = -1;
-      out.J(4, 4) = 1;
-      out.J(5, 3) = r;
-      out.J(5, 4) = -1;
-      out.J(6, 3) = -r;
-      out.J(7, 3) = -1;
-      out.q0(5) = beta;
-      out.q0(6) = -beta;
-    }
+    if (full) swing_rows(out, 4, 3, 4, 1, r, beta);  // the swing thigh hangs from the stance thigh
     return out;
   }
   if (model == "swing") {
     out.xml = document(model, p, swing_leg(p, 0));
     out.J = Eigen::MatrixXd::Zero(4, 2);
     out.q0 = Eigen::VectorXd::Zero(4);
-    // [thighR = th2R, shankR = beta + d1R/R - th2R, footR_level = -(beta + d1R/R), footR_rack = -d1R]
-    out.J(0, 1) = 1;
-    out.J(1, 0) = r;
-    out.J(1, 1) = -1;
-    out.J(2, 0) = -r;
-    out.J(3, 0) = -1;
-    out.q0(1) = beta;
-    out.q0(2) = -beta;
+    swing_rows(out, 0, 0, 1, -1, r, beta);  // from the fixed hip
     return out;
   }
   throw std::invalid_argument("no MuJoCo model for '" + model + "'");

@@ -132,15 +132,18 @@ struct PeriodicSystem {
   }
 };
 
-// Solve r_i(prev, mid, x) = 0 for x: one step of the paper's marching.
-double march_one(const ZmpEquation& eq, double prev, double mid, double guess, double dt, bool* converged) {
+// Solve r_i(prev, mid, x) = 0 for x: one step of the paper's marching. With
+// rest_start, theta3'(0) = 0 makes the node before equal to the one after (prev = x).
+double march_one(const ZmpEquation& eq, double prev, double mid, double guess, double dt, bool* converged, bool rest_start = false) {
   double x = guess;
   *converged = false;
   for (int it = 0; it < 30 && std::isfinite(x); ++it) {
-    const Residual e = residual(eq, mid, (x - prev) / (2 * dt), (x - 2 * mid + prev) / (dt * dt));
-    const double step = e.value / (e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt));
+    const double before = rest_start ? x : prev;
+    const Residual e = residual(eq, mid, (x - before) / (2 * dt), (x - 2 * mid + before) / (dt * dt));
+    const double slope = rest_start ? 2 * e.d_acceleration / (dt * dt) : e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt);
+    const double step = e.value / slope;
     x -= step;
-    if (std::abs(step) < 1e-15 * (1 + std::abs(x))) {
+    if (std::abs(step) < 1e-14 * (1 + std::abs(x))) {
       *converged = true;
       break;
     }
@@ -229,20 +232,9 @@ TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start) {
   // solve r_i(th_{i-1}, th_i, th_{i+1}) = 0 for th_{i+1}; at i = 0, th'(0) = 0 means th_{-1} = th_1
   double guess = start;
   for (int i = 0; i < K; ++i) {
-    double next = guess;
     bool converged = false;
-    for (int it = 0; it < 30 && std::isfinite(next); ++it) {
-      const double prev = i == 0 ? next : th[static_cast<size_t>(i - 1)];
-      const double rate = (next - prev) / (2 * dt), acc = (next - 2 * th[static_cast<size_t>(i)] + prev) / (dt * dt);
-      const Residual e = residual(equations[static_cast<size_t>(i)], th[static_cast<size_t>(i)], rate, acc);
-      const double slope = i == 0 ? 2 * e.d_acceleration / (dt * dt) : e.d_rate / (2 * dt) + e.d_acceleration / (dt * dt);
-      const double step = e.value / slope;
-      next -= step;
-      if (std::abs(step) < 1e-14) {
-        converged = true;
-        break;
-      }
-    }
+    const size_t u = static_cast<size_t>(i);
+    const double next = march_one(equations[u], i == 0 ? 0.0 : th[u - 1], th[u], guess, dt, &converged, i == 0);
     if (!converged || !std::isfinite(next) || std::abs(next) > std::numbers::pi / 2) {
       out.diverged = true;
       out.diverged_at = (i + 1) * dt;

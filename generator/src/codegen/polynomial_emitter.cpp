@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "bipedgen/expression_text.hpp"
+#include "bipedgen/monomial_split.hpp"
 
 namespace bipedgen::codegen {
 using namespace GiNaC;
@@ -79,46 +80,28 @@ Signed PolynomialEmitter::horner(const std::vector<Term>& terms) {
 }
 
 Signed PolynomialEmitter::emit_signed(const ex& polynomial) {
-  std::map<Exponents, ex> grouped;  // ordered by exponents: deterministic
+  lst state;
+  for (const StateVariable& v : variables_) state.append(v.symbol);
   std::map<ex, size_t, ex_is_less> index;
   for (size_t v = 0; v < variables_.size(); ++v) index.emplace(variables_[v].symbol, v);
-  const auto add_term = [&](const ex& term) {
+  std::map<Exponents, ex> grouped;  // ordered by exponents: deterministic
+  for (const auto& [monomial, coefficient] : split_monomials(polynomial, state)) {
     Exponents e(variables_.size(), 0);
-    ex coefficient = 1;
     const auto take = [&](const ex& f) {
       const bool is_power = is_a<power>(f);
-      const ex& base = is_power ? f.op(0) : f;
-      if (is_a<symbol>(base)) {
-        const auto hit = index.find(base);
-        if (hit == index.end()) {
-          coefficient *= f;  // a parameter
-          return;
-        }
-        if (is_power && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer())) {
-          throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
-        }
-        e[hit->second] += is_power ? ex_to<numeric>(f.op(1)).to_int() : 1;
-        return;
+      const auto hit = index.find(is_power ? f.op(0) : f);
+      // a state variable in a denominator or inside a function is no monomial
+      if (hit == index.end() || (is_power && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer()))) {
+        throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
       }
-      if (!is_a<numeric>(f)) {
-        for (const StateVariable& v : variables_) {
-          if (f.has(v.symbol)) throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
-        }
-      }
-      coefficient *= f;
+      e[hit->second] += is_power ? ex_to<numeric>(f.op(1)).to_int() : 1;
     };
-    if (is_a<mul>(term)) {
-      for (const ex& f : term) take(f);
-    } else {
-      take(term);
+    if (is_a<mul>(monomial)) {
+      for (const ex& f : monomial) take(f);
+    } else if (!(is_a<numeric>(monomial) && monomial == 1)) {
+      take(monomial);
     }
     grouped[e] += coefficient;
-  };
-  const ex x = expand(polynomial);
-  if (is_a<add>(x)) {
-    for (const ex& t : x) add_term(t);
-  } else if (!x.is_zero()) {
-    add_term(x);
   }
   std::vector<Term> terms;
   for (const auto& [exponents, coefficient] : grouped) {
