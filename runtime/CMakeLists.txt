@@ -19,6 +19,8 @@ add_library(biped_runtime
   src/gait_output.cpp
   src/gait_plots.cpp
   src/mujoco_model.cpp
+  src/walker_pose.cpp
+  src/walk_tracking.cpp
 )
 target_include_directories(biped_runtime PUBLIC include)
 target_link_libraries(biped_runtime PUBLIC biped_files bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
@@ -33,7 +35,7 @@ target_link_libraries(biped PRIVATE biped_runtime CLI11::CLI11)
 find_library(MUJOCO_LIBRARY mujoco)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
-  add_library(biped_mujoco src/mujoco_dynamics.cpp src/walking_simulation.cpp src/simulation_output.cpp)
+  add_library(biped_mujoco src/mujoco_dynamics.cpp src/walker_mjcf.cpp src/floating_inverse_dynamics.cpp src/walking_simulation.cpp src/simulation_output.cpp)
   target_include_directories(biped_mujoco PUBLIC include ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(biped_mujoco PUBLIC biped_runtime ${MUJOCO_LIBRARY})
   target_compile_options(biped_mujoco PRIVATE -Wall -Wextra)

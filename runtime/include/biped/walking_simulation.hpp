@@ -1,25 +1,24 @@
 #pragma once
-// The planned walk replayed in MuJoCo with real contacts: a planar floating
-// robot (root slides x, z and the torso's pitch), two legs of hip, knee and
-// rolling foot (a slide and a hinge tied by the equality d = R theta), box
-// feet on a plane. Each actuated joint (hips, knees, racks) follows the plan:
-// feed-forward by floating-base inverse dynamics at the planned state (with
-// the feet's wrenches split as kappa intends), plus PD feedback. The centre
-// of pressure comes from the contact forces at every step. (Work in progress:
-// the robot does not yet walk the planned steps; see README.)
+// The planned walk replayed in MuJoCo with real contacts: the planar
+// floating walker of walker_mjcf.hpp on a plane, started in the plan's first
+// state. Every timestep the motors (hips, knees, the shanks' gears) get the
+// forces of the floating-base inverse dynamics (in MuJoCo's model) for the
+// plan's acceleration plus PD feedback on the paper's coordinates
+// (walk_tracking.hpp), with the soles' wrenches split as kappa intends. The
+// centre of pressure comes from the contact forces at every step.
 #include <string>
 #include <vector>
 
 #include "biped/walk.hpp"
+#include "biped/walk_tracking.hpp"
+#include "biped/walker_mjcf.hpp"
 
 namespace biped {
 
 struct SimulationOptions {
-  bool torso_fixed = false;   // ablation: hold the torso at its start angle (no ZMP correction)
-  bool feed_forward = true;   // the planned torques, mapped onto the actuated joints
-  double timestep = 0.0005;
-  double kp = 4000, kd = 80;          // hips and knees: N m / rad, N m s / rad
-  double kp_rack = 20000, kd_rack = 400;  // racks: N / m, N s / m
+  bool torso_fixed = false;  // ablation: hold the torso at its start angle (no ZMP correction)
+  WalkerContact contact;
+  TrackingGains gains;
 };
 
 struct SimulationSample {
@@ -38,8 +37,6 @@ struct SimulationResult {
   std::vector<std::vector<double>> stick_frames; // x, z of torso tip, hip, knees, circle centres, soles per 0.1 s
 };
 
-// The MJCF of the floating robot, from the parameter file.
-std::string walker_mjcf(const ParameterSet& robot, const GaitSpec& gait, const SimulationOptions& options);
 SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, const SimulationOptions& options);
 
 }  // namespace biped

@@ -1,0 +1,43 @@
+#pragma once
+// Floating-base inverse dynamics of the MuJoCo walker in MuJoCo's own model:
+//   M qacc + bias = S^T tau + J_eq^T lambda + sum_feet J_foot^T f_foot
+// for the six actuator forces tau (hips, knees, gears; kWalkerActuated), the two rolling
+// equality forces lambda and, per sole on the ground, a wrench
+// f = (Fx, Fz, My) at the sole centre. In single support this is square.
+// In double support three conditions close it: each sole's centre of
+// pressure at its centre (My = 0, which leaves the vertical split to the
+// motion, as kappa (19) measures it) and the rear sole's share of the
+// horizontal force.
+#include <Eigen/Core>
+
+#include "biped/walker_pose.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace biped {
+
+struct SoleContacts {
+  bool left = false, right = false;  // soles carrying
+  bool left_is_rear = false;
+  double rear_share = 0;             // of the horizontal force, double support only
+};
+
+class FloatingInverseDynamics {
+ public:
+  FloatingInverseDynamics(const mjModel_* model, double R);
+  ~FloatingInverseDynamics();
+  FloatingInverseDynamics(const FloatingInverseDynamics&) = delete;
+  FloatingInverseDynamics& operator=(const FloatingInverseDynamics&) = delete;
+
+  // The actuator forces in kWalkerActuated order.
+  Eigen::Matrix<double, 6, 1> torques(const double* qpos, const double* qvel, const WalkerVector& qacc, const SoleContacts& soles);
+
+ private:
+  const mjModel_* m_;
+  mjData_* d_;
+  double R_;
+  int foot_[2];
+};
+
+}  // namespace biped

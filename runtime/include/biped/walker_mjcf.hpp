@@ -1,0 +1,21 @@
+#pragma once
+// The MJCF of the planar floating walker, from the parameter file: the root
+// at the hip (slides x, z and the torso's pitch; the torso carries the hip
+// point mass), per leg thigh, shank and a foot body at the shank's circle
+// centre whose hinge (level) and slide (rack) are tied by the rolling
+// equality rack = R (level + beta), and a box sole of the gait's length.
+#include <string>
+
+#include "biped/gait_spec.hpp"
+#include "biped/parameter_file.hpp"
+
+namespace biped {
+
+struct WalkerContact {
+  double timestep = 0.0005;    // s
+  double sole_thickness = 0.02;  // m
+};
+
+std::string walker_mjcf(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
+
+}  // namespace biped
