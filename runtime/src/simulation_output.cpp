@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "biped/atomic_file.hpp"
 
@@ -74,13 +75,13 @@ std::vector<std::string> write_simulation(const Walk& walk, const SimulationResu
       d << fmt::format("{} {} {} {} {} {}\n", s.t, 100 * s.cop_x, 100 * s.zmp_planned, 100 * back, 100 * (w.stance_x + g.sole_length / 2),
                        i < fixed.samples.size() ? fmt::format("{}", 100 * fixed.samples[i].cop_x) : "NaN");
     }
-    std::ofstream st(stage / "sticks.dat");
-    for (const auto& f : tracked.stick_frames) {
-      // torso, thighL(hip), shankL(knee), footL(circle centre): the chain torso tip - hip - knee - a
-      const double hip_x = f[2], hip_z = f[3];
-      st << fmt::format("{} {}\n{} {}\n{} {}\n{} {}\n\n", 100 * (hip_x + 2 * (f[0] - hip_x) * 0 + 0), 100 * (hip_z + 0.6), 100 * hip_x,
-                        100 * hip_z, 100 * f[4], 100 * f[5], 100 * f[6], 100 * f[7]);
-      st << fmt::format("{} {}\n{} {}\n{} {}\n\n", 100 * hip_x, 100 * hip_z, 100 * f[10], 100 * f[11], 100 * f[12], 100 * f[13]);
+    // torso, then each leg from the hip down to its sole: one file each, for the colours
+    std::ofstream torso(stage / "torso.dat"), left(stage / "left.dat"), right(stage / "right.dat");
+    for (const StickFrame& f : tracked.stick_frames) {
+      const auto pt = [&](size_t i) { return fmt::format("{} {}\n", 100 * f.points[i][0], 100 * f.points[i][1]); };
+      torso << pt(0) << pt(1) << "\n";
+      left << pt(1) << pt(2) << pt(3) << pt(4) << "\n";
+      right << pt(1) << pt(5) << pt(6) << pt(7) << "\n";
     }
   }
   std::ofstream(stage / "sim.gp") << "set grid\nset key outside right\n"
@@ -91,16 +92,21 @@ std::vector<std::string> write_simulation(const Walk& walk, const SimulationResu
                                      "  set xlabel 't (s)'\n  set ylabel 'x (cm)'\n"
                                      "  plot 'cop.dat' u 1:4:5 w filledcurves fc rgb '#d8f0d8' t 'support polygon', '' u 1:3 w l lw 2 t 'planned ZMP',"
                                      " '' u 1:2 w l t 'simulated COP', '' u 1:6 w l dt 2 t 'COP, torso held fixed'\n"
-                                     "  set output 'simulation_sticks.'.ext\n  set title 'MuJoCo replay, every 0.1 s'\n  set xlabel 'x (cm)'\n"
-                                     "  set ylabel 'z (cm)'\n  set size ratio -1\n  plot 'sticks.dat' w l lc rgb '#a03030' notitle\n  set size noratio\n}\n";
-  if (std::system(("cd '" + stage.string() + "' && gnuplot sim.gp > gnuplot.log 2>&1").c_str()) == 0) {
-    for (const char* name : {"simulation_cop", "simulation_sticks"})
-      for (const char* ext : {".svg", ".png"}) {
-        const std::string f = std::string(name) + ext;
-        fsys::rename(stage / f, out / f);
-        written.push_back((out / f).string());
-      }
+                                     "  set output 'simulation_sticks.'.ext\n  set title 'MuJoCo replay, every 0.2 s (left leg blue, right red)'\n  set xlabel 'x (cm)'\n"
+                                     "  set ylabel 'z (cm)'\n  set size ratio -1\n  plot 'torso.dat' w l lc rgb '#404040' notitle, 'left.dat' w l lc rgb '#3050a0' notitle, 'right.dat' w l lc rgb '#a03030' notitle\n  set size noratio\n}\n";
+  if (std::system(("cd '" + stage.string() + "' && gnuplot sim.gp > gnuplot.log 2>&1").c_str()) != 0) {
+    std::ifstream log(stage / "gnuplot.log");
+    std::string first;
+    std::getline(log, first);
+    fsys::remove_all(stage);
+    throw std::runtime_error("gnuplot failed: " + first);
   }
+  for (const char* name : {"simulation_cop", "simulation_sticks"})
+    for (const char* ext : {".svg", ".png"}) {
+      const std::string f = std::string(name) + ext;
+      fsys::rename(stage / f, out / f);
+      written.push_back((out / f).string());
+    }
   fsys::remove_all(stage);
   return written;
 }

@@ -72,6 +72,29 @@ std::pair<double, double> centre_of_pressure(const mjModel* m, mjData* d, int fl
   return {fz > 1e-6 ? moment / fz : std::nan(""), fz};
 }
 
+StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radius) {
+  StickFrame f{d->time, {}};
+  const auto body = [&](const char* name) { return mj_name2id(m, mjOBJ_BODY, name); };
+  const auto xz = [](const mjtNum* v) { return std::array<double, 2>{v[0], v[2]}; };
+  const int torso = body("torso");
+  const double pitch = d->qpos[root_pitch];
+  f.points[0] = {d->xpos[3 * torso] + 2 * b3 * std::sin(pitch), d->xpos[3 * torso + 2] + 2 * b3 * std::cos(pitch)};
+  f.points[1] = xz(d->xpos + 3 * torso);
+  const char* const shanks[2] = {"shankL", "shankR"};
+  const char* const feet[2] = {"footL", "footR"};
+  const int racks[2] = {rackL, rackR};
+  for (int side = 0; side < 2; ++side) {
+    const int shank = body(shanks[side]), foot = body(feet[side]);
+    const mjtNum* x = d->xpos + 3 * foot;
+    const mjtNum* R = d->xmat + 9 * foot;  // row-major: column 0 is the foot's x axis, column 2 its z axis
+    const double rack = d->qpos[racks[side]];
+    f.points[static_cast<size_t>(2 + 3 * side)] = xz(d->xpos + 3 * shank);
+    f.points[static_cast<size_t>(3 + 3 * side)] = {x[0] - rack * R[0], x[2] - rack * R[6]};
+    f.points[static_cast<size_t>(4 + 3 * side)] = {x[0] - radius * R[2], x[2] - radius * R[8]};
+  }
+  return f;
+}
+
 }  // namespace
 
 SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const SimulationOptions& o) {
@@ -104,7 +127,7 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   r.cop_margin_min = 1e9;
   double stance_foot_start = 0;
   int last_step = -1;
-  const int every = static_cast<int>(std::lround(0.1 / o.contact.timestep));
+  const int every = static_cast<int>(std::lround(0.2 / o.contact.timestep));
   const int max_steps = static_cast<int>(end / o.contact.timestep) + 10;
   for (int n = 0; d->time < end && n < max_steps; ++n) {
     const PlanState plan = plan_at(walk, d->time, o.torso_fixed, &sample);
@@ -153,15 +176,7 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
       break;
     }
     r.steps_completed = static_cast<int>(d->time / g.step_period);
-    if (n % every == 0) {
-      std::vector<double> frame_xz;
-      for (const char* body : {"torso", "thighL", "shankL", "footL", "thighR", "shankR", "footR"}) {
-        const int id = mj_name2id(m, mjOBJ_BODY, body);
-        frame_xz.push_back(d->xpos[3 * id]);
-        frame_xz.push_back(d->xpos[3 * id + 2]);
-      }
-      r.stick_frames.push_back(frame_xz);
-    }
+    if (n % every == 0) r.stick_frames.push_back(stick_frame(m, d, p("b3"), p("R")));
   }
   if (!r.fell) r.steps_completed = g.steps;
   r.cop_error_rms = contact_samples > 0 ? std::sqrt(err2 / contact_samples) : 0;

@@ -6,6 +6,7 @@
 // plan's acceleration plus PD feedback on the paper's coordinates
 // (walk_tracking.hpp), with the soles' wrenches split as kappa intends. The
 // centre of pressure comes from the contact forces at every step.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ struct SimulationSample {
   double t, cop_x, zmp_planned, torso, torso_planned, hip_height, normal_force;
 };
 
+// MuJoCo's body positions at one instant, x and z: torso tip (2 b3 along the torso), hip,
+// then per leg (left, right) knee, circle centre a and sole centre.
+struct StickFrame {
+  double t;
+  std::array<std::array<double, 2>, 8> points;
+};
+
 struct SimulationResult {
   std::vector<SimulationSample> samples;
   bool fell = false;
@@ -34,7 +42,7 @@ struct SimulationResult {
   double cop_margin_min = 0;                     // m, COP to the support polygon's edge (> 0 inside)
   double foot_slip_max = 0;                      // m, drift of a stance foot during its stance
   double rolling_violation_max = 0;              // m, |rack - R (level + beta)|
-  std::vector<std::vector<double>> stick_frames; // x, z of torso tip, hip, knees, circle centres, soles per 0.1 s
+  std::vector<StickFrame> stick_frames;           // every 0.2 s
 };
 
 SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, const SimulationOptions& options);
