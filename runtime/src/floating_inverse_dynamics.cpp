@@ -14,8 +14,8 @@ FloatingInverseDynamics::FloatingInverseDynamics(const mjModel* m, double R) : m
 
 FloatingInverseDynamics::~FloatingInverseDynamics() { mj_deleteData(d_); }
 
-Eigen::Matrix<double, 6, 1> FloatingInverseDynamics::torques(const double* qpos, const double* qvel, const WalkerVector& qacc,
-                                                             const SoleContacts& soles) {
+InverseDynamicsSolution FloatingInverseDynamics::solve(const double* qpos, const double* qvel, const WalkerVector& qacc,
+                                                       const SoleContacts& soles) {
   const int nv = m_->nv;
   for (int j = 0; j < nv; ++j) d_->qpos[j] = qpos[j], d_->qvel[j] = qvel[j];
   mj_kinematics(m_, d_);
@@ -62,7 +62,15 @@ Eigen::Matrix<double, 6, 1> FloatingInverseDynamics::torques(const double* qpos,
     B(nv + 2, rear) = 1 - soles.rear_share;  // Fx_rear = share (Fx_rear + Fx_front)
     B(nv + 2, front) = -soles.rear_share;
   }
-  return B.completeOrthogonalDecomposition().solve(rhs).head<6>();
+  const Eigen::VectorXd u = B.completeOrthogonalDecomposition().solve(rhs);
+  InverseDynamicsSolution out{u.head<6>(), {}, {}, u.segment<2>(6)};
+  SoleWrench* wrench[2] = {&out.left, &out.right};
+  for (int side = 0; side < 2; ++side)
+    if (first_wrench_column[side] >= 0) {
+      const int c = first_wrench_column[side];
+      *wrench[side] = {u(c), u(c + 1), u(c + 2)};
+    }
+  return out;
 }
 
 }  // namespace biped

@@ -1,6 +1,10 @@
 #include "biped/walker_mjcf.hpp"
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <cstring>
+#include <stdexcept>
 
 namespace biped {
 namespace {
@@ -46,6 +50,21 @@ std::string walker_mjcf(const ParameterSet& p, const GaitSpec& g, const WalkerCo
       R"(</mujoco>)",
       num(-p("g")), num(c.timestep), num(z), num(mass), num(iyy), leg(p, g, c, "L"), leg(p, g, c, "R"), num(p("R") * p("beta")), num(p("R")),
       num(2 * c.timestep));
+}
+
+void MujocoModelDeleter::operator()(mjModel* m) const { mj_deleteModel(m); }
+
+WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {
+  const std::string xml = walker_mjcf(robot, gait, contact);
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  mj_makeEmptyFileVFS(vfs.get(), "walker.xml", static_cast<int>(xml.size()));
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "walker.xml")], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML("walker.xml", vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(std::string("MuJoCo cannot load the walker: ") + error);
+  return WalkerModel(m);
 }
 
 }  // namespace biped

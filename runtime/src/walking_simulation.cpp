@@ -3,9 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
-#include <cstring>
 #include <memory>
-#include <stdexcept>
 
 #include "biped/floating_inverse_dynamics.hpp"
 #include "biped/models.hpp"
@@ -13,24 +11,9 @@
 namespace biped {
 namespace {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
-
-std::unique_ptr<mjModel, ModelDeleter> load_walker(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  mj_makeEmptyFileVFS(vfs.get(), "walker.xml", static_cast<int>(xml.size()));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "walker.xml")], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML("walker.xml", vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MuJoCo cannot load the walker: ") + error);
-  return std::unique_ptr<mjModel, ModelDeleter>(m);
-}
 
 // The plan at time t (linear between its samples), the torso held at its start for the ablation.
 PlanState plan_at(const Walk& walk, double t, bool torso_fixed, const WalkSample** sample) {
@@ -98,7 +81,7 @@ StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radi
 }  // namespace
 
 SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const SimulationOptions& o) {
-  const auto model = load_walker(walker_mjcf(p, walk.gait, o.contact));
+  const WalkerModel model = load_walker(p, walk.gait, o.contact);
   mjModel* m = model.get();
   const std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
   mjData* d = data.get();
@@ -141,7 +124,7 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
     soles.right = plan.double_support || !plan.left_stance;
     soles.left_is_rear = !plan.left_stance;
     soles.rear_share = 1 - s.kappa;
-    const Eigen::Matrix<double, 6, 1> tau = inverse.torques(d->qpos, d->qvel, qacc, soles);
+    const Eigen::Matrix<double, 6, 1> tau = inverse.solve(d->qpos, d->qvel, qacc, soles).tau;
     mju_zero(d->qfrc_applied, m->nv);
     for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
     mj_step(m, d);

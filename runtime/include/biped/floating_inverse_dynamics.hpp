@@ -23,6 +23,16 @@ struct SoleContacts {
   double rear_share = 0;             // of the horizontal force, double support only
 };
 
+struct SoleWrench {
+  double fx = 0, fz = 0, my = 0;  // on the sole from the floor, at its centre, world axes
+};
+
+struct InverseDynamicsSolution {
+  Eigen::Matrix<double, 6, 1> tau;   // kWalkerActuated order
+  SoleWrench left, right;            // zero for a sole off the floor
+  Eigen::Vector2d equality;          // rolling-equality forces, left and right
+};
+
 class FloatingInverseDynamics {
  public:
   FloatingInverseDynamics(const mjModel_* model, double R);
@@ -30,8 +40,7 @@ class FloatingInverseDynamics {
   FloatingInverseDynamics(const FloatingInverseDynamics&) = delete;
   FloatingInverseDynamics& operator=(const FloatingInverseDynamics&) = delete;
 
-  // The actuator forces in kWalkerActuated order.
-  Eigen::Matrix<double, 6, 1> torques(const double* qpos, const double* qvel, const WalkerVector& qacc, const SoleContacts& soles);
+  InverseDynamicsSolution solve(const double* qpos, const double* qvel, const WalkerVector& qacc, const SoleContacts& soles);
 
  private:
   const mjModel_* m_;

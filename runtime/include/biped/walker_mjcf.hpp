@@ -4,10 +4,13 @@
 // point mass), per leg thigh, shank and a foot body at the shank's circle
 // centre whose hinge (level) and slide (rack) are tied by the rolling
 // equality rack = R (level + beta), and a box sole of the gait's length.
+#include <memory>
 #include <string>
 
 #include "biped/gait_spec.hpp"
 #include "biped/parameter_file.hpp"
+
+struct mjModel_;
 
 namespace biped {
 
@@ -17,5 +20,12 @@ struct WalkerContact {
 };
 
 std::string walker_mjcf(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
+
+// The walker compiled by MuJoCo (from memory); throws with MuJoCo's message if it does not load.
+struct MujocoModelDeleter {
+  void operator()(mjModel_* m) const;
+};
+using WalkerModel = std::unique_ptr<mjModel_, MujocoModelDeleter>;
+WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
 
 }  // namespace biped

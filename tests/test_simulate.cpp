@@ -1,0 +1,72 @@
+// `biped simulate` end to end: the planned walk walks in MuJoCo, the
+// torso-fixed ablation falls, and the command keeps its output contract.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "biped/walking_simulation.hpp"
+#include "run_command.hpp"
+
+using namespace biped;
+
+TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressure inside the sole", "[mujoco][simulate]") {
+  const ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
+  GaitSpec gait = load_gait(BIPED_GAIT_FILE);
+  gait.steps = 10;
+  const Walk walk = plan_walk(robot, gait);
+  const SimulationResult r = simulate_walk(robot, walk, {});
+  CHECK_FALSE(r.fell);
+  CHECK(r.steps_completed == 10);
+  CHECK(r.samples.back().t > 10 * gait.step_period - 0.01);
+  CHECK(r.cop_margin_min > 0);
+  CHECK(r.cop_error_rms < 0.05);
+  CHECK(r.foot_slip_max < 1e-3);
+  CHECK(r.rolling_violation_max < 1e-4);
+  // the robot moved forward by the planned ten steps
+  CHECK(r.stick_frames.back().points[1][0] > 9 * gait.step_length);
+
+  SimulationOptions fixed;
+  fixed.torso_fixed = true;
+  const SimulationResult ablation = simulate_walk(robot, walk, fixed);
+  CHECK(ablation.fell);
+  CHECK(ablation.fell_at < gait.step_period);
+}
+
+namespace {
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+}  // namespace
+
+TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothing for bad input", "[mujoco][simulate][cli]") {
+  const auto out = fresh_dir("biped_sim_out_");
+  const std::string common = std::string(BIPED_EXE) + " simulate --params " + BIPED_ROBOT_FILE + " --out " + out.string();
+  const test::CommandResult ok = test::run_command(common + " --gait " + BIPED_GAIT_FILE);
+  REQUIRE(ok.status == 0);
+  const auto j = nlohmann::json::parse(ok.out);
+  CHECK(j["planned_torso"]["fell"] == false);
+  CHECK(j["torso_fixed"]["fell"] == true);
+  std::ifstream in(out / "simulation_summary.json");
+  CHECK(nlohmann::json::parse(in) == j);
+  std::ifstream csv(out / "simulation.csv");
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column : {"time", "cop_x", "zmp_planned", "torso", "torso_planned", "cop_x_torso_fixed"}) CHECK_THAT(header, Catch::Contains(column));
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+    for (const char* f : {"simulation_cop.svg", "simulation_cop.png", "simulation_sticks.svg", "simulation_sticks.png"})
+      CHECK(std::filesystem::file_size(out / f) > 1000);
+  for (const auto& e : std::filesystem::directory_iterator(out)) CHECK(e.path().filename().string()[0] != '.');
+  std::filesystem::remove_all(out);
+
+  const auto bad = std::filesystem::temp_directory_path() / ("bad_sim_gait_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(bad) << "step_length: -0.2\n";
+  const test::CommandResult failed = test::run_command(common + " --gait " + bad.string());
+  CHECK(failed.status != 0);
+  CHECK(failed.out.empty());
+  CHECK_THAT(failed.err, Catch::Contains(bad.string()));
+  CHECK_FALSE(std::filesystem::exists(out / "simulation.csv"));
+  std::filesystem::remove(bad);
+}

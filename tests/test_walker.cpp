@@ -1,0 +1,209 @@
+// The MuJoCo walker of `biped simulate`, piece by piece: the pose map against
+// MuJoCo's own kinematics and the generated kinematics; the accelerations
+// against MuJoCo's body accelerations; the floating-base inverse dynamics
+// against MuJoCo's forward dynamics and, in single support, against the
+// generated model's torques.
+#include <mujoco/mujoco.h>
+
+#include <catch2/catch.hpp>
+#include <Eigen/Dense>
+#include <memory>
+#include <random>
+
+#include "biped/floating_inverse_dynamics.hpp"
+#include "biped/models.hpp"
+#include "biped/walk.hpp"
+#include "biped/walker_mjcf.hpp"
+#include "biped/walker_pose.hpp"
+#include "full_ss.hpp"
+
+using namespace biped;
+
+namespace {
+
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using Data = std::unique_ptr<mjData, DataDeleter>;
+
+struct Fixture {
+  ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
+  GaitSpec gait = load_gait(BIPED_GAIT_FILE);
+  Walk walk = plan_walk(robot, gait);
+  FullConstants k = FullSingleSupport::constants(robot);
+  RobotGeometry geometry{robot("R"), robot("beta"), robot("l1"), robot("l2")};
+  WalkerModel model = load_walker(robot, gait, {});
+
+  // every 37th sample over the first two steps: both phases, both stance legs
+  std::vector<const WalkSample*> samples() const {
+    std::vector<const WalkSample*> out;
+    for (size_t i = 0; i < walk.samples.size() && walk.samples[i].step < 2; i += 37) out.push_back(&walk.samples[i]);
+    return out;
+  }
+  static WalkerFrame frame(const WalkSample& s) { return {s.step % 2 == 0, s.stance_x}; }
+  static WalkerCoordinates coordinates(const Q& q) {
+    WalkerCoordinates c;
+    c.q = q;
+    return c;
+  }
+  void set_state(mjData* d, const WalkSample& s) const {
+    const WalkerVector q = walker_pose(k, geometry, coordinates(s.q), frame(s));
+    const WalkerVector v = walker_velocity(k, geometry, coordinates(s.q), coordinates(s.qd), frame(s));
+    for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q[static_cast<size_t>(j)], d->qvel[j] = v[static_cast<size_t>(j)];
+  }
+  WalkerVector acceleration(const WalkSample& s) const {
+    return walker_acceleration(k, geometry, coordinates(s.q), coordinates(s.qd), coordinates(s.qdd), frame(s));
+  }
+  int foot(int side) const { return mj_name2id(model.get(), mjOBJ_BODY, side == 0 ? "footL" : "footR"); }
+  // the sole centre in MuJoCo: R below the foot frame, along the foot's z axis
+  Eigen::Vector2d sole(const mjData* d, int side) const {
+    const int b = foot(side);
+    return {d->xpos[3 * b] - robot("R") * d->xmat[9 * b + 2], d->xpos[3 * b + 2] - robot("R") * d->xmat[9 * b + 8]};
+  }
+};
+
+}  // namespace
+
+TEST_CASE("walker_pose puts the stance sole flat at its place and the swing sole where the generated kinematics put it",
+          "[mujoco][walker]") {
+  const Fixture f;
+  const Data d(mj_makeData(f.model.get()));
+  for (const WalkSample* s : f.samples()) {
+    f.set_state(d.get(), *s);
+    mj_kinematics(f.model.get(), d.get());
+    const int stance = s->step % 2 == 0 ? 0 : 1;
+    CHECK(f.sole(d.get(), stance).x() == Approx(s->stance_x).margin(1e-12));
+    CHECK(f.sole(d.get(), stance).y() == Approx(0).margin(1e-12));
+    for (int side = 0; side < 2; ++side) CHECK(d->xmat[9 * f.foot(side) + 6] == Approx(0).margin(1e-12));  // both soles level
+    const Q local = stance == 0 ? s->q : swap_legs(s->q);
+    const Eigen::Vector2d swing = bipedgen::full_ss::soleR_position(f.k, local);
+    CHECK(f.sole(d.get(), 1 - stance).x() == Approx(s->stance_x + swing.x()).margin(1e-12));
+    CHECK(f.sole(d.get(), 1 - stance).y() == Approx(swing.y()).margin(1e-12));
+  }
+}
+
+TEST_CASE("measured_coordinates inverts walker_pose, the swing sole's pitch included", "[mujoco][walker]") {
+  const Fixture f;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (int n = 0; n < 200; ++n) {
+    WalkerCoordinates c;
+    for (int i = 0; i < 5; ++i) c.q(i) = u(rng);
+    const bool left_stance = n % 2 == 0;
+    (left_stance ? c.psiR : c.psiL) = u(rng);
+    const WalkerVector j = walker_pose(f.k, f.geometry, c, {left_stance, 0.4});
+    const WalkerCoordinates back = measured_coordinates(f.geometry, j.data());
+    CHECK((back.q - c.q).cwiseAbs().maxCoeff() < 1e-14);
+    CHECK(back.psiL == Approx(c.psiL).margin(1e-14));
+    CHECK(back.psiR == Approx(c.psiR).margin(1e-14));
+    CHECK(j[rackL] == Approx(f.robot("R") * (j[levelL] + f.robot("beta"))).margin(1e-14));  // the rolling equality holds
+    CHECK(j[rackR] == Approx(f.robot("R") * (j[levelR] + f.robot("beta"))).margin(1e-14));
+  }
+}
+
+TEST_CASE("walker_velocity and walker_acceleration keep the stance sole still in MuJoCo's body kinematics", "[mujoco][walker]") {
+  const Fixture f;
+  mjModel* m = f.model.get();
+  m->opt.disableflags |= mjDSBL_GRAVITY | mjDSBL_CONTACT;  // cacc then holds the bodies' own accelerations
+  const Data d(mj_makeData(m));
+  double moving_max = 0;
+  for (const WalkSample* s : f.samples()) {
+    f.set_state(d.get(), *s);
+    mj_forward(m, d.get());
+    const WalkerVector a = f.acceleration(*s);
+    for (int j = 0; j < kWalkerJoints; ++j) d->qacc[j] = a[static_cast<size_t>(j)];
+    mj_rnePostConstraint(m, d.get());
+    const int stance = s->step % 2 == 0 ? 0 : 1;
+    mjtNum velocity[6], acceleration[6];
+    mj_objectVelocity(m, d.get(), mjOBJ_BODY, f.foot(stance), velocity, 0);
+    mj_objectAcceleration(m, d.get(), mjOBJ_BODY, f.foot(stance), acceleration, 0);
+    for (int i = 0; i < 6; ++i) {
+      CHECK(std::abs(velocity[i]) < 1e-9);
+      CHECK(std::abs(acceleration[i]) < 1e-5);
+    }
+    // the swing sole does move (the check above could not pass by a frozen model)
+    mj_objectVelocity(m, d.get(), mjOBJ_BODY, f.foot(1 - stance), velocity, 0);
+    if (s->phase == Phase::single_support) moving_max = std::max(moving_max, std::abs(velocity[3]));
+  }
+  CHECK(moving_max > 0.1);
+}
+
+TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dynamics, the soles' wrenches mapped by mj_applyFT",
+          "[mujoco][walker]") {
+  // mj_inverse (its own pipeline, constraints disabled) gives M qacc + bias; the solution's
+  // motor forces, rolling-equality forces and sole wrenches must add up to it.
+  const Fixture f;
+  mjModel* m = f.model.get();
+  FloatingInverseDynamics inverse(m, f.robot("R"));
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_EQUALITY;
+  const Data d(mj_makeData(m));
+  const double R = f.robot("R");
+  for (const WalkSample* s : f.samples()) {
+    f.set_state(d.get(), *s);
+    const WalkerVector a = f.acceleration(*s);
+    const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
+    const SoleContacts soles{ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa};
+    const InverseDynamicsSolution sol = inverse.solve(d->qpos, d->qvel, a, soles);
+    for (int j = 0; j < kWalkerJoints; ++j) d->qacc[j] = a[static_cast<size_t>(j)];
+    mj_inverse(m, d.get());
+    Eigen::VectorXd supplied = Eigen::VectorXd::Zero(m->nv);
+    for (size_t i = 0; i < kWalkerActuated.size(); ++i) supplied(kWalkerActuated[i]) += sol.tau(static_cast<int>(i));
+    supplied(rackL) += sol.equality(0), supplied(levelL) -= R * sol.equality(0);
+    supplied(rackR) += sol.equality(1), supplied(levelR) -= R * sol.equality(1);
+    const SoleWrench* wrench[2] = {&sol.left, &sol.right};
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector2d p = f.sole(d.get(), side);
+      mjtNum force[3] = {wrench[side]->fx, 0, wrench[side]->fz}, torque[3] = {0, wrench[side]->my, 0}, point[3] = {p.x(), 0, p.y()};
+      mj_applyFT(m, d.get(), force, torque, point, f.foot(side), supplied.data());
+    }
+    const Eigen::Map<const Eigen::VectorXd> needed(d->qfrc_inverse, m->nv);
+    CHECK((supplied - needed).cwiseAbs().maxCoeff() < 1e-9 * needed.cwiseAbs().maxCoeff());
+    if (ds) {  // the closing conditions: both centres of pressure at the sole centres, the horizontal split
+      CHECK(sol.left.my == Approx(0).margin(1e-9));
+      CHECK(sol.right.my == Approx(0).margin(1e-9));
+      const SoleWrench& rear = left_stance ? sol.right : sol.left;
+      CHECK(rear.fx == Approx(soles.rear_share * (sol.left.fx + sol.right.fx)).margin(1e-9));
+    } else {
+      CHECK((left_stance ? sol.right : sol.left).fz == 0);
+    }
+  }
+}
+
+TEST_CASE("in single support the inverse dynamics at the plan is the generated model's torques on the motors", "[mujoco][walker]") {
+  const Fixture f;
+  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  const Data d(mj_makeData(f.model.get()));
+  const double r = 1 / f.robot("R");
+  int checked = 0;
+  for (const WalkSample* s : f.samples()) {
+    if (s->phase != Phase::single_support) continue;
+    const bool left_stance = s->step % 2 == 0;
+    f.set_state(d.get(), *s);
+    const InverseDynamicsSolution sol =
+        inverse.solve(d->qpos, d->qvel, f.acceleration(*s), {left_stance, !left_stance, false, 0});
+    // motor rates = A [d1L th2L th3 d1R th2R psi_swing]'; power balance: A' tau = [Q; Q_psi].
+    // Q_psi keeps the swing sole level, a reaction the paper's model leaves implicit: turning
+    // the sole by psi about the gear (the rack following by R psi) lifts its mass by d1 psi,
+    // so Q_psi = m0 (y'' + g) d1 with y'' the swing sole's vertical acceleration.
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    const int d1[2] = {d1L, d1R}, th2[2] = {th2L, th2R};
+    for (int side = 0; side < 2; ++side) {
+      const int row = 3 * side;
+      A(row, th2[side]) = 1, A(row, th3) = -1;               // hip = th2 - th3
+      A(row + 1, d1[side]) = r, A(row + 1, th2[side]) = -1;  // knee = phi - th2
+      A(row + 2, d1[side]) = -r;                             // gear = psi - phi
+    }
+    A(left_stance ? 5 : 2, 5) = 1;  // the swing sole's pitch
+    const auto flip = [&](const Q& v) { return left_stance ? v : swap_legs(v); };  // physical <-> stance-first (its own inverse)
+    const Q generalized = flip(bipedgen::full_ss::inverse_dynamics(f.k, flip(s->q), flip(s->qd), flip(s->qdd)));
+    const double sole_vertical = bipedgen::full_ss::com_accelerations(f.k, flip(s->q), flip(s->qd), flip(s->qdd))(1, 6);  // footR
+    Eigen::Matrix<double, 6, 1> rhs;
+    rhs.head<5>() = generalized;
+    rhs(5) = f.robot("m0") * (sole_vertical + f.robot("g")) * s->q(left_stance ? d1R : d1L);
+    const Eigen::Matrix<double, 6, 1> expected = A.transpose().fullPivLu().solve(rhs);
+    CHECK((sol.tau - expected).cwiseAbs().maxCoeff() < 1e-6 * expected.cwiseAbs().maxCoeff());
+    CHECK(std::abs(rhs(5)) > 1e-3);  // the level-keeping torque is there (up to ~0.1 N m)
+    ++checked;
+  }
+  CHECK(checked > 10);
+}
