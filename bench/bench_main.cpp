@@ -48,6 +48,14 @@ void print_ratios(const std::map<std::string, double>& ns) {
     fmt::print("\none gait step planned (1 ms sampling): {:.2f} ms (lower body {:.2f} ms); the paper's forward march of the torso: {:.2f} ms\n",
                step / 1e6, get("gait/lower_body_only") / 1e6, get("gait/paper_marching_one_start") / 1e6);
   }
+  const double control = get("walker/control_step");
+  if (control > 0) {
+    const double step = get("walker/mj_step"), mj_id = get("walker/mujoco_inverse_dynamics"), gen_id = get("walker/generated_inverse_dynamics");
+    fmt::print("\nMuJoCo replay, per timestep: control law {:.0f} ns, one mj_step of the walker {:.0f} ns: control / step {:.2f}\n", control,
+               step, control / step);
+    fmt::print("inverse dynamics in single support: MuJoCo floating base {:.0f} ns, generated full_ss {:.1f} ns: generated / MuJoCo {:.3f}\n",
+               mj_id, gen_id, gen_id / mj_id);
+  }
   const double e2e = get("generator/end_to_end");
   if (e2e > 0) {
     fmt::print("\ngenerator end to end (derive + verify + emit, all models): {:.1f} ms; derive full_ss alone: {:.1f} ms\n", e2e / 1e6,

@@ -1,6 +1,7 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait --params FILE --gait FILE --out DIR
+//   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -10,8 +11,15 @@
 #include "biped/gait_spec.hpp"
 #include "biped/walk.hpp"
 #ifdef BIPED_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+
 #include "biped/simulation_output.hpp"
 #include "biped/walking_simulation.hpp"
+
+namespace {
+// MuJoCo prints its warnings on stdout (and into MUJOCO_LOG.TXT): stdout carries the JSON.
+void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo: " << message << "\n"; }
+}  // namespace
 #endif
 
 int main(int argc, char** argv) {
@@ -34,11 +42,16 @@ int main(int argc, char** argv) {
 #ifdef BIPED_HAVE_MUJOCO
   std::string sim_out;
   int sim_steps = 10;
+  biped::SimulationOptions sim_options;
   CLI::App* simulate = app.add_subcommand("simulate", "replay the planned walk in MuJoCo with contacts (and with the torso fixed)");
   simulate->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
   simulate->add_option("--gait", gait_file, "gait file (YAML)")->required();
   simulate->add_option("--out", sim_out, "output directory")->required();
-  simulate->add_option("--steps", sim_steps, "steps to walk (at least 10 by default)")->capture_default_str();
+  simulate->add_option("--steps", sim_steps, "steps to walk")->capture_default_str()->check(CLI::Range(1, 1000));
+  simulate->add_option("--bandwidth", sim_options.gains.omega, "tracking bandwidth (rad/s): the error dynamics' natural frequency")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 200.0));
+  simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")->capture_default_str()->check(CLI::Range(1e-5, 2e-3));
 #endif
   CLI11_PARSE(app, argc, argv);
   try {
@@ -56,12 +69,13 @@ int main(int argc, char** argv) {
     }
 #ifdef BIPED_HAVE_MUJOCO
     if (simulate->parsed()) {
+      mju_user_warning = mujoco_warning_to_stderr;
       const biped::ParameterSet robot = biped::load_parameters(params);
       biped::GaitSpec spec = biped::load_gait(gait_file);
-      spec.steps = std::max(spec.steps, sim_steps);
+      spec.steps = sim_steps;
       const biped::Walk walk = biped::plan_walk(robot, spec);
-      const biped::SimulationResult tracked = biped::simulate_walk(robot, walk, {});
-      biped::SimulationOptions fixed;
+      const biped::SimulationResult tracked = biped::simulate_walk(robot, walk, sim_options);
+      biped::SimulationOptions fixed = sim_options;
       fixed.torso_fixed = true;
       const biped::SimulationResult ablation = biped::simulate_walk(robot, walk, fixed);
       const auto files = biped::write_simulation(walk, tracked, ablation, sim_out);

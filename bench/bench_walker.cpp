@@ -1,0 +1,111 @@
+// The replay's control law per MuJoCo timestep, beside one MuJoCo step of the
+// same walker, and the floating-base inverse dynamics in MuJoCo beside the
+// generated inverse dynamics it equals in single support (same states: the
+// plan's single-support samples).
+#include <mujoco/mujoco.h>
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <vector>
+
+#include "biped/floating_inverse_dynamics.hpp"
+#include "biped/models.hpp"
+#include "biped/walk.hpp"
+#include "biped/walk_tracking.hpp"
+#include "biped/walker_mjcf.hpp"
+#include "full_ss.hpp"
+
+namespace {
+
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+struct WalkerBench {
+  biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
+  biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
+  biped::Walk walk = biped::plan_walk(robot, gait);
+  biped::FullConstants k = biped::FullSingleSupport::constants(robot);
+  biped::RobotGeometry geometry{robot("R"), robot("beta"), robot("l1"), robot("l2")};
+  biped::WalkerModel model = biped::load_walker(robot, gait, {});
+  std::unique_ptr<mjData, DataDeleter> data{mj_makeData(model.get())};
+  std::vector<const biped::WalkSample*> single_support;
+  std::vector<biped::WalkerVector> qpos, qvel;
+
+  WalkerBench() {
+    for (const biped::WalkSample& s : walk.samples)
+      if (s.step == 0 && s.phase == biped::Phase::single_support) single_support.push_back(&s);
+    for (const biped::WalkSample* s : single_support) {
+      biped::WalkerCoordinates c, r;
+      c.q = s->q;
+      r.q = s->qd;
+      qpos.push_back(biped::walker_pose(k, geometry, c, {true, 0}));
+      qvel.push_back(biped::walker_velocity(k, geometry, c, r, {true, 0}));
+    }
+  }
+  static biped::PlanState plan(const biped::WalkSample& s) { return {s.q, s.qd, s.qdd, false, true}; }
+};
+
+void walker_control_step(benchmark::State& state) {
+  WalkerBench b;
+  biped::FloatingInverseDynamics inverse(b.model.get(), b.robot("R"));
+  size_t i = 0;
+  for (auto _ : state) {
+    const biped::WalkerCoordinates measured = biped::measured_coordinates(b.geometry, b.qpos[i].data());
+    const biped::WalkerCoordinates rate = biped::measured_rates(b.geometry, b.qvel[i].data());
+    const biped::WalkerCoordinates wanted = biped::desired_acceleration(b.k, WalkerBench::plan(*b.single_support[i]), measured, rate, {});
+    const biped::WalkerVector qacc = biped::walker_acceleration(b.k, b.geometry, measured, rate, wanted, {true, 0});
+    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i].data(), b.qvel[i].data(), qacc, {true, false, false, 0});
+    benchmark::DoNotOptimize(sol.tau.data());
+    i = (i + 1) % b.single_support.size();
+  }
+}
+
+void walker_mujoco_inverse_dynamics(benchmark::State& state) {
+  WalkerBench b;
+  biped::FloatingInverseDynamics inverse(b.model.get(), b.robot("R"));
+  std::vector<biped::WalkerVector> qacc;
+  for (const biped::WalkSample* s : b.single_support) {
+    biped::WalkerCoordinates c, r, a;
+    c.q = s->q, r.q = s->qd, a.q = s->qdd;
+    qacc.push_back(biped::walker_acceleration(b.k, b.geometry, c, r, a, {true, 0}));
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i].data(), b.qvel[i].data(), qacc[i], {true, false, false, 0});
+    benchmark::DoNotOptimize(sol.tau.data());
+    i = (i + 1) % b.single_support.size();
+  }
+}
+
+void walker_generated_inverse_dynamics(benchmark::State& state) {
+  WalkerBench b;
+  size_t i = 0;
+  for (auto _ : state) {
+    const biped::WalkSample& s = *b.single_support[i];
+    const biped::Q tau = bipedgen::full_ss::inverse_dynamics(b.k, s.q, s.qd, s.qdd);
+    benchmark::DoNotOptimize(tau.data());
+    i = (i + 1) % b.single_support.size();
+  }
+}
+
+void walker_mj_step(benchmark::State& state) {
+  WalkerBench b;
+  mjModel* m = b.model.get();
+  mjData* d = b.data.get();
+  size_t i = 0;
+  for (auto _ : state) {
+    // (the 22-number copy is in the timing: a few ns)
+    for (int j = 0; j < biped::kWalkerJoints; ++j) d->qpos[j] = b.qpos[i][static_cast<size_t>(j)], d->qvel[j] = b.qvel[i][static_cast<size_t>(j)];
+    d->qpos[biped::root_z] -= 2e-4;  // the stance sole pressed into the floor as in the replay
+    mj_step(m, d);
+    i = (i + 1) % b.single_support.size();
+  }
+}
+
+}  // namespace
+
+BENCHMARK(walker_control_step)->Name("walker/control_step");
+BENCHMARK(walker_mujoco_inverse_dynamics)->Name("walker/mujoco_inverse_dynamics");
+BENCHMARK(walker_generated_inverse_dynamics)->Name("walker/generated_inverse_dynamics");
+BENCHMARK(walker_mj_step)->Name("walker/mj_step");
