@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "biped/walking_simulation.hpp"
@@ -31,6 +32,11 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   const SimulationResult ablation = simulate_walk(robot, walk, fixed);
   CHECK(ablation.fell);
   CHECK(ablation.fell_at < gait.step_period);
+  // the generated ZMP of the fixed-torso motion predicts it: it leaves the polygon before the fall
+  CHECK(ablation.planned_zmp_margin_min < 0);
+  CHECK(ablation.planned_zmp_outside_at > 0);
+  CHECK(ablation.planned_zmp_outside_at < ablation.fell_at);
+  CHECK(r.planned_zmp_margin_min > 0.9 * 0.05);  // the plan's own margin (summary.json of biped gait: 0.050 m)
 }
 
 namespace {
@@ -54,12 +60,30 @@ TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothi
   std::ifstream csv(out / "simulation.csv");
   std::string header;
   std::getline(csv, header);
-  for (const char* column : {"time", "cop_x", "zmp_planned", "torso", "torso_planned", "cop_x_torso_fixed"}) CHECK_THAT(header, Catch::Contains(column));
+  for (const char* column : {"time", "cop_x", "zmp_planned", "torso", "torso_planned", "cop_x_torso_fixed", "zmp_planned_torso_fixed"}) CHECK_THAT(header, Catch::Contains(column));
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
-    for (const char* f : {"simulation_cop.svg", "simulation_cop.png", "simulation_sticks.svg", "simulation_sticks.png"})
+    for (const char* f : {"simulation_cop.svg", "simulation_cop.png", "simulation_ablation.svg", "simulation_ablation.png", "simulation_sticks.svg",
+                          "simulation_sticks.png"})
       CHECK(std::filesystem::file_size(out / f) > 1000);
   for (const auto& e : std::filesystem::directory_iterator(out)) CHECK(e.path().filename().string()[0] != '.');
+
+  // deterministic: a second run writes the same bytes
+  const auto again = fresh_dir("biped_sim_again_");
+  REQUIRE(test::run_command(std::string(BIPED_EXE) + " simulate --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
+                            again.string()).status == 0);
+  const auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  CHECK(bytes(out / "simulation.csv") == bytes(again / "simulation.csv"));
+  std::filesystem::remove_all(again);
   std::filesystem::remove_all(out);
+
+  const test::CommandResult bad_option = test::run_command(common + " --gait " + BIPED_GAIT_FILE + " --timestep 0.01");
+  CHECK(bad_option.status != 0);
+  CHECK(bad_option.out.empty());
+  CHECK_THAT(bad_option.err, Catch::Contains("--timestep"));
+  CHECK_FALSE(std::filesystem::exists(out / "simulation.csv"));
 
   const auto bad = std::filesystem::temp_directory_path() / ("bad_sim_gait_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(bad) << "step_length: -0.2\n";

@@ -23,7 +23,7 @@ struct SimulationOptions {
 };
 
 struct SimulationSample {
-  double t, cop_x, zmp_planned, torso, torso_planned, hip_height, normal_force;
+  double t, cop_x, zmp_planned, torso, torso_planned, hip_height, normal_force;  // zmp_planned: of the motion followed
 };
 
 // MuJoCo's body positions at one instant, x and z: torso tip (2 b3 along the torso), hip,
@@ -40,6 +40,8 @@ struct SimulationResult {
   int steps_completed = 0;
   double cop_error_rms = 0, cop_error_max = 0;  // m, simulated COP against the planned ZMP (samples with contact)
   double cop_margin_min = 0;                     // m, COP to the support polygon's edge (> 0 inside)
+  double planned_zmp_margin_min = 0;             // m, the same for the ZMP of the motion followed (the ablation's: torso fixed)
+  double planned_zmp_outside_at = -1;            // s, when that ZMP first leaves the polygon (-1: never)
   double foot_slip_max = 0;                      // m, drift of a stance foot during its stance
   double rolling_violation_max = 0;              // m, |rack - R (level + beta)|
   std::vector<StickFrame> stick_frames;           // every 0.2 s
