@@ -5,7 +5,6 @@
 #include <mujoco/mujoco.h>
 #include <benchmark/benchmark.h>
 
-#include <memory>
 #include <vector>
 
 #include "biped/floating_inverse_dynamics.hpp"
@@ -17,10 +16,6 @@
 
 namespace {
 
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
 struct WalkerBench {
   biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
   biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
@@ -28,7 +23,7 @@ struct WalkerBench {
   biped::FullConstants k = biped::FullSingleSupport::constants(robot);
   biped::RobotGeometry geometry{robot("R"), robot("beta"), robot("l1"), robot("l2")};
   biped::WalkerModel model = biped::load_walker(robot, gait, {});
-  std::unique_ptr<mjData, DataDeleter> data{mj_makeData(model.get())};
+  biped::WalkerData data = biped::make_walker_data(model.get());
   std::vector<const biped::WalkSample*> single_support;
   std::vector<biped::WalkerVector> qpos, qvel;
 
@@ -36,11 +31,8 @@ struct WalkerBench {
     for (const biped::WalkSample& s : walk.samples)
       if (s.step == 0 && s.phase == biped::Phase::single_support) single_support.push_back(&s);
     for (const biped::WalkSample* s : single_support) {
-      biped::WalkerCoordinates c, r;
-      c.q = s->q;
-      r.q = s->qd;
-      qpos.push_back(biped::walker_pose(k, geometry, c, {true, 0}));
-      qvel.push_back(biped::walker_velocity(k, geometry, c, r, {true, 0}));
+      qpos.push_back(biped::walker_pose(k, geometry, biped::level_soles(s->q), {true, 0}));
+      qvel.push_back(biped::walker_velocity(k, geometry, biped::level_soles(s->q), biped::level_soles(s->qd), {true, 0}));
     }
   }
   static biped::PlanState plan(const biped::WalkSample& s) { return {s.q, s.qd, s.qdd, false, true}; }
@@ -66,9 +58,8 @@ void walker_mujoco_inverse_dynamics(benchmark::State& state) {
   biped::FloatingInverseDynamics inverse(b.model.get(), b.robot("R"));
   std::vector<biped::WalkerVector> qacc;
   for (const biped::WalkSample* s : b.single_support) {
-    biped::WalkerCoordinates c, r, a;
-    c.q = s->q, r.q = s->qd, a.q = s->qdd;
-    qacc.push_back(biped::walker_acceleration(b.k, b.geometry, c, r, a, {true, 0}));
+    qacc.push_back(biped::walker_acceleration(b.k, b.geometry, biped::level_soles(s->q), biped::level_soles(s->qd), biped::level_soles(s->qdd),
+                                              {true, 0}));
   }
   size_t i = 0;
   for (auto _ : state) {

@@ -7,7 +7,6 @@
 
 #include <catch2/catch.hpp>
 #include <Eigen/Dense>
-#include <memory>
 #include <random>
 
 #include "biped/floating_inverse_dynamics.hpp"
@@ -20,11 +19,6 @@
 using namespace biped;
 
 namespace {
-
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using Data = std::unique_ptr<mjData, DataDeleter>;
 
 struct Fixture {
   ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
@@ -41,18 +35,13 @@ struct Fixture {
     return out;
   }
   static WalkerFrame frame(const WalkSample& s) { return {s.step % 2 == 0, s.stance_x}; }
-  static WalkerCoordinates coordinates(const Q& q) {
-    WalkerCoordinates c;
-    c.q = q;
-    return c;
-  }
   void set_state(mjData* d, const WalkSample& s) const {
-    const WalkerVector q = walker_pose(k, geometry, coordinates(s.q), frame(s));
-    const WalkerVector v = walker_velocity(k, geometry, coordinates(s.q), coordinates(s.qd), frame(s));
+    const WalkerVector q = walker_pose(k, geometry, level_soles(s.q), frame(s));
+    const WalkerVector v = walker_velocity(k, geometry, level_soles(s.q), level_soles(s.qd), frame(s));
     for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q[static_cast<size_t>(j)], d->qvel[j] = v[static_cast<size_t>(j)];
   }
   WalkerVector acceleration(const WalkSample& s) const {
-    return walker_acceleration(k, geometry, coordinates(s.q), coordinates(s.qd), coordinates(s.qdd), frame(s));
+    return walker_acceleration(k, geometry, level_soles(s.q), level_soles(s.qd), level_soles(s.qdd), frame(s));
   }
   int foot(int side) const { return mj_name2id(model.get(), mjOBJ_BODY, side == 0 ? "footL" : "footR"); }
   // the sole centre in MuJoCo: R below the foot frame, along the foot's z axis
@@ -67,7 +56,7 @@ struct Fixture {
 TEST_CASE("walker_pose puts the stance sole flat at its place and the swing sole where the generated kinematics put it",
           "[mujoco][walker]") {
   const Fixture f;
-  const Data d(mj_makeData(f.model.get()));
+  const WalkerData d = make_walker_data(f.model.get());
   for (const WalkSample* s : f.samples()) {
     f.set_state(d.get(), *s);
     mj_kinematics(f.model.get(), d.get());
@@ -105,7 +94,7 @@ TEST_CASE("walker_velocity and walker_acceleration keep the stance sole still in
   const Fixture f;
   mjModel* m = f.model.get();
   m->opt.disableflags |= mjDSBL_GRAVITY | mjDSBL_CONTACT;  // cacc then holds the bodies' own accelerations
-  const Data d(mj_makeData(m));
+  const WalkerData d = make_walker_data(m);
   double moving_max = 0;
   for (const WalkSample* s : f.samples()) {
     f.set_state(d.get(), *s);
@@ -136,7 +125,7 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
   mjModel* m = f.model.get();
   FloatingInverseDynamics inverse(m, f.robot("R"));
   m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_EQUALITY;
-  const Data d(mj_makeData(m));
+  const WalkerData d = make_walker_data(m);
   const double R = f.robot("R");
   for (const WalkSample* s : f.samples()) {
     f.set_state(d.get(), *s);
@@ -172,7 +161,7 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
 TEST_CASE("in single support the inverse dynamics at the plan is the generated model's torques on the motors", "[mujoco][walker]") {
   const Fixture f;
   FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
-  const Data d(mj_makeData(f.model.get()));
+  const WalkerData d = make_walker_data(f.model.get());
   const double r = 1 / f.robot("R");
   int checked = 0;
   for (const WalkSample* s : f.samples()) {

@@ -53,6 +53,9 @@ std::string walker_mjcf(const ParameterSet& p, const GaitSpec& g, const WalkerCo
 }
 
 void MujocoModelDeleter::operator()(mjModel* m) const { mj_deleteModel(m); }
+void MujocoDataDeleter::operator()(mjData* d) const { mj_deleteData(d); }
+
+WalkerData make_walker_data(const mjModel* m) { return WalkerData(mj_makeData(m)); }
 
 WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {
   const std::string xml = walker_mjcf(robot, gait, contact);

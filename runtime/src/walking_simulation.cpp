@@ -2,8 +2,6 @@
 
 #include <mujoco/mujoco.h>
 
-#include <memory>
-
 #include "biped/floating_inverse_dynamics.hpp"
 #include "biped/models.hpp"
 #include "biped/replay_metrics.hpp"
@@ -11,10 +9,6 @@
 
 namespace biped {
 namespace {
-
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
 
 // The plan at time t (linear between its samples), the torso held at its start for the ablation.
 PlanState plan_at(const Walk& walk, double t, bool torso_fixed, const WalkSample** sample) {
@@ -35,12 +29,6 @@ PlanState plan_at(const Walk& walk, double t, bool torso_fixed, const WalkSample
   return s;
 }
 
-WalkerCoordinates plan_coordinates(const Q& q) {
-  WalkerCoordinates c;
-  c.q = q;
-  return c;
-}
-
 // The ZMP of the motion followed (the plan, or the ablation's fixed torso), world x: the
 // generated moment and vertical force of the moving bodies, the stance sole's weight at its centre.
 double followed_zmp(const FullConstants& k, const PlanState& plan, double stance_x, double sole_weight) {
@@ -58,7 +46,7 @@ SoleContacts soles_of(const PlanState& plan, double kappa) {
 SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const SimulationOptions& o) {
   const WalkerModel model = load_walker(p, walk.gait, o.contact);
   mjModel* m = model.get();
-  const std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
+  const WalkerData data = make_walker_data(m);
   mjData* d = data.get();
   const FullConstants k = FullSingleSupport::constants(p);
   const RobotGeometry geometry{p("R"), p("beta"), p("l1"), p("l2")};
@@ -68,8 +56,8 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   const WalkSample* sample = nullptr;
   const PlanState start = plan_at(walk, 0, o.torso_fixed, &sample);
   const WalkerFrame start_frame{start.left_stance, sample->stance_x};
-  const WalkerVector q0 = walker_pose(k, geometry, plan_coordinates(start.q), start_frame);
-  const WalkerVector v0 = walker_velocity(k, geometry, plan_coordinates(start.q), plan_coordinates(start.qd), start_frame);
+  const WalkerVector q0 = walker_pose(k, geometry, level_soles(start.q), start_frame);
+  const WalkerVector v0 = walker_velocity(k, geometry, level_soles(start.q), level_soles(start.qd), start_frame);
   for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q0[static_cast<size_t>(j)], d->qvel[j] = v0[static_cast<size_t>(j)];
   mj_forward(m, d);
 

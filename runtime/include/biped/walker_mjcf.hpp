@@ -11,6 +11,7 @@
 #include "biped/parameter_file.hpp"
 
 struct mjModel_;
+struct mjData_;
 
 namespace biped {
 
@@ -27,5 +28,11 @@ struct MujocoModelDeleter {
 };
 using WalkerModel = std::unique_ptr<mjModel_, MujocoModelDeleter>;
 WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
+
+struct MujocoDataDeleter {
+  void operator()(mjData_* d) const;
+};
+using WalkerData = std::unique_ptr<mjData_, MujocoDataDeleter>;
+WalkerData make_walker_data(const mjModel_* model);
 
 }  // namespace biped

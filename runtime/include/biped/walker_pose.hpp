@@ -26,6 +26,13 @@ struct WalkerCoordinates {
   double psiL = 0, psiR = 0;
 };
 
+// The paper's own case: both soles level.
+inline WalkerCoordinates level_soles(const Q& q) {
+  WalkerCoordinates c;
+  c.q = q;
+  return c;
+}
+
 struct WalkerFrame {
   bool left_stance;  // the stance sole carries the chain (on the ground, flat)
   double sole_x;     // world x of the stance sole centre
