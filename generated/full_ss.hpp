@@ -168,41 +168,38 @@ struct Constants {
   S k84;  // b1*s_beta/R^2 - l1*s_beta/R^2
   S k85;  // b1*s_beta/R - l1*s_beta/R
   S k86;  // b1*c_beta/R^2 - c_beta*l1/R^2
-  S k87;  // 2*b2*l2*m2 + I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
-  S k88;  // 2*b1*l1*m1/R + I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k89;  // g*m0
-  S k90;  // I2 - b2^2*m2 - l2^2*m - l2^2*m0 - l2^2*m1 - l2^2*m2 - l2^2*m3
-  S k91;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R - I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
-  S k92;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
-  S k93;  // R*b2*m2 - R*l2*m1 - R*l2*m2
-  S k94;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
-  S k95;  // b1*c_beta*m1 + c_beta*l1*m0 - c_beta*l1*m1
-  S k96;  // b1*m1*s_beta/R - l1*m1*s_beta/R
-  S k97;  // b1*c_beta*m1 - c_beta*l1*m0 - c_beta*l1*m1
-  S k98;  // b1*c_beta*l2*m1 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1
-  S k99;  // b1*l2*m1*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta
-  S k100;  // b1*m1*s_beta + l1*m0*s_beta - l1*m1*s_beta
-  S k101;  // b1*c_beta*m1/R - c_beta*l1*m1/R
-  S k102;  // b1*m1*s_beta - l1*m0*s_beta - l1*m1*s_beta
-  S k103;  // c_beta*l1*m0
-  S k104;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m1 + 2*c_beta*l1*m3 + 4*c_beta*l1*m2 + c_beta*l1*m0
-  S k105;  // 2*l1*m2*s_beta/R + b1*m1*s_beta/R + l1*m*s_beta/R + l1*m1*s_beta/R + l1*m3*s_beta/R
-  S k106;  // b2*c_beta*l1*m2 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1 - c_beta*l1*l2*m2
-  S k107;  // b2*l1*m2*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta - l1*l2*m2*s_beta
-  S k108;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m0 + c_beta*l1*l2*m1 + c_beta*l1*l2*m2 + c_beta*l1*l2*m3
-  S k109;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m0*s_beta + l1*l2*m1*s_beta + l1*l2*m2*s_beta + l1*l2*m3*s_beta
-  S k110;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k111;  // l1*m0*s_beta
-  S k112;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m1*s_beta + 2*l1*m3*s_beta + 4*l1*m2*s_beta + l1*m0*s_beta
-  S k113;  // 2*c_beta*l1*m2/R + b1*c_beta*m1/R + c_beta*l1*m/R + c_beta*l1*m1/R + c_beta*l1*m3/R
-  S k114;  // I3 - b3^2*m3
-  S k115;  // R*b3*m3
-  S k116;  // b3*c_beta*l1*m3
-  S k117;  // b3*l1*m3*s_beta
+  S k87;  // 2*b1*l1*m1/R - I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k88;  // g*m0
+  S k89;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R + I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
+  S k90;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
+  S k91;  // R*b2*m2 - R*l2*m1 - R*l2*m2
+  S k92;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
+  S k93;  // b1*c_beta*m1 + c_beta*l1*m0 - c_beta*l1*m1
+  S k94;  // b1*m1*s_beta/R - l1*m1*s_beta/R
+  S k95;  // b1*c_beta*m1 - c_beta*l1*m0 - c_beta*l1*m1
+  S k96;  // b1*c_beta*l2*m1 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1
+  S k97;  // b1*l2*m1*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta
+  S k98;  // b1*m1*s_beta + l1*m0*s_beta - l1*m1*s_beta
+  S k99;  // b1*c_beta*m1/R - c_beta*l1*m1/R
+  S k100;  // b1*m1*s_beta - l1*m0*s_beta - l1*m1*s_beta
+  S k101;  // c_beta*l1*m0
+  S k102;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m1 + 2*c_beta*l1*m3 + 4*c_beta*l1*m2 + c_beta*l1*m0
+  S k103;  // 2*l1*m2*s_beta/R + b1*m1*s_beta/R + l1*m*s_beta/R + l1*m1*s_beta/R + l1*m3*s_beta/R
+  S k104;  // b2*c_beta*l1*m2 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1 - c_beta*l1*l2*m2
+  S k105;  // b2*l1*m2*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta - l1*l2*m2*s_beta
+  S k106;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m0 + c_beta*l1*l2*m1 + c_beta*l1*l2*m2 + c_beta*l1*l2*m3
+  S k107;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m0*s_beta + l1*l2*m1*s_beta + l1*l2*m2*s_beta + l1*l2*m3*s_beta
+  S k108;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k109;  // l1*m0*s_beta
+  S k110;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m1*s_beta + 2*l1*m3*s_beta + 4*l1*m2*s_beta + l1*m0*s_beta
+  S k111;  // 2*c_beta*l1*m2/R + b1*c_beta*m1/R + c_beta*l1*m/R + c_beta*l1*m1/R + c_beta*l1*m3/R
+  S k112;  // R*b3*m3
+  S k113;  // b3*c_beta*l1*m3
+  S k114;  // b3*l1*m3*s_beta
 };
 
 /// The constants for one set of parameters.
-/// Operations: 313 add/sub, 209 mul, 117 div, 0 sin/cos (639 in all).
+/// Operations: 298 add/sub, 209 mul, 117 div, 0 sin/cos (624 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -288,108 +285,103 @@ Constants<S> constants(const Params<S>& p) {
   const S t75 = p.b2 * p.b2;
   const S t76 = p.m2 * t75;
   const S t77 = p.l2 * p.l2;
-  const S t78 = p.m * t77;
-  const S t79 = p.m0 * t77;
-  const S t80 = p.m1 * t77;
-  const S t81 = p.m2 * t77;
-  const S t82 = p.m3 * t77;
-  const S t83 = p.m1 * p.l2 * t62;
-  const S t84 = s_beta * p.m1 * p.b1 * p.l2;
-  const S t85 = p.m2 * p.b2 * p.l2;
-  const S t86 = p.b3 * p.b3;
-  const S t87 = p.m3 * t86;
-  const S t88 = p.m1 * p.l1 * t13;
-  const S t89 = p.m2 * p.l2 * S(2) * p.b2;
-  const S t90 = t65 / t2;
-  const S t91 = t67 / t2;
-  const S t92 = t69 / t2;
-  const S t93 = t58 / t2;
-  const S t94 = t60 / t2;
-  const S t95 = t63 / t2;
-  const S t96 = s_beta * p.m2 * t23;
-  const S t97 = s_beta * p.l1 * p.m;
-  const S t98 = s_beta * p.l1 * p.m3;
-  const S t99 = p.R * t2;
-  const S t100 = p.m2 * t16;
-  const S t101 = p.m * t35;
-  const S t102 = p.m3 * t35;
-  const S t103 = t49 / t2;
-  const S t104 = t51 / t2;
-  const S t105 = -t103 - t104;
-  const S t106 = t38 / t2;
-  const S t107 = t40 / t2;
-  const S t108 = -t106 - t107;
-  const S t109 = t45 / t2;
-  const S t110 = t53 / t2;
-  const S t111 = t33 / t2;
-  const S t112 = t42 / t2;
-  const S t113 = S(2) * p.g;
-  const S t114 = s_beta * p.m2 * p.l1 * t113;
-  const S t115 = s_beta * p.m1 * p.b1 * p.g;
+  const S t78 = p.m0 * t77;
+  const S t79 = p.m1 * t77;
+  const S t80 = p.m2 * t77;
+  const S t81 = p.m1 * p.l2 * t62;
+  const S t82 = s_beta * p.m1 * p.b1 * p.l2;
+  const S t83 = p.m2 * p.b2 * p.l2;
+  const S t84 = p.b3 * p.b3;
+  const S t85 = p.m1 * p.l1 * t13;
+  const S t86 = t65 / t2;
+  const S t87 = t67 / t2;
+  const S t88 = t69 / t2;
+  const S t89 = t58 / t2;
+  const S t90 = t60 / t2;
+  const S t91 = t63 / t2;
+  const S t92 = s_beta * p.m2 * t23;
+  const S t93 = s_beta * p.l1 * p.m;
+  const S t94 = s_beta * p.l1 * p.m3;
+  const S t95 = p.R * t2;
+  const S t96 = p.m2 * t16;
+  const S t97 = p.m * t35;
+  const S t98 = p.m3 * t35;
+  const S t99 = t49 / t2;
+  const S t100 = t51 / t2;
+  const S t101 = -t99 - t100;
+  const S t102 = t38 / t2;
+  const S t103 = t40 / t2;
+  const S t104 = -t102 - t103;
+  const S t105 = t45 / t2;
+  const S t106 = t53 / t2;
+  const S t107 = t33 / t2;
+  const S t108 = t42 / t2;
+  const S t109 = S(2) * p.g;
+  const S t110 = s_beta * p.m2 * p.l1 * t109;
+  const S t111 = s_beta * p.m1 * p.b1 * p.g;
+  const S t112 = t111 / p.R;
+  const S t113 = p.l1 * p.g;
+  const S t114 = s_beta * p.m * t113;
+  const S t115 = s_beta * p.m0 * t113;
   const S t116 = t115 / p.R;
-  const S t117 = p.l1 * p.g;
-  const S t118 = s_beta * p.m * t117;
-  const S t119 = s_beta * p.m0 * t117;
-  const S t120 = t119 / p.R;
-  const S t121 = s_beta * p.m1 * t117;
+  const S t117 = s_beta * p.m1 * t113;
+  const S t118 = t117 / p.R;
+  const S t119 = s_beta * p.m3 * t113;
+  const S t120 = p.m2 * p.l1 * t15 * p.g;
+  const S t121 = p.m1 * t62 * p.g;
   const S t122 = t121 / p.R;
-  const S t123 = s_beta * p.m3 * t117;
-  const S t124 = p.m2 * p.l1 * t15 * p.g;
-  const S t125 = p.m1 * t62 * p.g;
+  const S t123 = p.l1 * c_beta * p.g;
+  const S t124 = p.m * t123;
+  const S t125 = p.m0 * t123;
   const S t126 = t125 / p.R;
-  const S t127 = p.l1 * c_beta * p.g;
-  const S t128 = p.m * t127;
-  const S t129 = p.m0 * t127;
-  const S t130 = t129 / p.R;
-  const S t131 = p.m1 * t127;
-  const S t132 = t131 / p.R;
-  const S t133 = p.m3 * t127;
-  const S t134 = p.m2 * p.b2 * p.g;
-  const S t135 = p.l2 * p.g;
-  const S t136 = p.m0 * t135;
-  const S t137 = p.m1 * t135;
-  const S t138 = p.m2 * t135;
-  const S t139 = p.I2 * (S(1) / S(2));
-  const S t140 = p.m2 * t75 * (S(1) / S(2));
-  const S t141 = t77 * (S(1) / S(2));
-  const S t142 = p.m0 * t141;
-  const S t143 = p.m1 * t141;
-  const S t144 = p.m2 * t141;
-  const S t145 = p.I1 * (S(1) / S(2)) / t2;
-  const S t146 = p.m1 * t4 * (S(1) / S(2)) / t2;
-  const S t147 = t0 * (S(1) / S(2));
-  const S t148 = p.m0 * t147 / t2;
-  const S t149 = p.m1 * t147 / t2;
-  const S t150 = p.m0 * (S(1) / S(2));
-  const S t151 = t64 + t100 / p.R + t101 / p.R;
-  const S t152 = t102 / p.R;
-  const S t153 = t70 + t96 / p.R + t97 / p.R;
-  const S t154 = t98 / p.R;
-  const S t155 = p.R * S(2);
-  const S t156 = p.g * t155;
-  const S t157 = p.R * p.g;
-  const S t158 = p.b1 * s_beta;
-  const S t159 = p.l1 * s_beta;
-  const S t160 = t62 / p.R;
-  const S t161 = t158 / t2;
-  const S t162 = t158 / p.R;
-  const S t163 = t62 / t2;
-  const S t164 = t35 / p.R;
-  const S t165 = t159 / t2;
-  const S t166 = t159 / p.R;
-  const S t167 = t35 / t2;
-  const S t168 = -t76;
-  const S t169 = t5 / p.R;
-  const S t170 = t8 / p.R;
-  const S t171 = t10 / p.R;
-  const S t172 = p.I1 / p.R;
-  const S t173 = p.m0 * p.g;
-  const S t174 = p.R * p.l2;
-  const S t175 = p.m1 * t174;
-  const S t176 = p.m2 * t174;
-  const S t177 = p.m2 * p.R * p.b2;
-  const S t178 = -t38 - t40;
-  const S t179 = -t49 - t51;
+  const S t127 = p.m1 * t123;
+  const S t128 = t127 / p.R;
+  const S t129 = p.m3 * t123;
+  const S t130 = p.m2 * p.b2 * p.g;
+  const S t131 = p.l2 * p.g;
+  const S t132 = p.m0 * t131;
+  const S t133 = p.m1 * t131;
+  const S t134 = p.m2 * t131;
+  const S t135 = p.I2 * (S(1) / S(2));
+  const S t136 = p.m2 * t75 * (S(1) / S(2));
+  const S t137 = t77 * (S(1) / S(2));
+  const S t138 = p.m0 * t137;
+  const S t139 = p.m1 * t137;
+  const S t140 = p.m2 * t137;
+  const S t141 = p.I1 * (S(1) / S(2)) / t2;
+  const S t142 = p.m1 * t4 * (S(1) / S(2)) / t2;
+  const S t143 = t0 * (S(1) / S(2));
+  const S t144 = p.m0 * t143 / t2;
+  const S t145 = p.m1 * t143 / t2;
+  const S t146 = p.m0 * (S(1) / S(2));
+  const S t147 = t64 + t96 / p.R + t97 / p.R;
+  const S t148 = t98 / p.R;
+  const S t149 = t70 + t92 / p.R + t93 / p.R;
+  const S t150 = t94 / p.R;
+  const S t151 = p.R * S(2);
+  const S t152 = p.g * t151;
+  const S t153 = p.R * p.g;
+  const S t154 = p.b1 * s_beta;
+  const S t155 = p.l1 * s_beta;
+  const S t156 = t62 / p.R;
+  const S t157 = t154 / t2;
+  const S t158 = t154 / p.R;
+  const S t159 = t62 / t2;
+  const S t160 = t35 / p.R;
+  const S t161 = t155 / t2;
+  const S t162 = t155 / p.R;
+  const S t163 = t35 / t2;
+  const S t164 = p.I1 / p.R;
+  const S t165 = t5 / p.R;
+  const S t166 = t8 / p.R;
+  const S t167 = t10 / p.R;
+  const S t168 = p.m0 * p.g;
+  const S t169 = p.R * p.l2;
+  const S t170 = p.m1 * t169;
+  const S t171 = p.m2 * t169;
+  const S t172 = p.m2 * p.R * p.b2;
+  const S t173 = -t38 - t40;
+  const S t174 = -t49 - t51;
   k.k0 = S(1) / p.R;
   k.k1 = p.m3 + p.m0 + p.m + t1 / t2 + S(2) * p.m1 + S(2) * p.m2 + t3 + t6 + t7 / t2 + t9 + t11 + t12 / t2;
   k.k2 = t14 / p.R + t17 / p.R + t18 + t19 / p.R + t20 / p.R + t21 / p.R;
@@ -409,105 +401,102 @@ Constants<S> constants(const Params<S>& p) {
   k.k16 = t29 + -t30 - t31 - t32;
   k.k17 = t34 + t73 - t43;
   k.k18 = t46 + t74 - t54;
-  k.k19 = p.I2 + t76 + t78 + t79 + t80 + t81 + t82;
+  k.k19 = p.I2 + t76 + p.m * t77 + t78 + t79 + t80 + p.m3 * t77;
   k.k20 = p.m3 * p.l2 * p.b3;
   k.k21 = t30;
-  k.k22 = t73 + t83 / p.R;
-  k.k23 = t74 + t84 / p.R;
-  k.k24 = -t79 - t80 - t81 + t85;
-  k.k25 = p.I3 + t87;
-  k.k26 = -t3 - t6 - t9 - t11 - p.m0 + t88 / t2;
+  k.k22 = t73 + t81 / p.R;
+  k.k23 = t74 + t82 / p.R;
+  k.k24 = -t78 - t79 - t80 + t83;
+  k.k25 = p.I3 + p.m3 * t84;
+  k.k26 = -t3 - t6 - t9 - t11 - p.m0 + t85 / t2;
   k.k27 = t18;
   k.k28 = t25;
-  k.k29 = -p.I2 - t76 - t79 - t80 - t81 + t89;
-  k.k30 = -t90 - t91 + t92;
-  k.k31 = -t93 - t94 + t95;
-  k.k32 = t91 + t90 + t92 + t96 / t2 + t97 / t2 + t98 / t2;
-  k.k33 = -(t8 / t99) - t10 / t99 + t71 / t99;
-  k.k34 = t94 + t93 + t95 + t100 / t2 + t101 / t2 + t102 / t2;
-  k.k35 = t105 + t84 / t2;
-  k.k36 = t108 + t83 / t2;
-  k.k37 = t104 + t103 + t109 + t48 / t2 + t110 + t55 / t2;
-  k.k38 = t107 + t106 + t111 + t37 / t2 + t112 + t44 / t2;
+  k.k29 = -p.I2 - t76 - t78 - t79 - t80 + p.m2 * p.l2 * S(2) * p.b2;
+  k.k30 = -t86 - t87 + t88;
+  k.k31 = -t89 - t90 + t91;
+  k.k32 = t87 + t86 + t88 + t92 / t2 + t93 / t2 + t94 / t2;
+  k.k33 = -(t8 / t95) - t10 / t95 + t71 / t95;
+  k.k34 = t90 + t89 + t91 + t96 / t2 + t97 / t2 + t98 / t2;
+  k.k35 = t101 + t82 / t2;
+  k.k36 = t104 + t81 / t2;
+  k.k37 = t100 + t99 + t105 + t48 / t2 + t106 + t55 / t2;
+  k.k38 = t103 + t102 + t107 + t37 / t2 + t108 + t44 / t2;
   k.k39 = t57 / t2;
   k.k40 = t56 / t2;
-  k.k41 = t90;
-  k.k42 = t93;
-  k.k43 = t109 + t105 - t110;
-  k.k44 = t111 + t108 - t112;
-  k.k45 = t114 / p.R + t116 + t118 / p.R + t120 + t122 + t123 / p.R;
-  k.k46 = t124 / p.R + t126 + t128 / p.R + t130 + t132 + t133 / p.R;
-  k.k47 = t134 + p.m * t135 + t136 + t137 + t138 + p.m3 * t135;
+  k.k41 = t86;
+  k.k42 = t89;
+  k.k43 = t105 + t101 - t106;
+  k.k44 = t107 + t104 - t108;
+  k.k45 = t110 / p.R + t112 + t114 / p.R + t116 + t118 + t119 / p.R;
+  k.k46 = t120 / p.R + t122 + t124 / p.R + t126 + t128 + t129 / p.R;
+  k.k47 = t130 + p.m * t131 + t132 + t133 + t134 + p.m3 * t131;
   k.k48 = p.m3 * p.b3 * p.g;
-  k.k49 = t116 + -t120 - t122;
-  k.k50 = t126 + -t130 - t132;
-  k.k51 = t134 + -t136 - t137 - t138;
-  k.k52 = -t85 + t139 + t140 + t142 + t143 + t144;
-  k.k53 = -t72 + t145 + t146 + t148 + t149 + t150;
-  k.k54 = p.I3 * (S(1) / S(2)) + p.m3 * t86 * (S(1) / S(2));
-  k.k55 = t144 + t143 + t142 + t139 + t140 + p.m * t141 + p.m3 * t141;
-  k.k56 = p.m2 + p.m1 + t150 + t149 + t148 + t145 + t146 + p.m * t147 / t2 + t0 * p.m2 / t2 + p.m3 * t147 / t2 + p.m * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
-  k.k57 = t61 + t59 + t151 + t152;
-  k.k58 = t68 + t66 + t153 + t154;
-  k.k59 = p.m1 * t156 + p.m2 * t156 + p.m * t157 + p.m3 * t157;
-  k.k60 = t125 + -t129 - t131;
-  k.k61 = t115 + -t119 - t121;
-  k.k62 = t133 + t131 + t129 + t128 + t124 + t125;
-  k.k63 = t123 + t121 + t119 + t118 + t114 + t115;
-  k.k64 = t158;
+  k.k49 = t112 + -t116 - t118;
+  k.k50 = t122 + -t126 - t128;
+  k.k51 = t130 + -t132 - t133 - t134;
+  k.k52 = -t83 + t135 + t136 + t138 + t139 + t140;
+  k.k53 = -t72 + t141 + t142 + t144 + t145 + t146;
+  k.k54 = p.I3 * (S(1) / S(2)) + p.m3 * t84 * (S(1) / S(2));
+  k.k55 = t140 + t139 + t138 + t135 + t136 + p.m * t137 + p.m3 * t137;
+  k.k56 = p.m2 + p.m1 + t146 + t145 + t144 + t141 + t142 + p.m * t143 / t2 + t0 * p.m2 / t2 + p.m3 * t143 / t2 + p.m * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
+  k.k57 = t61 + t59 + t147 + t148;
+  k.k58 = t68 + t66 + t149 + t150;
+  k.k59 = p.m1 * t152 + p.m2 * t152 + p.m * t153 + p.m3 * t153;
+  k.k60 = t121 + -t125 - t127;
+  k.k61 = t111 + -t115 - t117;
+  k.k62 = t129 + t127 + t125 + t124 + t120 + t121;
+  k.k63 = t119 + t117 + t115 + t114 + t110 + t111;
+  k.k64 = t154;
   k.k65 = t62;
   k.k66 = p.R;
   k.k67 = p.b2;
-  k.k68 = t159;
+  k.k68 = t155;
   k.k69 = t35;
   k.k70 = p.l2;
   k.k71 = p.b3;
   k.k72 = p.b2 + -p.l2;
-  k.k73 = t158 + -t159;
+  k.k73 = t154 + -t155;
   k.k74 = t62 + -t35;
-  k.k75 = t160;
-  k.k76 = t161;
-  k.k77 = t162;
-  k.k78 = t163;
-  k.k79 = t164;
-  k.k80 = t165;
-  k.k81 = t166;
-  k.k82 = t167;
-  k.k83 = t160 + -t164;
-  k.k84 = t161 + -t165;
-  k.k85 = t162 + -t166;
-  k.k86 = t163 + -t167;
-  k.k87 = p.I2 + t89 + t168 - t79 - t80 - t81;
-  k.k88 = -t169 - t170 - t171 + t88 / p.R + t172;
-  k.k89 = t173;
-  k.k90 = p.I2 + t168 - t78 - t79 - t80 - t81 - t82;
-  k.k91 = t171 + t170 + t169 + -t172 + p.m1 * t155 + p.m2 * t155 + t1 / p.R + p.R * p.m + p.R * p.m3 + t7 / p.R + t12 / p.R;
-  k.k92 = t173 + p.m1 * t113 + p.m2 * t113 + p.m * p.g + p.m3 * p.g;
-  k.k93 = -t175 - t176 + t177;
-  k.k94 = t176 + t175 + t177 + p.m * t174 + p.m3 * t174;
-  k.k95 = t58 + t63 + -t60;
-  k.k96 = t70 + -t68;
-  k.k97 = t63 + -t58 - t60;
-  k.k98 = t83 + t178;
-  k.k99 = t84 + t179;
-  k.k100 = t65 + t69 + -t67;
-  k.k101 = t64 + -t61;
-  k.k102 = t69 + -t65 - t67;
-  k.k103 = t58;
-  k.k104 = t58 + t21 + t20 + t19 + t14 + t17;
-  k.k105 = t154 + t68 + t153;
-  k.k106 = t33 + t178 - t42;
-  k.k107 = t45 + t179 - t53;
-  k.k108 = t44 + t42 + t40 + t38 + t33 + t37;
-  k.k109 = t55 + t53 + t51 + t49 + t45 + t48;
-  k.k110 = -t170 - t171 + t71 / p.R;
-  k.k111 = t65;
-  k.k112 = t65 + t28 + t27 + t26 + t22 + t24;
-  k.k113 = t152 + t61 + t151;
-  k.k114 = p.I3 + -t87;
-  k.k115 = p.m3 * p.R * p.b3;
-  k.k116 = t56;
-  k.k117 = t57;
+  k.k75 = t156;
+  k.k76 = t157;
+  k.k77 = t158;
+  k.k78 = t159;
+  k.k79 = t160;
+  k.k80 = t161;
+  k.k81 = t162;
+  k.k82 = t163;
+  k.k83 = t156 + -t160;
+  k.k84 = t157 + -t161;
+  k.k85 = t158 + -t162;
+  k.k86 = t159 + -t163;
+  k.k87 = -t164 - t165 - t166 - t167 + t85 / p.R;
+  k.k88 = t168;
+  k.k89 = t167 + t166 + t165 + t164 + p.m1 * t151 + p.m2 * t151 + t1 / p.R + p.R * p.m + p.R * p.m3 + t7 / p.R + t12 / p.R;
+  k.k90 = t168 + p.m1 * t109 + p.m2 * t109 + p.m * p.g + p.m3 * p.g;
+  k.k91 = -t170 - t171 + t172;
+  k.k92 = t171 + t170 + t172 + p.m * t169 + p.m3 * t169;
+  k.k93 = t58 + t63 + -t60;
+  k.k94 = t70 + -t68;
+  k.k95 = t63 + -t58 - t60;
+  k.k96 = t81 + t173;
+  k.k97 = t82 + t174;
+  k.k98 = t65 + t69 + -t67;
+  k.k99 = t64 + -t61;
+  k.k100 = t69 + -t65 - t67;
+  k.k101 = t58;
+  k.k102 = t58 + t21 + t20 + t19 + t14 + t17;
+  k.k103 = t150 + t68 + t149;
+  k.k104 = t33 + t173 - t42;
+  k.k105 = t45 + t174 - t53;
+  k.k106 = t44 + t42 + t40 + t38 + t33 + t37;
+  k.k107 = t55 + t53 + t51 + t49 + t45 + t48;
+  k.k108 = -t166 - t167 + t71 / p.R;
+  k.k109 = t65;
+  k.k110 = t65 + t28 + t27 + t26 + t22 + t24;
+  k.k111 = t148 + t61 + t147;
+  k.k112 = p.m3 * p.R * p.b3;
+  k.k113 = t56;
+  k.k114 = t57;
   return k;
 }
 
@@ -952,7 +941,7 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force).
-/// Operations: 163 add/sub, 198 mul, 0 div, 8 sin/cos (369 in all).
+/// Operations: 164 add/sub, 198 mul, 0 div, 8 sin/cos (370 in all).
 template <class S>
 void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
   using std::cos;
@@ -968,25 +957,25 @@ void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, c
   const S t8 = q(3) * k.k41;
   const S t9 = q(3) * k.k13;
   const S t10 = sin(t2);
-  const S t11 = t10 * k.k110;
-  const S t12 = qdd(1) * k.k109;
+  const S t11 = t10 * k.k108;
+  const S t12 = qdd(1) * k.k107;
   const S t13 = qd(1) * qd(1);
-  const S t14 = k.k108 * t13;
-  const S t15 = qdd(4) * k.k107;
+  const S t14 = k.k106 * t13;
+  const S t15 = qdd(4) * k.k105;
   const S t16 = qd(4) * qd(4);
-  const S t17 = k.k106 * t16;
-  const S t18 = qdd(4) * k.k106 + k.k107 * t16;
-  const S t19 = qdd(1) * k.k108 + k.k109 * t13;
+  const S t17 = k.k104 * t16;
+  const S t18 = qdd(4) * k.k104 + k.k105 * t16;
+  const S t19 = qdd(1) * k.k106 + k.k107 * t13;
   const S t20 = cos(t0);
   const S t21 = q(3) * k.k42;
   const S t22 = q(3) * k.k15;
-  const S t23 = t3 * k.k110;
-  const S t24 = qdd(1) * k.k99;
-  const S t25 = k.k98 * t13;
-  const S t26 = qdd(4) * k.k98 + k.k99 * t16;
-  const S t27 = k.k98 * t16;
-  const S t28 = qdd(4) * k.k99;
-  const S t29 = qdd(1) * k.k98 + k.k99 * t13;
+  const S t23 = t3 * k.k108;
+  const S t24 = qdd(1) * k.k97;
+  const S t25 = k.k96 * t13;
+  const S t26 = qdd(4) * k.k96 + k.k97 * t16;
+  const S t27 = k.k96 * t16;
+  const S t28 = qdd(4) * k.k97;
+  const S t29 = qdd(1) * k.k96 + k.k97 * t13;
   const S t30 = q(3) * k.k21;
   const S t31 = t30 - q(0) * k.k4 - t6 * k.k24;
   const S t32 = qdd(3) * k.k21;
@@ -996,18 +985,18 @@ void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, c
   const S t36 = qd(3) * qd(3);
   const S t37 = qd(1) * t5 * qd(1);
   const S t38 = t4 * qdd(1);
-  const S t39 = t1 * k.k117;
+  const S t39 = t1 * k.k114;
   const S t40 = t5 * k.k20;
-  const S t41 = t20 * k.k116;
-  const S t42 = -(t1 * k.k116 + t20 * k.k117 + q(0) * k.k7 + t4 * k.k20);
+  const S t41 = t20 * k.k113;
+  const S t42 = -(t1 * k.k113 + t20 * k.k114 + q(0) * k.k7 + t4 * k.k20);
   const S t43 = -k.k7;
-  moment[0] = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k43 + t7 * k.k44 + q(0) * k.k32 + k.k113 - t8) + qdd(0) * (t5 * k.k6 + t7 * k.k18 + k.k112 + t9 - q(0) * k.k57 - t6 * k.k17 - t4 * k.k5 - t11) + t5 * (t12 - t14) + t7 * (t15 - t17) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k111 + t11) - t6 * t18 - t4 * t19) + t20 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k43 + k.k105 + t21 - q(0) * k.k34 - t6 * k.k44 - t4 * k.k38 - t10 * k.k14) + qdd(0) * (t22 - k.k104 - q(0) * k.k58 - t7 * k.k17 - t6 * k.k18 - t5 * k.k5 - t4 * k.k6 - t23) + t4 * (t14 - t12) + t6 * (t17 - t15) + qdd(3) * (k.k103 - t23) + k.k63 + k.k14 * qd(3) * t10 * qd(3) - t7 * t18 - t5 * t19) + t10 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k101 + t8 - t7 * k.k36 - t6 * k.k35) + qdd(3) * (t5 * k.k23 + t6 * k.k22 + k.k100 - t9 - q(0) * k.k11 - t7 * k.k23 - t4 * k.k22) + t5 * (t24 - t25) + t6 * t26 + t7 * (t27 - t28) + k.k60 + qdd(0) * k.k102 - t4 * t29) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t6 * k.k36 + k.k96 - t21 - q(0) * k.k31 - t7 * k.k35 - t4 * k.k36) + qdd(3) * (t6 * k.k23 + t7 * k.k22 - k.k95 - t22 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t25 - t24) + t6 * (t28 - t27) + t7 * t26 + k.k61 - qdd(0) * k.k97 - t5 * t29) + t5 * (qd(1) * qd(1) * t31 + k.k24 * qd(4) * t6 * qd(4) + t32 - qdd(1) * k.k94 - qdd(0) * k.k4 - t7 * (qdd(4) * k.k24 + qdd(1) * k.k24)) + t4 * (qdd(1) * t31 + t7 * (k.k24 * t13 - k.k24 * t16) + k.k47 + k.k94 * t13 - k.k24 * t33) + t6 * (k.k51 + k.k93 * t16 - qdd(4) * t34) + q(0) * k.k92 + qdd(1) * k.k90 + qdd(4) * k.k87 + qdd(3) * k.k88 - q(3) * k.k89 - qdd(0) * k.k91 - t7 * (qd(4) * qd(4) * t34 + qdd(0) * k.k16 + t32 + qdd(4) * k.k93);
-  force[0] = t1 * (k.k32 * t35 - qdd(0) * k.k57) + t10 * (k.k30 * t36 - qdd(3) * k.k11) + k.k92 - k.k16 * qd(4) * t7 * qd(4) - k.k16 * t33 - k.k4 * t37 - k.k4 * t38 - t3 * (qdd(3) * k.k12 + k.k31 * t36) - t20 * (qdd(0) * k.k58 + k.k34 * t35);
-  moment[1] = k.k114;
+  moment[0] = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k43 + t7 * k.k44 + q(0) * k.k32 + k.k111 - t8) + qdd(0) * (t5 * k.k6 + t7 * k.k18 + k.k110 + t9 - q(0) * k.k57 - t6 * k.k17 - t4 * k.k5 - t11) + t5 * (t12 - t14) + t7 * (t15 - t17) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k109 + t11) - t6 * t18 - t4 * t19) + t20 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k43 + k.k103 + t21 - q(0) * k.k34 - t6 * k.k44 - t4 * k.k38 - t10 * k.k14) + qdd(0) * (t22 - k.k102 - q(0) * k.k58 - t7 * k.k17 - t6 * k.k18 - t5 * k.k5 - t4 * k.k6 - t23) + t4 * (t14 - t12) + t6 * (t17 - t15) + qdd(3) * (k.k101 - t23) + k.k63 + k.k14 * qd(3) * t10 * qd(3) - t7 * t18 - t5 * t19) + t10 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k99 + t8 - t7 * k.k36 - t6 * k.k35) + qdd(3) * (t5 * k.k23 + t6 * k.k22 + k.k98 - t9 - q(0) * k.k11 - t7 * k.k23 - t4 * k.k22) + t5 * (t24 - t25) + t6 * t26 + t7 * (t27 - t28) + k.k60 + qdd(0) * k.k100 - t4 * t29) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t6 * k.k36 + k.k94 - t21 - q(0) * k.k31 - t7 * k.k35 - t4 * k.k36) + qdd(3) * (t6 * k.k23 + t7 * k.k22 - k.k93 - t22 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t25 - t24) + t6 * (t28 - t27) + t7 * t26 + k.k61 - qdd(0) * k.k95 - t5 * t29) + t5 * (qd(1) * qd(1) * t31 + k.k24 * qd(4) * t6 * qd(4) + t32 - qdd(1) * k.k92 - qdd(0) * k.k4 - t7 * (qdd(4) * k.k24 + qdd(1) * k.k24)) + t4 * (qdd(1) * t31 + t7 * (k.k24 * t13 - k.k24 * t16) + k.k47 + k.k92 * t13 - k.k24 * t33) + t6 * (k.k51 + k.k91 * t16 - qdd(4) * t34) + q(0) * k.k90 + qdd(4) * k.k29 + qdd(3) * k.k87 - q(3) * k.k88 - qdd(1) * k.k19 - qdd(0) * k.k89 - t7 * (qd(4) * qd(4) * t34 + qdd(0) * k.k16 + t32 + qdd(4) * k.k91);
+  force[0] = t1 * (k.k32 * t35 - qdd(0) * k.k57) + t10 * (k.k30 * t36 - qdd(3) * k.k11) + k.k90 - k.k16 * qd(4) * t7 * qd(4) - k.k16 * t33 - k.k4 * t37 - k.k4 * t38 - t3 * (qdd(3) * k.k12 + k.k31 * t36) - t20 * (qdd(0) * k.k58 + k.k34 * t35);
+  moment[1] = -k.k25;
   force[1] = S(0);
   moment[2] = qdd(0) * (t1 * k.k9 - k.k7 - t20 * k.k8) + qd(0) * qd(0) * (t20 * k.k39 + t1 * k.k40) + k.k20 * qd(1) * t4 * qd(1) - k.k20 * t5 * qdd(1);
   force[2] = S(0);
-  moment[3] = t39 - k.k115 - t40 - t41;
+  moment[3] = t39 - k.k112 - t40 - t41;
   force[3] = S(0);
   moment[4] = t42;
   force[4] = t43;
@@ -1015,7 +1004,7 @@ void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, c
   force[5] = S(0);
   moment[6] = t42;
   force[6] = t43;
-  moment[7] = t41 + k.k115 + t40 - t39;
+  moment[7] = t41 + k.k112 + t40 - t39;
   force[7] = S(0);
 }
 
@@ -1039,33 +1028,33 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t10 = q(3) * k.k41;
   const S t11 = q(3) * k.k13;
   const S t12 = sin(t2);
-  const S t13 = t12 * k.k110;
-  const S t14 = qdd(1) * k.k109;
+  const S t13 = t12 * k.k108;
+  const S t14 = qdd(1) * k.k107;
   const S t15 = qd(1) * qd(1);
-  const S t16 = k.k108 * t15;
-  const S t17 = qdd(2) * k.k117;
+  const S t16 = k.k106 * t15;
+  const S t17 = qdd(2) * k.k114;
   const S t18 = qd(2) * qd(2);
-  const S t19 = k.k116 * t18;
-  const S t20 = qdd(4) * k.k107;
+  const S t19 = k.k113 * t18;
+  const S t20 = qdd(4) * k.k105;
   const S t21 = qd(4) * qd(4);
-  const S t22 = k.k106 * t21;
-  const S t23 = qdd(4) * k.k106 + k.k107 * t21;
-  const S t24 = qdd(2) * k.k116 + k.k117 * t18;
-  const S t25 = qdd(1) * k.k108 + k.k109 * t15;
+  const S t22 = k.k104 * t21;
+  const S t23 = qdd(4) * k.k104 + k.k105 * t21;
+  const S t24 = qdd(2) * k.k113 + k.k114 * t18;
+  const S t25 = qdd(1) * k.k106 + k.k107 * t15;
   const S t26 = cos(t0);
   const S t27 = q(3) * k.k42;
   const S t28 = q(3) * k.k15;
-  const S t29 = t3 * k.k110;
-  const S t30 = qdd(1) * k.k99;
-  const S t31 = k.k98 * t15;
-  const S t32 = qdd(4) * k.k98 + k.k99 * t21;
-  const S t33 = k.k98 * t21;
-  const S t34 = qdd(4) * k.k99;
-  const S t35 = qdd(1) * k.k98 + k.k99 * t15;
+  const S t29 = t3 * k.k108;
+  const S t30 = qdd(1) * k.k97;
+  const S t31 = k.k96 * t15;
+  const S t32 = qdd(4) * k.k96 + k.k97 * t21;
+  const S t33 = k.k96 * t21;
+  const S t34 = qdd(4) * k.k97;
+  const S t35 = qdd(1) * k.k96 + k.k97 * t15;
   const S t36 = q(3) * k.k21;
   const S t37 = t36 - q(0) * k.k4 - t8 * k.k24 - t6 * k.k20;
   const S t38 = qdd(3) * k.k21;
-  const S t39 = t7 * k.k20 + k.k94 + t9 * k.k24;
+  const S t39 = t7 * k.k20 + k.k92 + t9 * k.k24;
   const S t40 = qd(4) * t9 * qd(4);
   const S t41 = t8 * qdd(4);
   const S t42 = qd(2) * t7 * qd(2);
@@ -1073,7 +1062,7 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t44 = t36 + q(0) * k.k16;
   const S t45 = qd(0) * qd(0);
   const S t46 = qd(3) * qd(3);
-  out = (t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k113 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k112 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k111 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k105 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k104 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k103 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k101 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k100 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k102 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k96 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k95 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k97 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - t40 * k.k24 - t41 * k.k24 - t42 * k.k20 - t43 * k.k20) + t8 * (k.k51 + k.k93 * t21 - qdd(4) * t44) + t6 * (k.k48 + k.k115 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k92 + qdd(1) * k.k90 + qdd(2) * k.k114 + qdd(4) * k.k87 + qdd(3) * k.k88 - q(3) * k.k89 - qdd(0) * k.k91 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k115 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t44 + qdd(0) * k.k16 + t38 + qdd(4) * k.k93)) / (t1 * (k.k32 * t45 - qdd(0) * k.k57) + t12 * (k.k30 * t46 - qdd(3) * k.k11) + k.k92 - k.k16 * t40 - k.k16 * t41 - k.k7 * t42 - k.k7 * t43 - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t4 * qdd(1) - t3 * (qdd(3) * k.k12 + k.k31 * t46) - t26 * (qdd(0) * k.k58 + k.k34 * t45));
+  out = (t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k111 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k110 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k109 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k103 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k102 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k101 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k99 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k98 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k100 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k94 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k93 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k95 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - t40 * k.k24 - t41 * k.k24 - t42 * k.k20 - t43 * k.k20) + t8 * (k.k51 + k.k91 * t21 - qdd(4) * t44) + t6 * (k.k48 + k.k112 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k90 + qdd(4) * k.k29 + qdd(3) * k.k87 - q(3) * k.k88 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k89 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k112 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t44 + qdd(0) * k.k16 + t38 + qdd(4) * k.k91)) / (t1 * (k.k32 * t45 - qdd(0) * k.k57) + t12 * (k.k30 * t46 - qdd(3) * k.k11) + k.k90 - k.k16 * t40 - k.k16 * t41 - k.k7 * t42 - k.k7 * t43 - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t4 * qdd(1) - t3 * (qdd(3) * k.k12 + k.k31 * t46) - t26 * (qdd(0) * k.k58 + k.k34 * t45));
   return out;
 }
 
@@ -1097,35 +1086,35 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t10 = q(3) * k.k41;
   const S t11 = q(3) * k.k13;
   const S t12 = sin(t2);
-  const S t13 = t12 * k.k110;
-  const S t14 = qdd(1) * k.k109;
+  const S t13 = t12 * k.k108;
+  const S t14 = qdd(1) * k.k107;
   const S t15 = qd(1) * qd(1);
-  const S t16 = k.k108 * t15;
-  const S t17 = qdd(2) * k.k117;
+  const S t16 = k.k106 * t15;
+  const S t17 = qdd(2) * k.k114;
   const S t18 = qd(2) * qd(2);
-  const S t19 = k.k116 * t18;
-  const S t20 = qdd(4) * k.k107;
+  const S t19 = k.k113 * t18;
+  const S t20 = qdd(4) * k.k105;
   const S t21 = qd(4) * qd(4);
-  const S t22 = k.k106 * t21;
-  const S t23 = qdd(4) * k.k106 + k.k107 * t21;
-  const S t24 = qdd(2) * k.k116 + k.k117 * t18;
-  const S t25 = qdd(1) * k.k108 + k.k109 * t15;
+  const S t22 = k.k104 * t21;
+  const S t23 = qdd(4) * k.k104 + k.k105 * t21;
+  const S t24 = qdd(2) * k.k113 + k.k114 * t18;
+  const S t25 = qdd(1) * k.k106 + k.k107 * t15;
   const S t26 = cos(t0);
   const S t27 = q(3) * k.k42;
   const S t28 = q(3) * k.k15;
-  const S t29 = t3 * k.k110;
-  const S t30 = qdd(1) * k.k99;
-  const S t31 = k.k98 * t15;
-  const S t32 = qdd(4) * k.k98 + k.k99 * t21;
-  const S t33 = k.k98 * t21;
-  const S t34 = qdd(4) * k.k99;
-  const S t35 = qdd(1) * k.k98 + k.k99 * t15;
+  const S t29 = t3 * k.k108;
+  const S t30 = qdd(1) * k.k97;
+  const S t31 = k.k96 * t15;
+  const S t32 = qdd(4) * k.k96 + k.k97 * t21;
+  const S t33 = k.k96 * t21;
+  const S t34 = qdd(4) * k.k97;
+  const S t35 = qdd(1) * k.k96 + k.k97 * t15;
   const S t36 = q(3) * k.k21;
   const S t37 = t36 - q(0) * k.k4 - t8 * k.k24 - t6 * k.k20;
   const S t38 = qdd(3) * k.k21;
-  const S t39 = t7 * k.k20 + k.k94 + t9 * k.k24;
+  const S t39 = t7 * k.k20 + k.k92 + t9 * k.k24;
   const S t40 = t36 + q(0) * k.k16;
-  out = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k113 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k112 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k111 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k105 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k104 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k103 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k101 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k100 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k102 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k96 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k95 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k97 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - k.k24 * qd(4) * t9 * qd(4) - k.k24 * t8 * qdd(4) - k.k20 * qd(2) * t7 * qd(2) - k.k20 * t6 * qdd(2)) + t8 * (k.k51 + k.k93 * t21 - qdd(4) * t40) + t6 * (k.k48 + k.k115 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k92 + qdd(1) * k.k90 + qdd(2) * k.k114 + qdd(4) * k.k87 + qdd(3) * k.k88 - q(3) * k.k89 - qdd(0) * k.k91 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k115 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t40 + qdd(0) * k.k16 + t38 + qdd(4) * k.k93);
+  out = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k111 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k110 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k109 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k103 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k102 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k101 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k99 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k98 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k100 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k94 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k93 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k95 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - k.k24 * qd(4) * t9 * qd(4) - k.k24 * t8 * qdd(4) - k.k20 * qd(2) * t7 * qd(2) - k.k20 * t6 * qdd(2)) + t8 * (k.k51 + k.k91 * t21 - qdd(4) * t40) + t6 * (k.k48 + k.k112 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k90 + qdd(4) * k.k29 + qdd(3) * k.k87 - q(3) * k.k88 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k89 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k112 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t40 + qdd(0) * k.k16 + t38 + qdd(4) * k.k91);
   return out;
 }
 
@@ -1150,7 +1139,7 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   const S t11 = sin(q(1));
   const S t12 = cos(t3);
   const S t13 = cos(t0);
-  out = t1 * (k.k32 * t2 - qdd(0) * k.k57) + t4 * (k.k30 * t5 - qdd(3) * k.k11) + k.k92 - k.k16 * qd(4) * t6 * qd(4) - k.k16 * t7 * qdd(4) - k.k7 * qd(2) * t8 * qd(2) - k.k7 * t9 * qdd(2) - k.k4 * qd(1) * t10 * qd(1) - k.k4 * t11 * qdd(1) - t12 * (qdd(3) * k.k12 + k.k31 * t5) - t13 * (qdd(0) * k.k58 + k.k34 * t2);
+  out = t1 * (k.k32 * t2 - qdd(0) * k.k57) + t4 * (k.k30 * t5 - qdd(3) * k.k11) + k.k90 - k.k16 * qd(4) * t6 * qd(4) - k.k16 * t7 * qdd(4) - k.k7 * qd(2) * t8 * qd(2) - k.k7 * t9 * qdd(2) - k.k4 * qd(1) * t10 * qd(1) - k.k4 * t11 * qdd(1) - t12 * (qdd(3) * k.k12 + k.k31 * t5) - t13 * (qdd(0) * k.k58 + k.k34 * t2);
   return out;
 }
 

@@ -124,21 +124,19 @@ struct Constants {
   S k45;  // l1*s_beta/R
   S k46;  // c_beta*l1/R^2
   S k47;  // g*m + g*m1 + g*m2 + g*m3
-  S k48;  // I3 - b3^2*m3
-  S k49;  // I2 - b2^2*m2 - l2^2*m - l2^2*m3
-  S k50;  // I1/R - R*m - R*m1 - R*m2 - R*m3 - b1^2*m1/R - l1^2*m/R - l1^2*m2/R - l1^2*m3/R
-  S k51;  // R*b3*m3
-  S k52;  // R*b2*m2 + R*l2*m + R*l2*m3
-  S k53;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m2 + 2*c_beta*l1*m3
-  S k54;  // b3*c_beta*l1*m3
-  S k55;  // b3*l1*m3*s_beta
-  S k56;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m3
-  S k57;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m3*s_beta
-  S k58;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m2*s_beta + 2*l1*m3*s_beta
+  S k48;  // I1/R + R*m + R*m1 + R*m2 + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m2/R + l1^2*m3/R
+  S k49;  // R*b3*m3
+  S k50;  // R*b2*m2 + R*l2*m + R*l2*m3
+  S k51;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m2 + 2*c_beta*l1*m3
+  S k52;  // b3*c_beta*l1*m3
+  S k53;  // b3*l1*m3*s_beta
+  S k54;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m3
+  S k55;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m3*s_beta
+  S k56;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m2*s_beta + 2*l1*m3*s_beta
 };
 
 /// The constants for one set of parameters.
-/// Operations: 99 add/sub, 137 mul, 72 div, 0 sin/cos (308 in all).
+/// Operations: 92 add/sub, 137 mul, 72 div, 0 sin/cos (301 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -176,38 +174,34 @@ Constants<S> constants(const Params<S>& p) {
   const S t27 = p.m3 * p.l1 * c_beta * p.b3;
   const S t28 = s_beta * p.m3 * p.l1 * p.b3;
   const S t29 = p.b2 * p.b2;
-  const S t30 = p.m2 * t29;
-  const S t31 = p.l2 * p.l2;
-  const S t32 = p.m * t31;
-  const S t33 = p.m3 * t31;
-  const S t34 = p.b3 * p.b3;
-  const S t35 = p.m3 * t34;
-  const S t36 = s_beta * p.b1 * p.m1;
-  const S t37 = s_beta * p.l1 * p.m;
-  const S t38 = s_beta * p.l1 * p.m2;
-  const S t39 = s_beta * p.l1 * p.m3;
-  const S t40 = p.b1 * c_beta;
-  const S t41 = p.m1 * t40;
-  const S t42 = p.m * t19;
-  const S t43 = p.m2 * t19;
-  const S t44 = p.m3 * t19;
-  const S t45 = s_beta * p.m1 * p.b1 * p.g;
-  const S t46 = p.l1 * p.g;
-  const S t47 = s_beta * p.m * t46;
-  const S t48 = s_beta * p.m2 * t46;
-  const S t49 = s_beta * p.m3 * t46;
-  const S t50 = p.m1 * t40 * p.g;
-  const S t51 = p.l1 * c_beta * p.g;
-  const S t52 = p.m * t51;
-  const S t53 = p.m2 * t51;
-  const S t54 = p.m3 * t51;
-  const S t55 = p.l2 * p.g;
-  const S t56 = t31 * (S(1) / S(2));
-  const S t57 = t3 * (S(1) / S(2));
-  const S t58 = p.R * p.g;
-  const S t59 = p.b1 * s_beta;
-  const S t60 = p.l1 * s_beta;
-  const S t61 = p.R * p.l2;
+  const S t30 = p.l2 * p.l2;
+  const S t31 = p.b3 * p.b3;
+  const S t32 = s_beta * p.b1 * p.m1;
+  const S t33 = s_beta * p.l1 * p.m;
+  const S t34 = s_beta * p.l1 * p.m2;
+  const S t35 = s_beta * p.l1 * p.m3;
+  const S t36 = p.b1 * c_beta;
+  const S t37 = p.m1 * t36;
+  const S t38 = p.m * t19;
+  const S t39 = p.m2 * t19;
+  const S t40 = p.m3 * t19;
+  const S t41 = s_beta * p.m1 * p.b1 * p.g;
+  const S t42 = p.l1 * p.g;
+  const S t43 = s_beta * p.m * t42;
+  const S t44 = s_beta * p.m2 * t42;
+  const S t45 = s_beta * p.m3 * t42;
+  const S t46 = p.m1 * t36 * p.g;
+  const S t47 = p.l1 * c_beta * p.g;
+  const S t48 = p.m * t47;
+  const S t49 = p.m2 * t47;
+  const S t50 = p.m3 * t47;
+  const S t51 = p.l2 * p.g;
+  const S t52 = t30 * (S(1) / S(2));
+  const S t53 = t3 * (S(1) / S(2));
+  const S t54 = p.R * p.g;
+  const S t55 = p.b1 * s_beta;
+  const S t56 = p.l1 * s_beta;
+  const S t57 = p.R * p.l2;
   k.k0 = S(1) / p.R;
   k.k1 = p.m3 + p.m2 + p.m1 + p.m + p.I1 / t0 + t2 / t0 + t4 / t0 + t5 / t0 + t6 / t0;
   k.k2 = t8 / p.R + t10 / p.R + t11 / p.R + t12 / p.R;
@@ -218,55 +212,53 @@ Constants<S> constants(const Params<S>& p) {
   k.k7 = p.m3 * p.b3;
   k.k8 = t27 / p.R;
   k.k9 = t28 / p.R;
-  k.k10 = p.I2 + t30 + t32 + t33;
+  k.k10 = p.I2 + p.m2 * t29 + p.m * t30 + p.m3 * t30;
   k.k11 = p.m3 * p.l2 * p.b3;
-  k.k12 = p.I3 + t35;
-  k.k13 = t36 / t0 + t37 / t0 + t38 / t0 + t39 / t0;
-  k.k14 = t41 / t0 + t42 / t0 + t43 / t0 + t44 / t0;
+  k.k12 = p.I3 + p.m3 * t31;
+  k.k13 = t32 / t0 + t33 / t0 + t34 / t0 + t35 / t0;
+  k.k14 = t37 / t0 + t38 / t0 + t39 / t0 + t40 / t0;
   k.k15 = t23 / t0 + t25 / t0 + t26 / t0;
   k.k16 = t18 / t0 + t21 / t0 + t22 / t0;
   k.k17 = t28 / t0;
   k.k18 = t27 / t0;
-  k.k19 = t45 / p.R + t47 / p.R + t48 / p.R + t49 / p.R;
-  k.k20 = t50 / p.R + t52 / p.R + t53 / p.R + t54 / p.R;
-  k.k21 = p.m2 * p.b2 * p.g + p.m * t55 + p.m3 * t55;
+  k.k19 = t41 / p.R + t43 / p.R + t44 / p.R + t45 / p.R;
+  k.k20 = t46 / p.R + t48 / p.R + t49 / p.R + t50 / p.R;
+  k.k21 = p.m2 * p.b2 * p.g + p.m * t51 + p.m3 * t51;
   k.k22 = p.m3 * p.b3 * p.g;
-  k.k23 = p.I3 * (S(1) / S(2)) + p.m3 * t34 * (S(1) / S(2));
-  k.k24 = p.I2 * (S(1) / S(2)) + p.m2 * t29 * (S(1) / S(2)) + p.m * t56 + p.m3 * t56;
-  k.k25 = p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m * t57 / t0 + p.m2 * t57 / t0 + p.m3 * t57 / t0 + p.m * (S(1) / S(2)) + p.m1 * (S(1) / S(2)) + p.m2 * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
-  k.k26 = t41 / p.R + t42 / p.R + t43 / p.R + t44 / p.R;
-  k.k27 = t36 / p.R + t37 / p.R + t38 / p.R + t39 / p.R;
-  k.k28 = p.m * t58 + p.m1 * t58 + p.m2 * t58 + p.m3 * t58;
-  k.k29 = t54 + t53 + t50 + t52;
-  k.k30 = t49 + t48 + t45 + t47;
-  k.k31 = t59;
-  k.k32 = t40;
+  k.k23 = p.I3 * (S(1) / S(2)) + p.m3 * t31 * (S(1) / S(2));
+  k.k24 = p.I2 * (S(1) / S(2)) + p.m2 * t29 * (S(1) / S(2)) + p.m * t52 + p.m3 * t52;
+  k.k25 = p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m * t53 / t0 + p.m2 * t53 / t0 + p.m3 * t53 / t0 + p.m * (S(1) / S(2)) + p.m1 * (S(1) / S(2)) + p.m2 * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
+  k.k26 = t37 / p.R + t38 / p.R + t39 / p.R + t40 / p.R;
+  k.k27 = t32 / p.R + t33 / p.R + t34 / p.R + t35 / p.R;
+  k.k28 = p.m * t54 + p.m1 * t54 + p.m2 * t54 + p.m3 * t54;
+  k.k29 = t50 + t49 + t46 + t48;
+  k.k30 = t45 + t44 + t41 + t43;
+  k.k31 = t55;
+  k.k32 = t36;
   k.k33 = p.R;
   k.k34 = p.b2;
-  k.k35 = t60;
+  k.k35 = t56;
   k.k36 = t19;
   k.k37 = p.l2;
   k.k38 = p.b3;
-  k.k39 = t40 / p.R;
-  k.k40 = t59 / t0;
-  k.k41 = t59 / p.R;
-  k.k42 = t40 / t0;
+  k.k39 = t36 / p.R;
+  k.k40 = t55 / t0;
+  k.k41 = t55 / p.R;
+  k.k42 = t36 / t0;
   k.k43 = t19 / p.R;
-  k.k44 = t60 / t0;
-  k.k45 = t60 / p.R;
+  k.k44 = t56 / t0;
+  k.k45 = t56 / p.R;
   k.k46 = t19 / t0;
   k.k47 = p.m * p.g + p.m1 * p.g + p.m2 * p.g + p.m3 * p.g;
-  k.k48 = p.I3 + -t35;
-  k.k49 = p.I2 + -t30 - t32 - t33;
-  k.k50 = -(p.R * p.m) - p.R * p.m1 - p.R * p.m2 - p.R * p.m3 - t2 / p.R - t4 / p.R - t5 / p.R - t6 / p.R + p.I1 / p.R;
-  k.k51 = p.m3 * p.R * p.b3;
-  k.k52 = p.m2 * p.R * p.b2 + p.m * t61 + p.m3 * t61;
-  k.k53 = t12 + t11 + t8 + t10;
-  k.k54 = t27;
-  k.k55 = t28;
-  k.k56 = t22 + t18 + t21;
-  k.k57 = t26 + t23 + t25;
-  k.k58 = t17 + t16 + t13 + t15;
+  k.k48 = p.I1 / p.R + p.R * p.m + p.R * p.m1 + p.R * p.m2 + p.R * p.m3 + t2 / p.R + t4 / p.R + t5 / p.R + t6 / p.R;
+  k.k49 = p.m3 * p.R * p.b3;
+  k.k50 = p.m2 * p.R * p.b2 + p.m * t57 + p.m3 * t57;
+  k.k51 = t12 + t11 + t8 + t10;
+  k.k52 = t27;
+  k.k53 = t28;
+  k.k54 = t22 + t18 + t21;
+  k.k55 = t26 + t23 + t25;
+  k.k56 = t17 + t16 + t13 + t15;
   return k;
 }
 
@@ -545,20 +537,20 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t3 = cos(q(1));
   const S t4 = sin(q(2));
   const S t5 = cos(q(2));
-  const S t6 = qdd(1) * k.k57;
+  const S t6 = qdd(1) * k.k55;
   const S t7 = qd(1) * qd(1);
-  const S t8 = k.k56 * t7;
-  const S t9 = qdd(2) * k.k55;
+  const S t8 = k.k54 * t7;
+  const S t9 = qdd(2) * k.k53;
   const S t10 = qd(2) * qd(2);
-  const S t11 = k.k54 * t10;
-  const S t12 = qdd(2) * k.k54 + k.k55 * t10;
-  const S t13 = qdd(1) * k.k56 + k.k57 * t7;
+  const S t11 = k.k52 * t10;
+  const S t12 = qdd(2) * k.k52 + k.k53 * t10;
+  const S t13 = qdd(1) * k.k54 + k.k55 * t7;
   const S t14 = cos(t0);
   const S t15 = k.k11 * t7;
   const S t16 = k.k11 * t10;
   const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
   const S t18 = qd(0) * qd(0);
-  out = (t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k58 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k53 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k52 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k51 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7)) / (t1 * (k.k13 * t18 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t2 * qdd(1) - t14 * (qdd(0) * k.k27 + k.k14 * t18));
+  out = (t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k56 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k51 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k50 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k49 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7)) / (t1 * (k.k13 * t18 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t2 * qdd(1) - t14 * (qdd(0) * k.k27 + k.k14 * t18));
   return out;
 }
 
@@ -575,19 +567,19 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t3 = cos(q(1));
   const S t4 = sin(q(2));
   const S t5 = cos(q(2));
-  const S t6 = qdd(1) * k.k57;
+  const S t6 = qdd(1) * k.k55;
   const S t7 = qd(1) * qd(1);
-  const S t8 = k.k56 * t7;
-  const S t9 = qdd(2) * k.k55;
+  const S t8 = k.k54 * t7;
+  const S t9 = qdd(2) * k.k53;
   const S t10 = qd(2) * qd(2);
-  const S t11 = k.k54 * t10;
-  const S t12 = qdd(2) * k.k54 + k.k55 * t10;
-  const S t13 = qdd(1) * k.k56 + k.k57 * t7;
+  const S t11 = k.k52 * t10;
+  const S t12 = qdd(2) * k.k52 + k.k53 * t10;
+  const S t13 = qdd(1) * k.k54 + k.k55 * t7;
   const S t14 = cos(t0);
   const S t15 = k.k11 * t7;
   const S t16 = k.k11 * t10;
   const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  out = t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k58 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k53 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k52 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k52 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k51 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 + qdd(0) * k.k50 + qdd(2) * k.k48 + qdd(1) * k.k49 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k51 + qdd(0) * k.k7);
+  out = t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k56 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k51 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k50 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k49 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7);
   return out;
 }
 

@@ -21,6 +21,8 @@ add_library(biped_runtime
   src/mujoco_model.cpp
   src/walker_pose.cpp
   src/walk_tracking.cpp
+  src/motor_map.cpp
+  src/generated_control.cpp
 )
 target_include_directories(biped_runtime PUBLIC include)
 target_link_libraries(biped_runtime PUBLIC biped_files bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)

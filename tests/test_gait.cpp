@@ -128,7 +128,9 @@ TEST_CASE("positions and velocities are continuous across phases and steps", "[g
 }
 
 TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Euler on the whole robot", "[gait]") {
-  // independent route: sum of m (a + g) and of the moments r x m (a + g) + I w', from the COM accelerations
+  // independent route: sum of m (a + g) and of the moments r x m (a + g) - I w', from the COM accelerations
+  // (the paper's angles grow clockwise, towards +x: a body spun that way needs the ground's push behind it,
+  // so its I w' moves the ZMP backwards; the sign is also checked against MuJoCo in test_walker.cpp)
   const auto p = fs::make_params<double>(robot());
   const auto k = fs::constants(p);
   const auto masses = fs::body_masses(p);
@@ -143,7 +145,7 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
     for (int b = 0; b < fs::kBodies; ++b) {
       const double fx_b = masses(b) * a(0, b), fy_b = masses(b) * (a(1, b) + g);
       fy += fy_b;
-      moment += r(0, b) * fy_b - r(1, b) * fx_b + inertia[b] * w_dot[b];
+      moment += r(0, b) * fy_b - r(1, b) * fx_b - inertia[b] * w_dot[b];
     }
     INFO("t = " << s.t);
     CHECK(s.x_zmp == Approx(moment / fy).margin(1e-12));

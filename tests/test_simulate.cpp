@@ -39,6 +39,20 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   CHECK(r.planned_zmp_margin_min > 0.9 * 0.05);  // the plan's own margin (summary.json of biped gait: 0.050 m)
 }
 
+TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simulate]") {
+  const ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
+  GaitSpec gait = load_gait(BIPED_GAIT_FILE);
+  gait.steps = 10;
+  SimulationOptions options;
+  options.controller = Controller::generated;
+  const SimulationResult r = simulate_walk(robot, plan_walk(robot, gait), options);
+  CHECK_FALSE(r.fell);
+  CHECK(r.steps_completed == 10);
+  CHECK(r.cop_margin_min > 0);
+  CHECK(r.cop_error_rms < 0.05);
+  CHECK(r.foot_slip_max < 1e-3);
+}
+
 namespace {
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
@@ -83,6 +97,10 @@ TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothi
   CHECK(bad_option.status != 0);
   CHECK(bad_option.out.empty());
   CHECK_THAT(bad_option.err, Catch::Contains("--timestep"));
+  const test::CommandResult bad_controller = test::run_command(common + " --gait " + BIPED_GAIT_FILE + " --controller magic");
+  CHECK(bad_controller.status != 0);
+  CHECK(bad_controller.out.empty());
+  CHECK_THAT(bad_controller.err, Catch::Contains("--controller"));
   CHECK_FALSE(std::filesystem::exists(out / "simulation.csv"));
 
   const auto bad = std::filesystem::temp_directory_path() / ("bad_sim_gait_" + std::to_string(::getpid()) + ".yaml");

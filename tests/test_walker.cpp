@@ -10,6 +10,8 @@
 #include <random>
 
 #include "biped/floating_inverse_dynamics.hpp"
+#include "biped/generated_control.hpp"
+#include "biped/zmp_reference.hpp"
 #include "biped/models.hpp"
 #include "biped/walk.hpp"
 #include "biped/walker_mjcf.hpp"
@@ -195,4 +197,57 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
     ++checked;
   }
   CHECK(checked > 10);
+}
+
+TEST_CASE("the generated control's motor forces equal the floating-base inverse dynamics in both phases", "[mujoco][walker]") {
+  const Fixture f;
+  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  const GeneratedControl generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
+  const WalkerData d = make_walker_data(f.model.get());
+  int phases[2] = {0, 0};
+  for (const WalkSample* s : f.samples()) {
+    const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
+    f.set_state(d.get(), *s);
+    const SoleContacts soles{ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa};
+    const Eigen::Matrix<double, 6, 1> mujoco = inverse.solve(d->qpos, d->qvel, f.acceleration(*s), soles).tau;
+    const PlanState plan{s->q, s->qd, s->qdd, ds, left_stance};
+    const Eigen::Matrix<double, 6, 1> ours = generated.torques(plan, level_soles(s->q), level_soles(s->qd), level_soles(s->qdd));
+    CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 1e-6 * mujoco.cwiseAbs().maxCoeff());
+    ++phases[ds ? 1 : 0];
+  }
+  CHECK(phases[0] > 10);
+  CHECK(phases[1] > 3);
+}
+// temporary: which ZMP is right?
+
+TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenches for the same motion", "[mujoco][walker]") {
+  // The floating-base inverse dynamics gives the soles' wrenches (Fx, Fz, My) the motion needs; their
+  // centre of pressure, sum(x Fz - My) / sum(Fz), must be the generated ZMP (moment over force, the
+  // stance sole's weight included). This caught the sign of the bodies' I w' term in a first version.
+  const Fixture f;
+  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  const WalkerData d = make_walker_data(f.model.get());
+  const TorqueModels tm = torque_models(f.robot);
+  double rotation_effect = 0;
+  for (const WalkSample* s : f.samples()) {
+    const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
+    f.set_state(d.get(), *s);
+    const InverseDynamicsSolution sol =
+        inverse.solve(d->qpos, d->qvel, f.acceleration(*s), {ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa});
+    mj_kinematics(f.model.get(), d.get());
+    double moment = 0, force = 0;
+    for (int side = 0; side < 2; ++side) {
+      const SoleWrench& w = side == 0 ? sol.left : sol.right;
+      moment += f.sole(d.get(), side).x() * w.fz - w.my;
+      force += w.fz;
+    }
+    const auto flip = [&](const Q& v) { return left_stance ? v : swap_legs(v); };
+    const Q q = flip(s->q), qd = flip(s->qd), qdd = flip(s->qdd);
+    const double generated = s->stance_x + bipedgen::full_ss::zmp_moment(tm.full, q, qd, qdd) /
+                                               (bipedgen::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight);
+    CHECK(moment / force == Approx(generated).margin(1e-9));
+    CHECK(s->x_zmp == Approx(generated).margin(1e-9));  // and it is what the plan balanced
+    rotation_effect = std::max(rotation_effect, std::abs(f.robot("I3") * s->qdd(th3)) / force);
+  }
+  CHECK(rotation_effect > 0.005);  // the torso's I w' alone moves the ZMP by more than 5 mm: the check has teeth
 }

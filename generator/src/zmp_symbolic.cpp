@@ -13,7 +13,10 @@ ZmpExpression zmp_first_principles(const ModelKinematics& k) {
     const ex fy = -b.mass * (b.acceleration[1] + k.gravity);
     // (r - p) x F, z component
     moment += (b.position[0] - x) * fy - b.position[1] * fx;
-    if (b.rotates) moment += -b.inertia * b.omega_dot;
+    // the body's inertial torque about +z, -dL_z/dt: the paper's angles grow clockwise
+    // (towards +x), so L_z = -I omega and the torque is +I omega_dot (MuJoCo's floating-base
+    // inverse dynamics found the opposite sign of a first version)
+    if (b.rotates) moment += b.inertia * b.omega_dot;
   }
   // The balance is linear in x: moment(x) = moment(0) + x * dmoment/dx = 0.
   moment = moment.expand();

@@ -1,10 +1,11 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait --params FILE --gait FILE --out DIR
-//   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H]
+//   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H] [--controller mujoco|generated]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <map>
 
 #include "biped/eval_command.hpp"
 #include "biped/gait_output.hpp"
@@ -51,6 +52,14 @@ int main(int argc, char** argv) {
   simulate->add_option("--bandwidth", sim_options.gains.omega, "tracking bandwidth (rad/s): the error dynamics' natural frequency")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 200.0));
+  const std::map<std::string, biped::Controller> controllers = {{"mujoco", biped::Controller::mujoco_inverse_dynamics},
+                                                                {"generated", biped::Controller::generated}};
+  simulate->add_option("--controller", sim_options.controller, "motor forces by inverse dynamics in MuJoCo's model, or from the generated model")
+      ->transform(CLI::CheckedTransformer(controllers, CLI::ignore_case))
+      ->capture_default_str();
+  simulate->add_option("--contact-timeconst", sim_options.contact.contact_timeconst, "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 0.1));
   simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")->capture_default_str()->check(CLI::Range(1e-5, 2e-3));
 #endif
   CLI11_PARSE(app, argc, argv);

@@ -11,6 +11,11 @@ StanceTorso::Vector stance_torques(const TorqueModels& m, const Q& q, const Q& q
 
 }  // namespace
 
+TorqueModels torque_models(const ParameterSet& robot) {
+  return {StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot),
+          bipedgen::full_ss::body_masses(bipedgen::full_ss::make_params<double>(robot)), robot("m0") * robot("g"), robot("g")};
+}
+
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {
   const StanceTorso::Vector front = stance_torques(m, q, qd, qdd, d1L, th2L);
   Q tau;
@@ -26,15 +31,19 @@ Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd
   return tau;
 }
 
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa) {
+  namespace fs = bipedgen::full_ss;
+  const fs::BodyPoints<double> a = fs::com_accelerations(m.full, q, qd, qdd);
+  Eigen::Vector2d ground(0, m.foot_weight);
+  for (int b = 0; b < fs::kBodies; ++b) ground += m.masses(b) * Eigen::Vector2d(a(0, b), a(1, b) + m.g);
+  return (1 - kappa) * ground;
+}
+
 Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {
   namespace fs = bipedgen::full_ss;
   const Q free = fs::inverse_dynamics(m.full, q, qd, qdd);
   if (!double_support) return free;
-  const fs::BodyPoints<double> a = fs::com_accelerations(m.full, q, qd, qdd);
-  Eigen::Vector2d ground(0, m.foot_weight);
-  for (int b = 0; b < fs::kBodies; ++b) ground += m.masses(b) * Eigen::Vector2d(a(0, b), a(1, b) + m.g);
-  const Eigen::Vector2d lambda = (1 - kappa) * ground;
-  return free - fs::soleR_jacobian(m.full, q).transpose() * lambda;
+  return free - fs::soleR_jacobian(m.full, q).transpose() * rear_sole_force(m, q, qd, qdd, kappa);
 }
 
 }  // namespace biped

@@ -15,11 +15,6 @@ RobotGeometry geometry(const ParameterSet& p) { return {p("R"), p("beta"), p("l1
 
 double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }
 
-TorqueModels torque_models(const ParameterSet& robot) {
-  return {StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot),
-          bipedgen::full_ss::body_masses(bipedgen::full_ss::make_params<double>(robot)), robot("m0") * robot("g"), robot("g")};
-}
-
 StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
   StepPlan s;
   s.lower = plan_lower_body(models.full, geometry(robot), gait);

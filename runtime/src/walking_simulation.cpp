@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include "biped/floating_inverse_dynamics.hpp"
+#include "biped/generated_control.hpp"
 #include "biped/models.hpp"
 #include "biped/replay_metrics.hpp"
 #include "full_ss.hpp"
@@ -51,6 +52,7 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   const FullConstants k = FullSingleSupport::constants(p);
   const RobotGeometry geometry{p("R"), p("beta"), p("l1"), p("l2")};
   FloatingInverseDynamics inverse(m, p("R"));
+  const GeneratedControl generated(p, walk.gait, sole_inertia(p, walk.gait));
 
   // start in the plan's first state, soles flat on the floor
   const WalkSample* sample = nullptr;
@@ -71,7 +73,9 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
     const WalkerCoordinates measured = measured_coordinates(geometry, d->qpos), rate = measured_rates(geometry, d->qvel);
     const WalkerCoordinates wanted = desired_acceleration(k, plan, measured, rate, o.gains);
     const WalkerVector qacc = walker_acceleration(k, geometry, measured, rate, wanted, {plan.left_stance, s.stance_x});
-    const Eigen::Matrix<double, 6, 1> tau = inverse.solve(d->qpos, d->qvel, qacc, soles_of(plan, s.kappa)).tau;
+    const Eigen::Matrix<double, 6, 1> tau = o.controller == Controller::generated
+                                                ? generated.torques(plan, measured, rate, wanted)
+                                                : inverse.solve(d->qpos, d->qvel, qacc, soles_of(plan, s.kappa)).tau;
     mju_zero(d->qfrc_applied, m->nv);
     for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
     mj_step(m, d);

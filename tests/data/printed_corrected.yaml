@@ -103,7 +103,7 @@ groups:
         quantity: x_zmp
         # sum(...) runs over the model's bodies. Per body: x, y (COM), x_ddot,
         # y_ddot, w_dot (angular acceleration), m_i, I_i.
-        expr: (sum(x*Fy - y*Fx) + sum(Mz)) / sum(Fy)
+        expr: -(sum(y*Fx - x*Fy) + sum(Mz)) / sum(Fy)   # the ground pushes with -sum(F_i)
         per_body:
           Fx: -m_i*x_ddot          # (21) F_i = -m_i r_gi''
           Fy: -m_i*(y_ddot + g)

@@ -17,6 +17,8 @@ struct TorqueModels {
   double g;
 };
 
+TorqueModels torque_models(const ParameterSet& robot);
+
 // [F1L, T2L, T3, F1R, T2R] (full_ss order), the decoupled / blended torques.
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa);
 // The coupled torques of full_ss. In single support: its inverse dynamics.
@@ -26,5 +28,7 @@ Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd
 // sum m (a + g) (the paper's kappa, applied consistently), then
 // tau = H q'' + c + G - J^T lambda.
 Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support = false, double kappa = 1);
+// That lambda: the rear sole's share (1 - kappa) of the whole ground reaction (x, y).
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa);
 
 }  // namespace biped

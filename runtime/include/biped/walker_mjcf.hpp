@@ -18,9 +18,13 @@ namespace biped {
 struct WalkerContact {
   double timestep = 0.0005;    // s
   double sole_thickness = 0.02;  // m
+  double contact_timeconst = 0.001;  // s, the soles' contact solref (at least 2 timesteps are used)
 };
 
 std::string walker_mjcf(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
+
+// The foot's rotational inertia in the walker (a plate of the sole's length; the paper's foot has none).
+double sole_inertia(const ParameterSet& robot, const GaitSpec& gait);
 
 // The walker compiled by MuJoCo (from memory); throws with MuJoCo's message if it does not load.
 struct MujocoModelDeleter {

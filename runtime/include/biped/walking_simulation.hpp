@@ -2,9 +2,10 @@
 // The planned walk replayed in MuJoCo with real contacts: the planar
 // floating walker of walker_mjcf.hpp on a plane, started in the plan's first
 // state. Every timestep the motors (hips, knees, the shanks' gears) get the
-// forces of the floating-base inverse dynamics (in MuJoCo's model) for the
-// plan's acceleration plus PD feedback on the paper's coordinates
-// (walk_tracking.hpp), with the soles' wrenches split as kappa intends. The
+// forces of the floating-base inverse dynamics (in MuJoCo's model, or from the
+// generated model) for the plan's acceleration plus PD feedback on the
+// paper's coordinates (walk_tracking.hpp), with the soles' wrenches split as
+// kappa intends. The
 // centre of pressure comes from the contact forces at every step.
 #include <array>
 #include <string>
@@ -16,8 +17,14 @@
 
 namespace biped {
 
+enum class Controller {
+  mujoco_inverse_dynamics,  // the motor forces by floating-base inverse dynamics in MuJoCo's model
+  generated,                // the same from the generated full_ss model (generated_control.hpp)
+};
+
 struct SimulationOptions {
   bool torso_fixed = false;  // ablation: hold the torso at its start angle (no ZMP correction)
+  Controller controller = Controller::mujoco_inverse_dynamics;
   WalkerContact contact;
   TrackingGains gains;
 };
