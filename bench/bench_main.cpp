@@ -51,8 +51,10 @@ void print_ratios(const std::map<std::string, double>& ns) {
   const double control = get("walker/control_step");
   if (control > 0) {
     const double step = get("walker/mj_step"), mj_id = get("walker/mujoco_inverse_dynamics"), gen_id = get("walker/generated_inverse_dynamics");
-    fmt::print("\nMuJoCo replay, per timestep: control law {:.0f} ns, one mj_step of the walker {:.0f} ns: control / step {:.2f}\n", control,
-               step, control / step);
+    const double generated = get("walker/generated_control_step");
+    fmt::print("\nMuJoCo replay, per timestep: control law {:.0f} ns (MuJoCo inverse dynamics) / {:.0f} ns (generated model), one mj_step of "
+               "the walker {:.0f} ns: control / step {:.2f} / {:.3f}; generated / MuJoCo control {:.3f}\n",
+               control, generated, step, control / step, generated / step, generated / control);
     fmt::print("inverse dynamics in single support: MuJoCo floating base {:.0f} ns, generated full_ss {:.1f} ns: generated / MuJoCo {:.3f}\n",
                mj_id, gen_id, gen_id / mj_id);
   }

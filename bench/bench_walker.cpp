@@ -1,5 +1,6 @@
-// The replay's control law per MuJoCo timestep, beside one MuJoCo step of the
-// same walker, and the floating-base inverse dynamics in MuJoCo beside the
+// The replay's control law per MuJoCo timestep (with MuJoCo's floating-base
+// inverse dynamics, and with the generated model), beside one MuJoCo step of
+// the same walker; and the floating-base inverse dynamics in MuJoCo beside the
 // generated inverse dynamics it equals in single support (same states: the
 // plan's single-support samples).
 #include <mujoco/mujoco.h>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "biped/floating_inverse_dynamics.hpp"
+#include "biped/generated_control.hpp"
 #include "biped/models.hpp"
 #include "biped/walk.hpp"
 #include "biped/walk_tracking.hpp"
@@ -49,6 +51,21 @@ void walker_control_step(benchmark::State& state) {
     const biped::WalkerVector qacc = biped::walker_acceleration(b.k, b.geometry, measured, rate, wanted, {true, 0});
     const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i].data(), b.qvel[i].data(), qacc, {true, false, false, 0});
     benchmark::DoNotOptimize(sol.tau.data());
+    i = (i + 1) % b.single_support.size();
+  }
+}
+
+void walker_generated_control_step(benchmark::State& state) {
+  WalkerBench b;
+  const biped::GeneratedControl control(b.robot, b.gait, biped::sole_inertia(b.robot, b.gait));
+  size_t i = 0;
+  for (auto _ : state) {
+    const biped::WalkerCoordinates measured = biped::measured_coordinates(b.geometry, b.qpos[i].data());
+    const biped::WalkerCoordinates rate = biped::measured_rates(b.geometry, b.qvel[i].data());
+    const biped::PlanState plan = WalkerBench::plan(*b.single_support[i]);
+    const biped::WalkerCoordinates wanted = biped::desired_acceleration(b.k, plan, measured, rate, {});
+    const Eigen::Matrix<double, 6, 1> tau = control.torques(plan, measured, rate, wanted);
+    benchmark::DoNotOptimize(tau.data());
     i = (i + 1) % b.single_support.size();
   }
 }
@@ -97,6 +114,7 @@ void walker_mj_step(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(walker_control_step)->Name("walker/control_step");
+BENCHMARK(walker_generated_control_step)->Name("walker/generated_control_step");
 BENCHMARK(walker_mujoco_inverse_dynamics)->Name("walker/mujoco_inverse_dynamics");
 BENCHMARK(walker_generated_inverse_dynamics)->Name("walker/generated_inverse_dynamics");
 BENCHMARK(walker_mj_step)->Name("walker/mj_step");
