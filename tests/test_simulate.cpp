@@ -53,6 +53,30 @@ TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simul
   CHECK(r.foot_slip_max < 1e-3);
 }
 
+TEST_CASE("a model error in the mass distribution costs tracking, not the walk; the geometry must match", "[mujoco][simulate]") {
+  const ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
+  GaitSpec gait = load_gait(BIPED_GAIT_FILE);
+  gait.steps = 10;
+  const Walk walk = plan_walk(robot, gait);
+  const SimulationResult exact = simulate_walk(robot, walk, {});
+  SimulationOptions heavier;
+  heavier.true_robot = robot;  // MuJoCo's torso 20 % heavier than the plan and the controller know
+  heavier.true_robot->values["m3"] *= 1.2;
+  heavier.true_robot->values["I3"] *= 1.2;
+  for (Controller c : {Controller::mujoco_inverse_dynamics, Controller::generated}) {
+    heavier.controller = c;
+    const SimulationResult r = simulate_walk(robot, walk, heavier);
+    CHECK_FALSE(r.fell);
+    CHECK(r.cop_error_rms > 2 * exact.cop_error_rms);  // the error is felt
+    CHECK(r.cop_error_rms < 0.05);
+    CHECK(r.sole_tilt_max < 0.01);
+  }
+  SimulationOptions longer = heavier;
+  longer.true_robot->values["l1"] += 0.01;
+  longer.true_robot->file = "longer.yaml";
+  CHECK_THROWS_WITH(simulate_walk(robot, walk, longer), Catch::Contains("longer.yaml") && Catch::Contains("'l1'"));
+}
+
 namespace {
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));

@@ -1,7 +1,8 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait --params FILE --gait FILE --out DIR
-//   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H] [--controller mujoco|generated]
+//   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H]
+//                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -60,6 +61,9 @@ int main(int argc, char** argv) {
   simulate->add_option("--contact-timeconst", sim_options.contact.contact_timeconst, "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 0.1));
+  std::string true_params;
+  simulate->add_option("--true-params", true_params,
+                       "the robot MuJoCo simulates, if not --params (a model error: masses, inertias, centres of mass)");
   simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")->capture_default_str()->check(CLI::Range(1e-5, 2e-3));
 #endif
   CLI11_PARSE(app, argc, argv);
@@ -80,6 +84,7 @@ int main(int argc, char** argv) {
     if (simulate->parsed()) {
       mju_user_warning = mujoco_warning_to_stderr;
       const biped::ParameterSet robot = biped::load_parameters(params);
+      if (!true_params.empty()) sim_options.true_robot = biped::load_parameters(true_params);
       biped::GaitSpec spec = biped::load_gait(gait_file);
       spec.steps = sim_steps;
       const biped::Walk walk = biped::plan_walk(robot, spec);

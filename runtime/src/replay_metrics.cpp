@@ -62,6 +62,11 @@ ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, const 
 void ReplayMetrics::record(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp) {
   record_cop(d, plan, s, planned_zmp);
   record_stance_slip(d, plan, s);
+  for (int side = 0; side < 2; ++side) {
+    const bool carrying = plan.double_support || (side == 0) == plan.left_stance;
+    const double pitch = std::atan2(d->xmat[9 * foot_[side] + 2], d->xmat[9 * foot_[side]]);  // the sole z axis's tilt towards +x
+    if (carrying) result_.sole_tilt_max = std::max(result_.sole_tilt_max, std::abs(pitch));
+  }
   for (const auto& [level, rack] : {std::pair{levelL, rackL}, std::pair{levelR, rackR}})
     result_.rolling_violation_max = std::max(result_.rolling_violation_max, std::abs(d->qpos[rack] - R_ * (d->qpos[level] + beta_)));
   record_fall(d);

@@ -28,6 +28,7 @@ nlohmann::ordered_json one(const SimulationResult& r) {
   if (r.planned_zmp_outside_at >= 0) j["planned_zmp_outside_at"] = r.planned_zmp_outside_at;
   j["foot_slip_max"] = r.foot_slip_max;
   j["rolling_violation_max"] = r.rolling_violation_max;
+  j["sole_tilt_max"] = r.sole_tilt_max;
   return j;
 }
 

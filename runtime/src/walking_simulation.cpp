@@ -8,6 +8,8 @@
 #include "biped/replay_metrics.hpp"
 #include "full_ss.hpp"
 
+#include <stdexcept>
+
 namespace biped {
 namespace {
 
@@ -42,16 +44,28 @@ SoleContacts soles_of(const PlanState& plan, double kappa) {
   return {plan.double_support || plan.left_stance, plan.double_support || !plan.left_stance, !plan.left_stance, 1 - kappa};
 }
 
+// A model error may be in the mass distribution only: the plan's poses must fit the simulated robot.
+void check_same_geometry(const ParameterSet& known, const ParameterSet& simulated) {
+  for (const char* key : {"l1", "l2", "R", "beta", "g"})
+    if (known(key) != simulated(key))
+      throw std::invalid_argument(simulated.file + ": key '" + key + "' differs from " + known.file +
+                                  ": a model error may change masses, inertias and centres of mass (m0 m1 m2 m m3 I1 I2 I3 b1 b2 b3), not the geometry");
+}
+
 }  // namespace
 
 SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const SimulationOptions& o) {
-  const WalkerModel model = load_walker(p, walk.gait, o.contact);
+  if (o.true_robot) check_same_geometry(p, *o.true_robot);
+  const ParameterSet& simulated = o.true_robot ? *o.true_robot : p;
+  const WalkerModel model = load_walker(simulated, walk.gait, o.contact);
   mjModel* m = model.get();
   const WalkerData data = make_walker_data(m);
   mjData* d = data.get();
   const FullConstants k = FullSingleSupport::constants(p);
   const RobotGeometry geometry{p("R"), p("beta"), p("l1"), p("l2")};
-  FloatingInverseDynamics inverse(m, p("R"));
+  // the controller's own MuJoCo model: the robot it knows
+  const WalkerModel known = o.true_robot ? load_walker(p, walk.gait, o.contact) : WalkerModel();
+  FloatingInverseDynamics inverse(known ? known.get() : m, p("R"));
   const GeneratedControl generated(p, walk.gait, sole_inertia(p, walk.gait));
 
   // start in the plan's first state, soles flat on the floor
@@ -63,7 +77,7 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q0[static_cast<size_t>(j)], d->qvel[j] = v0[static_cast<size_t>(j)];
   mj_forward(m, d);
 
-  ReplayMetrics metrics(m, p, walk.gait);
+  ReplayMetrics metrics(m, simulated, walk.gait);
   const double end = walk.samples.back().t, sole_weight = p("m0") * p("g");
   const int max_steps = static_cast<int>(end / o.contact.timestep) + 10;
   for (int n = 0; d->time < end && n < max_steps && !metrics.fell(); ++n) {

@@ -8,6 +8,7 @@
 // kappa intends. The
 // centre of pressure comes from the contact forces at every step.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ enum class Controller {
 
 struct SimulationOptions {
   bool torso_fixed = false;  // ablation: hold the torso at its start angle (no ZMP correction)
+  // The robot MuJoCo simulates, when it is not the one the plan and the controller know (a model
+  // error): it may differ in masses, inertias and centres of mass, not in the geometry.
+  std::optional<ParameterSet> true_robot;
   Controller controller = Controller::mujoco_inverse_dynamics;
   WalkerContact contact;
   TrackingGains gains;
@@ -51,9 +55,11 @@ struct SimulationResult {
   double planned_zmp_outside_at = -1;            // s, when that ZMP first leaves the polygon (-1: never)
   double foot_slip_max = 0;                      // m, drift of a stance foot during its stance
   double rolling_violation_max = 0;              // m, |rack - R (level + beta)|
+  double sole_tilt_max = 0;                      // rad, the pitch of a sole the plan has on the floor (a tipping sole)
   std::vector<StickFrame> stick_frames;           // every 0.2 s
 };
 
+// robot: what the plan and the controller know (and MuJoCo simulates, unless options.true_robot)
 SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, const SimulationOptions& options);
 
 }  // namespace biped
