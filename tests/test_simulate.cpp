@@ -11,11 +11,25 @@
 
 using namespace biped;
 
+namespace {
+// The default robot and its plan of ten steps, planned once for the whole file.
+struct TenSteps {
+  ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
+  GaitSpec gait = [] {
+    GaitSpec g = load_gait(BIPED_GAIT_FILE);
+    g.steps = 10;
+    return g;
+  }();
+  Walk walk = plan_walk(robot, gait);
+};
+const TenSteps& ten_steps() {
+  static const TenSteps plan;
+  return plan;
+}
+}  // namespace
+
 TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressure inside the sole", "[mujoco][simulate]") {
-  const ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
-  GaitSpec gait = load_gait(BIPED_GAIT_FILE);
-  gait.steps = 10;
-  const Walk walk = plan_walk(robot, gait);
+  const auto& [robot, gait, walk] = ten_steps();
   const SimulationResult r = simulate_walk(robot, walk, {});
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
@@ -40,12 +54,10 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
 }
 
 TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simulate]") {
-  const ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
-  GaitSpec gait = load_gait(BIPED_GAIT_FILE);
-  gait.steps = 10;
+  const auto& [robot, gait, walk] = ten_steps();
   SimulationOptions options;
   options.controller = Controller::generated;
-  const SimulationResult r = simulate_walk(robot, plan_walk(robot, gait), options);
+  const SimulationResult r = simulate_walk(robot, walk, options);
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
   CHECK(r.cop_margin_min > 0);
@@ -54,10 +66,7 @@ TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simul
 }
 
 TEST_CASE("a model error in the mass distribution costs tracking, not the walk; the geometry must match", "[mujoco][simulate]") {
-  const ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
-  GaitSpec gait = load_gait(BIPED_GAIT_FILE);
-  gait.steps = 10;
-  const Walk walk = plan_walk(robot, gait);
+  const auto& [robot, gait, walk] = ten_steps();
   const SimulationResult exact = simulate_walk(robot, walk, {});
   SimulationOptions heavier;
   heavier.true_robot = robot;  // MuJoCo's torso 20 % heavier than the plan and the controller know
