@@ -22,8 +22,22 @@ using namespace biped;
 
 namespace {
 
+// The default robot, and one with a shank offset beta, a longer shank and a heavier torso
+// (the default has beta = 0, which would hide a missing or misplaced beta).
+ParameterSet robot_variant(int which) {
+  ParameterSet p = load_parameters(BIPED_ROBOT_FILE);
+  if (which == 1) {
+    p.values["beta"] = 0.05;
+    p.values["l1"] = 0.45;
+    p.values["m3"] = 14.0;
+    p.file = "variant";
+  }
+  return p;
+}
+
 struct Fixture {
-  ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
+  explicit Fixture(int which = GENERATE(0, 1)) : robot(robot_variant(which)) {}
+  ParameterSet robot;
   GaitSpec gait = load_gait(BIPED_GAIT_FILE);
   Walk walk = plan_walk(robot, gait);
   FullConstants k = FullSingleSupport::constants(robot);
@@ -166,6 +180,7 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
   const WalkerData d = make_walker_data(f.model.get());
   const double r = 1 / f.robot("R");
   int checked = 0;
+  double level_keeping_max = 0;
   for (const WalkSample* s : f.samples()) {
     if (s->phase != Phase::single_support) continue;
     const bool left_stance = s->step % 2 == 0;
@@ -193,10 +208,11 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
     rhs(5) = f.robot("m0") * (sole_vertical + f.robot("g")) * s->q(left_stance ? d1R : d1L);
     const Eigen::Matrix<double, 6, 1> expected = A.transpose().fullPivLu().solve(rhs);
     CHECK((sol.tau - expected).cwiseAbs().maxCoeff() < 1e-6 * expected.cwiseAbs().maxCoeff());
-    CHECK(std::abs(rhs(5)) > 1e-3);  // the level-keeping torque is there (up to ~0.1 N m)
+    level_keeping_max = std::max(level_keeping_max, std::abs(rhs(5)));
     ++checked;
   }
   CHECK(checked > 10);
+  CHECK(level_keeping_max > 0.03);  // the level-keeping torque is there (up to ~0.1 N m): the check has teeth
 }
 
 TEST_CASE("the generated control's motor forces equal the floating-base inverse dynamics in both phases", "[mujoco][walker]") {
