@@ -20,6 +20,18 @@ void gait_plan_step(benchmark::State& state) {
   state.counters["samples"] = gait.samples_per_step();
 }
 
+// The re-planning case: one planner, its storage reused from step to step.
+void gait_replan_step(benchmark::State& state) {
+  const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
+  const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
+  biped::StepPlanner planner(robot, gait);
+  for (auto _ : state) {
+    const biped::StepPlan& plan = planner.plan();
+    benchmark::DoNotOptimize(plan.zmp.data());
+  }
+  state.counters["samples"] = gait.samples_per_step();
+}
+
 void gait_lower_body(benchmark::State& state) {
   const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
   const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
@@ -45,5 +57,6 @@ void gait_torso_march(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(gait_plan_step)->Name("gait/plan_one_step")->Unit(benchmark::kMillisecond);
+BENCHMARK(gait_replan_step)->Name("gait/replan_step")->Unit(benchmark::kMillisecond);
 BENCHMARK(gait_lower_body)->Name("gait/lower_body_only")->Unit(benchmark::kMillisecond);
 BENCHMARK(gait_torso_march)->Name("gait/paper_marching_one_start")->Unit(benchmark::kMillisecond);

@@ -45,8 +45,9 @@ void print_ratios(const std::map<std::string, double>& ns) {
   }
   const double step = get("gait/plan_one_step");
   if (step > 0) {
-    fmt::print("\none gait step planned (1 ms sampling): {:.2f} ms (lower body {:.2f} ms); the paper's forward march of the torso: {:.2f} ms\n",
-               step / 1e6, get("gait/lower_body_only") / 1e6, get("gait/paper_marching_one_start") / 1e6);
+    fmt::print("\none gait step planned (1 ms sampling): {:.2f} ms from scratch, {:.2f} ms re-planned by a StepPlanner (storage reused; "
+               "lower body {:.2f} ms); the paper's forward march of the torso: {:.2f} ms\n",
+               step / 1e6, get("gait/replan_step") / 1e6, get("gait/lower_body_only") / 1e6, get("gait/paper_marching_one_start") / 1e6);
   }
   const double control = get("walker/control_step");
   if (control > 0) {

@@ -1217,6 +1217,542 @@ Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Vector<S>& q, const 
   return out;
 }
 
+inline constexpr int kAngles = 5;
+inline constexpr const char* kAngleNames[kAngles] = {"th1L", "th1R", "th2L", "th3", "th2R"};
+
+/// Sine and cosine of each angle of the state (kAngleNames order).
+template <class S>
+struct Trig {
+  S s[kAngles], c[kAngles];
+};
+
+/// The state's sines and cosines, once.
+/// Operations: 0 add/sub, 2 mul, 0 div, 10 sin/cos (12 in all).
+template <class S>
+Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Trig<S> out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = cos(t0);
+  const S t3 = k.k0 * q(3);
+  const S t4 = sin(t3);
+  const S t5 = cos(t3);
+  const S t6 = sin(q(1));
+  const S t7 = cos(q(1));
+  const S t8 = sin(q(2));
+  const S t9 = cos(q(2));
+  const S t10 = sin(q(4));
+  const S t11 = cos(q(4));
+  out.s[0] = t1;
+  out.c[0] = t2;
+  out.s[1] = t4;
+  out.c[1] = t5;
+  out.s[2] = t6;
+  out.c[2] = t7;
+  out.s[3] = t8;
+  out.c[3] = t9;
+  out.s[4] = t10;
+  out.c[4] = t11;
+  return out;
+}
+
+/// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
+/// Operations: 32 add/sub, 44 mul, 0 div, 0 sin/cos (76 in all).
+template <class S>
+Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Matrix<S> out;
+  const S t0 = tr.c[2] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[2] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
+  const S t1 = tr.c[3] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[3] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
+  const S t2 = tr.s[0] * (k.k15 + tr.s[1] * k.k14) + tr.c[0] * (tr.c[1] * k.k14 - k.k13) + tr.c[1] * k.k11 - k.k10 - tr.s[1] * k.k12;
+  const S t3 = tr.c[4] * (k.k16 + tr.c[0] * k.k17 - tr.s[0] * k.k18) + tr.s[4] * (tr.c[0] * k.k18 + tr.s[0] * k.k17);
+  const S t4 = k.k20 * tr.c[2] * tr.c[3] + k.k20 * tr.s[2] * tr.s[3];
+  const S t5 = tr.c[1] * k.k22;
+  const S t6 = tr.s[1] * k.k23;
+  const S t7 = tr.c[1] * k.k23 + tr.s[1] * k.k22;
+  const S t8 = tr.c[2] * (t5 - k.k21 - t6) + tr.s[2] * t7;
+  const S t9 = k.k24 * tr.c[2] * tr.c[4] + k.k24 * tr.s[2] * tr.s[4];
+  const S t10 = tr.c[4] * (t6 + k.k21 - t5) - tr.s[4] * t7;
+  out(0, 0) = k.k1 + tr.c[0] * k.k2 - tr.s[0] * k.k3;
+  out(0, 1) = t0;
+  out(0, 2) = t1;
+  out(0, 3) = t2;
+  out(0, 4) = t3;
+  out(1, 0) = t0;
+  out(1, 1) = k.k19;
+  out(1, 2) = t4;
+  out(1, 3) = t8;
+  out(1, 4) = t9;
+  out(2, 0) = t1;
+  out(2, 1) = t4;
+  out(2, 2) = k.k25;
+  out(2, 3) = S(0);
+  out(2, 4) = S(0);
+  out(3, 0) = t2;
+  out(3, 1) = t8;
+  out(3, 2) = S(0);
+  out(3, 3) = tr.c[1] * k.k27 - k.k26 - tr.s[1] * k.k28;
+  out(3, 4) = t10;
+  out(4, 0) = t3;
+  out(4, 1) = t9;
+  out(4, 2) = S(0);
+  out(4, 3) = t10;
+  out(4, 4) = -k.k29;
+  return out;
+}
+
+/// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
+/// Operations: 59 add/sub, 137 mul, 0 div, 0 sin/cos (196 in all).
+template <class S>
+Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  Vector<S> out;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qd(1) * tr.s[2] * qd(1);
+  const S t2 = qd(4) * tr.s[4] * qd(4);
+  const S t3 = qd(2) * tr.s[3] * qd(2);
+  const S t4 = tr.c[1] * k.k36;
+  const S t5 = tr.s[1] * k.k35;
+  const S t6 = qd(3) * qd(3) * (tr.c[1] * k.k35 + tr.s[1] * k.k36);
+  const S t7 = qd(3) * qd(3);
+  out(0) = tr.s[0] * (qd(1) * qd(1) * (tr.c[2] * k.k5 + tr.s[2] * k.k6) + qd(2) * qd(2) * (tr.c[3] * k.k8 + tr.s[3] * k.k9) + qd(4) * qd(4) * (tr.c[4] * k.k17 + tr.s[4] * k.k18) + k.k33 * qd(3) * tr.c[1] * qd(3) - k.k34 * t0) + tr.c[0] * (qd(1) * qd(1) * (tr.c[2] * k.k6 - tr.s[2] * k.k5) + qd(2) * qd(2) * (tr.c[3] * k.k9 - tr.s[3] * k.k8) + qd(4) * qd(4) * (tr.c[4] * k.k18 - tr.s[4] * k.k17) - (k.k32 * t0 + k.k33 * qd(3) * tr.s[1] * qd(3))) - (qd(3) * qd(3) * (tr.c[1] * k.k30 + tr.s[1] * k.k31) + k.k4 * t1 + k.k16 * t2 + k.k7 * t3);
+  out(1) = tr.s[2] * (qd(0) * qd(0) * (tr.c[0] * k.k38 - tr.s[0] * k.k37) + qd(3) * qd(3) * (t4 - t5) + k.k24 * qd(4) * tr.c[4] * qd(4) + k.k20 * qd(2) * tr.c[3] * qd(2)) - tr.c[2] * (qd(0) * qd(0) * (tr.c[0] * k.k37 + tr.s[0] * k.k38) + t6 + t2 * k.k24 + t3 * k.k20);
+  out(2) = qd(0) * qd(0) * (tr.c[0] * (tr.s[3] * k.k40 - tr.c[3] * k.k39) - tr.s[0] * (tr.c[3] * k.k40 + tr.s[3] * k.k39)) + qd(1) * qd(1) * (k.k20 * tr.c[2] * tr.s[3] - k.k20 * tr.s[2] * tr.c[3]);
+  out(3) = tr.s[1] * (qd(1) * qd(1) * (tr.c[2] * k.k22 + tr.s[2] * k.k23) + k.k33 * qd(0) * tr.c[0] * qd(0) - k.k42 * t7 - qd(4) * qd(4) * (tr.c[4] * k.k22 + tr.s[4] * k.k23)) + tr.c[1] * (qd(1) * qd(1) * (tr.c[2] * k.k23 - tr.s[2] * k.k22) + qd(4) * qd(4) * (tr.s[4] * k.k22 - tr.c[4] * k.k23) - (k.k41 * t7 + k.k33 * qd(0) * tr.s[0] * qd(0))) + qd(0) * qd(0) * (tr.c[0] * k.k41 + tr.s[0] * k.k42) + t1 * k.k21 - t2 * k.k21;
+  out(4) = tr.s[4] * (qd(0) * qd(0) * (tr.c[0] * k.k44 - tr.s[0] * k.k43) + qd(3) * qd(3) * (t5 - t4) + k.k24 * qd(1) * tr.c[2] * qd(1)) + tr.c[4] * (t6 - t1 * k.k24 - qd(0) * qd(0) * (tr.c[0] * k.k43 + tr.s[0] * k.k44));
+  return out;
+}
+
+/// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
+/// Operations: 48 add/sub, 94 mul, 0 div, 0 sin/cos (142 in all).
+template <class S>
+Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  Matrix<S> out;
+  const S t0 = k.k20 * tr.s[2] * tr.c[3];
+  const S t1 = k.k20 * tr.c[2] * tr.s[3];
+  const S t2 = k.k24 * tr.s[2] * tr.c[4];
+  const S t3 = k.k24 * tr.c[2] * tr.s[4];
+  const S t4 = tr.s[1] * k.k23;
+  const S t5 = tr.c[1] * k.k22;
+  const S t6 = tr.c[1] * k.k23 + tr.s[1] * k.k22;
+  out(0, 0) = -(qd(0) * (tr.c[0] * k.k32 + tr.s[0] * k.k34));
+  out(0, 1) = qd(1) * (tr.s[2] * (tr.s[0] * k.k6 - k.k4 - tr.c[0] * k.k5) + tr.c[2] * (tr.c[0] * k.k6 + tr.s[0] * k.k5));
+  out(0, 2) = qd(2) * (tr.s[3] * (tr.s[0] * k.k9 - k.k7 - tr.c[0] * k.k8) + tr.c[3] * (tr.c[0] * k.k9 + tr.s[0] * k.k8));
+  out(0, 3) = qd(3) * (tr.c[1] * (tr.s[0] * k.k33 - k.k30) - tr.s[1] * (k.k31 + tr.c[0] * k.k33));
+  out(0, 4) = qd(4) * (tr.s[4] * (tr.s[0] * k.k18 - k.k16 - tr.c[0] * k.k17) + tr.c[4] * (tr.c[0] * k.k18 + tr.s[0] * k.k17));
+  out(1, 0) = qd(0) * (tr.c[0] * (tr.s[2] * k.k38 - tr.c[2] * k.k37) - tr.s[0] * (tr.c[2] * k.k38 + tr.s[2] * k.k37));
+  out(1, 1) = S(0);
+  out(1, 2) = qd(2) * (t0 - t1);
+  out(1, 3) = qd(3) * (tr.c[1] * (tr.s[2] * k.k36 - tr.c[2] * k.k35) - tr.s[1] * (tr.c[2] * k.k36 + tr.s[2] * k.k35));
+  out(1, 4) = qd(4) * (t2 - t3);
+  out(2, 0) = qd(0) * (tr.c[0] * (tr.s[3] * k.k40 - tr.c[3] * k.k39) - tr.s[0] * (tr.c[3] * k.k40 + tr.s[3] * k.k39));
+  out(2, 1) = qd(1) * (t1 - t0);
+  out(2, 2) = S(0);
+  out(2, 3) = S(0);
+  out(2, 4) = S(0);
+  out(3, 0) = qd(0) * (tr.s[0] * (k.k42 - tr.c[1] * k.k33) + tr.c[0] * (k.k41 + tr.s[1] * k.k33));
+  out(3, 1) = qd(1) * (tr.s[2] * (t4 + k.k21 - t5) + tr.c[2] * t6);
+  out(3, 2) = S(0);
+  out(3, 3) = -(qd(3) * (tr.c[1] * k.k41 + tr.s[1] * k.k42));
+  out(3, 4) = qd(4) * (tr.s[4] * (t5 - k.k21 - t4) - tr.c[4] * t6);
+  out(4, 0) = qd(0) * (tr.c[0] * (tr.s[4] * k.k44 - tr.c[4] * k.k43) - tr.s[0] * (tr.c[4] * k.k44 + tr.s[4] * k.k43));
+  out(4, 1) = qd(1) * (t3 - t2);
+  out(4, 2) = S(0);
+  out(4, 3) = qd(3) * (tr.s[1] * (tr.c[4] * k.k36 + tr.s[4] * k.k35) + tr.c[1] * (tr.c[4] * k.k35 - tr.s[4] * k.k36));
+  out(4, 4) = S(0);
+  return out;
+}
+
+/// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
+/// Operations: 7 add/sub, 7 mul, 0 div, 0 sin/cos (14 in all).
+template <class S>
+Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Vector<S> out;
+  out(0) = -(tr.c[0] * k.k45 + tr.s[0] * k.k46);
+  out(1) = -(tr.s[2] * k.k47);
+  out(2) = -(tr.s[3] * k.k48);
+  out(3) = -(tr.c[1] * k.k49 + tr.s[1] * k.k50);
+  out(4) = -(tr.s[4] * k.k51);
+  return out;
+}
+
+/// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
+/// Operations: 98 add/sub, 188 mul, 0 div, 0 sin/cos (286 in all).
+template <class S>
+void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
+  const S t0 = tr.c[2] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[2] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
+  const S t1 = tr.c[3] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[3] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
+  const S t2 = tr.s[0] * (k.k15 + tr.s[1] * k.k14) + tr.c[0] * (tr.c[1] * k.k14 - k.k13) + tr.c[1] * k.k11 - k.k10 - tr.s[1] * k.k12;
+  const S t3 = tr.c[4] * (k.k16 + tr.c[0] * k.k17 - tr.s[0] * k.k18) + tr.s[4] * (tr.c[0] * k.k18 + tr.s[0] * k.k17);
+  const S t4 = k.k20 * tr.c[2] * tr.c[3] + k.k20 * tr.s[2] * tr.s[3];
+  const S t5 = tr.c[1] * k.k22;
+  const S t6 = tr.s[1] * k.k23;
+  const S t7 = tr.c[1] * k.k23 + tr.s[1] * k.k22;
+  const S t8 = tr.c[2] * (t5 - k.k21 - t6) + tr.s[2] * t7;
+  const S t9 = k.k24 * tr.c[2] * tr.c[4] + k.k24 * tr.s[2] * tr.s[4];
+  const S t10 = tr.c[4] * (t6 + k.k21 - t5) - tr.s[4] * t7;
+  const S t11 = qd(0) * qd(0);
+  const S t12 = qd(1) * tr.s[2] * qd(1);
+  const S t13 = qd(4) * tr.s[4] * qd(4);
+  const S t14 = qd(2) * tr.s[3] * qd(2);
+  const S t15 = tr.c[1] * k.k36;
+  const S t16 = tr.s[1] * k.k35;
+  const S t17 = qd(3) * qd(3) * (tr.c[1] * k.k35 + tr.s[1] * k.k36);
+  const S t18 = qd(3) * qd(3);
+  H(0, 0) = k.k1 + tr.c[0] * k.k2 - tr.s[0] * k.k3;
+  H(0, 1) = t0;
+  H(0, 2) = t1;
+  H(0, 3) = t2;
+  H(0, 4) = t3;
+  H(1, 0) = t0;
+  H(1, 1) = k.k19;
+  H(1, 2) = t4;
+  H(1, 3) = t8;
+  H(1, 4) = t9;
+  H(2, 0) = t1;
+  H(2, 1) = t4;
+  H(2, 2) = k.k25;
+  H(2, 3) = S(0);
+  H(2, 4) = S(0);
+  H(3, 0) = t2;
+  H(3, 1) = t8;
+  H(3, 2) = S(0);
+  H(3, 3) = tr.c[1] * k.k27 - k.k26 - tr.s[1] * k.k28;
+  H(3, 4) = t10;
+  H(4, 0) = t3;
+  H(4, 1) = t9;
+  H(4, 2) = S(0);
+  H(4, 3) = t10;
+  H(4, 4) = -k.k29;
+  c(0) = tr.s[0] * (qd(1) * qd(1) * (tr.c[2] * k.k5 + tr.s[2] * k.k6) + qd(2) * qd(2) * (tr.c[3] * k.k8 + tr.s[3] * k.k9) + qd(4) * qd(4) * (tr.c[4] * k.k17 + tr.s[4] * k.k18) + k.k33 * qd(3) * tr.c[1] * qd(3) - k.k34 * t11) + tr.c[0] * (qd(1) * qd(1) * (tr.c[2] * k.k6 - tr.s[2] * k.k5) + qd(2) * qd(2) * (tr.c[3] * k.k9 - tr.s[3] * k.k8) + qd(4) * qd(4) * (tr.c[4] * k.k18 - tr.s[4] * k.k17) - (k.k32 * t11 + k.k33 * qd(3) * tr.s[1] * qd(3))) - (qd(3) * qd(3) * (tr.c[1] * k.k30 + tr.s[1] * k.k31) + k.k4 * t12 + k.k16 * t13 + k.k7 * t14);
+  c(1) = tr.s[2] * (qd(0) * qd(0) * (tr.c[0] * k.k38 - tr.s[0] * k.k37) + qd(3) * qd(3) * (t15 - t16) + k.k24 * qd(4) * tr.c[4] * qd(4) + k.k20 * qd(2) * tr.c[3] * qd(2)) - tr.c[2] * (qd(0) * qd(0) * (tr.c[0] * k.k37 + tr.s[0] * k.k38) + t17 + k.k24 * t13 + k.k20 * t14);
+  c(2) = qd(0) * qd(0) * (tr.c[0] * (tr.s[3] * k.k40 - tr.c[3] * k.k39) - tr.s[0] * (tr.c[3] * k.k40 + tr.s[3] * k.k39)) + qd(1) * qd(1) * (k.k20 * tr.c[2] * tr.s[3] - k.k20 * tr.s[2] * tr.c[3]);
+  c(3) = tr.s[1] * (qd(1) * qd(1) * (tr.c[2] * k.k22 + tr.s[2] * k.k23) + k.k33 * qd(0) * tr.c[0] * qd(0) - k.k42 * t18 - qd(4) * qd(4) * (tr.c[4] * k.k22 + tr.s[4] * k.k23)) + tr.c[1] * (qd(1) * qd(1) * (tr.c[2] * k.k23 - tr.s[2] * k.k22) + qd(4) * qd(4) * (tr.s[4] * k.k22 - tr.c[4] * k.k23) - (k.k41 * t18 + k.k33 * qd(0) * tr.s[0] * qd(0))) + qd(0) * qd(0) * (tr.c[0] * k.k41 + tr.s[0] * k.k42) + k.k21 * t12 - k.k21 * t13;
+  c(4) = tr.s[4] * (qd(0) * qd(0) * (tr.c[0] * k.k44 - tr.s[0] * k.k43) + qd(3) * qd(3) * (t16 - t15) + k.k24 * qd(1) * tr.c[2] * qd(1)) + tr.c[4] * (t17 - k.k24 * t12 - qd(0) * qd(0) * (tr.c[0] * k.k43 + tr.s[0] * k.k44));
+  G(0) = -(tr.c[0] * k.k45 + tr.s[0] * k.k46);
+  G(1) = -(tr.s[2] * k.k47);
+  G(2) = -(tr.s[3] * k.k48);
+  G(3) = -(tr.c[1] * k.k49 + tr.s[1] * k.k50);
+  G(4) = -(tr.s[4] * k.k51);
+}
+
+/// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
+/// Operations: 44 add/sub, 71 mul, 0 div, 0 sin/cos (115 in all).
+template <class S>
+S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  S out;
+  const S t0 = tr.c[2] * qd(1);
+  const S t1 = tr.c[3] * qd(2);
+  const S t2 = tr.c[4] * qd(4);
+  out = qd(0) * (tr.s[0] * (qd(1) * (tr.s[2] * k.k5 - tr.c[2] * k.k6) + qd(2) * (tr.s[3] * k.k8 - tr.c[3] * k.k9) + qd(3) * (k.k15 + tr.s[1] * k.k14) + qd(4) * (tr.s[4] * k.k17 - tr.c[4] * k.k18) - qd(0) * k.k58) + tr.c[0] * (qd(1) * (tr.c[2] * k.k5 + tr.s[2] * k.k6) + qd(2) * (tr.c[3] * k.k8 + tr.s[3] * k.k9) + qd(3) * (tr.c[1] * k.k14 - k.k13) + qd(4) * (tr.c[4] * k.k17 + tr.s[4] * k.k18) + qd(0) * k.k57) + qd(3) * (tr.c[1] * k.k11 - k.k10 - tr.s[1] * k.k12) + k.k4 * t0 + k.k7 * t1 + qd(0) * k.k56 + k.k16 * t2) + qd(3) * (tr.s[1] * (qd(1) * (tr.s[2] * k.k22 - tr.c[2] * k.k23) + qd(4) * (tr.c[4] * k.k23 - tr.s[4] * k.k22) - qd(3) * k.k15) + tr.c[1] * (qd(1) * (tr.c[2] * k.k22 + tr.s[2] * k.k23) + qd(3) * k.k13 - qd(4) * (tr.c[4] * k.k22 + tr.s[4] * k.k23)) + qd(3) * k.k53 + k.k21 * t2 - k.k21 * t0) + qd(1) * (tr.s[2] * (k.k24 * tr.s[4] * qd(4) + k.k20 * tr.s[3] * qd(2)) + tr.c[2] * (k.k24 * t2 + k.k20 * t1) + qd(1) * k.k55) + k.k52 * qd(4) * qd(4) + k.k54 * qd(2) * qd(2);
+  return out;
+}
+
+/// Potential energy P(q). (The sines and cosines from trig(k, q).)
+/// Operations: 7 add/sub, 7 mul, 0 div, 0 sin/cos (14 in all).
+template <class S>
+S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  S out;
+  out = tr.c[0] * k.k62 + tr.c[1] * k.k60 + tr.c[2] * k.k47 + tr.c[3] * k.k48 + k.k59 + tr.c[4] * k.k51 - tr.s[1] * k.k61 - tr.s[0] * k.k63;
+  return out;
+}
+
+/// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
+/// Operations: 56 add/sub, 26 mul, 0 div, 0 sin/cos (82 in all).
+template <class S>
+BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  BodyPoints<S> out;
+  const S t0 = tr.s[0] * k.k69;
+  const S t1 = tr.c[0] * k.k68;
+  const S t2 = tr.c[0] * k.k69;
+  const S t3 = tr.s[0] * k.k68;
+  const S t4 = tr.s[2] * k.k70;
+  const S t5 = tr.c[2] * k.k70;
+  const S t6 = tr.s[4] * k.k70;
+  const S t7 = tr.c[4] * k.k70;
+  out(0, 0) = tr.s[0] * k.k65 + q(0) + tr.c[0] * k.k64;
+  out(1, 0) = k.k66 + tr.c[0] * k.k65 - tr.s[0] * k.k64;
+  out(0, 1) = t0 + t1 + q(0) + tr.s[2] * k.k67;
+  out(1, 1) = t2 + k.k66 + tr.c[2] * k.k67 - t3;
+  out(0, 2) = t0 + t1 + q(0) + t4;
+  out(1, 2) = t2 + k.k66 + t5 - t3;
+  out(0, 3) = t0 + t1 + t4 + q(0) + tr.s[3] * k.k71;
+  out(1, 3) = t2 + t5 + k.k66 + tr.c[3] * k.k71 - t3;
+  out(0, 4) = t0 + t1 + t4 + q(0) + tr.s[4] * k.k72;
+  out(1, 4) = t2 + t5 + k.k66 + tr.c[4] * k.k72 - t3;
+  out(0, 5) = t0 + t1 + tr.s[1] * k.k74 + tr.c[1] * k.k73 + t4 + q(0) - t6;
+  out(1, 5) = t2 + tr.c[1] * k.k74 + t5 + k.k66 - t7 - tr.s[1] * k.k73 - t3;
+  out(0, 6) = t0 + t1 + t4 + q(0) - q(3) - t6 - tr.c[1] * k.k68 - tr.s[1] * k.k69;
+  out(1, 6) = t2 + tr.s[1] * k.k68 + t5 - t7 - tr.c[1] * k.k69 - t3;
+  return out;
+}
+
+/// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
+/// Operations: 74 add/sub, 87 mul, 0 div, 0 sin/cos (161 in all).
+template <class S>
+BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  BodyPoints<S> out;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qdd(0) * (S(1) + tr.c[0] * k.k79 - tr.s[0] * k.k81);
+  const S t2 = tr.c[2] * qdd(1);
+  const S t3 = qd(1) * tr.s[2] * qd(1);
+  const S t4 = qd(0) * qd(0) * (tr.c[0] * k.k80 + tr.s[0] * k.k82);
+  const S t5 = tr.s[0] * (t0 * k.k80 - qdd(0) * k.k79);
+  const S t6 = tr.c[0] * (qdd(0) * k.k81 + t0 * k.k82);
+  const S t7 = qd(1) * tr.c[2] * qd(1);
+  const S t8 = tr.s[2] * qdd(1);
+  const S t9 = t2 * k.k70;
+  const S t10 = t3 * k.k70;
+  const S t11 = t7 * k.k70;
+  const S t12 = t8 * k.k70;
+  const S t13 = tr.c[4] * qdd(4);
+  const S t14 = qd(4) * tr.s[4] * qd(4);
+  const S t15 = qd(4) * tr.c[4] * qd(4);
+  const S t16 = tr.s[4] * qdd(4);
+  const S t17 = qdd(3) * k.k83;
+  const S t18 = qd(3) * qd(3);
+  const S t19 = k.k84 * t18;
+  const S t20 = t9 + k.k70 * t14 - k.k70 * t13 - t10;
+  const S t21 = qdd(3) * k.k85 + k.k86 * t18;
+  const S t22 = k.k70 * t15 + k.k70 * t16 - t11 - t12;
+  out(0, 0) = qdd(0) * (tr.c[0] * k.k75 + S(1) - tr.s[0] * k.k77) - qd(0) * qd(0) * (tr.c[0] * k.k76 + tr.s[0] * k.k78);
+  out(1, 0) = tr.s[0] * (k.k76 * t0 - qdd(0) * k.k75) - tr.c[0] * (qdd(0) * k.k77 + k.k78 * t0);
+  out(0, 1) = t1 + k.k67 * t2 - k.k67 * t3 - t4;
+  out(1, 1) = t5 - (t6 + k.k67 * t7 + k.k67 * t8);
+  out(0, 2) = t1 + t9 - t10 - t4;
+  out(1, 2) = t5 - (t6 + t11 + t12);
+  out(0, 3) = t1 + t9 + k.k71 * tr.c[3] * qdd(2) - k.k71 * qd(2) * tr.s[3] * qd(2) - t10 - t4;
+  out(1, 3) = t5 - (t6 + t12 + t11 + k.k71 * qd(2) * tr.c[3] * qd(2) + k.k71 * tr.s[3] * qdd(2));
+  out(0, 4) = t1 + t9 + k.k72 * t13 - k.k72 * t14 - t10 - t4;
+  out(1, 4) = t5 - (t6 + t12 + t11 + k.k72 * t15 + k.k72 * t16);
+  out(0, 5) = t1 + tr.c[1] * (t17 - t19) + t20 - t4 - tr.s[1] * t21;
+  out(1, 5) = t5 + tr.s[1] * (t19 - t17) + t22 - tr.c[1] * t21 - t6;
+  out(0, 6) = t1 + qdd(3) * (tr.s[1] * k.k81 - S(1) - tr.c[1] * k.k79) + t20 + qd(3) * qd(3) * (tr.c[1] * k.k80 + tr.s[1] * k.k82) - t4;
+  out(1, 6) = t5 + tr.s[1] * (qdd(3) * k.k79 - k.k80 * t18) + t22 + tr.c[1] * (qdd(3) * k.k81 + k.k82 * t18) - t6;
+  return out;
+}
+
+/// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
+/// Operations: 38 add/sub, 12 mul, 0 div, 0 sin/cos (50 in all).
+template <class S>
+Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Points<S> out;
+  const S t0 = tr.s[0] * k.k69;
+  const S t1 = tr.c[0] * k.k68;
+  const S t2 = tr.c[0] * k.k69;
+  const S t3 = tr.s[0] * k.k68;
+  const S t4 = tr.s[2] * k.k70;
+  const S t5 = tr.c[2] * k.k70;
+  const S t6 = tr.s[4] * k.k70;
+  const S t7 = t4 + q(0) - t6;
+  const S t8 = tr.c[4] * k.k70;
+  const S t9 = t5 + k.k66 - t8;
+  const S t10 = tr.c[1] * k.k68;
+  const S t11 = tr.s[1] * k.k69;
+  const S t12 = tr.s[1] * k.k68;
+  const S t13 = tr.c[1] * k.k69;
+  out(0, 0) = q(0);
+  out(1, 0) = k.k66;
+  out(0, 1) = t0 + q(0) + t1;
+  out(1, 1) = k.k66 + t2 - t3;
+  out(0, 2) = t0 + t1 + q(0) + t4;
+  out(1, 2) = t2 + k.k66 + t5 - t3;
+  out(0, 3) = t0 + t1 + t7;
+  out(1, 3) = t2 + t9 - t3;
+  out(0, 4) = t0 + t1 + t7 - t10 - t11;
+  out(1, 4) = t2 + t12 + t9 - t13 - t3;
+  out(0, 5) = t0 + t1 + t4 + q(0) - q(3) - t6 - t10 - t11;
+  out(1, 5) = t2 + t12 + t5 - t8 - t13 - t3;
+  return out;
+}
+
+/// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force). (The sines and cosines from trig(k, q).)
+/// Operations: 164 add/sub, 196 mul, 0 div, 0 sin/cos (360 in all).
+template <class S>
+void zmp_split(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
+  const S t0 = q(3) * k.k41;
+  const S t1 = q(3) * k.k13;
+  const S t2 = tr.s[1] * k.k108;
+  const S t3 = qdd(1) * k.k107;
+  const S t4 = qd(1) * qd(1);
+  const S t5 = k.k106 * t4;
+  const S t6 = qdd(4) * k.k105;
+  const S t7 = qd(4) * qd(4);
+  const S t8 = k.k104 * t7;
+  const S t9 = qdd(4) * k.k104 + k.k105 * t7;
+  const S t10 = qdd(1) * k.k106 + k.k107 * t4;
+  const S t11 = q(3) * k.k42;
+  const S t12 = q(3) * k.k15;
+  const S t13 = tr.c[1] * k.k108;
+  const S t14 = qdd(1) * k.k97;
+  const S t15 = k.k96 * t4;
+  const S t16 = qdd(4) * k.k96 + k.k97 * t7;
+  const S t17 = k.k96 * t7;
+  const S t18 = qdd(4) * k.k97;
+  const S t19 = qdd(1) * k.k96 + k.k97 * t4;
+  const S t20 = q(3) * k.k21;
+  const S t21 = t20 - q(0) * k.k4 - tr.s[4] * k.k24;
+  const S t22 = qdd(3) * k.k21;
+  const S t23 = tr.s[4] * qdd(4);
+  const S t24 = t20 + q(0) * k.k16;
+  const S t25 = qd(0) * qd(0);
+  const S t26 = qd(3) * qd(3);
+  const S t27 = qd(1) * tr.c[2] * qd(1);
+  const S t28 = tr.s[2] * qdd(1);
+  const S t29 = tr.s[0] * k.k114;
+  const S t30 = tr.c[2] * k.k20;
+  const S t31 = tr.c[0] * k.k113;
+  const S t32 = -(tr.s[0] * k.k113 + tr.c[0] * k.k114 + q(0) * k.k7 + tr.s[2] * k.k20);
+  const S t33 = -k.k7;
+  moment[0] = tr.s[0] * (qd(0) * qd(0) * (tr.c[1] * k.k14 + tr.s[2] * k.k37 + tr.c[2] * k.k38 + tr.s[4] * k.k43 + tr.c[4] * k.k44 + q(0) * k.k32 + k.k111 - t0) + qdd(0) * (tr.c[2] * k.k6 + tr.c[4] * k.k18 + k.k110 + t1 - q(0) * k.k57 - tr.s[4] * k.k17 - tr.s[2] * k.k5 - t2) + tr.c[2] * (t3 - t5) + tr.c[4] * (t6 - t8) + k.k62 - k.k14 * qd(3) * tr.c[1] * qd(3) - qdd(3) * (k.k109 + t2) - tr.s[4] * t9 - tr.s[2] * t10) + tr.c[0] * (qd(0) * qd(0) * (tr.c[2] * k.k37 + tr.c[4] * k.k43 + k.k103 + t11 - q(0) * k.k34 - tr.s[4] * k.k44 - tr.s[2] * k.k38 - tr.s[1] * k.k14) + qdd(0) * (t12 - k.k102 - q(0) * k.k58 - tr.c[4] * k.k17 - tr.s[4] * k.k18 - tr.c[2] * k.k5 - tr.s[2] * k.k6 - t13) + tr.s[2] * (t5 - t3) + tr.s[4] * (t8 - t6) + qdd(3) * (k.k101 - t13) + k.k63 + k.k14 * qd(3) * tr.s[1] * qd(3) - tr.c[4] * t9 - tr.c[2] * t10) + tr.s[1] * (qd(3) * qd(3) * (tr.s[2] * k.k35 + tr.c[2] * k.k36 + q(0) * k.k30 + k.k99 + t0 - tr.c[4] * k.k36 - tr.s[4] * k.k35) + qdd(3) * (tr.c[2] * k.k23 + tr.s[4] * k.k22 + k.k98 - t1 - q(0) * k.k11 - tr.c[4] * k.k23 - tr.s[2] * k.k22) + tr.c[2] * (t14 - t15) + tr.s[4] * t16 + tr.c[4] * (t17 - t18) + k.k60 + qdd(0) * k.k100 - tr.s[2] * t19) + tr.c[1] * (qd(3) * qd(3) * (tr.c[2] * k.k35 + tr.s[4] * k.k36 + k.k94 - t11 - q(0) * k.k31 - tr.c[4] * k.k35 - tr.s[2] * k.k36) + qdd(3) * (tr.s[4] * k.k23 + tr.c[4] * k.k22 - k.k93 - t12 - q(0) * k.k12 - tr.c[2] * k.k22 - tr.s[2] * k.k23) + tr.s[2] * (t15 - t14) + tr.s[4] * (t18 - t17) + tr.c[4] * t16 + k.k61 - qdd(0) * k.k95 - tr.c[2] * t19) + tr.c[2] * (qd(1) * qd(1) * t21 + k.k24 * qd(4) * tr.s[4] * qd(4) + t22 - qdd(1) * k.k92 - qdd(0) * k.k4 - tr.c[4] * (qdd(4) * k.k24 + qdd(1) * k.k24)) + tr.s[2] * (qdd(1) * t21 + tr.c[4] * (k.k24 * t4 - k.k24 * t7) + k.k47 + k.k92 * t4 - k.k24 * t23) + tr.s[4] * (k.k51 + k.k91 * t7 - qdd(4) * t24) + q(0) * k.k90 + qdd(4) * k.k29 + qdd(3) * k.k87 - q(3) * k.k88 - qdd(1) * k.k19 - qdd(0) * k.k89 - tr.c[4] * (qd(4) * qd(4) * t24 + qdd(0) * k.k16 + t22 + qdd(4) * k.k91);
+  force[0] = tr.s[0] * (k.k32 * t25 - qdd(0) * k.k57) + tr.s[1] * (k.k30 * t26 - qdd(3) * k.k11) + k.k90 - k.k16 * qd(4) * tr.c[4] * qd(4) - k.k16 * t23 - k.k4 * t27 - k.k4 * t28 - tr.c[1] * (qdd(3) * k.k12 + k.k31 * t26) - tr.c[0] * (qdd(0) * k.k58 + k.k34 * t25);
+  moment[1] = -k.k25;
+  force[1] = S(0);
+  moment[2] = qdd(0) * (tr.s[0] * k.k9 - k.k7 - tr.c[0] * k.k8) + qd(0) * qd(0) * (tr.c[0] * k.k39 + tr.s[0] * k.k40) + k.k20 * qd(1) * tr.s[2] * qd(1) - k.k20 * tr.c[2] * qdd(1);
+  force[2] = S(0);
+  moment[3] = t29 - k.k112 - t30 - t31;
+  force[3] = S(0);
+  moment[4] = t32;
+  force[4] = t33;
+  moment[5] = tr.s[0] * (t25 * k.k39 - qdd(0) * k.k8) + k.k48 - t27 * k.k20 - t28 * k.k20 - tr.c[0] * (qdd(0) * k.k9 + t25 * k.k40);
+  force[5] = S(0);
+  moment[6] = t32;
+  force[6] = t33;
+  moment[7] = t31 + k.k112 + t30 - t29;
+  force[7] = S(0);
+}
+
+/// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes. (The sines and cosines from trig(k, q).)
+/// Operations: 169 add/sub, 210 mul, 1 div, 0 sin/cos (380 in all).
+template <class S>
+S x_zmp(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  S out;
+  const S t0 = q(3) * k.k41;
+  const S t1 = q(3) * k.k13;
+  const S t2 = tr.s[1] * k.k108;
+  const S t3 = qdd(1) * k.k107;
+  const S t4 = qd(1) * qd(1);
+  const S t5 = k.k106 * t4;
+  const S t6 = qdd(2) * k.k114;
+  const S t7 = qd(2) * qd(2);
+  const S t8 = k.k113 * t7;
+  const S t9 = qdd(4) * k.k105;
+  const S t10 = qd(4) * qd(4);
+  const S t11 = k.k104 * t10;
+  const S t12 = qdd(4) * k.k104 + k.k105 * t10;
+  const S t13 = qdd(2) * k.k113 + k.k114 * t7;
+  const S t14 = qdd(1) * k.k106 + k.k107 * t4;
+  const S t15 = q(3) * k.k42;
+  const S t16 = q(3) * k.k15;
+  const S t17 = tr.c[1] * k.k108;
+  const S t18 = qdd(1) * k.k97;
+  const S t19 = k.k96 * t4;
+  const S t20 = qdd(4) * k.k96 + k.k97 * t10;
+  const S t21 = k.k96 * t10;
+  const S t22 = qdd(4) * k.k97;
+  const S t23 = qdd(1) * k.k96 + k.k97 * t4;
+  const S t24 = q(3) * k.k21;
+  const S t25 = t24 - q(0) * k.k4 - tr.s[4] * k.k24 - tr.s[3] * k.k20;
+  const S t26 = qdd(3) * k.k21;
+  const S t27 = tr.c[3] * k.k20 + k.k92 + tr.c[4] * k.k24;
+  const S t28 = qd(4) * tr.c[4] * qd(4);
+  const S t29 = tr.s[4] * qdd(4);
+  const S t30 = qd(2) * tr.c[3] * qd(2);
+  const S t31 = tr.s[3] * qdd(2);
+  const S t32 = t24 + q(0) * k.k16;
+  const S t33 = qd(0) * qd(0);
+  const S t34 = qd(3) * qd(3);
+  out = (tr.s[0] * (qd(0) * qd(0) * (tr.c[1] * k.k14 + tr.s[2] * k.k37 + tr.c[2] * k.k38 + tr.s[3] * k.k39 + tr.c[3] * k.k40 + tr.s[4] * k.k43 + tr.c[4] * k.k44 + q(0) * k.k32 + k.k111 - t0) + qdd(0) * (tr.c[2] * k.k6 + tr.c[3] * k.k9 + tr.c[4] * k.k18 + k.k110 + t1 - q(0) * k.k57 - tr.s[4] * k.k17 - tr.s[3] * k.k8 - tr.s[2] * k.k5 - t2) + tr.c[2] * (t3 - t5) + tr.c[3] * (t6 - t8) + tr.c[4] * (t9 - t11) + k.k62 - k.k14 * qd(3) * tr.c[1] * qd(3) - qdd(3) * (k.k109 + t2) - tr.s[4] * t12 - tr.s[3] * t13 - tr.s[2] * t14) + tr.c[0] * (qd(0) * qd(0) * (tr.c[2] * k.k37 + tr.c[3] * k.k39 + tr.c[4] * k.k43 + k.k103 + t15 - q(0) * k.k34 - tr.s[4] * k.k44 - tr.s[3] * k.k40 - tr.s[2] * k.k38 - tr.s[1] * k.k14) + qdd(0) * (t16 - k.k102 - q(0) * k.k58 - tr.c[4] * k.k17 - tr.s[4] * k.k18 - tr.c[3] * k.k8 - tr.s[3] * k.k9 - tr.c[2] * k.k5 - tr.s[2] * k.k6 - t17) + tr.s[2] * (t5 - t3) + tr.s[3] * (t8 - t6) + tr.s[4] * (t11 - t9) + qdd(3) * (k.k101 - t17) + k.k63 + k.k14 * qd(3) * tr.s[1] * qd(3) - tr.c[4] * t12 - tr.c[3] * t13 - tr.c[2] * t14) + tr.s[1] * (qd(3) * qd(3) * (tr.s[2] * k.k35 + tr.c[2] * k.k36 + q(0) * k.k30 + k.k99 + t0 - tr.c[4] * k.k36 - tr.s[4] * k.k35) + qdd(3) * (tr.c[2] * k.k23 + tr.s[4] * k.k22 + k.k98 - t1 - q(0) * k.k11 - tr.c[4] * k.k23 - tr.s[2] * k.k22) + tr.c[2] * (t18 - t19) + tr.s[4] * t20 + tr.c[4] * (t21 - t22) + k.k60 + qdd(0) * k.k100 - tr.s[2] * t23) + tr.c[1] * (qd(3) * qd(3) * (tr.c[2] * k.k35 + tr.s[4] * k.k36 + k.k94 - t15 - q(0) * k.k31 - tr.c[4] * k.k35 - tr.s[2] * k.k36) + qdd(3) * (tr.s[4] * k.k23 + tr.c[4] * k.k22 - k.k93 - t16 - q(0) * k.k12 - tr.c[2] * k.k22 - tr.s[2] * k.k23) + tr.s[2] * (t19 - t18) + tr.s[4] * (t22 - t21) + tr.c[4] * t20 + k.k61 - qdd(0) * k.k95 - tr.c[2] * t23) + tr.c[2] * (qd(1) * qd(1) * t25 + k.k20 * qd(2) * tr.s[3] * qd(2) + k.k24 * qd(4) * tr.s[4] * qd(4) + t26 - qdd(0) * k.k4 - k.k24 * tr.c[4] * qdd(4) - k.k20 * tr.c[3] * qdd(2) - qdd(1) * t27) + tr.s[2] * (qdd(1) * t25 + qd(1) * qd(1) * t27 + k.k47 - t28 * k.k24 - t29 * k.k24 - t30 * k.k20 - t31 * k.k20) + tr.s[4] * (k.k51 + k.k91 * t10 - qdd(4) * t32) + tr.s[3] * (k.k48 + k.k112 * t7 - k.k7 * q(0) * qdd(2)) + q(0) * k.k90 + qdd(4) * k.k29 + qdd(3) * k.k87 - q(3) * k.k88 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k89 - tr.c[3] * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k112 + qdd(0) * k.k7) - tr.c[4] * (qd(4) * qd(4) * t32 + qdd(0) * k.k16 + t26 + qdd(4) * k.k91)) / (tr.s[0] * (k.k32 * t33 - qdd(0) * k.k57) + tr.s[1] * (k.k30 * t34 - qdd(3) * k.k11) + k.k90 - k.k16 * t28 - k.k16 * t29 - k.k7 * t30 - k.k7 * t31 - k.k4 * qd(1) * tr.c[2] * qd(1) - k.k4 * tr.s[2] * qdd(1) - tr.c[1] * (qdd(3) * k.k12 + k.k31 * t34) - tr.c[0] * (qdd(0) * k.k58 + k.k34 * t33));
+  return out;
+}
+
+/// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.) (The sines and cosines from trig(k, q).)
+/// Operations: 155 add/sub, 187 mul, 0 div, 0 sin/cos (342 in all).
+template <class S>
+S zmp_moment(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  S out;
+  const S t0 = q(3) * k.k41;
+  const S t1 = q(3) * k.k13;
+  const S t2 = tr.s[1] * k.k108;
+  const S t3 = qdd(1) * k.k107;
+  const S t4 = qd(1) * qd(1);
+  const S t5 = k.k106 * t4;
+  const S t6 = qdd(2) * k.k114;
+  const S t7 = qd(2) * qd(2);
+  const S t8 = k.k113 * t7;
+  const S t9 = qdd(4) * k.k105;
+  const S t10 = qd(4) * qd(4);
+  const S t11 = k.k104 * t10;
+  const S t12 = qdd(4) * k.k104 + k.k105 * t10;
+  const S t13 = qdd(2) * k.k113 + k.k114 * t7;
+  const S t14 = qdd(1) * k.k106 + k.k107 * t4;
+  const S t15 = q(3) * k.k42;
+  const S t16 = q(3) * k.k15;
+  const S t17 = tr.c[1] * k.k108;
+  const S t18 = qdd(1) * k.k97;
+  const S t19 = k.k96 * t4;
+  const S t20 = qdd(4) * k.k96 + k.k97 * t10;
+  const S t21 = k.k96 * t10;
+  const S t22 = qdd(4) * k.k97;
+  const S t23 = qdd(1) * k.k96 + k.k97 * t4;
+  const S t24 = q(3) * k.k21;
+  const S t25 = t24 - q(0) * k.k4 - tr.s[4] * k.k24 - tr.s[3] * k.k20;
+  const S t26 = qdd(3) * k.k21;
+  const S t27 = tr.c[3] * k.k20 + k.k92 + tr.c[4] * k.k24;
+  const S t28 = t24 + q(0) * k.k16;
+  out = tr.s[0] * (qd(0) * qd(0) * (tr.c[1] * k.k14 + tr.s[2] * k.k37 + tr.c[2] * k.k38 + tr.s[3] * k.k39 + tr.c[3] * k.k40 + tr.s[4] * k.k43 + tr.c[4] * k.k44 + q(0) * k.k32 + k.k111 - t0) + qdd(0) * (tr.c[2] * k.k6 + tr.c[3] * k.k9 + tr.c[4] * k.k18 + k.k110 + t1 - q(0) * k.k57 - tr.s[4] * k.k17 - tr.s[3] * k.k8 - tr.s[2] * k.k5 - t2) + tr.c[2] * (t3 - t5) + tr.c[3] * (t6 - t8) + tr.c[4] * (t9 - t11) + k.k62 - k.k14 * qd(3) * tr.c[1] * qd(3) - qdd(3) * (k.k109 + t2) - tr.s[4] * t12 - tr.s[3] * t13 - tr.s[2] * t14) + tr.c[0] * (qd(0) * qd(0) * (tr.c[2] * k.k37 + tr.c[3] * k.k39 + tr.c[4] * k.k43 + k.k103 + t15 - q(0) * k.k34 - tr.s[4] * k.k44 - tr.s[3] * k.k40 - tr.s[2] * k.k38 - tr.s[1] * k.k14) + qdd(0) * (t16 - k.k102 - q(0) * k.k58 - tr.c[4] * k.k17 - tr.s[4] * k.k18 - tr.c[3] * k.k8 - tr.s[3] * k.k9 - tr.c[2] * k.k5 - tr.s[2] * k.k6 - t17) + tr.s[2] * (t5 - t3) + tr.s[3] * (t8 - t6) + tr.s[4] * (t11 - t9) + qdd(3) * (k.k101 - t17) + k.k63 + k.k14 * qd(3) * tr.s[1] * qd(3) - tr.c[4] * t12 - tr.c[3] * t13 - tr.c[2] * t14) + tr.s[1] * (qd(3) * qd(3) * (tr.s[2] * k.k35 + tr.c[2] * k.k36 + q(0) * k.k30 + k.k99 + t0 - tr.c[4] * k.k36 - tr.s[4] * k.k35) + qdd(3) * (tr.c[2] * k.k23 + tr.s[4] * k.k22 + k.k98 - t1 - q(0) * k.k11 - tr.c[4] * k.k23 - tr.s[2] * k.k22) + tr.c[2] * (t18 - t19) + tr.s[4] * t20 + tr.c[4] * (t21 - t22) + k.k60 + qdd(0) * k.k100 - tr.s[2] * t23) + tr.c[1] * (qd(3) * qd(3) * (tr.c[2] * k.k35 + tr.s[4] * k.k36 + k.k94 - t15 - q(0) * k.k31 - tr.c[4] * k.k35 - tr.s[2] * k.k36) + qdd(3) * (tr.s[4] * k.k23 + tr.c[4] * k.k22 - k.k93 - t16 - q(0) * k.k12 - tr.c[2] * k.k22 - tr.s[2] * k.k23) + tr.s[2] * (t19 - t18) + tr.s[4] * (t22 - t21) + tr.c[4] * t20 + k.k61 - qdd(0) * k.k95 - tr.c[2] * t23) + tr.c[2] * (qd(1) * qd(1) * t25 + k.k20 * qd(2) * tr.s[3] * qd(2) + k.k24 * qd(4) * tr.s[4] * qd(4) + t26 - qdd(0) * k.k4 - k.k24 * tr.c[4] * qdd(4) - k.k20 * tr.c[3] * qdd(2) - qdd(1) * t27) + tr.s[2] * (qdd(1) * t25 + qd(1) * qd(1) * t27 + k.k47 - k.k24 * qd(4) * tr.c[4] * qd(4) - k.k24 * tr.s[4] * qdd(4) - k.k20 * qd(2) * tr.c[3] * qd(2) - k.k20 * tr.s[3] * qdd(2)) + tr.s[4] * (k.k51 + k.k91 * t10 - qdd(4) * t28) + tr.s[3] * (k.k48 + k.k112 * t7 - k.k7 * q(0) * qdd(2)) + q(0) * k.k90 + qdd(4) * k.k29 + qdd(3) * k.k87 - q(3) * k.k88 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k89 - tr.c[3] * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k112 + qdd(0) * k.k7) - tr.c[4] * (qd(4) * qd(4) * t28 + qdd(0) * k.k16 + t26 + qdd(4) * k.k91);
+  return out;
+}
+
+/// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g). (The sines and cosines from trig(k, q).)
+/// Operations: 14 add/sub, 29 mul, 0 div, 0 sin/cos (43 in all).
+template <class S>
+S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  S out;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qd(3) * qd(3);
+  out = tr.s[0] * (k.k32 * t0 - qdd(0) * k.k57) + tr.s[1] * (k.k30 * t1 - qdd(3) * k.k11) + k.k90 - k.k16 * qd(4) * tr.c[4] * qd(4) - k.k16 * tr.s[4] * qdd(4) - k.k7 * qd(2) * tr.c[3] * qd(2) - k.k7 * tr.s[3] * qdd(2) - k.k4 * qd(1) * tr.c[2] * qd(1) - k.k4 * tr.s[2] * qdd(1) - tr.c[1] * (qdd(3) * k.k12 + k.k31 * t1) - tr.c[0] * (qdd(0) * k.k58 + k.k34 * t0);
+  return out;
+}
+
+/// Position of point soleR (double support: it stays on the ground). (The sines and cosines from trig(k, q).)
+/// Operations: 12 add/sub, 12 mul, 0 div, 0 sin/cos (24 in all).
+template <class S>
+Point<S> soleR_position(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Point<S> out;
+  out(0) = tr.s[0] * k.k69 + tr.c[0] * k.k68 + tr.s[2] * k.k70 + q(0) - q(3) - tr.s[4] * k.k70 - tr.c[1] * k.k68 - tr.s[1] * k.k69;
+  out(1) = tr.c[0] * k.k69 + tr.s[1] * k.k68 + tr.c[2] * k.k70 - tr.c[4] * k.k70 - tr.c[1] * k.k69 - tr.s[0] * k.k68;
+  return out;
+}
+
+/// Jacobian d(soleR)/dq. (The sines and cosines from trig(k, q).)
+/// Operations: 9 add/sub, 12 mul, 0 div, 0 sin/cos (21 in all).
+template <class S>
+PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  PointJacobian<S> out;
+  out(0, 0) = tr.c[0] * k.k79 + S(1) - tr.s[0] * k.k81;
+  out(0, 1) = tr.c[2] * k.k70;
+  out(0, 2) = S(0);
+  out(0, 3) = tr.s[1] * k.k81 - S(1) - tr.c[1] * k.k79;
+  out(0, 4) = -(tr.c[4] * k.k70);
+  out(1, 0) = -(tr.c[0] * k.k81 + tr.s[0] * k.k79);
+  out(1, 1) = -(tr.s[2] * k.k70);
+  out(1, 2) = S(0);
+  out(1, 3) = tr.c[1] * k.k81 + tr.s[1] * k.k79;
+  out(1, 4) = tr.s[4] * k.k70;
+  return out;
+}
+
+/// J'(q, q') q' of point soleR. (The sines and cosines from trig(k, q).)
+/// Operations: 10 add/sub, 28 mul, 0 div, 0 sin/cos (38 in all).
+template <class S>
+Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  Point<S> out;
+  out(0) = qd(3) * qd(3) * (tr.c[1] * k.k80 + tr.s[1] * k.k82) + k.k70 * qd(4) * tr.s[4] * qd(4) - k.k70 * qd(1) * tr.s[2] * qd(1) - qd(0) * qd(0) * (tr.c[0] * k.k80 + tr.s[0] * k.k82);
+  out(1) = qd(0) * qd(0) * (tr.s[0] * k.k80 - tr.c[0] * k.k82) + qd(3) * qd(3) * (tr.c[1] * k.k82 - tr.s[1] * k.k80) + k.k70 * qd(4) * tr.c[4] * qd(4) - k.k70 * qd(1) * tr.c[2] * qd(1);
+  return out;
+}
+
 /// Masses of the bodies, in kBodyNames order.
 template <class S>
 Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
@@ -1247,6 +1783,15 @@ Vector<S> forward_dynamics(const Constants<S>& k, const Vector<S>& q, const Vect
   Vector<S> c_, G_;
   dynamics(k, q, qd, H_, c_, G_);
   return Eigen::LDLT<Matrix<S>>(H_).solve(tau - c_ - G_);
+}
+
+/// Inverse dynamics with the sines and cosines from trig(k, q).
+template <class S>
+Vector<S> inverse_dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Matrix<S> H_;
+  Vector<S> c_, G_;
+  dynamics(k, tr, q, qd, H_, c_, G_);
+  return H_ * qdd + c_ + G_;
 }
 
 }  // namespace bipedgen::full_ss

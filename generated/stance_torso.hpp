@@ -602,6 +602,267 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   return out;
 }
 
+inline constexpr int kAngles = 3;
+inline constexpr const char* kAngleNames[kAngles] = {"th1L", "th2L", "th3"};
+
+/// Sine and cosine of each angle of the state (kAngleNames order).
+template <class S>
+struct Trig {
+  S s[kAngles], c[kAngles];
+};
+
+/// The state's sines and cosines, once.
+/// Operations: 0 add/sub, 1 mul, 0 div, 6 sin/cos (7 in all).
+template <class S>
+Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Trig<S> out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = cos(t0);
+  const S t3 = sin(q(1));
+  const S t4 = cos(q(1));
+  const S t5 = sin(q(2));
+  const S t6 = cos(q(2));
+  out.s[0] = t1;
+  out.c[0] = t2;
+  out.s[1] = t3;
+  out.c[1] = t4;
+  out.s[2] = t5;
+  out.c[2] = t6;
+  return out;
+}
+
+/// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
+/// Operations: 11 add/sub, 18 mul, 0 div, 0 sin/cos (29 in all).
+template <class S>
+Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Matrix<S> out;
+  const S t0 = tr.c[1] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
+  const S t1 = tr.c[2] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[2] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
+  const S t2 = k.k11 * tr.c[1] * tr.c[2] + k.k11 * tr.s[1] * tr.s[2];
+  out(0, 0) = k.k1 + tr.c[0] * k.k2 - tr.s[0] * k.k3;
+  out(0, 1) = t0;
+  out(0, 2) = t1;
+  out(1, 0) = t0;
+  out(1, 1) = k.k10;
+  out(1, 2) = t2;
+  out(2, 0) = t1;
+  out(2, 1) = t2;
+  out(2, 2) = k.k12;
+  return out;
+}
+
+/// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
+/// Operations: 21 add/sub, 51 mul, 0 div, 0 sin/cos (72 in all).
+template <class S>
+Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  Vector<S> out;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = k.k11 * tr.s[1] * tr.c[2];
+  const S t2 = k.k11 * tr.c[1] * tr.s[2];
+  out(0) = tr.s[0] * (qd(1) * qd(1) * (tr.c[1] * k.k5 + tr.s[1] * k.k6) + qd(2) * qd(2) * (tr.c[2] * k.k8 + tr.s[2] * k.k9) - k.k14 * t0) + tr.c[0] * (qd(1) * qd(1) * (tr.c[1] * k.k6 - tr.s[1] * k.k5) + qd(2) * qd(2) * (tr.c[2] * k.k9 - tr.s[2] * k.k8) - k.k13 * t0) - (k.k7 * qd(2) * tr.s[2] * qd(2) + k.k4 * qd(1) * tr.s[1] * qd(1));
+  out(1) = qd(0) * qd(0) * (tr.c[0] * (tr.s[1] * k.k16 - tr.c[1] * k.k15) - tr.s[0] * (tr.c[1] * k.k16 + tr.s[1] * k.k15)) + qd(2) * qd(2) * (t1 - t2);
+  out(2) = qd(0) * qd(0) * (tr.c[0] * (tr.s[2] * k.k18 - tr.c[2] * k.k17) - tr.s[0] * (tr.c[2] * k.k18 + tr.s[2] * k.k17)) + qd(1) * qd(1) * (t2 - t1);
+  return out;
+}
+
+/// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
+/// Operations: 18 add/sub, 37 mul, 0 div, 0 sin/cos (55 in all).
+template <class S>
+Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  Matrix<S> out;
+  const S t0 = k.k11 * tr.s[1] * tr.c[2];
+  const S t1 = k.k11 * tr.c[1] * tr.s[2];
+  out(0, 0) = -(qd(0) * (tr.c[0] * k.k13 + tr.s[0] * k.k14));
+  out(0, 1) = qd(1) * (tr.s[1] * (tr.s[0] * k.k6 - k.k4 - tr.c[0] * k.k5) + tr.c[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5));
+  out(0, 2) = qd(2) * (tr.s[2] * (tr.s[0] * k.k9 - k.k7 - tr.c[0] * k.k8) + tr.c[2] * (tr.c[0] * k.k9 + tr.s[0] * k.k8));
+  out(1, 0) = qd(0) * (tr.c[0] * (tr.s[1] * k.k16 - tr.c[1] * k.k15) - tr.s[0] * (tr.c[1] * k.k16 + tr.s[1] * k.k15));
+  out(1, 1) = S(0);
+  out(1, 2) = qd(2) * (t0 - t1);
+  out(2, 0) = qd(0) * (tr.c[0] * (tr.s[2] * k.k18 - tr.c[2] * k.k17) - tr.s[0] * (tr.c[2] * k.k18 + tr.s[2] * k.k17));
+  out(2, 1) = qd(1) * (t1 - t0);
+  out(2, 2) = S(0);
+  return out;
+}
+
+/// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
+/// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
+template <class S>
+Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Vector<S> out;
+  out(0) = -(tr.c[0] * k.k19 + tr.s[0] * k.k20);
+  out(1) = -(tr.s[1] * k.k21);
+  out(2) = -(tr.s[2] * k.k22);
+  return out;
+}
+
+/// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
+/// Operations: 36 add/sub, 73 mul, 0 div, 0 sin/cos (109 in all).
+template <class S>
+void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
+  const S t0 = tr.c[1] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
+  const S t1 = tr.c[2] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[2] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
+  const S t2 = k.k11 * tr.c[1] * tr.c[2] + k.k11 * tr.s[1] * tr.s[2];
+  const S t3 = qd(0) * qd(0);
+  const S t4 = k.k11 * tr.s[1] * tr.c[2];
+  const S t5 = k.k11 * tr.c[1] * tr.s[2];
+  H(0, 0) = k.k1 + tr.c[0] * k.k2 - tr.s[0] * k.k3;
+  H(0, 1) = t0;
+  H(0, 2) = t1;
+  H(1, 0) = t0;
+  H(1, 1) = k.k10;
+  H(1, 2) = t2;
+  H(2, 0) = t1;
+  H(2, 1) = t2;
+  H(2, 2) = k.k12;
+  c(0) = tr.s[0] * (qd(1) * qd(1) * (tr.c[1] * k.k5 + tr.s[1] * k.k6) + qd(2) * qd(2) * (tr.c[2] * k.k8 + tr.s[2] * k.k9) - k.k14 * t3) + tr.c[0] * (qd(1) * qd(1) * (tr.c[1] * k.k6 - tr.s[1] * k.k5) + qd(2) * qd(2) * (tr.c[2] * k.k9 - tr.s[2] * k.k8) - k.k13 * t3) - (k.k7 * qd(2) * tr.s[2] * qd(2) + k.k4 * qd(1) * tr.s[1] * qd(1));
+  c(1) = qd(0) * qd(0) * (tr.c[0] * (tr.s[1] * k.k16 - tr.c[1] * k.k15) - tr.s[0] * (tr.c[1] * k.k16 + tr.s[1] * k.k15)) + qd(2) * qd(2) * (t4 - t5);
+  c(2) = qd(0) * qd(0) * (tr.c[0] * (tr.s[2] * k.k18 - tr.c[2] * k.k17) - tr.s[0] * (tr.c[2] * k.k18 + tr.s[2] * k.k17)) + qd(1) * qd(1) * (t5 - t4);
+  G(0) = -(tr.c[0] * k.k19 + tr.s[0] * k.k20);
+  G(1) = -(tr.s[1] * k.k21);
+  G(2) = -(tr.s[2] * k.k22);
+}
+
+/// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
+/// Operations: 16 add/sub, 31 mul, 0 div, 0 sin/cos (47 in all).
+template <class S>
+S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  S out;
+  out = qd(0) * (tr.s[0] * (qd(1) * (tr.s[1] * k.k5 - tr.c[1] * k.k6) + qd(2) * (tr.s[2] * k.k8 - tr.c[2] * k.k9) - qd(0) * k.k27) + tr.c[0] * (qd(1) * (tr.c[1] * k.k5 + tr.s[1] * k.k6) + qd(2) * (tr.c[2] * k.k8 + tr.s[2] * k.k9) + qd(0) * k.k26) + k.k4 * tr.c[1] * qd(1) + qd(0) * k.k25 + k.k7 * tr.c[2] * qd(2)) + qd(1) * (qd(2) * (k.k11 * tr.c[1] * tr.c[2] + k.k11 * tr.s[1] * tr.s[2]) + qd(1) * k.k24) + k.k23 * qd(2) * qd(2);
+  return out;
+}
+
+/// Potential energy P(q). (The sines and cosines from trig(k, q).)
+/// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
+template <class S>
+S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  S out;
+  out = tr.c[0] * k.k29 + tr.c[1] * k.k21 + k.k28 + tr.c[2] * k.k22 - tr.s[0] * k.k30;
+  return out;
+}
+
+/// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
+/// Operations: 24 add/sub, 14 mul, 0 div, 0 sin/cos (38 in all).
+template <class S>
+BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  BodyPoints<S> out;
+  const S t0 = tr.s[0] * k.k36;
+  const S t1 = tr.c[0] * k.k35;
+  const S t2 = tr.c[0] * k.k36;
+  const S t3 = tr.s[0] * k.k35;
+  const S t4 = tr.s[1] * k.k37;
+  const S t5 = tr.c[1] * k.k37;
+  out(0, 0) = tr.s[0] * k.k32 + q(0) + tr.c[0] * k.k31;
+  out(1, 0) = k.k33 + tr.c[0] * k.k32 - tr.s[0] * k.k31;
+  out(0, 1) = t0 + t1 + q(0) + tr.s[1] * k.k34;
+  out(1, 1) = t2 + k.k33 + tr.c[1] * k.k34 - t3;
+  out(0, 2) = t0 + t1 + q(0) + t4;
+  out(1, 2) = t2 + k.k33 + t5 - t3;
+  out(0, 3) = t0 + t1 + t4 + q(0) + tr.s[2] * k.k38;
+  out(1, 3) = t2 + t5 + k.k33 + tr.c[2] * k.k38 - t3;
+  return out;
+}
+
+/// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
+/// Operations: 34 add/sub, 51 mul, 0 div, 0 sin/cos (85 in all).
+template <class S>
+BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  BodyPoints<S> out;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qdd(0) * (S(1) + tr.c[0] * k.k43 - tr.s[0] * k.k45);
+  const S t2 = tr.c[1] * qdd(1);
+  const S t3 = qd(1) * tr.s[1] * qd(1);
+  const S t4 = qd(0) * qd(0) * (tr.c[0] * k.k44 + tr.s[0] * k.k46);
+  const S t5 = tr.s[0] * (t0 * k.k44 - qdd(0) * k.k43);
+  const S t6 = tr.c[0] * (qdd(0) * k.k45 + t0 * k.k46);
+  const S t7 = qd(1) * tr.c[1] * qd(1);
+  const S t8 = tr.s[1] * qdd(1);
+  const S t9 = t2 * k.k37;
+  const S t10 = t3 * k.k37;
+  const S t11 = t7 * k.k37;
+  const S t12 = t8 * k.k37;
+  out(0, 0) = qdd(0) * (tr.c[0] * k.k39 + S(1) - tr.s[0] * k.k41) - qd(0) * qd(0) * (tr.c[0] * k.k40 + tr.s[0] * k.k42);
+  out(1, 0) = tr.s[0] * (k.k40 * t0 - qdd(0) * k.k39) - tr.c[0] * (qdd(0) * k.k41 + k.k42 * t0);
+  out(0, 1) = t1 + k.k34 * t2 - k.k34 * t3 - t4;
+  out(1, 1) = t5 - (t6 + k.k34 * t7 + k.k34 * t8);
+  out(0, 2) = t1 + t9 - t10 - t4;
+  out(1, 2) = t5 - (t6 + t11 + t12);
+  out(0, 3) = t1 + t9 + k.k38 * tr.c[2] * qdd(2) - k.k38 * qd(2) * tr.s[2] * qd(2) - t10 - t4;
+  out(1, 3) = t5 - (t6 + t12 + t11 + k.k38 * qd(2) * tr.c[2] * qd(2) + k.k38 * tr.s[2] * qdd(2));
+  return out;
+}
+
+/// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
+/// Operations: 10 add/sub, 6 mul, 0 div, 0 sin/cos (16 in all).
+template <class S>
+Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Points<S> out;
+  const S t0 = tr.s[0] * k.k36;
+  const S t1 = tr.c[0] * k.k35;
+  const S t2 = tr.c[0] * k.k36;
+  const S t3 = tr.s[0] * k.k35;
+  out(0, 0) = q(0);
+  out(1, 0) = k.k33;
+  out(0, 1) = t0 + q(0) + t1;
+  out(1, 1) = k.k33 + t2 - t3;
+  out(0, 2) = t0 + t1 + q(0) + tr.s[1] * k.k37;
+  out(1, 2) = t2 + k.k33 + tr.c[1] * k.k37 - t3;
+  return out;
+}
+
+/// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes. (The sines and cosines from trig(k, q).)
+/// Operations: 70 add/sub, 95 mul, 1 div, 0 sin/cos (166 in all).
+template <class S>
+S x_zmp(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  S out;
+  const S t0 = qdd(1) * k.k55;
+  const S t1 = qd(1) * qd(1);
+  const S t2 = k.k54 * t1;
+  const S t3 = qdd(2) * k.k53;
+  const S t4 = qd(2) * qd(2);
+  const S t5 = k.k52 * t4;
+  const S t6 = qdd(2) * k.k52 + k.k53 * t4;
+  const S t7 = qdd(1) * k.k54 + k.k55 * t1;
+  const S t8 = k.k11 * t1;
+  const S t9 = k.k11 * t4;
+  const S t10 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  const S t11 = qd(0) * qd(0);
+  out = (tr.s[0] * (qd(0) * qd(0) * (tr.s[1] * k.k15 + tr.c[1] * k.k16 + tr.s[2] * k.k17 + tr.c[2] * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (tr.c[1] * k.k6 + tr.c[2] * k.k9 + k.k56 - q(0) * k.k26 - tr.s[2] * k.k8 - tr.s[1] * k.k5) + tr.c[1] * (t0 - t2) + k.k29 + tr.c[2] * (t3 - t5) - tr.s[2] * t6 - tr.s[1] * t7) + tr.c[0] * (qd(0) * qd(0) * (tr.c[1] * k.k15 + tr.c[2] * k.k17 + k.k27 - q(0) * k.k14 - tr.s[2] * k.k18 - tr.s[1] * k.k16) + tr.s[1] * (t2 - t0) + tr.s[2] * (t5 - t3) + k.k30 - tr.c[2] * t6 - tr.c[1] * t7 - qdd(0) * (tr.s[1] * k.k6 + tr.c[1] * k.k5 + tr.s[2] * k.k9 + tr.c[2] * k.k8 + k.k51 + q(0) * k.k27)) + tr.s[1] * (tr.c[2] * (t8 - t9) + k.k21 + k.k50 * t1 - k.k4 * q(0) * qdd(1) - tr.s[2] * t10) + tr.c[1] * (tr.s[2] * (t9 - t8) - (tr.c[2] * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + tr.s[2] * (k.k22 + k.k49 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - tr.c[2] * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7)) / (tr.s[0] * (k.k13 * t11 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * tr.c[2] * qd(2) - k.k7 * tr.s[2] * qdd(2) - k.k4 * qd(1) * tr.c[1] * qd(1) - k.k4 * tr.s[1] * qdd(1) - tr.c[0] * (qdd(0) * k.k27 + k.k14 * t11));
+  return out;
+}
+
+/// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.) (The sines and cosines from trig(k, q).)
+/// Operations: 62 add/sub, 78 mul, 0 div, 0 sin/cos (140 in all).
+template <class S>
+S zmp_moment(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  S out;
+  const S t0 = qdd(1) * k.k55;
+  const S t1 = qd(1) * qd(1);
+  const S t2 = k.k54 * t1;
+  const S t3 = qdd(2) * k.k53;
+  const S t4 = qd(2) * qd(2);
+  const S t5 = k.k52 * t4;
+  const S t6 = qdd(2) * k.k52 + k.k53 * t4;
+  const S t7 = qdd(1) * k.k54 + k.k55 * t1;
+  const S t8 = k.k11 * t1;
+  const S t9 = k.k11 * t4;
+  const S t10 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  out = tr.s[0] * (qd(0) * qd(0) * (tr.s[1] * k.k15 + tr.c[1] * k.k16 + tr.s[2] * k.k17 + tr.c[2] * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (tr.c[1] * k.k6 + tr.c[2] * k.k9 + k.k56 - q(0) * k.k26 - tr.s[2] * k.k8 - tr.s[1] * k.k5) + tr.c[1] * (t0 - t2) + k.k29 + tr.c[2] * (t3 - t5) - tr.s[2] * t6 - tr.s[1] * t7) + tr.c[0] * (qd(0) * qd(0) * (tr.c[1] * k.k15 + tr.c[2] * k.k17 + k.k27 - q(0) * k.k14 - tr.s[2] * k.k18 - tr.s[1] * k.k16) + tr.s[1] * (t2 - t0) + tr.s[2] * (t5 - t3) + k.k30 - tr.c[2] * t6 - tr.c[1] * t7 - qdd(0) * (tr.s[1] * k.k6 + tr.c[1] * k.k5 + tr.s[2] * k.k9 + tr.c[2] * k.k8 + k.k51 + q(0) * k.k27)) + tr.s[1] * (tr.c[2] * (t8 - t9) + k.k21 + k.k50 * t1 - k.k4 * q(0) * qdd(1) - tr.s[2] * t10) + tr.c[1] * (tr.s[2] * (t9 - t8) - (tr.c[2] * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + tr.s[2] * (k.k22 + k.k49 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - tr.c[2] * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7);
+  return out;
+}
+
+/// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g). (The sines and cosines from trig(k, q).)
+/// Operations: 8 add/sub, 17 mul, 0 div, 0 sin/cos (25 in all).
+template <class S>
+S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  S out;
+  const S t0 = qd(0) * qd(0);
+  out = tr.s[0] * (k.k13 * t0 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * tr.c[2] * qd(2) - k.k7 * tr.s[2] * qdd(2) - k.k4 * qd(1) * tr.c[1] * qd(1) - k.k4 * tr.s[1] * qdd(1) - tr.c[0] * (qdd(0) * k.k27 + k.k14 * t0);
+  return out;
+}
+
 /// Masses of the bodies, in kBodyNames order.
 template <class S>
 Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
@@ -629,6 +890,15 @@ Vector<S> forward_dynamics(const Constants<S>& k, const Vector<S>& q, const Vect
   Vector<S> c_, G_;
   dynamics(k, q, qd, H_, c_, G_);
   return Eigen::LDLT<Matrix<S>>(H_).solve(tau - c_ - G_);
+}
+
+/// Inverse dynamics with the sines and cosines from trig(k, q).
+template <class S>
+Vector<S> inverse_dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Matrix<S> H_;
+  Vector<S> c_, G_;
+  dynamics(k, tr, q, qd, H_, c_, G_);
+  return H_ * qdd + c_ + G_;
 }
 
 }  // namespace bipedgen::stance_torso

@@ -409,6 +409,177 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   return out;
 }
 
+inline constexpr int kAngles = 2;
+inline constexpr const char* kAngleNames[kAngles] = {"th1R", "th2R"};
+
+/// Sine and cosine of each angle of the state (kAngleNames order).
+template <class S>
+struct Trig {
+  S s[kAngles], c[kAngles];
+};
+
+/// The state's sines and cosines, once.
+/// Operations: 0 add/sub, 1 mul, 0 div, 4 sin/cos (5 in all).
+template <class S>
+Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Trig<S> out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = cos(t0);
+  const S t3 = sin(q(1));
+  const S t4 = cos(q(1));
+  out.s[0] = t1;
+  out.c[0] = t2;
+  out.s[1] = t3;
+  out.c[1] = t4;
+  return out;
+}
+
+/// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
+/// Operations: 7 add/sub, 8 mul, 0 div, 0 sin/cos (15 in all).
+template <class S>
+Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Matrix<S> out;
+  const S t0 = tr.c[1] * (tr.s[0] * k.k6 + k.k4 - tr.c[0] * k.k5) - tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
+  out(0, 0) = tr.c[0] * k.k2 - k.k1 - tr.s[0] * k.k3;
+  out(0, 1) = t0;
+  out(1, 0) = t0;
+  out(1, 1) = -k.k7;
+  return out;
+}
+
+/// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
+/// Operations: 9 add/sub, 20 mul, 0 div, 0 sin/cos (29 in all).
+template <class S>
+Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  Vector<S> out;
+  out(0) = qd(1) * qd(1) * (tr.s[1] * (tr.c[0] * k.k5 - k.k4 - tr.s[0] * k.k6) - tr.c[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5)) - qd(0) * qd(0) * (tr.c[0] * k.k8 + tr.s[0] * k.k9);
+  out(1) = qd(0) * qd(0) * (tr.s[0] * (tr.c[1] * k.k11 + tr.s[1] * k.k10) + tr.c[0] * (tr.c[1] * k.k10 - tr.s[1] * k.k11));
+  return out;
+}
+
+/// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
+/// Operations: 9 add/sub, 17 mul, 0 div, 0 sin/cos (26 in all).
+template <class S>
+Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  Matrix<S> out;
+  out(0, 0) = -(qd(0) * (tr.c[0] * k.k8 + tr.s[0] * k.k9));
+  out(0, 1) = qd(1) * (tr.s[1] * (tr.c[0] * k.k5 - k.k4 - tr.s[0] * k.k6) - tr.c[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5));
+  out(1, 0) = qd(0) * (tr.s[0] * (tr.c[1] * k.k11 + tr.s[1] * k.k10) + tr.c[0] * (tr.c[1] * k.k10 - tr.s[1] * k.k11));
+  out(1, 1) = S(0);
+  return out;
+}
+
+/// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
+/// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
+template <class S>
+Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Vector<S> out;
+  out(0) = -(tr.c[0] * k.k12 + tr.s[0] * k.k13);
+  out(1) = -(tr.s[1] * k.k14);
+  return out;
+}
+
+/// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
+/// Operations: 18 add/sub, 27 mul, 0 div, 0 sin/cos (45 in all).
+template <class S>
+void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
+  const S t0 = tr.s[0] * k.k6;
+  const S t1 = tr.c[0] * k.k5;
+  const S t2 = tr.c[0] * k.k6 + tr.s[0] * k.k5;
+  const S t3 = tr.c[1] * (t0 + k.k4 - t1) - tr.s[1] * t2;
+  H(0, 0) = tr.c[0] * k.k2 - k.k1 - tr.s[0] * k.k3;
+  H(0, 1) = t3;
+  H(1, 0) = t3;
+  H(1, 1) = -k.k7;
+  c(0) = qd(1) * qd(1) * (tr.s[1] * (t1 - k.k4 - t0) - tr.c[1] * t2) - qd(0) * qd(0) * (tr.c[0] * k.k8 + tr.s[0] * k.k9);
+  c(1) = qd(0) * qd(0) * (tr.s[0] * (tr.c[1] * k.k11 + tr.s[1] * k.k10) + tr.c[0] * (tr.c[1] * k.k10 - tr.s[1] * k.k11));
+  G(0) = -(tr.c[0] * k.k12 + tr.s[0] * k.k13);
+  G(1) = -(tr.s[1] * k.k14);
+}
+
+/// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
+/// Operations: 8 add/sub, 13 mul, 0 div, 0 sin/cos (21 in all).
+template <class S>
+S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+  S out;
+  out = qd(0) * (qd(1) * (tr.c[1] * (tr.s[0] * k.k6 + k.k4 - tr.c[0] * k.k5) - tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5)) + qd(0) * (k.k16 + tr.c[0] * k.k17 - tr.s[0] * k.k18)) + k.k15 * qd(1) * qd(1);
+  return out;
+}
+
+/// Potential energy P(q). (The sines and cosines from trig(k, q).)
+/// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
+template <class S>
+S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  S out;
+  out = tr.c[0] * k.k20 + tr.c[1] * k.k14 - k.k19 - tr.s[0] * k.k21;
+  return out;
+}
+
+/// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
+/// Operations: 11 add/sub, 12 mul, 0 div, 0 sin/cos (23 in all).
+template <class S>
+BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  BodyPoints<S> out;
+  const S t0 = tr.s[1] * k.k23;
+  const S t1 = tr.c[1] * k.k23;
+  out(0, 0) = tr.s[1] * k.k22;
+  out(1, 0) = tr.c[1] * k.k22;
+  out(0, 1) = tr.s[0] * k.k25 + tr.c[0] * k.k24 - t0;
+  out(1, 1) = tr.c[0] * k.k25 - t1 - tr.s[0] * k.k24;
+  out(0, 2) = -(tr.s[0] * k.k27 + tr.c[0] * k.k26 + q(0) + t0);
+  out(1, 2) = tr.s[0] * k.k26 - k.k28 - t1 - tr.c[0] * k.k27;
+  return out;
+}
+
+/// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
+/// Operations: 21 add/sub, 36 mul, 0 div, 0 sin/cos (57 in all).
+template <class S>
+BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  BodyPoints<S> out;
+  const S t0 = tr.c[1] * qdd(1);
+  const S t1 = qd(1) * tr.s[1] * qd(1);
+  const S t2 = qd(1) * tr.c[1] * qd(1);
+  const S t3 = tr.s[1] * qdd(1);
+  const S t4 = qdd(0) * k.k29;
+  const S t5 = qd(0) * qd(0);
+  const S t6 = k.k30 * t5;
+  const S t7 = t1 * k.k23 - t0 * k.k23;
+  const S t8 = qdd(0) * k.k31 + k.k32 * t5;
+  const S t9 = t2 * k.k23 + t3 * k.k23;
+  out(0, 0) = k.k22 * t0 - k.k22 * t1;
+  out(1, 0) = -(k.k22 * t2 + k.k22 * t3);
+  out(0, 1) = tr.c[0] * (t4 - t6) + t7 - tr.s[0] * t8;
+  out(1, 1) = tr.s[0] * (t6 - t4) + t9 - tr.c[0] * t8;
+  out(0, 2) = qdd(0) * (tr.s[0] * k.k35 - S(1) - tr.c[0] * k.k33) + t7 + qd(0) * qd(0) * (tr.c[0] * k.k34 + tr.s[0] * k.k36);
+  out(1, 2) = tr.s[0] * (qdd(0) * k.k33 - t5 * k.k34) + t9 + tr.c[0] * (qdd(0) * k.k35 + t5 * k.k36);
+  return out;
+}
+
+/// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
+/// Operations: 14 add/sub, 6 mul, 0 div, 0 sin/cos (20 in all).
+template <class S>
+Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+  Points<S> out;
+  const S t0 = tr.s[1] * k.k23;
+  const S t1 = tr.c[1] * k.k23;
+  const S t2 = tr.s[0] * k.k27;
+  const S t3 = tr.c[0] * k.k26;
+  const S t4 = tr.s[0] * k.k26;
+  const S t5 = tr.c[0] * k.k27;
+  out(0, 0) = S(0);
+  out(1, 0) = S(0);
+  out(0, 1) = -t0;
+  out(1, 1) = -t1;
+  out(0, 2) = -(t2 + t0 + t3);
+  out(1, 2) = t4 - t1 - t5;
+  out(0, 3) = -(t2 + t3 + q(0) + t0);
+  out(1, 3) = t4 - k.k28 - t1 - t5;
+  return out;
+}
+
 /// Masses of the bodies, in kBodyNames order.
 template <class S>
 Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
@@ -435,6 +606,15 @@ Vector<S> forward_dynamics(const Constants<S>& k, const Vector<S>& q, const Vect
   Vector<S> c_, G_;
   dynamics(k, q, qd, H_, c_, G_);
   return Eigen::LDLT<Matrix<S>>(H_).solve(tau - c_ - G_);
+}
+
+/// Inverse dynamics with the sines and cosines from trig(k, q).
+template <class S>
+Vector<S> inverse_dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Matrix<S> H_;
+  Vector<S> c_, G_;
+  dynamics(k, tr, q, qd, H_, c_, G_);
+  return H_ * qdd + c_ + G_;
 }
 
 }  // namespace bipedgen::swing

@@ -28,21 +28,27 @@ bool thomas(const Eigen::VectorXd& a, const Eigen::VectorXd& d, const Eigen::Vec
 
 bool solve_cyclic_tridiagonal(const Eigen::VectorXd& lower, const Eigen::VectorXd& diag, const Eigen::VectorXd& upper,
                               const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+  CyclicTridiagonalSolver solver;
+  return solver.solve(lower, diag, upper, rhs, x);
+}
+
+bool CyclicTridiagonalSolver::solve(const Eigen::VectorXd& lower, const Eigen::VectorXd& diag, const Eigen::VectorXd& upper,
+                                    const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   const Eigen::Index n = diag.size();
   // corners: A(0, n-1) = lower(0), A(n-1, 0) = upper(n-1); A = T + u v^T with
   // u = (gamma, 0, .., 0, upper(n-1)), v = (1, 0, .., 0, lower(0) / gamma)
   const double alpha = upper(n - 1), beta = lower(0);
   const double gamma = -diag(0);
-  Eigen::VectorXd d = diag;
-  d(0) -= gamma;
-  d(n - 1) -= alpha * beta / gamma;
-  Eigen::VectorXd scratch, y, z, u = Eigen::VectorXd::Zero(n);
-  u(0) = gamma;
-  u(n - 1) = alpha;
-  if (!thomas(lower, d, upper, rhs, y, scratch) || !thomas(lower, d, upper, u, z, scratch)) return false;
-  const double vy = y(0) + beta / gamma * y(n - 1), vz = z(0) + beta / gamma * z(n - 1);
+  d_ = diag;
+  d_(0) -= gamma;
+  d_(n - 1) -= alpha * beta / gamma;
+  u_.setZero(n);
+  u_(0) = gamma;
+  u_(n - 1) = alpha;
+  if (!thomas(lower, d_, upper, rhs, y_, scratch_) || !thomas(lower, d_, upper, u_, z_, scratch_)) return false;
+  const double vy = y_(0) + beta / gamma * y_(n - 1), vz = z_(0) + beta / gamma * z_(n - 1);
   if (std::abs(1 + vz) < 1e-300) return false;
-  x = y - (vy / (1 + vz)) * z;
+  x = y_ - (vy / (1 + vz)) * z_;
   return true;
 }
 

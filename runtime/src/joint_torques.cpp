@@ -1,49 +1,98 @@
 #include "biped/joint_torques.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace biped {
 namespace {
 
+namespace fs = bipedgen::full_ss;
+
 StanceTorso::Vector leg(const Q& v, int d1, int th2) { return StanceTorso::Vector(v(d1), v(th2), v(th3)); }
 
-StanceTorso::Vector stance_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, int d1, int th2) {
-  return bipedgen::stance_torso::inverse_dynamics(m.stance, leg(q, d1, th2), leg(qd, d1, th2), leg(qdd, d1, th2));
+// A model's sines and cosines, picked from full_ss's at the indices `at`.
+template <class Trig, size_t N>
+Trig pick(const fs::Trig<double>& full, const std::array<int, N>& at) {
+  Trig out;
+  for (size_t j = 0; j < N; ++j) out.s[j] = full.s[at[j]], out.c[j] = full.c[at[j]];
+  return out;
+}
+
+StanceTorso::Vector stance_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, bool rear) {
+  const int d1 = rear ? d1R : d1L, th2 = rear ? th2R : th2L;
+  const auto leg_trig = pick<bipedgen::stance_torso::Trig<double>>(tr, rear ? m.rear_angles : m.front_angles);
+  return bipedgen::stance_torso::inverse_dynamics(m.stance, leg_trig, leg(q, d1, th2), leg(qd, d1, th2), leg(qdd, d1, th2));
+}
+
+// Where the angles `names` of a model sit among full_ss's; `rear` reads them on the rear leg (L -> R).
+template <size_t N>
+std::array<int, N> angle_indices(const char* const (&names)[N], bool rear) {
+  std::array<int, N> at{};
+  for (size_t j = 0; j < N; ++j) {
+    std::string name = names[j];
+    if (rear && name.back() == 'L') name.back() = 'R';
+    at[j] = -1;
+    for (int i = 0; i < fs::kAngles; ++i)
+      if (name == fs::kAngleNames[i]) at[j] = i;
+    if (at[j] < 0) throw std::logic_error("angle " + name + " is not one of full_ss's");
+  }
+  return at;
 }
 
 }  // namespace
 
 TorqueModels torque_models(const ParameterSet& robot) {
-  return {StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot),
-          bipedgen::full_ss::body_masses(bipedgen::full_ss::make_params<double>(robot)), robot("m0") * robot("g"), robot("g")};
+  TorqueModels m{StanceTorso::constants(robot), Swing::constants(robot), FullSingleSupport::constants(robot),
+                 fs::body_masses(fs::make_params<double>(robot)), robot("m0") * robot("g"), robot("g"), {}, {}, {}};
+  m.front_angles = angle_indices(bipedgen::stance_torso::kAngleNames, false);
+  m.rear_angles = angle_indices(bipedgen::stance_torso::kAngleNames, true);
+  m.swing_angles = angle_indices(bipedgen::swing::kAngleNames, false);
+  return m;
 }
 
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {
-  const StanceTorso::Vector front = stance_torques(m, q, qd, qdd, d1L, th2L);
+  return decoupled_torques(m, fs::trig(m.full, q), q, qd, qdd, double_support, kappa);
+}
+
+Q decoupled_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, bool double_support,
+                    double kappa) {
+  const StanceTorso::Vector front = stance_torques(m, tr, q, qd, qdd, false);
   Q tau;
   if (double_support) {
     // the rear leg with the torso is a stance_torso model too, from its own foot
-    const StanceTorso::Vector rear = stance_torques(m, q, qd, qdd, d1R, th2R);
+    const StanceTorso::Vector rear = stance_torques(m, tr, q, qd, qdd, true);
     tau << kappa * front(0), kappa * front(1), kappa * front(2) + (1 - kappa) * rear(2), (1 - kappa) * rear(0), (1 - kappa) * rear(1);
     return tau;
   }
-  const Swing::Vector sw = bipedgen::swing::inverse_dynamics(m.swing, Swing::Vector(q(d1R), q(th2R)), Swing::Vector(qd(d1R), qd(th2R)),
+  const Swing::Vector sw = bipedgen::swing::inverse_dynamics(m.swing, pick<bipedgen::swing::Trig<double>>(tr, m.swing_angles),
+                                                            Swing::Vector(q(d1R), q(th2R)), Swing::Vector(qd(d1R), qd(th2R)),
                                                             Swing::Vector(qdd(d1R), qdd(th2R)));
   tau << front(0), front(1), front(2), sw(0), sw(1);
   return tau;
 }
 
-Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa) {
-  namespace fs = bipedgen::full_ss;
-  const fs::BodyPoints<double> a = fs::com_accelerations(m.full, q, qd, qdd);
+namespace {
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, double kappa) {
+  const fs::BodyPoints<double> a = fs::com_accelerations(m.full, tr, q, qd, qdd);
   Eigen::Vector2d ground(0, m.foot_weight);
   for (int b = 0; b < fs::kBodies; ++b) ground += m.masses(b) * Eigen::Vector2d(a(0, b), a(1, b) + m.g);
   return (1 - kappa) * ground;
 }
+}  // namespace
+
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa) {
+  return rear_sole_force(m, fs::trig(m.full, q), q, qd, qdd, kappa);
+}
 
 Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {
-  namespace fs = bipedgen::full_ss;
-  const Q free = fs::inverse_dynamics(m.full, q, qd, qdd);
+  return coupled_torques(m, fs::trig(m.full, q), q, qd, qdd, double_support, kappa);
+}
+
+Q coupled_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, bool double_support,
+                  double kappa) {
+  const Q free = fs::inverse_dynamics(m.full, tr, q, qd, qdd);
   if (!double_support) return free;
-  return free - fs::soleR_jacobian(m.full, q).transpose() * rear_sole_force(m, q, qd, qdd, kappa);
+  return free - fs::soleR_jacobian(m.full, tr, q).transpose() * rear_sole_force(m, tr, q, qd, qdd, kappa);
 }
 
 }  // namespace biped

@@ -39,24 +39,31 @@ class DoubleSupportSolver {
     Q q = guess;
     q(th3) = 0;
     Eigen::Vector2d residual;
+    // each Newton step evaluates the position and the Jacobian on one set of sines and cosines
+    bool converged = false;
+    fs::Trig<double> tr;
     for (int it = 0; it < kNewtonIterations; ++it) {
       apply_knees(g_, q, flex.value);
-      residual = fs::soleR_position(k_, q) - Eigen::Vector2d(rear_x_, 0);
-      if (residual.norm() < kTolerance) break;
-      const Eigen::Matrix2d A = reduced_jacobian(q);
+      tr = fs::trig(k_, q);
+      residual = fs::soleR_position(k_, tr, q) - Eigen::Vector2d(rear_x_, 0);
+      if ((converged = residual.norm() < kTolerance)) break;
+      const Eigen::Matrix2d A = reduced_jacobian(tr, q);
       const Eigen::Vector2d step = A.partialPivLu().solve(residual);
       q(d1L) -= step(0);
       q(d1R) -= step(1);
     }
-    apply_knees(g_, q, flex.value);
-    residual = fs::soleR_position(k_, q) - Eigen::Vector2d(rear_x_, 0);
+    if (!converged) {
+      apply_knees(g_, q, flex.value);
+      tr = fs::trig(k_, q);
+      residual = fs::soleR_position(k_, tr, q) - Eigen::Vector2d(rear_x_, 0);
+    }
     if (!(residual.norm() < 1e-9)) {
       throw UnreachableError(fmt::format("double support at t = {:.4f} s: the rear foot cannot stay on the ground "
                                          "(constraint residual {:.3g} m)", t, residual.norm()));
     }
     // rates: q' = A u' + b s', with b = d q / d s = -alpha e_th2R (the flexion is alpha * s)
-    const Eigen::Matrix2d A = reduced_jacobian(q);
-    const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, q);
+    const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, tr, q);
+    const Eigen::Matrix2d A = reduced(J);
     Q qd = Q::Zero();
     const Eigen::Vector2d u_rate = A.partialPivLu().solve(J.col(th2R) * flex.rate);
     qd(d1L) = u_rate(0);
@@ -64,7 +71,7 @@ class DoubleSupportSolver {
     qd(th2L) = qd(d1L) / g_.R;
     qd(th2R) = qd(d1R) / g_.R - flex.rate;
     Q qdd = Q::Zero();
-    const Eigen::Vector2d rhs = J.col(th2R) * flex.acceleration - fs::soleR_jacobian_dot_qd(k_, q, qd);
+    const Eigen::Vector2d rhs = J.col(th2R) * flex.acceleration - fs::soleR_jacobian_dot_qd(k_, tr, q, qd);
     const Eigen::Vector2d u_acc = A.partialPivLu().solve(rhs);
     qdd(d1L) = u_acc(0);
     qdd(d1R) = u_acc(1);
@@ -74,9 +81,9 @@ class DoubleSupportSolver {
   }
 
  private:
+  Eigen::Matrix2d reduced_jacobian(const fs::Trig<double>& tr, const Q& q) const { return reduced(fs::soleR_jacobian(k_, tr, q)); }
   // d(sole)/d(d1L, d1R) with the thighs following the knee rule
-  Eigen::Matrix2d reduced_jacobian(const Q& q) const {
-    const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, q);
+  Eigen::Matrix2d reduced(const fs::PointJacobian<double>& J) const {
     Eigen::Matrix2d A;
     A.col(0) = J.col(d1L) + J.col(th2L) / g_.R;
     A.col(1) = J.col(d1R) + J.col(th2R) / g_.R;
@@ -94,23 +101,30 @@ class SwingSolver {
   SwingSolver(const FullConstants& k) : k_(k) {}
 
   void solve(Q& q, Q& qd, Q& qdd, const Eigen::Vector2d& p, const Eigen::Vector2d& v, const Eigen::Vector2d& a, double t) const {
+    // each Newton step evaluates the position and the Jacobian on one set of sines and cosines
     Eigen::Vector2d residual;
+    bool converged = false;
+    fs::Trig<double> tr;
     for (int it = 0; it < kNewtonIterations; ++it) {
-      residual = fs::soleR_position(k_, q) - p;
-      if (residual.norm() < kTolerance) break;
-      const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, q);
+      tr = fs::trig(k_, q);
+      residual = fs::soleR_position(k_, tr, q) - p;
+      if ((converged = residual.norm() < kTolerance)) break;
+      const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, tr, q);
       Eigen::Matrix2d A;
       A << J.col(d1R), J.col(th2R);
       const Eigen::Vector2d step = A.partialPivLu().solve(residual);
       q(d1R) -= step(0);
       q(th2R) -= step(1);
     }
-    residual = fs::soleR_position(k_, q) - p;
+    if (!converged) {
+      tr = fs::trig(k_, q);
+      residual = fs::soleR_position(k_, tr, q) - p;
+    }
     if (!(residual.norm() < 1e-9)) {
       throw UnreachableError(fmt::format("single support at t = {:.4f} s: the swing foot cannot reach ({:.4f}, {:.4f}) m "
                                          "(residual {:.3g} m)", t, p.x(), p.y(), residual.norm()));
     }
-    const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, q);
+    const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, tr, q);
     Eigen::Matrix2d A;
     A << J.col(d1R), J.col(th2R);
     const auto lu = A.partialPivLu();
@@ -121,7 +135,7 @@ class SwingSolver {
     qd(th2R) = u_rate(1);
     // J q'' + J' q' = a
     const Eigen::Vector2d stance_acc = J.col(d1L) * qdd(d1L) + J.col(th2L) * qdd(th2L);
-    const Eigen::Vector2d u_acc = lu.solve(a - stance_acc - fs::soleR_jacobian_dot_qd(k_, q, qd));
+    const Eigen::Vector2d u_acc = lu.solve(a - stance_acc - fs::soleR_jacobian_dot_qd(k_, tr, q, qd));
     qdd(d1R) = u_acc(0);
     qdd(th2R) = u_acc(1);
   }
@@ -164,6 +178,12 @@ double touchdown_front_d1(const RobotGeometry& g, double step_length) {
 }
 
 LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& g, const GaitSpec& gait) {
+  LowerBodyPlan plan;
+  plan_lower_body(k, g, gait, plan);
+  return plan;
+}
+
+void plan_lower_body(const FullConstants& k, const RobotGeometry& g, const GaitSpec& gait, LowerBodyPlan& plan) {
   const double S = gait.step_length, T = gait.step_period, Tds = gait.double_support_time(), dt = gait.sample_period;
   const int n = gait.samples_per_step();
   const double d0 = touchdown_front_d1(g, S);
@@ -174,9 +194,10 @@ LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& g, co
     return Profile{gait.alpha * s.value, gait.alpha * s.rate, gait.alpha * s.acceleration};
   };
 
-  LowerBodyPlan plan;
   std::vector<LowerBodySample>& out = plan.samples;
+  out.clear();
   out.reserve(static_cast<size_t>(n));
+  plan.q_jump_max = plan.qd_jump_max = 0;
   Q touchdown = Q::Zero();
   touchdown(d1L) = d0;
   touchdown(d1R) = dr;
@@ -233,7 +254,6 @@ LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& g, co
     plan.q_jump_max = std::max(plan.q_jump_max, (swap_legs(qT) - next.q).cwiseAbs().maxCoeff());
     plan.qd_jump_max = std::max(plan.qd_jump_max, (swap_legs(qdT) - next.qd).cwiseAbs().maxCoeff());
   }
-  return plan;
 }
 
 }  // namespace biped

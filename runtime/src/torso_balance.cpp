@@ -2,6 +2,8 @@
 
 #include "biped/cyclic_tridiagonal.hpp"
 
+#include <memory>
+
 #include <fmt/format.h>
 
 #include <array>
@@ -29,8 +31,8 @@ struct ZmpEquation {
 // The ZMP itself from the split: moment / (force + the fixed foot's weight).
 double zmp_from_split(const ZmpEquation& e, double foot_weight, double th, double rate, double acc);
 
-std::vector<ZmpEquation> zmp_equations(const TorsoBalanceProblem& p) {
-  std::vector<ZmpEquation> out;
+void fill_zmp_equations(const TorsoBalanceProblem& p, std::vector<ZmpEquation>& out) {
+  out.clear();
   out.reserve(p.lower_body->size());
   std::array<double, fs::kZmpSplitTerms> moment, force;
   for (size_t i = 0; i < p.lower_body->size(); ++i) {
@@ -43,6 +45,11 @@ std::vector<ZmpEquation> zmp_equations(const TorsoBalanceProblem& p) {
     e.constant = -p.zmp_ref[i] * p.fixed_foot_weight;
     out.push_back(e);
   }
+}
+
+std::vector<ZmpEquation> zmp_equations(const TorsoBalanceProblem& p) {
+  std::vector<ZmpEquation> out;
+  fill_zmp_equations(p, out);
   return out;
 }
 
@@ -153,22 +160,46 @@ double march_one(const ZmpEquation& eq, double prev, double mid, double guess, d
 
 }  // namespace
 
+struct PeriodicTorsoSolver::Storage {
+  std::vector<ZmpEquation> equations;
+  Eigen::VectorXd th, r, trial_r, step, trial;
+  PeriodicSystem::Band jac, trial_jac;
+  CyclicTridiagonalSolver cyclic;
+};
+
+PeriodicTorsoSolver::PeriodicTorsoSolver() : storage_(std::make_unique<Storage>()) {}
+PeriodicTorsoSolver::~PeriodicTorsoSolver() = default;
+
 TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
+  PeriodicTorsoSolver solver;
+  TorsoTrajectory out;
+  solver.solve(p, out);
+  return out;
+}
+
+void PeriodicTorsoSolver::solve(const TorsoBalanceProblem& p, TorsoTrajectory& out) {
+  Storage& w = *storage_;
   const int K = static_cast<int>(p.lower_body->size());
   const double dt = p.dt, T = K * dt;
-  const std::vector<ZmpEquation> equations = zmp_equations(p);
+  fill_zmp_equations(p, w.equations);
+  const std::vector<ZmpEquation>& equations = w.equations;
   const double scale = weight_scale(p), tolerance = 1e-10 * scale;
   const PeriodicSystem system{equations, K, dt};
-  Eigen::VectorXd th = Eigen::VectorXd::Zero(K), r(K), trial_r(K), step(K);
-  TorsoTrajectory out;
+  Eigen::VectorXd &th = w.th, &r = w.r, &trial_r = w.trial_r, &step = w.step, &trial = w.trial;
+  th.setZero(K);
+  r.resize(K);
+  trial_r.resize(K);
+  out.iterations = 0;
+  out.diverged = false;
+  out.diverged_at = 0;
   int worst_at = 0;
   double worst = 0;
-  PeriodicSystem::Band jac, trial_jac;
+  PeriodicSystem::Band &jac = w.jac, &trial_jac = w.trial_jac;
   worst = system.evaluate(th, r, &jac, &worst_at);
   for (int it = 0; it < 60; ++it) {
     out.iterations = it;
     if (worst < tolerance) break;
-    if (!solve_cyclic_tridiagonal(jac.lower, jac.diag, jac.upper, r, step)) {
+    if (!w.cyclic.solve(jac.lower, jac.diag, jac.upper, r, step)) {
       throw BalanceError(fmt::format("torso balance: the Newton system is singular at iteration {}", it));
     }
     // damped Newton: halve the step until the residual decreases (and the torso stays upright);
@@ -178,7 +209,7 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
     int trial_worst_at = 0;
     double trial_worst = 0;
     for (; lambda > 1e-4; lambda /= 2) {
-      const Eigen::VectorXd trial = th - lambda * step;
+      trial = th - lambda * step;
       if (!trial.allFinite() || trial.cwiseAbs().maxCoeff() > std::numbers::pi / 2) continue;
       trial_worst = system.evaluate(trial, trial_r, &trial_jac, &trial_worst_at);
       if (trial_r.squaredNorm() < merit) break;
@@ -212,6 +243,7 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
   const double end_rate = (after - th(K - 1)) / (2 * dt), start_rate = (th(1) - th(K - 1)) / (2 * dt);
   out.periodicity_residual = ok1 && ok2 ? std::abs(end - th(0)) + T * std::abs(end_rate - start_rate)
                                         : std::numeric_limits<double>::infinity();
+  out.zmp.clear();
   for (int i = 0; i < K; ++i) {
     const size_t u = static_cast<size_t>(i);
     out.zmp.push_back(zmp_from_split(equations[u], p.fixed_foot_weight, out.theta[u], out.rate[u], out.acceleration[u]));
@@ -219,7 +251,6 @@ TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p) {
   out.theta.push_back(end);  // theta3(T), for plotting
   out.rate.push_back(end_rate);
   out.acceleration.push_back(out.acceleration.front());
-  return out;
 }
 
 TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start) {

@@ -15,25 +15,6 @@ RobotGeometry geometry(const ParameterSet& p) { return {p("R"), p("beta"), p("l1
 
 double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }
 
-StepPlan plan_one_step(const ParameterSet& robot, const GaitSpec& gait, const TorqueModels& models) {
-  StepPlan s;
-  s.lower = plan_lower_body(models.full, geometry(robot), gait);
-  s.torso = solve_periodic_torso(balance_problem(models.full, s.lower.samples, gait, models.foot_weight));
-  for (size_t i = 0; i < s.lower.samples.size(); ++i) {
-    LowerBodySample& l = s.lower.samples[i];
-    l.q(th3) = s.torso.theta[i];
-    l.qd(th3) = s.torso.rate[i];
-    l.qdd(th3) = s.torso.acceleration[i];
-    const bool ds = l.phase == Phase::double_support;
-    const double x = s.torso.zmp[i];
-    s.zmp.push_back(x);
-    s.kappa.push_back(kappa(x, -gait.step_length, ds));
-    s.tau_decoupled.push_back(decoupled_torques(models, l.q, l.qd, l.qdd, ds, s.kappa.back()));
-    s.tau_coupled.push_back(coupled_torques(models, l.q, l.qd, l.qdd, ds, s.kappa.back()));
-  }
-  return s;
-}
-
 }  // namespace
 
 TorsoBalanceProblem balance_problem(const FullConstants& k, const std::vector<LowerBodySample>& lower_body, const GaitSpec& gait,
@@ -43,12 +24,57 @@ TorsoBalanceProblem balance_problem(const FullConstants& k, const std::vector<Lo
   return p;
 }
 
-StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait) { return plan_one_step(robot, gait, torque_models(robot)); }
+struct StepPlanner::Workspace {
+  PeriodicTorsoSolver torso;
+  TorsoBalanceProblem problem{};
+};
+
+StepPlanner::StepPlanner(const ParameterSet& robot, const GaitSpec& gait)
+    : gait_(gait), geometry_(geometry(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
+StepPlanner::~StepPlanner() = default;
+
+const StepPlan& StepPlanner::plan() {
+  StepPlan& s = plan_;
+  plan_lower_body(models_.full, geometry_, gait_, s.lower);
+  TorsoBalanceProblem& problem = work_->problem;
+  problem.k = &models_.full;
+  problem.lower_body = &s.lower.samples;
+  problem.dt = gait_.sample_period;
+  problem.fixed_foot_weight = models_.foot_weight;
+  problem.zmp_ref.clear();
+  for (const LowerBodySample& l : s.lower.samples) problem.zmp_ref.push_back(zmp_reference(gait_, l.t));
+  work_->torso.solve(problem, s.torso);
+  s.zmp.clear();
+  s.kappa.clear();
+  s.tau_decoupled.clear();
+  s.tau_coupled.clear();
+  for (size_t i = 0; i < s.lower.samples.size(); ++i) {
+    LowerBodySample& l = s.lower.samples[i];
+    l.q(th3) = s.torso.theta[i];
+    l.qd(th3) = s.torso.rate[i];
+    l.qdd(th3) = s.torso.acceleration[i];
+    const bool ds = l.phase == Phase::double_support;
+    const double x = s.torso.zmp[i];
+    s.zmp.push_back(x);
+    s.kappa.push_back(kappa(x, -gait_.step_length, ds));
+    const bipedgen::full_ss::Trig<double> tr = bipedgen::full_ss::trig(models_.full, l.q);  // shared by all the torques' models
+    s.tau_decoupled.push_back(decoupled_torques(models_, tr, l.q, l.qd, l.qdd, ds, s.kappa.back()));
+    s.tau_coupled.push_back(coupled_torques(models_, tr, l.q, l.qd, l.qdd, ds, s.kappa.back()));
+  }
+  return s;
+}
+
+StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait) {
+  StepPlanner planner(robot, gait);
+  planner.plan();
+  return planner.release();
+}
 
 Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
   const TorqueModels models = torque_models(robot);
+  StepPlanner planner(robot, gait);
   const auto started = std::chrono::steady_clock::now();
-  StepPlan step = plan_one_step(robot, gait, models);
+  const StepPlan& step = planner.plan();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 
   Walk walk;

@@ -47,6 +47,8 @@ class HeaderWriter {
     std::vector<FunctionSpec> functions = function_specs();
     std::string bodies;
     for (const FunctionSpec& f : functions) bodies += options_.plain ? plain_function(f) : optimised_function(f);
+    // after every function above, so that their text (and the constants' numbering) does not depend on it
+    if (!options_.plain) bodies += trig_section(functions);
     std::string out = banner() + includes() + "namespace bipedgen::" + ns() + " {\n\n" + declarations() + extra_declarations_;
     if (!options_.plain) out += constants_struct() + constants_function();
     out += bodies + body_masses() + wrappers() + "}  // namespace bipedgen::" + ns() + "\n";
@@ -247,19 +249,43 @@ class HeaderWriter {
   }
 
   // ---- optimised ------------------------------------------------------------
-  std::vector<StateVariable> state_variables(Dag& dag) {
-    std::vector<StateVariable> vars;
+  // The angles of this model's state, each a multiple of one coordinate.
+  struct StateAngle {
+    const BaseAngle* angle;
+    size_t coordinate;
+    ex scale;
+  };
+  std::vector<StateAngle> state_angles() const {
+    std::vector<StateAngle> out;
     for (const BaseAngle& a : ring_.angles()) {
       if (robot_.has_parameter(a.name)) continue;  // parameter angles live in the constants
       const Coordinate* coordinate = nullptr;
       for (const Coordinate& c : k_.q) if (a.in_coordinates.has(c.q)) coordinate = &c;
       if (coordinate == nullptr) continue;  // an angle of coordinates outside this model
-      const size_t i = static_cast<size_t>(coordinate - k_.q.data());
-      int angle = dag.leaf(fmt::format("q({})", i));
-      const ex scale = a.in_coordinates.diff(coordinate->q);
-      if (scale != 1) angle = dag.mul(to_node(dag, pool_.intern(scale, dag)), angle);
-      vars.push_back({a.s, dag.sin(angle)});
-      vars.push_back({a.c, dag.cos(angle)});
+      out.push_back({&a, static_cast<size_t>(coordinate - k_.q.data()), a.in_coordinates.diff(coordinate->q)});
+    }
+    return out;
+  }
+
+  int angle_node(Dag& dag, const StateAngle& a) {
+    const int q = dag.leaf(fmt::format("q({})", a.coordinate));
+    return a.scale == 1 ? q : dag.mul(to_node(dag, pool_.intern(a.scale, dag)), q);
+  }
+
+  // from_trig: the sines and cosines come from a Trig argument `tr` instead of being computed
+  std::vector<StateVariable> state_variables(Dag& dag, bool from_trig = false) {
+    std::vector<StateVariable> vars;
+    const std::vector<StateAngle> angles = state_angles();
+    for (size_t j = 0; j < angles.size(); ++j) {
+      const StateAngle& a = angles[j];
+      if (from_trig) {
+        vars.push_back({a.angle->s, dag.leaf(fmt::format("tr.s[{}]", j))});
+        vars.push_back({a.angle->c, dag.leaf(fmt::format("tr.c[{}]", j))});
+        continue;
+      }
+      const int angle = angle_node(dag, a);
+      vars.push_back({a.angle->s, dag.sin(angle)});
+      vars.push_back({a.angle->c, dag.cos(angle)});
     }
     for (size_t i = 0; i < n(); ++i) {
       vars.push_back({k_.q[i].q, dag.leaf(fmt::format("q({})", i))});
@@ -273,14 +299,16 @@ class HeaderWriter {
     return fmt::format("/// Operations: {} add/sub, {} mul, {} div, {} sin/cos ({} in all).\n", ops.add, ops.mul, ops.div, ops.trig, ops.total());
   }
 
-  std::string signature(const FunctionSpec& f) const {
-    std::string args = first_argument();
+  std::string signature(const FunctionSpec& f, bool with_trig = false) const {
+    std::string args = first_argument() + (with_trig ? ", const Trig<S>& tr" : "");
     for (const std::string& a : f.arguments) args += ", " + a;
     return fmt::format("template <class S>\n{} {}({})", f.return_type.empty() ? "void" : f.return_type, f.name, args);
   }
 
-  std::string assemble(const FunctionSpec& f, const std::vector<std::string>& lines, const OpCount& ops) {
-    std::string out = "/// " + f.doc + "\n" + ops_comment(ops) + signature(f) + " {\n  using std::cos;\n  using std::sin;\n";
+  std::string assemble(const FunctionSpec& f, const std::vector<std::string>& lines, const OpCount& ops, bool with_trig = false) {
+    const std::string doc = with_trig ? f.doc + " (The sines and cosines from trig(k, q).)" : f.doc;
+    std::string out = "/// " + doc + "\n" + ops_comment(ops) + signature(f, with_trig) + " {\n" +
+                      (with_trig ? std::string() : std::string("  using std::cos;\n  using std::sin;\n"));
     if (!f.local.empty()) out += "  " + f.local + "\n";
     for (const std::string& l : lines) out += "  " + l + "\n";
     if (!f.return_type.empty()) out += "  return out;\n";
@@ -288,16 +316,45 @@ class HeaderWriter {
     return out;
   }
 
-  std::string optimised_function(const FunctionSpec& f) {
+  std::string optimised_function(const FunctionSpec& f, bool with_trig = false) {
     Dag dag;
-    PolynomialEmitter emitter(dag, pool_, state_variables(dag));
+    PolynomialEmitter emitter(dag, pool_, state_variables(dag, with_trig));
     std::vector<Output> outputs;
     for (const auto& [target, value] : f.outputs) outputs.push_back({target, emitter.emit(value)});
     for (const auto& [target, fraction] : f.fractions) {
       outputs.push_back({target, dag.div(emitter.emit(fraction.first), emitter.emit(fraction.second))});
     }
     const EmittedBody body = emit_body(dag, outputs, "S");
-    return assemble(f, body.lines, body.ops);
+    return assemble(f, body.lines, body.ops, with_trig);
+  }
+
+  // Trig: sin and cos of each state angle, computed once by trig(k, q), and an overload of
+  // every function above that takes it, so that several functions at one state (a Newton
+  // step's position and Jacobian, the torques' dynamics and accelerations) share them.
+  std::string trig_section(const std::vector<FunctionSpec>& functions) {
+    const std::vector<StateAngle> angles = state_angles();
+    std::string names;
+    for (const StateAngle& a : angles) names += (names.empty() ? "" : ", ") + ("\"" + a.angle->name + "\"");
+    Dag dag;
+    std::vector<Output> outputs;
+    for (size_t j = 0; j < angles.size(); ++j) {
+      const int angle = angle_node(dag, angles[j]);
+      outputs.push_back({fmt::format("out.s[{}]", j), dag.sin(angle)});
+      outputs.push_back({fmt::format("out.c[{}]", j), dag.cos(angle)});
+    }
+    const EmittedBody body = emit_body(dag, outputs, "S");
+    std::string out = fmt::format(
+        "inline constexpr int kAngles = {};\n"
+        "inline constexpr const char* kAngleNames[kAngles] = {{{}}};\n\n"
+        "/// Sine and cosine of each angle of the state (kAngleNames order).\n"
+        "template <class S>\nstruct Trig {{\n  S s[kAngles], c[kAngles];\n}};\n\n"
+        "/// The state's sines and cosines, once.\n{}template <class S>\nTrig<S> trig(const Constants<S>& k, const Vector<S>& q) {{\n"
+        "  using std::cos;\n  using std::sin;\n  Trig<S> out;\n",
+        angles.size(), names, ops_comment(body.ops));
+    for (const std::string& l : body.lines) out += "  " + l + "\n";
+    out += "  return out;\n}\n\n";
+    for (const FunctionSpec& f : functions) out += optimised_function(f, true);
+    return out;
   }
 
   std::string plain_function(const FunctionSpec& f) {
@@ -356,8 +413,12 @@ class HeaderWriter {
         "  Matrix<S> H_;\n  Vector<S> c_, G_;\n  dynamics({1}, q, qd, H_, c_, G_);\n  return H_ * qdd + c_ + G_;\n}}\n\n"
         "/// Forward dynamics: q'' = H^-1 (tau - c - G) by a fixed-size LDLT (no heap).\n"
         "template <class S>\nVector<S> forward_dynamics({0}, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& tau) {{\n"
-        "  Matrix<S> H_;\n  Vector<S> c_, G_;\n  dynamics({1}, q, qd, H_, c_, G_);\n  return Eigen::LDLT<Matrix<S>>(H_).solve(tau - c_ - G_);\n}}\n\n",
-        first, pass);
+        "  Matrix<S> H_;\n  Vector<S> c_, G_;\n  dynamics({1}, q, qd, H_, c_, G_);\n  return Eigen::LDLT<Matrix<S>>(H_).solve(tau - c_ - G_);\n}}\n\n{2}",
+        first, pass,
+        options_.plain ? "" :
+        "/// Inverse dynamics with the sines and cosines from trig(k, q).\n"
+        "template <class S>\nVector<S> inverse_dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, "
+        "const Vector<S>& qdd) {\n  Matrix<S> H_;\n  Vector<S> c_, G_;\n  dynamics(k, tr, q, qd, H_, c_, G_);\n  return H_ * qdd + c_ + G_;\n}\n\n");
   }
 
   const RobotDescription& robot_;

@@ -13,4 +13,14 @@ namespace biped {
 bool solve_cyclic_tridiagonal(const Eigen::VectorXd& lower, const Eigen::VectorXd& diag, const Eigen::VectorXd& upper,
                               const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
 
+// The same, keeping its scratch vectors between solves of one size (no allocation after the first).
+class CyclicTridiagonalSolver {
+ public:
+  bool solve(const Eigen::VectorXd& lower, const Eigen::VectorXd& diag, const Eigen::VectorXd& upper, const Eigen::VectorXd& rhs,
+             Eigen::VectorXd& x);
+
+ private:
+  Eigen::VectorXd d_, scratch_, y_, z_, u_;
+};
+
 }  // namespace biped

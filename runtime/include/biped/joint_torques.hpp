@@ -6,6 +6,8 @@
 #include "biped/lower_body.hpp"
 #include "biped/models.hpp"
 
+#include <array>
+
 namespace biped {
 
 struct TorqueModels {
@@ -15,12 +17,18 @@ struct TorqueModels {
   Eigen::Matrix<double, 1, bipedgen::full_ss::kBodies> masses;
   double foot_weight;  // m0 g of the stance foot
   double g;
+  // where each model's angles sit among full_ss's (kAngleNames): the front and rear legs' stance_torso, the swing
+  std::array<int, bipedgen::stance_torso::kAngles> front_angles{}, rear_angles{};
+  std::array<int, bipedgen::swing::kAngles> swing_angles{};
 };
 
 TorqueModels torque_models(const ParameterSet& robot);
 
 // [F1L, T2L, T3, F1R, T2R] (full_ss order), the decoupled / blended torques.
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa);
+// The same with full_ss's sines and cosines at q given (one set for both kinds of torques).
+Q decoupled_torques(const TorqueModels& m, const bipedgen::full_ss::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd,
+                    bool double_support, double kappa);
 // The coupled torques of full_ss. In single support: its inverse dynamics.
 // In double support the rear sole is held by the ground force lambda too,
 // H q'' + c + G = tau + J^T lambda, and the system is redundant; lambda is
@@ -28,6 +36,8 @@ Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd
 // sum m (a + g) (the paper's kappa, applied consistently), then
 // tau = H q'' + c + G - J^T lambda.
 Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support = false, double kappa = 1);
+Q coupled_torques(const TorqueModels& m, const bipedgen::full_ss::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd,
+                  bool double_support, double kappa);
 // That lambda: the rear sole's share (1 - kappa) of the whole ground reaction (x, y).
 Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa);
 

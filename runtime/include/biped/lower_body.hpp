@@ -61,6 +61,8 @@ struct LowerBodyPlan {
 };
 
 LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& robot, const GaitSpec& gait);
+// The same into `plan`, reusing its storage.
+void plan_lower_body(const FullConstants& k, const RobotGeometry& robot, const GaitSpec& gait, LowerBodyPlan& plan);
 
 // The touch-down pose: both knees straight, the feet one step apart. Returns d1 of the front leg.
 double touchdown_front_d1(const RobotGeometry& robot, double step_length);

@@ -12,6 +12,7 @@
 // from the generated zmp_split (the ZMP as a polynomial in the torso's sin,
 // cos, rate and acceleration, coefficients per sample), so each evaluation and
 // its derivatives cost a few flops.
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -42,6 +43,21 @@ struct TorsoTrajectory {
 };
 
 TorsoTrajectory solve_periodic_torso(const TorsoBalanceProblem& p);
+
+// The same, again and again: keeps its per-sample equations and Newton storage between
+// solves, so a planner re-planning every step allocates nothing after the first.
+class PeriodicTorsoSolver {
+ public:
+  PeriodicTorsoSolver();
+  ~PeriodicTorsoSolver();
+  PeriodicTorsoSolver(const PeriodicTorsoSolver&) = delete;
+  PeriodicTorsoSolver& operator=(const PeriodicTorsoSolver&) = delete;
+  void solve(const TorsoBalanceProblem& p, TorsoTrajectory& out);  // out's storage is reused too
+
+ private:
+  struct Storage;
+  std::unique_ptr<Storage> storage_;
+};
 // The paper's procedure: start from theta3(0) = start, theta3'(0) = 0, march.
 TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start);
 

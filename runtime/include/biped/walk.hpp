@@ -3,12 +3,14 @@
 // that balances it, the ZMP, kappa and the joint torques; then the step
 // repeated with the legs swapped (section 2.2: the same equations hold).
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "biped/gait_spec.hpp"
 #include "biped/lower_body.hpp"
 #include "biped/parameter_file.hpp"
+#include "biped/joint_torques.hpp"
 #include "biped/torso_balance.hpp"
 
 namespace biped {
@@ -65,6 +67,27 @@ struct StepPlan {
   std::vector<Q> tau_decoupled, tau_coupled;
 };
 StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait);
+
+// Plans the step again and again (a robot re-planning at every step) without allocating
+// after the first call: the lower body, the torso's equations and Newton storage and the
+// step's outputs live in the planner, as Pinocchio keeps its Data beside the Model.
+class StepPlanner {
+ public:
+  StepPlanner(const ParameterSet& robot, const GaitSpec& gait);
+  ~StepPlanner();
+  StepPlanner(const StepPlanner&) = delete;
+  StepPlanner& operator=(const StepPlanner&) = delete;
+  const StepPlan& plan();  // valid until the next call
+  StepPlan release() { return std::move(plan_); }  // the last plan, moved out (its storage leaves with it)
+
+ private:
+  struct Workspace;
+  GaitSpec gait_;
+  RobotGeometry geometry_;
+  TorqueModels models_;
+  StepPlan plan_;
+  std::unique_ptr<Workspace> work_;
+};
 
 // The paper's three starting angles of Fig. 9 (degrees).
 inline constexpr std::array<double, 3> kMarchStartDegrees = {-4.0, -6.0, -7.0};
