@@ -1,5 +1,7 @@
 #include "bipedgen/codegen/expression_dag.hpp"
 
+#include <algorithm>
+
 #include <functional>
 #include <stdexcept>
 
@@ -37,7 +39,13 @@ int precedence(Op op) {
 
 class BodyWriter {
  public:
-  BodyWriter(const Dag& dag, const std::string& scalar) : dag_(dag), scalar_(scalar), uses_(dag.size(), 0), name_(dag.size()) {}
+  BodyWriter(const Dag& dag, const std::string& scalar, const std::map<int, std::string>& given)
+      : dag_(dag), scalar_(scalar), uses_(dag.size(), 0), name_(dag.size()) {
+    for (const auto& [id, text] : given) {
+      name_[static_cast<size_t>(id)] = text;
+      given_.push_back(id);
+    }
+  }
 
   EmittedBody write(const std::vector<Output>& outputs) {
     std::vector<bool> seen(dag_.size(), false);
@@ -48,10 +56,13 @@ class BodyWriter {
   }
 
  private:
+  bool is_given(int id) const { return std::find(given_.begin(), given_.end(), id) != given_.end(); }
+
   void count(int id, std::vector<bool>& seen) {
     ++uses_[static_cast<size_t>(id)];
     if (seen[static_cast<size_t>(id)]) return;
     seen[static_cast<size_t>(id)] = true;
+    if (is_given(id)) return;  // an argument: no work, and nothing below it
     const Node& n = dag_.node(id);
     switch (n.op) {
       case Op::leaf: break;
@@ -110,12 +121,17 @@ class BodyWriter {
   std::vector<std::string> name_;
   EmittedBody body_;
   int temporaries_ = 0;
+  std::vector<int> given_;
 };
 
 }  // namespace
 
 EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar) {
-  return BodyWriter(dag, scalar).write(outputs);
+  return BodyWriter(dag, scalar, {}).write(outputs);
+}
+
+EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar, const std::map<int, std::string>& given) {
+  return BodyWriter(dag, scalar, given).write(outputs);
 }
 
 }  // namespace bipedgen::codegen

@@ -45,10 +45,17 @@ class HeaderWriter {
 
   std::string write() {
     std::vector<FunctionSpec> functions = function_specs();
-    std::string bodies;
-    for (const FunctionSpec& f : functions) bodies += options_.plain ? plain_function(f) : optimised_function(f);
-    // after every function above, so that their text (and the constants' numbering) does not depend on it
-    if (!options_.plain) bodies += trig_section(functions);
+    std::string bodies, with_trig;
+    for (const FunctionSpec& f : functions) {
+      if (options_.plain) {
+        bodies += plain_function(f);
+        continue;
+      }
+      const OptimisedFunction o = optimised_function(f);
+      bodies += o.original;
+      with_trig += o.with_trig;
+    }
+    if (!options_.plain) bodies += trig_section() + with_trig;
     std::string out = banner() + includes() + "namespace bipedgen::" + ns() + " {\n\n" + declarations() + extra_declarations_;
     if (!options_.plain) out += constants_struct() + constants_function();
     out += bodies + body_masses() + wrappers() + "}  // namespace bipedgen::" + ns() + "\n";
@@ -272,17 +279,9 @@ class HeaderWriter {
     return a.scale == 1 ? q : dag.mul(to_node(dag, pool_.intern(a.scale, dag)), q);
   }
 
-  // from_trig: the sines and cosines come from a Trig argument `tr` instead of being computed
-  std::vector<StateVariable> state_variables(Dag& dag, bool from_trig = false) {
+  std::vector<StateVariable> state_variables(Dag& dag) {
     std::vector<StateVariable> vars;
-    const std::vector<StateAngle> angles = state_angles();
-    for (size_t j = 0; j < angles.size(); ++j) {
-      const StateAngle& a = angles[j];
-      if (from_trig) {
-        vars.push_back({a.angle->s, dag.leaf(fmt::format("tr.s[{}]", j))});
-        vars.push_back({a.angle->c, dag.leaf(fmt::format("tr.c[{}]", j))});
-        continue;
-      }
+    for (const StateAngle& a : state_angles()) {
       const int angle = angle_node(dag, a);
       vars.push_back({a.angle->s, dag.sin(angle)});
       vars.push_back({a.angle->c, dag.cos(angle)});
@@ -316,22 +315,39 @@ class HeaderWriter {
     return out;
   }
 
-  std::string optimised_function(const FunctionSpec& f, bool with_trig = false) {
+  // The sine and cosine nodes of the state angles, as the Trig argument's entries.
+  std::map<int, std::string> trig_arguments(Dag& dag) {
+    std::map<int, std::string> given;
+    const std::vector<StateAngle> angles = state_angles();
+    for (size_t j = 0; j < angles.size(); ++j) {
+      const int angle = angle_node(dag, angles[j]);  // hash-consed: the nodes the function uses
+      given[dag.sin(angle)] = fmt::format("tr.s[{}]", j);
+      given[dag.cos(angle)] = fmt::format("tr.c[{}]", j);
+    }
+    return given;
+  }
+
+  struct OptimisedFunction {
+    std::string original, with_trig;  // the second takes the sines and cosines as a Trig argument
+  };
+
+  OptimisedFunction optimised_function(const FunctionSpec& f) {
     Dag dag;
-    PolynomialEmitter emitter(dag, pool_, state_variables(dag, with_trig));
+    PolynomialEmitter emitter(dag, pool_, state_variables(dag));
     std::vector<Output> outputs;
     for (const auto& [target, value] : f.outputs) outputs.push_back({target, emitter.emit(value)});
     for (const auto& [target, fraction] : f.fractions) {
       outputs.push_back({target, dag.div(emitter.emit(fraction.first), emitter.emit(fraction.second))});
     }
     const EmittedBody body = emit_body(dag, outputs, "S");
-    return assemble(f, body.lines, body.ops, with_trig);
+    const EmittedBody given = emit_body(dag, outputs, "S", trig_arguments(dag));
+    return {assemble(f, body.lines, body.ops), assemble(f, given.lines, given.ops, true)};
   }
 
   // Trig: sin and cos of each state angle, computed once by trig(k, q), and an overload of
   // every function above that takes it, so that several functions at one state (a Newton
   // step's position and Jacobian, the torques' dynamics and accelerations) share them.
-  std::string trig_section(const std::vector<FunctionSpec>& functions) {
+  std::string trig_section() {
     const std::vector<StateAngle> angles = state_angles();
     std::string names;
     for (const StateAngle& a : angles) names += (names.empty() ? "" : ", ") + ("\"" + a.angle->name + "\"");
@@ -352,9 +368,7 @@ class HeaderWriter {
         "  using std::cos;\n  using std::sin;\n  Trig<S> out;\n",
         angles.size(), names, ops_comment(body.ops));
     for (const std::string& l : body.lines) out += "  " + l + "\n";
-    out += "  return out;\n}\n\n";
-    for (const FunctionSpec& f : functions) out += optimised_function(f, true);
-    return out;
+    return out + "  return out;\n}\n\n";
   }
 
   std::string plain_function(const FunctionSpec& f) {

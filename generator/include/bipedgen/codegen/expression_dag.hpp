@@ -56,5 +56,8 @@ struct EmittedBody {
 // Statements computing every output: nodes used more than once (and every
 // sin/cos) become `const S tN = ...;`, the rest are written inline.
 EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar);
+// The same with some nodes given as text (e.g. a sine passed in as an argument): they are
+// neither computed nor counted, nor is anything only they use.
+EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar, const std::map<int, std::string>& given);
 
 }  // namespace bipedgen::codegen
