@@ -342,6 +342,25 @@ class GroupCheck {
     return atoms;
   }
 
+  // The atoms' values at the probe point (each body's COM coordinates, accelerations and
+  // angular acceleration, evaluated once): a per-body sum at the point is then a sum of
+  // numbers, not the evaluation of its whole expansion in q.
+  exmap atom_values(const ModelKinematics& atoms) const {
+    exmap values;
+    for (size_t i = 0; i < atoms.bodies.size(); ++i) {
+      const BodyKinematics &a = atoms.bodies[i], &b = kinematics_.bodies[i];
+      for (int c = 0; c < 2; ++c) {
+        values[a.position[static_cast<size_t>(c)]] = probe_.value_at(ring_.to_trig(b.position[static_cast<size_t>(c)]), 0);
+        values[a.acceleration[static_cast<size_t>(c)]] = probe_.value_at(ring_.to_trig(b.acceleration[static_cast<size_t>(c)]), 0);
+      }
+      if (a.rotates) values[a.omega_dot] = probe_.value_at(ring_.to_trig(b.omega_dot), 0);
+    }
+    return values;
+  }
+
+  // An expression in the atoms (and the parameters) at the probe point.
+  ex atoms_at_point(const ex& e, const exmap& values) const { return probe_.value_at(e.subs(values, subs_options::no_pattern), 0); }
+
   // Values of the printed per-body sums over the bodies of `k`. with_weight
   // reads (21) as inertia force plus weight.
   exmap zmp_sums(const PrintedFormula& f, const ModelKinematics& k, bool with_weight) const {
@@ -412,7 +431,8 @@ class GroupCheck {
     r.numeric_agrees = probe_.equal(ring_.to_trig(z.numerator) * ring_.to_trig(nd.op(1).subs(literal)),
                                     ring_.to_trig(nd.op(0).subs(literal)) * ring_.to_trig(z.denominator)) == r.match;
     if (r.match) return r;
-    const ex zmp_at_point = probe_.value_at(ring_.to_trig(z.numerator) / ring_.to_trig(z.denominator), 0);
+    const exmap at_point = atom_values(atoms);
+    const ex zmp_at_point = atoms_at_point(z_atoms.numerator / z_atoms.denominator, at_point);
     r.notes.push_back("derived from first principles: the point on the ground about which the moment of the "
                       "gravity-plus-inertia forces vanishes; shown in the per-body COM coordinates x_i, y_i, their "
                       "accelerations and the angular accelerations w_i_dot");
@@ -422,7 +442,7 @@ class GroupCheck {
       const std::string reading = with_weight ? "reading (21) as the inertia force plus the weight, F_i = -m_i (r_gi'' + g j)"
                                               : "with (21) as printed";
       exmap sums_at_point;
-      for (const auto& [placeholder, value] : sums) sums_at_point[placeholder] = probe_.value_at(ring_.to_trig(value), 0);
+      for (const auto& [placeholder, value] : sums_atoms) sums_at_point[placeholder] = atoms_at_point(value, at_point);
       // Equal in the atoms proves equality. Otherwise a numeric value at a probe
       // point rules most candidates out, and the exact check in q decides the rest.
       const auto matches = [&](const ex& candidate) {
