@@ -86,6 +86,19 @@ TEST_CASE("a model error in the mass distribution costs tracking, not the walk; 
   CHECK_THROWS_WITH(simulate_walk(robot, walk, longer), Catch::Contains("longer.yaml") && Catch::Contains("'l1'"));
 }
 
+TEST_CASE("a small push is tracked out, a large one topples the robot", "[mujoco][simulate]") {
+  const auto& [robot, gait, walk] = ten_steps();
+  SimulationOptions small, large;
+  small.push = {2.24, 15, 0.1};  // mid single support of the second step, 1.5 N s
+  large.push = {2.24, 100, 0.1};
+  const SimulationResult a = simulate_walk(robot, walk, small), b = simulate_walk(robot, walk, large);
+  CHECK_FALSE(a.fell);
+  CHECK(a.cop_error_rms > simulate_walk(robot, walk, {}).cop_error_rms);  // the push is felt
+  CHECK(b.fell);
+  CHECK(b.fell_at > 2.24);
+  CHECK(b.fell_at < 2.24 + gait.step_period);
+}
+
 namespace {
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
@@ -130,6 +143,10 @@ TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothi
   CHECK(bad_option.status != 0);
   CHECK(bad_option.out.empty());
   CHECK_THAT(bad_option.err, Catch::Contains("--timestep"));
+  const test::CommandResult bad_push = test::run_command(common + " --gait " + BIPED_GAIT_FILE + " --push -1,20");
+  CHECK(bad_push.status != 0);
+  CHECK(bad_push.out.empty());
+  CHECK_THAT(bad_push.err, Catch::Contains("--push"));
   const test::CommandResult bad_controller = test::run_command(common + " --gait " + BIPED_GAIT_FILE + " --controller magic");
   CHECK(bad_controller.status != 0);
   CHECK(bad_controller.out.empty());

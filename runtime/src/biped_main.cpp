@@ -2,7 +2,7 @@
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait --params FILE --gait FILE --out DIR
 //   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H]
-//                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE]
+//                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
   simulate->add_option("--contact-timeconst", sim_options.contact.contact_timeconst, "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 0.1));
+  std::vector<double> push;
+  simulate->add_option("--push", push, "a push: time (s), horizontal force on the torso (N, + forward), duration (s; 0.1 if left out)")
+      ->delimiter(',')
+      ->expected(2, 3);
   std::string true_params;
   simulate->add_option("--true-params", true_params,
                        "the robot MuJoCo simulates, if not --params (a model error: masses, inertias, centres of mass)");
@@ -85,6 +89,10 @@ int main(int argc, char** argv) {
       mju_user_warning = mujoco_warning_to_stderr;
       const biped::ParameterSet robot = biped::load_parameters(params);
       if (!true_params.empty()) sim_options.true_robot = biped::load_parameters(true_params);
+      if (!push.empty()) {
+        if (push[0] < 0 || (push.size() == 3 && !(push[2] > 0))) throw std::invalid_argument("--push: the time must be >= 0 and the duration > 0");
+        sim_options.push = {push[0], push[1], push.size() == 3 ? push[2] : 0.1};
+      }
       biped::GaitSpec spec = biped::load_gait(gait_file);
       spec.steps = sim_steps;
       const biped::Walk walk = biped::plan_walk(robot, spec);

@@ -78,6 +78,7 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   mj_forward(m, d);
 
   ReplayMetrics metrics(m, simulated, walk.gait);
+  const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
   const double end = walk.samples.back().t, sole_weight = p("m0") * p("g");
   const int max_steps = static_cast<int>(end / o.contact.timestep) + 10;
   for (int n = 0; d->time < end && n < max_steps && !metrics.fell(); ++n) {
@@ -92,6 +93,8 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
                                                 : inverse.solve(d->qpos, d->qvel, qacc, soles_of(plan, s.kappa)).tau;
     mju_zero(d->qfrc_applied, m->nv);
     for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
+    const bool pushed = d->time >= o.push.at && d->time < o.push.at + o.push.duration;
+    d->xfrc_applied[6 * torso] = pushed ? o.push.force : 0;  // at the torso's centre of mass (xipos)
     mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number > 0) {  // MuJoCo reset the unstable simulation
       metrics.record_instability(d);

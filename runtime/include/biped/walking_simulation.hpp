@@ -28,6 +28,10 @@ struct SimulationOptions {
   // The robot MuJoCo simulates, when it is not the one the plan and the controller know (a model
   // error): it may differ in masses, inertias and centres of mass, not in the geometry.
   std::optional<ParameterSet> true_robot;
+  // A push: a horizontal force (N, + forward) on the torso's centre of mass from `at` (s) for `duration` (s).
+  struct Push {
+    double at = 0, force = 0, duration = 0.1;
+  } push;
   Controller controller = Controller::mujoco_inverse_dynamics;
   WalkerContact contact;
   TrackingGains gains;
