@@ -23,7 +23,7 @@ struct WalkerBench {
   biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
   biped::Walk walk = biped::plan_walk(robot, gait);
   biped::FullConstants k = biped::FullSingleSupport::constants(robot);
-  biped::RobotGeometry geometry{robot("R"), robot("beta"), robot("l1"), robot("l2")};
+  biped::RobotGeometry geometry = biped::geometry_of(robot);
   biped::WalkerModel model = biped::load_walker(robot, gait, {});
   biped::WalkerData data = biped::make_walker_data(model.get());
   std::vector<const biped::WalkSample*> single_support;

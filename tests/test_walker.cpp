@@ -41,7 +41,7 @@ struct Fixture {
   GaitSpec gait = load_gait(BIPED_GAIT_FILE);
   Walk walk = plan_walk(robot, gait);
   FullConstants k = FullSingleSupport::constants(robot);
-  RobotGeometry geometry{robot("R"), robot("beta"), robot("l1"), robot("l2")};
+  RobotGeometry geometry = geometry_of(robot);
   WalkerModel model = load_walker(robot, gait, {});
 
   // every 37th sample over the first two steps: both phases, both stance legs
@@ -168,8 +168,11 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
       CHECK(sol.right.my == Approx(0).margin(1e-9));
       const SoleWrench& rear = left_stance ? sol.right : sol.left;
       CHECK(rear.fx == Approx(soles.rear_share * (sol.left.fx + sol.right.fx)).margin(1e-9));
-    } else {
-      CHECK((left_stance ? sol.right : sol.left).fz == 0);
+    } else {  // the stance sole carries the whole robot: the generated vertical ground reaction
+      const Q q = stance_first(s->q, left_stance), qd = stance_first(s->qd, left_stance), qdd = stance_first(s->qdd, left_stance);
+      const TorqueModels tm = torque_models(f.robot);
+      const double carried = bipedgen::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight;
+      CHECK((left_stance ? sol.left : sol.right).fz == Approx(carried).epsilon(1e-7));  // (second differences in the accelerations)
     }
   }
 }
@@ -200,7 +203,7 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
       A(row + 2, d1[side]) = -r;                             // gear = psi - phi
     }
     A(left_stance ? 5 : 2, 5) = 1;  // the swing sole's pitch
-    const auto flip = [&](const Q& v) { return left_stance ? v : swap_legs(v); };  // physical <-> stance-first (its own inverse)
+    const auto flip = [&](const Q& v) { return stance_first(v, left_stance); };  // physical <-> stance first (its own inverse)
     const Q generalized = flip(bipedgen::full_ss::inverse_dynamics(f.k, flip(s->q), flip(s->qd), flip(s->qdd)));
     const double sole_vertical = bipedgen::full_ss::com_accelerations(f.k, flip(s->q), flip(s->qd), flip(s->qdd))(1, 6);  // footR
     Eigen::Matrix<double, 6, 1> rhs;
@@ -234,7 +237,43 @@ TEST_CASE("the generated control's motor forces equal the floating-base inverse 
   CHECK(phases[0] > 10);
   CHECK(phases[1] > 3);
 }
-// temporary: which ZMP is right?
+
+TEST_CASE("off the plan too, the two controllers give the same motor forces", "[mujoco][walker]") {
+  // The measured state off the plan and the PD's acceleration: both controllers split double
+  // support by kappa of that commanded motion (motion_kappa), so they must still agree. (Which
+  // kappa, the plan's or the commanded motion's, made a 2 N m difference in a first version.)
+  const Fixture f;
+  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  const GeneratedControl generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
+  const TorqueModels tm = torque_models(f.robot);
+  const WalkerData d = make_walker_data(f.model.get());
+  std::mt19937 rng(5);
+  std::normal_distribution<double> off(0, 0.003);  // rad or m
+  for (const WalkSample* s : f.samples()) {
+    const bool ds = s->phase == Phase::double_support, left = s->step % 2 == 0;
+    WalkerCoordinates measured = level_soles(s->q), rate = level_soles(s->qd);
+    for (int i = 0; i < 5; ++i) rate.q(i) += 10 * off(rng);
+    if (ds) {  // the rates along the closed chain (the rear sole stays on the floor)
+      const bipedgen::full_ss::PointJacobian<double> J = bipedgen::full_ss::soleR_jacobian(f.k, stance_first(measured.q, left));
+      Q local_rate = stance_first(rate.q, left);
+      local_rate -= J.transpose() * (J * J.transpose()).ldlt().solve(J * local_rate);
+      rate.q = stance_first(local_rate, left);
+    } else {  // and the positions off too, where nothing closes the chain
+      for (int i = 0; i < 5; ++i) measured.q(i) += off(rng);
+    }
+    const PlanState plan{s->q, s->qd, s->qdd, ds, left};
+    const WalkerCoordinates wanted = desired_acceleration(f.k, plan, measured, rate, {});
+    const WalkerFrame frame{left, s->stance_x};
+    const WalkerVector qpos = walker_pose(f.k, f.geometry, measured, frame), qvel = walker_velocity(f.k, f.geometry, measured, rate, frame);
+    const WalkerVector qacc = walker_acceleration(f.k, f.geometry, measured, rate, wanted, frame);
+    const double kappa = ds ? motion_kappa(tm, stance_first(measured.q, left), stance_first(rate.q, left), stance_first(wanted.q, left),
+                                           f.gait.step_length)
+                            : 1.0;
+    const Eigen::Matrix<double, 6, 1> mujoco = inverse.solve(qpos.data(), qvel.data(), qacc, carrying_soles(ds, left, kappa)).tau;
+    const Eigen::Matrix<double, 6, 1> ours = generated.torques(plan, measured, rate, wanted);
+    CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 1e-6 * mujoco.cwiseAbs().maxCoeff());
+  }
+}
 
 TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenches for the same motion", "[mujoco][walker]") {
   // The floating-base inverse dynamics gives the soles' wrenches (Fx, Fz, My) the motion needs; their
@@ -257,8 +296,7 @@ TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenche
       moment += f.sole(d.get(), side).x() * w.fz - w.my;
       force += w.fz;
     }
-    const auto flip = [&](const Q& v) { return left_stance ? v : swap_legs(v); };
-    const Q q = flip(s->q), qd = flip(s->qd), qdd = flip(s->qdd);
+    const Q q = stance_first(s->q, left_stance), qd = stance_first(s->qd, left_stance), qdd = stance_first(s->qdd, left_stance);
     const double generated = s->stance_x + bipedgen::full_ss::zmp_moment(tm.full, q, qd, qdd) /
                                                (bipedgen::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight);
     CHECK(moment / force == Approx(generated).margin(1e-9));

@@ -4,7 +4,11 @@
 //   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 
@@ -21,6 +25,12 @@
 namespace {
 // MuJoCo prints its warnings on stdout (and into MUJOCO_LOG.TXT): stdout carries the JSON.
 void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo: " << message << "\n"; }
+// MuJoCo's errors end the process (its handler must not return): say so on stderr, exit 2 as for
+// any other error; no output file has been written yet (they are written last, atomically).
+[[noreturn]] void mujoco_error_to_stderr(const char* message) {
+  std::cerr << "biped: MuJoCo error: " << message << "\n";
+  std::exit(2);
+}
 }  // namespace
 #endif
 
@@ -87,14 +97,18 @@ int main(int argc, char** argv) {
 #ifdef BIPED_HAVE_MUJOCO
     if (simulate->parsed()) {
       mju_user_warning = mujoco_warning_to_stderr;
+      mju_user_error = mujoco_error_to_stderr;
       const biped::ParameterSet robot = biped::load_parameters(params);
       if (!true_params.empty()) sim_options.true_robot = biped::load_parameters(true_params);
-      if (!push.empty()) {
-        if (push[0] < 0 || (push.size() == 3 && !(push[2] > 0))) throw std::invalid_argument("--push: the time must be >= 0 and the duration > 0");
-        sim_options.push = {push[0], push[1], push.size() == 3 ? push[2] : 0.1};
-      }
       biped::GaitSpec spec = biped::load_gait(gait_file);
       spec.steps = sim_steps;
+      if (!push.empty()) {
+        const bool finite = std::all_of(push.begin(), push.end(), [](double v) { return std::isfinite(v); });
+        if (!finite || push[0] < 0 || push[0] >= sim_steps * spec.step_period || (push.size() == 3 && !(push[2] > 0)))
+          throw std::invalid_argument(fmt::format("--push: the time must be within the walk (0 to {:g} s), the force finite and the "
+                                                  "duration positive", sim_steps * spec.step_period));
+        sim_options.push = {push[0], push[1], push.size() == 3 ? push[2] : 0.1};
+      }
       const biped::Walk walk = biped::plan_walk(robot, spec);
       const biped::SimulationResult tracked = biped::simulate_walk(robot, walk, sim_options);
       biped::SimulationOptions fixed = sim_options;

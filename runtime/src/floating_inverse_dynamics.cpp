@@ -18,8 +18,21 @@ using JointVector = Eigen::Matrix<double, kNv, 1>;
 
 }  // namespace
 
-FloatingInverseDynamics::FloatingInverseDynamics(const mjModel* m, double R) : m_(m), d_(mj_makeData(m)), R_(R) {
-  if (m->nv != kNv) throw std::invalid_argument("FloatingInverseDynamics: the model is not the walker (nv != 11)");
+namespace {
+// checked before anything is allocated: a throwing constructor runs no destructor
+const mjModel* walker_checked(const mjModel* m) {
+  if (m->nv != kNv || mj_name2id(m, mjOBJ_BODY, "footL") < 0 || mj_name2id(m, mjOBJ_BODY, "footR") < 0)
+    throw std::invalid_argument("FloatingInverseDynamics: the model is not the walker (nv != 11 or no feet)");
+  return m;
+}
+}  // namespace
+
+SoleContacts carrying_soles(bool ds, bool left_stance, double kappa) {
+  const bool front = !ds || kappa > 0, rear = ds && kappa < 1;  // the left sole is the front one when it stands
+  return {left_stance ? front : rear, left_stance ? rear : front, !left_stance, 1 - kappa};
+}
+
+FloatingInverseDynamics::FloatingInverseDynamics(const mjModel* m, double R) : m_(walker_checked(m)), d_(mj_makeData(m)), R_(R) {
   foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
   foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");
 }

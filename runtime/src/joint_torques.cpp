@@ -1,5 +1,6 @@
 #include "biped/joint_torques.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -48,6 +49,14 @@ TorqueModels torque_models(const ParameterSet& robot) {
   m.rear_angles = angle_indices(bipedgen::stance_torso::kAngleNames, true);
   m.swing_angles = angle_indices(bipedgen::swing::kAngleNames, false);
   return m;
+}
+
+double robot_zmp(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd) {
+  return fs::zmp_moment(m.full, q, qd, qdd) / (fs::zmp_vertical_force(m.full, q, qd, qdd) + m.foot_weight);
+}
+
+double motion_kappa(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double step_length) {
+  return std::clamp((robot_zmp(m, q, qd, qdd) + step_length) / step_length, 0.0, 1.0);
 }
 
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {

@@ -146,6 +146,8 @@ class SwingSolver {
 
 }  // namespace
 
+RobotGeometry geometry_of(const ParameterSet& p) { return {p("R"), p("beta"), p("l1"), p("l2")}; }
+
 Q swap_legs(const Q& v) {
   Q w = v;
   w(d1L) = v(d1R);

@@ -2,7 +2,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace biped {
 namespace {
@@ -47,15 +49,17 @@ StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radi
 
 }  // namespace
 
-ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, const GaitSpec& gait)
+ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, const GaitSpec& gait, size_t timesteps)
     : m_(m), R_(robot("R")), beta_(robot("beta")), b3_(robot("b3")), leg_(robot("l1") + robot("l2") + robot("R")), gait_(gait) {
+  result_.samples.reserve(timesteps);
   double mass = 0;
   for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];
   weight_ = mass * robot("g");
   floor_ = mj_name2id(m, mjOBJ_GEOM, "floor");
   foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
   foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");
-  stick_every_ = static_cast<int>(std::lround(0.2 / m->opt.timestep));
+  if (floor_ < 0 || foot_[0] < 0 || foot_[1] < 0) throw std::invalid_argument("ReplayMetrics: the model is not the walker (no floor or feet)");
+  stick_every_ = std::max(1, static_cast<int>(std::lround(0.2 / m->opt.timestep)));
   result_.cop_margin_min = result_.planned_zmp_margin_min = 1e9;
 }
 

@@ -11,8 +11,6 @@
 namespace biped {
 namespace {
 
-RobotGeometry geometry(const ParameterSet& p) { return {p("R"), p("beta"), p("l1"), p("l2")}; }
-
 double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }
 
 }  // namespace
@@ -30,7 +28,7 @@ struct StepPlanner::Workspace {
 };
 
 StepPlanner::StepPlanner(const ParameterSet& robot, const GaitSpec& gait)
-    : gait_(gait), geometry_(geometry(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
+    : gait_(gait), geometry_(geometry_of(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
 StepPlanner::~StepPlanner() = default;
 
 const StepPlan& StepPlanner::plan() {
@@ -87,7 +85,7 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
     for (double deg : kMarchStartDegrees) walk.marches.push_back({deg, march_torso(problem, deg * std::numbers::pi / 180)});
   }
 
-  const RobotGeometry g = geometry(robot);
+  const RobotGeometry g = geometry_of(robot);
   WalkSummary& sum = walk.summary;
   sum.zmp_margin_min = std::numeric_limits<double>::infinity();
   sum.swing_clearance_min = std::numeric_limits<double>::infinity();

@@ -25,8 +25,8 @@ WalkerCoordinates desired_acceleration(const FullConstants& k, const PlanState& 
   a.psiL = -kp * measured.psiL - kd * rate.psiL;
   a.psiR = -kp * measured.psiR - kd * rate.psiR;
   if (plan.double_support) {
-    const auto local = [&](const Q& v) { return plan.left_stance ? v : swap_legs(v); };
-    a.q = local(on_closed_chain(k, local(measured.q), local(rate.q), local(a.q)));  // swap_legs is its own inverse
+    const bool left = plan.left_stance;
+    a.q = stance_first(on_closed_chain(k, stance_first(measured.q, left), stance_first(rate.q, left), stance_first(a.q, left)), left);
   }
   return a;
 }

@@ -13,7 +13,8 @@ namespace {
 std::string num(double v) { return fmt::format("{:.17g}", v); }
 
 std::string leg(const ParameterSet& p, const GaitSpec& g, const WalkerContact& c, const char* side) {
-  // the foot's inertia only matters when a sole tips (the plan keeps it flat): a small plate's
+  // the foot's inertia only matters when a sole tips (the plan keeps it flat): that of a plate of
+  // the sole's length (sole_inertia)
   return fmt::format(
       R"(<body name="thigh{0}"><joint name="hip{0}" type="hinge" axis="0 1 0"/>)"
       R"(<inertial pos="0 0 {1}" mass="{2}" diaginertia="{3} {3} {3}"/>)"
@@ -65,8 +66,9 @@ WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const W
   const std::string xml = walker_mjcf(robot, gait, contact);
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  mj_makeEmptyFileVFS(vfs.get(), "walker.xml", static_cast<int>(xml.size()));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "walker.xml")], xml.data(), xml.size());
+  const int slot = mj_makeEmptyFileVFS(vfs.get(), "walker.xml", static_cast<int>(xml.size())) == 0 ? mj_findFileVFS(vfs.get(), "walker.xml") : -1;
+  if (slot < 0) throw std::runtime_error("MuJoCo cannot hold the walker's MJCF in its virtual file system");
+  std::memcpy(vfs->filedata[slot], xml.data(), xml.size());
   char error[1000] = "";
   mjModel* m = mj_loadXML("walker.xml", vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());

@@ -8,6 +8,7 @@
 #include "biped/replay_metrics.hpp"
 #include "full_ss.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace biped {
@@ -32,16 +33,18 @@ PlanState plan_at(const Walk& walk, double t, bool torso_fixed, const WalkSample
   return s;
 }
 
-// The ZMP of the motion followed (the plan, or the ablation's fixed torso), world x: the
-// generated moment and vertical force of the moving bodies, the stance sole's weight at its centre.
-double followed_zmp(const FullConstants& k, const PlanState& plan, double stance_x, double sole_weight) {
-  const auto local = [&](const Q& v) { return plan.left_stance ? v : swap_legs(v); };
-  const Q q = local(plan.q), qd = local(plan.qd), qdd = local(plan.qdd);
-  return stance_x + bipedgen::full_ss::zmp_moment(k, q, qd, qdd) / (bipedgen::full_ss::zmp_vertical_force(k, q, qd, qdd) + sole_weight);
+// The ZMP of the motion followed (the plan, or the ablation's fixed torso), world x.
+double followed_zmp(const TorqueModels& models, const PlanState& plan, double stance_x) {
+  const bool left = plan.left_stance;
+  return stance_x + robot_zmp(models, stance_first(plan.q, left), stance_first(plan.qd, left), stance_first(plan.qdd, left));
 }
 
-SoleContacts soles_of(const PlanState& plan, double kappa) {
-  return {plan.double_support || plan.left_stance, plan.double_support || !plan.left_stance, !plan.left_stance, 1 - kappa};
+void check_options(const Walk& walk, const SimulationOptions& o) {
+  if (walk.samples.size() < 2) throw std::invalid_argument("simulate_walk: the walk has fewer than two samples");
+  if (!(o.contact.timestep > 0 && o.contact.timestep <= 0.01)) throw std::invalid_argument("simulate_walk: the timestep must be in (0, 0.01] s");
+  const SimulationOptions::Push& push = o.push;
+  if (!std::isfinite(push.at) || !std::isfinite(push.force) || !(push.duration > 0) || !std::isfinite(push.duration))
+    throw std::invalid_argument("simulate_walk: the push needs a finite time and force and a positive duration");
 }
 
 // A model error may be in the mass distribution only: the plan's poses must fit the simulated robot.
@@ -55,6 +58,7 @@ void check_same_geometry(const ParameterSet& known, const ParameterSet& simulate
 }  // namespace
 
 SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const SimulationOptions& o) {
+  check_options(walk, o);
   if (o.true_robot) check_same_geometry(p, *o.true_robot);
   const ParameterSet& simulated = o.true_robot ? *o.true_robot : p;
   const WalkerModel model = load_walker(simulated, walk.gait, o.contact);
@@ -62,7 +66,8 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   const WalkerData data = make_walker_data(m);
   mjData* d = data.get();
   const FullConstants k = FullSingleSupport::constants(p);
-  const RobotGeometry geometry{p("R"), p("beta"), p("l1"), p("l2")};
+  const RobotGeometry geometry = geometry_of(p);
+  const TorqueModels models = torque_models(p);
   // the controller's own MuJoCo model: the robot it knows
   const WalkerModel known = o.true_robot ? load_walker(p, walk.gait, o.contact) : WalkerModel();
   FloatingInverseDynamics inverse(known ? known.get() : m, p("R"));
@@ -77,30 +82,37 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q0[static_cast<size_t>(j)], d->qvel[j] = v0[static_cast<size_t>(j)];
   mj_forward(m, d);
 
-  ReplayMetrics metrics(m, simulated, walk.gait);
   const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
-  const double end = walk.samples.back().t, sole_weight = p("m0") * p("g");
+  const double end = walk.samples.back().t;
   const int max_steps = static_cast<int>(end / o.contact.timestep) + 10;
+  ReplayMetrics metrics(m, simulated, walk.gait, static_cast<size_t>(max_steps));
   for (int n = 0; d->time < end && n < max_steps && !metrics.fell(); ++n) {
     const PlanState plan = plan_at(walk, d->time, o.torso_fixed, &sample);
     const WalkSample& s = *sample;
     // computed torque: the plan's acceleration plus PD, through the inverse dynamics at the measured state
     const WalkerCoordinates measured = measured_coordinates(geometry, d->qpos), rate = measured_rates(geometry, d->qvel);
     const WalkerCoordinates wanted = desired_acceleration(k, plan, measured, rate, o.gains);
-    const WalkerVector qacc = walker_acceleration(k, geometry, measured, rate, wanted, {plan.left_stance, s.stance_x});
-    const Eigen::Matrix<double, 6, 1> tau = o.controller == Controller::generated
-                                                ? generated.torques(plan, measured, rate, wanted)
-                                                : inverse.solve(d->qpos, d->qvel, qacc, soles_of(plan, s.kappa)).tau;
+    Eigen::Matrix<double, 6, 1> tau;
+    if (o.controller == Controller::generated) {
+      tau = generated.torques(plan, measured, rate, wanted);
+    } else {
+      const bool left = plan.left_stance;
+      const double kappa = plan.double_support ? motion_kappa(models, stance_first(measured.q, left), stance_first(rate.q, left),
+                                                              stance_first(wanted.q, left), walk.gait.step_length)
+                                               : 1.0;
+      const WalkerVector qacc = walker_acceleration(k, geometry, measured, rate, wanted, {left, s.stance_x});
+      tau = inverse.solve(d->qpos, d->qvel, qacc, carrying_soles(plan.double_support, left, kappa)).tau;
+    }
     mju_zero(d->qfrc_applied, m->nv);
     for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
     const bool pushed = d->time >= o.push.at && d->time < o.push.at + o.push.duration;
-    d->xfrc_applied[6 * torso] = pushed ? o.push.force : 0;  // at the torso's centre of mass (xipos)
+    d->xfrc_applied[6 * torso] = pushed ? o.push.force : 0;  // at the torso body's centre of mass (with the hip mass)
     mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number > 0) {  // MuJoCo reset the unstable simulation
       metrics.record_instability(d);
       break;
     }
-    metrics.record(d, plan, s, followed_zmp(k, plan, s.stance_x, sole_weight));
+    metrics.record(d, plan, s, followed_zmp(models, plan, s.stance_x));
   }
   return metrics.finish();
 }

@@ -6,8 +6,9 @@
 // f = (Fx, Fz, My) at the sole centre. In single support this is square.
 // In double support three conditions close it: each sole's centre of
 // pressure at its centre (My = 0, which leaves the vertical split to the
-// motion, as kappa (19) measures it) and the rear sole's share of the
-// horizontal force.
+// motion: kappa (19) of its ZMP, while that lies between the sole centres) and
+// the rear sole's share of the horizontal force. (The caller leaves a sole out
+// when the ZMP is beyond the other one: it would have to pull on the floor.)
 #include <Eigen/Core>
 
 #include "biped/walker_pose.hpp"
@@ -32,6 +33,11 @@ struct InverseDynamicsSolution {
   SoleWrench left, right;            // zero for a sole off the floor
   Eigen::Vector2d equality;          // rolling-equality forces, left and right
 };
+
+// Which soles carry, and the rear one's share of the horizontal force. In double support by
+// kappa of the commanded motion (motion_kappa in joint_torques.hpp, as the generated controller
+// splits it): a sole that would have to pull on the floor (kappa clamped to 0 or 1) carries nothing.
+SoleContacts carrying_soles(bool double_support, bool left_stance, double kappa);
 
 class FloatingInverseDynamics {
  public:

@@ -24,6 +24,13 @@ struct TorqueModels {
 
 TorqueModels torque_models(const ParameterSet& robot);
 
+// The robot's ZMP for a motion (stance sole first, its frame): the generated moment over the
+// vertical force of the moving bodies, the stance sole's weight at its centre included.
+double robot_zmp(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd);
+// kappa (19) of that ZMP in double support, the front sole's share, linear between the sole
+// centres (0 and -step) and clamped to [0, 1] beyond them (one sole then carries alone).
+double motion_kappa(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double step_length);
+
 // [F1L, T2L, T3, F1R, T2R] (full_ss order), the decoupled / blended torques.
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa);
 // The same with full_ss's sines and cosines at q given (one set for both kinds of torques).

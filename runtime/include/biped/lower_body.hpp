@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "biped/gait_spec.hpp"
+#include "biped/parameter_file.hpp"
 #include "full_ss.hpp"
 
 namespace biped {
@@ -37,6 +38,9 @@ enum class Phase { double_support, single_support };
 // The same state with the legs' roles exchanged (stance <-> rear / swing): the
 // next step in its own frame, or the physical legs on odd steps.
 Q swap_legs(const Q& v);
+// The stance leg first ([d1L th2L] its own): the physical order when the left leg stands, else swapped.
+// Its own inverse.
+inline Q stance_first(const Q& v, bool left_stance) { return left_stance ? v : swap_legs(v); }
 
 struct LowerBodySample {
   double t;
@@ -53,6 +57,7 @@ class UnreachableError : public std::runtime_error {
 struct RobotGeometry {
   double R, beta, l1, l2;
 };
+RobotGeometry geometry_of(const ParameterSet& robot);
 
 struct LowerBodyPlan {
   std::vector<LowerBodySample> samples;  // t = 0, dt, ..., T - dt (t = T is the next step's t = 0)

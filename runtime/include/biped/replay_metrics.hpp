@@ -13,7 +13,8 @@ namespace biped {
 
 class ReplayMetrics {
  public:
-  ReplayMetrics(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait);
+  // timesteps: how many are expected (the samples are reserved for them)
+  ReplayMetrics(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait, size_t timesteps);
 
   // plan: what was followed at this time; planned_zmp: the ZMP of that motion (world x)
   void record(const mjData_* d, const PlanState& plan, const WalkSample& sample, double planned_zmp);

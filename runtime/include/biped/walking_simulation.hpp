@@ -28,7 +28,8 @@ struct SimulationOptions {
   // The robot MuJoCo simulates, when it is not the one the plan and the controller know (a model
   // error): it may differ in masses, inertias and centres of mass, not in the geometry.
   std::optional<ParameterSet> true_robot;
-  // A push: a horizontal force (N, + forward) on the torso's centre of mass from `at` (s) for `duration` (s).
+  // A push: a horizontal force (N, + forward) on the torso body's centre of mass (torso and hip mass)
+  // from `at` (s) for `duration` (s).
   struct Push {
     double at = 0, force = 0, duration = 0.1;
   } push;
@@ -57,7 +58,7 @@ struct SimulationResult {
   double cop_margin_min = 0;                     // m, COP to the support polygon's edge (> 0 inside)
   double planned_zmp_margin_min = 0;             // m, the same for the ZMP of the motion followed (the ablation's: torso fixed)
   double planned_zmp_outside_at = -1;            // s, when that ZMP first leaves the polygon (-1: never)
-  double foot_slip_max = 0;                      // m, drift of a stance foot during its stance
+  double foot_slip_max = 0;                      // m, drift of a stance sole during its single support
   double rolling_violation_max = 0;              // m, |rack - R (level + beta)|
   double sole_tilt_max = 0;                      // rad, the pitch of a sole the plan has on the floor (a tipping sole)
   std::vector<StickFrame> stick_frames;           // every 0.2 s
