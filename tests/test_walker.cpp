@@ -62,8 +62,8 @@ struct Fixture {
   int foot(int side) const { return mj_name2id(model.get(), mjOBJ_BODY, side == 0 ? "footL" : "footR"); }
   // the sole centre in MuJoCo: R below the foot frame, along the foot's z axis
   Eigen::Vector2d sole(const mjData* d, int side) const {
-    const int b = foot(side);
-    return {d->xpos[3 * b] - robot("R") * d->xmat[9 * b + 2], d->xpos[3 * b + 2] - robot("R") * d->xmat[9 * b + 8]};
+    const std::array<double, 3> c = sole_centre(d, foot(side), robot("R"));
+    return {c[0], c[2]};
   }
 };
 

@@ -5,6 +5,9 @@
 #include <Eigen/Dense>
 #include <stdexcept>
 
+#include "biped/mujoco_calls.hpp"
+#include "biped/walker_mjcf.hpp"
+
 namespace biped {
 namespace {
 
@@ -42,14 +45,9 @@ FloatingInverseDynamics::~FloatingInverseDynamics() { mj_deleteData(d_); }
 InverseDynamicsSolution FloatingInverseDynamics::solve(const double* qpos, const double* qvel, const WalkerVector& qacc,
                                                        const SoleContacts& soles) {
   for (int j = 0; j < kNv; ++j) d_->qpos[j] = qpos[j], d_->qvel[j] = qvel[j];
-  mj_kinematics(m_, d_);
-  mj_comPos(m_, d_);
-  mj_crb(m_, d_);
-  mj_comVel(m_, d_);
   Eigen::Matrix<double, kNv, kNv, Eigen::RowMajor> M;
   JointVector bias;
-  mj_fullM(m_, M.data(), d_->qM);
-  mj_rne(m_, d_, 0, bias.data());
+  mass_and_bias(m_, d_, M.data(), bias.data());
   const bool on_ground[2] = {soles.left, soles.right};
   const bool both = soles.left && soles.right;
   const int n = 6 + 2 + 3 * (int(soles.left) + int(soles.right)), rows = kNv + (both ? 3 : 0);
@@ -66,10 +64,9 @@ InverseDynamicsSolution FloatingInverseDynamics::solve(const double* qpos, const
   for (int side = 0; side < 2; ++side) {
     if (!on_ground[side]) continue;
     const int body = foot_[side];
-    mjtNum centre[3];  // of the sole: R below the foot frame, along its own z
-    for (int i = 0; i < 3; ++i) centre[i] = d_->xpos[3 * body + i] - R_ * d_->xmat[9 * body + 3 * i + 2];
+    const std::array<double, 3> centre = sole_centre(d_, body, R_);
     Eigen::Matrix<double, 3, kNv, Eigen::RowMajor> jacp, jacr;
-    mj_jac(m_, d_, jacp.data(), jacr.data(), centre, body);
+    mj_jac(m_, d_, jacp.data(), jacr.data(), centre.data(), body);
     first_wrench_column[side] = column;
     B.block<kNv, 1>(0, column++) = jacp.row(0).transpose();  // Fx
     B.block<kNv, 1>(0, column++) = jacp.row(2).transpose();  // Fz

@@ -2,25 +2,19 @@
 
 #include <mujoco/mujoco.h>
 
-#include <cstring>
 #include <stdexcept>
+
+#include "biped/mujoco_calls.hpp"
 
 namespace biped {
 
 MujocoDynamics::MujocoDynamics(const MujocoModel& model) : model_(model) {
-  auto vfs = std::make_unique<mjVFS>();  // large: not on the stack
-  mj_defaultVFS(vfs.get());
   const std::string name = model.model + ".xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(model.xml.size())) != 0) {
-    throw std::runtime_error("MuJoCo: cannot make a virtual file for " + name);
+  m_ = load_mjcf(name, model.xml);
+  if (m_->nv != model.J.rows()) {
+    mj_deleteModel(m_);
+    throw std::runtime_error("MuJoCo model " + name + " has an unexpected number of joints");
   }
-  const int index = mj_findFileVFS(vfs.get(), name.c_str());
-  std::memcpy(vfs->filedata[index], model.xml.data(), model.xml.size());
-  char error[1000] = "";
-  m_ = mj_loadXML(name.c_str(), vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
-  if (m_ == nullptr) throw std::runtime_error("MuJoCo cannot load the generated " + name + ": " + error);
-  if (m_->nv != model.J.rows()) throw std::runtime_error("MuJoCo model " + name + " has an unexpected number of joints");
   d_ = mj_makeData(m_);
   dense_.resize(m_->nv, m_->nv);
   bias_.resize(m_->nv);
@@ -39,13 +33,8 @@ void MujocoDynamics::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& 
 
 void MujocoDynamics::bias_and_mass(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::MatrixXd& H, Eigen::VectorXd& bias) {
   set_state(q, qd);
-  mj_kinematics(m_, d_);
-  mj_comPos(m_, d_);
-  mj_crb(m_, d_);
-  mj_comVel(m_, d_);
-  // mj_fullM writes a row-major nv x nv matrix; M is symmetric, so the layout does not matter
-  mj_fullM(m_, dense_.data(), d_->qM);
-  mj_rne(m_, d_, 0, bias_.data());
+  // a row-major nv x nv matrix; M is symmetric, so the layout does not matter
+  mass_and_bias(m_, d_, dense_.data(), bias_.data());
   H = model_.J.transpose() * dense_ * model_.J;
   bias = model_.J.transpose() * bias_;
 }

@@ -42,7 +42,8 @@ StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radi
     const double rack = d->qpos[racks[side]];
     f.points[static_cast<size_t>(2 + 3 * side)] = xz(d->xpos + 3 * shank);
     f.points[static_cast<size_t>(3 + 3 * side)] = {x[0] - rack * R[0], x[2] - rack * R[6]};
-    f.points[static_cast<size_t>(4 + 3 * side)] = {x[0] - radius * R[2], x[2] - radius * R[8]};
+    const std::array<double, 3> sole = sole_centre(d, foot, radius);
+    f.points[static_cast<size_t>(4 + 3 * side)] = {sole[0], sole[2]};
   }
   return f;
 }

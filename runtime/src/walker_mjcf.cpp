@@ -4,8 +4,8 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <cstring>
-#include <stdexcept>
+
+#include "biped/mujoco_calls.hpp"
 
 namespace biped {
 namespace {
@@ -63,17 +63,13 @@ void MujocoDataDeleter::operator()(mjData* d) const { mj_deleteData(d); }
 WalkerData make_walker_data(const mjModel* m) { return WalkerData(mj_makeData(m)); }
 
 WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {
-  const std::string xml = walker_mjcf(robot, gait, contact);
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const int slot = mj_makeEmptyFileVFS(vfs.get(), "walker.xml", static_cast<int>(xml.size())) == 0 ? mj_findFileVFS(vfs.get(), "walker.xml") : -1;
-  if (slot < 0) throw std::runtime_error("MuJoCo cannot hold the walker's MJCF in its virtual file system");
-  std::memcpy(vfs->filedata[slot], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML("walker.xml", vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MuJoCo cannot load the walker: ") + error);
-  return WalkerModel(m);
+  return WalkerModel(load_mjcf("walker.xml", walker_mjcf(robot, gait, contact)));
+}
+
+std::array<double, 3> sole_centre(const mjData* d, int foot, double R) {
+  std::array<double, 3> c{};
+  for (int i = 0; i < 3; ++i) c[static_cast<size_t>(i)] = d->xpos[3 * foot + i] - R * d->xmat[9 * foot + 3 * i + 2];
+  return c;
 }
 
 }  // namespace biped

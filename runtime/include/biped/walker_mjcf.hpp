@@ -4,6 +4,7 @@
 // point mass), per leg thigh, shank and a foot body at the shank's circle
 // centre whose hinge (level) and slide (rack) are tied by the rolling
 // equality rack = R (level + beta), and a box sole of the gait's length.
+#include <array>
 #include <memory>
 #include <string>
 
@@ -38,5 +39,8 @@ struct MujocoDataDeleter {
 };
 using WalkerData = std::unique_ptr<mjData_, MujocoDataDeleter>;
 WalkerData make_walker_data(const mjModel_* model);
+
+// The centre of a foot body's sole (world x, y, z): R below the foot frame, along the foot's own z axis.
+std::array<double, 3> sole_centre(const mjData_* d, int foot_body, double R);
 
 }  // namespace biped
