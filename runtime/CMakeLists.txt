@@ -17,6 +17,7 @@ add_library(biped_runtime
   src/joint_torques.cpp
   src/walk.cpp
   src/gait_output.cpp
+  src/gnuplot_figures.cpp
   src/gait_plots.cpp
   src/mujoco_model.cpp
   src/walker_pose.cpp

@@ -1,14 +1,14 @@
 #include "biped/gait_plots.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
+#include <iterator>
 #include <numbers>
+
+#include "biped/gnuplot_figures.hpp"
 
 namespace biped {
 namespace fs = bipedgen::full_ss;
@@ -94,38 +94,10 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
       kMarchStartDegrees[1], kMarchStartDegrees[2]);
 }
 
-bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
-
 }  // namespace
 
 std::vector<std::string> render_plots(const Walk& w, const std::string& directory) {
-  if (!have_gnuplot()) {
-    std::cerr << "biped: gnuplot not found: plots skipped (apt-get install gnuplot-nox)\n";
-    return {};
-  }
-  const std::filesystem::path out(directory);
-  const std::filesystem::path stage = out / (".plots.tmp" + std::to_string(::getpid()));
-  std::filesystem::remove_all(stage);
-  std::filesystem::create_directories(stage);
-  std::ofstream(stage / "plots.gp") << data_files(w, stage);
-  const std::string cmd = "cd '" + stage.string() + "' && gnuplot plots.gp > gnuplot.log 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    std::ifstream log(stage / "gnuplot.log");
-    std::string first;
-    std::getline(log, first);
-    std::filesystem::remove_all(stage);
-    throw std::runtime_error("gnuplot failed: " + first);
-  }
-  std::vector<std::string> written;
-  for (const char* name : kFigures) {
-    for (const char* ext : {".svg", ".png"}) {
-      const std::string file = std::string(name) + ext;
-      std::filesystem::rename(stage / file, out / file);
-      written.push_back((out / file).string());
-    }
-  }
-  std::filesystem::remove_all(stage);
-  return written;
+  return render_figures(directory, {std::begin(kFigures), std::end(kFigures)}, [&](const std::filesystem::path& stage) { return data_files(w, stage); });
 }
 
 }  // namespace biped

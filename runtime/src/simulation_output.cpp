@@ -1,17 +1,15 @@
 #include "biped/simulation_output.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
+#include <iterator>
 #include <sstream>
-#include <stdexcept>
 
 #include "biped/atomic_file.hpp"
+#include "biped/gnuplot_figures.hpp"
 
 namespace biped {
 namespace {
@@ -114,30 +112,13 @@ std::vector<std::string> write_simulation(const Walk& walk, const SimulationResu
                                     {out / "simulation_summary.json", simulation_summary(tracked, fixed).dump(2) + "\n"}};
   write_files_atomically(files);
   std::vector<std::string> written = {files[0].path.string(), files[1].path.string()};
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    std::cerr << "biped: gnuplot not found: figures skipped\n";
-    return written;
-  }
-  const fsys::path stage = out / (".simplots.tmp" + std::to_string(::getpid()));
-  fsys::remove_all(stage);
-  fsys::create_directories(stage);
-  write_cop_data(walk, tracked, fixed, stage);
-  write_stick_data(tracked, stage);
-  std::ofstream(stage / "sim.gp") << kSimulationPlots;
-  if (std::system(("cd '" + stage.string() + "' && gnuplot sim.gp > gnuplot.log 2>&1").c_str()) != 0) {
-    std::ifstream log(stage / "gnuplot.log");
-    std::string first;
-    std::getline(log, first);
-    fsys::remove_all(stage);
-    throw std::runtime_error("gnuplot failed: " + first);
-  }
-  for (const char* name : kSimulationFigures)
-    for (const char* ext : {".svg", ".png"}) {
-      const std::string f = std::string(name) + ext;
-      fsys::rename(stage / f, out / f);
-      written.push_back((out / f).string());
-    }
-  fsys::remove_all(stage);
+  const std::vector<std::string> figures = render_figures(out, {std::begin(kSimulationFigures), std::end(kSimulationFigures)},
+                                                          [&](const fsys::path& stage) {
+                                                            write_cop_data(walk, tracked, fixed, stage);
+                                                            write_stick_data(tracked, stage);
+                                                            return std::string(kSimulationPlots);
+                                                          });
+  written.insert(written.end(), figures.begin(), figures.end());
   return written;
 }
 
