@@ -13,12 +13,23 @@ namespace {
 
 double swing_knee_flexion(const RobotGeometry& g, const Q& q) { return g.beta + q(d1R) / g.R - q(th2R); }
 
+// The torso's problem into `p`, reusing its storage.
+void fill_balance_problem(const FullConstants& k, const std::vector<LowerBodySample>& lower_body, const GaitSpec& gait, double foot_weight,
+                          TorsoBalanceProblem& p) {
+  p.k = &k;
+  p.lower_body = &lower_body;
+  p.dt = gait.sample_period;
+  p.fixed_foot_weight = foot_weight;
+  p.zmp_ref.clear();
+  for (const LowerBodySample& l : lower_body) p.zmp_ref.push_back(zmp_reference(gait, l.t));
+}
+
 }  // namespace
 
 TorsoBalanceProblem balance_problem(const FullConstants& k, const std::vector<LowerBodySample>& lower_body, const GaitSpec& gait,
                                     double foot_weight) {
-  TorsoBalanceProblem p{&k, &lower_body, {}, gait.sample_period, foot_weight};
-  for (const LowerBodySample& l : lower_body) p.zmp_ref.push_back(zmp_reference(gait, l.t));
+  TorsoBalanceProblem p{};
+  fill_balance_problem(k, lower_body, gait, foot_weight, p);
   return p;
 }
 
@@ -34,14 +45,8 @@ StepPlanner::~StepPlanner() = default;
 const StepPlan& StepPlanner::plan() {
   StepPlan& s = plan_;
   plan_lower_body(models_.full, geometry_, gait_, s.lower);
-  TorsoBalanceProblem& problem = work_->problem;
-  problem.k = &models_.full;
-  problem.lower_body = &s.lower.samples;
-  problem.dt = gait_.sample_period;
-  problem.fixed_foot_weight = models_.foot_weight;
-  problem.zmp_ref.clear();
-  for (const LowerBodySample& l : s.lower.samples) problem.zmp_ref.push_back(zmp_reference(gait_, l.t));
-  work_->torso.solve(problem, s.torso);
+  fill_balance_problem(models_.full, s.lower.samples, gait_, models_.foot_weight, work_->problem);
+  work_->torso.solve(work_->problem, s.torso);
   s.zmp.clear();
   s.kappa.clear();
   s.tau_decoupled.clear();
@@ -69,8 +74,8 @@ StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait) {
 }
 
 Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
-  const TorqueModels models = torque_models(robot);
   StepPlanner planner(robot, gait);
+  const TorqueModels& models = planner.models();
   const auto started = std::chrono::steady_clock::now();
   const StepPlan& step = planner.plan();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();

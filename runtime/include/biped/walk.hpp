@@ -79,6 +79,7 @@ class StepPlanner {
   StepPlanner& operator=(const StepPlanner&) = delete;
   const StepPlan& plan();  // valid until the next call
   StepPlan release() { return std::move(plan_); }  // the last plan, moved out (its storage leaves with it)
+  const TorqueModels& models() const { return models_; }
 
  private:
   struct Workspace;
