@@ -1261,7 +1261,7 @@ Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
 /// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
 /// Operations: 32 add/sub, 44 mul, 0 div, 0 sin/cos (76 in all).
 template <class S>
-Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Matrix<S> out;
   const S t0 = tr.c[2] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[2] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
   const S t1 = tr.c[3] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[3] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
@@ -1305,7 +1305,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
 /// Operations: 59 add/sub, 137 mul, 0 div, 0 sin/cos (196 in all).
 template <class S>
-Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
   const S t0 = qd(0) * qd(0);
   const S t1 = qd(1) * tr.s[2] * qd(1);
@@ -1326,7 +1326,7 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
 /// Operations: 48 add/sub, 94 mul, 0 div, 0 sin/cos (142 in all).
 template <class S>
-Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
   const S t0 = k.k20 * tr.s[2] * tr.c[3];
   const S t1 = k.k20 * tr.c[2] * tr.s[3];
@@ -1366,7 +1366,7 @@ Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
 /// Operations: 7 add/sub, 7 mul, 0 div, 0 sin/cos (14 in all).
 template <class S>
-Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
   out(0) = -(tr.c[0] * k.k45 + tr.s[0] * k.k46);
   out(1) = -(tr.s[2] * k.k47);
@@ -1379,7 +1379,7 @@ Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
 /// Operations: 98 add/sub, 188 mul, 0 div, 0 sin/cos (286 in all).
 template <class S>
-void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
+void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S t0 = tr.c[2] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[2] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
   const S t1 = tr.c[3] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[3] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
   const S t2 = tr.s[0] * (k.k15 + tr.s[1] * k.k14) + tr.c[0] * (tr.c[1] * k.k14 - k.k13) + tr.c[1] * k.k11 - k.k10 - tr.s[1] * k.k12;
@@ -1439,7 +1439,7 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, cons
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
 /// Operations: 44 add/sub, 71 mul, 0 div, 0 sin/cos (115 in all).
 template <class S>
-S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   S out;
   const S t0 = tr.c[2] * qd(1);
   const S t1 = tr.c[3] * qd(2);
@@ -1451,7 +1451,7 @@ S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S
 /// Potential energy P(q). (The sines and cosines from trig(k, q).)
 /// Operations: 7 add/sub, 7 mul, 0 div, 0 sin/cos (14 in all).
 template <class S>
-S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   S out;
   out = tr.c[0] * k.k62 + tr.c[1] * k.k60 + tr.c[2] * k.k47 + tr.c[3] * k.k48 + k.k59 + tr.c[4] * k.k51 - tr.s[1] * k.k61 - tr.s[0] * k.k63;
   return out;
@@ -1460,7 +1460,7 @@ S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
 /// Operations: 56 add/sub, 26 mul, 0 div, 0 sin/cos (82 in all).
 template <class S>
-BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   BodyPoints<S> out;
   const S t0 = tr.s[0] * k.k69;
   const S t1 = tr.c[0] * k.k68;
@@ -1490,7 +1490,7 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vect
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
 /// Operations: 74 add/sub, 87 mul, 0 div, 0 sin/cos (161 in all).
 template <class S>
-BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
   const S t0 = qd(0) * qd(0);
   const S t1 = qdd(0) * (S(1) + tr.c[0] * k.k79 - tr.s[0] * k.k81);
@@ -1535,7 +1535,7 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const 
 /// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
 /// Operations: 38 add/sub, 12 mul, 0 div, 0 sin/cos (50 in all).
 template <class S>
-Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Points<S> out;
   const S t0 = tr.s[0] * k.k69;
   const S t1 = tr.c[0] * k.k68;
@@ -1569,7 +1569,7 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector
 /// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force). (The sines and cosines from trig(k, q).)
 /// Operations: 164 add/sub, 196 mul, 0 div, 0 sin/cos (360 in all).
 template <class S>
-void zmp_split(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
+void zmp_split(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
   const S t0 = q(3) * k.k41;
   const S t1 = q(3) * k.k13;
   const S t2 = tr.s[1] * k.k108;
@@ -1625,7 +1625,7 @@ void zmp_split(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, con
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes. (The sines and cosines from trig(k, q).)
 /// Operations: 169 add/sub, 210 mul, 1 div, 0 sin/cos (380 in all).
 template <class S>
-S x_zmp(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
   const S t0 = q(3) * k.k41;
   const S t1 = q(3) * k.k13;
@@ -1669,7 +1669,7 @@ S x_zmp(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vect
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.) (The sines and cosines from trig(k, q).)
 /// Operations: 155 add/sub, 187 mul, 0 div, 0 sin/cos (342 in all).
 template <class S>
-S zmp_moment(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
   const S t0 = q(3) * k.k41;
   const S t1 = q(3) * k.k13;
@@ -1707,7 +1707,7 @@ S zmp_moment(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const
 /// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g). (The sines and cosines from trig(k, q).)
 /// Operations: 14 add/sub, 29 mul, 0 div, 0 sin/cos (43 in all).
 template <class S>
-S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
   const S t0 = qd(0) * qd(0);
   const S t1 = qd(3) * qd(3);
@@ -1718,7 +1718,7 @@ S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& 
 /// Position of point soleR (double support: it stays on the ground). (The sines and cosines from trig(k, q).)
 /// Operations: 12 add/sub, 12 mul, 0 div, 0 sin/cos (24 in all).
 template <class S>
-Point<S> soleR_position(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Point<S> soleR_position(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Point<S> out;
   out(0) = tr.s[0] * k.k69 + tr.c[0] * k.k68 + tr.s[2] * k.k70 + q(0) - q(3) - tr.s[4] * k.k70 - tr.c[1] * k.k68 - tr.s[1] * k.k69;
   out(1) = tr.c[0] * k.k69 + tr.s[1] * k.k68 + tr.c[2] * k.k70 - tr.c[4] * k.k70 - tr.c[1] * k.k69 - tr.s[0] * k.k68;
@@ -1728,7 +1728,7 @@ Point<S> soleR_position(const Constants<S>& k, const Trig<S>& tr, const Vector<S
 /// Jacobian d(soleR)/dq. (The sines and cosines from trig(k, q).)
 /// Operations: 9 add/sub, 12 mul, 0 div, 0 sin/cos (21 in all).
 template <class S>
-PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   PointJacobian<S> out;
   out(0, 0) = tr.c[0] * k.k79 + S(1) - tr.s[0] * k.k81;
   out(0, 1) = tr.c[2] * k.k70;
@@ -1746,7 +1746,7 @@ PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Trig<S>& tr, const 
 /// J'(q, q') q' of point soleR. (The sines and cosines from trig(k, q).)
 /// Operations: 10 add/sub, 28 mul, 0 div, 0 sin/cos (38 in all).
 template <class S>
-Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Point<S> out;
   out(0) = qd(3) * qd(3) * (tr.c[1] * k.k80 + tr.s[1] * k.k82) + k.k70 * qd(4) * tr.s[4] * qd(4) - k.k70 * qd(1) * tr.s[2] * qd(1) - qd(0) * qd(0) * (tr.c[0] * k.k80 + tr.s[0] * k.k82);
   out(1) = qd(0) * qd(0) * (tr.s[0] * k.k80 - tr.c[0] * k.k82) + qd(3) * qd(3) * (tr.c[1] * k.k82 - tr.s[1] * k.k80) + k.k70 * qd(4) * tr.c[4] * qd(4) - k.k70 * qd(1) * tr.c[2] * qd(1);

@@ -637,7 +637,7 @@ Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
 /// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
 /// Operations: 11 add/sub, 18 mul, 0 div, 0 sin/cos (29 in all).
 template <class S>
-Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Matrix<S> out;
   const S t0 = tr.c[1] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
   const S t1 = tr.c[2] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[2] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
@@ -657,7 +657,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
 /// Operations: 21 add/sub, 51 mul, 0 div, 0 sin/cos (72 in all).
 template <class S>
-Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
   const S t0 = qd(0) * qd(0);
   const S t1 = k.k11 * tr.s[1] * tr.c[2];
@@ -671,7 +671,7 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
 /// Operations: 18 add/sub, 37 mul, 0 div, 0 sin/cos (55 in all).
 template <class S>
-Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
   const S t0 = k.k11 * tr.s[1] * tr.c[2];
   const S t1 = k.k11 * tr.c[1] * tr.s[2];
@@ -690,7 +690,7 @@ Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
 /// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
 template <class S>
-Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
   out(0) = -(tr.c[0] * k.k19 + tr.s[0] * k.k20);
   out(1) = -(tr.s[1] * k.k21);
@@ -701,7 +701,7 @@ Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
 /// Operations: 36 add/sub, 73 mul, 0 div, 0 sin/cos (109 in all).
 template <class S>
-void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
+void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S t0 = tr.c[1] * (k.k4 + tr.c[0] * k.k5 - tr.s[0] * k.k6) + tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
   const S t1 = tr.c[2] * (k.k7 + tr.c[0] * k.k8 - tr.s[0] * k.k9) + tr.s[2] * (tr.c[0] * k.k9 + tr.s[0] * k.k8);
   const S t2 = k.k11 * tr.c[1] * tr.c[2] + k.k11 * tr.s[1] * tr.s[2];
@@ -728,7 +728,7 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, cons
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
 /// Operations: 16 add/sub, 31 mul, 0 div, 0 sin/cos (47 in all).
 template <class S>
-S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   S out;
   out = qd(0) * (tr.s[0] * (qd(1) * (tr.s[1] * k.k5 - tr.c[1] * k.k6) + qd(2) * (tr.s[2] * k.k8 - tr.c[2] * k.k9) - qd(0) * k.k27) + tr.c[0] * (qd(1) * (tr.c[1] * k.k5 + tr.s[1] * k.k6) + qd(2) * (tr.c[2] * k.k8 + tr.s[2] * k.k9) + qd(0) * k.k26) + k.k4 * tr.c[1] * qd(1) + qd(0) * k.k25 + k.k7 * tr.c[2] * qd(2)) + qd(1) * (qd(2) * (k.k11 * tr.c[1] * tr.c[2] + k.k11 * tr.s[1] * tr.s[2]) + qd(1) * k.k24) + k.k23 * qd(2) * qd(2);
   return out;
@@ -737,7 +737,7 @@ S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S
 /// Potential energy P(q). (The sines and cosines from trig(k, q).)
 /// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
 template <class S>
-S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   S out;
   out = tr.c[0] * k.k29 + tr.c[1] * k.k21 + k.k28 + tr.c[2] * k.k22 - tr.s[0] * k.k30;
   return out;
@@ -746,7 +746,7 @@ S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
 /// Operations: 24 add/sub, 14 mul, 0 div, 0 sin/cos (38 in all).
 template <class S>
-BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   BodyPoints<S> out;
   const S t0 = tr.s[0] * k.k36;
   const S t1 = tr.c[0] * k.k35;
@@ -768,7 +768,7 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vect
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
 /// Operations: 34 add/sub, 51 mul, 0 div, 0 sin/cos (85 in all).
 template <class S>
-BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
   const S t0 = qd(0) * qd(0);
   const S t1 = qdd(0) * (S(1) + tr.c[0] * k.k43 - tr.s[0] * k.k45);
@@ -797,7 +797,7 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const 
 /// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
 /// Operations: 10 add/sub, 6 mul, 0 div, 0 sin/cos (16 in all).
 template <class S>
-Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Points<S> out;
   const S t0 = tr.s[0] * k.k36;
   const S t1 = tr.c[0] * k.k35;
@@ -815,7 +815,7 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes. (The sines and cosines from trig(k, q).)
 /// Operations: 70 add/sub, 95 mul, 1 div, 0 sin/cos (166 in all).
 template <class S>
-S x_zmp(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
   const S t0 = qdd(1) * k.k55;
   const S t1 = qd(1) * qd(1);
@@ -836,7 +836,7 @@ S x_zmp(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vect
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.) (The sines and cosines from trig(k, q).)
 /// Operations: 62 add/sub, 78 mul, 0 div, 0 sin/cos (140 in all).
 template <class S>
-S zmp_moment(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
   const S t0 = qdd(1) * k.k55;
   const S t1 = qd(1) * qd(1);
@@ -856,7 +856,7 @@ S zmp_moment(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const
 /// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g). (The sines and cosines from trig(k, q).)
 /// Operations: 8 add/sub, 17 mul, 0 div, 0 sin/cos (25 in all).
 template <class S>
-S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
   const S t0 = qd(0) * qd(0);
   out = tr.s[0] * (k.k13 * t0 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * tr.c[2] * qd(2) - k.k7 * tr.s[2] * qdd(2) - k.k4 * qd(1) * tr.c[1] * qd(1) - k.k4 * tr.s[1] * qdd(1) - tr.c[0] * (qdd(0) * k.k27 + k.k14 * t0);

@@ -440,7 +440,7 @@ Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
 /// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
 /// Operations: 7 add/sub, 8 mul, 0 div, 0 sin/cos (15 in all).
 template <class S>
-Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Matrix<S> out;
   const S t0 = tr.c[1] * (tr.s[0] * k.k6 + k.k4 - tr.c[0] * k.k5) - tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5);
   out(0, 0) = tr.c[0] * k.k2 - k.k1 - tr.s[0] * k.k3;
@@ -453,7 +453,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
 /// Operations: 9 add/sub, 20 mul, 0 div, 0 sin/cos (29 in all).
 template <class S>
-Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
   out(0) = qd(1) * qd(1) * (tr.s[1] * (tr.c[0] * k.k5 - k.k4 - tr.s[0] * k.k6) - tr.c[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5)) - qd(0) * qd(0) * (tr.c[0] * k.k8 + tr.s[0] * k.k9);
   out(1) = qd(0) * qd(0) * (tr.s[0] * (tr.c[1] * k.k11 + tr.s[1] * k.k10) + tr.c[0] * (tr.c[1] * k.k10 - tr.s[1] * k.k11));
@@ -463,7 +463,7 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
 /// Operations: 9 add/sub, 17 mul, 0 div, 0 sin/cos (26 in all).
 template <class S>
-Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
   out(0, 0) = -(qd(0) * (tr.c[0] * k.k8 + tr.s[0] * k.k9));
   out(0, 1) = qd(1) * (tr.s[1] * (tr.c[0] * k.k5 - k.k4 - tr.s[0] * k.k6) - tr.c[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5));
@@ -475,7 +475,7 @@ Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
 /// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
 template <class S>
-Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
   out(0) = -(tr.c[0] * k.k12 + tr.s[0] * k.k13);
   out(1) = -(tr.s[1] * k.k14);
@@ -485,7 +485,7 @@ Vector<S> G(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
 /// Operations: 18 add/sub, 27 mul, 0 div, 0 sin/cos (45 in all).
 template <class S>
-void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
+void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S t0 = tr.s[0] * k.k6;
   const S t1 = tr.c[0] * k.k5;
   const S t2 = tr.c[0] * k.k6 + tr.s[0] * k.k5;
@@ -503,7 +503,7 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, cons
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
 /// Operations: 8 add/sub, 13 mul, 0 div, 0 sin/cos (21 in all).
 template <class S>
-S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd) {
+S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   S out;
   out = qd(0) * (qd(1) * (tr.c[1] * (tr.s[0] * k.k6 + k.k4 - tr.c[0] * k.k5) - tr.s[1] * (tr.c[0] * k.k6 + tr.s[0] * k.k5)) + qd(0) * (k.k16 + tr.c[0] * k.k17 - tr.s[0] * k.k18)) + k.k15 * qd(1) * qd(1);
   return out;
@@ -512,7 +512,7 @@ S T(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S
 /// Potential energy P(q). (The sines and cosines from trig(k, q).)
 /// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
 template <class S>
-S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   S out;
   out = tr.c[0] * k.k20 + tr.c[1] * k.k14 - k.k19 - tr.s[0] * k.k21;
   return out;
@@ -521,7 +521,7 @@ S P(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
 /// Operations: 11 add/sub, 12 mul, 0 div, 0 sin/cos (23 in all).
 template <class S>
-BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   BodyPoints<S> out;
   const S t0 = tr.s[1] * k.k23;
   const S t1 = tr.c[1] * k.k23;
@@ -537,7 +537,7 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, const Vect
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
 /// Operations: 21 add/sub, 36 mul, 0 div, 0 sin/cos (57 in all).
 template <class S>
-BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
   const S t0 = tr.c[1] * qdd(1);
   const S t1 = qd(1) * tr.s[1] * qd(1);
@@ -561,7 +561,7 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, const 
 /// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
 /// Operations: 14 add/sub, 6 mul, 0 div, 0 sin/cos (20 in all).
 template <class S>
-Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, const Vector<S>& q) {
+Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Points<S> out;
   const S t0 = tr.s[1] * k.k23;
   const S t1 = tr.c[1] * k.k23;

@@ -300,7 +300,8 @@ class HeaderWriter {
 
   std::string signature(const FunctionSpec& f, bool with_trig = false) const {
     std::string args = first_argument() + (with_trig ? ", const Trig<S>& tr" : "");
-    for (const std::string& a : f.arguments) args += ", " + a;
+    // with the sines and cosines given, q may be needed for nothing else (e.g. G): no warning then
+    for (const std::string& a : f.arguments) args += ", " + (with_trig && a == "const Vector<S>& q" ? "[[maybe_unused]] " + a : a);
     return fmt::format("template <class S>\n{} {}({})", f.return_type.empty() ? "void" : f.return_type, f.name, args);
   }
 
