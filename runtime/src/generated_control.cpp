@@ -17,14 +17,13 @@ Eigen::Matrix<double, 6, 1> GeneratedControl::torques(const PlanState& plan, con
   namespace fs = bipedgen::full_ss;
   const Q q = stance_first(measured.q, plan.left_stance), qd = stance_first(rate.q, plan.left_stance),
           qdd = stance_first(acceleration.q, plan.left_stance);
-  double kappa_now = 1;
+  // one set of sines and cosines and one of accelerations for the ZMP, the split and the torques
+  const fs::Trig<double> tr = fs::trig(models_.full, q);
+  const fs::BodyPoints<double> com_acc = fs::com_accelerations(models_.full, tr, q, qd, qdd);
   Eigen::Vector2d floor_on_other = Eigen::Vector2d::Zero();  // on the other sole (model's R): the rear one in double support
-  if (plan.double_support) {
-    kappa_now = motion_kappa(models_, q, qd, qdd, step_length_);
-    floor_on_other = rear_sole_force(models_, q, qd, qdd, kappa_now);
-  }
-  const Q generalized = coupled_torques(models_, q, qd, qdd, plan.double_support, kappa_now);
-  const double sole_vertical = fs::com_accelerations(models_.full, q, qd, qdd)(1, fs::kBodies - 1);  // footR: the other sole
+  if (plan.double_support) floor_on_other = rear_sole_force(models_, com_acc, motion_kappa(models_, tr, q, qd, qdd, step_length_));
+  const Q generalized = coupled_torques_for(models_, tr, q, qd, qdd, floor_on_other);
+  const double sole_vertical = com_acc(1, fs::kBodies - 1);  // footR: the other sole
   const double psi_acceleration = plan.left_stance ? acceleration.psiR : acceleration.psiL;
   const double psi_force =
       level_keeping_force(m0_, models_.g, sole_vertical, floor_on_other.y(), q(d1R), sole_inertia_, psi_acceleration);

@@ -1,6 +1,7 @@
 #include "biped/joint_torques.hpp"
 
-#include <algorithm>
+#include "biped/zmp_reference.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -51,12 +52,18 @@ TorqueModels torque_models(const ParameterSet& robot) {
   return m;
 }
 
-double robot_zmp(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd) {
-  return fs::zmp_moment(m.full, q, qd, qdd) / (fs::zmp_vertical_force(m.full, q, qd, qdd) + m.foot_weight);
+double robot_zmp(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd) { return robot_zmp(m, fs::trig(m.full, q), q, qd, qdd); }
+
+double robot_zmp(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd) {
+  return fs::zmp_moment(m.full, tr, q, qd, qdd) / (fs::zmp_vertical_force(m.full, tr, q, qd, qdd) + m.foot_weight);
 }
 
 double motion_kappa(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double step_length) {
-  return std::clamp((robot_zmp(m, q, qd, qdd) + step_length) / step_length, 0.0, 1.0);
+  return motion_kappa(m, fs::trig(m.full, q), q, qd, qdd, step_length);
+}
+
+double motion_kappa(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, double step_length) {
+  return kappa(robot_zmp(m, tr, q, qd, qdd), -step_length, true);
 }
 
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {
@@ -80,17 +87,14 @@ Q decoupled_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& 
   return tau;
 }
 
-namespace {
-Eigen::Vector2d rear_sole_force(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, double kappa) {
-  const fs::BodyPoints<double> a = fs::com_accelerations(m.full, tr, q, qd, qdd);
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const fs::BodyPoints<double>& a, double kappa) {
   Eigen::Vector2d ground(0, m.foot_weight);
   for (int b = 0; b < fs::kBodies; ++b) ground += m.masses(b) * Eigen::Vector2d(a(0, b), a(1, b) + m.g);
   return (1 - kappa) * ground;
 }
-}  // namespace
 
 Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa) {
-  return rear_sole_force(m, fs::trig(m.full, q), q, qd, qdd, kappa);
+  return rear_sole_force(m, fs::com_accelerations(m.full, fs::trig(m.full, q), q, qd, qdd), kappa);
 }
 
 Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa) {
@@ -99,9 +103,12 @@ Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, 
 
 Q coupled_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, bool double_support,
                   double kappa) {
-  const Q free = fs::inverse_dynamics(m.full, tr, q, qd, qdd);
-  if (!double_support) return free;
-  return free - fs::soleR_jacobian(m.full, tr, q).transpose() * rear_sole_force(m, tr, q, qd, qdd, kappa);
+  if (!double_support) return fs::inverse_dynamics(m.full, tr, q, qd, qdd);
+  return coupled_torques_for(m, tr, q, qd, qdd, rear_sole_force(m, fs::com_accelerations(m.full, tr, q, qd, qdd), kappa));
+}
+
+Q coupled_torques_for(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, const Eigen::Vector2d& rear_force) {
+  return fs::inverse_dynamics(m.full, tr, q, qd, qdd) - fs::soleR_jacobian(m.full, tr, q).transpose() * rear_force;
 }
 
 }  // namespace biped

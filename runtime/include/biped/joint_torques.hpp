@@ -27,9 +27,12 @@ TorqueModels torque_models(const ParameterSet& robot);
 // The robot's ZMP for a motion (stance sole first, its frame): the generated moment over the
 // vertical force of the moving bodies, the stance sole's weight at its centre included.
 double robot_zmp(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd);
-// kappa (19) of that ZMP in double support, the front sole's share, linear between the sole
-// centres (0 and -step) and clamped to [0, 1] beyond them (one sole then carries alone).
+double robot_zmp(const TorqueModels& m, const bipedgen::full_ss::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd);
+// kappa (19) of that ZMP in double support, the front sole's share (zmp_reference.hpp's kappa:
+// the rear sole centre one step behind).
 double motion_kappa(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double step_length);
+double motion_kappa(const TorqueModels& m, const bipedgen::full_ss::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd,
+                    double step_length);
 
 // [F1L, T2L, T3, F1R, T2R] (full_ss order), the decoupled / blended torques.
 Q decoupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support, double kappa);
@@ -45,7 +48,12 @@ Q decoupled_torques(const TorqueModels& m, const bipedgen::full_ss::Trig<double>
 Q coupled_torques(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, bool double_support = false, double kappa = 1);
 Q coupled_torques(const TorqueModels& m, const bipedgen::full_ss::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd,
                   bool double_support, double kappa);
-// That lambda: the rear sole's share (1 - kappa) of the whole ground reaction (x, y).
+// tau = H q'' + c + G - J^T lambda for a given lambda on the rear sole.
+Q coupled_torques_for(const TorqueModels& m, const bipedgen::full_ss::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd,
+                      const Eigen::Vector2d& rear_force);
+// That lambda: the rear sole's share (1 - kappa) of the whole ground reaction (x, y), from the
+// bodies' COM accelerations (full_ss::com_accelerations) or from the motion.
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const bipedgen::full_ss::BodyPoints<double>& com_accelerations, double kappa);
 Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa);
 
 }  // namespace biped

@@ -11,7 +11,9 @@ namespace biped {
 // x of the reference at time t of a step, in the stance-foot frame.
 double zmp_reference(const GaitSpec& gait, double t);
 // (19): x_right / (x_right + x_left), the distances of the ZMP from the rear
-// (right) and front (left) sole centres; 1 in single support.
+// (right) and front (left) sole centres, i.e. linear between them; beyond a
+// sole centre 1 or 0 (that sole carries alone: (19) as printed would fold
+// back there); 1 in single support.
 double kappa(double x_zmp, double rear_sole_x, bool double_support);
 // Signed distance from x to the nearest edge of the support polygon (> 0 inside).
 double support_margin(const GaitSpec& gait, double x_zmp, bool double_support);
