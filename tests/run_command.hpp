@@ -1,5 +1,6 @@
 #pragma once
-// Test helper: runs a command line and returns its exit status, stdout and stderr.
+// Test helpers for the command-line tests: run a command line (its exit status, stdout and
+// stderr), and a fresh, empty temporary folder for its output.
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,13 @@
 #include <unistd.h>
 
 namespace test {
+
+// A folder name under the temporary directory, unique per test process, removed if it exists.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
 
 struct CommandResult {
   int status;

@@ -8,20 +8,17 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "run_command.hpp"
+
 namespace {
 int run(const std::string& args) {
   const std::string cmd = std::string(BIPED_EXE) + " gait " + args + " > /dev/null 2>&1";
   return WEXITSTATUS(std::system(cmd.c_str()));
 }
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d;
-}
 }  // namespace
 
 TEST_CASE("biped gait writes the CSV, the summary and the figures", "[gait][cli]") {
-  const auto out = fresh_dir("biped_gait_out_");
+  const auto out = test::fresh_dir("biped_gait_out_");
   REQUIRE(run(std::string("--params ") + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " + out.string()) == 0);
   std::ifstream in(out / "summary.json");
   const auto j = nlohmann::json::parse(in);
@@ -50,7 +47,7 @@ TEST_CASE("biped gait writes the CSV, the summary and the figures", "[gait][cli]
 }
 
 TEST_CASE("biped gait with bad input leaves no output behind", "[gait][cli]") {
-  const auto out = fresh_dir("biped_gait_bad_");
+  const auto out = test::fresh_dir("biped_gait_bad_");
   const auto bad = std::filesystem::temp_directory_path() / ("bad_gait_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(bad) << "step_length: 0.2\nstep_period: 1.4\n";
   CHECK(run(std::string("--params ") + BIPED_ROBOT_FILE + " --gait " + bad.string() + " --out " + out.string()) != 0);

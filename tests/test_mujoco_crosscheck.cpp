@@ -59,31 +59,20 @@ Worst compare(const char* name, int trials, double rolling_sign) {
   return worst;
 }
 
+void check_agreement(const Worst& w) {
+  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
+  CHECK(w.H < 1e-12);
+  CHECK(w.c < 1e-12);
+  CHECK(w.G < 1e-12);
+}
+
 }  // namespace
 
-TEST_CASE("MuJoCo agrees with the generated stance_torso to 1e-12", "[mujoco]") {
-  const Worst w = compare<StanceTorso>("stance_torso", 1000, 1.0);
-  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
-  CHECK(w.H < 1e-12);
-  CHECK(w.c < 1e-12);
-  CHECK(w.G < 1e-12);
-}
+TEST_CASE("MuJoCo agrees with the generated stance_torso to 1e-12", "[mujoco]") { check_agreement(compare<StanceTorso>("stance_torso", 1000, 1.0)); }
 
-TEST_CASE("MuJoCo agrees with the generated swing to 1e-12", "[mujoco]") {
-  const Worst w = compare<Swing>("swing", 1000, 1.0);
-  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
-  CHECK(w.H < 1e-12);
-  CHECK(w.c < 1e-12);
-  CHECK(w.G < 1e-12);
-}
+TEST_CASE("MuJoCo agrees with the generated swing to 1e-12", "[mujoco]") { check_agreement(compare<Swing>("swing", 1000, 1.0)); }
 
-TEST_CASE("MuJoCo agrees with the generated full_ss to 1e-12", "[mujoco]") {
-  const Worst w = compare<FullSingleSupport>("full_ss", 1000, 1.0);
-  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
-  CHECK(w.H < 1e-12);
-  CHECK(w.c < 1e-12);
-  CHECK(w.G < 1e-12);
-}
+TEST_CASE("MuJoCo agrees with the generated full_ss to 1e-12", "[mujoco]") { check_agreement(compare<FullSingleSupport>("full_ss", 1000, 1.0)); }
 
 TEST_CASE("negative control: the rolling constraint reversed in the map fails the cross-check", "[mujoco]") {
   for (const Worst& w : {compare<StanceTorso>("stance_torso", 20, -1.0), compare<Swing>("swing", 20, -1.0),

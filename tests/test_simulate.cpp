@@ -99,16 +99,8 @@ TEST_CASE("a small push is tracked out, a large one topples the robot", "[mujoco
   CHECK(b.fell_at < 2.24 + gait.step_period);
 }
 
-namespace {
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d;
-}
-}  // namespace
-
 TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothing for bad input", "[mujoco][simulate][cli]") {
-  const auto out = fresh_dir("biped_sim_out_");
+  const auto out = test::fresh_dir("biped_sim_out_");
   const std::string common = std::string(BIPED_EXE) + " simulate --params " + BIPED_ROBOT_FILE + " --out " + out.string();
   const test::CommandResult ok = test::run_command(common + " --gait " + BIPED_GAIT_FILE);
   REQUIRE(ok.status == 0);
@@ -128,7 +120,7 @@ TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothi
   for (const auto& e : std::filesystem::directory_iterator(out)) CHECK(e.path().filename().string()[0] != '.');
 
   // deterministic: a second run writes the same bytes
-  const auto again = fresh_dir("biped_sim_again_");
+  const auto again = test::fresh_dir("biped_sim_again_");
   REQUIRE(test::run_command(std::string(BIPED_EXE) + " simulate --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
                             again.string()).status == 0);
   const auto bytes = [](const std::filesystem::path& p) {
