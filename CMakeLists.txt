@@ -16,14 +16,21 @@ option(BIPEDGEN_REGENERATE "Regenerate the model headers at build time (needs Gi
 set(BIPEDGEN_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/generator/models/paper_biped.yaml)
 set(BIPEDGEN_MODELS stance_torso swing full_ss)
 
+add_subdirectory(common)
 if(GINAC_FOUND)
   add_subdirectory(generator)
 endif()
 
-# The model headers: generated now from the model file, or the committed ones.
-if(BIPEDGEN_REGENERATE AND TARGET bipedgen::bipedgen)
-  bipedgen_generate(TARGET bipedgen_models MODEL ${BIPEDGEN_MODEL_FILE} MODELS ${BIPEDGEN_MODELS}
+# The model headers, <bipedgen/paper_biped/*.hpp>: generated now from the model
+# file (with the unoptimised _plain twins the benchmark and the tests compare
+# against, which live only in the build tree), or the committed ones.
+if(TARGET bipedgen::bipedgen)
+  bipedgen_generate(TARGET bipedgen_built_models MODEL ${BIPEDGEN_MODEL_FILE} MODELS ${BIPEDGEN_MODELS}
                     OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated PLAIN)
+  add_library(bipedgen_plain_models ALIAS bipedgen_built_models)
+endif()
+if(BIPEDGEN_REGENERATE AND TARGET bipedgen::bipedgen)
+  add_library(bipedgen_models ALIAS bipedgen_built_models)
 else()
   message(STATUS "bipedgen: using the committed headers in generated/")
   add_library(bipedgen_models INTERFACE)

@@ -5,11 +5,15 @@
 #include <random>
 #include <vector>
 
-#include "biped/models.hpp"
-#include "full_ss_plain.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/planning/generated_models.hpp"
 #include "paper_closed_form.hpp"
-#include "stance_torso_plain.hpp"
-#include "swing_plain.hpp"
+#ifdef BIPEDGEN_HAVE_PLAIN  // the unoptimised twins exist in the build tree when the generator is built
+#include "bipedgen/paper_biped/full_ss_plain.hpp"
+#include "bipedgen/paper_biped/stance_torso_plain.hpp"
+#include "bipedgen/paper_biped/swing_plain.hpp"
+#endif
 
 namespace {
 
@@ -37,13 +41,13 @@ struct States {
 
 template <class Model, class Ns>
 void run_generated(benchmark::State& state) {
-  const auto k = Model::constants(robot());
+  const auto k = biped::constants_of<Model>(robot());
   static const States<Model::dof> s;
-  typename Model::Matrix H;
-  typename Model::Vector c, G;
+  typename Model::template Matrix<double> H;
+  typename Model::template Vector<double> c, G;
   int i = 0;
   for (auto _ : state) {
-    Model::dynamics(k, s.q[i], s.qd[i], H, c, G);
+    dynamics(k, s.q[i], s.qd[i], H, c, G);
     benchmark::DoNotOptimize(H.data());
     benchmark::DoNotOptimize(c.data());
     benchmark::DoNotOptimize(G.data());
@@ -51,15 +55,16 @@ void run_generated(benchmark::State& state) {
   }
 }
 
+#ifdef BIPEDGEN_HAVE_PLAIN
 #define PLAIN_BENCH(NS)                                                              \
   void NS##_plain(benchmark::State& state) {                                         \
-    const auto p = bipedgen::NS##_plain::make_params<double>(robot());               \
-    static const States<bipedgen::NS##_plain::kDof> s;                               \
-    bipedgen::NS##_plain::Matrix<double> H;                                          \
-    bipedgen::NS##_plain::Vector<double> c, G;                                       \
+    const auto p = bipedgen::paper_biped::NS##_plain::make_params<double>(robot());               \
+    static const States<bipedgen::paper_biped::NS##_plain::kDof> s;                               \
+    bipedgen::paper_biped::NS##_plain::Matrix<double> H;                                          \
+    bipedgen::paper_biped::NS##_plain::Vector<double> c, G;                                       \
     int i = 0;                                                                       \
     for (auto _ : state) {                                                           \
-      bipedgen::NS##_plain::dynamics(p, s.q[i], s.qd[i], H, c, G);                   \
+      bipedgen::paper_biped::NS##_plain::dynamics(p, s.q[i], s.qd[i], H, c, G);                   \
       benchmark::DoNotOptimize(H.data());                                            \
       benchmark::DoNotOptimize(c.data());                                            \
       benchmark::DoNotOptimize(G.data());                                            \
@@ -71,9 +76,10 @@ PLAIN_BENCH(stance_torso)
 PLAIN_BENCH(swing)
 PLAIN_BENCH(full_ss)
 #undef PLAIN_BENCH
+#endif
 
 void stance_torso_paper(benchmark::State& state) {
-  const auto a = bipedgen::paper::stance_coefficients(bipedgen::stance_torso::make_params<double>(robot()));
+  const auto a = bipedgen::paper::stance_coefficients(bipedgen::paper_biped::stance_torso::make_params<double>(robot()));
   static const States<3> s;
   Eigen::Matrix3d H;
   Eigen::Vector3d c, G;
@@ -88,7 +94,7 @@ void stance_torso_paper(benchmark::State& state) {
 }
 
 void swing_paper(benchmark::State& state) {
-  const auto b = bipedgen::paper::swing_coefficients(bipedgen::swing::make_params<double>(robot()));
+  const auto b = bipedgen::paper::swing_coefficients(bipedgen::paper_biped::swing::make_params<double>(robot()));
   static const States<2> s;
   Eigen::Matrix2d H;
   Eigen::Vector2d c, G;

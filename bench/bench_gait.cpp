@@ -5,8 +5,10 @@
 
 #include <numbers>
 
-#include "biped/models.hpp"
-#include "biped/walk.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/planning/walk.hpp"
 
 namespace {
 
@@ -35,7 +37,7 @@ void gait_replan_step(benchmark::State& state) {
 void gait_lower_body(benchmark::State& state) {
   const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
   const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
-  const auto k = biped::FullSingleSupport::constants(robot);
+  const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
   for (auto _ : state) {
     const auto plan = biped::plan_lower_body(k, {robot("R"), robot("beta"), robot("l1"), robot("l2")}, gait);
     benchmark::DoNotOptimize(plan.samples.data());
@@ -45,7 +47,7 @@ void gait_lower_body(benchmark::State& state) {
 void gait_torso_march(benchmark::State& state) {
   const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
   const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
-  const auto k = biped::FullSingleSupport::constants(robot);
+  const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
   const auto lower = biped::plan_lower_body(k, {robot("R"), robot("beta"), robot("l1"), robot("l2")}, gait);
   const biped::TorsoBalanceProblem problem = biped::balance_problem(k, lower.samples, gait, robot("m0") * robot("g"));
   for (auto _ : state) {

@@ -6,8 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "biped/mujoco_dynamics.hpp"
-#include "biped/parameter_file.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/mujoco/mujoco_dynamics.hpp"
+#include "biped/io/parameter_file.hpp"
 
 namespace {
 

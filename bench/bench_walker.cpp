@@ -8,13 +8,15 @@
 
 #include <vector>
 
-#include "biped/floating_inverse_dynamics.hpp"
-#include "biped/generated_control.hpp"
-#include "biped/models.hpp"
-#include "biped/walk.hpp"
-#include "biped/walk_tracking.hpp"
-#include "biped/walker_mjcf.hpp"
-#include "full_ss.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/mujoco/floating_inverse_dynamics.hpp"
+#include "biped/mujoco/generated_control.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/planning/walk.hpp"
+#include "biped/mujoco/walk_tracking.hpp"
+#include "biped/mujoco/walker_mjcf.hpp"
+#include "bipedgen/paper_biped/full_ss.hpp"
 
 namespace {
 
@@ -22,7 +24,7 @@ struct WalkerBench {
   biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
   biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
   biped::Walk walk = biped::plan_walk(robot, gait);
-  biped::FullConstants k = biped::FullSingleSupport::constants(robot);
+  biped::FullConstants k = biped::constants_of<biped::FullSingleSupport>(robot);
   biped::RobotGeometry geometry = biped::geometry_of(robot);
   biped::WalkerModel model = biped::load_walker(robot, gait, {});
   biped::WalkerData data = biped::make_walker_data(model.get());
@@ -91,7 +93,7 @@ void walker_generated_inverse_dynamics(benchmark::State& state) {
   size_t i = 0;
   for (auto _ : state) {
     const biped::WalkSample& s = *b.single_support[i];
-    const biped::Q tau = bipedgen::full_ss::inverse_dynamics(b.k, s.q, s.qd, s.qdd);
+    const biped::Q tau = bipedgen::paper_biped::full_ss::inverse_dynamics(b.k, s.q, s.qd, s.qdd);
     benchmark::DoNotOptimize(tau.data());
     i = (i + 1) % b.single_support.size();
   }

@@ -1,8 +1,11 @@
 # bipedgen_generate(TARGET <name> MODEL <file.yaml> MODELS <m1> [<m2> ...]
 #                   [OUTPUT_DIR <dir>] [PLAIN])
 #
-# Generates one C++ header per model of the model file at build time and
-# makes them available as the INTERFACE library <name> (Eigen included).
+# Generates the headers of a model file at build time into
+# <dir>/bipedgen/<file stem>/ (parameters.hpp, models.hpp, one header per
+# model, and with PLAIN each model's unoptimised _plain twin for benchmarks)
+# and makes them available as the INTERFACE library <name> (Eigen included):
+#   #include <bipedgen/<file stem>/<model>.hpp>
 # The headers are regenerated whenever the model file or the generator
 # changes. Call after find_package(bipedgen) or inside the bipedgen build.
 function(bipedgen_generate)
@@ -17,11 +20,13 @@ function(bipedgen_generate)
     set(ARG_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/${ARG_TARGET}")
   endif()
   get_filename_component(model "${ARG_MODEL}" ABSOLUTE)
-  set(outputs)
+  get_filename_component(robot "${ARG_MODEL}" NAME_WE)
+  set(folder "${ARG_OUTPUT_DIR}/bipedgen/${robot}")
+  set(outputs "${folder}/parameters.hpp" "${folder}/models.hpp")
   foreach(m IN LISTS ARG_MODELS)
-    list(APPEND outputs "${ARG_OUTPUT_DIR}/${m}.hpp")
+    list(APPEND outputs "${folder}/${m}.hpp")
     if(ARG_PLAIN)
-      list(APPEND outputs "${ARG_OUTPUT_DIR}/${m}_plain.hpp")
+      list(APPEND outputs "${folder}/${m}_plain.hpp")
     endif()
   endforeach()
   list(JOIN ARG_MODELS "," model_list)

@@ -33,7 +33,7 @@ if(TARGET biped_mujoco)
   catch_discover_tests(mujoco_tests)
 endif()
 
-if(TARGET bipedgen_core)
+if(TARGET bipedgen_generator)
   add_executable(generator_tests
     test_trig_ring.cpp
     test_mechanics.cpp
@@ -43,7 +43,7 @@ if(TARGET bipedgen_core)
     test_generated_models.cpp
     state_evaluation.cpp
   )
-  target_link_libraries(generator_tests PRIVATE bipedgen_test_main bipedgen_core bipedgen_models Eigen3::Eigen)
+  target_link_libraries(generator_tests PRIVATE bipedgen_test_main bipedgen_generator bipedgen_plain_models Eigen3::Eigen)
   target_compile_definitions(generator_tests PRIVATE
     BIPEDGEN_MODEL="${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml"
     BIPEDGEN_PRINTED="${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml"

@@ -5,7 +5,7 @@
 #include <Eigen/SparseLU>
 #include <random>
 
-#include "biped/cyclic_tridiagonal.hpp"
+#include "biped/planning/cyclic_tridiagonal.hpp"
 
 TEST_CASE("the cyclic tridiagonal solver agrees with Eigen's SparseLU", "[solver]") {
   std::mt19937 rng(5);

@@ -7,14 +7,16 @@
 #include <fstream>
 #include <sstream>
 
-#include "biped/gait_output.hpp"
-#include "biped/gait_spec.hpp"
-#include "biped/models.hpp"
-#include "biped/walk.hpp"
-#include "biped/zmp_reference.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/io/gait_output.hpp"
+#include "biped/planning/gait_spec.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/planning/walk.hpp"
+#include "biped/planning/zmp_reference.hpp"
 
 using namespace biped;
-namespace fs = bipedgen::full_ss;
+namespace fs = bipedgen::paper_biped::full_ss;
 
 namespace {
 const ParameterSet& robot() {
@@ -72,7 +74,7 @@ TEST_CASE("the torso motion is periodic", "[gait]") {
 }
 
 TEST_CASE("double support: rear sole on the ground, stance knee straight, rear knee bending to alpha", "[gait]") {
-  const auto k = FullSingleSupport::constants(robot());
+  const auto k = constants_of<FullSingleSupport>(robot());
   const double R = robot()("R"), beta = robot()("beta");
   double last_flex = 0;
   for (const LowerBodySample& s : walk().step_lower_body) {
@@ -94,7 +96,7 @@ TEST_CASE("double support: rear sole on the ground, stance knee straight, rear k
 TEST_CASE("single support: swing foot above ground, no backward bending of the swing knee", "[gait]") {
   CHECK(walk().summary.swing_clearance_min > 0);
   CHECK(walk().summary.knee_flexion_min >= -1e-9);
-  const auto k = FullSingleSupport::constants(robot());
+  const auto k = constants_of<FullSingleSupport>(robot());
   for (const LowerBodySample& s : walk().step_lower_body) {
     if (s.phase != Phase::single_support) continue;
     const Eigen::Vector2d sole = fs::soleR_position(k, s.q);

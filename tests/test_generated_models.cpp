@@ -8,15 +8,16 @@
 
 #include "bipedgen/lagrange.hpp"
 #include "bipedgen/model_file.hpp"
-#include "full_ss.hpp"
-#include "full_ss_plain.hpp"
-#include "stance_torso.hpp"
-#include "stance_torso_plain.hpp"
+#include "bipedgen/paper_biped/full_ss.hpp"
+#include "bipedgen/paper_biped/full_ss_plain.hpp"
+#include "bipedgen/paper_biped/stance_torso.hpp"
+#include "bipedgen/paper_biped/stance_torso_plain.hpp"
 #include "state_evaluation.hpp"
-#include "swing.hpp"
-#include "swing_plain.hpp"
+#include "bipedgen/paper_biped/swing.hpp"
+#include "bipedgen/paper_biped/swing_plain.hpp"
 
 using namespace bipedgen;
+using namespace bipedgen::paper_biped;
 
 namespace {
 

@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "biped/joint_torques.hpp"
-#include "biped/models.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/planning/joint_torques.hpp"
+#include "biped/planning/generated_models.hpp"
 
 using namespace biped;
 
@@ -28,9 +30,9 @@ double difference(const A& a, const B& b) {
 }  // namespace
 
 TEST_CASE("every full_ss function is the same with the sines and cosines given", "[generated][trig]") {
-  namespace fs = bipedgen::full_ss;
+  namespace fs = bipedgen::paper_biped::full_ss;
   const ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
-  const auto k = FullSingleSupport::constants(robot);
+  const auto k = constants_of<FullSingleSupport>(robot);
   std::mt19937 rng(11);
   for (int n = 0; n < 200; ++n) {
     const Q q = random_vector<Q>(rng, 0.6), qd = random_vector<Q>(rng, 2), qdd = random_vector<Q>(rng, 5);
@@ -66,11 +68,11 @@ TEST_CASE("the torques that share full_ss's sines and cosines equal each model o
   std::mt19937 rng(12);
   for (int n = 0; n < 100; ++n) {
     const Q q = random_vector<Q>(rng, 0.6), qd = random_vector<Q>(rng, 2), qdd = random_vector<Q>(rng, 5);
-    const auto leg = [](const Q& v, int d1, int th2) { return StanceTorso::Vector(v(d1), v(th2), v(th3)); };
-    const StanceTorso::Vector front = bipedgen::stance_torso::inverse_dynamics(m.stance, leg(q, d1L, th2L), leg(qd, d1L, th2L), leg(qdd, d1L, th2L));
-    const StanceTorso::Vector rear = bipedgen::stance_torso::inverse_dynamics(m.stance, leg(q, d1R, th2R), leg(qd, d1R, th2R), leg(qdd, d1R, th2R));
-    const Swing::Vector swing = bipedgen::swing::inverse_dynamics(m.swing, Swing::Vector(q(d1R), q(th2R)), Swing::Vector(qd(d1R), qd(th2R)),
-                                                                 Swing::Vector(qdd(d1R), qdd(th2R)));
+    const auto leg = [](const Q& v, int d1, int th2) { return StanceTorso::Vector<double>(v(d1), v(th2), v(th3)); };
+    const StanceTorso::Vector<double> front = bipedgen::paper_biped::stance_torso::inverse_dynamics(m.stance, leg(q, d1L, th2L), leg(qd, d1L, th2L), leg(qdd, d1L, th2L));
+    const StanceTorso::Vector<double> rear = bipedgen::paper_biped::stance_torso::inverse_dynamics(m.stance, leg(q, d1R, th2R), leg(qd, d1R, th2R), leg(qdd, d1R, th2R));
+    const Swing::Vector<double> swing = bipedgen::paper_biped::swing::inverse_dynamics(m.swing, Swing::Vector<double>(q(d1R), q(th2R)), Swing::Vector<double>(qd(d1R), qd(th2R)),
+                                                                 Swing::Vector<double>(qdd(d1R), qdd(th2R)));
     const Q single = decoupled_torques(m, q, qd, qdd, false, 1);
     Q expected;
     expected << front(0), front(1), front(2), swing(0), swing(1);

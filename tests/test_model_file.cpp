@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "bipedgen/input_error.hpp"
+#include "bipedgen/common/input_error.hpp"
 #include "bipedgen/model_file.hpp"
 
 using namespace bipedgen;

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "biped/models.hpp"
-#include "biped/mujoco_dynamics.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/mujoco/mujoco_dynamics.hpp"
 
 using namespace biped;
 
@@ -40,17 +40,17 @@ Worst compare(const char* name, int trials, double rolling_sign) {
   for (int t = 0; t < trials; ++t) {
     const ParameterSet p = random_robot(rng);
     MujocoDynamics mj(mujoco_model(p, name, rolling_sign));
-    const auto k = Model::constants(p);
-    typename Model::Vector q, qd;
+    const auto k = biped::constants_of<Model>(p);
+    typename Model::template Vector<double> q, qd;
     for (int i = 0; i < Model::dof; ++i) {
       const bool is_rack = i == 0 || (Model::dof == 5 && i == 3);  // d1L (and d1R) are rack travels
       q(i) = is_rack ? rack(rng) : angle(rng);
       qd(i) = rate(rng);
     }
     if (Model::dof == 2) q(0) = rack(rng);  // swing: [d1R, th2R]
-    typename Model::Matrix H;
-    typename Model::Vector c, G;
-    Model::dynamics(k, q, qd, H, c, G);
+    typename Model::template Matrix<double> H;
+    typename Model::template Vector<double> c, G;
+    dynamics(k, q, qd, H, c, G);
     const MujocoDynamics::Result r = mj.evaluate(q, qd);
     worst.H = std::max(worst.H, scaled_error(r.H, H));
     worst.c = std::max(worst.c, scaled_error(r.c, c));

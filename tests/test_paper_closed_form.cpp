@@ -8,14 +8,14 @@
 #include <string>
 
 #include "paper_closed_form.hpp"
-#include "stance_torso.hpp"
-#include "swing.hpp"
+#include "bipedgen/paper_biped/stance_torso.hpp"
+#include "bipedgen/paper_biped/swing.hpp"
 
 namespace {
 std::map<std::string, double> random_robot(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.2, 2.0), a(-0.3, 0.3);
   std::map<std::string, double> v;
-  for (const char* n : bipedgen::stance_torso::kParameterNames) v[n] = u(rng);
+  for (const char* n : bipedgen::paper_biped::kParameterNames) v[n] = u(rng);
   v["beta"] = a(rng);
   v["g"] = 9.81;
   return v;
@@ -29,7 +29,7 @@ TEST_CASE("the paper's corrected closed forms equal the generated stance_torso a
     const auto values = random_robot(rng);
     const auto by_name = [&](const char* n) { return values.at(n); };
     {
-      namespace st = bipedgen::stance_torso;
+      namespace st = bipedgen::paper_biped::stance_torso;
       const auto p = st::make_params<double>(by_name);
       const auto a = bipedgen::paper::stance_coefficients(p);
       const Eigen::Vector3d q(0.1 * u(rng), u(rng), u(rng)), qd(u(rng), u(rng), u(rng));
@@ -42,7 +42,7 @@ TEST_CASE("the paper's corrected closed forms equal the generated stance_torso a
       CHECK((G - Gg).norm() < 1e-12 * (1 + Gg.norm()));
     }
     {
-      namespace sw = bipedgen::swing;
+      namespace sw = bipedgen::paper_biped::swing;
       const auto p = sw::make_params<double>(by_name);
       const auto b = bipedgen::paper::swing_coefficients(p);
       const Eigen::Vector2d q(0.1 * u(rng), u(rng)), qd(u(rng), u(rng));

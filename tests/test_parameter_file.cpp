@@ -5,7 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "biped/parameter_file.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
 
 namespace {
 std::string robot_text() {

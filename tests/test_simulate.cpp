@@ -6,7 +6,9 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-#include "biped/walking_simulation.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/mujoco/walking_simulation.hpp"
 #include "run_command.hpp"
 
 using namespace biped;

@@ -9,14 +9,16 @@
 #include <Eigen/Dense>
 #include <random>
 
-#include "biped/floating_inverse_dynamics.hpp"
-#include "biped/generated_control.hpp"
-#include "biped/zmp_reference.hpp"
-#include "biped/models.hpp"
-#include "biped/walk.hpp"
-#include "biped/walker_mjcf.hpp"
-#include "biped/walker_pose.hpp"
-#include "full_ss.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/mujoco/floating_inverse_dynamics.hpp"
+#include "biped/mujoco/generated_control.hpp"
+#include "biped/planning/zmp_reference.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/planning/walk.hpp"
+#include "biped/mujoco/walker_mjcf.hpp"
+#include "biped/mujoco/walker_pose.hpp"
+#include "bipedgen/paper_biped/full_ss.hpp"
 
 using namespace biped;
 
@@ -40,7 +42,7 @@ struct Fixture {
   ParameterSet robot;
   GaitSpec gait = load_gait(BIPED_GAIT_FILE);
   Walk walk = plan_walk(robot, gait);
-  FullConstants k = FullSingleSupport::constants(robot);
+  FullConstants k = constants_of<FullSingleSupport>(robot);
   RobotGeometry geometry = geometry_of(robot);
   WalkerModel model = load_walker(robot, gait, {});
 
@@ -81,7 +83,7 @@ TEST_CASE("walker_pose puts the stance sole flat at its place and the swing sole
     CHECK(f.sole(d.get(), stance).y() == Approx(0).margin(1e-12));
     for (int side = 0; side < 2; ++side) CHECK(d->xmat[9 * f.foot(side) + 6] == Approx(0).margin(1e-12));  // both soles level
     const Q local = stance == 0 ? s->q : swap_legs(s->q);
-    const Eigen::Vector2d swing = bipedgen::full_ss::soleR_position(f.k, local);
+    const Eigen::Vector2d swing = bipedgen::paper_biped::full_ss::soleR_position(f.k, local);
     CHECK(f.sole(d.get(), 1 - stance).x() == Approx(s->stance_x + swing.x()).margin(1e-12));
     CHECK(f.sole(d.get(), 1 - stance).y() == Approx(swing.y()).margin(1e-12));
   }
@@ -171,7 +173,7 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
     } else {  // the stance sole carries the whole robot: the generated vertical ground reaction
       const Q q = stance_first(s->q, left_stance), qd = stance_first(s->qd, left_stance), qdd = stance_first(s->qdd, left_stance);
       const TorqueModels tm = torque_models(f.robot);
-      const double carried = bipedgen::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight;
+      const double carried = bipedgen::paper_biped::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight;
       CHECK((left_stance ? sol.left : sol.right).fz == Approx(carried).epsilon(1e-7));  // (second differences in the accelerations)
     }
   }
@@ -204,8 +206,8 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
     }
     A(left_stance ? 5 : 2, 5) = 1;  // the swing sole's pitch
     const auto flip = [&](const Q& v) { return stance_first(v, left_stance); };  // physical <-> stance first (its own inverse)
-    const Q generalized = flip(bipedgen::full_ss::inverse_dynamics(f.k, flip(s->q), flip(s->qd), flip(s->qdd)));
-    const double sole_vertical = bipedgen::full_ss::com_accelerations(f.k, flip(s->q), flip(s->qd), flip(s->qdd))(1, 6);  // footR
+    const Q generalized = flip(bipedgen::paper_biped::full_ss::inverse_dynamics(f.k, flip(s->q), flip(s->qd), flip(s->qdd)));
+    const double sole_vertical = bipedgen::paper_biped::full_ss::com_accelerations(f.k, flip(s->q), flip(s->qd), flip(s->qdd))(1, 6);  // footR
     Eigen::Matrix<double, 6, 1> rhs;
     rhs.head<5>() = generalized;
     rhs(5) = f.robot("m0") * (sole_vertical + f.robot("g")) * s->q(left_stance ? d1R : d1L);
@@ -254,7 +256,7 @@ TEST_CASE("off the plan too, the two controllers give the same motor forces", "[
     WalkerCoordinates measured = level_soles(s->q), rate = level_soles(s->qd);
     for (int i = 0; i < 5; ++i) rate.q(i) += 10 * off(rng);
     if (ds) {  // the rates along the closed chain (the rear sole stays on the floor)
-      const bipedgen::full_ss::PointJacobian<double> J = bipedgen::full_ss::soleR_jacobian(f.k, stance_first(measured.q, left));
+      const bipedgen::paper_biped::full_ss::PointJacobian<double> J = bipedgen::paper_biped::full_ss::soleR_jacobian(f.k, stance_first(measured.q, left));
       Q local_rate = stance_first(rate.q, left);
       local_rate -= J.transpose() * (J * J.transpose()).ldlt().solve(J * local_rate);
       rate.q = stance_first(local_rate, left);
@@ -297,8 +299,8 @@ TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenche
       force += w.fz;
     }
     const Q q = stance_first(s->q, left_stance), qd = stance_first(s->qd, left_stance), qdd = stance_first(s->qdd, left_stance);
-    const double generated = s->stance_x + bipedgen::full_ss::zmp_moment(tm.full, q, qd, qdd) /
-                                               (bipedgen::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight);
+    const double generated = s->stance_x + bipedgen::paper_biped::full_ss::zmp_moment(tm.full, q, qd, qdd) /
+                                               (bipedgen::paper_biped::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight);
     CHECK(moment / force == Approx(generated).margin(1e-9));
     CHECK(s->x_zmp == Approx(generated).margin(1e-9));  // and it is what the plan balanced
     rotation_effect = std::max(rotation_effect, std::abs(f.robot("I3") * s->qdd(th3)) / force);

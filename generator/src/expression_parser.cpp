@@ -1,6 +1,6 @@
 #include "bipedgen/expression_parser.hpp"
 
-#include "bipedgen/input_error.hpp"
+#include "bipedgen/common/input_error.hpp"
 
 namespace bipedgen {
 

@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "biped/atomic_file.hpp"
 #include "bipedgen/codegen/model_header.hpp"
+#include "bipedgen/common/atomic_file.hpp"
+#include "bipedgen/common/exit_policy.hpp"
+#include "bipedgen/common/input_error.hpp"
 #include "bipedgen/lagrange.hpp"
-
-#include "bipedgen/input_error.hpp"
 #include "bipedgen/model_file.hpp"
 #include "bipedgen/paper_check.hpp"
 #include "bipedgen/printed_formulas.hpp"
@@ -27,8 +27,7 @@ int run_verify(const std::string& model_path, const std::string& printed_path, b
   const std::vector<bipedgen::CheckResult> checks = bipedgen::check_paper(robot, paper);
   for (const bipedgen::CheckResult& c : checks) {
     if (!c.numeric_agrees) {
-      std::cerr << "bipedgen verify: internal error: the exact and the numeric verdicts disagree on " << c.id << "\n";
-      return 3;
+      throw bipedgen::InternalError("verify: the exact and the numeric verdicts disagree on " + c.id);
     }
   }
   if (json) {
@@ -39,6 +38,8 @@ int run_verify(const std::string& model_path, const std::string& printed_path, b
   return 0;
 }
 
+// Writes <out>/bipedgen/<model file stem>/: parameters.hpp, models.hpp and one header per model
+// (and its _plain twin with --plain), all or none.
 int run_emit(const std::string& model_path, const std::string& out_dir, bool plain, std::vector<std::string> models) {
   const bipedgen::RobotDescription robot = bipedgen::load_robot(model_path);
   if (models.empty()) {
@@ -47,8 +48,11 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
   if (!std::filesystem::is_directory(out_dir)) {
     throw bipedgen::InputError(out_dir, "--out", 0, "not a directory");
   }
+  const std::string file_name = std::filesystem::path(model_path).filename().string();
+  const std::filesystem::path folder = std::filesystem::path(out_dir) / "bipedgen" / bipedgen::codegen::robot_namespace(model_path);
   const bipedgen::TrigRing ring = robot.ring();
-  std::vector<biped::FileContent> files;
+  std::vector<bipedgen::FileContent> files;
+  files.push_back({folder / "parameters.hpp", bipedgen::codegen::parameters_header(robot, file_name)});
   for (const std::string& name : models) {
     try {
       robot.model(name);
@@ -57,20 +61,21 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
     }
     const bipedgen::ModelKinematics k = bipedgen::build_kinematics(robot, name, ring);
     const bipedgen::Mechanics m = bipedgen::derive_mechanics(k);
-    const std::string file_name = std::filesystem::path(model_path).filename().string();
     for (bool variant : plain ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
-      files.push_back({std::filesystem::path(out_dir) / bipedgen::codegen::header_file_name(name, variant),
+      files.push_back({folder / bipedgen::codegen::header_file_name(name, variant),
                        bipedgen::codegen::model_header(robot, m, {variant, file_name})});
     }
   }
-  biped::write_files_atomically(files);
+  files.push_back({folder / "models.hpp", bipedgen::codegen::models_header(models, file_name)});
+  std::filesystem::create_directories(folder);
+  bipedgen::write_files_atomically(files);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"bipedgen: derives the rolling-foot biped's dynamics, checks the paper, emits C++"};
+  CLI::App app{"bipedgen: derives the rolling-foot biped's dynamics, checks the paper, emits C++", "bipedgen"};
   app.require_subcommand(1);
   std::string model = std::string(BIPEDGEN_DATA_DIR) + "/models/paper_biped.yaml";
   std::string printed = std::string(BIPEDGEN_DATA_DIR) + "/paper/printed_formulas.yaml";
@@ -82,21 +87,13 @@ int main(int argc, char** argv) {
   std::string out_dir;
   bool plain = false;
   std::vector<std::string> models;
-  CLI::App* emit = app.add_subcommand("emit", "write one optimised C++ header per model");
+  CLI::App* emit = app.add_subcommand("emit", "write the parameters header and one optimised C++ header per model into <out>/bipedgen/<model file stem>/");
   emit->add_option("--model", model, "model file (YAML)")->capture_default_str();
   emit->add_option("--out", out_dir, "output directory")->required();
-  emit->add_flag("--plain", plain, "also write <model>_plain.hpp: no CSE, no hoisting (for benchmarks)");
+  emit->add_flag("--plain", plain, "also write <model>_plain.hpp: no CSE, no hoisting (for benchmarks; not for committing)");
   emit->add_option("--models", models, "only these models (default: all)")->delimiter(',');
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return bipedgen::run_command_line(app, argc, argv, [&] {
     if (verify->parsed()) return run_verify(model, printed, json);
-    if (emit->parsed()) return run_emit(model, out_dir, plain, models);
-  } catch (const bipedgen::InputError& e) {
-    std::cerr << "bipedgen: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "bipedgen: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return run_emit(model, out_dir, plain, models);
+  });
 }

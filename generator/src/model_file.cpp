@@ -3,26 +3,25 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "bipedgen/expression_parser.hpp"
 #include "bipedgen/expression_text.hpp"
-#include "bipedgen/input_error.hpp"
+#include "bipedgen/common/input_error.hpp"
+#include "bipedgen/common/yaml_reader.hpp"
 
 namespace bipedgen {
 namespace {
 
 // Reads one model file; keeps the file name and the symbol table so that
 // every message can name the file, the key path and the line.
-class ModelReader {
+class ModelReader : YamlReader {
  public:
-  explicit ModelReader(std::string file) : file_(std::move(file)) {}
+  explicit ModelReader(std::string file) : YamlReader(std::move(file)) {}
 
   RobotDescription read(const YAML::Node& root) {
     if (!root.IsMap()) fail("", root, "the model file must be a YAML mapping");
-    robot_.file = file_;
+    robot_.file = file();
     robot_.name = scalar(root, "name", "");
     read_parameters(required(root, "parameters", ""));
     robot_.gravity = scalar(root, "gravity", "");
@@ -36,28 +35,6 @@ class ModelReader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& key, const YAML::Node& node,
-                         const std::string& problem) const {
-    const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw InputError(file_, key, line, problem);
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
-  YAML::Node required(const YAML::Node& parent, const std::string& key, const std::string& path) {
-    YAML::Node n = parent[key];
-    if (!n) fail(join(path, key), parent, "missing required key");
-    return n;
-  }
-
-  std::string scalar(const YAML::Node& parent, const std::string& key, const std::string& path) {
-    YAML::Node n = required(parent, key, path);
-    if (!n.IsScalar()) fail(join(path, key), n, "expected a single value");
-    return n.as<std::string>();
-  }
-
   std::vector<std::string> name_list(const YAML::Node& n, const std::string& key) {
     if (!n.IsSequence()) fail(key, n, "expected a list of names");
     std::vector<std::string> names;
@@ -71,7 +48,7 @@ class ModelReader {
   GiNaC::ex expression(const YAML::Node& n, const std::string& key) {
     if (!n.IsScalar()) fail(key, n, "expected an expression");
     const int line = n.Mark().line + 1;
-    return parse_expression(n.as<std::string>(), table_, {file_, key, line});
+    return parse_expression(n.as<std::string>(), table_, {file(), key, line});
   }
 
   void check_unique(const std::string& name, const std::string& key, const YAML::Node& n) {
@@ -290,24 +267,15 @@ class ModelReader {
     }
   }
 
-  std::string file_;
   RobotDescription robot_;
   GiNaC::symtab table_;
   std::set<std::string> names_;
 };
 
-YAML::Node load_yaml(const std::string& text, const std::string& name) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg);
-  }
-}
-
 }  // namespace
 
 RobotDescription parse_robot(const std::string& yaml_text, const std::string& name) {
-  const YAML::Node root = load_yaml(yaml_text, name);
+  const YAML::Node root = parse_yaml(yaml_text, name);
   try {
     return ModelReader(name).read(root);
   } catch (const YAML::Exception& e) {
@@ -316,11 +284,7 @@ RobotDescription parse_robot(const std::string& yaml_text, const std::string& na
 }
 
 RobotDescription load_robot(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", 0, "cannot open the model file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_robot(text.str(), path);
+  return parse_robot(read_text_file(path, "model file"), path);
 }
 
 }  // namespace bipedgen

@@ -5,37 +5,30 @@
 #include <cctype>
 
 #include "bipedgen/expression_parser.hpp"
-#include "bipedgen/input_error.hpp"
+#include "bipedgen/common/input_error.hpp"
+#include "bipedgen/common/yaml_reader.hpp"
 
 namespace bipedgen {
 namespace {
 
-class PrintedReader {
+class PrintedReader : YamlReader {
  public:
-  PrintedReader(std::string file, const RobotDescription& robot) : file_(std::move(file)), robot_(robot) {}
+  PrintedReader(std::string file, const RobotDescription& robot) : YamlReader(std::move(file)), robot_(robot) {}
 
   PrintedPaper read(const YAML::Node& root) {
-    PrintedPaper paper{file_, root["source"] ? root["source"].as<std::string>() : "", {}};
-    const YAML::Node groups = need(root, "groups", "");
+    PrintedPaper paper{file(), root["source"] ? root["source"].as<std::string>() : "", {}};
+    const YAML::Node groups = required(root, "groups", "");
     for (const auto& kv : groups) paper.groups.push_back(group(kv.first.as<std::string>(), kv.second));
     return paper;
   }
 
  private:
-  [[noreturn]] void fail(const std::string& key, const YAML::Node& n, const std::string& problem) const {
-    throw InputError(file_, key, n.IsDefined() ? n.Mark().line + 1 : 0, problem);
-  }
-  YAML::Node need(const YAML::Node& parent, const std::string& key, const std::string& path) const {
-    const YAML::Node n = parent[key];
-    if (!n) fail(path.empty() ? key : path + "." + key, parent, "missing required key");
-    return n;
-  }
 
   PrintedGroup group(const std::string& name, const YAML::Node& n) {
     const std::string key = "groups." + name;
     PrintedGroup g;
     g.name = name;
-    g.model = need(n, "model", key).as<std::string>();
+    g.model = required(n, "model", key).as<std::string>();
     try {
       robot_.model(g.model);
     } catch (const std::out_of_range&) {
@@ -64,7 +57,7 @@ class PrintedReader {
     if (n["coefficients_judged_in"]) {
       for (const YAML::Node& id : n["coefficients_judged_in"]) g.judged_in.push_back(id.as<std::string>());
     }
-    for (const auto& kv : need(n, "formulas", key)) {
+    for (const auto& kv : required(n, "formulas", key)) {
       g.formulas.push_back(formula(g, kv.first.as<std::string>(), kv.second, key + ".formulas." + kv.first.as<std::string>()));
     }
     return g;
@@ -72,7 +65,7 @@ class PrintedReader {
 
   GiNaC::ex parse(PrintedGroup& g, const std::string& text, const std::string& key, const YAML::Node& n) {
     std::vector<std::string> unknown;
-    const GiNaC::ex e = parse_expression_lenient(text, g.table, {file_, key, n.Mark().line + 1}, unknown);
+    const GiNaC::ex e = parse_expression_lenient(text, g.table, {file(), key, n.Mark().line + 1}, unknown);
     g.unknown_symbols.insert(g.unknown_symbols.end(), unknown.begin(), unknown.end());
     return e;
   }
@@ -80,7 +73,7 @@ class PrintedReader {
   PrintedFormula formula(PrintedGroup& g, const std::string& id, const YAML::Node& n, const std::string& key) {
     PrintedFormula f;
     f.id = id;
-    f.quantity = need(n, "quantity", key).as<std::string>();
+    f.quantity = required(n, "quantity", key).as<std::string>();
     if (n["matrix"]) {
       const YAML::Node rows = n["matrix"];
       f.value = GiNaC::matrix(rows.size(), rows[0].size());
@@ -103,7 +96,7 @@ class PrintedReader {
       }
       f.text += "]";
     } else {
-      f.text = need(n, "expr", key).as<std::string>();
+      f.text = required(n, "expr", key).as<std::string>();
       f.value = GiNaC::matrix(1, 1);
       const std::string with_placeholders = replace_sums(f, key, n["expr"]);
       for (const BodySum& s : f.sums) g.table[s.placeholder.get_name()] = s.placeholder;
@@ -136,21 +129,13 @@ class PrintedReader {
     return out;
   }
 
-  std::string file_;
   const RobotDescription& robot_;
 };
 
 }  // namespace
 
 PrintedPaper load_printed_formulas(const std::string& path, const RobotDescription& robot) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", 0, "cannot open the printed-formulas file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", e.mark.line + 1, "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml(read_text_file(path, "printed-formulas file"), path);
   try {
     return PrintedReader(path, robot).read(root);
   } catch (const YAML::Exception& e) {

@@ -2,10 +2,10 @@
 #include <Eigen/Cholesky>
 #include <cstdio>
 
-#include "stance_torso.hpp"
+#include <bipedgen/paper_biped/stance_torso.hpp>
 
 int main() {
-  namespace st = bipedgen::stance_torso;
+  namespace st = bipedgen::paper_biped::stance_torso;
   const auto p = st::make_params<double>([](const char* n) {
     const std::string s = n;
     return s == "beta" ? 0.0 : s == "g" ? 9.81 : 0.3;

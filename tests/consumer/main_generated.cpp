@@ -2,10 +2,10 @@
 #include <cstdio>
 #include <string>
 
-#include "swing.hpp"
+#include <bipedgen/paper_biped/swing.hpp>
 
 int main() {
-  namespace sw = bipedgen::swing;
+  namespace sw = bipedgen::paper_biped::swing;
   const auto p = sw::make_params<double>([](const char* n) { return std::string(n) == "beta" ? 0.0 : 0.5; });
   const auto G = sw::G(sw::constants(p), sw::Vector<double>(0.0, 0.3));
   std::printf("G = %.6f %.6f\n", G(0), G(1));

@@ -62,7 +62,10 @@ class BodyWriter {
     ++uses_[static_cast<size_t>(id)];
     if (seen[static_cast<size_t>(id)]) return;
     seen[static_cast<size_t>(id)] = true;
-    if (is_given(id)) return;  // an argument: no work, and nothing below it
+    if (is_given(id)) {  // an argument: no work, and nothing below it
+      body_.given_used.push_back(id);
+      return;
+    }
     const Node& n = dag_.node(id);
     switch (n.op) {
       case Op::leaf: break;

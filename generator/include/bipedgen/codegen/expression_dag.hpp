@@ -51,6 +51,7 @@ struct Output {
 struct EmittedBody {
   std::vector<std::string> lines;  // statements, without indentation
   OpCount ops;
+  std::vector<int> given_used;     // the given nodes the statements read, in first-use order
 };
 
 // Statements computing every output: nodes used more than once (and every

@@ -1,0 +1,48 @@
+#pragma once
+// Reading a YAML input file strictly: every problem is an InputError naming
+// the file, the key path (e.g. "bodies.torso.mass") and the line. The model
+// file, the printed formulas, the parameter file and the gait file all read
+// through this.
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+
+namespace bipedgen {
+
+// The whole text of a file; InputError "cannot open the <what>".
+std::string read_text_file(const std::string& path, const std::string& what);
+// YAML text parsed; InputError "malformed YAML: ..." at its line.
+YAML::Node parse_yaml(const std::string& text, const std::string& name);
+// The whole text is one finite number, or nothing.
+std::optional<double> finite_number(const std::string& text);
+// 1-based line of a node, 0 when it has none (an absent node).
+int line_of(const YAML::Node& node);
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(const std::string& key, const YAML::Node& node, const std::string& problem) const;
+  // "a.b" from path "a" and key "b" (just "b" at the top).
+  static std::string join(const std::string& path, const std::string& key);
+
+  // parent[key], or "missing required key" naming path.key at the parent's line.
+  YAML::Node required(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
+  // parent[key] as one scalar value.
+  std::string scalar(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
+  // A node that must be one finite number (key names it in messages).
+  double number(const YAML::Node& node, const std::string& key) const;
+  // parent[key] as a finite number; positive() also > 0.
+  double number(const YAML::Node& parent, const std::string& key, const std::string& path) const;
+  double positive(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
+  // Every key of the mapping is one of known, else "unknown key".
+  void only_keys(const YAML::Node& mapping, const std::set<std::string>& known, const std::string& path = "") const;
+
+ private:
+  std::string file_;
+};
+
+}  // namespace bipedgen

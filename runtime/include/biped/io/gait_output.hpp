@@ -1,0 +1,18 @@
+#pragma once
+// Writes a planned walk: gait.csv, summary.json and the plots (gnuplot, SVG
+// and PNG), all to temporary files first and renamed into DIR only when
+// every one is complete.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "biped/planning/walk.hpp"
+
+namespace biped {
+
+nlohmann::ordered_json summary_json(const Walk& walk);
+std::string gait_csv(const Walk& walk);
+// Returns the files written. Plots need gnuplot; without it they are skipped
+// with a warning on stderr.
+std::vector<std::string> write_walk(const Walk& walk, const std::string& directory);
+
+}  // namespace biped

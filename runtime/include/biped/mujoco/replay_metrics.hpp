@@ -1,0 +1,40 @@
+#pragma once
+// What a MuJoCo replay measures after every timestep: the centre of pressure
+// (from the soles' contact forces) against the planned ZMP and the support
+// polygon, the stance sole's slip, the rolling-equality violation, the fall
+// criteria (hip below 60 % of the leg, torso beyond 1 rad), and the stick
+// frames of the figure.
+#include "biped/mujoco/walking_simulation.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace biped {
+
+class ReplayMetrics {
+ public:
+  // timesteps: how many are expected (the samples are reserved for them)
+  ReplayMetrics(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait, size_t timesteps);
+
+  // plan: what was followed at this time; planned_zmp: the ZMP of that motion (world x)
+  void record(const mjData_* d, const PlanState& plan, const WalkSample& sample, double planned_zmp);
+  void record_instability(const mjData_* d);  // MuJoCo reset the simulation: a fall
+  bool fell() const { return result_.fell; }
+  SimulationResult finish();
+
+ private:
+  void record_cop(const mjData_* d, const PlanState& plan, const WalkSample& s, double planned_zmp);
+  void record_stance_slip(const mjData_* d, const PlanState& plan, const WalkSample& s);
+  void record_fall(const mjData_* d);
+
+  const mjModel_* m_;
+  double R_, beta_, b3_, leg_, weight_;
+  GaitSpec gait_;
+  int floor_, foot_[2];
+  SimulationResult result_;
+  double err2_ = 0;
+  int contact_samples_ = 0, last_stance_step_ = -1, stick_every_, timesteps_ = 0;
+  double stance_sole_start_ = 0;
+};
+
+}  // namespace biped

@@ -1,0 +1,28 @@
+#pragma once
+// The tracking law of the MuJoCo replay: the desired motion in the paper's
+// coordinates is the plan's acceleration plus PD feedback on every
+// coordinate, the torso's th3 included (a computed-torque law: the feedback
+// goes through the same inverse dynamics as the feed-forward, so the
+// unactuated torso is steered through the stance leg). The swing sole's
+// pitch is driven to zero. In double support the result is projected onto
+// the closed chain (the rear sole (7) does not accelerate).
+#include "biped/mujoco/walker_pose.hpp"
+
+namespace biped {
+
+struct TrackingGains {
+  double omega = 30;  // rad/s, bandwidth of the error dynamics
+  double zeta = 1;    // damping ratio
+};
+
+// What the plan asks for at one instant (physical legs).
+struct PlanState {
+  Q q, qd, qdd;
+  bool double_support;
+  bool left_stance;
+};
+
+WalkerCoordinates desired_acceleration(const FullConstants& k, const PlanState& plan, const WalkerCoordinates& measured,
+                                       const WalkerCoordinates& measured_rate, const TrackingGains& gains);
+
+}  // namespace biped

@@ -1,0 +1,126 @@
+// biped: the runtime's command line.
+//   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
+//   biped gait --params FILE --gait FILE --out DIR
+//   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H]
+//                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+
+#include "biped/cli/eval_command.hpp"
+#include "biped/io/gait_file.hpp"
+#include "biped/io/gait_output.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/planning/walk.hpp"
+#include "bipedgen/common/exit_policy.hpp"
+#include "bipedgen/common/input_error.hpp"
+#ifdef BIPED_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+
+#include "biped/io/simulation_output.hpp"
+#include "biped/mujoco/walking_simulation.hpp"
+
+namespace {
+// MuJoCo prints its warnings on stdout (and into MUJOCO_LOG.TXT): stdout carries the JSON.
+void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo: " << message << "\n"; }
+// MuJoCo's errors end the process (its handler must not return): say so on stderr, exit 1 (the
+// exit policy's "anything else"); no output file has been written yet (they are written last, atomically).
+[[noreturn]] void mujoco_error_to_stderr(const char* message) {
+  std::cerr << "biped: MuJoCo error: " << message << "\n";
+  std::exit(bipedgen::kExitFailure);
+}
+}  // namespace
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"biped: dynamics, gait and ZMP of the rolling-foot biped, on the generated models", "biped"};
+  app.require_subcommand(1);
+  biped::EvalRequest request;
+  std::string params;
+  std::vector<double> qdd;
+  CLI::App* eval = app.add_subcommand("eval", "H, c, G, T, P (and x_zmp with --qdd) at one state, as JSON");
+  eval->add_option("--model", request.model, "stance_torso, swing or full_ss")->required();
+  eval->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
+  eval->add_option("--q", request.q, "coordinates, comma-separated")->required()->delimiter(',');
+  eval->add_option("--qd", request.qd, "velocities, comma-separated")->required()->delimiter(',');
+  CLI::Option* qdd_option = eval->add_option("--qdd", qdd, "accelerations, comma-separated")->delimiter(',');
+  std::string gait_file, out_dir;
+  CLI::App* gait = app.add_subcommand("gait", "plan a walk: lower body, periodic torso balance, ZMP, torques; CSV, JSON, plots");
+  gait->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
+  gait->add_option("--gait", gait_file, "gait file (YAML)")->required();
+  gait->add_option("--out", out_dir, "output directory")->required();
+#ifdef BIPED_HAVE_MUJOCO
+  std::string sim_out;
+  int sim_steps = 10;
+  biped::SimulationOptions sim_options;
+  CLI::App* simulate = app.add_subcommand("simulate", "replay the planned walk in MuJoCo with contacts (and with the torso fixed)");
+  simulate->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
+  simulate->add_option("--gait", gait_file, "gait file (YAML)")->required();
+  simulate->add_option("--out", sim_out, "output directory")->required();
+  simulate->add_option("--steps", sim_steps, "steps to walk")->capture_default_str()->check(CLI::Range(1, 1000));
+  simulate->add_option("--bandwidth", sim_options.gains.omega, "tracking bandwidth (rad/s): the error dynamics' natural frequency")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 200.0));
+  const std::map<std::string, biped::Controller> controllers = {{"mujoco", biped::Controller::mujoco_inverse_dynamics},
+                                                                {"generated", biped::Controller::generated}};
+  simulate->add_option("--controller", sim_options.controller, "motor forces by inverse dynamics in MuJoCo's model, or from the generated model")
+      ->transform(CLI::CheckedTransformer(controllers, CLI::ignore_case))
+      ->capture_default_str();
+  simulate->add_option("--contact-timeconst", sim_options.contact.contact_timeconst, "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 0.1));
+  std::vector<double> push;
+  simulate->add_option("--push", push, "a push: time (s), horizontal force on the torso (N, + forward), duration (s; 0.1 if left out)")
+      ->delimiter(',')
+      ->expected(2, 3);
+  std::string true_params;
+  simulate->add_option("--true-params", true_params,
+                       "the robot MuJoCo simulates, if not --params (a model error: masses, inertias, centres of mass)");
+  simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")->capture_default_str()->check(CLI::Range(1e-5, 2e-3));
+#endif
+  return bipedgen::run_command_line(app, argc, argv, [&] {
+    if (eval->parsed()) {
+      request.parameters = biped::load_parameters(params);
+      if (qdd_option->count() > 0) request.qdd = qdd;
+      const std::string text = biped::evaluate(request).dump();
+      std::cout << text << "\n";
+    }
+    if (gait->parsed()) {
+      const biped::Walk walk = biped::plan_walk(biped::load_parameters(params), biped::load_gait(gait_file));
+      const auto files = biped::write_walk(walk, out_dir);
+      std::cout << biped::summary_json(walk).dump(2) << "\n";
+      for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+    }
+#ifdef BIPED_HAVE_MUJOCO
+    if (simulate->parsed()) {
+      mju_user_warning = mujoco_warning_to_stderr;
+      mju_user_error = mujoco_error_to_stderr;
+      const biped::ParameterSet robot = biped::load_parameters(params);
+      if (!true_params.empty()) sim_options.true_robot = biped::load_parameters(true_params);
+      biped::GaitSpec spec = biped::load_gait(gait_file);
+      spec.steps = sim_steps;
+      if (!push.empty()) {
+        const bool finite = std::all_of(push.begin(), push.end(), [](double v) { return std::isfinite(v); });
+        if (!finite || push[0] < 0 || push[0] >= sim_steps * spec.step_period || (push.size() == 3 && !(push[2] > 0)))
+          throw bipedgen::InputError(fmt::format("--push: the time must be within the walk (0 to {:g} s), the force finite and the "
+                                                  "duration positive", sim_steps * spec.step_period));
+        sim_options.push = {push[0], push[1], push.size() == 3 ? push[2] : 0.1};
+      }
+      const biped::Walk walk = biped::plan_walk(robot, spec);
+      const biped::SimulationResult tracked = biped::simulate_walk(robot, walk, sim_options);
+      biped::SimulationOptions fixed = sim_options;
+      fixed.torso_fixed = true;
+      const biped::SimulationResult ablation = biped::simulate_walk(robot, walk, fixed);
+      const auto files = biped::write_simulation(walk, tracked, ablation, sim_out);
+      std::cout << biped::simulation_summary(tracked, ablation).dump(2) << "\n";
+      for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+    }
+#endif
+    return 0;
+  });
+}

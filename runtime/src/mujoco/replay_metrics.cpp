@@ -1,0 +1,126 @@
+#include "biped/mujoco/replay_metrics.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace biped {
+namespace {
+
+// Centre of pressure and total normal force of the soles' contacts with the floor.
+std::pair<double, double> centre_of_pressure(const mjModel* m, const mjData* d, int floor) {
+  double fz = 0, moment = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != floor && con.geom2 != floor) continue;
+    mjtNum f[6];
+    mj_contactForce(m, d, c, f);
+    const double normal = std::abs(f[0] * con.frame[2]);  // world z of the normal force
+    fz += normal;
+    moment += normal * con.pos[0];
+  }
+  return {fz > 1e-6 ? moment / fz : std::nan(""), fz};
+}
+
+StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radius) {
+  StickFrame f{d->time, {}};
+  const auto body = [&](const char* name) { return mj_name2id(m, mjOBJ_BODY, name); };
+  const auto xz = [](const mjtNum* v) { return std::array<double, 2>{v[0], v[2]}; };
+  const int torso = body("torso");
+  const double pitch = d->qpos[root_pitch];
+  f.points[0] = {d->xpos[3 * torso] + 2 * b3 * std::sin(pitch), d->xpos[3 * torso + 2] + 2 * b3 * std::cos(pitch)};
+  f.points[1] = xz(d->xpos + 3 * torso);
+  const char* const shanks[2] = {"shankL", "shankR"};
+  const char* const feet[2] = {"footL", "footR"};
+  const int racks[2] = {rackL, rackR};
+  for (int side = 0; side < 2; ++side) {
+    const int shank = body(shanks[side]), foot = body(feet[side]);
+    const mjtNum* x = d->xpos + 3 * foot;
+    const mjtNum* R = d->xmat + 9 * foot;  // row-major: column 0 is the foot's x axis, column 2 its z axis
+    const double rack = d->qpos[racks[side]];
+    f.points[static_cast<size_t>(2 + 3 * side)] = xz(d->xpos + 3 * shank);
+    f.points[static_cast<size_t>(3 + 3 * side)] = {x[0] - rack * R[0], x[2] - rack * R[6]};
+    const std::array<double, 3> sole = sole_centre(d, foot, radius);
+    f.points[static_cast<size_t>(4 + 3 * side)] = {sole[0], sole[2]};
+  }
+  return f;
+}
+
+}  // namespace
+
+ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, const GaitSpec& gait, size_t timesteps)
+    : m_(m), R_(robot("R")), beta_(robot("beta")), b3_(robot("b3")), leg_(robot("l1") + robot("l2") + robot("R")), gait_(gait) {
+  result_.samples.reserve(timesteps);
+  double mass = 0;
+  for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];
+  weight_ = mass * robot("g");
+  floor_ = mj_name2id(m, mjOBJ_GEOM, "floor");
+  foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
+  foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");
+  if (floor_ < 0 || foot_[0] < 0 || foot_[1] < 0) throw std::invalid_argument("ReplayMetrics: the model is not the walker (no floor or feet)");
+  stick_every_ = std::max(1, static_cast<int>(std::lround(0.2 / m->opt.timestep)));
+  result_.cop_margin_min = result_.planned_zmp_margin_min = 1e9;
+}
+
+void ReplayMetrics::record(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp) {
+  record_cop(d, plan, s, planned_zmp);
+  record_stance_slip(d, plan, s);
+  for (int side = 0; side < 2; ++side) {
+    const bool carrying = plan.double_support || (side == 0) == plan.left_stance;
+    const double pitch = std::atan2(d->xmat[9 * foot_[side] + 2], d->xmat[9 * foot_[side]]);  // the sole z axis's tilt towards +x
+    if (carrying) result_.sole_tilt_max = std::max(result_.sole_tilt_max, std::abs(pitch));
+  }
+  for (const auto& [level, rack] : {std::pair{levelL, rackL}, std::pair{levelR, rackR}})
+    result_.rolling_violation_max = std::max(result_.rolling_violation_max, std::abs(d->qpos[rack] - R_ * (d->qpos[level] + beta_)));
+  record_fall(d);
+  result_.steps_completed = static_cast<int>(d->time / gait_.step_period);
+  if (timesteps_++ % stick_every_ == 0) result_.stick_frames.push_back(stick_frame(m_, d, b3_, R_));
+}
+
+void ReplayMetrics::record_cop(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp) {
+  const auto [cop, fz] = centre_of_pressure(m_, d, floor_);
+  result_.samples.push_back({d->time, cop, planned_zmp, d->qpos[root_pitch], plan.q(th3), d->qpos[root_z], fz});
+  const double back = s.stance_x - (plan.double_support ? gait_.step_length : 0) - gait_.sole_length / 2;
+  const double front = s.stance_x + gait_.sole_length / 2;
+  const double planned_margin = std::min(planned_zmp - back, front - planned_zmp);
+  if (planned_margin < 0 && result_.planned_zmp_margin_min >= 0) result_.planned_zmp_outside_at = d->time;
+  result_.planned_zmp_margin_min = std::min(result_.planned_zmp_margin_min, planned_margin);
+  if (fz < 0.05 * weight_) return;  // in the air: no centre of pressure
+  const double e = cop - planned_zmp;
+  err2_ += e * e;
+  ++contact_samples_;
+  result_.cop_error_max = std::max(result_.cop_error_max, std::abs(e));
+  result_.cop_margin_min = std::min(result_.cop_margin_min, std::min(cop - back, front - cop));
+}
+
+// the stance sole's drift from where it was when its single support began
+void ReplayMetrics::record_stance_slip(const mjData* d, const PlanState& plan, const WalkSample& s) {
+  const int body = foot_[plan.left_stance ? 0 : 1];
+  if (s.step != last_stance_step_ && !plan.double_support) {
+    stance_sole_start_ = d->xpos[3 * body];
+    last_stance_step_ = s.step;
+  }
+  if (s.step == last_stance_step_) result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(d->xpos[3 * body] - stance_sole_start_));
+}
+
+void ReplayMetrics::record_fall(const mjData* d) {
+  if (d->qpos[root_z] < 0.6 * leg_ || std::abs(d->qpos[root_pitch]) > 1.0) {
+    result_.fell = true;
+    result_.fell_at = d->time;
+  }
+}
+
+void ReplayMetrics::record_instability(const mjData*) {
+  result_.fell = true;
+  result_.fell_at = result_.samples.empty() ? 0 : result_.samples.back().t;
+}
+
+SimulationResult ReplayMetrics::finish() {
+  if (!result_.fell) result_.steps_completed = gait_.steps;
+  result_.cop_error_rms = contact_samples_ > 0 ? std::sqrt(err2_ / contact_samples_) : 0;
+  return std::move(result_);
+}
+
+}  // namespace biped

@@ -1,0 +1,120 @@
+#include "biped/mujoco/walking_simulation.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include "biped/mujoco/floating_inverse_dynamics.hpp"
+#include "biped/mujoco/generated_control.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/mujoco/replay_metrics.hpp"
+#include "bipedgen/paper_biped/full_ss.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace biped {
+namespace {
+
+// The plan at time t (linear between its samples), the torso held at its start for the ablation.
+PlanState plan_at(const Walk& walk, double t, bool torso_fixed, const WalkSample** sample) {
+  const double dt = walk.gait.sample_period;
+  const size_t last = walk.samples.size() - 1;
+  const size_t i = std::min(last - 1, static_cast<size_t>(std::max(0.0, t / dt)));
+  const WalkSample &a = walk.samples[i], &b = walk.samples[i + 1];
+  const double f = std::clamp((t - a.t) / dt, 0.0, 1.0);
+  const bool same_step = a.step == b.step && a.phase == b.phase;  // do not blend across a phase switch
+  const double w = same_step ? f : 0.0;
+  *sample = &a;
+  PlanState s{(1 - w) * a.q + w * b.q, (1 - w) * a.qd + w * b.qd, (1 - w) * a.qdd + w * b.qdd, a.phase == Phase::double_support,
+              a.step % 2 == 0};
+  if (torso_fixed) {
+    s.q(th3) = walk.samples.front().q(th3);
+    s.qd(th3) = s.qdd(th3) = 0;
+  }
+  return s;
+}
+
+// The ZMP of the motion followed (the plan, or the ablation's fixed torso), world x.
+double followed_zmp(const TorqueModels& models, const PlanState& plan, double stance_x) {
+  const bool left = plan.left_stance;
+  return stance_x + robot_zmp(models, stance_first(plan.q, left), stance_first(plan.qd, left), stance_first(plan.qdd, left));
+}
+
+void check_options(const Walk& walk, const SimulationOptions& o) {
+  if (walk.samples.size() < 2) throw std::invalid_argument("simulate_walk: the walk has fewer than two samples");
+  if (!(o.contact.timestep > 0 && o.contact.timestep <= 0.01)) throw std::invalid_argument("simulate_walk: the timestep must be in (0, 0.01] s");
+  const SimulationOptions::Push& push = o.push;
+  if (!std::isfinite(push.at) || !std::isfinite(push.force) || !(push.duration > 0) || !std::isfinite(push.duration))
+    throw std::invalid_argument("simulate_walk: the push needs a finite time and force and a positive duration");
+}
+
+// A model error may be in the mass distribution only: the plan's poses must fit the simulated robot.
+void check_same_geometry(const ParameterSet& known, const ParameterSet& simulated) {
+  for (const char* key : {"l1", "l2", "R", "beta", "g"})
+    if (known(key) != simulated(key))
+      throw std::invalid_argument(simulated.file + ": key '" + key + "' differs from " + known.file +
+                                  ": a model error may change masses, inertias and centres of mass (m0 m1 m2 m m3 I1 I2 I3 b1 b2 b3), not the geometry");
+}
+
+}  // namespace
+
+SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const SimulationOptions& o) {
+  check_options(walk, o);
+  if (o.true_robot) check_same_geometry(p, *o.true_robot);
+  const ParameterSet& simulated = o.true_robot ? *o.true_robot : p;
+  const WalkerModel model = load_walker(simulated, walk.gait, o.contact);
+  mjModel* m = model.get();
+  const WalkerData data = make_walker_data(m);
+  mjData* d = data.get();
+  const FullConstants k = constants_of<FullSingleSupport>(p);
+  const RobotGeometry geometry = geometry_of(p);
+  const TorqueModels models = torque_models(p);
+  // the controller's own MuJoCo model: the robot it knows
+  const WalkerModel known = o.true_robot ? load_walker(p, walk.gait, o.contact) : WalkerModel();
+  FloatingInverseDynamics inverse(known ? known.get() : m, p("R"));
+  const GeneratedControl generated(p, walk.gait, sole_inertia(p, walk.gait));
+
+  // start in the plan's first state, soles flat on the floor
+  const WalkSample* sample = nullptr;
+  const PlanState start = plan_at(walk, 0, o.torso_fixed, &sample);
+  const WalkerFrame start_frame{start.left_stance, sample->stance_x};
+  const WalkerVector q0 = walker_pose(k, geometry, level_soles(start.q), start_frame);
+  const WalkerVector v0 = walker_velocity(k, geometry, level_soles(start.q), level_soles(start.qd), start_frame);
+  for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q0[static_cast<size_t>(j)], d->qvel[j] = v0[static_cast<size_t>(j)];
+  mj_forward(m, d);
+
+  const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
+  const double end = walk.samples.back().t;
+  const int max_steps = static_cast<int>(end / o.contact.timestep) + 10;
+  ReplayMetrics metrics(m, simulated, walk.gait, static_cast<size_t>(max_steps));
+  for (int n = 0; d->time < end && n < max_steps && !metrics.fell(); ++n) {
+    const PlanState plan = plan_at(walk, d->time, o.torso_fixed, &sample);
+    const WalkSample& s = *sample;
+    // computed torque: the plan's acceleration plus PD, through the inverse dynamics at the measured state
+    const WalkerCoordinates measured = measured_coordinates(geometry, d->qpos), rate = measured_rates(geometry, d->qvel);
+    const WalkerCoordinates wanted = desired_acceleration(k, plan, measured, rate, o.gains);
+    Eigen::Matrix<double, 6, 1> tau;
+    if (o.controller == Controller::generated) {
+      tau = generated.torques(plan, measured, rate, wanted);
+    } else {
+      const bool left = plan.left_stance;
+      const double kappa = plan.double_support ? motion_kappa(models, stance_first(measured.q, left), stance_first(rate.q, left),
+                                                              stance_first(wanted.q, left), walk.gait.step_length)
+                                               : 1.0;
+      const WalkerVector qacc = walker_acceleration(k, geometry, measured, rate, wanted, {left, s.stance_x});
+      tau = inverse.solve(d->qpos, d->qvel, qacc, carrying_soles(plan.double_support, left, kappa)).tau;
+    }
+    mju_zero(d->qfrc_applied, m->nv);
+    for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
+    const bool pushed = d->time >= o.push.at && d->time < o.push.at + o.push.duration;
+    d->xfrc_applied[6 * torso] = pushed ? o.push.force : 0;  // at the torso body's centre of mass (with the hip mass)
+    mj_step(m, d);
+    if (d->warning[mjWARN_BADQACC].number > 0) {  // MuJoCo reset the unstable simulation
+      metrics.record_instability(d);
+      break;
+    }
+    metrics.record(d, plan, s, followed_zmp(models, plan, s.stance_x));
+  }
+  return metrics.finish();
+}
+
+}  // namespace biped
