@@ -11,7 +11,7 @@
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
-#include "biped/mujoco/generated_control.hpp"
+#include "biped/mujoco/generated_controller.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "biped/planning/walk.hpp"
 #include "biped/mujoco/walk_tracking.hpp"
@@ -26,8 +26,8 @@ struct WalkerBench {
   biped::Walk walk = biped::plan_walk(robot, gait);
   biped::FullConstants k = biped::constants_of<biped::FullSingleSupport>(robot);
   biped::RobotGeometry geometry = biped::geometry_of(robot);
-  biped::WalkerModel model = biped::load_walker(robot, gait, {});
-  biped::WalkerData data = biped::make_walker_data(model.get());
+  biped::ModelHandle model = biped::load_walker(robot, gait, {});
+  biped::DataHandle data = biped::make_data(model.get());
   std::vector<const biped::WalkSample*> single_support;
   std::vector<biped::WalkerVector> qpos, qvel;
 
@@ -51,7 +51,7 @@ void walker_control_step(benchmark::State& state) {
     const biped::WalkerCoordinates rate = biped::measured_rates(b.geometry, b.qvel[i].data());
     const biped::WalkerCoordinates wanted = biped::desired_acceleration(b.k, WalkerBench::plan(*b.single_support[i]), measured, rate, {});
     const biped::WalkerVector qacc = biped::walker_acceleration(b.k, b.geometry, measured, rate, wanted, {true, 0});
-    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i].data(), b.qvel[i].data(), qacc, {true, false, false, 0});
+    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i], b.qvel[i], qacc, {true, false, false, 0});
     benchmark::DoNotOptimize(sol.tau.data());
     i = (i + 1) % b.single_support.size();
   }
@@ -59,7 +59,7 @@ void walker_control_step(benchmark::State& state) {
 
 void walker_generated_control_step(benchmark::State& state) {
   WalkerBench b;
-  const biped::GeneratedControl control(b.robot, b.gait, biped::sole_inertia(b.robot, b.gait));
+  const biped::GeneratedController control(b.robot, b.gait, biped::sole_inertia(b.robot, b.gait));
   size_t i = 0;
   for (auto _ : state) {
     const biped::WalkerCoordinates measured = biped::measured_coordinates(b.geometry, b.qpos[i].data());
@@ -82,7 +82,7 @@ void walker_mujoco_inverse_dynamics(benchmark::State& state) {
   }
   size_t i = 0;
   for (auto _ : state) {
-    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i].data(), b.qvel[i].data(), qacc[i], {true, false, false, 0});
+    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i], b.qvel[i], qacc[i], {true, false, false, 0});
     benchmark::DoNotOptimize(sol.tau.data());
     i = (i + 1) % b.single_support.size();
   }

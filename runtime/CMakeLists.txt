@@ -8,6 +8,7 @@ add_library(biped_runtime
   src/planning/gait_spec.cpp
   src/planning/smooth_profile.cpp
   src/planning/lower_body.cpp
+  src/planning/support_polygon.cpp
   src/planning/zmp_reference.cpp
   src/planning/cyclic_tridiagonal.cpp
   src/planning/torso_balance.cpp
@@ -22,7 +23,7 @@ add_library(biped_runtime
   src/mujoco/walker_pose.cpp
   src/mujoco/walk_tracking.cpp
   src/mujoco/motor_map.cpp
-  src/mujoco/generated_control.cpp
+  src/mujoco/generated_controller.cpp
   src/cli/eval_command.cpp
 )
 target_include_directories(biped_runtime PUBLIC include)
@@ -43,6 +44,7 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
     src/mujoco/mujoco_dynamics.cpp
     src/mujoco/walker_mjcf.cpp
     src/mujoco/floating_inverse_dynamics.cpp
+    src/mujoco/inverse_dynamics_controller.cpp
     src/mujoco/replay_metrics.cpp
     src/mujoco/walking_simulation.cpp
     src/io/simulation_output.cpp

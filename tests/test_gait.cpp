@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "biped/planning/support_polygon.hpp"
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/io/gait_output.hpp"
@@ -61,7 +62,7 @@ TEST_CASE("the default walk keeps the ZMP inside the support polygon at every sa
   for (const WalkSample& s : w.samples) {
     const bool ds = s.phase == Phase::double_support;
     INFO("t = " << s.t);
-    CHECK(support_margin(gait(), s.x_zmp - s.stance_x, ds) > 0);
+    CHECK(support_polygon(gait(), s.stance_x, ds).margin(s.x_zmp) > 0);
     CHECK(std::abs(s.x_zmp - s.zmp_reference) < 1e-8);  // the torso puts it where it is asked to be
   }
   CHECK(w.summary.zmp_margin_min > 0);

@@ -58,7 +58,7 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
 TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simulate]") {
   const auto& [robot, gait, walk] = ten_steps();
   SimulationOptions options;
-  options.controller = Controller::generated;
+  options.controller = ControllerKind::generated;
   const SimulationResult r = simulate_walk(robot, walk, options);
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
@@ -74,7 +74,7 @@ TEST_CASE("a model error in the mass distribution costs tracking, not the walk; 
   heavier.true_robot = robot;  // MuJoCo's torso 20 % heavier than the plan and the controller know
   heavier.true_robot->values["m3"] *= 1.2;
   heavier.true_robot->values["I3"] *= 1.2;
-  for (Controller c : {Controller::mujoco_inverse_dynamics, Controller::generated}) {
+  for (ControllerKind c : {ControllerKind::mujoco_inverse_dynamics, ControllerKind::generated}) {
     heavier.controller = c;
     const SimulationResult r = simulate_walk(robot, walk, heavier);
     CHECK_FALSE(r.fell);

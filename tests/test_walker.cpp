@@ -12,7 +12,7 @@
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
-#include "biped/mujoco/generated_control.hpp"
+#include "biped/mujoco/generated_controller.hpp"
 #include "biped/planning/zmp_reference.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "biped/planning/walk.hpp"
@@ -44,7 +44,7 @@ struct Fixture {
   Walk walk = plan_walk(robot, gait);
   FullConstants k = constants_of<FullSingleSupport>(robot);
   RobotGeometry geometry = geometry_of(robot);
-  WalkerModel model = load_walker(robot, gait, {});
+  ModelHandle model = load_walker(robot, gait, {});
 
   // every 37th sample over the first two steps: both phases, both stance legs
   std::vector<const WalkSample*> samples() const {
@@ -74,7 +74,7 @@ struct Fixture {
 TEST_CASE("walker_pose puts the stance sole flat at its place and the swing sole where the generated kinematics put it",
           "[mujoco][walker]") {
   const Fixture f;
-  const WalkerData d = make_walker_data(f.model.get());
+  const DataHandle d = make_data(f.model.get());
   for (const WalkSample* s : f.samples()) {
     f.set_state(d.get(), *s);
     mj_kinematics(f.model.get(), d.get());
@@ -112,7 +112,7 @@ TEST_CASE("walker_velocity and walker_acceleration keep the stance sole still in
   const Fixture f;
   mjModel* m = f.model.get();
   m->opt.disableflags |= mjDSBL_GRAVITY | mjDSBL_CONTACT;  // cacc then holds the bodies' own accelerations
-  const WalkerData d = make_walker_data(m);
+  const DataHandle d = make_data(m);
   double moving_max = 0;
   for (const WalkSample* s : f.samples()) {
     f.set_state(d.get(), *s);
@@ -143,14 +143,14 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
   mjModel* m = f.model.get();
   FloatingInverseDynamics inverse(m, f.robot("R"));
   m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_EQUALITY;
-  const WalkerData d = make_walker_data(m);
+  const DataHandle d = make_data(m);
   const double R = f.robot("R");
   for (const WalkSample* s : f.samples()) {
     f.set_state(d.get(), *s);
     const WalkerVector a = f.acceleration(*s);
     const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
     const SoleContacts soles{ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa};
-    const InverseDynamicsSolution sol = inverse.solve(d->qpos, d->qvel, a, soles);
+    const InverseDynamicsSolution sol = inverse.solve(walker_state(d->qpos), walker_state(d->qvel), a, soles);
     for (int j = 0; j < kWalkerJoints; ++j) d->qacc[j] = a[static_cast<size_t>(j)];
     mj_inverse(m, d.get());
     Eigen::VectorXd supplied = Eigen::VectorXd::Zero(m->nv);
@@ -182,7 +182,7 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
 TEST_CASE("in single support the inverse dynamics at the plan is the generated model's torques on the motors", "[mujoco][walker]") {
   const Fixture f;
   FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
-  const WalkerData d = make_walker_data(f.model.get());
+  const DataHandle d = make_data(f.model.get());
   const double r = 1 / f.robot("R");
   int checked = 0;
   double level_keeping_max = 0;
@@ -191,7 +191,7 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
     const bool left_stance = s->step % 2 == 0;
     f.set_state(d.get(), *s);
     const InverseDynamicsSolution sol =
-        inverse.solve(d->qpos, d->qvel, f.acceleration(*s), {left_stance, !left_stance, false, 0});
+        inverse.solve(walker_state(d->qpos), walker_state(d->qvel), f.acceleration(*s), {left_stance, !left_stance, false, 0});
     // motor rates = A [d1L th2L th3 d1R th2R psi_swing]'; power balance: A' tau = [Q; Q_psi].
     // Q_psi keeps the swing sole level, a reaction the paper's model leaves implicit: turning
     // the sole by psi about the gear (the rack following by R psi) lifts its mass by d1 psi,
@@ -223,14 +223,14 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
 TEST_CASE("the generated control's motor forces equal the floating-base inverse dynamics in both phases", "[mujoco][walker]") {
   const Fixture f;
   FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
-  const GeneratedControl generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
-  const WalkerData d = make_walker_data(f.model.get());
+  const GeneratedController generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
+  const DataHandle d = make_data(f.model.get());
   int phases[2] = {0, 0};
   for (const WalkSample* s : f.samples()) {
     const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
     f.set_state(d.get(), *s);
     const SoleContacts soles{ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa};
-    const Eigen::Matrix<double, 6, 1> mujoco = inverse.solve(d->qpos, d->qvel, f.acceleration(*s), soles).tau;
+    const Eigen::Matrix<double, 6, 1> mujoco = inverse.solve(walker_state(d->qpos), walker_state(d->qvel), f.acceleration(*s), soles).tau;
     const PlanState plan{s->q, s->qd, s->qdd, ds, left_stance};
     const Eigen::Matrix<double, 6, 1> ours = generated.torques(plan, level_soles(s->q), level_soles(s->qd), level_soles(s->qdd));
     CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 1e-6 * mujoco.cwiseAbs().maxCoeff());
@@ -246,9 +246,9 @@ TEST_CASE("off the plan too, the two controllers give the same motor forces", "[
   // kappa, the plan's or the commanded motion's, made a 2 N m difference in a first version.)
   const Fixture f;
   FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
-  const GeneratedControl generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
+  const GeneratedController generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
   const TorqueModels tm = torque_models(f.robot);
-  const WalkerData d = make_walker_data(f.model.get());
+  const DataHandle d = make_data(f.model.get());
   std::mt19937 rng(5);
   std::normal_distribution<double> off(0, 0.003);  // rad or m
   for (const WalkSample* s : f.samples()) {
@@ -271,7 +271,7 @@ TEST_CASE("off the plan too, the two controllers give the same motor forces", "[
     const double kappa = ds ? motion_kappa(tm, stance_first(measured.q, left), stance_first(rate.q, left), stance_first(wanted.q, left),
                                            f.gait.step_length)
                             : 1.0;
-    const Eigen::Matrix<double, 6, 1> mujoco = inverse.solve(qpos.data(), qvel.data(), qacc, carrying_soles(ds, left, kappa)).tau;
+    const Eigen::Matrix<double, 6, 1> mujoco = inverse.solve(qpos, qvel, qacc, carrying_soles(ds, left, kappa)).tau;
     const Eigen::Matrix<double, 6, 1> ours = generated.torques(plan, measured, rate, wanted);
     CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 1e-6 * mujoco.cwiseAbs().maxCoeff());
   }
@@ -283,14 +283,14 @@ TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenche
   // stance sole's weight included). This caught the sign of the bodies' I w' term in a first version.
   const Fixture f;
   FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
-  const WalkerData d = make_walker_data(f.model.get());
+  const DataHandle d = make_data(f.model.get());
   const TorqueModels tm = torque_models(f.robot);
   double rotation_effect = 0;
   for (const WalkSample* s : f.samples()) {
     const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
     f.set_state(d.get(), *s);
     const InverseDynamicsSolution sol =
-        inverse.solve(d->qpos, d->qvel, f.acceleration(*s), {ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa});
+        inverse.solve(walker_state(d->qpos), walker_state(d->qvel), f.acceleration(*s), {ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa});
     mj_kinematics(f.model.get(), d.get());
     double moment = 0, force = 0;
     for (int side = 0; side < 2; ++side) {

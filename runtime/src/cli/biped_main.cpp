@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
   simulate->add_option("--bandwidth", sim_options.gains.omega, "tracking bandwidth (rad/s): the error dynamics' natural frequency")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 200.0));
-  const std::map<std::string, biped::Controller> controllers = {{"mujoco", biped::Controller::mujoco_inverse_dynamics},
-                                                                {"generated", biped::Controller::generated}};
+  const std::map<std::string, biped::ControllerKind> controllers = {{"mujoco", biped::ControllerKind::mujoco_inverse_dynamics},
+                                                                    {"generated", biped::ControllerKind::generated}};
   simulate->add_option("--controller", sim_options.controller, "motor forces by inverse dynamics in MuJoCo's model, or from the generated model")
       ->transform(CLI::CheckedTransformer(controllers, CLI::ignore_case))
       ->capture_default_str();

@@ -1,3 +1,4 @@
+#include "biped/planning/support_polygon.hpp"
 #include "biped/io/gait_plots.hpp"
 
 #include <fmt/format.h>
@@ -32,8 +33,8 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
   {  // the walk: ZMP and the support polygon
     std::ofstream out(dir / "walk.dat");
     for (const WalkSample& s : w.samples) {
-      const double back = s.phase == Phase::double_support ? s.stance_x - g.step_length - g.sole_length / 2 : s.stance_x - g.sole_length / 2;
-      out << fmt::format("{} {} {} {} {}\n", s.t, 100 * s.x_zmp, 100 * s.zmp_reference, 100 * back, 100 * (s.stance_x + g.sole_length / 2));
+      const SupportPolygon polygon = support_polygon(g, s.stance_x, s.phase == Phase::double_support);
+      out << fmt::format("{} {} {} {} {}\n", s.t, 100 * s.x_zmp, 100 * s.zmp_reference, 100 * polygon.back, 100 * polygon.front);
     }
   }
   {  // torso: periodic solution and the paper's marching
@@ -56,7 +57,8 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
       const double torso_x = p(0, 2) + 2 * (c(0, 3) - p(0, 2)), torso_y = p(1, 2) + 2 * (c(1, 3) - p(1, 2));
       out << fmt::format("{} 0\n", 100 * (s.stance_x)) << pt(0) << pt(1) << pt(2) << pt(3) << pt(4) << pt(5) << "\n";
       out << pt(2) << fmt::format("{} {}\n\n", 100 * (torso_x + s.stance_x), 100 * torso_y);
-      out << fmt::format("{} 0\n{} 0\n\n", 100 * (s.stance_x - g.sole_length / 2), 100 * (s.stance_x + g.sole_length / 2));
+      const SupportPolygon sole = support_polygon(g, s.stance_x, false);
+      out << fmt::format("{} 0\n{} 0\n\n", 100 * sole.back, 100 * sole.front);
     }
   }
   const double Tds = g.double_support_time();

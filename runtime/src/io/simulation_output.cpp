@@ -1,3 +1,4 @@
+#include "biped/planning/support_polygon.hpp"
 #include "biped/io/simulation_output.hpp"
 
 #include <fmt/format.h>
@@ -50,8 +51,7 @@ void write_cop_data(const Walk& walk, const SimulationResult& tracked, const Sim
   const GaitSpec& g = walk.gait;
   const auto polygon = [&](double t) {
     const WalkSample& w = walk.samples[std::min(walk.samples.size() - 1, static_cast<size_t>(t / g.sample_period))];
-    const double back = w.stance_x - (w.phase == Phase::double_support ? g.step_length : 0) - g.sole_length / 2;
-    return std::pair{back, w.stance_x + g.sole_length / 2};
+    return support_polygon(g, w.stance_x, w.phase == Phase::double_support);
   };
   const size_t n = std::max(tracked.samples.size(), fixed.samples.size());
   for (size_t i = 0; i < n; i += 4) {

@@ -1,5 +1,7 @@
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
 
+#include "bipedgen/common/input_error.hpp"
+
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
@@ -25,7 +27,7 @@ namespace {
 // checked before anything is allocated: a throwing constructor runs no destructor
 const mjModel* walker_checked(const mjModel* m) {
   if (m->nv != kNv || mj_name2id(m, mjOBJ_BODY, "footL") < 0 || mj_name2id(m, mjOBJ_BODY, "footR") < 0)
-    throw std::invalid_argument("FloatingInverseDynamics: the model is not the walker (nv != 11 or no feet)");
+    throw bipedgen::InternalError("FloatingInverseDynamics: the model is not the walker (nv != 11 or no feet)");
   return m;
 }
 }  // namespace
@@ -35,19 +37,18 @@ SoleContacts carrying_soles(bool ds, bool left_stance, double kappa) {
   return {left_stance ? front : rear, left_stance ? rear : front, !left_stance, 1 - kappa};
 }
 
-FloatingInverseDynamics::FloatingInverseDynamics(const mjModel* m, double R) : m_(walker_checked(m)), d_(mj_makeData(m)), R_(R) {
+FloatingInverseDynamics::FloatingInverseDynamics(const mjModel* m, double R) : m_(walker_checked(m)), d_(make_data(m)), R_(R) {
   foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
   foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");
 }
 
-FloatingInverseDynamics::~FloatingInverseDynamics() { mj_deleteData(d_); }
-
-InverseDynamicsSolution FloatingInverseDynamics::solve(const double* qpos, const double* qvel, const WalkerVector& qacc,
+InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> qpos, std::span<const double> qvel, const WalkerVector& qacc,
                                                        const SoleContacts& soles) {
-  for (int j = 0; j < kNv; ++j) d_->qpos[j] = qpos[j], d_->qvel[j] = qvel[j];
+  if (qpos.size() != static_cast<size_t>(kNv) || qvel.size() != static_cast<size_t>(kNv)) throw bipedgen::InternalError("FloatingInverseDynamics: qpos and qvel need 11 entries each");
+  for (int j = 0; j < kNv; ++j) d_->qpos[j] = qpos[static_cast<size_t>(j)], d_->qvel[j] = qvel[static_cast<size_t>(j)];
   Eigen::Matrix<double, kNv, kNv, Eigen::RowMajor> M;
   JointVector bias;
-  mass_and_bias(m_, d_, M.data(), bias.data());
+  mass_and_bias(m_, d_.get(), {M.data(), kNv * kNv}, {bias.data(), kNv});
   const bool on_ground[2] = {soles.left, soles.right};
   const bool both = soles.left && soles.right;
   const int n = 6 + 2 + 3 * (int(soles.left) + int(soles.right)), rows = kNv + (both ? 3 : 0);
@@ -64,9 +65,9 @@ InverseDynamicsSolution FloatingInverseDynamics::solve(const double* qpos, const
   for (int side = 0; side < 2; ++side) {
     if (!on_ground[side]) continue;
     const int body = foot_[side];
-    const std::array<double, 3> centre = sole_centre(d_, body, R_);
+    const std::array<double, 3> centre = sole_centre(d_.get(), body, R_);
     Eigen::Matrix<double, 3, kNv, Eigen::RowMajor> jacp, jacr;
-    mj_jac(m_, d_, jacp.data(), jacr.data(), centre.data(), body);
+    mj_jac(m_, d_.get(), jacp.data(), jacr.data(), centre.data(), body);
     first_wrench_column[side] = column;
     B.block<kNv, 1>(0, column++) = jacp.row(0).transpose();  // Fx
     B.block<kNv, 1>(0, column++) = jacp.row(2).transpose();  // Fz

@@ -12,18 +12,13 @@ MujocoDynamics::MujocoDynamics(const MujocoModel& model) : model_(model) {
   const std::string name = model.model + ".xml";
   m_ = load_mjcf(name, model.xml);
   if (m_->nv != model.J.rows()) {
-    mj_deleteModel(m_);
     throw std::runtime_error("MuJoCo model " + name + " has an unexpected number of joints");
   }
-  d_ = mj_makeData(m_);
+  d_ = make_data(m_.get());
   dense_.resize(m_->nv, m_->nv);
   bias_.resize(m_->nv);
 }
 
-MujocoDynamics::~MujocoDynamics() {
-  if (d_) mj_deleteData(d_);
-  if (m_) mj_deleteModel(m_);
-}
 
 void MujocoDynamics::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   const Eigen::VectorXd qpos = model_.J * q + model_.q0, qvel = model_.J * qd;
@@ -34,7 +29,7 @@ void MujocoDynamics::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& 
 void MujocoDynamics::bias_and_mass(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::MatrixXd& H, Eigen::VectorXd& bias) {
   set_state(q, qd);
   // a row-major nv x nv matrix; M is symmetric, so the layout does not matter
-  mass_and_bias(m_, d_, dense_.data(), bias_.data());
+  mass_and_bias(m_.get(), d_.get(), {dense_.data(), static_cast<size_t>(dense_.size())}, {bias_.data(), static_cast<size_t>(bias_.size())});
   H = model_.J.transpose() * dense_ * model_.J;
   bias = model_.J.transpose() * bias_;
 }
@@ -54,7 +49,7 @@ MujocoDynamics::Result MujocoDynamics::evaluate(const Eigen::VectorXd& q, const 
 
 void MujocoDynamics::forward(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   set_state(q, qd);
-  mj_forward(m_, d_);
+  mj_forward(m_.get(), d_.get());
 }
 
 }  // namespace biped

@@ -1,3 +1,4 @@
+#include "biped/planning/support_polygon.hpp"
 #include "biped/mujoco/replay_metrics.hpp"
 
 #include <mujoco/mujoco.h>
@@ -82,9 +83,8 @@ void ReplayMetrics::record(const mjData* d, const PlanState& plan, const WalkSam
 void ReplayMetrics::record_cop(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp) {
   const auto [cop, fz] = centre_of_pressure(m_, d, floor_);
   result_.samples.push_back({d->time, cop, planned_zmp, d->qpos[root_pitch], plan.q(th3), d->qpos[root_z], fz});
-  const double back = s.stance_x - (plan.double_support ? gait_.step_length : 0) - gait_.sole_length / 2;
-  const double front = s.stance_x + gait_.sole_length / 2;
-  const double planned_margin = std::min(planned_zmp - back, front - planned_zmp);
+  const SupportPolygon polygon = support_polygon(gait_, s.stance_x, plan.double_support);
+  const double planned_margin = polygon.margin(planned_zmp);
   if (planned_margin < 0 && result_.planned_zmp_margin_min >= 0) result_.planned_zmp_outside_at = d->time;
   result_.planned_zmp_margin_min = std::min(result_.planned_zmp_margin_min, planned_margin);
   if (fz < 0.05 * weight_) return;  // in the air: no centre of pressure
@@ -92,7 +92,7 @@ void ReplayMetrics::record_cop(const mjData* d, const PlanState& plan, const Wal
   err2_ += e * e;
   ++contact_samples_;
   result_.cop_error_max = std::max(result_.cop_error_max, std::abs(e));
-  result_.cop_margin_min = std::min(result_.cop_margin_min, std::min(cop - back, front - cop));
+  result_.cop_margin_min = std::min(result_.cop_margin_min, polygon.margin(cop));
 }
 
 // the stance sole's drift from where it was when its single support began

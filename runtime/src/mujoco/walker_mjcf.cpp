@@ -59,13 +59,8 @@ std::string walker_mjcf(const ParameterSet& p, const GaitSpec& g, const WalkerCo
       num(2 * c.timestep), num(std::max(c.contact_timeconst, 2 * c.timestep)));
 }
 
-void MujocoModelDeleter::operator()(mjModel* m) const { mj_deleteModel(m); }
-void MujocoDataDeleter::operator()(mjData* d) const { mj_deleteData(d); }
-
-WalkerData make_walker_data(const mjModel* m) { return WalkerData(mj_makeData(m)); }
-
-WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {
-  return WalkerModel(load_mjcf("walker.xml", walker_mjcf(robot, gait, contact)));
+ModelHandle load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {
+  return load_mjcf("walker.xml", walker_mjcf(robot, gait, contact));
 }
 
 std::array<double, 3> sole_centre(const mjData* d, int foot, double R) {

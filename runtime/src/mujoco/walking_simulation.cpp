@@ -2,8 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "biped/mujoco/floating_inverse_dynamics.hpp"
-#include "biped/mujoco/generated_control.hpp"
+#include "biped/mujoco/controller.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "biped/mujoco/replay_metrics.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
@@ -61,17 +60,16 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   check_options(walk, o);
   if (o.true_robot) check_same_geometry(p, *o.true_robot);
   const ParameterSet& simulated = o.true_robot ? *o.true_robot : p;
-  const WalkerModel model = load_walker(simulated, walk.gait, o.contact);
+  const ModelHandle model = load_walker(simulated, walk.gait, o.contact);
   mjModel* m = model.get();
-  const WalkerData data = make_walker_data(m);
+  const DataHandle data = make_data(m);
   mjData* d = data.get();
   const FullConstants k = constants_of<FullSingleSupport>(p);
   const RobotGeometry geometry = geometry_of(p);
   const TorqueModels models = torque_models(p);
   // the controller's own MuJoCo model: the robot it knows
-  const WalkerModel known = o.true_robot ? load_walker(p, walk.gait, o.contact) : WalkerModel();
-  FloatingInverseDynamics inverse(known ? known.get() : m, p("R"));
-  const GeneratedControl generated(p, walk.gait, sole_inertia(p, walk.gait));
+  const ModelHandle known = o.true_robot ? load_walker(p, walk.gait, o.contact) : ModelHandle();
+  const std::unique_ptr<Controller> controller = make_controller(o.controller, known ? known.get() : m, p, walk.gait);
 
   // start in the plan's first state, soles flat on the floor
   const WalkSample* sample = nullptr;
@@ -92,17 +90,8 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
     // computed torque: the plan's acceleration plus PD, through the inverse dynamics at the measured state
     const WalkerCoordinates measured = measured_coordinates(geometry, d->qpos), rate = measured_rates(geometry, d->qvel);
     const WalkerCoordinates wanted = desired_acceleration(k, plan, measured, rate, o.gains);
-    Eigen::Matrix<double, 6, 1> tau;
-    if (o.controller == Controller::generated) {
-      tau = generated.torques(plan, measured, rate, wanted);
-    } else {
-      const bool left = plan.left_stance;
-      const double kappa = plan.double_support ? motion_kappa(models, stance_first(measured.q, left), stance_first(rate.q, left),
-                                                              stance_first(wanted.q, left), walk.gait.step_length)
-                                               : 1.0;
-      const WalkerVector qacc = walker_acceleration(k, geometry, measured, rate, wanted, {left, s.stance_x});
-      tau = inverse.solve(d->qpos, d->qvel, qacc, carrying_soles(plan.double_support, left, kappa)).tau;
-    }
+    const MotorForces tau = controller->motor_forces(
+        {plan, s.stance_x, measured, rate, wanted, {d->qpos, static_cast<size_t>(m->nq)}, {d->qvel, static_cast<size_t>(m->nv)}});
     mju_zero(d->qfrc_applied, m->nv);
     for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
     const bool pushed = d->time >= o.push.at && d->time < o.push.at + o.push.duration;

@@ -1,3 +1,4 @@
+#include "biped/planning/support_polygon.hpp"
 #include "biped/planning/walk.hpp"
 
 #include <chrono>
@@ -100,7 +101,7 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
   for (size_t i = 0; i < step.lower.samples.size(); ++i) {
     const LowerBodySample& l = step.lower.samples[i];
     const bool ds = l.phase == Phase::double_support;
-    sum.zmp_margin_min = std::min(sum.zmp_margin_min, support_margin(gait, step.zmp[i], ds));
+    sum.zmp_margin_min = std::min(sum.zmp_margin_min, support_polygon(gait, 0, ds).margin(step.zmp[i]));
     if (ds) {
       for (size_t j = 0; j < 5; ++j) {
         ds_diff_max[j] = std::max(ds_diff_max[j], std::abs(step.tau_decoupled[i](static_cast<int>(j)) - step.tau_coupled[i](static_cast<int>(j))));

@@ -28,10 +28,4 @@ double kappa(double x, double rear_x, bool double_support) {
   return x_right / (x_right + x_left);
 }
 
-double support_margin(const GaitSpec& g, double x, bool double_support) {
-  const double half = g.sole_length / 2;
-  const double back = double_support ? -g.step_length - half : -half;
-  return std::min(x - back, half - x);
-}
-
 }  // namespace biped

@@ -11,6 +11,9 @@
 // when the ZMP is beyond the other one: it would have to pull on the floor.)
 #include <Eigen/Core>
 
+#include <span>
+
+#include "biped/mujoco/mujoco_calls.hpp"
 #include "biped/mujoco/walker_pose.hpp"
 
 struct mjModel_;
@@ -42,15 +45,14 @@ SoleContacts carrying_soles(bool double_support, bool left_stance, double kappa)
 class FloatingInverseDynamics {
  public:
   FloatingInverseDynamics(const mjModel_* model, double R);
-  ~FloatingInverseDynamics();
-  FloatingInverseDynamics(const FloatingInverseDynamics&) = delete;
-  FloatingInverseDynamics& operator=(const FloatingInverseDynamics&) = delete;
 
-  InverseDynamicsSolution solve(const double* qpos, const double* qvel, const WalkerVector& qacc, const SoleContacts& soles);
+  // qpos, qvel: MuJoCo's state (nq = nv = 11 entries each)
+  [[nodiscard]] InverseDynamicsSolution solve(std::span<const double> qpos, std::span<const double> qvel, const WalkerVector& qacc,
+                                              const SoleContacts& soles);
 
  private:
   const mjModel_* m_;
-  mjData_* d_;
+  DataHandle d_;
   double R_;
   int foot_[2];
 };

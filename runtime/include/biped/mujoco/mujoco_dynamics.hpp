@@ -8,19 +8,14 @@
 #include <memory>
 #include <string>
 
+#include "biped/mujoco/mujoco_calls.hpp"
 #include "biped/mujoco/mujoco_model.hpp"
-
-struct mjModel_;
-struct mjData_;
 
 namespace biped {
 
 class MujocoDynamics {
  public:
   explicit MujocoDynamics(const MujocoModel& model);
-  ~MujocoDynamics();
-  MujocoDynamics(const MujocoDynamics&) = delete;
-  MujocoDynamics& operator=(const MujocoDynamics&) = delete;
 
   struct Result {
     Eigen::MatrixXd H;
@@ -35,8 +30,8 @@ class MujocoDynamics {
  private:
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   MujocoModel model_;
-  mjModel_* m_ = nullptr;
-  mjData_* d_ = nullptr;
+  ModelHandle m_;
+  DataHandle d_;
   Eigen::MatrixXd dense_;
   Eigen::VectorXd bias_;
 };

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "biped/mujoco/mujoco_calls.hpp"
 #include "biped/planning/gait_spec.hpp"
 #include "biped/planning/robot_parameters.hpp"
 
@@ -28,17 +29,8 @@ std::string walker_mjcf(const ParameterSet& robot, const GaitSpec& gait, const W
 double sole_inertia(const ParameterSet& robot, const GaitSpec& gait);
 
 // The walker compiled by MuJoCo (from memory); throws with MuJoCo's message if it does not load.
-struct MujocoModelDeleter {
-  void operator()(mjModel_* m) const;
-};
-using WalkerModel = std::unique_ptr<mjModel_, MujocoModelDeleter>;
-WalkerModel load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
+ModelHandle load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
 
-struct MujocoDataDeleter {
-  void operator()(mjData_* d) const;
-};
-using WalkerData = std::unique_ptr<mjData_, MujocoDataDeleter>;
-WalkerData make_walker_data(const mjModel_* model);
 
 // The centre of a foot body's sole (world x, y, z): R below the foot frame, along the foot's own z axis.
 std::array<double, 3> sole_centre(const mjData_* d, int foot_body, double R);

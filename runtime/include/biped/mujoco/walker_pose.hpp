@@ -6,6 +6,7 @@
 //   knee = phi - th2 (phi = beta + d1/R, the shank), level = psi - phi,
 //   rack = R psi - d1 (the rolling equality rack = R (level + beta)).
 #include <array>
+#include <span>
 
 #include "biped/planning/lower_body.hpp"
 
@@ -14,6 +15,8 @@ namespace biped {
 // qpos and qvel of the walker coincide (only slides and hinges).
 enum WalkerJoint { root_x, root_z, root_pitch, hipL, kneeL, levelL, rackL, hipR, kneeR, levelR, rackR, kWalkerJoints };
 using WalkerVector = std::array<double, kWalkerJoints>;
+// MuJoCo's qpos or qvel of the walker (a C array of kWalkerJoints entries) as a span.
+inline std::span<const double> walker_state(const double* mujoco_array) { return {mujoco_array, static_cast<size_t>(kWalkerJoints)}; }
 
 // The motors: hips, knees and each shank's rolling gear (the level hinge; the rack follows
 // through the equality). Driving the rack instead makes the light foot a fast unstable mode

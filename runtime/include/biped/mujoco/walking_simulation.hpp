@@ -13,15 +13,11 @@
 #include <vector>
 
 #include "biped/planning/walk.hpp"
+#include "biped/mujoco/controller.hpp"
 #include "biped/mujoco/walk_tracking.hpp"
 #include "biped/mujoco/walker_mjcf.hpp"
 
 namespace biped {
-
-enum class Controller {
-  mujoco_inverse_dynamics,  // the motor forces by floating-base inverse dynamics in MuJoCo's model
-  generated,                // the same from the generated full_ss model (generated_control.hpp)
-};
 
 struct SimulationOptions {
   bool torso_fixed = false;  // ablation: hold the torso at its start angle (no ZMP correction)
@@ -33,7 +29,7 @@ struct SimulationOptions {
   struct Push {
     double at = 0, force = 0, duration = 0.1;
   } push;
-  Controller controller = Controller::mujoco_inverse_dynamics;
+  ControllerKind controller = ControllerKind::mujoco_inverse_dynamics;
   WalkerContact contact;
   TrackingGains gains;
 };

@@ -15,7 +15,5 @@ double zmp_reference(const GaitSpec& gait, double t);
 // sole centre 1 or 0 (that sole carries alone: (19) as printed would fold
 // back there); 1 in single support.
 double kappa(double x_zmp, double rear_sole_x, bool double_support);
-// Signed distance from x to the nearest edge of the support polygon (> 0 inside).
-double support_margin(const GaitSpec& gait, double x_zmp, bool double_support);
 
 }  // namespace biped

@@ -1,19 +1,19 @@
-#include "biped/mujoco/generated_control.hpp"
+#include "biped/mujoco/generated_controller.hpp"
 
 #include "biped/mujoco/motor_map.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
 
 namespace biped {
 
-GeneratedControl::GeneratedControl(const ParameterSet& robot, const GaitSpec& gait, double sole_inertia)
+GeneratedController::GeneratedController(const ParameterSet& robot, const GaitSpec& gait, double sole_inertia)
     : models_(torque_models(robot)),
       geometry_(geometry_of(robot)),
       step_length_(gait.step_length),
       m0_(robot("m0")),
       sole_inertia_(sole_inertia) {}
 
-Eigen::Matrix<double, 6, 1> GeneratedControl::torques(const PlanState& plan, const WalkerCoordinates& measured, const WalkerCoordinates& rate,
-                                                     const WalkerCoordinates& acceleration) const {
+MotorForces GeneratedController::torques(const PlanState& plan, const WalkerCoordinates& measured, const WalkerCoordinates& rate,
+                                         const WalkerCoordinates& acceleration) const {
   namespace fs = bipedgen::paper_biped::full_ss;
   const Q q = stance_first(measured.q, plan.left_stance), qd = stance_first(rate.q, plan.left_stance),
           qdd = stance_first(acceleration.q, plan.left_stance);

@@ -6,17 +6,20 @@
 // centre of pressure sits at its centre), the sole's level-keeping force, and
 // the power-balance map onto the motors. It equals the floating-base inverse
 // dynamics in MuJoCo's model (a test) at 1/30 of the cost.
+#include "biped/mujoco/controller.hpp"
 #include "biped/planning/joint_torques.hpp"
-#include "biped/mujoco/walk_tracking.hpp"
 
 namespace biped {
 
-class GeneratedControl {
+class GeneratedController final : public Controller {
  public:
-  GeneratedControl(const ParameterSet& robot, const GaitSpec& gait, double sole_inertia);
+  GeneratedController(const ParameterSet& robot, const GaitSpec& gait, double sole_inertia);
   // measured: coordinates and rates; acceleration: desired (walk_tracking.hpp); kWalkerActuated order
-  Eigen::Matrix<double, 6, 1> torques(const PlanState& plan, const WalkerCoordinates& measured, const WalkerCoordinates& rate,
-                                      const WalkerCoordinates& acceleration) const;
+  [[nodiscard]] MotorForces torques(const PlanState& plan, const WalkerCoordinates& measured, const WalkerCoordinates& rate,
+                                    const WalkerCoordinates& acceleration) const;
+  [[nodiscard]] MotorForces motor_forces(const ControlInput& in) override {
+    return torques(in.plan, in.measured, in.rate, in.acceleration);
+  }
 
  private:
   TorqueModels models_;

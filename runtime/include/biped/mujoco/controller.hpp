@@ -1,0 +1,45 @@
+#pragma once
+// The replay's controller: every timestep, the forces of the six motors
+// (kWalkerActuated order) that give the desired acceleration of the tracking
+// law (walk_tracking.hpp) at the measured state. Two implementations:
+// InverseDynamicsController (floating-base inverse dynamics in MuJoCo's own
+// model) and GeneratedController (the generated full_ss model alone).
+#include <Eigen/Core>
+
+#include <memory>
+#include <span>
+
+#include "biped/mujoco/walk_tracking.hpp"
+
+struct mjModel_;
+
+namespace biped {
+
+using MotorForces = Eigen::Matrix<double, 6, 1>;
+
+struct ControlInput {
+  const PlanState& plan;
+  double stance_x;                          // world x of this step's stance sole centre
+  const WalkerCoordinates& measured;        // the paper's coordinates (and the soles' pitch) read from MuJoCo
+  const WalkerCoordinates& rate;            // their rates
+  const WalkerCoordinates& acceleration;    // desired
+  std::span<const double> qpos, qvel;       // MuJoCo's own state (kWalkerJoints each)
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  [[nodiscard]] virtual MotorForces motor_forces(const ControlInput& in) = 0;
+};
+
+enum class ControllerKind {
+  mujoco_inverse_dynamics,  // InverseDynamicsController
+  generated,                // GeneratedController
+};
+
+struct ParameterSet;
+struct GaitSpec;
+// model: the MuJoCo model of the robot the controller knows (used by the inverse-dynamics controller only).
+std::unique_ptr<Controller> make_controller(ControllerKind kind, const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait);
+
+}  // namespace biped

@@ -1,0 +1,25 @@
+#pragma once
+// The replay's motor forces by floating-base inverse dynamics in MuJoCo's own
+// model of the robot the controller knows (floating_inverse_dynamics.hpp): the
+// desired acceleration mapped onto MuJoCo's joints at the measured state, the
+// soles' wrenches split by kappa of the commanded motion.
+#include "biped/mujoco/controller.hpp"
+#include "biped/mujoco/floating_inverse_dynamics.hpp"
+#include "biped/planning/joint_torques.hpp"
+
+namespace biped {
+
+class InverseDynamicsController final : public Controller {
+ public:
+  InverseDynamicsController(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait);
+  [[nodiscard]] MotorForces motor_forces(const ControlInput& in) override;
+
+ private:
+  FloatingInverseDynamics inverse_;
+  FullConstants k_;
+  RobotGeometry geometry_;
+  TorqueModels models_;
+  double step_length_;
+};
+
+}  // namespace biped
