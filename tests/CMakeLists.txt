@@ -12,6 +12,7 @@ add_executable(runtime_tests
   test_gait_cli.cpp
   test_cyclic_tridiagonal.cpp
   test_generated_trig.cpp
+  test_exit_policy.cpp
 )
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(runtime_tests PRIVATE bipedgen_test_main biped_runtime)
@@ -41,6 +42,7 @@ if(TARGET bipedgen_generator)
     test_model_file.cpp
     test_verify_cli.cpp
     test_generated_models.cpp
+    test_header_templates.cpp
     state_evaluation.cpp
   )
   target_link_libraries(generator_tests PRIVATE bipedgen_test_main bipedgen_generator bipedgen_plain_models Eigen3::Eigen)

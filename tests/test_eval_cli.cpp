@@ -89,7 +89,7 @@ TEST_CASE("biped eval rejects bad input with a message and nothing on stdout", "
   for (const auto& [args, message] : cases) {
     const Run r = run(args);
     INFO(args << " -> " << r.err);
-    CHECK(r.status != 0);
+    CHECK(r.status == 2);  // the exit policy: bad input
     CHECK(r.out.empty());
     CHECK_THAT(r.err, Catch::Contains(message));
   }

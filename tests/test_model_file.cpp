@@ -97,3 +97,10 @@ TEST_CASE("an unknown parameter kind and a bad derived angle are rejected", "[mo
 TEST_CASE("a missing model file is reported by name", "[model]") {
   CHECK_THROWS_WITH(load_robot("/nonexistent/robot.yaml"), Catch::Contains("/nonexistent/robot.yaml"));
 }
+
+TEST_CASE("a name that cannot be a C++ identifier is refused with its key", "[model]") {
+  const std::string point = error_of(replaced("  kneeL: {from: aL,", "  knee-L: {from: aL,"));
+  CHECK_THAT(point, Catch::Contains("points.knee-L") && Catch::Contains("identifier"));
+  const std::string model = error_of(replaced("  full_ss:", "  2full_ss:"));
+  CHECK_THAT(model, Catch::Contains("models.2full_ss") && Catch::Contains("identifier"));
+}

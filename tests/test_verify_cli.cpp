@@ -31,6 +31,14 @@ TEST_CASE("verify --json follows the contract", "[cli]") {
   }
 }
 
+TEST_CASE("bipedgen follows the exit policy: 2 for a usage error or a bad option value, 0 for --help", "[cli]") {
+  CHECK(run("verify --no-such-option").status == 2);
+  CHECK(run("emit").status == 2);  // --out is required
+  CHECK(run("emit --out /nonexistent_dir_bipedgen").status == 2);
+  CHECK(run("emit --out . --models no_such_model").status == 2);
+  CHECK(run("--help").status == 0);
+}
+
 TEST_CASE("verify is deterministic: two runs, identical bytes", "[cli]") {
   CHECK(run("verify --json").out == run("verify --json").out);
 }
@@ -38,6 +46,6 @@ TEST_CASE("verify is deterministic: two runs, identical bytes", "[cli]") {
 TEST_CASE("verify on a bad model file fails with nothing on stdout", "[cli]") {
   const std::string path = std::string(BIPEDGEN_TEST_DATA) + "/../../build_missing_model.yaml";
   const Run r = run("verify --model " + path);
-  CHECK(r.status != 0);
+  CHECK(r.status == 2);  // the exit policy: bad input
   CHECK(r.out.empty());
 }

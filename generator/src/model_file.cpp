@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "bipedgen/expression_parser.hpp"
@@ -51,7 +52,16 @@ class ModelReader : YamlReader {
     return parse_expression(n.as<std::string>(), table_, {file(), key, line});
   }
 
+  // Every name becomes a C++ identifier in the emitted headers (a Params member, an index
+  // constant, a namespace): letters, digits and '_', not starting with a digit or '_'.
+  void check_identifier(const std::string& name, const std::string& key, const YAML::Node& n) const {
+    const bool ok = !name.empty() && std::isalpha(static_cast<unsigned char>(name[0])) &&
+                    std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    if (!ok) fail(key, n, "the name '" + name + "' must be an identifier (letters, digits, '_'; a letter first): it names C++ code");
+  }
+
   void check_unique(const std::string& name, const std::string& key, const YAML::Node& n) {
+    check_identifier(name, key, n);
     if (!names_.insert(name).second) fail(key, n, "the name '" + name + "' is already defined");
   }
 
@@ -199,6 +209,7 @@ class ModelReader : YamlReader {
     for (const auto& kv : n) {
       const std::string name = kv.first.as<std::string>();
       const std::string key = join("models", name);
+      check_identifier(name, key, kv.first);
       const YAML::Node& m = kv.second;
       if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, doc]}");
       ModelView view{name, m["doc"] ? m["doc"].as<std::string>() : "",
