@@ -1,7 +1,7 @@
 # Default gait for the default robot (robot.yaml). The paper gives no numbers
 # but alpha; these make a slow walk: 0.20 m steps of 1.4 s (0.14 m/s), a
 # fifth of each step in double support, 4 cm of swing clearance, 20 cm soles.
-# (The paper's gait comes to rest at every touch-down, see README: slow
+# (The paper's gait comes to rest at every touch-down, see docs/walk.md: slow
 # and short steps keep the torso motion moderate, within about +-20 deg.)
 step_length: 0.20
 step_period: 1.4

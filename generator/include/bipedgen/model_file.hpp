@@ -1,5 +1,5 @@
 #pragma once
-// Loads a robot description from a YAML model file (format: README.md).
+// Loads a robot description from a YAML model file (format: docs/model_file.md).
 // Every problem is an InputError naming the file, the key and the line.
 #include <string>
 
