@@ -1,12 +1,13 @@
 # Benchmarks (Google Benchmark): `make bench`. Not part of ctest.
 add_executable(bipedgen_bench EXCLUDE_FROM_ALL bench_main.cpp bench_dynamics.cpp bench_gait.cpp)
 target_include_directories(bipedgen_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bipedgen_bench PRIVATE biped_runtime benchmark::benchmark fmt::fmt)
+target_link_libraries(bipedgen_bench PRIVATE biped_runtime bipedgen_common benchmark::benchmark fmt::fmt)
 if(TARGET bipedgen_plain_models)
   target_link_libraries(bipedgen_bench PRIVATE bipedgen_plain_models)
   target_compile_definitions(bipedgen_bench PRIVATE BIPEDGEN_HAVE_PLAIN)
 endif()
-target_compile_definitions(bipedgen_bench PRIVATE BIPEDGEN_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
+target_compile_definitions(bipedgen_bench PRIVATE BIPEDGEN_BENCH_TABLE="${CMAKE_CURRENT_BINARY_DIR}/performance.md"
+                                                  BIPEDGEN_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
                                                   BIPEDGEN_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml")
 if(TARGET bipedgen_generator)
   target_sources(bipedgen_bench PRIVATE bench_generator.cpp)

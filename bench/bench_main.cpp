@@ -1,10 +1,18 @@
-// Runs every benchmark, then prints the ratios of the generated code to each
-// peer, all measured in this one run.
+// Runs every benchmark, then the ratios of the generated code to each peer, all
+// measured in this one run: printed, and written as Markdown to the file given
+// by BIPEDGEN_BENCH_TABLE (the build folder's performance.md), which is what
+// docs/performance.md shows.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <fstream>
+#include <iostream>
 #include <map>
 #include <string>
+#include <thread>
+#include <vector>
+
+#include "bipedgen/common/atomic_file.hpp"
 
 namespace {
 
@@ -30,42 +38,94 @@ class RecordingReporter : public benchmark::ConsoleReporter {
   }
 };
 
-void print_ratios(const std::map<std::string, double>& ns) {
-  const auto get = [&](const std::string& k) { auto it = ns.find(k); return it == ns.end() ? -1.0 : it->second; };
-  const auto cell = [](double v, const char* f) { return v < 0 ? std::string("-") : fmt::format(fmt::runtime(f), v); };
-  fmt::print("\nH + c + G per state (ns), and generated / peer (below 1: the generated code is faster)\n");
-  fmt::print("{:<13} {:>9} {:>8} {:>8} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9}\n", "model", "generated", "plain", "paper", "mj_min", "mj_fwd",
-             "/plain", "/paper", "/mj_min", "/mj_fwd");
-  for (const char* model : {"stance_torso", "swing", "full_ss"}) {
-    const std::string m = model;
-    const double g = get(m + "/generated"), p = get(m + "/plain"), h = get(m + "/paper_closed_form"), mn = get(m + "/mujoco_minimal"),
-                 mf = get(m + "/mujoco_forward");
-    fmt::print("{:<13} {:>9.1f} {:>8.1f} {:>8} {:>10} {:>10} {:>9.3f} {:>9} {:>9} {:>9}\n", model, g, p, cell(h, "{:.1f}"), cell(mn, "{:.1f}"),
-               cell(mf, "{:.1f}"), g / p, cell(h < 0 ? -1 : g / h, "{:.3f}"), cell(mn < 0 ? -1 : g / mn, "{:.3f}"), cell(mf < 0 ? -1 : g / mf, "{:.3f}"));
+// A Markdown table: a heading sentence, the column names, the rows.
+struct Table {
+  std::string title;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+
+  std::string markdown() const {
+    std::string out = "## " + title + "\n\n|";
+    for (const std::string& c : columns) out += " " + c + " |";
+    out += "\n|";
+    for (size_t i = 0; i < columns.size(); ++i) out += "---|";
+    out += "\n";
+    for (const auto& row : rows) {
+      out += "|";
+      for (const std::string& cell : row) out += " " + cell + " |";
+      out += "\n";
+    }
+    return out + "\n";
   }
-  const double step = get("gait/plan_one_step");
-  if (step > 0) {
-    fmt::print("\none gait step planned (1 ms sampling): {:.2f} ms from scratch, {:.2f} ms re-planned by a StepPlanner (storage reused; "
-               "lower body {:.2f} ms); the paper's forward march of the torso: {:.2f} ms\n",
-               step / 1e6, get("gait/replan_step") / 1e6, get("gait/lower_body_only") / 1e6, get("gait/paper_marching_one_start") / 1e6);
+};
+
+class Results {
+ public:
+  explicit Results(const std::map<std::string, double>& ns) : ns_(ns) {}
+  // ns of a benchmark, or < 0 if it did not run (e.g. built without MuJoCo)
+  double ns(const std::string& name) const {
+    const auto it = ns_.find(name);
+    return it == ns_.end() ? -1.0 : it->second;
   }
-  const double control = get("walker/control_step");
-  if (control > 0) {
-    const double step = get("walker/mj_step"), mj_id = get("walker/mujoco_inverse_dynamics"), gen_id = get("walker/generated_inverse_dynamics");
-    const double generated = get("walker/generated_control_step");
-    fmt::print("\nMuJoCo replay, per timestep: control law {:.0f} ns (MuJoCo inverse dynamics) / {:.0f} ns (generated model), one mj_step of "
-               "the walker {:.0f} ns: control / step {:.2f} / {:.3f}; generated / MuJoCo control {:.3f}\n",
-               control, generated, step, control / step, generated / step, generated / control);
-    fmt::print("inverse dynamics in single support: MuJoCo floating base {:.0f} ns, generated full_ss {:.1f} ns: generated / MuJoCo {:.3f}\n",
-               mj_id, gen_id, gen_id / mj_id);
+  // "-" for a figure that was not measured: never a ratio of something that did not run
+  static std::string cell(double v, const char* format) { return v < 0 ? std::string("-") : fmt::format(fmt::runtime(format), v); }
+  static double ratio(double a, double b) { return a < 0 || b <= 0 ? -1.0 : a / b; }
+
+ private:
+  const std::map<std::string, double>& ns_;
+};
+
+Table dynamics_table(const Results& r) {
+  Table t{"H + c + G per state (ns), and generated / peer (below 1: the generated code is faster)",
+          {"model", "generated", "plain", "paper closed form", "MuJoCo minimal", "MuJoCo mj_forward", "gen / plain", "gen / paper",
+           "gen / MuJoCo minimal", "gen / mj_forward"},
+          {}};
+  for (const std::string m : {"stance_torso", "swing", "full_ss"}) {
+    const double g = r.ns(m + "/generated"), p = r.ns(m + "/plain"), h = r.ns(m + "/paper_closed_form"), mn = r.ns(m + "/mujoco_minimal"),
+                 mf = r.ns(m + "/mujoco_forward");
+    t.rows.push_back({m, Results::cell(g, "{:.1f}"), Results::cell(p, "{:.1f}"), Results::cell(h, "{:.1f}"), Results::cell(mn, "{:.1f}"),
+                      Results::cell(mf, "{:.1f}"), Results::cell(Results::ratio(g, p), "{:.3f}"), Results::cell(Results::ratio(g, h), "{:.3f}"),
+                      Results::cell(Results::ratio(g, mn), "{:.3f}"), Results::cell(Results::ratio(g, mf), "{:.3f}")});
   }
-  const double e2e = get("generator/end_to_end");
-  if (e2e > 0) {
-    fmt::print("\ngenerator end to end (derive + verify + emit, all models): {:.1f} ms; derive full_ss alone: {:.1f} ms\n", e2e / 1e6,
-               get("generator/derive_full_ss") / 1e6);
-    fmt::print("(reference, not measured here: a SymPy derivation of full_ss takes about 670 ms on this machine: ratio {:.3f})\n",
-               e2e / 1e6 / 670.0);
+  return t;
+}
+
+Table planning_table(const Results& r) {
+  const auto ms = [&](const char* name) { return Results::cell(r.ns(name) < 0 ? -1 : r.ns(name) / 1e6, "{:.2f}"); };
+  return {"Planning one gait step (1 ms sampling), ms",
+          {"from scratch (plan_step)", "re-planned (StepPlanner)", "lower body only", "the paper's forward march, one start"},
+          {{ms("gait/plan_one_step"), ms("gait/replan_step"), ms("gait/lower_body_only"), ms("gait/paper_marching_one_start")}}};
+}
+
+Table replay_table(const Results& r) {
+  const double control = r.ns("walker/control_step"), generated = r.ns("walker/generated_control_step"), step = r.ns("walker/mj_step");
+  const double mj_id = r.ns("walker/mujoco_inverse_dynamics"), gen_id = r.ns("walker/generated_inverse_dynamics");
+  return {"MuJoCo replay, per timestep (ns)",
+          {"control law, MuJoCo inverse dynamics", "control law, generated model", "one mj_step", "generated / MuJoCo control",
+           "floating-base inverse dynamics, MuJoCo", "inverse dynamics, generated full_ss", "generated / MuJoCo inverse dynamics"},
+          {{Results::cell(control, "{:.0f}"), Results::cell(generated, "{:.0f}"), Results::cell(step, "{:.0f}"),
+            Results::cell(Results::ratio(generated, control), "{:.3f}"), Results::cell(mj_id, "{:.0f}"), Results::cell(gen_id, "{:.1f}"),
+            Results::cell(Results::ratio(gen_id, mj_id), "{:.3f}")}}};
+}
+
+Table generator_table(const Results& r) {
+  const auto ms = [&](const char* name) { return Results::cell(r.ns(name) < 0 ? -1 : r.ns(name) / 1e6, "{:.1f}"); };
+  return {"Generator, in process (ms)",
+          {"derive + verify + emit, all models", "derive full_ss alone"},
+          {{ms("generator/end_to_end"), ms("generator/derive_full_ss")}}};
+}
+
+// "the machine": CPU model, cores, compiler (so the page names what it was measured on)
+std::string machine() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, cpu = "unknown CPU";
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
   }
+  return fmt::format("{}, {} hardware threads, g++ {}", cpu, std::thread::hardware_concurrency(), __VERSION__);
 }
 
 }  // namespace
@@ -75,7 +135,14 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  print_ratios(reporter.nanoseconds);
+  const Results results(reporter.nanoseconds);
+  std::string page = "# Performance\n\nWhat `make bench` measured, all in one run (Google Benchmark, real time), on " + machine() + ".\n\n";
+  for (const Table& t : {dynamics_table(results), planning_table(results), replay_table(results), generator_table(results)}) {
+    page += t.markdown();
+  }
+  std::cout << "\n" << page;
+  bipedgen::write_files_atomically({{BIPEDGEN_BENCH_TABLE, page}});
+  std::cerr << "wrote " << BIPEDGEN_BENCH_TABLE << "\n";
   benchmark::Shutdown();
   return 0;
 }
