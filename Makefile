@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS  ?= 2
 DEMO_OUT ?= $(BUILD)/demo
 
-.PHONY: demo test bench deps configure build clean
+.PHONY: demo test bench deps configure build clean sanitize
 
 deps:
 	@bash cmake/install_deps.sh
@@ -31,5 +31,20 @@ bench: build
 	@cmake --build $(BUILD) -j$(JOBS) --target bipedgen_bench
 	$(BUILD)/bench/bipedgen_bench
 
+# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer in its own folder
+# (-O1: lean; the benchmark is not built). Any finding fails the run (-fno-sanitize-recover).
+# The environment reaches the build too: the instrumented generator writes the headers.
+SAN_BUILD ?= build-sanitize
+SAN_FLAGS = -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1 \
+          LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
+          UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp
+sanitize: deps
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="$(SAN_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" \
+	  > $(SAN_BUILD).configure.log 2>&1 || { cat $(SAN_BUILD).configure.log; exit 1; }
+	@$(SAN_ENV) cmake --build $(SAN_BUILD) -j$(JOBS)
+	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -E consumer_project
+
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log $(SAN_BUILD) $(SAN_BUILD).configure.log

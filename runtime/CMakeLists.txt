@@ -13,6 +13,7 @@ add_library(biped_runtime
   src/planning/cyclic_tridiagonal.cpp
   src/planning/torso_balance.cpp
   src/planning/joint_torques.cpp
+  src/planning/work_limits.cpp
   src/planning/walk.cpp
   src/io/parameter_file.cpp
   src/io/gait_file.cpp

@@ -94,3 +94,13 @@ TEST_CASE("biped eval rejects bad input with a message and nothing on stdout", "
     CHECK_THAT(r.err, Catch::Contains(message));
   }
 }
+
+TEST_CASE("eval never prints a non-finite number: an overflow is an error naming the quantity", "[cli]") {
+  const Run huge = run(with_robot("--model stance_torso --q 0,0,0 --qd 1e200,1e200,1e200"));
+  CHECK(huge.status == 2);
+  CHECK(huge.out.empty());
+  CHECK_THAT(huge.err, Catch::Contains("overflowed") && Catch::Contains("c is not finite"));
+  const Run inf = run(with_robot("--model swing --q inf,0 --qd 0,0"));
+  CHECK(inf.status == 2);
+  CHECK_THAT(inf.err, Catch::Contains("--q") && Catch::Contains("not a finite number"));
+}

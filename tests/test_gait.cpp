@@ -184,3 +184,16 @@ TEST_CASE("bad gait files are rejected with file, key and line", "[gait]") {
   CHECK_THAT(gait_error(replaced("swing_clearance: 0.04", "swing_clearance: high")), Catch::Contains("gait.yaml:") && Catch::Contains("number"));
   CHECK_THAT(gait_error(replaced("sample_period: 0.001", "sample_period: 0.1")), Catch::Contains("too coarse"));
 }
+
+TEST_CASE("a gait that asks for too much work is refused before anything is allocated", "[gait][limits]") {
+  // the crash and the 8 GB of a slip for milliseconds: refused with the number it would need and the limit
+  for (const char* period : {"step_period: 999999999999999999999", "step_period: 5000"}) {
+    const std::string e = gait_error(replaced("step_period: 1.4", period));
+    CHECK_THAT(e, Catch::Contains("'step_period'") && Catch::Contains("samples") && Catch::Contains("the limit is 100000"));
+  }
+  CHECK_THAT(gait_error(replaced("steps: 4", "steps: 2000")), Catch::Contains("'steps'") && Catch::Contains("the limit is 2000000"));
+  // the same check guards the planner for a spec built in code (e.g. --steps of biped simulate)
+  GaitSpec many = gait();
+  many.steps = 10000;
+  CHECK_THROWS_WITH(plan_walk(robot(), many), Catch::Contains("the limit is 2000000"));
+}

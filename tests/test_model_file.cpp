@@ -104,3 +104,16 @@ TEST_CASE("a name that cannot be a C++ identifier is refused with its key", "[mo
   const std::string model = error_of(replaced("  full_ss:", "  2full_ss:"));
   CHECK_THAT(model, Catch::Contains("models.2full_ss") && Catch::Contains("identifier"));
 }
+
+TEST_CASE("a model too large to derive is refused with the limit, before any algebra", "[model][limits]") {
+  const std::string deep = "l1" + std::string(20, ')');
+  const std::string nested = error_of(replaced("kneeL: {from: aL, length: l1,", "kneeL: {from: aL, length: " + std::string(20, '(') + deep + ","));
+  CHECK_THAT(nested, Catch::Contains("points.kneeL.length") && Catch::Contains("nested 20 deep") && Catch::Contains("limit is 12"));
+  std::string sum = "l1";
+  for (int i = 0; i < 200; ++i) sum += " + l1";
+  CHECK_THAT(error_of(replaced("kneeL: {from: aL, length: l1,", "kneeL: {from: aL, length: " + sum + ",")),
+             Catch::Contains("characters") && Catch::Contains("limit is 400"));
+  std::string many;
+  for (int i = 0; i < 20; ++i) many += "  extra" + std::to_string(i) + ": {kind: angle}\n";
+  CHECK_THAT(error_of(replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + many)), Catch::Contains("coordinates") && Catch::Contains("the limit is 16"));
+}

@@ -59,3 +59,19 @@ TEST_CASE("the line of the offending key is given", "[params]") {
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
   CHECK_THAT(error_of(text), Catch::Contains("robot.yaml:" + std::to_string(line)));
 }
+
+TEST_CASE("numbers out of a double's range are named as such, and parameters out of their stated range are refused", "[params]") {
+  // what the number is, not "not a finite number"
+  CHECK_THAT(error_of(replaced("R: 0.10", "R: 1e-320")), Catch::Contains("'R'") && Catch::Contains("smallest normal double"));
+  CHECK_THAT(error_of(replaced("R: 0.10", "R: 1e-400")), Catch::Contains("'R'") && Catch::Contains("smallest normal double"));
+  CHECK_THAT(error_of(replaced("l1: 0.40", "l1: 1e400")), Catch::Contains("'l1'") && Catch::Contains("largest double"));
+  CHECK_THAT(error_of(replaced("m1: 1.2", "m1: .inf")), Catch::Contains("'m1'") && Catch::Contains("finite"));
+  // finite but absurd: huge lengths would overflow the generated functions
+  CHECK_THAT(error_of(replaced("l1: 0.40", "l1: 1e308")), Catch::Contains("'l1'") && Catch::Contains("[1e-06, 1000] m"));
+  CHECK_THAT(error_of(replaced("m3: 12.0", "m3: 1e9")), Catch::Contains("'m3'") && Catch::Contains("kg"));
+  CHECK_THAT(error_of(replaced("beta: 0.0", "beta: 2.0")), Catch::Contains("'beta'") && Catch::Contains("pi/2"));
+  // a centre of mass beyond its link's end
+  CHECK_THAT(error_of(replaced("b1: 0.22", "b1: 0.45")), Catch::Contains("'b1'") && Catch::Contains("beyond the link's end"));
+  CHECK_THAT(error_of(replaced("b2: 0.20", "b2: 0.43")), Catch::Contains("'b2'") && Catch::Contains("l2"));
+  CHECK_NOTHROW(biped::parse_parameters(replaced("b1: 0.22", "b1: 0.40"), "robot.yaml"));  // at the knee: allowed
+}

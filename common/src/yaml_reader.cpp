@@ -1,6 +1,9 @@
 #include "bipedgen/common/yaml_reader.hpp"
 
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -25,14 +28,27 @@ YAML::Node parse_yaml(const std::string& text, const std::string& name) {
   }
 }
 
-std::optional<double> finite_number(const std::string& text) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v)) return v;
-  } catch (const std::logic_error&) {
+NumberReading read_number(const std::string& text) {
+  const std::string quoted = "'" + text + "'";
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return {std::nullopt, "expected a number, got " + quoted};
+  std::string word;  // YAML's infinities and nan (.inf, -.Inf, .NaN) and C's (inf, nan)
+  for (const char c : text.substr(text[0] == '-' || text[0] == '+' ? 1 : 0)) word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (word == ".inf" || word == ".nan" || word == "inf" || word == "infinity" || word == "nan") {
+    return {std::nullopt, "expected a finite number, got " + quoted};
   }
-  return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  const bool whole = end == text.c_str() + text.size();
+  if (!whole) return {std::nullopt, "expected a number, got " + quoted};
+  if (std::isnan(v) || (std::isinf(v) && errno != ERANGE)) return {std::nullopt, "expected a finite number, got " + quoted};
+  if (errno == ERANGE && std::isinf(v)) {
+    return {std::nullopt, quoted + " is out of range: its magnitude exceeds the largest double (1.8e308)"};
+  }
+  if (errno == ERANGE || (v != 0 && std::fpclassify(v) == FP_SUBNORMAL)) {
+    return {std::nullopt, quoted + " is out of range: a nonzero magnitude below the smallest normal double (2.2e-308)"};
+  }
+  return {v, ""};
 }
 
 int line_of(const YAML::Node& node) { return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
@@ -57,9 +73,9 @@ std::string YamlReader::scalar(const YAML::Node& parent, const std::string& key,
 
 double YamlReader::number(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar()) fail(key, node, "expected a number");
-  const std::string text = node.as<std::string>();
-  if (const auto v = finite_number(text)) return *v;
-  fail(key, node, "expected a finite number, got '" + text + "'");
+  const NumberReading reading = read_number(node.as<std::string>());
+  if (!reading.value) fail(key, node, reading.problem);
+  return *reading.value;
 }
 
 double YamlReader::number(const YAML::Node& parent, const std::string& key, const std::string& path) const {

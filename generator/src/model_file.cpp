@@ -1,5 +1,6 @@
 #include "bipedgen/model_file.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -13,6 +14,25 @@
 
 namespace bipedgen {
 namespace {
+
+// The largest model the generator takes on (the derivation's cost grows steeply with the
+// coordinates: full_ss, 5 of them, takes 70 ms): checked while reading, before any algebra.
+constexpr size_t kMaxParameters = 64, kMaxCoordinates = 16, kMaxModelCoordinates = 8, kMaxPoints = 64, kMaxBodies = 32,
+                 kMaxModels = 16, kMaxExpressionLength = 400, kMaxExpressionDepth = 12;
+
+void check_size(const YamlReader& in, const YAML::Node& n, const std::string& key, size_t limit, const char* what) {
+  if (n.size() > limit) in.fail(key, n, fmt::format("{} {} asked for; the limit is {}", n.size(), what, limit));
+}
+
+// Parenthesis nesting of an expression's text.
+size_t nesting(const std::string& text) {
+  size_t depth = 0, deepest = 0;
+  for (const char c : text) {
+    if (c == '(') deepest = std::max(deepest, ++depth);
+    if (c == ')' && depth > 0) --depth;
+  }
+  return deepest;
+}
 
 // Reads one model file; keeps the file name and the symbol table so that
 // every message can name the file, the key path and the line.
@@ -49,7 +69,14 @@ class ModelReader : YamlReader {
   GiNaC::ex expression(const YAML::Node& n, const std::string& key) {
     if (!n.IsScalar()) fail(key, n, "expected an expression");
     const int line = n.Mark().line + 1;
-    return parse_expression(n.as<std::string>(), table_, {file(), key, line});
+    const std::string text = n.as<std::string>();
+    if (text.size() > kMaxExpressionLength) {
+      fail(key, n, fmt::format("an expression of {} characters; the limit is {}", text.size(), kMaxExpressionLength));
+    }
+    if (nesting(text) > kMaxExpressionDepth) {
+      fail(key, n, fmt::format("parentheses nested {} deep; the limit is {}", nesting(text), kMaxExpressionDepth));
+    }
+    return parse_expression(text, table_, {file(), key, line});
   }
 
   // Every name becomes a C++ identifier in the emitted headers (a Params member, an index
@@ -73,6 +100,7 @@ class ModelReader : YamlReader {
 
   void read_parameters(const YAML::Node& n) {
     if (!n.IsMap() || n.size() == 0) fail("parameters", n, "expected a non-empty mapping of parameters");
+    check_size(*this, n, "parameters", kMaxParameters, "parameters");
     for (const auto& kv : n) {
       const std::string name = kv.first.as<std::string>();
       const std::string key = join("parameters", name);
@@ -94,6 +122,7 @@ class ModelReader : YamlReader {
 
   void read_coordinates(const YAML::Node& n) {
     if (!n.IsMap() || n.size() == 0) fail("coordinates", n, "expected a non-empty mapping of coordinates");
+    check_size(*this, n, "coordinates", kMaxCoordinates, "coordinates");
     for (const auto& kv : n) {
       const std::string name = kv.first.as<std::string>();
       const std::string key = join("coordinates", name);
@@ -165,6 +194,7 @@ class ModelReader : YamlReader {
 
   void read_points(const YAML::Node& n) {
     if (!n.IsMap()) fail("points", n, "expected a mapping of points");
+    check_size(*this, n, "points", kMaxPoints, "points");
     for (const auto& kv : n) {
       const std::string name = kv.first.as<std::string>();
       const std::string key = join("points", name);
@@ -175,6 +205,7 @@ class ModelReader : YamlReader {
 
   void read_bodies(const YAML::Node& n) {
     if (!n.IsMap() || n.size() == 0) fail("bodies", n, "expected a non-empty mapping of bodies");
+    check_size(*this, n, "bodies", kMaxBodies, "bodies");
     for (const auto& kv : n) {
       const std::string name = kv.first.as<std::string>();
       const std::string key = join("bodies", name);
@@ -206,12 +237,14 @@ class ModelReader : YamlReader {
 
   void read_models(const YAML::Node& n) {
     if (!n.IsMap() || n.size() == 0) fail("models", n, "expected a non-empty mapping of models");
+    check_size(*this, n, "models", kMaxModels, "models");
     for (const auto& kv : n) {
       const std::string name = kv.first.as<std::string>();
       const std::string key = join("models", name);
       check_identifier(name, key, kv.first);
       const YAML::Node& m = kv.second;
       if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, doc]}");
+      check_size(*this, required(m, "coordinates", key), join(key, "coordinates"), kMaxModelCoordinates, "coordinates in one model");
       ModelView view{name, m["doc"] ? m["doc"].as<std::string>() : "",
                      name_list(required(m, "coordinates", key), join(key, "coordinates")),
                      name_list(required(m, "bodies", key), join(key, "bodies")), "", {}, ""};

@@ -187,7 +187,7 @@ class GroupCheck {
   // values of the others) into the judging formulas and evaluate at random
   // points with 50 digits.
   bool coefficient_numeric_verdict(const PrintedCoefficient& c) const {
-    exmap values = *implied_;
+    exmap values = implied_ ? *implied_ : exmap{};
     values[c.symbol] = c.definition;
     for (const PrintedFormula* f : judged_formulas()) {
       if (!f->value.has(c.symbol)) continue;
@@ -304,9 +304,10 @@ class GroupCheck {
       mapping += (mapping.empty() ? "" : ", ") + c.id + " stands where " + other->id + " belongs";
     }
     if (mapping.empty()) return false;
+    if (!implied_) return false;  // no implied values to renumber with
     exmap corrected;
     for (const auto& [from, to] : renumbered) corrected[from] = to.subs(*implied_);
-    if (!implied_ || !matches(d, printed_of(f, corrected))) return false;
+    if (!matches(d, printed_of(f, corrected))) return false;
     r.notes.push_back("the coefficients are numbered differently from their definitions: " + mapping +
                       (misprinted.empty() ? "" : "; and the printed " + misprinted + " is wrong (see " + misprinted + ")") +
                       "; renumbered, with the coefficients H, C, G imply, the difference is 0");

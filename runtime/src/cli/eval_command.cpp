@@ -1,6 +1,8 @@
 #include "biped/cli/eval_command.hpp"
 
+#include <cmath>
 #include <tuple>
+#include <type_traits>
 
 #include "biped/planning/generated_models.hpp"
 #include "bipedgen/common/input_error.hpp"
@@ -14,7 +16,25 @@ typename Model::template Vector<double> vector_of(const std::vector<double>& v, 
     throw bipedgen::InputError(std::string(option) + ": model " + Model::name + " has " + std::to_string(Model::dof) +
                                " coordinates, got " + std::to_string(v.size()) + " values");
   }
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) throw bipedgen::InputError(std::string(option) + ": value " + std::to_string(i + 1) + " is not a finite number");
+  }
   return Eigen::Map<const typename Model::template Vector<double>>(v.data());
+}
+
+// Finite results only: an overflow is an error naming the quantity and the inputs, never a null in the JSON.
+template <class Value>
+void require_finite(const Value& value, const char* what, const EvalRequest& r) {
+  bool finite = true;
+  if constexpr (std::is_arithmetic_v<Value>) {
+    finite = std::isfinite(value);
+  } else {
+    finite = value.allFinite();
+  }
+  if (!finite) {
+    throw bipedgen::InputError(std::string("the result overflowed: ") + what + " is not finite for model " + r.model +
+                               " with the parameters in " + r.parameters.file + " at the given --q/--qd" + (r.qdd ? "/--qdd" : ""));
+  }
 }
 
 // One model by its generated Traits; its functions are found by argument-dependent lookup.
@@ -26,6 +46,12 @@ nlohmann::ordered_json evaluate_model(const EvalRequest& r) {
   typename Model::template Matrix<double> H;
   typename Model::template Vector<double> c, G;
   dynamics(k, q, qd, H, c, G);
+  require_finite(H, "H", r);
+  require_finite(c, "c", r);
+  require_finite(G, "G", r);
+  const double kinetic = T(k, q, qd), potential = P(k, q);
+  require_finite(kinetic, "T", r);
+  require_finite(potential, "P", r);
   nlohmann::ordered_json out;
   out["model"] = Model::name;
   out["H"] = nlohmann::ordered_json::array();
@@ -36,11 +62,15 @@ nlohmann::ordered_json evaluate_model(const EvalRequest& r) {
   }
   out["c"] = std::vector<double>(c.data(), c.data() + Model::dof);
   out["G"] = std::vector<double>(G.data(), G.data() + Model::dof);
-  out["T"] = T(k, q, qd);
-  out["P"] = P(k, q);
+  out["T"] = kinetic;
+  out["P"] = potential;
   if (r.qdd) {
     const auto qdd = vector_of<Model>(*r.qdd, "--qdd");  // validated for every model
-    if constexpr (Model::has_zmp) out["x_zmp"] = x_zmp(k, q, qd, qdd);
+    if constexpr (Model::has_zmp) {
+      const double zmp = x_zmp(k, q, qd, qdd);
+      require_finite(zmp, "x_zmp (the bodies' vertical ground reaction is zero there)", r);
+      out["x_zmp"] = zmp;
+    }
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "biped/planning/work_limits.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
 
 namespace biped {
@@ -35,6 +36,7 @@ class GaitReader : bipedgen::YamlReader {
     const double steps = number(root, "steps", "");
     if (steps < 1 || steps != std::floor(steps) || steps > 10000) fail("steps", root["steps"], "must be a whole number from 1 to 10000");
     g.steps = static_cast<int>(steps);
+    if (const auto too_much = walk_size_problem(g)) fail(too_much->key, root[too_much->key], too_much->problem);
     if (root["zmp_reference"]) read_zmp(root["zmp_reference"], g);
     return g;
   }

@@ -1,11 +1,41 @@
 #include "biped/io/parameter_file.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <string_view>
 
 #include "bipedgen/common/yaml_reader.hpp"
 
 namespace biped {
 namespace {
+
+// The accepted range of each kind of parameter (SI units): wide enough for any walking robot,
+// narrow enough that the generated functions stay finite at any sane state.
+struct Range {
+  std::string_view kind;
+  double low, high;  // low < |v| <= high; an angle: |v| < high
+  const char* unit;
+};
+constexpr Range kRanges[] = {{"mass", 1e-6, 1e6, "kg"},
+                             {"inertia", 1e-12, 1e6, "kg m^2"},
+                             {"length", 1e-6, 1e3, "m"},
+                             {"acceleration", 1e-3, 1e3, "m/s^2"},
+                             {"angle", 0, 1.5707963267948966, "rad"}};
+
+std::string range_problem(std::string_view kind, double v) {
+  for (const Range& r : kRanges) {
+    if (r.kind != kind) continue;
+    if (kind == "angle") {
+      if (!(std::abs(v) < r.high)) return fmt::format("an angle must be within (-pi/2, pi/2) rad, got {:g}", v);
+      return "";
+    }
+    if (!(v > 0)) return fmt::format("a {} must be positive, got {:g}", kind, v);
+    if (!(v >= r.low && v <= r.high)) return fmt::format("a {} must be within [{:g}, {:g}] {}, got {:g}", kind, r.low, r.high, r.unit, v);
+    return "";
+  }
+  return "";
+}
 
 int parameter_index(const std::string& name) {
   for (int i = 0; i < robot_model::kParameters; ++i) {
@@ -26,14 +56,19 @@ class ParameterReader : bipedgen::YamlReader {
       const int index = parameter_index(key);
       if (index < 0) fail(key, kv.first, "unknown parameter (expected the paper's symbols)");
       const double v = number(kv.second, key);
-      const std::string_view kind = robot_model::kParameterKinds[index];
-      if (kind != "angle" && !(v > 0)) {
-        fail(key, kv.second, "a " + std::string(kind) + " must be positive, got " + kv.second.as<std::string>());
-      }
+      const std::string problem = range_problem(robot_model::kParameterKinds[index], v);
+      if (!problem.empty()) fail(key, kv.second, problem);
       set.values[key] = v;
     }
     for (const char* name : robot_model::kParameterNames) {
       if (!set.values.count(name)) fail(name, YAML::Node(), "missing parameter");
+    }
+    // a link's centre of mass lies on the link: b1 from the circle centre towards the knee, b2 from the knee towards the hip
+    for (const auto& [com, length] : {std::pair{"b1", "l1"}, std::pair{"b2", "l2"}}) {
+      if (set(com) > set(length)) {
+        fail(com, root[com], fmt::format("the centre of mass lies beyond the link's end: {} = {:g} m > {} = {:g} m", com, set(com), length,
+                                         set(length)));
+      }
     }
     return set;
   }

@@ -5,6 +5,8 @@
 #include "biped/mujoco/controller.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "biped/mujoco/replay_metrics.hpp"
+#include "biped/planning/work_limits.hpp"
+#include "bipedgen/common/input_error.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
 
 #include <cmath>
@@ -39,18 +41,19 @@ double followed_zmp(const TorqueModels& models, const PlanState& plan, double st
 }
 
 void check_options(const Walk& walk, const SimulationOptions& o) {
-  if (walk.samples.size() < 2) throw std::invalid_argument("simulate_walk: the walk has fewer than two samples");
-  if (!(o.contact.timestep > 0 && o.contact.timestep <= 0.01)) throw std::invalid_argument("simulate_walk: the timestep must be in (0, 0.01] s");
+  if (walk.samples.size() < 2) throw bipedgen::InputError("simulate_walk: the walk has fewer than two samples");
+  if (!(o.contact.timestep > 0 && o.contact.timestep <= 0.01)) throw bipedgen::InputError("simulate_walk: the timestep must be in (0, 0.01] s");
+  check_replay_size(walk.samples.back().t, o.contact.timestep);
   const SimulationOptions::Push& push = o.push;
   if (!std::isfinite(push.at) || !std::isfinite(push.force) || !(push.duration > 0) || !std::isfinite(push.duration))
-    throw std::invalid_argument("simulate_walk: the push needs a finite time and force and a positive duration");
+    throw bipedgen::InputError("simulate_walk: the push needs a finite time and force and a positive duration");
 }
 
 // A model error may be in the mass distribution only: the plan's poses must fit the simulated robot.
 void check_same_geometry(const ParameterSet& known, const ParameterSet& simulated) {
   for (const char* key : {"l1", "l2", "R", "beta", "g"})
     if (known(key) != simulated(key))
-      throw std::invalid_argument(simulated.file + ": key '" + key + "' differs from " + known.file +
+      throw bipedgen::InputError(simulated.file + ": key '" + key + "' differs from " + known.file +
                                   ": a model error may change masses, inertias and centres of mass (m0 m1 m2 m m3 I1 I2 I3 b1 b2 b3), not the geometry");
 }
 

@@ -1,5 +1,9 @@
 #include "biped/planning/support_polygon.hpp"
 #include "biped/planning/walk.hpp"
+#include "biped/planning/work_limits.hpp"
+#include "bipedgen/common/input_error.hpp"
+
+#include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
@@ -39,8 +43,32 @@ struct StepPlanner::Workspace {
   TorsoBalanceProblem problem{};
 };
 
+namespace {
+// Finite results only: a planned step with an inf or nan in it is an error naming what and when,
+// and the inputs it came from, never a CSV of nans.
+void check_finite(const StepPlan& step, const ParameterSet& robot, const GaitSpec& gait) {
+  const auto fail = [&](const std::string& what, size_t i) {
+    throw bipedgen::InputError(fmt::format("the planned step is not finite: {} at t = {:g} s (from the parameters in {} and the gait in {})",
+                                           what, static_cast<double>(i) * gait.sample_period, robot.file, gait.file));
+  };
+  for (size_t i = 0; i < step.lower.samples.size(); ++i) {
+    const LowerBodySample& l = step.lower.samples[i];
+    if (!l.q.allFinite() || !l.qd.allFinite() || !l.qdd.allFinite()) fail("the lower body's q, q' or q''", i);
+    if (!std::isfinite(step.torso.theta[i]) || !std::isfinite(step.torso.rate[i]) || !std::isfinite(step.torso.acceleration[i]))
+      fail("the torso angle th3 or its rates", i);
+    if (!std::isfinite(step.zmp[i]) || !std::isfinite(step.kappa[i])) fail("the ZMP or kappa", i);
+    if (!step.tau_decoupled[i].allFinite() || !step.tau_coupled[i].allFinite()) fail("a joint torque", i);
+  }
+}
+
+const GaitSpec& checked_size(const GaitSpec& gait) {
+  check_walk_size(gait);
+  return gait;
+}
+}  // namespace
+
 StepPlanner::StepPlanner(const ParameterSet& robot, const GaitSpec& gait)
-    : gait_(gait), geometry_(geometry_of(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
+    : gait_(checked_size(gait)), geometry_(geometry_of(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
 StepPlanner::~StepPlanner() = default;
 
 const StepPlan& StepPlanner::plan() {
@@ -75,11 +103,13 @@ StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait) {
 }
 
 Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
+  check_walk_size(gait);  // before anything is allocated
   StepPlanner planner(robot, gait);
   const TorqueModels& models = planner.models();
   const auto started = std::chrono::steady_clock::now();
   const StepPlan& step = planner.plan();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  check_finite(step, robot, gait);
 
   Walk walk;
   walk.gait = gait;

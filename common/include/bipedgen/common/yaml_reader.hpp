@@ -15,8 +15,13 @@ namespace bipedgen {
 std::string read_text_file(const std::string& path, const std::string& what);
 // YAML text parsed; InputError "malformed YAML: ..." at its line.
 YAML::Node parse_yaml(const std::string& text, const std::string& name);
-// The whole text is one finite number, or nothing.
-std::optional<double> finite_number(const std::string& text);
+// The whole text read as one normal, finite double; or what it is instead (a word, a
+// number too large for a double, a denormal or one that underflows to zero, inf, nan).
+struct NumberReading {
+  std::optional<double> value;
+  std::string problem;  // when there is no value: "expected a number, got 'x'", "'1e400' is out of range: ..."
+};
+NumberReading read_number(const std::string& text);
 // 1-based line of a node, 0 when it has none (an absent node).
 int line_of(const YAML::Node& node);
 
