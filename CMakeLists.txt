@@ -12,6 +12,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BipedgenDependencies)
 include(BipedgenGenerate)
 
+option(BIPEDGEN_FUZZ "Also build the libFuzzer targets (clang, make fuzz)" OFF)
 option(BIPEDGEN_REGENERATE "Regenerate the model headers at build time (needs GiNaC)" ${GINAC_FOUND})
 set(BIPEDGEN_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/generator/models/paper_biped.yaml)
 set(BIPEDGEN_MODELS stance_torso swing full_ss)

@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS  ?= 2
 DEMO_OUT ?= $(BUILD)/demo
 
-.PHONY: demo test bench deps configure build clean sanitize
+.PHONY: demo test bench deps configure build clean sanitize fuzz
 
 deps:
 	@bash cmake/install_deps.sh
@@ -46,5 +46,16 @@ sanitize: deps
 	@$(SAN_ENV) cmake --build $(SAN_BUILD) -j$(JOBS)
 	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -E consumer_project
 
+# libFuzzer (clang) on every parser of outside input, FUZZ_SECONDS each; the committed headers
+# (no generation at build time). Reports executions and coverage per target.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS = -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+fuzz: deps
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS_FUZZ="$(FUZZ_FLAGS)" \
+	  -DBIPEDGEN_FUZZ=ON -DBIPEDGEN_REGENERATE=OFF > $(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
+	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_all
+	@bash tests/fuzz/run_fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log $(SAN_BUILD) $(SAN_BUILD).configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log $(SAN_BUILD) $(SAN_BUILD).configure.log $(FUZZ_BUILD) $(FUZZ_BUILD).configure.log

@@ -64,3 +64,6 @@ add_test(NAME consumer_project_builds_against_installed_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)
 set_tests_properties(consumer_project_builds_against_installed_package PROPERTIES TIMEOUT 600)
+
+# Fuzz targets: their regression replays run in every build (make fuzz runs libFuzzer).
+add_subdirectory(fuzz)

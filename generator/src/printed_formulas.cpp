@@ -134,13 +134,17 @@ class PrintedReader : YamlReader {
 
 }  // namespace
 
-PrintedPaper load_printed_formulas(const std::string& path, const RobotDescription& robot) {
-  const YAML::Node root = parse_yaml(read_text_file(path, "printed-formulas file"), path);
+PrintedPaper parse_printed_formulas(const std::string& yaml_text, const std::string& name, const RobotDescription& robot) {
+  const YAML::Node root = parse_yaml(yaml_text, name);
   try {
-    return PrintedReader(path, robot).read(root);
+    return PrintedReader(name, robot).read(root);
   } catch (const YAML::Exception& e) {
-    throw InputError(path, "", e.mark.line + 1, e.msg);
+    throw InputError(name, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
   }
+}
+
+PrintedPaper load_printed_formulas(const std::string& path, const RobotDescription& robot) {
+  return parse_printed_formulas(read_text_file(path, "printed-formulas file"), path, robot);
 }
 
 }  // namespace bipedgen

@@ -49,5 +49,7 @@ struct PrintedPaper {
 };
 
 PrintedPaper load_printed_formulas(const std::string& path, const RobotDescription& robot);
+// The same from the file's text (`name` is named in messages).
+PrintedPaper parse_printed_formulas(const std::string& yaml_text, const std::string& name, const RobotDescription& robot);
 
 }  // namespace bipedgen

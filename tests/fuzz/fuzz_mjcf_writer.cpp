@@ -1,0 +1,20 @@
+// The MJCF writers' inputs: a parameter file and a gait file (the input is the
+// two texts separated by a line "---"), through their parsers into the walker's
+// and the generated models' MJCF text (no MuJoCo call: the writers alone).
+#include "biped/io/gait_file.hpp"
+#include "biped/io/parameter_file.hpp"
+#include "biped/mujoco/mujoco_model.hpp"
+#include "biped/mujoco/walker_mjcf.hpp"
+#include "fuzz_target.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return fuzz::accept_or_reject(data, size, [](const std::string& text) {
+    const size_t split = text.find("\n---\n");
+    if (split == std::string::npos) return;
+    const biped::ParameterSet robot = biped::parse_parameters(text.substr(0, split), "robot.yaml");
+    const biped::GaitSpec gait = biped::parse_gait(text.substr(split + 5), "gait.yaml");
+    (void)biped::walker_mjcf(robot, gait, biped::WalkerContact{});
+    (void)biped::sole_inertia(robot, gait);
+    for (const char* model : {"stance_torso", "swing", "full_ss"}) (void)biped::mujoco_model(robot, model);
+  });
+}

@@ -1,0 +1,3 @@
+source: x
+groups:
+  g: {model: no_such_model}
