@@ -10,4 +10,4 @@ add_library(bipedgen_common
 )
 target_include_directories(bipedgen_common PUBLIC include)
 target_link_libraries(bipedgen_common PUBLIC yaml-cpp fmt::fmt CLI11::CLI11)
-target_compile_options(bipedgen_common PRIVATE -Wall -Wextra -Wno-restrict)  # -Wrestrict: GCC 12 false positive
+target_compile_options(bipedgen_common PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # -Wrestrict: GCC 12 false positive

@@ -42,7 +42,7 @@ target_include_directories(bipedgen_generator PUBLIC include)
 target_link_libraries(bipedgen_generator PUBLIC bipedgen_common PkgConfig::GINAC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(bipedgen_generator PRIVATE BIPEDGEN_VERSION="${PROJECT_VERSION}")
 # -Wno-restrict: a known false positive of GCC 12 in std::string concatenation
-target_compile_options(bipedgen_generator PRIVATE -Wall -Wextra -Wno-restrict)
+target_compile_options(bipedgen_generator PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_executable(bipedgen src/main.cpp)
 target_link_libraries(bipedgen PRIVATE bipedgen_generator CLI11::CLI11)

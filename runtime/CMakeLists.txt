@@ -29,7 +29,7 @@ add_library(biped_runtime
 )
 target_include_directories(biped_runtime PUBLIC include)
 target_link_libraries(biped_runtime PUBLIC bipedgen_common bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(biped_runtime PRIVATE -Wall -Wextra -Wno-restrict)  # -Wrestrict: GCC 12 false positive
+target_compile_options(biped_runtime PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # -Wrestrict: GCC 12 false positive
 
 add_executable(biped src/cli/biped_main.cpp)
 target_link_libraries(biped PRIVATE biped_runtime CLI11::CLI11)

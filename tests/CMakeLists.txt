@@ -43,6 +43,7 @@ if(TARGET bipedgen_generator)
     test_verify_cli.cpp
     test_generated_models.cpp
     test_header_templates.cpp
+    test_paper_golden.cpp
     state_evaluation.cpp
   )
   target_link_libraries(generator_tests PRIVATE bipedgen_test_main bipedgen_generator bipedgen_plain_models Eigen3::Eigen)

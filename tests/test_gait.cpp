@@ -131,7 +131,9 @@ TEST_CASE("positions and velocities are continuous across phases and steps", "[g
 }
 
 TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Euler on the whole robot", "[gait]") {
-  // independent route: sum of m (a + g) and of the moments r x m (a + g) - I w', from the COM accelerations
+  // independent route: sum of m (a + g) and of the moments r x m (a + g) - I w', with the COM accelerations
+  // taken by central differences of the generated COM *positions* along q(t + h) = q + h q' + h^2/2 q''
+  // (their second derivative at h = 0 is the COM acceleration; the generated com_accelerations are not used).
   // (the paper's angles grow clockwise, towards +x: a body spun that way needs the ground's push behind it,
   // so its I w' moves the ZMP backwards; the sign is also checked against MuJoCo in test_walker.cpp)
   const auto p = fs::make_params<double>(robot());
@@ -140,7 +142,9 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
   const double g = robot()("g"), R = robot()("R");
   for (size_t i = 0; i < walk().step_lower_body.size(); i += 97) {
     const WalkSample& s = walk().samples[i];  // step 0: stance = left, no swap
-    const fs::BodyPoints<double> r = fs::com_positions(k, s.q), a = fs::com_accelerations(k, s.q, s.qd, s.qdd);
+    const double h = 1e-4;  // error O(h^2) from the path, O(eps / h^2) = 1e-8 from rounding
+    const auto at = [&](double dt) { return fs::com_positions(k, Q(s.q + dt * s.qd + 0.5 * dt * dt * s.qdd)); };
+    const fs::BodyPoints<double> r = at(0), a = (at(h) - 2 * r + at(-h)) / (h * h);
     // angular accelerations of the rotating bodies: shanks d1/R, thighs th2, torso th3 (fs::kBodyNames order)
     const double w_dot[fs::kBodies] = {s.qdd(d1L) / R, s.qdd(th2L), 0, s.qdd(th3), s.qdd(th2R), s.qdd(d1R) / R, 0};
     const double inertia[fs::kBodies] = {robot()("I1"), robot()("I2"), 0, robot()("I3"), robot()("I2"), robot()("I1"), 0};
@@ -151,7 +155,7 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
       moment += r(0, b) * fy_b - r(1, b) * fx_b - inertia[b] * w_dot[b];
     }
     INFO("t = " << s.t);
-    CHECK(s.x_zmp == Approx(moment / fy).margin(1e-12));
+    CHECK(s.x_zmp == Approx(moment / fy).margin(1e-6));  // m; the differences' error
   }
 }
 

@@ -60,7 +60,8 @@ Worst compare(const char* name, int trials, double rolling_sign) {
 }
 
 void check_agreement(const Worst& w) {
-  INFO("worst scaled errors H " << w.H << ", c " << w.c << ", G " << w.G);
+  // printed always (ctest -V, or the test binary's output): the figures docs/mujoco.md quotes come from here
+  WARN("worst scaled errors against MuJoCo: H " << w.H << ", c " << w.c << ", G " << w.G);
   CHECK(w.H < 1e-12);
   CHECK(w.c < 1e-12);
   CHECK(w.G < 1e-12);

@@ -36,10 +36,11 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
   CHECK(r.samples.back().t > 10 * gait.step_period - 0.01);
-  CHECK(r.cop_margin_min > 0);
-  CHECK(r.cop_error_rms < 0.05);
-  CHECK(r.foot_slip_max < 1e-3);
-  CHECK(r.rolling_violation_max < 1e-4);
+  // near what docs/mujoco.md claims (2.7 mm RMS, margin +22.6 mm, slip 0.03 mm, rolling 8.5 um): within about 2x
+  CHECK(r.cop_margin_min > 0.011);
+  CHECK(r.cop_error_rms < 0.0055);
+  CHECK(r.foot_slip_max < 6e-5);
+  CHECK(r.rolling_violation_max < 1.7e-5);
   // the robot moved forward by the planned ten steps
   CHECK(r.stick_frames.back().points[1][0] > 9 * gait.step_length);
 
@@ -62,9 +63,10 @@ TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simul
   const SimulationResult r = simulate_walk(robot, walk, options);
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
-  CHECK(r.cop_margin_min > 0);
-  CHECK(r.cop_error_rms < 0.05);
-  CHECK(r.foot_slip_max < 1e-3);
+  // the same claims as the MuJoCo controller's (docs/mujoco.md: 2.7 mm RMS, slip 0.03 mm), within about 2x
+  CHECK(r.cop_margin_min > 0.008);  // docs: +15.8 mm
+  CHECK(r.cop_error_rms < 0.0055);
+  CHECK(r.foot_slip_max < 6e-5);
 }
 
 TEST_CASE("a model error in the mass distribution costs tracking, not the walk; the geometry must match", "[mujoco][simulate]") {
@@ -79,8 +81,9 @@ TEST_CASE("a model error in the mass distribution costs tracking, not the walk; 
     const SimulationResult r = simulate_walk(robot, walk, heavier);
     CHECK_FALSE(r.fell);
     CHECK(r.cop_error_rms > 2 * exact.cop_error_rms);  // the error is felt
-    CHECK(r.cop_error_rms < 0.05);
-    CHECK(r.sole_tilt_max < 0.01);
+    // docs/mujoco.md, torso x 1.2: 14.7 / 14.1 mm RMS, tilt 1.1 / 1.2 mrad: within about 2x
+    CHECK(r.cop_error_rms < 0.03);
+    CHECK(r.sole_tilt_max < 0.0025);
   }
   SimulationOptions longer = heavier;
   longer.true_robot->values["l1"] += 0.01;
