@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "bipedgen/model_file.hpp"
 #include "bipedgen/paper_check.hpp"
@@ -141,4 +143,42 @@ TEST_CASE("the verdicts on the paper as printed are stable from run to run", "[v
     CHECK(a[i].difference == b[i].difference);
     CHECK(a[i].notes == b[i].notes);
   }
+}
+
+TEST_CASE("a printed C is judged as a matrix: the Christoffel form and H' - 2C skew, or which entries are not", "[verify]") {
+  std::ifstream in(std::string(BIPEDGEN_TEST_DATA) + "/printed_corrected.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  // the paper's swing C: right as C q', but its second row moves -B5 th2' sin(th2) d1' between the columns
+  const std::vector<CheckResult> paper = check_paper(robot(), parse_printed_formulas(yaml, "corrected.yaml", robot()));
+  CHECK(result(paper, "Cswing").match);
+  CHECK(has_note(result(paper, "Cswing"), "not the Christoffel form (entries (2,1), (2,2) differ)"));
+  CHECK(has_note(result(paper, "Cswing"), "is not skew-symmetric (entries (1,2), (2,2))"));
+  // the Christoffel symbols of the printed H (worked by hand): C21 = -(B4/R) d1' sin(beta + th1 - th2), C22 = 0
+  const std::string row2 = "          - [-(B4/R)*d1_dot*sin(beta+theta1-theta2) - B5*theta2_dot*sin(theta2), B5*d1_dot*sin(theta2)]";
+  const size_t at = yaml.find(row2);
+  REQUIRE(at != std::string::npos);
+  yaml.replace(at, row2.size(), "          - [-(B4/R)*d1_dot*sin(beta+theta1-theta2), 0]");
+  const std::vector<CheckResult> christoffel = check_paper(robot(), parse_printed_formulas(yaml, "christoffel.yaml", robot()));
+  CHECK(result(christoffel, "Cswing").match);
+  CHECK(has_note(result(christoffel, "Cswing"), "the Christoffel form; H' - 2C is skew-symmetric"));
+}
+
+TEST_CASE("an unknown name in the printed formulas is a transcription error unless the group declares it", "[verify]") {
+  std::ifstream in(BIPEDGEN_PRINTED);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string yaml = text.str();
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = yaml;
+    const size_t at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    return t.replace(at, from.size(), to);
+  };
+  CHECK_NOTHROW(parse_printed_formulas(yaml, "printed.yaml", robot()));  // L1 is declared: the paper prints it
+  CHECK_THROWS_WITH(parse_printed_formulas(replaced("A4: m3*b3^2 + I3", "A4: m4*b3^2 + I3"), "printed.yaml", robot()),
+                    Catch::Contains("groups.stance_torso.coefficients.A4") && Catch::Contains("'m4'") && Catch::Contains("transcription"));
+  CHECK_THROWS_WITH(parse_printed_formulas(replaced("    paper_only_symbols: [L1]", ""), "printed.yaml", robot()),
+                    Catch::Contains("'L1'"));
 }

@@ -7,7 +7,9 @@
 # Each group is checked against one model of the model file. `symbols` maps
 # the paper's names (subscripts dropped, as the paper does) to the model's;
 # a name followed by _dot is its time derivative. Names that are neither a
-# model symbol nor a coefficient (such as L1 in A2) are kept as printed.
+# model symbol nor a coefficient (such as L1 in A2) are kept as printed and
+# declared in the group's paper_only_symbols; any other unknown name is an
+# error of this transcription, not a misprint of the paper.
 # Coefficients are judged where the printed H, C, G use them.
 source: "Najafi, Bagheri, Farrokhi: Motion Dynamics of a Bipedal Walking Robot By Means of a Passive Model"
 
@@ -15,6 +17,7 @@ groups:
   stance_torso:
     model: stance_torso
     symbols: {d1: d1L, theta1: th1L, theta2: th2L, theta3: th3}
+    paper_only_symbols: [L1]                        # printed in A2; the model has l1
     coefficients:                                   # (14)
       A1: m1 + m1*(b1/R)^2 + I1/R^2 + m2 + m2*(l1/R)^2 + m + m*(l1/R)^2 + m3 + m3*(l1/R)^2
       A2: 2*(m1*b1/R + m2*l1/R + m*l1/R + m3*L1/R)

@@ -211,7 +211,39 @@ class GroupCheck {
     r.difference = matrix_text(diff, [&](const ex& e) { return ring_.to_harmonic(e); });
     r.numeric_agrees = numeric_matches(d, p) == r.match;
     if (!r.match) explain(f, d, r);
+    if (f.quantity == "C") judge_c_matrix(f, r);
     return r;
+  }
+
+  // The printed C as a matrix, not only as C q' (a C matrix is not unique): is it the
+  // Christoffel form, and is H' - 2C skew-symmetric with it (the property passivity-based
+  // control relies on)? Judged with the coefficients H, C, G imply, so that a misprinted
+  // coefficient does not hide the answer.
+  void judge_c_matrix(const PrintedFormula& f, CheckResult& r) const {
+    const matrix printed = ex_to<matrix>(f.value.subs(implied_ ? *implied_ : printed_defs_));
+    const matrix& H = mechanics_.H;
+    const matrix& christoffel = mechanics_.C;
+    const size_t n = H.rows();
+    if (printed.rows() != n || printed.cols() != n) {
+      r.notes.push_back("as a matrix: not n x n, so neither the Christoffel form nor judged for skew-symmetry");
+      return;
+    }
+    std::string differs, breaks;
+    for (unsigned i = 0; i < n; ++i) {
+      for (unsigned j = 0; j < n; ++j) {
+        const std::string at = "(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";
+        if (!same(christoffel(i, j), printed(i, j))) differs += (differs.empty() ? "" : ", ") + at;
+        if (j < i) continue;
+        // (H' - 2C)_ij + (H' - 2C)_ji = H'_ij + H'_ji - 2 (C_ij + C_ji)
+        const ex sum = ring_.reduce(kinematics_.time_derivative(H(i, j) + H(j, i)) -
+                                    2 * ring_.from_expression(printed(i, j) + printed(j, i)));
+        if (!ring_.is_zero(sum)) breaks += (breaks.empty() ? "" : ", ") + at;
+      }
+    }
+    const std::string coefficients = implied_ ? "with the coefficients H, C, G imply" : "with the printed coefficients";
+    r.notes.push_back("as a matrix (" + coefficients + "): " +
+                      (differs.empty() ? std::string("the Christoffel form") : "not the Christoffel form (entries " + differs + " differ)") +
+                      "; H' - 2C " + (breaks.empty() ? std::string("is skew-symmetric") : "is not skew-symmetric (entries " + breaks + ")"));
   }
 
   std::vector<std::string> used_coefficients(const PrintedFormula& f) const {

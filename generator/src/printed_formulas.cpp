@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <set>
 
 #include "bipedgen/expression_parser.hpp"
 #include "bipedgen/common/input_error.hpp"
@@ -35,6 +36,10 @@ class PrintedReader : YamlReader {
       fail(key + ".model", n["model"], "the model file has no model '" + g.model + "'");
     }
     g.table = robot_.symbols();
+    paper_only_.clear();
+    if (n["paper_only_symbols"]) {  // names printed in the paper that are no model symbol (a misprint such as L1)
+      for (const YAML::Node& s : n["paper_only_symbols"]) paper_only_.insert(s.as<std::string>());
+    }
     if (n["symbols"]) {
       for (const auto& kv : n["symbols"]) {
         const std::string paper = kv.first.as<std::string>(), model = kv.second.as<std::string>();
@@ -66,6 +71,12 @@ class PrintedReader : YamlReader {
   GiNaC::ex parse(PrintedGroup& g, const std::string& text, const std::string& key, const YAML::Node& n) {
     std::vector<std::string> unknown;
     const GiNaC::ex e = parse_expression_lenient(text, g.table, {file(), key, n.Mark().line + 1}, unknown);
+    for (const std::string& name : unknown) {
+      if (!paper_only_.count(name)) {
+        fail(key, n, "unknown name '" + name + "': neither a model symbol, a coefficient nor one of the group's paper_only_symbols "
+                     "(a transcription error; a name the paper prints that the model lacks is declared there)");
+      }
+    }
     g.unknown_symbols.insert(g.unknown_symbols.end(), unknown.begin(), unknown.end());
     return e;
   }
@@ -130,6 +141,7 @@ class PrintedReader : YamlReader {
   }
 
   const RobotDescription& robot_;
+  std::set<std::string> paper_only_;  // of the group being read
 };
 
 }  // namespace
