@@ -49,6 +49,7 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   const SimulationResult ablation = simulate_walk(robot, walk, fixed);
   CHECK(ablation.fell);
   CHECK(ablation.fell_at < gait.step_period);
+  CHECK(ablation.steps_completed == 0);  // counted from the soles' landings, not from the clock
   // the generated ZMP of the fixed-torso motion predicts it: it leaves the polygon before the fall
   CHECK(ablation.planned_zmp_margin_min < 0);
   CHECK(ablation.planned_zmp_outside_at > 0);
@@ -100,6 +101,8 @@ TEST_CASE("a small push is tracked out, a large one topples the robot", "[mujoco
   CHECK_FALSE(a.fell);
   CHECK(a.cop_error_rms > simulate_walk(robot, walk, {}).cop_error_rms);  // the push is felt
   CHECK(b.fell);
+  CHECK(b.steps_completed == 1);  // pushed over in its second step (t = 1.4 .. 2.8 s)
+  CHECK(a.steps_completed == 10);
   CHECK(b.fell_at > 2.24);
   CHECK(b.fell_at < 2.24 + gait.step_period);
 }

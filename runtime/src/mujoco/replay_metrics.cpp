@@ -25,6 +25,21 @@ std::pair<double, double> centre_of_pressure(const mjModel* m, const mjData* d, 
   return {fz > 1e-6 ? moment / fz : std::nan(""), fz};
 }
 
+// The normal force of each sole's contacts with the floor (left, right).
+std::array<double, 2> sole_normal_forces(const mjModel* m, const mjData* d, int floor, const int foot[2]) {
+  std::array<double, 2> fz{};
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != floor && con.geom2 != floor) continue;
+    const int body = m->geom_bodyid[con.geom1 == floor ? con.geom2 : con.geom1];
+    mjtNum f[6];
+    mj_contactForce(m, d, c, f);
+    for (int side = 0; side < 2; ++side)
+      if (body == foot[side]) fz[static_cast<size_t>(side)] += std::abs(f[0] * con.frame[2]);
+  }
+  return fz;
+}
+
 StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radius) {
   StickFrame f{d->time, {}};
   const auto body = [&](const char* name) { return mj_name2id(m, mjOBJ_BODY, name); };
@@ -76,7 +91,7 @@ void ReplayMetrics::record(const mjData* d, const PlanState& plan, const WalkSam
   for (const auto& [level, rack] : {std::pair{levelL, rackL}, std::pair{levelR, rackR}})
     result_.rolling_violation_max = std::max(result_.rolling_violation_max, std::abs(d->qpos[rack] - R_ * (d->qpos[level] + beta_)));
   record_fall(d);
-  result_.steps_completed = static_cast<int>(d->time / gait_.step_period);
+  record_touchdowns(d);
   if (timesteps_++ % stick_every_ == 0) result_.stick_frames.push_back(stick_frame(m_, d, b3_, R_));
 }
 
@@ -105,6 +120,23 @@ void ReplayMetrics::record_stance_slip(const mjData* d, const PlanState& plan, c
   if (s.step == last_stance_step_) result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(d->xpos[3 * body] - stance_sole_start_));
 }
 
+// A step is completed when a swung sole lands: it rose above half the swing clearance, and its
+// floor contact carries again (normal force above 5 % of the weight) at least half a step ahead
+// of where it last carried. Height and progress keep a rolling or tipping sole's contact
+// chatter from counting as steps (the ablation's soles tip while it falls).
+void ReplayMetrics::record_touchdowns(const mjData* d) {
+  if (result_.fell) return;
+  const std::array<double, 2> fz = sole_normal_forces(m_, d, floor_, foot_);
+  for (size_t side = 0; side < 2; ++side) {
+    const std::array<double, 3> sole = sole_centre(d, foot_[side], R_);
+    if (sole[2] > 0.5 * gait_.swing_clearance) swung_[side] = true;
+    if (fz[side] <= 0.05 * weight_) continue;
+    if (swung_[side] && sole[0] - carried_at_[side] > 0.5 * gait_.step_length) ++result_.steps_completed;
+    swung_[side] = false;
+    carried_at_[side] = sole[0];
+  }
+}
+
 void ReplayMetrics::record_fall(const mjData* d) {
   if (d->qpos[root_z] < 0.6 * leg_ || std::abs(d->qpos[root_pitch]) > 1.0) {
     result_.fell = true;
@@ -118,7 +150,6 @@ void ReplayMetrics::record_instability(const mjData*) {
 }
 
 SimulationResult ReplayMetrics::finish() {
-  if (!result_.fell) result_.steps_completed = gait_.steps;
   result_.cop_error_rms = contact_samples_ > 0 ? std::sqrt(err2_ / contact_samples_) : 0;
   return std::move(result_);
 }

@@ -4,6 +4,8 @@
 // polygon, the stance sole's slip, the rolling-equality violation, the fall
 // criteria (hip below 60 % of the leg, torso beyond 1 rad), and the stick
 // frames of the figure.
+#include <array>
+
 #include "biped/mujoco/walking_simulation.hpp"
 
 struct mjModel_;
@@ -26,6 +28,7 @@ class ReplayMetrics {
   void record_cop(const mjData_* d, const PlanState& plan, const WalkSample& s, double planned_zmp);
   void record_stance_slip(const mjData_* d, const PlanState& plan, const WalkSample& s);
   void record_fall(const mjData_* d);
+  void record_touchdowns(const mjData_* d);
 
   const mjModel_* m_;
   double R_, beta_, b3_, leg_, weight_;
@@ -35,6 +38,8 @@ class ReplayMetrics {
   double err2_ = 0;
   int contact_samples_ = 0, last_stance_step_ = -1, stick_every_, timesteps_ = 0;
   double stance_sole_start_ = 0;
+  std::array<bool, 2> swung_{false, false};  // a sole risen since it last carried
+  std::array<double, 2> carried_at_{};       // world x of each sole where it last carried
 };
 
 }  // namespace biped
