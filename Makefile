@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS  ?= 2
 DEMO_OUT ?= $(BUILD)/demo
 
-.PHONY: demo test bench deps configure build clean sanitize fuzz
+.PHONY: demo test bench deps configure build clean sanitize fuzz replay-tables
 
 deps:
 	@bash cmake/install_deps.sh
@@ -56,6 +56,11 @@ fuzz: deps
 	  -DBIPEDGEN_FUZZ=ON -DBIPEDGEN_REGENERATE=OFF > $(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
 	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_all
 	@bash tests/fuzz/run_fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The MuJoCo replay tables of docs/mujoco.md, from runs of biped simulate (a few minutes).
+replay-tables: build
+	/usr/bin/python3 runtime/scripts/replay_tables.py $(BUILD)/runtime/biped runtime/config/robot.yaml runtime/config/gait.yaml \
+	  | tee $(BUILD)/replay_tables.md
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log $(SAN_BUILD) $(SAN_BUILD).configure.log $(FUZZ_BUILD) $(FUZZ_BUILD).configure.log
