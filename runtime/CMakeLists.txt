@@ -33,6 +33,7 @@ target_compile_options(biped_runtime PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:G
 
 add_executable(biped src/cli/biped_main.cpp)
 target_link_libraries(biped PRIVATE biped_runtime CLI11::CLI11)
+target_compile_definitions(biped PRIVATE BIPED_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")  # the bundled robot and gait
 
 # MuJoCo as an independent engine (cross-check, replay, benchmark). Debian's
 # 2.2.2 package config lists a non-existent qhull include directory, so the

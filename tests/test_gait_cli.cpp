@@ -55,3 +55,19 @@ TEST_CASE("biped gait with bad input leaves no output behind", "[gait][cli]") {
   CHECK_FALSE(std::filesystem::exists(out / "summary.json"));
   std::filesystem::remove(bad);
 }
+
+TEST_CASE("biped gait without --params and --gait plans the bundled robot's walk, and says which files it used", "[gait][cli]") {
+  const auto bundled = test::fresh_dir("biped_gait_bundled_");
+  const auto given = test::fresh_dir("biped_gait_given_");
+  const test::CommandResult r = test::run_command(std::string(BIPED_EXE) + " gait --out " + bundled.string());
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Catch::Contains("bundled robot") && Catch::Contains("robot.yaml") && Catch::Contains("bundled gait"));
+  REQUIRE(run(std::string("--params ") + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " + given.string()) == 0);
+  const auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  CHECK(bytes(bundled / "gait.csv") == bytes(given / "gait.csv"));
+}

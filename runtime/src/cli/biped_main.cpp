@@ -1,7 +1,7 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
-//   biped gait --params FILE --gait FILE --out DIR
-//   biped simulate --params FILE --gait FILE --out DIR [--steps N] [--bandwidth W] [--timestep H]
+//   biped gait [--params FILE] [--gait FILE] --out DIR        (the bundled robot and gait when omitted)
+//   biped simulate [--params FILE] [--gait FILE] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -51,16 +51,18 @@ int main(int argc, char** argv) {
   CLI::Option* qdd_option = eval->add_option("--qdd", qdd, "accelerations, comma-separated")->delimiter(',');
   std::string gait_file, out_dir;
   CLI::App* gait = app.add_subcommand("gait", "plan a walk: lower body, periodic torso balance, ZMP, torques; CSV, JSON, plots");
-  gait->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
-  gait->add_option("--gait", gait_file, "gait file (YAML)")->required();
+  CLI::Option* gait_params = gait->add_option("--params", params, "parameter file (YAML, the paper's symbols; default: the bundled robot)");
+  CLI::Option* gait_gait = gait->add_option("--gait", gait_file, "gait file (YAML; default: the bundled gait)");
+  gait->footer("Example: biped gait --out walk/   (the bundled robot and gait; or --params my_robot.yaml --gait my_gait.yaml)");
   gait->add_option("--out", out_dir, "output directory")->required();
 #ifdef BIPED_HAVE_MUJOCO
   std::string sim_out;
   int sim_steps = 10;
   biped::SimulationOptions sim_options;
   CLI::App* simulate = app.add_subcommand("simulate", "replay the planned walk in MuJoCo with contacts (and with the torso fixed)");
-  simulate->add_option("--params", params, "parameter file (YAML, the paper's symbols)")->required();
-  simulate->add_option("--gait", gait_file, "gait file (YAML)")->required();
+  CLI::Option* sim_params = simulate->add_option("--params", params, "parameter file (YAML, the paper's symbols; default: the bundled robot)");
+  CLI::Option* sim_gait = simulate->add_option("--gait", gait_file, "gait file (YAML; default: the bundled gait)");
+  simulate->footer("Example: biped simulate --out replay/ --steps 10 --controller generated");
   simulate->add_option("--out", sim_out, "output directory")->required();
   simulate->add_option("--steps", sim_steps, "steps to walk")->capture_default_str()->check(CLI::Range(1, 1000));
   simulate->add_option("--bandwidth", sim_options.gains.omega, "tracking bandwidth (rad/s): the error dynamics' natural frequency")
@@ -83,7 +85,19 @@ int main(int argc, char** argv) {
                        "the robot MuJoCo simulates, if not --params (a model error: masses, inertias, centres of mass)");
   simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")->capture_default_str()->check(CLI::Range(1e-5, 2e-3));
 #endif
+  eval->footer("Example: biped eval --model full_ss --params runtime/config/robot.yaml --q 0,0.1,0,0,-0.1 --qd 0,0,0,0,0 --qdd 0,0,0,0,0");
+  app.footer("Example: biped gait --out walk/   (biped <command> --help for each command's options)");
   return bipedgen::run_command_line(app, argc, argv, [&] {
+    // the bundled files when --params / --gait are left out, named on stderr
+    const auto bundled = [](std::string& file, const CLI::Option* given, const char* name, const char* what) {
+      if (given != nullptr && given->count() > 0) return;
+      file = std::string(BIPED_CONFIG_DIR) + "/" + name;
+      std::cerr << "biped: using the bundled " << what << " " << file << "\n";
+    };
+    if (gait->parsed()) {
+      bundled(params, gait_params, "robot.yaml", "robot");
+      bundled(gait_file, gait_gait, "gait.yaml", "gait");
+    }
     if (eval->parsed()) {
       request.parameters = biped::load_parameters(params);
       if (qdd_option->count() > 0) request.qdd = qdd;
@@ -98,6 +112,8 @@ int main(int argc, char** argv) {
     }
 #ifdef BIPED_HAVE_MUJOCO
     if (simulate->parsed()) {
+      bundled(params, sim_params, "robot.yaml", "robot");
+      bundled(gait_file, sim_gait, "gait.yaml", "gait");
       mju_user_warning = mujoco_warning_to_stderr;
       mju_user_error = mujoco_error_to_stderr;
       const biped::ParameterSet robot = biped::load_parameters(params);
