@@ -41,6 +41,12 @@ endif()
 
 add_subdirectory(runtime)
 
+# What `make lint` builds before clang-tidy parses the sources: the generated headers.
+add_custom_target(bipedgen_lint_prerequisites)
+if(TARGET bipedgen_built_models_headers)
+  add_dependencies(bipedgen_lint_prerequisites bipedgen_built_models_headers)
+endif()
+
 enable_testing()
 if(Catch2_FOUND)
   add_subdirectory(tests)

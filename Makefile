@@ -1,17 +1,21 @@
 # The two commands a user needs (see README.md):
 #   make demo   set up, build, and run the main job on the bundled robot
 #   make test   set up, build, and run the whole test suite
+# and for the house rules (.clang-tidy, .clang-format):
+#   make lint          clang-tidy on every project .cpp; fails on any finding
+#   make format        clang-format -i on the project's own sources
+#   make format-check  the same as a dry run: fails if any file would change
 BUILD ?= build
 JOBS  ?= 2
 DEMO_OUT ?= $(BUILD)/demo
 
-.PHONY: demo test bench deps configure build clean sanitize fuzz replay-tables
+.PHONY: demo test bench deps configure build clean sanitize fuzz replay-tables lint format format-check
 
 deps:
 	@bash cmake/install_deps.sh
 
 configure: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
@@ -61,6 +65,31 @@ fuzz: deps
 replay-tables: build
 	/usr/bin/python3 runtime/scripts/replay_tables.py $(BUILD)/runtime/biped runtime/config/robot.yaml runtime/config/gait.yaml \
 	  | tee $(BUILD)/replay_tables.md
+
+# The project's own sources: not generated/ (emitted headers), not the build trees.
+SOURCE_DIRS := common generator/include generator/src runtime/include runtime/src tests bench
+FORMAT_FILES = $(shell find $(SOURCE_DIRS) -name '*.cpp' -o -name '*.hpp' | sort)
+# The .cpp files clang-tidy checks through $(BUILD)/compile_commands.json (a regex on
+# the absolute path; narrow it for a quick look: make lint LINT_FILES=runtime/src/io/)
+LINT_FILES ?= (common|generator/src|runtime/src|tests|bench)/
+# The consumer project is built only by its ctest, against the installed package:
+# it is checked on its own, against the committed headers.
+CONSUMER_FLAGS = -std=c++20 -I$(CURDIR)/generated $(shell pkg-config --cflags-only-I eigen3 | sed 's/-I/-isystem /g')
+
+# The generated model headers must exist before the sources that include them can be
+# parsed (bipedgen_lint_prerequisites, CMakeLists.txt); nothing else is compiled.
+lint: configure
+	@cmake --build $(BUILD) -j$(JOBS) --target bipedgen_lint_prerequisites
+	run-clang-tidy -quiet -j$(JOBS) -p $(BUILD) '$(CURDIR)/$(LINT_FILES)'
+	@if echo '$(CURDIR)/tests/consumer/main.cpp' | grep -Eq '$(LINT_FILES)'; then \
+	  echo "clang-tidy tests/consumer/*.cpp (against generated/)"; \
+	  clang-tidy -quiet tests/consumer/*.cpp -- $(CONSUMER_FLAGS); fi
+
+format: deps
+	clang-format -i $(FORMAT_FILES)
+
+format-check: deps
+	clang-format --dry-run --Werror $(FORMAT_FILES)
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log $(SAN_BUILD) $(SAN_BUILD).configure.log $(FUZZ_BUILD) $(FUZZ_BUILD).configure.log

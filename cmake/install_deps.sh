@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(cmake g++ make pkg-config
           libginac-dev libcln-dev libyaml-cpp-dev libeigen3-dev libfmt-dev
           catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox libmujoco-dev
-          clang libclang-rt-14-dev)  # clang: make fuzz (libFuzzer)
+          clang libclang-rt-14-dev      # make fuzz (libFuzzer)
+          clang-tidy clang-format)      # make lint, make format
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
