@@ -21,8 +21,8 @@ class StateEvaluator {
   // Random but physical parameters (masses, lengths > 0; R > 0).
   void randomize_parameters();
   State random_state();
-  double value(const GiNaC::ex& ring_polynomial, const State& s) const;
-  Eigen::MatrixXd value(const GiNaC::matrix& m, const State& s) const;
+  [[nodiscard]] double value(const GiNaC::ex& ring_polynomial, const State& s) const;
+  [[nodiscard]] Eigen::MatrixXd value(const GiNaC::matrix& m, const State& s) const;
   // The current value of a parameter, by the paper's name.
   double parameter(const char* name) const;
 

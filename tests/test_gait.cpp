@@ -123,7 +123,7 @@ TEST_CASE("positions and velocities are continuous across phases and steps", "[g
   }
   // walk samples across a step boundary: legs swapped, the world frame continuous
   const auto& ws = walk().samples;
-  const size_t n = static_cast<size_t>(gait().samples_per_step());
+  const auto n = static_cast<size_t>(gait().samples_per_step());
   for (size_t b = n; b < ws.size(); b += n) {
     CHECK((ws[b].q - ws[b - 1].q).cwiseAbs().maxCoeff() < 1e-3);
     CHECK(std::abs(ws[b].x_zmp - ws[b - 1].x_zmp) < 1e-3);

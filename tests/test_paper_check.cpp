@@ -89,7 +89,7 @@ TEST_CASE("a misprinted symbol is found by name", "[verify]") {
   PrintedCoefficient& a8 = coefficient(p, "A8");
   const GiNaC::symbol B3("B3");  // b3 printed as B3, as the paper prints L1 for l1
   a8.definition = a8.definition.subs(parameter("b3") == B3);
-  p.groups[0].unknown_symbols.push_back("B3");
+  p.groups[0].unknown_symbols.emplace_back("B3");
   p.groups[0].table["B3"] = B3;
   const CheckResult r = result(check_paper(robot(), p), "A8");
   CHECK_FALSE(r.match);

@@ -47,7 +47,7 @@ struct Fixture {
   ModelHandle model = load_walker(robot, gait, {});
 
   // every 37th sample over the first two steps: both phases, both stance legs
-  std::vector<const WalkSample*> samples() const {
+  [[nodiscard]] std::vector<const WalkSample*> samples() const {
     std::vector<const WalkSample*> out;
     for (size_t i = 0; i < walk.samples.size() && walk.samples[i].step < 2; i += 37) out.push_back(&walk.samples[i]);
     return out;
@@ -58,10 +58,10 @@ struct Fixture {
     const WalkerVector v = walker_velocity(k, geometry, level_soles(s.q), level_soles(s.qd), frame(s));
     for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q[static_cast<size_t>(j)], d->qvel[j] = v[static_cast<size_t>(j)];
   }
-  WalkerVector acceleration(const WalkSample& s) const {
+  [[nodiscard]] WalkerVector acceleration(const WalkSample& s) const {
     return walker_acceleration(k, geometry, level_soles(s.q), level_soles(s.qd), level_soles(s.qdd), frame(s));
   }
-  int foot(int side) const { return mj_name2id(model.get(), mjOBJ_BODY, side == 0 ? "footL" : "footR"); }
+  [[nodiscard]] int foot(int side) const { return mj_name2id(model.get(), mjOBJ_BODY, side == 0 ? "footL" : "footR"); }
   // the sole centre in MuJoCo: R below the foot frame, along the foot's z axis
   Eigen::Vector2d sole(const mjData* d, int side) const {
     const std::array<double, 3> c = sole_centre(d, foot(side), robot("R"));

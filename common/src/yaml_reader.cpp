@@ -90,8 +90,8 @@ double YamlReader::positive(const YAML::Node& parent, const std::string& key, co
 
 void YamlReader::only_keys(const YAML::Node& mapping, const std::set<std::string>& known, const std::string& path) const {
   for (const auto& kv : mapping) {
-    const std::string key = kv.first.as<std::string>();
-    if (!known.count(key)) fail(join(path, key), kv.first, "unknown key");
+    const auto key = kv.first.as<std::string>();
+    if (!known.contains(key)) fail(join(path, key), kv.first, "unknown key");
   }
 }
 

@@ -43,7 +43,7 @@ ex rebuild(const ex& e, size_t index, const ex& child) {
 std::vector<std::vector<size_t>> term_paths(const ex& e) {
   std::vector<std::vector<size_t>> out;
   std::vector<size_t> path;
-  if (!is_a<add>(e)) out.push_back({});  // a single term is itself a term
+  if (!is_a<add>(e)) out.emplace_back();  // a single term is itself a term
   collect_paths(e, path, out);
   return out;
 }
@@ -80,7 +80,7 @@ bool judged_match(const std::function<bool(const ex&)>& matches, const ex& candi
 namespace {
 void functions_to_symbols(const ex& e, exmap& to_symbol, exmap& back) {
   if (is_a<function>(e)) {
-    if (to_symbol.count(e) == 0) {
+    if (!to_symbol.contains(e)) {
       const symbol s("f" + std::to_string(to_symbol.size()));
       to_symbol[e] = s;
       back[s] = e;

@@ -31,7 +31,7 @@ GiNaC::ex parse_expression_lenient(const std::string& text, GiNaC::symtab& table
   GiNaC::parser reader(table, /*strict=*/false);
   GiNaC::ex e = run_parser(reader, text, where);
   for (const auto& [name, value] : reader.get_syms()) {
-    if (table.count(name) == 0) {
+    if (!table.contains(name)) {
       unknown.push_back(name);
       table.emplace(name, value);
     }

@@ -45,8 +45,6 @@ std::string factor_text(const ex& e) {
   return t;
 }
 
-bool leading_term_negative(const ex& sum);
-
 // (a - b)^n with a sum base whose first term is negative: print (b - a)^n,
 // with the sign (-1)^n returned through `flip`.
 std::string power_text(const ex& base_in, const ex& exponent, bool* flip = nullptr) {

@@ -55,7 +55,7 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
   files.push_back({folder / "parameters.hpp", bipedgen::codegen::parameters_header(robot, file_name)});
   for (const std::string& name : models) {
     try {
-      robot.model(name);
+      (void)robot.model(name);  // only its existence is checked here
     } catch (const std::out_of_range&) {
       throw bipedgen::InputError(model_path, "models", 0, "no model named '" + name + "'");
     }

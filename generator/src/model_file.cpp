@@ -102,7 +102,7 @@ class ModelReader : YamlReader {
     if (!n.IsMap() || n.size() == 0) fail("parameters", n, "expected a non-empty mapping of parameters");
     check_size(*this, n, "parameters", kMaxParameters, "parameters");
     for (const auto& kv : n) {
-      const std::string name = kv.first.as<std::string>();
+      const auto name = kv.first.as<std::string>();
       const std::string key = join("parameters", name);
       check_unique(name, key, kv.first);
       const std::string kind = scalar(kv.second, "kind", key);
@@ -124,7 +124,7 @@ class ModelReader : YamlReader {
     if (!n.IsMap() || n.size() == 0) fail("coordinates", n, "expected a non-empty mapping of coordinates");
     check_size(*this, n, "coordinates", kMaxCoordinates, "coordinates");
     for (const auto& kv : n) {
-      const std::string name = kv.first.as<std::string>();
+      const auto name = kv.first.as<std::string>();
       const std::string key = join("coordinates", name);
       check_unique(name, key, kv.first);
       const std::string kind = scalar(kv.second, "kind", key);
@@ -142,7 +142,7 @@ class ModelReader : YamlReader {
   void read_derived_angles(const YAML::Node& n) {
     if (!n.IsMap()) fail("derived_angles", n, "expected a mapping name: expression");
     for (const auto& kv : n) {
-      const std::string name = kv.first.as<std::string>();
+      const auto name = kv.first.as<std::string>();
       const std::string key = join("derived_angles", name);
       check_unique(name, key, kv.first);
       const GiNaC::ex def = expression(kv.second, key);
@@ -180,7 +180,7 @@ class ModelReader : YamlReader {
 
   Vec2 known_point(const YAML::Node& n, const std::string& key) {
     if (!n.IsScalar()) fail(key, n, "expected a point name");
-    const std::string name = n.as<std::string>();
+    const auto name = n.as<std::string>();
     for (const NamedPoint& p : robot_.points) {
       if (p.name == name) return p.position;
     }
@@ -196,7 +196,7 @@ class ModelReader : YamlReader {
     if (!n.IsMap()) fail("points", n, "expected a mapping of points");
     check_size(*this, n, "points", kMaxPoints, "points");
     for (const auto& kv : n) {
-      const std::string name = kv.first.as<std::string>();
+      const auto name = kv.first.as<std::string>();
       const std::string key = join("points", name);
       check_unique(name, key, kv.first);
       robot_.points.push_back({name, point_spec(kv.second, key)});
@@ -207,7 +207,7 @@ class ModelReader : YamlReader {
     if (!n.IsMap() || n.size() == 0) fail("bodies", n, "expected a non-empty mapping of bodies");
     check_size(*this, n, "bodies", kMaxBodies, "bodies");
     for (const auto& kv : n) {
-      const std::string name = kv.first.as<std::string>();
+      const auto name = kv.first.as<std::string>();
       const std::string key = join("bodies", name);
       check_unique(name, key, kv.first);
       const YAML::Node& b = kv.second;
@@ -239,7 +239,7 @@ class ModelReader : YamlReader {
     if (!n.IsMap() || n.size() == 0) fail("models", n, "expected a non-empty mapping of models");
     check_size(*this, n, "models", kMaxModels, "models");
     for (const auto& kv : n) {
-      const std::string name = kv.first.as<std::string>();
+      const auto name = kv.first.as<std::string>();
       const std::string key = join("models", name);
       check_identifier(name, key, kv.first);
       const YAML::Node& m = kv.second;
@@ -249,7 +249,7 @@ class ModelReader : YamlReader {
                      name_list(required(m, "coordinates", key), join(key, "coordinates")),
                      name_list(required(m, "bodies", key), join(key, "bodies")), "", {}, ""};
       for (size_t i = 0; i < view.coordinates.size(); ++i) {
-        if (!table_.count(view.coordinates[i]) || !is_coordinate(view.coordinates[i])) {
+        if (!table_.contains(view.coordinates[i]) || !is_coordinate(view.coordinates[i])) {
           fail(join(key, "coordinates"), m["coordinates"][i], "unknown coordinate '" + view.coordinates[i] + "'");
         }
       }
@@ -278,11 +278,11 @@ class ModelReader : YamlReader {
     }
   }
 
-  bool is_coordinate(const std::string& name) const {
+  [[nodiscard]] bool is_coordinate(const std::string& name) const {
     for (const Coordinate& c : robot_.coordinates) if (c.name == name) return true;
     return false;
   }
-  bool is_body(const std::string& name) const {
+  [[nodiscard]] bool is_body(const std::string& name) const {
     for (const Body& b : robot_.bodies) if (b.name == name) return true;
     return false;
   }

@@ -10,8 +10,8 @@ MonomialMap split_monomials(const ex& e, const lst& variables) {
   std::set<ex, ex_is_less> lookup(variables.begin(), variables.end());
   const auto is_variable = [&](const ex& f) {
     // expanded terms are products of symbols and their powers: look them up
-    if (is_a<symbol>(f)) return lookup.count(f) > 0;
-    if (is_a<power>(f) && is_a<symbol>(f.op(0))) return lookup.count(f.op(0)) > 0;
+    if (is_a<symbol>(f)) return lookup.contains(f);
+    if (is_a<power>(f) && is_a<symbol>(f.op(0))) return lookup.contains(f.op(0));
     if (is_a<numeric>(f)) return false;
     for (const ex& v : variables) if (f.has(v)) return true;
     return false;

@@ -10,8 +10,8 @@ using namespace GiNaC;
 namespace {
 // FNV-1a: a stable value per symbol name, independent of traversal order.
 std::uint64_t name_hash(const std::string& name, int index) {
-  std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint64_t>(index + 1) * 0x9E3779B97F4A7C15ull;
-  for (unsigned char ch : name) h = (h ^ ch) * 1099511628211ull;
+  std::uint64_t h = 1469598103934665603ULL ^ static_cast<std::uint64_t>(index + 1) * 0x9E3779B97F4A7C15ULL;
+  for (unsigned char ch : name) h = (h ^ ch) * 1099511628211ULL;
   return h;
 }
 
@@ -34,7 +34,7 @@ ex NumericProbe::specialize(const ex& e, int index, const lst& keep) const {
   exmap values;
   for (const ex& s : symbols) {
     const std::string& name = ex_to<symbol>(s).get_name();
-    if (kept.count(name)) continue;
+    if (kept.contains(name)) continue;
     // a rational in [0.5, 1.5]: positive, so masses and lengths stay physical
     const std::uint64_t h = name_hash(name, index);
     values[s] = numeric(500 + static_cast<long>(h % 1000), 1000);

@@ -275,7 +275,7 @@ class GroupCheck {
         const std::string where = d.rows() * d.cols() == 1 ? "" : "entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "): ";
         found = add_correction(r, search, printed_entry, where) || found;
       }
-    if (!found) r.notes.push_back("no single edit of the printed formula explains the difference");
+    if (!found) r.notes.emplace_back("no single edit of the printed formula explains the difference");
   }
 
   CorrectionSearch entry_search(const ex& derived) const {
@@ -466,7 +466,7 @@ class GroupCheck {
     if (r.match) return r;
     const exmap at_point = atom_values(atoms);
     const ex zmp_at_point = atoms_at_point(z_atoms.numerator / z_atoms.denominator, at_point);
-    r.notes.push_back("derived from first principles: the point on the ground about which the moment of the "
+    r.notes.emplace_back("derived from first principles: the point on the ground about which the moment of the "
                       "gravity-plus-inertia forces vanishes; shown in the per-body COM coordinates x_i, y_i, their "
                       "accelerations and the angular accelerations w_i_dot");
     for (bool with_weight : {false, true}) {
@@ -496,7 +496,7 @@ class GroupCheck {
           for (size_t at = desc.find(name); at != std::string::npos; at = desc.find(name)) desc.replace(at, name.size(), "sum(" + s.body_text + ")");
         }
         r.notes.push_back(reading + ": " + desc + " (difference with the correction: 0)");
-        if (with_weight) r.notes.push_back("with (21) as printed the denominator sum(Fy) = -sum(m_i y_gi'') vanishes for a robot at rest: (21) omits the weight");
+        if (with_weight) r.notes.emplace_back("with (21) as printed the denominator sum(Fy) = -sum(m_i y_gi'') vanishes for a robot at rest: (21) omits the weight");
         return r;
       }
       r.notes.push_back(reading + ": no single edit of (20) explains the difference");

@@ -31,7 +31,7 @@ class PrintedReader : YamlReader {
     g.name = name;
     g.model = required(n, "model", key).as<std::string>();
     try {
-      robot_.model(g.model);
+      (void)robot_.model(g.model);  // only its existence is checked here
     } catch (const std::out_of_range&) {
       fail(key + ".model", n["model"], "the model file has no model '" + g.model + "'");
     }
@@ -42,16 +42,16 @@ class PrintedReader : YamlReader {
     }
     if (n["symbols"]) {
       for (const auto& kv : n["symbols"]) {
-        const std::string paper = kv.first.as<std::string>(), model = kv.second.as<std::string>();
+        const auto paper = kv.first.as<std::string>(), model = kv.second.as<std::string>();
         const GiNaC::symtab all = robot_.symbols();
-        if (!all.count(model)) fail(key + ".symbols." + paper, kv.second, "'" + model + "' is not a model symbol");
+        if (!all.contains(model)) fail(key + ".symbols." + paper, kv.second, "'" + model + "' is not a model symbol");
         g.table[paper] = all.at(model);
-        if (all.count(model + "_dot")) g.table[paper + "_dot"] = all.at(model + "_dot");
+        if (all.contains(model + "_dot")) g.table[paper + "_dot"] = all.at(model + "_dot");
       }
     }
     if (n["coefficients"]) {
       for (const auto& kv : n["coefficients"]) {   // symbols first: formulas may use any of them
-        const std::string id = kv.first.as<std::string>();
+        const auto id = kv.first.as<std::string>();
         g.coefficients.push_back({id, kv.second.as<std::string>(), GiNaC::symbol(id), 0});
       }
       for (PrintedCoefficient& c : g.coefficients) {
@@ -91,7 +91,7 @@ class PrintedReader : YamlReader {
       for (size_t i = 0; i < rows.size(); ++i) {
         if (rows[i].size() != rows[0].size()) fail(key + ".matrix", rows[i], "rows of different lengths");
         for (size_t j = 0; j < rows[i].size(); ++j) {
-          const std::string t = rows[i][j].as<std::string>();
+          const auto t = rows[i][j].as<std::string>();
           f.text += (j == 0 ? (i == 0 ? "[[" : "], [") : ", ") + t;
           f.value(i, j) = parse(g, t, key + ".matrix", rows[i][j]);
         }
@@ -101,7 +101,7 @@ class PrintedReader : YamlReader {
       const YAML::Node items = n["vector"];
       f.value = GiNaC::matrix(items.size(), 1);
       for (size_t i = 0; i < items.size(); ++i) {
-        const std::string t = items[i].as<std::string>();
+        const auto t = items[i].as<std::string>();
         f.text += (i == 0 ? "[" : ", ") + t;
         f.value(i, 0) = parse(g, t, key + ".vector", items[i]);
       }

@@ -218,7 +218,7 @@ std::vector<TrigRing::Harmonic> TrigRing::harmonics_of(const ex& monomial) const
     std::vector<int> mirror(k.size());
     for (size_t j = 0; j < k.size(); ++j) mirror[j] = -k[j];
     if (first != k.end() && *first < 0) continue;  // taken with its mirror
-    const ex cm = first == k.end() ? ex(0) : (coefficient.count(mirror) ? coefficient.at(mirror) : ex(0));
+    const ex cm = first == k.end() ? ex(0) : (coefficient.contains(mirror) ? coefficient.at(mirror) : ex(0));
     if (first == k.end()) {
       out.push_back({k, ck, 0});
     } else {

@@ -31,13 +31,13 @@ struct CorrectionSearch {
   // Printed names the model does not know, with the model symbols they may stand for.
   std::vector<std::pair<GiNaC::ex, GiNaC::ex>> symbol_candidates;
 
-  std::optional<Correction> run(const GiNaC::ex& printed) const;
+  [[nodiscard]] std::optional<Correction> run(const GiNaC::ex& printed) const;
 
  private:
-  std::string shown(const GiNaC::ex& e) const;
-  std::string in_context(const GiNaC::ex& printed, const std::vector<size_t>& path, const GiNaC::ex& replacement) const;
-  std::optional<Correction> symbol_fix(const GiNaC::ex& printed) const;
-  std::optional<Correction> term_edit(const GiNaC::ex& printed) const;
+  [[nodiscard]] std::string shown(const GiNaC::ex& e) const;
+  [[nodiscard]] std::string in_context(const GiNaC::ex& printed, const std::vector<size_t>& path, const GiNaC::ex& replacement) const;
+  [[nodiscard]] std::optional<Correction> symbol_fix(const GiNaC::ex& printed) const;
+  [[nodiscard]] std::optional<Correction> term_edit(const GiNaC::ex& printed) const;
 };
 
 // Paths to every operand of every sum in e, depth first, in operand order.

@@ -75,19 +75,19 @@ struct RobotDescription {
   std::vector<Body> bodies;
   std::vector<ModelView> models;
 
-  const Parameter& parameter(const std::string& name) const;
-  const Coordinate& coordinate(const std::string& name) const;
-  const Body& body(const std::string& name) const;
-  const NamedPoint& point(const std::string& name) const;
-  const ModelView& model(const std::string& name) const;
-  bool has_parameter(const std::string& name) const;
+  [[nodiscard]] const Parameter& parameter(const std::string& name) const;
+  [[nodiscard]] const Coordinate& coordinate(const std::string& name) const;
+  [[nodiscard]] const Body& body(const std::string& name) const;
+  [[nodiscard]] const NamedPoint& point(const std::string& name) const;
+  [[nodiscard]] const ModelView& model(const std::string& name) const;
+  [[nodiscard]] bool has_parameter(const std::string& name) const;
 
   // Name -> expression: parameters, coordinates with _dot/_ddot, and derived
   // angles (th1L -> d1L/R), for parsing expressions against this robot.
-  GiNaC::symtab symbols() const;
+  [[nodiscard]] GiNaC::symtab symbols() const;
   // The trigonometric ring of this robot: base angles are the derived angles,
   // the angle coordinates and the angle parameters, in file order.
-  TrigRing ring() const;
+  [[nodiscard]] TrigRing ring() const;
 };
 
 }  // namespace bipedgen

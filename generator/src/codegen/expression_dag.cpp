@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <stdexcept>
+#include <utility>
 
 namespace bipedgen::codegen {
 
@@ -39,8 +40,8 @@ int precedence(Op op) {
 
 class BodyWriter {
  public:
-  BodyWriter(const Dag& dag, const std::string& scalar, const std::map<int, std::string>& given)
-      : dag_(dag), scalar_(scalar), uses_(dag.size(), 0), name_(dag.size()) {
+  BodyWriter(const Dag& dag, std::string scalar, const std::map<int, std::string>& given)
+      : dag_(dag), scalar_(std::move(scalar)), uses_(dag.size(), 0), name_(dag.size()) {
     for (const auto& [id, text] : given) {
       name_[static_cast<size_t>(id)] = text;
       given_.push_back(id);
@@ -56,7 +57,7 @@ class BodyWriter {
   }
 
  private:
-  bool is_given(int id) const { return std::find(given_.begin(), given_.end(), id) != given_.end(); }
+  [[nodiscard]] bool is_given(int id) const { return std::find(given_.begin(), given_.end(), id) != given_.end(); }
 
   void count(int id, std::vector<bool>& seen) {
     ++uses_[static_cast<size_t>(id)];
@@ -79,7 +80,7 @@ class BodyWriter {
     if (n.b >= 0) count(n.b, seen);
   }
 
-  bool shared(int id) const {
+  [[nodiscard]] bool shared(int id) const {
     const Node& n = dag_.node(id);
     if (n.op == Op::leaf) return false;
     return uses_[static_cast<size_t>(id)] > 1 || n.op == Op::sin || n.op == Op::cos;
@@ -100,7 +101,7 @@ class BodyWriter {
     }
   }
 
-  std::string text(int id, int context, bool define = false) const {
+  [[nodiscard]] std::string text(int id, int context, bool define = false) const {
     const Node& n = dag_.node(id);
     if (!define && !name_[static_cast<size_t>(id)].empty()) return name_[static_cast<size_t>(id)];
     const int p = precedence(n.op);

@@ -58,12 +58,12 @@ class HeaderWriter {
   }
 
  private:
-  std::string model_name() const { return k_.model + (options_.plain ? "_plain" : ""); }
-  std::string ns() const { return robot_ns_ + "::" + model_name(); }
-  size_t n() const { return m_.dof(); }
-  std::string first_argument() const { return options_.plain ? "const Params<S>& p" : "const Constants<S>& k"; }
+  [[nodiscard]] std::string model_name() const { return k_.model + (options_.plain ? "_plain" : ""); }
+  [[nodiscard]] std::string ns() const { return robot_ns_ + "::" + model_name(); }
+  [[nodiscard]] size_t n() const { return m_.dof(); }
+  [[nodiscard]] std::string first_argument() const { return options_.plain ? "const Params<S>& p" : "const Constants<S>& k"; }
 
-  std::string banner() const {
+  [[nodiscard]] std::string banner() const {
     return fill_template(templates::model_banner,
                          {{"file", header_file_name(k_.model, options_.plain)},
                           {"version", generator_version()},
@@ -74,7 +74,7 @@ class HeaderWriter {
                           {"doc", robot_.model(k_.model).doc}});
   }
 
-  std::string includes() const {
+  [[nodiscard]] std::string includes() const {
     return "#include <Eigen/Cholesky>\n#include <Eigen/Core>\n#include <array>\n#include <cmath>\n\n#include \"bipedgen/" + robot_ns_ +
            "/parameters.hpp\"\n\n";
   }
@@ -94,7 +94,7 @@ class HeaderWriter {
                        space, values, space);
   }
 
-  std::string declarations() const {
+  [[nodiscard]] std::string declarations() const {
     const auto coordinate = [](const Coordinate& c) { return c.name; };
     const auto body = [](const BodyKinematics& b) { return b.name; };
     const auto point = [](const PointKinematics& p) { return p.name; };
@@ -120,7 +120,7 @@ class HeaderWriter {
         index_enum("point", "point's column in kPointNames order", k_.points, point));
   }
 
-  std::string zmp_split_declarations() const {
+  [[nodiscard]] std::string zmp_split_declarations() const {
     if (!catalogue_.zmp_split) return "";
     std::string exponents;
     for (const ZmpSplitTerm& t : catalogue_.zmp_split->terms) {
@@ -137,7 +137,7 @@ class HeaderWriter {
 
   // What this model is and has, for code written once for every model (e.g. `biped eval`).
   // Its functions are found by argument-dependent lookup on Constants (or Params for a plain twin).
-  std::string traits() const {
+  [[nodiscard]] std::string traits() const {
     std::string constraints;
     for (const ConstraintMechanics& c : m_.constraints) constraints += (constraints.empty() ? "\"" : ", \"") + c.name + "\"";
     const std::string first = options_.plain ? "Params" : "Constants";
@@ -173,7 +173,7 @@ class HeaderWriter {
   }
 
   // ---- names ---------------------------------------------------------------
-  SymbolNames parameter_names() const {
+  [[nodiscard]] SymbolNames parameter_names() const {
     SymbolNames names;
     for (const Parameter& p : robot_.parameters) names[p.name] = "p." + p.name;
     for (const BaseAngle& a : ring_.angles()) {
@@ -185,7 +185,7 @@ class HeaderWriter {
     return names;
   }
 
-  SymbolNames state_names() const {
+  [[nodiscard]] SymbolNames state_names() const {
     SymbolNames names = parameter_names();
     for (size_t i = 0; i < n(); ++i) {
       names[k_.q[i].q.get_name()] = fmt::format("q({})", i);
@@ -202,7 +202,7 @@ class HeaderWriter {
     size_t coordinate;
     ex scale;
   };
-  std::vector<StateAngle> state_angles() const {
+  [[nodiscard]] std::vector<StateAngle> state_angles() const {
     std::vector<StateAngle> out;
     for (const BaseAngle& a : ring_.angles()) {
       if (robot_.has_parameter(a.name)) continue;  // parameter angles live in the constants
@@ -238,7 +238,7 @@ class HeaderWriter {
     return fmt::format("/// Operations: {} add/sub, {} mul, {} div, {} sin/cos ({} in all).\n", ops.add, ops.mul, ops.div, ops.trig, ops.total());
   }
 
-  std::string signature(const FunctionSpec& f, bool with_trig = false) const {
+  [[nodiscard]] std::string signature(const FunctionSpec& f, bool with_trig = false) const {
     std::string args = first_argument() + (with_trig ? ", const Trig<S>& tr" : "");
     // with the sines and cosines given, q may be needed for nothing else (e.g. G): no warning then
     for (const std::string& a : f.arguments) args += ", " + (with_trig && a == "const Vector<S>& q" ? "[[maybe_unused]] " + a : a);
@@ -345,14 +345,14 @@ class HeaderWriter {
   }
 
   // ---- constants ------------------------------------------------------------
-  std::string constants_struct() const {
+  [[nodiscard]] std::string constants_struct() const {
     std::string members;
     for (const NamedConstant& c : pool_.constants()) members += fmt::format("  S {};  // {}\n", c.name, to_text(c.value));
     return "/// Parameter-only subexpressions of every function below, computed once per geometry.\n"
            "template <class S>\nstruct Constants {\n" + members + "};\n\n";
   }
 
-  std::string constants_function() const {
+  [[nodiscard]] std::string constants_function() const {
     Dag dag;
     const SymbolNames names = parameter_names();
     std::vector<Output> outputs;
@@ -367,7 +367,7 @@ class HeaderWriter {
     return out + "  return k;\n}\n\n";
   }
 
-  std::string body_masses() const {
+  [[nodiscard]] std::string body_masses() const {
     const SymbolNames names = parameter_names();
     OpCount ops;
     std::string lines;
@@ -378,7 +378,7 @@ class HeaderWriter {
            "  Eigen::Matrix<S, 1, kBodies> out;\n" + lines + "  return out;\n}\n\n";
   }
 
-  std::string wrappers() const {
+  [[nodiscard]] std::string wrappers() const {
     std::string out = fill_template(templates::dynamics_wrappers, {{"first", first_argument()}, {"pass", options_.plain ? "p" : "k"}});
     if (!options_.plain) out += templates::trig_dynamics_wrappers;
     return out;

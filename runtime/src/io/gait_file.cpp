@@ -13,7 +13,7 @@ class GaitReader : bipedgen::YamlReader {
  public:
   using YamlReader::YamlReader;
 
-  GaitSpec read(const YAML::Node& root) const {
+  [[nodiscard]] GaitSpec read(const YAML::Node& root) const {
     if (!root.IsMap()) fail("", root, "expected a mapping of gait keys");
     only_keys(root, {"step_length", "step_period", "double_support_fraction", "alpha_deg", "swing_clearance", "sole_length",
                      "sample_period", "steps", "zmp_reference"});
@@ -46,7 +46,7 @@ class GaitReader : bipedgen::YamlReader {
     if (!n.IsMap()) fail("zmp_reference", n, "expected {shape: smooth|linear, single_support_travel: m}");
     only_keys(n, {"shape", "single_support_travel"}, "zmp_reference");
     if (n["shape"]) {
-      const std::string shape = n["shape"].as<std::string>();
+      const auto shape = n["shape"].as<std::string>();
       if (shape == "smooth") g.zmp_shape = ZmpShape::smooth;
       else if (shape == "linear") g.zmp_shape = ZmpShape::linear;
       else fail("zmp_reference.shape", n["shape"], "expected smooth or linear, got '" + shape + "'");

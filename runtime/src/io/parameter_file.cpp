@@ -48,11 +48,11 @@ class ParameterReader : bipedgen::YamlReader {
  public:
   using YamlReader::YamlReader;
 
-  ParameterSet read(const YAML::Node& root) const {
+  [[nodiscard]] ParameterSet read(const YAML::Node& root) const {
     if (!root.IsMap()) fail("", root, "expected a mapping of parameter: value");
     ParameterSet set{file(), {}};
     for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
+      const auto key = kv.first.as<std::string>();
       const int index = parameter_index(key);
       if (index < 0) fail(key, kv.first, "unknown parameter (expected the paper's symbols)");
       const double v = number(kv.second, key);
@@ -61,7 +61,7 @@ class ParameterReader : bipedgen::YamlReader {
       set.values[key] = v;
     }
     for (const char* name : robot_model::kParameterNames) {
-      if (!set.values.count(name)) fail(name, YAML::Node(), "missing parameter");
+      if (!set.values.contains(name)) fail(name, YAML::Node(), "missing parameter");
     }
     // a link's centre of mass lies on the link: b1 from the circle centre towards the knee, b2 from the knee towards the hip
     for (const auto& [com, length] : {std::pair{"b1", "l1"}, std::pair{"b2", "l2"}}) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace biped {
 namespace {
@@ -66,8 +67,8 @@ StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radi
 
 }  // namespace
 
-ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, const GaitSpec& gait, size_t timesteps)
-    : m_(m), R_(robot("R")), beta_(robot("beta")), b3_(robot("b3")), leg_(robot("l1") + robot("l2") + robot("R")), gait_(gait) {
+ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, GaitSpec gait, size_t timesteps)
+    : m_(m), R_(robot("R")), beta_(robot("beta")), b3_(robot("b3")), leg_(robot("l1") + robot("l2") + robot("R")), gait_(std::move(gait)) {
   result_.samples.reserve(timesteps);
   double mass = 0;
   for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];

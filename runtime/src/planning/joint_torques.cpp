@@ -10,7 +10,7 @@ namespace {
 
 namespace fs = bipedgen::paper_biped::full_ss;
 
-StanceTorso::Vector<double> leg(const Q& v, int d1, int th2) { return StanceTorso::Vector<double>(v(d1), v(th2), v(th3)); }
+StanceTorso::Vector<double> leg(const Q& v, int d1, int th2) { return {v(d1), v(th2), v(th3)}; }
 
 // A model's sines and cosines, picked from full_ss's at the indices `at`.
 template <class Trig, size_t N>

@@ -35,7 +35,7 @@ class DoubleSupportSolver {
  public:
   DoubleSupportSolver(const FullConstants& k, const RobotGeometry& g, double rear_x) : k_(k), g_(g), rear_x_(rear_x) {}
 
-  DoubleSupportState solve(Q guess, const Profile& flex, double t) const {
+  [[nodiscard]] DoubleSupportState solve(const Q& guess, const Profile& flex, double t) const {
     Q q = guess;
     q(th3) = 0;
     Eigen::Vector2d residual;
@@ -81,9 +81,9 @@ class DoubleSupportSolver {
   }
 
  private:
-  Eigen::Matrix2d reduced_jacobian(const fs::Trig<double>& tr, const Q& q) const { return reduced(fs::soleR_jacobian(k_, tr, q)); }
+  [[nodiscard]] Eigen::Matrix2d reduced_jacobian(const fs::Trig<double>& tr, const Q& q) const { return reduced(fs::soleR_jacobian(k_, tr, q)); }
   // d(sole)/d(d1L, d1R) with the thighs following the knee rule
-  Eigen::Matrix2d reduced(const fs::PointJacobian<double>& J) const {
+  [[nodiscard]] Eigen::Matrix2d reduced(const fs::PointJacobian<double>& J) const {
     Eigen::Matrix2d A;
     A.col(0) = J.col(d1L) + J.col(th2L) / g_.R;
     A.col(1) = J.col(d1R) + J.col(th2R) / g_.R;

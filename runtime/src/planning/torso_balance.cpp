@@ -106,7 +106,7 @@ struct PeriodicSystem {
   int K;
   double dt;
 
-  int wrap(int i) const { return (i + K) % K; }
+  [[nodiscard]] int wrap(int i) const { return (i + K) % K; }
 
   // r, and the Jacobian's three cyclic diagonals when `band` is given
   struct Band {
@@ -245,7 +245,7 @@ void PeriodicTorsoSolver::solve(const TorsoBalanceProblem& p, TorsoTrajectory& o
                                         : std::numeric_limits<double>::infinity();
   out.zmp.clear();
   for (int i = 0; i < K; ++i) {
-    const size_t u = static_cast<size_t>(i);
+    const auto u = static_cast<size_t>(i);
     out.zmp.push_back(zmp_from_split(equations[u], p.fixed_foot_weight, out.theta[u], out.rate[u], out.acceleration[u]));
   }
   out.theta.push_back(end);  // theta3(T), for plotting
@@ -264,7 +264,7 @@ TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start) {
   double guess = start;
   for (int i = 0; i < K; ++i) {
     bool converged = false;
-    const size_t u = static_cast<size_t>(i);
+    const auto u = static_cast<size_t>(i);
     const double next = march_one(equations[u], i == 0 ? 0.0 : th[u - 1], th[u], guess, dt, &converged, i == 0);
     if (!converged || !std::isfinite(next) || std::abs(next) > std::numbers::pi / 2) {
       out.diverged = true;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "biped/planning/joint_torques.hpp"
 #include "biped/planning/zmp_reference.hpp"
@@ -61,14 +62,14 @@ void check_finite(const StepPlan& step, const ParameterSet& robot, const GaitSpe
   }
 }
 
-const GaitSpec& checked_size(const GaitSpec& gait) {
+GaitSpec checked_size(GaitSpec gait) {
   check_walk_size(gait);
   return gait;
 }
 }  // namespace
 
-StepPlanner::StepPlanner(const ParameterSet& robot, const GaitSpec& gait)
-    : gait_(checked_size(gait)), geometry_(geometry_of(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
+StepPlanner::StepPlanner(const ParameterSet& robot, GaitSpec gait)
+    : gait_(checked_size(std::move(gait))), geometry_(geometry_of(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
 StepPlanner::~StepPlanner() = default;
 
 const StepPlan& StepPlanner::plan() {

@@ -28,21 +28,21 @@ int line_of(const YAML::Node& node);
 class YamlReader {
  public:
   explicit YamlReader(std::string file) : file_(std::move(file)) {}
-  const std::string& file() const { return file_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
 
   [[noreturn]] void fail(const std::string& key, const YAML::Node& node, const std::string& problem) const;
   // "a.b" from path "a" and key "b" (just "b" at the top).
   static std::string join(const std::string& path, const std::string& key);
 
   // parent[key], or "missing required key" naming path.key at the parent's line.
-  YAML::Node required(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
+  [[nodiscard]] YAML::Node required(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
   // parent[key] as one scalar value.
-  std::string scalar(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
+  [[nodiscard]] std::string scalar(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
   // A node that must be one finite number (key names it in messages).
-  double number(const YAML::Node& node, const std::string& key) const;
+  [[nodiscard]] double number(const YAML::Node& node, const std::string& key) const;
   // parent[key] as a finite number; positive() also > 0.
-  double number(const YAML::Node& parent, const std::string& key, const std::string& path) const;
-  double positive(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
+  [[nodiscard]] double number(const YAML::Node& parent, const std::string& key, const std::string& path) const;
+  [[nodiscard]] double positive(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
   // Every key of the mapping is one of known, else "unknown key".
   void only_keys(const YAML::Node& mapping, const std::set<std::string>& known, const std::string& path = "") const;
 

@@ -27,7 +27,7 @@ class ConstantPool {
  public:
   // The coefficient as a DAG leaf referring to a constant (or a literal).
   Signed intern(const GiNaC::ex& parameter_expression, Dag& dag);
-  const std::vector<NamedConstant>& constants() const { return constants_; }
+  [[nodiscard]] const std::vector<NamedConstant>& constants() const { return constants_; }
 
  private:
   std::map<std::string, size_t> by_text_;

@@ -21,7 +21,7 @@ struct Node {
 
 struct OpCount {
   int add = 0, mul = 0, div = 0, trig = 0;
-  int total() const { return add + mul + div + trig; }
+  [[nodiscard]] int total() const { return add + mul + div + trig; }
 };
 
 class Dag {
@@ -34,8 +34,8 @@ class Dag {
   int div(int a, int b);
   int sin(int a);
   int cos(int a);
-  const Node& node(int id) const { return nodes_.at(static_cast<size_t>(id)); }
-  size_t size() const { return nodes_.size(); }
+  [[nodiscard]] const Node& node(int id) const { return nodes_.at(static_cast<size_t>(id)); }
+  [[nodiscard]] size_t size() const { return nodes_.size(); }
 
  private:
   int intern(Op op, int a, int b, const std::string& text);

@@ -16,12 +16,12 @@ namespace biped {
 class ReplayMetrics {
  public:
   // timesteps: how many are expected (the samples are reserved for them)
-  ReplayMetrics(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait, size_t timesteps);
+  ReplayMetrics(const mjModel_* model, const ParameterSet& robot, GaitSpec gait, size_t timesteps);
 
   // plan: what was followed at this time; planned_zmp: the ZMP of that motion (world x)
   void record(const mjData_* d, const PlanState& plan, const WalkSample& sample, double planned_zmp);
   void record_instability(const mjData_* d);  // MuJoCo reset the simulation: a fall
-  bool fell() const { return result_.fell; }
+  [[nodiscard]] bool fell() const { return result_.fell; }
   SimulationResult finish();
 
  private:

@@ -19,8 +19,8 @@ struct GaitSpec {
   ZmpShape zmp_shape = ZmpShape::smooth;
   double zmp_single_support_travel = 0;  // m, how far the ZMP moves forward inside the stance sole
 
-  double double_support_time() const { return double_support_fraction * step_period; }
-  int samples_per_step() const;
+  [[nodiscard]] double double_support_time() const { return double_support_fraction * step_period; }
+  [[nodiscard]] int samples_per_step() const;
 };
 
 }  // namespace biped

@@ -16,7 +16,7 @@ Profile bump(double tau, double duration);
 class Quintic {
  public:
   Quintic(const Profile& start, const Profile& end, double duration);
-  Profile at(double t) const;
+  [[nodiscard]] Profile at(double t) const;
 
  private:
   std::array<double, 6> c_{};

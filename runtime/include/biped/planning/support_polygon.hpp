@@ -11,7 +11,7 @@ namespace biped {
 struct SupportPolygon {
   double back, front;  // x of its edges
   // Signed distance from x to the nearest edge (> 0 inside).
-  double margin(double x) const { return std::min(x - back, front - x); }
+  [[nodiscard]] double margin(double x) const { return std::min(x - back, front - x); }
 };
 
 SupportPolygon support_polygon(const GaitSpec& gait, double stance_x, bool double_support);

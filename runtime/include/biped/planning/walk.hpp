@@ -73,13 +73,13 @@ StepPlan plan_step(const ParameterSet& robot, const GaitSpec& gait);
 // step's outputs live in the planner, as Pinocchio keeps its Data beside the Model.
 class StepPlanner {
  public:
-  StepPlanner(const ParameterSet& robot, const GaitSpec& gait);
+  StepPlanner(const ParameterSet& robot, GaitSpec gait);
   ~StepPlanner();
   StepPlanner(const StepPlanner&) = delete;
   StepPlanner& operator=(const StepPlanner&) = delete;
   const StepPlan& plan();  // valid until the next call
   StepPlan release() { return std::move(plan_); }  // the last plan, moved out (its storage leaves with it)
-  const TorqueModels& models() const { return models_; }
+  [[nodiscard]] const TorqueModels& models() const { return models_; }
 
  private:
   struct Workspace;
