@@ -29,10 +29,14 @@ class RecordingReporter : public benchmark::ConsoleReporter {
  private:
   static double unit_to_ns(benchmark::TimeUnit u) {
     switch (u) {
-      case benchmark::kNanosecond: return 1;
-      case benchmark::kMicrosecond: return 1e3;
-      case benchmark::kMillisecond: return 1e6;
-      case benchmark::kSecond: return 1e9;
+      case benchmark::kNanosecond:
+        return 1;
+      case benchmark::kMicrosecond:
+        return 1e3;
+      case benchmark::kMillisecond:
+        return 1e6;
+      case benchmark::kSecond:
+        return 1e9;
     }
     return 1;
   }
@@ -84,8 +88,9 @@ Table dynamics_table(const Results& r) {
     const double g = r.ns(m + "/generated"), p = r.ns(m + "/plain"), h = r.ns(m + "/paper_closed_form"), mn = r.ns(m + "/mujoco_minimal"),
                  mf = r.ns(m + "/mujoco_forward");
     t.rows.push_back({m, Results::cell(g, "{:.1f}"), Results::cell(p, "{:.1f}"), Results::cell(h, "{:.1f}"), Results::cell(mn, "{:.1f}"),
-                      Results::cell(mf, "{:.1f}"), Results::cell(Results::ratio(g, p), "{:.3f}"), Results::cell(Results::ratio(g, h), "{:.3f}"),
-                      Results::cell(Results::ratio(g, mn), "{:.3f}"), Results::cell(Results::ratio(g, mf), "{:.3f}")});
+                      Results::cell(mf, "{:.1f}"), Results::cell(Results::ratio(g, p), "{:.3f}"),
+                      Results::cell(Results::ratio(g, h), "{:.3f}"), Results::cell(Results::ratio(g, mn), "{:.3f}"),
+                      Results::cell(Results::ratio(g, mf), "{:.3f}")});
   }
   return t;
 }

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "biped/io/gait_file.hpp"
-#include "biped/mujoco/mujoco_dynamics.hpp"
 #include "biped/io/parameter_file.hpp"
+#include "biped/mujoco/mujoco_dynamics.hpp"
 
 namespace {
 

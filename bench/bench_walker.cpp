@@ -3,8 +3,8 @@
 // the same walker; and the floating-base inverse dynamics in MuJoCo beside the
 // generated inverse dynamics it equals in single support (same states: the
 // plan's single-support samples).
-#include <mujoco/mujoco.h>
 #include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
 
 #include <vector>
 
@@ -12,10 +12,10 @@
 #include "biped/io/parameter_file.hpp"
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
 #include "biped/mujoco/generated_controller.hpp"
-#include "biped/planning/generated_models.hpp"
-#include "biped/planning/walk.hpp"
 #include "biped/mujoco/walk_tracking.hpp"
 #include "biped/mujoco/walker_mjcf.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/planning/walk.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
 
 namespace {
@@ -77,8 +77,8 @@ void walker_mujoco_inverse_dynamics(benchmark::State& state) {
   biped::FloatingInverseDynamics inverse(b.model.get(), b.robot("R"));
   std::vector<biped::WalkerVector> qacc;
   for (const biped::WalkSample* s : b.single_support) {
-    qacc.push_back(biped::walker_acceleration(b.k, b.geometry, biped::level_soles(s->q), biped::level_soles(s->qd), biped::level_soles(s->qdd),
-                                              {true, 0}));
+    qacc.push_back(biped::walker_acceleration(b.k, b.geometry, biped::level_soles(s->q), biped::level_soles(s->qd),
+                                              biped::level_soles(s->qdd), {true, 0}));
   }
   size_t i = 0;
   for (auto _ : state) {
@@ -106,7 +106,8 @@ void walker_mj_step(benchmark::State& state) {
   size_t i = 0;
   for (auto _ : state) {
     // (the 22-number copy is in the timing: a few ns)
-    for (int j = 0; j < biped::kWalkerJoints; ++j) d->qpos[j] = b.qpos[i][static_cast<size_t>(j)], d->qvel[j] = b.qvel[i][static_cast<size_t>(j)];
+    for (int j = 0; j < biped::kWalkerJoints; ++j)
+      d->qpos[j] = b.qpos[i][static_cast<size_t>(j)], d->qvel[j] = b.qvel[i][static_cast<size_t>(j)];
     d->qpos[biped::root_z] -= 2e-4;  // the stance sole pressed into the floor as in the replay
     mj_step(m, d);
     i = (i + 1) % b.single_support.size();

@@ -69,8 +69,8 @@ SwingCoefficients swing_coefficients(const P& p) {
 }
 
 // q = [d1, theta2, theta3]
-inline void stance_dynamics(const StanceCoefficients& a, const Eigen::Vector3d& q, const Eigen::Vector3d& qd,
-                            Eigen::Matrix3d& H, Eigen::Vector3d& c, Eigen::Vector3d& G) {
+inline void stance_dynamics(const StanceCoefficients& a, const Eigen::Vector3d& q, const Eigen::Vector3d& qd, Eigen::Matrix3d& H,
+                            Eigen::Vector3d& c, Eigen::Vector3d& G) {
   const double phi = a.beta + q(0) * a.inv_R, th2 = q(1), th3 = q(2);
   const double sp = std::sin(phi), cp = std::cos(phi);
   const double s2 = std::sin(th2), c2 = std::cos(th2);
@@ -94,8 +94,8 @@ inline void stance_dynamics(const StanceCoefficients& a, const Eigen::Vector3d& 
 }
 
 // q = [d1, theta2] of the swing leg, hip fixed
-inline void swing_dynamics(const SwingCoefficients& b, const Eigen::Vector2d& q, const Eigen::Vector2d& qd,
-                           Eigen::Matrix2d& H, Eigen::Vector2d& c, Eigen::Vector2d& G) {
+inline void swing_dynamics(const SwingCoefficients& b, const Eigen::Vector2d& q, const Eigen::Vector2d& qd, Eigen::Matrix2d& H,
+                           Eigen::Vector2d& c, Eigen::Vector2d& G) {
   const double phi = b.beta + q(0) * b.inv_R, th2 = q(1);
   const double sp = std::sin(phi), cp = std::cos(phi);
   const double s2 = std::sin(th2), c2 = std::cos(th2);

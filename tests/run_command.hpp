@@ -1,14 +1,14 @@
 #pragma once
 // Test helpers for the command-line tests: run a command line (its exit status, stdout and
 // stderr), and a fresh, empty temporary folder for its output.
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace test {
 
@@ -26,8 +26,8 @@ struct CommandResult {
 
 inline CommandResult run_command(const std::string& command) {
   static int serial = 0;
-  const auto err_file = std::filesystem::temp_directory_path() /
-                        ("bipedgen_test_err_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
+  const auto err_file =
+      std::filesystem::temp_directory_path() / ("bipedgen_test_err_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
   FILE* pipe = popen((command + " 2>" + err_file.string()).c_str(), "r");
   if (pipe == nullptr) return {-1, "", "popen failed"};
   std::string out;

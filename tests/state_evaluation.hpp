@@ -1,8 +1,8 @@
 #pragma once
 // Test helper: evaluates ring polynomials of a model numerically at a state
 // (parameters, q, q', q'') with double precision.
-#include <Eigen/Dense>
 #include <ginac/ginac.h>
+#include <Eigen/Dense>
 
 #include <random>
 

@@ -26,8 +26,8 @@ std::string bad_robot_file(const std::string& from, const std::string& to) {
   std::string t = s.str();
   t.replace(t.find(from), from.size(), to);
   static int serial = 0;
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("biped_bad_robot_" + std::to_string(::getpid()) + "_" + std::to_string(serial++) + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("biped_bad_robot_" + std::to_string(::getpid()) + "_" + std::to_string(serial++) + ".yaml");
   std::ofstream(path) << t;
   return path.string();
 }

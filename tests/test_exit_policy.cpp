@@ -42,7 +42,6 @@ TEST_CASE("the exit code names the kind of failure", "[exit]") {
 }
 
 TEST_CASE("an input error names file, line, key and problem", "[exit]") {
-  CHECK(std::string(bipedgen::InputError("robot.yaml", "m1", 3, "must be positive").what()) ==
-        "robot.yaml:3: key 'm1': must be positive");
+  CHECK(std::string(bipedgen::InputError("robot.yaml", "m1", 3, "must be positive").what()) == "robot.yaml:3: key 'm1': must be positive");
   CHECK(std::string(bipedgen::InputError("robot.yaml", "", 0, "cannot open").what()) == "robot.yaml: cannot open");
 }

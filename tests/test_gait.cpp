@@ -7,12 +7,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "biped/planning/support_polygon.hpp"
 #include "biped/io/gait_file.hpp"
-#include "biped/io/parameter_file.hpp"
 #include "biped/io/gait_output.hpp"
+#include "biped/io/parameter_file.hpp"
 #include "biped/planning/gait_spec.hpp"
 #include "biped/planning/generated_models.hpp"
+#include "biped/planning/support_polygon.hpp"
 #include "biped/planning/walk.hpp"
 #include "biped/planning/zmp_reference.hpp"
 
@@ -142,7 +142,7 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
   const double g = robot()("g"), R = robot()("R");
   for (size_t i = 0; i < walk().step_lower_body.size(); i += 97) {
     const WalkSample& s = walk().samples[i];  // step 0: stance = left, no swap
-    const double h = 1e-4;  // error O(h^2) from the path, O(eps / h^2) = 1e-8 from rounding
+    const double h = 1e-4;                    // error O(h^2) from the path, O(eps / h^2) = 1e-8 from rounding
     const auto at = [&](double dt) { return fs::com_positions(k, Q(s.q + dt * s.qd + 0.5 * dt * dt * s.qdd)); };
     const fs::BodyPoints<double> r = at(0), a = (at(h) - 2 * r + at(-h)) / (h * h);
     // angular accelerations of the rotating bodies: shanks d1/R, thighs th2, torso th3 (fs::kBodyNames order)
@@ -166,9 +166,7 @@ TEST_CASE("the torso torque is the same in the decoupled and the coupled model",
   CHECK(walk().summary.decoupling_torque_error[d1L] > 1e-3);
 }
 
-TEST_CASE("gait output is deterministic", "[gait]") {
-  CHECK(gait_csv(plan_walk(robot(), gait())) == gait_csv(walk()));
-}
+TEST_CASE("gait output is deterministic", "[gait]") { CHECK(gait_csv(plan_walk(robot(), gait())) == gait_csv(walk())); }
 
 TEST_CASE("an unreachable step and an impossible balance are rejected with their messages", "[gait]") {
   const GaitSpec far = parse_gait(replaced("step_length: 0.20", "step_length: 1.5"), "gait.yaml");
@@ -180,12 +178,14 @@ TEST_CASE("an unreachable step and an impossible balance are rejected with their
 
 TEST_CASE("bad gait files are rejected with file, key and line", "[gait]") {
   CHECK_THAT(gait_error(replaced("step_period: 1.4", "step_period: -1")), Catch::Contains("'step_period'") && Catch::Contains("positive"));
-  CHECK_THAT(gait_error(replaced("double_support_fraction: 0.2", "double_support_fraction: 1.5")), Catch::Contains("'double_support_fraction'"));
+  CHECK_THAT(gait_error(replaced("double_support_fraction: 0.2", "double_support_fraction: 1.5")),
+             Catch::Contains("'double_support_fraction'"));
   CHECK_THAT(gait_error(replaced("steps: 4", "steps: 2.5")), Catch::Contains("'steps'"));
   CHECK_THAT(gait_error(replaced("steps: 4", "stepz: 4")), Catch::Contains("'stepz'") && Catch::Contains("unknown"));
   CHECK_THAT(gait_error(replaced("sole_length: 0.20\n", "")), Catch::Contains("'sole_length'") && Catch::Contains("missing"));
   CHECK_THAT(gait_error(replaced("shape: smooth", "shape: wavy")), Catch::Contains("zmp_reference.shape"));
-  CHECK_THAT(gait_error(replaced("swing_clearance: 0.04", "swing_clearance: high")), Catch::Contains("gait.yaml:") && Catch::Contains("number"));
+  CHECK_THAT(gait_error(replaced("swing_clearance: 0.04", "swing_clearance: high")),
+             Catch::Contains("gait.yaml:") && Catch::Contains("number"));
   CHECK_THAT(gait_error(replaced("sample_period: 0.001", "sample_period: 0.1")), Catch::Contains("too coarse"));
 }
 

@@ -22,15 +22,16 @@ TEST_CASE("biped gait writes the CSV, the summary and the figures", "[gait][cli]
   REQUIRE(run(std::string("--params ") + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " + out.string()) == 0);
   std::ifstream in(out / "summary.json");
   const auto j = nlohmann::json::parse(in);
-  for (const char* key : {"zmp_margin_min", "torso_periodicity_residual", "swing_clearance_min", "knee_flexion_min",
-                          "continuity_jump_max", "decoupling_torque_error", "steps", "samples"}) {
+  for (const char* key : {"zmp_margin_min", "torso_periodicity_residual", "swing_clearance_min", "knee_flexion_min", "continuity_jump_max",
+                          "decoupling_torque_error", "steps", "samples"}) {
     CHECK(j.contains(key));
   }
   CHECK(j["zmp_margin_min"].get<double>() > 0);
   std::ifstream csv(out / "gait.csv");
   std::string header;
   std::getline(csv, header);
-  for (const char* column : {"time", "step", "phase", "q_th3", "x_zmp", "zmp_reference", "kappa", "tau_decoupled_d1L", "tau_coupled_th2R", "swing_x", "swing_y"}) {
+  for (const char* column : {"time", "step", "phase", "q_th3", "x_zmp", "zmp_reference", "kappa", "tau_decoupled_d1L", "tau_coupled_th2R",
+                             "swing_x", "swing_y"}) {
     CHECK_THAT(header, Catch::Contains(column));
   }
   size_t rows = 0;

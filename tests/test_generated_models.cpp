@@ -12,9 +12,9 @@
 #include "bipedgen/paper_biped/full_ss_plain.hpp"
 #include "bipedgen/paper_biped/stance_torso.hpp"
 #include "bipedgen/paper_biped/stance_torso_plain.hpp"
-#include "state_evaluation.hpp"
 #include "bipedgen/paper_biped/swing.hpp"
 #include "bipedgen/paper_biped/swing_plain.hpp"
+#include "state_evaluation.hpp"
 
 using namespace bipedgen;
 using namespace bipedgen::paper_biped;
@@ -24,8 +24,8 @@ namespace {
 double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / (1 + b.norm()); }
 
 // Runs the same checks on one model namespace.
-#define CHECK_MODEL(NS)                                                                                        \
-  TEST_CASE("generated " #NS " equals the derivation and its plain twin", "[generated]") {                     \
+#define CHECK_MODEL(NS)                                                                                         \
+  TEST_CASE("generated " #NS " equals the derivation and its plain twin", "[generated]") {                      \
     const RobotDescription robot = load_robot(BIPEDGEN_MODEL);                                                  \
     const TrigRing ring = robot.ring();                                                                         \
     const Mechanics m = derive_mechanics(build_kinematics(robot, #NS, ring));                                   \
@@ -56,11 +56,11 @@ double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a 
       CHECK(NS::P(k, q) == Approx(ev.value(m.P, s)).epsilon(1e-12).margin(1e-12));                              \
       CHECK(NS::T(k, q, qd) == Approx(0.5 * qd.dot(H * qd)).epsilon(1e-12));                                    \
       const NS::Vector<double> tau = NS::inverse_dynamics(k, q, qd, qdd);                                       \
-      CHECK(relative(tau, H * qdd + c + G) < 1e-14);                                                            \
+      CHECK(relative(tau, H* qdd + c + G) < 1e-14);                                                             \
       CHECK(relative(NS::forward_dynamics(k, q, qd, tau), qdd) < 1e-9);                                         \
       for (int b = 0; b < NS::kBodies; ++b) {                                                                   \
         const auto& body = m.kinematics.bodies[static_cast<size_t>(b)];                                         \
-        const NS::BodyPoints<double> pos = NS::com_positions(k, q), acc = NS::com_accelerations(k, q, qd, qdd);  \
+        const NS::BodyPoints<double> pos = NS::com_positions(k, q), acc = NS::com_accelerations(k, q, qd, qdd); \
         CHECK(pos(0, b) == Approx(ev.value(body.position[0], s)).margin(1e-12));                                \
         CHECK(pos(1, b) == Approx(ev.value(body.position[1], s)).margin(1e-12));                                \
         CHECK(acc(0, b) == Approx(ev.value(body.acceleration[0], s)).margin(1e-10));                            \
@@ -75,8 +75,8 @@ CHECK_MODEL(full_ss)
 
 // A plausible robot, by parameter name.
 std::map<std::string, double> some_robot() {
-  return {{"m0", 0.4}, {"m1", 1.2}, {"m2", 2.0}, {"m", 1.5}, {"m3", 12.0}, {"I1", 0.016}, {"I2", 0.03}, {"I3", 0.36},
-          {"b1", 0.22}, {"b2", 0.2}, {"b3", 0.3}, {"l1", 0.4}, {"l2", 0.42}, {"R", 0.1}, {"beta", 0.05}, {"g", 9.81}};
+  return {{"m0", 0.4},  {"m1", 1.2}, {"m2", 2.0}, {"m", 1.5},  {"m3", 12.0}, {"I1", 0.016}, {"I2", 0.03},   {"I3", 0.36},
+          {"b1", 0.22}, {"b2", 0.2}, {"b3", 0.3}, {"l1", 0.4}, {"l2", 0.42}, {"R", 0.1},    {"beta", 0.05}, {"g", 9.81}};
 }
 
 template <class S>

@@ -7,8 +7,8 @@
 
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
-#include "biped/planning/joint_torques.hpp"
 #include "biped/planning/generated_models.hpp"
+#include "biped/planning/joint_torques.hpp"
 
 using namespace biped;
 
@@ -55,8 +55,11 @@ TEST_CASE("every full_ss function is the same with the sines and cosines given",
   const fs::Trig<double> tr = fs::trig(k, q);
   for (int j = 0; j < fs::kAngles; ++j) {
     const std::string name = fs::kAngleNames[j];
-    const double angle = name == "th1L" ? q(d1L) / robot("R") : name == "th1R" ? q(d1R) / robot("R") : name == "th2L" ? q(th2L)
-                       : name == "th2R" ? q(th2R) : q(th3);
+    const double angle = name == "th1L"   ? q(d1L) / robot("R")
+                         : name == "th1R" ? q(d1R) / robot("R")
+                         : name == "th2L" ? q(th2L)
+                         : name == "th2R" ? q(th2R)
+                                          : q(th3);
     CHECK(tr.s[j] == Approx(std::sin(angle)).margin(1e-15));
     CHECK(tr.c[j] == Approx(std::cos(angle)).margin(1e-15));
   }
@@ -69,10 +72,13 @@ TEST_CASE("the torques that share full_ss's sines and cosines equal each model o
   for (int n = 0; n < 100; ++n) {
     const Q q = random_vector<Q>(rng, 0.6), qd = random_vector<Q>(rng, 2), qdd = random_vector<Q>(rng, 5);
     const auto leg = [](const Q& v, int d1, int th2) { return StanceTorso::Vector<double>(v(d1), v(th2), v(th3)); };
-    const StanceTorso::Vector<double> front = bipedgen::paper_biped::stance_torso::inverse_dynamics(m.stance, leg(q, d1L, th2L), leg(qd, d1L, th2L), leg(qdd, d1L, th2L));
-    const StanceTorso::Vector<double> rear = bipedgen::paper_biped::stance_torso::inverse_dynamics(m.stance, leg(q, d1R, th2R), leg(qd, d1R, th2R), leg(qdd, d1R, th2R));
-    const Swing::Vector<double> swing = bipedgen::paper_biped::swing::inverse_dynamics(m.swing, Swing::Vector<double>(q(d1R), q(th2R)), Swing::Vector<double>(qd(d1R), qd(th2R)),
-                                                                 Swing::Vector<double>(qdd(d1R), qdd(th2R)));
+    const StanceTorso::Vector<double> front =
+        bipedgen::paper_biped::stance_torso::inverse_dynamics(m.stance, leg(q, d1L, th2L), leg(qd, d1L, th2L), leg(qdd, d1L, th2L));
+    const StanceTorso::Vector<double> rear =
+        bipedgen::paper_biped::stance_torso::inverse_dynamics(m.stance, leg(q, d1R, th2R), leg(qd, d1R, th2R), leg(qdd, d1R, th2R));
+    const Swing::Vector<double> swing = bipedgen::paper_biped::swing::inverse_dynamics(m.swing, Swing::Vector<double>(q(d1R), q(th2R)),
+                                                                                       Swing::Vector<double>(qd(d1R), qd(th2R)),
+                                                                                       Swing::Vector<double>(qdd(d1R), qdd(th2R)));
     const Q single = decoupled_torques(m, q, qd, qdd, false, 1);
     Q expected;
     expected << front(0), front(1), front(2), swing(0), swing(1);

@@ -18,8 +18,7 @@ struct Derived {
   TrigRing ring = robot.ring();
   ModelKinematics kinematics;
   Mechanics mechanics;
-  explicit Derived(const std::string& model)
-      : kinematics(build_kinematics(robot, model, ring)), mechanics(derive_mechanics(kinematics)) {}
+  explicit Derived(const std::string& model) : kinematics(build_kinematics(robot, model, ring)), mechanics(derive_mechanics(kinematics)) {}
 };
 
 const char* const kModels[] = {"stance_torso", "swing", "full_ss"};
@@ -111,8 +110,7 @@ TEST_CASE("energy balance: d(T + P)/dt = q' . tau along a random trajectory", "[
     const State bend = ev.random_state();
     // q(t) = q0 + a sin(t) + b t^2: generic, smooth
     const auto state_at = [&](double t) {
-      return State{s0.q + bend.q * std::sin(t) + s0.qdd * t * t, bend.q * std::cos(t) + 2 * s0.qdd * t,
-                   -bend.q * std::sin(t) + 2 * s0.qdd};
+      return State{s0.q + bend.q * std::sin(t) + s0.qdd * t * t, bend.q * std::cos(t) + 2 * s0.qdd * t, -bend.q * std::sin(t) + 2 * s0.qdd};
     };
     const auto energy = [&](double t) {
       const State s = state_at(t);

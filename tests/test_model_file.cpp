@@ -79,7 +79,8 @@ TEST_CASE("a body that depends on no coordinate of its model is rejected", "[mod
 }
 
 TEST_CASE("a body outside its model's coordinates is rejected", "[model]") {
-  const std::string e = error_of(replaced("bodies: [shankL, thighL, hipmass, torso]\n", "bodies: [shankL, thighL, hipmass, torso, footR]\n"));
+  const std::string e =
+      error_of(replaced("bodies: [shankL, thighL, hipmass, torso]\n", "bodies: [shankL, thighL, hipmass, torso, footR]\n"));
   CHECK_THAT(e, Catch::Contains("depends on coordinate"));
 }
 
@@ -107,7 +108,8 @@ TEST_CASE("a name that cannot be a C++ identifier is refused with its key", "[mo
 
 TEST_CASE("a model too large to derive is refused with the limit, before any algebra", "[model][limits]") {
   const std::string deep = "l1" + std::string(20, ')');
-  const std::string nested = error_of(replaced("kneeL: {from: aL, length: l1,", "kneeL: {from: aL, length: " + std::string(20, '(') + deep + ","));
+  const std::string nested =
+      error_of(replaced("kneeL: {from: aL, length: l1,", "kneeL: {from: aL, length: " + std::string(20, '(') + deep + ","));
   CHECK_THAT(nested, Catch::Contains("points.kneeL.length") && Catch::Contains("nested 20 deep") && Catch::Contains("limit is 12"));
   std::string sum = "l1";
   for (int i = 0; i < 200; ++i) sum += " + l1";
@@ -115,5 +117,6 @@ TEST_CASE("a model too large to derive is refused with the limit, before any alg
              Catch::Contains("characters") && Catch::Contains("limit is 400"));
   std::string many;
   for (int i = 0; i < 20; ++i) many += "  extra" + std::to_string(i) + ": {kind: angle}\n";
-  CHECK_THAT(error_of(replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + many)), Catch::Contains("coordinates") && Catch::Contains("the limit is 16"));
+  CHECK_THAT(error_of(replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + many)),
+             Catch::Contains("coordinates") && Catch::Contains("the limit is 16"));
 }

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "biped/planning/generated_models.hpp"
 #include "biped/mujoco/mujoco_dynamics.hpp"
+#include "biped/planning/generated_models.hpp"
 
 using namespace biped;
 
@@ -69,11 +69,15 @@ void check_agreement(const Worst& w) {
 
 }  // namespace
 
-TEST_CASE("MuJoCo agrees with the generated stance_torso to 1e-12", "[mujoco]") { check_agreement(compare<StanceTorso>("stance_torso", 1000, 1.0)); }
+TEST_CASE("MuJoCo agrees with the generated stance_torso to 1e-12", "[mujoco]") {
+  check_agreement(compare<StanceTorso>("stance_torso", 1000, 1.0));
+}
 
 TEST_CASE("MuJoCo agrees with the generated swing to 1e-12", "[mujoco]") { check_agreement(compare<Swing>("swing", 1000, 1.0)); }
 
-TEST_CASE("MuJoCo agrees with the generated full_ss to 1e-12", "[mujoco]") { check_agreement(compare<FullSingleSupport>("full_ss", 1000, 1.0)); }
+TEST_CASE("MuJoCo agrees with the generated full_ss to 1e-12", "[mujoco]") {
+  check_agreement(compare<FullSingleSupport>("full_ss", 1000, 1.0));
+}
 
 TEST_CASE("negative control: the rolling constraint reversed in the map fails the cross-check", "[mujoco]") {
   for (const Worst& w : {compare<StanceTorso>("stance_torso", 20, -1.0), compare<Swing>("swing", 20, -1.0),

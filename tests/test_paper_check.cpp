@@ -57,8 +57,8 @@ TEST_CASE("every id of the verify contract is checked, and the exact and numeric
     CHECK(c.numeric_agrees);
     CHECK(c.match == (c.difference.find_first_not_of("0[], ") == std::string::npos));
   }
-  for (const char* id : {"A1", "A2", "A3", "A4", "A5", "A6", "A7", "A8", "A9", "B1", "B2", "B3", "B4", "B5", "B6", "B7",
-                         "eq13", "eq15", "eq16", "eq17", "H", "C", "G", "Hswing", "Cswing", "Gswing", "eq20"}) {
+  for (const char* id : {"A1", "A2", "A3",   "A4",   "A5",   "A6",   "A7", "A8", "A9", "B1",     "B2",     "B3",     "B4",  "B5",
+                         "B6", "B7", "eq13", "eq15", "eq16", "eq17", "H",  "C",  "G",  "Hswing", "Cswing", "Gswing", "eq20"}) {
     CHECK(ids.count(id) == 1);
   }
 }
@@ -179,6 +179,5 @@ TEST_CASE("an unknown name in the printed formulas is a transcription error unle
   CHECK_NOTHROW(parse_printed_formulas(yaml, "printed.yaml", robot()));  // L1 is declared: the paper prints it
   CHECK_THROWS_WITH(parse_printed_formulas(replaced("A4: m3*b3^2 + I3", "A4: m4*b3^2 + I3"), "printed.yaml", robot()),
                     Catch::Contains("groups.stance_torso.coefficients.A4") && Catch::Contains("'m4'") && Catch::Contains("transcription"));
-  CHECK_THROWS_WITH(parse_printed_formulas(replaced("    paper_only_symbols: [L1]", ""), "printed.yaml", robot()),
-                    Catch::Contains("'L1'"));
+  CHECK_THROWS_WITH(parse_printed_formulas(replaced("    paper_only_symbols: [L1]", ""), "printed.yaml", robot()), Catch::Contains("'L1'"));
 }

@@ -7,9 +7,9 @@
 #include <random>
 #include <string>
 
-#include "paper_closed_form.hpp"
 #include "bipedgen/paper_biped/stance_torso.hpp"
 #include "bipedgen/paper_biped/swing.hpp"
+#include "paper_closed_form.hpp"
 
 namespace {
 std::map<std::string, double> random_robot(std::mt19937& rng) {

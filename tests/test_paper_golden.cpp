@@ -17,7 +17,8 @@ TEST_CASE("the paper check reports exactly the reviewed verdicts, differences an
   REQUIRE(in);
   const nlohmann::json golden = nlohmann::json::parse(in);
   const bipedgen::RobotDescription robot = bipedgen::load_robot(BIPEDGEN_MODEL);
-  const nlohmann::json derived = bipedgen::verify_json(bipedgen::check_paper(robot, bipedgen::load_printed_formulas(BIPEDGEN_PRINTED, robot)));
+  const nlohmann::json derived =
+      bipedgen::verify_json(bipedgen::check_paper(robot, bipedgen::load_printed_formulas(BIPEDGEN_PRINTED, robot)));
   REQUIRE(derived["checks"].size() == golden["checks"].size());
   for (size_t i = 0; i < golden["checks"].size(); ++i) {
     const nlohmann::json& want = golden["checks"][i];

@@ -41,7 +41,8 @@ TEST_CASE("the shipped robot loads", "[params]") {
 }
 
 TEST_CASE("bad parameter files are rejected with file, key and line", "[params]") {
-  CHECK_THAT(error_of(replaced("m3: 12.0", "m3: -12.0")), Catch::Contains("robot.yaml:") && Catch::Contains("'m3'") && Catch::Contains("positive"));
+  CHECK_THAT(error_of(replaced("m3: 12.0", "m3: -12.0")),
+             Catch::Contains("robot.yaml:") && Catch::Contains("'m3'") && Catch::Contains("positive"));
   CHECK_THAT(error_of(replaced("R: 0.10", "R: 0")), Catch::Contains("'R'") && Catch::Contains("positive"));
   CHECK_THAT(error_of(replaced("l2: 0.42", "l2: long")), Catch::Contains("'l2'") && Catch::Contains("number"));
   CHECK_THAT(error_of(replaced("I3: 0.36\n", "")), Catch::Contains("'I3'") && Catch::Contains("missing"));

@@ -120,17 +120,19 @@ TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothi
   std::ifstream csv(out / "simulation.csv");
   std::string header;
   std::getline(csv, header);
-  for (const char* column : {"time", "cop_x", "zmp_planned", "torso", "torso_planned", "cop_x_torso_fixed", "zmp_planned_torso_fixed"}) CHECK_THAT(header, Catch::Contains(column));
+  for (const char* column : {"time", "cop_x", "zmp_planned", "torso", "torso_planned", "cop_x_torso_fixed", "zmp_planned_torso_fixed"})
+    CHECK_THAT(header, Catch::Contains(column));
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
-    for (const char* f : {"simulation_cop.svg", "simulation_cop.png", "simulation_ablation.svg", "simulation_ablation.png", "simulation_sticks.svg",
-                          "simulation_sticks.png"})
+    for (const char* f : {"simulation_cop.svg", "simulation_cop.png", "simulation_ablation.svg", "simulation_ablation.png",
+                          "simulation_sticks.svg", "simulation_sticks.png"})
       CHECK(std::filesystem::file_size(out / f) > 1000);
   for (const auto& e : std::filesystem::directory_iterator(out)) CHECK(e.path().filename().string()[0] != '.');
 
   // deterministic: a second run writes the same bytes
   const auto again = test::fresh_dir("biped_sim_again_");
   REQUIRE(test::run_command(std::string(BIPED_EXE) + " simulate --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
-                            again.string()).status == 0);
+                            again.string())
+              .status == 0);
   const auto bytes = [](const std::filesystem::path& p) {
     std::ifstream f(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(f), {});

@@ -39,9 +39,7 @@ TEST_CASE("bipedgen follows the exit policy: 2 for a usage error or a bad option
   CHECK(run("--help").status == 0);
 }
 
-TEST_CASE("verify is deterministic: two runs, identical bytes", "[cli]") {
-  CHECK(run("verify --json").out == run("verify --json").out);
-}
+TEST_CASE("verify is deterministic: two runs, identical bytes", "[cli]") { CHECK(run("verify --json").out == run("verify --json").out); }
 
 TEST_CASE("verify on a bad model file fails with nothing on stdout", "[cli]") {
   const std::string path = std::string(BIPEDGEN_TEST_DATA) + "/../../build_missing_model.yaml";

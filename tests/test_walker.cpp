@@ -5,19 +5,19 @@
 // generated model's torques.
 #include <mujoco/mujoco.h>
 
-#include <catch2/catch.hpp>
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 #include <random>
 
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
 #include "biped/mujoco/generated_controller.hpp"
-#include "biped/planning/zmp_reference.hpp"
-#include "biped/planning/generated_models.hpp"
-#include "biped/planning/walk.hpp"
 #include "biped/mujoco/walker_mjcf.hpp"
 #include "biped/mujoco/walker_pose.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/planning/walk.hpp"
+#include "biped/planning/zmp_reference.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
 
 using namespace biped;
@@ -204,10 +204,11 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
       A(row + 1, d1[side]) = r, A(row + 1, th2[side]) = -1;  // knee = phi - th2
       A(row + 2, d1[side]) = -r;                             // gear = psi - phi
     }
-    A(left_stance ? 5 : 2, 5) = 1;  // the swing sole's pitch
+    A(left_stance ? 5 : 2, 5) = 1;                                               // the swing sole's pitch
     const auto flip = [&](const Q& v) { return stance_first(v, left_stance); };  // physical <-> stance first (its own inverse)
     const Q generalized = flip(bipedgen::paper_biped::full_ss::inverse_dynamics(f.k, flip(s->q), flip(s->qd), flip(s->qdd)));
-    const double sole_vertical = bipedgen::paper_biped::full_ss::com_accelerations(f.k, flip(s->q), flip(s->qd), flip(s->qdd))(1, 6);  // footR
+    const double sole_vertical =
+        bipedgen::paper_biped::full_ss::com_accelerations(f.k, flip(s->q), flip(s->qd), flip(s->qdd))(1, 6);  // footR
     Eigen::Matrix<double, 6, 1> rhs;
     rhs.head<5>() = generalized;
     rhs(5) = f.robot("m0") * (sole_vertical + f.robot("g")) * s->q(left_stance ? d1R : d1L);
@@ -256,7 +257,8 @@ TEST_CASE("off the plan too, the two controllers give the same motor forces", "[
     WalkerCoordinates measured = level_soles(s->q), rate = level_soles(s->qd);
     for (int i = 0; i < 5; ++i) rate.q(i) += 10 * off(rng);
     if (ds) {  // the rates along the closed chain (the rear sole stays on the floor)
-      const bipedgen::paper_biped::full_ss::PointJacobian<double> J = bipedgen::paper_biped::full_ss::soleR_jacobian(f.k, stance_first(measured.q, left));
+      const bipedgen::paper_biped::full_ss::PointJacobian<double> J =
+          bipedgen::paper_biped::full_ss::soleR_jacobian(f.k, stance_first(measured.q, left));
       Q local_rate = stance_first(rate.q, left);
       local_rate -= J.transpose() * (J * J.transpose()).ldlt().solve(J * local_rate);
       rate.q = stance_first(local_rate, left);
@@ -268,9 +270,9 @@ TEST_CASE("off the plan too, the two controllers give the same motor forces", "[
     const WalkerFrame frame{left, s->stance_x};
     const WalkerVector qpos = walker_pose(f.k, f.geometry, measured, frame), qvel = walker_velocity(f.k, f.geometry, measured, rate, frame);
     const WalkerVector qacc = walker_acceleration(f.k, f.geometry, measured, rate, wanted, frame);
-    const double kappa = ds ? motion_kappa(tm, stance_first(measured.q, left), stance_first(rate.q, left), stance_first(wanted.q, left),
-                                           f.gait.step_length)
-                            : 1.0;
+    const double kappa =
+        ds ? motion_kappa(tm, stance_first(measured.q, left), stance_first(rate.q, left), stance_first(wanted.q, left), f.gait.step_length)
+           : 1.0;
     const Eigen::Matrix<double, 6, 1> mujoco = inverse.solve(qpos, qvel, qacc, carrying_soles(ds, left, kappa)).tau;
     const Eigen::Matrix<double, 6, 1> ours = generated.torques(plan, measured, rate, wanted);
     CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 1e-6 * mujoco.cwiseAbs().maxCoeff());
@@ -289,8 +291,8 @@ TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenche
   for (const WalkSample* s : f.samples()) {
     const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
     f.set_state(d.get(), *s);
-    const InverseDynamicsSolution sol =
-        inverse.solve(walker_state(d->qpos), walker_state(d->qvel), f.acceleration(*s), {ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa});
+    const InverseDynamicsSolution sol = inverse.solve(walker_state(d->qpos), walker_state(d->qvel), f.acceleration(*s),
+                                                      {ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa});
     mj_kinematics(f.model.get(), d.get());
     double moment = 0, force = 0;
     for (int side = 0; side < 2; ++side) {

@@ -32,7 +32,8 @@ NumberReading read_number(const std::string& text) {
   const std::string quoted = "'" + text + "'";
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return {std::nullopt, "expected a number, got " + quoted};
   std::string word;  // YAML's infinities and nan (.inf, -.Inf, .NaN) and C's (inf, nan)
-  for (const char c : text.substr(text[0] == '-' || text[0] == '+' ? 1 : 0)) word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char c : text.substr(text[0] == '-' || text[0] == '+' ? 1 : 0))
+    word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (word == ".inf" || word == ".nan" || word == "inf" || word == "infinity" || word == "nan") {
     return {std::nullopt, "expected a finite number, got " + quoted};
   }

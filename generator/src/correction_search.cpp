@@ -126,12 +126,14 @@ std::optional<Correction> CorrectionSearch::term_edit(const ex& printed) const {
   for (const auto& path : paths) {
     const ex t = term_at(printed, path);
     const ex candidate = replace_at(printed, path, -t);
-    if (judged_match(matches, candidate)) return Correction{"wrong sign: " + shown(t) + " should be " + shown(-t) + in_context(printed, path, -t), candidate};
+    if (judged_match(matches, candidate))
+      return Correction{"wrong sign: " + shown(t) + " should be " + shown(-t) + in_context(printed, path, -t), candidate};
   }
   for (const auto& path : paths) {
     const ex t = term_at(printed, path);
     const ex candidate = replace_at(printed, path, 0);
-    if (judged_match(matches, candidate)) return Correction{"extra term: " + shown(t) + " should not be there" + in_context(printed, path, 0), candidate};
+    if (judged_match(matches, candidate))
+      return Correction{"extra term: " + shown(t) + " should not be there" + in_context(printed, path, 0), candidate};
   }
   if (!solve_term) return std::nullopt;
   for (const auto& path : paths) {
@@ -145,7 +147,8 @@ std::optional<Correction> CorrectionSearch::term_edit(const ex& printed) const {
     if (!value || value->is_zero() || (*value - t).expand().is_zero() || (*value + t).expand().is_zero()) continue;
     if (term_count(*value) > term_count(t)) continue;  // a correction is no longer than what it fixes
     const ex candidate = replace_at(printed, path, *value);
-    if (judged_match(matches, candidate)) return Correction{"wrong term: " + shown(t) + " should be " + shown(*value) + in_context(printed, path, *value), candidate};
+    if (judged_match(matches, candidate))
+      return Correction{"wrong term: " + shown(t) + " should be " + shown(*value) + in_context(printed, path, *value), candidate};
   }
   return std::nullopt;
 }

@@ -5,28 +5,24 @@
 namespace bipedgen {
 
 namespace {
-GiNaC::ex run_parser(GiNaC::parser& reader, const std::string& text,
-                     const ExpressionSource& where) {
+GiNaC::ex run_parser(GiNaC::parser& reader, const std::string& text, const ExpressionSource& where) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(where.file, where.key, where.line, "empty expression");
   }
   try {
     return reader(text);
   } catch (const std::exception& e) {
-    throw InputError(where.file, where.key, where.line,
-                     "cannot parse expression '" + text + "': " + e.what());
+    throw InputError(where.file, where.key, where.line, "cannot parse expression '" + text + "': " + e.what());
   }
 }
 }  // namespace
 
-GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
-                           const ExpressionSource& where) {
+GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table, const ExpressionSource& where) {
   GiNaC::parser reader(table, /*strict=*/true);
   return run_parser(reader, text, where);
 }
 
-GiNaC::ex parse_expression_lenient(const std::string& text, GiNaC::symtab& table,
-                                   const ExpressionSource& where,
+GiNaC::ex parse_expression_lenient(const std::string& text, GiNaC::symtab& table, const ExpressionSource& where,
                                    std::vector<std::string>& unknown) {
   GiNaC::parser reader(table, /*strict=*/false);
   GiNaC::ex e = run_parser(reader, text, where);

@@ -49,8 +49,7 @@ std::string factor_text(const ex& e) {
 // with the sign (-1)^n returned through `flip`.
 std::string power_text(const ex& base_in, const ex& exponent, bool* flip = nullptr) {
   ex base = base_in;
-  if (is_a<add>(base) && is_a<numeric>(exponent) && ex_to<numeric>(exponent).is_integer() &&
-      leading_term_negative(base)) {
+  if (is_a<add>(base) && is_a<numeric>(exponent) && ex_to<numeric>(exponent).is_integer() && leading_term_negative(base)) {
     const bool odd = ex_to<numeric>(exponent).is_odd();
     if (!odd || flip != nullptr) {
       base = expand(-base);
@@ -90,12 +89,15 @@ std::string mul_text(const ex& e) {
   std::sort(bottom.begin(), bottom.end());
   std::string out;
   const numeric num = coefficient.numer(), den = coefficient.denom();
-  if (num == -1) out = "-";
-  else if (num != 1) out = numeric_text(num) + (top.empty() ? "" : "*");
+  if (num == -1)
+    out = "-";
+  else if (num != 1)
+    out = numeric_text(num) + (top.empty() ? "" : "*");
   if (top.empty() && (num == 1 || num == -1)) out += "1";
   for (size_t i = 0; i < top.size(); ++i) out += (i ? "*" : "") + top[i];
   if (den != 1) bottom.insert(bottom.begin(), numeric_text(den));
-  if (bottom.size() == 1) out += "/" + bottom[0];
+  if (bottom.size() == 1)
+    out += "/" + bottom[0];
   else if (bottom.size() > 1) {
     out += "/(";
     for (size_t i = 0; i < bottom.size(); ++i) out += (i ? "*" : "") + bottom[i];
@@ -110,8 +112,10 @@ std::string add_text(const ex& e) {
   std::sort(terms.begin(), terms.end());
   std::string out;
   for (size_t i = 0; i < terms.size(); ++i) {
-    if (i == 0) out += terms[i].second ? "-" : "";
-    else out += terms[i].second ? " - " : " + ";
+    if (i == 0)
+      out += terms[i].second ? "-" : "";
+    else
+      out += terms[i].second ? " - " : " + ";
     out += terms[i].first;
   }
   return out;

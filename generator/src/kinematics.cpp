@@ -19,8 +19,7 @@ Vec2 relative(const TrigRing& ring, const Vec2& p, const Vec2& origin) {
 }
 }  // namespace
 
-ModelKinematics build_kinematics(const RobotDescription& robot, const std::string& model,
-                                 const TrigRing& ring) {
+ModelKinematics build_kinematics(const RobotDescription& robot, const std::string& model, const TrigRing& ring) {
   const ModelView& view = robot.model(model);
   ModelKinematics k;
   k.model = model;

@@ -4,8 +4,8 @@
 
 namespace bipedgen {
 using GiNaC::ex;
-using GiNaC::matrix;
 using GiNaC::lst;
+using GiNaC::matrix;
 
 ex kinetic_energy(const ModelKinematics& k) {
   ex T = 0;
@@ -79,8 +79,7 @@ ConstraintMechanics constraint(const ModelKinematics& k, const PointKinematics& 
 
 Mechanics derive_mechanics(const ModelKinematics& k) {
   const size_t n = k.q.size();
-  Mechanics m{k, kinetic_energy(k), potential_energy(k), matrix(n, n), matrix(n, 1),
-              matrix(n, n), matrix(n, 1), {}};
+  Mechanics m{k, kinetic_energy(k), potential_energy(k), matrix(n, n), matrix(n, 1), matrix(n, n), matrix(n, 1), {}};
   m.H = mass_matrix(k, m.T);
   m.C = christoffel(k, m.H);
   // c = C q' (equal to H' q' - dT/dq, eq. 11; the tests check that route)

@@ -62,8 +62,8 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
     const bipedgen::ModelKinematics k = bipedgen::build_kinematics(robot, name, ring);
     const bipedgen::Mechanics m = bipedgen::derive_mechanics(k);
     for (bool variant : plain ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
-      files.push_back({folder / bipedgen::codegen::header_file_name(name, variant),
-                       bipedgen::codegen::model_header(robot, m, {variant, file_name})});
+      files.push_back(
+          {folder / bipedgen::codegen::header_file_name(name, variant), bipedgen::codegen::model_header(robot, m, {variant, file_name})});
     }
   }
   files.push_back({folder / "models.hpp", bipedgen::codegen::models_header(models, file_name)});
@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
   std::string out_dir;
   bool plain = false;
   std::vector<std::string> models;
-  CLI::App* emit = app.add_subcommand("emit", "write the parameters header and one optimised C++ header per model into <out>/bipedgen/<model file stem>/");
+  CLI::App* emit = app.add_subcommand(
+      "emit", "write the parameters header and one optimised C++ header per model into <out>/bipedgen/<model file stem>/");
   emit->add_option("--model", model, "model file (YAML)")->capture_default_str();
   emit->add_option("--out", out_dir, "output directory")->required();
   emit->add_flag("--plain", plain, "also write <model>_plain.hpp: no CSE, no hoisting (for benchmarks; not for committing)");

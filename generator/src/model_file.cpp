@@ -7,18 +7,18 @@
 #include <cctype>
 #include <set>
 
-#include "bipedgen/expression_parser.hpp"
-#include "bipedgen/expression_text.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
+#include "bipedgen/expression_parser.hpp"
+#include "bipedgen/expression_text.hpp"
 
 namespace bipedgen {
 namespace {
 
 // The largest model the generator takes on (the derivation's cost grows steeply with the
 // coordinates: full_ss, 5 of them, takes 70 ms): checked while reading, before any algebra.
-constexpr size_t kMaxParameters = 64, kMaxCoordinates = 16, kMaxModelCoordinates = 8, kMaxPoints = 64, kMaxBodies = 32,
-                 kMaxModels = 16, kMaxExpressionLength = 400, kMaxExpressionDepth = 12;
+constexpr size_t kMaxParameters = 64, kMaxCoordinates = 16, kMaxModelCoordinates = 8, kMaxPoints = 64, kMaxBodies = 32, kMaxModels = 16,
+                 kMaxExpressionLength = 400, kMaxExpressionDepth = 12;
 
 void check_size(const YamlReader& in, const YAML::Node& n, const std::string& key, size_t limit, const char* what) {
   if (n.size() > limit) in.fail(key, n, fmt::format("{} {} asked for; the limit is {}", n.size(), what, limit));
@@ -107,13 +107,18 @@ class ModelReader : YamlReader {
       check_unique(name, key, kv.first);
       const std::string kind = scalar(kv.second, "kind", key);
       ParameterKind k;
-      if (kind == "mass") k = ParameterKind::mass;
-      else if (kind == "inertia") k = ParameterKind::inertia;
-      else if (kind == "length") k = ParameterKind::length;
-      else if (kind == "angle") k = ParameterKind::angle;
-      else if (kind == "acceleration") k = ParameterKind::acceleration;
-      else fail(join(key, "kind"), kv.second["kind"],
-                "unknown kind '" + kind + "' (mass, inertia, length, angle, acceleration)");
+      if (kind == "mass")
+        k = ParameterKind::mass;
+      else if (kind == "inertia")
+        k = ParameterKind::inertia;
+      else if (kind == "length")
+        k = ParameterKind::length;
+      else if (kind == "angle")
+        k = ParameterKind::angle;
+      else if (kind == "acceleration")
+        k = ParameterKind::acceleration;
+      else
+        fail(join(key, "kind"), kv.second["kind"], "unknown kind '" + kind + "' (mass, inertia, length, angle, acceleration)");
       const std::string doc = kv.second["doc"] ? kv.second["doc"].as<std::string>() : "";
       robot_.parameters.push_back({name, k, GiNaC::symbol(name), doc});
       table_[name] = robot_.parameters.back().symbol;
@@ -132,8 +137,8 @@ class ModelReader : YamlReader {
         fail(join(key, "kind"), kv.second["kind"], "a coordinate is an 'angle' or a 'length', not '" + kind + "'");
       }
       const std::string doc = kv.second["doc"] ? kv.second["doc"].as<std::string>() : "";
-      robot_.coordinates.push_back({name, kind == "angle", GiNaC::symbol(name),
-                                    GiNaC::symbol(name + "_dot"), GiNaC::symbol(name + "_ddot"), doc});
+      robot_.coordinates.push_back(
+          {name, kind == "angle", GiNaC::symbol(name), GiNaC::symbol(name + "_dot"), GiNaC::symbol(name + "_ddot"), doc});
       const Coordinate& c = robot_.coordinates.back();
       table_[name] = c.q;
     }
@@ -212,8 +217,8 @@ class ModelReader : YamlReader {
       check_unique(name, key, kv.first);
       const YAML::Node& b = kv.second;
       if (!b.IsMap()) fail(key, b, "expected {mass, com, [inertia, angle]}");
-      Body body{name, expression(required(b, "mass", key), join(key, "mass")), 0, false,
-                point_spec(required(b, "com", key), join(key, "com")), 0};
+      Body body{name,  expression(required(b, "mass", key), join(key, "mass")), 0,
+                false, point_spec(required(b, "com", key), join(key, "com")),   0};
       if (b["inertia"]) {
         body.inertia = expression(b["inertia"], join(key, "inertia"));
         body.angle = expression(required(b, "angle", key), join(key, "angle"));
@@ -245,9 +250,13 @@ class ModelReader : YamlReader {
       const YAML::Node& m = kv.second;
       if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, doc]}");
       check_size(*this, required(m, "coordinates", key), join(key, "coordinates"), kMaxModelCoordinates, "coordinates in one model");
-      ModelView view{name, m["doc"] ? m["doc"].as<std::string>() : "",
+      ModelView view{name,
+                     m["doc"] ? m["doc"].as<std::string>() : "",
                      name_list(required(m, "coordinates", key), join(key, "coordinates")),
-                     name_list(required(m, "bodies", key), join(key, "bodies")), "", {}, ""};
+                     name_list(required(m, "bodies", key), join(key, "bodies")),
+                     "",
+                     {},
+                     ""};
       for (size_t i = 0; i < view.coordinates.size(); ++i) {
         if (!table_.contains(view.coordinates[i]) || !is_coordinate(view.coordinates[i])) {
           fail(join(key, "coordinates"), m["coordinates"][i], "unknown coordinate '" + view.coordinates[i] + "'");
@@ -279,11 +288,13 @@ class ModelReader : YamlReader {
   }
 
   [[nodiscard]] bool is_coordinate(const std::string& name) const {
-    for (const Coordinate& c : robot_.coordinates) if (c.name == name) return true;
+    for (const Coordinate& c : robot_.coordinates)
+      if (c.name == name) return true;
     return false;
   }
   [[nodiscard]] bool is_body(const std::string& name) const {
-    for (const Body& b : robot_.bodies) if (b.name == name) return true;
+    for (const Body& b : robot_.bodies)
+      if (b.name == name) return true;
     return false;
   }
 
@@ -300,8 +311,8 @@ class ModelReader : YamlReader {
         const bool in_view = std::find(view.coordinates.begin(), view.coordinates.end(), c.name) != view.coordinates.end();
         const bool depends = x.has(c.q) || y.has(c.q) || b.angle.has(c.q);
         if (depends && !in_view) {
-          fail(join(key, "bodies"), m["bodies"][i], "body '" + b.name + "' depends on coordinate '" + c.name +
-               "', which is not a coordinate of model '" + view.name + "'");
+          fail(join(key, "bodies"), m["bodies"][i],
+               "body '" + b.name + "' depends on coordinate '" + c.name + "', which is not a coordinate of model '" + view.name + "'");
         }
         moves = moves || depends;
       }
@@ -327,8 +338,6 @@ RobotDescription parse_robot(const std::string& yaml_text, const std::string& na
   }
 }
 
-RobotDescription load_robot(const std::string& path) {
-  return parse_robot(read_text_file(path, "model file"), path);
-}
+RobotDescription load_robot(const std::string& path) { return parse_robot(read_text_file(path, "model file"), path); }
 
 }  // namespace bipedgen

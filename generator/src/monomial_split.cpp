@@ -13,7 +13,8 @@ MonomialMap split_monomials(const ex& e, const lst& variables) {
     if (is_a<symbol>(f)) return lookup.contains(f);
     if (is_a<power>(f) && is_a<symbol>(f.op(0))) return lookup.contains(f.op(0));
     if (is_a<numeric>(f)) return false;
-    for (const ex& v : variables) if (f.has(v)) return true;
+    for (const ex& v : variables)
+      if (f.has(v)) return true;
     return false;
   };
   const auto add_term = [&](const ex& t) {

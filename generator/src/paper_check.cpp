@@ -93,9 +93,7 @@ class GroupCheck {
     return p.mul(qd);
   }
 
-  ex entry_difference(const ex& derived, const ex& printed) const {
-    return ring_.reduce(derived - ring_.from_expression(printed));
-  }
+  ex entry_difference(const ex& derived, const ex& printed) const { return ring_.reduce(derived - ring_.from_expression(printed)); }
 
   bool same(const ex& derived, const ex& printed) const { return ring_.is_zero(entry_difference(derived, printed)); }
 
@@ -135,8 +133,7 @@ class GroupCheck {
       const matrix d = derived_of(*f), p = printed_of(*f, {});
       for (unsigned i = 0; i < d.rows(); ++i)
         for (unsigned j = 0; j < d.cols(); ++j)
-          for (const auto& [mono, coef] : split_monomials(entry_difference(d(i, j), p(i, j)), state_))
-            equations.append(coef == 0);
+          for (const auto& [mono, coef] : split_monomials(entry_difference(d(i, j), p(i, j)), state_)) equations.append(coef == 0);
     }
     ex solution;
     try {
@@ -235,20 +232,22 @@ class GroupCheck {
         if (!same(christoffel(i, j), printed(i, j))) differs += (differs.empty() ? "" : ", ") + at;
         if (j < i) continue;
         // (H' - 2C)_ij + (H' - 2C)_ji = H'_ij + H'_ji - 2 (C_ij + C_ji)
-        const ex sum = ring_.reduce(kinematics_.time_derivative(H(i, j) + H(j, i)) -
-                                    2 * ring_.from_expression(printed(i, j) + printed(j, i)));
+        const ex sum =
+            ring_.reduce(kinematics_.time_derivative(H(i, j) + H(j, i)) - 2 * ring_.from_expression(printed(i, j) + printed(j, i)));
         if (!ring_.is_zero(sum)) breaks += (breaks.empty() ? "" : ", ") + at;
       }
     }
     const std::string coefficients = implied_ ? "with the coefficients H, C, G imply" : "with the printed coefficients";
-    r.notes.push_back("as a matrix (" + coefficients + "): " +
-                      (differs.empty() ? std::string("the Christoffel form") : "not the Christoffel form (entries " + differs + " differ)") +
-                      "; H' - 2C " + (breaks.empty() ? std::string("is skew-symmetric") : "is not skew-symmetric (entries " + breaks + ")"));
+    r.notes.push_back(
+        "as a matrix (" + coefficients +
+        "): " + (differs.empty() ? std::string("the Christoffel form") : "not the Christoffel form (entries " + differs + " differ)") +
+        "; H' - 2C " + (breaks.empty() ? std::string("is skew-symmetric") : "is not skew-symmetric (entries " + breaks + ")"));
   }
 
   std::vector<std::string> used_coefficients(const PrintedFormula& f) const {
     std::vector<std::string> used;
-    for (const PrintedCoefficient& c : group_.coefficients) if (f.value.has(c.symbol)) used.push_back(c.id);
+    for (const PrintedCoefficient& c : group_.coefficients)
+      if (f.value.has(c.symbol)) used.push_back(c.id);
     return used;
   }
 
@@ -257,7 +256,8 @@ class GroupCheck {
     if (!used.empty() && implied_ && matches(d, printed_of(f, *implied_))) {
       std::vector<std::string> wrong;
       for (const PrintedCoefficient& c : group_.coefficients) {
-        if (f.value.has(c.symbol) && implied_->count(c.symbol) && !normal(implied_->at(c.symbol) - c.definition).is_zero()) wrong.push_back(c.id);
+        if (f.value.has(c.symbol) && implied_->count(c.symbol) && !normal(implied_->at(c.symbol) - c.definition).is_zero())
+          wrong.push_back(c.id);
       }
       r.notes.push_back("the formula itself is right; it differs only through the printed " + join(wrong) +
                         ": with the coefficients its H, C, G imply the difference is 0");
@@ -456,24 +456,27 @@ class GroupCheck {
     const ex top = f.value(0, 0);
     const exmap literal = zmp_sums(f, kinematics_, false);
     const exmap literal_atoms = zmp_sums(f, atoms, false);
-    CheckResult r{f.id, group_.name, zmp_equal_in_q(z, top, literal), f.text, fraction_text(z_atoms.numerator, z_atoms.denominator), "", {}, true};
+    CheckResult r{f.id, group_.name, zmp_equal_in_q(z, top, literal), f.text, fraction_text(z_atoms.numerator, z_atoms.denominator), "",
+                  {},   true};
     // Shown in the per-body quantities, where it is readable.
     // (fractions are formed in the placeholders, where normal() is cheap, then filled in)
     const ex nd = numer_denom(top);
-    r.difference = r.match ? "0" : fraction_text(zmp_cross(z_atoms, top, literal_atoms), expand(z_atoms.denominator * nd.op(1).subs(literal_atoms)));
+    r.difference =
+        r.match ? "0" : fraction_text(zmp_cross(z_atoms, top, literal_atoms), expand(z_atoms.denominator * nd.op(1).subs(literal_atoms)));
     r.numeric_agrees = probe_.equal(ring_.to_trig(z.numerator) * ring_.to_trig(nd.op(1).subs(literal)),
                                     ring_.to_trig(nd.op(0).subs(literal)) * ring_.to_trig(z.denominator)) == r.match;
     if (r.match) return r;
     const exmap at_point = atom_values(atoms);
     const ex zmp_at_point = atoms_at_point(z_atoms.numerator / z_atoms.denominator, at_point);
-    r.notes.emplace_back("derived from first principles: the point on the ground about which the moment of the "
-                      "gravity-plus-inertia forces vanishes; shown in the per-body COM coordinates x_i, y_i, their "
-                      "accelerations and the angular accelerations w_i_dot");
+    r.notes.emplace_back(
+        "derived from first principles: the point on the ground about which the moment of the "
+        "gravity-plus-inertia forces vanishes; shown in the per-body COM coordinates x_i, y_i, their "
+        "accelerations and the angular accelerations w_i_dot");
     for (bool with_weight : {false, true}) {
       const exmap sums = zmp_sums(f, kinematics_, with_weight);
       const exmap sums_atoms = zmp_sums(f, atoms, with_weight);
-      const std::string reading = with_weight ? "reading (21) as the inertia force plus the weight, F_i = -m_i (r_gi'' + g j)"
-                                              : "with (21) as printed";
+      const std::string reading =
+          with_weight ? "reading (21) as the inertia force plus the weight, F_i = -m_i (r_gi'' + g j)" : "with (21) as printed";
       exmap sums_at_point;
       for (const auto& [placeholder, value] : sums_atoms) sums_at_point[placeholder] = atoms_at_point(value, at_point);
       // Equal in the atoms proves equality. Otherwise a numeric value at a probe
@@ -493,10 +496,13 @@ class GroupCheck {
         std::string desc = c->description;
         for (const BodySum& s : f.sums) {
           const std::string name = s.placeholder.get_name();
-          for (size_t at = desc.find(name); at != std::string::npos; at = desc.find(name)) desc.replace(at, name.size(), "sum(" + s.body_text + ")");
+          for (size_t at = desc.find(name); at != std::string::npos; at = desc.find(name))
+            desc.replace(at, name.size(), "sum(" + s.body_text + ")");
         }
         r.notes.push_back(reading + ": " + desc + " (difference with the correction: 0)");
-        if (with_weight) r.notes.emplace_back("with (21) as printed the denominator sum(Fy) = -sum(m_i y_gi'') vanishes for a robot at rest: (21) omits the weight");
+        if (with_weight)
+          r.notes.emplace_back(
+              "with (21) as printed the denominator sum(Fy) = -sum(m_i y_gi'') vanishes for a robot at rest: (21) omits the weight");
         return r;
       }
       r.notes.push_back(reading + ": no single edit of (20) explains the difference");

@@ -5,9 +5,9 @@
 #include <cctype>
 #include <set>
 
-#include "bipedgen/expression_parser.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
+#include "bipedgen/expression_parser.hpp"
 
 namespace bipedgen {
 namespace {
@@ -24,7 +24,6 @@ class PrintedReader : YamlReader {
   }
 
  private:
-
   PrintedGroup group(const std::string& name, const YAML::Node& n) {
     const std::string key = "groups." + name;
     PrintedGroup g;
@@ -50,7 +49,7 @@ class PrintedReader : YamlReader {
       }
     }
     if (n["coefficients"]) {
-      for (const auto& kv : n["coefficients"]) {   // symbols first: formulas may use any of them
+      for (const auto& kv : n["coefficients"]) {  // symbols first: formulas may use any of them
         const auto id = kv.first.as<std::string>();
         g.coefficients.push_back({id, kv.second.as<std::string>(), GiNaC::symbol(id), 0});
       }
@@ -73,8 +72,10 @@ class PrintedReader : YamlReader {
     const GiNaC::ex e = parse_expression_lenient(text, g.table, {file(), key, n.Mark().line + 1}, unknown);
     for (const std::string& name : unknown) {
       if (!paper_only_.count(name)) {
-        fail(key, n, "unknown name '" + name + "': neither a model symbol, a coefficient nor one of the group's paper_only_symbols "
-                     "(a transcription error; a name the paper prints that the model lacks is declared there)");
+        fail(key, n,
+             "unknown name '" + name +
+                 "': neither a model symbol, a coefficient nor one of the group's paper_only_symbols "
+                 "(a transcription error; a name the paper prints that the model lacks is declared there)");
       }
     }
     g.unknown_symbols.insert(g.unknown_symbols.end(), unknown.begin(), unknown.end());

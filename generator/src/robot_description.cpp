@@ -7,11 +7,16 @@ namespace bipedgen {
 
 const char* to_string(ParameterKind kind) {
   switch (kind) {
-    case ParameterKind::mass: return "mass";
-    case ParameterKind::inertia: return "inertia";
-    case ParameterKind::length: return "length";
-    case ParameterKind::angle: return "angle";
-    case ParameterKind::acceleration: return "acceleration";
+    case ParameterKind::mass:
+      return "mass";
+    case ParameterKind::inertia:
+      return "inertia";
+    case ParameterKind::length:
+      return "length";
+    case ParameterKind::angle:
+      return "angle";
+    case ParameterKind::acceleration:
+      return "acceleration";
   }
   return "?";
 }

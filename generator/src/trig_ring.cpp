@@ -9,10 +9,8 @@
 namespace bipedgen {
 using namespace GiNaC;
 
-void TrigRing::add_angle(const std::string& name, const symbol& angle,
-                         const ex& in_coordinates, const symbol* coordinate) {
-  angles_.push_back({name, angle, symbol("s_" + name), symbol("c_" + name),
-                     in_coordinates});
+void TrigRing::add_angle(const std::string& name, const symbol& angle, const ex& in_coordinates, const symbol* coordinate) {
+  angles_.push_back({name, angle, symbol("s_" + name), symbol("c_" + name), in_coordinates});
   if (coordinate != nullptr) {
     // in_coordinates = k * coordinate  =>  coordinate = angle / k
     const ex k = in_coordinates.diff(*coordinate);
@@ -28,15 +26,13 @@ std::vector<int> TrigRing::decompose(const ex& argument) const {
   for (size_t j = 0; j < angles_.size(); ++j) {
     const ex kj = rest.coeff(angles_[j].angle, 1);
     if (!is_a<numeric>(kj) || !ex_to<numeric>(kj).is_integer()) {
-      throw std::invalid_argument("trigonometric argument '" + to_text(argument) +
-                                  "' is not an integer combination of the base angles");
+      throw std::invalid_argument("trigonometric argument '" + to_text(argument) + "' is not an integer combination of the base angles");
     }
     k[j] = ex_to<numeric>(kj).to_int();
     rest = (rest - kj * angles_[j].angle).expand();
   }
   if (!rest.is_zero()) {
-    throw std::invalid_argument("trigonometric argument '" + to_text(argument) +
-                                "' has a part that is not a base angle: " + to_text(rest));
+    throw std::invalid_argument("trigonometric argument '" + to_text(argument) + "' has a part that is not a base angle: " + to_text(rest));
   }
   return k;
 }
@@ -65,14 +61,12 @@ namespace {
 struct TrigToRing : map_function {
   const TrigRing& ring;
   std::pair<ex, ex> (TrigRing::*sc)(const ex&) const;
-  TrigToRing(const TrigRing& r, std::pair<ex, ex> (TrigRing::*f)(const ex&) const)
-      : ring(r), sc(f) {}
+  TrigToRing(const TrigRing& r, std::pair<ex, ex> (TrigRing::*f)(const ex&) const) : ring(r), sc(f) {}
   ex operator()(const ex& e) override {
     if (is_ex_the_function(e, sin)) return (ring.*sc)(e.op(0)).first;
     if (is_ex_the_function(e, cos)) return (ring.*sc)(e.op(0)).second;
     if (is_a<function>(e)) {
-      throw std::invalid_argument("unsupported function '" + to_text(e) +
-                                  "': only sin and cos of base angles are allowed");
+      throw std::invalid_argument("unsupported function '" + to_text(e) + "': only sin and cos of base angles are allowed");
     }
     return e.map(*this);
   }
@@ -135,8 +129,7 @@ namespace {
 // A reduced, expanded expression whose denominators are all monomials is
 // zero only if it is literally 0; a sum in a denominator needs normal().
 bool has_sum_in_denominator(const ex& e) {
-  if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative() &&
-      is_a<add>(e.op(0))) {
+  if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative() && is_a<add>(e.op(0))) {
     return true;
   }
   for (size_t i = 0; i < e.nops(); ++i) {

@@ -30,8 +30,8 @@ std::string verify_table(const std::vector<CheckResult>& checks) {
     out += fmt::format("{:<8} {:<13} {:<9} {}\n", c.id, c.group, c.match ? "match" : "MISMATCH", diff);
     for (const std::string& n : c.notes) out += fmt::format("{:<32}   - {}\n", "", n);
   }
-  out += fmt::format("\n{} checks: {} match, {} mismatch (every verdict confirmed by a 50-digit numeric evaluation)\n",
-                     checks.size(), checks.size() - mismatches, mismatches);
+  out += fmt::format("\n{} checks: {} match, {} mismatch (every verdict confirmed by a 50-digit numeric evaluation)\n", checks.size(),
+                     checks.size() - mismatches, mismatches);
   return out;
 }
 

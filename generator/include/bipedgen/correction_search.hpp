@@ -13,8 +13,8 @@
 namespace bipedgen {
 
 struct Correction {
-  std::string description;   // e.g. "term I1 should be I1*R^(-2)"
-  GiNaC::ex corrected;       // the printed formula with the edit applied
+  std::string description;  // e.g. "term I1 should be I1*R^(-2)"
+  GiNaC::ex corrected;      // the printed formula with the edit applied
 };
 
 struct CorrectionSearch {

@@ -17,10 +17,8 @@ struct ExpressionSource {
 // paper's printed formulas, which contain symbols the model does not know)
 // creates new symbols, adds them to `table` (so a name means one symbol across
 // formulas) and reports their names through `unknown`.
-GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table,
-                           const ExpressionSource& where);
-GiNaC::ex parse_expression_lenient(const std::string& text, GiNaC::symtab& table,
-                                   const ExpressionSource& where,
+GiNaC::ex parse_expression(const std::string& text, const GiNaC::symtab& table, const ExpressionSource& where);
+GiNaC::ex parse_expression_lenient(const std::string& text, GiNaC::symtab& table, const ExpressionSource& where,
                                    std::vector<std::string>& unknown);
 
 }  // namespace bipedgen

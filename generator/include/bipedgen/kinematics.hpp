@@ -29,10 +29,10 @@ struct ModelKinematics {
   std::vector<Coordinate> q;
   std::vector<BodyKinematics> bodies;
   std::vector<PointKinematics> constraints;
-  std::vector<PointKinematics> points;   // every named point that moves with this model's coordinates only
+  std::vector<PointKinematics> points;  // every named point that moves with this model's coordinates only
   GiNaC::ex gravity;
   std::string origin;   // the point positions are measured from ("" : the ground frame)
-  std::string balance;  // the coordinate that balances the ZMP, or 
+  std::string balance;  // the coordinate that balances the ZMP, or
   const TrigRing* ring = nullptr;
 
   bool origin_fixed_to_ground() const { return origin.empty(); }
@@ -44,7 +44,6 @@ struct ModelKinematics {
 };
 
 // The ring must outlive the result.
-ModelKinematics build_kinematics(const RobotDescription& robot, const std::string& model,
-                                 const TrigRing& ring);
+ModelKinematics build_kinematics(const RobotDescription& robot, const std::string& model, const TrigRing& ring);
 
 }  // namespace bipedgen

@@ -18,10 +18,10 @@ struct ConstraintMechanics {
 struct Mechanics {
   ModelKinematics kinematics;
   GiNaC::ex T, P;
-  GiNaC::matrix H;   // n x n
-  GiNaC::matrix c;   // n x 1
-  GiNaC::matrix C;   // n x n
-  GiNaC::matrix G;   // n x 1
+  GiNaC::matrix H;  // n x n
+  GiNaC::matrix c;  // n x 1
+  GiNaC::matrix C;  // n x n
+  GiNaC::matrix G;  // n x 1
   std::vector<ConstraintMechanics> constraints;
   size_t dof() const { return kinematics.q.size(); }
 };

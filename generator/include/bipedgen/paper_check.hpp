@@ -14,9 +14,9 @@ struct CheckResult {
   std::string id;
   std::string group;
   bool match = false;
-  std::string printed;      // as printed
-  std::string derived;      // what the derivation gives (harmonic form)
-  std::string difference;   // derived - printed, canonical ("0" for a match)
+  std::string printed;             // as printed
+  std::string derived;             // what the derivation gives (harmonic form)
+  std::string difference;          // derived - printed, canonical ("0" for a match)
   std::vector<std::string> notes;  // explanation and the correction found, if any
   bool numeric_agrees = true;
 };

@@ -11,24 +11,24 @@
 namespace bipedgen {
 
 struct PrintedCoefficient {
-  std::string id;            // A1, B7, ...
-  std::string text;          // as printed
-  GiNaC::symbol symbol;      // the coefficient as an unknown in the formulas
-  GiNaC::ex definition;      // the printed definition, parsed
+  std::string id;        // A1, B7, ...
+  std::string text;      // as printed
+  GiNaC::symbol symbol;  // the coefficient as an unknown in the formulas
+  GiNaC::ex definition;  // the printed definition, parsed
 };
 
 // x_zmp formulas contain sum(...) over bodies: each becomes a placeholder.
 struct BodySum {
   GiNaC::symbol placeholder;
-  std::string body_text;     // the summand, in per-body symbols
+  std::string body_text;  // the summand, in per-body symbols
 };
 
 struct PrintedFormula {
-  std::string id;            // eq13, H, Cswing, eq20, ...
-  std::string quantity;      // T, P, H, C, G or x_zmp
-  std::string text;          // as printed (rows joined for matrices)
-  GiNaC::matrix value;       // scalar: 1x1; vector: n x 1; matrix: n x n
-  std::vector<BodySum> sums;                               // x_zmp only
+  std::string id;                                             // eq13, H, Cswing, eq20, ...
+  std::string quantity;                                       // T, P, H, C, G or x_zmp
+  std::string text;                                           // as printed (rows joined for matrices)
+  GiNaC::matrix value;                                        // scalar: 1x1; vector: n x 1; matrix: n x n
+  std::vector<BodySum> sums;                                  // x_zmp only
   std::vector<std::pair<std::string, std::string>> per_body;  // x_zmp only
 };
 
@@ -36,7 +36,7 @@ struct PrintedGroup {
   std::string name;
   std::string model;
   std::vector<PrintedCoefficient> coefficients;
-  std::vector<std::string> judged_in;        // formula ids that judge the coefficients
+  std::vector<std::string> judged_in;  // formula ids that judge the coefficients
   std::vector<PrintedFormula> formulas;
   std::vector<std::string> unknown_symbols;  // printed names the model does not know
   GiNaC::symtab table;                       // paper name -> expression

@@ -29,29 +29,29 @@ struct Parameter {
 struct Coordinate {
   std::string name;
   bool is_angle;
-  GiNaC::symbol q, qd, qdd;   // q, q', q'' (named name, name_dot, name_ddot)
+  GiNaC::symbol q, qd, qdd;  // q, q', q'' (named name, name_dot, name_ddot)
   std::string doc;
 };
 
-struct DerivedAngle {        // e.g. th1L = d1L / R, the rolling constraint (1)
+struct DerivedAngle {  // e.g. th1L = d1L / R, the rolling constraint (1)
   std::string name;
   GiNaC::symbol angle;
-  GiNaC::ex definition;      // in coordinates and parameters
+  GiNaC::ex definition;  // in coordinates and parameters
   std::string coordinate;
 };
 
 struct NamedPoint {
   std::string name;
-  Vec2 position;             // functions of coordinates (sin/cos allowed)
+  Vec2 position;  // functions of coordinates (sin/cos allowed)
 };
 
 struct Body {
   std::string name;
   GiNaC::ex mass;
-  GiNaC::ex inertia;         // 0 for a point mass
-  bool rotates;              // has an absolute angle (and so rotational energy)
+  GiNaC::ex inertia;  // 0 for a point mass
+  bool rotates;       // has an absolute angle (and so rotational energy)
   Vec2 com;
-  GiNaC::ex angle;           // absolute angle from the vertical (0 if !rotates)
+  GiNaC::ex angle;  // absolute angle from the vertical (0 if !rotates)
 };
 
 struct ModelView {
@@ -59,7 +59,7 @@ struct ModelView {
   std::string doc;
   std::vector<std::string> coordinates;
   std::vector<std::string> bodies;
-  std::string origin;                   // point held fixed (positions relative to it), or ""
+  std::string origin;                    // point held fixed (positions relative to it), or ""
   std::vector<std::string> constraints;  // points that must stay on the ground (double support)
   std::string balance;                   // coordinate that balances the ZMP (the torso), or ""
 };

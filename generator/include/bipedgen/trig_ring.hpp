@@ -18,18 +18,17 @@ namespace bipedgen {
 
 struct BaseAngle {
   std::string name;
-  GiNaC::symbol angle;          // the angle as a symbol (for display: th1L)
-  GiNaC::symbol s;              // ring variable sin(angle)
-  GiNaC::symbol c;              // ring variable cos(angle)
-  GiNaC::ex in_coordinates;     // the angle as a function of coordinates/parameters
+  GiNaC::symbol angle;       // the angle as a symbol (for display: th1L)
+  GiNaC::symbol s;           // ring variable sin(angle)
+  GiNaC::symbol c;           // ring variable cos(angle)
+  GiNaC::ex in_coordinates;  // the angle as a function of coordinates/parameters
 };
 
 class TrigRing {
  public:
   // Registers a base angle. `in_coordinates` must be linear in at most one
   // coordinate (e.g. th1L = d1L/R) or a plain symbol (th2L, beta).
-  void add_angle(const std::string& name, const GiNaC::symbol& angle,
-                 const GiNaC::ex& in_coordinates,
+  void add_angle(const std::string& name, const GiNaC::symbol& angle, const GiNaC::ex& in_coordinates,
                  const GiNaC::symbol* coordinate = nullptr);
 
   // sin/cos of arbitrary integer combinations -> reduced ring polynomial.
@@ -63,13 +62,13 @@ class TrigRing {
   std::vector<int> decompose(const GiNaC::ex& argument) const;
   GiNaC::ex harmonic_term(const std::vector<int>& k) const;
   struct Harmonic {
-    std::vector<int> k;          // frequency vector, first non-zero entry positive
+    std::vector<int> k;  // frequency vector, first non-zero entry positive
     GiNaC::ex cos_coefficient, sin_coefficient;
   };
   std::vector<Harmonic> harmonics_of(const GiNaC::ex& monomial) const;
 
   std::vector<BaseAngle> angles_;
-  GiNaC::exmap coordinate_to_angle_;   // d1L -> R*th1L, used on arguments only
+  GiNaC::exmap coordinate_to_angle_;  // d1L -> R*th1L, used on arguments only
   mutable std::map<std::vector<int>, std::pair<GiNaC::ex, GiNaC::ex>> cache_;
   mutable std::map<GiNaC::ex, std::vector<Harmonic>, GiNaC::ex_is_less> harmonic_cache_;
 };

@@ -27,7 +27,7 @@ struct ZmpSplitTerm {
   GiNaC::ex moment, force;       // ring polynomials free of those four
 };
 struct ZmpSplit {
-  size_t balance;  // index of the balance coordinate in k.q
+  size_t balance;                   // index of the balance coordinate in k.q
   std::vector<ZmpSplitTerm> terms;  // ordered by exponents (deterministic)
 };
 

@@ -48,8 +48,10 @@ int to_dag(const ex& e, Dag& dag, const SymbolNames& names) {
     for (const ex& op : operands_in_text_order(e)) {
       const bool negative = to_text(op)[0] == '-';
       const int term = to_dag(negative ? ex(-op) : op, dag, names);
-      if (acc < 0) acc = negative ? dag.neg(term) : term;
-      else acc = negative ? dag.sub(acc, term) : dag.add(acc, term);
+      if (acc < 0)
+        acc = negative ? dag.neg(term) : term;
+      else
+        acc = negative ? dag.sub(acc, term) : dag.add(acc, term);
     }
     return acc;
   }

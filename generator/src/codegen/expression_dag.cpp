@@ -31,10 +31,16 @@ namespace {
 
 int precedence(Op op) {
   switch (op) {
-    case Op::add: case Op::sub: return 1;
-    case Op::mul: case Op::div: return 2;
-    case Op::neg: return 3;
-    default: return 4;
+    case Op::add:
+    case Op::sub:
+      return 1;
+    case Op::mul:
+    case Op::div:
+      return 2;
+    case Op::neg:
+      return 3;
+    default:
+      return 4;
   }
 }
 
@@ -69,12 +75,25 @@ class BodyWriter {
     }
     const Node& n = dag_.node(id);
     switch (n.op) {
-      case Op::leaf: break;
-      case Op::add: case Op::sub: ++body_.ops.add; break;
-      case Op::mul: ++body_.ops.mul; break;
-      case Op::neg: ++body_.ops.add; break;
-      case Op::div: ++body_.ops.div; break;
-      case Op::sin: case Op::cos: ++body_.ops.trig; break;
+      case Op::leaf:
+        break;
+      case Op::add:
+      case Op::sub:
+        ++body_.ops.add;
+        break;
+      case Op::mul:
+        ++body_.ops.mul;
+        break;
+      case Op::neg:
+        ++body_.ops.add;
+        break;
+      case Op::div:
+        ++body_.ops.div;
+        break;
+      case Op::sin:
+      case Op::cos:
+        ++body_.ops.trig;
+        break;
     }
     if (n.a >= 0) count(n.a, seen);
     if (n.b >= 0) count(n.b, seen);
@@ -107,14 +126,27 @@ class BodyWriter {
     const int p = precedence(n.op);
     std::string s;
     switch (n.op) {
-      case Op::leaf: return n.text;
-      case Op::add: s = text(n.a, 1) + " + " + text(n.b, 1); break;
-      case Op::sub: s = text(n.a, 1) + " - " + text(n.b, 2); break;
-      case Op::mul: s = text(n.a, 2) + " * " + text(n.b, 2); break;
-      case Op::div: s = text(n.a, 2) + " / " + text(n.b, 3); break;
-      case Op::neg: s = "-" + text(n.a, 3); break;
-      case Op::sin: return "sin(" + text(n.a, 0) + ")";
-      case Op::cos: return "cos(" + text(n.a, 0) + ")";
+      case Op::leaf:
+        return n.text;
+      case Op::add:
+        s = text(n.a, 1) + " + " + text(n.b, 1);
+        break;
+      case Op::sub:
+        s = text(n.a, 1) + " - " + text(n.b, 2);
+        break;
+      case Op::mul:
+        s = text(n.a, 2) + " * " + text(n.b, 2);
+        break;
+      case Op::div:
+        s = text(n.a, 2) + " / " + text(n.b, 3);
+        break;
+      case Op::neg:
+        s = "-" + text(n.a, 3);
+        break;
+      case Op::sin:
+        return "sin(" + text(n.a, 0) + ")";
+      case Op::cos:
+        return "cos(" + text(n.a, 0) + ")";
     }
     return p < context ? "(" + s + ")" : s;
   }
@@ -134,7 +166,8 @@ EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const 
   return BodyWriter(dag, scalar, {}).write(outputs);
 }
 
-EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar, const std::map<int, std::string>& given) {
+EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar,
+                      const std::map<int, std::string>& given) {
   return BodyWriter(dag, scalar, given).write(outputs);
 }
 

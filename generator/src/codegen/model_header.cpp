@@ -8,13 +8,13 @@
 #include <map>
 
 #include "bipedgen/codegen/constant_pool.hpp"
-#include "bipedgen/codegen/function_catalogue.hpp"
-#include "bipedgen/codegen/header_templates.hpp"
 #include "bipedgen/codegen/cpp_expression.hpp"
 #include "bipedgen/codegen/expression_dag.hpp"
+#include "bipedgen/codegen/function_catalogue.hpp"
+#include "bipedgen/codegen/header_templates.hpp"
 #include "bipedgen/codegen/polynomial_emitter.hpp"
-#include "bipedgen/expression_text.hpp"
 #include "bipedgen/common/input_error.hpp"
+#include "bipedgen/expression_text.hpp"
 
 namespace bipedgen::codegen {
 using GiNaC::ex;
@@ -23,10 +23,12 @@ std::string header_file_name(const std::string& model, bool plain) { return mode
 
 std::string robot_namespace(const std::filesystem::path& model_file) {
   const std::string stem = model_file.stem().string();
-  const bool identifier = !stem.empty() && !std::isdigit(static_cast<unsigned char>(stem[0])) &&
-                          std::all_of(stem.begin(), stem.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+  const bool identifier =
+      !stem.empty() && !std::isdigit(static_cast<unsigned char>(stem[0])) &&
+      std::all_of(stem.begin(), stem.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
   if (!identifier) {
-    throw InputError(model_file.string(), "", 0, "the file name '" + stem + "' must be a C++ identifier: it names the generated namespace and include folder");
+    throw InputError(model_file.string(), "", 0,
+                     "the file name '" + stem + "' must be a C++ identifier: it names the generated namespace and include folder");
   }
   return stem;
 }
@@ -36,8 +38,13 @@ namespace {
 class HeaderWriter {
  public:
   HeaderWriter(const RobotDescription& robot, const Mechanics& m, const HeaderOptions& o)
-      : robot_(robot), m_(m), k_(m.kinematics), ring_(*m.kinematics.ring), options_(o),
-        robot_ns_(robot_namespace(o.model_file_name)), catalogue_(model_functions(m)) {}
+      : robot_(robot),
+        m_(m),
+        k_(m.kinematics),
+        ring_(*m.kinematics.ring),
+        options_(o),
+        robot_ns_(robot_namespace(o.model_file_name)),
+        catalogue_(model_functions(m)) {}
 
   std::string write() {
     std::string bodies, with_trig;
@@ -64,14 +71,13 @@ class HeaderWriter {
   [[nodiscard]] std::string first_argument() const { return options_.plain ? "const Params<S>& p" : "const Constants<S>& k"; }
 
   [[nodiscard]] std::string banner() const {
-    return fill_template(templates::model_banner,
-                         {{"file", header_file_name(k_.model, options_.plain)},
-                          {"version", generator_version()},
-                          {"model_file", options_.model_file_name},
-                          {"model", k_.model},
-                          {"plain_note", options_.plain ? " (plain: no CSE, no hoisting)" : ""},
-                          {"plain_flag", options_.plain ? " --plain" : ""},
-                          {"doc", robot_.model(k_.model).doc}});
+    return fill_template(templates::model_banner, {{"file", header_file_name(k_.model, options_.plain)},
+                                                   {"version", generator_version()},
+                                                   {"model_file", options_.model_file_name},
+                                                   {"model", k_.model},
+                                                   {"plain_note", options_.plain ? " (plain: no CSE, no hoisting)" : ""},
+                                                   {"plain_flag", options_.plain ? " --plain" : ""},
+                                                   {"doc", robot_.model(k_.model).doc}});
   }
 
   [[nodiscard]] std::string includes() const {
@@ -165,11 +171,12 @@ class HeaderWriter {
         "}};\n\n",
         robot_ns_, model_name(), catalogue_.has_zmp ? "true" : "false", catalogue_.zmp_split ? "true" : "false", m_.constraints.size(),
         first, constraints,
-        options_.plain ? ""
-                       : fmt::format("  template <class S> using Constants = {0}::Constants<S>;\n"
-                                     "  /// The constants of every function of this model, for one set of parameters.\n"
-                                     "  template <class S> static Constants<S> constants(const Params<S>& p) {{ return {0}::constants(p); }}\n",
-                                     model_name()));
+        options_.plain
+            ? ""
+            : fmt::format("  template <class S> using Constants = {0}::Constants<S>;\n"
+                          "  /// The constants of every function of this model, for one set of parameters.\n"
+                          "  template <class S> static Constants<S> constants(const Params<S>& p) {{ return {0}::constants(p); }}\n",
+                          model_name()));
   }
 
   // ---- names ---------------------------------------------------------------
@@ -207,7 +214,8 @@ class HeaderWriter {
     for (const BaseAngle& a : ring_.angles()) {
       if (robot_.has_parameter(a.name)) continue;  // parameter angles live in the constants
       const Coordinate* coordinate = nullptr;
-      for (const Coordinate& c : k_.q) if (a.in_coordinates.has(c.q)) coordinate = &c;
+      for (const Coordinate& c : k_.q)
+        if (a.in_coordinates.has(c.q)) coordinate = &c;
       if (coordinate == nullptr) continue;  // an angle of coordinates outside this model
       out.push_back({&a, static_cast<size_t>(coordinate - k_.q.data()), a.in_coordinates.diff(coordinate->q)});
     }
@@ -235,7 +243,8 @@ class HeaderWriter {
   }
 
   static std::string ops_comment(const OpCount& ops) {
-    return fmt::format("/// Operations: {} add/sub, {} mul, {} div, {} sin/cos ({} in all).\n", ops.add, ops.mul, ops.div, ops.trig, ops.total());
+    return fmt::format("/// Operations: {} add/sub, {} mul, {} div, {} sin/cos ({} in all).\n", ops.add, ops.mul, ops.div, ops.trig,
+                       ops.total());
   }
 
   [[nodiscard]] std::string signature(const FunctionSpec& f, bool with_trig = false) const {
@@ -349,7 +358,8 @@ class HeaderWriter {
     std::string members;
     for (const NamedConstant& c : pool_.constants()) members += fmt::format("  S {};  // {}\n", c.name, to_text(c.value));
     return "/// Parameter-only subexpressions of every function below, computed once per geometry.\n"
-           "template <class S>\nstruct Constants {\n" + members + "};\n\n";
+           "template <class S>\nstruct Constants {\n" +
+           members + "};\n\n";
   }
 
   [[nodiscard]] std::string constants_function() const {
@@ -358,8 +368,9 @@ class HeaderWriter {
     std::vector<Output> outputs;
     for (const NamedConstant& c : pool_.constants()) outputs.push_back({"k." + c.name, to_dag(c.value, dag, names)});
     const EmittedBody body = emit_body(dag, outputs, "S");
-    std::string out = "/// The constants for one set of parameters.\n" + ops_comment(body.ops) +
-                      "template <class S>\nConstants<S> constants(const Params<S>& p) {\n  using std::cos;\n  using std::sin;\n  Constants<S> k;\n";
+    std::string out =
+        "/// The constants for one set of parameters.\n" + ops_comment(body.ops) +
+        "template <class S>\nConstants<S> constants(const Params<S>& p) {\n  using std::cos;\n  using std::sin;\n  Constants<S> k;\n";
     for (const BaseAngle& a : ring_.angles()) {
       if (robot_.has_parameter(a.name)) out += fmt::format("  const S s_{0} = sin(p.{0});\n  const S c_{0} = cos(p.{0});\n", a.name);
     }
@@ -374,8 +385,10 @@ class HeaderWriter {
     for (size_t b = 0; b < k_.bodies.size(); ++b) {
       lines += fmt::format("  out({}) = {};  // {}\n", b, to_plain_cpp(k_.bodies[b].mass, names, ops), k_.bodies[b].name);
     }
-    return "/// Masses of the bodies, in kBodyNames order.\ntemplate <class S>\nEigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {\n"
-           "  Eigen::Matrix<S, 1, kBodies> out;\n" + lines + "  return out;\n}\n\n";
+    return "/// Masses of the bodies, in kBodyNames order.\ntemplate <class S>\nEigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& "
+           "p) {\n"
+           "  Eigen::Matrix<S, 1, kBodies> out;\n" +
+           lines + "  return out;\n}\n\n";
   }
 
   [[nodiscard]] std::string wrappers() const {

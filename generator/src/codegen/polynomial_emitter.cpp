@@ -14,9 +14,7 @@ int to_node(Dag& dag, const Signed& s) {
   return s.sign < 0 ? dag.neg(magnitude) : magnitude;
 }
 
-Signed PolynomialEmitter::times(int node, const Signed& s) {
-  return {s.sign, s.node < 0 ? node : dag_.mul(node, s.node)};
-}
+Signed PolynomialEmitter::times(int node, const Signed& s) { return {s.sign, s.node < 0 ? node : dag_.mul(node, s.node)}; }
 
 Signed PolynomialEmitter::sum(const std::vector<Signed>& parts) {
   if (parts.empty()) return {1, dag_.leaf("S(0)")};

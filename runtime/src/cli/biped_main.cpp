@@ -3,8 +3,8 @@
 //   biped gait [--params FILE] [--gait FILE] --out DIR        (the bundled robot and gait when omitted)
 //   biped simulate [--params FILE] [--gait FILE] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
   int sim_steps = 10;
   biped::SimulationOptions sim_options;
   CLI::App* simulate = app.add_subcommand("simulate", "replay the planned walk in MuJoCo with contacts (and with the torso fixed)");
-  CLI::Option* sim_params = simulate->add_option("--params", params, "parameter file (YAML, the paper's symbols; default: the bundled robot)");
+  CLI::Option* sim_params =
+      simulate->add_option("--params", params, "parameter file (YAML, the paper's symbols; default: the bundled robot)");
   CLI::Option* sim_gait = simulate->add_option("--gait", gait_file, "gait file (YAML; default: the bundled gait)");
   simulate->footer("Example: biped simulate --out replay/ --steps 10 --controller generated");
   simulate->add_option("--out", sim_out, "output directory")->required();
@@ -70,10 +71,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.0, 200.0));
   const std::map<std::string, biped::ControllerKind> controllers = {{"mujoco", biped::ControllerKind::mujoco_inverse_dynamics},
                                                                     {"generated", biped::ControllerKind::generated}};
-  simulate->add_option("--controller", sim_options.controller, "motor forces by inverse dynamics in MuJoCo's model, or from the generated model")
+  simulate
+      ->add_option("--controller", sim_options.controller,
+                   "motor forces by inverse dynamics in MuJoCo's model, or from the generated model")
       ->transform(CLI::CheckedTransformer(controllers, CLI::ignore_case))
       ->capture_default_str();
-  simulate->add_option("--contact-timeconst", sim_options.contact.contact_timeconst, "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
+  simulate
+      ->add_option("--contact-timeconst", sim_options.contact.contact_timeconst,
+                   "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 0.1));
   std::vector<double> push;
@@ -83,7 +88,9 @@ int main(int argc, char** argv) {
   std::string true_params;
   simulate->add_option("--true-params", true_params,
                        "the robot MuJoCo simulates, if not --params (a model error: masses, inertias, centres of mass)");
-  simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")->capture_default_str()->check(CLI::Range(1e-5, 2e-3));
+  simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-5, 2e-3));
 #endif
   eval->footer("Example: biped eval --model full_ss --params runtime/config/robot.yaml --q 0,0.1,0,0,-0.1 --qd 0,0,0,0,0 --qdd 0,0,0,0,0");
   app.footer("Example: biped gait --out walk/   (biped <command> --help for each command's options)");
@@ -123,8 +130,10 @@ int main(int argc, char** argv) {
       if (!push.empty()) {
         const bool finite = std::all_of(push.begin(), push.end(), [](double v) { return std::isfinite(v); });
         if (!finite || push[0] < 0 || push[0] >= sim_steps * spec.step_period || (push.size() == 3 && !(push[2] > 0)))
-          throw bipedgen::InputError(fmt::format("--push: the time must be within the walk (0 to {:g} s), the force finite and the "
-                                                  "duration positive", sim_steps * spec.step_period));
+          throw bipedgen::InputError(
+              fmt::format("--push: the time must be within the walk (0 to {:g} s), the force finite and the "
+                          "duration positive",
+                          sim_steps * spec.step_period));
         sim_options.push = {push[0], push[1], push.size() == 3 ? push[2] : 0.1};
       }
       const biped::Walk walk = biped::plan_walk(robot, spec);

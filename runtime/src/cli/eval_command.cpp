@@ -17,7 +17,8 @@ typename Model::template Vector<double> vector_of(const std::vector<double>& v, 
                                " coordinates, got " + std::to_string(v.size()) + " values");
   }
   for (size_t i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v[i])) throw bipedgen::InputError(std::string(option) + ": value " + std::to_string(i + 1) + " is not a finite number");
+    if (!std::isfinite(v[i]))
+      throw bipedgen::InputError(std::string(option) + ": value " + std::to_string(i + 1) + " is not a finite number");
   }
   return Eigen::Map<const typename Model::template Vector<double>>(v.data());
 }
@@ -89,8 +90,6 @@ nlohmann::ordered_json evaluate_one_of(const EvalRequest& r, std::tuple<Models..
 
 }  // namespace
 
-nlohmann::ordered_json evaluate(const EvalRequest& r) {
-  return evaluate_one_of(r, static_cast<bipedgen::paper_biped::Models*>(nullptr));
-}
+nlohmann::ordered_json evaluate(const EvalRequest& r) { return evaluate_one_of(r, static_cast<bipedgen::paper_biped::Models*>(nullptr)); }
 
 }  // namespace biped

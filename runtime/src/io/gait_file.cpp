@@ -47,9 +47,12 @@ class GaitReader : bipedgen::YamlReader {
     only_keys(n, {"shape", "single_support_travel"}, "zmp_reference");
     if (n["shape"]) {
       const auto shape = n["shape"].as<std::string>();
-      if (shape == "smooth") g.zmp_shape = ZmpShape::smooth;
-      else if (shape == "linear") g.zmp_shape = ZmpShape::linear;
-      else fail("zmp_reference.shape", n["shape"], "expected smooth or linear, got '" + shape + "'");
+      if (shape == "smooth")
+        g.zmp_shape = ZmpShape::smooth;
+      else if (shape == "linear")
+        g.zmp_shape = ZmpShape::linear;
+      else
+        fail("zmp_reference.shape", n["shape"], "expected smooth or linear, got '" + shape + "'");
     }
     if (n["single_support_travel"]) {
       g.zmp_single_support_travel = number(n, "single_support_travel", "zmp_reference");

@@ -38,13 +38,17 @@ nlohmann::ordered_json summary_json(const Walk& w) {
   j["steps"] = s.steps;
   j["samples"] = s.samples;
   j["planning_ms_per_step"] = s.planning_ms_per_step;
-  j["torso"] = {{"theta3_start", w.torso.theta.front()}, {"theta3_min", *std::min_element(w.torso.theta.begin(), w.torso.theta.end())},
-                {"theta3_max", *std::max_element(w.torso.theta.begin(), w.torso.theta.end())}, {"newton_iterations", w.torso.iterations}};
+  j["torso"] = {{"theta3_start", w.torso.theta.front()},
+                {"theta3_min", *std::min_element(w.torso.theta.begin(), w.torso.theta.end())},
+                {"theta3_max", *std::max_element(w.torso.theta.begin(), w.torso.theta.end())},
+                {"newton_iterations", w.torso.iterations}};
   nlohmann::ordered_json marches = nlohmann::ordered_json::array();
   for (const TorsoMarch& m : w.marches) {
     nlohmann::ordered_json e{{"start_deg", m.start}, {"diverged", m.trajectory.diverged}};
-    if (m.trajectory.diverged) e["diverged_at"] = m.trajectory.diverged_at;
-    else e["periodicity_residual"] = m.trajectory.periodicity_residual;
+    if (m.trajectory.diverged)
+      e["diverged_at"] = m.trajectory.diverged_at;
+    else
+      e["periodicity_residual"] = m.trajectory.periodicity_residual;
     marches.push_back(e);
   }
   j["paper_marching"] = marches;
@@ -75,7 +79,7 @@ std::string gait_csv(const Walk& w) {
 std::vector<std::string> write_walk(const Walk& w, const std::string& directory) {
   std::filesystem::create_directories(directory);
   std::vector<bipedgen::FileContent> files = {{std::filesystem::path(directory) / "gait.csv", gait_csv(w)},
-                                    {std::filesystem::path(directory) / "summary.json", summary_json(w).dump(2) + "\n"}};
+                                              {std::filesystem::path(directory) / "summary.json", summary_json(w).dump(2) + "\n"}};
   bipedgen::write_files_atomically(files);
   std::vector<std::string> written = {files[0].path.string(), files[1].path.string()};
   for (const std::string& p : render_plots(w, directory)) written.push_back(p);

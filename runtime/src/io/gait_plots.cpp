@@ -1,5 +1,5 @@
-#include "biped/planning/support_polygon.hpp"
 #include "biped/io/gait_plots.hpp"
+#include "biped/planning/support_polygon.hpp"
 
 #include <fmt/format.h>
 
@@ -24,9 +24,10 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
     std::ofstream out(dir / "step.dat");
     for (const WalkSample& s : w.samples) {
       if (s.step != 0) break;
-      out << fmt::format("{} {} {} {} {} {} {} {}", s.t, 100 * s.q(d1L), 100 * s.q(d1R), kDeg * s.q(th2L), kDeg * s.q(th2R), kDeg * s.q(th3),
-                         100 * s.swing_x, 100 * s.swing_y);
-      for (int j = 0; j < 5; ++j) out << ' ' << s.tau_decoupled(j) << ' ' << (std::isfinite(s.tau_coupled(j)) ? fmt::format("{}", s.tau_coupled(j)) : "NaN");
+      out << fmt::format("{} {} {} {} {} {} {} {}", s.t, 100 * s.q(d1L), 100 * s.q(d1R), kDeg * s.q(th2L), kDeg * s.q(th2R),
+                         kDeg * s.q(th3), 100 * s.swing_x, 100 * s.swing_y);
+      for (int j = 0; j < 5; ++j)
+        out << ' ' << s.tau_decoupled(j) << ' ' << (std::isfinite(s.tau_coupled(j)) ? fmt::format("{}", s.tau_coupled(j)) : "NaN");
       out << '\n';
     }
   }
@@ -76,20 +77,27 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
       "  set xlabel 't (s)'\n  set ylabel 'angle (deg)'\n"
       "  plot 'step.dat' u 1:4 w l lw 2 t 'th2L', '' u 1:5 w l lw 2 t 'th2R', '' u 1:6 w l lw 2 t 'th3 (torso)'\n"
       "  unset multiplot\n  unset xlabel\n"
-      "  set output 'torques.'.ext\n  set multiplot layout 5,1 title 'Joint forces and torques over one step: decoupled (paper) and coupled (full\\_ss)'\n"
+      "  set output 'torques.'.ext\n  set multiplot layout 5,1 title 'Joint forces and torques over one step: decoupled (paper) and "
+      "coupled (full\\_ss)'\n"
       "  do for [j=0:4] {{\n    set ylabel word('F1L T2L T3 F1R T2R', j+1)\n"
-      "    plot 'step.dat' u 1:(column(9+2*j)) w l lw 2 t 'decoupled / kappa-blend', '' u 1:(column(10+2*j)) w l lw 1 dt 2 t 'coupled full\\_ss'\n  }}\n"
+      "    plot 'step.dat' u 1:(column(9+2*j)) w l lw 2 t 'decoupled / kappa-blend', '' u 1:(column(10+2*j)) w l lw 1 dt 2 t 'coupled "
+      "full\\_ss'\n  }}\n"
       "  unset multiplot\n"
       "  unset object 1\n  unset label 1\n  unset label 2\n"
-      "  set output 'swing_path.'.ext\n  set title 'Swing sole path Y0R against X0R (cf. Fig. 6)'\n  set xlabel 'X (cm)'\n  set ylabel 'Y (cm)'\n"
+      "  set output 'swing_path.'.ext\n  set title 'Swing sole path Y0R against X0R (cf. Fig. 6)'\n  set xlabel 'X (cm)'\n  set ylabel 'Y "
+      "(cm)'\n"
       "  set size ratio -1\n  plot 'step.dat' u 7:8 every ::{3} w l lw 2 t 'swing sole centre'\n  set size noratio\n"
-      "  set output 'torso.'.ext\n  set title 'Torso angle over one step: the paper''s marching from three starts, and the periodic solution (cf. Fig. 9)'\n"
+      "  set output 'torso.'.ext\n  set title 'Torso angle over one step: the paper''s marching from three starts, and the periodic "
+      "solution (cf. Fig. 9)'\n"
       "  set xlabel 't (s)'\n  set ylabel 'theta3 (deg)'\n  set yrange [-30:30]\n"
-      "  plot 'torso.dat' index 0 w l lw 3 t 'periodic (Newton)', '' index 1 w l t 'march from {4} deg', '' index 2 w l t 'march from {5} deg', '' index 3 w l t 'march from {6} deg'\n"
+      "  plot 'torso.dat' index 0 w l lw 3 t 'periodic (Newton)', '' index 1 w l t 'march from {4} deg', '' index 2 w l t 'march from {5} "
+      "deg', '' index 3 w l t 'march from {6} deg'\n"
       "  set yrange [*:*]\n"
       "  set output 'zmp.'.ext\n  set title 'ZMP and the support polygon'\n  set ylabel 'x (cm)'\n"
-      "  plot 'walk.dat' u 1:4:5 w filledcurves fc rgb '#d8f0d8' t 'support polygon', '' u 1:2 w l lw 2 t 'ZMP (planned torso)', '' u 1:3 w l dt 2 t 'reference'\n"
-      "  set output 'stick_figures.'.ext\n  set title 'The walk, every 0.1 s'\n  set xlabel 'x (cm)'\n  set ylabel 'y (cm)'\n  set size ratio -1\n"
+      "  plot 'walk.dat' u 1:4:5 w filledcurves fc rgb '#d8f0d8' t 'support polygon', '' u 1:2 w l lw 2 t 'ZMP (planned torso)', '' u 1:3 "
+      "w l dt 2 t 'reference'\n"
+      "  set output 'stick_figures.'.ext\n  set title 'The walk, every 0.1 s'\n  set xlabel 'x (cm)'\n  set ylabel 'y (cm)'\n  set size "
+      "ratio -1\n"
       "  plot 'sticks.dat' w l lc rgb '#3050a0' notitle\n  set size noratio\n  set title ''\n"
       "}}\n",
       Tds, Tds / 2, (Tds + g.step_period) / 2, static_cast<int>(std::lround(Tds / g.sample_period)), kMarchStartDegrees[0],
@@ -99,7 +107,8 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
 }  // namespace
 
 std::vector<std::string> render_plots(const Walk& w, const std::string& directory) {
-  return render_figures(directory, {std::begin(kFigures), std::end(kFigures)}, [&](const std::filesystem::path& stage) { return data_files(w, stage); });
+  return render_figures(directory, {std::begin(kFigures), std::end(kFigures)},
+                        [&](const std::filesystem::path& stage) { return data_files(w, stage); });
 }
 
 }  // namespace biped

@@ -66,8 +66,8 @@ class ParameterReader : bipedgen::YamlReader {
     // a link's centre of mass lies on the link: b1 from the circle centre towards the knee, b2 from the knee towards the hip
     for (const auto& [com, length] : {std::pair{"b1", "l1"}, std::pair{"b2", "l2"}}) {
       if (set(com) > set(length)) {
-        fail(com, root[com], fmt::format("the centre of mass lies beyond the link's end: {} = {:g} m > {} = {:g} m", com, set(com), length,
-                                         set(length)));
+        fail(com, root[com],
+             fmt::format("the centre of mass lies beyond the link's end: {} = {:g} m > {} = {:g} m", com, set(com), length, set(length)));
       }
     }
     return set;
@@ -80,8 +80,6 @@ ParameterSet parse_parameters(const std::string& yaml_text, const std::string& n
   return ParameterReader(name).read(bipedgen::parse_yaml(yaml_text, name));
 }
 
-ParameterSet load_parameters(const std::string& path) {
-  return parse_parameters(bipedgen::read_text_file(path, "parameter file"), path);
-}
+ParameterSet load_parameters(const std::string& path) { return parse_parameters(bipedgen::read_text_file(path, "parameter file"), path); }
 
 }  // namespace biped

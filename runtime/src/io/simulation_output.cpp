@@ -1,5 +1,5 @@
-#include "biped/planning/support_polygon.hpp"
 #include "biped/io/simulation_output.hpp"
+#include "biped/planning/support_polygon.hpp"
 
 #include <fmt/format.h>
 
@@ -39,8 +39,10 @@ std::string csv(const SimulationResult& a, const SimulationResult& b) {
     const SimulationSample& s = a.samples[i];
     const bool has_b = i < b.samples.size();
     const auto other = [&](double SimulationSample::*field) { return has_b ? bipedgen::round_trip(b.samples[i].*field) : "nan"; };
-    for (const double v : {s.t, s.cop_x, s.zmp_planned, s.torso, s.torso_planned, s.hip_height, s.normal_force}) out << bipedgen::round_trip(v) << ',';
-    out << other(&SimulationSample::cop_x) << ',' << other(&SimulationSample::zmp_planned) << ',' << other(&SimulationSample::torso) << '\n';
+    for (const double v : {s.t, s.cop_x, s.zmp_planned, s.torso, s.torso_planned, s.hip_height, s.normal_force})
+      out << bipedgen::round_trip(v) << ',';
+    out << other(&SimulationSample::cop_x) << ',' << other(&SimulationSample::zmp_planned) << ',' << other(&SimulationSample::torso)
+        << '\n';
   }
   return out.str();
 }
@@ -60,8 +62,8 @@ void write_cop_data(const Walk& walk, const SimulationResult& tracked, const Sim
     };
     const double t = i < tracked.samples.size() ? tracked.samples[i].t : fixed.samples[i].t;
     const auto [back, front] = polygon(t);
-    d << fmt::format("{} {} {} {} {} {} {}\n", t, cm(tracked, &SimulationSample::cop_x), cm(tracked, &SimulationSample::zmp_planned), 100 * back,
-                     100 * front, cm(fixed, &SimulationSample::cop_x), cm(fixed, &SimulationSample::zmp_planned));
+    d << fmt::format("{} {} {} {} {} {} {}\n", t, cm(tracked, &SimulationSample::cop_x), cm(tracked, &SimulationSample::zmp_planned),
+                     100 * back, 100 * front, cm(fixed, &SimulationSample::cop_x), cm(fixed, &SimulationSample::zmp_planned));
   }
 }
 
@@ -90,7 +92,8 @@ const char* const kSimulationPlots =
     "  set output 'simulation_ablation.'.ext\n  set title 'Ablation: the torso held at its start angle (first second)'\n"
     "  set xrange [0:1]\n"
     "  plot 'cop.dat' u 1:4:5 w filledcurves fc rgb '#d8f0d8' t 'support polygon', '' u 1:3 w l lw 2 t 'planned ZMP (torso balancing)',"
-    " '' u 1:2 w l t 'COP (torso balancing)', '' u 1:7 w l lw 2 dt 2 t 'ZMP of the motion, torso fixed', '' u 1:6 w l t 'COP, torso fixed'\n"
+    " '' u 1:2 w l t 'COP (torso balancing)', '' u 1:7 w l lw 2 dt 2 t 'ZMP of the motion, torso fixed', '' u 1:6 w l t 'COP, torso "
+    "fixed'\n"
     "  set xrange [*:*]\n"
     "  set output 'simulation_sticks.'.ext\n  set title 'MuJoCo replay, every 0.2 s (left leg blue, right red)'\n  set xlabel 'x (cm)'\n"
     "  set ylabel 'z (cm)'\n  set size ratio -1\n"
@@ -109,15 +112,15 @@ std::vector<std::string> write_simulation(const Walk& walk, const SimulationResu
   fsys::create_directories(directory);
   const fsys::path out(directory);
   std::vector<bipedgen::FileContent> files = {{out / "simulation.csv", csv(tracked, fixed)},
-                                    {out / "simulation_summary.json", simulation_summary(tracked, fixed).dump(2) + "\n"}};
+                                              {out / "simulation_summary.json", simulation_summary(tracked, fixed).dump(2) + "\n"}};
   bipedgen::write_files_atomically(files);
   std::vector<std::string> written = {files[0].path.string(), files[1].path.string()};
-  const std::vector<std::string> figures = render_figures(out, {std::begin(kSimulationFigures), std::end(kSimulationFigures)},
-                                                          [&](const fsys::path& stage) {
-                                                            write_cop_data(walk, tracked, fixed, stage);
-                                                            write_stick_data(tracked, stage);
-                                                            return std::string(kSimulationPlots);
-                                                          });
+  const std::vector<std::string> figures =
+      render_figures(out, {std::begin(kSimulationFigures), std::end(kSimulationFigures)}, [&](const fsys::path& stage) {
+        write_cop_data(walk, tracked, fixed, stage);
+        write_stick_data(tracked, stage);
+        return std::string(kSimulationPlots);
+      });
   written.insert(written.end(), figures.begin(), figures.end());
   return written;
 }

@@ -44,7 +44,8 @@ FloatingInverseDynamics::FloatingInverseDynamics(const mjModel* m, double R) : m
 
 InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> qpos, std::span<const double> qvel, const WalkerVector& qacc,
                                                        const SoleContacts& soles) {
-  if (qpos.size() != static_cast<size_t>(kNv) || qvel.size() != static_cast<size_t>(kNv)) throw bipedgen::InternalError("FloatingInverseDynamics: qpos and qvel need 11 entries each");
+  if (qpos.size() != static_cast<size_t>(kNv) || qvel.size() != static_cast<size_t>(kNv))
+    throw bipedgen::InternalError("FloatingInverseDynamics: qpos and qvel need 11 entries each");
   for (int j = 0; j < kNv; ++j) d_->qpos[j] = qpos[static_cast<size_t>(j)], d_->qvel[j] = qvel[static_cast<size_t>(j)];
   Eigen::Matrix<double, kNv, kNv, Eigen::RowMajor> M;
   JointVector bias;

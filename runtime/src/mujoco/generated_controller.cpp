@@ -25,8 +25,7 @@ MotorForces GeneratedController::torques(const PlanState& plan, const WalkerCoor
   const Q generalized = coupled_torques_for(models_, tr, q, qd, qdd, floor_on_other);
   const double sole_vertical = com_acc(1, fs::kBodies - 1);  // footR: the other sole
   const double psi_acceleration = plan.left_stance ? acceleration.psiR : acceleration.psiL;
-  const double psi_force =
-      level_keeping_force(m0_, models_.g, sole_vertical, floor_on_other.y(), q(d1R), sole_inertia_, psi_acceleration);
+  const double psi_force = level_keeping_force(m0_, models_.g, sole_vertical, floor_on_other.y(), q(d1R), sole_inertia_, psi_acceleration);
   return motor_torques(geometry_, stance_first(generalized, plan.left_stance), psi_force, plan.left_stance);
 }
 

@@ -18,7 +18,8 @@ DataHandle make_data(const mjModel* m) { return DataHandle(mj_makeData(m)); }
 ModelHandle load_mjcf(const std::string& name, const std::string& xml) {
   auto vfs = std::make_unique<mjVFS>();  // large: not on the stack
   mj_defaultVFS(vfs.get());
-  const int slot = mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) == 0 ? mj_findFileVFS(vfs.get(), name.c_str()) : -1;
+  const int slot =
+      mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) == 0 ? mj_findFileVFS(vfs.get(), name.c_str()) : -1;
   if (slot < 0) throw std::runtime_error("MuJoCo: cannot make a virtual file for " + name);
   std::memcpy(vfs->filedata[slot], xml.data(), xml.size());
   char error[1000] = "";

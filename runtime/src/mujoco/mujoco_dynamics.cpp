@@ -19,7 +19,6 @@ MujocoDynamics::MujocoDynamics(const MujocoModel& model) : model_(model) {
   bias_.resize(m_->nv);
 }
 
-
 void MujocoDynamics::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   const Eigen::VectorXd qpos = model_.J * q + model_.q0, qvel = model_.J * qd;
   for (int i = 0; i < m_->nq; ++i) d_->qpos[i] = qpos(i);

@@ -31,20 +31,18 @@ std::string stance_thigh_inertial(const ParameterSet& p) {
 
 // The swing leg below a hip: thigh, shank, and the foot kept horizontal.
 std::string swing_leg(const ParameterSet& p, double hip_z) {
-  return fmt::format(
-      R"(<body name="thighR" pos="0 0 {}">{}{})"
-      R"(<body name="shankR" pos="0 0 {}">{}{})"
-      R"(<body name="footR" pos="0 0 {}">{}{}{}</body></body></body>)",
-      num(hip_z), hinge("thighR"), inertial(-(p("l2") - p("b2")), p("m2"), p("I2")), num(-p("l2")), hinge("shankR"),
-      inertial(-(p("l1") - p("b1")), p("m1"), p("I1")), num(-p("l1")), hinge("footR_level"), slide("footR_rack"),
-      inertial(-p("R"), p("m0"), 1e-3));
+  return fmt::format(R"(<body name="thighR" pos="0 0 {}">{}{})"
+                     R"(<body name="shankR" pos="0 0 {}">{}{})"
+                     R"(<body name="footR" pos="0 0 {}">{}{}{}</body></body></body>)",
+                     num(hip_z), hinge("thighR"), inertial(-(p("l2") - p("b2")), p("m2"), p("I2")), num(-p("l2")), hinge("shankR"),
+                     inertial(-(p("l1") - p("b1")), p("m1"), p("I1")), num(-p("l1")), hinge("footR_level"), slide("footR_rack"),
+                     inertial(-p("R"), p("m0"), 1e-3));
 }
 
 std::string document(const std::string& name, const ParameterSet& p, const std::string& bodies) {
-  return fmt::format(
-      R"(<mujoco model="{}"><compiler angle="radian" inertiafromgeom="false"/>)"
-      R"(<option gravity="0 0 {}" timestep="0.0005"/><worldbody>{}</worldbody></mujoco>)",
-      name, num(-p("g")), bodies);
+  return fmt::format(R"(<mujoco model="{}"><compiler angle="radian" inertiafromgeom="false"/>)"
+                     R"(<option gravity="0 0 {}" timestep="0.0005"/><worldbody>{}</worldbody></mujoco>)",
+                     name, num(-p("g")), bodies);
 }
 
 // The swing leg's rows of the map: thighR = th2R - (parent's angle), shankR =
@@ -67,14 +65,13 @@ MujocoModel mujoco_model(const ParameterSet& p, const std::string& model, double
   MujocoModel out{model, "", {}, {}};
   if (model == "stance_torso" || model == "full_ss") {
     const bool full = model == "full_ss";
-    const std::string torso = fmt::format(R"(<body name="torso" pos="0 0 {}">{}{}</body>)", num(p("l2")), hinge("torso"),
-                                          inertial(p("b3"), p("m3"), p("I3")));
+    const std::string torso =
+        fmt::format(R"(<body name="torso" pos="0 0 {}">{}{}</body>)", num(p("l2")), hinge("torso"), inertial(p("b3"), p("m3"), p("I3")));
     const std::string swing = full ? swing_leg(p, p("l2")) : "";
-    const std::string bodies = fmt::format(
-        R"(<body name="shankL" pos="0 0 {}">{}{}{})"
-        R"(<body name="thighL" pos="0 0 {}">{}{}{}{}</body></body>)",
-        num(p("R")), slide("rackL"), hinge("shankL"), inertial(p("b1"), p("m1"), p("I1")), num(p("l1")), hinge("thighL"),
-        stance_thigh_inertial(p), torso, swing);
+    const std::string bodies = fmt::format(R"(<body name="shankL" pos="0 0 {}">{}{}{})"
+                                           R"(<body name="thighL" pos="0 0 {}">{}{}{}{}</body></body>)",
+                                           num(p("R")), slide("rackL"), hinge("shankL"), inertial(p("b1"), p("m1"), p("I1")), num(p("l1")),
+                                           hinge("thighL"), stance_thigh_inertial(p), torso, swing);
     out.xml = document(model, p, bodies);
     const int n = full ? 5 : 3, nv = full ? 8 : 4;
     out.J = Eigen::MatrixXd::Zero(nv, n);

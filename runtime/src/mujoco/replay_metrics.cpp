@@ -1,5 +1,5 @@
-#include "biped/planning/support_polygon.hpp"
 #include "biped/mujoco/replay_metrics.hpp"
+#include "biped/planning/support_polygon.hpp"
 
 #include <mujoco/mujoco.h>
 
@@ -76,7 +76,8 @@ ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, GaitSp
   floor_ = mj_name2id(m, mjOBJ_GEOM, "floor");
   foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
   foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");
-  if (floor_ < 0 || foot_[0] < 0 || foot_[1] < 0) throw std::invalid_argument("ReplayMetrics: the model is not the walker (no floor or feet)");
+  if (floor_ < 0 || foot_[0] < 0 || foot_[1] < 0)
+    throw std::invalid_argument("ReplayMetrics: the model is not the walker (no floor or feet)");
   stick_every_ = std::max(1, static_cast<int>(std::lround(0.2 / m->opt.timestep)));
   result_.cop_margin_min = result_.planned_zmp_margin_min = 1e9;
 }
@@ -118,7 +119,8 @@ void ReplayMetrics::record_stance_slip(const mjData* d, const PlanState& plan, c
     stance_sole_start_ = d->xpos[3 * body];
     last_stance_step_ = s.step;
   }
-  if (s.step == last_stance_step_) result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(d->xpos[3 * body] - stance_sole_start_));
+  if (s.step == last_stance_step_)
+    result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(d->xpos[3 * body] - stance_sole_start_));
 }
 
 // A step is completed when a swung sole lands: it rose above half the swing clearance, and its

@@ -17,19 +17,18 @@ std::string num(double v) { return bipedgen::round_trip(v); }
 std::string leg(const ParameterSet& p, const GaitSpec& g, const WalkerContact& c, const char* side) {
   // the foot's inertia only matters when a sole tips (the plan keeps it flat): that of a plate of
   // the sole's length (sole_inertia)
-  return fmt::format(
-      R"(<body name="thigh{0}"><joint name="hip{0}" type="hinge" axis="0 1 0"/>)"
-      R"(<inertial pos="0 0 {1}" mass="{2}" diaginertia="{3} {3} {3}"/>)"
-      R"(<body name="shank{0}" pos="0 0 {4}"><joint name="knee{0}" type="hinge" axis="0 1 0"/>)"
-      R"(<inertial pos="0 0 {5}" mass="{6}" diaginertia="{7} {7} {7}"/>)"
-      R"(<body name="foot{0}" pos="0 0 {8}"><joint name="level{0}" type="hinge" axis="0 1 0"/>)"
-      R"(<joint name="rack{0}" type="slide" axis="1 0 0"/>)"
-      R"(<inertial pos="0 0 {9}" mass="{10}" diaginertia="{14} {14} {14}"/>)"
-      R"(<geom name="sole{0}" type="box" pos="0 0 {11}" size="{12} 0.05 {13}" contype="1" conaffinity="0"/>)"
-      R"(</body></body></body>)",
-      side, num(-(p("l2") - p("b2"))), num(p("m2")), num(p("I2")), num(-p("l2")), num(-(p("l1") - p("b1"))), num(p("m1")), num(p("I1")),
-      num(-p("l1")), num(-p("R")), num(p("m0")), num(-p("R") + c.sole_thickness / 2), num(g.sole_length / 2), num(c.sole_thickness / 2),
-      num(sole_inertia(p, g)));
+  return fmt::format(R"(<body name="thigh{0}"><joint name="hip{0}" type="hinge" axis="0 1 0"/>)"
+                     R"(<inertial pos="0 0 {1}" mass="{2}" diaginertia="{3} {3} {3}"/>)"
+                     R"(<body name="shank{0}" pos="0 0 {4}"><joint name="knee{0}" type="hinge" axis="0 1 0"/>)"
+                     R"(<inertial pos="0 0 {5}" mass="{6}" diaginertia="{7} {7} {7}"/>)"
+                     R"(<body name="foot{0}" pos="0 0 {8}"><joint name="level{0}" type="hinge" axis="0 1 0"/>)"
+                     R"(<joint name="rack{0}" type="slide" axis="1 0 0"/>)"
+                     R"(<inertial pos="0 0 {9}" mass="{10}" diaginertia="{14} {14} {14}"/>)"
+                     R"(<geom name="sole{0}" type="box" pos="0 0 {11}" size="{12} 0.05 {13}" contype="1" conaffinity="0"/>)"
+                     R"(</body></body></body>)",
+                     side, num(-(p("l2") - p("b2"))), num(p("m2")), num(p("I2")), num(-p("l2")), num(-(p("l1") - p("b1"))), num(p("m1")),
+                     num(p("I1")), num(-p("l1")), num(-p("R")), num(p("m0")), num(-p("R") + c.sole_thickness / 2), num(g.sole_length / 2),
+                     num(c.sole_thickness / 2), num(sole_inertia(p, g)));
 }
 
 }  // namespace
@@ -55,8 +54,8 @@ std::string walker_mjcf(const ParameterSet& p, const GaitSpec& g, const WalkerCo
       R"(<equality><joint joint1="rackL" joint2="levelL" polycoef="{7} {8} 0 0 0" solref="{9} 1" solimp="0.999 0.9999 0.001"/>)"
       R"(<joint joint1="rackR" joint2="levelR" polycoef="{7} {8} 0 0 0" solref="{9} 1" solimp="0.999 0.9999 0.001"/></equality>)"
       R"(</mujoco>)",
-      num(-p("g")), num(c.timestep), num(z), num(mass), num(iyy), leg(p, g, c, "L"), leg(p, g, c, "R"), num(p("R") * p("beta")), num(p("R")),
-      num(2 * c.timestep), num(std::max(c.contact_timeconst, 2 * c.timestep)));
+      num(-p("g")), num(c.timestep), num(z), num(mass), num(iyy), leg(p, g, c, "L"), leg(p, g, c, "R"), num(p("R") * p("beta")),
+      num(p("R")), num(2 * c.timestep), num(std::max(c.contact_timeconst, 2 * c.timestep)));
 }
 
 ModelHandle load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {

@@ -3,8 +3,8 @@
 #include <mujoco/mujoco.h>
 
 #include "biped/mujoco/controller.hpp"
-#include "biped/planning/generated_models.hpp"
 #include "biped/mujoco/replay_metrics.hpp"
+#include "biped/planning/generated_models.hpp"
 #include "biped/planning/work_limits.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
@@ -42,7 +42,8 @@ double followed_zmp(const TorqueModels& models, const PlanState& plan, double st
 
 void check_options(const Walk& walk, const SimulationOptions& o) {
   if (walk.samples.size() < 2) throw bipedgen::InputError("simulate_walk: the walk has fewer than two samples");
-  if (!(o.contact.timestep > 0 && o.contact.timestep <= 0.01)) throw bipedgen::InputError("simulate_walk: the timestep must be in (0, 0.01] s");
+  if (!(o.contact.timestep > 0 && o.contact.timestep <= 0.01))
+    throw bipedgen::InputError("simulate_walk: the timestep must be in (0, 0.01] s");
   check_replay_size(walk.samples.back().t, o.contact.timestep);
   const SimulationOptions::Push& push = o.push;
   if (!std::isfinite(push.at) || !std::isfinite(push.force) || !(push.duration > 0) || !std::isfinite(push.duration))
@@ -53,8 +54,9 @@ void check_options(const Walk& walk, const SimulationOptions& o) {
 void check_same_geometry(const ParameterSet& known, const ParameterSet& simulated) {
   for (const char* key : {"l1", "l2", "R", "beta", "g"})
     if (known(key) != simulated(key))
-      throw bipedgen::InputError(simulated.file + ": key '" + key + "' differs from " + known.file +
-                                  ": a model error may change masses, inertias and centres of mass (m0 m1 m2 m m3 I1 I2 I3 b1 b2 b3), not the geometry");
+      throw bipedgen::InputError(
+          simulated.file + ": key '" + key + "' differs from " + known.file +
+          ": a model error may change masses, inertias and centres of mass (m0 m1 m2 m m3 I1 I2 I3 b1 b2 b3), not the geometry");
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ Trig pick(const fs::Trig<double>& full, const std::array<int, N>& at) {
   return out;
 }
 
-StanceTorso::Vector<double> stance_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, bool rear) {
+StanceTorso::Vector<double> stance_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd,
+                                           bool rear) {
   const int d1 = rear ? d1R : d1L, th2 = rear ? th2R : th2L;
   const auto leg_trig = pick<bipedgen::paper_biped::stance_torso::Trig<double>>(tr, rear ? m.rear_angles : m.front_angles);
   return bipedgen::paper_biped::stance_torso::inverse_dynamics(m.stance, leg_trig, leg(q, d1, th2), leg(qd, d1, th2), leg(qdd, d1, th2));
@@ -44,8 +45,15 @@ std::array<int, N> angle_indices(const char* const (&names)[N], bool rear) {
 }  // namespace
 
 TorqueModels torque_models(const ParameterSet& robot) {
-  TorqueModels m{constants_of<StanceTorso>(robot), constants_of<Swing>(robot), constants_of<FullSingleSupport>(robot),
-                 fs::body_masses(fs::make_params<double>(robot)), robot("m0") * robot("g"), robot("g"), {}, {}, {}};
+  TorqueModels m{constants_of<StanceTorso>(robot),
+                 constants_of<Swing>(robot),
+                 constants_of<FullSingleSupport>(robot),
+                 fs::body_masses(fs::make_params<double>(robot)),
+                 robot("m0") * robot("g"),
+                 robot("g"),
+                 {},
+                 {},
+                 {}};
   m.front_angles = angle_indices(bipedgen::paper_biped::stance_torso::kAngleNames, false);
   m.rear_angles = angle_indices(bipedgen::paper_biped::stance_torso::kAngleNames, true);
   m.swing_angles = angle_indices(bipedgen::paper_biped::swing::kAngleNames, false);
@@ -80,9 +88,9 @@ Q decoupled_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& 
     tau << kappa * front(0), kappa * front(1), kappa * front(2) + (1 - kappa) * rear(2), (1 - kappa) * rear(0), (1 - kappa) * rear(1);
     return tau;
   }
-  const Swing::Vector<double> sw = bipedgen::paper_biped::swing::inverse_dynamics(m.swing, pick<bipedgen::paper_biped::swing::Trig<double>>(tr, m.swing_angles),
-                                                            Swing::Vector<double>(q(d1R), q(th2R)), Swing::Vector<double>(qd(d1R), qd(th2R)),
-                                                            Swing::Vector<double>(qdd(d1R), qdd(th2R)));
+  const Swing::Vector<double> sw = bipedgen::paper_biped::swing::inverse_dynamics(
+      m.swing, pick<bipedgen::paper_biped::swing::Trig<double>>(tr, m.swing_angles), Swing::Vector<double>(q(d1R), q(th2R)),
+      Swing::Vector<double>(qd(d1R), qd(th2R)), Swing::Vector<double>(qdd(d1R), qdd(th2R)));
   tau << front(0), front(1), front(2), sw(0), sw(1);
   return tau;
 }
@@ -107,7 +115,8 @@ Q coupled_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q,
   return coupled_torques_for(m, tr, q, qd, qdd, rear_sole_force(m, fs::com_accelerations(m.full, tr, q, qd, qdd), kappa));
 }
 
-Q coupled_torques_for(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd, const Eigen::Vector2d& rear_force) {
+Q coupled_torques_for(const TorqueModels& m, const fs::Trig<double>& tr, const Q& q, const Q& qd, const Q& qdd,
+                      const Eigen::Vector2d& rear_force) {
   return fs::inverse_dynamics(m.full, tr, q, qd, qdd) - fs::soleR_jacobian(m.full, tr, q).transpose() * rear_force;
 }
 

@@ -1,9 +1,9 @@
 #include "biped/planning/lower_body.hpp"
 
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "biped/planning/smooth_profile.hpp"
 
@@ -58,8 +58,10 @@ class DoubleSupportSolver {
       residual = fs::soleR_position(k_, tr, q) - Eigen::Vector2d(rear_x_, 0);
     }
     if (!(residual.norm() < 1e-9)) {
-      throw UnreachableError(fmt::format("double support at t = {:.4f} s: the rear foot cannot stay on the ground "
-                                         "(constraint residual {:.3g} m)", t, residual.norm()));
+      throw UnreachableError(
+          fmt::format("double support at t = {:.4f} s: the rear foot cannot stay on the ground "
+                      "(constraint residual {:.3g} m)",
+                      t, residual.norm()));
     }
     // rates: q' = A u' + b s', with b = d q / d s = -alpha e_th2R (the flexion is alpha * s)
     const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, tr, q);
@@ -81,7 +83,9 @@ class DoubleSupportSolver {
   }
 
  private:
-  [[nodiscard]] Eigen::Matrix2d reduced_jacobian(const fs::Trig<double>& tr, const Q& q) const { return reduced(fs::soleR_jacobian(k_, tr, q)); }
+  [[nodiscard]] Eigen::Matrix2d reduced_jacobian(const fs::Trig<double>& tr, const Q& q) const {
+    return reduced(fs::soleR_jacobian(k_, tr, q));
+  }
   // d(sole)/d(d1L, d1R) with the thighs following the knee rule
   [[nodiscard]] Eigen::Matrix2d reduced(const fs::PointJacobian<double>& J) const {
     Eigen::Matrix2d A;
@@ -121,8 +125,10 @@ class SwingSolver {
       residual = fs::soleR_position(k_, tr, q) - p;
     }
     if (!(residual.norm() < 1e-9)) {
-      throw UnreachableError(fmt::format("single support at t = {:.4f} s: the swing foot cannot reach ({:.4f}, {:.4f}) m "
-                                         "(residual {:.3g} m)", t, p.x(), p.y(), residual.norm()));
+      throw UnreachableError(
+          fmt::format("single support at t = {:.4f} s: the swing foot cannot reach ({:.4f}, {:.4f}) m "
+                      "(residual {:.3g} m)",
+                      t, p.x(), p.y(), residual.norm()));
     }
     const fs::PointJacobian<double> J = fs::soleR_jacobian(k_, tr, q);
     Eigen::Matrix2d A;
@@ -146,7 +152,6 @@ class SwingSolver {
 
 }  // namespace
 
-
 double touchdown_front_d1(const RobotGeometry& g, double step_length) {
   // both legs straight, hips meeting: front d0, rear d_r = -d0 - 2 beta R, and
   // 2 d0 + 2 L sin(beta + d0/R) = -step - 2 beta R
@@ -162,9 +167,10 @@ double touchdown_front_d1(const RobotGeometry& g, double step_length) {
   const double f = 2 * d + 2 * L * std::sin(g.beta + d / g.R) + step_length + 2 * g.beta * g.R;
   const double lean = std::abs(g.beta + d / g.R);
   if (!(std::abs(f) < 1e-9) || lean > kMaxLegLean) {
-    throw UnreachableError(fmt::format("touch-down at t = 0 s: the step of {:.3f} m is out of reach: with both knees straight "
-                                       "the legs would lean {:.2f} rad from the vertical (at most {:.2f}; residual {:.3g} m)",
-                                       step_length, lean, kMaxLegLean, std::abs(f)));
+    throw UnreachableError(
+        fmt::format("touch-down at t = 0 s: the step of {:.3f} m is out of reach: with both knees straight "
+                    "the legs would lean {:.2f} rad from the vertical (at most {:.2f}; residual {:.3g} m)",
+                    step_length, lean, kMaxLegLean, std::abs(f)));
   }
   return d;
 }

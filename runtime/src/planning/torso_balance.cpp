@@ -41,7 +41,8 @@ void fill_zmp_equations(const TorsoBalanceProblem& p, std::vector<ZmpEquation>& 
     ZmpEquation e{};
     e.moment = moment;
     e.force = force;
-    for (int m = 0; m < fs::kZmpSplitTerms; ++m) e.w[static_cast<size_t>(m)] = moment[static_cast<size_t>(m)] - p.zmp_ref[i] * force[static_cast<size_t>(m)];
+    for (int m = 0; m < fs::kZmpSplitTerms; ++m)
+      e.w[static_cast<size_t>(m)] = moment[static_cast<size_t>(m)] - p.zmp_ref[i] * force[static_cast<size_t>(m)];
     e.constant = -p.zmp_ref[i] * p.fixed_foot_weight;
     out.push_back(e);
   }
@@ -81,7 +82,8 @@ Residual residual(const ZmpEquation& e, double th, double rate, double acc) {
     const double ps = power(s, x[0]), pc = power(c, x[1]), pr = power(rate, x[2]), pa = power(acc, x[3]);
     r.value += w * ps * pc * pr * pa;
     // d(s^a c^b)/dth = a s^(a-1) c^(b+1) - b s^(a+1) c^(b-1)
-    const double dtrig = (x[0] ? x[0] * power(s, x[0] - 1) * power(c, x[1] + 1) : 0) - (x[1] ? x[1] * power(s, x[0] + 1) * power(c, x[1] - 1) : 0);
+    const double dtrig =
+        (x[0] ? x[0] * power(s, x[0] - 1) * power(c, x[1] + 1) : 0) - (x[1] ? x[1] * power(s, x[0] + 1) * power(c, x[1] - 1) : 0);
     r.d_theta += w * dtrig * pr * pa;
     if (x[2]) r.d_rate += w * ps * pc * x[2] * power(rate, x[2] - 1) * pa;
     if (x[3]) r.d_acceleration += w * ps * pc * pr * x[3] * power(acc, x[3] - 1);
@@ -223,8 +225,10 @@ void PeriodicTorsoSolver::solve(const TorsoBalanceProblem& p, TorsoTrajectory& o
   }
   if (!(worst < tolerance)) {
     const double t = worst_at * dt;
-    throw BalanceError(fmt::format("torso balance: no torso motion found that holds the ZMP on its reference; worst at t = {:.4f} s, "
-                                   "moment residual {:.3g} N m (the ZMP {:.3g} m off its reference)", t, worst, worst / scale));
+    throw BalanceError(
+        fmt::format("torso balance: no torso motion found that holds the ZMP on its reference; worst at t = {:.4f} s, "
+                    "moment residual {:.3g} N m (the ZMP {:.3g} m off its reference)",
+                    t, worst, worst / scale));
   }
   out.theta.assign(th.data(), th.data() + K);
   out.rate.resize(static_cast<size_t>(K));
@@ -241,8 +245,8 @@ void PeriodicTorsoSolver::solve(const TorsoBalanceProblem& p, TorsoTrajectory& o
   const double end = march_one(equations[static_cast<size_t>(K - 1)], th(K - 2), th(K - 1), 2 * th(K - 1) - th(K - 2), dt, &ok1);
   const double after = march_one(equations[0], th(K - 1), end, 2 * end - th(K - 1), dt, &ok2);
   const double end_rate = (after - th(K - 1)) / (2 * dt), start_rate = (th(1) - th(K - 1)) / (2 * dt);
-  out.periodicity_residual = ok1 && ok2 ? std::abs(end - th(0)) + T * std::abs(end_rate - start_rate)
-                                        : std::numeric_limits<double>::infinity();
+  out.periodicity_residual =
+      ok1 && ok2 ? std::abs(end - th(0)) + T * std::abs(end_rate - start_rate) : std::numeric_limits<double>::infinity();
   out.zmp.clear();
   for (int i = 0; i < K; ++i) {
     const auto u = static_cast<size_t>(i);

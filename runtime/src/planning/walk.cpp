@@ -1,5 +1,5 @@
-#include "biped/planning/support_polygon.hpp"
 #include "biped/planning/walk.hpp"
+#include "biped/planning/support_polygon.hpp"
 #include "biped/planning/work_limits.hpp"
 #include "bipedgen/common/input_error.hpp"
 
@@ -49,8 +49,9 @@ namespace {
 // and the inputs it came from, never a CSV of nans.
 void check_finite(const StepPlan& step, const ParameterSet& robot, const GaitSpec& gait) {
   const auto fail = [&](const std::string& what, size_t i) {
-    throw bipedgen::InputError(fmt::format("the planned step is not finite: {} at t = {:g} s (from the parameters in {} and the gait in {})",
-                                           what, static_cast<double>(i) * gait.sample_period, robot.file, gait.file));
+    throw bipedgen::InputError(
+        fmt::format("the planned step is not finite: {} at t = {:g} s (from the parameters in {} and the gait in {})", what,
+                    static_cast<double>(i) * gait.sample_period, robot.file, gait.file));
   };
   for (size_t i = 0; i < step.lower.samples.size(); ++i) {
     const LowerBodySample& l = step.lower.samples[i];
@@ -69,7 +70,10 @@ GaitSpec checked_size(GaitSpec gait) {
 }  // namespace
 
 StepPlanner::StepPlanner(const ParameterSet& robot, GaitSpec gait)
-    : gait_(checked_size(std::move(gait))), geometry_(geometry_of(robot)), models_(torque_models(robot)), work_(std::make_unique<Workspace>()) {}
+    : gait_(checked_size(std::move(gait))),
+      geometry_(geometry_of(robot)),
+      models_(torque_models(robot)),
+      work_(std::make_unique<Workspace>()) {}
 StepPlanner::~StepPlanner() = default;
 
 const StepPlan& StepPlanner::plan() {
@@ -90,7 +94,8 @@ const StepPlan& StepPlanner::plan() {
     const double x = s.torso.zmp[i];
     s.zmp.push_back(x);
     s.kappa.push_back(kappa(x, -gait_.step_length, ds));
-    const bipedgen::paper_biped::full_ss::Trig<double> tr = bipedgen::paper_biped::full_ss::trig(models_.full, l.q);  // shared by all the torques' models
+    const bipedgen::paper_biped::full_ss::Trig<double> tr =
+        bipedgen::paper_biped::full_ss::trig(models_.full, l.q);  // shared by all the torques' models
     s.tau_decoupled.push_back(decoupled_torques(models_, tr, l.q, l.qd, l.qdd, ds, s.kappa.back()));
     s.tau_coupled.push_back(coupled_torques(models_, tr, l.q, l.qd, l.qdd, ds, s.kappa.back()));
   }
@@ -135,7 +140,8 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
     sum.zmp_margin_min = std::min(sum.zmp_margin_min, support_polygon(gait, 0, ds).margin(step.zmp[i]));
     if (ds) {
       for (size_t j = 0; j < 5; ++j) {
-        ds_diff_max[j] = std::max(ds_diff_max[j], std::abs(step.tau_decoupled[i](static_cast<int>(j)) - step.tau_coupled[i](static_cast<int>(j))));
+        ds_diff_max[j] =
+            std::max(ds_diff_max[j], std::abs(step.tau_decoupled[i](static_cast<int>(j)) - step.tau_coupled[i](static_cast<int>(j))));
         ds_coupled_max[j] = std::max(ds_coupled_max[j], std::abs(step.tau_coupled[i](static_cast<int>(j))));
       }
     } else {
@@ -143,7 +149,8 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
       if (tau > 0.1 && tau < 0.9) sum.swing_clearance_min = std::min(sum.swing_clearance_min, l.swing_y);
       sum.knee_flexion_min = std::min(sum.knee_flexion_min, swing_knee_flexion(g, l.q));
       for (int j = 0; j < 5; ++j) {
-        diff_max[static_cast<size_t>(j)] = std::max(diff_max[static_cast<size_t>(j)], std::abs(step.tau_decoupled[i](j) - step.tau_coupled[i](j)));
+        diff_max[static_cast<size_t>(j)] =
+            std::max(diff_max[static_cast<size_t>(j)], std::abs(step.tau_decoupled[i](j) - step.tau_coupled[i](j)));
         coupled_max[static_cast<size_t>(j)] = std::max(coupled_max[static_cast<size_t>(j)], std::abs(step.tau_coupled[i](j)));
       }
     }
@@ -165,9 +172,9 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
     for (size_t i = 0; i < step.lower.samples.size(); ++i) {
       const LowerBodySample& l = step.lower.samples[i];
       const auto physical = [&](const Q& v) { return swapped ? swap_legs(v) : v; };
-      walk.samples.push_back({k * gait.step_period + l.t, k, l.phase, physical(l.q), physical(l.qd), physical(l.qdd),
-                              step.zmp[i] + offset, zmp_reference(gait, l.t) + offset, step.kappa[i],
-                              physical(step.tau_decoupled[i]), physical(step.tau_coupled[i]), l.swing_x + offset, l.swing_y, offset});
+      walk.samples.push_back({k * gait.step_period + l.t, k, l.phase, physical(l.q), physical(l.qd), physical(l.qdd), step.zmp[i] + offset,
+                              zmp_reference(gait, l.t) + offset, step.kappa[i], physical(step.tau_decoupled[i]),
+                              physical(step.tau_coupled[i]), l.swing_x + offset, l.swing_y, offset});
     }
   }
   sum.samples = static_cast<int>(walk.samples.size());

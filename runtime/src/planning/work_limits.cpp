@@ -9,9 +9,10 @@ namespace biped {
 std::optional<SizeProblem> walk_size_problem(const GaitSpec& g) {
   const double per_step = g.step_period / g.sample_period;
   if (!(per_step <= kMaxSamplesPerStep)) {
-    return SizeProblem{"step_period", fmt::format("a step of {:g} s sampled every {:g} s needs {:.3g} samples; the limit is {:.0f} per step "
-                                           "(a period in milliseconds, not seconds?)",
-                                           g.step_period, g.sample_period, per_step, kMaxSamplesPerStep)};
+    return SizeProblem{"step_period",
+                       fmt::format("a step of {:g} s sampled every {:g} s needs {:.3g} samples; the limit is {:.0f} per step "
+                                   "(a period in milliseconds, not seconds?)",
+                                   g.step_period, g.sample_period, per_step, kMaxSamplesPerStep)};
   }
   const double total = per_step * g.steps;
   if (!(total <= kMaxWalkSamples)) {
@@ -28,9 +29,10 @@ void check_walk_size(const GaitSpec& g) {
 void check_replay_size(double duration, double timestep) {
   const double timesteps = duration / timestep;
   if (!(timesteps <= kMaxReplayTimesteps)) {
-    throw bipedgen::InputError(fmt::format("the replay of {:g} s at a timestep of {:g} s needs {:.3g} MuJoCo timesteps; the limit is {:.0f} "
-                                           "(fewer --steps or a larger --timestep)",
-                                           duration, timestep, timesteps, kMaxReplayTimesteps));
+    throw bipedgen::InputError(
+        fmt::format("the replay of {:g} s at a timestep of {:g} s needs {:.3g} MuJoCo timesteps; the limit is {:.0f} "
+                    "(fewer --steps or a larger --timestep)",
+                    duration, timestep, timesteps, kMaxReplayTimesteps));
   }
 }
 

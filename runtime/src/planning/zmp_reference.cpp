@@ -23,7 +23,7 @@ double zmp_reference(const GaitSpec& g, double t) {
 
 double kappa(double x, double rear_x, bool double_support) {
   if (!double_support || x >= 0) return 1.0;  // at or beyond the front sole centre: it carries alone
-  if (x <= rear_x) return 0.0;                 // at or beyond the rear one
+  if (x <= rear_x) return 0.0;                // at or beyond the rear one
   const double x_left = std::abs(x), x_right = std::abs(x - rear_x);
   return x_right / (x_right + x_left);
 }

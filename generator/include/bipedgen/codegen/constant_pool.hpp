@@ -19,8 +19,8 @@ struct Signed {
 };
 
 struct NamedConstant {
-  std::string name;     // member of Constants, e.g. "k3"
-  GiNaC::ex value;      // in the parameters
+  std::string name;  // member of Constants, e.g. "k3"
+  GiNaC::ex value;   // in the parameters
 };
 
 class ConstantPool {

@@ -51,7 +51,7 @@ struct Output {
 struct EmittedBody {
   std::vector<std::string> lines;  // statements, without indentation
   OpCount ops;
-  std::vector<int> given_used;     // the given nodes the statements read, in first-use order
+  std::vector<int> given_used;  // the given nodes the statements read, in first-use order
 };
 
 // Statements computing every output: nodes used more than once (and every
@@ -59,6 +59,7 @@ struct EmittedBody {
 EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar);
 // The same with some nodes given as text (e.g. a sine passed in as an argument): they are
 // neither computed nor counted, nor is anything only they use.
-EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar, const std::map<int, std::string>& given);
+EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar,
+                      const std::map<int, std::string>& given);
 
 }  // namespace bipedgen::codegen

@@ -15,11 +15,11 @@ namespace bipedgen::codegen {
 // One emitted function: its signature and its outputs as ring polynomials.
 struct FunctionSpec {
   std::string doc;
-  std::string return_type;             // "" for void (outputs through reference arguments)
+  std::string return_type;  // "" for void (outputs through reference arguments)
   std::string name;
-  std::vector<std::string> arguments;  // after the constants / params argument
-  std::string local;                   // declaration of the result, e.g. "Matrix<S> out;"
-  std::vector<std::pair<std::string, GiNaC::ex>> outputs;  // target -> ring polynomial
+  std::vector<std::string> arguments;                                              // after the constants / params argument
+  std::string local;                                                               // declaration of the result, e.g. "Matrix<S> out;"
+  std::vector<std::pair<std::string, GiNaC::ex>> outputs;                          // target -> ring polynomial
   std::vector<std::pair<std::string, std::pair<GiNaC::ex, GiNaC::ex>>> fractions;  // target -> numerator/denominator
 };
 

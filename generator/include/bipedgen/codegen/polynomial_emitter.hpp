@@ -23,7 +23,7 @@ class PolynomialEmitter {
   PolynomialEmitter(Dag& dag, ConstantPool& pool, std::vector<StateVariable> variables)
       : dag_(dag), pool_(pool), variables_(std::move(variables)) {}
 
-  int emit(const GiNaC::ex& polynomial);   // a node with the value
+  int emit(const GiNaC::ex& polynomial);  // a node with the value
   Signed emit_signed(const GiNaC::ex& polynomial);
 
  private:

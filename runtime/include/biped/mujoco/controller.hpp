@@ -19,11 +19,11 @@ using MotorForces = Eigen::Matrix<double, 6, 1>;
 
 struct ControlInput {
   const PlanState& plan;
-  double stance_x;                          // world x of this step's stance sole centre
-  const WalkerCoordinates& measured;        // the paper's coordinates (and the soles' pitch) read from MuJoCo
-  const WalkerCoordinates& rate;            // their rates
-  const WalkerCoordinates& acceleration;    // desired
-  std::span<const double> qpos, qvel;       // MuJoCo's own state (kWalkerJoints each)
+  double stance_x;                        // world x of this step's stance sole centre
+  const WalkerCoordinates& measured;      // the paper's coordinates (and the soles' pitch) read from MuJoCo
+  const WalkerCoordinates& rate;          // their rates
+  const WalkerCoordinates& acceleration;  // desired
+  std::span<const double> qpos, qvel;     // MuJoCo's own state (kWalkerJoints each)
 };
 
 class Controller {

@@ -24,7 +24,7 @@ namespace biped {
 struct SoleContacts {
   bool left = false, right = false;  // soles carrying
   bool left_is_rear = false;
-  double rear_share = 0;             // of the horizontal force, double support only
+  double rear_share = 0;  // of the horizontal force, double support only
 };
 
 struct SoleWrench {
@@ -32,9 +32,9 @@ struct SoleWrench {
 };
 
 struct InverseDynamicsSolution {
-  Eigen::Matrix<double, 6, 1> tau;   // kWalkerActuated order
-  SoleWrench left, right;            // zero for a sole off the floor
-  Eigen::Vector2d equality;          // rolling-equality forces, left and right
+  Eigen::Matrix<double, 6, 1> tau;  // kWalkerActuated order
+  SoleWrench left, right;           // zero for a sole off the floor
+  Eigen::Vector2d equality;         // rolling-equality forces, left and right
 };
 
 // Which soles carry, and the rear one's share of the horizontal force. In double support by

@@ -17,10 +17,10 @@
 namespace biped {
 
 struct MujocoModel {
-  std::string model;       // stance_torso, swing or full_ss
-  std::string xml;         // MJCF
-  Eigen::MatrixXd J;       // nv x n: qvel = J q'
-  Eigen::VectorXd q0;      // qpos = J q + q0
+  std::string model;   // stance_torso, swing or full_ss
+  std::string xml;     // MJCF
+  Eigen::MatrixXd J;   // nv x n: qvel = J q'
+  Eigen::VectorXd q0;  // qpos = J q + q0
 };
 
 // rolling_sign = -1 builds J with the rolling constraint reversed (d = -R theta):

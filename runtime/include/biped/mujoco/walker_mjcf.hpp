@@ -18,8 +18,8 @@ struct mjData_;
 namespace biped {
 
 struct WalkerContact {
-  double timestep = 0.0005;    // s
-  double sole_thickness = 0.02;  // m
+  double timestep = 0.0005;          // s
+  double sole_thickness = 0.02;      // m
   double contact_timeconst = 0.001;  // s, the soles' contact solref (at least 2 timesteps are used)
 };
 
@@ -30,7 +30,6 @@ double sole_inertia(const ParameterSet& robot, const GaitSpec& gait);
 
 // The walker compiled by MuJoCo (from memory); throws with MuJoCo's message if it does not load.
 ModelHandle load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact);
-
 
 // The centre of a foot body's sole (world x, y, z): R below the foot frame, along the foot's own z axis.
 std::array<double, 3> sole_centre(const mjData_* d, int foot_body, double R);

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "biped/planning/walk.hpp"
 #include "biped/mujoco/controller.hpp"
 #include "biped/mujoco/walk_tracking.hpp"
 #include "biped/mujoco/walker_mjcf.hpp"
+#include "biped/planning/walk.hpp"
 
 namespace biped {
 
@@ -51,13 +51,13 @@ struct SimulationResult {
   double fell_at = 0;
   int steps_completed = 0;
   double cop_error_rms = 0, cop_error_max = 0;  // m, simulated COP against the planned ZMP (samples with contact)
-  double cop_margin_min = 0;                     // m, COP to the support polygon's edge (> 0 inside)
-  double planned_zmp_margin_min = 0;             // m, the same for the ZMP of the motion followed (the ablation's: torso fixed)
-  double planned_zmp_outside_at = -1;            // s, when that ZMP first leaves the polygon (-1: never)
-  double foot_slip_max = 0;                      // m, drift of a stance sole during its single support
-  double rolling_violation_max = 0;              // m, |rack - R (level + beta)|
-  double sole_tilt_max = 0;                      // rad, the pitch of a sole the plan has on the floor (a tipping sole)
-  std::vector<StickFrame> stick_frames;           // every 0.2 s
+  double cop_margin_min = 0;                    // m, COP to the support polygon's edge (> 0 inside)
+  double planned_zmp_margin_min = 0;            // m, the same for the ZMP of the motion followed (the ablation's: torso fixed)
+  double planned_zmp_outside_at = -1;           // s, when that ZMP first leaves the polygon (-1: never)
+  double foot_slip_max = 0;                     // m, drift of a stance sole during its single support
+  double rolling_violation_max = 0;             // m, |rack - R (level + beta)|
+  double sole_tilt_max = 0;                     // rad, the pitch of a sole the plan has on the floor (a tipping sole)
+  std::vector<StickFrame> stick_frames;         // every 0.2 s
 };
 
 // robot: what the plan and the controller know (and MuJoCo simulates, unless options.true_robot)

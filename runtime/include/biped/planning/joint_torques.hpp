@@ -3,8 +3,8 @@
 // models (stance_torso for [d1L, th2L, th3], swing for [d1R, th2R] with the
 // hip held fixed) and by the coupled full_ss model. Double support: the
 // kappa-blend of 3.2, stance_torso evaluated for the front and for the rear leg.
-#include "biped/planning/lower_body.hpp"
 #include "biped/planning/generated_models.hpp"
+#include "biped/planning/lower_body.hpp"
 
 #include <array>
 
@@ -53,7 +53,8 @@ Q coupled_torques_for(const TorqueModels& m, const bipedgen::paper_biped::full_s
                       const Eigen::Vector2d& rear_force);
 // That lambda: the rear sole's share (1 - kappa) of the whole ground reaction (x, y), from the
 // bodies' COM accelerations (full_ss::com_accelerations) or from the motion.
-Eigen::Vector2d rear_sole_force(const TorqueModels& m, const bipedgen::paper_biped::full_ss::BodyPoints<double>& com_accelerations, double kappa);
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const bipedgen::paper_biped::full_ss::BodyPoints<double>& com_accelerations,
+                                double kappa);
 Eigen::Vector2d rear_sole_force(const TorqueModels& m, const Q& q, const Q& qd, const Q& qdd, double kappa);
 
 }  // namespace biped

@@ -31,14 +31,14 @@ namespace biped {
 struct LowerBodySample {
   double t;
   Phase phase;
-  Q q, qd, qdd;      // th3 entries are zero: the torso is solved later
+  Q q, qd, qdd;             // th3 entries are zero: the torso is solved later
   double swing_x, swing_y;  // the rear / swing sole centre
 };
 
 struct LowerBodyPlan {
   std::vector<LowerBodySample> samples;  // t = 0, dt, ..., T - dt (t = T is the next step's t = 0)
-  double q_jump_max = 0;   // largest jump of q at lift-off and at touch-down (legs swapped)
-  double qd_jump_max = 0;  // the same for q'
+  double q_jump_max = 0;                 // largest jump of q at lift-off and at touch-down (legs swapped)
+  double qd_jump_max = 0;                // the same for q'
 };
 
 LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& robot, const GaitSpec& gait);

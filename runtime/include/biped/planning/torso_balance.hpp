@@ -29,9 +29,9 @@ class BalanceError : public bipedgen::InputError {
 struct TorsoBalanceProblem {
   const FullConstants* k;
   const std::vector<LowerBodySample>* lower_body;
-  std::vector<double> zmp_ref;   // per sample
+  std::vector<double> zmp_ref;  // per sample
   double dt;
-  double fixed_foot_weight;      // m0 g of the stance foot
+  double fixed_foot_weight;  // m0 g of the stance foot
 };
 
 struct TorsoTrajectory {
@@ -39,7 +39,7 @@ struct TorsoTrajectory {
   std::vector<double> zmp;                        // the ZMP it achieves, per sample (periodic solution)
   double periodicity_residual = 0;                // |th(T) - th(0)| + T |th'(T) - th'(0)|
   int iterations = 0;
-  bool diverged = false;                          // (marching only)
+  bool diverged = false;  // (marching only)
   double diverged_at = 0;
 };
 

@@ -8,18 +8,18 @@
 #include <vector>
 
 #include "biped/planning/gait_spec.hpp"
+#include "biped/planning/joint_torques.hpp"
 #include "biped/planning/lower_body.hpp"
 #include "biped/planning/robot_parameters.hpp"
-#include "biped/planning/joint_torques.hpp"
 #include "biped/planning/torso_balance.hpp"
 
 namespace biped {
 
 struct WalkSample {
-  double t;        // since the start of the walk
+  double t;  // since the start of the walk
   int step;
   Phase phase;
-  Q q, qd, qdd;    // [d1L, th2L, th3, d1R, th2R] of the physical left and right legs
+  Q q, qd, qdd;                        // [d1L, th2L, th3, d1R, th2R] of the physical left and right legs
   double x_zmp, zmp_reference, kappa;  // world frame (x of the first stance sole = 0)
   Q tau_decoupled, tau_coupled;        // same order as q (coupled: full_ss, with the rear foot's share in double support)
   double swing_x, swing_y;             // world frame
@@ -27,11 +27,11 @@ struct WalkSample {
 };
 
 struct WalkSummary {
-  double zmp_margin_min = 0;              // m, > 0: inside the support polygon at every sample
-  double torso_periodicity_residual = 0;  // rad
-  double swing_clearance_min = 0;         // m, interior of single support
-  double knee_flexion_min = 0;            // rad, swing knee in single support (>= 0: no backward bending)
-  double q_jump_max = 0, qd_jump_max = 0; // at phase and step boundaries
+  double zmp_margin_min = 0;                        // m, > 0: inside the support polygon at every sample
+  double torso_periodicity_residual = 0;            // rad
+  double swing_clearance_min = 0;                   // m, interior of single support
+  double knee_flexion_min = 0;                      // rad, swing knee in single support (>= 0: no backward bending)
+  double q_jump_max = 0, qd_jump_max = 0;           // at phase and step boundaries
   std::array<double, 5> decoupling_torque_error{};  // per joint, single support (the paper's decoupling)
   std::array<double, 5> blend_torque_error{};       // per joint, double support (the paper's kappa-blend)
   double planning_ms_per_step = 0;
@@ -77,7 +77,7 @@ class StepPlanner {
   ~StepPlanner();
   StepPlanner(const StepPlanner&) = delete;
   StepPlanner& operator=(const StepPlanner&) = delete;
-  const StepPlan& plan();  // valid until the next call
+  const StepPlan& plan();                          // valid until the next call
   StepPlan release() { return std::move(plan_); }  // the last plan, moved out (its storage leaves with it)
   [[nodiscard]] const TorqueModels& models() const { return models_; }
 
