@@ -9,6 +9,7 @@ add_executable(runtime_tests
   test_eval_cli.cpp
   test_paper_closed_form.cpp
   test_gait.cpp
+  test_torso_forward.cpp
   test_gait_cli.cpp
   test_cyclic_tridiagonal.cpp
   test_generated_trig.cpp
