@@ -14,7 +14,7 @@ namespace test {
 
 // A folder name under the temporary directory, unique per test process, removed if it exists.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
+  auto d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d;
 }
@@ -32,7 +32,7 @@ inline CommandResult run_command(const std::string& command) {
   if (pipe == nullptr) return {-1, "", "popen failed"};
   std::string out;
   std::array<char, 4096> buf{};
-  size_t n;
+  size_t n = 0;
   while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
   const int status = pclose(pipe);
   std::ifstream e(err_file);

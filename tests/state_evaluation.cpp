@@ -28,7 +28,7 @@ State StateEvaluator::random_state() {
   return s;
 }
 
-double StateEvaluator::value(const ex& e, const State& s) const {
+double StateEvaluator::value(const ex& ring_polynomial, const State& s) const {
   exmap values = parameters_;
   const auto& q = mechanics_.kinematics.q;
   for (size_t i = 0; i < q.size(); ++i) {
@@ -36,7 +36,7 @@ double StateEvaluator::value(const ex& e, const State& s) const {
     values[q[i].qd] = s.qd(static_cast<long>(i));
     values[q[i].qdd] = s.qdd(static_cast<long>(i));
   }
-  const ex v = evalf(ring_.to_trig(e).subs(values).subs(values));
+  const ex v = evalf(ring_.to_trig(ring_polynomial).subs(values).subs(values));
   if (!is_a<numeric>(v)) throw std::runtime_error("not numeric after substitution: " + std::to_string(v.nops()));
   return ex_to<numeric>(v).to_double();
 }

@@ -45,3 +45,10 @@ TEST_CASE("an input error names file, line, key and problem", "[exit]") {
   CHECK(std::string(bipedgen::InputError("robot.yaml", "m1", 3, "must be positive").what()) == "robot.yaml:3: key 'm1': must be positive");
   CHECK(std::string(bipedgen::InputError("robot.yaml", "", 0, "cannot open").what()) == "robot.yaml: cannot open");
 }
+
+TEST_CASE("nothing thrown while a command line is set up leaves main", "[exit]") {
+  CHECK(bipedgen::guard_main("t", [] { return 7; }) == 7);
+  CHECK(bipedgen::guard_main("t", []() -> int { throw bipedgen::InputError("--q: expected 3 values"); }) == 2);
+  CHECK(bipedgen::guard_main("t", []() -> int { throw bipedgen::InternalError("two routes disagree"); }) == 3);
+  CHECK(bipedgen::guard_main("t", []() -> int { throw 42; }) == 1);  // not even a std::exception
+}

@@ -23,7 +23,8 @@ namespace {
 
 double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / (1 + b.norm()); }
 
-// Runs the same checks on one model namespace.
+// Runs the same checks on one model namespace (a macro: the namespace and its _plain twin are tokens).
+// NOLINTNEXTLINE(cppcoreguidelines-macro-usage)
 #define CHECK_MODEL(NS)                                                                                         \
   TEST_CASE("generated " #NS " equals the derivation and its plain twin", "[generated]") {                      \
     const RobotDescription robot = load_robot(BIPEDGEN_MODEL);                                                  \

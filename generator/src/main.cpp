@@ -74,7 +74,8 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int bipedgen_main(int argc, char** argv) {
   CLI::App app{"bipedgen: derives the rolling-foot biped's dynamics, checks the paper, emits C++", "bipedgen"};
   app.require_subcommand(1);
   std::string model = std::string(BIPEDGEN_DATA_DIR) + "/models/paper_biped.yaml";
@@ -97,4 +98,9 @@ int main(int argc, char** argv) {
     if (verify->parsed()) return run_verify(model, printed, json);
     return run_emit(model, out_dir, plain, models);
   });
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bipedgen::guard_main("bipedgen", [&] { return bipedgen_main(argc, argv); });
 }

@@ -24,9 +24,9 @@ void collect_symbols(const ex& e, exset& symbols) {
 }
 }  // namespace
 
-ex NumericProbe::at_point(const ex& e, int index) const { return specialize(e, index, lst{}); }
+ex NumericProbe::at_point(const ex& e, int index) { return specialize(e, index, lst{}); }
 
-ex NumericProbe::specialize(const ex& e, int index, const lst& keep) const {
+ex NumericProbe::specialize(const ex& e, int index, const lst& keep) {
   exset symbols;
   collect_symbols(e, symbols);
   std::set<std::string> kept;
@@ -45,7 +45,7 @@ ex NumericProbe::specialize(const ex& e, int index, const lst& keep) const {
 ex NumericProbe::value_at(const ex& e, int index) const {
   const long saved = Digits;
   Digits = digits_;
-  const ex v = evalf(at_point(e, index));
+  ex v = evalf(at_point(e, index));
   Digits = saved;
   return v;
 }
@@ -69,7 +69,7 @@ bool NumericProbe::equal(const ex& a, const ex& b) const {
 ex NumericProbe::cached_value(const ex& e, int index) const {
   auto& slot = cache_[index];
   if (auto hit = slot.find(e); hit != slot.end()) return hit->second;
-  const ex v = value_at(e, index);
+  ex v = value_at(e, index);
   slot.emplace(e, v);
   return v;
 }

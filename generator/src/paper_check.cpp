@@ -439,7 +439,7 @@ class GroupCheck {
   bool zmp_equal_in_q(const ZmpExpression& derived, const ex& top, const exmap& sums) const {
     const ex nd = numer_denom(top);
     const lst keep = ring_.ring_variables();
-    const auto special = [&](const ex& e) { return ring_.reduce(probe_.specialize(e, 0, keep)); };
+    const auto special = [&](const ex& e) { return ring_.reduce(NumericProbe::specialize(e, 0, keep)); };
     const ex n = special(nd.op(0).subs(sums)), d = special(nd.op(1).subs(sums));
     if (!ring_.reduce(special(derived.numerator) * d - n * special(derived.denominator)).is_zero()) return false;
     return zmp_cross(derived, top, sums).is_zero();

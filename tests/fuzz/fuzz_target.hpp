@@ -15,7 +15,7 @@ namespace fuzz {
 // Runs `parse` on the input as text; an InputError is the expected rejection.
 template <class Parse>
 int accept_or_reject(const uint8_t* data, size_t size, Parse&& parse) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
+  const std::string text(data, data + size);
   try {
     parse(text);
   } catch (const bipedgen::InputError&) {

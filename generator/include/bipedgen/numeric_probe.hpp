@@ -14,9 +14,9 @@ class NumericProbe {
   // True when a - b vanishes at every probe point, relative to |a| + |b|.
   bool equal(const GiNaC::ex& a, const GiNaC::ex& b) const;
   // e with every symbol replaced by its value at probe point `index` (exact).
-  GiNaC::ex at_point(const GiNaC::ex& e, int index) const;
+  static GiNaC::ex at_point(const GiNaC::ex& e, int index);
   // Only the symbols not in `keep` replaced (exactly, by rationals).
-  GiNaC::ex specialize(const GiNaC::ex& e, int index, const GiNaC::lst& keep) const;
+  static GiNaC::ex specialize(const GiNaC::ex& e, int index, const GiNaC::lst& keep);
   // The same, evaluated with the probe's precision.
   GiNaC::ex value_at(const GiNaC::ex& e, int index) const;
   // Two probe values agree to the probe's precision.

@@ -17,6 +17,7 @@ std::vector<ex> operands_in_text_order(const ex& e) {
   for (const ex& op : e) keyed.emplace_back(to_text(op), op);
   std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<ex> out;
+  out.reserve(keyed.size());
   for (auto& k : keyed) out.push_back(k.second);
   return out;
 }

@@ -59,6 +59,7 @@ Signed PolynomialEmitter::horner(const std::vector<Term>& terms) {
   }
   if (best_count <= 1) {
     std::vector<Signed> parts;
+    parts.reserve(terms.size());
     for (const Term& t : terms) parts.push_back(monomial(t));
     return sum(parts);
   }
@@ -96,7 +97,7 @@ Signed PolynomialEmitter::emit_signed(const ex& polynomial) {
     };
     if (is_a<mul>(monomial)) {
       for (const ex& f : monomial) take(f);
-    } else if (!(is_a<numeric>(monomial) && monomial == 1)) {
+    } else if (!(is_a<numeric>(monomial) && ex_to<numeric>(monomial).is_equal(1))) {
       take(monomial);
     }
     grouped[e] += coefficient;

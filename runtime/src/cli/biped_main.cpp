@@ -37,7 +37,8 @@ void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo
 }  // namespace
 #endif
 
-int main(int argc, char** argv) {
+namespace {
+int biped_main(int argc, char** argv) {
   CLI::App app{"biped: dynamics, gait and ZMP of the rolling-foot biped, on the generated models", "biped"};
   app.require_subcommand(1);
   biped::EvalRequest request;
@@ -148,4 +149,9 @@ int main(int argc, char** argv) {
 #endif
     return 0;
   });
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bipedgen::guard_main("biped", [&] { return biped_main(argc, argv); });
 }

@@ -58,6 +58,7 @@ nlohmann::ordered_json evaluate_model(const EvalRequest& r) {
   out["H"] = nlohmann::ordered_json::array();
   for (int i = 0; i < Model::dof; ++i) {
     std::vector<double> row;
+    row.reserve(Model::dof);
     for (int j = 0; j < Model::dof; ++j) row.push_back(H(i, j));
     out["H"].push_back(row);
   }
@@ -77,7 +78,7 @@ nlohmann::ordered_json evaluate_model(const EvalRequest& r) {
 }
 
 template <class... Models>
-nlohmann::ordered_json evaluate_one_of(const EvalRequest& r, std::tuple<Models...>*) {
+nlohmann::ordered_json evaluate_one_of(const EvalRequest& r, std::tuple<Models...>* /*models*/) {
   nlohmann::ordered_json out;
   const bool found = ((r.model == Models::name ? (out = evaluate_model<Models>(r), true) : false) || ...);
   if (!found) {

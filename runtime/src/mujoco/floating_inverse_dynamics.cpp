@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <stdexcept>
 
 #include "biped/mujoco/mujoco_calls.hpp"
@@ -50,7 +51,7 @@ InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> q
   Eigen::Matrix<double, kNv, kNv, Eigen::RowMajor> M;
   JointVector bias;
   mass_and_bias(m_, d_.get(), {M.data(), kNv * kNv}, {bias.data(), kNv});
-  const bool on_ground[2] = {soles.left, soles.right};
+  const std::array<bool, 2> on_ground = {soles.left, soles.right};
   const bool both = soles.left && soles.right;
   const int n = 6 + 2 + 3 * (int(soles.left) + int(soles.right)), rows = kNv + (both ? 3 : 0);
   System B = System::Zero(rows, n);
@@ -62,10 +63,10 @@ InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> q
     B(rack, column) = 1;
     B(level, column++) = -R_;
   }
-  int first_wrench_column[2] = {-1, -1};
+  std::array<int, 2> first_wrench_column = {-1, -1};
   for (int side = 0; side < 2; ++side) {
     if (!on_ground[side]) continue;
-    const int body = foot_[side];
+    const int body = foot_[static_cast<size_t>(side)];
     const std::array<double, 3> centre = sole_centre(d_.get(), body, R_);
     Eigen::Matrix<double, 3, kNv, Eigen::RowMajor> jacp, jacr;
     mj_jac(m_, d_.get(), jacp.data(), jacr.data(), centre.data(), body);

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -22,10 +23,10 @@ ModelHandle load_mjcf(const std::string& name, const std::string& xml) {
       mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) == 0 ? mj_findFileVFS(vfs.get(), name.c_str()) : -1;
   if (slot < 0) throw std::runtime_error("MuJoCo: cannot make a virtual file for " + name);
   std::memcpy(vfs->filedata[slot], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(name.c_str(), vfs.get(), error, sizeof(error));
+  std::array<char, 1000> error{};
+  mjModel* m = mj_loadXML(name.c_str(), vfs.get(), error.data(), static_cast<int>(error.size()));
   mj_deleteVFS(vfs.get());
-  if (m == nullptr) throw std::runtime_error("MuJoCo cannot load " + name + ": " + error);
+  if (m == nullptr) throw std::runtime_error("MuJoCo cannot load " + name + ": " + error.data());
   return ModelHandle(m);
 }
 

@@ -33,11 +33,11 @@ std::string leg(const ParameterSet& p, const GaitSpec& g, const WalkerContact& c
 
 }  // namespace
 
-double sole_inertia(const ParameterSet& p, const GaitSpec& g) { return p("m0") * g.sole_length * g.sole_length / 12; }
+double sole_inertia(const ParameterSet& robot, const GaitSpec& gait) { return robot("m0") * gait.sole_length * gait.sole_length / 12; }
 
-std::string walker_mjcf(const ParameterSet& p, const GaitSpec& g, const WalkerContact& c) {
-  const double mass = p("m3") + p("m"), z = p("m3") * p("b3") / mass;
-  const double iyy = p("I3") + p("m3") * (p("b3") - z) * (p("b3") - z) + p("m") * z * z;
+std::string walker_mjcf(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {
+  const double mass = robot("m3") + robot("m"), z = robot("m3") * robot("b3") / mass;
+  const double iyy = robot("I3") + robot("m3") * (robot("b3") - z) * (robot("b3") - z) + robot("m") * z * z;
   // Stiff soles (solref 2 timesteps: 0.04 mm of compression under the robot's weight; at 0.005 s,
   // 0.2 mm, the swing heel grazes the floor before touch-down); the soles collide with the floor
   // only (they pass each other at lift-off); the stiff equality keeps d = R theta to micrometres
@@ -54,8 +54,9 @@ std::string walker_mjcf(const ParameterSet& p, const GaitSpec& g, const WalkerCo
       R"(<equality><joint joint1="rackL" joint2="levelL" polycoef="{7} {8} 0 0 0" solref="{9} 1" solimp="0.999 0.9999 0.001"/>)"
       R"(<joint joint1="rackR" joint2="levelR" polycoef="{7} {8} 0 0 0" solref="{9} 1" solimp="0.999 0.9999 0.001"/></equality>)"
       R"(</mujoco>)",
-      num(-p("g")), num(c.timestep), num(z), num(mass), num(iyy), leg(p, g, c, "L"), leg(p, g, c, "R"), num(p("R") * p("beta")),
-      num(p("R")), num(2 * c.timestep), num(std::max(c.contact_timeconst, 2 * c.timestep)));
+      num(-robot("g")), num(contact.timestep), num(z), num(mass), num(iyy), leg(robot, gait, contact, "L"), leg(robot, gait, contact, "R"),
+      num(robot("R") * robot("beta")), num(robot("R")), num(2 * contact.timestep),
+      num(std::max(contact.contact_timeconst, 2 * contact.timestep)));
 }
 
 ModelHandle load_walker(const ParameterSet& robot, const GaitSpec& gait, const WalkerContact& contact) {

@@ -41,7 +41,7 @@ class DoubleSupportSolver {
     Eigen::Vector2d residual;
     // each Newton step evaluates the position and the Jacobian on one set of sines and cosines
     bool converged = false;
-    fs::Trig<double> tr;
+    fs::Trig<double> tr{};
     for (int it = 0; it < kNewtonIterations; ++it) {
       apply_knees(g_, q, flex.value);
       tr = fs::trig(k_, q);
@@ -108,7 +108,7 @@ class SwingSolver {
     // each Newton step evaluates the position and the Jacobian on one set of sines and cosines
     Eigen::Vector2d residual;
     bool converged = false;
-    fs::Trig<double> tr;
+    fs::Trig<double> tr{};
     for (int it = 0; it < kNewtonIterations; ++it) {
       tr = fs::trig(k_, q);
       residual = fs::soleR_position(k_, tr, q) - p;
@@ -152,20 +152,20 @@ class SwingSolver {
 
 }  // namespace
 
-double touchdown_front_d1(const RobotGeometry& g, double step_length) {
+double touchdown_front_d1(const RobotGeometry& robot, double step_length) {
   // both legs straight, hips meeting: front d0, rear d_r = -d0 - 2 beta R, and
   // 2 d0 + 2 L sin(beta + d0/R) = -step - 2 beta R
-  const double L = g.l1 + g.l2;
+  const double L = robot.l1 + robot.l2;
   double d = -step_length / 4;
   for (int it = 0; it < 60; ++it) {
-    const double f = 2 * d + 2 * L * std::sin(g.beta + d / g.R) + step_length + 2 * g.beta * g.R;
-    const double df = 2 + 2 * L / g.R * std::cos(g.beta + d / g.R);
+    const double f = 2 * d + 2 * L * std::sin(robot.beta + d / robot.R) + step_length + 2 * robot.beta * robot.R;
+    const double df = 2 + 2 * L / robot.R * std::cos(robot.beta + d / robot.R);
     if (std::abs(df) < 1e-12) break;
     d -= f / df;
     if (std::abs(f) < 1e-14) break;
   }
-  const double f = 2 * d + 2 * L * std::sin(g.beta + d / g.R) + step_length + 2 * g.beta * g.R;
-  const double lean = std::abs(g.beta + d / g.R);
+  const double f = 2 * d + 2 * L * std::sin(robot.beta + d / robot.R) + step_length + 2 * robot.beta * robot.R;
+  const double lean = std::abs(robot.beta + d / robot.R);
   if (!(std::abs(f) < 1e-9) || lean > kMaxLegLean) {
     throw UnreachableError(
         fmt::format("touch-down at t = 0 s: the step of {:.3f} m is out of reach: with both knees straight "
@@ -175,18 +175,18 @@ double touchdown_front_d1(const RobotGeometry& g, double step_length) {
   return d;
 }
 
-LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& g, const GaitSpec& gait) {
+LowerBodyPlan plan_lower_body(const FullConstants& k, const RobotGeometry& robot, const GaitSpec& gait) {
   LowerBodyPlan plan;
-  plan_lower_body(k, g, gait, plan);
+  plan_lower_body(k, robot, gait, plan);
   return plan;
 }
 
-void plan_lower_body(const FullConstants& k, const RobotGeometry& g, const GaitSpec& gait, LowerBodyPlan& plan) {
+void plan_lower_body(const FullConstants& k, const RobotGeometry& robot, const GaitSpec& gait, LowerBodyPlan& plan) {
   const double S = gait.step_length, T = gait.step_period, Tds = gait.double_support_time(), dt = gait.sample_period;
   const int n = gait.samples_per_step();
-  const double d0 = touchdown_front_d1(g, S);
-  const double dr = -d0 - 2 * g.beta * g.R;
-  const DoubleSupportSolver ds(k, g, -S);
+  const double d0 = touchdown_front_d1(robot, S);
+  const double dr = -d0 - 2 * robot.beta * robot.R;
+  const DoubleSupportSolver ds(k, robot, -S);
   const auto flex_at = [&](double t) {  // alpha * s(t), s a minimum-jerk step: at rest at both ends
     const Profile s = min_jerk(t / Tds, Tds);
     return Profile{gait.alpha * s.value, gait.alpha * s.rate, gait.alpha * s.acceleration};
@@ -220,11 +220,11 @@ void plan_lower_body(const FullConstants& k, const RobotGeometry& g, const GaitS
     q(d1L) = d.value;
     qd(d1L) = d.rate;
     qdd(d1L) = d.acceleration;
-    q(th2L) = straight_thigh(g, d.value);
-    qd(th2L) = d.rate / g.R;
-    qdd(th2L) = d.acceleration / g.R;
+    q(th2L) = straight_thigh(robot, d.value);
+    qd(th2L) = d.rate / robot.R;
+    qdd(th2L) = d.acceleration / robot.R;
     const Profile x = min_jerk(tau, duration), y = bump(tau, duration);
-    const Eigen::Vector2d p(-S + 2 * S * x.value, gait.swing_clearance * y.value);
+    Eigen::Vector2d p(-S + 2 * S * x.value, gait.swing_clearance * y.value);
     const Eigen::Vector2d v(2 * S * x.rate, gait.swing_clearance * y.rate);
     const Eigen::Vector2d a(2 * S * x.acceleration, gait.swing_clearance * y.acceleration);
     swing.solve(q, qd, qdd, p, v, a, t);

@@ -22,4 +22,9 @@ enum ExitCode : int { kExitSuccess = 0, kExitFailure = 1, kExitBadInput = 2, kEx
 // exits by exit_code_of; --help exits 0.
 [[nodiscard]] int run_command_line(CLI::App& app, int argc, char** argv, const std::function<int()>& command);
 
+// What main returns: `body` run so that no exception leaves main (that would be std::terminate,
+// an abort without a message). run_command_line reports the command's own failures; this catches
+// what is thrown while the command line is still being set up, reported the same way.
+[[nodiscard]] int guard_main(const char* program, const std::function<int()>& body) noexcept;
+
 }  // namespace bipedgen

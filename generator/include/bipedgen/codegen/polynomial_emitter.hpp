@@ -15,7 +15,7 @@ namespace bipedgen::codegen {
 
 struct StateVariable {
   GiNaC::symbol symbol;
-  int node;  // the DAG node that holds its value
+  int node = -1;  // the DAG node that holds its value
 };
 
 class PolynomialEmitter {

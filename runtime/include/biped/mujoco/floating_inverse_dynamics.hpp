@@ -11,6 +11,7 @@
 // when the ZMP is beyond the other one: it would have to pull on the floor.)
 #include <Eigen/Core>
 
+#include <array>
 #include <span>
 
 #include "biped/mujoco/mujoco_calls.hpp"
@@ -54,7 +55,7 @@ class FloatingInverseDynamics {
   const mjModel_* m_;
   DataHandle d_;
   double R_;
-  int foot_[2];
+  std::array<int, 2> foot_{};
 };
 
 }  // namespace biped

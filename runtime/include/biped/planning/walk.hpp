@@ -39,7 +39,7 @@ struct WalkSummary {
 };
 
 struct TorsoMarch {
-  double start;
+  double start = 0;
   TorsoTrajectory trajectory;
 };
 
