@@ -10,11 +10,15 @@ target_compile_definitions(bipedgen_bench PRIVATE BIPEDGEN_BENCH_TABLE="${CMAKE_
                                                   BIPEDGEN_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
                                                   BIPEDGEN_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml")
 if(TARGET bipedgen_generator)
-  target_sources(bipedgen_bench PRIVATE bench_generator.cpp)
+  # in process (bench_generator.cpp) and as whole processes against SymPy (bench_processes.cpp)
+  target_sources(bipedgen_bench PRIVATE bench_generator.cpp bench_processes.cpp)
   target_link_libraries(bipedgen_bench PRIVATE bipedgen_generator)
+  add_dependencies(bipedgen_bench bipedgen)
   target_compile_definitions(bipedgen_bench PRIVATE
     BIPEDGEN_MODEL_FILE="${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml"
-    BIPEDGEN_PRINTED_FILE="${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml")
+    BIPEDGEN_PRINTED_FILE="${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml"
+    BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>"
+    BIPEDGEN_SYMPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/sympy_pipeline.py")
 endif()
 if(TARGET biped_mujoco)
   target_sources(bipedgen_bench PRIVATE bench_mujoco.cpp bench_walker.cpp)

@@ -1,5 +1,7 @@
-// Per-state cost of H + c + G: the generated code (optimised and plain) and
-// the paper's closed forms written by hand, on the same states, in one run.
+// Per-state cost of H + c + G: the generated code (optimised and plain), the
+// paper's closed forms written by hand (as printed: one sin/cos per distinct
+// angle; and at their best: one sincos per absolute angle), on the same
+// states, in one run.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -8,6 +10,7 @@
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/planning/generated_models.hpp"
+#include "hand_written_peer.hpp"
 #include "paper_closed_form.hpp"
 #ifdef BIPEDGEN_HAVE_PLAIN  // the unoptimised twins exist in the build tree when the generator is built
 #include "bipedgen/paper_biped/full_ss_plain.hpp"
@@ -78,14 +81,15 @@ PLAIN_BENCH(full_ss)
 #undef PLAIN_BENCH
 #endif
 
-void stance_torso_paper(benchmark::State& state) {
-  const auto a = bipedgen::paper::stance_coefficients(bipedgen::paper_biped::stance_torso::make_params<double>(robot()));
-  static const States<3> s;
-  Eigen::Matrix3d H;
-  Eigen::Vector3d c, G;
+// A hand-written peer: evaluate(q, qd, H, c, G) on the same states as the generated code
+template <int N, class Evaluate>
+void run_peer(benchmark::State& state, const Evaluate& evaluate) {
+  static const States<N> s;
+  Eigen::Matrix<double, N, N> H;
+  Eigen::Matrix<double, N, 1> c, G;
   int i = 0;
   for (auto _ : state) {
-    bipedgen::paper::stance_dynamics(a, s.q[i], s.qd[i], H, c, G);
+    evaluate(s.q[i], s.qd[i], H, c, G);
     benchmark::DoNotOptimize(H.data());
     benchmark::DoNotOptimize(c.data());
     benchmark::DoNotOptimize(G.data());
@@ -93,25 +97,43 @@ void stance_torso_paper(benchmark::State& state) {
   }
 }
 
+const bipedgen::paper::StanceCoefficients& stance_coefficients() {
+  static const auto a = bipedgen::paper::stance_coefficients(bipedgen::paper_biped::stance_torso::make_params<double>(robot()));
+  return a;
+}
+
+const bipedgen::paper::SwingCoefficients& swing_coefficients() {
+  static const auto b = bipedgen::paper::swing_coefficients(bipedgen::paper_biped::swing::make_params<double>(robot()));
+  return b;
+}
+
+void stance_torso_paper(benchmark::State& state) {
+  const auto& a = stance_coefficients();
+  run_peer<3>(state,
+              [&](const auto& q, const auto& qd, auto& H, auto& c, auto& G) { bipedgen::paper::stance_dynamics(a, q, qd, H, c, G); });
+}
+
+void stance_torso_hand(benchmark::State& state) {
+  const auto& a = stance_coefficients();
+  run_peer<3>(state, [&](const auto& q, const auto& qd, auto& H, auto& c, auto& G) { bipedgen::hand::stance_dynamics(a, q, qd, H, c, G); });
+}
+
 void swing_paper(benchmark::State& state) {
-  const auto b = bipedgen::paper::swing_coefficients(bipedgen::paper_biped::swing::make_params<double>(robot()));
-  static const States<2> s;
-  Eigen::Matrix2d H;
-  Eigen::Vector2d c, G;
-  int i = 0;
-  for (auto _ : state) {
-    bipedgen::paper::swing_dynamics(b, s.q[i], s.qd[i], H, c, G);
-    benchmark::DoNotOptimize(H.data());
-    benchmark::DoNotOptimize(c.data());
-    benchmark::DoNotOptimize(G.data());
-    i = (i + 1) & (kStates - 1);
-  }
+  const auto& b = swing_coefficients();
+  run_peer<2>(state, [&](const auto& q, const auto& qd, auto& H, auto& c, auto& G) { bipedgen::paper::swing_dynamics(b, q, qd, H, c, G); });
+}
+
+void swing_hand(benchmark::State& state) {
+  const auto& b = swing_coefficients();
+  run_peer<2>(state, [&](const auto& q, const auto& qd, auto& H, auto& c, auto& G) { bipedgen::hand::swing_dynamics(b, q, qd, H, c, G); });
 }
 
 }  // namespace
 
 BENCHMARK(run_generated<biped::StanceTorso, void>)->Name("stance_torso/generated");
 BENCHMARK(stance_torso_paper)->Name("stance_torso/paper_closed_form");
+BENCHMARK(stance_torso_hand)->Name("stance_torso/hand_written");
 BENCHMARK(run_generated<biped::Swing, void>)->Name("swing/generated");
 BENCHMARK(swing_paper)->Name("swing/paper_closed_form");
+BENCHMARK(swing_hand)->Name("swing/hand_written");
 BENCHMARK(run_generated<biped::FullSingleSupport, void>)->Name("full_ss/generated");

@@ -20,13 +20,26 @@ class RecordingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Iteration) nanoseconds[r.run_name.function_name] = r.GetAdjustedRealTime() * unit_to_ns(r.time_unit);
+      // a benchmark that failed or was skipped has no figure; one run as repetitions is its median
+      if (r.error_occurred) {
+        skipped[r.run_name.function_name] = r.error_message;
+        continue;
+      }
+      if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median") record(r);
     }
     ConsoleReporter::ReportRuns(runs);
   }
-  std::map<std::string, double> nanoseconds;
+  std::map<std::string, double> nanoseconds;   // by benchmark name; its counters as "name#counter"
+  std::map<std::string, std::string> skipped;  // benchmark name -> why it has no figure
 
  private:
+  void record(const Run& r) {
+    const std::string& name = r.run_name.function_name;
+    nanoseconds[name] = r.GetAdjustedRealTime() * unit_to_ns(r.time_unit);
+    nanoseconds[name + "#cpu_ns"] = r.GetAdjustedCPUTime() * unit_to_ns(r.time_unit);
+    // after it: a child process's CPU time, counted by the benchmark itself, replaces this process's
+    for (const auto& [counter, value] : r.counters) nanoseconds[name + "#" + counter] = value;
+  }
   static double unit_to_ns(benchmark::TimeUnit u) {
     switch (u) {
       case benchmark::kNanosecond:
@@ -47,6 +60,7 @@ struct Table {
   std::string title;
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
+  std::string notes;  // under the table, e.g. why a row has no figures
 
   std::string markdown() const {
     std::string out = "## " + title + "\n\n|";
@@ -59,13 +73,13 @@ struct Table {
       for (const std::string& cell : row) out += " " + cell + " |";
       out += "\n";
     }
-    return out + "\n";
+    return out + (notes.empty() ? "" : "\n" + notes + "\n") + "\n";
   }
 };
 
 class Results {
  public:
-  explicit Results(const std::map<std::string, double>& ns) : ns_(ns) {}
+  Results(const std::map<std::string, double>& ns, const std::map<std::string, std::string>& skipped) : ns_(ns), skipped_(skipped) {}
   // ns of a benchmark, or < 0 if it did not run (e.g. built without MuJoCo)
   double ns(const std::string& name) const {
     const auto it = ns_.find(name);
@@ -74,23 +88,32 @@ class Results {
   // "-" for a figure that was not measured: never a ratio of something that did not run
   static std::string cell(double v, const char* format) { return v < 0 ? std::string("-") : fmt::format(fmt::runtime(format), v); }
   static double ratio(double a, double b) { return a < 0 || b <= 0 ? -1.0 : a / b; }
+  // why a benchmark has no figure, or "" if it has one or was not built
+  std::string why_skipped(const std::string& name) const {
+    const auto it = skipped_.find(name);
+    return it == skipped_.end() ? std::string() : it->second;
+  }
 
  private:
   const std::map<std::string, double>& ns_;
+  const std::map<std::string, std::string>& skipped_;
 };
 
 Table dynamics_table(const Results& r) {
   Table t{"H + c + G per state (ns), and generated / peer (below 1: the generated code is faster)",
-          {"model", "generated", "plain", "paper closed form", "MuJoCo minimal", "MuJoCo mj_forward", "gen / plain", "gen / paper",
-           "gen / MuJoCo minimal", "gen / mj_forward"},
+          {"model", "generated", "plain", "hand-written, at its best", "paper closed form, as printed", "MuJoCo minimal",
+           "MuJoCo mj_forward", "gen / plain", "gen / hand", "gen / paper", "gen / MuJoCo minimal", "gen / mj_forward"},
           {}};
   for (const std::string m : {"stance_torso", "swing", "full_ss"}) {
-    const double g = r.ns(m + "/generated"), p = r.ns(m + "/plain"), h = r.ns(m + "/paper_closed_form"), mn = r.ns(m + "/mujoco_minimal"),
-                 mf = r.ns(m + "/mujoco_forward");
-    t.rows.push_back({m, Results::cell(g, "{:.1f}"), Results::cell(p, "{:.1f}"), Results::cell(h, "{:.1f}"), Results::cell(mn, "{:.1f}"),
-                      Results::cell(mf, "{:.1f}"), Results::cell(Results::ratio(g, p), "{:.3f}"),
-                      Results::cell(Results::ratio(g, h), "{:.3f}"), Results::cell(Results::ratio(g, mn), "{:.3f}"),
-                      Results::cell(Results::ratio(g, mf), "{:.3f}")});
+    const double g = r.ns(m + "/generated");
+    std::vector<std::string> row{m, Results::cell(g, "{:.1f}")};
+    std::vector<std::string> ratios;
+    for (const char* peer : {"/plain", "/hand_written", "/paper_closed_form", "/mujoco_minimal", "/mujoco_forward"}) {
+      row.push_back(Results::cell(r.ns(m + peer), "{:.1f}"));
+      ratios.push_back(Results::cell(Results::ratio(g, r.ns(m + peer)), "{:.3f}"));
+    }
+    row.insert(row.end(), ratios.begin(), ratios.end());
+    t.rows.push_back(row);
   }
   return t;
 }
@@ -116,8 +139,42 @@ Table replay_table(const Results& r) {
 Table generator_table(const Results& r) {
   const auto ms = [&](const char* name) { return Results::cell(r.ns(name) < 0 ? -1 : r.ns(name) / 1e6, "{:.1f}"); };
   return {"Generator, in process (ms)",
-          {"derive + verify + emit, all models", "derive full_ss alone"},
-          {{ms("generator/end_to_end"), ms("generator/derive_full_ss")}}};
+          {"derive + verify + emit, all models", "derive + emit, all models", "derive full_ss alone"},
+          {{ms("generator/end_to_end"), ms("generator/derive_emit_all"), ms("generator/derive_full_ss")}}};
+}
+
+// bipedgen against the SymPy pipeline (bench/sympy_pipeline.py), all measured in this run: by the wall
+// clock, and by CPU time, which waiting for a shared machine's other jobs does not inflate
+Table sympy_table(const Results& r) {
+  const auto ms = [](double ns) { return Results::cell(ns < 0 ? -1 : ns / 1e6, "{:.1f}"); };
+  // the figures by key: wall clock and CPU time of bipedgen and of SymPy (see RecordingReporter::record)
+  const auto row = [&](const char* what, const std::string& wall, const std::string& cpu, const std::string& sympy_wall,
+                       const std::string& sympy_cpu, const char* target) {
+    return std::vector<std::string>{what,
+                                    ms(r.ns(wall)),
+                                    ms(r.ns(sympy_wall)),
+                                    Results::cell(Results::ratio(r.ns(wall), r.ns(sympy_wall)), "{:.4f}"),
+                                    ms(r.ns(cpu)),
+                                    ms(r.ns(sympy_cpu)),
+                                    Results::cell(Results::ratio(r.ns(cpu), r.ns(sympy_cpu)), "{:.4f}"),
+                                    target};
+  };
+  const std::string sympy = "process/sympy_pipeline", sympy_cpu = sympy + "#cpu_ns";
+  Table t{"bipedgen against SymPy on full_ss (ms, medians of 5 fresh processes; bipedgen / SymPy: below 1 bipedgen is faster)",
+          {"measured", "bipedgen, wall", "SymPy, wall", "ratio, wall", "bipedgen, CPU", "SymPy, CPU", "ratio, CPU", "target"},
+          {row("(a) `bipedgen verify` vs the SymPy pipeline, whole process", "process/bipedgen_verify", "process/bipedgen_verify#cpu_ns",
+               sympy, sympy_cpu, "0.033"),
+           row("(b) `bipedgen emit` (all models) vs the SymPy pipeline, whole process", "process/bipedgen_emit",
+               "process/bipedgen_emit#cpu_ns", sympy, sympy_cpu, "0.033"),
+           row("(c) in process: derive + emit (all models) vs SymPy's derive + cse + ccode", "generator/derive_emit_all",
+               "generator/derive_emit_all#cpu_ns", sympy + "#in_process_ns", sympy + "#in_process_cpu_ns", "0.1")}};
+  const double ops = r.ns("process/sympy_pipeline#operations");
+  if (ops >= 0) t.notes = fmt::format("SymPy's cse output of H, c, G: {:.0f} operations (sympy.count_ops).", ops);
+  for (const char* name : {"process/bipedgen_verify", "process/bipedgen_emit", "process/sympy_pipeline"}) {
+    const std::string why = r.why_skipped(name);
+    if (!why.empty()) t.notes += fmt::format("{}{} was not measured: {}.", t.notes.empty() ? "" : " ", name, why);
+  }
+  return t;
 }
 
 // "the machine": CPU model, cores, compiler (so the page names what it was measured on)
@@ -140,9 +197,10 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const Results results(reporter.nanoseconds);
+  const Results results(reporter.nanoseconds, reporter.skipped);
   std::string page = "# Performance\n\nWhat `make bench` measured, all in one run (Google Benchmark, real time), on " + machine() + ".\n\n";
-  for (const Table& t : {dynamics_table(results), planning_table(results), replay_table(results), generator_table(results)}) {
+  for (const Table& t :
+       {dynamics_table(results), planning_table(results), replay_table(results), generator_table(results), sympy_table(results)}) {
     page += t.markdown();
   }
   std::cout << "\n" << page;
