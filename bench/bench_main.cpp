@@ -38,7 +38,7 @@ class RecordingReporter : public benchmark::ConsoleReporter {
     nanoseconds[name] = r.GetAdjustedRealTime() * unit_to_ns(r.time_unit);
     nanoseconds[name + "#cpu_ns"] = r.GetAdjustedCPUTime() * unit_to_ns(r.time_unit);
     // after it: a child process's CPU time, counted by the benchmark itself, replaces this process's
-    for (const auto& [counter, value] : r.counters) nanoseconds[name + "#" + counter] = value;
+    for (const auto& [counter, value] : r.counters) nanoseconds[fmt::format("{}#{}", name, counter)] = value;
   }
   static double unit_to_ns(benchmark::TimeUnit u) {
     switch (u) {
@@ -62,7 +62,7 @@ struct Table {
   std::vector<std::vector<std::string>> rows;
   std::string notes;  // under the table, e.g. why a row has no figures
 
-  std::string markdown() const {
+  [[nodiscard]] std::string markdown() const {
     std::string out = "## " + title + "\n\n|";
     for (const std::string& c : columns) out += " " + c + " |";
     out += "\n|";
@@ -81,7 +81,7 @@ class Results {
  public:
   Results(const std::map<std::string, double>& ns, const std::map<std::string, std::string>& skipped) : ns_(ns), skipped_(skipped) {}
   // ns of a benchmark, or < 0 if it did not run (e.g. built without MuJoCo)
-  double ns(const std::string& name) const {
+  [[nodiscard]] double ns(const std::string& name) const {
     const auto it = ns_.find(name);
     return it == ns_.end() ? -1.0 : it->second;
   }
@@ -89,7 +89,7 @@ class Results {
   static std::string cell(double v, const char* format) { return v < 0 ? std::string("-") : fmt::format(fmt::runtime(format), v); }
   static double ratio(double a, double b) { return a < 0 || b <= 0 ? -1.0 : a / b; }
   // why a benchmark has no figure, or "" if it has one or was not built
-  std::string why_skipped(const std::string& name) const {
+  [[nodiscard]] std::string why_skipped(const std::string& name) const {
     const auto it = skipped_.find(name);
     return it == skipped_.end() ? std::string() : it->second;
   }

@@ -60,7 +60,7 @@ struct CheckPoint {
   biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
   Eigen::Matrix<double, 5, 1> q{0.02, 0.3, -0.1, -0.03, -0.4}, qd{0.5, -1.2, 0.7, 0.9, 1.5};
 
-  std::string json() const {
+  [[nodiscard]] std::string json() const {
     nlohmann::json j(robot.values);
     j["q"] = std::vector<double>(q.data(), q.data() + q.size());
     j["qd"] = std::vector<double>(qd.data(), qd.data() + qd.size());
