@@ -2,27 +2,23 @@
 // `bipedgen emit` of all models, and the SymPy pipeline (sympy_pipeline.py,
 // run by Debian's /usr/bin/python3; CPU time of each too), whose own timer of derive + cse + ccode
 // is kept as the counters "in_process_ns" and "in_process_cpu_ns". Before SymPy is timed, its H, c, G
-// are compared with the generated full_ss at one state of the bundled robot:
+// are compared with the generated full_ss at one state (sympy_check.hpp):
 // the row is skipped (never a ratio of something that did not run, or that
 // derived another model) if SymPy is missing or disagrees.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "biped/io/parameter_file.hpp"
-#include "biped/planning/generated_models.hpp"
 #include "child_process.hpp"
+#include "sympy_check.hpp"
 
 namespace {
-
-constexpr const char* kPython = "/usr/bin/python3";
 
 // Runs argv once per iteration and times it by the wall clock (its CPU time is the counter "cpu_ns");
 // fails the benchmark on a non-zero exit. Returns the output of the last run.
@@ -55,36 +51,13 @@ void bipedgen_emit(benchmark::State& state) {
   std::filesystem::remove_all(out);
 }
 
-// The state SymPy's model is checked at, as the --check JSON of sympy_pipeline.py
-struct CheckPoint {
-  biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
-  Eigen::Matrix<double, 5, 1> q{0.02, 0.3, -0.1, -0.03, -0.4}, qd{0.5, -1.2, 0.7, 0.9, 1.5};
-
-  [[nodiscard]] std::string json() const {
-    nlohmann::json j(robot.values);
-    j["q"] = std::vector<double>(q.data(), q.data() + q.size());
-    j["qd"] = std::vector<double>(qd.data(), qd.data() + qd.size());
-    return j.dump();
-  }
-};
-
 // Why SymPy cannot be compared (missing, failed, or a different model), or nothing if it can
 std::optional<std::string> sympy_unusable() {
-  if (bench::run_child({kPython, "-c", "import sympy"}).status != 0) return "SymPy not found (/usr/bin/python3 -c 'import sympy' failed)";
-  const CheckPoint at;
-  const bench::ChildResult r = bench::run_child({kPython, BIPEDGEN_SYMPY_SCRIPT, "--check", at.json()});
-  if (r.status != 0) return fmt::format("sympy_pipeline.py --check exited with {}", r.status);
-  const auto j = nlohmann::json::parse(r.out);
-  using Model = biped::FullSingleSupport;
-  Model::Matrix<double> H;
-  Model::Vector<double> c, G;
-  dynamics(biped::constants_of<Model>(at.robot), at.q, at.qd, H, c, G);
-  const auto differs = [](const std::vector<double>& sympy, const auto& generated) {
-    double d = 0;
-    for (int i = 0; i < generated.size(); ++i) d = std::max(d, std::abs(sympy.at(i) - generated.data()[i]));  // both column-major
-    return d > 1e-9 * (1 + generated.norm());
-  };
-  if (differs(j.at("H"), H) || differs(j.at("c"), c) || differs(j.at("G"), G)) return "SymPy's H, c, G differ from the generated full_ss";
+  const bench::SympyComparison check = bench::compare_sympy_with_generated(BIPEDGEN_SYMPY_SCRIPT, BIPEDGEN_ROBOT_FILE);
+  if (check.problem) return check.problem;
+  if (check.largest_relative_difference > 1e-12) {
+    return fmt::format("SymPy's H, c, G differ from the generated full_ss by {:.1e} (relative)", check.largest_relative_difference);
+  }
   return std::nullopt;
 }
 
@@ -96,7 +69,7 @@ void sympy_pipeline(benchmark::State& state) {
     }
     return;
   }
-  const std::string out = time_process(state, {kPython, BIPEDGEN_SYMPY_SCRIPT});
+  const std::string out = time_process(state, {bench::kPython, BIPEDGEN_SYMPY_SCRIPT});
   if (out.empty()) return;
   const auto j = nlohmann::json::parse(out);
   state.counters["in_process_ns"] = j.at("seconds").get<double>() * 1e9;

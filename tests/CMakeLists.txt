@@ -13,13 +13,15 @@ add_executable(runtime_tests
   test_cyclic_tridiagonal.cpp
   test_generated_trig.cpp
   test_exit_policy.cpp
+  test_sympy_crosscheck.cpp
 )
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(runtime_tests PRIVATE bipedgen_test_main biped_runtime)
 target_compile_definitions(runtime_tests PRIVATE
   BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
   BIPED_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml"
-  BIPED_EXE="$<TARGET_FILE:biped>")
+  BIPED_EXE="$<TARGET_FILE:biped>"
+  BIPEDGEN_SYMPY_SCRIPT="${PROJECT_SOURCE_DIR}/bench/sympy_pipeline.py")
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests)
 
