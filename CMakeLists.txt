@@ -54,5 +54,6 @@ endif()
 if(benchmark_FOUND)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)  # import bipedgen (pybind11), its tests and the examples' tests
 
 include(BipedgenInstall)

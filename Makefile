@@ -67,7 +67,7 @@ replay-tables: build
 	  | tee $(BUILD)/replay_tables.md
 
 # The project's own sources: not generated/ (emitted headers), not the build trees.
-SOURCE_DIRS := common generator/include generator/src runtime/include runtime/src tests bench
+SOURCE_DIRS := common generator/include generator/src runtime/include runtime/src tests bench python/src
 FORMAT_FILES = $(shell find $(SOURCE_DIRS) -name '*.cpp' -o -name '*.hpp' | sort)
 # The .cpp files clang-tidy checks through $(BUILD)/compile_commands.json (a regex on
 # the absolute path; narrow it for a quick look: make lint LINT_FILES=runtime/src/io/)

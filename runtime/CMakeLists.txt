@@ -17,6 +17,7 @@ add_library(biped_runtime
   src/planning/walk.cpp
   src/io/parameter_file.cpp
   src/io/gait_file.cpp
+  src/io/gait_columns.cpp
   src/io/gait_output.cpp
   src/io/gnuplot_figures.cpp
   src/io/gait_plots.cpp
@@ -49,6 +50,7 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
     src/mujoco/inverse_dynamics_controller.cpp
     src/mujoco/replay_metrics.cpp
     src/mujoco/walking_simulation.cpp
+    src/mujoco/walk_replay.cpp
     src/io/simulation_output.cpp
   )
   target_include_directories(biped_mujoco PUBLIC include ${MUJOCO_INCLUDE_DIR})

@@ -23,7 +23,7 @@
 #include <mujoco/mujoco.h>
 
 #include "biped/io/simulation_output.hpp"
-#include "biped/mujoco/walking_simulation.hpp"
+#include "biped/mujoco/walk_replay.hpp"
 
 namespace {
 // MuJoCo prints its warnings on stdout (and into MUJOCO_LOG.TXT): stdout carries the JSON.
@@ -125,24 +125,11 @@ int main(int argc, char** argv) {
       mju_user_error = mujoco_error_to_stderr;
       const biped::ParameterSet robot = biped::load_parameters(params);
       if (!true_params.empty()) sim_options.true_robot = biped::load_parameters(true_params);
-      biped::GaitSpec spec = biped::load_gait(gait_file);
-      spec.steps = sim_steps;
-      if (!push.empty()) {
-        const bool finite = std::all_of(push.begin(), push.end(), [](double v) { return std::isfinite(v); });
-        if (!finite || push[0] < 0 || push[0] >= sim_steps * spec.step_period || (push.size() == 3 && !(push[2] > 0)))
-          throw bipedgen::InputError(
-              fmt::format("--push: the time must be within the walk (0 to {:g} s), the force finite and the "
-                          "duration positive",
-                          sim_steps * spec.step_period));
-        sim_options.push = {push[0], push[1], push.size() == 3 ? push[2] : 0.1};
-      }
-      const biped::Walk walk = biped::plan_walk(robot, spec);
-      const biped::SimulationResult tracked = biped::simulate_walk(robot, walk, sim_options);
-      biped::SimulationOptions fixed = sim_options;
-      fixed.torso_fixed = true;
-      const biped::SimulationResult ablation = biped::simulate_walk(robot, walk, fixed);
-      const auto files = biped::write_simulation(walk, tracked, ablation, sim_out);
-      std::cout << biped::simulation_summary(tracked, ablation).dump(2) << "\n";
+      const biped::GaitSpec spec = biped::load_gait(gait_file);
+      if (!push.empty()) sim_options.push = biped::push_from(push, sim_steps, spec.step_period, "--push");
+      const biped::WalkReplay replay = biped::replay_walk(robot, spec, sim_steps, sim_options);
+      const auto files = biped::write_simulation(replay.walk, replay.tracked, replay.torso_fixed, sim_out);
+      std::cout << biped::simulation_summary(replay.tracked, replay.torso_fixed).dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
 #endif

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "biped/io/gait_columns.hpp"
 #include "biped/io/gait_plots.hpp"
 #include "bipedgen/common/atomic_file.hpp"
 #include "bipedgen/common/number_format.hpp"
@@ -56,22 +57,16 @@ nlohmann::ordered_json summary_json(const Walk& w) {
 }
 
 std::string gait_csv(const Walk& w) {
+  const std::vector<GaitColumn> columns = gait_columns(w);
   std::ostringstream out;
-  out << "time,step,phase";
-  for (const char* prefix : {"q_", "qd_", "qdd_"})
-    for (const char* n : kJoints) out << ',' << prefix << n;
-  out << ",x_zmp,zmp_reference,kappa";
-  for (const char* n : kJoints) out << ",tau_decoupled_" << n;
-  for (const char* n : kJoints) out << ",tau_coupled_" << n;
-  out << ",swing_x,swing_y\n";
-  for (const WalkSample& s : w.samples) {
-    out << number(s.t) << ',' << s.step << ',' << (s.phase == Phase::double_support ? "DS" : "SS");
-    for (const Q* v : {&s.q, &s.qd, &s.qdd})
-      for (int i = 0; i < 5; ++i) out << ',' << number((*v)(i));
-    out << ',' << number(s.x_zmp) << ',' << number(s.zmp_reference) << ',' << number(s.kappa);
-    for (const Q* v : {&s.tau_decoupled, &s.tau_coupled})
-      for (int i = 0; i < 5; ++i) out << ',' << number((*v)(i));
-    out << ',' << number(s.swing_x) << ',' << number(s.swing_y) << '\n';
+  for (size_t c = 0; c < columns.size(); ++c) out << (c == 0 ? "" : ",") << columns[c].name;
+  out << '\n';
+  for (size_t row = 0; row < w.samples.size(); ++row) {
+    for (size_t c = 0; c < columns.size(); ++c) {
+      const GaitColumn& column = columns[c];
+      out << (c == 0 ? "" : ",") << (column.is_text() ? column.labels[row] : number(column.numbers[row]));
+    }
+    out << '\n';
   }
   return out.str();
 }

@@ -1,0 +1,62 @@
+# The Python module `bipedgen` (pybind11): the generated models, the walk, the
+# MuJoCo replay and the paper check, as NumPy arrays and dicts. Built against
+# Debian's interpreter, /usr/bin/python3, named explicitly (the python3 first
+# on PATH may be another one, without Debian's numpy, pybind11 and pytest);
+# BIPEDGEN_PYTHON overrides it. Not built in the sanitizer and fuzz builds (an
+# instrumented module cannot be loaded into an uninstrumented interpreter).
+set(BIPEDGEN_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for and tested with")
+if(CMAKE_BUILD_TYPE MATCHES "^(Sanitize|Fuzz)$")
+  message(STATUS "bipedgen: the Python module is not built in a ${CMAKE_BUILD_TYPE} build")
+  return()
+endif()
+set(Python_EXECUTABLE ${BIPEDGEN_PYTHON})
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 EXACT COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG)
+if(NOT pybind11_FOUND OR NOT Python_FOUND)
+  message(STATUS "bipedgen: pybind11 or ${BIPEDGEN_PYTHON} not found: the Python module is not built")
+  return()
+endif()
+message(STATUS "bipedgen: Python module for ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
+
+# The static libraries the module links must be position-independent.
+set(module_libraries bipedgen_common biped_runtime)
+set(module_sources src/bipedgen_module.cpp src/python_inputs.cpp src/parameter_bindings.cpp src/model_bindings.cpp src/walk_bindings.cpp)
+set(module_definitions BIPEDGEN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config")
+if(TARGET biped_mujoco)
+  list(APPEND module_libraries biped_mujoco)
+  list(APPEND module_sources src/simulation_bindings.cpp)
+  list(APPEND module_definitions BIPEDGEN_HAVE_MUJOCO)
+endif()
+if(TARGET bipedgen_generator)
+  list(APPEND module_libraries bipedgen_generator)
+  list(APPEND module_sources src/verify_bindings.cpp)
+  list(APPEND module_definitions BIPEDGEN_HAVE_GENERATOR BIPEDGEN_DATA_DIR="${PROJECT_SOURCE_DIR}/generator")
+endif()
+set_target_properties(${module_libraries} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The package in the build tree: build/python/bipedgen/{__init__.py, *.pyi, _bipedgen*.so}
+set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/bipedgen)
+pybind11_add_module(bipedgen_python ${module_sources})
+set_target_properties(bipedgen_python PROPERTIES OUTPUT_NAME _bipedgen LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+target_link_libraries(bipedgen_python PRIVATE ${module_libraries})
+target_compile_definitions(bipedgen_python PRIVATE ${module_definitions})
+target_compile_options(bipedgen_python PRIVATE -Wall -Wextra)
+file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bipedgen/*.py ${CMAKE_CURRENT_SOURCE_DIR}/bipedgen/*.pyi
+     ${CMAKE_CURRENT_SOURCE_DIR}/bipedgen/py.typed)
+foreach(f IN LISTS package_files)
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${package_dir}/${name} COPYONLY)
+endforeach()
+set(BIPEDGEN_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
+
+# pytest under Debian's interpreter, the module from the build tree; the CLIs it compares against.
+set(test_env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg BIPEDGEN_BIPED=$<TARGET_FILE:biped>)
+if(TARGET bipedgen)
+  list(APPEND test_env BIPEDGEN_GENERATOR=$<TARGET_FILE:bipedgen>)
+endif()
+set(BIPEDGEN_PYTHON_TEST_ENV ${test_env} PARENT_SCOPE)
+add_test(NAME python_module_pytest
+         COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+set_tests_properties(python_module_pytest PROPERTIES TIMEOUT 120)
+

@@ -1,0 +1,23 @@
+#pragma once
+// What `biped simulate` does, as a library call: plan the walk for a number of
+// steps, replay it in MuJoCo with the torso balancing and again with the torso
+// held fixed (the ablation). Shared by the CLI and the Python module.
+#include <vector>
+
+#include "biped/mujoco/walking_simulation.hpp"
+
+namespace biped {
+
+struct WalkReplay {
+  Walk walk;
+  SimulationResult tracked, torso_fixed;
+};
+
+// gait.steps is replaced by steps; options.torso_fixed is ignored (both runs are made).
+WalkReplay replay_walk(const ParameterSet& robot, GaitSpec gait, int steps, const SimulationOptions& options);
+
+// A push from its values (time s, force N, duration s; 0.1 s if two are given), checked against a
+// walk of `steps` steps of `step_period`: an InputError naming `option` otherwise.
+SimulationOptions::Push push_from(const std::vector<double>& values, int steps, double step_period, const char* option);
+
+}  // namespace biped

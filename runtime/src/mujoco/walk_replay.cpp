@@ -1,0 +1,35 @@
+#include "biped/mujoco/walk_replay.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "bipedgen/common/input_error.hpp"
+
+namespace biped {
+
+WalkReplay replay_walk(const ParameterSet& robot, GaitSpec gait, int steps, const SimulationOptions& options) {
+  gait.steps = steps;
+  WalkReplay replay{plan_walk(robot, gait), {}, {}};
+  SimulationOptions tracked = options;
+  tracked.torso_fixed = false;
+  replay.tracked = simulate_walk(robot, replay.walk, tracked);
+  SimulationOptions fixed = options;
+  fixed.torso_fixed = true;
+  replay.torso_fixed = simulate_walk(robot, replay.walk, fixed);
+  return replay;
+}
+
+SimulationOptions::Push push_from(const std::vector<double>& values, int steps, double step_period, const char* option) {
+  const double walk_time = steps * step_period;
+  const bool finite = std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+  if (values.size() < 2 || values.size() > 3 || !finite || values[0] < 0 || values[0] >= walk_time ||
+      (values.size() == 3 && !(values[2] > 0))) {
+    throw bipedgen::InputError(
+        fmt::format("{}: the time must be within the walk (0 to {:g} s), the force finite and the duration positive", option, walk_time));
+  }
+  return {values[0], values[1], values.size() == 3 ? values[2] : 0.1};
+}
+
+}  // namespace biped
