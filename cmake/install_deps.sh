@@ -8,7 +8,8 @@ packages=(cmake g++ make pkg-config
           catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox libmujoco-dev
           clang libclang-rt-14-dev      # make fuzz (libFuzzer)
           clang-tidy clang-format       # make lint, make format
-          python3-dev python3-pybind11 python3-numpy python3-pytest python3-yaml)  # import bipedgen (python/) and its tests
+          python3-dev python3-pybind11 python3-numpy python3-pytest python3-yaml  # import bipedgen (python/) and its tests
+          python3-matplotlib python3-pil)  # examples/plot_walk.py and its test
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -60,3 +60,8 @@ add_test(NAME python_module_pytest
          COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python_module_pytest PROPERTIES TIMEOUT 120)
 
+# The examples (examples/), headless, each its own ctest.
+add_test(NAME example_plot_walk
+         COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${PROJECT_SOURCE_DIR}/examples/tests/test_plot_walk.py)
+set_tests_properties(example_plot_walk PROPERTIES TIMEOUT 60)
