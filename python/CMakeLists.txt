@@ -65,3 +65,7 @@ add_test(NAME example_plot_walk
          COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                  ${PROJECT_SOURCE_DIR}/examples/tests/test_plot_walk.py)
 set_tests_properties(example_plot_walk PROPERTIES TIMEOUT 60)
+add_test(NAME example_design_sweep
+         COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${PROJECT_SOURCE_DIR}/examples/tests/test_design_sweep.py)
+set_tests_properties(example_design_sweep PROPERTIES TIMEOUT 120)
