@@ -39,6 +39,9 @@ else()
   target_link_libraries(bipedgen_models INTERFACE Eigen3::Eigen)
 endif()
 
+# Debian's interpreter (its python3-* packages), never the python3 first on PATH: the Python module
+# (python/) and the GIF encoder of biped simulate --video.
+set(BIPEDGEN_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for and the scripts run with")
 add_subdirectory(runtime)
 
 # What `make lint` builds before clang-tidy parses the sources: the generated headers.

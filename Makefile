@@ -24,9 +24,10 @@ demo: build
 	$(BUILD)/generator/bipedgen verify --model generator/models/paper_biped.yaml
 	$(BUILD)/runtime/biped gait --params runtime/config/robot.yaml --gait runtime/config/gait.yaml --out $(DEMO_OUT)
 	@if $(BUILD)/runtime/biped simulate --help > /dev/null 2>&1; then \
-	  $(BUILD)/runtime/biped simulate --params runtime/config/robot.yaml --gait runtime/config/gait.yaml --out $(DEMO_OUT)/mujoco; \
+	  $(BUILD)/runtime/biped simulate --params runtime/config/robot.yaml --gait runtime/config/gait.yaml --out $(DEMO_OUT)/mujoco \
+	    $$($(BUILD)/runtime/biped simulate --help | grep -q -- --video && echo --video $(DEMO_OUT)/walk.gif); \
 	else echo "bipedgen demo: biped was built without MuJoCo: the replay is skipped"; fi
-	@echo "bipedgen demo: the walk's gait.csv, summary.json and figures (SVG, PNG) are in $(DEMO_OUT)/, the MuJoCo replay in $(DEMO_OUT)/mujoco/"
+	@echo "bipedgen demo: the walk's gait.csv, summary.json and figures (SVG, PNG) are in $(DEMO_OUT)/, the MuJoCo replay in $(DEMO_OUT)/mujoco/, its animation $(DEMO_OUT)/walk.gif"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)

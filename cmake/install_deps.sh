@@ -10,7 +10,8 @@ packages=(cmake g++ make pkg-config
           clang-tidy clang-format       # make lint, make format
           python3-dev python3-pybind11 python3-numpy python3-pytest python3-yaml  # import bipedgen (python/) and its tests
           python3-matplotlib python3-pil   # examples/plot_walk.py and its test
-          python3-distributed)             # examples/design_sweep.py (dask.distributed)
+          python3-distributed              # examples/design_sweep.py (dask.distributed)
+          libosmesa6-dev)                  # biped simulate --video: MuJoCo offscreen, headless (the GIF by python3-pil)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

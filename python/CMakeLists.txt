@@ -4,7 +4,6 @@
 # on PATH may be another one, without Debian's numpy, pybind11 and pytest);
 # BIPEDGEN_PYTHON overrides it. Not built in the sanitizer and fuzz builds (an
 # instrumented module cannot be loaded into an uninstrumented interpreter).
-set(BIPEDGEN_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for and tested with")
 if(CMAKE_BUILD_TYPE MATCHES "^(Sanitize|Fuzz)$")
   message(STATUS "bipedgen: the Python module is not built in a ${CMAKE_BUILD_TYPE} build")
   return()
@@ -69,3 +68,10 @@ add_test(NAME example_design_sweep
          COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                  ${PROJECT_SOURCE_DIR}/examples/tests/test_design_sweep.py)
 set_tests_properties(example_design_sweep PROPERTIES TIMEOUT 120)
+
+# biped simulate --video (runtime/src/mujoco/walk_video.cpp), its GIF read back with Pillow.
+if(TARGET biped_mujoco)
+  add_test(NAME simulate_video COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                       ${PROJECT_SOURCE_DIR}/tests/video/test_simulate_video.py)
+  set_tests_properties(simulate_video PROPERTIES TIMEOUT 120)
+endif()

@@ -24,6 +24,9 @@
 
 #include "biped/io/simulation_output.hpp"
 #include "biped/mujoco/walk_replay.hpp"
+#ifdef BIPED_HAVE_VIDEO
+#include "biped/mujoco/walk_video.hpp"
+#endif
 
 namespace {
 // MuJoCo prints its warnings on stdout (and into MUJOCO_LOG.TXT): stdout carries the JSON.
@@ -88,6 +91,11 @@ int main(int argc, char** argv) {
   std::string true_params;
   simulate->add_option("--true-params", true_params,
                        "the robot MuJoCo simulates, if not --params (a model error: masses, inertias, centres of mass)");
+#ifdef BIPED_HAVE_VIDEO
+  std::string video_file;
+  biped::VideoOptions video;
+  simulate->add_option("--video", video_file, "also write an animation of the replay (GIF: MuJoCo's scene, offscreen)");
+#endif
   simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")
       ->capture_default_str()
       ->check(CLI::Range(1e-5, 2e-3));
@@ -127,10 +135,23 @@ int main(int argc, char** argv) {
       if (!true_params.empty()) sim_options.true_robot = biped::load_parameters(true_params);
       const biped::GaitSpec spec = biped::load_gait(gait_file);
       if (!push.empty()) sim_options.push = biped::push_from(push, sim_steps, spec.step_period, "--push");
+#ifdef BIPED_HAVE_VIDEO
+      if (!video_file.empty()) {
+        biped::check_video_file(video_file);
+        sim_options.frame_period = 1 / video.fps;
+      }
+#endif
       const biped::WalkReplay replay = biped::replay_walk(robot, spec, sim_steps, sim_options);
       const auto files = biped::write_simulation(replay.walk, replay.tracked, replay.torso_fixed, sim_out);
       std::cout << biped::simulation_summary(replay.tracked, replay.torso_fixed).dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+#ifdef BIPED_HAVE_VIDEO
+      if (!video_file.empty()) {
+        biped::write_walk_video(sim_options.true_robot.value_or(robot), replay.walk, replay.tracked, sim_options.contact, video_file,
+                                video);
+        std::cerr << "wrote " << video_file << "\n";
+      }
+#endif
     }
 #endif
     return 0;

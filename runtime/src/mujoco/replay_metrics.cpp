@@ -41,6 +41,8 @@ std::array<double, 2> sole_normal_forces(const mjModel* m, const mjData* d, int 
   return fz;
 }
 
+}  // namespace
+
 StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radius) {
   StickFrame f{d->time, {}};
   const auto body = [&](const char* name) { return mj_name2id(m, mjOBJ_BODY, name); };
@@ -64,8 +66,6 @@ StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radi
   }
   return f;
 }
-
-}  // namespace
 
 ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, GaitSpec gait, size_t timesteps)
     : m_(m), R_(robot("R")), beta_(robot("beta")), b3_(robot("b3")), leg_(robot("l1") + robot("l2") + robot("R")), gait_(std::move(gait)) {

@@ -89,6 +89,8 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
   const double end = walk.samples.back().t;
   const int max_steps = static_cast<int>(end / o.contact.timestep) + 10;
   ReplayMetrics metrics(m, simulated, walk.gait, static_cast<size_t>(max_steps));
+  std::vector<PoseFrame> frames;
+  double next_frame = 0;
   for (int n = 0; d->time < end && n < max_steps && !metrics.fell(); ++n) {
     const PlanState plan = plan_at(walk, d->time, o.torso_fixed, &sample);
     const WalkSample& s = *sample;
@@ -107,8 +109,14 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
       break;
     }
     metrics.record(d, plan, s, followed_zmp(models, plan, s.stance_x));
+    if (o.frame_period > 0 && d->time >= next_frame) {
+      frames.push_back({d->time, std::vector<double>(d->qpos, d->qpos + m->nq)});
+      next_frame += o.frame_period;
+    }
   }
-  return metrics.finish();
+  SimulationResult result = metrics.finish();
+  result.pose_frames = std::move(frames);
+  return result;
 }
 
 }  // namespace biped

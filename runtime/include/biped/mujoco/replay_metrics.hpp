@@ -13,6 +13,9 @@ struct mjData_;
 
 namespace biped {
 
+// MuJoCo's body positions now as a stick figure (StickFrame's points); b3: the torso's COM height, radius: R.
+StickFrame stick_frame(const mjModel_* m, const mjData_* d, double b3, double radius);
+
 class ReplayMetrics {
  public:
   // timesteps: how many are expected (the samples are reserved for them)

@@ -30,6 +30,7 @@ struct SimulationOptions {
     double at = 0, force = 0, duration = 0.1;
   } push;
   ControllerKind controller = ControllerKind::mujoco_inverse_dynamics;
+  double frame_period = 0;  // s, > 0: keep MuJoCo's qpos this often (the animation's frames, walk_video.hpp)
   WalkerContact contact;
   TrackingGains gains;
 };
@@ -45,6 +46,12 @@ struct StickFrame {
   std::array<std::array<double, 2>, 8> points;
 };
 
+// MuJoCo's generalised positions at one instant (an animation frame).
+struct PoseFrame {
+  double t;
+  std::vector<double> qpos;
+};
+
 struct SimulationResult {
   std::vector<SimulationSample> samples;
   bool fell = false;
@@ -58,6 +65,7 @@ struct SimulationResult {
   double rolling_violation_max = 0;             // m, |rack - R (level + beta)|
   double sole_tilt_max = 0;                     // rad, the pitch of a sole the plan has on the floor (a tipping sole)
   std::vector<StickFrame> stick_frames;         // every 0.2 s
+  std::vector<PoseFrame> pose_frames;           // every options.frame_period (none when 0)
 };
 
 // robot: what the plan and the controller know (and MuJoCo simulates, unless options.true_robot)
