@@ -23,12 +23,14 @@ extern char** environ;  // NOLINT: POSIX, for posix_spawn
 namespace biped {
 namespace {
 
+using Colour = std::array<float, 4>;  // RGBA, 0..1
+
 // An OSMesa context rendering into memory, current for its lifetime: MuJoCo's renderer needs a GL
 // context, and OSMesa gives one without a display.
 class OffscreenContext {
  public:
-  OffscreenContext(int width, int height) : buffer_(static_cast<size_t>(width) * height * 4) {
-    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  OffscreenContext(int width, int height)
+      : buffer_(static_cast<size_t>(width) * height * 4), context_(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr)) {
     if (context_ == nullptr) throw std::runtime_error("--video: OSMesa could not create an offscreen GL context");
     if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height) == 0) {
       OSMesaDestroyContext(context_);
@@ -78,26 +80,26 @@ class SceneRenderer {
   // One frame: MuJoCo's scene (floor, soles), the links drawn between MuJoCo's body
   // positions (the walker's bodies carry inertia, not shapes), and a ball on the floor at each
   // marked x; RGB rows, bottom first.
-  void render(mjData* d, const StickFrame& links, const std::vector<std::pair<double, const float*>>& floor_marks, unsigned char* rgb) {
+  void render(mjData* d, const StickFrame& links, const std::vector<std::pair<double, const Colour*>>& floor_marks, unsigned char* rgb) {
     mjv_updateScene(m_, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-    static constexpr float kTorso[4] = {0.55F, 0.55F, 0.6F, 1}, kLeft[4] = {0.95F, 0.65F, 0.2F, 1}, kRight[4] = {0.6F, 0.35F, 0.1F, 1};
+    static constexpr Colour kTorso = {0.55F, 0.55F, 0.6F, 1}, kLeft = {0.95F, 0.65F, 0.2F, 1}, kRight = {0.6F, 0.35F, 0.1F, 1};
     // StickFrame: torso tip, hip, then per leg (left, right) knee, circle centre a, sole centre
     const std::array<std::array<int, 2>, 7> segments = {{{0, 1}, {1, 2}, {2, 3}, {3, 4}, {1, 5}, {5, 6}, {6, 7}}};
-    const std::array<const float*, 7> colours = {kTorso, kLeft, kLeft, kLeft, kRight, kRight, kRight};
+    const std::array<const Colour*, 7> colours = {&kTorso, &kLeft, &kLeft, &kLeft, &kRight, &kRight, &kRight};
     for (size_t i = 0; i < segments.size() && scene_.ngeom < scene_.maxgeom; ++i) {
       const auto& a = links.points[static_cast<size_t>(segments[i][0])];
       const auto& b = links.points[static_cast<size_t>(segments[i][1])];
-      const double y = colours[i] == kLeft ? -0.06 : (colours[i] == kRight ? 0.06 : 0);  // the left leg nearer the camera
+      const double y = colours[i] == &kLeft ? -0.06 : (colours[i] == &kRight ? 0.06 : 0);  // the left leg nearer the camera
       mjvGeom* g = &scene_.geoms[scene_.ngeom++];
-      mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, colours[i]);
+      mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, colours[i]->data());
       mjv_makeConnector(g, mjGEOM_CAPSULE, i == 0 ? 0.05 : 0.025, a[0], y, a[1], b[0], y, b[1]);
     }
     for (size_t i = 0; i < floor_marks.size() && scene_.ngeom < scene_.maxgeom; ++i) {
       const auto& [x, colour] = floor_marks[i];
-      const mjtNum size[3] = {0.03, 0.03, 0.03};
+      const std::array<mjtNum, 3> size = {0.03, 0.03, 0.03};
       // on the floor in front of the soles, one row a mark (they are millimetres apart in x)
-      const mjtNum pos[3] = {x, -0.12 - 0.08 * static_cast<double>(i), 0.03};
-      mjv_initGeom(&scene_.geoms[scene_.ngeom++], mjGEOM_SPHERE, size, pos, nullptr, colour);
+      const std::array<mjtNum, 3> pos = {x, -0.12 - 0.08 * static_cast<double>(i), 0.03};
+      mjv_initGeom(&scene_.geoms[scene_.ngeom++], mjGEOM_SPHERE, size.data(), pos.data(), nullptr, colour->data());
     }
     mjr_render(viewport_, &scene_, &context_);
     mjr_readPixels(rgb, nullptr, viewport_, &context_);
@@ -155,8 +157,8 @@ void write_walk_video(const ParameterSet& robot, const Walk& walk, const Simulat
   const OffscreenContext gl(video.width, video.height);
   SceneRenderer renderer(m, video.width, video.height);
   renderer.frame_walk(walk.samples.front().stance_x, walk.samples.back().stance_x + walk.gait.step_length);
-  static constexpr float kZmpColour[4] = {0.85F, 0.1F, 0.1F, 1};  // planned ZMP
-  static constexpr float kCopColour[4] = {0.1F, 0.3F, 0.9F, 1};   // simulated centre of pressure
+  static constexpr Colour kZmpColour = {0.85F, 0.1F, 0.1F, 1};  // planned ZMP
+  static constexpr Colour kCopColour = {0.1F, 0.3F, 0.9F, 1};   // simulated centre of pressure
   const size_t frame_bytes = static_cast<size_t>(video.width) * video.height * 3;
   std::vector<unsigned char> frames(frame_bytes * tracked.pose_frames.size());
   for (size_t f = 0; f < tracked.pose_frames.size(); ++f) {
@@ -164,8 +166,8 @@ void write_walk_video(const ParameterSet& robot, const Walk& walk, const Simulat
     std::copy(pose.qpos.begin(), pose.qpos.end(), d->qpos);
     mj_forward(m, d);
     const SimulationSample& s = sample_at(tracked, pose.t);
-    std::vector<std::pair<double, const float*>> marks = {{s.zmp_planned, kZmpColour}};
-    if (std::isfinite(s.cop_x)) marks.emplace_back(s.cop_x, kCopColour);
+    std::vector<std::pair<double, const Colour*>> marks = {{s.zmp_planned, &kZmpColour}};
+    if (std::isfinite(s.cop_x)) marks.emplace_back(s.cop_x, &kCopColour);
     renderer.render(d, stick_frame(m, d, robot("b3"), robot("R")), marks, frames.data() + f * frame_bytes);
   }
 
@@ -173,9 +175,10 @@ void write_walk_video(const ParameterSet& robot, const Walk& walk, const Simulat
   fsys::create_directories(work);
   const fsys::path raw = work / "frames.rgb", staged = target.parent_path() / ("." + target.filename().string() + ".tmp.gif");
   try {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): ostream::write takes char, the pixels are unsigned char
     std::ofstream(raw, std::ios::binary).write(reinterpret_cast<const char*>(frames.data()), static_cast<std::streamsize>(frames.size()));
-    run_encoder({BIPED_PYTHON, BIPED_SCRIPTS_DIR "/frames_to_gif.py", std::to_string(video.width), std::to_string(video.height),
-                 std::to_string(video.fps), raw.string(), staged.string()});
+    run_encoder({BIPED_PYTHON, std::string(BIPED_SCRIPTS_DIR) + "/frames_to_gif.py", std::to_string(video.width),
+                 std::to_string(video.height), std::to_string(video.fps), raw.string(), staged.string()});
     fsys::rename(staged, target);
   } catch (...) {
     fsys::remove_all(work);
