@@ -41,5 +41,6 @@ def simulate(
     bandwidth: Optional[float] = None,
     timestep: Optional[float] = None,
     out: Optional[str] = None,
+    video: Optional[str] = None,
 ) -> dict[str, Any]: ...
 def verify(model: Optional[str] = None, printed: Optional[str] = None) -> list[dict[str, Any]]: ...

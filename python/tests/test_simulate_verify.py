@@ -19,6 +19,17 @@ def test_simulate_returns_the_summary_of_biped_simulate(biped_exe, tmp_path):
 
 
 @pytest.mark.skipif(not bipedgen.has_mujoco, reason="built without MuJoCo")
+def test_simulate_writes_the_animation(tmp_path):
+    from PIL import Image
+
+    bipedgen.simulate(steps=1, video=str(tmp_path / "walk.gif"))
+    with Image.open(tmp_path / "walk.gif") as gif:
+        assert gif.n_frames in (28, 29)  # 1.4 s at 20 frames per second
+    with pytest.raises(ValueError, match="directory does not exist"):
+        bipedgen.simulate(steps=1, video=str(tmp_path / "absent" / "walk.gif"))
+
+
+@pytest.mark.skipif(not bipedgen.has_mujoco, reason="built without MuJoCo")
 def test_simulate_rejects_bad_options():
     with pytest.raises(ValueError, match="push: the time must be within the walk"):
         bipedgen.simulate(steps=1, push=[100.0, 10.0])
