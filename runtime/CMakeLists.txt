@@ -17,6 +17,7 @@ add_library(biped_runtime
   src/planning/walk.cpp
   src/io/parameter_file.cpp
   src/io/gait_file.cpp
+  src/io/gait_columns.cpp
   src/io/gait_output.cpp
   src/io/gnuplot_figures.cpp
   src/io/gait_plots.cpp
@@ -49,6 +50,7 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
     src/mujoco/inverse_dynamics_controller.cpp
     src/mujoco/replay_metrics.cpp
     src/mujoco/walking_simulation.cpp
+    src/mujoco/walk_replay.cpp
     src/io/simulation_output.cpp
   )
   target_include_directories(biped_mujoco PUBLIC include ${MUJOCO_INCLUDE_DIR})
@@ -56,6 +58,20 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
   target_compile_options(biped_mujoco PRIVATE -Wall -Wextra)
   target_link_libraries(biped PRIVATE biped_mujoco)
   target_compile_definitions(biped PRIVATE BIPED_HAVE_MUJOCO)
+  # The animation (biped simulate --video): MuJoCo's renderer offscreen through OSMesa (headless), the GIF
+  # by Pillow under Debian's interpreter (runtime/scripts/frames_to_gif.py).
+  find_library(OSMESA_LIBRARY OSMesa)
+  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+  if(OSMESA_LIBRARY AND OSMESA_INCLUDE_DIR)
+    target_sources(biped_mujoco PRIVATE src/mujoco/walk_video.cpp)
+    target_include_directories(biped_mujoco PRIVATE ${OSMESA_INCLUDE_DIR})
+    target_link_libraries(biped_mujoco PRIVATE ${OSMESA_LIBRARY})
+    target_compile_definitions(biped_mujoco PRIVATE BIPED_PYTHON="${BIPEDGEN_PYTHON}" BIPED_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+    target_compile_definitions(biped PRIVATE BIPED_HAVE_VIDEO)
+    set(BIPED_HAVE_VIDEO ON PARENT_SCOPE)  # for the Python module's simulate(video=...)
+  else()
+    message(STATUS "bipedgen: OSMesa not found: biped simulate has no --video")
+  endif()
 else()
   message(STATUS "bipedgen: MuJoCo not found: the MuJoCo cross-check is not built")
 endif()
