@@ -13,6 +13,7 @@ add_executable(runtime_tests
   test_cyclic_tridiagonal.cpp
   test_generated_trig.cpp
   test_exit_policy.cpp
+  test_emitted_derivatives.cpp
 )
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(runtime_tests PRIVATE bipedgen_test_main biped_runtime)

@@ -76,36 +76,64 @@ struct Constants {
   S k28;  // R*g*m + R*g*m1 + R*g*m2 + R*g*m3
   S k29;  // b1*c_beta*g*m1 + c_beta*g*l1*m + c_beta*g*l1*m2 + c_beta*g*l1*m3
   S k30;  // b1*g*m1*s_beta + g*l1*m*s_beta + g*l1*m2*s_beta + g*l1*m3*s_beta
-  S k31;  // b1*s_beta
-  S k32;  // b1*c_beta
-  S k33;  // R
-  S k34;  // b2
-  S k35;  // l1*s_beta
-  S k36;  // c_beta*l1
-  S k37;  // l2
-  S k38;  // b3
-  S k39;  // b1*c_beta/R
-  S k40;  // b1*s_beta/R^2
-  S k41;  // b1*s_beta/R
-  S k42;  // b1*c_beta/R^2
-  S k43;  // c_beta*l1/R
-  S k44;  // l1*s_beta/R^2
-  S k45;  // l1*s_beta/R
-  S k46;  // c_beta*l1/R^2
-  S k47;  // g*m + g*m1 + g*m2 + g*m3
-  S k48;  // I1/R + R*m + R*m1 + R*m2 + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m2/R + l1^2*m3/R
-  S k49;  // R*b3*m3
-  S k50;  // R*b2*m2 + R*l2*m + R*l2*m3
-  S k51;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m2 + 2*c_beta*l1*m3
-  S k52;  // b3*c_beta*l1*m3
-  S k53;  // b3*l1*m3*s_beta
-  S k54;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m3
-  S k55;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m3*s_beta
-  S k56;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m2*s_beta + 2*l1*m3*s_beta
+  S k31;  // b1*c_beta*g*m1/R^2 + c_beta*g*l1*m/R^2 + c_beta*g*l1*m2/R^2 + c_beta*g*l1*m3/R^2
+  S k32;  // 2*b1*m1*s_beta/R^2 + 2*l1*m*s_beta/R^2 + 2*l1*m2*s_beta/R^2 + 2*l1*m3*s_beta/R^2
+  S k33;  // b1*c_beta*m1/R^3 + c_beta*l1*m/R^3 + c_beta*l1*m2/R^3 + c_beta*l1*m3/R^3
+  S k34;  // b1*g*m1*s_beta/R^2 + g*l1*m*s_beta/R^2 + g*l1*m2*s_beta/R^2 + g*l1*m3*s_beta/R^2
+  S k35;  // 2*b1*c_beta*m1/R^2 + 2*c_beta*l1*m/R^2 + 2*c_beta*l1*m2/R^2 + 2*c_beta*l1*m3/R^2
+  S k36;  // b1*m1*s_beta/R^3 + l1*m*s_beta/R^3 + l1*m2*s_beta/R^3 + l1*m3*s_beta/R^3
+  S k37;  // 2*b2*m2 + 2*l2*m + 2*l2*m3
+  S k38;  // 2*b2*l1*m2*s_beta/R + 2*l1*l2*m*s_beta/R + 2*l1*l2*m3*s_beta/R
+  S k39;  // 2*b2*c_beta*l1*m2/R + 2*c_beta*l1*l2*m/R + 2*c_beta*l1*l2*m3/R
+  S k40;  // 2*b3*m3
+  S k41;  // 2*b3*l1*m3*s_beta/R
+  S k42;  // 2*b3*c_beta*l1*m3/R
+  S k43;  // b2*c_beta*l1*m2/R^3 + c_beta*l1*l2*m/R^3 + c_beta*l1*l2*m3/R^3
+  S k44;  // b2*l1*m2*s_beta/R^3 + l1*l2*m*s_beta/R^3 + l1*l2*m3*s_beta/R^3
+  S k45;  // 2*b2*l1*m2*s_beta/R^2 + 2*l1*l2*m*s_beta/R^2 + 2*l1*l2*m3*s_beta/R^2
+  S k46;  // 2*b2*c_beta*l1*m2/R^2 + 2*c_beta*l1*l2*m/R^2 + 2*c_beta*l1*l2*m3/R^2
+  S k47;  // 2*b3*l2*m3
+  S k48;  // b3*c_beta*l1*m3/R^3
+  S k49;  // b3*l1*m3*s_beta/R^3
+  S k50;  // 2*b3*l1*m3*s_beta/R^2
+  S k51;  // 2*b3*c_beta*l1*m3/R^2
+  S k52;  // b1*s_beta
+  S k53;  // b1*c_beta
+  S k54;  // R
+  S k55;  // b2
+  S k56;  // l1*s_beta
+  S k57;  // c_beta*l1
+  S k58;  // l2
+  S k59;  // b3
+  S k60;  // b1*c_beta/R
+  S k61;  // b1*s_beta/R^2
+  S k62;  // b1*s_beta/R
+  S k63;  // b1*c_beta/R^2
+  S k64;  // c_beta*l1/R
+  S k65;  // l1*s_beta/R^2
+  S k66;  // l1*s_beta/R
+  S k67;  // c_beta*l1/R^2
+  S k68;  // g*m + g*m1 + g*m2 + g*m3
+  S k69;  // I1/R + R*m + R*m1 + R*m2 + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m2/R + l1^2*m3/R
+  S k70;  // R*b3*m3
+  S k71;  // R*b2*m2 + R*l2*m + R*l2*m3
+  S k72;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m2 + 2*c_beta*l1*m3
+  S k73;  // b3*c_beta*l1*m3
+  S k74;  // b3*l1*m3*s_beta
+  S k75;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m3
+  S k76;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m3*s_beta
+  S k77;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m2*s_beta + 2*l1*m3*s_beta
+  S k78;  // m + m1 + m2 + m3
+  S k79;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m3
+  S k80;  // 2*b2*l1*m2*s_beta + 2*l1*l2*m*s_beta + 2*l1*l2*m3*s_beta
+  S k81;  // 2*b2*c_beta*l1*m2 + 2*c_beta*l1*l2*m + 2*c_beta*l1*l2*m3
+  S k82;  // 2*R*b3*m3
+  S k83;  // 2*b3*l1*m3*s_beta
+  S k84;  // 2*b3*c_beta*l1*m3
 };
 
 /// The constants for one set of parameters.
-/// Operations: 92 add/sub, 137 mul, 72 div, 0 sin/cos (301 in all).
+/// Operations: 133 add/sub, 175 mul, 120 div, 0 sin/cos (428 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -168,9 +196,25 @@ Constants<S> constants(const Params<S>& p) {
   const S t52 = t30 * (S(1) / S(2));
   const S t53 = t3 * (S(1) / S(2));
   const S t54 = p.R * p.g;
-  const S t55 = p.b1 * s_beta;
-  const S t56 = p.l1 * s_beta;
-  const S t57 = p.R * p.l2;
+  const S t55 = p.R * t0;
+  const S t56 = S(2) * p.b2;
+  const S t57 = S(2) * p.l2;
+  const S t58 = s_beta * p.m2 * p.l1 * t56;
+  const S t59 = t14 * p.l2;
+  const S t60 = s_beta * p.m * t59;
+  const S t61 = s_beta * p.m3 * t59;
+  const S t62 = p.m2 * p.l1 * c_beta * t56;
+  const S t63 = t9 * p.l2;
+  const S t64 = p.m * t63;
+  const S t65 = p.m3 * t63;
+  const S t66 = S(2) * p.b3;
+  const S t67 = s_beta * p.m3 * p.l1 * t66;
+  const S t68 = p.m3 * p.l1 * c_beta * t66;
+  const S t69 = p.b1 * s_beta;
+  const S t70 = p.l1 * s_beta;
+  const S t71 = p.R * p.l2;
+  const S t72 = p.R * S(2);
+  const S t73 = p.l2 * t72;
   k.k0 = S(1) / p.R;
   k.k1 = p.m3 + p.m2 + p.m1 + p.m + p.I1 / t0 + t2 / t0 + t4 / t0 + t5 / t0 + t6 / t0;
   k.k2 = t8 / p.R + t10 / p.R + t11 / p.R + t12 / p.R;
@@ -202,32 +246,60 @@ Constants<S> constants(const Params<S>& p) {
   k.k28 = p.m * t54 + p.m1 * t54 + p.m2 * t54 + p.m3 * t54;
   k.k29 = t50 + t49 + t46 + t48;
   k.k30 = t45 + t44 + t41 + t43;
-  k.k31 = t55;
-  k.k32 = t36;
-  k.k33 = p.R;
-  k.k34 = p.b2;
-  k.k35 = t56;
-  k.k36 = t19;
-  k.k37 = p.l2;
-  k.k38 = p.b3;
-  k.k39 = t36 / p.R;
-  k.k40 = t55 / t0;
-  k.k41 = t55 / p.R;
-  k.k42 = t36 / t0;
-  k.k43 = t19 / p.R;
-  k.k44 = t56 / t0;
-  k.k45 = t56 / p.R;
-  k.k46 = t19 / t0;
-  k.k47 = p.m * p.g + p.m1 * p.g + p.m2 * p.g + p.m3 * p.g;
-  k.k48 = p.I1 / p.R + p.R * p.m + p.R * p.m1 + p.R * p.m2 + p.R * p.m3 + t2 / p.R + t4 / p.R + t5 / p.R + t6 / p.R;
-  k.k49 = p.m3 * p.R * p.b3;
-  k.k50 = p.m2 * p.R * p.b2 + p.m * t57 + p.m3 * t57;
-  k.k51 = t12 + t11 + t8 + t10;
-  k.k52 = t27;
-  k.k53 = t28;
-  k.k54 = t22 + t18 + t21;
-  k.k55 = t26 + t23 + t25;
-  k.k56 = t17 + t16 + t13 + t15;
+  k.k31 = t46 / t0 + t48 / t0 + t49 / t0 + t50 / t0;
+  k.k32 = t13 / t0 + t15 / t0 + t16 / t0 + t17 / t0;
+  k.k33 = t37 / t55 + t38 / t55 + t39 / t55 + t40 / t55;
+  k.k34 = t41 / t0 + t43 / t0 + t44 / t0 + t45 / t0;
+  k.k35 = t8 / t0 + t10 / t0 + t11 / t0 + t12 / t0;
+  k.k36 = t32 / t55 + t33 / t55 + t34 / t55 + t35 / t55;
+  k.k37 = p.m2 * t56 + p.m * t57 + p.m3 * t57;
+  k.k38 = t58 / p.R + t60 / p.R + t61 / p.R;
+  k.k39 = t62 / p.R + t64 / p.R + t65 / p.R;
+  k.k40 = p.m3 * t66;
+  k.k41 = t67 / p.R;
+  k.k42 = t68 / p.R;
+  k.k43 = t18 / t55 + t21 / t55 + t22 / t55;
+  k.k44 = t23 / t55 + t25 / t55 + t26 / t55;
+  k.k45 = t58 / t0 + t60 / t0 + t61 / t0;
+  k.k46 = t62 / t0 + t64 / t0 + t65 / t0;
+  k.k47 = p.m3 * p.l2 * t66;
+  k.k48 = t27 / t55;
+  k.k49 = t28 / t55;
+  k.k50 = t67 / t0;
+  k.k51 = t68 / t0;
+  k.k52 = t69;
+  k.k53 = t36;
+  k.k54 = p.R;
+  k.k55 = p.b2;
+  k.k56 = t70;
+  k.k57 = t19;
+  k.k58 = p.l2;
+  k.k59 = p.b3;
+  k.k60 = t36 / p.R;
+  k.k61 = t69 / t0;
+  k.k62 = t69 / p.R;
+  k.k63 = t36 / t0;
+  k.k64 = t19 / p.R;
+  k.k65 = t70 / t0;
+  k.k66 = t70 / p.R;
+  k.k67 = t19 / t0;
+  k.k68 = p.m * p.g + p.m1 * p.g + p.m2 * p.g + p.m3 * p.g;
+  k.k69 = p.I1 / p.R + p.R * p.m + p.R * p.m1 + p.R * p.m2 + p.R * p.m3 + t2 / p.R + t4 / p.R + t5 / p.R + t6 / p.R;
+  k.k70 = p.m3 * p.R * p.b3;
+  k.k71 = p.m2 * p.R * p.b2 + p.m * t71 + p.m3 * t71;
+  k.k72 = t12 + t11 + t8 + t10;
+  k.k73 = t27;
+  k.k74 = t28;
+  k.k75 = t22 + t18 + t21;
+  k.k76 = t26 + t23 + t25;
+  k.k77 = t17 + t16 + t13 + t15;
+  k.k78 = p.m3 + p.m2 + p.m1 + p.m;
+  k.k79 = p.m2 * p.b2 * t72 + p.m * t73 + p.m3 * t73;
+  k.k80 = t61 + t58 + t60;
+  k.k81 = t65 + t62 + t64;
+  k.k82 = p.m3 * p.b3 * t72;
+  k.k83 = t67;
+  k.k84 = t68;
   return k;
 }
 
@@ -399,6 +471,86 @@ S P(const Constants<S>& k, const Vector<S>& q) {
   return out;
 }
 
+/// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
+/// Operations: 124 add/sub, 202 mul, 0 div, 6 sin/cos (332 in all).
+template <class S>
+void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
+  using std::cos;
+  using std::sin;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = sin(q(1));
+  const S t3 = qd(1) * qd(1);
+  const S t4 = qdd(1) * k.k5 + k.k6 * t3;
+  const S t5 = cos(q(1));
+  const S t6 = k.k5 * t3;
+  const S t7 = qdd(1) * k.k6;
+  const S t8 = sin(q(2));
+  const S t9 = qd(2) * qd(2);
+  const S t10 = qdd(2) * k.k8 + k.k9 * t9;
+  const S t11 = cos(q(2));
+  const S t12 = k.k8 * t9;
+  const S t13 = qdd(2) * k.k9;
+  const S t14 = qd(0) * qd(0);
+  const S t15 = cos(t0);
+  const S t16 = t5 * qdd(1);
+  const S t17 = t11 * qdd(2);
+  const S t18 = qd(2) * t8 * qd(2);
+  const S t19 = qd(1) * t2 * qd(1);
+  const S t20 = k.k11 * t8 * qdd(2);
+  const S t21 = k.k11 * qd(2) * t11 * qd(2);
+  const S t22 = t1 * (qdd(0) * k.k5 - t14 * k.k15) + t15 * (qdd(0) * k.k6 + t14 * k.k16) + t20 + t21 - k.k21;
+  const S t23 = t15 * k.k5;
+  const S t24 = t1 * k.k6;
+  const S t25 = t17 * k.k11;
+  const S t26 = t18 * k.k11;
+  const S t27 = t25 - t26;
+  const S t28 = qd(0) * qd(0) * (t15 * k.k15 + t1 * k.k16);
+  const S t29 = t1 * (qdd(0) * k.k8 - t14 * k.k17) + t15 * (qdd(0) * k.k9 + t14 * k.k18) + k.k11 * t2 * qdd(1) + k.k11 * qd(1) * t5 * qd(1) - k.k22;
+  const S t30 = t15 * k.k8;
+  const S t31 = t1 * k.k9;
+  const S t32 = t16 * k.k11;
+  const S t33 = t19 * k.k11;
+  const S t34 = qd(0) * qd(0) * (t15 * k.k17 + t1 * k.k18);
+  const S t35 = t3 * k.k16 - qdd(1) * k.k15;
+  const S t36 = t9 * k.k18 - qdd(2) * k.k17;
+  const S t37 = qdd(2) * k.k18 + t9 * k.k17;
+  const S t38 = qdd(1) * k.k16 + t3 * k.k15;
+  const S t39 = t24 - k.k4 - t23;
+  const S t40 = t15 * k.k6 + t1 * k.k5;
+  const S t41 = t31 - k.k7 - t30;
+  const S t42 = t15 * k.k9 + t1 * k.k8;
+  const S t43 = t14 * k.k44;
+  const S t44 = qdd(0) * k.k16;
+  const S t45 = qdd(0) * k.k15 + t14 * k.k43;
+  const S t46 = k.k47 * t2 * t11;
+  const S t47 = k.k47 * t5 * t8;
+  const S t48 = t14 * k.k49;
+  const S t49 = qdd(0) * k.k18;
+  const S t50 = qdd(0) * k.k17 + t14 * k.k48;
+  tau(0) = t1 * (t2 * t4 + t5 * (t6 - t7) + t8 * t10 + t11 * (t12 - t13) - (k.k14 * t14 + k.k20 + qdd(0) * k.k3)) + t15 * (t2 * (t7 - t6) + t5 * t4 + t8 * (t13 - t12) + t11 * t10 + qdd(0) * k.k2 - k.k19 - k.k13 * t14) + k.k4 * t16 + qdd(0) * k.k1 + k.k7 * t17 - k.k7 * t18 - k.k4 * t19;
+  tau(1) = t2 * t22 + t5 * (qdd(0) * (k.k4 + t23 - t24) + t27 - t28) + qdd(1) * k.k10;
+  tau(2) = t8 * t29 + t11 * (qdd(0) * (k.k7 + t30 - t31) + t32 - t33 - t34) + qdd(2) * k.k12;
+  tau_q(0, 0) = t1 * (t2 * t35 + t8 * t36 + t14 * k.k36 + k.k34 - qdd(0) * k.k35 - t11 * t37 - t5 * t38) + t15 * (t2 * t38 + t5 * t35 + t8 * t37 + t11 * t36 - (t14 * k.k33 + k.k31 + qdd(0) * k.k32));
+  tau_qd(0, 0) = -(qd(0) * (t15 * k.k32 + t1 * k.k35));
+  tau_q(0, 1) = t2 * (qdd(1) * t39 - qd(1) * qd(1) * t40) + t5 * (qd(1) * qd(1) * t39 + qdd(1) * t40);
+  tau_qd(0, 1) = qd(1) * (t2 * (t1 * k.k38 - k.k37 - t15 * k.k39) + t5 * (t15 * k.k38 + t1 * k.k39));
+  tau_q(0, 2) = t8 * (qdd(2) * t41 - qd(2) * qd(2) * t42) + t11 * (qd(2) * qd(2) * t41 + qdd(2) * t42);
+  tau_qd(0, 2) = qd(2) * (t8 * (t1 * k.k41 - k.k40 - t15 * k.k42) + t11 * (t15 * k.k41 + t1 * k.k42));
+  tau_q(1, 0) = t1 * (t5 * (t43 - t44) - t2 * t45) + t15 * (t2 * (t44 - t43) - t5 * t45);
+  tau_qd(1, 0) = qd(0) * (t15 * (t2 * k.k46 - t5 * k.k45) - t1 * (t5 * k.k46 + t2 * k.k45));
+  tau_q(1, 1) = t2 * (qdd(0) * t39 + t28 + t26 - t25) + t5 * t22;
+  tau_qd(1, 1) = S(0);
+  tau_q(1, 2) = t2 * t27 - t5 * (t21 + t20);
+  tau_qd(1, 2) = qd(2) * (t46 - t47);
+  tau_q(2, 0) = t1 * (t11 * (t48 - t49) - t8 * t50) + t15 * (t8 * (t49 - t48) - t11 * t50);
+  tau_qd(2, 0) = qd(0) * (t15 * (t8 * k.k51 - t11 * k.k50) - t1 * (t11 * k.k51 + t8 * k.k50));
+  tau_q(2, 1) = t5 * (k.k11 * t8 * qdd(1) - k.k11 * qd(1) * t11 * qd(1)) - t2 * (k.k11 * t11 * qdd(1) + k.k11 * qd(1) * t8 * qd(1));
+  tau_qd(2, 1) = qd(1) * (t47 - t46);
+  tau_q(2, 2) = t8 * (qdd(0) * t41 + t34 + t33 - t32) + t11 * t29;
+  tau_qd(2, 2) = S(0);
+}
+
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up.
 /// Operations: 24 add/sub, 15 mul, 0 div, 6 sin/cos (45 in all).
 template <class S>
@@ -409,24 +561,24 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t0 = q(0) * k.k0;
   const S t1 = sin(t0);
   const S t2 = cos(t0);
-  const S t3 = t1 * k.k36;
-  const S t4 = t2 * k.k35;
+  const S t3 = t1 * k.k57;
+  const S t4 = t2 * k.k56;
   const S t5 = sin(q(1));
-  const S t6 = t2 * k.k36;
+  const S t6 = t2 * k.k57;
   const S t7 = cos(q(1));
-  const S t8 = t1 * k.k35;
-  const S t9 = t5 * k.k37;
-  const S t10 = t7 * k.k37;
+  const S t8 = t1 * k.k56;
+  const S t9 = t5 * k.k58;
+  const S t10 = t7 * k.k58;
   const S t11 = sin(q(2));
   const S t12 = cos(q(2));
-  out(0, 0) = t1 * k.k32 + q(0) + t2 * k.k31;
-  out(1, 0) = k.k33 + t2 * k.k32 - t1 * k.k31;
-  out(0, 1) = t3 + t4 + q(0) + t5 * k.k34;
-  out(1, 1) = t6 + k.k33 + t7 * k.k34 - t8;
+  out(0, 0) = t1 * k.k53 + q(0) + t2 * k.k52;
+  out(1, 0) = k.k54 + t2 * k.k53 - t1 * k.k52;
+  out(0, 1) = t3 + t4 + q(0) + t5 * k.k55;
+  out(1, 1) = t6 + k.k54 + t7 * k.k55 - t8;
   out(0, 2) = t3 + t4 + q(0) + t9;
-  out(1, 2) = t6 + k.k33 + t10 - t8;
-  out(0, 3) = t3 + t4 + t9 + q(0) + t11 * k.k38;
-  out(1, 3) = t6 + t10 + k.k33 + t12 * k.k38 - t8;
+  out(1, 2) = t6 + k.k54 + t10 - t8;
+  out(0, 3) = t3 + t4 + t9 + q(0) + t11 * k.k59;
+  out(1, 3) = t6 + t10 + k.k54 + t12 * k.k59 - t8;
   return out;
 }
 
@@ -441,30 +593,30 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   const S t1 = cos(t0);
   const S t2 = sin(t0);
   const S t3 = qd(0) * qd(0);
-  const S t4 = qdd(0) * (S(1) + t1 * k.k43 - t2 * k.k45);
+  const S t4 = qdd(0) * (S(1) + t1 * k.k64 - t2 * k.k66);
   const S t5 = cos(q(1));
   const S t6 = t5 * qdd(1);
   const S t7 = sin(q(1));
   const S t8 = qd(1) * t7 * qd(1);
-  const S t9 = qd(0) * qd(0) * (t1 * k.k44 + t2 * k.k46);
-  const S t10 = t2 * (t3 * k.k44 - qdd(0) * k.k43);
-  const S t11 = t1 * (qdd(0) * k.k45 + t3 * k.k46);
+  const S t9 = qd(0) * qd(0) * (t1 * k.k65 + t2 * k.k67);
+  const S t10 = t2 * (t3 * k.k65 - qdd(0) * k.k64);
+  const S t11 = t1 * (qdd(0) * k.k66 + t3 * k.k67);
   const S t12 = qd(1) * t5 * qd(1);
   const S t13 = t7 * qdd(1);
-  const S t14 = t6 * k.k37;
-  const S t15 = t8 * k.k37;
-  const S t16 = t12 * k.k37;
-  const S t17 = t13 * k.k37;
+  const S t14 = t6 * k.k58;
+  const S t15 = t8 * k.k58;
+  const S t16 = t12 * k.k58;
+  const S t17 = t13 * k.k58;
   const S t18 = cos(q(2));
   const S t19 = sin(q(2));
-  out(0, 0) = qdd(0) * (t1 * k.k39 + S(1) - t2 * k.k41) - qd(0) * qd(0) * (t1 * k.k40 + t2 * k.k42);
-  out(1, 0) = t2 * (k.k40 * t3 - qdd(0) * k.k39) - t1 * (qdd(0) * k.k41 + k.k42 * t3);
-  out(0, 1) = t4 + k.k34 * t6 - k.k34 * t8 - t9;
-  out(1, 1) = t10 - (t11 + k.k34 * t12 + k.k34 * t13);
+  out(0, 0) = qdd(0) * (t1 * k.k60 + S(1) - t2 * k.k62) - qd(0) * qd(0) * (t1 * k.k61 + t2 * k.k63);
+  out(1, 0) = t2 * (k.k61 * t3 - qdd(0) * k.k60) - t1 * (qdd(0) * k.k62 + k.k63 * t3);
+  out(0, 1) = t4 + k.k55 * t6 - k.k55 * t8 - t9;
+  out(1, 1) = t10 - (t11 + k.k55 * t12 + k.k55 * t13);
   out(0, 2) = t4 + t14 - t15 - t9;
   out(1, 2) = t10 - (t11 + t16 + t17);
-  out(0, 3) = t4 + t14 + k.k38 * t18 * qdd(2) - k.k38 * qd(2) * t19 * qd(2) - t15 - t9;
-  out(1, 3) = t10 - (t11 + t17 + t16 + k.k38 * qd(2) * t18 * qd(2) + k.k38 * t19 * qdd(2));
+  out(0, 3) = t4 + t14 + k.k59 * t18 * qdd(2) - k.k59 * qd(2) * t19 * qd(2) - t15 - t9;
+  out(1, 3) = t10 - (t11 + t17 + t16 + k.k59 * qd(2) * t18 * qd(2) + k.k59 * t19 * qdd(2));
   return out;
 }
 
@@ -477,19 +629,19 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   Points<S> out;
   const S t0 = q(0) * k.k0;
   const S t1 = sin(t0);
-  const S t2 = t1 * k.k36;
+  const S t2 = t1 * k.k57;
   const S t3 = cos(t0);
-  const S t4 = t3 * k.k35;
-  const S t5 = t3 * k.k36;
-  const S t6 = t1 * k.k35;
+  const S t4 = t3 * k.k56;
+  const S t5 = t3 * k.k57;
+  const S t6 = t1 * k.k56;
   const S t7 = sin(q(1));
   const S t8 = cos(q(1));
   out(0, 0) = q(0);
-  out(1, 0) = k.k33;
+  out(1, 0) = k.k54;
   out(0, 1) = t2 + q(0) + t4;
-  out(1, 1) = k.k33 + t5 - t6;
-  out(0, 2) = t2 + t4 + q(0) + t7 * k.k37;
-  out(1, 2) = t5 + k.k33 + t8 * k.k37 - t6;
+  out(1, 1) = k.k54 + t5 - t6;
+  out(0, 2) = t2 + t4 + q(0) + t7 * k.k58;
+  out(1, 2) = t5 + k.k54 + t8 * k.k58 - t6;
   return out;
 }
 
@@ -506,20 +658,20 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t3 = cos(q(1));
   const S t4 = sin(q(2));
   const S t5 = cos(q(2));
-  const S t6 = qdd(1) * k.k55;
+  const S t6 = qdd(1) * k.k76;
   const S t7 = qd(1) * qd(1);
-  const S t8 = k.k54 * t7;
-  const S t9 = qdd(2) * k.k53;
+  const S t8 = k.k75 * t7;
+  const S t9 = qdd(2) * k.k74;
   const S t10 = qd(2) * qd(2);
-  const S t11 = k.k52 * t10;
-  const S t12 = qdd(2) * k.k52 + k.k53 * t10;
-  const S t13 = qdd(1) * k.k54 + k.k55 * t7;
+  const S t11 = k.k73 * t10;
+  const S t12 = qdd(2) * k.k73 + k.k74 * t10;
+  const S t13 = qdd(1) * k.k75 + k.k76 * t7;
   const S t14 = cos(t0);
   const S t15 = k.k11 * t7;
   const S t16 = k.k11 * t10;
   const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
   const S t18 = qd(0) * qd(0);
-  out = (t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k56 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k51 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k50 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k49 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7)) / (t1 * (k.k13 * t18 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t2 * qdd(1) - t14 * (qdd(0) * k.k27 + k.k14 * t18));
+  out = (t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k77 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k72 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k71 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k70 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7)) / (t1 * (k.k13 * t18 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t2 * qdd(1) - t14 * (qdd(0) * k.k27 + k.k14 * t18));
   return out;
 }
 
@@ -536,19 +688,19 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t3 = cos(q(1));
   const S t4 = sin(q(2));
   const S t5 = cos(q(2));
-  const S t6 = qdd(1) * k.k55;
+  const S t6 = qdd(1) * k.k76;
   const S t7 = qd(1) * qd(1);
-  const S t8 = k.k54 * t7;
-  const S t9 = qdd(2) * k.k53;
+  const S t8 = k.k75 * t7;
+  const S t9 = qdd(2) * k.k74;
   const S t10 = qd(2) * qd(2);
-  const S t11 = k.k52 * t10;
-  const S t12 = qdd(2) * k.k52 + k.k53 * t10;
-  const S t13 = qdd(1) * k.k54 + k.k55 * t7;
+  const S t11 = k.k73 * t10;
+  const S t12 = qdd(2) * k.k73 + k.k74 * t10;
+  const S t13 = qdd(1) * k.k75 + k.k76 * t7;
   const S t14 = cos(t0);
   const S t15 = k.k11 * t7;
   const S t16 = k.k11 * t10;
   const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  out = t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k56 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k51 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k50 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k49 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7);
+  out = t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k77 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k72 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k71 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k70 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
   return out;
 }
 
@@ -567,7 +719,117 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   const S t5 = cos(q(1));
   const S t6 = sin(q(1));
   const S t7 = cos(t0);
-  out = t1 * (k.k13 * t2 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * t3 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t6 * qdd(1) - t7 * (qdd(0) * k.k27 + k.k14 * t2);
+  out = t1 * (k.k13 * t2 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * t3 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t6 * qdd(1) - t7 * (qdd(0) * k.k27 + k.k14 * t2);
+  return out;
+}
+
+/// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.)
+/// Operations: 78 add/sub, 113 mul, 0 div, 6 sin/cos (197 in all).
+template <class S>
+Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 3, 1> out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
+  const S t3 = cos(q(1));
+  const S t4 = cos(q(2));
+  const S t5 = sin(q(2));
+  const S t6 = sin(q(1));
+  const S t7 = qd(0) * qd(0);
+  const S t8 = qdd(1) * k.k76;
+  const S t9 = qd(1) * qd(1);
+  const S t10 = k.k75 * t9;
+  const S t11 = qdd(2) * k.k74;
+  const S t12 = qd(2) * qd(2);
+  const S t13 = k.k73 * t12;
+  const S t14 = qdd(2) * k.k73 + k.k74 * t12;
+  const S t15 = qdd(1) * k.k75 + k.k76 * t9;
+  const S t16 = k.k11 * t9;
+  const S t17 = k.k11 * t12;
+  const S t18 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  out(0) = qdd(0) * (k.k78 + t1 * k.k26 - t2 * k.k27) + k.k4 * t3 * qdd(1) + k.k7 * t4 * qdd(2) - k.k7 * qd(2) * t5 * qd(2) - k.k4 * qd(1) * t6 * qd(1) - qd(0) * qd(0) * (t1 * k.k13 + t2 * k.k14);
+  out(1) = t2 * (k.k13 * t7 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * t4 * qd(2) - k.k7 * t5 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t6 * qdd(1) - t1 * (qdd(0) * k.k27 + k.k14 * t7);
+  out(2) = t2 * (qd(0) * qd(0) * (t6 * k.k15 + t3 * k.k16 + t5 * k.k17 + t4 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t4 * k.k9 + k.k77 - q(0) * k.k26 - t5 * k.k8 - t6 * k.k5) + t3 * (t8 - t10) + k.k29 + t4 * (t11 - t13) - t5 * t14 - t6 * t15) + t1 * (qd(0) * qd(0) * (t3 * k.k15 + t4 * k.k17 + k.k27 - q(0) * k.k14 - t5 * k.k18 - t6 * k.k16) + t6 * (t10 - t8) + t5 * (t13 - t11) + k.k30 - t4 * t14 - t3 * t15 - qdd(0) * (t6 * k.k6 + t3 * k.k5 + t5 * k.k9 + t4 * k.k8 + k.k72 + q(0) * k.k27)) + t6 * (t4 * (t16 - t17) + k.k21 + k.k71 * t9 - k.k4 * q(0) * qdd(1) - t5 * t18) + t3 * (t5 * (t17 - t16) - (t4 * t18 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + t5 * (k.k22 + k.k70 * t12 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - t4 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
+  return out;
+}
+
+/// Jacobian of ground_reaction with respect to (q, q', q''), in that column order.
+/// Operations: 165 add/sub, 213 mul, 0 div, 6 sin/cos (384 in all).
+template <class S>
+Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 3, 3 * kDof> out;
+  const S t0 = q(0) * k.k0;
+  const S t1 = sin(t0);
+  const S t2 = qd(0) * qd(0);
+  const S t3 = k.k36 * t2 - qdd(0) * k.k14;
+  const S t4 = cos(t0);
+  const S t5 = qdd(0) * k.k13 + k.k33 * t2;
+  const S t6 = cos(q(1));
+  const S t7 = t6 * qd(1);
+  const S t8 = k.k4 * qd(1) * t7;
+  const S t9 = sin(q(1));
+  const S t10 = k.k4 * t9 * qdd(1);
+  const S t11 = cos(q(2));
+  const S t12 = t11 * qd(2);
+  const S t13 = k.k7 * qd(2) * t12;
+  const S t14 = sin(q(2));
+  const S t15 = k.k7 * t14 * qdd(2);
+  const S t16 = t9 * qd(1);
+  const S t17 = t14 * qd(2);
+  const S t18 = t6 * k.k4;
+  const S t19 = t11 * k.k7;
+  const S t20 = qd(1) * qd(1);
+  const S t21 = qdd(1) * k.k6 - k.k5 * t20;
+  const S t22 = qdd(1) * k.k5 + k.k6 * t20;
+  const S t23 = qd(2) * qd(2);
+  const S t24 = qdd(2) * k.k9 - k.k8 * t23;
+  const S t25 = qdd(2) * k.k8 + k.k9 * t23;
+  const S t26 = t20 * k.k75 - qdd(1) * k.k76 - qdd(0) * k.k6 - t2 * k.k16;
+  const S t27 = qdd(0) * k.k5;
+  const S t28 = qdd(1) * k.k75;
+  const S t29 = t20 * k.k76;
+  const S t30 = t2 * k.k15;
+  const S t31 = t20 * k.k11;
+  const S t32 = t23 * k.k11;
+  const S t33 = t31 - t32;
+  const S t34 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  const S t35 = t23 * k.k73 - qdd(2) * k.k74 - qdd(0) * k.k9 - t2 * k.k18;
+  const S t36 = qdd(0) * k.k8;
+  const S t37 = qdd(2) * k.k73;
+  const S t38 = t23 * k.k74;
+  const S t39 = t2 * k.k17;
+  const S t40 = t32 - t31;
+  out(0, 0) = t1 * t3 - t4 * t5;
+  out(0, 1) = -(t8 + t10);
+  out(0, 2) = -(t13 + t15);
+  out(0, 3) = -(qd(0) * (t4 * k.k32 + t1 * k.k35));
+  out(0, 4) = -(k.k37 * t16);
+  out(0, 5) = -(k.k40 * t17);
+  out(0, 6) = k.k78 + t4 * k.k26 - t1 * k.k27;
+  out(0, 7) = t18;
+  out(0, 8) = t19;
+  out(1, 0) = t1 * t5 + t4 * t3;
+  out(1, 1) = k.k4 * qd(1) * t16 - k.k4 * t6 * qdd(1);
+  out(1, 2) = k.k7 * qd(2) * t17 - k.k7 * t11 * qdd(2);
+  out(1, 3) = qd(0) * (t1 * k.k32 - t4 * k.k35);
+  out(1, 4) = -(t7 * k.k37);
+  out(1, 5) = -(t12 * k.k40);
+  out(1, 6) = -(t4 * k.k27 + t1 * k.k26);
+  out(1, 7) = -(t9 * k.k4);
+  out(1, 8) = -(t14 * k.k7);
+  out(2, 0) = t1 * (qdd(0) * (t9 * k.k15 + t6 * k.k16 + t14 * k.k17 + t11 * k.k18 + k.k26 + q(0) * k.k13) + qd(0) * qd(0) * (t9 * k.k43 + t14 * k.k48 + q(0) * k.k33 - t11 * k.k49 - t6 * k.k44) + t9 * t21 + t6 * t22 + t14 * t24 + t11 * t25 - k.k19) + t4 * (qdd(0) * (t6 * k.k15 + t11 * k.k17 + k.k27 - q(0) * k.k14 - t14 * k.k18 - t9 * k.k16) + qd(0) * qd(0) * (t9 * k.k44 + t6 * k.k43 + t14 * k.k49 + q(0) * k.k36 + t11 * k.k48) + t6 * t21 + k.k20 + t11 * t24 - t14 * t25 - t9 * t22) + k.k68 - t13 - t15 - t8 - t10;
+  out(2, 1) = t9 * (t1 * t26 + t4 * (t27 + t28 + t29 - t30) + t14 * t33 + t11 * t34 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4) + t6 * (t1 * (t30 - t28 - t29 - t27) + t4 * t26 + t11 * t33 + k.k21 + t20 * k.k71 - k.k4 * q(0) * qdd(1) - t14 * t34);
+  out(2, 2) = t14 * (t1 * t35 + t4 * (t36 + t37 + t38 - t39) + t9 * t40 + t6 * t34 + k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7) + t11 * (t1 * (t39 - t37 - t38 - t36) + t4 * t35 + t6 * t40 + k.k22 + t23 * k.k70 - k.k7 * q(0) * qdd(2) - t9 * t34);
+  out(2, 3) = qd(0) * (t1 * (t9 * k.k45 + t6 * k.k46 + t14 * k.k50 + t11 * k.k51 + k.k2 + q(0) * k.k32) + t4 * (t6 * k.k45 + t11 * k.k50 + k.k3 - q(0) * k.k35 - t14 * k.k51 - t9 * k.k46));
+  out(2, 4) = qd(1) * (t9 * (t4 * k.k81 + k.k79 + t11 * k.k47 - t1 * k.k80) - t6 * (t1 * k.k81 + t4 * k.k80 + q(0) * k.k37 + t14 * k.k47));
+  out(2, 5) = qd(2) * (t14 * (t4 * k.k84 + k.k82 + t6 * k.k47 - t1 * k.k83) - t11 * (t1 * k.k84 + t4 * k.k83 + q(0) * k.k40 + t9 * k.k47));
+  out(2, 6) = t1 * (t6 * k.k6 + t11 * k.k9 + k.k77 - q(0) * k.k26 - t14 * k.k8 - t9 * k.k5) - (t4 * (t9 * k.k6 + t6 * k.k5 + t14 * k.k9 + t11 * k.k8 + k.k72 + q(0) * k.k27) + t18 + t19 + k.k69);
+  out(2, 7) = t6 * (t1 * k.k76 - k.k71 - t11 * k.k11 - t4 * k.k75) - k.k10 - t9 * (t1 * k.k75 + t4 * k.k76 + q(0) * k.k4 + t14 * k.k11);
+  out(2, 8) = t11 * (t1 * k.k74 - k.k70 - t6 * k.k11 - t4 * k.k73) - k.k12 - t14 * (t1 * k.k73 + t4 * k.k74 + q(0) * k.k7 + t9 * k.k11);
   return out;
 }
 
@@ -750,6 +1012,83 @@ S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   return out;
 }
 
+/// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
+/// Operations: 124 add/sub, 201 mul, 0 div, 0 sin/cos (325 in all).
+template <class S>
+void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
+  const S s_th1L = tr.s[0];
+  const S c_th1L = tr.c[0];
+  const S s_th2L = tr.s[1];
+  const S c_th2L = tr.c[1];
+  const S s_th3 = tr.s[2];
+  const S c_th3 = tr.c[2];
+  const S t0 = qd(1) * qd(1);
+  const S t1 = qdd(1) * k.k5 + k.k6 * t0;
+  const S t2 = k.k5 * t0;
+  const S t3 = qdd(1) * k.k6;
+  const S t4 = qd(2) * qd(2);
+  const S t5 = qdd(2) * k.k8 + k.k9 * t4;
+  const S t6 = k.k8 * t4;
+  const S t7 = qdd(2) * k.k9;
+  const S t8 = qd(0) * qd(0);
+  const S t9 = c_th2L * qdd(1);
+  const S t10 = c_th3 * qdd(2);
+  const S t11 = qd(2) * s_th3 * qd(2);
+  const S t12 = qd(1) * s_th2L * qd(1);
+  const S t13 = k.k11 * s_th3 * qdd(2);
+  const S t14 = k.k11 * qd(2) * c_th3 * qd(2);
+  const S t15 = s_th1L * (qdd(0) * k.k5 - t8 * k.k15) + c_th1L * (qdd(0) * k.k6 + t8 * k.k16) + t13 + t14 - k.k21;
+  const S t16 = c_th1L * k.k5;
+  const S t17 = s_th1L * k.k6;
+  const S t18 = t10 * k.k11;
+  const S t19 = t11 * k.k11;
+  const S t20 = t18 - t19;
+  const S t21 = qd(0) * qd(0) * (c_th1L * k.k15 + s_th1L * k.k16);
+  const S t22 = s_th1L * (qdd(0) * k.k8 - t8 * k.k17) + c_th1L * (qdd(0) * k.k9 + t8 * k.k18) + k.k11 * s_th2L * qdd(1) + k.k11 * qd(1) * c_th2L * qd(1) - k.k22;
+  const S t23 = c_th1L * k.k8;
+  const S t24 = s_th1L * k.k9;
+  const S t25 = t9 * k.k11;
+  const S t26 = t12 * k.k11;
+  const S t27 = qd(0) * qd(0) * (c_th1L * k.k17 + s_th1L * k.k18);
+  const S t28 = t0 * k.k16 - qdd(1) * k.k15;
+  const S t29 = t4 * k.k18 - qdd(2) * k.k17;
+  const S t30 = qdd(2) * k.k18 + t4 * k.k17;
+  const S t31 = qdd(1) * k.k16 + t0 * k.k15;
+  const S t32 = t17 - k.k4 - t16;
+  const S t33 = c_th1L * k.k6 + s_th1L * k.k5;
+  const S t34 = t24 - k.k7 - t23;
+  const S t35 = c_th1L * k.k9 + s_th1L * k.k8;
+  const S t36 = t8 * k.k44;
+  const S t37 = qdd(0) * k.k16;
+  const S t38 = qdd(0) * k.k15 + t8 * k.k43;
+  const S t39 = k.k47 * s_th2L * c_th3;
+  const S t40 = k.k47 * c_th2L * s_th3;
+  const S t41 = t8 * k.k49;
+  const S t42 = qdd(0) * k.k18;
+  const S t43 = qdd(0) * k.k17 + t8 * k.k48;
+  tau(0) = s_th1L * (s_th2L * t1 + c_th2L * (t2 - t3) + s_th3 * t5 + c_th3 * (t6 - t7) - (k.k14 * t8 + k.k20 + qdd(0) * k.k3)) + c_th1L * (s_th2L * (t3 - t2) + c_th2L * t1 + s_th3 * (t7 - t6) + c_th3 * t5 + qdd(0) * k.k2 - k.k19 - k.k13 * t8) + k.k4 * t9 + qdd(0) * k.k1 + k.k7 * t10 - k.k7 * t11 - k.k4 * t12;
+  tau(1) = s_th2L * t15 + c_th2L * (qdd(0) * (k.k4 + t16 - t17) + t20 - t21) + qdd(1) * k.k10;
+  tau(2) = s_th3 * t22 + c_th3 * (qdd(0) * (k.k7 + t23 - t24) + t25 - t26 - t27) + qdd(2) * k.k12;
+  tau_q(0, 0) = s_th1L * (s_th2L * t28 + s_th3 * t29 + t8 * k.k36 + k.k34 - qdd(0) * k.k35 - c_th3 * t30 - c_th2L * t31) + c_th1L * (s_th2L * t31 + c_th2L * t28 + s_th3 * t30 + c_th3 * t29 - (t8 * k.k33 + k.k31 + qdd(0) * k.k32));
+  tau_qd(0, 0) = -(qd(0) * (c_th1L * k.k32 + s_th1L * k.k35));
+  tau_q(0, 1) = s_th2L * (qdd(1) * t32 - qd(1) * qd(1) * t33) + c_th2L * (qd(1) * qd(1) * t32 + qdd(1) * t33);
+  tau_qd(0, 1) = qd(1) * (s_th2L * (s_th1L * k.k38 - k.k37 - c_th1L * k.k39) + c_th2L * (c_th1L * k.k38 + s_th1L * k.k39));
+  tau_q(0, 2) = s_th3 * (qdd(2) * t34 - qd(2) * qd(2) * t35) + c_th3 * (qd(2) * qd(2) * t34 + qdd(2) * t35);
+  tau_qd(0, 2) = qd(2) * (s_th3 * (s_th1L * k.k41 - k.k40 - c_th1L * k.k42) + c_th3 * (c_th1L * k.k41 + s_th1L * k.k42));
+  tau_q(1, 0) = s_th1L * (c_th2L * (t36 - t37) - s_th2L * t38) + c_th1L * (s_th2L * (t37 - t36) - c_th2L * t38);
+  tau_qd(1, 0) = qd(0) * (c_th1L * (s_th2L * k.k46 - c_th2L * k.k45) - s_th1L * (c_th2L * k.k46 + s_th2L * k.k45));
+  tau_q(1, 1) = s_th2L * (qdd(0) * t32 + t21 + t19 - t18) + c_th2L * t15;
+  tau_qd(1, 1) = S(0);
+  tau_q(1, 2) = s_th2L * t20 - c_th2L * (t14 + t13);
+  tau_qd(1, 2) = qd(2) * (t39 - t40);
+  tau_q(2, 0) = s_th1L * (c_th3 * (t41 - t42) - s_th3 * t43) + c_th1L * (s_th3 * (t42 - t41) - c_th3 * t43);
+  tau_qd(2, 0) = qd(0) * (c_th1L * (s_th3 * k.k51 - c_th3 * k.k50) - s_th1L * (c_th3 * k.k51 + s_th3 * k.k50));
+  tau_q(2, 1) = c_th2L * (k.k11 * s_th3 * qdd(1) - k.k11 * qd(1) * c_th3 * qd(1)) - s_th2L * (k.k11 * c_th3 * qdd(1) + k.k11 * qd(1) * s_th3 * qd(1));
+  tau_qd(2, 1) = qd(1) * (t40 - t39);
+  tau_q(2, 2) = s_th3 * (qdd(0) * t34 + t27 + t26 - t25) + c_th3 * t22;
+  tau_qd(2, 2) = S(0);
+}
+
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
 /// Operations: 24 add/sub, 14 mul, 0 div, 0 sin/cos (38 in all).
 template <class S>
@@ -761,20 +1100,20 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_un
   const S c_th2L = tr.c[1];
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
-  const S t0 = s_th1L * k.k36;
-  const S t1 = c_th1L * k.k35;
-  const S t2 = c_th1L * k.k36;
-  const S t3 = s_th1L * k.k35;
-  const S t4 = s_th2L * k.k37;
-  const S t5 = c_th2L * k.k37;
-  out(0, 0) = s_th1L * k.k32 + q(0) + c_th1L * k.k31;
-  out(1, 0) = k.k33 + c_th1L * k.k32 - s_th1L * k.k31;
-  out(0, 1) = t0 + t1 + q(0) + s_th2L * k.k34;
-  out(1, 1) = t2 + k.k33 + c_th2L * k.k34 - t3;
+  const S t0 = s_th1L * k.k57;
+  const S t1 = c_th1L * k.k56;
+  const S t2 = c_th1L * k.k57;
+  const S t3 = s_th1L * k.k56;
+  const S t4 = s_th2L * k.k58;
+  const S t5 = c_th2L * k.k58;
+  out(0, 0) = s_th1L * k.k53 + q(0) + c_th1L * k.k52;
+  out(1, 0) = k.k54 + c_th1L * k.k53 - s_th1L * k.k52;
+  out(0, 1) = t0 + t1 + q(0) + s_th2L * k.k55;
+  out(1, 1) = t2 + k.k54 + c_th2L * k.k55 - t3;
   out(0, 2) = t0 + t1 + q(0) + t4;
-  out(1, 2) = t2 + k.k33 + t5 - t3;
-  out(0, 3) = t0 + t1 + t4 + q(0) + s_th3 * k.k38;
-  out(1, 3) = t2 + t5 + k.k33 + c_th3 * k.k38 - t3;
+  out(1, 2) = t2 + k.k54 + t5 - t3;
+  out(0, 3) = t0 + t1 + t4 + q(0) + s_th3 * k.k59;
+  out(1, 3) = t2 + t5 + k.k54 + c_th3 * k.k59 - t3;
   return out;
 }
 
@@ -790,26 +1129,26 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
   const S t0 = qd(0) * qd(0);
-  const S t1 = qdd(0) * (S(1) + c_th1L * k.k43 - s_th1L * k.k45);
+  const S t1 = qdd(0) * (S(1) + c_th1L * k.k64 - s_th1L * k.k66);
   const S t2 = c_th2L * qdd(1);
   const S t3 = qd(1) * s_th2L * qd(1);
-  const S t4 = qd(0) * qd(0) * (c_th1L * k.k44 + s_th1L * k.k46);
-  const S t5 = s_th1L * (t0 * k.k44 - qdd(0) * k.k43);
-  const S t6 = c_th1L * (qdd(0) * k.k45 + t0 * k.k46);
+  const S t4 = qd(0) * qd(0) * (c_th1L * k.k65 + s_th1L * k.k67);
+  const S t5 = s_th1L * (t0 * k.k65 - qdd(0) * k.k64);
+  const S t6 = c_th1L * (qdd(0) * k.k66 + t0 * k.k67);
   const S t7 = qd(1) * c_th2L * qd(1);
   const S t8 = s_th2L * qdd(1);
-  const S t9 = t2 * k.k37;
-  const S t10 = t3 * k.k37;
-  const S t11 = t7 * k.k37;
-  const S t12 = t8 * k.k37;
-  out(0, 0) = qdd(0) * (c_th1L * k.k39 + S(1) - s_th1L * k.k41) - qd(0) * qd(0) * (c_th1L * k.k40 + s_th1L * k.k42);
-  out(1, 0) = s_th1L * (k.k40 * t0 - qdd(0) * k.k39) - c_th1L * (qdd(0) * k.k41 + k.k42 * t0);
-  out(0, 1) = t1 + k.k34 * t2 - k.k34 * t3 - t4;
-  out(1, 1) = t5 - (t6 + k.k34 * t7 + k.k34 * t8);
+  const S t9 = t2 * k.k58;
+  const S t10 = t3 * k.k58;
+  const S t11 = t7 * k.k58;
+  const S t12 = t8 * k.k58;
+  out(0, 0) = qdd(0) * (c_th1L * k.k60 + S(1) - s_th1L * k.k62) - qd(0) * qd(0) * (c_th1L * k.k61 + s_th1L * k.k63);
+  out(1, 0) = s_th1L * (k.k61 * t0 - qdd(0) * k.k60) - c_th1L * (qdd(0) * k.k62 + k.k63 * t0);
+  out(0, 1) = t1 + k.k55 * t2 - k.k55 * t3 - t4;
+  out(1, 1) = t5 - (t6 + k.k55 * t7 + k.k55 * t8);
   out(0, 2) = t1 + t9 - t10 - t4;
   out(1, 2) = t5 - (t6 + t11 + t12);
-  out(0, 3) = t1 + t9 + k.k38 * c_th3 * qdd(2) - k.k38 * qd(2) * s_th3 * qd(2) - t10 - t4;
-  out(1, 3) = t5 - (t6 + t12 + t11 + k.k38 * qd(2) * c_th3 * qd(2) + k.k38 * s_th3 * qdd(2));
+  out(0, 3) = t1 + t9 + k.k59 * c_th3 * qdd(2) - k.k59 * qd(2) * s_th3 * qd(2) - t10 - t4;
+  out(1, 3) = t5 - (t6 + t12 + t11 + k.k59 * qd(2) * c_th3 * qd(2) + k.k59 * s_th3 * qdd(2));
   return out;
 }
 
@@ -822,16 +1161,16 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
   const S c_th1L = tr.c[0];
   const S s_th2L = tr.s[1];
   const S c_th2L = tr.c[1];
-  const S t0 = s_th1L * k.k36;
-  const S t1 = c_th1L * k.k35;
-  const S t2 = c_th1L * k.k36;
-  const S t3 = s_th1L * k.k35;
+  const S t0 = s_th1L * k.k57;
+  const S t1 = c_th1L * k.k56;
+  const S t2 = c_th1L * k.k57;
+  const S t3 = s_th1L * k.k56;
   out(0, 0) = q(0);
-  out(1, 0) = k.k33;
+  out(1, 0) = k.k54;
   out(0, 1) = t0 + q(0) + t1;
-  out(1, 1) = k.k33 + t2 - t3;
-  out(0, 2) = t0 + t1 + q(0) + s_th2L * k.k37;
-  out(1, 2) = t2 + k.k33 + c_th2L * k.k37 - t3;
+  out(1, 1) = k.k54 + t2 - t3;
+  out(0, 2) = t0 + t1 + q(0) + s_th2L * k.k58;
+  out(1, 2) = t2 + k.k54 + c_th2L * k.k58 - t3;
   return out;
 }
 
@@ -846,19 +1185,19 @@ S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<
   const S c_th2L = tr.c[1];
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
-  const S t0 = qdd(1) * k.k55;
+  const S t0 = qdd(1) * k.k76;
   const S t1 = qd(1) * qd(1);
-  const S t2 = k.k54 * t1;
-  const S t3 = qdd(2) * k.k53;
+  const S t2 = k.k75 * t1;
+  const S t3 = qdd(2) * k.k74;
   const S t4 = qd(2) * qd(2);
-  const S t5 = k.k52 * t4;
-  const S t6 = qdd(2) * k.k52 + k.k53 * t4;
-  const S t7 = qdd(1) * k.k54 + k.k55 * t1;
+  const S t5 = k.k73 * t4;
+  const S t6 = qdd(2) * k.k73 + k.k74 * t4;
+  const S t7 = qdd(1) * k.k75 + k.k76 * t1;
   const S t8 = k.k11 * t1;
   const S t9 = k.k11 * t4;
   const S t10 = qdd(2) * k.k11 + qdd(1) * k.k11;
   const S t11 = qd(0) * qd(0);
-  out = (s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k56 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t0 - t2) + k.k29 + c_th3 * (t3 - t5) - s_th3 * t6 - s_th2L * t7) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t2 - t0) + s_th3 * (t5 - t3) + k.k30 - c_th3 * t6 - c_th2L * t7 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k51 + q(0) * k.k27)) + s_th2L * (c_th3 * (t8 - t9) + k.k21 + k.k50 * t1 - k.k4 * q(0) * qdd(1) - s_th3 * t10) + c_th2L * (s_th3 * (t9 - t8) - (c_th3 * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k49 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7)) / (s_th1L * (k.k13 * t11 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t11));
+  out = (s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t0 - t2) + k.k29 + c_th3 * (t3 - t5) - s_th3 * t6 - s_th2L * t7) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t2 - t0) + s_th3 * (t5 - t3) + k.k30 - c_th3 * t6 - c_th2L * t7 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27)) + s_th2L * (c_th3 * (t8 - t9) + k.k21 + k.k71 * t1 - k.k4 * q(0) * qdd(1) - s_th3 * t10) + c_th2L * (s_th3 * (t9 - t8) - (c_th3 * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k70 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7)) / (s_th1L * (k.k13 * t11 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t11));
   return out;
 }
 
@@ -873,18 +1212,18 @@ S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Ve
   const S c_th2L = tr.c[1];
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
-  const S t0 = qdd(1) * k.k55;
+  const S t0 = qdd(1) * k.k76;
   const S t1 = qd(1) * qd(1);
-  const S t2 = k.k54 * t1;
-  const S t3 = qdd(2) * k.k53;
+  const S t2 = k.k75 * t1;
+  const S t3 = qdd(2) * k.k74;
   const S t4 = qd(2) * qd(2);
-  const S t5 = k.k52 * t4;
-  const S t6 = qdd(2) * k.k52 + k.k53 * t4;
-  const S t7 = qdd(1) * k.k54 + k.k55 * t1;
+  const S t5 = k.k73 * t4;
+  const S t6 = qdd(2) * k.k73 + k.k74 * t4;
+  const S t7 = qdd(1) * k.k75 + k.k76 * t1;
   const S t8 = k.k11 * t1;
   const S t9 = k.k11 * t4;
   const S t10 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  out = s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k56 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t0 - t2) + k.k29 + c_th3 * (t3 - t5) - s_th3 * t6 - s_th2L * t7) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t2 - t0) + s_th3 * (t5 - t3) + k.k30 - c_th3 * t6 - c_th2L * t7 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k51 + q(0) * k.k27)) + s_th2L * (c_th3 * (t8 - t9) + k.k21 + k.k50 * t1 - k.k4 * q(0) * qdd(1) - s_th3 * t10) + c_th2L * (s_th3 * (t9 - t8) - (c_th3 * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k50 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k49 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k47 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k48 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k49 + qdd(0) * k.k7);
+  out = s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t0 - t2) + k.k29 + c_th3 * (t3 - t5) - s_th3 * t6 - s_th2L * t7) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t2 - t0) + s_th3 * (t5 - t3) + k.k30 - c_th3 * t6 - c_th2L * t7 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27)) + s_th2L * (c_th3 * (t8 - t9) + k.k21 + k.k71 * t1 - k.k4 * q(0) * qdd(1) - s_th3 * t10) + c_th2L * (s_th3 * (t9 - t8) - (c_th3 * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k70 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
   return out;
 }
 
@@ -900,7 +1239,111 @@ S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] 
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
   const S t0 = qd(0) * qd(0);
-  out = s_th1L * (k.k13 * t0 - qdd(0) * k.k26) + k.k47 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t0);
+  out = s_th1L * (k.k13 * t0 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t0);
+  return out;
+}
+
+/// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.) (The sines and cosines from trig(k, q).)
+/// Operations: 78 add/sub, 112 mul, 0 div, 0 sin/cos (190 in all).
+template <class S>
+Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Eigen::Matrix<S, 3, 1> out;
+  const S s_th1L = tr.s[0];
+  const S c_th1L = tr.c[0];
+  const S s_th2L = tr.s[1];
+  const S c_th2L = tr.c[1];
+  const S s_th3 = tr.s[2];
+  const S c_th3 = tr.c[2];
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qdd(1) * k.k76;
+  const S t2 = qd(1) * qd(1);
+  const S t3 = k.k75 * t2;
+  const S t4 = qdd(2) * k.k74;
+  const S t5 = qd(2) * qd(2);
+  const S t6 = k.k73 * t5;
+  const S t7 = qdd(2) * k.k73 + k.k74 * t5;
+  const S t8 = qdd(1) * k.k75 + k.k76 * t2;
+  const S t9 = k.k11 * t2;
+  const S t10 = k.k11 * t5;
+  const S t11 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  out(0) = qdd(0) * (k.k78 + c_th1L * k.k26 - s_th1L * k.k27) + k.k4 * c_th2L * qdd(1) + k.k7 * c_th3 * qdd(2) - k.k7 * qd(2) * s_th3 * qd(2) - k.k4 * qd(1) * s_th2L * qd(1) - qd(0) * qd(0) * (c_th1L * k.k13 + s_th1L * k.k14);
+  out(1) = s_th1L * (k.k13 * t0 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t0);
+  out(2) = s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t1 - t3) + k.k29 + c_th3 * (t4 - t6) - s_th3 * t7 - s_th2L * t8) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t3 - t1) + s_th3 * (t6 - t4) + k.k30 - c_th3 * t7 - c_th2L * t8 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27)) + s_th2L * (c_th3 * (t9 - t10) + k.k21 + k.k71 * t2 - k.k4 * q(0) * qdd(1) - s_th3 * t11) + c_th2L * (s_th3 * (t10 - t9) - (c_th3 * t11 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k70 * t5 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
+  return out;
+}
+
+/// Jacobian of ground_reaction with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
+/// Operations: 165 add/sub, 212 mul, 0 div, 0 sin/cos (377 in all).
+template <class S>
+Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Eigen::Matrix<S, 3, 3 * kDof> out;
+  const S s_th1L = tr.s[0];
+  const S c_th1L = tr.c[0];
+  const S s_th2L = tr.s[1];
+  const S c_th2L = tr.c[1];
+  const S s_th3 = tr.s[2];
+  const S c_th3 = tr.c[2];
+  const S t0 = qd(0) * qd(0);
+  const S t1 = k.k36 * t0 - qdd(0) * k.k14;
+  const S t2 = qdd(0) * k.k13 + k.k33 * t0;
+  const S t3 = c_th2L * qd(1);
+  const S t4 = k.k4 * qd(1) * t3;
+  const S t5 = k.k4 * s_th2L * qdd(1);
+  const S t6 = c_th3 * qd(2);
+  const S t7 = k.k7 * qd(2) * t6;
+  const S t8 = k.k7 * s_th3 * qdd(2);
+  const S t9 = s_th2L * qd(1);
+  const S t10 = s_th3 * qd(2);
+  const S t11 = c_th2L * k.k4;
+  const S t12 = c_th3 * k.k7;
+  const S t13 = qd(1) * qd(1);
+  const S t14 = qdd(1) * k.k6 - k.k5 * t13;
+  const S t15 = qdd(1) * k.k5 + k.k6 * t13;
+  const S t16 = qd(2) * qd(2);
+  const S t17 = qdd(2) * k.k9 - k.k8 * t16;
+  const S t18 = qdd(2) * k.k8 + k.k9 * t16;
+  const S t19 = t13 * k.k75 - qdd(1) * k.k76 - qdd(0) * k.k6 - t0 * k.k16;
+  const S t20 = qdd(0) * k.k5;
+  const S t21 = qdd(1) * k.k75;
+  const S t22 = t13 * k.k76;
+  const S t23 = t0 * k.k15;
+  const S t24 = t13 * k.k11;
+  const S t25 = t16 * k.k11;
+  const S t26 = t24 - t25;
+  const S t27 = qdd(2) * k.k11 + qdd(1) * k.k11;
+  const S t28 = t16 * k.k73 - qdd(2) * k.k74 - qdd(0) * k.k9 - t0 * k.k18;
+  const S t29 = qdd(0) * k.k8;
+  const S t30 = qdd(2) * k.k73;
+  const S t31 = t16 * k.k74;
+  const S t32 = t0 * k.k17;
+  const S t33 = t25 - t24;
+  out(0, 0) = s_th1L * t1 - c_th1L * t2;
+  out(0, 1) = -(t4 + t5);
+  out(0, 2) = -(t7 + t8);
+  out(0, 3) = -(qd(0) * (c_th1L * k.k32 + s_th1L * k.k35));
+  out(0, 4) = -(k.k37 * t9);
+  out(0, 5) = -(k.k40 * t10);
+  out(0, 6) = k.k78 + c_th1L * k.k26 - s_th1L * k.k27;
+  out(0, 7) = t11;
+  out(0, 8) = t12;
+  out(1, 0) = s_th1L * t2 + c_th1L * t1;
+  out(1, 1) = k.k4 * qd(1) * t9 - k.k4 * c_th2L * qdd(1);
+  out(1, 2) = k.k7 * qd(2) * t10 - k.k7 * c_th3 * qdd(2);
+  out(1, 3) = qd(0) * (s_th1L * k.k32 - c_th1L * k.k35);
+  out(1, 4) = -(t3 * k.k37);
+  out(1, 5) = -(t6 * k.k40);
+  out(1, 6) = -(c_th1L * k.k27 + s_th1L * k.k26);
+  out(1, 7) = -(s_th2L * k.k4);
+  out(1, 8) = -(s_th3 * k.k7);
+  out(2, 0) = s_th1L * (qdd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qd(0) * qd(0) * (s_th2L * k.k43 + s_th3 * k.k48 + q(0) * k.k33 - c_th3 * k.k49 - c_th2L * k.k44) + s_th2L * t14 + c_th2L * t15 + s_th3 * t17 + c_th3 * t18 - k.k19) + c_th1L * (qdd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + qd(0) * qd(0) * (s_th2L * k.k44 + c_th2L * k.k43 + s_th3 * k.k49 + q(0) * k.k36 + c_th3 * k.k48) + c_th2L * t14 + k.k20 + c_th3 * t17 - s_th3 * t18 - s_th2L * t15) + k.k68 - t7 - t8 - t4 - t5;
+  out(2, 1) = s_th2L * (s_th1L * t19 + c_th1L * (t20 + t21 + t22 - t23) + s_th3 * t26 + c_th3 * t27 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4) + c_th2L * (s_th1L * (t23 - t21 - t22 - t20) + c_th1L * t19 + c_th3 * t26 + k.k21 + t13 * k.k71 - k.k4 * q(0) * qdd(1) - s_th3 * t27);
+  out(2, 2) = s_th3 * (s_th1L * t28 + c_th1L * (t29 + t30 + t31 - t32) + s_th2L * t33 + c_th2L * t27 + k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7) + c_th3 * (s_th1L * (t32 - t30 - t31 - t29) + c_th1L * t28 + c_th2L * t33 + k.k22 + t16 * k.k70 - k.k7 * q(0) * qdd(2) - s_th2L * t27);
+  out(2, 3) = qd(0) * (s_th1L * (s_th2L * k.k45 + c_th2L * k.k46 + s_th3 * k.k50 + c_th3 * k.k51 + k.k2 + q(0) * k.k32) + c_th1L * (c_th2L * k.k45 + c_th3 * k.k50 + k.k3 - q(0) * k.k35 - s_th3 * k.k51 - s_th2L * k.k46));
+  out(2, 4) = qd(1) * (s_th2L * (c_th1L * k.k81 + k.k79 + c_th3 * k.k47 - s_th1L * k.k80) - c_th2L * (s_th1L * k.k81 + c_th1L * k.k80 + q(0) * k.k37 + s_th3 * k.k47));
+  out(2, 5) = qd(2) * (s_th3 * (c_th1L * k.k84 + k.k82 + c_th2L * k.k47 - s_th1L * k.k83) - c_th3 * (s_th1L * k.k84 + c_th1L * k.k83 + q(0) * k.k40 + s_th2L * k.k47));
+  out(2, 6) = s_th1L * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) - (c_th1L * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27) + t11 + t12 + k.k69);
+  out(2, 7) = c_th2L * (s_th1L * k.k76 - k.k71 - c_th3 * k.k11 - c_th1L * k.k75) - k.k10 - s_th2L * (s_th1L * k.k75 + c_th1L * k.k76 + q(0) * k.k4 + s_th3 * k.k11);
+  out(2, 8) = c_th3 * (s_th1L * k.k74 - k.k70 - c_th2L * k.k11 - c_th1L * k.k73) - k.k12 - s_th3 * (s_th1L * k.k73 + c_th1L * k.k74 + q(0) * k.k7 + s_th2L * k.k11);
   return out;
 }
 

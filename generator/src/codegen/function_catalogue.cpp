@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+
 namespace bipedgen::codegen {
 namespace {
 
@@ -134,6 +136,94 @@ std::vector<FunctionSpec> constraint_functions(const ConstraintMechanics& con, s
   return {r, J, Jd};
 }
 
+// ---- derivatives for the optimiser (exact, by GiNaC, on the derived polynomials) ----
+
+// d e / d(q, q', q''): the partials in the ring for q, plain ones for the rates.
+GiNaC::ex state_partial(const ModelKinematics& k, const GiNaC::ex& e, size_t column) {
+  const size_t n = k.q.size(), i = column % n;
+  if (column < n) return k.partial(e, i);
+  return e.diff(column < 2 * n ? k.q[i].qd : k.q[i].qdd);
+}
+
+FunctionSpec inverse_dynamics_jacobians_function(const Mechanics& m) {
+  const ModelKinematics& k = m.kinematics;
+  const size_t n = m.dof();
+  FunctionSpec f{"Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).",
+                 "",
+                 "inverse_dynamics_jacobians",
+                 {vq, vqd, vqdd, "Vector<S>& tau", "Matrix<S>& tau_q", "Matrix<S>& tau_qd"},
+                 "",
+                 {},
+                 {}};
+  std::vector<GiNaC::ex> tau(n);
+  for (size_t i = 0; i < n; ++i) {
+    tau[i] = m.c(i, 0) + m.G(i, 0);
+    for (size_t j = 0; j < n; ++j) tau[i] += m.H(i, j) * k.q[j].qdd;
+    f.outputs.emplace_back(fmt::format("tau({})", i), tau[i]);
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      f.outputs.emplace_back(fmt::format("tau_q({}, {})", i, j), k.ring->reduce(k.partial(tau[i], j)));
+      f.outputs.emplace_back(fmt::format("tau_qd({}, {})", i, j), k.ring->reduce(tau[i].diff(k.q[j].qd)));
+    }
+  return f;
+}
+
+// The ground's force on the model's bodies (x, y) and its moment about the origin: what the
+// contact must supply, for the friction cone and the centre of pressure. The gradient of
+// x_zmp = moment / vertical force is (d moment - x_zmp d force) / force from its Jacobian rows:
+// emitted as one fraction per column it cost 10 496 operations against this Jacobian's 915.
+std::array<GiNaC::ex, 3> ground_reaction(const ModelKinematics& k, const ZmpExpression& z) {
+  GiNaC::ex fx = 0;
+  for (const BodyKinematics& b : k.bodies) fx += b.mass * b.acceleration[0];
+  return {k.ring->reduce(fx), z.denominator, z.numerator};
+}
+
+std::vector<FunctionSpec> ground_reaction_functions(const ModelKinematics& k, const ZmpExpression& z) {
+  const std::string reaction_type = "Eigen::Matrix<S, 3, 1>", jacobian_type = "Eigen::Matrix<S, 3, 3 * kDof>";
+  FunctionSpec r{
+      "Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about "
+      "the origin (zmp_moment). (Add fixed bodies' weights to the last two.)",
+      reaction_type,
+      "ground_reaction",
+      {vq, vqd, vqdd},
+      reaction_type + " out;",
+      {},
+      {}};
+  FunctionSpec J{"Jacobian of ground_reaction with respect to (q, q', q''), in that column order.",
+                 jacobian_type,
+                 "ground_reaction_jacobian",
+                 {vq, vqd, vqdd},
+                 jacobian_type + " out;",
+                 {},
+                 {}};
+  const std::array<GiNaC::ex, 3> reaction = ground_reaction(k, z);
+  const size_t columns = 3 * k.q.size();
+  for (size_t a = 0; a < 3; ++a) {
+    r.outputs.emplace_back(fmt::format("out({})", a), reaction[a]);
+    for (size_t j = 0; j < columns; ++j)
+      J.outputs.emplace_back(fmt::format("out({}, {})", a, j), k.ring->reduce(state_partial(k, reaction[a], j)));
+  }
+  return {r, J};
+}
+
+FunctionSpec velocity_jacobian_function(const ConstraintMechanics& con, const ModelKinematics& k) {
+  FunctionSpec f{"d(J q')/dq of point " + con.name + ": with " + con.name + "_jacobian (d(J q')/dq' = J) the Jacobians of its velocity.",
+                 "PointJacobian<S>",
+                 con.name + "_velocity_jacobian",
+                 {vq, vqd},
+                 "PointJacobian<S> out;",
+                 {},
+                 {}};
+  for (unsigned a = 0; a < 2; ++a) {
+    GiNaC::ex velocity = 0;
+    for (size_t j = 0; j < k.q.size(); ++j) velocity += con.J(a, static_cast<unsigned>(j)) * k.q[j].qd;
+    for (size_t j = 0; j < k.q.size(); ++j)
+      f.outputs.emplace_back(fmt::format("out({}, {})", a, j), k.ring->reduce(k.partial(velocity, j)));
+  }
+  return f;
+}
+
 void append(std::vector<FunctionSpec>& to, std::vector<FunctionSpec> more) {
   for (FunctionSpec& f : more) to.push_back(std::move(f));
 }
@@ -144,6 +234,7 @@ ModelFunctions model_functions(const Mechanics& m) {
   const ModelKinematics& k = m.kinematics;
   ModelFunctions out;
   out.functions = dynamics_functions(m);
+  out.functions.push_back(inverse_dynamics_jacobians_function(m));
   append(out.functions, kinematics_functions(k));
   if (k.origin_fixed_to_ground()) {
     const ZmpExpression z = zmp_first_principles(k);
@@ -152,9 +243,13 @@ ModelFunctions model_functions(const Mechanics& m) {
       out.functions.push_back(zmp_split_function(*out.zmp_split, k));
     }
     append(out.functions, zmp_functions(z));
+    append(out.functions, ground_reaction_functions(k, z));
     out.has_zmp = true;
   }
-  for (const ConstraintMechanics& con : m.constraints) append(out.functions, constraint_functions(con, m.dof()));
+  for (const ConstraintMechanics& con : m.constraints) {
+    append(out.functions, constraint_functions(con, m.dof()));
+    out.functions.push_back(velocity_jacobian_function(con, k));
+  }
   return out;
 }
 
