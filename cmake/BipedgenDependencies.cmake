@@ -3,6 +3,7 @@
 # generator is not built and the committed headers in generated/ are used.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC IMPORTED_TARGET ginac>=1.8 cln>=1.3)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # biped optimize: Debian coinor-libipopt-dev (3.11)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

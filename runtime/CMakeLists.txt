@@ -31,8 +31,21 @@ target_include_directories(biped_runtime PUBLIC include)
 target_link_libraries(biped_runtime PUBLIC bipedgen_common bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(biped_runtime PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # -Wrestrict: GCC 12 false positive
 
+# biped optimize: one periodic step by direct transcription, solved by IPOPT on the emitted derivatives.
+add_library(biped_optimize
+  src/io/problem_file.cpp
+  src/io/optimised_gait_output.cpp
+  src/optimize/node_constraints.cpp
+  src/optimize/gait_nlp.cpp
+  src/optimize/initial_guess.cpp
+  src/optimize/gait_optimizer.cpp
+)
+target_include_directories(biped_optimize PUBLIC include)
+target_link_libraries(biped_optimize PUBLIC biped_runtime PkgConfig::IPOPT)
+target_compile_options(biped_optimize PRIVATE -Wall -Wextra)
+
 add_executable(biped src/cli/biped_main.cpp)
-target_link_libraries(biped PRIVATE biped_runtime CLI11::CLI11)
+target_link_libraries(biped PRIVATE biped_runtime biped_optimize CLI11::CLI11)
 target_compile_definitions(biped PRIVATE BIPED_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")  # the bundled robot and gait
 
 # MuJoCo as an independent engine (cross-check, replay, benchmark). Debian's

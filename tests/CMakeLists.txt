@@ -14,12 +14,14 @@ add_executable(runtime_tests
   test_generated_trig.cpp
   test_exit_policy.cpp
   test_emitted_derivatives.cpp
+  test_optimize_cli.cpp
 )
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(runtime_tests PRIVATE bipedgen_test_main biped_runtime)
+target_link_libraries(runtime_tests PRIVATE bipedgen_test_main biped_runtime biped_optimize)
 target_compile_definitions(runtime_tests PRIVATE
   BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
   BIPED_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml"
+  BIPED_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config"
   BIPED_EXE="$<TARGET_FILE:biped>")
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests)

@@ -106,7 +106,8 @@ void check_inverse_dynamics_jacobians() {
   constexpr int n = T::dof;
   std::mt19937 rng(11);
   const auto k = constants_of<T, double>();
-  const auto f = of_state<T>([](const auto& kk, const auto& q, const auto& qd, const auto& qdd) { return inverse_dynamics(kk, q, qd, qdd); });
+  const auto f =
+      of_state<T>([](const auto& kk, const auto& q, const auto& qd, const auto& qdd) { return inverse_dynamics(kk, q, qd, qdd); });
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Matrix<double, 3 * n, 1> z = random_state<n>(rng);
     const typename T::template Vector<double> q = z.template head<n>(), qd = z.template segment<n>(n), qdd = z.template tail<n>();
@@ -126,7 +127,8 @@ void check_ground_reaction_jacobian() {
   constexpr int n = T::dof;
   std::mt19937 rng(12);
   const auto k = constants_of<T, double>();
-  const auto f = of_state<T>([](const auto& kk, const auto& q, const auto& qd, const auto& qdd) { return ground_reaction(kk, q, qd, qdd); });
+  const auto f =
+      of_state<T>([](const auto& kk, const auto& q, const auto& qd, const auto& qdd) { return ground_reaction(kk, q, qd, qdd); });
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Matrix<double, 3 * n, 1> z = random_state<n>(rng);
     const typename T::template Vector<double> q = z.template head<n>(), qd = z.template segment<n>(n), qdd = z.template tail<n>();

@@ -1,6 +1,7 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait [--params FILE] [--gait FILE] --out DIR        (the bundled robot and gait when omitted)
+//   biped optimize [--params FILE] [--problem FILE] --out DIR  (the bundled robot and problem when omitted)
 //   biped simulate [--params FILE] [--gait FILE] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
 #include <fmt/format.h>
@@ -9,13 +10,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
 #include "biped/cli/eval_command.hpp"
 #include "biped/io/gait_file.hpp"
 #include "biped/io/gait_output.hpp"
+#include "biped/io/optimised_gait_output.hpp"
 #include "biped/io/parameter_file.hpp"
+#include "biped/io/problem_file.hpp"
 #include "biped/planning/walk.hpp"
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
@@ -55,6 +59,14 @@ int main(int argc, char** argv) {
   CLI::Option* gait_gait = gait->add_option("--gait", gait_file, "gait file (YAML; default: the bundled gait)");
   gait->footer("Example: biped gait --out walk/   (the bundled robot and gait; or --params my_robot.yaml --gait my_gait.yaml)");
   gait->add_option("--out", out_dir, "output directory")->required();
+  std::string problem_file, opt_out;
+  CLI::App* optimize =
+      app.add_subcommand("optimize", "the least-effort periodic step at a speed (IPOPT on the generated model); CSV, JSON");
+  CLI::Option* opt_params =
+      optimize->add_option("--params", params, "parameter file (YAML, the paper's symbols; default: the bundled robot)");
+  CLI::Option* opt_problem = optimize->add_option("--problem", problem_file, "problem file (YAML; default: the bundled optimize.yaml)");
+  optimize->add_option("--out", opt_out, "output directory (gait.csv, summary.json, ipopt.log)")->required();
+  optimize->footer("Example: biped optimize --out brisk/   (the bundled robot and problem: 0.7 m/s)");
 #ifdef BIPED_HAVE_MUJOCO
   std::string sim_out;
   int sim_steps = 10;
@@ -115,6 +127,19 @@ int main(int argc, char** argv) {
       const biped::Walk walk = biped::plan_walk(biped::load_parameters(params), biped::load_gait(gait_file));
       const auto files = biped::write_walk(walk, out_dir);
       std::cout << biped::summary_json(walk).dump(2) << "\n";
+      for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+    }
+    if (optimize->parsed()) {
+      bundled(params, opt_params, "robot.yaml", "robot");
+      bundled(problem_file, opt_problem, "optimize.yaml", "problem");
+      const biped::ParameterSet robot = biped::load_parameters(params);
+      const biped::ProblemSpec problem = biped::load_problem(problem_file);
+      std::filesystem::create_directories(opt_out);
+      const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
+      std::cerr << "biped: IPOPT's output goes to " << log << "\n";
+      const biped::OptimisedGait gait = biped::optimise_gait(robot, problem, log);
+      const auto files = biped::write_optimised_gait(gait, opt_out);
+      std::cout << biped::optimised_summary_json(gait).dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
 #ifdef BIPED_HAVE_MUJOCO

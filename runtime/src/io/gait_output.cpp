@@ -55,7 +55,7 @@ nlohmann::ordered_json summary_json(const Walk& w) {
   return j;
 }
 
-std::string gait_csv(const Walk& w) {
+std::string gait_csv_header() {
   std::ostringstream out;
   out << "time,step,phase";
   for (const char* prefix : {"q_", "qd_", "qdd_"})
@@ -64,6 +64,12 @@ std::string gait_csv(const Walk& w) {
   for (const char* n : kJoints) out << ",tau_decoupled_" << n;
   for (const char* n : kJoints) out << ",tau_coupled_" << n;
   out << ",swing_x,swing_y\n";
+  return out.str();
+}
+
+std::string gait_csv(const Walk& w) {
+  std::ostringstream out;
+  out << gait_csv_header();
   for (const WalkSample& s : w.samples) {
     out << number(s.t) << ',' << s.step << ',' << (s.phase == Phase::double_support ? "DS" : "SS");
     for (const Q* v : {&s.q, &s.qd, &s.qdd})

@@ -1,0 +1,82 @@
+#pragma once
+// One periodic single-support step as an IPOPT nonlinear program (the old
+// Ipopt::TNLP interface of Debian's 3.11): variables and linear collocation of
+// transcription.hpp, periodicity with the legs swapped, touch-down of the swing
+// sole at the step length with zero velocity (no impact), the node constraints
+// of node_constraints.hpp; objective the integral of |tau|^2 over the step.
+// Gradients and the sparse constraint Jacobian are exact (the generator's
+// emitted derivatives). The Hessian of the Lagrangian is block diagonal (one
+// 15 x 15 block per node: the collocation and periodicity rows are linear);
+// each block is the central difference of the exact gradient of that node's
+// part of the Lagrangian (objective, node constraints, touch-down), 30
+// evaluations of the emitted Jacobians. Measured first on the default problem:
+// IPOPT's limited-memory quasi-Newton and the objective's Gauss-Newton term
+// alone both stopped at 3000 iterations without converging.
+#include <IpTNLP.hpp>
+#include <string>
+#include <vector>
+
+#include "biped/optimize/node_constraints.hpp"
+
+namespace biped {
+
+// Where each group of constraint rows starts, for the solver and for messages.
+struct ConstraintLayout {
+  explicit ConstraintLayout(int intervals)
+      : collocation(0),
+        periodicity(10 * intervals),
+        touchdown(periodicity + 15),
+        nodes(touchdown + 4),
+        total(nodes + kNodeRows * (intervals + 1)) {}
+  int collocation, periodicity, touchdown, nodes, total;
+  // What row r constrains, e.g. "torque th2L at node 12".
+  [[nodiscard]] std::string describe(int row) const;
+};
+
+class GaitNlp : public Ipopt::TNLP {
+ public:
+  GaitNlp(const StanceModel& model, const ProblemSpec& problem, std::vector<double> initial);
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L, Ipopt::Number* z_U,
+                          Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac, Ipopt::Index* iRow,
+                  Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m, const Ipopt::Number* lambda,
+              bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
+                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+  [[nodiscard]] const std::vector<double>& solution() const { return solution_; }
+  [[nodiscard]] const Transcription& transcription() const { return t_; }
+  [[nodiscard]] const ConstraintLayout& layout() const { return layout_; }
+  // Constraint values and bounds at x (for the report of the worst violation).
+  void constraints(const double* x, double* g) const;
+  void constraint_bounds(double* g_l, double* g_u) const;
+  [[nodiscard]] double objective(const double* x) const;
+
+ private:
+  // Calls emit(row, column, value) for every structural non-zero, in one fixed order.
+  template <class Emit>
+  void jacobian_entries(const double* x, Emit&& emit) const;
+  // The gradient with respect to node k's variables of node k's part of the Lagrangian.
+  [[nodiscard]] Eigen::Matrix<double, Transcription::kNodeVariables, 1> node_lagrangian_gradient(int k, const NodeState& s,
+                                                                                                 double obj_factor,
+                                                                                                 const double* lambda) const;
+
+  StanceModel model_;
+  ProblemSpec problem_;
+  Transcription t_;
+  ConstraintLayout layout_;
+  std::vector<double> initial_, solution_;
+  int nonzeros_ = 0;
+};
+
+}  // namespace biped

@@ -1,0 +1,39 @@
+#pragma once
+// Solves one step's NLP (gait_nlp.hpp) with IPOPT and measures the result.
+// IPOPT's own output goes to a log file, never to stdout.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "biped/optimize/node_constraints.hpp"
+#include "bipedgen/common/input_error.hpp"
+
+namespace biped {
+
+struct OptimisedGait {
+  ProblemSpec problem;
+  std::vector<double> time;
+  std::vector<NodeState> nodes;
+  std::vector<Q> tau;       // full_ss inverse dynamics at each node
+  std::vector<double> cop;  // centre of pressure on the stance sole (m, from its centre)
+  std::vector<Eigen::Vector2d> swing_sole;
+  double cost = 0;               // integral of |tau|^2 over the step (N^2 m^2 s, racks N^2 s)
+  double cost_of_transport = 0;  // positive mechanical work / (weight * step length)
+  std::array<double, 5> torque_peak{};
+  double cop_margin_min = 0;  // m, least distance of the centre of pressure to the sole's edge
+  double max_constraint_violation = 0;
+  double solve_time_s = 0;
+  int iterations = 0;
+};
+
+// The problem has no solution IPOPT could find: the message names the constraint violated most at
+// IPOPT's last point and by how much. The problem file asks for too much, so it is bad input (exit 2),
+// as an unreachable gait is for `biped gait`.
+class InfeasibleProblem : public bipedgen::InputError {
+ public:
+  explicit InfeasibleProblem(const std::string& message) : InputError(message) {}
+};
+
+OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file);
+
+}  // namespace biped

@@ -1,0 +1,58 @@
+#pragma once
+// The path constraints of single support at one node, with their Jacobian
+// with respect to the node's (q, q', q''), from the generated full_ss model's
+// emitted derivatives (inverse_dynamics_jacobians, ground_reaction_jacobian,
+// soleR_jacobian). Every row is written so that it is smooth and holds as
+// lower <= row <= upper.
+#include <Eigen/Dense>
+#include <array>
+
+#include "biped/optimize/problem_spec.hpp"
+#include "biped/optimize/transcription.hpp"
+
+namespace biped {
+
+// The robot as the constraints need it: the generated constants and what the
+// model leaves out (the fixed stance foot's weight).
+struct StanceModel {
+  FullConstants k;
+  double foot_weight = 0;  // m0 g, N, carried by the stance sole at its centre (the origin)
+  double R = 0, beta = 0;
+};
+StanceModel stance_model_of(const ParameterSet& robot);
+
+enum NodeRow : int {
+  torque_d1L,  // ... torque_th2R: rows 0..4, the inverse dynamics
+  normal_force = 5,
+  cop_rear,           // moment - x_rear N >= 0: the centre of pressure ahead of the rear margin
+  cop_front,          // x_front N - moment >= 0
+  friction_forward,   // mu N - Fx >= 0
+  friction_backward,  // mu N + Fx >= 0
+  swing_height,
+  stance_knee,  // flexion beta + d1/R - th2 >= 0
+  swing_knee,
+  kNodeRows
+};
+// Names of the rows, for messages.
+extern const std::array<const char*, kNodeRows> kNodeRowNames;
+
+struct NodeConstraints {
+  Eigen::Matrix<double, kNodeRows, 1> value;
+  Eigen::Matrix<double, kNodeRows, Transcription::kNodeVariables> jacobian;
+  Q tau;
+  Eigen::Matrix<double, 5, Transcription::kNodeVariables> tau_jacobian;
+};
+
+NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s);
+
+struct Bounds {
+  Eigen::Matrix<double, kNodeRows, 1> lower, upper;
+};
+// Node k's bounds: the swing height is free at the end nodes (touch-down and
+// lift-off fix it), >= the clearance inside the window, >= 0 elsewhere.
+Bounds node_bounds(const ProblemSpec& p, int k, int intervals);
+
+// IPOPT's infinity.
+inline constexpr double kInfinity = 1e19;
+
+}  // namespace biped

@@ -1,0 +1,25 @@
+#pragma once
+// What `biped optimize` is asked for (the problem file, runtime/config/optimize.yaml):
+// one periodic step at a speed, with the limits the walk must keep. SI units, radians.
+#include <array>
+#include <string>
+
+namespace biped {
+
+struct ProblemSpec {
+  std::string file;                      // where it was read (named in messages)
+  double speed = 0;                      // m/s
+  double step_length = 0;                // m, stance sole to swing sole at touch-down; the step period is step_length / speed
+  double sole_length = 0;                // m, the stance sole, centred on the stance frame's origin
+  double cop_margin = 0;                 // m, least distance of the centre of pressure to the sole's edge
+  double swing_clearance = 0;            // m, swing sole height over the middle of the step
+  double clearance_window = 0.5;         // fraction of the step, centred, in which the clearance is required
+  double friction = 0;                   // Coulomb coefficient of the sole on the floor
+  double normal_force_min = 0;           // N, least normal force on the stance sole
+  std::array<double, 5> torque_limit{};  // N m (N for the racks d1), per full_ss coordinate
+  std::array<double, 5> rate_limit{};    // rad/s (m/s for d1), per full_ss coordinate
+  int nodes = 0;                         // collocation intervals over the step
+  double step_period() const { return step_length / speed; }
+};
+
+}  // namespace biped

@@ -1,0 +1,77 @@
+#include "biped/io/problem_file.hpp"
+
+#include <cmath>
+
+#include "bipedgen/common/yaml_reader.hpp"
+#include "bipedgen/paper_biped/full_ss.hpp"
+
+namespace biped {
+namespace {
+
+constexpr const auto& kJoints = bipedgen::paper_biped::full_ss::kCoordinateNames;
+
+class ProblemReader : bipedgen::YamlReader {
+ public:
+  using YamlReader::YamlReader;
+
+  [[nodiscard]] ProblemSpec read(const YAML::Node& root) const {
+    if (!root.IsMap()) fail("", root, "expected a mapping of problem keys");
+    only_keys(root, {"speed", "step_length", "sole_length", "cop_margin", "swing_clearance", "clearance_window", "friction",
+                     "normal_force_min", "torque_limit", "rate_limit", "nodes", "objective"});
+    ProblemSpec p;
+    p.file = file();
+    p.speed = positive(root, "speed");
+    p.step_length = positive(root, "step_length");
+    if (p.step_length > 2) fail("step_length", root["step_length"], "must be at most 2 m");
+    if (p.step_period() > 10 || p.step_period() < 0.05) fail("speed", root["speed"], "gives a step period outside 0.05 to 10 s");
+    p.sole_length = positive(root, "sole_length");
+    p.cop_margin = number(root, "cop_margin", "");
+    if (p.cop_margin < 0 || 2 * p.cop_margin >= p.sole_length)
+      fail("cop_margin", root["cop_margin"], "must be >= 0 and less than half the sole");
+    p.swing_clearance = number(root, "swing_clearance", "");
+    if (p.swing_clearance < 0 || p.swing_clearance > 0.5) fail("swing_clearance", root["swing_clearance"], "must be from 0 to 0.5 m");
+    if (root["clearance_window"]) {
+      p.clearance_window = number(root, "clearance_window", "");
+      if (!(p.clearance_window > 0 && p.clearance_window < 1))
+        fail("clearance_window", root["clearance_window"], "must be between 0 and 1");
+    }
+    p.friction = positive(root, "friction");
+    if (root["normal_force_min"]) {
+      p.normal_force_min = number(root, "normal_force_min", "");
+      if (p.normal_force_min < 0) fail("normal_force_min", root["normal_force_min"], "must be >= 0");
+    }
+    p.torque_limit = per_joint(root, "torque_limit");
+    p.rate_limit = per_joint(root, "rate_limit");
+    const double nodes = number(root, "nodes", "");
+    if (nodes < 4 || nodes > 400 || nodes != std::floor(nodes)) fail("nodes", root["nodes"], "must be a whole number from 4 to 400");
+    p.nodes = static_cast<int>(nodes);
+    if (root["objective"]) {
+      const std::string objective = scalar(root, "objective");
+      if (objective != "torque_squared")
+        fail("objective", root["objective"],
+             "only torque_squared is implemented (cost_of_transport and zmp_margin are not), got '" + objective + "'");
+    }
+    return p;
+  }
+
+ private:
+  // {d1L: v, th2L: v, ...} with every full_ss coordinate, each > 0.
+  [[nodiscard]] std::array<double, 5> per_joint(const YAML::Node& root, const std::string& key) const {
+    const YAML::Node n = required(root, key);
+    if (!n.IsMap()) fail(key, n, "expected a mapping of the joints d1L th2L th3 d1R th2R");
+    only_keys(n, {std::begin(kJoints), std::end(kJoints)}, key);
+    std::array<double, 5> out{};
+    for (size_t i = 0; i < out.size(); ++i) out[i] = positive(n, kJoints[i], key);
+    return out;
+  }
+};
+
+}  // namespace
+
+ProblemSpec parse_problem(const std::string& yaml_text, const std::string& name) {
+  return ProblemReader(name).read(bipedgen::parse_yaml(yaml_text, name));
+}
+
+ProblemSpec load_problem(const std::string& path) { return parse_problem(bipedgen::read_text_file(path, "problem file"), path); }
+
+}  // namespace biped

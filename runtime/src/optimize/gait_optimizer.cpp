@@ -1,0 +1,101 @@
+#include "biped/optimize/gait_optimizer.hpp"
+
+#include <fmt/format.h>
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "biped/optimize/gait_nlp.hpp"
+#include "biped/optimize/initial_guess.hpp"
+
+namespace biped {
+
+namespace fs = bipedgen::paper_biped::full_ss;
+
+namespace {
+
+struct Violation {
+  double amount = 0;
+  int row = -1;
+};
+
+Violation worst_violation(const GaitNlp& nlp, const std::vector<double>& x) {
+  const int m = nlp.layout().total;
+  std::vector<double> g(static_cast<size_t>(m)), lo(g.size()), up(g.size());
+  nlp.constraints(x.data(), g.data());
+  nlp.constraint_bounds(lo.data(), up.data());
+  Violation v;
+  for (size_t r = 0; r < g.size(); ++r) {
+    const double amount = std::max(lo[r] - g[r], g[r] - up[r]);
+    if (amount > v.amount) v = {amount, static_cast<int>(r)};
+  }
+  return v;
+}
+
+OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const GaitNlp& nlp, const ParameterSet& robot) {
+  OptimisedGait out;
+  out.problem = p;
+  const Transcription& t = nlp.transcription();
+  const std::vector<double>& x = nlp.solution();
+  out.cost = nlp.objective(x.data());
+  out.cop_margin_min = std::numeric_limits<double>::infinity();
+  double work = 0;
+  for (int k = 0; k < t.nodes(); ++k) {
+    const NodeState s = node_state(x.data(), k);
+    const Q tau = fs::inverse_dynamics(model.k, s.q, s.qd, s.qdd);
+    const Eigen::Vector3d r = fs::ground_reaction(model.k, s.q, s.qd, s.qdd);
+    const double cop = r(2) / (r(1) + model.foot_weight);
+    out.time.push_back(k * t.h());
+    out.nodes.push_back(s);
+    out.tau.push_back(tau);
+    out.cop.push_back(cop);
+    out.swing_sole.push_back(fs::soleR_position(model.k, s.q));
+    out.cop_margin_min = std::min(out.cop_margin_min, p.sole_length / 2 - std::abs(cop));
+    for (int i = 0; i < Transcription::kDof; ++i) {
+      out.torque_peak[static_cast<size_t>(i)] = std::max(out.torque_peak[static_cast<size_t>(i)], std::abs(tau(i)));
+      work += t.weight(k) * std::max(0.0, tau(i) * s.qd(i));
+    }
+  }
+  double mass = 0;
+  for (const char* part : {"m0", "m1", "m2", "m", "m3"}) mass += robot(part);
+  mass += robot("m0") + robot("m1") + robot("m2");  // the second leg
+  out.cost_of_transport = work / (mass * robot("g") * p.step_length);
+  out.max_constraint_violation = worst_violation(nlp, x).amount;
+  return out;
+}
+
+}  // namespace
+
+OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file) {
+  const StanceModel model = stance_model_of(robot);
+  const Transcription t(problem.nodes, problem.step_period());
+  Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(model, problem, initial_guess(model, problem, t));
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);  // nothing on stdout
+  app->Options()->SetStringValue("output_file", log_file);
+  app->Options()->SetIntegerValue("file_print_level", 5);
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetNumericValue("tol", 1e-6);
+  app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
+  app->Options()->SetIntegerValue("max_iter", 3000);
+  app->Options()->SetStringValue("sb", "yes");  // no banner
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IPOPT could not be initialised (its options)");
+  const auto start = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
+    const Violation v = nlp->solution().empty() ? Violation{} : worst_violation(*nlp, nlp->solution());
+    throw InfeasibleProblem(
+        fmt::format("{}: no feasible step found (IPOPT status {}, after {:.2f} s); the constraint violated most: {}, by {:.4g}",
+                    problem.file, static_cast<int>(status), seconds, v.row < 0 ? "none" : nlp->layout().describe(v.row), v.amount));
+  }
+  OptimisedGait out = measure(model, problem, *nlp, robot);
+  out.solve_time_s = seconds;
+  out.iterations = app->Statistics()->IterationCount();
+  return out;
+}
+
+}  // namespace biped

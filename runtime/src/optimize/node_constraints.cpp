@@ -1,0 +1,84 @@
+#include "biped/optimize/node_constraints.hpp"
+
+#include <cmath>
+
+namespace biped {
+
+namespace fs = bipedgen::paper_biped::full_ss;
+
+const std::array<const char*, kNodeRows> kNodeRowNames = {"torque d1L",
+                                                          "torque th2L",
+                                                          "torque th3",
+                                                          "torque d1R",
+                                                          "torque th2R",
+                                                          "stance sole normal force >= normal_force_min",
+                                                          "centre of pressure inside the sole's rear margin",
+                                                          "centre of pressure inside the sole's front margin",
+                                                          "friction cone (forward)",
+                                                          "friction cone (backward)",
+                                                          "swing sole height (swing_clearance)",
+                                                          "stance knee flexion >= 0",
+                                                          "swing knee flexion >= 0"};
+
+StanceModel stance_model_of(const ParameterSet& robot) {
+  return {fs::constants(params_of(robot)), robot("m0") * robot("g"), robot("R"), robot("beta")};
+}
+
+NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s) {
+  constexpr int n = Transcription::kDof;
+  NodeConstraints out;
+  out.value.setZero();
+  out.jacobian.setZero();
+  Q tau;
+  fs::Matrix<double> tau_q, tau_qd;
+  fs::inverse_dynamics_jacobians(m.k, s.q, s.qd, s.qdd, tau, tau_q, tau_qd);
+  out.tau = tau;
+  out.tau_jacobian << tau_q, tau_qd, fs::H(m.k, s.q);
+  out.value.head<n>() = tau;
+  out.jacobian.topRows<n>() = out.tau_jacobian;
+
+  // ground reaction (Fx, Fy, moment about the sole centre) and its Jacobian; the fixed foot adds its weight at x = 0
+  const Eigen::Vector3d r = fs::ground_reaction(m.k, s.q, s.qd, s.qdd);
+  const Eigen::Matrix<double, 3, Transcription::kNodeVariables> dr = fs::ground_reaction_jacobian(m.k, s.q, s.qd, s.qdd);
+  const double normal = r(1) + m.foot_weight, rear = -p.sole_length / 2 + p.cop_margin, front = p.sole_length / 2 - p.cop_margin;
+  out.value(normal_force) = normal;
+  out.jacobian.row(normal_force) = dr.row(1);
+  out.value(cop_rear) = r(2) - rear * normal;
+  out.jacobian.row(cop_rear) = dr.row(2) - rear * dr.row(1);
+  out.value(cop_front) = front * normal - r(2);
+  out.jacobian.row(cop_front) = front * dr.row(1) - dr.row(2);
+  out.value(friction_forward) = p.friction * normal - r(0);
+  out.jacobian.row(friction_forward) = p.friction * dr.row(1) - dr.row(0);
+  out.value(friction_backward) = p.friction * normal + r(0);
+  out.jacobian.row(friction_backward) = p.friction * dr.row(1) + dr.row(0);
+
+  out.value(swing_height) = fs::soleR_position(m.k, s.q)(1);
+  out.jacobian.block<1, n>(swing_height, 0) = fs::soleR_jacobian(m.k, s.q).row(1);
+
+  out.value(stance_knee) = m.beta + s.q(d1L) / m.R - s.q(th2L);
+  out.jacobian(stance_knee, d1L) = 1 / m.R;
+  out.jacobian(stance_knee, th2L) = -1;
+  out.value(swing_knee) = m.beta + s.q(d1R) / m.R - s.q(th2R);
+  out.jacobian(swing_knee, d1R) = 1 / m.R;
+  out.jacobian(swing_knee, th2R) = -1;
+  return out;
+}
+
+Bounds node_bounds(const ProblemSpec& p, int k, int intervals) {
+  Bounds b;
+  b.upper.setConstant(kInfinity);
+  b.lower.setZero();
+  for (int i = 0; i < Transcription::kDof; ++i) {
+    b.lower(i) = -p.torque_limit[static_cast<size_t>(i)];
+    b.upper(i) = p.torque_limit[static_cast<size_t>(i)];
+  }
+  b.lower(normal_force) = p.normal_force_min;
+  const double t = static_cast<double>(k) / intervals;
+  if (k == 0 || k == intervals)
+    b.lower(swing_height) = -kInfinity;
+  else if (std::abs(t - 0.5) <= p.clearance_window / 2)
+    b.lower(swing_height) = p.swing_clearance;
+  return b;
+}
+
+}  // namespace biped

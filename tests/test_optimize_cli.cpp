@@ -1,0 +1,158 @@
+// `biped optimize` as a program: the default problem solves, and the step it
+// writes is re-checked here independently of the optimiser, by the generated
+// model evaluated on gait.csv's columns (torques, centre of pressure, forces,
+// the swing sole) and by the samples' own consistency (q and q' the exact
+// integrals of the piecewise-linear q''). Bad and infeasible problems exit 2
+// with no gait written.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Dense>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "biped/io/parameter_file.hpp"
+#include "biped/io/problem_file.hpp"
+#include "biped/planning/generated_models.hpp"
+#include "biped/planning/state.hpp"
+#include "run_command.hpp"
+
+namespace fs = bipedgen::paper_biped::full_ss;
+
+namespace {
+
+std::string optimize(const std::string& problem, const std::filesystem::path& out) {
+  return std::string(BIPED_EXE) + " optimize --params " + BIPED_ROBOT_FILE + " --problem " + problem + " --out " + out.string();
+}
+
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  [[nodiscard]] double at(size_t row, const std::string& column) const {
+    for (size_t c = 0; c < columns.size(); ++c)
+      if (columns[c] == column) return rows[row][c];
+    FAIL("no column " << column);
+    return 0;
+  }
+  [[nodiscard]] biped::Q vector(size_t row, const std::string& prefix) const {
+    biped::Q v;
+    for (int i = 0; i < fs::kDof; ++i) v(i) = at(row, prefix + fs::kCoordinateNames[i]);
+    return v;
+  }
+};
+
+Table read_csv(const std::filesystem::path& file) {
+  Table t;
+  std::ifstream in(file);
+  std::string line, cell;
+  std::getline(in, line);
+  for (std::stringstream header(line); std::getline(header, cell, ',');) t.columns.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::stringstream fields(line); std::getline(fields, cell, ',');)
+      row.push_back(cell == "SS" || cell == "DS" ? 0.0 : std::stod(cell));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("biped optimize solves the default problem, and its gait.csv meets every constraint when re-evaluated", "[optimize][cli]") {
+  const auto out = test::fresh_dir("biped_optimize_out_");
+  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize.yaml";
+  const test::CommandResult r = test::run_command(optimize(problem_file, out));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("EXIT:") == std::string::npos);  // IPOPT's output is in the log, not on stdout
+  CHECK(std::filesystem::file_size(out / "ipopt.log") > 1000);
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  for (const char* key : {"speed", "step_length", "step_period", "cost", "cost_of_transport", "torque_peak", "cop_margin_min",
+                          "max_constraint_violation", "solve_time_s", "iterations"})
+    CHECK(summary.contains(key));
+
+  const biped::ProblemSpec p = biped::load_problem(problem_file);
+  const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
+  const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
+  const double foot_weight = robot("m0") * robot("g"), R = robot("R"), beta = robot("beta");
+  const Table t = read_csv(out / "gait.csv");
+  REQUIRE(t.rows.size() == static_cast<size_t>(p.nodes + 1));
+  const double tol = 1e-5;  // IPOPT's constraint tolerance is 1e-7 on the scaled rows
+  const size_t last = t.rows.size() - 1;
+  double cost = 0;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    INFO("row " << i);
+    const biped::Q q = t.vector(i, "q_"), qd = t.vector(i, "qd_"), qdd = t.vector(i, "qdd_");
+    const biped::Q tau = fs::inverse_dynamics(k, q, qd, qdd);
+    CHECK((tau - t.vector(i, "tau_coupled_")).norm() < 1e-9 * (1 + tau.norm()));
+    for (int j = 0; j < fs::kDof; ++j) {
+      CHECK(std::abs(tau(j)) <= p.torque_limit[static_cast<size_t>(j)] * (1 + tol));
+      CHECK(std::abs(qd(j)) <= p.rate_limit[static_cast<size_t>(j)] * (1 + tol));
+    }
+    cost += (i == 0 || i == last ? 0.5 : 1.0) * p.step_period() / p.nodes * tau.squaredNorm();
+    // the centre of pressure from the emitted ZMP (the fixed foot's weight added at the sole centre)
+    const double force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight, cop = fs::zmp_moment(k, q, qd, qdd) / force;
+    CHECK(force >= p.normal_force_min - tol);
+    CHECK(std::abs(cop) <= p.sole_length / 2 - p.cop_margin + tol);
+    CHECK(cop == Approx(t.at(i, "x_zmp")).margin(1e-9));
+    // friction: the horizontal force is sum m a_x over the generated centres of mass
+    const fs::BodyPoints<double> acc = fs::com_accelerations(k, q, qd, qdd);
+    const std::map<std::string, double> masses{{"shankL", robot("m1")}, {"thighL", robot("m2")}, {"hipmass", robot("m")},
+                                               {"torso", robot("m3")},  {"thighR", robot("m2")}, {"shankR", robot("m1")},
+                                               {"footR", robot("m0")}};
+    double fx = 0;
+    for (int b = 0; b < fs::kBodies; ++b) fx += masses.at(fs::kBodyNames[b]) * acc(0, b);
+    CHECK(std::abs(fx) <= p.friction * force + tol);
+    // the swing sole, and the knees (flexion beta + d1/R - th2)
+    const fs::Point<double> sole = fs::soleR_position(k, q);
+    CHECK(sole(0) == Approx(t.at(i, "swing_x")).margin(1e-12));
+    const double s = static_cast<double>(i) / p.nodes;
+    if (i > 0 && i < last) CHECK(sole(1) >= (std::abs(s - 0.5) <= p.clearance_window / 2 ? p.swing_clearance : 0.0) - tol);
+    CHECK(beta + q(biped::d1L) / R - q(biped::th2L) >= -tol);
+    CHECK(beta + q(biped::d1R) / R - q(biped::th2R) >= -tol);
+    // q' and q'' are the rates of q: with q'' linear between samples, q' and q (a cubic spline) are its exact integrals
+    if (i < last) {
+      const double h = t.at(i + 1, "time") - t.at(i, "time");
+      const biped::Q a1 = t.vector(i + 1, "qdd_");
+      CHECK((t.vector(i + 1, "qd_") - qd - h / 2 * (qdd + a1)).norm() < tol);
+      CHECK((t.vector(i + 1, "q_") - q - h * qd - h * h / 6 * (2 * qdd + a1)).norm() < tol);
+    }
+  }
+  CHECK(cost == Approx(summary["cost"].get<double>()).epsilon(1e-9));
+  // touch-down: the swing sole at the step length on the floor, at rest; then the legs swap and the step repeats
+  const biped::Q q_end = t.vector(last, "q_"), qd_end = t.vector(last, "qd_");
+  CHECK((fs::soleR_position(k, q_end) - fs::Point<double>(p.step_length, 0)).norm() < tol);
+  CHECK((fs::soleR_jacobian(k, q_end) * qd_end).norm() < tol);
+  for (const char* prefix : {"q_", "qd_", "qdd_"}) CHECK((t.vector(0, prefix) - biped::swap_legs(t.vector(last, prefix))).norm() < tol);
+  CHECK(t.at(last, "time") / p.step_length * p.speed == Approx(1.0).epsilon(1e-12));
+  std::filesystem::remove_all(out);
+}
+
+TEST_CASE("biped optimize reports an infeasible problem with the violated constraint, and writes no gait", "[optimize][cli]") {
+  const auto out = test::fresh_dir("biped_optimize_infeasible_");
+  const auto problem = std::filesystem::temp_directory_path() / ("weak_robot_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(problem) << "speed: 0.7\nstep_length: 0.4\nsole_length: 0.2\ncop_margin: 0.02\nswing_clearance: 0.03\nfriction: 0.7\n"
+                            "torque_limit: {d1L: 1, th2L: 1, th3: 1, d1R: 1, th2R: 1}\n"
+                            "rate_limit: {d1L: 2, th2L: 10, th3: 10, d1R: 2, th2R: 10}\nnodes: 20\n";
+  const test::CommandResult r = test::run_command(optimize(problem.string(), out));
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("no feasible step") && Catch::Contains("violated most"));
+  CHECK_FALSE(std::filesystem::exists(out / "gait.csv"));
+  CHECK_FALSE(std::filesystem::exists(out / "summary.json"));
+  std::filesystem::remove(problem);
+  std::filesystem::remove_all(out);
+}
+
+TEST_CASE("biped optimize names the file, key and line of a bad problem file, and writes nothing", "[optimize][cli]") {
+  const auto out = test::fresh_dir("biped_optimize_bad_");
+  const auto problem = std::filesystem::temp_directory_path() / ("bad_problem_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(problem) << "speed: 0.7\nstep_length: 0.4\nsole_length: 0.2\ncop_margin: 0.2\n";
+  const test::CommandResult r = test::run_command(optimize(problem.string(), out));
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains(problem.string() + ":4") && Catch::Contains("cop_margin"));
+  CHECK_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(problem);
+}
