@@ -56,11 +56,19 @@ nlohmann::ordered_json summary_json(const Walk& w) {
   return j;
 }
 
+// The columns' names, for writers of other walks in the same format (biped optimize).
+std::string gait_csv_header() {
+  std::ostringstream out;
+  const std::vector<GaitColumn> columns = gait_columns(Walk{});
+  for (size_t c = 0; c < columns.size(); ++c) out << (c == 0 ? "" : ",") << columns[c].name;
+  out << '\n';
+  return out.str();
+}
+
 std::string gait_csv(const Walk& w) {
   const std::vector<GaitColumn> columns = gait_columns(w);
   std::ostringstream out;
-  for (size_t c = 0; c < columns.size(); ++c) out << (c == 0 ? "" : ",") << columns[c].name;
-  out << '\n';
+  out << gait_csv_header();
   for (size_t row = 0; row < w.samples.size(); ++row) {
     for (size_t c = 0; c < columns.size(); ++c) {
       const GaitColumn& column = columns[c];
