@@ -81,7 +81,7 @@ OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& proble
   app->Options()->SetNumericValue("tol", 1e-6);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
   app->Options()->SetIntegerValue("max_iter", 500);  // the feasible problems measured converge in at most 150
-  app->Options()->SetStringValue("sb", "yes");  // no banner
+  app->Options()->SetStringValue("sb", "yes");       // no banner
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IPOPT could not be initialised (its options)");
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
