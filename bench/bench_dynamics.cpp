@@ -59,6 +59,7 @@ void run_generated(benchmark::State& state) {
 }
 
 #ifdef BIPEDGEN_HAVE_PLAIN
+// NOLINTNEXTLINE(cppcoreguidelines-macro-usage): the model namespace and its _plain twin are tokens
 #define PLAIN_BENCH(NS)                                                             \
   void NS##_plain(benchmark::State& state) {                                        \
     const auto p = bipedgen::paper_biped::NS##_plain::make_params<double>(robot()); \

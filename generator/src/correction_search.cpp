@@ -15,6 +15,7 @@ std::vector<size_t> operands_in_text_order(const ex& e) {
   for (size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(to_text(e.op(i)), i);
   std::sort(keyed.begin(), keyed.end());
   std::vector<size_t> order;
+  order.reserve(keyed.size());
   for (const auto& k : keyed) order.push_back(k.second);
   return order;
 }
@@ -35,8 +36,7 @@ ex rebuild(const ex& e, size_t index, const ex& child) {
   if (is_a<mul>(e)) return mul(ops);
   if (is_a<power>(e)) return pow(ops[0], ops[1]);
   if (is_a<function>(e)) return function(ex_to<function>(e).get_serial(), ops);
-  ex copy = e;  // other containers: let GiNaC substitute the child
-  return copy.subs(e.op(index) == child);
+  return e.subs(e.op(index) == child);  // other containers: let GiNaC substitute the child
 }
 }  // namespace
 
@@ -113,8 +113,9 @@ std::string CorrectionSearch::shown(const ex& e) const { return to_text(display 
 std::string CorrectionSearch::in_context(const ex& printed, const std::vector<size_t>& path, const ex& replacement) const {
   const size_t depth = is_a<add>(printed) ? 1 : 0;
   if (path.size() <= depth) return "";
-  const std::vector<size_t> top(path.begin(), path.begin() + depth);
-  const std::vector<size_t> rest(path.begin() + depth, path.end());
+  const auto split = path.begin() + static_cast<std::ptrdiff_t>(depth);
+  const std::vector<size_t> top(path.begin(), split);
+  const std::vector<size_t> rest(split, path.end());
   const ex before = term_at(printed, top);
   return " in " + shown(before) + ", which should read " + shown(replace_at(before, rest, replacement));
 }

@@ -38,7 +38,7 @@ bool leading_term_negative(const ex& sum) {
 }
 
 std::string factor_text(const ex& e) {
-  const std::string t = text(e);
+  std::string t = text(e);
   if (is_a<add>(e) || (is_a<numeric>(e) && (!ex_to<numeric>(e).is_integer() || ex_to<numeric>(e).is_negative()))) {
     return "(" + t + ")";
   }
@@ -94,13 +94,13 @@ std::string mul_text(const ex& e) {
   else if (num != 1)
     out = numeric_text(num) + (top.empty() ? "" : "*");
   if (top.empty() && (num == 1 || num == -1)) out += "1";
-  for (size_t i = 0; i < top.size(); ++i) out += (i ? "*" : "") + top[i];
+  for (size_t i = 0; i < top.size(); ++i) out += (i > 0 ? "*" : "") + top[i];
   if (den != 1) bottom.insert(bottom.begin(), numeric_text(den));
   if (bottom.size() == 1)
     out += "/" + bottom[0];
   else if (bottom.size() > 1) {
     out += "/(";
-    for (size_t i = 0; i < bottom.size(); ++i) out += (i ? "*" : "") + bottom[i];
+    for (size_t i = 0; i < bottom.size(); ++i) out += (i > 0 ? "*" : "") + bottom[i];
     out += ")";
   }
   return out;
@@ -135,7 +135,7 @@ std::string text(const ex& e) {
   }
   if (is_a<function>(e)) {
     std::string out = ex_to<function>(e).get_name() + "(";
-    for (size_t i = 0; i < e.nops(); ++i) out += (i ? ", " : "") + text(e.op(i));
+    for (size_t i = 0; i < e.nops(); ++i) out += (i > 0 ? ", " : "") + text(e.op(i));
     return out + ")";
   }
   std::ostringstream out;  // constants (Pi, I) and anything else

@@ -7,6 +7,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "bipedgen/correction_search.hpp"
 #include "bipedgen/expression_parser.hpp"
 #include "bipedgen/expression_text.hpp"
@@ -25,9 +27,9 @@ std::string matrix_text(const matrix& m, const std::function<ex(const ex&)>& sho
   if (m.rows() == 1 && m.cols() == 1) return to_text(show(m(0, 0)));
   std::string out = "[";
   for (unsigned i = 0; i < m.rows(); ++i) {
-    if (i) out += ", ";
+    if (i > 0) out += ", ";
     if (m.cols() > 1) out += "[";
-    for (unsigned j = 0; j < m.cols(); ++j) out += (j ? ", " : "") + to_text(show(m(i, j)));
+    for (unsigned j = 0; j < m.cols(); ++j) out += (j > 0 ? ", " : "") + to_text(show(m(i, j)));
     if (m.cols() > 1) out += "]";
   }
   return out + "]";
@@ -46,6 +48,8 @@ struct DerivedModel {
   DerivedModel(const RobotDescription& robot, const std::string& model)
       : ring(robot.ring()), kinematics(build_kinematics(robot, model, ring)), mechanics(derive_mechanics(kinematics)) {}
   DerivedModel(const DerivedModel&) = delete;
+  DerivedModel& operator=(const DerivedModel&) = delete;
+  ~DerivedModel() = default;
 };
 
 class GroupCheck {
@@ -63,6 +67,8 @@ class GroupCheck {
     implied_ = implied_coefficients(judged_formulas());
   }
   GroupCheck(const GroupCheck&) = delete;
+  GroupCheck& operator=(const GroupCheck&) = delete;
+  ~GroupCheck() = default;
 
   std::vector<CheckResult> run() const {
     std::vector<CheckResult> out;
@@ -153,7 +159,7 @@ class GroupCheck {
 
   CheckResult check_coefficient(const PrintedCoefficient& c) const {
     CheckResult r{c.id, group_.name, false, c.text, "", "", {}, true};
-    if (!implied_ || !implied_->count(c.symbol)) {
+    if (!implied_ || !implied_->contains(c.symbol)) {
       r.derived = "(not determined)";
       r.difference = "(not determined)";
       r.notes.push_back("no value of " + c.id + " makes the printed formulas that use it agree with the derivation");
@@ -186,11 +192,9 @@ class GroupCheck {
   bool coefficient_numeric_verdict(const PrintedCoefficient& c) const {
     exmap values = implied_ ? *implied_ : exmap{};
     values[c.symbol] = c.definition;
-    for (const PrintedFormula* f : judged_formulas()) {
-      if (!f->value.has(c.symbol)) continue;
-      if (!numeric_matches(derived_of(*f), printed_of(*f, values))) return false;
-    }
-    return true;
+    return std::ranges::all_of(judged_formulas(), [&](const PrintedFormula* f) {
+      return !f->value.has(c.symbol) || numeric_matches(derived_of(*f), printed_of(*f, values));
+    });
   }
 
   // ---- formulas -----------------------------------------------------------
@@ -222,7 +226,7 @@ class GroupCheck {
     const matrix& christoffel = mechanics_.C;
     const size_t n = H.rows();
     if (printed.rows() != n || printed.cols() != n) {
-      r.notes.push_back("as a matrix: not n x n, so neither the Christoffel form nor judged for skew-symmetry");
+      r.notes.emplace_back("as a matrix: not n x n, so neither the Christoffel form nor judged for skew-symmetry");
       return;
     }
     std::string differs, breaks;
@@ -256,7 +260,7 @@ class GroupCheck {
     if (!used.empty() && implied_ && matches(d, printed_of(f, *implied_))) {
       std::vector<std::string> wrong;
       for (const PrintedCoefficient& c : group_.coefficients) {
-        if (f.value.has(c.symbol) && implied_->count(c.symbol) && !normal(implied_->at(c.symbol) - c.definition).is_zero())
+        if (f.value.has(c.symbol) && implied_->contains(c.symbol) && !normal(implied_->at(c.symbol) - c.definition).is_zero())
           wrong.push_back(c.id);
       }
       r.notes.push_back("the formula itself is right; it differs only through the printed " + join(wrong) +
@@ -316,7 +320,7 @@ class GroupCheck {
     exmap renumbered;
     std::string mapping, misprinted;
     for (const PrintedCoefficient& c : group_.coefficients) {
-      if (!f.value.has(c.symbol) || !own->count(c.symbol)) continue;
+      if (!f.value.has(c.symbol) || !own->contains(c.symbol)) continue;
       const ex value = own->at(c.symbol);
       if (normal(value - c.definition).is_zero()) {
         renumbered[c.symbol] = c.definition;
@@ -324,7 +328,7 @@ class GroupCheck {
       }
       const PrintedCoefficient* other = nullptr;
       for (const PrintedCoefficient& o : group_.coefficients) {
-        const ex reference = implied_ && implied_->count(o.symbol) ? implied_->at(o.symbol) : o.definition;
+        const ex reference = implied_ && implied_->contains(o.symbol) ? implied_->at(o.symbol) : o.definition;
         if (normal(value - reference).is_zero()) other = &o;
       }
       if (!other) return false;
@@ -499,7 +503,7 @@ class GroupCheck {
           for (size_t at = desc.find(name); at != std::string::npos; at = desc.find(name))
             desc.replace(at, name.size(), "sum(" + s.body_text + ")");
         }
-        r.notes.push_back(reading + ": " + desc + " (difference with the correction: 0)");
+        r.notes.push_back(fmt::format("{}: {} (difference with the correction: 0)", reading, desc));
         if (with_weight)
           r.notes.emplace_back(
               "with (21) as printed the denominator sum(Fy) = -sum(m_i y_gi'') vanishes for a robot at rest: (21) omits the weight");

@@ -22,10 +22,10 @@ using GiNaC::ex;
 std::string header_file_name(const std::string& model, bool plain) { return model + (plain ? "_plain" : "") + ".hpp"; }
 
 std::string robot_namespace(const std::filesystem::path& model_file) {
-  const std::string stem = model_file.stem().string();
+  std::string stem = model_file.stem().string();
   const bool identifier =
-      !stem.empty() && !std::isdigit(static_cast<unsigned char>(stem[0])) &&
-      std::all_of(stem.begin(), stem.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+      !stem.empty() && std::isdigit(static_cast<unsigned char>(stem[0])) == 0 &&
+      std::all_of(stem.begin(), stem.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_'; });
   if (!identifier) {
     throw InputError(model_file.string(), "", 0,
                      "the file name '" + stem + "' must be a C++ identifier: it names the generated namespace and include folder");
@@ -290,6 +290,7 @@ class HeaderWriter {
     std::vector<int> used = body.given_used;
     std::sort(used.begin(), used.end());  // node order: the angles' order, sine before cosine
     std::vector<std::string> lines;
+    lines.reserve(used.size() + body.lines.size());
     for (const int node : used) lines.push_back("const S " + given.names.at(node) + " = " + given.source.at(node) + ";");
     lines.insert(lines.end(), body.lines.begin(), body.lines.end());
     return lines;

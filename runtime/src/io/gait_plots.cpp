@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,7 @@ namespace fs = bipedgen::paper_biped::full_ss;
 namespace {
 
 constexpr double kDeg = 180 / std::numbers::pi;
-const char* const kFigures[] = {"joints", "swing_path", "torso", "zmp", "torques", "stick_figures"};
+constexpr std::array<const char*, 6> kFigures = {"joints", "swing_path", "torso", "zmp", "torques", "stick_figures"};
 
 std::string data_files(const Walk& w, const std::filesystem::path& dir) {
   const GaitSpec& g = w.gait;
@@ -40,10 +41,12 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
   }
   {  // torso: periodic solution and the paper's marching
     std::ofstream out(dir / "torso.dat");
-    for (size_t i = 0; i < w.torso.theta.size(); ++i) out << i * g.sample_period << ' ' << kDeg * w.torso.theta[i] << '\n';
+    for (size_t i = 0; i < w.torso.theta.size(); ++i)
+      out << static_cast<double>(i) * g.sample_period << ' ' << kDeg * w.torso.theta[i] << '\n';
     for (const TorsoMarch& m : w.marches) {
       out << "\n\n";
-      for (size_t i = 0; i < m.trajectory.theta.size(); ++i) out << i * g.sample_period << ' ' << kDeg * m.trajectory.theta[i] << '\n';
+      for (size_t i = 0; i < m.trajectory.theta.size(); ++i)
+        out << static_cast<double>(i) * g.sample_period << ' ' << kDeg * m.trajectory.theta[i] << '\n';
     }
   }
   {  // stick figures every 0.1 s: segments separated by blank lines
@@ -107,7 +110,7 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
 }  // namespace
 
 std::vector<std::string> render_plots(const Walk& w, const std::string& directory) {
-  return render_figures(directory, {std::begin(kFigures), std::end(kFigures)},
+  return render_figures(directory, {kFigures.begin(), kFigures.end()},
                         [&](const std::filesystem::path& stage) { return data_files(w, stage); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <string_view>
 
@@ -17,11 +18,11 @@ struct Range {
   double low, high;  // low < |v| <= high; an angle: |v| < high
   const char* unit;
 };
-constexpr Range kRanges[] = {{"mass", 1e-6, 1e6, "kg"},
-                             {"inertia", 1e-12, 1e6, "kg m^2"},
-                             {"length", 1e-6, 1e3, "m"},
-                             {"acceleration", 1e-3, 1e3, "m/s^2"},
-                             {"angle", 0, 1.5707963267948966, "rad"}};
+constexpr std::array<Range, 5> kRanges = {{{"mass", 1e-6, 1e6, "kg"},
+                                           {"inertia", 1e-12, 1e6, "kg m^2"},
+                                           {"length", 1e-6, 1e3, "m"},
+                                           {"acceleration", 1e-3, 1e3, "m/s^2"},
+                                           {"angle", 0, 1.5707963267948966, "rad"}}};
 
 std::string range_problem(std::string_view kind, double v) {
   for (const Range& r : kRanges) {

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -78,7 +79,7 @@ void write_stick_data(const SimulationResult& tracked, const std::filesystem::pa
   }
 }
 
-const char* const kSimulationFigures[] = {"simulation_cop", "simulation_ablation", "simulation_sticks"};
+constexpr std::array<const char*, 3> kSimulationFigures = {"simulation_cop", "simulation_ablation", "simulation_sticks"};
 
 const char* const kSimulationPlots =
     "set grid\nset key outside right\n"
@@ -116,7 +117,7 @@ std::vector<std::string> write_simulation(const Walk& walk, const SimulationResu
   bipedgen::write_files_atomically(files);
   std::vector<std::string> written = {files[0].path.string(), files[1].path.string()};
   const std::vector<std::string> figures =
-      render_figures(out, {std::begin(kSimulationFigures), std::end(kSimulationFigures)}, [&](const fsys::path& stage) {
+      render_figures(out, {kSimulationFigures.begin(), kSimulationFigures.end()}, [&](const fsys::path& stage) {
         write_cop_data(walk, tracked, fixed, stage);
         write_stick_data(tracked, stage);
         return std::string(kSimulationPlots);

@@ -27,7 +27,7 @@ std::pair<double, double> centre_of_pressure(const mjModel* m, const mjData* d, 
 }
 
 // The normal force of each sole's contacts with the floor (left, right).
-std::array<double, 2> sole_normal_forces(const mjModel* m, const mjData* d, int floor, const int foot[2]) {
+std::array<double, 2> sole_normal_forces(const mjModel* m, const mjData* d, int floor, const std::array<int, 2>& foot) {
   std::array<double, 2> fz{};
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];

@@ -61,24 +61,24 @@ void check_same_geometry(const ParameterSet& known, const ParameterSet& simulate
 
 }  // namespace
 
-SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const SimulationOptions& o) {
-  check_options(walk, o);
-  if (o.true_robot) check_same_geometry(p, *o.true_robot);
-  const ParameterSet& simulated = o.true_robot ? *o.true_robot : p;
-  const ModelHandle model = load_walker(simulated, walk.gait, o.contact);
+SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, const SimulationOptions& options) {
+  check_options(walk, options);
+  if (options.true_robot) check_same_geometry(robot, *options.true_robot);
+  const ParameterSet& simulated = options.true_robot ? *options.true_robot : robot;
+  const ModelHandle model = load_walker(simulated, walk.gait, options.contact);
   mjModel* m = model.get();
   const DataHandle data = make_data(m);
   mjData* d = data.get();
-  const FullConstants k = constants_of<FullSingleSupport>(p);
-  const RobotGeometry geometry = geometry_of(p);
-  const TorqueModels models = torque_models(p);
+  const FullConstants k = constants_of<FullSingleSupport>(robot);
+  const RobotGeometry geometry = geometry_of(robot);
+  const TorqueModels models = torque_models(robot);
   // the controller's own MuJoCo model: the robot it knows
-  const ModelHandle known = o.true_robot ? load_walker(p, walk.gait, o.contact) : ModelHandle();
-  const std::unique_ptr<Controller> controller = make_controller(o.controller, known ? known.get() : m, p, walk.gait);
+  const ModelHandle known = options.true_robot ? load_walker(robot, walk.gait, options.contact) : ModelHandle();
+  const std::unique_ptr<Controller> controller = make_controller(options.controller, known ? known.get() : m, robot, walk.gait);
 
   // start in the plan's first state, soles flat on the floor
   const WalkSample* sample = nullptr;
-  const PlanState start = plan_at(walk, 0, o.torso_fixed, &sample);
+  const PlanState start = plan_at(walk, 0, options.torso_fixed, &sample);
   const WalkerFrame start_frame{start.left_stance, sample->stance_x};
   const WalkerVector q0 = walker_pose(k, geometry, level_soles(start.q), start_frame);
   const WalkerVector v0 = walker_velocity(k, geometry, level_soles(start.q), level_soles(start.qd), start_frame);
@@ -87,31 +87,32 @@ SimulationResult simulate_walk(const ParameterSet& p, const Walk& walk, const Si
 
   const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
   const double end = walk.samples.back().t;
-  const int max_steps = static_cast<int>(end / o.contact.timestep) + 10;
+  const int max_steps = static_cast<int>(end / options.contact.timestep) + 10;
   ReplayMetrics metrics(m, simulated, walk.gait, static_cast<size_t>(max_steps));
   std::vector<PoseFrame> frames;
   double next_frame = 0;
   for (int n = 0; d->time < end && n < max_steps && !metrics.fell(); ++n) {
-    const PlanState plan = plan_at(walk, d->time, o.torso_fixed, &sample);
+    const PlanState plan = plan_at(walk, d->time, options.torso_fixed, &sample);
     const WalkSample& s = *sample;
     // computed torque: the plan's acceleration plus PD, through the inverse dynamics at the measured state
     const WalkerCoordinates measured = measured_coordinates(geometry, d->qpos), rate = measured_rates(geometry, d->qvel);
-    const WalkerCoordinates wanted = desired_acceleration(k, plan, measured, rate, o.gains);
+    const WalkerCoordinates wanted = desired_acceleration(k, plan, measured, rate, options.gains);
     const MotorForces tau = controller->motor_forces(
         {plan, s.stance_x, measured, rate, wanted, {d->qpos, static_cast<size_t>(m->nq)}, {d->qvel, static_cast<size_t>(m->nv)}});
     mju_zero(d->qfrc_applied, m->nv);
     for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
-    const bool pushed = d->time >= o.push.at && d->time < o.push.at + o.push.duration;
-    d->xfrc_applied[6 * torso] = pushed ? o.push.force : 0;  // at the torso body's centre of mass (with the hip mass)
+    const bool pushed = d->time >= options.push.at && d->time < options.push.at + options.push.duration;
+    d->xfrc_applied[6 * static_cast<ptrdiff_t>(torso)] =
+        pushed ? options.push.force : 0;  // at the torso body's centre of mass (with the hip mass)
     mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number > 0) {  // MuJoCo reset the unstable simulation
       metrics.record_instability(d);
       break;
     }
     metrics.record(d, plan, s, followed_zmp(models, plan, s.stance_x));
-    if (o.frame_period > 0 && d->time >= next_frame) {
+    if (options.frame_period > 0 && d->time >= next_frame) {
       frames.push_back({d->time, std::vector<double>(d->qpos, d->qpos + m->nq)});
-      next_frame += o.frame_period;
+      next_frame += options.frame_period;
     }
   }
   SimulationResult result = metrics.finish();

@@ -15,7 +15,7 @@ StanceTorso::Vector<double> leg(const Q& v, int d1, int th2) { return {v(d1), v(
 // A model's sines and cosines, picked from full_ss's at the indices `at`.
 template <class Trig, size_t N>
 Trig pick(const fs::Trig<double>& full, const std::array<int, N>& at) {
-  Trig out;
+  Trig out{};
   for (size_t j = 0; j < N; ++j) out.s[j] = full.s[at[j]], out.c[j] = full.c[at[j]];
   return out;
 }
@@ -29,6 +29,7 @@ StanceTorso::Vector<double> stance_torques(const TorqueModels& m, const fs::Trig
 
 // Where the angles `names` of a model sit among full_ss's; `rear` reads them on the rear leg (L -> R).
 template <size_t N>
+// NOLINTNEXTLINE(modernize-avoid-c-arrays): the generated name tables (kAngleNames) are C arrays
 std::array<int, N> angle_indices(const char* const (&names)[N], bool rear) {
   std::array<int, N> at{};
   for (size_t j = 0; j < N; ++j) {
@@ -95,9 +96,9 @@ Q decoupled_torques(const TorqueModels& m, const fs::Trig<double>& tr, const Q& 
   return tau;
 }
 
-Eigen::Vector2d rear_sole_force(const TorqueModels& m, const fs::BodyPoints<double>& a, double kappa) {
+Eigen::Vector2d rear_sole_force(const TorqueModels& m, const fs::BodyPoints<double>& com_accelerations, double kappa) {
   Eigen::Vector2d ground(0, m.foot_weight);
-  for (int b = 0; b < fs::kBodies; ++b) ground += m.masses(b) * Eigen::Vector2d(a(0, b), a(1, b) + m.g);
+  for (int b = 0; b < fs::kBodies; ++b) ground += m.masses(b) * Eigen::Vector2d(com_accelerations(0, b), com_accelerations(1, b) + m.g);
   return (1 - kappa) * ground;
 }
 

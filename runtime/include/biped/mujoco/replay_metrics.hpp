@@ -36,7 +36,8 @@ class ReplayMetrics {
   const mjModel_* m_;
   double R_, beta_, b3_, leg_, weight_;
   GaitSpec gait_;
-  int floor_, foot_[2];
+  int floor_;
+  std::array<int, 2> foot_{};
   SimulationResult result_;
   double err2_ = 0;
   int contact_samples_ = 0, last_stance_step_ = -1, stick_every_, timesteps_ = 0;
