@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -121,15 +122,15 @@ TEST_CASE("walker_velocity and walker_acceleration keep the stance sole still in
     for (int j = 0; j < kWalkerJoints; ++j) d->qacc[j] = a[static_cast<size_t>(j)];
     mj_rnePostConstraint(m, d.get());
     const int stance = s->step % 2 == 0 ? 0 : 1;
-    mjtNum velocity[6], acceleration[6];
-    mj_objectVelocity(m, d.get(), mjOBJ_BODY, f.foot(stance), velocity, 0);
-    mj_objectAcceleration(m, d.get(), mjOBJ_BODY, f.foot(stance), acceleration, 0);
+    std::array<mjtNum, 6> velocity{}, acceleration{};
+    mj_objectVelocity(m, d.get(), mjOBJ_BODY, f.foot(stance), velocity.data(), 0);
+    mj_objectAcceleration(m, d.get(), mjOBJ_BODY, f.foot(stance), acceleration.data(), 0);
     for (int i = 0; i < 6; ++i) {
       CHECK(std::abs(velocity[i]) < 1e-9);
       CHECK(std::abs(acceleration[i]) < 1e-5);
     }
     // the swing sole does move (the check above could not pass by a frozen model)
-    mj_objectVelocity(m, d.get(), mjOBJ_BODY, f.foot(1 - stance), velocity, 0);
+    mj_objectVelocity(m, d.get(), mjOBJ_BODY, f.foot(1 - stance), velocity.data(), 0);
     if (s->phase == Phase::single_support) moving_max = std::max(moving_max, std::abs(velocity[3]));
   }
   CHECK(moving_max > 0.1);
@@ -157,11 +158,11 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
     for (size_t i = 0; i < kWalkerActuated.size(); ++i) supplied(kWalkerActuated[i]) += sol.tau(static_cast<int>(i));
     supplied(rackL) += sol.equality(0), supplied(levelL) -= R * sol.equality(0);
     supplied(rackR) += sol.equality(1), supplied(levelR) -= R * sol.equality(1);
-    const SoleWrench* wrench[2] = {&sol.left, &sol.right};
+    const std::array<const SoleWrench*, 2> wrench = {&sol.left, &sol.right};
     for (int side = 0; side < 2; ++side) {
       const Eigen::Vector2d p = f.sole(d.get(), side);
-      mjtNum force[3] = {wrench[side]->fx, 0, wrench[side]->fz}, torque[3] = {0, wrench[side]->my, 0}, point[3] = {p.x(), 0, p.y()};
-      mj_applyFT(m, d.get(), force, torque, point, f.foot(side), supplied.data());
+      std::array<mjtNum, 3> force = {wrench[side]->fx, 0, wrench[side]->fz}, torque = {0, wrench[side]->my, 0}, point = {p.x(), 0, p.y()};
+      mj_applyFT(m, d.get(), force.data(), torque.data(), point.data(), f.foot(side), supplied.data());
     }
     const Eigen::Map<const Eigen::VectorXd> needed(d->qfrc_inverse, m->nv);
     CHECK((supplied - needed).cwiseAbs().maxCoeff() < 1e-9 * needed.cwiseAbs().maxCoeff());
@@ -197,7 +198,7 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
     // the sole by psi about the gear (the rack following by R psi) lifts its mass by d1 psi,
     // so Q_psi = m0 (y'' + g) d1 with y'' the swing sole's vertical acceleration.
     Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-    const int d1[2] = {d1L, d1R}, th2[2] = {th2L, th2R};
+    const std::array<int, 2> d1 = {d1L, d1R}, th2 = {th2L, th2R};
     for (int side = 0; side < 2; ++side) {
       const int row = 3 * side;
       A(row, th2[side]) = 1, A(row, th3) = -1;               // hip = th2 - th3
@@ -226,7 +227,7 @@ TEST_CASE("the generated control's motor forces equal the floating-base inverse 
   FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
   const GeneratedController generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
   const DataHandle d = make_data(f.model.get());
-  int phases[2] = {0, 0};
+  std::array<int, 2> phases = {0, 0};
   for (const WalkSample* s : f.samples()) {
     const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
     f.set_state(d.get(), *s);
