@@ -20,6 +20,13 @@ namespace {
 constexpr const auto& kJoints = bipedgen::paper_biped::full_ss::kCoordinateNames;
 
 std::string number(double v) { return bipedgen::round_trip_or_nan(v); }
+
+std::string gait_csv_header(const std::vector<GaitColumn>& columns) {
+  std::ostringstream out;
+  for (size_t c = 0; c < columns.size(); ++c) out << (c == 0 ? "" : ",") << columns[c].name;
+  out << '\n';
+  return out.str();
+}
 }  // namespace
 
 nlohmann::ordered_json summary_json(const Walk& w) {
@@ -56,19 +63,10 @@ nlohmann::ordered_json summary_json(const Walk& w) {
   return j;
 }
 
-// The columns' names, for writers of other walks in the same format (biped optimize).
-std::string gait_csv_header() {
-  std::ostringstream out;
-  const std::vector<GaitColumn> columns = gait_columns(Walk{});
-  for (size_t c = 0; c < columns.size(); ++c) out << (c == 0 ? "" : ",") << columns[c].name;
-  out << '\n';
-  return out.str();
-}
-
 std::string gait_csv(const Walk& w) {
   const std::vector<GaitColumn> columns = gait_columns(w);
   std::ostringstream out;
-  out << gait_csv_header();
+  out << gait_csv_header(columns);
   for (size_t row = 0; row < w.samples.size(); ++row) {
     for (size_t c = 0; c < columns.size(); ++c) {
       const GaitColumn& column = columns[c];

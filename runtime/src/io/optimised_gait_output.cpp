@@ -1,16 +1,33 @@
 #include "biped/io/optimised_gait_output.hpp"
 
-#include <sstream>
-
 #include "biped/io/gait_output.hpp"
 #include "bipedgen/common/atomic_file.hpp"
-#include "bipedgen/common/number_format.hpp"
 
 namespace biped {
 
 namespace {
 constexpr const auto& kJoints = bipedgen::paper_biped::full_ss::kCoordinateNames;
-std::string number(double v) { return bipedgen::round_trip_or_nan(v); }
+
+// One node as a sample of a walk, so gait.csv has one writer: a single-support step,
+// the centre of pressure as both the ZMP and its reference, the inverse-dynamics torque
+// in both torque columns (one model: no decoupling, no blend).
+WalkSample walk_sample(const OptimisedGait& g, size_t k) {
+  const NodeState& s = g.nodes[k];
+  return WalkSample{.t = g.time[k],
+                    .step = 0,
+                    .phase = Phase::single_support,
+                    .q = s.q,
+                    .qd = s.qd,
+                    .qdd = s.qdd,
+                    .x_zmp = g.cop[k],
+                    .zmp_reference = g.cop[k],
+                    .kappa = 1.0,
+                    .tau_decoupled = g.tau[k],
+                    .tau_coupled = g.tau[k],
+                    .swing_x = g.swing_sole[k](0),
+                    .swing_y = g.swing_sole[k](1),
+                    .stance_x = 0.0};
+}
 }  // namespace
 
 nlohmann::ordered_json optimised_summary_json(const OptimisedGait& g) {
@@ -33,19 +50,10 @@ nlohmann::ordered_json optimised_summary_json(const OptimisedGait& g) {
 }
 
 std::string optimised_gait_csv(const OptimisedGait& g) {
-  std::ostringstream out;
-  out << gait_csv_header();
-  for (size_t k = 0; k < g.nodes.size(); ++k) {
-    const NodeState& s = g.nodes[k];
-    out << number(g.time[k]) << ",0,SS";
-    for (const Q* v : {&s.q, &s.qd, &s.qdd})
-      for (int i = 0; i < 5; ++i) out << ',' << number((*v)(i));
-    out << ',' << number(g.cop[k]) << ',' << number(g.cop[k]) << ",1";
-    for (int copy = 0; copy < 2; ++copy)
-      for (int i = 0; i < 5; ++i) out << ',' << number(g.tau[k](i));
-    out << ',' << number(g.swing_sole[k](0)) << ',' << number(g.swing_sole[k](1)) << '\n';
-  }
-  return out.str();
+  Walk walk;
+  walk.samples.reserve(g.nodes.size());
+  for (size_t k = 0; k < g.nodes.size(); ++k) walk.samples.push_back(walk_sample(g, k));
+  return gait_csv(walk);
 }
 
 std::vector<std::string> write_optimised_gait(const OptimisedGait& g, const std::string& directory) {

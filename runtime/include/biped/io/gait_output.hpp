@@ -11,8 +11,6 @@ namespace biped {
 
 nlohmann::ordered_json summary_json(const Walk& walk);
 std::string gait_csv(const Walk& walk);
-// gait.csv's first line (the column names), shared with `biped optimize`'s gait.csv.
-std::string gait_csv_header();
 // Returns the files written. Plots need gnuplot; without it they are skipped
 // with a warning on stderr.
 std::vector<std::string> write_walk(const Walk& walk, const std::string& directory);
