@@ -7,6 +7,7 @@ packages=(cmake g++ make pkg-config
           libginac-dev libcln-dev libyaml-cpp-dev libeigen3-dev libfmt-dev
           catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox libmujoco-dev
           coinor-libipopt-dev           # biped optimize (IPOPT, the NLP solver)
+          libfccp-dev                   # biped simulate --plan (reads a gait.csv back)
           clang libclang-rt-14-dev      # make fuzz (libFuzzer)
           clang-tidy clang-format       # make lint, make format
           python3-sympy                 # make bench: the SymPy peer (bench/sympy_pipeline.py)

@@ -15,9 +15,11 @@ add_library(biped_runtime
   src/planning/joint_torques.cpp
   src/planning/work_limits.cpp
   src/planning/walk.cpp
+  src/planning/planned_walk.cpp
   src/io/parameter_file.cpp
   src/io/gait_file.cpp
   src/io/gait_columns.cpp
+  src/io/plan_file.cpp
   src/io/gait_output.cpp
   src/io/gnuplot_figures.cpp
   src/io/gait_plots.cpp
@@ -29,6 +31,9 @@ add_library(biped_runtime
   src/cli/eval_command.cpp
 )
 target_include_directories(biped_runtime PUBLIC include)
+target_include_directories(biped_runtime SYSTEM PRIVATE ${FCCP_INCLUDE_DIR})
+# GCC warns inside fccp's error type (a file name cut to its fixed buffer, as intended)
+set_source_files_properties(src/io/plan_file.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-truncation>)
 target_link_libraries(biped_runtime PUBLIC bipedgen_common bipedgen_models Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(biped_runtime PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # -Wrestrict: GCC 12 false positive
 

@@ -164,3 +164,46 @@ TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothi
   CHECK_FALSE(std::filesystem::exists(out / "simulation.csv"));
   std::filesystem::remove(bad);
 }
+
+TEST_CASE("biped simulate --plan replays a written step: the scripted one as planned, the optimised brisk walk upright",
+          "[mujoco][simulate][cli][plan]") {
+  const auto dir = test::fresh_dir("biped_sim_plan_");
+  const std::string exe = std::string(BIPED_EXE) + " ", robot = " --params " + std::string(BIPED_ROBOT_FILE);
+  const auto run = [&](const std::string& args) {
+    const test::CommandResult r = test::run_command(exe + args);
+    INFO(args << "\n" << r.err);
+    REQUIRE(r.status == 0);
+    return r.out;
+  };
+  // the scripted walk through its gait.csv: the same replay as planning it here (to the CSV's round trip)
+  run("gait" + robot + " --gait " + BIPED_GAIT_FILE + " --out " + (dir / "gait").string());
+  const auto replayed = nlohmann::json::parse(
+      run("simulate" + robot + " --steps 3 --plan " + (dir / "gait").string() + " --out " + (dir / "replayed").string()))["planned_torso"];
+  const auto planned = nlohmann::json::parse(
+      run("simulate" + robot + " --steps 3 --gait " + BIPED_GAIT_FILE + " --out " + (dir / "planned").string()))["planned_torso"];
+  CHECK(replayed["fell"] == planned["fell"]);
+  CHECK(replayed["steps_completed"] == planned["steps_completed"]);
+  for (const char* key : {"cop_error_rms", "cop_margin_min", "foot_slip_max"})
+    CHECK(replayed[key].get<double>() == Approx(planned[key].get<double>()).margin(1e-5));
+
+  // biped optimize's brisk walk (0.7 m/s, single support, the support passed on at touch-down):
+  // ten steps in MuJoCo upright; near what docs/optimize.md reports (COP 13.6 mm RMS from the
+  // plan's, a stance sole slipping 0.44 mm): within about 2x. The tenth landing is the replay's
+  // last instant, before that sole carries: nine are counted.
+  run("optimize" + robot + " --out " + (dir / "brisk").string());
+  const auto brisk =
+      nlohmann::json::parse(run("simulate" + robot + " --plan " + (dir / "brisk").string() + " --out " + (dir / "brisk_replay").string()));
+  CHECK(brisk["planned_torso"]["fell"] == false);
+  CHECK(brisk["planned_torso"]["steps_completed"].get<int>() >= 9);
+  CHECK(brisk["planned_torso"]["cop_error_rms"].get<double>() < 0.028);
+  CHECK(brisk["planned_torso"]["foot_slip_max"].get<double>() < 9e-4);
+  CHECK(brisk["torso_fixed"]["fell"] == true);
+
+  // no gait.csv there: exit 2 naming it, nothing written
+  const test::CommandResult missing =
+      test::run_command(exe + "simulate" + robot + " --plan " + (dir / "nowhere").string() + " --out " + (dir / "none").string());
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.err, Catch::Contains("nowhere/gait.csv"));
+  CHECK_FALSE(std::filesystem::exists(dir / "none"));
+  std::filesystem::remove_all(dir);
+}

@@ -30,7 +30,8 @@ YAML::Node parse_yaml(const std::string& text, const std::string& name) {
 
 NumberReading read_number(const std::string& text) {
   const std::string quoted = "'" + text + "'";
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) != 0) return {std::nullopt, "expected a number, got " + quoted};
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) != 0)
+    return {std::nullopt, "expected a number, got " + quoted};
   std::string word;  // YAML's infinities and nan (.inf, -.Inf, .NaN) and C's (inf, nan)
   for (const char c : text.substr(text[0] == '-' || text[0] == '+' ? 1 : 0))
     word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

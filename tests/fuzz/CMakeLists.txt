@@ -2,13 +2,15 @@
 # built as a replay of its regression inputs, which ctest runs in every build,
 # and with BIPEDGEN_FUZZ (clang; `make fuzz`) as a libFuzzer executable.
 # The shipped files of each target seed its corpus (tests/fuzz/run_fuzzers.sh) and are replayed too.
-set(fuzz_targets parameter_file gait_file cli_vectors)
+set(fuzz_targets parameter_file gait_file plan_file cli_vectors)
 set(fuzz_seeds_parameter_file ${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml)
 set(fuzz_seeds_gait_file ${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml)
+set(fuzz_seeds_plan_file ${PROJECT_SOURCE_DIR}/tests/data/brisk_step_gait.csv)
 set(fuzz_seeds_model_file ${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml)
 set(fuzz_seeds_printed_formulas ${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml ${PROJECT_SOURCE_DIR}/tests/data/printed_corrected.yaml)
 set(fuzz_libs_parameter_file biped_runtime)
 set(fuzz_libs_gait_file biped_runtime)
+set(fuzz_libs_plan_file biped_runtime)
 set(fuzz_libs_cli_vectors biped_runtime CLI11::CLI11)
 if(TARGET biped_mujoco)
   list(APPEND fuzz_targets mjcf_writer)
@@ -36,7 +38,8 @@ foreach(t IN LISTS fuzz_targets)
     endif()
     target_link_libraries(${exe} PRIVATE ${fuzz_libs_${t}})
     target_compile_definitions(${exe} PRIVATE BIPEDGEN_MODEL_FILE="${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml"
-                                              BIPEDGEN_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
+                                              BIPEDGEN_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
+                                              BIPED_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml")
   endforeach()
   add_test(NAME fuzz_regressions_${t} COMMAND replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t} ${fuzz_seeds_${t}})
 endforeach()

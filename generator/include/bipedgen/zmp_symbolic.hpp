@@ -24,7 +24,7 @@ ZmpExpression zmp_first_principles(const ModelKinematics& k);
 //   moment = sum_i terms[i].moment * s^e0 c^e1 rate^e2 acceleration^e3, e = terms[i].exponents
 struct ZmpSplitTerm {
   std::array<int, 4> exponents{};  // of (sin, cos, rate, acceleration) of the balance coordinate
-  GiNaC::ex moment, force;       // ring polynomials free of those four
+  GiNaC::ex moment, force;         // ring polynomials free of those four
 };
 struct ZmpSplit {
   size_t balance;                   // index of the balance coordinate in k.q

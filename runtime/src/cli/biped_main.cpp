@@ -2,7 +2,7 @@
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait [--params FILE] [--gait FILE] --out DIR        (the bundled robot and gait when omitted)
 //   biped optimize [--params FILE] [--problem FILE] --out DIR  (the bundled robot and problem when omitted)
-//   biped simulate [--params FILE] [--gait FILE] --out DIR [--steps N] [--bandwidth W] [--timestep H]
+//   biped simulate [--params FILE] [--gait FILE] [--plan DIR] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -19,6 +19,7 @@
 #include "biped/io/gait_output.hpp"
 #include "biped/io/optimised_gait_output.hpp"
 #include "biped/io/parameter_file.hpp"
+#include "biped/io/plan_file.hpp"
 #include "biped/io/problem_file.hpp"
 #include "biped/planning/walk.hpp"
 #include "bipedgen/common/exit_policy.hpp"
@@ -81,6 +82,10 @@ int biped_main(int argc, char** argv) {
   CLI::Option* sim_gait = simulate->add_option("--gait", gait_file, "gait file (YAML; default: the bundled gait)");
   simulate->footer("Example: biped simulate --out replay/ --steps 10 --controller generated");
   simulate->add_option("--out", sim_out, "output directory")->required();
+  std::string plan_dir;
+  simulate->add_option("--plan", plan_dir,
+                       "replay the step in DIR/gait.csv (of biped gait or biped optimize), legs swapped every step, instead of "
+                       "planning one; the gait file then gives only the sole length and the sample period");
   simulate->add_option("--steps", sim_steps, "steps to walk")->capture_default_str()->check(CLI::Range(1, 1000));
   simulate->add_option("--bandwidth", sim_options.gains.omega, "tracking bandwidth (rad/s): the error dynamics' natural frequency")
       ->capture_default_str()
@@ -160,14 +165,19 @@ int biped_main(int argc, char** argv) {
       const biped::ParameterSet robot = biped::load_parameters(params);
       if (!true_params.empty()) sim_options.true_robot = biped::load_parameters(true_params);
       const biped::GaitSpec spec = biped::load_gait(gait_file);
-      if (!push.empty()) sim_options.push = biped::push_from(push, sim_steps, spec.step_period, "--push");
+      std::optional<biped::Walk> planned;
+      if (!plan_dir.empty())
+        planned = biped::walk_from_step(biped::read_planned_step((std::filesystem::path(plan_dir) / "gait.csv").string()), spec, sim_steps);
+      const double step_period = planned ? planned->gait.step_period : spec.step_period;
+      if (!push.empty()) sim_options.push = biped::push_from(push, sim_steps, step_period, "--push");
 #ifdef BIPED_HAVE_VIDEO
       if (!video_file.empty()) {
         biped::check_video_file(video_file);
         sim_options.frame_period = 1 / video.fps;
       }
 #endif
-      const biped::WalkReplay replay = biped::replay_walk(robot, spec, sim_steps, sim_options);
+      const biped::WalkReplay replay = planned ? biped::replay_planned_walk(robot, std::move(*planned), sim_options)
+                                               : biped::replay_walk(robot, spec, sim_steps, sim_options);
       const auto files = biped::write_simulation(replay.walk, replay.tracked, replay.torso_fixed, sim_out);
       std::cout << biped::simulation_summary(replay.tracked, replay.torso_fixed).dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";

@@ -62,6 +62,7 @@ std::vector<std::string> write_optimised_gait(const OptimisedGait& g, const std:
                                                     {dir / "summary.json", optimised_summary_json(g).dump(2) + "\n"}};
   bipedgen::write_files_atomically(files);
   std::vector<std::string> names;
+  names.reserve(files.size());
   for (const auto& f : files) names.push_back(f.path.string());
   return names;
 }

@@ -11,7 +11,11 @@ namespace biped {
 
 WalkReplay replay_walk(const ParameterSet& robot, GaitSpec gait, int steps, const SimulationOptions& options) {
   gait.steps = steps;
-  WalkReplay replay{plan_walk(robot, gait), {}, {}};
+  return replay_planned_walk(robot, plan_walk(robot, gait), options);
+}
+
+WalkReplay replay_planned_walk(const ParameterSet& robot, Walk walk, const SimulationOptions& options) {
+  WalkReplay replay{std::move(walk), {}, {}};
   SimulationOptions tracked = options;
   tracked.torso_fixed = false;
   replay.tracked = simulate_walk(robot, replay.walk, tracked);

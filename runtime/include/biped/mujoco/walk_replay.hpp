@@ -15,6 +15,8 @@ struct WalkReplay {
 
 // gait.steps is replaced by steps; options.torso_fixed is ignored (both runs are made).
 WalkReplay replay_walk(const ParameterSet& robot, GaitSpec gait, int steps, const SimulationOptions& options);
+// The same for a walk planned elsewhere (planning/planned_walk.hpp: a gait.csv read back).
+WalkReplay replay_planned_walk(const ParameterSet& robot, Walk walk, const SimulationOptions& options);
 
 // A push from its values (time s, force N, duration s; 0.1 s if two are given), checked against a
 // walk of `steps` steps of `step_period`: an InputError naming `option` otherwise.

@@ -15,7 +15,7 @@ namespace biped {
 // The robot as the constraints need it: the generated constants and what the
 // model leaves out (the fixed stance foot's weight).
 struct StanceModel {
-  FullConstants k;
+  FullConstants k{};
   double foot_weight = 0;  // m0 g, N, carried by the stance sole at its centre (the origin)
   double R = 0, beta = 0;
 };

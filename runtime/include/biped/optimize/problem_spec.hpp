@@ -19,7 +19,7 @@ struct ProblemSpec {
   std::array<double, 5> torque_limit{};  // N m (N for the racks d1), per full_ss coordinate
   std::array<double, 5> rate_limit{};    // rad/s (m/s for d1), per full_ss coordinate
   int nodes = 0;                         // collocation intervals over the step
-  double step_period() const { return step_length / speed; }
+  [[nodiscard]] double step_period() const { return step_length / speed; }
 };
 
 }  // namespace biped

@@ -45,7 +45,7 @@ struct TorsoMarch {
 
 struct Walk {
   GaitSpec gait;
-  FullConstants full;                            // the full_ss model of this robot (for drawing)
+  FullConstants full{};                          // the full_ss model of this robot (for drawing)
   std::vector<LowerBodySample> step_lower_body;  // one step, stance-foot frame
   TorsoTrajectory torso;                         // the periodic solution, one step
   std::vector<TorsoMarch> marches;               // the paper's procedure from three start angles
