@@ -70,7 +70,7 @@ struct Bind {
     m.doc() = std::string("The generated model '") + Model::name + "' of " + Model::robot + ": coordinates " +
               [] {
                 std::string s;
-                for (int i = 0; i < Model::dof; ++i) s += (i ? ", " : "") + std::string(Model::coordinate_names[i]);
+                for (int i = 0; i < Model::dof; ++i) s += (i > 0 ? ", " : "") + std::string(Model::coordinate_names[i]);
                 return s;
               }() +
               " (d: rack travel in m, th: angles in rad). Every function takes params first: a Constants object "
@@ -83,9 +83,9 @@ struct Bind {
     m.attr("has_zmp") = Model::has_zmp;
     m.attr("constraint_names") = std::vector<std::string>(Model::constraint_names.begin(), Model::constraint_names.end());
 
-    py::class_<K>(m, "Constants",
-                  "The model's constants for one parameter set (the combinations of masses, lengths and inertias "
-                  "its functions use); compute once with constants(params), pass to every call.");
+    (void)py::class_<K>(m, "Constants",
+                        "The model's constants for one parameter set (the combinations of masses, lengths and inertias "
+                        "its functions use); compute once with constants(params), pass to every call.");
     m.def(
         "constants", [](const py::object& p) { return constants_from(p); }, py::arg("params") = py::none(),
         "The model's constants for a parameter set (None: the bundled robot; a path; a dict; Parameters).");

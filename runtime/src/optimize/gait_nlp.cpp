@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace biped {
@@ -28,9 +29,9 @@ std::string ConstraintLayout::describe(int row) const {
     return fmt::format("periodicity of {}{} with the legs swapped", i < 5 ? "q_" : (i < 10 ? "qd_" : "qdd_"), kJoints[i % 5]);
   }
   if (row < nodes) {
-    const char* what[] = {"touch-down sole x = step_length", "touch-down sole y = 0", "touch-down sole velocity x = 0",
-                          "touch-down sole velocity y = 0"};
-    return what[row - touchdown];
+    constexpr std::array<const char*, 4> what = {"touch-down sole x = step_length", "touch-down sole y = 0",
+                                                 "touch-down sole velocity x = 0", "touch-down sole velocity y = 0"};
+    return what[static_cast<size_t>(row - touchdown)];
   }
   const int k = (row - nodes) / kNodeRows, r = (row - nodes) % kNodeRows;
   return fmt::format("{} at node {}", kNodeRowNames[static_cast<size_t>(r)], k);
@@ -52,7 +53,8 @@ bool GaitNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_j
   return true;
 }
 
-bool GaitNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index, Ipopt::Number* g_l, Ipopt::Number* g_u) {
+bool GaitNlp::get_bounds_info(Ipopt::Index /*n*/, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index /*m*/, Ipopt::Number* g_l,
+                              Ipopt::Number* g_u) {
   const double angle = 1.5, rack = 1.5 * model_.R;  // |angle| < 1.5 rad: keeps the guess's branch of the kinematics
   for (int k = 0; k < t_.nodes(); ++k) {
     for (int i = 0; i < kDof; ++i) {
@@ -81,8 +83,8 @@ void GaitNlp::constraint_bounds(double* g_l, double* g_u) const {
   }
 }
 
-bool GaitNlp::get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool,
-                                 Ipopt::Number*) {
+bool GaitNlp::get_starting_point(Ipopt::Index n, bool /*init_x*/, Ipopt::Number* x, bool /*init_z*/, Ipopt::Number* /*z_L*/,
+                                 Ipopt::Number* /*z_U*/, Ipopt::Index /*m*/, bool /*init_lambda*/, Ipopt::Number* /*lambda*/) {
   std::copy(initial_.begin(), initial_.begin() + n, x);
   return true;
 }
@@ -96,12 +98,12 @@ double GaitNlp::objective(const double* x) const {
   return f;
 }
 
-bool GaitNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) {
+bool GaitNlp::eval_f(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number& obj_value) {
   obj_value = objective(x);
   return true;
 }
 
-bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) {
+bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number* grad_f) {
   std::fill(grad_f, grad_f + n, 0.0);
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeState s = node_state(x, k);
@@ -148,7 +150,7 @@ void GaitNlp::constraints(const double* x, double* g) const {
   }
 }
 
-bool GaitNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
+bool GaitNlp::eval_g(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Index /*m*/, Ipopt::Number* g) {
   constraints(x, g);
   return true;
 }
@@ -193,8 +195,8 @@ void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
   }
 }
 
-bool GaitNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
-                         Ipopt::Number* values) {
+bool GaitNlp::eval_jac_g(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Index /*m*/, Ipopt::Index /*nele_jac*/,
+                         Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
   int e = 0;
   if (values == nullptr) {
     std::vector<double> zero(static_cast<size_t>(t_.variables()), 0.0);
@@ -212,7 +214,7 @@ bool GaitNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Inde
 Eigen::Matrix<double, Transcription::kNodeVariables, 1> GaitNlp::node_lagrangian_gradient(int k, const NodeState& s, double obj_factor,
                                                                                           const double* lambda) const {
   const NodeConstraints c = node_constraints(model_, problem_, s);
-  Eigen::Map<const Eigen::Matrix<double, kNodeRows, 1>> multipliers(lambda + layout_.nodes + k * kNodeRows);
+  Eigen::Map<const Eigen::Matrix<double, kNodeRows, 1>> multipliers(lambda + layout_.nodes + static_cast<ptrdiff_t>(k) * kNodeRows);
   Eigen::Matrix<double, Transcription::kNodeVariables, 1> g =
       2 * obj_factor * t_.weight(k) * c.tau_jacobian.transpose() * c.tau + c.jacobian.transpose() * multipliers;
   if (k == t_.intervals()) {  // the touch-down rows: position (q) and velocity (q, q')
@@ -225,8 +227,9 @@ Eigen::Matrix<double, Transcription::kNodeVariables, 1> GaitNlp::node_lagrangian
   return g;
 }
 
-bool GaitNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number* lambda, bool,
-                     Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+bool GaitNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number obj_factor, Ipopt::Index /*m*/,
+                     const Ipopt::Number* lambda, bool /*new_lambda*/, Ipopt::Index /*nele_hess*/, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                     Ipopt::Number* values) {
   constexpr int v = Transcription::kNodeVariables;
   int e = 0;
   for (int k = 0; k < t_.nodes(); ++k) {
@@ -258,9 +261,10 @@ bool GaitNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number o
   return true;
 }
 
-void GaitNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*, const Ipopt::Number*,
-                                Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number, const Ipopt::IpoptData*,
-                                Ipopt::IpoptCalculatedQuantities*) {
+void GaitNlp::finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* /*z_L*/,
+                                const Ipopt::Number* /*z_U*/, Ipopt::Index /*m*/, const Ipopt::Number* /*g*/,
+                                const Ipopt::Number* /*lambda*/, Ipopt::Number /*obj_value*/, const Ipopt::IpoptData* /*ip_data*/,
+                                Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) {
   solution_.assign(x, x + n);
 }
 

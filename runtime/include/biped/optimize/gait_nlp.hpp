@@ -23,12 +23,8 @@ namespace biped {
 // Where each group of constraint rows starts, for the solver and for messages.
 struct ConstraintLayout {
   explicit ConstraintLayout(int intervals)
-      : collocation(0),
-        periodicity(10 * intervals),
-        touchdown(periodicity + 15),
-        nodes(touchdown + 4),
-        total(nodes + kNodeRows * (intervals + 1)) {}
-  int collocation, periodicity, touchdown, nodes, total;
+      : periodicity(10 * intervals), touchdown(periodicity + 15), nodes(touchdown + 4), total(nodes + kNodeRows * (intervals + 1)) {}
+  int collocation = 0, periodicity, touchdown, nodes, total;
   // What row r constrains, e.g. "torque th2L at node 12".
   [[nodiscard]] std::string describe(int row) const;
 };
