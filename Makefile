@@ -27,7 +27,12 @@ demo: build
 	  $(BUILD)/runtime/biped simulate --params runtime/config/robot.yaml --gait runtime/config/gait.yaml --out $(DEMO_OUT)/mujoco \
 	    $$($(BUILD)/runtime/biped simulate --help | grep -q -- --video && echo --video $(DEMO_OUT)/walk.gif); \
 	else echo "bipedgen demo: biped was built without MuJoCo: the replay is skipped"; fi
-	@echo "bipedgen demo: the walk's gait.csv, summary.json and figures (SVG, PNG) are in $(DEMO_OUT)/, the MuJoCo replay in $(DEMO_OUT)/mujoco/, its animation $(DEMO_OUT)/walk.gif"
+	$(BUILD)/runtime/biped optimize --params runtime/config/robot.yaml --problem runtime/config/optimize.yaml --out $(DEMO_OUT)/brisk
+	@if $(BUILD)/runtime/biped simulate --help > /dev/null 2>&1; then \
+	  $(BUILD)/runtime/biped simulate --params runtime/config/robot.yaml --plan $(DEMO_OUT)/brisk --out $(DEMO_OUT)/brisk/mujoco; fi
+	$(BUILD)/runtime/biped optimize --params runtime/config/robot.yaml --problem runtime/config/optimize.yaml --sweep 0.1:1.2:0.1 --out $(DEMO_OUT)/sweep
+	@echo "bipedgen demo: the walk's gait.csv, summary.json and figures (SVG, PNG) are in $(DEMO_OUT)/, the MuJoCo replay in $(DEMO_OUT)/mujoco/, its animation $(DEMO_OUT)/walk.gif;"
+	@echo "  the optimised 0.7 m/s walk in $(DEMO_OUT)/brisk/ (its MuJoCo replay in brisk/mujoco/), the speed sweep in $(DEMO_OUT)/sweep/ (sweep_cost.svg)"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
@@ -37,10 +42,11 @@ bench: build
 	$(BUILD)/bench/bipedgen_bench
 
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer in its own folder
-# (-O1: lean; the benchmark is not built). Any finding fails the run (-fno-sanitize-recover).
+# (-O1 and line tables only, -g1: lean, and enough for the reports' stack traces; the benchmark is
+# not built). Any finding fails the run (-fno-sanitize-recover).
 # The environment reaches the build too: the instrumented generator writes the headers.
 SAN_BUILD ?= build-sanitize
-SAN_FLAGS = -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+SAN_FLAGS = -O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1 \
           LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp

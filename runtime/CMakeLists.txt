@@ -45,6 +45,8 @@ add_library(biped_optimize
   src/optimize/gait_nlp.cpp
   src/optimize/initial_guess.cpp
   src/optimize/gait_optimizer.cpp
+  src/optimize/speed_sweep.cpp
+  src/io/sweep_output.cpp
 )
 target_include_directories(biped_optimize PUBLIC include)
 target_link_libraries(biped_optimize PUBLIC biped_runtime PkgConfig::IPOPT)

@@ -156,3 +156,57 @@ TEST_CASE("biped optimize names the file, key and line of a bad problem file, an
   CHECK_FALSE(std::filesystem::exists(out));
   std::filesystem::remove(problem);
 }
+
+TEST_CASE("biped optimize --sweep solves each speed warm-started, as a cold start would, and marks the scripted gait",
+          "[optimize][cli][sweep]") {
+  const auto out = test::fresh_dir("biped_sweep_out_");
+  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize.yaml";
+  const test::CommandResult r = test::run_command(optimize(problem_file, out) + " --sweep 0.6:0.8:0.1");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Catch::Contains("[3/3] 0.80 m/s"));  // progress on stderr
+  const Table sweep = read_csv(out / "sweep.csv");
+  REQUIRE(sweep.rows.size() == 3);
+  for (size_t i = 0; i < 3; ++i) {
+    CHECK(sweep.at(i, "speed") == Approx(0.6 + 0.1 * static_cast<double>(i)));
+    CHECK(sweep.at(i, "feasible") == 1);
+    CHECK(sweep.at(i, "max_constraint_violation") < 1e-6);
+  }
+  CHECK(sweep.at(0, "warm_start") == 0);
+  CHECK(sweep.at(1, "warm_start") == 1);
+  CHECK(sweep.at(2, "warm_start") == 1);
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "sweep_summary.json"));
+  CHECK(summary["fastest_feasible_speed"].get<double>() == Approx(0.8));
+
+  // the warm-started 0.7 m/s step is the optimum a cold start finds (the bundled problem's speed)
+  const auto cold_dir = test::fresh_dir("biped_sweep_cold_");
+  REQUIRE(test::run_command(optimize(problem_file, cold_dir)).status == 0);
+  const auto cold = nlohmann::json::parse(std::ifstream(cold_dir / "summary.json"));
+  const auto warm = nlohmann::json::parse(std::ifstream(out / "speed_0.70" / "summary.json"));
+  CHECK(warm["cost"].get<double>() == Approx(cold["cost"].get<double>()).epsilon(1e-5));
+  CHECK(sweep.at(1, "cost") == Approx(warm["cost"].get<double>()).epsilon(1e-12));
+
+  // the scripted gait's point: its cost from biped gait's own gait.csv (the coupled torques over step 0)
+  const auto gait_dir = test::fresh_dir("biped_sweep_gait_");
+  REQUIRE(test::run_command(std::string(BIPED_EXE) + " gait --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
+                            gait_dir.string())
+              .status == 0);
+  const Table scripted = read_csv(gait_dir / "gait.csv");
+  double cost = 0;
+  const double dt = scripted.at(1, "time") - scripted.at(0, "time");
+  for (size_t i = 0; i < scripted.rows.size() && scripted.at(i, "step") == 0; ++i)
+    cost += scripted.vector(i, "tau_coupled_").squaredNorm() * dt;
+  CHECK(summary["scripted_gait"]["cost"].get<double>() == Approx(cost).epsilon(1e-9));
+  CHECK(summary["scripted_gait"]["cost"].get<double>() > 10 * sweep.at(2, "cost"));  // the optimum is far cheaper
+  for (const auto* d : {&out, &cold_dir, &gait_dir}) std::filesystem::remove_all(*d);
+
+  // bad ranges: exit 2 naming the option, nothing written
+  for (const char* range : {"1:0.5:0.1", "0.1:100:0.001", "0.1:1", "a:1:0.1", "0:1:0.1"}) {
+    const auto none = test::fresh_dir("biped_sweep_bad_");
+    const test::CommandResult bad = test::run_command(optimize(problem_file, none) + " --sweep " + range);
+    INFO(range << ": " << bad.err);
+    CHECK(bad.status == 2);
+    CHECK_THAT(bad.err, Catch::Contains("--sweep"));
+    CHECK_FALSE(std::filesystem::exists(none));
+  }
+}

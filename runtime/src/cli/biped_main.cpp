@@ -1,7 +1,7 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait [--params FILE] [--gait FILE] --out DIR        (the bundled robot and gait when omitted)
-//   biped optimize [--params FILE] [--problem FILE] --out DIR  (the bundled robot and problem when omitted)
+//   biped optimize [--params FILE] [--problem FILE] [--sweep FROM:TO:STEP] --out DIR  (bundled robot and problem when omitted)
 //   biped simulate [--params FILE] [--gait FILE] [--plan DIR] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
 #include <fmt/format.h>
@@ -21,6 +21,7 @@
 #include "biped/io/parameter_file.hpp"
 #include "biped/io/plan_file.hpp"
 #include "biped/io/problem_file.hpp"
+#include "biped/io/sweep_output.hpp"
 #include "biped/planning/walk.hpp"
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
@@ -71,7 +72,13 @@ int biped_main(int argc, char** argv) {
       optimize->add_option("--params", params, "parameter file (YAML, the paper's symbols; default: the bundled robot)");
   CLI::Option* opt_problem = optimize->add_option("--problem", problem_file, "problem file (YAML; default: the bundled optimize.yaml)");
   optimize->add_option("--out", opt_out, "output directory (gait.csv, summary.json, ipopt.log)")->required();
-  optimize->footer("Example: biped optimize --out brisk/   (the bundled robot and problem: 0.7 m/s)");
+  std::string sweep_range;
+  optimize->add_option("--sweep", sweep_range,
+                       "FROM:TO:STEP (m/s): solve at each speed, warm-started from the last feasible one; DIR gets sweep.csv, "
+                       "sweep_summary.json, the figure sweep_cost and each feasible step in speed_<v>/");
+  optimize->footer(
+      "Example: biped optimize --out brisk/   (the bundled robot and problem: 0.7 m/s)\n"
+      "         biped optimize --sweep 0.1:1.0:0.1 --out sweep/");
 #ifdef BIPED_HAVE_MUJOCO
   std::string sim_out;
   int sim_steps = 10;
@@ -148,6 +155,30 @@ int biped_main(int argc, char** argv) {
       bundled(problem_file, opt_problem, "optimize.yaml", "problem");
       const biped::ParameterSet robot = biped::load_parameters(params);
       const biped::ProblemSpec problem = biped::load_problem(problem_file);
+      if (!sweep_range.empty()) {
+        const std::vector<double> speeds = biped::sweep_speeds(sweep_range, "--sweep");
+        const std::filesystem::path logs = std::filesystem::path(opt_out) / "ipopt_logs";
+        std::filesystem::create_directories(logs);
+        std::cerr << "biped: IPOPT's output goes to " << logs.string() << "/\n";
+        const auto points = biped::sweep_speed(
+            robot, problem, speeds, [&](double v) { return (logs / fmt::format("speed_{:.2f}.log", v)).string(); },
+            [](const biped::SweepPoint& p, size_t i, size_t n) {
+              std::cerr << fmt::format("biped: [{}/{}] {:.2f} m/s: ", i + 1, n, p.speed)
+                        << (p.gait ? fmt::format("cost {:.4g}, {} iterations, {:.2f} s{}", p.gait->cost, p.gait->iterations,
+                                                 p.gait->solve_time_s, p.warm ? " (warm start)" : "")
+                                   : "infeasible")
+                        << "\n";
+            });
+        std::string scripted_gait;
+        bundled(scripted_gait, nullptr, "gait.yaml", "gait (the scripted gait's point)");
+        const biped::Walk scripted = biped::plan_walk(robot, biped::load_gait(scripted_gait));
+        const biped::ScriptedPoint point{scripted.gait.step_length / scripted.gait.step_period, scripted.gait.step_length,
+                                         biped::step_torque_cost(scripted)};
+        const auto files = biped::write_sweep(points, point, opt_out);
+        std::cout << biped::sweep_summary_json(points, point).dump(2) << "\n";
+        std::cerr << "wrote " << files.size() << " files in " << opt_out << "\n";
+        return 0;
+      }
       std::filesystem::create_directories(opt_out);
       const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
       std::cerr << "biped: IPOPT's output goes to " << log << "\n";

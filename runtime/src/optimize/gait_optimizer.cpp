@@ -69,10 +69,29 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
 
 }  // namespace
 
-OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file) {
+std::vector<double> warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) {
+  const ProblemSpec& before = neighbour.problem;
+  if (before.nodes != problem.nodes || before.step_length != problem.step_length || neighbour.solution.empty())
+    throw bipedgen::InternalError("warm_start: the neighbour has other nodes or another step length");
+  const double r = problem.speed / before.speed;
+  std::vector<double> x = neighbour.solution;
+  const Transcription t(problem.nodes, problem.step_period());
+  for (int k = 0; k < t.nodes(); ++k) {
+    for (int i = 0; i < Transcription::kDof; ++i) {
+      x[static_cast<size_t>(Transcription::qd(k, i))] *= r;
+      x[static_cast<size_t>(Transcription::qdd(k, i))] *= r * r;
+    }
+  }
+  return x;
+}
+
+OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
+                            const std::vector<double>& start_point) {
   const StanceModel model = stance_model_of(robot);
   const Transcription t(problem.nodes, problem.step_period());
-  Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(model, problem, initial_guess(model, problem, t));
+  if (!start_point.empty() && start_point.size() != static_cast<size_t>(t.variables()))
+    throw bipedgen::InternalError("optimise_gait: the start has the wrong number of variables");
+  Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(model, problem, start_point.empty() ? initial_guess(model, problem, t) : start_point);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);  // nothing on stdout
   app->Options()->SetStringValue("output_file", log_file);
@@ -95,6 +114,7 @@ OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& proble
   OptimisedGait out = measure(model, problem, *nlp, robot);
   out.solve_time_s = seconds;
   out.iterations = app->Statistics()->IterationCount();
+  out.solution = nlp->solution();
   return out;
 }
 
