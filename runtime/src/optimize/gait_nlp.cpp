@@ -37,7 +37,7 @@ std::string ConstraintLayout::describe(int row) const {
   return fmt::format("{} at node {}", kNodeRowNames[static_cast<size_t>(r)], k);
 }
 
-GaitNlp::GaitNlp(const StanceModel& model, const ProblemSpec& problem, std::vector<double> initial)
+GaitNlp::GaitNlp(const StanceModel& model, const ProblemSpec& problem, NlpPoint initial)
     : model_(model), problem_(problem), t_(problem.nodes, problem.step_period()), layout_(problem.nodes), initial_(std::move(initial)) {
   std::vector<double> zero(static_cast<size_t>(t_.variables()), 0.0);
   jacobian_entries(zero.data(), [&](int, int, double) { ++nonzeros_; });
@@ -83,9 +83,15 @@ void GaitNlp::constraint_bounds(double* g_l, double* g_u) const {
   }
 }
 
-bool GaitNlp::get_starting_point(Ipopt::Index n, bool /*init_x*/, Ipopt::Number* x, bool /*init_z*/, Ipopt::Number* /*z_L*/,
-                                 Ipopt::Number* /*z_U*/, Ipopt::Index /*m*/, bool /*init_lambda*/, Ipopt::Number* /*lambda*/) {
-  std::copy(initial_.begin(), initial_.begin() + n, x);
+bool GaitNlp::get_starting_point(Ipopt::Index n, bool /*init_x*/, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L, Ipopt::Number* z_U,
+                                 Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) {
+  std::copy(initial_.x.begin(), initial_.x.begin() + n, x);
+  if ((init_z || init_lambda) && !initial_.has_multipliers()) return false;  // asked for a warm start it was not given
+  if (init_z) {
+    std::copy(initial_.z_L.begin(), initial_.z_L.begin() + n, z_L);
+    std::copy(initial_.z_U.begin(), initial_.z_U.begin() + n, z_U);
+  }
+  if (init_lambda) std::copy(initial_.lambda.begin(), initial_.lambda.begin() + m, lambda);
   return true;
 }
 
@@ -261,11 +267,14 @@ bool GaitNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
   return true;
 }
 
-void GaitNlp::finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* /*z_L*/,
-                                const Ipopt::Number* /*z_U*/, Ipopt::Index /*m*/, const Ipopt::Number* /*g*/,
-                                const Ipopt::Number* /*lambda*/, Ipopt::Number /*obj_value*/, const Ipopt::IpoptData* /*ip_data*/,
+void GaitNlp::finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
+                                const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* /*g*/, const Ipopt::Number* lambda,
+                                Ipopt::Number /*obj_value*/, const Ipopt::IpoptData* /*ip_data*/,
                                 Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) {
-  solution_.assign(x, x + n);
+  solution_.x.assign(x, x + n);
+  solution_.z_L.assign(z_L, z_L + n);
+  solution_.z_U.assign(z_U, z_U + n);
+  solution_.lambda.assign(lambda, lambda + m);
 }
 
 }  // namespace biped

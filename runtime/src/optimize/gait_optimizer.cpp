@@ -69,12 +69,13 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
 
 }  // namespace
 
-std::vector<double> warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) {
+NlpPoint warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) {
   const ProblemSpec& before = neighbour.problem;
-  if (before.nodes != problem.nodes || before.step_length != problem.step_length || neighbour.solution.empty())
+  if (before.nodes != problem.nodes || before.step_length != problem.step_length || neighbour.solution.x.empty())
     throw bipedgen::InternalError("warm_start: the neighbour has other nodes or another step length");
   const double r = problem.speed / before.speed;
-  std::vector<double> x = neighbour.solution;
+  NlpPoint start = neighbour.solution;
+  std::vector<double>& x = start.x;
   const Transcription t(problem.nodes, problem.step_period());
   for (int k = 0; k < t.nodes(); ++k) {
     for (int i = 0; i < Transcription::kDof; ++i) {
@@ -82,16 +83,17 @@ std::vector<double> warm_start(const OptimisedGait& neighbour, const ProblemSpec
       x[static_cast<size_t>(Transcription::qdd(k, i))] *= r * r;
     }
   }
-  return x;
+  return start;
 }
 
 OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
-                            const std::vector<double>& start_point) {
+                            const NlpPoint& start_point) {
   const StanceModel model = stance_model_of(robot);
   const Transcription t(problem.nodes, problem.step_period());
-  if (!start_point.empty() && start_point.size() != static_cast<size_t>(t.variables()))
+  if (!start_point.x.empty() && start_point.x.size() != static_cast<size_t>(t.variables()))
     throw bipedgen::InternalError("optimise_gait: the start has the wrong number of variables");
-  Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(model, problem, start_point.empty() ? initial_guess(model, problem, t) : start_point);
+  Ipopt::SmartPtr<GaitNlp> nlp =
+      new GaitNlp(model, problem, start_point.x.empty() ? NlpPoint{initial_guess(model, problem, t), {}, {}, {}} : start_point);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);  // nothing on stdout
   app->Options()->SetStringValue("output_file", log_file);
@@ -101,6 +103,12 @@ OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& proble
   app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
   app->Options()->SetIntegerValue("max_iter", 500);  // the feasible problems measured converge in at most 150
   app->Options()->SetStringValue("sb", "yes");       // no banner
+  if (start_point.has_multipliers()) {               // a neighbour's solution: start near its barrier's end, not afresh
+    app->Options()->SetStringValue("warm_start_init_point", "yes");
+    app->Options()->SetNumericValue("warm_start_bound_push", 1e-6);
+    app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    app->Options()->SetNumericValue("mu_init", 1e-4);
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IPOPT could not be initialised (its options)");
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
@@ -114,7 +122,7 @@ OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& proble
   OptimisedGait out = measure(model, problem, *nlp, robot);
   out.solve_time_s = seconds;
   out.iterations = app->Statistics()->IterationCount();
-  out.solution = nlp->solution();
+  out.solution = nlp->solution_point();
   return out;
 }
 

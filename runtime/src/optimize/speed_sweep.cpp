@@ -40,7 +40,7 @@ std::vector<SweepPoint> sweep_speed(const ParameterSet& robot, const ProblemSpec
     p.speed = speeds[i];
     SweepPoint point;
     point.speed = speeds[i];
-    const auto solve = [&](const std::vector<double>& start) {
+    const auto solve = [&](const NlpPoint& start) {
       try {
         point.gait = optimise_gait(robot, p, log_file(p.speed), start);
         point.failure.clear();

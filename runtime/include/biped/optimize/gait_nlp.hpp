@@ -31,7 +31,7 @@ struct ConstraintLayout {
 
 class GaitNlp : public Ipopt::TNLP {
  public:
-  GaitNlp(const StanceModel& model, const ProblemSpec& problem, std::vector<double> initial);
+  GaitNlp(const StanceModel& model, const ProblemSpec& problem, NlpPoint initial);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -50,7 +50,8 @@ class GaitNlp : public Ipopt::TNLP {
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
-  [[nodiscard]] const std::vector<double>& solution() const { return solution_; }
+  [[nodiscard]] const std::vector<double>& solution() const { return solution_.x; }
+  [[nodiscard]] const NlpPoint& solution_point() const { return solution_; }
   [[nodiscard]] const Transcription& transcription() const { return t_; }
   [[nodiscard]] const ConstraintLayout& layout() const { return layout_; }
   // Constraint values and bounds at x (for the report of the worst violation).
@@ -71,7 +72,7 @@ class GaitNlp : public Ipopt::TNLP {
   ProblemSpec problem_;
   Transcription t_;
   ConstraintLayout layout_;
-  std::vector<double> initial_, solution_;
+  NlpPoint initial_, solution_;
   int nonzeros_ = 0;
 };
 

@@ -24,7 +24,7 @@ struct OptimisedGait {
   double max_constraint_violation = 0;
   double solve_time_s = 0;
   int iterations = 0;
-  std::vector<double> solution;  // the NLP's variables (q, q', q'' per node): a neighbour's warm start
+  NlpPoint solution;  // the NLP's variables (q, q', q'' per node) and multipliers: a neighbour's warm start
 };
 
 // The problem has no solution IPOPT could find: the message names the constraint violated most at
@@ -35,12 +35,14 @@ class InfeasibleProblem : public bipedgen::InputError {
   explicit InfeasibleProblem(const std::string& message) : InputError(message) {}
 };
 
-// From the cold-start guess (initial_guess.hpp), or from `start_point` (the NLP's variables) when given.
+// From the cold-start guess (initial_guess.hpp), or from `start_point` when given (with its
+// multipliers, if it has them: IPOPT's warm start).
 OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
-                            const std::vector<double>& start_point = {});
+                            const NlpPoint& start_point = {});
 
 // A start for `problem` from a gait solved at another speed with the same nodes and step length:
-// the same path in the new time, q' and q'' scaled by the ratio of the speeds and its square.
-std::vector<double> warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem);
+// the same path in the new time, q' and q'' scaled by the ratio of the speeds and its square; the
+// neighbour's multipliers as they are.
+NlpPoint warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem);
 
 }  // namespace biped

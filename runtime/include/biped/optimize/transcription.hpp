@@ -10,6 +10,8 @@
 // (torques = inverse dynamics of the motion) and there is no ODE defect to
 // approximate; only the kinematic chain q -> q' -> q'' needs integrating,
 // which this does exactly. Path constraints are imposed at the nodes.
+#include <vector>
+
 #include "biped/planning/state.hpp"
 
 namespace biped {
@@ -40,6 +42,13 @@ class Transcription {
 struct NodeState {
   Q q, qd, qdd;
 };
+// A point of the NLP: the variables, and the bound and constraint multipliers when known
+// (IPOPT's solution; a warm start with them skips the barrier's restart).
+struct NlpPoint {
+  std::vector<double> x, z_L, z_U, lambda;
+  [[nodiscard]] bool has_multipliers() const { return !lambda.empty(); }
+};
+
 inline NodeState node_state(const double* x, int k) {
   NodeState s;
   for (int i = 0; i < Transcription::kDof; ++i) {
