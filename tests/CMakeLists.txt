@@ -31,11 +31,12 @@ add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests)
 
 if(TARGET biped_mujoco)
-  add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp)
-  target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco)
+  add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp)
+  target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize)
   target_compile_definitions(mujoco_tests PRIVATE
     BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
     BIPED_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml"
+    BIPED_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config"
     BIPED_EXE="$<TARGET_FILE:biped>")
   add_dependencies(mujoco_tests biped)
   catch_discover_tests(mujoco_tests)
