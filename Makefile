@@ -78,7 +78,7 @@ SOURCE_DIRS := common generator/include generator/src runtime/include runtime/sr
 FORMAT_FILES = $(shell find $(SOURCE_DIRS) -name '*.cpp' -o -name '*.hpp' | sort)
 # The .cpp files clang-tidy checks through $(BUILD)/compile_commands.json (a regex on
 # the absolute path; narrow it for a quick look: make lint LINT_FILES=runtime/src/io/)
-LINT_FILES ?= (common|generator/src|runtime/src|tests|bench)/
+LINT_FILES ?= (common|generator/src|runtime/src|tests|bench|python/src)/
 # The consumer project is built only by its ctest, against the installed package:
 # it is checked on its own, against the committed headers.
 CONSUMER_FLAGS = -std=c++20 -I$(CURDIR)/generated $(shell pkg-config --cflags-only-I eigen3 | sed 's/-I/-isystem /g')

@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -11,14 +12,17 @@
 namespace biped {
 namespace {
 
+// Row `id` of one of MuJoCo's per-object arrays of `width` numbers (xpos: 3, xmat: 9), the offset in ptrdiff_t.
+const mjtNum* row_of(const mjtNum* array, int id, int width) { return array + static_cast<ptrdiff_t>(width) * id; }
+
 // Centre of pressure and total normal force of the soles' contacts with the floor.
 std::pair<double, double> centre_of_pressure(const mjModel* m, const mjData* d, int floor) {
   double fz = 0, moment = 0;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (con.geom1 != floor && con.geom2 != floor) continue;
-    mjtNum f[6];
-    mj_contactForce(m, d, c, f);
+    std::array<mjtNum, 6> f{};
+    mj_contactForce(m, d, c, f.data());
     const double normal = std::abs(f[0] * con.frame[2]);  // world z of the normal force
     fz += normal;
     moment += normal * con.pos[0];
@@ -33,8 +37,8 @@ std::array<double, 2> sole_normal_forces(const mjModel* m, const mjData* d, int 
     const mjContact& con = d->contact[c];
     if (con.geom1 != floor && con.geom2 != floor) continue;
     const int body = m->geom_bodyid[con.geom1 == floor ? con.geom2 : con.geom1];
-    mjtNum f[6];
-    mj_contactForce(m, d, c, f);
+    std::array<mjtNum, 6> f{};
+    mj_contactForce(m, d, c, f.data());
     for (int side = 0; side < 2; ++side)
       if (body == foot[side]) fz[static_cast<size_t>(side)] += std::abs(f[0] * con.frame[2]);
   }
@@ -49,20 +53,21 @@ StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radi
   const auto xz = [](const mjtNum* v) { return std::array<double, 2>{v[0], v[2]}; };
   const int torso = body("torso");
   const double pitch = d->qpos[root_pitch];
-  f.points[0] = {d->xpos[3 * torso] + 2 * b3 * std::sin(pitch), d->xpos[3 * torso + 2] + 2 * b3 * std::cos(pitch)};
-  f.points[1] = xz(d->xpos + 3 * torso);
-  const char* const shanks[2] = {"shankL", "shankR"};
-  const char* const feet[2] = {"footL", "footR"};
-  const int racks[2] = {rackL, rackR};
-  for (int side = 0; side < 2; ++side) {
+  const mjtNum* torso_x = row_of(d->xpos, torso, 3);
+  f.points[0] = {torso_x[0] + 2 * b3 * std::sin(pitch), torso_x[2] + 2 * b3 * std::cos(pitch)};
+  f.points[1] = xz(torso_x);
+  constexpr std::array<const char*, 2> shanks = {"shankL", "shankR"};
+  constexpr std::array<const char*, 2> feet = {"footL", "footR"};
+  constexpr std::array<int, 2> racks = {rackL, rackR};
+  for (size_t side = 0; side < 2; ++side) {
     const int shank = body(shanks[side]), foot = body(feet[side]);
-    const mjtNum* x = d->xpos + 3 * foot;
-    const mjtNum* R = d->xmat + 9 * foot;  // row-major: column 0 is the foot's x axis, column 2 its z axis
+    const mjtNum* x = row_of(d->xpos, foot, 3);
+    const mjtNum* R = row_of(d->xmat, foot, 9);  // row-major: column 0 is the foot's x axis, column 2 its z axis
     const double rack = d->qpos[racks[side]];
-    f.points[static_cast<size_t>(2 + 3 * side)] = xz(d->xpos + 3 * shank);
-    f.points[static_cast<size_t>(3 + 3 * side)] = {x[0] - rack * R[0], x[2] - rack * R[6]};
+    f.points[2 + 3 * side] = xz(row_of(d->xpos, shank, 3));
+    f.points[3 + 3 * side] = {x[0] - rack * R[0], x[2] - rack * R[6]};
     const std::array<double, 3> sole = sole_centre(d, foot, radius);
-    f.points[static_cast<size_t>(4 + 3 * side)] = {sole[0], sole[2]};
+    f.points[4 + 3 * side] = {sole[0], sole[2]};
   }
   return f;
 }
@@ -87,7 +92,8 @@ void ReplayMetrics::record(const mjData* d, const PlanState& plan, const WalkSam
   record_stance_slip(d, plan, s);
   for (int side = 0; side < 2; ++side) {
     const bool carrying = plan.double_support || (side == 0) == plan.left_stance;
-    const double pitch = std::atan2(d->xmat[9 * foot_[side] + 2], d->xmat[9 * foot_[side]]);  // the sole z axis's tilt towards +x
+    const mjtNum* R = row_of(d->xmat, foot_[side], 9);
+    const double pitch = std::atan2(R[2], R[0]);  // the sole z axis's tilt towards +x
     if (carrying) result_.sole_tilt_max = std::max(result_.sole_tilt_max, std::abs(pitch));
   }
   for (const auto& [level, rack] : {std::pair{levelL, rackL}, std::pair{levelR, rackR}})
@@ -116,11 +122,11 @@ void ReplayMetrics::record_cop(const mjData* d, const PlanState& plan, const Wal
 void ReplayMetrics::record_stance_slip(const mjData* d, const PlanState& plan, const WalkSample& s) {
   const int body = foot_[plan.left_stance ? 0 : 1];
   if (s.step != last_stance_step_ && !plan.double_support) {
-    stance_sole_start_ = d->xpos[3 * body];
+    stance_sole_start_ = row_of(d->xpos, body, 3)[0];
     last_stance_step_ = s.step;
   }
   if (s.step == last_stance_step_)
-    result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(d->xpos[3 * body] - stance_sole_start_));
+    result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(row_of(d->xpos, body, 3)[0] - stance_sole_start_));
 }
 
 // A step is completed when a swung sole lands: it rose above half the swing clearance, and its
@@ -147,7 +153,7 @@ void ReplayMetrics::record_fall(const mjData* d) {
   }
 }
 
-void ReplayMetrics::record_instability(const mjData*) {
+void ReplayMetrics::record_instability(const mjData* /*d*/) {
   result_.fell = true;
   result_.fell_at = result_.samples.empty() ? 0 : result_.samples.back().t;
 }
