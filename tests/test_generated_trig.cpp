@@ -3,6 +3,7 @@
 // torques that pick one model's Trig out of full_ss's give what each model
 // computes on its own.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "biped/io/gait_file.hpp"
@@ -50,16 +51,22 @@ TEST_CASE("every full_ss function is the same with the sines and cosines given",
     CHECK(fs::zmp_moment(k, q, qd, qdd) == Approx(fs::zmp_moment(k, tr, q, qd, qdd)).epsilon(1e-14));
     CHECK(fs::T(k, q, qd) == Approx(fs::T(k, tr, q, qd)).epsilon(1e-14));
   }
-  // and the angles are the ones the names say
+  // and the angles are the ones the names say (with beta != 0, so that the shanks' are told from d1/R)
+  ParameterSet tilted = robot;
+  tilted.values["beta"] = 0.05;
   const Q q = random_vector<Q>(rng, 0.6);
-  const fs::Trig<double> tr = fs::trig(k, q);
+  const fs::Trig<double> tr = fs::trig(constants_of<FullSingleSupport>(tilted), q);
   for (int j = 0; j < fs::kAngles; ++j) {
     const std::string name = fs::kAngleNames[j];
-    const double angle = name == "th1L"   ? q(d1L) / robot("R")
-                         : name == "th1R" ? q(d1R) / robot("R")
-                         : name == "th2L" ? q(th2L)
-                         : name == "th2R" ? q(th2R)
-                                          : q(th3);
+    // the shanks' absolute angles beta + th1 (th1 = d1/R), the thighs' and the torso's
+    const double angle = name == "shankL"   ? tilted("beta") + q(d1L) / tilted("R")
+                         : name == "shankR" ? tilted("beta") + q(d1R) / tilted("R")
+                         : name == "th2L"   ? q(th2L)
+                         : name == "th2R"   ? q(th2R)
+                         : name == "th3"    ? q(th3)
+                                            : std::nan("");
+    INFO("angle " << name);
+    REQUIRE(std::isfinite(angle));
     CHECK(tr.s[j] == Approx(std::sin(angle)).margin(1e-15));
     CHECK(tr.c[j] == Approx(std::cos(angle)).margin(1e-15));
   }

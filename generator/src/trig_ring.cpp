@@ -20,6 +20,12 @@ void TrigRing::add_angle(const std::string& name, const symbol& angle, const ex&
   harmonic_cache_.clear();
 }
 
+void TrigRing::add_angle(const BaseAngle& angle) {
+  angles_.push_back(angle);
+  cache_.clear();
+  harmonic_cache_.clear();
+}
+
 std::vector<int> TrigRing::decompose(const ex& argument) const {
   ex rest = argument.subs(coordinate_to_angle_, subs_options::no_pattern).expand();
   std::vector<int> k(angles_.size(), 0);

@@ -51,196 +51,130 @@ inline constexpr int kZmpSplitExponents[kZmpSplitTerms][4] = {{0, 0, 0, 0}, {0, 
 template <class S>
 struct Constants {
   S k0;  // 1/R
-  S k1;  // 2*l1^2*m2/R^2 + 2*m1 + 2*m2 + I1/R^2 + b1^2*m1/R^2 + l1^2*m/R^2 + l1^2*m0/R^2 + l1^2*m1/R^2 + l1^2*m3/R^2 + m + m0 + m3
-  S k2;  // 2*b1*c_beta*m1/R + 2*c_beta*l1*m/R + 2*c_beta*l1*m0/R + 2*c_beta*l1*m1/R + 2*c_beta*l1*m3/R + 4*c_beta*l1*m2/R
-  S k3;  // 2*b1*m1*s_beta/R + 2*l1*m*s_beta/R + 2*l1*m0*s_beta/R + 2*l1*m1*s_beta/R + 2*l1*m3*s_beta/R + 4*l1*m2*s_beta/R
-  S k4;  // b2*m2 + l2*m + l2*m0 + l2*m1 + l2*m2 + l2*m3
-  S k5;  // b2*c_beta*l1*m2/R + c_beta*l1*l2*m/R + c_beta*l1*l2*m0/R + c_beta*l1*l2*m1/R + c_beta*l1*l2*m2/R + c_beta*l1*l2*m3/R
-  S k6;  // b2*l1*m2*s_beta/R + l1*l2*m*s_beta/R + l1*l2*m0*s_beta/R + l1*l2*m1*s_beta/R + l1*l2*m2*s_beta/R + l1*l2*m3*s_beta/R
+  S k1;  // beta
+  S k2;  // 2*l1^2*m2/R^2 + 2*m1 + 2*m2 + I1/R^2 + b1^2*m1/R^2 + l1^2*m/R^2 + l1^2*m0/R^2 + l1^2*m1/R^2 + l1^2*m3/R^2 + m + m0 + m3
+  S k3;  // 2*b1*m1/R + 2*l1*m/R + 2*l1*m0/R + 2*l1*m1/R + 2*l1*m3/R + 4*l1*m2/R
+  S k4;  // b2*l1*m2/R + l1*l2*m/R + l1*l2*m0/R + l1*l2*m1/R + l1*l2*m2/R + l1*l2*m3/R
+  S k5;  // b2*m2 + l2*m + l2*m0 + l2*m1 + l2*m2 + l2*m3
+  S k6;  // b3*l1*m3/R
   S k7;  // b3*m3
-  S k8;  // b3*c_beta*l1*m3/R
-  S k9;  // b3*l1*m3*s_beta/R
-  S k10;  // m0
-  S k11;  // b1*c_beta*m1/R - c_beta*l1*m0/R - c_beta*l1*m1/R
-  S k12;  // b1*m1*s_beta/R - l1*m0*s_beta/R - l1*m1*s_beta/R
-  S k13;  // c_beta*l1*m0/R
-  S k14;  // b1*l1*m1/R^2 - l1^2*m0/R^2 - l1^2*m1/R^2
-  S k15;  // l1*m0*s_beta/R
-  S k16;  // b2*m2 - l2*m0 - l2*m1 - l2*m2
-  S k17;  // b2*c_beta*l1*m2/R - c_beta*l1*l2*m0/R - c_beta*l1*l2*m1/R - c_beta*l1*l2*m2/R
-  S k18;  // b2*l1*m2*s_beta/R - l1*l2*m0*s_beta/R - l1*l2*m1*s_beta/R - l1*l2*m2*s_beta/R
-  S k19;  // I2 + b2^2*m2 + l2^2*m + l2^2*m0 + l2^2*m1 + l2^2*m2 + l2^2*m3
-  S k20;  // b3*l2*m3
-  S k21;  // l2*m0
-  S k22;  // b1*c_beta*l2*m1/R - c_beta*l1*l2*m0/R - c_beta*l1*l2*m1/R
-  S k23;  // b1*l2*m1*s_beta/R - l1*l2*m0*s_beta/R - l1*l2*m1*s_beta/R
-  S k24;  // b2*l2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
-  S k25;  // I3 + b3^2*m3
-  S k26;  // 2*b1*l1*m1/R^2 - I1/R^2 - b1^2*m1/R^2 - l1^2*m0/R^2 - l1^2*m1/R^2 - m0
-  S k27;  // 2*c_beta*l1*m0/R
-  S k28;  // 2*l1*m0*s_beta/R
-  S k29;  // 2*b2*l2*m2 - I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
-  S k30;  // b1*m1*s_beta/R^2 - l1*m0*s_beta/R^2 - l1*m1*s_beta/R^2
-  S k31;  // b1*c_beta*m1/R^2 - c_beta*l1*m0/R^2 - c_beta*l1*m1/R^2
-  S k32;  // 2*l1*m2*s_beta/R^2 + b1*m1*s_beta/R^2 + l1*m*s_beta/R^2 + l1*m0*s_beta/R^2 + l1*m1*s_beta/R^2 + l1*m3*s_beta/R^2
-  S k33;  // b1*l1*m1/R^3 - l1^2*m0/R^3 - l1^2*m1/R^3
-  S k34;  // 2*c_beta*l1*m2/R^2 + b1*c_beta*m1/R^2 + c_beta*l1*m/R^2 + c_beta*l1*m0/R^2 + c_beta*l1*m1/R^2 + c_beta*l1*m3/R^2
-  S k35;  // b1*l2*m1*s_beta/R^2 - l1*l2*m0*s_beta/R^2 - l1*l2*m1*s_beta/R^2
-  S k36;  // b1*c_beta*l2*m1/R^2 - c_beta*l1*l2*m0/R^2 - c_beta*l1*l2*m1/R^2
-  S k37;  // b2*l1*m2*s_beta/R^2 + l1*l2*m*s_beta/R^2 + l1*l2*m0*s_beta/R^2 + l1*l2*m1*s_beta/R^2 + l1*l2*m2*s_beta/R^2 + l1*l2*m3*s_beta/R^2
-  S k38;  // b2*c_beta*l1*m2/R^2 + c_beta*l1*l2*m/R^2 + c_beta*l1*l2*m0/R^2 + c_beta*l1*l2*m1/R^2 + c_beta*l1*l2*m2/R^2 + c_beta*l1*l2*m3/R^2
-  S k39;  // b3*l1*m3*s_beta/R^2
-  S k40;  // b3*c_beta*l1*m3/R^2
-  S k41;  // l1*m0*s_beta/R^2
-  S k42;  // c_beta*l1*m0/R^2
-  S k43;  // b2*l1*m2*s_beta/R^2 - l1*l2*m0*s_beta/R^2 - l1*l2*m1*s_beta/R^2 - l1*l2*m2*s_beta/R^2
-  S k44;  // b2*c_beta*l1*m2/R^2 - c_beta*l1*l2*m0/R^2 - c_beta*l1*l2*m1/R^2 - c_beta*l1*l2*m2/R^2
-  S k45;  // 2*g*l1*m2*s_beta/R + b1*g*m1*s_beta/R + g*l1*m*s_beta/R + g*l1*m0*s_beta/R + g*l1*m1*s_beta/R + g*l1*m3*s_beta/R
-  S k46;  // 2*c_beta*g*l1*m2/R + b1*c_beta*g*m1/R + c_beta*g*l1*m/R + c_beta*g*l1*m0/R + c_beta*g*l1*m1/R + c_beta*g*l1*m3/R
-  S k47;  // b2*g*m2 + g*l2*m + g*l2*m0 + g*l2*m1 + g*l2*m2 + g*l2*m3
-  S k48;  // b3*g*m3
-  S k49;  // b1*g*m1*s_beta/R - g*l1*m0*s_beta/R - g*l1*m1*s_beta/R
-  S k50;  // b1*c_beta*g*m1/R - c_beta*g*l1*m0/R - c_beta*g*l1*m1/R
-  S k51;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
-  S k52;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
-  S k53;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
-  S k54;  // I3/2 + b3^2*m3/2
-  S k55;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2 + l2^2*m3/2
-  S k56;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + l1^2*m2/R^2 + l1^2*m3/(2*R^2) + m/2 + m0/2 + m1 + m2 + m3/2
-  S k57;  // 2*c_beta*l1*m2/R + b1*c_beta*m1/R + c_beta*l1*m/R + c_beta*l1*m0/R + c_beta*l1*m1/R + c_beta*l1*m3/R
-  S k58;  // 2*l1*m2*s_beta/R + b1*m1*s_beta/R + l1*m*s_beta/R + l1*m0*s_beta/R + l1*m1*s_beta/R + l1*m3*s_beta/R
-  S k59;  // 2*R*g*m1 + 2*R*g*m2 + R*g*m + R*g*m3
-  S k60;  // b1*c_beta*g*m1 - c_beta*g*l1*m0 - c_beta*g*l1*m1
-  S k61;  // b1*g*m1*s_beta - g*l1*m0*s_beta - g*l1*m1*s_beta
-  S k62;  // 2*c_beta*g*l1*m2 + b1*c_beta*g*m1 + c_beta*g*l1*m + c_beta*g*l1*m0 + c_beta*g*l1*m1 + c_beta*g*l1*m3
-  S k63;  // 2*g*l1*m2*s_beta + b1*g*m1*s_beta + g*l1*m*s_beta + g*l1*m0*s_beta + g*l1*m1*s_beta + g*l1*m3*s_beta
-  S k64;  // 2*c_beta*g*l1*m2/R^2 + b1*c_beta*g*m1/R^2 + c_beta*g*l1*m/R^2 + c_beta*g*l1*m0/R^2 + c_beta*g*l1*m1/R^2 + c_beta*g*l1*m3/R^2
-  S k65;  // 2*b1*m1*s_beta/R^2 + 2*l1*m*s_beta/R^2 + 2*l1*m0*s_beta/R^2 + 2*l1*m1*s_beta/R^2 + 2*l1*m3*s_beta/R^2 + 4*l1*m2*s_beta/R^2
-  S k66;  // 2*c_beta*l1*m2/R^3 + b1*c_beta*m1/R^3 + c_beta*l1*m/R^3 + c_beta*l1*m0/R^3 + c_beta*l1*m1/R^3 + c_beta*l1*m3/R^3
-  S k67;  // b1*l1*m1/R^4 - l1^2*m0/R^4 - l1^2*m1/R^4
-  S k68;  // 2*g*l1*m2*s_beta/R^2 + b1*g*m1*s_beta/R^2 + g*l1*m*s_beta/R^2 + g*l1*m0*s_beta/R^2 + g*l1*m1*s_beta/R^2 + g*l1*m3*s_beta/R^2
-  S k69;  // 2*b1*c_beta*m1/R^2 + 2*c_beta*l1*m/R^2 + 2*c_beta*l1*m0/R^2 + 2*c_beta*l1*m1/R^2 + 2*c_beta*l1*m3/R^2 + 4*c_beta*l1*m2/R^2
-  S k70;  // 2*l1*m2*s_beta/R^3 + b1*m1*s_beta/R^3 + l1*m*s_beta/R^3 + l1*m0*s_beta/R^3 + l1*m1*s_beta/R^3 + l1*m3*s_beta/R^3
-  S k71;  // 2*b2*m2 + 2*l2*m + 2*l2*m0 + 2*l2*m1 + 2*l2*m2 + 2*l2*m3
-  S k72;  // 2*b2*l1*m2*s_beta/R + 2*l1*l2*m*s_beta/R + 2*l1*l2*m0*s_beta/R + 2*l1*l2*m1*s_beta/R + 2*l1*l2*m2*s_beta/R + 2*l1*l2*m3*s_beta/R
-  S k73;  // 2*b2*c_beta*l1*m2/R + 2*c_beta*l1*l2*m/R + 2*c_beta*l1*l2*m0/R + 2*c_beta*l1*l2*m1/R + 2*c_beta*l1*l2*m2/R + 2*c_beta*l1*l2*m3/R
-  S k74;  // 2*b3*m3
-  S k75;  // 2*b3*l1*m3*s_beta/R
-  S k76;  // 2*b3*c_beta*l1*m3/R
-  S k77;  // b1*c_beta*m1/R^3 - c_beta*l1*m0/R^3 - c_beta*l1*m1/R^3
-  S k78;  // b1*m1*s_beta/R^3 - l1*m0*s_beta/R^3 - l1*m1*s_beta/R^3
-  S k79;  // 2*b1*m1*s_beta/R^2 - 2*l1*m0*s_beta/R^2 - 2*l1*m1*s_beta/R^2
-  S k80;  // 2*b1*c_beta*m1/R^2 - 2*c_beta*l1*m0/R^2 - 2*c_beta*l1*m1/R^2
-  S k81;  // 2*b1*l1*m1/R^3 - 2*l1^2*m0/R^3 - 2*l1^2*m1/R^3
-  S k82;  // 2*b2*m2 - 2*l2*m0 - 2*l2*m1 - 2*l2*m2
-  S k83;  // 2*b2*l1*m2*s_beta/R - 2*l1*l2*m0*s_beta/R - 2*l1*l2*m1*s_beta/R - 2*l1*l2*m2*s_beta/R
-  S k84;  // 2*b2*c_beta*l1*m2/R - 2*c_beta*l1*l2*m0/R - 2*c_beta*l1*l2*m1/R - 2*c_beta*l1*l2*m2/R
-  S k85;  // b2*c_beta*l1*m2/R^3 + c_beta*l1*l2*m/R^3 + c_beta*l1*l2*m0/R^3 + c_beta*l1*l2*m1/R^3 + c_beta*l1*l2*m2/R^3 + c_beta*l1*l2*m3/R^3
-  S k86;  // b2*l1*m2*s_beta/R^3 + l1*l2*m*s_beta/R^3 + l1*l2*m0*s_beta/R^3 + l1*l2*m1*s_beta/R^3 + l1*l2*m2*s_beta/R^3 + l1*l2*m3*s_beta/R^3
-  S k87;  // 2*b2*l1*m2*s_beta/R^2 + 2*l1*l2*m*s_beta/R^2 + 2*l1*l2*m0*s_beta/R^2 + 2*l1*l2*m1*s_beta/R^2 + 2*l1*l2*m2*s_beta/R^2 + 2*l1*l2*m3*s_beta/R^2
-  S k88;  // 2*b2*c_beta*l1*m2/R^2 + 2*c_beta*l1*l2*m/R^2 + 2*c_beta*l1*l2*m0/R^2 + 2*c_beta*l1*l2*m1/R^2 + 2*c_beta*l1*l2*m2/R^2 + 2*c_beta*l1*l2*m3/R^2
-  S k89;  // 2*b3*l2*m3
-  S k90;  // b1*c_beta*l2*m1/R^3 - c_beta*l1*l2*m0/R^3 - c_beta*l1*l2*m1/R^3
-  S k91;  // b1*l2*m1*s_beta/R^3 - l1*l2*m0*s_beta/R^3 - l1*l2*m1*s_beta/R^3
-  S k92;  // 2*b1*l2*m1*s_beta/R^2 - 2*l1*l2*m0*s_beta/R^2 - 2*l1*l2*m1*s_beta/R^2
-  S k93;  // 2*b1*c_beta*l2*m1/R^2 - 2*c_beta*l1*l2*m0/R^2 - 2*c_beta*l1*l2*m1/R^2
-  S k94;  // 2*b2*l2*m2 - 2*l2^2*m0 - 2*l2^2*m1 - 2*l2^2*m2
-  S k95;  // b3*c_beta*l1*m3/R^3
-  S k96;  // b3*l1*m3*s_beta/R^3
-  S k97;  // 2*b3*l1*m3*s_beta/R^2
-  S k98;  // 2*b3*c_beta*l1*m3/R^2
-  S k99;  // c_beta*l1*m0/R^3
-  S k100;  // l1*m0*s_beta/R^3
-  S k101;  // 2*l1*m0*s_beta/R^2
-  S k102;  // 2*c_beta*l1*m0/R^2
-  S k103;  // 2*l2*m0
-  S k104;  // 2*b1*l2*m1*s_beta/R - 2*l1*l2*m0*s_beta/R - 2*l1*l2*m1*s_beta/R
-  S k105;  // 2*b1*c_beta*l2*m1/R - 2*c_beta*l1*l2*m0/R - 2*c_beta*l1*l2*m1/R
-  S k106;  // b1*c_beta*g*m1/R^2 - c_beta*g*l1*m0/R^2 - c_beta*g*l1*m1/R^2
-  S k107;  // b1*g*m1*s_beta/R^2 - g*l1*m0*s_beta/R^2 - g*l1*m1*s_beta/R^2
-  S k108;  // b2*c_beta*l1*m2/R^3 - c_beta*l1*l2*m0/R^3 - c_beta*l1*l2*m1/R^3 - c_beta*l1*l2*m2/R^3
-  S k109;  // b2*l1*m2*s_beta/R^3 - l1*l2*m0*s_beta/R^3 - l1*l2*m1*s_beta/R^3 - l1*l2*m2*s_beta/R^3
-  S k110;  // 2*b2*l1*m2*s_beta/R^2 - 2*l1*l2*m0*s_beta/R^2 - 2*l1*l2*m1*s_beta/R^2 - 2*l1*l2*m2*s_beta/R^2
-  S k111;  // 2*b2*c_beta*l1*m2/R^2 - 2*c_beta*l1*l2*m0/R^2 - 2*c_beta*l1*l2*m1/R^2 - 2*c_beta*l1*l2*m2/R^2
-  S k112;  // b1*s_beta
-  S k113;  // b1*c_beta
-  S k114;  // R
-  S k115;  // b2
-  S k116;  // l1*s_beta
-  S k117;  // c_beta*l1
-  S k118;  // l2
-  S k119;  // b3
-  S k120;  // b2 - l2
-  S k121;  // b1*s_beta - l1*s_beta
-  S k122;  // b1*c_beta - c_beta*l1
-  S k123;  // b1*c_beta/R
-  S k124;  // b1*s_beta/R^2
-  S k125;  // b1*s_beta/R
-  S k126;  // b1*c_beta/R^2
-  S k127;  // c_beta*l1/R
-  S k128;  // l1*s_beta/R^2
-  S k129;  // l1*s_beta/R
-  S k130;  // c_beta*l1/R^2
-  S k131;  // b1*c_beta/R - c_beta*l1/R
-  S k132;  // b1*s_beta/R^2 - l1*s_beta/R^2
-  S k133;  // b1*s_beta/R - l1*s_beta/R
-  S k134;  // b1*c_beta/R^2 - c_beta*l1/R^2
-  S k135;  // 2*b1*l1*m1/R - I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k136;  // g*m0
-  S k137;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R + I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
-  S k138;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
-  S k139;  // R*b2*m2 - R*l2*m1 - R*l2*m2
-  S k140;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
-  S k141;  // b1*c_beta*m1 + c_beta*l1*m0 - c_beta*l1*m1
-  S k142;  // b1*m1*s_beta/R - l1*m1*s_beta/R
-  S k143;  // b1*c_beta*m1 - c_beta*l1*m0 - c_beta*l1*m1
-  S k144;  // b1*c_beta*l2*m1 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1
-  S k145;  // b1*l2*m1*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta
-  S k146;  // b1*m1*s_beta + l1*m0*s_beta - l1*m1*s_beta
-  S k147;  // b1*c_beta*m1/R - c_beta*l1*m1/R
-  S k148;  // b1*m1*s_beta - l1*m0*s_beta - l1*m1*s_beta
-  S k149;  // c_beta*l1*m0
-  S k150;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m1 + 2*c_beta*l1*m3 + 4*c_beta*l1*m2 + c_beta*l1*m0
-  S k151;  // 2*l1*m2*s_beta/R + b1*m1*s_beta/R + l1*m*s_beta/R + l1*m1*s_beta/R + l1*m3*s_beta/R
-  S k152;  // b2*c_beta*l1*m2 - c_beta*l1*l2*m0 - c_beta*l1*l2*m1 - c_beta*l1*l2*m2
-  S k153;  // b2*l1*m2*s_beta - l1*l2*m0*s_beta - l1*l2*m1*s_beta - l1*l2*m2*s_beta
-  S k154;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m0 + c_beta*l1*l2*m1 + c_beta*l1*l2*m2 + c_beta*l1*l2*m3
-  S k155;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m0*s_beta + l1*l2*m1*s_beta + l1*l2*m2*s_beta + l1*l2*m3*s_beta
-  S k156;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k157;  // l1*m0*s_beta
-  S k158;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m1*s_beta + 2*l1*m3*s_beta + 4*l1*m2*s_beta + l1*m0*s_beta
-  S k159;  // 2*c_beta*l1*m2/R + b1*c_beta*m1/R + c_beta*l1*m/R + c_beta*l1*m1/R + c_beta*l1*m3/R
-  S k160;  // R*b3*m3
-  S k161;  // b3*c_beta*l1*m3
-  S k162;  // b3*l1*m3*s_beta
-  S k163;  // 2*m1 + 2*m2 + m + m0 + m3
-  S k164;  // 2*b1*m1*s_beta/R + 2*l1*m*s_beta/R + 2*l1*m1*s_beta/R + 2*l1*m3*s_beta/R + 4*l1*m2*s_beta/R
-  S k165;  // 2*b1*l1*m1/R^2 - 2*l1^2*m0/R^2 - 2*l1^2*m1/R^2
-  S k166;  // 2*b1*c_beta*m1/R + 2*c_beta*l1*m/R + 2*c_beta*l1*m1/R + 2*c_beta*l1*m3/R + 4*c_beta*l1*m2/R
-  S k167;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m1 + 2*R*l2*m2 + 2*R*l2*m3
-  S k168;  // 2*b1*l2*m1*s_beta - 2*l1*l2*m0*s_beta - 2*l1*l2*m1*s_beta
-  S k169;  // 2*b1*c_beta*l2*m1 - 2*c_beta*l1*l2*m0 - 2*c_beta*l1*l2*m1
-  S k170;  // 2*b2*l1*m2*s_beta + 2*l1*l2*m*s_beta + 2*l1*l2*m0*s_beta + 2*l1*l2*m1*s_beta + 2*l1*l2*m2*s_beta + 2*l1*l2*m3*s_beta
-  S k171;  // 2*b2*c_beta*l1*m2 + 2*c_beta*l1*l2*m + 2*c_beta*l1*l2*m0 + 2*c_beta*l1*l2*m1 + 2*c_beta*l1*l2*m2 + 2*c_beta*l1*l2*m3
-  S k172;  // 2*R*b3*m3
-  S k173;  // 2*b3*l1*m3*s_beta
-  S k174;  // 2*b3*c_beta*l1*m3
-  S k175;  // 2*b1*m1*s_beta/R - 2*l1*m1*s_beta/R
-  S k176;  // 2*b1*c_beta*m1/R - 2*c_beta*l1*m1/R
-  S k177;  // 2*R*b2*m2 - 2*R*l2*m1 - 2*R*l2*m2
-  S k178;  // 2*b2*l1*m2*s_beta - 2*l1*l2*m0*s_beta - 2*l1*l2*m1*s_beta - 2*l1*l2*m2*s_beta
-  S k179;  // 2*b2*c_beta*l1*m2 - 2*c_beta*l1*l2*m0 - 2*c_beta*l1*l2*m1 - 2*c_beta*l1*l2*m2
+  S k8;  // m0
+  S k9;  // l1*m0/R
+  S k10;  // b1*l1*m1/R^2 - l1^2*m0/R^2 - l1^2*m1/R^2
+  S k11;  // b1*m1/R - l1*m0/R - l1*m1/R
+  S k12;  // b2*l1*m2/R - l1*l2*m0/R - l1*l2*m1/R - l1*l2*m2/R
+  S k13;  // b2*m2 - l2*m0 - l2*m1 - l2*m2
+  S k14;  // I2 + b2^2*m2 + l2^2*m + l2^2*m0 + l2^2*m1 + l2^2*m2 + l2^2*m3
+  S k15;  // b3*l2*m3
+  S k16;  // b1*l2*m1/R - l1*l2*m0/R - l1*l2*m1/R
+  S k17;  // l2*m0
+  S k18;  // b2*l2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
+  S k19;  // I3 + b3^2*m3
+  S k20;  // 2*b1*l1*m1/R^2 - I1/R^2 - b1^2*m1/R^2 - l1^2*m0/R^2 - l1^2*m1/R^2 - m0
+  S k21;  // 2*l1*m0/R
+  S k22;  // 2*b2*l2*m2 - I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
+  S k23;  // 2*l1*m2/R^2 + b1*m1/R^2 + l1*m/R^2 + l1*m0/R^2 + l1*m1/R^2 + l1*m3/R^2
+  S k24;  // b1*l1*m1/R^3 - l1^2*m0/R^3 - l1^2*m1/R^3
+  S k25;  // b1*m1/R^2 - l1*m0/R^2 - l1*m1/R^2
+  S k26;  // b2*l1*m2/R^2 + l1*l2*m/R^2 + l1*l2*m0/R^2 + l1*l2*m1/R^2 + l1*l2*m2/R^2 + l1*l2*m3/R^2
+  S k27;  // b1*l2*m1/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2
+  S k28;  // b3*l1*m3/R^2
+  S k29;  // l1*m0/R^2
+  S k30;  // b2*l1*m2/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2 - l1*l2*m2/R^2
+  S k31;  // 2*g*l1*m2/R + b1*g*m1/R + g*l1*m/R + g*l1*m0/R + g*l1*m1/R + g*l1*m3/R
+  S k32;  // b2*g*m2 + g*l2*m + g*l2*m0 + g*l2*m1 + g*l2*m2 + g*l2*m3
+  S k33;  // b3*g*m3
+  S k34;  // b1*g*m1/R - g*l1*m0/R - g*l1*m1/R
+  S k35;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
+  S k36;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
+  S k37;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
+  S k38;  // I3/2 + b3^2*m3/2
+  S k39;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2 + l2^2*m3/2
+  S k40;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + l1^2*m2/R^2 + l1^2*m3/(2*R^2) + m/2 + m0/2 + m1 + m2 + m3/2
+  S k41;  // 2*l1*m2/R + b1*m1/R + l1*m/R + l1*m0/R + l1*m1/R + l1*m3/R
+  S k42;  // 2*R*g*m1 + 2*R*g*m2 + R*g*m + R*g*m3
+  S k43;  // b1*g*m1 - g*l1*m0 - g*l1*m1
+  S k44;  // 2*g*l1*m2 + b1*g*m1 + g*l1*m + g*l1*m0 + g*l1*m1 + g*l1*m3
+  S k45;  // 2*g*l1*m2/R^2 + b1*g*m1/R^2 + g*l1*m/R^2 + g*l1*m0/R^2 + g*l1*m1/R^2 + g*l1*m3/R^2
+  S k46;  // 2*l1*m2/R^3 + b1*m1/R^3 + l1*m/R^3 + l1*m0/R^3 + l1*m1/R^3 + l1*m3/R^3
+  S k47;  // 2*b1*m1/R^2 + 2*l1*m/R^2 + 2*l1*m0/R^2 + 2*l1*m1/R^2 + 2*l1*m3/R^2 + 4*l1*m2/R^2
+  S k48;  // b1*l1*m1/R^4 - l1^2*m0/R^4 - l1^2*m1/R^4
+  S k49;  // 2*b2*l1*m2/R + 2*l1*l2*m/R + 2*l1*l2*m0/R + 2*l1*l2*m1/R + 2*l1*l2*m2/R + 2*l1*l2*m3/R
+  S k50;  // 2*b2*m2 + 2*l2*m + 2*l2*m0 + 2*l2*m1 + 2*l2*m2 + 2*l2*m3
+  S k51;  // 2*b3*l1*m3/R
+  S k52;  // 2*b3*m3
+  S k53;  // b1*m1/R^3 - l1*m0/R^3 - l1*m1/R^3
+  S k54;  // 2*b1*l1*m1/R^3 - 2*l1^2*m0/R^3 - 2*l1^2*m1/R^3
+  S k55;  // 2*b1*m1/R^2 - 2*l1*m0/R^2 - 2*l1*m1/R^2
+  S k56;  // 2*b2*l1*m2/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R - 2*l1*l2*m2/R
+  S k57;  // 2*b2*m2 - 2*l2*m0 - 2*l2*m1 - 2*l2*m2
+  S k58;  // b2*l1*m2/R^3 + l1*l2*m/R^3 + l1*l2*m0/R^3 + l1*l2*m1/R^3 + l1*l2*m2/R^3 + l1*l2*m3/R^3
+  S k59;  // 2*b2*l1*m2/R^2 + 2*l1*l2*m/R^2 + 2*l1*l2*m0/R^2 + 2*l1*l2*m1/R^2 + 2*l1*l2*m2/R^2 + 2*l1*l2*m3/R^2
+  S k60;  // 2*b3*l2*m3
+  S k61;  // b1*l2*m1/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3
+  S k62;  // 2*b1*l2*m1/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2
+  S k63;  // 2*b2*l2*m2 - 2*l2^2*m0 - 2*l2^2*m1 - 2*l2^2*m2
+  S k64;  // b3*l1*m3/R^3
+  S k65;  // 2*b3*l1*m3/R^2
+  S k66;  // l1*m0/R^3
+  S k67;  // 2*l1*m0/R^2
+  S k68;  // 2*b1*l2*m1/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R
+  S k69;  // 2*l2*m0
+  S k70;  // b1*g*m1/R^2 - g*l1*m0/R^2 - g*l1*m1/R^2
+  S k71;  // b2*l1*m2/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3 - l1*l2*m2/R^3
+  S k72;  // 2*b2*l1*m2/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2 - 2*l1*l2*m2/R^2
+  S k73;  // b1
+  S k74;  // R
+  S k75;  // l1
+  S k76;  // b2
+  S k77;  // l2
+  S k78;  // b3
+  S k79;  // b2 - l2
+  S k80;  // b1 - l1
+  S k81;  // b1/R
+  S k82;  // b1/R^2
+  S k83;  // l1/R
+  S k84;  // l1/R^2
+  S k85;  // b1/R - l1/R
+  S k86;  // b1/R^2 - l1/R^2
+  S k87;  // 2*b1*l1*m1/R - I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k88;  // g*m0
+  S k89;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R + I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
+  S k90;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
+  S k91;  // l1*m0
+  S k92;  // 2*b1*m1 + 2*l1*m + 2*l1*m1 + 2*l1*m3 + 4*l1*m2 + l1*m0
+  S k93;  // 2*l1*m2/R + b1*m1/R + l1*m/R + l1*m1/R + l1*m3/R
+  S k94;  // b2*l1*m2 - l1*l2*m0 - l1*l2*m1 - l1*l2*m2
+  S k95;  // b2*l1*m2 + l1*l2*m + l1*l2*m0 + l1*l2*m1 + l1*l2*m2 + l1*l2*m3
+  S k96;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k97;  // b1*m1 + l1*m0 - l1*m1
+  S k98;  // b1*m1 - l1*m0 - l1*m1
+  S k99;  // b1*m1/R - l1*m1/R
+  S k100;  // b1*l2*m1 - l1*l2*m0 - l1*l2*m1
+  S k101;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
+  S k102;  // R*b2*m2 - R*l2*m1 - R*l2*m2
+  S k103;  // R*b3*m3
+  S k104;  // b3*l1*m3
+  S k105;  // 2*m1 + 2*m2 + m + m0 + m3
+  S k106;  // 2*b1*m1/R + 2*l1*m/R + 2*l1*m1/R + 2*l1*m3/R + 4*l1*m2/R
+  S k107;  // 2*b1*l1*m1/R^2 - 2*l1^2*m0/R^2 - 2*l1^2*m1/R^2
+  S k108;  // 2*b2*l1*m2 + 2*l1*l2*m + 2*l1*l2*m0 + 2*l1*l2*m1 + 2*l1*l2*m2 + 2*l1*l2*m3
+  S k109;  // 2*b1*l2*m1 - 2*l1*l2*m0 - 2*l1*l2*m1
+  S k110;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m1 + 2*R*l2*m2 + 2*R*l2*m3
+  S k111;  // 2*b3*l1*m3
+  S k112;  // 2*R*b3*m3
+  S k113;  // 2*b1*m1/R - 2*l1*m1/R
+  S k114;  // 2*b2*l1*m2 - 2*l1*l2*m0 - 2*l1*l2*m1 - 2*l1*l2*m2
+  S k115;  // 2*R*b2*m2 - 2*R*l2*m1 - 2*R*l2*m2
 };
 
 /// The constants for one set of parameters.
-/// Operations: 469 add/sub, 270 mul, 209 div, 0 sin/cos (948 in all).
+/// Operations: 312 add/sub, 176 mul, 123 div, 0 sin/cos (611 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
   using std::sin;
   Constants<S> k;
-  const S s_beta = sin(p.beta);
-  const S c_beta = cos(p.beta);
   const S t0 = p.l1 * p.l1;
   const S t1 = S(2) * t0;
   const S t2 = t1 * p.m2;
@@ -258,1613 +192,1333 @@ Constants<S> constants(const Params<S>& p) {
   const S t14 = t13 / t3;
   const S t15 = t0 * p.m3;
   const S t16 = S(2) * p.b1;
-  const S t17 = t16 * c_beta;
-  const S t18 = p.m1 * t17;
-  const S t19 = t18 / p.R;
-  const S t20 = S(2) * c_beta;
-  const S t21 = p.l1 * t20;
-  const S t22 = p.m * t21;
-  const S t23 = t19 + t22 / p.R;
-  const S t24 = p.m0 * t21;
+  const S t17 = p.m1 * t16;
+  const S t18 = t17 / p.R;
+  const S t19 = S(2) * p.l1;
+  const S t20 = p.m * t19;
+  const S t21 = t18 + t20 / p.R;
+  const S t22 = p.m0 * t19;
+  const S t23 = t22 / p.R;
+  const S t24 = p.m1 * t19;
   const S t25 = t24 / p.R;
-  const S t26 = p.m1 * t21;
+  const S t26 = p.m3 * t19;
   const S t27 = t26 / p.R;
-  const S t28 = p.m3 * t21;
+  const S t28 = p.m2 * p.l1 * S(4);
   const S t29 = t28 / p.R;
-  const S t30 = p.m2 * p.l1 * c_beta * S(4);
+  const S t30 = p.m2 * p.l1 * p.b2;
   const S t31 = t30 / p.R;
-  const S t32 = p.m1 * t16 * s_beta;
-  const S t33 = t32 / p.R;
-  const S t34 = S(2) * p.l1;
-  const S t35 = s_beta * p.m * t34;
-  const S t36 = t33 + t35 / p.R;
-  const S t37 = s_beta * p.m0 * t34;
-  const S t38 = t37 / p.R;
-  const S t39 = s_beta * p.m1 * t34;
-  const S t40 = t39 / p.R;
-  const S t41 = s_beta * p.m3 * t34;
-  const S t42 = t41 / p.R;
-  const S t43 = s_beta * p.m2 * p.l1 * S(4);
-  const S t44 = t43 / p.R;
-  const S t45 = p.m2 * p.b2;
-  const S t46 = p.m0 * p.l2;
-  const S t47 = p.m1 * p.l2;
-  const S t48 = p.m2 * p.l2;
-  const S t49 = p.m2 * p.l1 * c_beta * p.b2;
-  const S t50 = t49 / p.R;
-  const S t51 = p.l1 * c_beta;
-  const S t52 = p.l2 * t51;
-  const S t53 = p.m * t52;
-  const S t54 = p.m0 * t52;
-  const S t55 = t54 / p.R;
-  const S t56 = p.m1 * t52;
-  const S t57 = t56 / p.R;
-  const S t58 = p.m2 * t52;
-  const S t59 = t58 / p.R;
-  const S t60 = p.m3 * t52;
-  const S t61 = s_beta * p.m2 * p.l1 * p.b2;
-  const S t62 = t61 / p.R;
-  const S t63 = p.l1 * p.l2;
-  const S t64 = s_beta * p.m * t63;
-  const S t65 = s_beta * p.m0 * t63;
-  const S t66 = t65 / p.R;
-  const S t67 = s_beta * p.m1 * t63;
-  const S t68 = t67 / p.R;
-  const S t69 = s_beta * p.m2 * t63;
-  const S t70 = t69 / p.R;
-  const S t71 = s_beta * p.m3 * t63;
-  const S t72 = p.m3 * p.l1 * c_beta * p.b3;
-  const S t73 = s_beta * p.m3 * p.l1 * p.b3;
-  const S t74 = p.m0 * t51;
-  const S t75 = t74 / p.R;
-  const S t76 = p.m1 * t51;
-  const S t77 = t76 / p.R;
-  const S t78 = p.b1 * c_beta;
-  const S t79 = p.m1 * t78;
-  const S t80 = t79 / p.R;
-  const S t81 = s_beta * p.l1 * p.m0;
-  const S t82 = t81 / p.R;
-  const S t83 = s_beta * p.l1 * p.m1;
-  const S t84 = t83 / p.R;
-  const S t85 = s_beta * p.m1 * p.b1;
-  const S t86 = t85 / p.R;
-  const S t87 = p.m1 * p.l1 * p.b1;
-  const S t88 = t87 / t3;
-  const S t89 = -t55 - t57;
-  const S t90 = -t66 - t68;
-  const S t91 = p.b2 * p.b2;
-  const S t92 = p.m2 * t91;
-  const S t93 = p.l2 * p.l2;
-  const S t94 = p.m0 * t93;
-  const S t95 = p.m1 * t93;
-  const S t96 = p.m2 * t93;
-  const S t97 = p.m1 * p.l2 * t78;
-  const S t98 = s_beta * p.m1 * p.b1 * p.l2;
-  const S t99 = p.m2 * p.b2 * p.l2;
-  const S t100 = p.b3 * p.b3;
-  const S t101 = p.m1 * p.l1 * t16;
-  const S t102 = t101 / t3;
-  const S t103 = S(2) * p.b2;
-  const S t104 = p.m2 * p.l2 * t103;
-  const S t105 = t81 / t3;
-  const S t106 = t83 / t3;
-  const S t107 = t85 / t3;
-  const S t108 = t74 / t3;
-  const S t109 = t76 / t3;
-  const S t110 = t79 / t3;
-  const S t111 = s_beta * p.m2 * t34;
-  const S t112 = s_beta * p.l1 * p.m;
-  const S t113 = s_beta * p.l1 * p.m3;
-  const S t114 = p.R * t3;
-  const S t115 = p.m2 * t21;
-  const S t116 = p.m * t51;
-  const S t117 = p.m3 * t51;
-  const S t118 = t65 / t3;
-  const S t119 = t67 / t3;
-  const S t120 = -t118 - t119;
-  const S t121 = t54 / t3;
-  const S t122 = t56 / t3;
-  const S t123 = -t121 - t122;
-  const S t124 = t61 / t3;
-  const S t125 = t69 / t3;
-  const S t126 = t49 / t3;
-  const S t127 = t58 / t3;
-  const S t128 = S(2) * p.g;
-  const S t129 = s_beta * p.m2 * p.l1 * t128;
-  const S t130 = s_beta * p.m1 * p.b1 * p.g;
-  const S t131 = t130 / p.R;
-  const S t132 = p.l1 * p.g;
-  const S t133 = s_beta * p.m * t132;
-  const S t134 = s_beta * p.m0 * t132;
-  const S t135 = t134 / p.R;
-  const S t136 = s_beta * p.m1 * t132;
-  const S t137 = t136 / p.R;
-  const S t138 = s_beta * p.m3 * t132;
-  const S t139 = p.m2 * p.l1 * t20 * p.g;
-  const S t140 = p.m1 * t78 * p.g;
-  const S t141 = t140 / p.R;
-  const S t142 = p.l1 * c_beta * p.g;
-  const S t143 = p.m * t142;
-  const S t144 = p.m0 * t142;
-  const S t145 = t144 / p.R;
-  const S t146 = p.m1 * t142;
-  const S t147 = t146 / p.R;
-  const S t148 = p.m3 * t142;
-  const S t149 = p.m2 * p.b2 * p.g;
-  const S t150 = p.l2 * p.g;
-  const S t151 = p.m0 * t150;
-  const S t152 = p.m1 * t150;
-  const S t153 = p.m2 * t150;
-  const S t154 = p.I2 * (S(1) / S(2));
-  const S t155 = p.m2 * t91 * (S(1) / S(2));
-  const S t156 = t93 * (S(1) / S(2));
-  const S t157 = p.m0 * t156;
-  const S t158 = p.m1 * t156;
-  const S t159 = p.m2 * t156;
-  const S t160 = p.I1 * (S(1) / S(2)) / t3;
-  const S t161 = p.m1 * t7 * (S(1) / S(2)) / t3;
-  const S t162 = t0 * (S(1) / S(2));
-  const S t163 = p.m0 * t162 / t3;
-  const S t164 = p.m1 * t162 / t3;
-  const S t165 = p.m0 * (S(1) / S(2));
-  const S t166 = t80 + t115 / p.R + t116 / p.R;
-  const S t167 = t117 / p.R;
-  const S t168 = t86 + t111 / p.R + t112 / p.R;
-  const S t169 = t113 / p.R;
-  const S t170 = p.R * S(2);
-  const S t171 = p.g * t170;
-  const S t172 = p.R * p.g;
-  const S t173 = t140 / t3;
-  const S t174 = t144 / t3;
-  const S t175 = t146 / t3;
-  const S t176 = t32 / t3;
-  const S t177 = t37 / t3;
-  const S t178 = t39 / t3;
-  const S t179 = t79 / t114;
-  const S t180 = t74 / t114;
-  const S t181 = t76 / t114;
-  const S t182 = p.R * t114;
-  const S t183 = t130 / t3;
-  const S t184 = t134 / t3;
-  const S t185 = t136 / t3;
-  const S t186 = t18 / t3;
-  const S t187 = t24 / t3;
-  const S t188 = t26 / t3;
-  const S t189 = t85 / t114;
-  const S t190 = t81 / t114;
-  const S t191 = t83 / t114;
-  const S t192 = p.m2 * t103;
-  const S t193 = S(2) * p.l2;
-  const S t194 = p.m0 * t193;
-  const S t195 = p.m1 * t193;
-  const S t196 = p.m2 * t193;
-  const S t197 = s_beta * p.m2 * p.l1 * t103;
-  const S t198 = t197 / p.R;
-  const S t199 = t34 * p.l2;
-  const S t200 = s_beta * p.m * t199;
-  const S t201 = s_beta * p.m0 * t199;
-  const S t202 = t201 / p.R;
-  const S t203 = s_beta * p.m1 * t199;
-  const S t204 = t203 / p.R;
-  const S t205 = s_beta * p.m2 * t199;
-  const S t206 = t205 / p.R;
-  const S t207 = s_beta * p.m3 * t199;
-  const S t208 = p.m2 * p.l1 * c_beta * t103;
-  const S t209 = t208 / p.R;
-  const S t210 = t21 * p.l2;
-  const S t211 = p.m * t210;
-  const S t212 = p.m0 * t210;
-  const S t213 = t212 / p.R;
-  const S t214 = p.m1 * t210;
-  const S t215 = t214 / p.R;
-  const S t216 = p.m2 * t210;
-  const S t217 = t216 / p.R;
-  const S t218 = p.m3 * t210;
-  const S t219 = S(2) * p.b3;
-  const S t220 = s_beta * p.m3 * p.l1 * t219;
-  const S t221 = p.m3 * p.l1 * c_beta * t219;
-  const S t222 = t1 * p.m0;
-  const S t223 = t1 * p.m1;
-  const S t224 = -t202 - t204;
-  const S t225 = -t213 - t215;
-  const S t226 = t49 / t114;
-  const S t227 = t54 / t114;
-  const S t228 = t56 / t114;
-  const S t229 = t58 / t114;
-  const S t230 = t61 / t114;
-  const S t231 = t65 / t114;
-  const S t232 = t67 / t114;
-  const S t233 = t69 / t114;
-  const S t234 = t197 / t3;
-  const S t235 = t201 / t3;
-  const S t236 = t203 / t3;
-  const S t237 = t205 / t3;
-  const S t238 = t208 / t3;
-  const S t239 = t212 / t3;
-  const S t240 = t214 / t3;
-  const S t241 = t216 / t3;
-  const S t242 = -t227 - t228;
-  const S t243 = -t231 - t232;
-  const S t244 = -t235 - t236;
-  const S t245 = s_beta * p.m1 * t16 * p.l2;
-  const S t246 = -t239 - t240;
-  const S t247 = p.m1 * t17 * p.l2;
-  const S t248 = S(2) * t93;
-  const S t249 = p.b1 * s_beta;
-  const S t250 = p.l1 * s_beta;
-  const S t251 = t78 / p.R;
-  const S t252 = t249 / t3;
-  const S t253 = t249 / p.R;
-  const S t254 = t78 / t3;
-  const S t255 = t51 / p.R;
-  const S t256 = t250 / t3;
-  const S t257 = t250 / p.R;
-  const S t258 = t51 / t3;
-  const S t259 = p.I1 / p.R;
-  const S t260 = t8 / p.R;
-  const S t261 = t11 / p.R;
-  const S t262 = t13 / p.R;
-  const S t263 = p.m0 * p.g;
-  const S t264 = p.R * p.l2;
-  const S t265 = p.m1 * t264;
-  const S t266 = p.m2 * t264;
-  const S t267 = p.m2 * p.R * p.b2;
-  const S t268 = -t54 - t56;
-  const S t269 = -t65 - t67;
-  const S t270 = p.m2 * p.b2 * t170;
-  const S t271 = p.l2 * t170;
-  const S t272 = p.m1 * t271;
-  const S t273 = p.m2 * t271;
-  const S t274 = -t201 - t203;
-  const S t275 = -t212 - t214;
+  const S t32 = p.l1 * p.l2;
+  const S t33 = p.m * t32;
+  const S t34 = p.m0 * t32;
+  const S t35 = t34 / p.R;
+  const S t36 = p.m1 * t32;
+  const S t37 = t36 / p.R;
+  const S t38 = p.m2 * t32;
+  const S t39 = t38 / p.R;
+  const S t40 = p.m3 * t32;
+  const S t41 = p.m2 * p.b2;
+  const S t42 = p.m0 * p.l2;
+  const S t43 = p.m1 * p.l2;
+  const S t44 = p.m2 * p.l2;
+  const S t45 = p.m3 * p.l1 * p.b3;
+  const S t46 = p.l1 * p.m0;
+  const S t47 = t46 / p.R;
+  const S t48 = p.m1 * p.l1 * p.b1;
+  const S t49 = t48 / t3;
+  const S t50 = p.l1 * p.m1;
+  const S t51 = t50 / p.R;
+  const S t52 = p.m1 * p.b1;
+  const S t53 = t52 / p.R;
+  const S t54 = -t35 - t37;
+  const S t55 = p.b2 * p.b2;
+  const S t56 = p.m2 * t55;
+  const S t57 = p.l2 * p.l2;
+  const S t58 = p.m0 * t57;
+  const S t59 = p.m1 * t57;
+  const S t60 = p.m2 * t57;
+  const S t61 = p.m1 * p.b1 * p.l2;
+  const S t62 = p.m2 * p.b2 * p.l2;
+  const S t63 = p.b3 * p.b3;
+  const S t64 = p.m1 * p.l1 * t16;
+  const S t65 = t64 / t3;
+  const S t66 = S(2) * p.b2;
+  const S t67 = p.m2 * p.l2 * t66;
+  const S t68 = p.m2 * t19;
+  const S t69 = t52 / t3;
+  const S t70 = p.l1 * p.m;
+  const S t71 = t46 / t3;
+  const S t72 = t50 / t3;
+  const S t73 = p.l1 * p.m3;
+  const S t74 = p.R * t3;
+  const S t75 = t30 / t3;
+  const S t76 = t34 / t3;
+  const S t77 = t36 / t3;
+  const S t78 = t38 / t3;
+  const S t79 = -t76 - t77;
+  const S t80 = S(2) * p.g;
+  const S t81 = p.m2 * p.l1 * t80;
+  const S t82 = p.m1 * p.b1 * p.g;
+  const S t83 = t82 / p.R;
+  const S t84 = p.l1 * p.g;
+  const S t85 = p.m * t84;
+  const S t86 = p.m0 * t84;
+  const S t87 = t86 / p.R;
+  const S t88 = p.m1 * t84;
+  const S t89 = t88 / p.R;
+  const S t90 = p.m3 * t84;
+  const S t91 = p.m2 * p.b2 * p.g;
+  const S t92 = p.l2 * p.g;
+  const S t93 = p.m0 * t92;
+  const S t94 = p.m1 * t92;
+  const S t95 = p.m2 * t92;
+  const S t96 = p.I2 * (S(1) / S(2));
+  const S t97 = p.m2 * t55 * (S(1) / S(2));
+  const S t98 = t57 * (S(1) / S(2));
+  const S t99 = p.m0 * t98;
+  const S t100 = p.m1 * t98;
+  const S t101 = p.m2 * t98;
+  const S t102 = p.I1 * (S(1) / S(2)) / t3;
+  const S t103 = p.m1 * t7 * (S(1) / S(2)) / t3;
+  const S t104 = t0 * (S(1) / S(2));
+  const S t105 = p.m0 * t104 / t3;
+  const S t106 = p.m1 * t104 / t3;
+  const S t107 = p.m0 * (S(1) / S(2));
+  const S t108 = t53 + t68 / p.R + t70 / p.R;
+  const S t109 = t73 / p.R;
+  const S t110 = p.R * S(2);
+  const S t111 = p.g * t110;
+  const S t112 = p.R * p.g;
+  const S t113 = t82 / t3;
+  const S t114 = t86 / t3;
+  const S t115 = t88 / t3;
+  const S t116 = t52 / t74;
+  const S t117 = t46 / t74;
+  const S t118 = t50 / t74;
+  const S t119 = t17 / t3;
+  const S t120 = t22 / t3;
+  const S t121 = t24 / t3;
+  const S t122 = p.R * t74;
+  const S t123 = p.m2 * p.l1 * t66;
+  const S t124 = t123 / p.R;
+  const S t125 = t19 * p.l2;
+  const S t126 = p.m * t125;
+  const S t127 = p.m0 * t125;
+  const S t128 = t127 / p.R;
+  const S t129 = p.m1 * t125;
+  const S t130 = t129 / p.R;
+  const S t131 = p.m2 * t125;
+  const S t132 = t131 / p.R;
+  const S t133 = p.m3 * t125;
+  const S t134 = p.m2 * t66;
+  const S t135 = S(2) * p.l2;
+  const S t136 = p.m0 * t135;
+  const S t137 = p.m1 * t135;
+  const S t138 = p.m2 * t135;
+  const S t139 = S(2) * p.b3;
+  const S t140 = p.m3 * p.l1 * t139;
+  const S t141 = t1 * p.m0;
+  const S t142 = t1 * p.m1;
+  const S t143 = -t128 - t130;
+  const S t144 = t30 / t74;
+  const S t145 = t34 / t74;
+  const S t146 = t36 / t74;
+  const S t147 = t38 / t74;
+  const S t148 = t123 / t3;
+  const S t149 = t127 / t3;
+  const S t150 = t129 / t3;
+  const S t151 = t131 / t3;
+  const S t152 = -t145 - t146;
+  const S t153 = -t149 - t150;
+  const S t154 = p.m1 * t16 * p.l2;
+  const S t155 = S(2) * t57;
+  const S t156 = p.b1 / p.R;
+  const S t157 = p.b1 / t3;
+  const S t158 = p.l1 / p.R;
+  const S t159 = p.l1 / t3;
+  const S t160 = p.I1 / p.R;
+  const S t161 = t8 / p.R;
+  const S t162 = t11 / p.R;
+  const S t163 = t13 / p.R;
+  const S t164 = p.m0 * p.g;
+  const S t165 = -t34 - t36;
+  const S t166 = p.m2 * p.R * p.b2;
+  const S t167 = p.R * p.l2;
+  const S t168 = p.m1 * t167;
+  const S t169 = p.m2 * t167;
+  const S t170 = -t127 - t129;
+  const S t171 = p.m2 * p.b2 * t110;
+  const S t172 = p.l2 * t110;
+  const S t173 = p.m1 * t172;
+  const S t174 = p.m2 * t172;
   k.k0 = S(1) / p.R;
-  k.k1 = p.m3 + p.m0 + p.m + t2 / t3 + t4 + t5 + t6 + t9 + t10 / t3 + t12 + t14 + t15 / t3;
-  k.k2 = t23 + t25 + t27 + t29 + t31;
-  k.k3 = t36 + t38 + t40 + t42 + t44;
-  k.k4 = t45 + p.m * p.l2 + t46 + t47 + t48 + p.m3 * p.l2;
-  k.k5 = t50 + t53 / p.R + t55 + t57 + t59 + t60 / p.R;
-  k.k6 = t62 + t64 / p.R + t66 + t68 + t70 + t71 / p.R;
+  k.k1 = p.beta;
+  k.k2 = p.m3 + p.m0 + p.m + t2 / t3 + t4 + t5 + t6 + t9 + t10 / t3 + t12 + t14 + t15 / t3;
+  k.k3 = t21 + t23 + t25 + t27 + t29;
+  k.k4 = t31 + t33 / p.R + t35 + t37 + t39 + t40 / p.R;
+  k.k5 = t41 + p.m * p.l2 + t42 + t43 + t44 + p.m3 * p.l2;
+  k.k6 = t45 / p.R;
   k.k7 = p.m3 * p.b3;
-  k.k8 = t72 / p.R;
-  k.k9 = t73 / p.R;
-  k.k10 = p.m0;
-  k.k11 = -t75 - t77 + t80;
-  k.k12 = -t82 - t84 + t86;
-  k.k13 = t75;
-  k.k14 = -t12 - t14 + t88;
-  k.k15 = t82;
-  k.k16 = t45 + -t46 - t47 - t48;
-  k.k17 = t50 + t89 - t59;
-  k.k18 = t62 + t90 - t70;
-  k.k19 = p.I2 + t92 + p.m * t93 + t94 + t95 + t96 + p.m3 * t93;
-  k.k20 = p.m3 * p.l2 * p.b3;
-  k.k21 = t46;
-  k.k22 = t89 + t97 / p.R;
-  k.k23 = t90 + t98 / p.R;
-  k.k24 = -t94 - t95 - t96 + t99;
-  k.k25 = p.I3 + p.m3 * t100;
-  k.k26 = -t6 - t9 - t12 - t14 - p.m0 + t102;
-  k.k27 = t25;
-  k.k28 = t38;
-  k.k29 = -p.I2 - t92 - t94 - t95 - t96 + t104;
-  k.k30 = -t105 - t106 + t107;
-  k.k31 = -t108 - t109 + t110;
-  k.k32 = t106 + t105 + t107 + t111 / t3 + t112 / t3 + t113 / t3;
-  k.k33 = -(t11 / t114) - t13 / t114 + t87 / t114;
-  k.k34 = t109 + t108 + t110 + t115 / t3 + t116 / t3 + t117 / t3;
-  k.k35 = t120 + t98 / t3;
-  k.k36 = t123 + t97 / t3;
-  k.k37 = t119 + t118 + t124 + t64 / t3 + t125 + t71 / t3;
-  k.k38 = t122 + t121 + t126 + t53 / t3 + t127 + t60 / t3;
-  k.k39 = t73 / t3;
-  k.k40 = t72 / t3;
-  k.k41 = t105;
-  k.k42 = t108;
-  k.k43 = t124 + t120 - t125;
-  k.k44 = t126 + t123 - t127;
-  k.k45 = t129 / p.R + t131 + t133 / p.R + t135 + t137 + t138 / p.R;
-  k.k46 = t139 / p.R + t141 + t143 / p.R + t145 + t147 + t148 / p.R;
-  k.k47 = t149 + p.m * t150 + t151 + t152 + t153 + p.m3 * t150;
-  k.k48 = p.m3 * p.b3 * p.g;
-  k.k49 = t131 + -t135 - t137;
-  k.k50 = t141 + -t145 - t147;
-  k.k51 = t149 + -t151 - t152 - t153;
-  k.k52 = -t99 + t154 + t155 + t157 + t158 + t159;
-  k.k53 = -t88 + t160 + t161 + t163 + t164 + t165;
-  k.k54 = p.I3 * (S(1) / S(2)) + p.m3 * t100 * (S(1) / S(2));
-  k.k55 = t159 + t158 + t157 + t154 + t155 + p.m * t156 + p.m3 * t156;
-  k.k56 = p.m2 + p.m1 + t165 + t164 + t163 + t160 + t161 + p.m * t162 / t3 + t0 * p.m2 / t3 + p.m3 * t162 / t3 + p.m * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
-  k.k57 = t77 + t75 + t166 + t167;
-  k.k58 = t84 + t82 + t168 + t169;
-  k.k59 = p.m1 * t171 + p.m2 * t171 + p.m * t172 + p.m3 * t172;
-  k.k60 = t140 + -t144 - t146;
-  k.k61 = t130 + -t134 - t136;
-  k.k62 = t148 + t146 + t144 + t143 + t139 + t140;
-  k.k63 = t138 + t136 + t134 + t133 + t129 + t130;
-  k.k64 = t139 / t3 + t173 + t143 / t3 + t174 + t175 + t148 / t3;
-  k.k65 = t176 + t35 / t3 + t177 + t178 + t41 / t3 + t43 / t3;
-  k.k66 = t115 / t114 + t179 + t116 / t114 + t180 + t181 + t117 / t114;
-  k.k67 = -(t11 / t182) - t13 / t182 + t87 / t182;
-  k.k68 = t129 / t3 + t183 + t133 / t3 + t184 + t185 + t138 / t3;
-  k.k69 = t186 + t22 / t3 + t187 + t188 + t28 / t3 + t30 / t3;
-  k.k70 = t111 / t114 + t189 + t112 / t114 + t190 + t191 + t113 / t114;
-  k.k71 = t192 + p.m * t193 + t194 + t195 + t196 + p.m3 * t193;
-  k.k72 = t198 + t200 / p.R + t202 + t204 + t206 + t207 / p.R;
-  k.k73 = t209 + t211 / p.R + t213 + t215 + t217 + t218 / p.R;
-  k.k74 = p.m3 * t219;
-  k.k75 = t220 / p.R;
-  k.k76 = t221 / p.R;
-  k.k77 = t179 + -t180 - t181;
-  k.k78 = t189 + -t190 - t191;
-  k.k79 = t176 + -t177 - t178;
-  k.k80 = t186 + -t187 - t188;
-  k.k81 = -(t222 / t114) - t223 / t114 + t101 / t114;
-  k.k82 = t192 + -t194 - t195 - t196;
-  k.k83 = t198 + t224 - t206;
-  k.k84 = t209 + t225 - t217;
-  k.k85 = t226 + t53 / t114 + t227 + t228 + t229 + t60 / t114;
-  k.k86 = t230 + t64 / t114 + t231 + t232 + t233 + t71 / t114;
-  k.k87 = t234 + t200 / t3 + t235 + t236 + t237 + t207 / t3;
-  k.k88 = t238 + t211 / t3 + t239 + t240 + t241 + t218 / t3;
-  k.k89 = p.m3 * p.l2 * t219;
-  k.k90 = t242 + t97 / t114;
-  k.k91 = t243 + t98 / t114;
-  k.k92 = t244 + t245 / t3;
-  k.k93 = t246 + t247 / t3;
-  k.k94 = t104 + -(p.m0 * t248) - p.m1 * t248 - p.m2 * t248;
-  k.k95 = t72 / t114;
-  k.k96 = t73 / t114;
-  k.k97 = t220 / t3;
-  k.k98 = t221 / t3;
-  k.k99 = t180;
-  k.k100 = t190;
-  k.k101 = t177;
-  k.k102 = t187;
-  k.k103 = t194;
-  k.k104 = t224 + t245 / p.R;
-  k.k105 = t225 + t247 / p.R;
-  k.k106 = t173 + -t174 - t175;
-  k.k107 = t183 + -t184 - t185;
-  k.k108 = t226 + t242 - t229;
-  k.k109 = t230 + t243 - t233;
-  k.k110 = t234 + t244 - t237;
-  k.k111 = t238 + t246 - t241;
-  k.k112 = t249;
-  k.k113 = t78;
-  k.k114 = p.R;
-  k.k115 = p.b2;
-  k.k116 = t250;
-  k.k117 = t51;
-  k.k118 = p.l2;
-  k.k119 = p.b3;
-  k.k120 = p.b2 + -p.l2;
-  k.k121 = t249 + -t250;
-  k.k122 = t78 + -t51;
-  k.k123 = t251;
-  k.k124 = t252;
-  k.k125 = t253;
-  k.k126 = t254;
-  k.k127 = t255;
-  k.k128 = t256;
-  k.k129 = t257;
-  k.k130 = t258;
-  k.k131 = t251 + -t255;
-  k.k132 = t252 + -t256;
-  k.k133 = t253 + -t257;
-  k.k134 = t254 + -t258;
-  k.k135 = -t259 - t260 - t261 - t262 + t101 / p.R;
-  k.k136 = t263;
-  k.k137 = t262 + t261 + t260 + t259 + p.m1 * t170 + p.m2 * t170 + t2 / p.R + p.R * p.m + p.R * p.m3 + t10 / p.R + t15 / p.R;
-  k.k138 = t263 + p.m1 * t128 + p.m2 * t128 + p.m * p.g + p.m3 * p.g;
-  k.k139 = -t265 - t266 + t267;
-  k.k140 = t266 + t265 + t267 + p.m * t264 + p.m3 * t264;
-  k.k141 = t74 + t79 + -t76;
-  k.k142 = t86 + -t84;
-  k.k143 = t79 + -t74 - t76;
-  k.k144 = t97 + t268;
-  k.k145 = t98 + t269;
-  k.k146 = t81 + t85 + -t83;
-  k.k147 = t80 + -t77;
-  k.k148 = t85 + -t81 - t83;
-  k.k149 = t74;
-  k.k150 = t74 + t30 + t28 + t26 + t18 + t22;
-  k.k151 = t169 + t84 + t168;
-  k.k152 = t49 + t268 - t58;
-  k.k153 = t61 + t269 - t69;
-  k.k154 = t60 + t58 + t56 + t54 + t49 + t53;
-  k.k155 = t71 + t69 + t67 + t65 + t61 + t64;
-  k.k156 = -t261 - t262 + t87 / p.R;
-  k.k157 = t81;
-  k.k158 = t81 + t43 + t41 + t39 + t32 + t35;
-  k.k159 = t167 + t77 + t166;
-  k.k160 = p.m3 * p.R * p.b3;
-  k.k161 = t72;
-  k.k162 = t73;
-  k.k163 = p.m3 + p.m0 + p.m + t4 + t5;
-  k.k164 = t44 + t42 + t36 + t40;
-  k.k165 = t102 + -(t222 / t3) - t223 / t3;
-  k.k166 = t31 + t29 + t23 + t27;
-  k.k167 = t270 + p.m * t271 + t272 + t273 + p.m3 * t271;
-  k.k168 = t245 + t274;
-  k.k169 = t247 + t275;
-  k.k170 = t207 + t205 + t203 + t201 + t197 + t200;
-  k.k171 = t218 + t216 + t214 + t212 + t208 + t211;
-  k.k172 = p.m3 * p.b3 * t170;
-  k.k173 = t220;
-  k.k174 = t221;
-  k.k175 = t33 + -t40;
-  k.k176 = t19 + -t27;
-  k.k177 = t270 + -t272 - t273;
-  k.k178 = t197 + t274 - t205;
-  k.k179 = t208 + t275 - t216;
+  k.k8 = p.m0;
+  k.k9 = t47;
+  k.k10 = -t12 - t14 + t49;
+  k.k11 = -t47 - t51 + t53;
+  k.k12 = t31 + t54 - t39;
+  k.k13 = t41 + -t42 - t43 - t44;
+  k.k14 = p.I2 + t56 + p.m * t57 + t58 + t59 + t60 + p.m3 * t57;
+  k.k15 = p.m3 * p.l2 * p.b3;
+  k.k16 = t54 + t61 / p.R;
+  k.k17 = t42;
+  k.k18 = -t58 - t59 - t60 + t62;
+  k.k19 = p.I3 + p.m3 * t63;
+  k.k20 = -t6 - t9 - t12 - t14 - p.m0 + t65;
+  k.k21 = t23;
+  k.k22 = -p.I2 - t56 - t58 - t59 - t60 + t67;
+  k.k23 = t68 / t3 + t69 + t70 / t3 + t71 + t72 + t73 / t3;
+  k.k24 = -(t11 / t74) - t13 / t74 + t48 / t74;
+  k.k25 = t69 + -t71 - t72;
+  k.k26 = t75 + t33 / t3 + t76 + t77 + t78 + t40 / t3;
+  k.k27 = t79 + t61 / t3;
+  k.k28 = t45 / t3;
+  k.k29 = t71;
+  k.k30 = t75 + t79 - t78;
+  k.k31 = t81 / p.R + t83 + t85 / p.R + t87 + t89 + t90 / p.R;
+  k.k32 = t91 + p.m * t92 + t93 + t94 + t95 + p.m3 * t92;
+  k.k33 = p.m3 * p.b3 * p.g;
+  k.k34 = t83 + -t87 - t89;
+  k.k35 = t91 + -t93 - t94 - t95;
+  k.k36 = -t62 + t96 + t97 + t99 + t100 + t101;
+  k.k37 = -t49 + t102 + t103 + t105 + t106 + t107;
+  k.k38 = p.I3 * (S(1) / S(2)) + p.m3 * t63 * (S(1) / S(2));
+  k.k39 = t101 + t100 + t99 + t96 + t97 + p.m * t98 + p.m3 * t98;
+  k.k40 = p.m2 + p.m1 + t107 + t106 + t105 + t102 + t103 + p.m * t104 / t3 + t0 * p.m2 / t3 + p.m3 * t104 / t3 + p.m * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
+  k.k41 = t51 + t47 + t108 + t109;
+  k.k42 = p.m1 * t111 + p.m2 * t111 + p.m * t112 + p.m3 * t112;
+  k.k43 = t82 + -t86 - t88;
+  k.k44 = t90 + t88 + t86 + t85 + t81 + t82;
+  k.k45 = t81 / t3 + t113 + t85 / t3 + t114 + t115 + t90 / t3;
+  k.k46 = t68 / t74 + t116 + t70 / t74 + t117 + t118 + t73 / t74;
+  k.k47 = t119 + t20 / t3 + t120 + t121 + t26 / t3 + t28 / t3;
+  k.k48 = -(t11 / t122) - t13 / t122 + t48 / t122;
+  k.k49 = t124 + t126 / p.R + t128 + t130 + t132 + t133 / p.R;
+  k.k50 = t134 + p.m * t135 + t136 + t137 + t138 + p.m3 * t135;
+  k.k51 = t140 / p.R;
+  k.k52 = p.m3 * t139;
+  k.k53 = t116 + -t117 - t118;
+  k.k54 = -(t141 / t74) - t142 / t74 + t64 / t74;
+  k.k55 = t119 + -t120 - t121;
+  k.k56 = t124 + t143 - t132;
+  k.k57 = t134 + -t136 - t137 - t138;
+  k.k58 = t144 + t33 / t74 + t145 + t146 + t147 + t40 / t74;
+  k.k59 = t148 + t126 / t3 + t149 + t150 + t151 + t133 / t3;
+  k.k60 = p.m3 * p.l2 * t139;
+  k.k61 = t152 + t61 / t74;
+  k.k62 = t153 + t154 / t3;
+  k.k63 = t67 + -(p.m0 * t155) - p.m1 * t155 - p.m2 * t155;
+  k.k64 = t45 / t74;
+  k.k65 = t140 / t3;
+  k.k66 = t117;
+  k.k67 = t120;
+  k.k68 = t143 + t154 / p.R;
+  k.k69 = t136;
+  k.k70 = t113 + -t114 - t115;
+  k.k71 = t144 + t152 - t147;
+  k.k72 = t148 + t153 - t151;
+  k.k73 = p.b1;
+  k.k74 = p.R;
+  k.k75 = p.l1;
+  k.k76 = p.b2;
+  k.k77 = p.l2;
+  k.k78 = p.b3;
+  k.k79 = p.b2 + -p.l2;
+  k.k80 = p.b1 + -p.l1;
+  k.k81 = t156;
+  k.k82 = t157;
+  k.k83 = t158;
+  k.k84 = t159;
+  k.k85 = t156 + -t158;
+  k.k86 = t157 + -t159;
+  k.k87 = -t160 - t161 - t162 - t163 + t64 / p.R;
+  k.k88 = t164;
+  k.k89 = t163 + t162 + t161 + t160 + p.m1 * t110 + p.m2 * t110 + t2 / p.R + p.R * p.m + p.R * p.m3 + t10 / p.R + t15 / p.R;
+  k.k90 = t164 + p.m1 * t80 + p.m2 * t80 + p.m * p.g + p.m3 * p.g;
+  k.k91 = t46;
+  k.k92 = t46 + t28 + t26 + t24 + t17 + t20;
+  k.k93 = t109 + t51 + t108;
+  k.k94 = t30 + t165 - t38;
+  k.k95 = t40 + t38 + t36 + t34 + t30 + t33;
+  k.k96 = -t162 - t163 + t48 / p.R;
+  k.k97 = t46 + t52 + -t50;
+  k.k98 = t52 + -t46 - t50;
+  k.k99 = t53 + -t51;
+  k.k100 = t61 + t165;
+  k.k101 = t166 + p.m * t167 + t168 + t169 + p.m3 * t167;
+  k.k102 = t166 + -t168 - t169;
+  k.k103 = p.m3 * p.R * p.b3;
+  k.k104 = t45;
+  k.k105 = p.m3 + p.m0 + p.m + t4 + t5;
+  k.k106 = t29 + t27 + t21 + t25;
+  k.k107 = t65 + -(t141 / t3) - t142 / t3;
+  k.k108 = t133 + t131 + t129 + t127 + t123 + t126;
+  k.k109 = t154 + t170;
+  k.k110 = t171 + p.m * t172 + t173 + t174 + p.m3 * t172;
+  k.k111 = t140;
+  k.k112 = p.m3 * p.b3 * t110;
+  k.k113 = t18 + -t25;
+  k.k114 = t123 + t170 - t131;
+  k.k115 = t171 + -t173 - t174;
   return k;
 }
 
 /// Mass matrix H(q) (symmetric positive definite).
-/// Operations: 32 add/sub, 46 mul, 0 div, 10 sin/cos (88 in all).
+/// Operations: 21 add/sub, 35 mul, 0 div, 10 sin/cos (66 in all).
 template <class S>
 Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Matrix<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = sin(t0);
-  const S t3 = cos(q(1));
-  const S t4 = sin(q(1));
-  const S t5 = t3 * (k.k4 + t1 * k.k5 - t2 * k.k6) + t4 * (t1 * k.k6 + t2 * k.k5);
-  const S t6 = cos(q(2));
-  const S t7 = sin(q(2));
-  const S t8 = t6 * (k.k7 + t1 * k.k8 - t2 * k.k9) + t7 * (t1 * k.k9 + t2 * k.k8);
-  const S t9 = k.k0 * q(3);
-  const S t10 = sin(t9);
-  const S t11 = cos(t9);
-  const S t12 = t2 * (k.k15 + t10 * k.k14) + t1 * (t11 * k.k14 - k.k13) + t11 * k.k11 - k.k10 - t10 * k.k12;
-  const S t13 = cos(q(4));
-  const S t14 = sin(q(4));
-  const S t15 = t13 * (k.k16 + t1 * k.k17 - t2 * k.k18) + t14 * (t1 * k.k18 + t2 * k.k17);
-  const S t16 = k.k20 * t3 * t6 + k.k20 * t4 * t7;
-  const S t17 = t11 * k.k22;
-  const S t18 = t10 * k.k23;
-  const S t19 = t11 * k.k23 + t10 * k.k22;
-  const S t20 = t3 * (t17 - k.k21 - t18) + t4 * t19;
-  const S t21 = k.k24 * t3 * t13 + k.k24 * t4 * t14;
-  const S t22 = t13 * (t18 + k.k21 - t17) - t14 * t19;
-  out(0, 0) = k.k1 + t1 * k.k2 - t2 * k.k3;
+  const S t3 = sin(q(1));
+  const S t4 = cos(q(1));
+  const S t5 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
+  const S t6 = sin(q(2));
+  const S t7 = cos(q(2));
+  const S t8 = (t2 * t6 + t1 * t7) * k.k6 + t7 * k.k7;
+  const S t9 = k.k1 + k.k0 * q(3);
+  const S t10 = cos(t9);
+  const S t11 = sin(t9);
+  const S t12 = t10 * k.k11 + (t2 * t11 + t1 * t10) * k.k10 - k.k8 - t1 * k.k9;
+  const S t13 = sin(q(4));
+  const S t14 = cos(q(4));
+  const S t15 = (t2 * t13 + t1 * t14) * k.k12 + t14 * k.k13;
+  const S t16 = (t3 * t6 + t4 * t7) * k.k15;
+  const S t17 = (t11 * t3 + t10 * t4) * k.k16 - t4 * k.k17;
+  const S t18 = (t3 * t13 + t4 * t14) * k.k18;
+  const S t19 = t14 * k.k17 - (t11 * t13 + t10 * t14) * k.k16;
+  out(0, 0) = k.k2 + t1 * k.k3;
   out(0, 1) = t5;
   out(0, 2) = t8;
   out(0, 3) = t12;
   out(0, 4) = t15;
   out(1, 0) = t5;
-  out(1, 1) = k.k19;
+  out(1, 1) = k.k14;
   out(1, 2) = t16;
-  out(1, 3) = t20;
-  out(1, 4) = t21;
+  out(1, 3) = t17;
+  out(1, 4) = t18;
   out(2, 0) = t8;
   out(2, 1) = t16;
-  out(2, 2) = k.k25;
+  out(2, 2) = k.k19;
   out(2, 3) = S(0);
   out(2, 4) = S(0);
   out(3, 0) = t12;
-  out(3, 1) = t20;
+  out(3, 1) = t17;
   out(3, 2) = S(0);
-  out(3, 3) = t11 * k.k27 - k.k26 - t10 * k.k28;
-  out(3, 4) = t22;
+  out(3, 3) = t10 * k.k21 - k.k20;
+  out(3, 4) = t19;
   out(4, 0) = t15;
-  out(4, 1) = t21;
+  out(4, 1) = t18;
   out(4, 2) = S(0);
-  out(4, 3) = t22;
-  out(4, 4) = -k.k29;
+  out(4, 3) = t19;
+  out(4, 4) = -k.k22;
   return out;
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 59 add/sub, 139 mul, 0 div, 10 sin/cos (208 in all).
+/// Operations: 31 add/sub, 78 mul, 0 div, 10 sin/cos (119 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Vector<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
   const S t2 = cos(q(1));
-  const S t3 = sin(q(1));
-  const S t4 = cos(q(2));
-  const S t5 = sin(q(2));
-  const S t6 = cos(q(4));
-  const S t7 = sin(q(4));
-  const S t8 = k.k0 * q(3);
-  const S t9 = cos(t8);
-  const S t10 = qd(0) * qd(0);
-  const S t11 = cos(t0);
-  const S t12 = sin(t8);
-  const S t13 = qd(1) * t3 * qd(1);
-  const S t14 = qd(4) * t7 * qd(4);
-  const S t15 = qd(2) * t5 * qd(2);
-  const S t16 = t9 * k.k36;
-  const S t17 = t12 * k.k35;
-  const S t18 = qd(3) * qd(3) * (t9 * k.k35 + t12 * k.k36);
-  const S t19 = qd(3) * qd(3);
-  out(0) = t1 * (qd(1) * qd(1) * (t2 * k.k5 + t3 * k.k6) + qd(2) * qd(2) * (t4 * k.k8 + t5 * k.k9) + qd(4) * qd(4) * (t6 * k.k17 + t7 * k.k18) + k.k33 * qd(3) * t9 * qd(3) - k.k34 * t10) + t11 * (qd(1) * qd(1) * (t2 * k.k6 - t3 * k.k5) + qd(2) * qd(2) * (t4 * k.k9 - t5 * k.k8) + qd(4) * qd(4) * (t6 * k.k18 - t7 * k.k17) - (k.k32 * t10 + k.k33 * qd(3) * t12 * qd(3))) - (qd(3) * qd(3) * (t9 * k.k30 + t12 * k.k31) + k.k4 * t13 + k.k16 * t14 + k.k7 * t15);
-  out(1) = t3 * (qd(0) * qd(0) * (t11 * k.k38 - t1 * k.k37) + qd(3) * qd(3) * (t16 - t17) + k.k24 * qd(4) * t6 * qd(4) + k.k20 * qd(2) * t4 * qd(2)) - t2 * (qd(0) * qd(0) * (t11 * k.k37 + t1 * k.k38) + t18 + t14 * k.k24 + t15 * k.k20);
-  out(2) = qd(0) * qd(0) * (t11 * (t5 * k.k40 - t4 * k.k39) - t1 * (t4 * k.k40 + t5 * k.k39)) + qd(1) * qd(1) * (k.k20 * t2 * t5 - k.k20 * t3 * t4);
-  out(3) = t12 * (qd(1) * qd(1) * (t2 * k.k22 + t3 * k.k23) + k.k33 * qd(0) * t11 * qd(0) - k.k42 * t19 - qd(4) * qd(4) * (t6 * k.k22 + t7 * k.k23)) + t9 * (qd(1) * qd(1) * (t2 * k.k23 - t3 * k.k22) + qd(4) * qd(4) * (t7 * k.k22 - t6 * k.k23) - (k.k41 * t19 + k.k33 * qd(0) * t1 * qd(0))) + qd(0) * qd(0) * (t11 * k.k41 + t1 * k.k42) + t13 * k.k21 - t14 * k.k21;
-  out(4) = t7 * (qd(0) * qd(0) * (t11 * k.k44 - t1 * k.k43) + qd(3) * qd(3) * (t17 - t16) + k.k24 * qd(1) * t2 * qd(1)) + t6 * (t18 - t13 * k.k24 - qd(0) * qd(0) * (t11 * k.k43 + t1 * k.k44));
+  const S t3 = cos(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t1 * t2 - t3 * t4;
+  const S t6 = cos(q(2));
+  const S t7 = sin(q(2));
+  const S t8 = t1 * t6 - t3 * t7;
+  const S t9 = k.k1 + k.k0 * q(3);
+  const S t10 = cos(t9);
+  const S t11 = sin(t9);
+  const S t12 = (t1 * t10 - t3 * t11) * k.k24;
+  const S t13 = cos(q(4));
+  const S t14 = sin(q(4));
+  const S t15 = t1 * t13 - t3 * t14;
+  const S t16 = t4 * t6 - t2 * t7;
+  const S t17 = t4 * t13 - t2 * t14;
+  const S t18 = t11 * t2 - t10 * t4;
+  const S t19 = t11 * t13 - t10 * t14;
+  out(0) = qd(1) * qd(1) * (t5 * k.k4 - t4 * k.k5) + qd(2) * qd(2) * (t8 * k.k6 - t7 * k.k7) + qd(3) * qd(3) * (t12 - t11 * k.k25) + qd(4) * qd(4) * (t15 * k.k12 - t14 * k.k13) - k.k23 * qd(0) * t1 * qd(0);
+  out(1) = k.k15 * qd(2) * t16 * qd(2) + k.k18 * qd(4) * t17 * qd(4) - k.k26 * qd(0) * t5 * qd(0) - k.k27 * qd(3) * t18 * qd(3);
+  out(2) = -(k.k28 * qd(0) * t8 * qd(0) + k.k15 * qd(1) * t16 * qd(1));
+  out(3) = qd(0) * qd(0) * (t1 * k.k29 - t12) + qd(1) * qd(1) * (t18 * k.k16 + t4 * k.k17) - (qd(4) * qd(4) * (t19 * k.k16 + t14 * k.k17) + k.k29 * qd(3) * t11 * qd(3));
+  out(4) = k.k27 * qd(3) * t19 * qd(3) - k.k30 * qd(0) * t15 * qd(0) - k.k18 * qd(1) * t17 * qd(1);
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric.
-/// Operations: 48 add/sub, 96 mul, 0 div, 10 sin/cos (154 in all).
+/// Operations: 26 add/sub, 60 mul, 0 div, 10 sin/cos (96 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Matrix<S> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = sin(q(1));
-  const S t4 = cos(q(1));
-  const S t5 = sin(q(2));
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = sin(t0);
+  const S t2 = cos(q(1));
+  const S t3 = cos(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t1 * t2 - t3 * t4;
   const S t6 = cos(q(2));
-  const S t7 = k.k0 * q(3);
-  const S t8 = cos(t7);
-  const S t9 = sin(t7);
-  const S t10 = sin(q(4));
-  const S t11 = cos(q(4));
-  const S t12 = k.k20 * t3 * t6;
-  const S t13 = k.k20 * t4 * t5;
-  const S t14 = k.k24 * t3 * t11;
-  const S t15 = k.k24 * t4 * t10;
-  const S t16 = t9 * k.k23;
-  const S t17 = t8 * k.k22;
-  const S t18 = t8 * k.k23 + t9 * k.k22;
-  out(0, 0) = -(qd(0) * (t1 * k.k32 + t2 * k.k34));
-  out(0, 1) = qd(1) * (t3 * (t2 * k.k6 - k.k4 - t1 * k.k5) + t4 * (t1 * k.k6 + t2 * k.k5));
-  out(0, 2) = qd(2) * (t5 * (t2 * k.k9 - k.k7 - t1 * k.k8) + t6 * (t1 * k.k9 + t2 * k.k8));
-  out(0, 3) = qd(3) * (t8 * (t2 * k.k33 - k.k30) - t9 * (k.k31 + t1 * k.k33));
-  out(0, 4) = qd(4) * (t10 * (t2 * k.k18 - k.k16 - t1 * k.k17) + t11 * (t1 * k.k18 + t2 * k.k17));
-  out(1, 0) = qd(0) * (t1 * (t3 * k.k38 - t4 * k.k37) - t2 * (t4 * k.k38 + t3 * k.k37));
+  const S t7 = sin(q(2));
+  const S t8 = t1 * t6 - t3 * t7;
+  const S t9 = k.k1 + k.k0 * q(3);
+  const S t10 = cos(t9);
+  const S t11 = sin(t9);
+  const S t12 = (t1 * t10 - t3 * t11) * k.k24;
+  const S t13 = cos(q(4));
+  const S t14 = sin(q(4));
+  const S t15 = t1 * t13 - t3 * t14;
+  const S t16 = t4 * t6 - t2 * t7;
+  const S t17 = t11 * t2 - t10 * t4;
+  const S t18 = t4 * t13 - t2 * t14;
+  const S t19 = t11 * t13 - t10 * t14;
+  out(0, 0) = -(k.k23 * t1 * qd(0));
+  out(0, 1) = qd(1) * (t5 * k.k4 - t4 * k.k5);
+  out(0, 2) = qd(2) * (t8 * k.k6 - t7 * k.k7);
+  out(0, 3) = qd(3) * (t12 - t11 * k.k25);
+  out(0, 4) = qd(4) * (t15 * k.k12 - t14 * k.k13);
+  out(1, 0) = -(k.k26 * t5 * qd(0));
   out(1, 1) = S(0);
-  out(1, 2) = qd(2) * (t12 - t13);
-  out(1, 3) = qd(3) * (t8 * (t3 * k.k36 - t4 * k.k35) - t9 * (t4 * k.k36 + t3 * k.k35));
-  out(1, 4) = qd(4) * (t14 - t15);
-  out(2, 0) = qd(0) * (t1 * (t5 * k.k40 - t6 * k.k39) - t2 * (t6 * k.k40 + t5 * k.k39));
-  out(2, 1) = qd(1) * (t13 - t12);
+  out(1, 2) = k.k15 * t16 * qd(2);
+  out(1, 3) = -(k.k27 * t17 * qd(3));
+  out(1, 4) = k.k18 * t18 * qd(4);
+  out(2, 0) = -(k.k28 * t8 * qd(0));
+  out(2, 1) = -(k.k15 * t16 * qd(1));
   out(2, 2) = S(0);
   out(2, 3) = S(0);
   out(2, 4) = S(0);
-  out(3, 0) = qd(0) * (t2 * (k.k42 - t8 * k.k33) + t1 * (k.k41 + t9 * k.k33));
-  out(3, 1) = qd(1) * (t3 * (t16 + k.k21 - t17) + t4 * t18);
+  out(3, 0) = qd(0) * (t1 * k.k29 - t12);
+  out(3, 1) = qd(1) * (t17 * k.k16 + t4 * k.k17);
   out(3, 2) = S(0);
-  out(3, 3) = -(qd(3) * (t8 * k.k41 + t9 * k.k42));
-  out(3, 4) = qd(4) * (t10 * (t17 - k.k21 - t16) - t11 * t18);
-  out(4, 0) = qd(0) * (t1 * (t10 * k.k44 - t11 * k.k43) - t2 * (t11 * k.k44 + t10 * k.k43));
-  out(4, 1) = qd(1) * (t15 - t14);
+  out(3, 3) = -(k.k29 * t11 * qd(3));
+  out(3, 4) = -(qd(4) * (t19 * k.k16 + t14 * k.k17));
+  out(4, 0) = -(k.k30 * t15 * qd(0));
+  out(4, 1) = -(k.k18 * t18 * qd(1));
   out(4, 2) = S(0);
-  out(4, 3) = qd(3) * (t9 * (t11 * k.k36 + t10 * k.k35) + t8 * (t11 * k.k35 - t10 * k.k36));
+  out(4, 3) = k.k27 * t19 * qd(3);
   out(4, 4) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq.
-/// Operations: 7 add/sub, 9 mul, 0 div, 7 sin/cos (23 in all).
+/// Operations: 7 add/sub, 7 mul, 0 div, 5 sin/cos (19 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Vector<S> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = sin(q(1));
-  const S t4 = sin(q(2));
-  const S t5 = k.k0 * q(3);
-  const S t6 = cos(t5);
-  const S t7 = sin(t5);
-  const S t8 = sin(q(4));
-  out(0) = -(t1 * k.k45 + t2 * k.k46);
-  out(1) = -(t3 * k.k47);
-  out(2) = -(t4 * k.k48);
-  out(3) = -(t6 * k.k49 + t7 * k.k50);
-  out(4) = -(t8 * k.k51);
+  const S t0 = sin(q(0) * k.k0 + k.k1);
+  const S t1 = sin(q(1));
+  const S t2 = sin(q(2));
+  const S t3 = sin(k.k1 + k.k0 * q(3));
+  const S t4 = sin(q(4));
+  out(0) = -(t0 * k.k31);
+  out(1) = -(t1 * k.k32);
+  out(2) = -(t2 * k.k33);
+  out(3) = -(t3 * k.k34);
+  out(4) = -(t4 * k.k35);
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 98 add/sub, 190 mul, 0 div, 10 sin/cos (298 in all).
+/// Operations: 55 add/sub, 116 mul, 0 div, 10 sin/cos (181 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   using std::cos;
   using std::sin;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = sin(t0);
-  const S t3 = cos(q(1));
-  const S t4 = sin(q(1));
-  const S t5 = t3 * (k.k4 + t1 * k.k5 - t2 * k.k6) + t4 * (t1 * k.k6 + t2 * k.k5);
-  const S t6 = cos(q(2));
-  const S t7 = sin(q(2));
-  const S t8 = t6 * (k.k7 + t1 * k.k8 - t2 * k.k9) + t7 * (t1 * k.k9 + t2 * k.k8);
-  const S t9 = k.k0 * q(3);
-  const S t10 = sin(t9);
-  const S t11 = cos(t9);
-  const S t12 = t2 * (k.k15 + t10 * k.k14) + t1 * (t11 * k.k14 - k.k13) + t11 * k.k11 - k.k10 - t10 * k.k12;
-  const S t13 = cos(q(4));
-  const S t14 = sin(q(4));
-  const S t15 = t13 * (k.k16 + t1 * k.k17 - t2 * k.k18) + t14 * (t1 * k.k18 + t2 * k.k17);
-  const S t16 = k.k20 * t3 * t6 + k.k20 * t4 * t7;
-  const S t17 = t11 * k.k22;
-  const S t18 = t10 * k.k23;
-  const S t19 = t11 * k.k23 + t10 * k.k22;
-  const S t20 = t3 * (t17 - k.k21 - t18) + t4 * t19;
-  const S t21 = k.k24 * t3 * t13 + k.k24 * t4 * t14;
-  const S t22 = t13 * (t18 + k.k21 - t17) - t14 * t19;
-  const S t23 = qd(0) * qd(0);
-  const S t24 = qd(1) * t4 * qd(1);
-  const S t25 = qd(4) * t14 * qd(4);
-  const S t26 = qd(2) * t7 * qd(2);
-  const S t27 = t11 * k.k36;
-  const S t28 = t10 * k.k35;
-  const S t29 = qd(3) * qd(3) * (t11 * k.k35 + t10 * k.k36);
-  const S t30 = qd(3) * qd(3);
-  H(0, 0) = k.k1 + t1 * k.k2 - t2 * k.k3;
+  const S t3 = sin(q(1));
+  const S t4 = cos(q(1));
+  const S t5 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
+  const S t6 = sin(q(2));
+  const S t7 = cos(q(2));
+  const S t8 = (t2 * t6 + t1 * t7) * k.k6 + t7 * k.k7;
+  const S t9 = k.k1 + k.k0 * q(3);
+  const S t10 = cos(t9);
+  const S t11 = sin(t9);
+  const S t12 = t10 * k.k11 + (t2 * t11 + t1 * t10) * k.k10 - k.k8 - t1 * k.k9;
+  const S t13 = sin(q(4));
+  const S t14 = cos(q(4));
+  const S t15 = (t2 * t13 + t1 * t14) * k.k12 + t14 * k.k13;
+  const S t16 = (t3 * t6 + t4 * t7) * k.k15;
+  const S t17 = (t11 * t3 + t10 * t4) * k.k16 - t4 * k.k17;
+  const S t18 = (t3 * t13 + t4 * t14) * k.k18;
+  const S t19 = t14 * k.k17 - (t11 * t13 + t10 * t14) * k.k16;
+  const S t20 = t2 * t4 - t1 * t3;
+  const S t21 = t2 * t7 - t1 * t6;
+  const S t22 = (t2 * t10 - t1 * t11) * k.k24;
+  const S t23 = t2 * t14 - t1 * t13;
+  const S t24 = t3 * t7 - t4 * t6;
+  const S t25 = t3 * t14 - t4 * t13;
+  const S t26 = t11 * t4 - t10 * t3;
+  const S t27 = t11 * t14 - t10 * t13;
+  H(0, 0) = k.k2 + t1 * k.k3;
   H(0, 1) = t5;
   H(0, 2) = t8;
   H(0, 3) = t12;
   H(0, 4) = t15;
   H(1, 0) = t5;
-  H(1, 1) = k.k19;
+  H(1, 1) = k.k14;
   H(1, 2) = t16;
-  H(1, 3) = t20;
-  H(1, 4) = t21;
+  H(1, 3) = t17;
+  H(1, 4) = t18;
   H(2, 0) = t8;
   H(2, 1) = t16;
-  H(2, 2) = k.k25;
+  H(2, 2) = k.k19;
   H(2, 3) = S(0);
   H(2, 4) = S(0);
   H(3, 0) = t12;
-  H(3, 1) = t20;
+  H(3, 1) = t17;
   H(3, 2) = S(0);
-  H(3, 3) = t11 * k.k27 - k.k26 - t10 * k.k28;
-  H(3, 4) = t22;
+  H(3, 3) = t10 * k.k21 - k.k20;
+  H(3, 4) = t19;
   H(4, 0) = t15;
-  H(4, 1) = t21;
+  H(4, 1) = t18;
   H(4, 2) = S(0);
-  H(4, 3) = t22;
-  H(4, 4) = -k.k29;
-  c(0) = t2 * (qd(1) * qd(1) * (t3 * k.k5 + t4 * k.k6) + qd(2) * qd(2) * (t6 * k.k8 + t7 * k.k9) + qd(4) * qd(4) * (t13 * k.k17 + t14 * k.k18) + k.k33 * qd(3) * t11 * qd(3) - k.k34 * t23) + t1 * (qd(1) * qd(1) * (t3 * k.k6 - t4 * k.k5) + qd(2) * qd(2) * (t6 * k.k9 - t7 * k.k8) + qd(4) * qd(4) * (t13 * k.k18 - t14 * k.k17) - (k.k32 * t23 + k.k33 * qd(3) * t10 * qd(3))) - (qd(3) * qd(3) * (t11 * k.k30 + t10 * k.k31) + k.k4 * t24 + k.k16 * t25 + k.k7 * t26);
-  c(1) = t4 * (qd(0) * qd(0) * (t1 * k.k38 - t2 * k.k37) + qd(3) * qd(3) * (t27 - t28) + k.k24 * qd(4) * t13 * qd(4) + k.k20 * qd(2) * t6 * qd(2)) - t3 * (qd(0) * qd(0) * (t1 * k.k37 + t2 * k.k38) + t29 + k.k24 * t25 + k.k20 * t26);
-  c(2) = qd(0) * qd(0) * (t1 * (t7 * k.k40 - t6 * k.k39) - t2 * (t6 * k.k40 + t7 * k.k39)) + qd(1) * qd(1) * (k.k20 * t3 * t7 - k.k20 * t4 * t6);
-  c(3) = t10 * (qd(1) * qd(1) * (t3 * k.k22 + t4 * k.k23) + k.k33 * qd(0) * t1 * qd(0) - k.k42 * t30 - qd(4) * qd(4) * (t13 * k.k22 + t14 * k.k23)) + t11 * (qd(1) * qd(1) * (t3 * k.k23 - t4 * k.k22) + qd(4) * qd(4) * (t14 * k.k22 - t13 * k.k23) - (k.k41 * t30 + k.k33 * qd(0) * t2 * qd(0))) + qd(0) * qd(0) * (t1 * k.k41 + t2 * k.k42) + k.k21 * t24 - k.k21 * t25;
-  c(4) = t14 * (qd(0) * qd(0) * (t1 * k.k44 - t2 * k.k43) + qd(3) * qd(3) * (t28 - t27) + k.k24 * qd(1) * t3 * qd(1)) + t13 * (t29 - k.k24 * t24 - qd(0) * qd(0) * (t1 * k.k43 + t2 * k.k44));
-  G(0) = -(t1 * k.k45 + t2 * k.k46);
-  G(1) = -(t4 * k.k47);
-  G(2) = -(t7 * k.k48);
-  G(3) = -(t11 * k.k49 + t10 * k.k50);
-  G(4) = -(t14 * k.k51);
+  H(4, 3) = t19;
+  H(4, 4) = -k.k22;
+  c(0) = qd(1) * qd(1) * (t20 * k.k4 - t3 * k.k5) + qd(2) * qd(2) * (t21 * k.k6 - t6 * k.k7) + qd(3) * qd(3) * (t22 - t11 * k.k25) + qd(4) * qd(4) * (t23 * k.k12 - t13 * k.k13) - k.k23 * qd(0) * t2 * qd(0);
+  c(1) = k.k15 * qd(2) * t24 * qd(2) + k.k18 * qd(4) * t25 * qd(4) - k.k26 * qd(0) * t20 * qd(0) - k.k27 * qd(3) * t26 * qd(3);
+  c(2) = -(k.k28 * qd(0) * t21 * qd(0) + k.k15 * qd(1) * t24 * qd(1));
+  c(3) = qd(0) * qd(0) * (t2 * k.k29 - t22) + qd(1) * qd(1) * (t26 * k.k16 + t3 * k.k17) - (qd(4) * qd(4) * (t27 * k.k16 + t13 * k.k17) + k.k29 * qd(3) * t11 * qd(3));
+  c(4) = k.k27 * qd(3) * t27 * qd(3) - k.k30 * qd(0) * t23 * qd(0) - k.k18 * qd(1) * t25 * qd(1);
+  G(0) = -(t2 * k.k31);
+  G(1) = -(t3 * k.k32);
+  G(2) = -(t6 * k.k33);
+  G(3) = -(t11 * k.k34);
+  G(4) = -(t13 * k.k35);
 }
 
 /// Kinetic energy T(q, q') by (9).
-/// Operations: 44 add/sub, 73 mul, 0 div, 10 sin/cos (127 in all).
+/// Operations: 32 add/sub, 50 mul, 0 div, 10 sin/cos (92 in all).
 template <class S>
 S T(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = sin(q(1));
-  const S t3 = cos(q(1));
-  const S t4 = sin(q(2));
-  const S t5 = cos(q(2));
-  const S t6 = k.k0 * q(3);
-  const S t7 = sin(t6);
-  const S t8 = sin(q(4));
-  const S t9 = cos(q(4));
-  const S t10 = cos(t0);
-  const S t11 = cos(t6);
-  const S t12 = t3 * qd(1);
-  const S t13 = t5 * qd(2);
-  const S t14 = t9 * qd(4);
-  out = qd(0) * (t1 * (qd(1) * (t2 * k.k5 - t3 * k.k6) + qd(2) * (t4 * k.k8 - t5 * k.k9) + qd(3) * (k.k15 + t7 * k.k14) + qd(4) * (t8 * k.k17 - t9 * k.k18) - qd(0) * k.k58) + t10 * (qd(1) * (t3 * k.k5 + t2 * k.k6) + qd(2) * (t5 * k.k8 + t4 * k.k9) + qd(3) * (t11 * k.k14 - k.k13) + qd(4) * (t9 * k.k17 + t8 * k.k18) + qd(0) * k.k57) + qd(3) * (t11 * k.k11 - k.k10 - t7 * k.k12) + k.k4 * t12 + k.k7 * t13 + qd(0) * k.k56 + k.k16 * t14) + qd(3) * (t7 * (qd(1) * (t2 * k.k22 - t3 * k.k23) + qd(4) * (t9 * k.k23 - t8 * k.k22) - qd(3) * k.k15) + t11 * (qd(1) * (t3 * k.k22 + t2 * k.k23) + qd(3) * k.k13 - qd(4) * (t9 * k.k22 + t8 * k.k23)) + qd(3) * k.k53 + k.k21 * t14 - k.k21 * t12) + qd(1) * (t2 * (k.k24 * t8 * qd(4) + k.k20 * t4 * qd(2)) + t3 * (k.k24 * t14 + k.k20 * t13) + qd(1) * k.k55) + k.k52 * qd(4) * qd(4) + k.k54 * qd(2) * qd(2);
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = k.k1 + k.k0 * q(3);
+  const S t3 = cos(t2);
+  const S t4 = cos(q(1));
+  const S t5 = t4 * qd(1);
+  const S t6 = cos(q(2));
+  const S t7 = t6 * qd(2);
+  const S t8 = cos(q(4));
+  const S t9 = t8 * qd(4);
+  const S t10 = sin(t0);
+  const S t11 = sin(t2);
+  const S t12 = t11 * qd(3);
+  const S t13 = sin(q(1));
+  const S t14 = sin(q(4));
+  const S t15 = t14 * qd(4);
+  const S t16 = sin(q(2));
+  const S t17 = t16 * qd(2);
+  const S t18 = t3 * k.k16;
+  out = qd(0) * (t1 * (qd(3) * (t3 * k.k10 - k.k9) + k.k4 * t5 + k.k6 * t7 + qd(0) * k.k41 + k.k12 * t9) + t10 * (k.k10 * t12 + k.k4 * t13 * qd(1) + k.k12 * t15 + k.k6 * t17) + qd(3) * (t3 * k.k11 - k.k8) + k.k5 * t5 + k.k7 * t7 + qd(0) * k.k40 + k.k13 * t9) + qd(1) * (t4 * (qd(3) * (t18 - k.k17) + k.k18 * t9 + k.k15 * t7) + t13 * (k.k16 * t12 + k.k18 * t15 + k.k15 * t17) + qd(1) * k.k39) + qd(3) * (qd(4) * (t8 * (k.k17 - t18) - k.k16 * t11 * t14) + qd(3) * (k.k37 + t3 * k.k9)) + k.k36 * qd(4) * qd(4) + k.k38 * qd(2) * qd(2);
   return out;
 }
 
 /// Potential energy P(q).
-/// Operations: 7 add/sub, 9 mul, 0 div, 7 sin/cos (23 in all).
+/// Operations: 7 add/sub, 7 mul, 0 div, 5 sin/cos (19 in all).
 template <class S>
 S P(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = k.k0 * q(3);
-  const S t3 = cos(t2);
-  const S t4 = cos(q(1));
-  const S t5 = cos(q(2));
-  const S t6 = cos(q(4));
-  const S t7 = sin(t2);
-  const S t8 = sin(t0);
-  out = t1 * k.k62 + t3 * k.k60 + t4 * k.k47 + t5 * k.k48 + k.k59 + t6 * k.k51 - t7 * k.k61 - t8 * k.k63;
+  const S t0 = cos(q(0) * k.k0 + k.k1);
+  const S t1 = cos(k.k1 + k.k0 * q(3));
+  const S t2 = cos(q(1));
+  const S t3 = cos(q(2));
+  const S t4 = cos(q(4));
+  out = t0 * k.k44 + t1 * k.k43 + t2 * k.k32 + t3 * k.k33 + k.k42 + t4 * k.k35;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 332 add/sub, 511 mul, 0 div, 10 sin/cos (853 in all).
+/// Operations: 161 add/sub, 308 mul, 0 div, 10 sin/cos (479 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
   using std::sin;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = sin(q(1));
-  const S t3 = qd(1) * qd(1);
-  const S t4 = qdd(1) * k.k5 + k.k6 * t3;
-  const S t5 = cos(q(1));
-  const S t6 = k.k5 * t3;
-  const S t7 = qdd(1) * k.k6;
-  const S t8 = sin(q(2));
-  const S t9 = qd(2) * qd(2);
-  const S t10 = qdd(2) * k.k8 + k.k9 * t9;
-  const S t11 = cos(q(2));
-  const S t12 = k.k8 * t9;
-  const S t13 = qdd(2) * k.k9;
-  const S t14 = sin(q(4));
-  const S t15 = qd(4) * qd(4);
-  const S t16 = qdd(4) * k.k17 + k.k18 * t15;
-  const S t17 = cos(q(4));
-  const S t18 = k.k17 * t15;
-  const S t19 = qdd(4) * k.k18;
-  const S t20 = k.k0 * q(3);
-  const S t21 = sin(t20);
-  const S t22 = cos(t20);
-  const S t23 = qd(3) * t22 * qd(3);
-  const S t24 = qd(0) * qd(0);
-  const S t25 = cos(t0);
-  const S t26 = qd(3) * t21 * qd(3);
-  const S t27 = t5 * qdd(1);
-  const S t28 = t11 * qdd(2);
-  const S t29 = t17 * qdd(4);
-  const S t30 = qd(4) * t14 * qd(4);
-  const S t31 = qd(2) * t8 * qd(2);
-  const S t32 = qd(1) * t2 * qd(1);
-  const S t33 = t25 * k.k5;
-  const S t34 = t1 * k.k6;
-  const S t35 = t22 * k.k22;
-  const S t36 = t21 * k.k23;
-  const S t37 = t35 - k.k21 - t36;
-  const S t38 = qdd(3) * t37;
-  const S t39 = t28 * k.k20;
-  const S t40 = t29 * k.k24;
-  const S t41 = t30 * k.k24;
-  const S t42 = t40 - t41;
-  const S t43 = t31 * k.k20;
-  const S t44 = qd(3) * qd(3) * (t22 * k.k35 + t21 * k.k36);
-  const S t45 = qd(0) * qd(0) * (t25 * k.k37 + t1 * k.k38);
-  const S t46 = qdd(3) * k.k22;
-  const S t47 = qd(3) * qd(3);
-  const S t48 = k.k35 * t47;
-  const S t49 = t22 * (qdd(3) * k.k23 + k.k36 * t47);
-  const S t50 = k.k20 * t8 * qdd(2);
-  const S t51 = k.k20 * qd(2) * t11 * qd(2);
-  const S t52 = k.k24 * t14 * qdd(4);
-  const S t53 = k.k24 * qd(4) * t17 * qd(4);
-  const S t54 = t1 * (qdd(0) * k.k5 - t24 * k.k37) + t25 * (qdd(0) * k.k6 + t24 * k.k38) + t21 * (t46 - t48) + t49 + t50 + t51 + t52 + t53 - k.k47;
-  const S t55 = t2 * qdd(1);
-  const S t56 = qd(1) * t5 * qd(1);
-  const S t57 = t1 * (qdd(0) * k.k8 - t24 * k.k39) + t25 * (qdd(0) * k.k9 + t24 * k.k40) + k.k20 * t55 + k.k20 * t56 - k.k48;
-  const S t58 = t25 * k.k8;
-  const S t59 = t1 * k.k9;
-  const S t60 = t27 * k.k20;
-  const S t61 = t32 * k.k20;
-  const S t62 = qd(0) * qd(0) * (t25 * k.k39 + t1 * k.k40);
-  const S t63 = qdd(1) * k.k22 + t3 * k.k23;
-  const S t64 = t3 * k.k22;
-  const S t65 = qdd(1) * k.k23;
-  const S t66 = qdd(4) * k.k23;
-  const S t67 = t15 * k.k22;
-  const S t68 = qd(0) * t25 * qd(0);
-  const S t69 = qdd(4) * k.k22 + t15 * k.k23;
-  const S t70 = qd(0) * t1 * qd(0);
-  const S t71 = t25 * k.k17;
-  const S t72 = t1 * k.k18;
-  const S t73 = t36 + k.k21 - t35;
-  const S t74 = qdd(3) * t73;
-  const S t75 = t27 * k.k24;
-  const S t76 = t32 * k.k24;
-  const S t77 = qd(0) * qd(0) * (t25 * k.k43 + t1 * k.k44);
-  const S t78 = t1 * (qdd(0) * k.k17 - t24 * k.k43) + t25 * (qdd(0) * k.k18 + t24 * k.k44) + t21 * (t48 - t46) + k.k24 * t55 + k.k24 * t56 - k.k51 - t49;
-  const S t79 = t3 * k.k38 - qdd(1) * k.k37;
-  const S t80 = t9 * k.k40 - qdd(2) * k.k39;
-  const S t81 = t15 * k.k44 - qdd(4) * k.k43;
-  const S t82 = k.k42 - t22 * k.k33;
-  const S t83 = qdd(4) * k.k44 + t15 * k.k43;
-  const S t84 = qdd(2) * k.k40 + t9 * k.k39;
-  const S t85 = qdd(1) * k.k38 + t3 * k.k37;
-  const S t86 = k.k41 + t21 * k.k33;
-  const S t87 = t34 - k.k4 - t33;
-  const S t88 = t25 * k.k6 + t1 * k.k5;
-  const S t89 = t59 - k.k7 - t58;
-  const S t90 = t25 * k.k9 + t1 * k.k8;
-  const S t91 = k.k31 + t25 * k.k33;
-  const S t92 = t1 * k.k33 - k.k30;
-  const S t93 = t72 - k.k16 - t71;
-  const S t94 = t25 * k.k18 + t1 * k.k17;
-  const S t95 = t24 * k.k86;
-  const S t96 = qdd(0) * k.k38;
-  const S t97 = qdd(0) * k.k37 + t24 * k.k85;
-  const S t98 = k.k89 * t2 * t11;
-  const S t99 = k.k89 * t5 * t8;
-  const S t100 = t47 * k.k91;
-  const S t101 = qdd(3) * k.k36;
-  const S t102 = t100 - t101;
-  const S t103 = qdd(3) * k.k35 + t47 * k.k90;
-  const S t104 = t101 - t100;
-  const S t105 = k.k94 * t2 * t17;
-  const S t106 = k.k94 * t5 * t14;
-  const S t107 = t24 * k.k96;
-  const S t108 = qdd(0) * k.k40;
-  const S t109 = qdd(0) * k.k39 + t24 * k.k95;
-  const S t110 = t22 * k.k23 + t21 * k.k22;
-  const S t111 = t21 * k.k104;
-  const S t112 = t22 * k.k105;
-  const S t113 = t22 * k.k104 + t21 * k.k105;
-  const S t114 = t3 * k.k36 - qdd(1) * k.k35;
-  const S t115 = qdd(4) * k.k35 - t15 * k.k36;
-  const S t116 = qdd(4) * k.k36 + t15 * k.k35;
-  const S t117 = qdd(1) * k.k36 + t3 * k.k35;
-  const S t118 = t24 * k.k109;
-  const S t119 = qdd(0) * k.k44;
-  const S t120 = qdd(0) * k.k43 + t24 * k.k108;
-  tau(0) = t1 * (t2 * t4 + t5 * (t6 - t7) + t8 * t10 + t11 * (t12 - t13) + t14 * t16 + t17 * (t18 - t19) + qdd(3) * (k.k15 + t21 * k.k14) + k.k33 * t23 - k.k46 - qdd(0) * k.k3 - k.k34 * t24) + t25 * (t2 * (t7 - t6) + t5 * t4 + t8 * (t13 - t12) + t11 * t10 + t14 * (t19 - t18) + t17 * t16 + qdd(3) * (t22 * k.k14 - k.k13) + qdd(0) * k.k2 - k.k45 - k.k32 * t24 - k.k33 * t26) + qdd(3) * (t22 * k.k11 - k.k10 - t21 * k.k12) + k.k4 * t27 + k.k7 * t28 + qdd(0) * k.k1 + k.k16 * t29 - k.k16 * t30 - k.k7 * t31 - k.k4 * t32 - qd(3) * qd(3) * (t22 * k.k30 + t21 * k.k31);
-  tau(1) = t5 * (qdd(0) * (k.k4 + t33 - t34) + t38 + t39 + t42 - t43 - t44 - t45) + t2 * t54 + qdd(1) * k.k19;
-  tau(2) = t8 * t57 + t11 * (qdd(0) * (k.k7 + t58 - t59) + t60 - t61 - t62) + qdd(2) * k.k25;
-  tau(3) = t21 * (t2 * t63 + t5 * (t64 - t65) + t17 * (t66 - t67) + qdd(0) * (t1 * k.k14 - k.k12) + k.k33 * t68 - k.k50 - qdd(3) * k.k28 - t47 * k.k42 - t14 * t69) + t22 * (t2 * (t65 - t64) + t5 * t63 + t14 * (t67 - t66) + qdd(0) * (k.k11 + t25 * k.k14) + qdd(3) * k.k27 - k.k49 - t47 * k.k41 - k.k33 * t70 - t17 * t69) + qdd(0) * (t1 * k.k15 - k.k10 - t25 * k.k13) + qd(0) * qd(0) * (t25 * k.k41 + t1 * k.k42) + t32 * k.k21 + t29 * k.k21 - qdd(3) * k.k26 - t30 * k.k21 - t27 * k.k21;
-  tau(4) = t17 * (qdd(0) * (k.k16 + t71 - t72) + t74 + t44 + t75 - t76 - t77) + t14 * t78 - qdd(4) * k.k29;
-  tau_q(0, 0) = t1 * (t2 * t79 + t8 * t80 + t14 * t81 + qdd(3) * t82 + t26 * k.k67 + t24 * k.k70 + k.k68 - qdd(0) * k.k69 - t17 * t83 - t11 * t84 - t5 * t85) + t25 * (t2 * t85 + t5 * t79 + t8 * t84 + t11 * t80 + t14 * t83 + t17 * t81 + qdd(3) * t86 + t23 * k.k67 - k.k64 - qdd(0) * k.k65 - t24 * k.k66);
-  tau_qd(0, 0) = -(qd(0) * (t25 * k.k65 + t1 * k.k69));
-  tau_q(0, 1) = t2 * (qdd(1) * t87 - qd(1) * qd(1) * t88) + t5 * (qd(1) * qd(1) * t87 + qdd(1) * t88);
-  tau_qd(0, 1) = qd(1) * (t2 * (t1 * k.k72 - k.k71 - t25 * k.k73) + t5 * (t25 * k.k72 + t1 * k.k73));
-  tau_q(0, 2) = t8 * (qdd(2) * t89 - qd(2) * qd(2) * t90) + t11 * (qd(2) * qd(2) * t89 + qdd(2) * t90);
-  tau_qd(0, 2) = qd(2) * (t8 * (t1 * k.k75 - k.k74 - t25 * k.k76) + t11 * (t25 * k.k75 + t1 * k.k76));
-  tau_q(0, 3) = t21 * (qd(3) * qd(3) * (k.k78 - t1 * k.k67) - qdd(3) * t91) + t22 * (qdd(3) * t92 - qd(3) * qd(3) * (k.k77 + t25 * k.k67));
-  tau_qd(0, 3) = qd(3) * (t22 * (t1 * k.k81 - k.k79) - t21 * (k.k80 + t25 * k.k81));
-  tau_q(0, 4) = t14 * (qdd(4) * t93 - qd(4) * qd(4) * t94) + t17 * (qd(4) * qd(4) * t93 + qdd(4) * t94);
-  tau_qd(0, 4) = qd(4) * (t14 * (t1 * k.k83 - k.k82 - t25 * k.k84) + t17 * (t25 * k.k83 + t1 * k.k84));
-  tau_q(1, 0) = t1 * (t5 * (t95 - t96) - t2 * t97) + t25 * (t2 * (t96 - t95) - t5 * t97);
-  tau_qd(1, 0) = qd(0) * (t25 * (t2 * k.k88 - t5 * k.k87) - t1 * (t5 * k.k88 + t2 * k.k87));
-  tau_q(1, 1) = t2 * (qdd(0) * t87 + t74 + t45 + t44 + t43 + t41 - t40 - t39) + t5 * t54;
+  const S t0 = k.k1 + k.k0 * q(3);
+  const S t1 = cos(t0);
+  const S t2 = q(0) * k.k0 + k.k1;
+  const S t3 = sin(t2);
+  const S t4 = sin(t0);
+  const S t5 = cos(t2);
+  const S t6 = t3 * t4 + t5 * t1;
+  const S t7 = t1 * k.k11 + t6 * k.k10 - k.k8 - t5 * k.k9;
+  const S t8 = cos(q(1));
+  const S t9 = sin(q(1));
+  const S t10 = t3 * t8 - t5 * t9;
+  const S t11 = t10 * k.k4 - t9 * k.k5;
+  const S t12 = t3 * t9 + t5 * t8;
+  const S t13 = t12 * k.k4 + t8 * k.k5;
+  const S t14 = cos(q(2));
+  const S t15 = sin(q(2));
+  const S t16 = t3 * t14 - t5 * t15;
+  const S t17 = t16 * k.k6 - t15 * k.k7;
+  const S t18 = t3 * t15 + t5 * t14;
+  const S t19 = t18 * k.k6 + t14 * k.k7;
+  const S t20 = t3 * t1 - t5 * t4;
+  const S t21 = t20 * k.k24;
+  const S t22 = t21 - t4 * k.k25;
+  const S t23 = cos(q(4));
+  const S t24 = sin(q(4));
+  const S t25 = t3 * t23 - t5 * t24;
+  const S t26 = t25 * k.k12 - t24 * k.k13;
+  const S t27 = t3 * t24 + t5 * t23;
+  const S t28 = t27 * k.k12 + t23 * k.k13;
+  const S t29 = qd(0) * qd(0);
+  const S t30 = qdd(0) * k.k5;
+  const S t31 = qdd(3) * k.k17;
+  const S t32 = t9 * t14 - t8 * t15;
+  const S t33 = t32 * qd(2);
+  const S t34 = t9 * t15 + t8 * t14;
+  const S t35 = t9 * t23 - t8 * t24;
+  const S t36 = t35 * qd(4);
+  const S t37 = t9 * t24 + t8 * t23;
+  const S t38 = t4 * t9 + t1 * t8;
+  const S t39 = t10 * qd(0);
+  const S t40 = t4 * t8 - t1 * t9;
+  const S t41 = t40 * qd(3);
+  const S t42 = t16 * qd(0);
+  const S t43 = t32 * qd(1);
+  const S t44 = t3 * k.k29 - t21;
+  const S t45 = t40 * k.k16 + t9 * k.k17;
+  const S t46 = t38 * k.k16;
+  const S t47 = t8 * k.k17;
+  const S t48 = t23 * k.k17;
+  const S t49 = t4 * t24 + t1 * t23;
+  const S t50 = t49 * k.k16;
+  const S t51 = t4 * t23 - t1 * t24;
+  const S t52 = t51 * k.k16 + t24 * k.k17;
+  const S t53 = qd(3) * qd(3);
+  const S t54 = t31 + qdd(0) * k.k13;
+  const S t55 = t51 * qd(3);
+  const S t56 = t25 * qd(0);
+  const S t57 = t35 * qd(1);
+  const S t58 = t6 * k.k48;
+  const S t59 = t20 * k.k54;
+  const S t60 = qd(0) * t12 * qd(0);
+  const S t61 = t10 * qdd(0);
+  const S t62 = k.k15 * qd(2) * t34 * qd(2);
+  const S t63 = k.k18 * qd(4) * t37 * qd(4);
+  const S t64 = t40 * qdd(3);
+  const S t65 = qd(3) * t38 * qd(3);
+  const S t66 = k.k18 * t35 * qdd(4);
+  const S t67 = k.k15 * t32 * qdd(2);
+  const S t68 = qd(0) * t18 * qd(0);
+  const S t69 = k.k15 * qd(1) * t34 * qd(1);
+  const S t70 = k.k15 * t32 * qdd(1);
+  const S t71 = qd(0) * t27 * qd(0);
+  const S t72 = t25 * qdd(0);
+  const S t73 = k.k18 * qd(1) * t37 * qd(1);
+  const S t74 = k.k18 * t35 * qdd(1);
+  const S t75 = qd(3) * t49 * qd(3);
+  const S t76 = t51 * qdd(3);
+  tau(0) = qdd(3) * t7 + qdd(0) * (k.k2 + t5 * k.k3) + qd(1) * qd(1) * t11 + qdd(1) * t13 + qd(2) * qd(2) * t17 + qdd(2) * t19 + qd(3) * qd(3) * t22 + qd(4) * qd(4) * t26 + qdd(4) * t28 - t3 * (k.k31 + k.k23 * t29);
+  tau(1) = t8 * (t30 - t31) + k.k15 * qd(2) * t33 + k.k15 * t34 * qdd(2) + k.k18 * qd(4) * t36 + k.k18 * t37 * qdd(4) + k.k16 * t38 * qdd(3) + qdd(1) * k.k14 + k.k4 * t12 * qdd(0) - k.k26 * qd(0) * t39 - k.k27 * qd(3) * t41 - t9 * k.k32;
+  tau(2) = qdd(0) * t19 + k.k15 * t34 * qdd(1) + qdd(2) * k.k19 - k.k28 * qd(0) * t42 - k.k15 * qd(1) * t43 - t15 * k.k33;
+  tau(3) = qdd(0) * t7 + qd(0) * qd(0) * t44 + qd(1) * qd(1) * t45 + qdd(1) * (t46 - t47) + qdd(3) * (t1 * k.k21 - k.k20) + qdd(4) * (t48 - t50) - qd(4) * qd(4) * t52 - t4 * (k.k34 + k.k29 * t53);
+  tau(4) = t23 * t54 + k.k18 * t37 * qdd(1) + k.k27 * qd(3) * t55 + k.k12 * t27 * qdd(0) - qdd(4) * k.k22 - k.k30 * qd(0) * t56 - k.k16 * t49 * qdd(3) - k.k18 * qd(1) * t57 - t24 * k.k35;
+  tau_q(0, 0) = t3 * (qdd(3) * k.k29 - qdd(0) * k.k47) + k.k48 * qd(3) * t6 * qd(3) + k.k26 * qd(1) * t12 * qd(1) + k.k28 * qd(2) * t18 * qd(2) + k.k30 * qd(4) * t27 * qd(4) - k.k30 * t25 * qdd(4) - k.k28 * t16 * qdd(2) - k.k26 * t10 * qdd(1) - k.k24 * t20 * qdd(3) - t5 * (k.k45 + t29 * k.k46);
+  tau_qd(0, 0) = -(k.k47 * t3 * qd(0));
+  tau_q(0, 1) = qdd(1) * t11 - qd(1) * qd(1) * t13;
+  tau_qd(0, 1) = qd(1) * (t10 * k.k49 - t9 * k.k50);
+  tau_q(0, 2) = qdd(2) * t17 - qd(2) * qd(2) * t19;
+  tau_qd(0, 2) = qd(2) * (t16 * k.k51 - t15 * k.k52);
+  tau_q(0, 3) = qdd(3) * t22 - qd(3) * qd(3) * (t58 + t1 * k.k53);
+  tau_qd(0, 3) = qd(3) * (t59 - t4 * k.k55);
+  tau_q(0, 4) = qdd(4) * t26 - qd(4) * qd(4) * t28;
+  tau_qd(0, 4) = qd(4) * (t25 * k.k56 - t24 * k.k57);
+  tau_q(1, 0) = -(k.k58 * t60 + k.k26 * t61);
+  tau_qd(1, 0) = -(t39 * k.k59);
+  tau_q(1, 1) = t9 * (t31 - t30) + t62 + t63 + k.k16 * t64 + k.k27 * t65 + k.k26 * t60 + k.k4 * t61 - t8 * k.k32 - t66 - t67;
   tau_qd(1, 1) = S(0);
-  tau_q(1, 2) = t2 * (t39 - t43) - t5 * (t51 + t50);
-  tau_qd(1, 2) = qd(2) * (t98 - t99);
-  tau_q(1, 3) = t21 * (t5 * t102 - t2 * t103) + t22 * (t2 * t104 - t5 * t103);
-  tau_qd(1, 3) = qd(3) * (t22 * (t2 * k.k93 - t5 * k.k92) - t21 * (t5 * k.k93 + t2 * k.k92));
-  tau_q(1, 4) = t2 * t42 - t5 * (t53 + t52);
-  tau_qd(1, 4) = qd(4) * (t105 - t106);
-  tau_q(2, 0) = t1 * (t11 * (t107 - t108) - t8 * t109) + t25 * (t8 * (t108 - t107) - t11 * t109);
-  tau_qd(2, 0) = qd(0) * (t25 * (t8 * k.k98 - t11 * k.k97) - t1 * (t11 * k.k98 + t8 * k.k97));
-  tau_q(2, 1) = t5 * (k.k20 * t8 * qdd(1) - k.k20 * qd(1) * t11 * qd(1)) - t2 * (k.k20 * t11 * qdd(1) + k.k20 * qd(1) * t8 * qd(1));
-  tau_qd(2, 1) = qd(1) * (t99 - t98);
-  tau_q(2, 2) = t8 * (qdd(0) * t89 + t62 + t61 - t60) + t11 * t57;
+  tau_q(1, 2) = t67 - t62;
+  tau_qd(1, 2) = t33 * k.k60;
+  tau_q(1, 3) = -(t65 * k.k61 + k.k27 * t64);
+  tau_qd(1, 3) = -(t41 * k.k62);
+  tau_q(1, 4) = t66 - t63;
+  tau_qd(1, 4) = t36 * k.k63;
+  tau_q(2, 0) = -(k.k64 * t68 + k.k28 * t16 * qdd(0));
+  tau_qd(2, 0) = -(t42 * k.k65);
+  tau_q(2, 1) = -(t69 + t70);
+  tau_qd(2, 1) = -(t43 * k.k60);
+  tau_q(2, 2) = qdd(0) * t17 + t70 + t69 + k.k28 * t68 - t14 * k.k33;
   tau_qd(2, 2) = S(0);
   tau_q(2, 3) = S(0);
   tau_qd(2, 3) = S(0);
   tau_q(2, 4) = S(0);
   tau_qd(2, 4) = S(0);
-  tau_q(3, 0) = t1 * (qdd(0) * t82 - qd(0) * qd(0) * (k.k100 + t21 * k.k67)) + t25 * (qd(0) * qd(0) * (k.k99 - t22 * k.k67) + qdd(0) * t86);
-  tau_qd(3, 0) = qd(0) * (t1 * (k.k102 - t22 * k.k81) + t25 * (k.k101 + t21 * k.k81));
-  tau_q(3, 1) = t2 * (qdd(1) * t73 - qd(1) * qd(1) * t110) + t5 * (qd(1) * qd(1) * t73 + qdd(1) * t110);
-  tau_qd(3, 1) = qd(1) * (t2 * (t111 + k.k103 - t112) + t5 * t113);
+  tau_q(3, 0) = qd(0) * qd(0) * (t5 * k.k66 - t58) + qdd(0) * t44;
+  tau_qd(3, 0) = qd(0) * (t3 * k.k67 - t59);
+  tau_q(3, 1) = qd(1) * qd(1) * (t47 - t46) + qdd(1) * t45;
+  tau_qd(3, 1) = qd(1) * (t40 * k.k68 + t9 * k.k69);
   tau_q(3, 2) = S(0);
   tau_qd(3, 2) = S(0);
-  tau_q(3, 3) = t21 * (t2 * t114 + t14 * t115 + t17 * t116 + t70 * k.k67 + t47 * k.k100 + k.k107 - qdd(3) * k.k102 - qdd(0) * t91 - t5 * t117) + t22 * (t2 * t117 + t5 * t114 + t17 * t115 + qdd(0) * t92 + t68 * k.k67 - k.k106 - qdd(3) * k.k101 - t47 * k.k99 - t14 * t116);
-  tau_qd(3, 3) = -(qd(3) * (t22 * k.k101 + t21 * k.k102));
-  tau_q(3, 4) = t14 * (qdd(4) * t37 + qd(4) * qd(4) * t110) + t17 * (qd(4) * qd(4) * t37 - qdd(4) * t110);
-  tau_qd(3, 4) = qd(4) * (t14 * (t112 - k.k103 - t111) - t17 * t113);
-  tau_q(4, 0) = t1 * (t17 * (t118 - t119) - t14 * t120) + t25 * (t14 * (t119 - t118) - t17 * t120);
-  tau_qd(4, 0) = qd(0) * (t25 * (t14 * k.k111 - t17 * k.k110) - t1 * (t17 * k.k111 + t14 * k.k110));
-  tau_q(4, 1) = t5 * (k.k24 * t14 * qdd(1) - k.k24 * qd(1) * t17 * qd(1)) - t2 * (k.k24 * t17 * qdd(1) + k.k24 * qd(1) * t14 * qd(1));
-  tau_qd(4, 1) = qd(1) * (t106 - t105);
+  tau_q(3, 3) = k.k27 * qd(1) * t38 * qd(1) + k.k27 * t51 * qdd(4) + k.k48 * qd(0) * t6 * qd(0) + k.k24 * t20 * qdd(0) - k.k27 * qd(4) * t49 * qd(4) - k.k27 * t40 * qdd(1) - t1 * (k.k70 + t53 * k.k66) - t4 * (qdd(3) * k.k67 + qdd(0) * k.k25);
+  tau_qd(3, 3) = -(k.k67 * t4 * qd(3));
+  tau_q(3, 4) = qd(4) * qd(4) * (t50 - t48) - qdd(4) * t52;
+  tau_qd(3, 4) = -(qd(4) * (t51 * k.k68 + t24 * k.k69));
+  tau_q(4, 0) = -(k.k71 * t71 + k.k30 * t72);
+  tau_qd(4, 0) = -(t56 * k.k72);
+  tau_q(4, 1) = -(t73 + t74);
+  tau_qd(4, 1) = -(t57 * k.k63);
   tau_q(4, 2) = S(0);
   tau_qd(4, 2) = S(0);
-  tau_q(4, 3) = t21 * (t14 * t103 + t17 * t104) + t22 * (t14 * t102 + t17 * t103);
-  tau_qd(4, 3) = qd(3) * (t21 * (t17 * k.k93 + t14 * k.k92) + t22 * (t17 * k.k92 - t14 * k.k93));
-  tau_q(4, 4) = t14 * (qdd(0) * t93 + t38 + t77 + t76 - t75 - t44) + t17 * t78;
+  tau_q(4, 3) = k.k61 * t75 + k.k27 * t76;
+  tau_qd(4, 3) = t55 * k.k62;
+  tau_q(4, 4) = t74 + t73 + k.k30 * t71 + k.k12 * t72 - k.k27 * t75 - k.k16 * t76 - t23 * k.k35 - t24 * t54;
   tau_qd(4, 4) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up.
-/// Operations: 56 add/sub, 28 mul, 0 div, 10 sin/cos (94 in all).
+/// Operations: 28 add/sub, 20 mul, 0 div, 10 sin/cos (58 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   BodyPoints<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
   const S t2 = cos(t0);
-  const S t3 = t1 * k.k117;
-  const S t4 = t2 * k.k116;
-  const S t5 = sin(q(1));
-  const S t6 = t2 * k.k117;
-  const S t7 = cos(q(1));
-  const S t8 = t1 * k.k116;
-  const S t9 = t5 * k.k118;
-  const S t10 = t7 * k.k118;
-  const S t11 = sin(q(2));
-  const S t12 = cos(q(2));
-  const S t13 = sin(q(4));
-  const S t14 = cos(q(4));
-  const S t15 = k.k0 * q(3);
-  const S t16 = sin(t15);
-  const S t17 = cos(t15);
-  const S t18 = t13 * k.k118;
-  const S t19 = t14 * k.k118;
-  out(0, 0) = t1 * k.k113 + q(0) + t2 * k.k112;
-  out(1, 0) = k.k114 + t2 * k.k113 - t1 * k.k112;
-  out(0, 1) = t3 + t4 + q(0) + t5 * k.k115;
-  out(1, 1) = t6 + k.k114 + t7 * k.k115 - t8;
-  out(0, 2) = t3 + t4 + q(0) + t9;
-  out(1, 2) = t6 + k.k114 + t10 - t8;
-  out(0, 3) = t3 + t4 + t9 + q(0) + t11 * k.k119;
-  out(1, 3) = t6 + t10 + k.k114 + t12 * k.k119 - t8;
-  out(0, 4) = t3 + t4 + t9 + q(0) + t13 * k.k120;
-  out(1, 4) = t6 + t10 + k.k114 + t14 * k.k120 - t8;
-  out(0, 5) = t3 + t4 + t16 * k.k122 + t17 * k.k121 + t9 + q(0) - t18;
-  out(1, 5) = t6 + t17 * k.k122 + t10 + k.k114 - t19 - t16 * k.k121 - t8;
-  out(0, 6) = t3 + t4 + t9 + q(0) - q(3) - t18 - t17 * k.k116 - t16 * k.k117;
-  out(1, 6) = t6 + t16 * k.k116 + t10 - t19 - t17 * k.k117 - t8;
+  const S t3 = sin(q(1));
+  const S t4 = t1 * k.k75;
+  const S t5 = q(0) + t4;
+  const S t6 = cos(q(1));
+  const S t7 = t2 * k.k75;
+  const S t8 = k.k74 + t7;
+  const S t9 = t3 * k.k77;
+  const S t10 = t5 + t9;
+  const S t11 = t6 * k.k77;
+  const S t12 = t8 + t11;
+  const S t13 = sin(q(2));
+  const S t14 = cos(q(2));
+  const S t15 = sin(q(4));
+  const S t16 = cos(q(4));
+  const S t17 = k.k1 + k.k0 * q(3);
+  const S t18 = sin(t17);
+  const S t19 = t15 * k.k77;
+  const S t20 = cos(t17);
+  const S t21 = t16 * k.k77;
+  out(0, 0) = q(0) + t1 * k.k73;
+  out(1, 0) = k.k74 + t2 * k.k73;
+  out(0, 1) = t3 * k.k76 + t5;
+  out(1, 1) = t6 * k.k76 + t8;
+  out(0, 2) = t10;
+  out(1, 2) = t12;
+  out(0, 3) = t10 + t13 * k.k78;
+  out(1, 3) = t12 + t14 * k.k78;
+  out(0, 4) = t10 + t15 * k.k79;
+  out(1, 4) = t12 + t16 * k.k79;
+  out(0, 5) = t9 + t5 + t18 * k.k80 - t19;
+  out(1, 5) = t11 + t8 + t20 * k.k80 - t21;
+  out(0, 6) = t9 + t4 + q(0) - q(3) - t18 * k.k75 - t19;
+  out(1, 6) = t11 + t7 - t20 * k.k75 - t21;
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 74 add/sub, 89 mul, 0 div, 10 sin/cos (173 in all).
+/// Operations: 61 add/sub, 70 mul, 0 div, 10 sin/cos (141 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   BodyPoints<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = sin(t0);
-  const S t3 = qd(0) * qd(0);
-  const S t4 = qdd(0) * (S(1) + t1 * k.k127 - t2 * k.k129);
-  const S t5 = cos(q(1));
-  const S t6 = t5 * qdd(1);
-  const S t7 = sin(q(1));
-  const S t8 = qd(1) * t7 * qd(1);
-  const S t9 = qd(0) * qd(0) * (t1 * k.k128 + t2 * k.k130);
-  const S t10 = t2 * (t3 * k.k128 - qdd(0) * k.k127);
-  const S t11 = t1 * (qdd(0) * k.k129 + t3 * k.k130);
-  const S t12 = qd(1) * t5 * qd(1);
-  const S t13 = t7 * qdd(1);
-  const S t14 = t6 * k.k118;
-  const S t15 = t8 * k.k118;
-  const S t16 = t12 * k.k118;
-  const S t17 = t13 * k.k118;
-  const S t18 = cos(q(2));
-  const S t19 = sin(q(2));
-  const S t20 = cos(q(4));
-  const S t21 = t20 * qdd(4);
-  const S t22 = sin(q(4));
-  const S t23 = qd(4) * t22 * qd(4);
-  const S t24 = qd(4) * t20 * qd(4);
-  const S t25 = t22 * qdd(4);
-  const S t26 = k.k0 * q(3);
-  const S t27 = cos(t26);
-  const S t28 = qdd(3) * k.k131;
-  const S t29 = qd(3) * qd(3);
-  const S t30 = k.k132 * t29;
-  const S t31 = t14 + k.k118 * t23 - k.k118 * t21 - t15;
-  const S t32 = sin(t26);
-  const S t33 = qdd(3) * k.k133 + k.k134 * t29;
-  const S t34 = k.k118 * t24 + k.k118 * t25 - t16 - t17;
-  out(0, 0) = qdd(0) * (t1 * k.k123 + S(1) - t2 * k.k125) - qd(0) * qd(0) * (t1 * k.k124 + t2 * k.k126);
-  out(1, 0) = t2 * (k.k124 * t3 - qdd(0) * k.k123) - t1 * (qdd(0) * k.k125 + k.k126 * t3);
-  out(0, 1) = t4 + k.k115 * t6 - k.k115 * t8 - t9;
-  out(1, 1) = t10 - (t11 + k.k115 * t12 + k.k115 * t13);
-  out(0, 2) = t4 + t14 - t15 - t9;
-  out(1, 2) = t10 - (t11 + t16 + t17);
-  out(0, 3) = t4 + t14 + k.k119 * t18 * qdd(2) - k.k119 * qd(2) * t19 * qd(2) - t15 - t9;
-  out(1, 3) = t10 - (t11 + t17 + t16 + k.k119 * qd(2) * t18 * qd(2) + k.k119 * t19 * qdd(2));
-  out(0, 4) = t4 + t14 + k.k120 * t21 - k.k120 * t23 - t15 - t9;
-  out(1, 4) = t10 - (t11 + t17 + t16 + k.k120 * t24 + k.k120 * t25);
-  out(0, 5) = t4 + t27 * (t28 - t30) + t31 - t9 - t32 * t33;
-  out(1, 5) = t10 + t32 * (t30 - t28) + t34 - t27 * t33 - t11;
-  out(0, 6) = t4 + qdd(3) * (t32 * k.k129 - S(1) - t27 * k.k127) + t31 + qd(3) * qd(3) * (t27 * k.k128 + t32 * k.k130) - t9;
-  out(1, 6) = t10 + t32 * (qdd(3) * k.k127 - k.k128 * t29) + t34 + t27 * (qdd(3) * k.k129 + k.k130 * t29) - t11;
+  const S t3 = qd(0) * t2 * qd(0);
+  const S t4 = qd(0) * t1 * qd(0);
+  const S t5 = t2 * qdd(0);
+  const S t6 = qdd(0) * (S(1) + t1 * k.k83);
+  const S t7 = cos(q(1));
+  const S t8 = t7 * qdd(1);
+  const S t9 = t3 * k.k84;
+  const S t10 = sin(q(1));
+  const S t11 = qd(1) * t10 * qd(1);
+  const S t12 = t10 * qdd(1);
+  const S t13 = qd(1) * t7 * qd(1);
+  const S t14 = t4 * k.k84;
+  const S t15 = t5 * k.k83;
+  const S t16 = t14 + t15;
+  const S t17 = t8 * k.k77;
+  const S t18 = t11 * k.k77;
+  const S t19 = t17 - t9 - t18;
+  const S t20 = t12 * k.k77;
+  const S t21 = t13 * k.k77;
+  const S t22 = t20 + t16 + t21;
+  const S t23 = cos(q(2));
+  const S t24 = sin(q(2));
+  const S t25 = cos(q(4));
+  const S t26 = t25 * qdd(4);
+  const S t27 = sin(q(4));
+  const S t28 = qd(4) * t27 * qd(4);
+  const S t29 = t27 * qdd(4);
+  const S t30 = qd(4) * t25 * qd(4);
+  const S t31 = k.k77 * t28;
+  const S t32 = k.k1 + k.k0 * q(3);
+  const S t33 = cos(t32);
+  const S t34 = sin(t32);
+  const S t35 = qd(3) * t34 * qd(3);
+  const S t36 = k.k77 * t26;
+  const S t37 = k.k77 * t29;
+  const S t38 = k.k77 * t30;
+  const S t39 = qd(3) * t33 * qd(3);
+  const S t40 = t34 * qdd(3);
+  out(0, 0) = qdd(0) * (t1 * k.k81 + S(1)) - k.k82 * t3;
+  out(1, 0) = -(k.k82 * t4 + k.k81 * t5);
+  out(0, 1) = t6 + k.k76 * t8 - t9 - k.k76 * t11;
+  out(1, 1) = -(k.k76 * t12 + k.k76 * t13 + t16);
+  out(0, 2) = t6 + t19;
+  out(1, 2) = -t22;
+  out(0, 3) = t6 + t19 + k.k78 * t23 * qdd(2) - k.k78 * qd(2) * t24 * qd(2);
+  out(1, 3) = -(k.k78 * t24 * qdd(2) + t22 + k.k78 * qd(2) * t23 * qd(2));
+  out(0, 4) = t6 + t19 + k.k79 * t26 - k.k79 * t28;
+  out(1, 4) = -(k.k79 * t29 + t22 + k.k79 * t30);
+  out(0, 5) = t6 + t31 + t17 + k.k85 * t33 * qdd(3) - t9 - k.k86 * t35 - t18 - t36;
+  out(1, 5) = t37 + t38 - t14 - t15 - k.k86 * t39 - k.k85 * t40 - t21 - t20;
+  out(0, 6) = t6 + t31 + t17 + k.k84 * t35 - t9 - t18 - t36 - qdd(3) * (S(1) + t33 * k.k83);
+  out(1, 6) = t37 + t38 + k.k83 * t40 + k.k84 * t39 - t14 - t15 - t21 - t20;
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order).
-/// Operations: 38 add/sub, 14 mul, 0 div, 8 sin/cos (60 in all).
+/// Operations: 22 add/sub, 10 mul, 0 div, 8 sin/cos (40 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Points<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
-  const S t2 = t1 * k.k117;
-  const S t3 = cos(t0);
-  const S t4 = t3 * k.k116;
-  const S t5 = t3 * k.k117;
-  const S t6 = t1 * k.k116;
+  const S t2 = t1 * k.k75;
+  const S t3 = q(0) + t2;
+  const S t4 = cos(t0);
+  const S t5 = t4 * k.k75;
+  const S t6 = k.k74 + t5;
   const S t7 = sin(q(1));
-  const S t8 = t7 * k.k118;
-  const S t9 = cos(q(1));
-  const S t10 = t9 * k.k118;
-  const S t11 = sin(q(4));
-  const S t12 = t11 * k.k118;
-  const S t13 = t8 + q(0) - t12;
-  const S t14 = cos(q(4));
-  const S t15 = t14 * k.k118;
-  const S t16 = t10 + k.k114 - t15;
-  const S t17 = k.k0 * q(3);
-  const S t18 = cos(t17);
-  const S t19 = t18 * k.k116;
-  const S t20 = sin(t17);
-  const S t21 = t20 * k.k117;
-  const S t22 = t20 * k.k116;
-  const S t23 = t18 * k.k117;
+  const S t8 = t7 * k.k77;
+  const S t9 = t3 + t8;
+  const S t10 = cos(q(1));
+  const S t11 = t10 * k.k77;
+  const S t12 = t6 + t11;
+  const S t13 = sin(q(4));
+  const S t14 = t13 * k.k77;
+  const S t15 = cos(q(4));
+  const S t16 = t15 * k.k77;
+  const S t17 = k.k1 + k.k0 * q(3);
+  const S t18 = sin(t17);
+  const S t19 = t18 * k.k75;
+  const S t20 = cos(t17);
+  const S t21 = t20 * k.k75;
   out(0, 0) = q(0);
-  out(1, 0) = k.k114;
-  out(0, 1) = t2 + q(0) + t4;
-  out(1, 1) = k.k114 + t5 - t6;
-  out(0, 2) = t2 + t4 + q(0) + t8;
-  out(1, 2) = t5 + k.k114 + t10 - t6;
-  out(0, 3) = t2 + t4 + t13;
-  out(1, 3) = t5 + t16 - t6;
-  out(0, 4) = t2 + t4 + t13 - t19 - t21;
-  out(1, 4) = t5 + t22 + t16 - t23 - t6;
-  out(0, 5) = t2 + t4 + t8 + q(0) - q(3) - t12 - t19 - t21;
-  out(1, 5) = t5 + t22 + t10 - t15 - t23 - t6;
+  out(1, 0) = k.k74;
+  out(0, 1) = t3;
+  out(1, 1) = t6;
+  out(0, 2) = t9;
+  out(1, 2) = t12;
+  out(0, 3) = t9 - t14;
+  out(1, 3) = t12 - t16;
+  out(0, 4) = t8 + t3 - t19 - t14;
+  out(1, 4) = t11 + t6 - t21 - t16;
+  out(0, 5) = t8 + t2 + q(0) - q(3) - t19 - t14;
+  out(1, 5) = t11 + t5 - t21 - t16;
   return out;
 }
 
 /// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force).
-/// Operations: 164 add/sub, 198 mul, 0 div, 8 sin/cos (370 in all).
+/// Operations: 100 add/sub, 128 mul, 0 div, 8 sin/cos (236 in all).
 template <class S>
 void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
   using std::cos;
   using std::sin;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
-  const S t2 = k.k0 * q(3);
-  const S t3 = cos(t2);
-  const S t4 = sin(q(1));
-  const S t5 = cos(q(1));
-  const S t6 = sin(q(4));
-  const S t7 = cos(q(4));
-  const S t8 = q(3) * k.k41;
-  const S t9 = q(3) * k.k13;
-  const S t10 = sin(t2);
-  const S t11 = t10 * k.k156;
-  const S t12 = qdd(1) * k.k155;
-  const S t13 = qd(1) * qd(1);
-  const S t14 = k.k154 * t13;
-  const S t15 = qdd(4) * k.k153;
-  const S t16 = qd(4) * qd(4);
-  const S t17 = k.k152 * t16;
-  const S t18 = qdd(4) * k.k152 + k.k153 * t16;
-  const S t19 = qdd(1) * k.k154 + k.k155 * t13;
-  const S t20 = cos(t0);
-  const S t21 = q(3) * k.k42;
-  const S t22 = q(3) * k.k15;
-  const S t23 = t3 * k.k156;
-  const S t24 = qdd(1) * k.k145;
-  const S t25 = k.k144 * t13;
-  const S t26 = qdd(4) * k.k144 + k.k145 * t16;
-  const S t27 = k.k144 * t16;
-  const S t28 = qdd(4) * k.k145;
-  const S t29 = qdd(1) * k.k144 + k.k145 * t13;
-  const S t30 = q(3) * k.k21;
-  const S t31 = t30 - q(0) * k.k4 - t6 * k.k24;
-  const S t32 = qdd(3) * k.k21;
-  const S t33 = t6 * qdd(4);
-  const S t34 = t30 + q(0) * k.k16;
-  const S t35 = qd(0) * qd(0);
-  const S t36 = qd(3) * qd(3);
-  const S t37 = qd(1) * t5 * qd(1);
-  const S t38 = t4 * qdd(1);
-  const S t39 = t1 * k.k162;
-  const S t40 = t5 * k.k20;
-  const S t41 = t20 * k.k161;
-  const S t42 = -(t1 * k.k161 + t20 * k.k162 + q(0) * k.k7 + t4 * k.k20);
-  const S t43 = -k.k7;
-  moment[0] = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k43 + t7 * k.k44 + q(0) * k.k32 + k.k159 - t8) + qdd(0) * (t5 * k.k6 + t7 * k.k18 + k.k158 + t9 - q(0) * k.k57 - t6 * k.k17 - t4 * k.k5 - t11) + t5 * (t12 - t14) + t7 * (t15 - t17) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k157 + t11) - t6 * t18 - t4 * t19) + t20 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k43 + k.k151 + t21 - q(0) * k.k34 - t6 * k.k44 - t4 * k.k38 - t10 * k.k14) + qdd(0) * (t22 - k.k150 - q(0) * k.k58 - t7 * k.k17 - t6 * k.k18 - t5 * k.k5 - t4 * k.k6 - t23) + t4 * (t14 - t12) + t6 * (t17 - t15) + qdd(3) * (k.k149 - t23) + k.k63 + k.k14 * qd(3) * t10 * qd(3) - t7 * t18 - t5 * t19) + t10 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k147 + t8 - t7 * k.k36 - t6 * k.k35) + qdd(3) * (t5 * k.k23 + t6 * k.k22 + k.k146 - t9 - q(0) * k.k11 - t7 * k.k23 - t4 * k.k22) + t5 * (t24 - t25) + t6 * t26 + t7 * (t27 - t28) + k.k60 + qdd(0) * k.k148 - t4 * t29) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t6 * k.k36 + k.k142 - t21 - q(0) * k.k31 - t7 * k.k35 - t4 * k.k36) + qdd(3) * (t6 * k.k23 + t7 * k.k22 - k.k141 - t22 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t25 - t24) + t6 * (t28 - t27) + t7 * t26 + k.k61 - qdd(0) * k.k143 - t5 * t29) + t5 * (qd(1) * qd(1) * t31 + k.k24 * qd(4) * t6 * qd(4) + t32 - qdd(1) * k.k140 - qdd(0) * k.k4 - t7 * (qdd(4) * k.k24 + qdd(1) * k.k24)) + t4 * (qdd(1) * t31 + t7 * (k.k24 * t13 - k.k24 * t16) + k.k47 + k.k140 * t13 - k.k24 * t33) + t6 * (k.k51 + k.k139 * t16 - qdd(4) * t34) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(1) * k.k19 - qdd(0) * k.k137 - t7 * (qd(4) * qd(4) * t34 + qdd(0) * k.k16 + t32 + qdd(4) * k.k139);
-  force[0] = t1 * (k.k32 * t35 - qdd(0) * k.k57) + t10 * (k.k30 * t36 - qdd(3) * k.k11) + k.k138 - k.k16 * qd(4) * t7 * qd(4) - k.k16 * t33 - k.k4 * t37 - k.k4 * t38 - t3 * (qdd(3) * k.k12 + k.k31 * t36) - t20 * (qdd(0) * k.k58 + k.k34 * t35);
-  moment[1] = -k.k25;
+  const S t2 = q(3) * k.k9;
+  const S t3 = cos(q(4));
+  const S t4 = cos(q(1));
+  const S t5 = k.k1 + k.k0 * q(3);
+  const S t6 = cos(t5);
+  const S t7 = sin(t5);
+  const S t8 = cos(t0);
+  const S t9 = (t1 * t7 + t8 * t6) * k.k96;
+  const S t10 = sin(q(1));
+  const S t11 = t1 * t10 + t8 * t4;
+  const S t12 = sin(q(4));
+  const S t13 = t1 * t12 + t8 * t3;
+  const S t14 = t7 * t12 + t6 * t3;
+  const S t15 = t7 * t10 + t6 * t4;
+  const S t16 = qd(0) * t8 * qd(0);
+  const S t17 = k.k90 - k.k23 * t16;
+  const S t18 = qd(3) * t6 * qd(3);
+  const S t19 = k.k25 * t18;
+  const S t20 = qd(1) * t4 * qd(1);
+  const S t21 = k.k5 * t20;
+  const S t22 = t10 * qdd(1);
+  const S t23 = k.k5 * t22;
+  const S t24 = qd(4) * t3 * qd(4);
+  const S t25 = k.k13 * t24;
+  const S t26 = t12 * qdd(4);
+  const S t27 = k.k13 * t26;
+  const S t28 = (t10 * t12 + t4 * t3) * k.k18;
+  const S t29 = (t1 * t6 - t8 * t7) * k.k10;
+  const S t30 = t1 * t4 - t8 * t10;
+  const S t31 = t1 * t3 - t8 * t12;
+  const S t32 = (t10 * t3 - t4 * t12) * k.k18;
+  const S t33 = t7 * t4 - t6 * t10;
+  const S t34 = t7 * t3 - t6 * t12;
+  const S t35 = t1 * qdd(0);
+  const S t36 = t4 * k.k15 + k.k103 + t8 * k.k104;
+  const S t37 = -(t10 * k.k15 + q(0) * k.k7 + t1 * k.k104);
+  const S t38 = -k.k7;
+  moment[0] = qdd(0) * (t1 * (t2 - q(0) * k.k41) - (t3 * k.k13 + t4 * k.k5 + t6 * k.k98 + t9 + t11 * k.k4 + t13 * k.k12 + k.k89 + t8 * k.k92)) + qdd(3) * (t4 * k.k17 + t14 * k.k16 + k.k87 + t8 * k.k91 - t9 - t6 * k.k97 - t15 * k.k16 - t3 * k.k17 - t7 * (t2 + q(0) * k.k11)) + q(0) * (t17 - t19 - t21 - t23 - t25 - t27) + q(3) * (k.k17 * t22 + k.k17 * t20 + k.k29 * t16 - k.k88 - k.k29 * t18 - k.k17 * t24 - k.k17 * t26) + qdd(4) * (t14 * k.k100 + k.k22 - t13 * k.k94 - t28 - t3 * k.k102) + qd(0) * qd(0) * (t29 + t30 * k.k26 + t1 * k.k93 + t31 * k.k30) + qd(1) * qd(1) * (t32 + t10 * k.k101 - t30 * k.k95 - t33 * k.k100) + qd(3) * qd(3) * (t33 * k.k27 + t7 * k.k99 - t29 - t34 * k.k27) + qd(4) * qd(4) * (t12 * k.k102 + t34 * k.k100 - t31 * k.k94 - t32) + t12 * k.k35 + t10 * k.k32 + t1 * k.k44 + t7 * k.k43 - qdd(1) * (t28 + t4 * k.k101 + t15 * k.k100 + k.k14 + t11 * k.k95);
+  force[0] = t17 - k.k41 * t35 - t19 - k.k11 * t7 * qdd(3) - t21 - t23 - t25 - t27;
+  moment[1] = -k.k19;
   force[1] = S(0);
-  moment[2] = qdd(0) * (t1 * k.k9 - k.k7 - t20 * k.k8) + qd(0) * qd(0) * (t20 * k.k39 + t1 * k.k40) + k.k20 * qd(1) * t4 * qd(1) - k.k20 * t5 * qdd(1);
+  moment[2] = k.k15 * qd(1) * t10 * qd(1) + k.k28 * qd(0) * t1 * qd(0) - k.k15 * t4 * qdd(1) - qdd(0) * (k.k7 + t8 * k.k6);
   force[2] = S(0);
-  moment[3] = t39 - k.k160 - t40 - t41;
+  moment[3] = -t36;
   force[3] = S(0);
-  moment[4] = t42;
-  force[4] = t43;
-  moment[5] = t1 * (t35 * k.k39 - qdd(0) * k.k8) + k.k48 - t37 * k.k20 - t38 * k.k20 - t20 * (qdd(0) * k.k9 + t35 * k.k40);
+  moment[4] = t37;
+  force[4] = t38;
+  moment[5] = k.k33 - t16 * k.k28 - t35 * k.k6 - t20 * k.k15 - t22 * k.k15;
   force[5] = S(0);
-  moment[6] = t42;
-  force[6] = t43;
-  moment[7] = t41 + k.k160 + t40 - t39;
+  moment[6] = t37;
+  force[6] = t38;
+  moment[7] = t36;
   force[7] = S(0);
 }
 
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes.
-/// Operations: 169 add/sub, 212 mul, 1 div, 10 sin/cos (392 in all).
+/// Operations: 105 add/sub, 141 mul, 1 div, 10 sin/cos (257 in all).
 template <class S>
 S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
-  const S t2 = k.k0 * q(3);
-  const S t3 = cos(t2);
-  const S t4 = sin(q(1));
-  const S t5 = cos(q(1));
-  const S t6 = sin(q(2));
-  const S t7 = cos(q(2));
-  const S t8 = sin(q(4));
-  const S t9 = cos(q(4));
-  const S t10 = q(3) * k.k41;
-  const S t11 = q(3) * k.k13;
-  const S t12 = sin(t2);
-  const S t13 = t12 * k.k156;
-  const S t14 = qdd(1) * k.k155;
-  const S t15 = qd(1) * qd(1);
-  const S t16 = k.k154 * t15;
-  const S t17 = qdd(2) * k.k162;
-  const S t18 = qd(2) * qd(2);
-  const S t19 = k.k161 * t18;
-  const S t20 = qdd(4) * k.k153;
-  const S t21 = qd(4) * qd(4);
-  const S t22 = k.k152 * t21;
-  const S t23 = qdd(4) * k.k152 + k.k153 * t21;
-  const S t24 = qdd(2) * k.k161 + k.k162 * t18;
-  const S t25 = qdd(1) * k.k154 + k.k155 * t15;
-  const S t26 = cos(t0);
-  const S t27 = q(3) * k.k42;
-  const S t28 = q(3) * k.k15;
-  const S t29 = t3 * k.k156;
-  const S t30 = qdd(1) * k.k145;
-  const S t31 = k.k144 * t15;
-  const S t32 = qdd(4) * k.k144 + k.k145 * t21;
-  const S t33 = k.k144 * t21;
-  const S t34 = qdd(4) * k.k145;
-  const S t35 = qdd(1) * k.k144 + k.k145 * t15;
-  const S t36 = q(3) * k.k21;
-  const S t37 = t36 - q(0) * k.k4 - t8 * k.k24 - t6 * k.k20;
-  const S t38 = qdd(3) * k.k21;
-  const S t39 = t7 * k.k20 + k.k140 + t9 * k.k24;
-  const S t40 = qd(4) * t9 * qd(4);
-  const S t41 = t8 * qdd(4);
-  const S t42 = qd(2) * t7 * qd(2);
-  const S t43 = t6 * qdd(2);
-  const S t44 = t36 + q(0) * k.k16;
-  const S t45 = qd(0) * qd(0);
-  const S t46 = qd(3) * qd(3);
-  out = (t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k159 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k158 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k157 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k151 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k150 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k149 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k147 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k146 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k148 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k142 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k141 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k143 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - t40 * k.k24 - t41 * k.k24 - t42 * k.k20 - t43 * k.k20) + t8 * (k.k51 + k.k139 * t21 - qdd(4) * t44) + t6 * (k.k48 + k.k160 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k137 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t44 + qdd(0) * k.k16 + t38 + qdd(4) * k.k139)) / (t1 * (k.k32 * t45 - qdd(0) * k.k57) + t12 * (k.k30 * t46 - qdd(3) * k.k11) + k.k138 - k.k16 * t40 - k.k16 * t41 - k.k7 * t42 - k.k7 * t43 - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t4 * qdd(1) - t3 * (qdd(3) * k.k12 + k.k31 * t46) - t26 * (qdd(0) * k.k58 + k.k34 * t45));
+  const S t2 = cos(q(4));
+  const S t3 = cos(q(2));
+  const S t4 = cos(q(1));
+  const S t5 = k.k1 + k.k0 * q(3);
+  const S t6 = cos(t5);
+  const S t7 = sin(t5);
+  const S t8 = cos(t0);
+  const S t9 = (t1 * t7 + t8 * t6) * k.k96;
+  const S t10 = sin(q(1));
+  const S t11 = t1 * t10 + t8 * t4;
+  const S t12 = sin(q(2));
+  const S t13 = t1 * t12 + t8 * t3;
+  const S t14 = sin(q(4));
+  const S t15 = t1 * t14 + t8 * t2;
+  const S t16 = k.k90 - k.k23 * qd(0) * t8 * qd(0);
+  const S t17 = k.k25 * qd(3) * t6 * qd(3);
+  const S t18 = k.k11 * t7 * qdd(3);
+  const S t19 = k.k5 * qd(1) * t4 * qd(1);
+  const S t20 = k.k5 * t10 * qdd(1);
+  const S t21 = k.k7 * qd(2) * t3 * qd(2);
+  const S t22 = k.k7 * t12 * qdd(2);
+  const S t23 = k.k13 * qd(4) * t2 * qd(4);
+  const S t24 = k.k13 * t14 * qdd(4);
+  const S t25 = t7 * t14 + t6 * t2;
+  const S t26 = t7 * t10 + t6 * t4;
+  const S t27 = (t10 * t14 + t4 * t2) * k.k18;
+  const S t28 = (t10 * t12 + t4 * t3) * k.k15;
+  const S t29 = (t1 * t6 - t8 * t7) * k.k10;
+  const S t30 = t1 * t4 - t8 * t10;
+  const S t31 = t1 * t3 - t8 * t12;
+  const S t32 = t1 * t2 - t8 * t14;
+  const S t33 = (t10 * t3 - t4 * t12) * k.k15;
+  const S t34 = (t10 * t2 - t4 * t14) * k.k18;
+  const S t35 = t7 * t4 - t6 * t10;
+  const S t36 = t7 * t2 - t6 * t14;
+  out = (qdd(0) * (t1 * (q(3) * k.k9 - q(0) * k.k41) - (t2 * k.k13 + t3 * k.k7 + t4 * k.k5 + t6 * k.k98 + t9 + t11 * k.k4 + t13 * k.k6 + t15 * k.k12 + k.k89 + t8 * k.k92)) + q(0) * (t16 - t17 - t18 - t19 - t20 - t21 - t22 - t23 - t24) + qdd(3) * (t4 * k.k17 + t25 * k.k16 + k.k87 + t8 * k.k91 - t9 - t6 * k.k97 - k.k9 * q(3) * t7 - t26 * k.k16 - t2 * k.k17) + qdd(1) * (k.k17 * q(3) * t10 - k.k14 - t11 * k.k95 - t26 * k.k100 - t4 * k.k101 - t27 - t28) + qd(0) * qd(0) * (t29 + t30 * k.k26 + t31 * k.k28 + t32 * k.k30 + k.k29 * t8 * q(3) + t1 * k.k93) + qd(1) * qd(1) * (t33 + t34 + t10 * k.k101 + k.k17 * q(3) * t4 - t30 * k.k95 - t35 * k.k100) + qdd(4) * (t25 * k.k100 + k.k22 - t15 * k.k94 - t27 - t2 * k.k102 - k.k17 * q(3) * t14) + qd(3) * qd(3) * (t35 * k.k27 + t7 * k.k99 - t29 - k.k29 * q(3) * t6 - t36 * k.k27) + qd(4) * qd(4) * (t14 * k.k102 + t36 * k.k100 - t32 * k.k94 - t34 - k.k17 * q(3) * t2) + qd(2) * qd(2) * (t12 * k.k103 - t31 * k.k104 - t33) + t14 * k.k35 + t12 * k.k33 + t10 * k.k32 + t7 * k.k43 + t1 * k.k44 - q(3) * k.k88 - qdd(2) * (t3 * k.k103 + t28 + k.k19 + t13 * k.k104)) / (t16 - k.k41 * t1 * qdd(0) - t17 - t18 - t19 - t20 - t21 - t22 - t23 - t24);
   return out;
 }
 
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.)
-/// Operations: 155 add/sub, 189 mul, 0 div, 10 sin/cos (354 in all).
+/// Operations: 96 add/sub, 139 mul, 0 div, 10 sin/cos (245 in all).
 template <class S>
 S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
-  const S t2 = k.k0 * q(3);
-  const S t3 = cos(t2);
-  const S t4 = sin(q(1));
-  const S t5 = cos(q(1));
-  const S t6 = sin(q(2));
-  const S t7 = cos(q(2));
-  const S t8 = sin(q(4));
-  const S t9 = cos(q(4));
-  const S t10 = q(3) * k.k41;
-  const S t11 = q(3) * k.k13;
-  const S t12 = sin(t2);
-  const S t13 = t12 * k.k156;
-  const S t14 = qdd(1) * k.k155;
-  const S t15 = qd(1) * qd(1);
-  const S t16 = k.k154 * t15;
-  const S t17 = qdd(2) * k.k162;
-  const S t18 = qd(2) * qd(2);
-  const S t19 = k.k161 * t18;
-  const S t20 = qdd(4) * k.k153;
-  const S t21 = qd(4) * qd(4);
-  const S t22 = k.k152 * t21;
-  const S t23 = qdd(4) * k.k152 + k.k153 * t21;
-  const S t24 = qdd(2) * k.k161 + k.k162 * t18;
-  const S t25 = qdd(1) * k.k154 + k.k155 * t15;
-  const S t26 = cos(t0);
-  const S t27 = q(3) * k.k42;
-  const S t28 = q(3) * k.k15;
-  const S t29 = t3 * k.k156;
-  const S t30 = qdd(1) * k.k145;
-  const S t31 = k.k144 * t15;
-  const S t32 = qdd(4) * k.k144 + k.k145 * t21;
-  const S t33 = k.k144 * t21;
-  const S t34 = qdd(4) * k.k145;
-  const S t35 = qdd(1) * k.k144 + k.k145 * t15;
-  const S t36 = q(3) * k.k21;
-  const S t37 = t36 - q(0) * k.k4 - t8 * k.k24 - t6 * k.k20;
-  const S t38 = qdd(3) * k.k21;
-  const S t39 = t7 * k.k20 + k.k140 + t9 * k.k24;
-  const S t40 = t36 + q(0) * k.k16;
-  out = t1 * (qd(0) * qd(0) * (t3 * k.k14 + t4 * k.k37 + t5 * k.k38 + t6 * k.k39 + t7 * k.k40 + t8 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k159 - t10) + qdd(0) * (t5 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k158 + t11 - q(0) * k.k57 - t8 * k.k17 - t6 * k.k8 - t4 * k.k5 - t13) + t5 * (t14 - t16) + t7 * (t17 - t19) + t9 * (t20 - t22) + k.k62 - k.k14 * qd(3) * t3 * qd(3) - qdd(3) * (k.k157 + t13) - t8 * t23 - t6 * t24 - t4 * t25) + t26 * (qd(0) * qd(0) * (t5 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k151 + t27 - q(0) * k.k34 - t8 * k.k44 - t6 * k.k40 - t4 * k.k38 - t12 * k.k14) + qdd(0) * (t28 - k.k150 - q(0) * k.k58 - t9 * k.k17 - t8 * k.k18 - t7 * k.k8 - t6 * k.k9 - t5 * k.k5 - t4 * k.k6 - t29) + t4 * (t16 - t14) + t6 * (t19 - t17) + t8 * (t22 - t20) + qdd(3) * (k.k149 - t29) + k.k63 + k.k14 * qd(3) * t12 * qd(3) - t9 * t23 - t7 * t24 - t5 * t25) + t12 * (qd(3) * qd(3) * (t4 * k.k35 + t5 * k.k36 + q(0) * k.k30 + k.k147 + t10 - t9 * k.k36 - t8 * k.k35) + qdd(3) * (t5 * k.k23 + t8 * k.k22 + k.k146 - t11 - q(0) * k.k11 - t9 * k.k23 - t4 * k.k22) + t5 * (t30 - t31) + t8 * t32 + t9 * (t33 - t34) + k.k60 + qdd(0) * k.k148 - t4 * t35) + t3 * (qd(3) * qd(3) * (t5 * k.k35 + t8 * k.k36 + k.k142 - t27 - q(0) * k.k31 - t9 * k.k35 - t4 * k.k36) + qdd(3) * (t8 * k.k23 + t9 * k.k22 - k.k141 - t28 - q(0) * k.k12 - t5 * k.k22 - t4 * k.k23) + t4 * (t31 - t30) + t8 * (t34 - t33) + t9 * t32 + k.k61 - qdd(0) * k.k143 - t5 * t35) + t5 * (qd(1) * qd(1) * t37 + k.k20 * qd(2) * t6 * qd(2) + k.k24 * qd(4) * t8 * qd(4) + t38 - qdd(0) * k.k4 - k.k24 * t9 * qdd(4) - k.k20 * t7 * qdd(2) - qdd(1) * t39) + t4 * (qdd(1) * t37 + qd(1) * qd(1) * t39 + k.k47 - k.k24 * qd(4) * t9 * qd(4) - k.k24 * t8 * qdd(4) - k.k20 * qd(2) * t7 * qd(2) - k.k20 * t6 * qdd(2)) + t8 * (k.k51 + k.k139 * t21 - qdd(4) * t40) + t6 * (k.k48 + k.k160 * t18 - k.k7 * q(0) * qdd(2)) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k137 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t40 + qdd(0) * k.k16 + t38 + qdd(4) * k.k139);
+  const S t2 = cos(q(4));
+  const S t3 = cos(q(2));
+  const S t4 = cos(q(1));
+  const S t5 = k.k1 + k.k0 * q(3);
+  const S t6 = cos(t5);
+  const S t7 = sin(t5);
+  const S t8 = cos(t0);
+  const S t9 = (t1 * t7 + t8 * t6) * k.k96;
+  const S t10 = sin(q(1));
+  const S t11 = t1 * t10 + t8 * t4;
+  const S t12 = sin(q(2));
+  const S t13 = t1 * t12 + t8 * t3;
+  const S t14 = sin(q(4));
+  const S t15 = t1 * t14 + t8 * t2;
+  const S t16 = t7 * t14 + t6 * t2;
+  const S t17 = t7 * t10 + t6 * t4;
+  const S t18 = (t10 * t14 + t4 * t2) * k.k18;
+  const S t19 = (t10 * t12 + t4 * t3) * k.k15;
+  const S t20 = (t1 * t6 - t8 * t7) * k.k10;
+  const S t21 = t1 * t4 - t8 * t10;
+  const S t22 = t1 * t3 - t8 * t12;
+  const S t23 = t1 * t2 - t8 * t14;
+  const S t24 = (t10 * t3 - t4 * t12) * k.k15;
+  const S t25 = (t10 * t2 - t4 * t14) * k.k18;
+  const S t26 = t7 * t4 - t6 * t10;
+  const S t27 = t7 * t2 - t6 * t14;
+  out = qdd(0) * (t1 * (q(3) * k.k9 - q(0) * k.k41) - (t2 * k.k13 + t3 * k.k7 + t4 * k.k5 + t6 * k.k98 + t9 + t11 * k.k4 + t13 * k.k6 + t15 * k.k12 + k.k89 + t8 * k.k92)) + q(0) * (k.k90 - k.k23 * qd(0) * t8 * qd(0) - k.k25 * qd(3) * t6 * qd(3) - k.k11 * t7 * qdd(3) - k.k5 * qd(1) * t4 * qd(1) - k.k5 * t10 * qdd(1) - k.k7 * qd(2) * t3 * qd(2) - k.k7 * t12 * qdd(2) - k.k13 * qd(4) * t2 * qd(4) - k.k13 * t14 * qdd(4)) + qdd(3) * (t4 * k.k17 + t16 * k.k16 + k.k87 + t8 * k.k91 - t9 - t6 * k.k97 - k.k9 * q(3) * t7 - t17 * k.k16 - t2 * k.k17) + qdd(1) * (k.k17 * q(3) * t10 - k.k14 - t11 * k.k95 - t17 * k.k100 - t4 * k.k101 - t18 - t19) + qd(0) * qd(0) * (t20 + t21 * k.k26 + t22 * k.k28 + t23 * k.k30 + k.k29 * t8 * q(3) + t1 * k.k93) + qd(1) * qd(1) * (t24 + t25 + t10 * k.k101 + k.k17 * q(3) * t4 - t21 * k.k95 - t26 * k.k100) + qdd(4) * (t16 * k.k100 + k.k22 - t15 * k.k94 - t18 - t2 * k.k102 - k.k17 * q(3) * t14) + qd(3) * qd(3) * (t26 * k.k27 + t7 * k.k99 - t20 - k.k29 * q(3) * t6 - t27 * k.k27) + qd(4) * qd(4) * (t14 * k.k102 + t27 * k.k100 - t23 * k.k94 - t25 - k.k17 * q(3) * t2) + qd(2) * qd(2) * (t12 * k.k103 - t22 * k.k104 - t24) + t14 * k.k35 + t12 * k.k33 + t10 * k.k32 + t7 * k.k43 + t1 * k.k44 - q(3) * k.k88 - qdd(2) * (t3 * k.k103 + t19 + k.k19 + t13 * k.k104);
   return out;
 }
 
 /// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g).
-/// Operations: 14 add/sub, 31 mul, 0 div, 10 sin/cos (55 in all).
+/// Operations: 12 add/sub, 27 mul, 0 div, 10 sin/cos (49 in all).
 template <class S>
 S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = qd(0) * qd(0);
-  const S t3 = k.k0 * q(3);
-  const S t4 = sin(t3);
-  const S t5 = qd(3) * qd(3);
-  const S t6 = cos(q(4));
-  const S t7 = sin(q(4));
-  const S t8 = cos(q(2));
-  const S t9 = sin(q(2));
-  const S t10 = cos(q(1));
-  const S t11 = sin(q(1));
-  const S t12 = cos(t3);
-  const S t13 = cos(t0);
-  out = t1 * (k.k32 * t2 - qdd(0) * k.k57) + t4 * (k.k30 * t5 - qdd(3) * k.k11) + k.k138 - k.k16 * qd(4) * t6 * qd(4) - k.k16 * t7 * qdd(4) - k.k7 * qd(2) * t8 * qd(2) - k.k7 * t9 * qdd(2) - k.k4 * qd(1) * t10 * qd(1) - k.k4 * t11 * qdd(1) - t12 * (qdd(3) * k.k12 + k.k31 * t5) - t13 * (qdd(0) * k.k58 + k.k34 * t2);
+  const S t0 = cos(q(4));
+  const S t1 = sin(q(4));
+  const S t2 = cos(q(2));
+  const S t3 = sin(q(2));
+  const S t4 = cos(q(1));
+  const S t5 = sin(q(1));
+  const S t6 = k.k1 + k.k0 * q(3);
+  const S t7 = cos(t6);
+  const S t8 = sin(t6);
+  const S t9 = q(0) * k.k0 + k.k1;
+  const S t10 = cos(t9);
+  const S t11 = sin(t9);
+  out = k.k90 - k.k13 * qd(4) * t0 * qd(4) - k.k13 * t1 * qdd(4) - k.k7 * qd(2) * t2 * qd(2) - k.k7 * t3 * qdd(2) - k.k5 * qd(1) * t4 * qd(1) - k.k5 * t5 * qdd(1) - k.k25 * qd(3) * t7 * qd(3) - k.k11 * t8 * qdd(3) - k.k23 * qd(0) * t10 * qd(0) - k.k41 * t11 * qdd(0);
   return out;
 }
 
 /// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.)
-/// Operations: 184 add/sub, 235 mul, 0 div, 10 sin/cos (429 in all).
+/// Operations: 116 add/sub, 166 mul, 0 div, 10 sin/cos (292 in all).
 template <class S>
 Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, 1> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = k.k0 * q(3);
-  const S t4 = cos(t3);
-  const S t5 = sin(t3);
+  const S t2 = k.k1 + k.k0 * q(3);
+  const S t3 = cos(t2);
+  const S t4 = cos(q(4));
+  const S t5 = cos(q(2));
   const S t6 = cos(q(1));
-  const S t7 = cos(q(2));
-  const S t8 = t7 * qdd(2);
-  const S t9 = cos(q(4));
-  const S t10 = t9 * qdd(4);
+  const S t7 = sin(t0);
+  const S t8 = sin(t2);
+  const S t9 = sin(q(1));
+  const S t10 = sin(q(2));
   const S t11 = sin(q(4));
-  const S t12 = qd(4) * t11 * qd(4);
-  const S t13 = sin(q(2));
-  const S t14 = qd(2) * t13 * qd(2);
-  const S t15 = sin(q(1));
-  const S t16 = qd(0) * qd(0);
-  const S t17 = qd(3) * qd(3);
-  const S t18 = qd(4) * t9 * qd(4);
-  const S t19 = t11 * qdd(4);
-  const S t20 = qd(2) * t7 * qd(2);
-  const S t21 = t13 * qdd(2);
-  const S t22 = q(3) * k.k41;
-  const S t23 = q(3) * k.k13;
-  const S t24 = t5 * k.k156;
-  const S t25 = qdd(1) * k.k155;
-  const S t26 = qd(1) * qd(1);
-  const S t27 = k.k154 * t26;
-  const S t28 = qdd(2) * k.k162;
-  const S t29 = qd(2) * qd(2);
-  const S t30 = k.k161 * t29;
-  const S t31 = qdd(4) * k.k153;
-  const S t32 = qd(4) * qd(4);
-  const S t33 = k.k152 * t32;
-  const S t34 = qdd(4) * k.k152 + k.k153 * t32;
-  const S t35 = qdd(2) * k.k161 + k.k162 * t29;
-  const S t36 = qdd(1) * k.k154 + k.k155 * t26;
-  const S t37 = q(3) * k.k42;
-  const S t38 = q(3) * k.k15;
-  const S t39 = t4 * k.k156;
-  const S t40 = qdd(1) * k.k145;
-  const S t41 = k.k144 * t26;
-  const S t42 = qdd(4) * k.k144 + k.k145 * t32;
-  const S t43 = k.k144 * t32;
-  const S t44 = qdd(4) * k.k145;
-  const S t45 = qdd(1) * k.k144 + k.k145 * t26;
-  const S t46 = q(3) * k.k21;
-  const S t47 = t46 - q(0) * k.k4 - t11 * k.k24 - t13 * k.k20;
-  const S t48 = qdd(3) * k.k21;
-  const S t49 = t7 * k.k20 + k.k140 + t9 * k.k24;
-  const S t50 = t46 + q(0) * k.k16;
-  out(0) = qdd(0) * (k.k163 + t1 * k.k57 - t2 * k.k58) + qdd(3) * (t4 * k.k11 - k.k10 - t5 * k.k12) + k.k4 * t6 * qdd(1) + k.k7 * t8 + k.k16 * t10 - k.k16 * t12 - k.k7 * t14 - k.k4 * qd(1) * t15 * qd(1) - qd(3) * qd(3) * (t4 * k.k30 + t5 * k.k31) - qd(0) * qd(0) * (t1 * k.k32 + t2 * k.k34);
-  out(1) = t2 * (k.k32 * t16 - qdd(0) * k.k57) + t5 * (k.k30 * t17 - qdd(3) * k.k11) + k.k138 - k.k16 * t18 - k.k16 * t19 - k.k7 * t20 - k.k7 * t21 - k.k4 * qd(1) * t6 * qd(1) - k.k4 * t15 * qdd(1) - t4 * (qdd(3) * k.k12 + k.k31 * t17) - t1 * (qdd(0) * k.k58 + k.k34 * t16);
-  out(2) = t2 * (qd(0) * qd(0) * (t4 * k.k14 + t15 * k.k37 + t6 * k.k38 + t13 * k.k39 + t7 * k.k40 + t11 * k.k43 + t9 * k.k44 + q(0) * k.k32 + k.k159 - t22) + qdd(0) * (t6 * k.k6 + t7 * k.k9 + t9 * k.k18 + k.k158 + t23 - q(0) * k.k57 - t11 * k.k17 - t13 * k.k8 - t15 * k.k5 - t24) + t6 * (t25 - t27) + t7 * (t28 - t30) + t9 * (t31 - t33) + k.k62 - k.k14 * qd(3) * t4 * qd(3) - qdd(3) * (k.k157 + t24) - t11 * t34 - t13 * t35 - t15 * t36) + t1 * (qd(0) * qd(0) * (t6 * k.k37 + t7 * k.k39 + t9 * k.k43 + k.k151 + t37 - q(0) * k.k34 - t11 * k.k44 - t13 * k.k40 - t15 * k.k38 - t5 * k.k14) + qdd(0) * (t38 - k.k150 - q(0) * k.k58 - t9 * k.k17 - t11 * k.k18 - t7 * k.k8 - t13 * k.k9 - t6 * k.k5 - t15 * k.k6 - t39) + t15 * (t27 - t25) + t13 * (t30 - t28) + t11 * (t33 - t31) + qdd(3) * (k.k149 - t39) + k.k63 + k.k14 * qd(3) * t5 * qd(3) - t9 * t34 - t7 * t35 - t6 * t36) + t5 * (qd(3) * qd(3) * (t15 * k.k35 + t6 * k.k36 + q(0) * k.k30 + k.k147 + t22 - t9 * k.k36 - t11 * k.k35) + qdd(3) * (t6 * k.k23 + t11 * k.k22 + k.k146 - t23 - q(0) * k.k11 - t9 * k.k23 - t15 * k.k22) + t6 * (t40 - t41) + t11 * t42 + t9 * (t43 - t44) + k.k60 + qdd(0) * k.k148 - t15 * t45) + t4 * (qd(3) * qd(3) * (t6 * k.k35 + t11 * k.k36 + k.k142 - t37 - q(0) * k.k31 - t9 * k.k35 - t15 * k.k36) + qdd(3) * (t11 * k.k23 + t9 * k.k22 - k.k141 - t38 - q(0) * k.k12 - t6 * k.k22 - t15 * k.k23) + t15 * (t41 - t40) + t11 * (t44 - t43) + t9 * t42 + k.k61 - qdd(0) * k.k143 - t6 * t45) + t6 * (qd(1) * qd(1) * t47 + t14 * k.k20 + t12 * k.k24 + t48 - qdd(0) * k.k4 - t10 * k.k24 - t8 * k.k20 - qdd(1) * t49) + t15 * (qdd(1) * t47 + qd(1) * qd(1) * t49 + k.k47 - t18 * k.k24 - t19 * k.k24 - t20 * k.k20 - t21 * k.k20) + t11 * (k.k51 + k.k139 * t32 - qdd(4) * t50) + t13 * (k.k48 + k.k160 * t29 - k.k7 * q(0) * qdd(2)) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k137 - t7 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) - t9 * (qd(4) * qd(4) * t50 + qdd(0) * k.k16 + t48 + qdd(4) * k.k139);
+  const S t12 = k.k90 - k.k23 * qd(0) * t1 * qd(0);
+  const S t13 = k.k25 * qd(3) * t3 * qd(3);
+  const S t14 = k.k11 * t8 * qdd(3);
+  const S t15 = k.k5 * qd(1) * t6 * qd(1);
+  const S t16 = k.k5 * t9 * qdd(1);
+  const S t17 = k.k7 * qd(2) * t5 * qd(2);
+  const S t18 = k.k7 * t10 * qdd(2);
+  const S t19 = k.k13 * qd(4) * t4 * qd(4);
+  const S t20 = k.k13 * t11 * qdd(4);
+  const S t21 = (t7 * t8 + t1 * t3) * k.k96;
+  const S t22 = t7 * t9 + t1 * t6;
+  const S t23 = t7 * t10 + t1 * t5;
+  const S t24 = t7 * t11 + t1 * t4;
+  const S t25 = t8 * t11 + t3 * t4;
+  const S t26 = t8 * t9 + t3 * t6;
+  const S t27 = (t9 * t11 + t6 * t4) * k.k18;
+  const S t28 = (t9 * t10 + t6 * t5) * k.k15;
+  const S t29 = (t7 * t3 - t1 * t8) * k.k10;
+  const S t30 = t7 * t6 - t1 * t9;
+  const S t31 = t7 * t5 - t1 * t10;
+  const S t32 = t7 * t4 - t1 * t11;
+  const S t33 = (t9 * t5 - t6 * t10) * k.k15;
+  const S t34 = (t9 * t4 - t6 * t11) * k.k18;
+  const S t35 = t8 * t6 - t3 * t9;
+  const S t36 = t8 * t4 - t3 * t11;
+  out(0) = qdd(0) * (k.k105 + t1 * k.k41) + qdd(3) * (t3 * k.k11 - k.k8) + k.k13 * t4 * qdd(4) + k.k7 * t5 * qdd(2) + k.k5 * t6 * qdd(1) - k.k23 * qd(0) * t7 * qd(0) - k.k25 * qd(3) * t8 * qd(3) - k.k5 * qd(1) * t9 * qd(1) - k.k7 * qd(2) * t10 * qd(2) - k.k13 * qd(4) * t11 * qd(4);
+  out(1) = t12 - k.k41 * t7 * qdd(0) - t13 - t14 - t15 - t16 - t17 - t18 - t19 - t20;
+  out(2) = qdd(0) * (t7 * (q(3) * k.k9 - q(0) * k.k41) - (t4 * k.k13 + t5 * k.k7 + t6 * k.k5 + t3 * k.k98 + t21 + t22 * k.k4 + t23 * k.k6 + t24 * k.k12 + k.k89 + t1 * k.k92)) + q(0) * (t12 - t13 - t14 - t15 - t16 - t17 - t18 - t19 - t20) + qdd(3) * (t6 * k.k17 + t25 * k.k16 + k.k87 + t1 * k.k91 - t21 - t3 * k.k97 - k.k9 * q(3) * t8 - t26 * k.k16 - t4 * k.k17) + qdd(1) * (k.k17 * q(3) * t9 - k.k14 - t22 * k.k95 - t26 * k.k100 - t6 * k.k101 - t27 - t28) + qd(0) * qd(0) * (t29 + t30 * k.k26 + t31 * k.k28 + t32 * k.k30 + k.k29 * t1 * q(3) + t7 * k.k93) + qd(1) * qd(1) * (t33 + t34 + t9 * k.k101 + k.k17 * q(3) * t6 - t30 * k.k95 - t35 * k.k100) + qdd(4) * (t25 * k.k100 + k.k22 - t24 * k.k94 - t27 - t4 * k.k102 - k.k17 * q(3) * t11) + qd(3) * qd(3) * (t35 * k.k27 + t8 * k.k99 - t29 - k.k29 * q(3) * t3 - t36 * k.k27) + qd(4) * qd(4) * (t11 * k.k102 + t36 * k.k100 - t32 * k.k94 - t34 - k.k17 * q(3) * t4) + qd(2) * qd(2) * (t10 * k.k103 - t31 * k.k104 - t33) + t11 * k.k35 + t10 * k.k33 + t9 * k.k32 + t8 * k.k43 + t7 * k.k44 - q(3) * k.k88 - qdd(2) * (t5 * k.k103 + t28 + k.k19 + t23 * k.k104);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order.
-/// Operations: 426 add/sub, 479 mul, 0 div, 10 sin/cos (915 in all).
+/// Operations: 224 add/sub, 311 mul, 0 div, 10 sin/cos (545 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, 3 * kDof> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = qd(0) * qd(0);
-  const S t3 = k.k70 * t2 - qdd(0) * k.k34;
-  const S t4 = cos(t0);
-  const S t5 = qdd(0) * k.k32 + k.k66 * t2;
-  const S t6 = cos(q(1));
-  const S t7 = t6 * qd(1);
-  const S t8 = qd(1) * t7;
-  const S t9 = k.k4 * t8;
-  const S t10 = sin(q(1));
-  const S t11 = t10 * qdd(1);
-  const S t12 = k.k4 * t11;
-  const S t13 = cos(q(2));
-  const S t14 = t13 * qd(2);
-  const S t15 = qd(2) * t14;
-  const S t16 = k.k7 * t15;
-  const S t17 = sin(q(2));
-  const S t18 = t17 * qdd(2);
-  const S t19 = k.k7 * t18;
-  const S t20 = k.k0 * q(3);
-  const S t21 = sin(t20);
-  const S t22 = qd(3) * qd(3);
-  const S t23 = k.k78 * t22 - qdd(3) * k.k31;
-  const S t24 = cos(t20);
-  const S t25 = qdd(3) * k.k30 + k.k77 * t22;
-  const S t26 = cos(q(4));
-  const S t27 = t26 * qd(4);
-  const S t28 = qd(4) * t27;
-  const S t29 = k.k16 * t28;
-  const S t30 = sin(q(4));
-  const S t31 = t30 * qdd(4);
-  const S t32 = k.k16 * t31;
-  const S t33 = t10 * qd(1);
-  const S t34 = t17 * qd(2);
-  const S t35 = t30 * qd(4);
-  const S t36 = t6 * k.k4;
-  const S t37 = t13 * k.k7;
-  const S t38 = t26 * k.k16;
-  const S t39 = qd(1) * t33;
-  const S t40 = t6 * qdd(1);
-  const S t41 = qd(2) * t34;
-  const S t42 = t13 * qdd(2);
-  const S t43 = qd(4) * t35;
-  const S t44 = t26 * qdd(4);
-  const S t45 = q(3) * k.k99;
-  const S t46 = t24 * k.k14;
-  const S t47 = q(3) * k.k41;
-  const S t48 = qd(1) * qd(1);
-  const S t49 = qdd(1) * k.k6 - k.k5 * t48;
-  const S t50 = qdd(1) * k.k5 + k.k6 * t48;
-  const S t51 = qd(2) * qd(2);
-  const S t52 = qdd(2) * k.k9 - k.k8 * t51;
-  const S t53 = qdd(2) * k.k8 + k.k9 * t51;
-  const S t54 = qd(4) * qd(4);
-  const S t55 = qdd(4) * k.k18 - k.k17 * t54;
-  const S t56 = qdd(4) * k.k17 + k.k18 * t54;
-  const S t57 = q(3) * k.k100;
-  const S t58 = q(3) * k.k42;
-  const S t59 = t21 * k.k14;
-  const S t60 = t1 * k.k154;
-  const S t61 = t4 * k.k155;
-  const S t62 = t21 * k.k144;
-  const S t63 = t24 * k.k145;
-  const S t64 = t17 * k.k20;
-  const S t65 = t30 * k.k24;
-  const S t66 = q(0) * k.k4;
-  const S t67 = q(3) * k.k21;
-  const S t68 = t4 * k.k154;
-  const S t69 = t24 * k.k144;
-  const S t70 = t13 * k.k20;
-  const S t71 = t26 * k.k24;
-  const S t72 = t21 * k.k145;
-  const S t73 = t1 * k.k155;
-  const S t74 = t68 + t69 + t70 + k.k140 + t71 - t72 - t73;
-  const S t75 = t24 * k.k22;
-  const S t76 = t21 * k.k23;
-  const S t77 = qd(3) * qd(3) * (t24 * k.k35 + t21 * k.k36);
-  const S t78 = t67 - t66 - t65 - t64 - t63 - t62 - t61 - t60;
-  const S t79 = t22 * k.k35;
-  const S t80 = qdd(3) * k.k22;
-  const S t81 = t24 * (qdd(3) * k.k23 + t22 * k.k36);
-  const S t82 = t51 * k.k161 - qdd(2) * k.k162 - qdd(0) * k.k9 - t2 * k.k40;
-  const S t83 = qdd(0) * k.k8;
-  const S t84 = qdd(2) * k.k161;
-  const S t85 = t51 * k.k162;
-  const S t86 = t2 * k.k39;
-  const S t87 = t51 * k.k20 - t48 * k.k20;
-  const S t88 = qdd(2) * k.k20 + qdd(1) * k.k20;
-  const S t89 = t4 * k.k14;
-  const S t90 = qdd(1) * k.k23 - t48 * k.k22;
-  const S t91 = qdd(1) * k.k22 + t48 * k.k23;
-  const S t92 = t54 * k.k22 - qdd(4) * k.k23;
-  const S t93 = qdd(4) * k.k22 + t54 * k.k23;
-  const S t94 = t1 * k.k14;
-  const S t95 = t1 * k.k152;
-  const S t96 = t4 * k.k153;
-  const S t97 = t10 * k.k24;
-  const S t98 = q(0) * k.k16;
-  const S t99 = t4 * k.k152;
-  const S t100 = t6 * k.k24;
-  const S t101 = t1 * k.k153;
-  const S t102 = t99 + t72 + k.k139 + t100 - t69 - t101;
-  const S t103 = t62 + t63 - t67 - t98 - t97 - t96 - t95;
-  const S t104 = q(3) * k.k101;
-  const S t105 = q(3) * k.k102;
-  const S t106 = q(3) * k.k103;
-  const S t107 = t24 * k.k168;
-  const S t108 = t21 * k.k169;
-  const S t109 = t24 * k.k169;
-  const S t110 = t21 * k.k168;
-  const S t111 = q(3) * k.k13;
-  const S t112 = q(3) * k.k15;
-  out(0, 0) = t1 * t3 - t4 * t5;
-  out(0, 1) = -(t9 + t12);
-  out(0, 2) = -(t16 + t19);
-  out(0, 3) = t21 * t23 - t24 * t25;
-  out(0, 4) = -(t29 + t32);
-  out(0, 5) = -(qd(0) * (t4 * k.k65 + t1 * k.k69));
-  out(0, 6) = -(k.k71 * t33);
-  out(0, 7) = -(k.k74 * t34);
-  out(0, 8) = -(qd(3) * (t24 * k.k79 + t21 * k.k80));
-  out(0, 9) = -(k.k82 * t35);
-  out(0, 10) = k.k163 + t4 * k.k57 - t1 * k.k58;
-  out(0, 11) = t36;
-  out(0, 12) = t37;
-  out(0, 13) = t24 * k.k11 - k.k10 - t21 * k.k12;
-  out(0, 14) = t38;
-  out(1, 0) = t1 * t5 + t4 * t3;
-  out(1, 1) = k.k4 * t39 - k.k4 * t40;
-  out(1, 2) = k.k7 * t41 - k.k7 * t42;
-  out(1, 3) = t21 * t25 + t24 * t23;
-  out(1, 4) = k.k16 * t43 - k.k16 * t44;
-  out(1, 5) = qd(0) * (t1 * k.k65 - t4 * k.k69);
-  out(1, 6) = -(t7 * k.k71);
-  out(1, 7) = -(t14 * k.k74);
-  out(1, 8) = qd(3) * (t21 * k.k79 - t24 * k.k80);
-  out(1, 9) = -(t27 * k.k82);
-  out(1, 10) = -(t4 * k.k58 + t1 * k.k57);
-  out(1, 11) = -(t10 * k.k4);
-  out(1, 12) = -(t17 * k.k7);
-  out(1, 13) = -(t24 * k.k12 + t21 * k.k11);
-  out(1, 14) = -(t30 * k.k16);
-  out(2, 0) = t1 * (qd(0) * qd(0) * (t21 * k.k33 + t10 * k.k85 + t17 * k.k95 + t30 * k.k108 + q(0) * k.k66 + k.k41 - t45 - t26 * k.k109 - t13 * k.k96 - t6 * k.k86) + qdd(0) * (t46 + t10 * k.k37 + t6 * k.k38 + t17 * k.k39 + t13 * k.k40 + t30 * k.k43 + t26 * k.k44 + q(0) * k.k32 + k.k159 - t47) + t10 * t49 + t6 * t50 + t17 * t52 + t13 * t53 + t30 * t55 + t26 * t56 + qdd(3) * (t46 - k.k13) - (k.k45 + k.k33 * qd(3) * t21 * qd(3))) + t4 * (qd(0) * qd(0) * (t24 * k.k33 + t10 * k.k86 + t6 * k.k85 + t17 * k.k96 + t13 * k.k95 + t30 * k.k109 + t26 * k.k108 + q(0) * k.k70 - k.k42 - t57) + qdd(0) * (t6 * k.k37 + t13 * k.k39 + t26 * k.k43 + k.k151 + t58 - q(0) * k.k34 - t30 * k.k44 - t17 * k.k40 - t10 * k.k38 - t59) + t6 * t49 + t13 * t52 + t26 * t55 + k.k46 - k.k33 * qd(3) * t24 * qd(3) - qdd(3) * (k.k15 + t59) - t30 * t56 - t17 * t53 - t10 * t50) + t21 * (k.k30 * t22 - qdd(3) * k.k11) + k.k138 - t29 - t32 - t16 - t19 - t9 - t12 - t24 * (qdd(3) * k.k12 + k.k31 * t22);
-  out(2, 1) = t10 * (qd(1) * qd(1) * (t60 + t61 + t62 + t63 + t64 + t65 + t66 - t67) + qdd(1) * t74 + qdd(0) * (k.k4 + t4 * k.k5 - t1 * k.k6) + qdd(3) * (t75 - k.k21 - t76) + t42 * k.k20 + t44 * k.k24 - t43 * k.k24 - t41 * k.k20 - t77 - qd(0) * qd(0) * (t4 * k.k37 + t1 * k.k38)) + t6 * (qdd(1) * t78 + qd(1) * qd(1) * t74 + t1 * (t2 * k.k37 - qdd(0) * k.k5) + t21 * (t79 - t80) + k.k47 - t28 * k.k24 - t31 * k.k24 - t15 * k.k20 - t18 * k.k20 - t81 - t4 * (qdd(0) * k.k6 + t2 * k.k38));
-  out(2, 2) = t17 * (t1 * t82 + t4 * (t83 + t84 + t85 - t86) + t10 * t87 + t6 * t88 + k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) + t13 * (t1 * (t86 - t84 - t85 - t83) + t4 * t82 + t6 * t87 + k.k48 + t51 * k.k160 - k.k7 * q(0) * qdd(2) - t10 * t88);
-  out(2, 3) = t21 * (qd(3) * qd(3) * (t1 * k.k33 + t10 * k.k90 + t26 * k.k91 + q(0) * k.k77 + t45 - k.k30 - t30 * k.k90 - t6 * k.k91) + qdd(3) * (t89 + t10 * k.k35 + t6 * k.k36 + q(0) * k.k30 + t47 + k.k147 - t26 * k.k36 - t30 * k.k35) + t10 * t90 + t6 * t91 + t30 * t92 + qdd(0) * (k.k11 + t89) - (k.k49 + k.k33 * qd(0) * t1 * qd(0)) - t26 * t93) + t24 * (qd(3) * qd(3) * (t4 * k.k33 + t10 * k.k91 + t6 * k.k90 + q(0) * k.k78 + k.k31 + t57 - t26 * k.k90 - t30 * k.k91) + qdd(3) * (t6 * k.k35 + t30 * k.k36 + k.k142 - t58 - q(0) * k.k31 - t26 * k.k35 - t10 * k.k36 - t94) + t6 * t90 + t30 * t93 + t26 * t92 + qdd(0) * (k.k12 - t94) + k.k50 - k.k33 * qd(0) * t4 * qd(0) - t10 * t91) + t1 * (qdd(0) * k.k13 - t2 * k.k41) + t4 * (qdd(0) * k.k15 + t2 * k.k42) + t11 * k.k21 + t8 * k.k21 - k.k136 - t28 * k.k21 - t31 * k.k21;
-  out(2, 4) = t30 * (qd(4) * qd(4) * (t95 + t96 + t97 + t67 + t98 - t63 - t62) + qdd(4) * t102 + qdd(0) * (k.k16 + t4 * k.k17 - t1 * k.k18) + qdd(3) * (t76 + k.k21 - t75) + t77 + t40 * k.k24 - t39 * k.k24 - qd(0) * qd(0) * (t4 * k.k43 + t1 * k.k44)) + t26 * (qdd(4) * t103 + qd(4) * qd(4) * t102 + t1 * (t2 * k.k43 - qdd(0) * k.k17) + t21 * (t80 - t79) + t81 + k.k51 - t8 * k.k24 - t11 * k.k24 - t4 * (qdd(0) * k.k18 + t2 * k.k44));
-  out(2, 5) = qd(0) * (t1 * (t24 * k.k165 + t10 * k.k87 + t6 * k.k88 + t17 * k.k97 + t13 * k.k98 + t30 * k.k110 + t26 * k.k111 + q(0) * k.k65 + k.k166 - t104) + t4 * (t6 * k.k87 + t13 * k.k97 + t26 * k.k110 + k.k164 + t105 - q(0) * k.k69 - t30 * k.k111 - t17 * k.k98 - t10 * k.k88 - t21 * k.k165));
-  out(2, 6) = qd(1) * (t6 * (t106 - q(0) * k.k71 - t30 * k.k94 - t17 * k.k89 - t107 - t108 - t4 * k.k170 - t1 * k.k171) + t10 * (t4 * k.k171 + t109 + t13 * k.k89 + k.k167 + t26 * k.k94 - t110 - t1 * k.k170));
-  out(2, 7) = qd(2) * (t17 * (t4 * k.k174 + k.k172 + t6 * k.k89 - t1 * k.k173) - t13 * (t1 * k.k174 + t4 * k.k173 + q(0) * k.k74 + t10 * k.k89));
-  out(2, 8) = qd(3) * (t21 * (t4 * k.k165 + t10 * k.k92 + t6 * k.k93 + q(0) * k.k79 + t104 + k.k176 - t26 * k.k93 - t30 * k.k92) + t24 * (t6 * k.k92 + t30 * k.k93 + k.k175 - t105 - q(0) * k.k80 - t26 * k.k92 - t10 * k.k93 - t1 * k.k165));
-  out(2, 9) = qd(4) * (t26 * (t108 + t107 - t106 - q(0) * k.k82 - t10 * k.k94 - t4 * k.k178 - t1 * k.k179) + t30 * (t4 * k.k179 + t110 + k.k177 + t6 * k.k94 - t109 - t1 * k.k178));
-  out(2, 10) = t1 * (t6 * k.k6 + t13 * k.k9 + t26 * k.k18 + k.k158 + t111 - q(0) * k.k57 - t30 * k.k17 - t17 * k.k8 - t10 * k.k5 - t21 * k.k156) + t4 * (t112 - k.k150 - q(0) * k.k58 - t26 * k.k17 - t30 * k.k18 - t13 * k.k8 - t17 * k.k9 - t6 * k.k5 - t10 * k.k6 - t24 * k.k156) + t21 * k.k148 - k.k137 - t38 - t37 - t36 - t24 * k.k143;
-  out(2, 11) = t10 * t78 + t6 * (t73 + t72 - k.k140 - t71 - t70 - t69 - t68) - k.k19;
-  out(2, 12) = t13 * (t1 * k.k162 - k.k160 - t6 * k.k20 - t4 * k.k161) - k.k25 - t17 * (t1 * k.k161 + t4 * k.k162 + q(0) * k.k7 + t10 * k.k20);
-  out(2, 13) = t21 * (t6 * k.k23 + t30 * k.k22 + k.k146 - t111 - q(0) * k.k11 - t26 * k.k23 - t10 * k.k22 - t1 * k.k156) + t24 * (t30 * k.k23 + t26 * k.k22 - k.k141 - t112 - q(0) * k.k12 - t6 * k.k22 - t10 * k.k23 - t4 * k.k156) + t4 * k.k149 + t6 * k.k21 + k.k135 - t26 * k.k21 - t1 * k.k157;
-  out(2, 14) = t30 * t103 + k.k29 + t26 * (t101 + t69 - k.k139 - t100 - t72 - t99);
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = t1 * qd(0);
+  const S t3 = sin(t0);
+  const S t4 = cos(q(1));
+  const S t5 = t4 * qd(1);
+  const S t6 = sin(q(1));
+  const S t7 = cos(q(2));
+  const S t8 = t7 * qd(2);
+  const S t9 = sin(q(2));
+  const S t10 = k.k1 + k.k0 * q(3);
+  const S t11 = cos(t10);
+  const S t12 = t11 * qd(3);
+  const S t13 = sin(t10);
+  const S t14 = cos(q(4));
+  const S t15 = t14 * qd(4);
+  const S t16 = sin(q(4));
+  const S t17 = t3 * qd(0);
+  const S t18 = t6 * qd(1);
+  const S t19 = t9 * qd(2);
+  const S t20 = t13 * qd(3);
+  const S t21 = t16 * qd(4);
+  const S t22 = t4 * k.k5;
+  const S t23 = t7 * k.k7;
+  const S t24 = t14 * k.k13;
+  const S t25 = t6 * k.k5;
+  const S t26 = t9 * k.k7;
+  const S t27 = t13 * k.k11;
+  const S t28 = t16 * k.k13;
+  const S t29 = q(3) * k.k66;
+  const S t30 = t3 * t13 + t1 * t11;
+  const S t31 = t30 * k.k24;
+  const S t32 = t3 * t6 + t1 * t4;
+  const S t33 = t3 * t9 + t1 * t7;
+  const S t34 = t3 * t16 + t1 * t14;
+  const S t35 = t1 * k.k29;
+  const S t36 = q(3) * k.k29;
+  const S t37 = t3 * t11 - t1 * t13;
+  const S t38 = t37 * k.k10;
+  const S t39 = t3 * t4 - t1 * t6;
+  const S t40 = t3 * t7 - t1 * t9;
+  const S t41 = t3 * t14 - t1 * t16;
+  const S t42 = t3 * k.k9;
+  const S t43 = t40 * k.k6;
+  const S t44 = t34 * k.k12;
+  const S t45 = t31 + t11 * k.k25;
+  const S t46 = t33 * k.k6;
+  const S t47 = t32 * k.k4;
+  const S t48 = q(0) * k.k5;
+  const S t49 = q(3) * k.k17;
+  const S t50 = t6 * t9 + t4 * t7;
+  const S t51 = t50 * k.k15;
+  const S t52 = t6 * t16 + t4 * t14;
+  const S t53 = t52 * k.k18;
+  const S t54 = t4 * k.k101;
+  const S t55 = t32 * k.k95;
+  const S t56 = t13 * t6 + t11 * t4;
+  const S t57 = t56 * k.k100;
+  const S t58 = t49 - t48;
+  const S t59 = t6 * t7 - t4 * t9;
+  const S t60 = t59 * k.k15;
+  const S t61 = t6 * t14 - t4 * t16;
+  const S t62 = t61 * k.k18;
+  const S t63 = t13 * t4 - t11 * t6;
+  const S t64 = qdd(3) * k.k17;
+  const S t65 = k.k7 * q(0) * t9;
+  const S t66 = t7 * k.k103;
+  const S t67 = t33 * k.k104;
+  const S t68 = q(0) * t7;
+  const S t69 = t13 * t16 + t11 * t14;
+  const S t70 = t13 * t14 - t11 * t16;
+  const S t71 = t4 * k.k17;
+  const S t72 = t56 * k.k16;
+  const S t73 = t69 * k.k16;
+  const S t74 = t14 * k.k17;
+  const S t75 = t49 + q(0) * k.k13;
+  const S t76 = t16 * t75;
+  const S t77 = t14 * k.k102;
+  const S t78 = t34 * k.k94;
+  const S t79 = t69 * k.k100;
+  const S t80 = q(3) * k.k67;
+  const S t81 = t37 * k.k107;
+  const S t82 = q(3) * k.k69;
+  const S t83 = t59 * k.k60;
+  const S t84 = t61 * k.k63;
+  const S t85 = q(3) * k.k9;
+  const S t86 = t30 * k.k96;
+  out(0, 0) = -(k.k46 * qd(0) * t2 + k.k23 * t3 * qdd(0));
+  out(0, 1) = -(k.k5 * qd(1) * t5 + k.k5 * t6 * qdd(1));
+  out(0, 2) = -(k.k7 * qd(2) * t8 + k.k7 * t9 * qdd(2));
+  out(0, 3) = -(k.k53 * qd(3) * t12 + k.k25 * t13 * qdd(3));
+  out(0, 4) = -(k.k13 * qd(4) * t15 + k.k13 * t16 * qdd(4));
+  out(0, 5) = -(k.k47 * t17);
+  out(0, 6) = -(k.k50 * t18);
+  out(0, 7) = -(k.k52 * t19);
+  out(0, 8) = -(k.k55 * t20);
+  out(0, 9) = -(k.k57 * t21);
+  out(0, 10) = k.k105 + t1 * k.k41;
+  out(0, 11) = t22;
+  out(0, 12) = t23;
+  out(0, 13) = t11 * k.k11 - k.k8;
+  out(0, 14) = t24;
+  out(1, 0) = k.k46 * qd(0) * t17 - k.k23 * t1 * qdd(0);
+  out(1, 1) = k.k5 * qd(1) * t18 - k.k5 * t4 * qdd(1);
+  out(1, 2) = k.k7 * qd(2) * t19 - k.k7 * t7 * qdd(2);
+  out(1, 3) = k.k53 * qd(3) * t20 - k.k25 * t11 * qdd(3);
+  out(1, 4) = k.k13 * qd(4) * t21 - k.k13 * t14 * qdd(4);
+  out(1, 5) = -(t2 * k.k47);
+  out(1, 6) = -(t5 * k.k50);
+  out(1, 7) = -(t8 * k.k52);
+  out(1, 8) = -(t12 * k.k55);
+  out(1, 9) = -(t15 * k.k57);
+  out(1, 10) = -(t3 * k.k41);
+  out(1, 11) = -t25;
+  out(1, 12) = -t26;
+  out(1, 13) = -t27;
+  out(1, 14) = -t28;
+  out(2, 0) = qd(0) * qd(0) * (t3 * (q(0) * k.k46 - t29) + t31 + t32 * k.k58 + t33 * k.k64 + t34 * k.k71 - t35) + qdd(0) * (t1 * (t36 - q(0) * k.k23) + t38 + t39 * k.k26 + t40 * k.k28 + t3 * k.k93 + t41 * k.k30) + qdd(3) * (t38 - t42 - t27) + qdd(1) * (t39 * k.k4 - t25) + qdd(2) * (t43 - t26) + qdd(4) * (t41 * k.k12 - t28) + k.k90 + t1 * k.k31 - qd(4) * qd(4) * (t24 + t44) - qd(3) * qd(3) * t45 - qd(2) * qd(2) * (t23 + t46) - qd(1) * qd(1) * (t22 + t47);
+  out(2, 1) = qd(1) * qd(1) * (t6 * (t48 - t49) + t51 + t53 + t54 + t55 + t57) + qdd(1) * (t4 * t58 + t60 + t62 + t6 * k.k101 - t39 * k.k95 - t63 * k.k100) + t6 * (qdd(0) * k.k5 - t64) + k.k15 * t59 * qdd(2) + k.k18 * t61 * qdd(4) + t4 * k.k32 - k.k26 * qd(0) * t32 * qd(0) - k.k4 * t39 * qdd(0) - k.k27 * qd(3) * t56 * qd(3) - k.k16 * t63 * qdd(3) - k.k18 * qd(4) * t52 * qd(4) - k.k15 * qd(2) * t50 * qd(2);
+  out(2, 2) = qd(2) * qd(2) * (t65 + t66 + t51 + t67) + qdd(2) * (t9 * k.k103 - t40 * k.k104 - t60 - k.k7 * t68) + qdd(0) * (t26 - t43) + t7 * k.k33 - k.k28 * qd(0) * t33 * qd(0) - k.k15 * qd(1) * t50 * qd(1) - k.k15 * t59 * qdd(1);
+  out(2, 3) = qd(3) * qd(3) * (t13 * (t29 + q(0) * k.k53) + t56 * k.k61 + t45 - t69 * k.k61) + qdd(3) * (t63 * k.k27 + t13 * k.k99 - t38 - t70 * k.k27 - t11 * (t36 + q(0) * k.k25)) + qdd(0) * (t27 + t42 - t38) + qd(0) * qd(0) * (t35 - t31) + qd(1) * qd(1) * (t71 - t72) + qdd(1) * (t63 * k.k16 + t6 * k.k17) + qd(4) * qd(4) * (t73 - t74) + t11 * k.k34 - k.k88 - qdd(4) * (t70 * k.k16 + t16 * k.k17);
+  out(2, 4) = qd(4) * qd(4) * (t76 + t77 + t53 + t78 - t79) + qdd(4) * (t16 * k.k102 + t70 * k.k100 - t41 * k.k94 - t62 - t14 * t75) + t16 * (t64 + qdd(0) * k.k13) + t14 * k.k35 + k.k16 * t70 * qdd(3) + k.k27 * qd(3) * t69 * qd(3) - k.k30 * qd(0) * t34 * qd(0) - k.k12 * t41 * qdd(0) - k.k18 * qd(1) * t52 * qd(1) - k.k18 * t61 * qdd(1);
+  out(2, 5) = qd(0) * (t1 * (t80 - q(0) * k.k47) + t81 + t39 * k.k59 + t40 * k.k65 + t3 * k.k106 + t41 * k.k72);
+  out(2, 6) = qd(1) * (t4 * (t82 - q(0) * k.k50) + t83 + t84 + t6 * k.k110 - t39 * k.k108 - t63 * k.k109);
+  out(2, 7) = qd(2) * (t9 * k.k112 - t40 * k.k111 - t83 - k.k52 * t68);
+  out(2, 8) = qd(3) * (t63 * k.k62 + t13 * k.k113 - t81 - t70 * k.k62 - t11 * (t80 + q(0) * k.k55));
+  out(2, 9) = qd(4) * (t16 * k.k115 + t70 * k.k109 - t41 * k.k114 - t84 - t14 * (t82 + q(0) * k.k57));
+  out(2, 10) = t3 * (t85 - q(0) * k.k41) - (t24 + t23 + t22 + t11 * k.k98 + t86 + t47 + t46 + t44 + k.k89 + t1 * k.k92);
+  out(2, 11) = t6 * t58 - (t51 + t53 + t54 + t57 + t55 + k.k14);
+  out(2, 12) = -(t65 + t66 + t51 + t67 + k.k19);
+  out(2, 13) = t71 + t73 + k.k87 + t1 * k.k91 - t86 - t11 * k.k97 - t72 - t74 - t13 * (t85 + q(0) * k.k11);
+  out(2, 14) = t79 + k.k22 - t78 - t53 - t77 - t76;
   return out;
 }
 
 /// Position of point soleR (double support: it stays on the ground).
-/// Operations: 12 add/sub, 14 mul, 0 div, 8 sin/cos (34 in all).
+/// Operations: 10 add/sub, 10 mul, 0 div, 8 sin/cos (28 in all).
 template <class S>
 Point<S> soleR_position(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Point<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
-  const S t2 = cos(t0);
-  const S t3 = sin(q(1));
-  const S t4 = sin(q(4));
-  const S t5 = k.k0 * q(3);
-  const S t6 = cos(t5);
-  const S t7 = sin(t5);
-  const S t8 = cos(q(1));
-  const S t9 = cos(q(4));
-  out(0) = t1 * k.k117 + t2 * k.k116 + t3 * k.k118 + q(0) - q(3) - t4 * k.k118 - t6 * k.k116 - t7 * k.k117;
-  out(1) = t2 * k.k117 + t7 * k.k116 + t8 * k.k118 - t9 * k.k118 - t6 * k.k117 - t1 * k.k116;
+  const S t2 = sin(q(1));
+  const S t3 = sin(q(4));
+  const S t4 = k.k1 + k.k0 * q(3);
+  const S t5 = sin(t4);
+  const S t6 = cos(t0);
+  const S t7 = cos(q(1));
+  const S t8 = cos(q(4));
+  const S t9 = cos(t4);
+  out(0) = t1 * k.k75 + t2 * k.k77 + q(0) - q(3) - t3 * k.k77 - t5 * k.k75;
+  out(1) = t6 * k.k75 + t7 * k.k77 - t8 * k.k77 - t9 * k.k75;
   return out;
 }
 
 /// Jacobian d(soleR)/dq.
-/// Operations: 9 add/sub, 14 mul, 0 div, 8 sin/cos (31 in all).
+/// Operations: 8 add/sub, 10 mul, 0 div, 8 sin/cos (26 in all).
 template <class S>
 PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   PointJacobian<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = cos(q(1));
-  const S t4 = k.k0 * q(3);
-  const S t5 = sin(t4);
-  const S t6 = cos(t4);
-  const S t7 = cos(q(4));
-  const S t8 = sin(q(1));
+  const S t2 = cos(q(1));
+  const S t3 = k.k1 + k.k0 * q(3);
+  const S t4 = cos(t3);
+  const S t5 = cos(q(4));
+  const S t6 = sin(t0);
+  const S t7 = sin(q(1));
+  const S t8 = sin(t3);
   const S t9 = sin(q(4));
-  out(0, 0) = t1 * k.k127 + S(1) - t2 * k.k129;
-  out(0, 1) = t3 * k.k118;
+  out(0, 0) = t1 * k.k83 + S(1);
+  out(0, 1) = t2 * k.k77;
   out(0, 2) = S(0);
-  out(0, 3) = t5 * k.k129 - S(1) - t6 * k.k127;
-  out(0, 4) = -(t7 * k.k118);
-  out(1, 0) = -(t1 * k.k129 + t2 * k.k127);
-  out(1, 1) = -(t8 * k.k118);
+  out(0, 3) = -(S(1) + t4 * k.k83);
+  out(0, 4) = -(t5 * k.k77);
+  out(1, 0) = -(t6 * k.k83);
+  out(1, 1) = -(t7 * k.k77);
   out(1, 2) = S(0);
-  out(1, 3) = t6 * k.k129 + t5 * k.k127;
-  out(1, 4) = t9 * k.k118;
+  out(1, 3) = t8 * k.k83;
+  out(1, 4) = t9 * k.k77;
   return out;
 }
 
 /// J'(q, q') q' of point soleR.
-/// Operations: 10 add/sub, 30 mul, 0 div, 8 sin/cos (48 in all).
+/// Operations: 8 add/sub, 26 mul, 0 div, 8 sin/cos (42 in all).
 template <class S>
 Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Point<S> out;
-  const S t0 = k.k0 * q(3);
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = sin(q(4));
-  const S t4 = sin(q(1));
-  const S t5 = q(0) * k.k0;
-  const S t6 = cos(t5);
-  const S t7 = sin(t5);
-  const S t8 = cos(q(4));
-  const S t9 = cos(q(1));
-  out(0) = qd(3) * qd(3) * (t1 * k.k128 + t2 * k.k130) + k.k118 * qd(4) * t3 * qd(4) - k.k118 * qd(1) * t4 * qd(1) - qd(0) * qd(0) * (t6 * k.k128 + t7 * k.k130);
-  out(1) = qd(0) * qd(0) * (t7 * k.k128 - t6 * k.k130) + qd(3) * qd(3) * (t1 * k.k130 - t2 * k.k128) + k.k118 * qd(4) * t8 * qd(4) - k.k118 * qd(1) * t9 * qd(1);
+  const S t0 = k.k1 + k.k0 * q(3);
+  const S t1 = sin(t0);
+  const S t2 = sin(q(4));
+  const S t3 = sin(q(1));
+  const S t4 = q(0) * k.k0 + k.k1;
+  const S t5 = sin(t4);
+  const S t6 = cos(t0);
+  const S t7 = cos(q(4));
+  const S t8 = cos(q(1));
+  const S t9 = cos(t4);
+  out(0) = k.k84 * qd(3) * t1 * qd(3) + k.k77 * qd(4) * t2 * qd(4) - k.k77 * qd(1) * t3 * qd(1) - k.k84 * qd(0) * t5 * qd(0);
+  out(1) = k.k84 * qd(3) * t6 * qd(3) + k.k77 * qd(4) * t7 * qd(4) - k.k77 * qd(1) * t8 * qd(1) - k.k84 * qd(0) * t9 * qd(0);
   return out;
 }
 
 /// d(J q')/dq of point soleR: with soleR_jacobian (d(J q')/dq' = J) the Jacobians of its velocity.
-/// Operations: 7 add/sub, 22 mul, 0 div, 8 sin/cos (37 in all).
+/// Operations: 6 add/sub, 18 mul, 0 div, 8 sin/cos (32 in all).
 template <class S>
 PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   PointJacobian<S> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = sin(q(1));
-  const S t4 = k.k0 * q(3);
-  const S t5 = cos(t4);
-  const S t6 = sin(t4);
-  const S t7 = sin(q(4));
-  const S t8 = cos(q(1));
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = sin(t0);
+  const S t2 = sin(q(1));
+  const S t3 = k.k1 + k.k0 * q(3);
+  const S t4 = sin(t3);
+  const S t5 = sin(q(4));
+  const S t6 = cos(t0);
+  const S t7 = cos(q(1));
+  const S t8 = cos(t3);
   const S t9 = cos(q(4));
-  out(0, 0) = -(qd(0) * (t1 * k.k128 + t2 * k.k130));
-  out(0, 1) = -(k.k118 * t3 * qd(1));
+  out(0, 0) = -(k.k84 * t1 * qd(0));
+  out(0, 1) = -(k.k77 * t2 * qd(1));
   out(0, 2) = S(0);
-  out(0, 3) = qd(3) * (t5 * k.k128 + t6 * k.k130);
-  out(0, 4) = k.k118 * t7 * qd(4);
-  out(1, 0) = qd(0) * (t2 * k.k128 - t1 * k.k130);
-  out(1, 1) = -(k.k118 * t8 * qd(1));
+  out(0, 3) = k.k84 * t4 * qd(3);
+  out(0, 4) = k.k77 * t5 * qd(4);
+  out(1, 0) = -(k.k84 * t6 * qd(0));
+  out(1, 1) = -(k.k77 * t7 * qd(1));
   out(1, 2) = S(0);
-  out(1, 3) = qd(3) * (t5 * k.k130 - t6 * k.k128);
-  out(1, 4) = k.k118 * t9 * qd(4);
+  out(1, 3) = k.k84 * t8 * qd(3);
+  out(1, 4) = k.k77 * t9 * qd(4);
   return out;
 }
 
+/// The angles whose sines and cosines the functions take.
+/// The absolute angles of bodies among them: shankL = beta + th1L, shankR = beta + th1R.
 inline constexpr int kAngles = 5;
-inline constexpr const char* kAngleNames[kAngles] = {"th1L", "th1R", "th2L", "th3", "th2R"};
+inline constexpr const char* kAngleNames[kAngles] = {"shankL", "shankR", "th2L", "th3", "th2R"};
 
 /// Sine and cosine of each angle of the state (kAngleNames order).
 template <class S>
@@ -1873,16 +1527,16 @@ struct Trig {
 };
 
 /// The state's sines and cosines, once.
-/// Operations: 0 add/sub, 2 mul, 0 div, 10 sin/cos (12 in all).
+/// Operations: 2 add/sub, 2 mul, 0 div, 10 sin/cos (14 in all).
 template <class S>
 Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Trig<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
   const S t2 = cos(t0);
-  const S t3 = k.k0 * q(3);
+  const S t3 = k.k1 + k.k0 * q(3);
   const S t4 = sin(t3);
   const S t5 = cos(t3);
   const S t6 = sin(q(1));
@@ -1905,239 +1559,232 @@ Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
-/// Operations: 32 add/sub, 44 mul, 0 div, 0 sin/cos (76 in all).
+/// Operations: 19 add/sub, 33 mul, 0 div, 0 sin/cos (52 in all).
 template <class S>
 Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Matrix<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = c_th2L * (k.k4 + c_th1L * k.k5 - s_th1L * k.k6) + s_th2L * (c_th1L * k.k6 + s_th1L * k.k5);
-  const S t1 = c_th3 * (k.k7 + c_th1L * k.k8 - s_th1L * k.k9) + s_th3 * (c_th1L * k.k9 + s_th1L * k.k8);
-  const S t2 = s_th1L * (k.k15 + s_th1R * k.k14) + c_th1L * (c_th1R * k.k14 - k.k13) + c_th1R * k.k11 - k.k10 - s_th1R * k.k12;
-  const S t3 = c_th2R * (k.k16 + c_th1L * k.k17 - s_th1L * k.k18) + s_th2R * (c_th1L * k.k18 + s_th1L * k.k17);
-  const S t4 = k.k20 * c_th2L * c_th3 + k.k20 * s_th2L * s_th3;
-  const S t5 = c_th1R * k.k22;
-  const S t6 = s_th1R * k.k23;
-  const S t7 = c_th1R * k.k23 + s_th1R * k.k22;
-  const S t8 = c_th2L * (t5 - k.k21 - t6) + s_th2L * t7;
-  const S t9 = k.k24 * c_th2L * c_th2R + k.k24 * s_th2L * s_th2R;
-  const S t10 = c_th2R * (t6 + k.k21 - t5) - s_th2R * t7;
-  out(0, 0) = k.k1 + c_th1L * k.k2 - s_th1L * k.k3;
+  const S s_th2R = tr.s[4];
+  const S t0 = (s_shankL * s_th2L + c_shankL * c_th2L) * k.k4 + c_th2L * k.k5;
+  const S t1 = (s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7;
+  const S t2 = c_shankR * k.k11 + (s_shankL * s_shankR + c_shankL * c_shankR) * k.k10 - k.k8 - c_shankL * k.k9;
+  const S t3 = (s_shankL * s_th2R + c_shankL * c_th2R) * k.k12 + c_th2R * k.k13;
+  const S t4 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k15;
+  const S t5 = (s_shankR * s_th2L + c_shankR * c_th2L) * k.k16 - c_th2L * k.k17;
+  const S t6 = (s_th2L * s_th2R + c_th2L * c_th2R) * k.k18;
+  const S t7 = c_th2R * k.k17 - (s_shankR * s_th2R + c_shankR * c_th2R) * k.k16;
+  out(0, 0) = k.k2 + c_shankL * k.k3;
   out(0, 1) = t0;
   out(0, 2) = t1;
   out(0, 3) = t2;
   out(0, 4) = t3;
   out(1, 0) = t0;
-  out(1, 1) = k.k19;
+  out(1, 1) = k.k14;
   out(1, 2) = t4;
-  out(1, 3) = t8;
-  out(1, 4) = t9;
+  out(1, 3) = t5;
+  out(1, 4) = t6;
   out(2, 0) = t1;
   out(2, 1) = t4;
-  out(2, 2) = k.k25;
+  out(2, 2) = k.k19;
   out(2, 3) = S(0);
   out(2, 4) = S(0);
   out(3, 0) = t2;
-  out(3, 1) = t8;
+  out(3, 1) = t5;
   out(3, 2) = S(0);
-  out(3, 3) = c_th1R * k.k27 - k.k26 - s_th1R * k.k28;
-  out(3, 4) = t10;
+  out(3, 3) = c_shankR * k.k21 - k.k20;
+  out(3, 4) = t7;
   out(4, 0) = t3;
-  out(4, 1) = t9;
+  out(4, 1) = t6;
   out(4, 2) = S(0);
-  out(4, 3) = t10;
-  out(4, 4) = -k.k29;
+  out(4, 3) = t7;
+  out(4, 4) = -k.k22;
   return out;
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 59 add/sub, 137 mul, 0 div, 0 sin/cos (196 in all).
+/// Operations: 29 add/sub, 76 mul, 0 div, 0 sin/cos (105 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = qd(1) * s_th2L * qd(1);
-  const S t2 = qd(4) * s_th2R * qd(4);
-  const S t3 = qd(2) * s_th3 * qd(2);
-  const S t4 = c_th1R * k.k36;
-  const S t5 = s_th1R * k.k35;
-  const S t6 = qd(3) * qd(3) * (c_th1R * k.k35 + s_th1R * k.k36);
-  const S t7 = qd(3) * qd(3);
-  out(0) = s_th1L * (qd(1) * qd(1) * (c_th2L * k.k5 + s_th2L * k.k6) + qd(2) * qd(2) * (c_th3 * k.k8 + s_th3 * k.k9) + qd(4) * qd(4) * (c_th2R * k.k17 + s_th2R * k.k18) + k.k33 * qd(3) * c_th1R * qd(3) - k.k34 * t0) + c_th1L * (qd(1) * qd(1) * (c_th2L * k.k6 - s_th2L * k.k5) + qd(2) * qd(2) * (c_th3 * k.k9 - s_th3 * k.k8) + qd(4) * qd(4) * (c_th2R * k.k18 - s_th2R * k.k17) - (k.k32 * t0 + k.k33 * qd(3) * s_th1R * qd(3))) - (qd(3) * qd(3) * (c_th1R * k.k30 + s_th1R * k.k31) + k.k4 * t1 + k.k16 * t2 + k.k7 * t3);
-  out(1) = s_th2L * (qd(0) * qd(0) * (c_th1L * k.k38 - s_th1L * k.k37) + qd(3) * qd(3) * (t4 - t5) + k.k24 * qd(4) * c_th2R * qd(4) + k.k20 * qd(2) * c_th3 * qd(2)) - c_th2L * (qd(0) * qd(0) * (c_th1L * k.k37 + s_th1L * k.k38) + t6 + t2 * k.k24 + t3 * k.k20);
-  out(2) = qd(0) * qd(0) * (c_th1L * (s_th3 * k.k40 - c_th3 * k.k39) - s_th1L * (c_th3 * k.k40 + s_th3 * k.k39)) + qd(1) * qd(1) * (k.k20 * c_th2L * s_th3 - k.k20 * s_th2L * c_th3);
-  out(3) = s_th1R * (qd(1) * qd(1) * (c_th2L * k.k22 + s_th2L * k.k23) + k.k33 * qd(0) * c_th1L * qd(0) - k.k42 * t7 - qd(4) * qd(4) * (c_th2R * k.k22 + s_th2R * k.k23)) + c_th1R * (qd(1) * qd(1) * (c_th2L * k.k23 - s_th2L * k.k22) + qd(4) * qd(4) * (s_th2R * k.k22 - c_th2R * k.k23) - (k.k41 * t7 + k.k33 * qd(0) * s_th1L * qd(0))) + qd(0) * qd(0) * (c_th1L * k.k41 + s_th1L * k.k42) + t1 * k.k21 - t2 * k.k21;
-  out(4) = s_th2R * (qd(0) * qd(0) * (c_th1L * k.k44 - s_th1L * k.k43) + qd(3) * qd(3) * (t5 - t4) + k.k24 * qd(1) * c_th2L * qd(1)) + c_th2R * (t6 - t1 * k.k24 - qd(0) * qd(0) * (c_th1L * k.k43 + s_th1L * k.k44));
+  const S s_th2R = tr.s[4];
+  const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t2 = (s_shankL * c_shankR - c_shankL * s_shankR) * k.k24;
+  const S t3 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t4 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t5 = s_th2L * c_th2R - c_th2L * s_th2R;
+  const S t6 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t7 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out(0) = qd(1) * qd(1) * (t0 * k.k4 - s_th2L * k.k5) + qd(2) * qd(2) * (t1 * k.k6 - s_th3 * k.k7) + qd(3) * qd(3) * (t2 - s_shankR * k.k25) + qd(4) * qd(4) * (t3 * k.k12 - s_th2R * k.k13) - k.k23 * qd(0) * s_shankL * qd(0);
+  out(1) = k.k15 * qd(2) * t4 * qd(2) + k.k18 * qd(4) * t5 * qd(4) - k.k26 * qd(0) * t0 * qd(0) - k.k27 * qd(3) * t6 * qd(3);
+  out(2) = -(k.k28 * qd(0) * t1 * qd(0) + k.k15 * qd(1) * t4 * qd(1));
+  out(3) = qd(0) * qd(0) * (s_shankL * k.k29 - t2) + qd(1) * qd(1) * (t6 * k.k16 + s_th2L * k.k17) - (qd(4) * qd(4) * (t7 * k.k16 + s_th2R * k.k17) + k.k29 * qd(3) * s_shankR * qd(3));
+  out(4) = k.k27 * qd(3) * t7 * qd(3) - k.k30 * qd(0) * t3 * qd(0) - k.k18 * qd(1) * t5 * qd(1);
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
-/// Operations: 48 add/sub, 94 mul, 0 div, 0 sin/cos (142 in all).
+/// Operations: 24 add/sub, 58 mul, 0 div, 0 sin/cos (82 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = k.k20 * s_th2L * c_th3;
-  const S t1 = k.k20 * c_th2L * s_th3;
-  const S t2 = k.k24 * s_th2L * c_th2R;
-  const S t3 = k.k24 * c_th2L * s_th2R;
-  const S t4 = s_th1R * k.k23;
-  const S t5 = c_th1R * k.k22;
-  const S t6 = c_th1R * k.k23 + s_th1R * k.k22;
-  out(0, 0) = -(qd(0) * (c_th1L * k.k32 + s_th1L * k.k34));
-  out(0, 1) = qd(1) * (s_th2L * (s_th1L * k.k6 - k.k4 - c_th1L * k.k5) + c_th2L * (c_th1L * k.k6 + s_th1L * k.k5));
-  out(0, 2) = qd(2) * (s_th3 * (s_th1L * k.k9 - k.k7 - c_th1L * k.k8) + c_th3 * (c_th1L * k.k9 + s_th1L * k.k8));
-  out(0, 3) = qd(3) * (c_th1R * (s_th1L * k.k33 - k.k30) - s_th1R * (k.k31 + c_th1L * k.k33));
-  out(0, 4) = qd(4) * (s_th2R * (s_th1L * k.k18 - k.k16 - c_th1L * k.k17) + c_th2R * (c_th1L * k.k18 + s_th1L * k.k17));
-  out(1, 0) = qd(0) * (c_th1L * (s_th2L * k.k38 - c_th2L * k.k37) - s_th1L * (c_th2L * k.k38 + s_th2L * k.k37));
+  const S s_th2R = tr.s[4];
+  const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t2 = (s_shankL * c_shankR - c_shankL * s_shankR) * k.k24;
+  const S t3 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t4 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t5 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t6 = s_th2L * c_th2R - c_th2L * s_th2R;
+  const S t7 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out(0, 0) = -(k.k23 * s_shankL * qd(0));
+  out(0, 1) = qd(1) * (t0 * k.k4 - s_th2L * k.k5);
+  out(0, 2) = qd(2) * (t1 * k.k6 - s_th3 * k.k7);
+  out(0, 3) = qd(3) * (t2 - s_shankR * k.k25);
+  out(0, 4) = qd(4) * (t3 * k.k12 - s_th2R * k.k13);
+  out(1, 0) = -(k.k26 * t0 * qd(0));
   out(1, 1) = S(0);
-  out(1, 2) = qd(2) * (t0 - t1);
-  out(1, 3) = qd(3) * (c_th1R * (s_th2L * k.k36 - c_th2L * k.k35) - s_th1R * (c_th2L * k.k36 + s_th2L * k.k35));
-  out(1, 4) = qd(4) * (t2 - t3);
-  out(2, 0) = qd(0) * (c_th1L * (s_th3 * k.k40 - c_th3 * k.k39) - s_th1L * (c_th3 * k.k40 + s_th3 * k.k39));
-  out(2, 1) = qd(1) * (t1 - t0);
+  out(1, 2) = k.k15 * t4 * qd(2);
+  out(1, 3) = -(k.k27 * t5 * qd(3));
+  out(1, 4) = k.k18 * t6 * qd(4);
+  out(2, 0) = -(k.k28 * t1 * qd(0));
+  out(2, 1) = -(k.k15 * t4 * qd(1));
   out(2, 2) = S(0);
   out(2, 3) = S(0);
   out(2, 4) = S(0);
-  out(3, 0) = qd(0) * (s_th1L * (k.k42 - c_th1R * k.k33) + c_th1L * (k.k41 + s_th1R * k.k33));
-  out(3, 1) = qd(1) * (s_th2L * (t4 + k.k21 - t5) + c_th2L * t6);
+  out(3, 0) = qd(0) * (s_shankL * k.k29 - t2);
+  out(3, 1) = qd(1) * (t5 * k.k16 + s_th2L * k.k17);
   out(3, 2) = S(0);
-  out(3, 3) = -(qd(3) * (c_th1R * k.k41 + s_th1R * k.k42));
-  out(3, 4) = qd(4) * (s_th2R * (t5 - k.k21 - t4) - c_th2R * t6);
-  out(4, 0) = qd(0) * (c_th1L * (s_th2R * k.k44 - c_th2R * k.k43) - s_th1L * (c_th2R * k.k44 + s_th2R * k.k43));
-  out(4, 1) = qd(1) * (t3 - t2);
+  out(3, 3) = -(k.k29 * s_shankR * qd(3));
+  out(3, 4) = -(qd(4) * (t7 * k.k16 + s_th2R * k.k17));
+  out(4, 0) = -(k.k30 * t3 * qd(0));
+  out(4, 1) = -(k.k18 * t6 * qd(1));
   out(4, 2) = S(0);
-  out(4, 3) = qd(3) * (s_th1R * (c_th2R * k.k36 + s_th2R * k.k35) + c_th1R * (c_th2R * k.k35 - s_th2R * k.k36));
+  out(4, 3) = k.k27 * t7 * qd(3);
   out(4, 4) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 7 add/sub, 7 mul, 0 div, 0 sin/cos (14 in all).
+/// Operations: 5 add/sub, 5 mul, 0 div, 0 sin/cos (10 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S s_shankL = tr.s[0];
+  const S s_shankR = tr.s[1];
   const S s_th2L = tr.s[2];
   const S s_th3 = tr.s[3];
   const S s_th2R = tr.s[4];
-  out(0) = -(c_th1L * k.k45 + s_th1L * k.k46);
-  out(1) = -(s_th2L * k.k47);
-  out(2) = -(s_th3 * k.k48);
-  out(3) = -(c_th1R * k.k49 + s_th1R * k.k50);
-  out(4) = -(s_th2R * k.k51);
+  out(0) = -(s_shankL * k.k31);
+  out(1) = -(s_th2L * k.k32);
+  out(2) = -(s_th3 * k.k33);
+  out(3) = -(s_shankR * k.k34);
+  out(4) = -(s_th2R * k.k35);
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 98 add/sub, 188 mul, 0 div, 0 sin/cos (286 in all).
+/// Operations: 53 add/sub, 114 mul, 0 div, 0 sin/cos (167 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = c_th2L * (k.k4 + c_th1L * k.k5 - s_th1L * k.k6) + s_th2L * (c_th1L * k.k6 + s_th1L * k.k5);
-  const S t1 = c_th3 * (k.k7 + c_th1L * k.k8 - s_th1L * k.k9) + s_th3 * (c_th1L * k.k9 + s_th1L * k.k8);
-  const S t2 = s_th1L * (k.k15 + s_th1R * k.k14) + c_th1L * (c_th1R * k.k14 - k.k13) + c_th1R * k.k11 - k.k10 - s_th1R * k.k12;
-  const S t3 = c_th2R * (k.k16 + c_th1L * k.k17 - s_th1L * k.k18) + s_th2R * (c_th1L * k.k18 + s_th1L * k.k17);
-  const S t4 = k.k20 * c_th2L * c_th3 + k.k20 * s_th2L * s_th3;
-  const S t5 = c_th1R * k.k22;
-  const S t6 = s_th1R * k.k23;
-  const S t7 = c_th1R * k.k23 + s_th1R * k.k22;
-  const S t8 = c_th2L * (t5 - k.k21 - t6) + s_th2L * t7;
-  const S t9 = k.k24 * c_th2L * c_th2R + k.k24 * s_th2L * s_th2R;
-  const S t10 = c_th2R * (t6 + k.k21 - t5) - s_th2R * t7;
-  const S t11 = qd(0) * qd(0);
-  const S t12 = qd(1) * s_th2L * qd(1);
-  const S t13 = qd(4) * s_th2R * qd(4);
-  const S t14 = qd(2) * s_th3 * qd(2);
-  const S t15 = c_th1R * k.k36;
-  const S t16 = s_th1R * k.k35;
-  const S t17 = qd(3) * qd(3) * (c_th1R * k.k35 + s_th1R * k.k36);
-  const S t18 = qd(3) * qd(3);
-  H(0, 0) = k.k1 + c_th1L * k.k2 - s_th1L * k.k3;
+  const S s_th2R = tr.s[4];
+  const S t0 = (s_shankL * s_th2L + c_shankL * c_th2L) * k.k4 + c_th2L * k.k5;
+  const S t1 = (s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7;
+  const S t2 = c_shankR * k.k11 + (s_shankL * s_shankR + c_shankL * c_shankR) * k.k10 - k.k8 - c_shankL * k.k9;
+  const S t3 = (s_shankL * s_th2R + c_shankL * c_th2R) * k.k12 + c_th2R * k.k13;
+  const S t4 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k15;
+  const S t5 = (s_shankR * s_th2L + c_shankR * c_th2L) * k.k16 - c_th2L * k.k17;
+  const S t6 = (s_th2L * s_th2R + c_th2L * c_th2R) * k.k18;
+  const S t7 = c_th2R * k.k17 - (s_shankR * s_th2R + c_shankR * c_th2R) * k.k16;
+  const S t8 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t9 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t10 = (s_shankL * c_shankR - c_shankL * s_shankR) * k.k24;
+  const S t11 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t12 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t13 = s_th2L * c_th2R - c_th2L * s_th2R;
+  const S t14 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t15 = s_shankR * c_th2R - c_shankR * s_th2R;
+  H(0, 0) = k.k2 + c_shankL * k.k3;
   H(0, 1) = t0;
   H(0, 2) = t1;
   H(0, 3) = t2;
   H(0, 4) = t3;
   H(1, 0) = t0;
-  H(1, 1) = k.k19;
+  H(1, 1) = k.k14;
   H(1, 2) = t4;
-  H(1, 3) = t8;
-  H(1, 4) = t9;
+  H(1, 3) = t5;
+  H(1, 4) = t6;
   H(2, 0) = t1;
   H(2, 1) = t4;
-  H(2, 2) = k.k25;
+  H(2, 2) = k.k19;
   H(2, 3) = S(0);
   H(2, 4) = S(0);
   H(3, 0) = t2;
-  H(3, 1) = t8;
+  H(3, 1) = t5;
   H(3, 2) = S(0);
-  H(3, 3) = c_th1R * k.k27 - k.k26 - s_th1R * k.k28;
-  H(3, 4) = t10;
+  H(3, 3) = c_shankR * k.k21 - k.k20;
+  H(3, 4) = t7;
   H(4, 0) = t3;
-  H(4, 1) = t9;
+  H(4, 1) = t6;
   H(4, 2) = S(0);
-  H(4, 3) = t10;
-  H(4, 4) = -k.k29;
-  c(0) = s_th1L * (qd(1) * qd(1) * (c_th2L * k.k5 + s_th2L * k.k6) + qd(2) * qd(2) * (c_th3 * k.k8 + s_th3 * k.k9) + qd(4) * qd(4) * (c_th2R * k.k17 + s_th2R * k.k18) + k.k33 * qd(3) * c_th1R * qd(3) - k.k34 * t11) + c_th1L * (qd(1) * qd(1) * (c_th2L * k.k6 - s_th2L * k.k5) + qd(2) * qd(2) * (c_th3 * k.k9 - s_th3 * k.k8) + qd(4) * qd(4) * (c_th2R * k.k18 - s_th2R * k.k17) - (k.k32 * t11 + k.k33 * qd(3) * s_th1R * qd(3))) - (qd(3) * qd(3) * (c_th1R * k.k30 + s_th1R * k.k31) + k.k4 * t12 + k.k16 * t13 + k.k7 * t14);
-  c(1) = s_th2L * (qd(0) * qd(0) * (c_th1L * k.k38 - s_th1L * k.k37) + qd(3) * qd(3) * (t15 - t16) + k.k24 * qd(4) * c_th2R * qd(4) + k.k20 * qd(2) * c_th3 * qd(2)) - c_th2L * (qd(0) * qd(0) * (c_th1L * k.k37 + s_th1L * k.k38) + t17 + k.k24 * t13 + k.k20 * t14);
-  c(2) = qd(0) * qd(0) * (c_th1L * (s_th3 * k.k40 - c_th3 * k.k39) - s_th1L * (c_th3 * k.k40 + s_th3 * k.k39)) + qd(1) * qd(1) * (k.k20 * c_th2L * s_th3 - k.k20 * s_th2L * c_th3);
-  c(3) = s_th1R * (qd(1) * qd(1) * (c_th2L * k.k22 + s_th2L * k.k23) + k.k33 * qd(0) * c_th1L * qd(0) - k.k42 * t18 - qd(4) * qd(4) * (c_th2R * k.k22 + s_th2R * k.k23)) + c_th1R * (qd(1) * qd(1) * (c_th2L * k.k23 - s_th2L * k.k22) + qd(4) * qd(4) * (s_th2R * k.k22 - c_th2R * k.k23) - (k.k41 * t18 + k.k33 * qd(0) * s_th1L * qd(0))) + qd(0) * qd(0) * (c_th1L * k.k41 + s_th1L * k.k42) + k.k21 * t12 - k.k21 * t13;
-  c(4) = s_th2R * (qd(0) * qd(0) * (c_th1L * k.k44 - s_th1L * k.k43) + qd(3) * qd(3) * (t16 - t15) + k.k24 * qd(1) * c_th2L * qd(1)) + c_th2R * (t17 - k.k24 * t12 - qd(0) * qd(0) * (c_th1L * k.k43 + s_th1L * k.k44));
-  G(0) = -(c_th1L * k.k45 + s_th1L * k.k46);
-  G(1) = -(s_th2L * k.k47);
-  G(2) = -(s_th3 * k.k48);
-  G(3) = -(c_th1R * k.k49 + s_th1R * k.k50);
-  G(4) = -(s_th2R * k.k51);
+  H(4, 3) = t7;
+  H(4, 4) = -k.k22;
+  c(0) = qd(1) * qd(1) * (t8 * k.k4 - s_th2L * k.k5) + qd(2) * qd(2) * (t9 * k.k6 - s_th3 * k.k7) + qd(3) * qd(3) * (t10 - s_shankR * k.k25) + qd(4) * qd(4) * (t11 * k.k12 - s_th2R * k.k13) - k.k23 * qd(0) * s_shankL * qd(0);
+  c(1) = k.k15 * qd(2) * t12 * qd(2) + k.k18 * qd(4) * t13 * qd(4) - k.k26 * qd(0) * t8 * qd(0) - k.k27 * qd(3) * t14 * qd(3);
+  c(2) = -(k.k28 * qd(0) * t9 * qd(0) + k.k15 * qd(1) * t12 * qd(1));
+  c(3) = qd(0) * qd(0) * (s_shankL * k.k29 - t10) + qd(1) * qd(1) * (t14 * k.k16 + s_th2L * k.k17) - (qd(4) * qd(4) * (t15 * k.k16 + s_th2R * k.k17) + k.k29 * qd(3) * s_shankR * qd(3));
+  c(4) = k.k27 * qd(3) * t15 * qd(3) - k.k30 * qd(0) * t11 * qd(0) - k.k18 * qd(1) * t13 * qd(1);
+  G(0) = -(s_shankL * k.k31);
+  G(1) = -(s_th2L * k.k32);
+  G(2) = -(s_th3 * k.k33);
+  G(3) = -(s_shankR * k.k34);
+  G(4) = -(s_th2R * k.k35);
 }
 
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
-/// Operations: 44 add/sub, 71 mul, 0 div, 0 sin/cos (115 in all).
+/// Operations: 30 add/sub, 48 mul, 0 div, 0 sin/cos (78 in all).
 template <class S>
 S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
   const S s_th2L = tr.s[2];
   const S c_th2L = tr.c[2];
   const S s_th3 = tr.s[3];
@@ -2147,839 +1794,733 @@ S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   const S t0 = c_th2L * qd(1);
   const S t1 = c_th3 * qd(2);
   const S t2 = c_th2R * qd(4);
-  out = qd(0) * (s_th1L * (qd(1) * (s_th2L * k.k5 - c_th2L * k.k6) + qd(2) * (s_th3 * k.k8 - c_th3 * k.k9) + qd(3) * (k.k15 + s_th1R * k.k14) + qd(4) * (s_th2R * k.k17 - c_th2R * k.k18) - qd(0) * k.k58) + c_th1L * (qd(1) * (c_th2L * k.k5 + s_th2L * k.k6) + qd(2) * (c_th3 * k.k8 + s_th3 * k.k9) + qd(3) * (c_th1R * k.k14 - k.k13) + qd(4) * (c_th2R * k.k17 + s_th2R * k.k18) + qd(0) * k.k57) + qd(3) * (c_th1R * k.k11 - k.k10 - s_th1R * k.k12) + k.k4 * t0 + k.k7 * t1 + qd(0) * k.k56 + k.k16 * t2) + qd(3) * (s_th1R * (qd(1) * (s_th2L * k.k22 - c_th2L * k.k23) + qd(4) * (c_th2R * k.k23 - s_th2R * k.k22) - qd(3) * k.k15) + c_th1R * (qd(1) * (c_th2L * k.k22 + s_th2L * k.k23) + qd(3) * k.k13 - qd(4) * (c_th2R * k.k22 + s_th2R * k.k23)) + qd(3) * k.k53 + k.k21 * t2 - k.k21 * t0) + qd(1) * (s_th2L * (k.k24 * s_th2R * qd(4) + k.k20 * s_th3 * qd(2)) + c_th2L * (k.k24 * t2 + k.k20 * t1) + qd(1) * k.k55) + k.k52 * qd(4) * qd(4) + k.k54 * qd(2) * qd(2);
+  const S t3 = s_shankR * qd(3);
+  const S t4 = s_th2R * qd(4);
+  const S t5 = s_th3 * qd(2);
+  const S t6 = c_shankR * k.k16;
+  out = qd(0) * (c_shankL * (qd(3) * (c_shankR * k.k10 - k.k9) + k.k4 * t0 + k.k6 * t1 + qd(0) * k.k41 + k.k12 * t2) + s_shankL * (k.k10 * t3 + k.k4 * s_th2L * qd(1) + k.k12 * t4 + k.k6 * t5) + qd(3) * (c_shankR * k.k11 - k.k8) + k.k5 * t0 + k.k7 * t1 + qd(0) * k.k40 + k.k13 * t2) + qd(1) * (c_th2L * (qd(3) * (t6 - k.k17) + k.k18 * t2 + k.k15 * t1) + s_th2L * (k.k16 * t3 + k.k18 * t4 + k.k15 * t5) + qd(1) * k.k39) + qd(3) * (qd(4) * (c_th2R * (k.k17 - t6) - k.k16 * s_shankR * s_th2R) + qd(3) * (k.k37 + c_shankR * k.k9)) + k.k36 * qd(4) * qd(4) + k.k38 * qd(2) * qd(2);
   return out;
 }
 
 /// Potential energy P(q). (The sines and cosines from trig(k, q).)
-/// Operations: 7 add/sub, 7 mul, 0 div, 0 sin/cos (14 in all).
+/// Operations: 5 add/sub, 5 mul, 0 div, 0 sin/cos (10 in all).
 template <class S>
 S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S c_shankL = tr.c[0];
+  const S c_shankR = tr.c[1];
   const S c_th2L = tr.c[2];
   const S c_th3 = tr.c[3];
   const S c_th2R = tr.c[4];
-  out = c_th1L * k.k62 + c_th1R * k.k60 + c_th2L * k.k47 + c_th3 * k.k48 + k.k59 + c_th2R * k.k51 - s_th1R * k.k61 - s_th1L * k.k63;
+  out = c_shankL * k.k44 + c_shankR * k.k43 + c_th2L * k.k32 + c_th3 * k.k33 + k.k42 + c_th2R * k.k35;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 332 add/sub, 509 mul, 0 div, 0 sin/cos (841 in all).
+/// Operations: 159 add/sub, 306 mul, 0 div, 0 sin/cos (465 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = qd(1) * qd(1);
-  const S t1 = qdd(1) * k.k5 + k.k6 * t0;
-  const S t2 = k.k5 * t0;
-  const S t3 = qdd(1) * k.k6;
-  const S t4 = qd(2) * qd(2);
-  const S t5 = qdd(2) * k.k8 + k.k9 * t4;
-  const S t6 = k.k8 * t4;
-  const S t7 = qdd(2) * k.k9;
-  const S t8 = qd(4) * qd(4);
-  const S t9 = qdd(4) * k.k17 + k.k18 * t8;
-  const S t10 = k.k17 * t8;
-  const S t11 = qdd(4) * k.k18;
-  const S t12 = qd(3) * c_th1R * qd(3);
-  const S t13 = qd(0) * qd(0);
-  const S t14 = qd(3) * s_th1R * qd(3);
-  const S t15 = c_th2L * qdd(1);
-  const S t16 = c_th3 * qdd(2);
-  const S t17 = c_th2R * qdd(4);
-  const S t18 = qd(4) * s_th2R * qd(4);
-  const S t19 = qd(2) * s_th3 * qd(2);
-  const S t20 = qd(1) * s_th2L * qd(1);
-  const S t21 = c_th1L * k.k5;
-  const S t22 = s_th1L * k.k6;
-  const S t23 = c_th1R * k.k22;
-  const S t24 = s_th1R * k.k23;
-  const S t25 = t23 - k.k21 - t24;
-  const S t26 = qdd(3) * t25;
-  const S t27 = t16 * k.k20;
-  const S t28 = t17 * k.k24;
-  const S t29 = t18 * k.k24;
-  const S t30 = t28 - t29;
-  const S t31 = t19 * k.k20;
-  const S t32 = qd(3) * qd(3) * (c_th1R * k.k35 + s_th1R * k.k36);
-  const S t33 = qd(0) * qd(0) * (c_th1L * k.k37 + s_th1L * k.k38);
-  const S t34 = qdd(3) * k.k22;
-  const S t35 = qd(3) * qd(3);
-  const S t36 = k.k35 * t35;
-  const S t37 = c_th1R * (qdd(3) * k.k23 + k.k36 * t35);
-  const S t38 = k.k20 * s_th3 * qdd(2);
-  const S t39 = k.k20 * qd(2) * c_th3 * qd(2);
-  const S t40 = k.k24 * s_th2R * qdd(4);
-  const S t41 = k.k24 * qd(4) * c_th2R * qd(4);
-  const S t42 = s_th1L * (qdd(0) * k.k5 - t13 * k.k37) + c_th1L * (qdd(0) * k.k6 + t13 * k.k38) + s_th1R * (t34 - t36) + t37 + t38 + t39 + t40 + t41 - k.k47;
-  const S t43 = s_th2L * qdd(1);
-  const S t44 = qd(1) * c_th2L * qd(1);
-  const S t45 = s_th1L * (qdd(0) * k.k8 - t13 * k.k39) + c_th1L * (qdd(0) * k.k9 + t13 * k.k40) + k.k20 * t43 + k.k20 * t44 - k.k48;
-  const S t46 = c_th1L * k.k8;
-  const S t47 = s_th1L * k.k9;
-  const S t48 = t15 * k.k20;
-  const S t49 = t20 * k.k20;
-  const S t50 = qd(0) * qd(0) * (c_th1L * k.k39 + s_th1L * k.k40);
-  const S t51 = qdd(1) * k.k22 + t0 * k.k23;
-  const S t52 = t0 * k.k22;
-  const S t53 = qdd(1) * k.k23;
-  const S t54 = qdd(4) * k.k23;
-  const S t55 = t8 * k.k22;
-  const S t56 = qd(0) * c_th1L * qd(0);
-  const S t57 = qdd(4) * k.k22 + t8 * k.k23;
-  const S t58 = qd(0) * s_th1L * qd(0);
-  const S t59 = c_th1L * k.k17;
-  const S t60 = s_th1L * k.k18;
-  const S t61 = t24 + k.k21 - t23;
-  const S t62 = qdd(3) * t61;
-  const S t63 = t15 * k.k24;
-  const S t64 = t20 * k.k24;
-  const S t65 = qd(0) * qd(0) * (c_th1L * k.k43 + s_th1L * k.k44);
-  const S t66 = s_th1L * (qdd(0) * k.k17 - t13 * k.k43) + c_th1L * (qdd(0) * k.k18 + t13 * k.k44) + s_th1R * (t36 - t34) + k.k24 * t43 + k.k24 * t44 - k.k51 - t37;
-  const S t67 = t0 * k.k38 - qdd(1) * k.k37;
-  const S t68 = t4 * k.k40 - qdd(2) * k.k39;
-  const S t69 = t8 * k.k44 - qdd(4) * k.k43;
-  const S t70 = k.k42 - c_th1R * k.k33;
-  const S t71 = qdd(4) * k.k44 + t8 * k.k43;
-  const S t72 = qdd(2) * k.k40 + t4 * k.k39;
-  const S t73 = qdd(1) * k.k38 + t0 * k.k37;
-  const S t74 = k.k41 + s_th1R * k.k33;
-  const S t75 = t22 - k.k4 - t21;
-  const S t76 = c_th1L * k.k6 + s_th1L * k.k5;
-  const S t77 = t47 - k.k7 - t46;
-  const S t78 = c_th1L * k.k9 + s_th1L * k.k8;
-  const S t79 = k.k31 + c_th1L * k.k33;
-  const S t80 = s_th1L * k.k33 - k.k30;
-  const S t81 = t60 - k.k16 - t59;
-  const S t82 = c_th1L * k.k18 + s_th1L * k.k17;
-  const S t83 = t13 * k.k86;
-  const S t84 = qdd(0) * k.k38;
-  const S t85 = qdd(0) * k.k37 + t13 * k.k85;
-  const S t86 = k.k89 * s_th2L * c_th3;
-  const S t87 = k.k89 * c_th2L * s_th3;
-  const S t88 = t35 * k.k91;
-  const S t89 = qdd(3) * k.k36;
-  const S t90 = t88 - t89;
-  const S t91 = qdd(3) * k.k35 + t35 * k.k90;
-  const S t92 = t89 - t88;
-  const S t93 = k.k94 * s_th2L * c_th2R;
-  const S t94 = k.k94 * c_th2L * s_th2R;
-  const S t95 = t13 * k.k96;
-  const S t96 = qdd(0) * k.k40;
-  const S t97 = qdd(0) * k.k39 + t13 * k.k95;
-  const S t98 = c_th1R * k.k23 + s_th1R * k.k22;
-  const S t99 = s_th1R * k.k104;
-  const S t100 = c_th1R * k.k105;
-  const S t101 = c_th1R * k.k104 + s_th1R * k.k105;
-  const S t102 = t0 * k.k36 - qdd(1) * k.k35;
-  const S t103 = qdd(4) * k.k35 - t8 * k.k36;
-  const S t104 = qdd(4) * k.k36 + t8 * k.k35;
-  const S t105 = qdd(1) * k.k36 + t0 * k.k35;
-  const S t106 = t13 * k.k109;
-  const S t107 = qdd(0) * k.k44;
-  const S t108 = qdd(0) * k.k43 + t13 * k.k108;
-  tau(0) = s_th1L * (s_th2L * t1 + c_th2L * (t2 - t3) + s_th3 * t5 + c_th3 * (t6 - t7) + s_th2R * t9 + c_th2R * (t10 - t11) + qdd(3) * (k.k15 + s_th1R * k.k14) + k.k33 * t12 - k.k46 - qdd(0) * k.k3 - k.k34 * t13) + c_th1L * (s_th2L * (t3 - t2) + c_th2L * t1 + s_th3 * (t7 - t6) + c_th3 * t5 + s_th2R * (t11 - t10) + c_th2R * t9 + qdd(3) * (c_th1R * k.k14 - k.k13) + qdd(0) * k.k2 - k.k45 - k.k32 * t13 - k.k33 * t14) + qdd(3) * (c_th1R * k.k11 - k.k10 - s_th1R * k.k12) + k.k4 * t15 + k.k7 * t16 + qdd(0) * k.k1 + k.k16 * t17 - k.k16 * t18 - k.k7 * t19 - k.k4 * t20 - qd(3) * qd(3) * (c_th1R * k.k30 + s_th1R * k.k31);
-  tau(1) = c_th2L * (qdd(0) * (k.k4 + t21 - t22) + t26 + t27 + t30 - t31 - t32 - t33) + s_th2L * t42 + qdd(1) * k.k19;
-  tau(2) = s_th3 * t45 + c_th3 * (qdd(0) * (k.k7 + t46 - t47) + t48 - t49 - t50) + qdd(2) * k.k25;
-  tau(3) = s_th1R * (s_th2L * t51 + c_th2L * (t52 - t53) + c_th2R * (t54 - t55) + qdd(0) * (s_th1L * k.k14 - k.k12) + k.k33 * t56 - k.k50 - qdd(3) * k.k28 - t35 * k.k42 - s_th2R * t57) + c_th1R * (s_th2L * (t53 - t52) + c_th2L * t51 + s_th2R * (t55 - t54) + qdd(0) * (k.k11 + c_th1L * k.k14) + qdd(3) * k.k27 - k.k49 - t35 * k.k41 - k.k33 * t58 - c_th2R * t57) + qdd(0) * (s_th1L * k.k15 - k.k10 - c_th1L * k.k13) + qd(0) * qd(0) * (c_th1L * k.k41 + s_th1L * k.k42) + t20 * k.k21 + t17 * k.k21 - qdd(3) * k.k26 - t18 * k.k21 - t15 * k.k21;
-  tau(4) = c_th2R * (qdd(0) * (k.k16 + t59 - t60) + t62 + t32 + t63 - t64 - t65) + s_th2R * t66 - qdd(4) * k.k29;
-  tau_q(0, 0) = s_th1L * (s_th2L * t67 + s_th3 * t68 + s_th2R * t69 + qdd(3) * t70 + t14 * k.k67 + t13 * k.k70 + k.k68 - qdd(0) * k.k69 - c_th2R * t71 - c_th3 * t72 - c_th2L * t73) + c_th1L * (s_th2L * t73 + c_th2L * t67 + s_th3 * t72 + c_th3 * t68 + s_th2R * t71 + c_th2R * t69 + qdd(3) * t74 + t12 * k.k67 - k.k64 - qdd(0) * k.k65 - t13 * k.k66);
-  tau_qd(0, 0) = -(qd(0) * (c_th1L * k.k65 + s_th1L * k.k69));
-  tau_q(0, 1) = s_th2L * (qdd(1) * t75 - qd(1) * qd(1) * t76) + c_th2L * (qd(1) * qd(1) * t75 + qdd(1) * t76);
-  tau_qd(0, 1) = qd(1) * (s_th2L * (s_th1L * k.k72 - k.k71 - c_th1L * k.k73) + c_th2L * (c_th1L * k.k72 + s_th1L * k.k73));
-  tau_q(0, 2) = s_th3 * (qdd(2) * t77 - qd(2) * qd(2) * t78) + c_th3 * (qd(2) * qd(2) * t77 + qdd(2) * t78);
-  tau_qd(0, 2) = qd(2) * (s_th3 * (s_th1L * k.k75 - k.k74 - c_th1L * k.k76) + c_th3 * (c_th1L * k.k75 + s_th1L * k.k76));
-  tau_q(0, 3) = s_th1R * (qd(3) * qd(3) * (k.k78 - s_th1L * k.k67) - qdd(3) * t79) + c_th1R * (qdd(3) * t80 - qd(3) * qd(3) * (k.k77 + c_th1L * k.k67));
-  tau_qd(0, 3) = qd(3) * (c_th1R * (s_th1L * k.k81 - k.k79) - s_th1R * (k.k80 + c_th1L * k.k81));
-  tau_q(0, 4) = s_th2R * (qdd(4) * t81 - qd(4) * qd(4) * t82) + c_th2R * (qd(4) * qd(4) * t81 + qdd(4) * t82);
-  tau_qd(0, 4) = qd(4) * (s_th2R * (s_th1L * k.k83 - k.k82 - c_th1L * k.k84) + c_th2R * (c_th1L * k.k83 + s_th1L * k.k84));
-  tau_q(1, 0) = s_th1L * (c_th2L * (t83 - t84) - s_th2L * t85) + c_th1L * (s_th2L * (t84 - t83) - c_th2L * t85);
-  tau_qd(1, 0) = qd(0) * (c_th1L * (s_th2L * k.k88 - c_th2L * k.k87) - s_th1L * (c_th2L * k.k88 + s_th2L * k.k87));
-  tau_q(1, 1) = s_th2L * (qdd(0) * t75 + t62 + t33 + t32 + t31 + t29 - t28 - t27) + c_th2L * t42;
+  const S s_th2R = tr.s[4];
+  const S t0 = s_shankL * s_shankR + c_shankL * c_shankR;
+  const S t1 = c_shankR * k.k11 + t0 * k.k10 - k.k8 - c_shankL * k.k9;
+  const S t2 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t3 = t2 * k.k4 - s_th2L * k.k5;
+  const S t4 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t5 = t4 * k.k4 + c_th2L * k.k5;
+  const S t6 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t7 = t6 * k.k6 - s_th3 * k.k7;
+  const S t8 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t9 = t8 * k.k6 + c_th3 * k.k7;
+  const S t10 = s_shankL * c_shankR - c_shankL * s_shankR;
+  const S t11 = t10 * k.k24;
+  const S t12 = t11 - s_shankR * k.k25;
+  const S t13 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t14 = t13 * k.k12 - s_th2R * k.k13;
+  const S t15 = s_shankL * s_th2R + c_shankL * c_th2R;
+  const S t16 = t15 * k.k12 + c_th2R * k.k13;
+  const S t17 = qd(0) * qd(0);
+  const S t18 = qdd(0) * k.k5;
+  const S t19 = qdd(3) * k.k17;
+  const S t20 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t21 = t20 * qd(2);
+  const S t22 = s_th2L * s_th3 + c_th2L * c_th3;
+  const S t23 = s_th2L * c_th2R - c_th2L * s_th2R;
+  const S t24 = t23 * qd(4);
+  const S t25 = s_th2L * s_th2R + c_th2L * c_th2R;
+  const S t26 = s_shankR * s_th2L + c_shankR * c_th2L;
+  const S t27 = t2 * qd(0);
+  const S t28 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t29 = t28 * qd(3);
+  const S t30 = t6 * qd(0);
+  const S t31 = t20 * qd(1);
+  const S t32 = s_shankL * k.k29 - t11;
+  const S t33 = t28 * k.k16 + s_th2L * k.k17;
+  const S t34 = t26 * k.k16;
+  const S t35 = c_th2L * k.k17;
+  const S t36 = c_th2R * k.k17;
+  const S t37 = s_shankR * s_th2R + c_shankR * c_th2R;
+  const S t38 = t37 * k.k16;
+  const S t39 = s_shankR * c_th2R - c_shankR * s_th2R;
+  const S t40 = t39 * k.k16 + s_th2R * k.k17;
+  const S t41 = qd(3) * qd(3);
+  const S t42 = t19 + qdd(0) * k.k13;
+  const S t43 = t39 * qd(3);
+  const S t44 = t13 * qd(0);
+  const S t45 = t23 * qd(1);
+  const S t46 = t0 * k.k48;
+  const S t47 = t10 * k.k54;
+  const S t48 = qd(0) * t4 * qd(0);
+  const S t49 = t2 * qdd(0);
+  const S t50 = k.k15 * qd(2) * t22 * qd(2);
+  const S t51 = k.k18 * qd(4) * t25 * qd(4);
+  const S t52 = t28 * qdd(3);
+  const S t53 = qd(3) * t26 * qd(3);
+  const S t54 = k.k18 * t23 * qdd(4);
+  const S t55 = k.k15 * t20 * qdd(2);
+  const S t56 = qd(0) * t8 * qd(0);
+  const S t57 = k.k15 * qd(1) * t22 * qd(1);
+  const S t58 = k.k15 * t20 * qdd(1);
+  const S t59 = qd(0) * t15 * qd(0);
+  const S t60 = t13 * qdd(0);
+  const S t61 = k.k18 * qd(1) * t25 * qd(1);
+  const S t62 = k.k18 * t23 * qdd(1);
+  const S t63 = qd(3) * t37 * qd(3);
+  const S t64 = t39 * qdd(3);
+  tau(0) = qdd(3) * t1 + qdd(0) * (k.k2 + c_shankL * k.k3) + qd(1) * qd(1) * t3 + qdd(1) * t5 + qd(2) * qd(2) * t7 + qdd(2) * t9 + qd(3) * qd(3) * t12 + qd(4) * qd(4) * t14 + qdd(4) * t16 - s_shankL * (k.k31 + k.k23 * t17);
+  tau(1) = c_th2L * (t18 - t19) + k.k15 * qd(2) * t21 + k.k15 * t22 * qdd(2) + k.k18 * qd(4) * t24 + k.k18 * t25 * qdd(4) + k.k16 * t26 * qdd(3) + qdd(1) * k.k14 + k.k4 * t4 * qdd(0) - k.k26 * qd(0) * t27 - k.k27 * qd(3) * t29 - s_th2L * k.k32;
+  tau(2) = qdd(0) * t9 + k.k15 * t22 * qdd(1) + qdd(2) * k.k19 - k.k28 * qd(0) * t30 - k.k15 * qd(1) * t31 - s_th3 * k.k33;
+  tau(3) = qdd(0) * t1 + qd(0) * qd(0) * t32 + qd(1) * qd(1) * t33 + qdd(1) * (t34 - t35) + qdd(3) * (c_shankR * k.k21 - k.k20) + qdd(4) * (t36 - t38) - qd(4) * qd(4) * t40 - s_shankR * (k.k34 + k.k29 * t41);
+  tau(4) = c_th2R * t42 + k.k18 * t25 * qdd(1) + k.k27 * qd(3) * t43 + k.k12 * t15 * qdd(0) - qdd(4) * k.k22 - k.k30 * qd(0) * t44 - k.k16 * t37 * qdd(3) - k.k18 * qd(1) * t45 - s_th2R * k.k35;
+  tau_q(0, 0) = s_shankL * (qdd(3) * k.k29 - qdd(0) * k.k47) + k.k48 * qd(3) * t0 * qd(3) + k.k26 * qd(1) * t4 * qd(1) + k.k28 * qd(2) * t8 * qd(2) + k.k30 * qd(4) * t15 * qd(4) - k.k30 * t13 * qdd(4) - k.k28 * t6 * qdd(2) - k.k26 * t2 * qdd(1) - k.k24 * t10 * qdd(3) - c_shankL * (k.k45 + t17 * k.k46);
+  tau_qd(0, 0) = -(k.k47 * s_shankL * qd(0));
+  tau_q(0, 1) = qdd(1) * t3 - qd(1) * qd(1) * t5;
+  tau_qd(0, 1) = qd(1) * (t2 * k.k49 - s_th2L * k.k50);
+  tau_q(0, 2) = qdd(2) * t7 - qd(2) * qd(2) * t9;
+  tau_qd(0, 2) = qd(2) * (t6 * k.k51 - s_th3 * k.k52);
+  tau_q(0, 3) = qdd(3) * t12 - qd(3) * qd(3) * (t46 + c_shankR * k.k53);
+  tau_qd(0, 3) = qd(3) * (t47 - s_shankR * k.k55);
+  tau_q(0, 4) = qdd(4) * t14 - qd(4) * qd(4) * t16;
+  tau_qd(0, 4) = qd(4) * (t13 * k.k56 - s_th2R * k.k57);
+  tau_q(1, 0) = -(k.k58 * t48 + k.k26 * t49);
+  tau_qd(1, 0) = -(t27 * k.k59);
+  tau_q(1, 1) = s_th2L * (t19 - t18) + t50 + t51 + k.k16 * t52 + k.k27 * t53 + k.k26 * t48 + k.k4 * t49 - c_th2L * k.k32 - t54 - t55;
   tau_qd(1, 1) = S(0);
-  tau_q(1, 2) = s_th2L * (t27 - t31) - c_th2L * (t39 + t38);
-  tau_qd(1, 2) = qd(2) * (t86 - t87);
-  tau_q(1, 3) = s_th1R * (c_th2L * t90 - s_th2L * t91) + c_th1R * (s_th2L * t92 - c_th2L * t91);
-  tau_qd(1, 3) = qd(3) * (c_th1R * (s_th2L * k.k93 - c_th2L * k.k92) - s_th1R * (c_th2L * k.k93 + s_th2L * k.k92));
-  tau_q(1, 4) = s_th2L * t30 - c_th2L * (t41 + t40);
-  tau_qd(1, 4) = qd(4) * (t93 - t94);
-  tau_q(2, 0) = s_th1L * (c_th3 * (t95 - t96) - s_th3 * t97) + c_th1L * (s_th3 * (t96 - t95) - c_th3 * t97);
-  tau_qd(2, 0) = qd(0) * (c_th1L * (s_th3 * k.k98 - c_th3 * k.k97) - s_th1L * (c_th3 * k.k98 + s_th3 * k.k97));
-  tau_q(2, 1) = c_th2L * (k.k20 * s_th3 * qdd(1) - k.k20 * qd(1) * c_th3 * qd(1)) - s_th2L * (k.k20 * c_th3 * qdd(1) + k.k20 * qd(1) * s_th3 * qd(1));
-  tau_qd(2, 1) = qd(1) * (t87 - t86);
-  tau_q(2, 2) = s_th3 * (qdd(0) * t77 + t50 + t49 - t48) + c_th3 * t45;
+  tau_q(1, 2) = t55 - t50;
+  tau_qd(1, 2) = t21 * k.k60;
+  tau_q(1, 3) = -(t53 * k.k61 + k.k27 * t52);
+  tau_qd(1, 3) = -(t29 * k.k62);
+  tau_q(1, 4) = t54 - t51;
+  tau_qd(1, 4) = t24 * k.k63;
+  tau_q(2, 0) = -(k.k64 * t56 + k.k28 * t6 * qdd(0));
+  tau_qd(2, 0) = -(t30 * k.k65);
+  tau_q(2, 1) = -(t57 + t58);
+  tau_qd(2, 1) = -(t31 * k.k60);
+  tau_q(2, 2) = qdd(0) * t7 + t58 + t57 + k.k28 * t56 - c_th3 * k.k33;
   tau_qd(2, 2) = S(0);
   tau_q(2, 3) = S(0);
   tau_qd(2, 3) = S(0);
   tau_q(2, 4) = S(0);
   tau_qd(2, 4) = S(0);
-  tau_q(3, 0) = s_th1L * (qdd(0) * t70 - qd(0) * qd(0) * (k.k100 + s_th1R * k.k67)) + c_th1L * (qd(0) * qd(0) * (k.k99 - c_th1R * k.k67) + qdd(0) * t74);
-  tau_qd(3, 0) = qd(0) * (s_th1L * (k.k102 - c_th1R * k.k81) + c_th1L * (k.k101 + s_th1R * k.k81));
-  tau_q(3, 1) = s_th2L * (qdd(1) * t61 - qd(1) * qd(1) * t98) + c_th2L * (qd(1) * qd(1) * t61 + qdd(1) * t98);
-  tau_qd(3, 1) = qd(1) * (s_th2L * (t99 + k.k103 - t100) + c_th2L * t101);
+  tau_q(3, 0) = qd(0) * qd(0) * (c_shankL * k.k66 - t46) + qdd(0) * t32;
+  tau_qd(3, 0) = qd(0) * (s_shankL * k.k67 - t47);
+  tau_q(3, 1) = qd(1) * qd(1) * (t35 - t34) + qdd(1) * t33;
+  tau_qd(3, 1) = qd(1) * (t28 * k.k68 + s_th2L * k.k69);
   tau_q(3, 2) = S(0);
   tau_qd(3, 2) = S(0);
-  tau_q(3, 3) = s_th1R * (s_th2L * t102 + s_th2R * t103 + c_th2R * t104 + t58 * k.k67 + t35 * k.k100 + k.k107 - qdd(3) * k.k102 - qdd(0) * t79 - c_th2L * t105) + c_th1R * (s_th2L * t105 + c_th2L * t102 + c_th2R * t103 + qdd(0) * t80 + t56 * k.k67 - k.k106 - qdd(3) * k.k101 - t35 * k.k99 - s_th2R * t104);
-  tau_qd(3, 3) = -(qd(3) * (c_th1R * k.k101 + s_th1R * k.k102));
-  tau_q(3, 4) = s_th2R * (qdd(4) * t25 + qd(4) * qd(4) * t98) + c_th2R * (qd(4) * qd(4) * t25 - qdd(4) * t98);
-  tau_qd(3, 4) = qd(4) * (s_th2R * (t100 - k.k103 - t99) - c_th2R * t101);
-  tau_q(4, 0) = s_th1L * (c_th2R * (t106 - t107) - s_th2R * t108) + c_th1L * (s_th2R * (t107 - t106) - c_th2R * t108);
-  tau_qd(4, 0) = qd(0) * (c_th1L * (s_th2R * k.k111 - c_th2R * k.k110) - s_th1L * (c_th2R * k.k111 + s_th2R * k.k110));
-  tau_q(4, 1) = c_th2L * (k.k24 * s_th2R * qdd(1) - k.k24 * qd(1) * c_th2R * qd(1)) - s_th2L * (k.k24 * c_th2R * qdd(1) + k.k24 * qd(1) * s_th2R * qd(1));
-  tau_qd(4, 1) = qd(1) * (t94 - t93);
+  tau_q(3, 3) = k.k27 * qd(1) * t26 * qd(1) + k.k27 * t39 * qdd(4) + k.k48 * qd(0) * t0 * qd(0) + k.k24 * t10 * qdd(0) - k.k27 * qd(4) * t37 * qd(4) - k.k27 * t28 * qdd(1) - c_shankR * (k.k70 + t41 * k.k66) - s_shankR * (qdd(3) * k.k67 + qdd(0) * k.k25);
+  tau_qd(3, 3) = -(k.k67 * s_shankR * qd(3));
+  tau_q(3, 4) = qd(4) * qd(4) * (t38 - t36) - qdd(4) * t40;
+  tau_qd(3, 4) = -(qd(4) * (t39 * k.k68 + s_th2R * k.k69));
+  tau_q(4, 0) = -(k.k71 * t59 + k.k30 * t60);
+  tau_qd(4, 0) = -(t44 * k.k72);
+  tau_q(4, 1) = -(t61 + t62);
+  tau_qd(4, 1) = -(t45 * k.k63);
   tau_q(4, 2) = S(0);
   tau_qd(4, 2) = S(0);
-  tau_q(4, 3) = s_th1R * (s_th2R * t91 + c_th2R * t92) + c_th1R * (s_th2R * t90 + c_th2R * t91);
-  tau_qd(4, 3) = qd(3) * (s_th1R * (c_th2R * k.k93 + s_th2R * k.k92) + c_th1R * (c_th2R * k.k92 - s_th2R * k.k93));
-  tau_q(4, 4) = s_th2R * (qdd(0) * t81 + t26 + t65 + t64 - t63 - t32) + c_th2R * t66;
+  tau_q(4, 3) = k.k61 * t63 + k.k27 * t64;
+  tau_qd(4, 3) = t43 * k.k62;
+  tau_q(4, 4) = t62 + t61 + k.k30 * t59 + k.k12 * t60 - k.k27 * t63 - k.k16 * t64 - c_th2R * k.k35 - s_th2R * t42;
   tau_qd(4, 4) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
-/// Operations: 56 add/sub, 26 mul, 0 div, 0 sin/cos (82 in all).
+/// Operations: 26 add/sub, 18 mul, 0 div, 0 sin/cos (44 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   BodyPoints<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = s_th1L * k.k117;
-  const S t1 = c_th1L * k.k116;
-  const S t2 = c_th1L * k.k117;
-  const S t3 = s_th1L * k.k116;
-  const S t4 = s_th2L * k.k118;
-  const S t5 = c_th2L * k.k118;
-  const S t6 = s_th2R * k.k118;
-  const S t7 = c_th2R * k.k118;
-  out(0, 0) = s_th1L * k.k113 + q(0) + c_th1L * k.k112;
-  out(1, 0) = k.k114 + c_th1L * k.k113 - s_th1L * k.k112;
-  out(0, 1) = t0 + t1 + q(0) + s_th2L * k.k115;
-  out(1, 1) = t2 + k.k114 + c_th2L * k.k115 - t3;
-  out(0, 2) = t0 + t1 + q(0) + t4;
-  out(1, 2) = t2 + k.k114 + t5 - t3;
-  out(0, 3) = t0 + t1 + t4 + q(0) + s_th3 * k.k119;
-  out(1, 3) = t2 + t5 + k.k114 + c_th3 * k.k119 - t3;
-  out(0, 4) = t0 + t1 + t4 + q(0) + s_th2R * k.k120;
-  out(1, 4) = t2 + t5 + k.k114 + c_th2R * k.k120 - t3;
-  out(0, 5) = t0 + t1 + s_th1R * k.k122 + c_th1R * k.k121 + t4 + q(0) - t6;
-  out(1, 5) = t2 + c_th1R * k.k122 + t5 + k.k114 - t7 - s_th1R * k.k121 - t3;
-  out(0, 6) = t0 + t1 + t4 + q(0) - q(3) - t6 - c_th1R * k.k116 - s_th1R * k.k117;
-  out(1, 6) = t2 + s_th1R * k.k116 + t5 - t7 - c_th1R * k.k117 - t3;
+  const S s_th2R = tr.s[4];
+  const S t0 = s_shankL * k.k75;
+  const S t1 = q(0) + t0;
+  const S t2 = c_shankL * k.k75;
+  const S t3 = k.k74 + t2;
+  const S t4 = s_th2L * k.k77;
+  const S t5 = t1 + t4;
+  const S t6 = c_th2L * k.k77;
+  const S t7 = t3 + t6;
+  const S t8 = s_th2R * k.k77;
+  const S t9 = c_th2R * k.k77;
+  out(0, 0) = q(0) + s_shankL * k.k73;
+  out(1, 0) = k.k74 + c_shankL * k.k73;
+  out(0, 1) = s_th2L * k.k76 + t1;
+  out(1, 1) = c_th2L * k.k76 + t3;
+  out(0, 2) = t5;
+  out(1, 2) = t7;
+  out(0, 3) = t5 + s_th3 * k.k78;
+  out(1, 3) = t7 + c_th3 * k.k78;
+  out(0, 4) = t5 + s_th2R * k.k79;
+  out(1, 4) = t7 + c_th2R * k.k79;
+  out(0, 5) = t4 + t1 + s_shankR * k.k80 - t8;
+  out(1, 5) = t6 + t3 + c_shankR * k.k80 - t9;
+  out(0, 6) = t4 + t0 + q(0) - q(3) - s_shankR * k.k75 - t8;
+  out(1, 6) = t6 + t2 - c_shankR * k.k75 - t9;
   return out;
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 74 add/sub, 87 mul, 0 div, 0 sin/cos (161 in all).
+/// Operations: 59 add/sub, 68 mul, 0 div, 0 sin/cos (127 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = qdd(0) * (S(1) + c_th1L * k.k127 - s_th1L * k.k129);
-  const S t2 = c_th2L * qdd(1);
-  const S t3 = qd(1) * s_th2L * qd(1);
-  const S t4 = qd(0) * qd(0) * (c_th1L * k.k128 + s_th1L * k.k130);
-  const S t5 = s_th1L * (t0 * k.k128 - qdd(0) * k.k127);
-  const S t6 = c_th1L * (qdd(0) * k.k129 + t0 * k.k130);
-  const S t7 = qd(1) * c_th2L * qd(1);
-  const S t8 = s_th2L * qdd(1);
-  const S t9 = t2 * k.k118;
-  const S t10 = t3 * k.k118;
-  const S t11 = t7 * k.k118;
-  const S t12 = t8 * k.k118;
-  const S t13 = c_th2R * qdd(4);
-  const S t14 = qd(4) * s_th2R * qd(4);
-  const S t15 = qd(4) * c_th2R * qd(4);
-  const S t16 = s_th2R * qdd(4);
-  const S t17 = qdd(3) * k.k131;
-  const S t18 = qd(3) * qd(3);
-  const S t19 = k.k132 * t18;
-  const S t20 = t9 + k.k118 * t14 - k.k118 * t13 - t10;
-  const S t21 = qdd(3) * k.k133 + k.k134 * t18;
-  const S t22 = k.k118 * t15 + k.k118 * t16 - t11 - t12;
-  out(0, 0) = qdd(0) * (c_th1L * k.k123 + S(1) - s_th1L * k.k125) - qd(0) * qd(0) * (c_th1L * k.k124 + s_th1L * k.k126);
-  out(1, 0) = s_th1L * (k.k124 * t0 - qdd(0) * k.k123) - c_th1L * (qdd(0) * k.k125 + k.k126 * t0);
-  out(0, 1) = t1 + k.k115 * t2 - k.k115 * t3 - t4;
-  out(1, 1) = t5 - (t6 + k.k115 * t7 + k.k115 * t8);
-  out(0, 2) = t1 + t9 - t10 - t4;
-  out(1, 2) = t5 - (t6 + t11 + t12);
-  out(0, 3) = t1 + t9 + k.k119 * c_th3 * qdd(2) - k.k119 * qd(2) * s_th3 * qd(2) - t10 - t4;
-  out(1, 3) = t5 - (t6 + t12 + t11 + k.k119 * qd(2) * c_th3 * qd(2) + k.k119 * s_th3 * qdd(2));
-  out(0, 4) = t1 + t9 + k.k120 * t13 - k.k120 * t14 - t10 - t4;
-  out(1, 4) = t5 - (t6 + t12 + t11 + k.k120 * t15 + k.k120 * t16);
-  out(0, 5) = t1 + c_th1R * (t17 - t19) + t20 - t4 - s_th1R * t21;
-  out(1, 5) = t5 + s_th1R * (t19 - t17) + t22 - c_th1R * t21 - t6;
-  out(0, 6) = t1 + qdd(3) * (s_th1R * k.k129 - S(1) - c_th1R * k.k127) + t20 + qd(3) * qd(3) * (c_th1R * k.k128 + s_th1R * k.k130) - t4;
-  out(1, 6) = t5 + s_th1R * (qdd(3) * k.k127 - k.k128 * t18) + t22 + c_th1R * (qdd(3) * k.k129 + k.k130 * t18) - t6;
+  const S s_th2R = tr.s[4];
+  const S t0 = qd(0) * s_shankL * qd(0);
+  const S t1 = qd(0) * c_shankL * qd(0);
+  const S t2 = s_shankL * qdd(0);
+  const S t3 = qdd(0) * (S(1) + c_shankL * k.k83);
+  const S t4 = c_th2L * qdd(1);
+  const S t5 = t0 * k.k84;
+  const S t6 = qd(1) * s_th2L * qd(1);
+  const S t7 = s_th2L * qdd(1);
+  const S t8 = qd(1) * c_th2L * qd(1);
+  const S t9 = t1 * k.k84;
+  const S t10 = t2 * k.k83;
+  const S t11 = t9 + t10;
+  const S t12 = t4 * k.k77;
+  const S t13 = t6 * k.k77;
+  const S t14 = t12 - t5 - t13;
+  const S t15 = t7 * k.k77;
+  const S t16 = t8 * k.k77;
+  const S t17 = t15 + t11 + t16;
+  const S t18 = c_th2R * qdd(4);
+  const S t19 = qd(4) * s_th2R * qd(4);
+  const S t20 = s_th2R * qdd(4);
+  const S t21 = qd(4) * c_th2R * qd(4);
+  const S t22 = k.k77 * t19;
+  const S t23 = qd(3) * s_shankR * qd(3);
+  const S t24 = k.k77 * t18;
+  const S t25 = k.k77 * t20;
+  const S t26 = k.k77 * t21;
+  const S t27 = qd(3) * c_shankR * qd(3);
+  const S t28 = s_shankR * qdd(3);
+  out(0, 0) = qdd(0) * (c_shankL * k.k81 + S(1)) - k.k82 * t0;
+  out(1, 0) = -(k.k82 * t1 + k.k81 * t2);
+  out(0, 1) = t3 + k.k76 * t4 - t5 - k.k76 * t6;
+  out(1, 1) = -(k.k76 * t7 + k.k76 * t8 + t11);
+  out(0, 2) = t3 + t14;
+  out(1, 2) = -t17;
+  out(0, 3) = t3 + t14 + k.k78 * c_th3 * qdd(2) - k.k78 * qd(2) * s_th3 * qd(2);
+  out(1, 3) = -(k.k78 * s_th3 * qdd(2) + t17 + k.k78 * qd(2) * c_th3 * qd(2));
+  out(0, 4) = t3 + t14 + k.k79 * t18 - k.k79 * t19;
+  out(1, 4) = -(k.k79 * t20 + t17 + k.k79 * t21);
+  out(0, 5) = t3 + t22 + t12 + k.k85 * c_shankR * qdd(3) - t5 - k.k86 * t23 - t13 - t24;
+  out(1, 5) = t25 + t26 - t9 - t10 - k.k86 * t27 - k.k85 * t28 - t16 - t15;
+  out(0, 6) = t3 + t22 + t12 + k.k84 * t23 - t5 - t13 - t24 - qdd(3) * (S(1) + c_shankR * k.k83);
+  out(1, 6) = t25 + t26 + k.k83 * t28 + k.k84 * t27 - t9 - t10 - t16 - t15;
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
-/// Operations: 38 add/sub, 12 mul, 0 div, 0 sin/cos (50 in all).
+/// Operations: 20 add/sub, 8 mul, 0 div, 0 sin/cos (28 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Points<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th2R = tr.s[4];
+  const S s_th2L = tr.s[2];
   const S c_th2R = tr.c[4];
-  const S t0 = s_th1L * k.k117;
-  const S t1 = c_th1L * k.k116;
-  const S t2 = c_th1L * k.k117;
-  const S t3 = s_th1L * k.k116;
-  const S t4 = s_th2L * k.k118;
-  const S t5 = c_th2L * k.k118;
-  const S t6 = s_th2R * k.k118;
-  const S t7 = t4 + q(0) - t6;
-  const S t8 = c_th2R * k.k118;
-  const S t9 = t5 + k.k114 - t8;
-  const S t10 = c_th1R * k.k116;
-  const S t11 = s_th1R * k.k117;
-  const S t12 = s_th1R * k.k116;
-  const S t13 = c_th1R * k.k117;
+  const S s_th2R = tr.s[4];
+  const S t0 = s_shankL * k.k75;
+  const S t1 = q(0) + t0;
+  const S t2 = c_shankL * k.k75;
+  const S t3 = k.k74 + t2;
+  const S t4 = s_th2L * k.k77;
+  const S t5 = t1 + t4;
+  const S t6 = c_th2L * k.k77;
+  const S t7 = t3 + t6;
+  const S t8 = s_th2R * k.k77;
+  const S t9 = c_th2R * k.k77;
+  const S t10 = s_shankR * k.k75;
+  const S t11 = c_shankR * k.k75;
   out(0, 0) = q(0);
-  out(1, 0) = k.k114;
-  out(0, 1) = t0 + q(0) + t1;
-  out(1, 1) = k.k114 + t2 - t3;
-  out(0, 2) = t0 + t1 + q(0) + t4;
-  out(1, 2) = t2 + k.k114 + t5 - t3;
-  out(0, 3) = t0 + t1 + t7;
-  out(1, 3) = t2 + t9 - t3;
-  out(0, 4) = t0 + t1 + t7 - t10 - t11;
-  out(1, 4) = t2 + t12 + t9 - t13 - t3;
-  out(0, 5) = t0 + t1 + t4 + q(0) - q(3) - t6 - t10 - t11;
-  out(1, 5) = t2 + t12 + t5 - t8 - t13 - t3;
+  out(1, 0) = k.k74;
+  out(0, 1) = t1;
+  out(1, 1) = t3;
+  out(0, 2) = t5;
+  out(1, 2) = t7;
+  out(0, 3) = t5 - t8;
+  out(1, 3) = t7 - t9;
+  out(0, 4) = t4 + t1 - t10 - t8;
+  out(1, 4) = t6 + t3 - t11 - t9;
+  out(0, 5) = t4 + t0 + q(0) - q(3) - t10 - t8;
+  out(1, 5) = t6 + t2 - t11 - t9;
   return out;
 }
 
 /// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force). (The sines and cosines from trig(k, q).)
-/// Operations: 164 add/sub, 196 mul, 0 div, 0 sin/cos (360 in all).
+/// Operations: 98 add/sub, 126 mul, 0 div, 0 sin/cos (224 in all).
 template <class S>
 void zmp_split(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th2R = tr.s[4];
+  const S s_th2L = tr.s[2];
   const S c_th2R = tr.c[4];
-  const S t0 = q(3) * k.k41;
-  const S t1 = q(3) * k.k13;
-  const S t2 = s_th1R * k.k156;
-  const S t3 = qdd(1) * k.k155;
-  const S t4 = qd(1) * qd(1);
-  const S t5 = k.k154 * t4;
-  const S t6 = qdd(4) * k.k153;
-  const S t7 = qd(4) * qd(4);
-  const S t8 = k.k152 * t7;
-  const S t9 = qdd(4) * k.k152 + k.k153 * t7;
-  const S t10 = qdd(1) * k.k154 + k.k155 * t4;
-  const S t11 = q(3) * k.k42;
-  const S t12 = q(3) * k.k15;
-  const S t13 = c_th1R * k.k156;
-  const S t14 = qdd(1) * k.k145;
-  const S t15 = k.k144 * t4;
-  const S t16 = qdd(4) * k.k144 + k.k145 * t7;
-  const S t17 = k.k144 * t7;
-  const S t18 = qdd(4) * k.k145;
-  const S t19 = qdd(1) * k.k144 + k.k145 * t4;
-  const S t20 = q(3) * k.k21;
-  const S t21 = t20 - q(0) * k.k4 - s_th2R * k.k24;
-  const S t22 = qdd(3) * k.k21;
-  const S t23 = s_th2R * qdd(4);
-  const S t24 = t20 + q(0) * k.k16;
-  const S t25 = qd(0) * qd(0);
-  const S t26 = qd(3) * qd(3);
-  const S t27 = qd(1) * c_th2L * qd(1);
-  const S t28 = s_th2L * qdd(1);
-  const S t29 = s_th1L * k.k162;
-  const S t30 = c_th2L * k.k20;
-  const S t31 = c_th1L * k.k161;
-  const S t32 = -(s_th1L * k.k161 + c_th1L * k.k162 + q(0) * k.k7 + s_th2L * k.k20);
-  const S t33 = -k.k7;
-  moment[0] = s_th1L * (qd(0) * qd(0) * (c_th1R * k.k14 + s_th2L * k.k37 + c_th2L * k.k38 + s_th2R * k.k43 + c_th2R * k.k44 + q(0) * k.k32 + k.k159 - t0) + qdd(0) * (c_th2L * k.k6 + c_th2R * k.k18 + k.k158 + t1 - q(0) * k.k57 - s_th2R * k.k17 - s_th2L * k.k5 - t2) + c_th2L * (t3 - t5) + c_th2R * (t6 - t8) + k.k62 - k.k14 * qd(3) * c_th1R * qd(3) - qdd(3) * (k.k157 + t2) - s_th2R * t9 - s_th2L * t10) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k37 + c_th2R * k.k43 + k.k151 + t11 - q(0) * k.k34 - s_th2R * k.k44 - s_th2L * k.k38 - s_th1R * k.k14) + qdd(0) * (t12 - k.k150 - q(0) * k.k58 - c_th2R * k.k17 - s_th2R * k.k18 - c_th2L * k.k5 - s_th2L * k.k6 - t13) + s_th2L * (t5 - t3) + s_th2R * (t8 - t6) + qdd(3) * (k.k149 - t13) + k.k63 + k.k14 * qd(3) * s_th1R * qd(3) - c_th2R * t9 - c_th2L * t10) + s_th1R * (qd(3) * qd(3) * (s_th2L * k.k35 + c_th2L * k.k36 + q(0) * k.k30 + k.k147 + t0 - c_th2R * k.k36 - s_th2R * k.k35) + qdd(3) * (c_th2L * k.k23 + s_th2R * k.k22 + k.k146 - t1 - q(0) * k.k11 - c_th2R * k.k23 - s_th2L * k.k22) + c_th2L * (t14 - t15) + s_th2R * t16 + c_th2R * (t17 - t18) + k.k60 + qdd(0) * k.k148 - s_th2L * t19) + c_th1R * (qd(3) * qd(3) * (c_th2L * k.k35 + s_th2R * k.k36 + k.k142 - t11 - q(0) * k.k31 - c_th2R * k.k35 - s_th2L * k.k36) + qdd(3) * (s_th2R * k.k23 + c_th2R * k.k22 - k.k141 - t12 - q(0) * k.k12 - c_th2L * k.k22 - s_th2L * k.k23) + s_th2L * (t15 - t14) + s_th2R * (t18 - t17) + c_th2R * t16 + k.k61 - qdd(0) * k.k143 - c_th2L * t19) + c_th2L * (qd(1) * qd(1) * t21 + k.k24 * qd(4) * s_th2R * qd(4) + t22 - qdd(1) * k.k140 - qdd(0) * k.k4 - c_th2R * (qdd(4) * k.k24 + qdd(1) * k.k24)) + s_th2L * (qdd(1) * t21 + c_th2R * (k.k24 * t4 - k.k24 * t7) + k.k47 + k.k140 * t4 - k.k24 * t23) + s_th2R * (k.k51 + k.k139 * t7 - qdd(4) * t24) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(1) * k.k19 - qdd(0) * k.k137 - c_th2R * (qd(4) * qd(4) * t24 + qdd(0) * k.k16 + t22 + qdd(4) * k.k139);
-  force[0] = s_th1L * (k.k32 * t25 - qdd(0) * k.k57) + s_th1R * (k.k30 * t26 - qdd(3) * k.k11) + k.k138 - k.k16 * qd(4) * c_th2R * qd(4) - k.k16 * t23 - k.k4 * t27 - k.k4 * t28 - c_th1R * (qdd(3) * k.k12 + k.k31 * t26) - c_th1L * (qdd(0) * k.k58 + k.k34 * t25);
-  moment[1] = -k.k25;
+  const S s_th2R = tr.s[4];
+  const S t0 = q(3) * k.k9;
+  const S t1 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t2 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t3 = s_shankL * s_th2R + c_shankL * c_th2R;
+  const S t4 = s_shankR * s_th2R + c_shankR * c_th2R;
+  const S t5 = s_shankR * s_th2L + c_shankR * c_th2L;
+  const S t6 = qd(0) * c_shankL * qd(0);
+  const S t7 = k.k90 - k.k23 * t6;
+  const S t8 = qd(3) * c_shankR * qd(3);
+  const S t9 = k.k25 * t8;
+  const S t10 = qd(1) * c_th2L * qd(1);
+  const S t11 = k.k5 * t10;
+  const S t12 = s_th2L * qdd(1);
+  const S t13 = k.k5 * t12;
+  const S t14 = qd(4) * c_th2R * qd(4);
+  const S t15 = k.k13 * t14;
+  const S t16 = s_th2R * qdd(4);
+  const S t17 = k.k13 * t16;
+  const S t18 = (s_th2L * s_th2R + c_th2L * c_th2R) * k.k18;
+  const S t19 = (s_shankL * c_shankR - c_shankL * s_shankR) * k.k10;
+  const S t20 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t21 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t22 = (s_th2L * c_th2R - c_th2L * s_th2R) * k.k18;
+  const S t23 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t24 = s_shankR * c_th2R - c_shankR * s_th2R;
+  const S t25 = s_shankL * qdd(0);
+  const S t26 = c_th2L * k.k15 + k.k103 + c_shankL * k.k104;
+  const S t27 = -(s_th2L * k.k15 + q(0) * k.k7 + s_shankL * k.k104);
+  const S t28 = -k.k7;
+  moment[0] = qdd(0) * (s_shankL * (t0 - q(0) * k.k41) - (c_th2R * k.k13 + c_th2L * k.k5 + c_shankR * k.k98 + t1 + t2 * k.k4 + t3 * k.k12 + k.k89 + c_shankL * k.k92)) + qdd(3) * (c_th2L * k.k17 + t4 * k.k16 + k.k87 + c_shankL * k.k91 - t1 - c_shankR * k.k97 - t5 * k.k16 - c_th2R * k.k17 - s_shankR * (t0 + q(0) * k.k11)) + q(0) * (t7 - t9 - t11 - t13 - t15 - t17) + q(3) * (k.k17 * t12 + k.k17 * t10 + k.k29 * t6 - k.k88 - k.k29 * t8 - k.k17 * t14 - k.k17 * t16) + qdd(4) * (t4 * k.k100 + k.k22 - t3 * k.k94 - t18 - c_th2R * k.k102) + qd(0) * qd(0) * (t19 + t20 * k.k26 + s_shankL * k.k93 + t21 * k.k30) + qd(1) * qd(1) * (t22 + s_th2L * k.k101 - t20 * k.k95 - t23 * k.k100) + qd(3) * qd(3) * (t23 * k.k27 + s_shankR * k.k99 - t19 - t24 * k.k27) + qd(4) * qd(4) * (s_th2R * k.k102 + t24 * k.k100 - t21 * k.k94 - t22) + s_th2R * k.k35 + s_th2L * k.k32 + s_shankL * k.k44 + s_shankR * k.k43 - qdd(1) * (t18 + c_th2L * k.k101 + t5 * k.k100 + k.k14 + t2 * k.k95);
+  force[0] = t7 - k.k41 * t25 - t9 - k.k11 * s_shankR * qdd(3) - t11 - t13 - t15 - t17;
+  moment[1] = -k.k19;
   force[1] = S(0);
-  moment[2] = qdd(0) * (s_th1L * k.k9 - k.k7 - c_th1L * k.k8) + qd(0) * qd(0) * (c_th1L * k.k39 + s_th1L * k.k40) + k.k20 * qd(1) * s_th2L * qd(1) - k.k20 * c_th2L * qdd(1);
+  moment[2] = k.k15 * qd(1) * s_th2L * qd(1) + k.k28 * qd(0) * s_shankL * qd(0) - k.k15 * c_th2L * qdd(1) - qdd(0) * (k.k7 + c_shankL * k.k6);
   force[2] = S(0);
-  moment[3] = t29 - k.k160 - t30 - t31;
+  moment[3] = -t26;
   force[3] = S(0);
-  moment[4] = t32;
-  force[4] = t33;
-  moment[5] = s_th1L * (t25 * k.k39 - qdd(0) * k.k8) + k.k48 - t27 * k.k20 - t28 * k.k20 - c_th1L * (qdd(0) * k.k9 + t25 * k.k40);
+  moment[4] = t27;
+  force[4] = t28;
+  moment[5] = k.k33 - t6 * k.k28 - t25 * k.k6 - t10 * k.k15 - t12 * k.k15;
   force[5] = S(0);
-  moment[6] = t32;
-  force[6] = t33;
-  moment[7] = t31 + k.k160 + t30 - t29;
+  moment[6] = t27;
+  force[6] = t28;
+  moment[7] = t26;
   force[7] = S(0);
 }
 
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes. (The sines and cosines from trig(k, q).)
-/// Operations: 169 add/sub, 210 mul, 1 div, 0 sin/cos (380 in all).
+/// Operations: 103 add/sub, 139 mul, 1 div, 0 sin/cos (243 in all).
 template <class S>
 S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = q(3) * k.k41;
-  const S t1 = q(3) * k.k13;
-  const S t2 = s_th1R * k.k156;
-  const S t3 = qdd(1) * k.k155;
-  const S t4 = qd(1) * qd(1);
-  const S t5 = k.k154 * t4;
-  const S t6 = qdd(2) * k.k162;
-  const S t7 = qd(2) * qd(2);
-  const S t8 = k.k161 * t7;
-  const S t9 = qdd(4) * k.k153;
-  const S t10 = qd(4) * qd(4);
-  const S t11 = k.k152 * t10;
-  const S t12 = qdd(4) * k.k152 + k.k153 * t10;
-  const S t13 = qdd(2) * k.k161 + k.k162 * t7;
-  const S t14 = qdd(1) * k.k154 + k.k155 * t4;
-  const S t15 = q(3) * k.k42;
-  const S t16 = q(3) * k.k15;
-  const S t17 = c_th1R * k.k156;
-  const S t18 = qdd(1) * k.k145;
-  const S t19 = k.k144 * t4;
-  const S t20 = qdd(4) * k.k144 + k.k145 * t10;
-  const S t21 = k.k144 * t10;
-  const S t22 = qdd(4) * k.k145;
-  const S t23 = qdd(1) * k.k144 + k.k145 * t4;
-  const S t24 = q(3) * k.k21;
-  const S t25 = t24 - q(0) * k.k4 - s_th2R * k.k24 - s_th3 * k.k20;
-  const S t26 = qdd(3) * k.k21;
-  const S t27 = c_th3 * k.k20 + k.k140 + c_th2R * k.k24;
-  const S t28 = qd(4) * c_th2R * qd(4);
-  const S t29 = s_th2R * qdd(4);
-  const S t30 = qd(2) * c_th3 * qd(2);
-  const S t31 = s_th3 * qdd(2);
-  const S t32 = t24 + q(0) * k.k16;
-  const S t33 = qd(0) * qd(0);
-  const S t34 = qd(3) * qd(3);
-  out = (s_th1L * (qd(0) * qd(0) * (c_th1R * k.k14 + s_th2L * k.k37 + c_th2L * k.k38 + s_th3 * k.k39 + c_th3 * k.k40 + s_th2R * k.k43 + c_th2R * k.k44 + q(0) * k.k32 + k.k159 - t0) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + c_th2R * k.k18 + k.k158 + t1 - q(0) * k.k57 - s_th2R * k.k17 - s_th3 * k.k8 - s_th2L * k.k5 - t2) + c_th2L * (t3 - t5) + c_th3 * (t6 - t8) + c_th2R * (t9 - t11) + k.k62 - k.k14 * qd(3) * c_th1R * qd(3) - qdd(3) * (k.k157 + t2) - s_th2R * t12 - s_th3 * t13 - s_th2L * t14) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k37 + c_th3 * k.k39 + c_th2R * k.k43 + k.k151 + t15 - q(0) * k.k34 - s_th2R * k.k44 - s_th3 * k.k40 - s_th2L * k.k38 - s_th1R * k.k14) + qdd(0) * (t16 - k.k150 - q(0) * k.k58 - c_th2R * k.k17 - s_th2R * k.k18 - c_th3 * k.k8 - s_th3 * k.k9 - c_th2L * k.k5 - s_th2L * k.k6 - t17) + s_th2L * (t5 - t3) + s_th3 * (t8 - t6) + s_th2R * (t11 - t9) + qdd(3) * (k.k149 - t17) + k.k63 + k.k14 * qd(3) * s_th1R * qd(3) - c_th2R * t12 - c_th3 * t13 - c_th2L * t14) + s_th1R * (qd(3) * qd(3) * (s_th2L * k.k35 + c_th2L * k.k36 + q(0) * k.k30 + k.k147 + t0 - c_th2R * k.k36 - s_th2R * k.k35) + qdd(3) * (c_th2L * k.k23 + s_th2R * k.k22 + k.k146 - t1 - q(0) * k.k11 - c_th2R * k.k23 - s_th2L * k.k22) + c_th2L * (t18 - t19) + s_th2R * t20 + c_th2R * (t21 - t22) + k.k60 + qdd(0) * k.k148 - s_th2L * t23) + c_th1R * (qd(3) * qd(3) * (c_th2L * k.k35 + s_th2R * k.k36 + k.k142 - t15 - q(0) * k.k31 - c_th2R * k.k35 - s_th2L * k.k36) + qdd(3) * (s_th2R * k.k23 + c_th2R * k.k22 - k.k141 - t16 - q(0) * k.k12 - c_th2L * k.k22 - s_th2L * k.k23) + s_th2L * (t19 - t18) + s_th2R * (t22 - t21) + c_th2R * t20 + k.k61 - qdd(0) * k.k143 - c_th2L * t23) + c_th2L * (qd(1) * qd(1) * t25 + k.k20 * qd(2) * s_th3 * qd(2) + k.k24 * qd(4) * s_th2R * qd(4) + t26 - qdd(0) * k.k4 - k.k24 * c_th2R * qdd(4) - k.k20 * c_th3 * qdd(2) - qdd(1) * t27) + s_th2L * (qdd(1) * t25 + qd(1) * qd(1) * t27 + k.k47 - t28 * k.k24 - t29 * k.k24 - t30 * k.k20 - t31 * k.k20) + s_th2R * (k.k51 + k.k139 * t10 - qdd(4) * t32) + s_th3 * (k.k48 + k.k160 * t7 - k.k7 * q(0) * qdd(2)) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k137 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) - c_th2R * (qd(4) * qd(4) * t32 + qdd(0) * k.k16 + t26 + qdd(4) * k.k139)) / (s_th1L * (k.k32 * t33 - qdd(0) * k.k57) + s_th1R * (k.k30 * t34 - qdd(3) * k.k11) + k.k138 - k.k16 * t28 - k.k16 * t29 - k.k7 * t30 - k.k7 * t31 - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1R * (qdd(3) * k.k12 + k.k31 * t34) - c_th1L * (qdd(0) * k.k58 + k.k34 * t33));
+  const S s_th2R = tr.s[4];
+  const S t0 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t1 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t2 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t3 = s_shankL * s_th2R + c_shankL * c_th2R;
+  const S t4 = k.k90 - k.k23 * qd(0) * c_shankL * qd(0);
+  const S t5 = k.k25 * qd(3) * c_shankR * qd(3);
+  const S t6 = k.k11 * s_shankR * qdd(3);
+  const S t7 = k.k5 * qd(1) * c_th2L * qd(1);
+  const S t8 = k.k5 * s_th2L * qdd(1);
+  const S t9 = k.k7 * qd(2) * c_th3 * qd(2);
+  const S t10 = k.k7 * s_th3 * qdd(2);
+  const S t11 = k.k13 * qd(4) * c_th2R * qd(4);
+  const S t12 = k.k13 * s_th2R * qdd(4);
+  const S t13 = s_shankR * s_th2R + c_shankR * c_th2R;
+  const S t14 = s_shankR * s_th2L + c_shankR * c_th2L;
+  const S t15 = (s_th2L * s_th2R + c_th2L * c_th2R) * k.k18;
+  const S t16 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k15;
+  const S t17 = (s_shankL * c_shankR - c_shankL * s_shankR) * k.k10;
+  const S t18 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t19 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t20 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t21 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k15;
+  const S t22 = (s_th2L * c_th2R - c_th2L * s_th2R) * k.k18;
+  const S t23 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t24 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out = (qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k41) - (c_th2R * k.k13 + c_th3 * k.k7 + c_th2L * k.k5 + c_shankR * k.k98 + t0 + t1 * k.k4 + t2 * k.k6 + t3 * k.k12 + k.k89 + c_shankL * k.k92)) + q(0) * (t4 - t5 - t6 - t7 - t8 - t9 - t10 - t11 - t12) + qdd(3) * (c_th2L * k.k17 + t13 * k.k16 + k.k87 + c_shankL * k.k91 - t0 - c_shankR * k.k97 - k.k9 * q(3) * s_shankR - t14 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t1 * k.k95 - t14 * k.k100 - c_th2L * k.k101 - t15 - t16) + qd(0) * qd(0) * (t17 + t18 * k.k26 + t19 * k.k28 + t20 * k.k30 + k.k29 * c_shankL * q(3) + s_shankL * k.k93) + qd(1) * qd(1) * (t21 + t22 + s_th2L * k.k101 + k.k17 * q(3) * c_th2L - t18 * k.k95 - t23 * k.k100) + qdd(4) * (t13 * k.k100 + k.k22 - t3 * k.k94 - t15 - c_th2R * k.k102 - k.k17 * q(3) * s_th2R) + qd(3) * qd(3) * (t23 * k.k27 + s_shankR * k.k99 - t17 - k.k29 * q(3) * c_shankR - t24 * k.k27) + qd(4) * qd(4) * (s_th2R * k.k102 + t24 * k.k100 - t20 * k.k94 - t22 - k.k17 * q(3) * c_th2R) + qd(2) * qd(2) * (s_th3 * k.k103 - t19 * k.k104 - t21) + s_th2R * k.k35 + s_th3 * k.k33 + s_th2L * k.k32 + s_shankR * k.k43 + s_shankL * k.k44 - q(3) * k.k88 - qdd(2) * (c_th3 * k.k103 + t16 + k.k19 + t2 * k.k104)) / (t4 - k.k41 * s_shankL * qdd(0) - t5 - t6 - t7 - t8 - t9 - t10 - t11 - t12);
   return out;
 }
 
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.) (The sines and cosines from trig(k, q).)
-/// Operations: 155 add/sub, 187 mul, 0 div, 0 sin/cos (342 in all).
+/// Operations: 94 add/sub, 137 mul, 0 div, 0 sin/cos (231 in all).
 template <class S>
 S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = q(3) * k.k41;
-  const S t1 = q(3) * k.k13;
-  const S t2 = s_th1R * k.k156;
-  const S t3 = qdd(1) * k.k155;
-  const S t4 = qd(1) * qd(1);
-  const S t5 = k.k154 * t4;
-  const S t6 = qdd(2) * k.k162;
-  const S t7 = qd(2) * qd(2);
-  const S t8 = k.k161 * t7;
-  const S t9 = qdd(4) * k.k153;
-  const S t10 = qd(4) * qd(4);
-  const S t11 = k.k152 * t10;
-  const S t12 = qdd(4) * k.k152 + k.k153 * t10;
-  const S t13 = qdd(2) * k.k161 + k.k162 * t7;
-  const S t14 = qdd(1) * k.k154 + k.k155 * t4;
-  const S t15 = q(3) * k.k42;
-  const S t16 = q(3) * k.k15;
-  const S t17 = c_th1R * k.k156;
-  const S t18 = qdd(1) * k.k145;
-  const S t19 = k.k144 * t4;
-  const S t20 = qdd(4) * k.k144 + k.k145 * t10;
-  const S t21 = k.k144 * t10;
-  const S t22 = qdd(4) * k.k145;
-  const S t23 = qdd(1) * k.k144 + k.k145 * t4;
-  const S t24 = q(3) * k.k21;
-  const S t25 = t24 - q(0) * k.k4 - s_th2R * k.k24 - s_th3 * k.k20;
-  const S t26 = qdd(3) * k.k21;
-  const S t27 = c_th3 * k.k20 + k.k140 + c_th2R * k.k24;
-  const S t28 = t24 + q(0) * k.k16;
-  out = s_th1L * (qd(0) * qd(0) * (c_th1R * k.k14 + s_th2L * k.k37 + c_th2L * k.k38 + s_th3 * k.k39 + c_th3 * k.k40 + s_th2R * k.k43 + c_th2R * k.k44 + q(0) * k.k32 + k.k159 - t0) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + c_th2R * k.k18 + k.k158 + t1 - q(0) * k.k57 - s_th2R * k.k17 - s_th3 * k.k8 - s_th2L * k.k5 - t2) + c_th2L * (t3 - t5) + c_th3 * (t6 - t8) + c_th2R * (t9 - t11) + k.k62 - k.k14 * qd(3) * c_th1R * qd(3) - qdd(3) * (k.k157 + t2) - s_th2R * t12 - s_th3 * t13 - s_th2L * t14) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k37 + c_th3 * k.k39 + c_th2R * k.k43 + k.k151 + t15 - q(0) * k.k34 - s_th2R * k.k44 - s_th3 * k.k40 - s_th2L * k.k38 - s_th1R * k.k14) + qdd(0) * (t16 - k.k150 - q(0) * k.k58 - c_th2R * k.k17 - s_th2R * k.k18 - c_th3 * k.k8 - s_th3 * k.k9 - c_th2L * k.k5 - s_th2L * k.k6 - t17) + s_th2L * (t5 - t3) + s_th3 * (t8 - t6) + s_th2R * (t11 - t9) + qdd(3) * (k.k149 - t17) + k.k63 + k.k14 * qd(3) * s_th1R * qd(3) - c_th2R * t12 - c_th3 * t13 - c_th2L * t14) + s_th1R * (qd(3) * qd(3) * (s_th2L * k.k35 + c_th2L * k.k36 + q(0) * k.k30 + k.k147 + t0 - c_th2R * k.k36 - s_th2R * k.k35) + qdd(3) * (c_th2L * k.k23 + s_th2R * k.k22 + k.k146 - t1 - q(0) * k.k11 - c_th2R * k.k23 - s_th2L * k.k22) + c_th2L * (t18 - t19) + s_th2R * t20 + c_th2R * (t21 - t22) + k.k60 + qdd(0) * k.k148 - s_th2L * t23) + c_th1R * (qd(3) * qd(3) * (c_th2L * k.k35 + s_th2R * k.k36 + k.k142 - t15 - q(0) * k.k31 - c_th2R * k.k35 - s_th2L * k.k36) + qdd(3) * (s_th2R * k.k23 + c_th2R * k.k22 - k.k141 - t16 - q(0) * k.k12 - c_th2L * k.k22 - s_th2L * k.k23) + s_th2L * (t19 - t18) + s_th2R * (t22 - t21) + c_th2R * t20 + k.k61 - qdd(0) * k.k143 - c_th2L * t23) + c_th2L * (qd(1) * qd(1) * t25 + k.k20 * qd(2) * s_th3 * qd(2) + k.k24 * qd(4) * s_th2R * qd(4) + t26 - qdd(0) * k.k4 - k.k24 * c_th2R * qdd(4) - k.k20 * c_th3 * qdd(2) - qdd(1) * t27) + s_th2L * (qdd(1) * t25 + qd(1) * qd(1) * t27 + k.k47 - k.k24 * qd(4) * c_th2R * qd(4) - k.k24 * s_th2R * qdd(4) - k.k20 * qd(2) * c_th3 * qd(2) - k.k20 * s_th3 * qdd(2)) + s_th2R * (k.k51 + k.k139 * t10 - qdd(4) * t28) + s_th3 * (k.k48 + k.k160 * t7 - k.k7 * q(0) * qdd(2)) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k137 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) - c_th2R * (qd(4) * qd(4) * t28 + qdd(0) * k.k16 + t26 + qdd(4) * k.k139);
+  const S s_th2R = tr.s[4];
+  const S t0 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t1 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t2 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t3 = s_shankL * s_th2R + c_shankL * c_th2R;
+  const S t4 = s_shankR * s_th2R + c_shankR * c_th2R;
+  const S t5 = s_shankR * s_th2L + c_shankR * c_th2L;
+  const S t6 = (s_th2L * s_th2R + c_th2L * c_th2R) * k.k18;
+  const S t7 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k15;
+  const S t8 = (s_shankL * c_shankR - c_shankL * s_shankR) * k.k10;
+  const S t9 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t10 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t11 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t12 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k15;
+  const S t13 = (s_th2L * c_th2R - c_th2L * s_th2R) * k.k18;
+  const S t14 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t15 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out = qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k41) - (c_th2R * k.k13 + c_th3 * k.k7 + c_th2L * k.k5 + c_shankR * k.k98 + t0 + t1 * k.k4 + t2 * k.k6 + t3 * k.k12 + k.k89 + c_shankL * k.k92)) + q(0) * (k.k90 - k.k23 * qd(0) * c_shankL * qd(0) - k.k25 * qd(3) * c_shankR * qd(3) - k.k11 * s_shankR * qdd(3) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k13 * qd(4) * c_th2R * qd(4) - k.k13 * s_th2R * qdd(4)) + qdd(3) * (c_th2L * k.k17 + t4 * k.k16 + k.k87 + c_shankL * k.k91 - t0 - c_shankR * k.k97 - k.k9 * q(3) * s_shankR - t5 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t1 * k.k95 - t5 * k.k100 - c_th2L * k.k101 - t6 - t7) + qd(0) * qd(0) * (t8 + t9 * k.k26 + t10 * k.k28 + t11 * k.k30 + k.k29 * c_shankL * q(3) + s_shankL * k.k93) + qd(1) * qd(1) * (t12 + t13 + s_th2L * k.k101 + k.k17 * q(3) * c_th2L - t9 * k.k95 - t14 * k.k100) + qdd(4) * (t4 * k.k100 + k.k22 - t3 * k.k94 - t6 - c_th2R * k.k102 - k.k17 * q(3) * s_th2R) + qd(3) * qd(3) * (t14 * k.k27 + s_shankR * k.k99 - t8 - k.k29 * q(3) * c_shankR - t15 * k.k27) + qd(4) * qd(4) * (s_th2R * k.k102 + t15 * k.k100 - t11 * k.k94 - t13 - k.k17 * q(3) * c_th2R) + qd(2) * qd(2) * (s_th3 * k.k103 - t10 * k.k104 - t12) + s_th2R * k.k35 + s_th3 * k.k33 + s_th2L * k.k32 + s_shankR * k.k43 + s_shankL * k.k44 - q(3) * k.k88 - qdd(2) * (c_th3 * k.k103 + t7 + k.k19 + t2 * k.k104);
   return out;
 }
 
 /// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g). (The sines and cosines from trig(k, q).)
-/// Operations: 14 add/sub, 29 mul, 0 div, 0 sin/cos (43 in all).
+/// Operations: 10 add/sub, 25 mul, 0 div, 0 sin/cos (35 in all).
 template <class S>
 S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
   const S s_th2L = tr.s[2];
   const S c_th2L = tr.c[2];
   const S s_th3 = tr.s[3];
   const S c_th3 = tr.c[3];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = qd(3) * qd(3);
-  out = s_th1L * (k.k32 * t0 - qdd(0) * k.k57) + s_th1R * (k.k30 * t1 - qdd(3) * k.k11) + k.k138 - k.k16 * qd(4) * c_th2R * qd(4) - k.k16 * s_th2R * qdd(4) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1R * (qdd(3) * k.k12 + k.k31 * t1) - c_th1L * (qdd(0) * k.k58 + k.k34 * t0);
+  out = k.k90 - k.k13 * qd(4) * c_th2R * qd(4) - k.k13 * s_th2R * qdd(4) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k25 * qd(3) * c_shankR * qd(3) - k.k11 * s_shankR * qdd(3) - k.k23 * qd(0) * c_shankL * qd(0) - k.k41 * s_shankL * qdd(0);
   return out;
 }
 
 /// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.) (The sines and cosines from trig(k, q).)
-/// Operations: 184 add/sub, 233 mul, 0 div, 0 sin/cos (417 in all).
+/// Operations: 114 add/sub, 164 mul, 0 div, 0 sin/cos (278 in all).
 template <class S>
 Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 1> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = c_th3 * qdd(2);
-  const S t1 = c_th2R * qdd(4);
-  const S t2 = qd(4) * s_th2R * qd(4);
-  const S t3 = qd(2) * s_th3 * qd(2);
-  const S t4 = qd(0) * qd(0);
-  const S t5 = qd(3) * qd(3);
-  const S t6 = qd(4) * c_th2R * qd(4);
-  const S t7 = s_th2R * qdd(4);
-  const S t8 = qd(2) * c_th3 * qd(2);
-  const S t9 = s_th3 * qdd(2);
-  const S t10 = q(3) * k.k41;
-  const S t11 = q(3) * k.k13;
-  const S t12 = s_th1R * k.k156;
-  const S t13 = qdd(1) * k.k155;
-  const S t14 = qd(1) * qd(1);
-  const S t15 = k.k154 * t14;
-  const S t16 = qdd(2) * k.k162;
-  const S t17 = qd(2) * qd(2);
-  const S t18 = k.k161 * t17;
-  const S t19 = qdd(4) * k.k153;
-  const S t20 = qd(4) * qd(4);
-  const S t21 = k.k152 * t20;
-  const S t22 = qdd(4) * k.k152 + k.k153 * t20;
-  const S t23 = qdd(2) * k.k161 + k.k162 * t17;
-  const S t24 = qdd(1) * k.k154 + k.k155 * t14;
-  const S t25 = q(3) * k.k42;
-  const S t26 = q(3) * k.k15;
-  const S t27 = c_th1R * k.k156;
-  const S t28 = qdd(1) * k.k145;
-  const S t29 = k.k144 * t14;
-  const S t30 = qdd(4) * k.k144 + k.k145 * t20;
-  const S t31 = k.k144 * t20;
-  const S t32 = qdd(4) * k.k145;
-  const S t33 = qdd(1) * k.k144 + k.k145 * t14;
-  const S t34 = q(3) * k.k21;
-  const S t35 = t34 - q(0) * k.k4 - s_th2R * k.k24 - s_th3 * k.k20;
-  const S t36 = qdd(3) * k.k21;
-  const S t37 = c_th3 * k.k20 + k.k140 + c_th2R * k.k24;
-  const S t38 = t34 + q(0) * k.k16;
-  out(0) = qdd(0) * (k.k163 + c_th1L * k.k57 - s_th1L * k.k58) + qdd(3) * (c_th1R * k.k11 - k.k10 - s_th1R * k.k12) + k.k4 * c_th2L * qdd(1) + k.k7 * t0 + k.k16 * t1 - k.k16 * t2 - k.k7 * t3 - k.k4 * qd(1) * s_th2L * qd(1) - qd(3) * qd(3) * (c_th1R * k.k30 + s_th1R * k.k31) - qd(0) * qd(0) * (c_th1L * k.k32 + s_th1L * k.k34);
-  out(1) = s_th1L * (k.k32 * t4 - qdd(0) * k.k57) + s_th1R * (k.k30 * t5 - qdd(3) * k.k11) + k.k138 - k.k16 * t6 - k.k16 * t7 - k.k7 * t8 - k.k7 * t9 - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1R * (qdd(3) * k.k12 + k.k31 * t5) - c_th1L * (qdd(0) * k.k58 + k.k34 * t4);
-  out(2) = s_th1L * (qd(0) * qd(0) * (c_th1R * k.k14 + s_th2L * k.k37 + c_th2L * k.k38 + s_th3 * k.k39 + c_th3 * k.k40 + s_th2R * k.k43 + c_th2R * k.k44 + q(0) * k.k32 + k.k159 - t10) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + c_th2R * k.k18 + k.k158 + t11 - q(0) * k.k57 - s_th2R * k.k17 - s_th3 * k.k8 - s_th2L * k.k5 - t12) + c_th2L * (t13 - t15) + c_th3 * (t16 - t18) + c_th2R * (t19 - t21) + k.k62 - k.k14 * qd(3) * c_th1R * qd(3) - qdd(3) * (k.k157 + t12) - s_th2R * t22 - s_th3 * t23 - s_th2L * t24) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k37 + c_th3 * k.k39 + c_th2R * k.k43 + k.k151 + t25 - q(0) * k.k34 - s_th2R * k.k44 - s_th3 * k.k40 - s_th2L * k.k38 - s_th1R * k.k14) + qdd(0) * (t26 - k.k150 - q(0) * k.k58 - c_th2R * k.k17 - s_th2R * k.k18 - c_th3 * k.k8 - s_th3 * k.k9 - c_th2L * k.k5 - s_th2L * k.k6 - t27) + s_th2L * (t15 - t13) + s_th3 * (t18 - t16) + s_th2R * (t21 - t19) + qdd(3) * (k.k149 - t27) + k.k63 + k.k14 * qd(3) * s_th1R * qd(3) - c_th2R * t22 - c_th3 * t23 - c_th2L * t24) + s_th1R * (qd(3) * qd(3) * (s_th2L * k.k35 + c_th2L * k.k36 + q(0) * k.k30 + k.k147 + t10 - c_th2R * k.k36 - s_th2R * k.k35) + qdd(3) * (c_th2L * k.k23 + s_th2R * k.k22 + k.k146 - t11 - q(0) * k.k11 - c_th2R * k.k23 - s_th2L * k.k22) + c_th2L * (t28 - t29) + s_th2R * t30 + c_th2R * (t31 - t32) + k.k60 + qdd(0) * k.k148 - s_th2L * t33) + c_th1R * (qd(3) * qd(3) * (c_th2L * k.k35 + s_th2R * k.k36 + k.k142 - t25 - q(0) * k.k31 - c_th2R * k.k35 - s_th2L * k.k36) + qdd(3) * (s_th2R * k.k23 + c_th2R * k.k22 - k.k141 - t26 - q(0) * k.k12 - c_th2L * k.k22 - s_th2L * k.k23) + s_th2L * (t29 - t28) + s_th2R * (t32 - t31) + c_th2R * t30 + k.k61 - qdd(0) * k.k143 - c_th2L * t33) + c_th2L * (qd(1) * qd(1) * t35 + t3 * k.k20 + t2 * k.k24 + t36 - qdd(0) * k.k4 - t1 * k.k24 - t0 * k.k20 - qdd(1) * t37) + s_th2L * (qdd(1) * t35 + qd(1) * qd(1) * t37 + k.k47 - t6 * k.k24 - t7 * k.k24 - t8 * k.k20 - t9 * k.k20) + s_th2R * (k.k51 + k.k139 * t20 - qdd(4) * t38) + s_th3 * (k.k48 + k.k160 * t17 - k.k7 * q(0) * qdd(2)) + q(0) * k.k138 + qdd(4) * k.k29 + qdd(3) * k.k135 - q(3) * k.k136 - qdd(2) * k.k25 - qdd(1) * k.k19 - qdd(0) * k.k137 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) - c_th2R * (qd(4) * qd(4) * t38 + qdd(0) * k.k16 + t36 + qdd(4) * k.k139);
+  const S s_th2R = tr.s[4];
+  const S t0 = k.k90 - k.k23 * qd(0) * c_shankL * qd(0);
+  const S t1 = k.k25 * qd(3) * c_shankR * qd(3);
+  const S t2 = k.k11 * s_shankR * qdd(3);
+  const S t3 = k.k5 * qd(1) * c_th2L * qd(1);
+  const S t4 = k.k5 * s_th2L * qdd(1);
+  const S t5 = k.k7 * qd(2) * c_th3 * qd(2);
+  const S t6 = k.k7 * s_th3 * qdd(2);
+  const S t7 = k.k13 * qd(4) * c_th2R * qd(4);
+  const S t8 = k.k13 * s_th2R * qdd(4);
+  const S t9 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t10 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t11 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t12 = s_shankL * s_th2R + c_shankL * c_th2R;
+  const S t13 = s_shankR * s_th2R + c_shankR * c_th2R;
+  const S t14 = s_shankR * s_th2L + c_shankR * c_th2L;
+  const S t15 = (s_th2L * s_th2R + c_th2L * c_th2R) * k.k18;
+  const S t16 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k15;
+  const S t17 = (s_shankL * c_shankR - c_shankL * s_shankR) * k.k10;
+  const S t18 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t19 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t20 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t21 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k15;
+  const S t22 = (s_th2L * c_th2R - c_th2L * s_th2R) * k.k18;
+  const S t23 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t24 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out(0) = qdd(0) * (k.k105 + c_shankL * k.k41) + qdd(3) * (c_shankR * k.k11 - k.k8) + k.k13 * c_th2R * qdd(4) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - k.k23 * qd(0) * s_shankL * qd(0) - k.k25 * qd(3) * s_shankR * qd(3) - k.k5 * qd(1) * s_th2L * qd(1) - k.k7 * qd(2) * s_th3 * qd(2) - k.k13 * qd(4) * s_th2R * qd(4);
+  out(1) = t0 - k.k41 * s_shankL * qdd(0) - t1 - t2 - t3 - t4 - t5 - t6 - t7 - t8;
+  out(2) = qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k41) - (c_th2R * k.k13 + c_th3 * k.k7 + c_th2L * k.k5 + c_shankR * k.k98 + t9 + t10 * k.k4 + t11 * k.k6 + t12 * k.k12 + k.k89 + c_shankL * k.k92)) + q(0) * (t0 - t1 - t2 - t3 - t4 - t5 - t6 - t7 - t8) + qdd(3) * (c_th2L * k.k17 + t13 * k.k16 + k.k87 + c_shankL * k.k91 - t9 - c_shankR * k.k97 - k.k9 * q(3) * s_shankR - t14 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t10 * k.k95 - t14 * k.k100 - c_th2L * k.k101 - t15 - t16) + qd(0) * qd(0) * (t17 + t18 * k.k26 + t19 * k.k28 + t20 * k.k30 + k.k29 * c_shankL * q(3) + s_shankL * k.k93) + qd(1) * qd(1) * (t21 + t22 + s_th2L * k.k101 + k.k17 * q(3) * c_th2L - t18 * k.k95 - t23 * k.k100) + qdd(4) * (t13 * k.k100 + k.k22 - t12 * k.k94 - t15 - c_th2R * k.k102 - k.k17 * q(3) * s_th2R) + qd(3) * qd(3) * (t23 * k.k27 + s_shankR * k.k99 - t17 - k.k29 * q(3) * c_shankR - t24 * k.k27) + qd(4) * qd(4) * (s_th2R * k.k102 + t24 * k.k100 - t20 * k.k94 - t22 - k.k17 * q(3) * c_th2R) + qd(2) * qd(2) * (s_th3 * k.k103 - t19 * k.k104 - t21) + s_th2R * k.k35 + s_th3 * k.k33 + s_th2L * k.k32 + s_shankR * k.k43 + s_shankL * k.k44 - q(3) * k.k88 - qdd(2) * (c_th3 * k.k103 + t16 + k.k19 + t11 * k.k104);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
-/// Operations: 426 add/sub, 477 mul, 0 div, 0 sin/cos (903 in all).
+/// Operations: 222 add/sub, 309 mul, 0 div, 0 sin/cos (531 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 3 * kDof> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
-  const S s_th2L = tr.s[2];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankR = tr.c[1];
+  const S s_shankR = tr.s[1];
   const S c_th2L = tr.c[2];
-  const S s_th3 = tr.s[3];
+  const S s_th2L = tr.s[2];
   const S c_th3 = tr.c[3];
-  const S s_th2R = tr.s[4];
+  const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = k.k70 * t0 - qdd(0) * k.k34;
-  const S t2 = qdd(0) * k.k32 + k.k66 * t0;
-  const S t3 = c_th2L * qd(1);
-  const S t4 = qd(1) * t3;
-  const S t5 = k.k4 * t4;
-  const S t6 = s_th2L * qdd(1);
-  const S t7 = k.k4 * t6;
-  const S t8 = c_th3 * qd(2);
-  const S t9 = qd(2) * t8;
-  const S t10 = k.k7 * t9;
-  const S t11 = s_th3 * qdd(2);
-  const S t12 = k.k7 * t11;
-  const S t13 = qd(3) * qd(3);
-  const S t14 = k.k78 * t13 - qdd(3) * k.k31;
-  const S t15 = qdd(3) * k.k30 + k.k77 * t13;
-  const S t16 = c_th2R * qd(4);
-  const S t17 = qd(4) * t16;
-  const S t18 = k.k16 * t17;
-  const S t19 = s_th2R * qdd(4);
-  const S t20 = k.k16 * t19;
-  const S t21 = s_th2L * qd(1);
-  const S t22 = s_th3 * qd(2);
-  const S t23 = s_th2R * qd(4);
-  const S t24 = c_th2L * k.k4;
-  const S t25 = c_th3 * k.k7;
-  const S t26 = c_th2R * k.k16;
-  const S t27 = qd(1) * t21;
-  const S t28 = c_th2L * qdd(1);
-  const S t29 = qd(2) * t22;
-  const S t30 = c_th3 * qdd(2);
-  const S t31 = qd(4) * t23;
-  const S t32 = c_th2R * qdd(4);
-  const S t33 = q(3) * k.k99;
-  const S t34 = c_th1R * k.k14;
-  const S t35 = q(3) * k.k41;
-  const S t36 = qd(1) * qd(1);
-  const S t37 = qdd(1) * k.k6 - k.k5 * t36;
-  const S t38 = qdd(1) * k.k5 + k.k6 * t36;
-  const S t39 = qd(2) * qd(2);
-  const S t40 = qdd(2) * k.k9 - k.k8 * t39;
-  const S t41 = qdd(2) * k.k8 + k.k9 * t39;
-  const S t42 = qd(4) * qd(4);
-  const S t43 = qdd(4) * k.k18 - k.k17 * t42;
-  const S t44 = qdd(4) * k.k17 + k.k18 * t42;
-  const S t45 = q(3) * k.k100;
-  const S t46 = q(3) * k.k42;
-  const S t47 = s_th1R * k.k14;
-  const S t48 = s_th1L * k.k154;
-  const S t49 = c_th1L * k.k155;
-  const S t50 = s_th1R * k.k144;
-  const S t51 = c_th1R * k.k145;
-  const S t52 = s_th3 * k.k20;
-  const S t53 = s_th2R * k.k24;
-  const S t54 = q(0) * k.k4;
-  const S t55 = q(3) * k.k21;
-  const S t56 = c_th1L * k.k154;
-  const S t57 = c_th1R * k.k144;
-  const S t58 = c_th3 * k.k20;
-  const S t59 = c_th2R * k.k24;
-  const S t60 = s_th1R * k.k145;
-  const S t61 = s_th1L * k.k155;
-  const S t62 = t56 + t57 + t58 + k.k140 + t59 - t60 - t61;
-  const S t63 = c_th1R * k.k22;
-  const S t64 = s_th1R * k.k23;
-  const S t65 = qd(3) * qd(3) * (c_th1R * k.k35 + s_th1R * k.k36);
-  const S t66 = t55 - t54 - t53 - t52 - t51 - t50 - t49 - t48;
-  const S t67 = t13 * k.k35;
-  const S t68 = qdd(3) * k.k22;
-  const S t69 = c_th1R * (qdd(3) * k.k23 + t13 * k.k36);
-  const S t70 = t39 * k.k161 - qdd(2) * k.k162 - qdd(0) * k.k9 - t0 * k.k40;
-  const S t71 = qdd(0) * k.k8;
-  const S t72 = qdd(2) * k.k161;
-  const S t73 = t39 * k.k162;
-  const S t74 = t0 * k.k39;
-  const S t75 = t39 * k.k20 - t36 * k.k20;
-  const S t76 = qdd(2) * k.k20 + qdd(1) * k.k20;
-  const S t77 = c_th1L * k.k14;
-  const S t78 = qdd(1) * k.k23 - t36 * k.k22;
-  const S t79 = qdd(1) * k.k22 + t36 * k.k23;
-  const S t80 = t42 * k.k22 - qdd(4) * k.k23;
-  const S t81 = qdd(4) * k.k22 + t42 * k.k23;
-  const S t82 = s_th1L * k.k14;
-  const S t83 = s_th1L * k.k152;
-  const S t84 = c_th1L * k.k153;
-  const S t85 = s_th2L * k.k24;
-  const S t86 = q(0) * k.k16;
-  const S t87 = c_th1L * k.k152;
-  const S t88 = c_th2L * k.k24;
-  const S t89 = s_th1L * k.k153;
-  const S t90 = t87 + t60 + k.k139 + t88 - t57 - t89;
-  const S t91 = t50 + t51 - t55 - t86 - t85 - t84 - t83;
-  const S t92 = q(3) * k.k101;
-  const S t93 = q(3) * k.k102;
-  const S t94 = q(3) * k.k103;
-  const S t95 = c_th1R * k.k168;
-  const S t96 = s_th1R * k.k169;
-  const S t97 = c_th1R * k.k169;
-  const S t98 = s_th1R * k.k168;
-  const S t99 = q(3) * k.k13;
-  const S t100 = q(3) * k.k15;
-  out(0, 0) = s_th1L * t1 - c_th1L * t2;
-  out(0, 1) = -(t5 + t7);
-  out(0, 2) = -(t10 + t12);
-  out(0, 3) = s_th1R * t14 - c_th1R * t15;
-  out(0, 4) = -(t18 + t20);
-  out(0, 5) = -(qd(0) * (c_th1L * k.k65 + s_th1L * k.k69));
-  out(0, 6) = -(k.k71 * t21);
-  out(0, 7) = -(k.k74 * t22);
-  out(0, 8) = -(qd(3) * (c_th1R * k.k79 + s_th1R * k.k80));
-  out(0, 9) = -(k.k82 * t23);
-  out(0, 10) = k.k163 + c_th1L * k.k57 - s_th1L * k.k58;
-  out(0, 11) = t24;
-  out(0, 12) = t25;
-  out(0, 13) = c_th1R * k.k11 - k.k10 - s_th1R * k.k12;
-  out(0, 14) = t26;
-  out(1, 0) = s_th1L * t2 + c_th1L * t1;
-  out(1, 1) = k.k4 * t27 - k.k4 * t28;
-  out(1, 2) = k.k7 * t29 - k.k7 * t30;
-  out(1, 3) = s_th1R * t15 + c_th1R * t14;
-  out(1, 4) = k.k16 * t31 - k.k16 * t32;
-  out(1, 5) = qd(0) * (s_th1L * k.k65 - c_th1L * k.k69);
-  out(1, 6) = -(t3 * k.k71);
-  out(1, 7) = -(t8 * k.k74);
-  out(1, 8) = qd(3) * (s_th1R * k.k79 - c_th1R * k.k80);
-  out(1, 9) = -(t16 * k.k82);
-  out(1, 10) = -(c_th1L * k.k58 + s_th1L * k.k57);
-  out(1, 11) = -(s_th2L * k.k4);
-  out(1, 12) = -(s_th3 * k.k7);
-  out(1, 13) = -(c_th1R * k.k12 + s_th1R * k.k11);
-  out(1, 14) = -(s_th2R * k.k16);
-  out(2, 0) = s_th1L * (qd(0) * qd(0) * (s_th1R * k.k33 + s_th2L * k.k85 + s_th3 * k.k95 + s_th2R * k.k108 + q(0) * k.k66 + k.k41 - t33 - c_th2R * k.k109 - c_th3 * k.k96 - c_th2L * k.k86) + qdd(0) * (t34 + s_th2L * k.k37 + c_th2L * k.k38 + s_th3 * k.k39 + c_th3 * k.k40 + s_th2R * k.k43 + c_th2R * k.k44 + q(0) * k.k32 + k.k159 - t35) + s_th2L * t37 + c_th2L * t38 + s_th3 * t40 + c_th3 * t41 + s_th2R * t43 + c_th2R * t44 + qdd(3) * (t34 - k.k13) - (k.k45 + k.k33 * qd(3) * s_th1R * qd(3))) + c_th1L * (qd(0) * qd(0) * (c_th1R * k.k33 + s_th2L * k.k86 + c_th2L * k.k85 + s_th3 * k.k96 + c_th3 * k.k95 + s_th2R * k.k109 + c_th2R * k.k108 + q(0) * k.k70 - k.k42 - t45) + qdd(0) * (c_th2L * k.k37 + c_th3 * k.k39 + c_th2R * k.k43 + k.k151 + t46 - q(0) * k.k34 - s_th2R * k.k44 - s_th3 * k.k40 - s_th2L * k.k38 - t47) + c_th2L * t37 + c_th3 * t40 + c_th2R * t43 + k.k46 - k.k33 * qd(3) * c_th1R * qd(3) - qdd(3) * (k.k15 + t47) - s_th2R * t44 - s_th3 * t41 - s_th2L * t38) + s_th1R * (k.k30 * t13 - qdd(3) * k.k11) + k.k138 - t18 - t20 - t10 - t12 - t5 - t7 - c_th1R * (qdd(3) * k.k12 + k.k31 * t13);
-  out(2, 1) = s_th2L * (qd(1) * qd(1) * (t48 + t49 + t50 + t51 + t52 + t53 + t54 - t55) + qdd(1) * t62 + qdd(0) * (k.k4 + c_th1L * k.k5 - s_th1L * k.k6) + qdd(3) * (t63 - k.k21 - t64) + t30 * k.k20 + t32 * k.k24 - t31 * k.k24 - t29 * k.k20 - t65 - qd(0) * qd(0) * (c_th1L * k.k37 + s_th1L * k.k38)) + c_th2L * (qdd(1) * t66 + qd(1) * qd(1) * t62 + s_th1L * (t0 * k.k37 - qdd(0) * k.k5) + s_th1R * (t67 - t68) + k.k47 - t17 * k.k24 - t19 * k.k24 - t9 * k.k20 - t11 * k.k20 - t69 - c_th1L * (qdd(0) * k.k6 + t0 * k.k38));
-  out(2, 2) = s_th3 * (s_th1L * t70 + c_th1L * (t71 + t72 + t73 - t74) + s_th2L * t75 + c_th2L * t76 + k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k160 + qdd(0) * k.k7) + c_th3 * (s_th1L * (t74 - t72 - t73 - t71) + c_th1L * t70 + c_th2L * t75 + k.k48 + t39 * k.k160 - k.k7 * q(0) * qdd(2) - s_th2L * t76);
-  out(2, 3) = s_th1R * (qd(3) * qd(3) * (s_th1L * k.k33 + s_th2L * k.k90 + c_th2R * k.k91 + q(0) * k.k77 + t33 - k.k30 - s_th2R * k.k90 - c_th2L * k.k91) + qdd(3) * (t77 + s_th2L * k.k35 + c_th2L * k.k36 + q(0) * k.k30 + t35 + k.k147 - c_th2R * k.k36 - s_th2R * k.k35) + s_th2L * t78 + c_th2L * t79 + s_th2R * t80 + qdd(0) * (k.k11 + t77) - (k.k49 + k.k33 * qd(0) * s_th1L * qd(0)) - c_th2R * t81) + c_th1R * (qd(3) * qd(3) * (c_th1L * k.k33 + s_th2L * k.k91 + c_th2L * k.k90 + q(0) * k.k78 + k.k31 + t45 - c_th2R * k.k90 - s_th2R * k.k91) + qdd(3) * (c_th2L * k.k35 + s_th2R * k.k36 + k.k142 - t46 - q(0) * k.k31 - c_th2R * k.k35 - s_th2L * k.k36 - t82) + c_th2L * t78 + s_th2R * t81 + c_th2R * t80 + qdd(0) * (k.k12 - t82) + k.k50 - k.k33 * qd(0) * c_th1L * qd(0) - s_th2L * t79) + s_th1L * (qdd(0) * k.k13 - t0 * k.k41) + c_th1L * (qdd(0) * k.k15 + t0 * k.k42) + t6 * k.k21 + t4 * k.k21 - k.k136 - t17 * k.k21 - t19 * k.k21;
-  out(2, 4) = s_th2R * (qd(4) * qd(4) * (t83 + t84 + t85 + t55 + t86 - t51 - t50) + qdd(4) * t90 + qdd(0) * (k.k16 + c_th1L * k.k17 - s_th1L * k.k18) + qdd(3) * (t64 + k.k21 - t63) + t65 + t28 * k.k24 - t27 * k.k24 - qd(0) * qd(0) * (c_th1L * k.k43 + s_th1L * k.k44)) + c_th2R * (qdd(4) * t91 + qd(4) * qd(4) * t90 + s_th1L * (t0 * k.k43 - qdd(0) * k.k17) + s_th1R * (t68 - t67) + t69 + k.k51 - t4 * k.k24 - t6 * k.k24 - c_th1L * (qdd(0) * k.k18 + t0 * k.k44));
-  out(2, 5) = qd(0) * (s_th1L * (c_th1R * k.k165 + s_th2L * k.k87 + c_th2L * k.k88 + s_th3 * k.k97 + c_th3 * k.k98 + s_th2R * k.k110 + c_th2R * k.k111 + q(0) * k.k65 + k.k166 - t92) + c_th1L * (c_th2L * k.k87 + c_th3 * k.k97 + c_th2R * k.k110 + k.k164 + t93 - q(0) * k.k69 - s_th2R * k.k111 - s_th3 * k.k98 - s_th2L * k.k88 - s_th1R * k.k165));
-  out(2, 6) = qd(1) * (c_th2L * (t94 - q(0) * k.k71 - s_th2R * k.k94 - s_th3 * k.k89 - t95 - t96 - c_th1L * k.k170 - s_th1L * k.k171) + s_th2L * (c_th1L * k.k171 + t97 + c_th3 * k.k89 + k.k167 + c_th2R * k.k94 - t98 - s_th1L * k.k170));
-  out(2, 7) = qd(2) * (s_th3 * (c_th1L * k.k174 + k.k172 + c_th2L * k.k89 - s_th1L * k.k173) - c_th3 * (s_th1L * k.k174 + c_th1L * k.k173 + q(0) * k.k74 + s_th2L * k.k89));
-  out(2, 8) = qd(3) * (s_th1R * (c_th1L * k.k165 + s_th2L * k.k92 + c_th2L * k.k93 + q(0) * k.k79 + t92 + k.k176 - c_th2R * k.k93 - s_th2R * k.k92) + c_th1R * (c_th2L * k.k92 + s_th2R * k.k93 + k.k175 - t93 - q(0) * k.k80 - c_th2R * k.k92 - s_th2L * k.k93 - s_th1L * k.k165));
-  out(2, 9) = qd(4) * (c_th2R * (t96 + t95 - t94 - q(0) * k.k82 - s_th2L * k.k94 - c_th1L * k.k178 - s_th1L * k.k179) + s_th2R * (c_th1L * k.k179 + t98 + k.k177 + c_th2L * k.k94 - t97 - s_th1L * k.k178));
-  out(2, 10) = s_th1L * (c_th2L * k.k6 + c_th3 * k.k9 + c_th2R * k.k18 + k.k158 + t99 - q(0) * k.k57 - s_th2R * k.k17 - s_th3 * k.k8 - s_th2L * k.k5 - s_th1R * k.k156) + c_th1L * (t100 - k.k150 - q(0) * k.k58 - c_th2R * k.k17 - s_th2R * k.k18 - c_th3 * k.k8 - s_th3 * k.k9 - c_th2L * k.k5 - s_th2L * k.k6 - c_th1R * k.k156) + s_th1R * k.k148 - k.k137 - t26 - t25 - t24 - c_th1R * k.k143;
-  out(2, 11) = s_th2L * t66 + c_th2L * (t61 + t60 - k.k140 - t59 - t58 - t57 - t56) - k.k19;
-  out(2, 12) = c_th3 * (s_th1L * k.k162 - k.k160 - c_th2L * k.k20 - c_th1L * k.k161) - k.k25 - s_th3 * (s_th1L * k.k161 + c_th1L * k.k162 + q(0) * k.k7 + s_th2L * k.k20);
-  out(2, 13) = s_th1R * (c_th2L * k.k23 + s_th2R * k.k22 + k.k146 - t99 - q(0) * k.k11 - c_th2R * k.k23 - s_th2L * k.k22 - s_th1L * k.k156) + c_th1R * (s_th2R * k.k23 + c_th2R * k.k22 - k.k141 - t100 - q(0) * k.k12 - c_th2L * k.k22 - s_th2L * k.k23 - c_th1L * k.k156) + c_th1L * k.k149 + c_th2L * k.k21 + k.k135 - c_th2R * k.k21 - s_th1L * k.k157;
-  out(2, 14) = s_th2R * t91 + k.k29 + c_th2R * (t89 + t57 - k.k139 - t88 - t60 - t87);
+  const S s_th2R = tr.s[4];
+  const S t0 = c_shankL * qd(0);
+  const S t1 = c_th2L * qd(1);
+  const S t2 = c_th3 * qd(2);
+  const S t3 = c_shankR * qd(3);
+  const S t4 = c_th2R * qd(4);
+  const S t5 = s_shankL * qd(0);
+  const S t6 = s_th2L * qd(1);
+  const S t7 = s_th3 * qd(2);
+  const S t8 = s_shankR * qd(3);
+  const S t9 = s_th2R * qd(4);
+  const S t10 = c_th2L * k.k5;
+  const S t11 = c_th3 * k.k7;
+  const S t12 = c_th2R * k.k13;
+  const S t13 = s_th2L * k.k5;
+  const S t14 = s_th3 * k.k7;
+  const S t15 = s_shankR * k.k11;
+  const S t16 = s_th2R * k.k13;
+  const S t17 = q(3) * k.k66;
+  const S t18 = s_shankL * s_shankR + c_shankL * c_shankR;
+  const S t19 = t18 * k.k24;
+  const S t20 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t21 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t22 = s_shankL * s_th2R + c_shankL * c_th2R;
+  const S t23 = c_shankL * k.k29;
+  const S t24 = q(3) * k.k29;
+  const S t25 = s_shankL * c_shankR - c_shankL * s_shankR;
+  const S t26 = t25 * k.k10;
+  const S t27 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t28 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t29 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t30 = s_shankL * k.k9;
+  const S t31 = t28 * k.k6;
+  const S t32 = t22 * k.k12;
+  const S t33 = t19 + c_shankR * k.k25;
+  const S t34 = t21 * k.k6;
+  const S t35 = t20 * k.k4;
+  const S t36 = q(0) * k.k5;
+  const S t37 = q(3) * k.k17;
+  const S t38 = s_th2L * s_th3 + c_th2L * c_th3;
+  const S t39 = t38 * k.k15;
+  const S t40 = s_th2L * s_th2R + c_th2L * c_th2R;
+  const S t41 = t40 * k.k18;
+  const S t42 = c_th2L * k.k101;
+  const S t43 = t20 * k.k95;
+  const S t44 = s_shankR * s_th2L + c_shankR * c_th2L;
+  const S t45 = t44 * k.k100;
+  const S t46 = t37 - t36;
+  const S t47 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t48 = t47 * k.k15;
+  const S t49 = s_th2L * c_th2R - c_th2L * s_th2R;
+  const S t50 = t49 * k.k18;
+  const S t51 = s_shankR * c_th2L - c_shankR * s_th2L;
+  const S t52 = qdd(3) * k.k17;
+  const S t53 = k.k7 * q(0) * s_th3;
+  const S t54 = c_th3 * k.k103;
+  const S t55 = t21 * k.k104;
+  const S t56 = q(0) * c_th3;
+  const S t57 = s_shankR * s_th2R + c_shankR * c_th2R;
+  const S t58 = s_shankR * c_th2R - c_shankR * s_th2R;
+  const S t59 = c_th2L * k.k17;
+  const S t60 = t44 * k.k16;
+  const S t61 = t57 * k.k16;
+  const S t62 = c_th2R * k.k17;
+  const S t63 = t37 + q(0) * k.k13;
+  const S t64 = s_th2R * t63;
+  const S t65 = c_th2R * k.k102;
+  const S t66 = t22 * k.k94;
+  const S t67 = t57 * k.k100;
+  const S t68 = q(3) * k.k67;
+  const S t69 = t25 * k.k107;
+  const S t70 = q(3) * k.k69;
+  const S t71 = t47 * k.k60;
+  const S t72 = t49 * k.k63;
+  const S t73 = q(3) * k.k9;
+  const S t74 = t18 * k.k96;
+  out(0, 0) = -(k.k46 * qd(0) * t0 + k.k23 * s_shankL * qdd(0));
+  out(0, 1) = -(k.k5 * qd(1) * t1 + k.k5 * s_th2L * qdd(1));
+  out(0, 2) = -(k.k7 * qd(2) * t2 + k.k7 * s_th3 * qdd(2));
+  out(0, 3) = -(k.k53 * qd(3) * t3 + k.k25 * s_shankR * qdd(3));
+  out(0, 4) = -(k.k13 * qd(4) * t4 + k.k13 * s_th2R * qdd(4));
+  out(0, 5) = -(k.k47 * t5);
+  out(0, 6) = -(k.k50 * t6);
+  out(0, 7) = -(k.k52 * t7);
+  out(0, 8) = -(k.k55 * t8);
+  out(0, 9) = -(k.k57 * t9);
+  out(0, 10) = k.k105 + c_shankL * k.k41;
+  out(0, 11) = t10;
+  out(0, 12) = t11;
+  out(0, 13) = c_shankR * k.k11 - k.k8;
+  out(0, 14) = t12;
+  out(1, 0) = k.k46 * qd(0) * t5 - k.k23 * c_shankL * qdd(0);
+  out(1, 1) = k.k5 * qd(1) * t6 - k.k5 * c_th2L * qdd(1);
+  out(1, 2) = k.k7 * qd(2) * t7 - k.k7 * c_th3 * qdd(2);
+  out(1, 3) = k.k53 * qd(3) * t8 - k.k25 * c_shankR * qdd(3);
+  out(1, 4) = k.k13 * qd(4) * t9 - k.k13 * c_th2R * qdd(4);
+  out(1, 5) = -(t0 * k.k47);
+  out(1, 6) = -(t1 * k.k50);
+  out(1, 7) = -(t2 * k.k52);
+  out(1, 8) = -(t3 * k.k55);
+  out(1, 9) = -(t4 * k.k57);
+  out(1, 10) = -(s_shankL * k.k41);
+  out(1, 11) = -t13;
+  out(1, 12) = -t14;
+  out(1, 13) = -t15;
+  out(1, 14) = -t16;
+  out(2, 0) = qd(0) * qd(0) * (s_shankL * (q(0) * k.k46 - t17) + t19 + t20 * k.k58 + t21 * k.k64 + t22 * k.k71 - t23) + qdd(0) * (c_shankL * (t24 - q(0) * k.k23) + t26 + t27 * k.k26 + t28 * k.k28 + s_shankL * k.k93 + t29 * k.k30) + qdd(3) * (t26 - t30 - t15) + qdd(1) * (t27 * k.k4 - t13) + qdd(2) * (t31 - t14) + qdd(4) * (t29 * k.k12 - t16) + k.k90 + c_shankL * k.k31 - qd(4) * qd(4) * (t12 + t32) - qd(3) * qd(3) * t33 - qd(2) * qd(2) * (t11 + t34) - qd(1) * qd(1) * (t10 + t35);
+  out(2, 1) = qd(1) * qd(1) * (s_th2L * (t36 - t37) + t39 + t41 + t42 + t43 + t45) + qdd(1) * (c_th2L * t46 + t48 + t50 + s_th2L * k.k101 - t27 * k.k95 - t51 * k.k100) + s_th2L * (qdd(0) * k.k5 - t52) + k.k15 * t47 * qdd(2) + k.k18 * t49 * qdd(4) + c_th2L * k.k32 - k.k26 * qd(0) * t20 * qd(0) - k.k4 * t27 * qdd(0) - k.k27 * qd(3) * t44 * qd(3) - k.k16 * t51 * qdd(3) - k.k18 * qd(4) * t40 * qd(4) - k.k15 * qd(2) * t38 * qd(2);
+  out(2, 2) = qd(2) * qd(2) * (t53 + t54 + t39 + t55) + qdd(2) * (s_th3 * k.k103 - t28 * k.k104 - t48 - k.k7 * t56) + qdd(0) * (t14 - t31) + c_th3 * k.k33 - k.k28 * qd(0) * t21 * qd(0) - k.k15 * qd(1) * t38 * qd(1) - k.k15 * t47 * qdd(1);
+  out(2, 3) = qd(3) * qd(3) * (s_shankR * (t17 + q(0) * k.k53) + t44 * k.k61 + t33 - t57 * k.k61) + qdd(3) * (t51 * k.k27 + s_shankR * k.k99 - t26 - t58 * k.k27 - c_shankR * (t24 + q(0) * k.k25)) + qdd(0) * (t15 + t30 - t26) + qd(0) * qd(0) * (t23 - t19) + qd(1) * qd(1) * (t59 - t60) + qdd(1) * (t51 * k.k16 + s_th2L * k.k17) + qd(4) * qd(4) * (t61 - t62) + c_shankR * k.k34 - k.k88 - qdd(4) * (t58 * k.k16 + s_th2R * k.k17);
+  out(2, 4) = qd(4) * qd(4) * (t64 + t65 + t41 + t66 - t67) + qdd(4) * (s_th2R * k.k102 + t58 * k.k100 - t29 * k.k94 - t50 - c_th2R * t63) + s_th2R * (t52 + qdd(0) * k.k13) + c_th2R * k.k35 + k.k16 * t58 * qdd(3) + k.k27 * qd(3) * t57 * qd(3) - k.k30 * qd(0) * t22 * qd(0) - k.k12 * t29 * qdd(0) - k.k18 * qd(1) * t40 * qd(1) - k.k18 * t49 * qdd(1);
+  out(2, 5) = qd(0) * (c_shankL * (t68 - q(0) * k.k47) + t69 + t27 * k.k59 + t28 * k.k65 + s_shankL * k.k106 + t29 * k.k72);
+  out(2, 6) = qd(1) * (c_th2L * (t70 - q(0) * k.k50) + t71 + t72 + s_th2L * k.k110 - t27 * k.k108 - t51 * k.k109);
+  out(2, 7) = qd(2) * (s_th3 * k.k112 - t28 * k.k111 - t71 - k.k52 * t56);
+  out(2, 8) = qd(3) * (t51 * k.k62 + s_shankR * k.k113 - t69 - t58 * k.k62 - c_shankR * (t68 + q(0) * k.k55));
+  out(2, 9) = qd(4) * (s_th2R * k.k115 + t58 * k.k109 - t29 * k.k114 - t72 - c_th2R * (t70 + q(0) * k.k57));
+  out(2, 10) = s_shankL * (t73 - q(0) * k.k41) - (t12 + t11 + t10 + c_shankR * k.k98 + t74 + t35 + t34 + t32 + k.k89 + c_shankL * k.k92);
+  out(2, 11) = s_th2L * t46 - (t39 + t41 + t42 + t45 + t43 + k.k14);
+  out(2, 12) = -(t53 + t54 + t39 + t55 + k.k19);
+  out(2, 13) = t59 + t61 + k.k87 + c_shankL * k.k91 - t74 - c_shankR * k.k97 - t60 - t62 - s_shankR * (t73 + q(0) * k.k11);
+  out(2, 14) = t67 + k.k22 - t66 - t41 - t65 - t64;
   return out;
 }
 
 /// Position of point soleR (double support: it stays on the ground). (The sines and cosines from trig(k, q).)
-/// Operations: 12 add/sub, 12 mul, 0 div, 0 sin/cos (24 in all).
+/// Operations: 8 add/sub, 8 mul, 0 div, 0 sin/cos (16 in all).
 template <class S>
 Point<S> soleR_position(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Point<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
   const S s_th2L = tr.s[2];
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0) = s_th1L * k.k117 + c_th1L * k.k116 + s_th2L * k.k118 + q(0) - q(3) - s_th2R * k.k118 - c_th1R * k.k116 - s_th1R * k.k117;
-  out(1) = c_th1L * k.k117 + s_th1R * k.k116 + c_th2L * k.k118 - c_th2R * k.k118 - c_th1R * k.k117 - s_th1L * k.k116;
+  out(0) = s_shankL * k.k75 + s_th2L * k.k77 + q(0) - q(3) - s_th2R * k.k77 - s_shankR * k.k75;
+  out(1) = c_shankL * k.k75 + c_th2L * k.k77 - c_th2R * k.k77 - c_shankR * k.k75;
   return out;
 }
 
 /// Jacobian d(soleR)/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 9 add/sub, 12 mul, 0 div, 0 sin/cos (21 in all).
+/// Operations: 6 add/sub, 8 mul, 0 div, 0 sin/cos (14 in all).
 template <class S>
 PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   PointJacobian<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
   const S s_th2L = tr.s[2];
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0, 0) = c_th1L * k.k127 + S(1) - s_th1L * k.k129;
-  out(0, 1) = c_th2L * k.k118;
+  out(0, 0) = c_shankL * k.k83 + S(1);
+  out(0, 1) = c_th2L * k.k77;
   out(0, 2) = S(0);
-  out(0, 3) = s_th1R * k.k129 - S(1) - c_th1R * k.k127;
-  out(0, 4) = -(c_th2R * k.k118);
-  out(1, 0) = -(c_th1L * k.k129 + s_th1L * k.k127);
-  out(1, 1) = -(s_th2L * k.k118);
+  out(0, 3) = -(S(1) + c_shankR * k.k83);
+  out(0, 4) = -(c_th2R * k.k77);
+  out(1, 0) = -(s_shankL * k.k83);
+  out(1, 1) = -(s_th2L * k.k77);
   out(1, 2) = S(0);
-  out(1, 3) = c_th1R * k.k129 + s_th1R * k.k127;
-  out(1, 4) = s_th2R * k.k118;
+  out(1, 3) = s_shankR * k.k83;
+  out(1, 4) = s_th2R * k.k77;
   return out;
 }
 
 /// J'(q, q') q' of point soleR. (The sines and cosines from trig(k, q).)
-/// Operations: 10 add/sub, 28 mul, 0 div, 0 sin/cos (38 in all).
+/// Operations: 6 add/sub, 24 mul, 0 div, 0 sin/cos (30 in all).
 template <class S>
 Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Point<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
   const S s_th2L = tr.s[2];
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0) = qd(3) * qd(3) * (c_th1R * k.k128 + s_th1R * k.k130) + k.k118 * qd(4) * s_th2R * qd(4) - k.k118 * qd(1) * s_th2L * qd(1) - qd(0) * qd(0) * (c_th1L * k.k128 + s_th1L * k.k130);
-  out(1) = qd(0) * qd(0) * (s_th1L * k.k128 - c_th1L * k.k130) + qd(3) * qd(3) * (c_th1R * k.k130 - s_th1R * k.k128) + k.k118 * qd(4) * c_th2R * qd(4) - k.k118 * qd(1) * c_th2L * qd(1);
+  out(0) = k.k84 * qd(3) * s_shankR * qd(3) + k.k77 * qd(4) * s_th2R * qd(4) - k.k77 * qd(1) * s_th2L * qd(1) - k.k84 * qd(0) * s_shankL * qd(0);
+  out(1) = k.k84 * qd(3) * c_shankR * qd(3) + k.k77 * qd(4) * c_th2R * qd(4) - k.k77 * qd(1) * c_th2L * qd(1) - k.k84 * qd(0) * c_shankL * qd(0);
   return out;
 }
 
 /// d(J q')/dq of point soleR: with soleR_jacobian (d(J q')/dq' = J) the Jacobians of its velocity. (The sines and cosines from trig(k, q).)
-/// Operations: 7 add/sub, 20 mul, 0 div, 0 sin/cos (27 in all).
+/// Operations: 4 add/sub, 16 mul, 0 div, 0 sin/cos (20 in all).
 template <class S>
 PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   PointJacobian<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th1R = tr.s[1];
-  const S c_th1R = tr.c[1];
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
   const S s_th2L = tr.s[2];
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0, 0) = -(qd(0) * (c_th1L * k.k128 + s_th1L * k.k130));
-  out(0, 1) = -(k.k118 * s_th2L * qd(1));
+  out(0, 0) = -(k.k84 * s_shankL * qd(0));
+  out(0, 1) = -(k.k77 * s_th2L * qd(1));
   out(0, 2) = S(0);
-  out(0, 3) = qd(3) * (c_th1R * k.k128 + s_th1R * k.k130);
-  out(0, 4) = k.k118 * s_th2R * qd(4);
-  out(1, 0) = qd(0) * (s_th1L * k.k128 - c_th1L * k.k130);
-  out(1, 1) = -(k.k118 * c_th2L * qd(1));
+  out(0, 3) = k.k84 * s_shankR * qd(3);
+  out(0, 4) = k.k77 * s_th2R * qd(4);
+  out(1, 0) = -(k.k84 * c_shankL * qd(0));
+  out(1, 1) = -(k.k77 * c_th2L * qd(1));
   out(1, 2) = S(0);
-  out(1, 3) = qd(3) * (c_th1R * k.k130 - s_th1R * k.k128);
-  out(1, 4) = k.k118 * c_th2R * qd(4);
+  out(1, 3) = k.k84 * c_shankR * qd(3);
+  out(1, 4) = k.k77 * c_th2R * qd(4);
   return out;
 }
 

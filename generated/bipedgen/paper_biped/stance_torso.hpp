@@ -46,101 +46,71 @@ template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
 template <class S>
 struct Constants {
   S k0;  // 1/R
-  S k1;  // I1/R^2 + b1^2*m1/R^2 + l1^2*m/R^2 + l1^2*m2/R^2 + l1^2*m3/R^2 + m + m1 + m2 + m3
-  S k2;  // 2*b1*c_beta*m1/R + 2*c_beta*l1*m/R + 2*c_beta*l1*m2/R + 2*c_beta*l1*m3/R
-  S k3;  // 2*b1*m1*s_beta/R + 2*l1*m*s_beta/R + 2*l1*m2*s_beta/R + 2*l1*m3*s_beta/R
-  S k4;  // b2*m2 + l2*m + l2*m3
-  S k5;  // b2*c_beta*l1*m2/R + c_beta*l1*l2*m/R + c_beta*l1*l2*m3/R
-  S k6;  // b2*l1*m2*s_beta/R + l1*l2*m*s_beta/R + l1*l2*m3*s_beta/R
+  S k1;  // beta
+  S k2;  // I1/R^2 + b1^2*m1/R^2 + l1^2*m/R^2 + l1^2*m2/R^2 + l1^2*m3/R^2 + m + m1 + m2 + m3
+  S k3;  // 2*b1*m1/R + 2*l1*m/R + 2*l1*m2/R + 2*l1*m3/R
+  S k4;  // b2*l1*m2/R + l1*l2*m/R + l1*l2*m3/R
+  S k5;  // b2*m2 + l2*m + l2*m3
+  S k6;  // b3*l1*m3/R
   S k7;  // b3*m3
-  S k8;  // b3*c_beta*l1*m3/R
-  S k9;  // b3*l1*m3*s_beta/R
-  S k10;  // I2 + b2^2*m2 + l2^2*m + l2^2*m3
-  S k11;  // b3*l2*m3
-  S k12;  // I3 + b3^2*m3
-  S k13;  // b1*m1*s_beta/R^2 + l1*m*s_beta/R^2 + l1*m2*s_beta/R^2 + l1*m3*s_beta/R^2
-  S k14;  // b1*c_beta*m1/R^2 + c_beta*l1*m/R^2 + c_beta*l1*m2/R^2 + c_beta*l1*m3/R^2
-  S k15;  // b2*l1*m2*s_beta/R^2 + l1*l2*m*s_beta/R^2 + l1*l2*m3*s_beta/R^2
-  S k16;  // b2*c_beta*l1*m2/R^2 + c_beta*l1*l2*m/R^2 + c_beta*l1*l2*m3/R^2
-  S k17;  // b3*l1*m3*s_beta/R^2
-  S k18;  // b3*c_beta*l1*m3/R^2
-  S k19;  // b1*g*m1*s_beta/R + g*l1*m*s_beta/R + g*l1*m2*s_beta/R + g*l1*m3*s_beta/R
-  S k20;  // b1*c_beta*g*m1/R + c_beta*g*l1*m/R + c_beta*g*l1*m2/R + c_beta*g*l1*m3/R
-  S k21;  // b2*g*m2 + g*l2*m + g*l2*m3
-  S k22;  // b3*g*m3
-  S k23;  // I3/2 + b3^2*m3/2
-  S k24;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m3/2
-  S k25;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m2/(2*R^2) + l1^2*m3/(2*R^2) + m/2 + m1/2 + m2/2 + m3/2
-  S k26;  // b1*c_beta*m1/R + c_beta*l1*m/R + c_beta*l1*m2/R + c_beta*l1*m3/R
-  S k27;  // b1*m1*s_beta/R + l1*m*s_beta/R + l1*m2*s_beta/R + l1*m3*s_beta/R
-  S k28;  // R*g*m + R*g*m1 + R*g*m2 + R*g*m3
-  S k29;  // b1*c_beta*g*m1 + c_beta*g*l1*m + c_beta*g*l1*m2 + c_beta*g*l1*m3
-  S k30;  // b1*g*m1*s_beta + g*l1*m*s_beta + g*l1*m2*s_beta + g*l1*m3*s_beta
-  S k31;  // b1*c_beta*g*m1/R^2 + c_beta*g*l1*m/R^2 + c_beta*g*l1*m2/R^2 + c_beta*g*l1*m3/R^2
-  S k32;  // 2*b1*m1*s_beta/R^2 + 2*l1*m*s_beta/R^2 + 2*l1*m2*s_beta/R^2 + 2*l1*m3*s_beta/R^2
-  S k33;  // b1*c_beta*m1/R^3 + c_beta*l1*m/R^3 + c_beta*l1*m2/R^3 + c_beta*l1*m3/R^3
-  S k34;  // b1*g*m1*s_beta/R^2 + g*l1*m*s_beta/R^2 + g*l1*m2*s_beta/R^2 + g*l1*m3*s_beta/R^2
-  S k35;  // 2*b1*c_beta*m1/R^2 + 2*c_beta*l1*m/R^2 + 2*c_beta*l1*m2/R^2 + 2*c_beta*l1*m3/R^2
-  S k36;  // b1*m1*s_beta/R^3 + l1*m*s_beta/R^3 + l1*m2*s_beta/R^3 + l1*m3*s_beta/R^3
-  S k37;  // 2*b2*m2 + 2*l2*m + 2*l2*m3
-  S k38;  // 2*b2*l1*m2*s_beta/R + 2*l1*l2*m*s_beta/R + 2*l1*l2*m3*s_beta/R
-  S k39;  // 2*b2*c_beta*l1*m2/R + 2*c_beta*l1*l2*m/R + 2*c_beta*l1*l2*m3/R
-  S k40;  // 2*b3*m3
-  S k41;  // 2*b3*l1*m3*s_beta/R
-  S k42;  // 2*b3*c_beta*l1*m3/R
-  S k43;  // b2*c_beta*l1*m2/R^3 + c_beta*l1*l2*m/R^3 + c_beta*l1*l2*m3/R^3
-  S k44;  // b2*l1*m2*s_beta/R^3 + l1*l2*m*s_beta/R^3 + l1*l2*m3*s_beta/R^3
-  S k45;  // 2*b2*l1*m2*s_beta/R^2 + 2*l1*l2*m*s_beta/R^2 + 2*l1*l2*m3*s_beta/R^2
-  S k46;  // 2*b2*c_beta*l1*m2/R^2 + 2*c_beta*l1*l2*m/R^2 + 2*c_beta*l1*l2*m3/R^2
-  S k47;  // 2*b3*l2*m3
-  S k48;  // b3*c_beta*l1*m3/R^3
-  S k49;  // b3*l1*m3*s_beta/R^3
-  S k50;  // 2*b3*l1*m3*s_beta/R^2
-  S k51;  // 2*b3*c_beta*l1*m3/R^2
-  S k52;  // b1*s_beta
-  S k53;  // b1*c_beta
-  S k54;  // R
-  S k55;  // b2
-  S k56;  // l1*s_beta
-  S k57;  // c_beta*l1
-  S k58;  // l2
-  S k59;  // b3
-  S k60;  // b1*c_beta/R
-  S k61;  // b1*s_beta/R^2
-  S k62;  // b1*s_beta/R
-  S k63;  // b1*c_beta/R^2
-  S k64;  // c_beta*l1/R
-  S k65;  // l1*s_beta/R^2
-  S k66;  // l1*s_beta/R
-  S k67;  // c_beta*l1/R^2
-  S k68;  // g*m + g*m1 + g*m2 + g*m3
-  S k69;  // I1/R + R*m + R*m1 + R*m2 + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m2/R + l1^2*m3/R
-  S k70;  // R*b3*m3
-  S k71;  // R*b2*m2 + R*l2*m + R*l2*m3
-  S k72;  // 2*b1*c_beta*m1 + 2*c_beta*l1*m + 2*c_beta*l1*m2 + 2*c_beta*l1*m3
-  S k73;  // b3*c_beta*l1*m3
-  S k74;  // b3*l1*m3*s_beta
-  S k75;  // b2*c_beta*l1*m2 + c_beta*l1*l2*m + c_beta*l1*l2*m3
-  S k76;  // b2*l1*m2*s_beta + l1*l2*m*s_beta + l1*l2*m3*s_beta
-  S k77;  // 2*b1*m1*s_beta + 2*l1*m*s_beta + 2*l1*m2*s_beta + 2*l1*m3*s_beta
-  S k78;  // m + m1 + m2 + m3
-  S k79;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m3
-  S k80;  // 2*b2*l1*m2*s_beta + 2*l1*l2*m*s_beta + 2*l1*l2*m3*s_beta
-  S k81;  // 2*b2*c_beta*l1*m2 + 2*c_beta*l1*l2*m + 2*c_beta*l1*l2*m3
-  S k82;  // 2*R*b3*m3
-  S k83;  // 2*b3*l1*m3*s_beta
-  S k84;  // 2*b3*c_beta*l1*m3
+  S k8;  // I2 + b2^2*m2 + l2^2*m + l2^2*m3
+  S k9;  // b3*l2*m3
+  S k10;  // I3 + b3^2*m3
+  S k11;  // b1*m1/R^2 + l1*m/R^2 + l1*m2/R^2 + l1*m3/R^2
+  S k12;  // b2*l1*m2/R^2 + l1*l2*m/R^2 + l1*l2*m3/R^2
+  S k13;  // b3*l1*m3/R^2
+  S k14;  // b1*g*m1/R + g*l1*m/R + g*l1*m2/R + g*l1*m3/R
+  S k15;  // b2*g*m2 + g*l2*m + g*l2*m3
+  S k16;  // b3*g*m3
+  S k17;  // I3/2 + b3^2*m3/2
+  S k18;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m3/2
+  S k19;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m2/(2*R^2) + l1^2*m3/(2*R^2) + m/2 + m1/2 + m2/2 + m3/2
+  S k20;  // b1*m1/R + l1*m/R + l1*m2/R + l1*m3/R
+  S k21;  // R*g*m + R*g*m1 + R*g*m2 + R*g*m3
+  S k22;  // b1*g*m1 + g*l1*m + g*l1*m2 + g*l1*m3
+  S k23;  // b1*g*m1/R^2 + g*l1*m/R^2 + g*l1*m2/R^2 + g*l1*m3/R^2
+  S k24;  // b1*m1/R^3 + l1*m/R^3 + l1*m2/R^3 + l1*m3/R^3
+  S k25;  // 2*b1*m1/R^2 + 2*l1*m/R^2 + 2*l1*m2/R^2 + 2*l1*m3/R^2
+  S k26;  // 2*b2*l1*m2/R + 2*l1*l2*m/R + 2*l1*l2*m3/R
+  S k27;  // 2*b2*m2 + 2*l2*m + 2*l2*m3
+  S k28;  // 2*b3*l1*m3/R
+  S k29;  // 2*b3*m3
+  S k30;  // b2*l1*m2/R^3 + l1*l2*m/R^3 + l1*l2*m3/R^3
+  S k31;  // 2*b2*l1*m2/R^2 + 2*l1*l2*m/R^2 + 2*l1*l2*m3/R^2
+  S k32;  // 2*b3*l2*m3
+  S k33;  // b3*l1*m3/R^3
+  S k34;  // 2*b3*l1*m3/R^2
+  S k35;  // b1
+  S k36;  // R
+  S k37;  // l1
+  S k38;  // b2
+  S k39;  // l2
+  S k40;  // b3
+  S k41;  // b1/R
+  S k42;  // b1/R^2
+  S k43;  // l1/R
+  S k44;  // l1/R^2
+  S k45;  // I1/R + R*m + R*m1 + R*m2 + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m2/R + l1^2*m3/R
+  S k46;  // g*m + g*m1 + g*m2 + g*m3
+  S k47;  // 2*b1*m1 + 2*l1*m + 2*l1*m2 + 2*l1*m3
+  S k48;  // b3*l1*m3
+  S k49;  // b2*l1*m2 + l1*l2*m + l1*l2*m3
+  S k50;  // R*b2*m2 + R*l2*m + R*l2*m3
+  S k51;  // R*b3*m3
+  S k52;  // m + m1 + m2 + m3
+  S k53;  // 2*b2*l1*m2 + 2*l1*l2*m + 2*l1*l2*m3
+  S k54;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m3
+  S k55;  // 2*b3*l1*m3
+  S k56;  // 2*R*b3*m3
 };
 
 /// The constants for one set of parameters.
-/// Operations: 133 add/sub, 175 mul, 120 div, 0 sin/cos (428 in all).
+/// Operations: 92 add/sub, 115 mul, 68 div, 0 sin/cos (275 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
   using std::sin;
   Constants<S> k;
-  const S s_beta = sin(p.beta);
-  const S c_beta = cos(p.beta);
   const S t0 = p.R * p.R;
   const S t1 = p.b1 * p.b1;
   const S t2 = t1 * p.m1;
@@ -148,693 +118,591 @@ Constants<S> constants(const Params<S>& p) {
   const S t4 = t3 * p.m;
   const S t5 = t3 * p.m2;
   const S t6 = t3 * p.m3;
-  const S t7 = p.b1 * S(2);
-  const S t8 = p.m1 * t7 * c_beta;
-  const S t9 = p.l1 * S(2) * c_beta;
-  const S t10 = p.m * t9;
-  const S t11 = p.m2 * t9;
-  const S t12 = p.m3 * t9;
-  const S t13 = p.m1 * t7 * s_beta;
-  const S t14 = p.l1 * S(2);
-  const S t15 = s_beta * p.m * t14;
-  const S t16 = s_beta * p.m2 * t14;
-  const S t17 = s_beta * p.m3 * t14;
-  const S t18 = p.m2 * p.l1 * c_beta * p.b2;
-  const S t19 = p.l1 * c_beta;
-  const S t20 = p.l2 * t19;
-  const S t21 = p.m * t20;
-  const S t22 = p.m3 * t20;
-  const S t23 = s_beta * p.m2 * p.l1 * p.b2;
-  const S t24 = p.l1 * p.l2;
-  const S t25 = s_beta * p.m * t24;
-  const S t26 = s_beta * p.m3 * t24;
-  const S t27 = p.m3 * p.l1 * c_beta * p.b3;
-  const S t28 = s_beta * p.m3 * p.l1 * p.b3;
-  const S t29 = p.b2 * p.b2;
-  const S t30 = p.l2 * p.l2;
-  const S t31 = p.b3 * p.b3;
-  const S t32 = s_beta * p.b1 * p.m1;
-  const S t33 = s_beta * p.l1 * p.m;
-  const S t34 = s_beta * p.l1 * p.m2;
-  const S t35 = s_beta * p.l1 * p.m3;
-  const S t36 = p.b1 * c_beta;
-  const S t37 = p.m1 * t36;
-  const S t38 = p.m * t19;
-  const S t39 = p.m2 * t19;
-  const S t40 = p.m3 * t19;
-  const S t41 = s_beta * p.m1 * p.b1 * p.g;
-  const S t42 = p.l1 * p.g;
-  const S t43 = s_beta * p.m * t42;
-  const S t44 = s_beta * p.m2 * t42;
-  const S t45 = s_beta * p.m3 * t42;
-  const S t46 = p.m1 * t36 * p.g;
-  const S t47 = p.l1 * c_beta * p.g;
-  const S t48 = p.m * t47;
-  const S t49 = p.m2 * t47;
-  const S t50 = p.m3 * t47;
-  const S t51 = p.l2 * p.g;
-  const S t52 = t30 * (S(1) / S(2));
-  const S t53 = t3 * (S(1) / S(2));
-  const S t54 = p.R * p.g;
-  const S t55 = p.R * t0;
-  const S t56 = S(2) * p.b2;
-  const S t57 = S(2) * p.l2;
-  const S t58 = s_beta * p.m2 * p.l1 * t56;
-  const S t59 = t14 * p.l2;
-  const S t60 = s_beta * p.m * t59;
-  const S t61 = s_beta * p.m3 * t59;
-  const S t62 = p.m2 * p.l1 * c_beta * t56;
-  const S t63 = t9 * p.l2;
-  const S t64 = p.m * t63;
-  const S t65 = p.m3 * t63;
-  const S t66 = S(2) * p.b3;
-  const S t67 = s_beta * p.m3 * p.l1 * t66;
-  const S t68 = p.m3 * p.l1 * c_beta * t66;
-  const S t69 = p.b1 * s_beta;
-  const S t70 = p.l1 * s_beta;
-  const S t71 = p.R * p.l2;
-  const S t72 = p.R * S(2);
-  const S t73 = p.l2 * t72;
+  const S t7 = p.m1 * p.b1 * S(2);
+  const S t8 = p.l1 * S(2);
+  const S t9 = p.m * t8;
+  const S t10 = p.m2 * t8;
+  const S t11 = p.m3 * t8;
+  const S t12 = p.m2 * p.l1 * p.b2;
+  const S t13 = p.l1 * p.l2;
+  const S t14 = p.m * t13;
+  const S t15 = p.m3 * t13;
+  const S t16 = p.m3 * p.l1 * p.b3;
+  const S t17 = p.b2 * p.b2;
+  const S t18 = p.l2 * p.l2;
+  const S t19 = p.b3 * p.b3;
+  const S t20 = p.b1 * p.m1;
+  const S t21 = p.l1 * p.m;
+  const S t22 = p.l1 * p.m2;
+  const S t23 = p.l1 * p.m3;
+  const S t24 = p.m1 * p.b1 * p.g;
+  const S t25 = p.l1 * p.g;
+  const S t26 = p.m * t25;
+  const S t27 = p.m2 * t25;
+  const S t28 = p.m3 * t25;
+  const S t29 = p.l2 * p.g;
+  const S t30 = t18 * (S(1) / S(2));
+  const S t31 = t3 * (S(1) / S(2));
+  const S t32 = p.R * p.g;
+  const S t33 = p.R * t0;
+  const S t34 = S(2) * p.b2;
+  const S t35 = p.m2 * p.l1 * t34;
+  const S t36 = t8 * p.l2;
+  const S t37 = p.m * t36;
+  const S t38 = p.m3 * t36;
+  const S t39 = S(2) * p.l2;
+  const S t40 = S(2) * p.b3;
+  const S t41 = p.m3 * p.l1 * t40;
+  const S t42 = p.R * p.l2;
+  const S t43 = p.R * S(2);
+  const S t44 = p.l2 * t43;
   k.k0 = S(1) / p.R;
-  k.k1 = p.m3 + p.m2 + p.m1 + p.m + p.I1 / t0 + t2 / t0 + t4 / t0 + t5 / t0 + t6 / t0;
-  k.k2 = t8 / p.R + t10 / p.R + t11 / p.R + t12 / p.R;
-  k.k3 = t13 / p.R + t15 / p.R + t16 / p.R + t17 / p.R;
-  k.k4 = p.m2 * p.b2 + p.m * p.l2 + p.m3 * p.l2;
-  k.k5 = t18 / p.R + t21 / p.R + t22 / p.R;
-  k.k6 = t23 / p.R + t25 / p.R + t26 / p.R;
+  k.k1 = p.beta;
+  k.k2 = p.m3 + p.m2 + p.m1 + p.m + p.I1 / t0 + t2 / t0 + t4 / t0 + t5 / t0 + t6 / t0;
+  k.k3 = t7 / p.R + t9 / p.R + t10 / p.R + t11 / p.R;
+  k.k4 = t12 / p.R + t14 / p.R + t15 / p.R;
+  k.k5 = p.m2 * p.b2 + p.m * p.l2 + p.m3 * p.l2;
+  k.k6 = t16 / p.R;
   k.k7 = p.m3 * p.b3;
-  k.k8 = t27 / p.R;
-  k.k9 = t28 / p.R;
-  k.k10 = p.I2 + p.m2 * t29 + p.m * t30 + p.m3 * t30;
-  k.k11 = p.m3 * p.l2 * p.b3;
-  k.k12 = p.I3 + p.m3 * t31;
-  k.k13 = t32 / t0 + t33 / t0 + t34 / t0 + t35 / t0;
-  k.k14 = t37 / t0 + t38 / t0 + t39 / t0 + t40 / t0;
-  k.k15 = t23 / t0 + t25 / t0 + t26 / t0;
-  k.k16 = t18 / t0 + t21 / t0 + t22 / t0;
-  k.k17 = t28 / t0;
-  k.k18 = t27 / t0;
-  k.k19 = t41 / p.R + t43 / p.R + t44 / p.R + t45 / p.R;
-  k.k20 = t46 / p.R + t48 / p.R + t49 / p.R + t50 / p.R;
-  k.k21 = p.m2 * p.b2 * p.g + p.m * t51 + p.m3 * t51;
-  k.k22 = p.m3 * p.b3 * p.g;
-  k.k23 = p.I3 * (S(1) / S(2)) + p.m3 * t31 * (S(1) / S(2));
-  k.k24 = p.I2 * (S(1) / S(2)) + p.m2 * t29 * (S(1) / S(2)) + p.m * t52 + p.m3 * t52;
-  k.k25 = p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m * t53 / t0 + p.m2 * t53 / t0 + p.m3 * t53 / t0 + p.m * (S(1) / S(2)) + p.m1 * (S(1) / S(2)) + p.m2 * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
-  k.k26 = t37 / p.R + t38 / p.R + t39 / p.R + t40 / p.R;
-  k.k27 = t32 / p.R + t33 / p.R + t34 / p.R + t35 / p.R;
-  k.k28 = p.m * t54 + p.m1 * t54 + p.m2 * t54 + p.m3 * t54;
-  k.k29 = t50 + t49 + t46 + t48;
-  k.k30 = t45 + t44 + t41 + t43;
-  k.k31 = t46 / t0 + t48 / t0 + t49 / t0 + t50 / t0;
-  k.k32 = t13 / t0 + t15 / t0 + t16 / t0 + t17 / t0;
-  k.k33 = t37 / t55 + t38 / t55 + t39 / t55 + t40 / t55;
-  k.k34 = t41 / t0 + t43 / t0 + t44 / t0 + t45 / t0;
-  k.k35 = t8 / t0 + t10 / t0 + t11 / t0 + t12 / t0;
-  k.k36 = t32 / t55 + t33 / t55 + t34 / t55 + t35 / t55;
-  k.k37 = p.m2 * t56 + p.m * t57 + p.m3 * t57;
-  k.k38 = t58 / p.R + t60 / p.R + t61 / p.R;
-  k.k39 = t62 / p.R + t64 / p.R + t65 / p.R;
-  k.k40 = p.m3 * t66;
-  k.k41 = t67 / p.R;
-  k.k42 = t68 / p.R;
-  k.k43 = t18 / t55 + t21 / t55 + t22 / t55;
-  k.k44 = t23 / t55 + t25 / t55 + t26 / t55;
-  k.k45 = t58 / t0 + t60 / t0 + t61 / t0;
-  k.k46 = t62 / t0 + t64 / t0 + t65 / t0;
-  k.k47 = p.m3 * p.l2 * t66;
-  k.k48 = t27 / t55;
-  k.k49 = t28 / t55;
-  k.k50 = t67 / t0;
-  k.k51 = t68 / t0;
-  k.k52 = t69;
-  k.k53 = t36;
-  k.k54 = p.R;
-  k.k55 = p.b2;
-  k.k56 = t70;
-  k.k57 = t19;
-  k.k58 = p.l2;
-  k.k59 = p.b3;
-  k.k60 = t36 / p.R;
-  k.k61 = t69 / t0;
-  k.k62 = t69 / p.R;
-  k.k63 = t36 / t0;
-  k.k64 = t19 / p.R;
-  k.k65 = t70 / t0;
-  k.k66 = t70 / p.R;
-  k.k67 = t19 / t0;
-  k.k68 = p.m * p.g + p.m1 * p.g + p.m2 * p.g + p.m3 * p.g;
-  k.k69 = p.I1 / p.R + p.R * p.m + p.R * p.m1 + p.R * p.m2 + p.R * p.m3 + t2 / p.R + t4 / p.R + t5 / p.R + t6 / p.R;
-  k.k70 = p.m3 * p.R * p.b3;
-  k.k71 = p.m2 * p.R * p.b2 + p.m * t71 + p.m3 * t71;
-  k.k72 = t12 + t11 + t8 + t10;
-  k.k73 = t27;
-  k.k74 = t28;
-  k.k75 = t22 + t18 + t21;
-  k.k76 = t26 + t23 + t25;
-  k.k77 = t17 + t16 + t13 + t15;
-  k.k78 = p.m3 + p.m2 + p.m1 + p.m;
-  k.k79 = p.m2 * p.b2 * t72 + p.m * t73 + p.m3 * t73;
-  k.k80 = t61 + t58 + t60;
-  k.k81 = t65 + t62 + t64;
-  k.k82 = p.m3 * p.b3 * t72;
-  k.k83 = t67;
-  k.k84 = t68;
+  k.k8 = p.I2 + p.m2 * t17 + p.m * t18 + p.m3 * t18;
+  k.k9 = p.m3 * p.l2 * p.b3;
+  k.k10 = p.I3 + p.m3 * t19;
+  k.k11 = t20 / t0 + t21 / t0 + t22 / t0 + t23 / t0;
+  k.k12 = t12 / t0 + t14 / t0 + t15 / t0;
+  k.k13 = t16 / t0;
+  k.k14 = t24 / p.R + t26 / p.R + t27 / p.R + t28 / p.R;
+  k.k15 = p.m2 * p.b2 * p.g + p.m * t29 + p.m3 * t29;
+  k.k16 = p.m3 * p.b3 * p.g;
+  k.k17 = p.I3 * (S(1) / S(2)) + p.m3 * t19 * (S(1) / S(2));
+  k.k18 = p.I2 * (S(1) / S(2)) + p.m2 * t17 * (S(1) / S(2)) + p.m * t30 + p.m3 * t30;
+  k.k19 = p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m * t31 / t0 + p.m2 * t31 / t0 + p.m3 * t31 / t0 + p.m * (S(1) / S(2)) + p.m1 * (S(1) / S(2)) + p.m2 * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
+  k.k20 = t20 / p.R + t21 / p.R + t22 / p.R + t23 / p.R;
+  k.k21 = p.m * t32 + p.m1 * t32 + p.m2 * t32 + p.m3 * t32;
+  k.k22 = t28 + t27 + t24 + t26;
+  k.k23 = t24 / t0 + t26 / t0 + t27 / t0 + t28 / t0;
+  k.k24 = t20 / t33 + t21 / t33 + t22 / t33 + t23 / t33;
+  k.k25 = t7 / t0 + t9 / t0 + t10 / t0 + t11 / t0;
+  k.k26 = t35 / p.R + t37 / p.R + t38 / p.R;
+  k.k27 = p.m2 * t34 + p.m * t39 + p.m3 * t39;
+  k.k28 = t41 / p.R;
+  k.k29 = p.m3 * t40;
+  k.k30 = t12 / t33 + t14 / t33 + t15 / t33;
+  k.k31 = t35 / t0 + t37 / t0 + t38 / t0;
+  k.k32 = p.m3 * p.l2 * t40;
+  k.k33 = t16 / t33;
+  k.k34 = t41 / t0;
+  k.k35 = p.b1;
+  k.k36 = p.R;
+  k.k37 = p.l1;
+  k.k38 = p.b2;
+  k.k39 = p.l2;
+  k.k40 = p.b3;
+  k.k41 = p.b1 / p.R;
+  k.k42 = p.b1 / t0;
+  k.k43 = p.l1 / p.R;
+  k.k44 = p.l1 / t0;
+  k.k45 = p.I1 / p.R + p.R * p.m + p.R * p.m1 + p.R * p.m2 + p.R * p.m3 + t2 / p.R + t4 / p.R + t5 / p.R + t6 / p.R;
+  k.k46 = p.m * p.g + p.m1 * p.g + p.m2 * p.g + p.m3 * p.g;
+  k.k47 = t11 + t10 + t7 + t9;
+  k.k48 = t16;
+  k.k49 = t15 + t12 + t14;
+  k.k50 = p.m2 * p.R * p.b2 + p.m * t42 + p.m3 * t42;
+  k.k51 = p.m3 * p.R * p.b3;
+  k.k52 = p.m3 + p.m2 + p.m1 + p.m;
+  k.k53 = t38 + t35 + t37;
+  k.k54 = p.m2 * p.b2 * t43 + p.m * t44 + p.m3 * t44;
+  k.k55 = t41;
+  k.k56 = p.m3 * p.b3 * t43;
   return k;
 }
 
 /// Mass matrix H(q) (symmetric positive definite).
-/// Operations: 11 add/sub, 19 mul, 0 div, 6 sin/cos (36 in all).
+/// Operations: 7 add/sub, 13 mul, 0 div, 6 sin/cos (26 in all).
 template <class S>
 Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Matrix<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = sin(t0);
-  const S t3 = cos(q(1));
-  const S t4 = sin(q(1));
-  const S t5 = t3 * (k.k4 + t1 * k.k5 - t2 * k.k6) + t4 * (t1 * k.k6 + t2 * k.k5);
-  const S t6 = cos(q(2));
-  const S t7 = sin(q(2));
-  const S t8 = t6 * (k.k7 + t1 * k.k8 - t2 * k.k9) + t7 * (t1 * k.k9 + t2 * k.k8);
-  const S t9 = k.k11 * t3 * t6 + k.k11 * t4 * t7;
-  out(0, 0) = k.k1 + t1 * k.k2 - t2 * k.k3;
+  const S t3 = sin(q(1));
+  const S t4 = cos(q(1));
+  const S t5 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
+  const S t6 = sin(q(2));
+  const S t7 = cos(q(2));
+  const S t8 = (t2 * t6 + t1 * t7) * k.k6 + t7 * k.k7;
+  const S t9 = (t3 * t6 + t4 * t7) * k.k9;
+  out(0, 0) = k.k2 + t1 * k.k3;
   out(0, 1) = t5;
   out(0, 2) = t8;
   out(1, 0) = t5;
-  out(1, 1) = k.k10;
+  out(1, 1) = k.k8;
   out(1, 2) = t9;
   out(2, 0) = t8;
   out(2, 1) = t9;
-  out(2, 2) = k.k12;
+  out(2, 2) = k.k10;
   return out;
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 21 add/sub, 52 mul, 0 div, 6 sin/cos (79 in all).
+/// Operations: 11 add/sub, 30 mul, 0 div, 6 sin/cos (47 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Vector<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
   const S t2 = cos(q(1));
-  const S t3 = sin(q(1));
-  const S t4 = cos(q(2));
-  const S t5 = sin(q(2));
-  const S t6 = qd(0) * qd(0);
-  const S t7 = cos(t0);
-  const S t8 = k.k11 * t3 * t4;
-  const S t9 = k.k11 * t2 * t5;
-  out(0) = t1 * (qd(1) * qd(1) * (t2 * k.k5 + t3 * k.k6) + qd(2) * qd(2) * (t4 * k.k8 + t5 * k.k9) - k.k14 * t6) + t7 * (qd(1) * qd(1) * (t2 * k.k6 - t3 * k.k5) + qd(2) * qd(2) * (t4 * k.k9 - t5 * k.k8) - k.k13 * t6) - (k.k7 * qd(2) * t5 * qd(2) + k.k4 * qd(1) * t3 * qd(1));
-  out(1) = qd(0) * qd(0) * (t7 * (t3 * k.k16 - t2 * k.k15) - t1 * (t2 * k.k16 + t3 * k.k15)) + qd(2) * qd(2) * (t8 - t9);
-  out(2) = qd(0) * qd(0) * (t7 * (t5 * k.k18 - t4 * k.k17) - t1 * (t4 * k.k18 + t5 * k.k17)) + qd(1) * qd(1) * (t9 - t8);
+  const S t3 = cos(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t1 * t2 - t3 * t4;
+  const S t6 = cos(q(2));
+  const S t7 = sin(q(2));
+  const S t8 = t1 * t6 - t3 * t7;
+  const S t9 = t4 * t6 - t2 * t7;
+  out(0) = qd(1) * qd(1) * (t5 * k.k4 - t4 * k.k5) + qd(2) * qd(2) * (t8 * k.k6 - t7 * k.k7) - k.k11 * qd(0) * t1 * qd(0);
+  out(1) = k.k9 * qd(2) * t9 * qd(2) - k.k12 * qd(0) * t5 * qd(0);
+  out(2) = -(k.k13 * qd(0) * t8 * qd(0) + k.k9 * qd(1) * t9 * qd(1));
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric.
-/// Operations: 18 add/sub, 38 mul, 0 div, 6 sin/cos (62 in all).
+/// Operations: 10 add/sub, 23 mul, 0 div, 6 sin/cos (39 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Matrix<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = sin(t0);
+  const S t2 = cos(q(1));
+  const S t3 = cos(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t1 * t2 - t3 * t4;
+  const S t6 = cos(q(2));
+  const S t7 = sin(q(2));
+  const S t8 = t1 * t6 - t3 * t7;
+  const S t9 = t4 * t6 - t2 * t7;
+  out(0, 0) = -(k.k11 * t1 * qd(0));
+  out(0, 1) = qd(1) * (t5 * k.k4 - t4 * k.k5);
+  out(0, 2) = qd(2) * (t8 * k.k6 - t7 * k.k7);
+  out(1, 0) = -(k.k12 * t5 * qd(0));
+  out(1, 1) = S(0);
+  out(1, 2) = k.k9 * t9 * qd(2);
+  out(2, 0) = -(k.k13 * t8 * qd(0));
+  out(2, 1) = -(k.k9 * t9 * qd(1));
+  out(2, 2) = S(0);
+  return out;
+}
+
+/// Gravity vector G(q) = dP/dq.
+/// Operations: 4 add/sub, 4 mul, 0 div, 3 sin/cos (11 in all).
+template <class S>
+Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Vector<S> out;
+  const S t0 = sin(q(0) * k.k0 + k.k1);
+  const S t1 = sin(q(1));
+  const S t2 = sin(q(2));
+  out(0) = -(t0 * k.k14);
+  out(1) = -(t1 * k.k15);
+  out(2) = -(t2 * k.k16);
+  return out;
+}
+
+/// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
+/// Operations: 20 add/sub, 45 mul, 0 div, 6 sin/cos (71 in all).
+template <class S>
+void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
+  using std::cos;
+  using std::sin;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
+  const S t3 = sin(q(1));
+  const S t4 = cos(q(1));
+  const S t5 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
+  const S t6 = sin(q(2));
+  const S t7 = cos(q(2));
+  const S t8 = (t2 * t6 + t1 * t7) * k.k6 + t7 * k.k7;
+  const S t9 = (t3 * t6 + t4 * t7) * k.k9;
+  const S t10 = t2 * t4 - t1 * t3;
+  const S t11 = t2 * t7 - t1 * t6;
+  const S t12 = t3 * t7 - t4 * t6;
+  H(0, 0) = k.k2 + t1 * k.k3;
+  H(0, 1) = t5;
+  H(0, 2) = t8;
+  H(1, 0) = t5;
+  H(1, 1) = k.k8;
+  H(1, 2) = t9;
+  H(2, 0) = t8;
+  H(2, 1) = t9;
+  H(2, 2) = k.k10;
+  c(0) = qd(1) * qd(1) * (t10 * k.k4 - t3 * k.k5) + qd(2) * qd(2) * (t11 * k.k6 - t6 * k.k7) - k.k11 * qd(0) * t2 * qd(0);
+  c(1) = k.k9 * qd(2) * t12 * qd(2) - k.k12 * qd(0) * t10 * qd(0);
+  c(2) = -(k.k13 * qd(0) * t11 * qd(0) + k.k9 * qd(1) * t12 * qd(1));
+  G(0) = -(t2 * k.k14);
+  G(1) = -(t3 * k.k15);
+  G(2) = -(t6 * k.k16);
+}
+
+/// Kinetic energy T(q, q') by (9).
+/// Operations: 12 add/sub, 22 mul, 0 div, 6 sin/cos (40 in all).
+template <class S>
+S T(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
+  using std::cos;
+  using std::sin;
+  S out;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = sin(t0);
   const S t3 = sin(q(1));
   const S t4 = cos(q(1));
   const S t5 = sin(q(2));
   const S t6 = cos(q(2));
-  const S t7 = k.k11 * t3 * t6;
-  const S t8 = k.k11 * t4 * t5;
-  out(0, 0) = -(qd(0) * (t1 * k.k13 + t2 * k.k14));
-  out(0, 1) = qd(1) * (t3 * (t2 * k.k6 - k.k4 - t1 * k.k5) + t4 * (t1 * k.k6 + t2 * k.k5));
-  out(0, 2) = qd(2) * (t5 * (t2 * k.k9 - k.k7 - t1 * k.k8) + t6 * (t1 * k.k9 + t2 * k.k8));
-  out(1, 0) = qd(0) * (t1 * (t3 * k.k16 - t4 * k.k15) - t2 * (t4 * k.k16 + t3 * k.k15));
-  out(1, 1) = S(0);
-  out(1, 2) = qd(2) * (t7 - t8);
-  out(2, 0) = qd(0) * (t1 * (t5 * k.k18 - t6 * k.k17) - t2 * (t6 * k.k18 + t5 * k.k17));
-  out(2, 1) = qd(1) * (t8 - t7);
-  out(2, 2) = S(0);
-  return out;
-}
-
-/// Gravity vector G(q) = dP/dq.
-/// Operations: 4 add/sub, 5 mul, 0 div, 4 sin/cos (13 in all).
-template <class S>
-Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
-  using std::cos;
-  using std::sin;
-  Vector<S> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = sin(q(1));
-  const S t4 = sin(q(2));
-  out(0) = -(t1 * k.k19 + t2 * k.k20);
-  out(1) = -(t3 * k.k21);
-  out(2) = -(t4 * k.k22);
-  return out;
-}
-
-/// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 36 add/sub, 74 mul, 0 div, 6 sin/cos (116 in all).
-template <class S>
-void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
-  using std::cos;
-  using std::sin;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = cos(q(1));
-  const S t4 = sin(q(1));
-  const S t5 = t3 * (k.k4 + t1 * k.k5 - t2 * k.k6) + t4 * (t1 * k.k6 + t2 * k.k5);
-  const S t6 = cos(q(2));
-  const S t7 = sin(q(2));
-  const S t8 = t6 * (k.k7 + t1 * k.k8 - t2 * k.k9) + t7 * (t1 * k.k9 + t2 * k.k8);
-  const S t9 = k.k11 * t3 * t6 + k.k11 * t4 * t7;
-  const S t10 = qd(0) * qd(0);
-  const S t11 = k.k11 * t4 * t6;
-  const S t12 = k.k11 * t3 * t7;
-  H(0, 0) = k.k1 + t1 * k.k2 - t2 * k.k3;
-  H(0, 1) = t5;
-  H(0, 2) = t8;
-  H(1, 0) = t5;
-  H(1, 1) = k.k10;
-  H(1, 2) = t9;
-  H(2, 0) = t8;
-  H(2, 1) = t9;
-  H(2, 2) = k.k12;
-  c(0) = t2 * (qd(1) * qd(1) * (t3 * k.k5 + t4 * k.k6) + qd(2) * qd(2) * (t6 * k.k8 + t7 * k.k9) - k.k14 * t10) + t1 * (qd(1) * qd(1) * (t3 * k.k6 - t4 * k.k5) + qd(2) * qd(2) * (t6 * k.k9 - t7 * k.k8) - k.k13 * t10) - (k.k7 * qd(2) * t7 * qd(2) + k.k4 * qd(1) * t4 * qd(1));
-  c(1) = qd(0) * qd(0) * (t1 * (t4 * k.k16 - t3 * k.k15) - t2 * (t3 * k.k16 + t4 * k.k15)) + qd(2) * qd(2) * (t11 - t12);
-  c(2) = qd(0) * qd(0) * (t1 * (t7 * k.k18 - t6 * k.k17) - t2 * (t6 * k.k18 + t7 * k.k17)) + qd(1) * qd(1) * (t12 - t11);
-  G(0) = -(t1 * k.k19 + t2 * k.k20);
-  G(1) = -(t4 * k.k21);
-  G(2) = -(t7 * k.k22);
-}
-
-/// Kinetic energy T(q, q') by (9).
-/// Operations: 16 add/sub, 32 mul, 0 div, 6 sin/cos (54 in all).
-template <class S>
-S T(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
-  using std::cos;
-  using std::sin;
-  S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = sin(q(1));
-  const S t3 = cos(q(1));
-  const S t4 = sin(q(2));
-  const S t5 = cos(q(2));
-  const S t6 = cos(t0);
-  out = qd(0) * (t1 * (qd(1) * (t2 * k.k5 - t3 * k.k6) + qd(2) * (t4 * k.k8 - t5 * k.k9) - qd(0) * k.k27) + t6 * (qd(1) * (t3 * k.k5 + t2 * k.k6) + qd(2) * (t5 * k.k8 + t4 * k.k9) + qd(0) * k.k26) + k.k4 * t3 * qd(1) + qd(0) * k.k25 + k.k7 * t5 * qd(2)) + qd(1) * (qd(2) * (k.k11 * t3 * t5 + k.k11 * t2 * t4) + qd(1) * k.k24) + k.k23 * qd(2) * qd(2);
+  out = qd(0) * (qd(0) * (k.k19 + t1 * k.k20) + qd(1) * ((t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5) + qd(2) * ((t2 * t5 + t1 * t6) * k.k6 + t6 * k.k7)) + qd(1) * (qd(1) * k.k18 + k.k9 * (t3 * t5 + t4 * t6) * qd(2)) + k.k17 * qd(2) * qd(2);
   return out;
 }
 
 /// Potential energy P(q).
-/// Operations: 4 add/sub, 5 mul, 0 div, 4 sin/cos (13 in all).
+/// Operations: 4 add/sub, 4 mul, 0 div, 3 sin/cos (11 in all).
 template <class S>
 S P(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = cos(q(1));
-  const S t3 = cos(q(2));
-  const S t4 = sin(t0);
-  out = t1 * k.k29 + t2 * k.k21 + k.k28 + t3 * k.k22 - t4 * k.k30;
+  const S t0 = cos(q(0) * k.k0 + k.k1);
+  const S t1 = cos(q(1));
+  const S t2 = cos(q(2));
+  out = t0 * k.k22 + t1 * k.k15 + k.k21 + t2 * k.k16;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 124 add/sub, 202 mul, 0 div, 6 sin/cos (332 in all).
+/// Operations: 57 add/sub, 112 mul, 0 div, 6 sin/cos (175 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
   using std::sin;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = sin(q(1));
-  const S t3 = qd(1) * qd(1);
-  const S t4 = qdd(1) * k.k5 + k.k6 * t3;
-  const S t5 = cos(q(1));
-  const S t6 = k.k5 * t3;
-  const S t7 = qdd(1) * k.k6;
-  const S t8 = sin(q(2));
-  const S t9 = qd(2) * qd(2);
-  const S t10 = qdd(2) * k.k8 + k.k9 * t9;
-  const S t11 = cos(q(2));
-  const S t12 = k.k8 * t9;
-  const S t13 = qdd(2) * k.k9;
-  const S t14 = qd(0) * qd(0);
-  const S t15 = cos(t0);
-  const S t16 = t5 * qdd(1);
-  const S t17 = t11 * qdd(2);
-  const S t18 = qd(2) * t8 * qd(2);
-  const S t19 = qd(1) * t2 * qd(1);
-  const S t20 = k.k11 * t8 * qdd(2);
-  const S t21 = k.k11 * qd(2) * t11 * qd(2);
-  const S t22 = t1 * (qdd(0) * k.k5 - t14 * k.k15) + t15 * (qdd(0) * k.k6 + t14 * k.k16) + t20 + t21 - k.k21;
-  const S t23 = t15 * k.k5;
-  const S t24 = t1 * k.k6;
-  const S t25 = t17 * k.k11;
-  const S t26 = t18 * k.k11;
-  const S t27 = t25 - t26;
-  const S t28 = qd(0) * qd(0) * (t15 * k.k15 + t1 * k.k16);
-  const S t29 = t1 * (qdd(0) * k.k8 - t14 * k.k17) + t15 * (qdd(0) * k.k9 + t14 * k.k18) + k.k11 * t2 * qdd(1) + k.k11 * qd(1) * t5 * qd(1) - k.k22;
-  const S t30 = t15 * k.k8;
-  const S t31 = t1 * k.k9;
-  const S t32 = t16 * k.k11;
-  const S t33 = t19 * k.k11;
-  const S t34 = qd(0) * qd(0) * (t15 * k.k17 + t1 * k.k18);
-  const S t35 = t3 * k.k16 - qdd(1) * k.k15;
-  const S t36 = t9 * k.k18 - qdd(2) * k.k17;
-  const S t37 = qdd(2) * k.k18 + t9 * k.k17;
-  const S t38 = qdd(1) * k.k16 + t3 * k.k15;
-  const S t39 = t24 - k.k4 - t23;
-  const S t40 = t15 * k.k6 + t1 * k.k5;
-  const S t41 = t31 - k.k7 - t30;
-  const S t42 = t15 * k.k9 + t1 * k.k8;
-  const S t43 = t14 * k.k44;
-  const S t44 = qdd(0) * k.k16;
-  const S t45 = qdd(0) * k.k15 + t14 * k.k43;
-  const S t46 = k.k47 * t2 * t11;
-  const S t47 = k.k47 * t5 * t8;
-  const S t48 = t14 * k.k49;
-  const S t49 = qdd(0) * k.k18;
-  const S t50 = qdd(0) * k.k17 + t14 * k.k48;
-  tau(0) = t1 * (t2 * t4 + t5 * (t6 - t7) + t8 * t10 + t11 * (t12 - t13) - (k.k14 * t14 + k.k20 + qdd(0) * k.k3)) + t15 * (t2 * (t7 - t6) + t5 * t4 + t8 * (t13 - t12) + t11 * t10 + qdd(0) * k.k2 - k.k19 - k.k13 * t14) + k.k4 * t16 + qdd(0) * k.k1 + k.k7 * t17 - k.k7 * t18 - k.k4 * t19;
-  tau(1) = t2 * t22 + t5 * (qdd(0) * (k.k4 + t23 - t24) + t27 - t28) + qdd(1) * k.k10;
-  tau(2) = t8 * t29 + t11 * (qdd(0) * (k.k7 + t30 - t31) + t32 - t33 - t34) + qdd(2) * k.k12;
-  tau_q(0, 0) = t1 * (t2 * t35 + t8 * t36 + t14 * k.k36 + k.k34 - qdd(0) * k.k35 - t11 * t37 - t5 * t38) + t15 * (t2 * t38 + t5 * t35 + t8 * t37 + t11 * t36 - (t14 * k.k33 + k.k31 + qdd(0) * k.k32));
-  tau_qd(0, 0) = -(qd(0) * (t15 * k.k32 + t1 * k.k35));
-  tau_q(0, 1) = t2 * (qdd(1) * t39 - qd(1) * qd(1) * t40) + t5 * (qd(1) * qd(1) * t39 + qdd(1) * t40);
-  tau_qd(0, 1) = qd(1) * (t2 * (t1 * k.k38 - k.k37 - t15 * k.k39) + t5 * (t15 * k.k38 + t1 * k.k39));
-  tau_q(0, 2) = t8 * (qdd(2) * t41 - qd(2) * qd(2) * t42) + t11 * (qd(2) * qd(2) * t41 + qdd(2) * t42);
-  tau_qd(0, 2) = qd(2) * (t8 * (t1 * k.k41 - k.k40 - t15 * k.k42) + t11 * (t15 * k.k41 + t1 * k.k42));
-  tau_q(1, 0) = t1 * (t5 * (t43 - t44) - t2 * t45) + t15 * (t2 * (t44 - t43) - t5 * t45);
-  tau_qd(1, 0) = qd(0) * (t15 * (t2 * k.k46 - t5 * k.k45) - t1 * (t5 * k.k46 + t2 * k.k45));
-  tau_q(1, 1) = t2 * (qdd(0) * t39 + t28 + t26 - t25) + t5 * t22;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(1));
+  const S t5 = t2 * t3 - t1 * t4;
+  const S t6 = t5 * k.k4 - t4 * k.k5;
+  const S t7 = t2 * t4 + t1 * t3;
+  const S t8 = t7 * k.k4 + t3 * k.k5;
+  const S t9 = cos(q(2));
+  const S t10 = sin(q(2));
+  const S t11 = t2 * t9 - t1 * t10;
+  const S t12 = t11 * k.k6 - t10 * k.k7;
+  const S t13 = t2 * t10 + t1 * t9;
+  const S t14 = t13 * k.k6 + t9 * k.k7;
+  const S t15 = qd(0) * qd(0);
+  const S t16 = t4 * t9 - t3 * t10;
+  const S t17 = t16 * qd(2);
+  const S t18 = t4 * t10 + t3 * t9;
+  const S t19 = t5 * qd(0);
+  const S t20 = t11 * qd(0);
+  const S t21 = t16 * qd(1);
+  const S t22 = qd(0) * t7 * qd(0);
+  const S t23 = k.k9 * qd(2) * t18 * qd(2);
+  const S t24 = k.k9 * t16 * qdd(2);
+  const S t25 = qd(0) * t13 * qd(0);
+  const S t26 = k.k9 * qd(1) * t18 * qd(1);
+  const S t27 = k.k9 * t16 * qdd(1);
+  tau(0) = qdd(0) * (k.k2 + t1 * k.k3) + qd(1) * qd(1) * t6 + qdd(1) * t8 + qd(2) * qd(2) * t12 + qdd(2) * t14 - t2 * (k.k14 + k.k11 * t15);
+  tau(1) = qdd(0) * t8 + k.k9 * qd(2) * t17 + k.k9 * t18 * qdd(2) + qdd(1) * k.k8 - k.k12 * qd(0) * t19 - t4 * k.k15;
+  tau(2) = qdd(0) * t14 + k.k9 * t18 * qdd(1) + qdd(2) * k.k10 - k.k13 * qd(0) * t20 - k.k9 * qd(1) * t21 - t10 * k.k16;
+  tau_q(0, 0) = k.k12 * qd(1) * t7 * qd(1) + k.k13 * qd(2) * t13 * qd(2) - k.k25 * t2 * qdd(0) - k.k13 * t11 * qdd(2) - k.k12 * t5 * qdd(1) - t1 * (k.k23 + t15 * k.k24);
+  tau_qd(0, 0) = -(k.k25 * t2 * qd(0));
+  tau_q(0, 1) = qdd(1) * t6 - qd(1) * qd(1) * t8;
+  tau_qd(0, 1) = qd(1) * (t5 * k.k26 - t4 * k.k27);
+  tau_q(0, 2) = qdd(2) * t12 - qd(2) * qd(2) * t14;
+  tau_qd(0, 2) = qd(2) * (t11 * k.k28 - t10 * k.k29);
+  tau_q(1, 0) = -(k.k30 * t22 + k.k12 * t5 * qdd(0));
+  tau_qd(1, 0) = -(t19 * k.k31);
+  tau_q(1, 1) = qdd(0) * t6 + t23 + k.k12 * t22 - t3 * k.k15 - t24;
   tau_qd(1, 1) = S(0);
-  tau_q(1, 2) = t2 * t27 - t5 * (t21 + t20);
-  tau_qd(1, 2) = qd(2) * (t46 - t47);
-  tau_q(2, 0) = t1 * (t11 * (t48 - t49) - t8 * t50) + t15 * (t8 * (t49 - t48) - t11 * t50);
-  tau_qd(2, 0) = qd(0) * (t15 * (t8 * k.k51 - t11 * k.k50) - t1 * (t11 * k.k51 + t8 * k.k50));
-  tau_q(2, 1) = t5 * (k.k11 * t8 * qdd(1) - k.k11 * qd(1) * t11 * qd(1)) - t2 * (k.k11 * t11 * qdd(1) + k.k11 * qd(1) * t8 * qd(1));
-  tau_qd(2, 1) = qd(1) * (t47 - t46);
-  tau_q(2, 2) = t8 * (qdd(0) * t41 + t34 + t33 - t32) + t11 * t29;
+  tau_q(1, 2) = t24 - t23;
+  tau_qd(1, 2) = t17 * k.k32;
+  tau_q(2, 0) = -(k.k33 * t25 + k.k13 * t11 * qdd(0));
+  tau_qd(2, 0) = -(t20 * k.k34);
+  tau_q(2, 1) = -(t26 + t27);
+  tau_qd(2, 1) = -(t21 * k.k32);
+  tau_q(2, 2) = qdd(0) * t12 + t27 + t26 + k.k13 * t25 - t9 * k.k16;
   tau_qd(2, 2) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up.
-/// Operations: 24 add/sub, 15 mul, 0 div, 6 sin/cos (45 in all).
+/// Operations: 11 add/sub, 11 mul, 0 div, 6 sin/cos (28 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   BodyPoints<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
   const S t2 = cos(t0);
-  const S t3 = t1 * k.k57;
-  const S t4 = t2 * k.k56;
-  const S t5 = sin(q(1));
-  const S t6 = t2 * k.k57;
-  const S t7 = cos(q(1));
-  const S t8 = t1 * k.k56;
-  const S t9 = t5 * k.k58;
-  const S t10 = t7 * k.k58;
-  const S t11 = sin(q(2));
-  const S t12 = cos(q(2));
-  out(0, 0) = t1 * k.k53 + q(0) + t2 * k.k52;
-  out(1, 0) = k.k54 + t2 * k.k53 - t1 * k.k52;
-  out(0, 1) = t3 + t4 + q(0) + t5 * k.k55;
-  out(1, 1) = t6 + k.k54 + t7 * k.k55 - t8;
-  out(0, 2) = t3 + t4 + q(0) + t9;
-  out(1, 2) = t6 + k.k54 + t10 - t8;
-  out(0, 3) = t3 + t4 + t9 + q(0) + t11 * k.k59;
-  out(1, 3) = t6 + t10 + k.k54 + t12 * k.k59 - t8;
+  const S t3 = sin(q(1));
+  const S t4 = q(0) + t1 * k.k37;
+  const S t5 = cos(q(1));
+  const S t6 = k.k36 + t2 * k.k37;
+  const S t7 = t4 + t3 * k.k39;
+  const S t8 = t6 + t5 * k.k39;
+  const S t9 = sin(q(2));
+  const S t10 = cos(q(2));
+  out(0, 0) = q(0) + t1 * k.k35;
+  out(1, 0) = k.k36 + t2 * k.k35;
+  out(0, 1) = t3 * k.k38 + t4;
+  out(1, 1) = t5 * k.k38 + t6;
+  out(0, 2) = t7;
+  out(1, 2) = t8;
+  out(0, 3) = t7 + t9 * k.k40;
+  out(1, 3) = t8 + t10 * k.k40;
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 34 add/sub, 52 mul, 0 div, 6 sin/cos (92 in all).
+/// Operations: 25 add/sub, 40 mul, 0 div, 6 sin/cos (71 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   BodyPoints<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = sin(t0);
-  const S t3 = qd(0) * qd(0);
-  const S t4 = qdd(0) * (S(1) + t1 * k.k64 - t2 * k.k66);
-  const S t5 = cos(q(1));
-  const S t6 = t5 * qdd(1);
-  const S t7 = sin(q(1));
-  const S t8 = qd(1) * t7 * qd(1);
-  const S t9 = qd(0) * qd(0) * (t1 * k.k65 + t2 * k.k67);
-  const S t10 = t2 * (t3 * k.k65 - qdd(0) * k.k64);
-  const S t11 = t1 * (qdd(0) * k.k66 + t3 * k.k67);
-  const S t12 = qd(1) * t5 * qd(1);
-  const S t13 = t7 * qdd(1);
-  const S t14 = t6 * k.k58;
-  const S t15 = t8 * k.k58;
-  const S t16 = t12 * k.k58;
-  const S t17 = t13 * k.k58;
-  const S t18 = cos(q(2));
-  const S t19 = sin(q(2));
-  out(0, 0) = qdd(0) * (t1 * k.k60 + S(1) - t2 * k.k62) - qd(0) * qd(0) * (t1 * k.k61 + t2 * k.k63);
-  out(1, 0) = t2 * (k.k61 * t3 - qdd(0) * k.k60) - t1 * (qdd(0) * k.k62 + k.k63 * t3);
-  out(0, 1) = t4 + k.k55 * t6 - k.k55 * t8 - t9;
-  out(1, 1) = t10 - (t11 + k.k55 * t12 + k.k55 * t13);
-  out(0, 2) = t4 + t14 - t15 - t9;
-  out(1, 2) = t10 - (t11 + t16 + t17);
-  out(0, 3) = t4 + t14 + k.k59 * t18 * qdd(2) - k.k59 * qd(2) * t19 * qd(2) - t15 - t9;
-  out(1, 3) = t10 - (t11 + t17 + t16 + k.k59 * qd(2) * t18 * qd(2) + k.k59 * t19 * qdd(2));
+  const S t3 = qd(0) * t2 * qd(0);
+  const S t4 = qd(0) * t1 * qd(0);
+  const S t5 = t2 * qdd(0);
+  const S t6 = qdd(0) * (S(1) + t1 * k.k43);
+  const S t7 = cos(q(1));
+  const S t8 = t7 * qdd(1);
+  const S t9 = t3 * k.k44;
+  const S t10 = sin(q(1));
+  const S t11 = qd(1) * t10 * qd(1);
+  const S t12 = t10 * qdd(1);
+  const S t13 = qd(1) * t7 * qd(1);
+  const S t14 = t4 * k.k44 + t5 * k.k43;
+  const S t15 = t8 * k.k39 - t9 - t11 * k.k39;
+  const S t16 = t12 * k.k39 + t14 + t13 * k.k39;
+  const S t17 = cos(q(2));
+  const S t18 = sin(q(2));
+  out(0, 0) = qdd(0) * (t1 * k.k41 + S(1)) - k.k42 * t3;
+  out(1, 0) = -(k.k42 * t4 + k.k41 * t5);
+  out(0, 1) = t6 + k.k38 * t8 - t9 - k.k38 * t11;
+  out(1, 1) = -(k.k38 * t12 + k.k38 * t13 + t14);
+  out(0, 2) = t6 + t15;
+  out(1, 2) = -t16;
+  out(0, 3) = t6 + t15 + k.k40 * t17 * qdd(2) - k.k40 * qd(2) * t18 * qd(2);
+  out(1, 3) = -(k.k40 * t18 * qdd(2) + t16 + k.k40 * qd(2) * t17 * qd(2));
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order).
-/// Operations: 10 add/sub, 7 mul, 0 div, 4 sin/cos (21 in all).
+/// Operations: 5 add/sub, 5 mul, 0 div, 4 sin/cos (14 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Points<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
-  const S t2 = t1 * k.k57;
+  const S t2 = q(0) + t1 * k.k37;
   const S t3 = cos(t0);
-  const S t4 = t3 * k.k56;
-  const S t5 = t3 * k.k57;
-  const S t6 = t1 * k.k56;
-  const S t7 = sin(q(1));
-  const S t8 = cos(q(1));
+  const S t4 = k.k36 + t3 * k.k37;
+  const S t5 = sin(q(1));
+  const S t6 = cos(q(1));
   out(0, 0) = q(0);
-  out(1, 0) = k.k54;
-  out(0, 1) = t2 + q(0) + t4;
-  out(1, 1) = k.k54 + t5 - t6;
-  out(0, 2) = t2 + t4 + q(0) + t7 * k.k58;
-  out(1, 2) = t5 + k.k54 + t8 * k.k58 - t6;
+  out(1, 0) = k.k36;
+  out(0, 1) = t2;
+  out(1, 1) = t4;
+  out(0, 2) = t2 + t5 * k.k39;
+  out(1, 2) = t4 + t6 * k.k39;
   return out;
 }
 
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes.
-/// Operations: 70 add/sub, 96 mul, 1 div, 6 sin/cos (173 in all).
+/// Operations: 39 add/sub, 59 mul, 1 div, 6 sin/cos (105 in all).
 template <class S>
 S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = sin(q(1));
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
   const S t3 = cos(q(1));
-  const S t4 = sin(q(2));
+  const S t4 = sin(q(1));
   const S t5 = cos(q(2));
-  const S t6 = qdd(1) * k.k76;
-  const S t7 = qd(1) * qd(1);
-  const S t8 = k.k75 * t7;
-  const S t9 = qdd(2) * k.k74;
-  const S t10 = qd(2) * qd(2);
-  const S t11 = k.k73 * t10;
-  const S t12 = qdd(2) * k.k73 + k.k74 * t10;
-  const S t13 = qdd(1) * k.k75 + k.k76 * t7;
-  const S t14 = cos(t0);
-  const S t15 = k.k11 * t7;
-  const S t16 = k.k11 * t10;
-  const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  const S t18 = qd(0) * qd(0);
-  out = (t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k77 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k72 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k71 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k70 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7)) / (t1 * (k.k13 * t18 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t2 * qdd(1) - t14 * (qdd(0) * k.k27 + k.k14 * t18));
+  const S t6 = sin(q(2));
+  const S t7 = k.k46 - k.k11 * qd(0) * t1 * qd(0) - k.k20 * t2 * qdd(0) - k.k5 * qd(1) * t3 * qd(1) - k.k5 * t4 * qdd(1) - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t6 * qdd(2);
+  const S t8 = t2 * t3 - t1 * t4;
+  const S t9 = t2 * t5 - t1 * t6;
+  const S t10 = (t4 * t5 - t3 * t6) * k.k9;
+  const S t11 = (t4 * t6 + t3 * t5) * k.k9;
+  const S t12 = t2 * t6 + t1 * t5;
+  const S t13 = t2 * t4 + t1 * t3;
+  out = (q(0) * t7 + qd(0) * qd(0) * (t8 * k.k12 + t2 * k.k20 + t9 * k.k13) + qd(1) * qd(1) * (t10 + t4 * k.k50 - t8 * k.k49) + qd(2) * qd(2) * (t6 * k.k51 - t9 * k.k48 - t10) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t11 + k.k10 + t12 * k.k48) - qdd(1) * (t11 + t3 * k.k50 + k.k8 + t13 * k.k49) - qdd(0) * (t5 * k.k7 + t3 * k.k5 + t13 * k.k4 + t12 * k.k6 + k.k45 + t1 * k.k47)) / t7;
   return out;
 }
 
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.)
-/// Operations: 62 add/sub, 79 mul, 0 div, 6 sin/cos (147 in all).
+/// Operations: 39 add/sub, 59 mul, 0 div, 6 sin/cos (104 in all).
 template <class S>
 S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = sin(q(1));
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
   const S t3 = cos(q(1));
-  const S t4 = sin(q(2));
+  const S t4 = sin(q(1));
   const S t5 = cos(q(2));
-  const S t6 = qdd(1) * k.k76;
-  const S t7 = qd(1) * qd(1);
-  const S t8 = k.k75 * t7;
-  const S t9 = qdd(2) * k.k74;
-  const S t10 = qd(2) * qd(2);
-  const S t11 = k.k73 * t10;
-  const S t12 = qdd(2) * k.k73 + k.k74 * t10;
-  const S t13 = qdd(1) * k.k75 + k.k76 * t7;
-  const S t14 = cos(t0);
-  const S t15 = k.k11 * t7;
-  const S t16 = k.k11 * t10;
-  const S t17 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  out = t1 * (qd(0) * qd(0) * (t2 * k.k15 + t3 * k.k16 + t4 * k.k17 + t5 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t5 * k.k9 + k.k77 - q(0) * k.k26 - t4 * k.k8 - t2 * k.k5) + t3 * (t6 - t8) + k.k29 + t5 * (t9 - t11) - t4 * t12 - t2 * t13) + t14 * (qd(0) * qd(0) * (t3 * k.k15 + t5 * k.k17 + k.k27 - q(0) * k.k14 - t4 * k.k18 - t2 * k.k16) + t2 * (t8 - t6) + t4 * (t11 - t9) + k.k30 - t5 * t12 - t3 * t13 - qdd(0) * (t2 * k.k6 + t3 * k.k5 + t4 * k.k9 + t5 * k.k8 + k.k72 + q(0) * k.k27)) + t2 * (t5 * (t15 - t16) + k.k21 + k.k71 * t7 - k.k4 * q(0) * qdd(1) - t4 * t17) + t3 * (t4 * (t16 - t15) - (t5 * t17 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + t4 * (k.k22 + k.k70 * t10 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - t5 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
+  const S t6 = sin(q(2));
+  const S t7 = t2 * t3 - t1 * t4;
+  const S t8 = t2 * t5 - t1 * t6;
+  const S t9 = (t4 * t5 - t3 * t6) * k.k9;
+  const S t10 = (t4 * t6 + t3 * t5) * k.k9;
+  const S t11 = t2 * t6 + t1 * t5;
+  const S t12 = t2 * t4 + t1 * t3;
+  out = q(0) * (k.k46 - k.k11 * qd(0) * t1 * qd(0) - k.k20 * t2 * qdd(0) - k.k5 * qd(1) * t3 * qd(1) - k.k5 * t4 * qdd(1) - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t6 * qdd(2)) + qd(0) * qd(0) * (t7 * k.k12 + t2 * k.k20 + t8 * k.k13) + qd(1) * qd(1) * (t9 + t4 * k.k50 - t7 * k.k49) + qd(2) * qd(2) * (t6 * k.k51 - t8 * k.k48 - t9) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t10 + k.k10 + t11 * k.k48) - qdd(1) * (t10 + t3 * k.k50 + k.k8 + t12 * k.k49) - qdd(0) * (t5 * k.k7 + t3 * k.k5 + t12 * k.k4 + t11 * k.k6 + k.k45 + t1 * k.k47);
   return out;
 }
 
 /// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g).
-/// Operations: 8 add/sub, 18 mul, 0 div, 6 sin/cos (32 in all).
+/// Operations: 7 add/sub, 16 mul, 0 div, 6 sin/cos (29 in all).
 template <class S>
 S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = qd(0) * qd(0);
-  const S t3 = cos(q(2));
-  const S t4 = sin(q(2));
-  const S t5 = cos(q(1));
-  const S t6 = sin(q(1));
-  const S t7 = cos(t0);
-  out = t1 * (k.k13 * t2 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * t3 * qd(2) - k.k7 * t4 * qdd(2) - k.k4 * qd(1) * t5 * qd(1) - k.k4 * t6 * qdd(1) - t7 * (qdd(0) * k.k27 + k.k14 * t2);
+  const S t0 = cos(q(2));
+  const S t1 = sin(q(2));
+  const S t2 = cos(q(1));
+  const S t3 = sin(q(1));
+  const S t4 = q(0) * k.k0 + k.k1;
+  const S t5 = cos(t4);
+  const S t6 = sin(t4);
+  out = k.k46 - k.k7 * qd(2) * t0 * qd(2) - k.k7 * t1 * qdd(2) - k.k5 * qd(1) * t2 * qd(1) - k.k5 * t3 * qdd(1) - k.k11 * qd(0) * t5 * qd(0) - k.k20 * t6 * qdd(0);
   return out;
 }
 
 /// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.)
-/// Operations: 78 add/sub, 113 mul, 0 div, 6 sin/cos (197 in all).
+/// Operations: 45 add/sub, 74 mul, 0 div, 6 sin/cos (125 in all).
 template <class S>
 Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, 1> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
-  const S t2 = sin(t0);
+  const S t2 = cos(q(2));
   const S t3 = cos(q(1));
-  const S t4 = cos(q(2));
-  const S t5 = sin(q(2));
-  const S t6 = sin(q(1));
-  const S t7 = qd(0) * qd(0);
-  const S t8 = qdd(1) * k.k76;
-  const S t9 = qd(1) * qd(1);
-  const S t10 = k.k75 * t9;
-  const S t11 = qdd(2) * k.k74;
-  const S t12 = qd(2) * qd(2);
-  const S t13 = k.k73 * t12;
-  const S t14 = qdd(2) * k.k73 + k.k74 * t12;
-  const S t15 = qdd(1) * k.k75 + k.k76 * t9;
-  const S t16 = k.k11 * t9;
-  const S t17 = k.k11 * t12;
-  const S t18 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  out(0) = qdd(0) * (k.k78 + t1 * k.k26 - t2 * k.k27) + k.k4 * t3 * qdd(1) + k.k7 * t4 * qdd(2) - k.k7 * qd(2) * t5 * qd(2) - k.k4 * qd(1) * t6 * qd(1) - qd(0) * qd(0) * (t1 * k.k13 + t2 * k.k14);
-  out(1) = t2 * (k.k13 * t7 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * t4 * qd(2) - k.k7 * t5 * qdd(2) - k.k4 * qd(1) * t3 * qd(1) - k.k4 * t6 * qdd(1) - t1 * (qdd(0) * k.k27 + k.k14 * t7);
-  out(2) = t2 * (qd(0) * qd(0) * (t6 * k.k15 + t3 * k.k16 + t5 * k.k17 + t4 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (t3 * k.k6 + t4 * k.k9 + k.k77 - q(0) * k.k26 - t5 * k.k8 - t6 * k.k5) + t3 * (t8 - t10) + k.k29 + t4 * (t11 - t13) - t5 * t14 - t6 * t15) + t1 * (qd(0) * qd(0) * (t3 * k.k15 + t4 * k.k17 + k.k27 - q(0) * k.k14 - t5 * k.k18 - t6 * k.k16) + t6 * (t10 - t8) + t5 * (t13 - t11) + k.k30 - t4 * t14 - t3 * t15 - qdd(0) * (t6 * k.k6 + t3 * k.k5 + t5 * k.k9 + t4 * k.k8 + k.k72 + q(0) * k.k27)) + t6 * (t4 * (t16 - t17) + k.k21 + k.k71 * t9 - k.k4 * q(0) * qdd(1) - t5 * t18) + t3 * (t5 * (t17 - t16) - (t4 * t18 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + t5 * (k.k22 + k.k70 * t12 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - t4 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
+  const S t4 = sin(t0);
+  const S t5 = sin(q(1));
+  const S t6 = sin(q(2));
+  const S t7 = k.k46 - k.k11 * qd(0) * t1 * qd(0) - k.k20 * t4 * qdd(0) - k.k5 * qd(1) * t3 * qd(1) - k.k5 * t5 * qdd(1) - k.k7 * qd(2) * t2 * qd(2) - k.k7 * t6 * qdd(2);
+  const S t8 = t4 * t3 - t1 * t5;
+  const S t9 = t4 * t2 - t1 * t6;
+  const S t10 = (t5 * t2 - t3 * t6) * k.k9;
+  const S t11 = (t5 * t6 + t3 * t2) * k.k9;
+  const S t12 = t4 * t6 + t1 * t2;
+  const S t13 = t4 * t5 + t1 * t3;
+  out(0) = qdd(0) * (k.k52 + t1 * k.k20) + k.k7 * t2 * qdd(2) + k.k5 * t3 * qdd(1) - k.k11 * qd(0) * t4 * qd(0) - k.k5 * qd(1) * t5 * qd(1) - k.k7 * qd(2) * t6 * qd(2);
+  out(1) = t7;
+  out(2) = q(0) * t7 + qd(0) * qd(0) * (t8 * k.k12 + t4 * k.k20 + t9 * k.k13) + qd(1) * qd(1) * (t10 + t5 * k.k50 - t8 * k.k49) + qd(2) * qd(2) * (t6 * k.k51 - t9 * k.k48 - t10) + t6 * k.k16 + t4 * k.k22 + t5 * k.k15 - qdd(2) * (t2 * k.k51 + t11 + k.k10 + t12 * k.k48) - qdd(1) * (t11 + t3 * k.k50 + k.k8 + t13 * k.k49) - qdd(0) * (t2 * k.k7 + t3 * k.k5 + t13 * k.k4 + t12 * k.k6 + k.k45 + t1 * k.k47);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order.
-/// Operations: 165 add/sub, 213 mul, 0 div, 6 sin/cos (384 in all).
+/// Operations: 94 add/sub, 137 mul, 0 div, 6 sin/cos (237 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 3, 3 * kDof> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
-  const S t2 = qd(0) * qd(0);
-  const S t3 = k.k36 * t2 - qdd(0) * k.k14;
-  const S t4 = cos(t0);
-  const S t5 = qdd(0) * k.k13 + k.k33 * t2;
-  const S t6 = cos(q(1));
-  const S t7 = t6 * qd(1);
-  const S t8 = k.k4 * qd(1) * t7;
-  const S t9 = sin(q(1));
-  const S t10 = k.k4 * t9 * qdd(1);
-  const S t11 = cos(q(2));
-  const S t12 = t11 * qd(2);
-  const S t13 = k.k7 * qd(2) * t12;
-  const S t14 = sin(q(2));
-  const S t15 = k.k7 * t14 * qdd(2);
-  const S t16 = t9 * qd(1);
-  const S t17 = t14 * qd(2);
-  const S t18 = t6 * k.k4;
-  const S t19 = t11 * k.k7;
-  const S t20 = qd(1) * qd(1);
-  const S t21 = qdd(1) * k.k6 - k.k5 * t20;
-  const S t22 = qdd(1) * k.k5 + k.k6 * t20;
-  const S t23 = qd(2) * qd(2);
-  const S t24 = qdd(2) * k.k9 - k.k8 * t23;
-  const S t25 = qdd(2) * k.k8 + k.k9 * t23;
-  const S t26 = t20 * k.k75 - qdd(1) * k.k76 - qdd(0) * k.k6 - t2 * k.k16;
-  const S t27 = qdd(0) * k.k5;
-  const S t28 = qdd(1) * k.k75;
-  const S t29 = t20 * k.k76;
-  const S t30 = t2 * k.k15;
-  const S t31 = t20 * k.k11;
-  const S t32 = t23 * k.k11;
-  const S t33 = t31 - t32;
-  const S t34 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  const S t35 = t23 * k.k73 - qdd(2) * k.k74 - qdd(0) * k.k9 - t2 * k.k18;
-  const S t36 = qdd(0) * k.k8;
-  const S t37 = qdd(2) * k.k73;
-  const S t38 = t23 * k.k74;
-  const S t39 = t2 * k.k17;
-  const S t40 = t32 - t31;
-  out(0, 0) = t1 * t3 - t4 * t5;
-  out(0, 1) = -(t8 + t10);
-  out(0, 2) = -(t13 + t15);
-  out(0, 3) = -(qd(0) * (t4 * k.k32 + t1 * k.k35));
-  out(0, 4) = -(k.k37 * t16);
-  out(0, 5) = -(k.k40 * t17);
-  out(0, 6) = k.k78 + t4 * k.k26 - t1 * k.k27;
-  out(0, 7) = t18;
-  out(0, 8) = t19;
-  out(1, 0) = t1 * t5 + t4 * t3;
-  out(1, 1) = k.k4 * qd(1) * t16 - k.k4 * t6 * qdd(1);
-  out(1, 2) = k.k7 * qd(2) * t17 - k.k7 * t11 * qdd(2);
-  out(1, 3) = qd(0) * (t1 * k.k32 - t4 * k.k35);
-  out(1, 4) = -(t7 * k.k37);
-  out(1, 5) = -(t12 * k.k40);
-  out(1, 6) = -(t4 * k.k27 + t1 * k.k26);
-  out(1, 7) = -(t9 * k.k4);
-  out(1, 8) = -(t14 * k.k7);
-  out(2, 0) = t1 * (qdd(0) * (t9 * k.k15 + t6 * k.k16 + t14 * k.k17 + t11 * k.k18 + k.k26 + q(0) * k.k13) + qd(0) * qd(0) * (t9 * k.k43 + t14 * k.k48 + q(0) * k.k33 - t11 * k.k49 - t6 * k.k44) + t9 * t21 + t6 * t22 + t14 * t24 + t11 * t25 - k.k19) + t4 * (qdd(0) * (t6 * k.k15 + t11 * k.k17 + k.k27 - q(0) * k.k14 - t14 * k.k18 - t9 * k.k16) + qd(0) * qd(0) * (t9 * k.k44 + t6 * k.k43 + t14 * k.k49 + q(0) * k.k36 + t11 * k.k48) + t6 * t21 + k.k20 + t11 * t24 - t14 * t25 - t9 * t22) + k.k68 - t13 - t15 - t8 - t10;
-  out(2, 1) = t9 * (t1 * t26 + t4 * (t27 + t28 + t29 - t30) + t14 * t33 + t11 * t34 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4) + t6 * (t1 * (t30 - t28 - t29 - t27) + t4 * t26 + t11 * t33 + k.k21 + t20 * k.k71 - k.k4 * q(0) * qdd(1) - t14 * t34);
-  out(2, 2) = t14 * (t1 * t35 + t4 * (t36 + t37 + t38 - t39) + t9 * t40 + t6 * t34 + k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7) + t11 * (t1 * (t39 - t37 - t38 - t36) + t4 * t35 + t6 * t40 + k.k22 + t23 * k.k70 - k.k7 * q(0) * qdd(2) - t9 * t34);
-  out(2, 3) = qd(0) * (t1 * (t9 * k.k45 + t6 * k.k46 + t14 * k.k50 + t11 * k.k51 + k.k2 + q(0) * k.k32) + t4 * (t6 * k.k45 + t11 * k.k50 + k.k3 - q(0) * k.k35 - t14 * k.k51 - t9 * k.k46));
-  out(2, 4) = qd(1) * (t9 * (t4 * k.k81 + k.k79 + t11 * k.k47 - t1 * k.k80) - t6 * (t1 * k.k81 + t4 * k.k80 + q(0) * k.k37 + t14 * k.k47));
-  out(2, 5) = qd(2) * (t14 * (t4 * k.k84 + k.k82 + t6 * k.k47 - t1 * k.k83) - t11 * (t1 * k.k84 + t4 * k.k83 + q(0) * k.k40 + t9 * k.k47));
-  out(2, 6) = t1 * (t6 * k.k6 + t11 * k.k9 + k.k77 - q(0) * k.k26 - t14 * k.k8 - t9 * k.k5) - (t4 * (t9 * k.k6 + t6 * k.k5 + t14 * k.k9 + t11 * k.k8 + k.k72 + q(0) * k.k27) + t18 + t19 + k.k69);
-  out(2, 7) = t6 * (t1 * k.k76 - k.k71 - t11 * k.k11 - t4 * k.k75) - k.k10 - t9 * (t1 * k.k75 + t4 * k.k76 + q(0) * k.k4 + t14 * k.k11);
-  out(2, 8) = t11 * (t1 * k.k74 - k.k70 - t6 * k.k11 - t4 * k.k73) - k.k12 - t14 * (t1 * k.k73 + t4 * k.k74 + q(0) * k.k7 + t9 * k.k11);
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = t1 * qd(0);
+  const S t3 = sin(t0);
+  const S t4 = cos(q(1));
+  const S t5 = t4 * qd(1);
+  const S t6 = sin(q(1));
+  const S t7 = cos(q(2));
+  const S t8 = t7 * qd(2);
+  const S t9 = sin(q(2));
+  const S t10 = t3 * qd(0);
+  const S t11 = t6 * qd(1);
+  const S t12 = t9 * qd(2);
+  const S t13 = t4 * k.k5;
+  const S t14 = t7 * k.k7;
+  const S t15 = t3 * k.k20;
+  const S t16 = t6 * k.k5;
+  const S t17 = t9 * k.k7;
+  const S t18 = t3 * t4 - t1 * t6;
+  const S t19 = t3 * t7 - t1 * t9;
+  const S t20 = q(0) * t1;
+  const S t21 = t3 * t6 + t1 * t4;
+  const S t22 = q(0) * t3;
+  const S t23 = t3 * t9 + t1 * t7;
+  const S t24 = t18 * k.k4;
+  const S t25 = t19 * k.k6;
+  const S t26 = t23 * k.k6;
+  const S t27 = t21 * k.k4;
+  const S t28 = t6 * t9 + t4 * t7;
+  const S t29 = t28 * k.k9;
+  const S t30 = k.k5 * q(0) * t6;
+  const S t31 = t21 * k.k49;
+  const S t32 = t4 * k.k50;
+  const S t33 = t6 * t7 - t4 * t9;
+  const S t34 = t33 * k.k9;
+  const S t35 = q(0) * t4;
+  const S t36 = k.k7 * q(0) * t9;
+  const S t37 = t7 * k.k51;
+  const S t38 = t23 * k.k48;
+  const S t39 = q(0) * t7;
+  const S t40 = t33 * k.k32;
+  out(0, 0) = -(k.k24 * qd(0) * t2 + k.k11 * t3 * qdd(0));
+  out(0, 1) = -(k.k5 * qd(1) * t5 + k.k5 * t6 * qdd(1));
+  out(0, 2) = -(k.k7 * qd(2) * t8 + k.k7 * t9 * qdd(2));
+  out(0, 3) = -(k.k25 * t10);
+  out(0, 4) = -(k.k27 * t11);
+  out(0, 5) = -(k.k29 * t12);
+  out(0, 6) = k.k52 + t1 * k.k20;
+  out(0, 7) = t13;
+  out(0, 8) = t14;
+  out(1, 0) = k.k24 * qd(0) * t10 - k.k11 * t1 * qdd(0);
+  out(1, 1) = k.k5 * qd(1) * t11 - k.k5 * t4 * qdd(1);
+  out(1, 2) = k.k7 * qd(2) * t12 - k.k7 * t7 * qdd(2);
+  out(1, 3) = -(t2 * k.k25);
+  out(1, 4) = -(t5 * k.k27);
+  out(1, 5) = -(t8 * k.k29);
+  out(1, 6) = -t15;
+  out(1, 7) = -t16;
+  out(1, 8) = -t17;
+  out(2, 0) = qdd(0) * (t18 * k.k12 + t19 * k.k13 + t15 - k.k11 * t20) + qd(0) * qd(0) * (t21 * k.k30 + k.k24 * t22 + t23 * k.k33) + qdd(1) * (t24 - t16) + qdd(2) * (t25 - t17) + k.k46 + t1 * k.k14 - qd(2) * qd(2) * (t14 + t26) - qd(1) * qd(1) * (t13 + t27);
+  out(2, 1) = qd(1) * qd(1) * (t29 + t30 + t31 + t32) + qdd(1) * (t34 + t6 * k.k50 - t18 * k.k49 - k.k5 * t35) + qdd(0) * (t16 - t24) + k.k9 * t33 * qdd(2) + t4 * k.k15 - k.k12 * qd(0) * t21 * qd(0) - k.k9 * qd(2) * t28 * qd(2);
+  out(2, 2) = qd(2) * qd(2) * (t36 + t37 + t29 + t38) + qdd(2) * (t9 * k.k51 - t19 * k.k48 - t34 - k.k7 * t39) + qdd(0) * (t17 - t25) + t7 * k.k16 - k.k13 * qd(0) * t23 * qd(0) - k.k9 * qd(1) * t28 * qd(1) - k.k9 * t33 * qdd(1);
+  out(2, 3) = qd(0) * (t18 * k.k31 + t19 * k.k34 + t3 * k.k3 - k.k25 * t20);
+  out(2, 4) = qd(1) * (t40 + t6 * k.k54 - t18 * k.k53 - k.k27 * t35);
+  out(2, 5) = qd(2) * (t9 * k.k56 - t19 * k.k55 - t40 - k.k29 * t39);
+  out(2, 6) = -(t14 + t13 + t27 + t26 + k.k20 * t22 + k.k45 + t1 * k.k47);
+  out(2, 7) = -(t29 + t30 + t32 + t31 + k.k8);
+  out(2, 8) = -(t36 + t37 + t29 + t38 + k.k10);
   return out;
 }
 
+/// The angles whose sines and cosines the functions take.
+/// The absolute angles of bodies among them: shankL = beta + th1L.
 inline constexpr int kAngles = 3;
-inline constexpr const char* kAngleNames[kAngles] = {"th1L", "th2L", "th3"};
+inline constexpr const char* kAngleNames[kAngles] = {"shankL", "th2L", "th3"};
 
 /// Sine and cosine of each angle of the state (kAngleNames order).
 template <class S>
@@ -843,13 +711,13 @@ struct Trig {
 };
 
 /// The state's sines and cosines, once.
-/// Operations: 0 add/sub, 1 mul, 0 div, 6 sin/cos (7 in all).
+/// Operations: 1 add/sub, 1 mul, 0 div, 6 sin/cos (8 in all).
 template <class S>
 Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Trig<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
   const S t2 = cos(t0);
   const S t3 = sin(q(1));
@@ -866,484 +734,439 @@ Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
-/// Operations: 11 add/sub, 18 mul, 0 div, 0 sin/cos (29 in all).
+/// Operations: 6 add/sub, 12 mul, 0 div, 0 sin/cos (18 in all).
 template <class S>
 Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Matrix<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = c_th2L * (k.k4 + c_th1L * k.k5 - s_th1L * k.k6) + s_th2L * (c_th1L * k.k6 + s_th1L * k.k5);
-  const S t1 = c_th3 * (k.k7 + c_th1L * k.k8 - s_th1L * k.k9) + s_th3 * (c_th1L * k.k9 + s_th1L * k.k8);
-  const S t2 = k.k11 * c_th2L * c_th3 + k.k11 * s_th2L * s_th3;
-  out(0, 0) = k.k1 + c_th1L * k.k2 - s_th1L * k.k3;
+  const S s_th3 = tr.s[2];
+  const S t0 = (s_shankL * s_th2L + c_shankL * c_th2L) * k.k4 + c_th2L * k.k5;
+  const S t1 = (s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7;
+  const S t2 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  out(0, 0) = k.k2 + c_shankL * k.k3;
   out(0, 1) = t0;
   out(0, 2) = t1;
   out(1, 0) = t0;
-  out(1, 1) = k.k10;
+  out(1, 1) = k.k8;
   out(1, 2) = t2;
   out(2, 0) = t1;
   out(2, 1) = t2;
-  out(2, 2) = k.k12;
+  out(2, 2) = k.k10;
   return out;
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 21 add/sub, 51 mul, 0 div, 0 sin/cos (72 in all).
+/// Operations: 10 add/sub, 29 mul, 0 div, 0 sin/cos (39 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = k.k11 * s_th2L * c_th3;
-  const S t2 = k.k11 * c_th2L * s_th3;
-  out(0) = s_th1L * (qd(1) * qd(1) * (c_th2L * k.k5 + s_th2L * k.k6) + qd(2) * qd(2) * (c_th3 * k.k8 + s_th3 * k.k9) - k.k14 * t0) + c_th1L * (qd(1) * qd(1) * (c_th2L * k.k6 - s_th2L * k.k5) + qd(2) * qd(2) * (c_th3 * k.k9 - s_th3 * k.k8) - k.k13 * t0) - (k.k7 * qd(2) * s_th3 * qd(2) + k.k4 * qd(1) * s_th2L * qd(1));
-  out(1) = qd(0) * qd(0) * (c_th1L * (s_th2L * k.k16 - c_th2L * k.k15) - s_th1L * (c_th2L * k.k16 + s_th2L * k.k15)) + qd(2) * qd(2) * (t1 - t2);
-  out(2) = qd(0) * qd(0) * (c_th1L * (s_th3 * k.k18 - c_th3 * k.k17) - s_th1L * (c_th3 * k.k18 + s_th3 * k.k17)) + qd(1) * qd(1) * (t2 - t1);
+  const S s_th3 = tr.s[2];
+  const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t2 = s_th2L * c_th3 - c_th2L * s_th3;
+  out(0) = qd(1) * qd(1) * (t0 * k.k4 - s_th2L * k.k5) + qd(2) * qd(2) * (t1 * k.k6 - s_th3 * k.k7) - k.k11 * qd(0) * s_shankL * qd(0);
+  out(1) = k.k9 * qd(2) * t2 * qd(2) - k.k12 * qd(0) * t0 * qd(0);
+  out(2) = -(k.k13 * qd(0) * t1 * qd(0) + k.k9 * qd(1) * t2 * qd(1));
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
-/// Operations: 18 add/sub, 37 mul, 0 div, 0 sin/cos (55 in all).
+/// Operations: 9 add/sub, 22 mul, 0 div, 0 sin/cos (31 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = k.k11 * s_th2L * c_th3;
-  const S t1 = k.k11 * c_th2L * s_th3;
-  out(0, 0) = -(qd(0) * (c_th1L * k.k13 + s_th1L * k.k14));
-  out(0, 1) = qd(1) * (s_th2L * (s_th1L * k.k6 - k.k4 - c_th1L * k.k5) + c_th2L * (c_th1L * k.k6 + s_th1L * k.k5));
-  out(0, 2) = qd(2) * (s_th3 * (s_th1L * k.k9 - k.k7 - c_th1L * k.k8) + c_th3 * (c_th1L * k.k9 + s_th1L * k.k8));
-  out(1, 0) = qd(0) * (c_th1L * (s_th2L * k.k16 - c_th2L * k.k15) - s_th1L * (c_th2L * k.k16 + s_th2L * k.k15));
+  const S s_th3 = tr.s[2];
+  const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t2 = s_th2L * c_th3 - c_th2L * s_th3;
+  out(0, 0) = -(k.k11 * s_shankL * qd(0));
+  out(0, 1) = qd(1) * (t0 * k.k4 - s_th2L * k.k5);
+  out(0, 2) = qd(2) * (t1 * k.k6 - s_th3 * k.k7);
+  out(1, 0) = -(k.k12 * t0 * qd(0));
   out(1, 1) = S(0);
-  out(1, 2) = qd(2) * (t0 - t1);
-  out(2, 0) = qd(0) * (c_th1L * (s_th3 * k.k18 - c_th3 * k.k17) - s_th1L * (c_th3 * k.k18 + s_th3 * k.k17));
-  out(2, 1) = qd(1) * (t1 - t0);
+  out(1, 2) = k.k9 * t2 * qd(2);
+  out(2, 0) = -(k.k13 * t1 * qd(0));
+  out(2, 1) = -(k.k9 * t2 * qd(1));
   out(2, 2) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
+/// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S s_th2L = tr.s[1];
   const S s_th3 = tr.s[2];
-  out(0) = -(c_th1L * k.k19 + s_th1L * k.k20);
-  out(1) = -(s_th2L * k.k21);
-  out(2) = -(s_th3 * k.k22);
+  out(0) = -(s_shankL * k.k14);
+  out(1) = -(s_th2L * k.k15);
+  out(2) = -(s_th3 * k.k16);
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 36 add/sub, 73 mul, 0 div, 0 sin/cos (109 in all).
+/// Operations: 19 add/sub, 44 mul, 0 div, 0 sin/cos (63 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = c_th2L * (k.k4 + c_th1L * k.k5 - s_th1L * k.k6) + s_th2L * (c_th1L * k.k6 + s_th1L * k.k5);
-  const S t1 = c_th3 * (k.k7 + c_th1L * k.k8 - s_th1L * k.k9) + s_th3 * (c_th1L * k.k9 + s_th1L * k.k8);
-  const S t2 = k.k11 * c_th2L * c_th3 + k.k11 * s_th2L * s_th3;
-  const S t3 = qd(0) * qd(0);
-  const S t4 = k.k11 * s_th2L * c_th3;
-  const S t5 = k.k11 * c_th2L * s_th3;
-  H(0, 0) = k.k1 + c_th1L * k.k2 - s_th1L * k.k3;
+  const S s_th3 = tr.s[2];
+  const S t0 = (s_shankL * s_th2L + c_shankL * c_th2L) * k.k4 + c_th2L * k.k5;
+  const S t1 = (s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7;
+  const S t2 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t3 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t4 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t5 = s_th2L * c_th3 - c_th2L * s_th3;
+  H(0, 0) = k.k2 + c_shankL * k.k3;
   H(0, 1) = t0;
   H(0, 2) = t1;
   H(1, 0) = t0;
-  H(1, 1) = k.k10;
+  H(1, 1) = k.k8;
   H(1, 2) = t2;
   H(2, 0) = t1;
   H(2, 1) = t2;
-  H(2, 2) = k.k12;
-  c(0) = s_th1L * (qd(1) * qd(1) * (c_th2L * k.k5 + s_th2L * k.k6) + qd(2) * qd(2) * (c_th3 * k.k8 + s_th3 * k.k9) - k.k14 * t3) + c_th1L * (qd(1) * qd(1) * (c_th2L * k.k6 - s_th2L * k.k5) + qd(2) * qd(2) * (c_th3 * k.k9 - s_th3 * k.k8) - k.k13 * t3) - (k.k7 * qd(2) * s_th3 * qd(2) + k.k4 * qd(1) * s_th2L * qd(1));
-  c(1) = qd(0) * qd(0) * (c_th1L * (s_th2L * k.k16 - c_th2L * k.k15) - s_th1L * (c_th2L * k.k16 + s_th2L * k.k15)) + qd(2) * qd(2) * (t4 - t5);
-  c(2) = qd(0) * qd(0) * (c_th1L * (s_th3 * k.k18 - c_th3 * k.k17) - s_th1L * (c_th3 * k.k18 + s_th3 * k.k17)) + qd(1) * qd(1) * (t5 - t4);
-  G(0) = -(c_th1L * k.k19 + s_th1L * k.k20);
-  G(1) = -(s_th2L * k.k21);
-  G(2) = -(s_th3 * k.k22);
+  H(2, 2) = k.k10;
+  c(0) = qd(1) * qd(1) * (t3 * k.k4 - s_th2L * k.k5) + qd(2) * qd(2) * (t4 * k.k6 - s_th3 * k.k7) - k.k11 * qd(0) * s_shankL * qd(0);
+  c(1) = k.k9 * qd(2) * t5 * qd(2) - k.k12 * qd(0) * t3 * qd(0);
+  c(2) = -(k.k13 * qd(0) * t4 * qd(0) + k.k9 * qd(1) * t5 * qd(1));
+  G(0) = -(s_shankL * k.k14);
+  G(1) = -(s_th2L * k.k15);
+  G(2) = -(s_th3 * k.k16);
 }
 
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
-/// Operations: 16 add/sub, 31 mul, 0 div, 0 sin/cos (47 in all).
+/// Operations: 11 add/sub, 21 mul, 0 div, 0 sin/cos (32 in all).
 template <class S>
 S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  out = qd(0) * (s_th1L * (qd(1) * (s_th2L * k.k5 - c_th2L * k.k6) + qd(2) * (s_th3 * k.k8 - c_th3 * k.k9) - qd(0) * k.k27) + c_th1L * (qd(1) * (c_th2L * k.k5 + s_th2L * k.k6) + qd(2) * (c_th3 * k.k8 + s_th3 * k.k9) + qd(0) * k.k26) + k.k4 * c_th2L * qd(1) + qd(0) * k.k25 + k.k7 * c_th3 * qd(2)) + qd(1) * (qd(2) * (k.k11 * c_th2L * c_th3 + k.k11 * s_th2L * s_th3) + qd(1) * k.k24) + k.k23 * qd(2) * qd(2);
+  const S s_th3 = tr.s[2];
+  out = qd(0) * (qd(0) * (k.k19 + c_shankL * k.k20) + qd(1) * ((s_shankL * s_th2L + c_shankL * c_th2L) * k.k4 + c_th2L * k.k5) + qd(2) * ((s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7)) + qd(1) * (qd(1) * k.k18 + k.k9 * (s_th2L * s_th3 + c_th2L * c_th3) * qd(2)) + k.k17 * qd(2) * qd(2);
   return out;
 }
 
 /// Potential energy P(q). (The sines and cosines from trig(k, q).)
-/// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
+/// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
 template <class S>
 S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
+  const S c_shankL = tr.c[0];
   const S c_th2L = tr.c[1];
   const S c_th3 = tr.c[2];
-  out = c_th1L * k.k29 + c_th2L * k.k21 + k.k28 + c_th3 * k.k22 - s_th1L * k.k30;
+  out = c_shankL * k.k22 + c_th2L * k.k15 + k.k21 + c_th3 * k.k16;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 124 add/sub, 201 mul, 0 div, 0 sin/cos (325 in all).
+/// Operations: 56 add/sub, 111 mul, 0 div, 0 sin/cos (167 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = qd(1) * qd(1);
-  const S t1 = qdd(1) * k.k5 + k.k6 * t0;
-  const S t2 = k.k5 * t0;
-  const S t3 = qdd(1) * k.k6;
-  const S t4 = qd(2) * qd(2);
-  const S t5 = qdd(2) * k.k8 + k.k9 * t4;
-  const S t6 = k.k8 * t4;
-  const S t7 = qdd(2) * k.k9;
+  const S s_th3 = tr.s[2];
+  const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t1 = t0 * k.k4 - s_th2L * k.k5;
+  const S t2 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t3 = t2 * k.k4 + c_th2L * k.k5;
+  const S t4 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t5 = t4 * k.k6 - s_th3 * k.k7;
+  const S t6 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t7 = t6 * k.k6 + c_th3 * k.k7;
   const S t8 = qd(0) * qd(0);
-  const S t9 = c_th2L * qdd(1);
-  const S t10 = c_th3 * qdd(2);
-  const S t11 = qd(2) * s_th3 * qd(2);
-  const S t12 = qd(1) * s_th2L * qd(1);
-  const S t13 = k.k11 * s_th3 * qdd(2);
-  const S t14 = k.k11 * qd(2) * c_th3 * qd(2);
-  const S t15 = s_th1L * (qdd(0) * k.k5 - t8 * k.k15) + c_th1L * (qdd(0) * k.k6 + t8 * k.k16) + t13 + t14 - k.k21;
-  const S t16 = c_th1L * k.k5;
-  const S t17 = s_th1L * k.k6;
-  const S t18 = t10 * k.k11;
-  const S t19 = t11 * k.k11;
-  const S t20 = t18 - t19;
-  const S t21 = qd(0) * qd(0) * (c_th1L * k.k15 + s_th1L * k.k16);
-  const S t22 = s_th1L * (qdd(0) * k.k8 - t8 * k.k17) + c_th1L * (qdd(0) * k.k9 + t8 * k.k18) + k.k11 * s_th2L * qdd(1) + k.k11 * qd(1) * c_th2L * qd(1) - k.k22;
-  const S t23 = c_th1L * k.k8;
-  const S t24 = s_th1L * k.k9;
-  const S t25 = t9 * k.k11;
-  const S t26 = t12 * k.k11;
-  const S t27 = qd(0) * qd(0) * (c_th1L * k.k17 + s_th1L * k.k18);
-  const S t28 = t0 * k.k16 - qdd(1) * k.k15;
-  const S t29 = t4 * k.k18 - qdd(2) * k.k17;
-  const S t30 = qdd(2) * k.k18 + t4 * k.k17;
-  const S t31 = qdd(1) * k.k16 + t0 * k.k15;
-  const S t32 = t17 - k.k4 - t16;
-  const S t33 = c_th1L * k.k6 + s_th1L * k.k5;
-  const S t34 = t24 - k.k7 - t23;
-  const S t35 = c_th1L * k.k9 + s_th1L * k.k8;
-  const S t36 = t8 * k.k44;
-  const S t37 = qdd(0) * k.k16;
-  const S t38 = qdd(0) * k.k15 + t8 * k.k43;
-  const S t39 = k.k47 * s_th2L * c_th3;
-  const S t40 = k.k47 * c_th2L * s_th3;
-  const S t41 = t8 * k.k49;
-  const S t42 = qdd(0) * k.k18;
-  const S t43 = qdd(0) * k.k17 + t8 * k.k48;
-  tau(0) = s_th1L * (s_th2L * t1 + c_th2L * (t2 - t3) + s_th3 * t5 + c_th3 * (t6 - t7) - (k.k14 * t8 + k.k20 + qdd(0) * k.k3)) + c_th1L * (s_th2L * (t3 - t2) + c_th2L * t1 + s_th3 * (t7 - t6) + c_th3 * t5 + qdd(0) * k.k2 - k.k19 - k.k13 * t8) + k.k4 * t9 + qdd(0) * k.k1 + k.k7 * t10 - k.k7 * t11 - k.k4 * t12;
-  tau(1) = s_th2L * t15 + c_th2L * (qdd(0) * (k.k4 + t16 - t17) + t20 - t21) + qdd(1) * k.k10;
-  tau(2) = s_th3 * t22 + c_th3 * (qdd(0) * (k.k7 + t23 - t24) + t25 - t26 - t27) + qdd(2) * k.k12;
-  tau_q(0, 0) = s_th1L * (s_th2L * t28 + s_th3 * t29 + t8 * k.k36 + k.k34 - qdd(0) * k.k35 - c_th3 * t30 - c_th2L * t31) + c_th1L * (s_th2L * t31 + c_th2L * t28 + s_th3 * t30 + c_th3 * t29 - (t8 * k.k33 + k.k31 + qdd(0) * k.k32));
-  tau_qd(0, 0) = -(qd(0) * (c_th1L * k.k32 + s_th1L * k.k35));
-  tau_q(0, 1) = s_th2L * (qdd(1) * t32 - qd(1) * qd(1) * t33) + c_th2L * (qd(1) * qd(1) * t32 + qdd(1) * t33);
-  tau_qd(0, 1) = qd(1) * (s_th2L * (s_th1L * k.k38 - k.k37 - c_th1L * k.k39) + c_th2L * (c_th1L * k.k38 + s_th1L * k.k39));
-  tau_q(0, 2) = s_th3 * (qdd(2) * t34 - qd(2) * qd(2) * t35) + c_th3 * (qd(2) * qd(2) * t34 + qdd(2) * t35);
-  tau_qd(0, 2) = qd(2) * (s_th3 * (s_th1L * k.k41 - k.k40 - c_th1L * k.k42) + c_th3 * (c_th1L * k.k41 + s_th1L * k.k42));
-  tau_q(1, 0) = s_th1L * (c_th2L * (t36 - t37) - s_th2L * t38) + c_th1L * (s_th2L * (t37 - t36) - c_th2L * t38);
-  tau_qd(1, 0) = qd(0) * (c_th1L * (s_th2L * k.k46 - c_th2L * k.k45) - s_th1L * (c_th2L * k.k46 + s_th2L * k.k45));
-  tau_q(1, 1) = s_th2L * (qdd(0) * t32 + t21 + t19 - t18) + c_th2L * t15;
+  const S t9 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t10 = t9 * qd(2);
+  const S t11 = s_th2L * s_th3 + c_th2L * c_th3;
+  const S t12 = t0 * qd(0);
+  const S t13 = t4 * qd(0);
+  const S t14 = t9 * qd(1);
+  const S t15 = qd(0) * t2 * qd(0);
+  const S t16 = k.k9 * qd(2) * t11 * qd(2);
+  const S t17 = k.k9 * t9 * qdd(2);
+  const S t18 = qd(0) * t6 * qd(0);
+  const S t19 = k.k9 * qd(1) * t11 * qd(1);
+  const S t20 = k.k9 * t9 * qdd(1);
+  tau(0) = qdd(0) * (k.k2 + c_shankL * k.k3) + qd(1) * qd(1) * t1 + qdd(1) * t3 + qd(2) * qd(2) * t5 + qdd(2) * t7 - s_shankL * (k.k14 + k.k11 * t8);
+  tau(1) = qdd(0) * t3 + k.k9 * qd(2) * t10 + k.k9 * t11 * qdd(2) + qdd(1) * k.k8 - k.k12 * qd(0) * t12 - s_th2L * k.k15;
+  tau(2) = qdd(0) * t7 + k.k9 * t11 * qdd(1) + qdd(2) * k.k10 - k.k13 * qd(0) * t13 - k.k9 * qd(1) * t14 - s_th3 * k.k16;
+  tau_q(0, 0) = k.k12 * qd(1) * t2 * qd(1) + k.k13 * qd(2) * t6 * qd(2) - k.k25 * s_shankL * qdd(0) - k.k13 * t4 * qdd(2) - k.k12 * t0 * qdd(1) - c_shankL * (k.k23 + t8 * k.k24);
+  tau_qd(0, 0) = -(k.k25 * s_shankL * qd(0));
+  tau_q(0, 1) = qdd(1) * t1 - qd(1) * qd(1) * t3;
+  tau_qd(0, 1) = qd(1) * (t0 * k.k26 - s_th2L * k.k27);
+  tau_q(0, 2) = qdd(2) * t5 - qd(2) * qd(2) * t7;
+  tau_qd(0, 2) = qd(2) * (t4 * k.k28 - s_th3 * k.k29);
+  tau_q(1, 0) = -(k.k30 * t15 + k.k12 * t0 * qdd(0));
+  tau_qd(1, 0) = -(t12 * k.k31);
+  tau_q(1, 1) = qdd(0) * t1 + t16 + k.k12 * t15 - c_th2L * k.k15 - t17;
   tau_qd(1, 1) = S(0);
-  tau_q(1, 2) = s_th2L * t20 - c_th2L * (t14 + t13);
-  tau_qd(1, 2) = qd(2) * (t39 - t40);
-  tau_q(2, 0) = s_th1L * (c_th3 * (t41 - t42) - s_th3 * t43) + c_th1L * (s_th3 * (t42 - t41) - c_th3 * t43);
-  tau_qd(2, 0) = qd(0) * (c_th1L * (s_th3 * k.k51 - c_th3 * k.k50) - s_th1L * (c_th3 * k.k51 + s_th3 * k.k50));
-  tau_q(2, 1) = c_th2L * (k.k11 * s_th3 * qdd(1) - k.k11 * qd(1) * c_th3 * qd(1)) - s_th2L * (k.k11 * c_th3 * qdd(1) + k.k11 * qd(1) * s_th3 * qd(1));
-  tau_qd(2, 1) = qd(1) * (t40 - t39);
-  tau_q(2, 2) = s_th3 * (qdd(0) * t34 + t27 + t26 - t25) + c_th3 * t22;
+  tau_q(1, 2) = t17 - t16;
+  tau_qd(1, 2) = t10 * k.k32;
+  tau_q(2, 0) = -(k.k33 * t18 + k.k13 * t4 * qdd(0));
+  tau_qd(2, 0) = -(t13 * k.k34);
+  tau_q(2, 1) = -(t19 + t20);
+  tau_qd(2, 1) = -(t14 * k.k32);
+  tau_q(2, 2) = qdd(0) * t5 + t20 + t19 + k.k13 * t18 - c_th3 * k.k16;
   tau_qd(2, 2) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
-/// Operations: 24 add/sub, 14 mul, 0 div, 0 sin/cos (38 in all).
+/// Operations: 10 add/sub, 10 mul, 0 div, 0 sin/cos (20 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   BodyPoints<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = s_th1L * k.k57;
-  const S t1 = c_th1L * k.k56;
-  const S t2 = c_th1L * k.k57;
-  const S t3 = s_th1L * k.k56;
-  const S t4 = s_th2L * k.k58;
-  const S t5 = c_th2L * k.k58;
-  out(0, 0) = s_th1L * k.k53 + q(0) + c_th1L * k.k52;
-  out(1, 0) = k.k54 + c_th1L * k.k53 - s_th1L * k.k52;
-  out(0, 1) = t0 + t1 + q(0) + s_th2L * k.k55;
-  out(1, 1) = t2 + k.k54 + c_th2L * k.k55 - t3;
-  out(0, 2) = t0 + t1 + q(0) + t4;
-  out(1, 2) = t2 + k.k54 + t5 - t3;
-  out(0, 3) = t0 + t1 + t4 + q(0) + s_th3 * k.k59;
-  out(1, 3) = t2 + t5 + k.k54 + c_th3 * k.k59 - t3;
+  const S s_th3 = tr.s[2];
+  const S t0 = q(0) + s_shankL * k.k37;
+  const S t1 = k.k36 + c_shankL * k.k37;
+  const S t2 = t0 + s_th2L * k.k39;
+  const S t3 = t1 + c_th2L * k.k39;
+  out(0, 0) = q(0) + s_shankL * k.k35;
+  out(1, 0) = k.k36 + c_shankL * k.k35;
+  out(0, 1) = s_th2L * k.k38 + t0;
+  out(1, 1) = c_th2L * k.k38 + t1;
+  out(0, 2) = t2;
+  out(1, 2) = t3;
+  out(0, 3) = t2 + s_th3 * k.k40;
+  out(1, 3) = t3 + c_th3 * k.k40;
   return out;
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 34 add/sub, 51 mul, 0 div, 0 sin/cos (85 in all).
+/// Operations: 24 add/sub, 39 mul, 0 div, 0 sin/cos (63 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = qdd(0) * (S(1) + c_th1L * k.k64 - s_th1L * k.k66);
-  const S t2 = c_th2L * qdd(1);
-  const S t3 = qd(1) * s_th2L * qd(1);
-  const S t4 = qd(0) * qd(0) * (c_th1L * k.k65 + s_th1L * k.k67);
-  const S t5 = s_th1L * (t0 * k.k65 - qdd(0) * k.k64);
-  const S t6 = c_th1L * (qdd(0) * k.k66 + t0 * k.k67);
-  const S t7 = qd(1) * c_th2L * qd(1);
-  const S t8 = s_th2L * qdd(1);
-  const S t9 = t2 * k.k58;
-  const S t10 = t3 * k.k58;
-  const S t11 = t7 * k.k58;
-  const S t12 = t8 * k.k58;
-  out(0, 0) = qdd(0) * (c_th1L * k.k60 + S(1) - s_th1L * k.k62) - qd(0) * qd(0) * (c_th1L * k.k61 + s_th1L * k.k63);
-  out(1, 0) = s_th1L * (k.k61 * t0 - qdd(0) * k.k60) - c_th1L * (qdd(0) * k.k62 + k.k63 * t0);
-  out(0, 1) = t1 + k.k55 * t2 - k.k55 * t3 - t4;
-  out(1, 1) = t5 - (t6 + k.k55 * t7 + k.k55 * t8);
-  out(0, 2) = t1 + t9 - t10 - t4;
-  out(1, 2) = t5 - (t6 + t11 + t12);
-  out(0, 3) = t1 + t9 + k.k59 * c_th3 * qdd(2) - k.k59 * qd(2) * s_th3 * qd(2) - t10 - t4;
-  out(1, 3) = t5 - (t6 + t12 + t11 + k.k59 * qd(2) * c_th3 * qd(2) + k.k59 * s_th3 * qdd(2));
+  const S s_th3 = tr.s[2];
+  const S t0 = qd(0) * s_shankL * qd(0);
+  const S t1 = qd(0) * c_shankL * qd(0);
+  const S t2 = s_shankL * qdd(0);
+  const S t3 = qdd(0) * (S(1) + c_shankL * k.k43);
+  const S t4 = c_th2L * qdd(1);
+  const S t5 = t0 * k.k44;
+  const S t6 = qd(1) * s_th2L * qd(1);
+  const S t7 = s_th2L * qdd(1);
+  const S t8 = qd(1) * c_th2L * qd(1);
+  const S t9 = t1 * k.k44 + t2 * k.k43;
+  const S t10 = t4 * k.k39 - t5 - t6 * k.k39;
+  const S t11 = t7 * k.k39 + t9 + t8 * k.k39;
+  out(0, 0) = qdd(0) * (c_shankL * k.k41 + S(1)) - k.k42 * t0;
+  out(1, 0) = -(k.k42 * t1 + k.k41 * t2);
+  out(0, 1) = t3 + k.k38 * t4 - t5 - k.k38 * t6;
+  out(1, 1) = -(k.k38 * t7 + k.k38 * t8 + t9);
+  out(0, 2) = t3 + t10;
+  out(1, 2) = -t11;
+  out(0, 3) = t3 + t10 + k.k40 * c_th3 * qdd(2) - k.k40 * qd(2) * s_th3 * qd(2);
+  out(1, 3) = -(k.k40 * s_th3 * qdd(2) + t11 + k.k40 * qd(2) * c_th3 * qd(2));
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
-/// Operations: 10 add/sub, 6 mul, 0 div, 0 sin/cos (16 in all).
+/// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Points<S> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S t0 = s_th1L * k.k57;
-  const S t1 = c_th1L * k.k56;
-  const S t2 = c_th1L * k.k57;
-  const S t3 = s_th1L * k.k56;
+  const S s_th2L = tr.s[1];
+  const S t0 = q(0) + s_shankL * k.k37;
+  const S t1 = k.k36 + c_shankL * k.k37;
   out(0, 0) = q(0);
-  out(1, 0) = k.k54;
-  out(0, 1) = t0 + q(0) + t1;
-  out(1, 1) = k.k54 + t2 - t3;
-  out(0, 2) = t0 + t1 + q(0) + s_th2L * k.k58;
-  out(1, 2) = t2 + k.k54 + c_th2L * k.k58 - t3;
+  out(1, 0) = k.k36;
+  out(0, 1) = t0;
+  out(1, 1) = t1;
+  out(0, 2) = t0 + s_th2L * k.k39;
+  out(1, 2) = t1 + c_th2L * k.k39;
   return out;
 }
 
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes. (The sines and cosines from trig(k, q).)
-/// Operations: 70 add/sub, 95 mul, 1 div, 0 sin/cos (166 in all).
+/// Operations: 38 add/sub, 58 mul, 1 div, 0 sin/cos (97 in all).
 template <class S>
 S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = qdd(1) * k.k76;
-  const S t1 = qd(1) * qd(1);
-  const S t2 = k.k75 * t1;
-  const S t3 = qdd(2) * k.k74;
-  const S t4 = qd(2) * qd(2);
-  const S t5 = k.k73 * t4;
-  const S t6 = qdd(2) * k.k73 + k.k74 * t4;
-  const S t7 = qdd(1) * k.k75 + k.k76 * t1;
-  const S t8 = k.k11 * t1;
-  const S t9 = k.k11 * t4;
-  const S t10 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  const S t11 = qd(0) * qd(0);
-  out = (s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t0 - t2) + k.k29 + c_th3 * (t3 - t5) - s_th3 * t6 - s_th2L * t7) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t2 - t0) + s_th3 * (t5 - t3) + k.k30 - c_th3 * t6 - c_th2L * t7 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27)) + s_th2L * (c_th3 * (t8 - t9) + k.k21 + k.k71 * t1 - k.k4 * q(0) * qdd(1) - s_th3 * t10) + c_th2L * (s_th3 * (t9 - t8) - (c_th3 * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k70 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7)) / (s_th1L * (k.k13 * t11 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t11));
+  const S s_th3 = tr.s[2];
+  const S t0 = k.k46 - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2);
+  const S t1 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t2 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t3 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
+  const S t4 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t5 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t6 = s_shankL * s_th2L + c_shankL * c_th2L;
+  out = (q(0) * t0 + qd(0) * qd(0) * (t1 * k.k12 + s_shankL * k.k20 + t2 * k.k13) + qd(1) * qd(1) * (t3 + s_th2L * k.k50 - t1 * k.k49) + qd(2) * qd(2) * (s_th3 * k.k51 - t2 * k.k48 - t3) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t4 + k.k10 + t5 * k.k48) - qdd(1) * (t4 + c_th2L * k.k50 + k.k8 + t6 * k.k49) - qdd(0) * (c_th3 * k.k7 + c_th2L * k.k5 + t6 * k.k4 + t5 * k.k6 + k.k45 + c_shankL * k.k47)) / t0;
   return out;
 }
 
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.) (The sines and cosines from trig(k, q).)
-/// Operations: 62 add/sub, 78 mul, 0 div, 0 sin/cos (140 in all).
+/// Operations: 38 add/sub, 58 mul, 0 div, 0 sin/cos (96 in all).
 template <class S>
 S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = qdd(1) * k.k76;
-  const S t1 = qd(1) * qd(1);
-  const S t2 = k.k75 * t1;
-  const S t3 = qdd(2) * k.k74;
-  const S t4 = qd(2) * qd(2);
-  const S t5 = k.k73 * t4;
-  const S t6 = qdd(2) * k.k73 + k.k74 * t4;
-  const S t7 = qdd(1) * k.k75 + k.k76 * t1;
-  const S t8 = k.k11 * t1;
-  const S t9 = k.k11 * t4;
-  const S t10 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  out = s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t0 - t2) + k.k29 + c_th3 * (t3 - t5) - s_th3 * t6 - s_th2L * t7) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t2 - t0) + s_th3 * (t5 - t3) + k.k30 - c_th3 * t6 - c_th2L * t7 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27)) + s_th2L * (c_th3 * (t8 - t9) + k.k21 + k.k71 * t1 - k.k4 * q(0) * qdd(1) - s_th3 * t10) + c_th2L * (s_th3 * (t9 - t8) - (c_th3 * t10 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k70 * t4 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
+  const S s_th3 = tr.s[2];
+  const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t2 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
+  const S t3 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t4 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t5 = s_shankL * s_th2L + c_shankL * c_th2L;
+  out = q(0) * (k.k46 - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2)) + qd(0) * qd(0) * (t0 * k.k12 + s_shankL * k.k20 + t1 * k.k13) + qd(1) * qd(1) * (t2 + s_th2L * k.k50 - t0 * k.k49) + qd(2) * qd(2) * (s_th3 * k.k51 - t1 * k.k48 - t2) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t3 + k.k10 + t4 * k.k48) - qdd(1) * (t3 + c_th2L * k.k50 + k.k8 + t5 * k.k49) - qdd(0) * (c_th3 * k.k7 + c_th2L * k.k5 + t5 * k.k4 + t4 * k.k6 + k.k45 + c_shankL * k.k47);
   return out;
 }
 
 /// Vertical ground reaction force that carries this model's bodies: sum m_i (y_i'' + g). (The sines and cosines from trig(k, q).)
-/// Operations: 8 add/sub, 17 mul, 0 div, 0 sin/cos (25 in all).
+/// Operations: 6 add/sub, 15 mul, 0 div, 0 sin/cos (21 in all).
 template <class S>
 S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
   const S s_th2L = tr.s[1];
   const S c_th2L = tr.c[1];
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
-  const S t0 = qd(0) * qd(0);
-  out = s_th1L * (k.k13 * t0 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t0);
+  out = k.k46 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0);
   return out;
 }
 
 /// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.) (The sines and cosines from trig(k, q).)
-/// Operations: 78 add/sub, 112 mul, 0 div, 0 sin/cos (190 in all).
+/// Operations: 44 add/sub, 73 mul, 0 div, 0 sin/cos (117 in all).
 template <class S>
 Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 1> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = qdd(1) * k.k76;
-  const S t2 = qd(1) * qd(1);
-  const S t3 = k.k75 * t2;
-  const S t4 = qdd(2) * k.k74;
-  const S t5 = qd(2) * qd(2);
-  const S t6 = k.k73 * t5;
-  const S t7 = qdd(2) * k.k73 + k.k74 * t5;
-  const S t8 = qdd(1) * k.k75 + k.k76 * t2;
-  const S t9 = k.k11 * t2;
-  const S t10 = k.k11 * t5;
-  const S t11 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  out(0) = qdd(0) * (k.k78 + c_th1L * k.k26 - s_th1L * k.k27) + k.k4 * c_th2L * qdd(1) + k.k7 * c_th3 * qdd(2) - k.k7 * qd(2) * s_th3 * qd(2) - k.k4 * qd(1) * s_th2L * qd(1) - qd(0) * qd(0) * (c_th1L * k.k13 + s_th1L * k.k14);
-  out(1) = s_th1L * (k.k13 * t0 - qdd(0) * k.k26) + k.k68 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k4 * qd(1) * c_th2L * qd(1) - k.k4 * s_th2L * qdd(1) - c_th1L * (qdd(0) * k.k27 + k.k14 * t0);
-  out(2) = s_th1L * (qd(0) * qd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qdd(0) * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) + c_th2L * (t1 - t3) + k.k29 + c_th3 * (t4 - t6) - s_th3 * t7 - s_th2L * t8) + c_th1L * (qd(0) * qd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + s_th2L * (t3 - t1) + s_th3 * (t6 - t4) + k.k30 - c_th3 * t7 - c_th2L * t8 - qdd(0) * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27)) + s_th2L * (c_th3 * (t9 - t10) + k.k21 + k.k71 * t2 - k.k4 * q(0) * qdd(1) - s_th3 * t11) + c_th2L * (s_th3 * (t10 - t9) - (c_th3 * t11 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4)) + s_th3 * (k.k22 + k.k70 * t5 - k.k7 * q(0) * qdd(2)) + q(0) * k.k68 - qdd(2) * k.k12 - qdd(1) * k.k10 - qdd(0) * k.k69 - c_th3 * (k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7);
+  const S s_th3 = tr.s[2];
+  const S t0 = k.k46 - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2);
+  const S t1 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t2 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t3 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
+  const S t4 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t5 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t6 = s_shankL * s_th2L + c_shankL * c_th2L;
+  out(0) = qdd(0) * (k.k52 + c_shankL * k.k20) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - k.k11 * qd(0) * s_shankL * qd(0) - k.k5 * qd(1) * s_th2L * qd(1) - k.k7 * qd(2) * s_th3 * qd(2);
+  out(1) = t0;
+  out(2) = q(0) * t0 + qd(0) * qd(0) * (t1 * k.k12 + s_shankL * k.k20 + t2 * k.k13) + qd(1) * qd(1) * (t3 + s_th2L * k.k50 - t1 * k.k49) + qd(2) * qd(2) * (s_th3 * k.k51 - t2 * k.k48 - t3) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t4 + k.k10 + t5 * k.k48) - qdd(1) * (t4 + c_th2L * k.k50 + k.k8 + t6 * k.k49) - qdd(0) * (c_th3 * k.k7 + c_th2L * k.k5 + t6 * k.k4 + t5 * k.k6 + k.k45 + c_shankL * k.k47);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
-/// Operations: 165 add/sub, 212 mul, 0 div, 0 sin/cos (377 in all).
+/// Operations: 93 add/sub, 136 mul, 0 div, 0 sin/cos (229 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 3 * kDof> out;
-  const S s_th1L = tr.s[0];
-  const S c_th1L = tr.c[0];
-  const S s_th2L = tr.s[1];
+  const S c_shankL = tr.c[0];
+  const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
-  const S s_th3 = tr.s[2];
+  const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
-  const S t0 = qd(0) * qd(0);
-  const S t1 = k.k36 * t0 - qdd(0) * k.k14;
-  const S t2 = qdd(0) * k.k13 + k.k33 * t0;
-  const S t3 = c_th2L * qd(1);
-  const S t4 = k.k4 * qd(1) * t3;
-  const S t5 = k.k4 * s_th2L * qdd(1);
-  const S t6 = c_th3 * qd(2);
-  const S t7 = k.k7 * qd(2) * t6;
-  const S t8 = k.k7 * s_th3 * qdd(2);
-  const S t9 = s_th2L * qd(1);
-  const S t10 = s_th3 * qd(2);
-  const S t11 = c_th2L * k.k4;
-  const S t12 = c_th3 * k.k7;
-  const S t13 = qd(1) * qd(1);
-  const S t14 = qdd(1) * k.k6 - k.k5 * t13;
-  const S t15 = qdd(1) * k.k5 + k.k6 * t13;
-  const S t16 = qd(2) * qd(2);
-  const S t17 = qdd(2) * k.k9 - k.k8 * t16;
-  const S t18 = qdd(2) * k.k8 + k.k9 * t16;
-  const S t19 = t13 * k.k75 - qdd(1) * k.k76 - qdd(0) * k.k6 - t0 * k.k16;
-  const S t20 = qdd(0) * k.k5;
-  const S t21 = qdd(1) * k.k75;
-  const S t22 = t13 * k.k76;
-  const S t23 = t0 * k.k15;
-  const S t24 = t13 * k.k11;
-  const S t25 = t16 * k.k11;
-  const S t26 = t24 - t25;
-  const S t27 = qdd(2) * k.k11 + qdd(1) * k.k11;
-  const S t28 = t16 * k.k73 - qdd(2) * k.k74 - qdd(0) * k.k9 - t0 * k.k18;
-  const S t29 = qdd(0) * k.k8;
-  const S t30 = qdd(2) * k.k73;
-  const S t31 = t16 * k.k74;
-  const S t32 = t0 * k.k17;
-  const S t33 = t25 - t24;
-  out(0, 0) = s_th1L * t1 - c_th1L * t2;
-  out(0, 1) = -(t4 + t5);
-  out(0, 2) = -(t7 + t8);
-  out(0, 3) = -(qd(0) * (c_th1L * k.k32 + s_th1L * k.k35));
-  out(0, 4) = -(k.k37 * t9);
-  out(0, 5) = -(k.k40 * t10);
-  out(0, 6) = k.k78 + c_th1L * k.k26 - s_th1L * k.k27;
-  out(0, 7) = t11;
-  out(0, 8) = t12;
-  out(1, 0) = s_th1L * t2 + c_th1L * t1;
-  out(1, 1) = k.k4 * qd(1) * t9 - k.k4 * c_th2L * qdd(1);
-  out(1, 2) = k.k7 * qd(2) * t10 - k.k7 * c_th3 * qdd(2);
-  out(1, 3) = qd(0) * (s_th1L * k.k32 - c_th1L * k.k35);
-  out(1, 4) = -(t3 * k.k37);
-  out(1, 5) = -(t6 * k.k40);
-  out(1, 6) = -(c_th1L * k.k27 + s_th1L * k.k26);
-  out(1, 7) = -(s_th2L * k.k4);
-  out(1, 8) = -(s_th3 * k.k7);
-  out(2, 0) = s_th1L * (qdd(0) * (s_th2L * k.k15 + c_th2L * k.k16 + s_th3 * k.k17 + c_th3 * k.k18 + k.k26 + q(0) * k.k13) + qd(0) * qd(0) * (s_th2L * k.k43 + s_th3 * k.k48 + q(0) * k.k33 - c_th3 * k.k49 - c_th2L * k.k44) + s_th2L * t14 + c_th2L * t15 + s_th3 * t17 + c_th3 * t18 - k.k19) + c_th1L * (qdd(0) * (c_th2L * k.k15 + c_th3 * k.k17 + k.k27 - q(0) * k.k14 - s_th3 * k.k18 - s_th2L * k.k16) + qd(0) * qd(0) * (s_th2L * k.k44 + c_th2L * k.k43 + s_th3 * k.k49 + q(0) * k.k36 + c_th3 * k.k48) + c_th2L * t14 + k.k20 + c_th3 * t17 - s_th3 * t18 - s_th2L * t15) + k.k68 - t7 - t8 - t4 - t5;
-  out(2, 1) = s_th2L * (s_th1L * t19 + c_th1L * (t20 + t21 + t22 - t23) + s_th3 * t26 + c_th3 * t27 + k.k4 * qd(1) * q(0) * qd(1) + qdd(1) * k.k71 + qdd(0) * k.k4) + c_th2L * (s_th1L * (t23 - t21 - t22 - t20) + c_th1L * t19 + c_th3 * t26 + k.k21 + t13 * k.k71 - k.k4 * q(0) * qdd(1) - s_th3 * t27);
-  out(2, 2) = s_th3 * (s_th1L * t28 + c_th1L * (t29 + t30 + t31 - t32) + s_th2L * t33 + c_th2L * t27 + k.k7 * qd(2) * q(0) * qd(2) + qdd(2) * k.k70 + qdd(0) * k.k7) + c_th3 * (s_th1L * (t32 - t30 - t31 - t29) + c_th1L * t28 + c_th2L * t33 + k.k22 + t16 * k.k70 - k.k7 * q(0) * qdd(2) - s_th2L * t27);
-  out(2, 3) = qd(0) * (s_th1L * (s_th2L * k.k45 + c_th2L * k.k46 + s_th3 * k.k50 + c_th3 * k.k51 + k.k2 + q(0) * k.k32) + c_th1L * (c_th2L * k.k45 + c_th3 * k.k50 + k.k3 - q(0) * k.k35 - s_th3 * k.k51 - s_th2L * k.k46));
-  out(2, 4) = qd(1) * (s_th2L * (c_th1L * k.k81 + k.k79 + c_th3 * k.k47 - s_th1L * k.k80) - c_th2L * (s_th1L * k.k81 + c_th1L * k.k80 + q(0) * k.k37 + s_th3 * k.k47));
-  out(2, 5) = qd(2) * (s_th3 * (c_th1L * k.k84 + k.k82 + c_th2L * k.k47 - s_th1L * k.k83) - c_th3 * (s_th1L * k.k84 + c_th1L * k.k83 + q(0) * k.k40 + s_th2L * k.k47));
-  out(2, 6) = s_th1L * (c_th2L * k.k6 + c_th3 * k.k9 + k.k77 - q(0) * k.k26 - s_th3 * k.k8 - s_th2L * k.k5) - (c_th1L * (s_th2L * k.k6 + c_th2L * k.k5 + s_th3 * k.k9 + c_th3 * k.k8 + k.k72 + q(0) * k.k27) + t11 + t12 + k.k69);
-  out(2, 7) = c_th2L * (s_th1L * k.k76 - k.k71 - c_th3 * k.k11 - c_th1L * k.k75) - k.k10 - s_th2L * (s_th1L * k.k75 + c_th1L * k.k76 + q(0) * k.k4 + s_th3 * k.k11);
-  out(2, 8) = c_th3 * (s_th1L * k.k74 - k.k70 - c_th2L * k.k11 - c_th1L * k.k73) - k.k12 - s_th3 * (s_th1L * k.k73 + c_th1L * k.k74 + q(0) * k.k7 + s_th2L * k.k11);
+  const S s_th3 = tr.s[2];
+  const S t0 = c_shankL * qd(0);
+  const S t1 = c_th2L * qd(1);
+  const S t2 = c_th3 * qd(2);
+  const S t3 = s_shankL * qd(0);
+  const S t4 = s_th2L * qd(1);
+  const S t5 = s_th3 * qd(2);
+  const S t6 = c_th2L * k.k5;
+  const S t7 = c_th3 * k.k7;
+  const S t8 = s_shankL * k.k20;
+  const S t9 = s_th2L * k.k5;
+  const S t10 = s_th3 * k.k7;
+  const S t11 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t12 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t13 = q(0) * c_shankL;
+  const S t14 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t15 = q(0) * s_shankL;
+  const S t16 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t17 = t11 * k.k4;
+  const S t18 = t12 * k.k6;
+  const S t19 = t16 * k.k6;
+  const S t20 = t14 * k.k4;
+  const S t21 = s_th2L * s_th3 + c_th2L * c_th3;
+  const S t22 = t21 * k.k9;
+  const S t23 = k.k5 * q(0) * s_th2L;
+  const S t24 = t14 * k.k49;
+  const S t25 = c_th2L * k.k50;
+  const S t26 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t27 = t26 * k.k9;
+  const S t28 = q(0) * c_th2L;
+  const S t29 = k.k7 * q(0) * s_th3;
+  const S t30 = c_th3 * k.k51;
+  const S t31 = t16 * k.k48;
+  const S t32 = q(0) * c_th3;
+  const S t33 = t26 * k.k32;
+  out(0, 0) = -(k.k24 * qd(0) * t0 + k.k11 * s_shankL * qdd(0));
+  out(0, 1) = -(k.k5 * qd(1) * t1 + k.k5 * s_th2L * qdd(1));
+  out(0, 2) = -(k.k7 * qd(2) * t2 + k.k7 * s_th3 * qdd(2));
+  out(0, 3) = -(k.k25 * t3);
+  out(0, 4) = -(k.k27 * t4);
+  out(0, 5) = -(k.k29 * t5);
+  out(0, 6) = k.k52 + c_shankL * k.k20;
+  out(0, 7) = t6;
+  out(0, 8) = t7;
+  out(1, 0) = k.k24 * qd(0) * t3 - k.k11 * c_shankL * qdd(0);
+  out(1, 1) = k.k5 * qd(1) * t4 - k.k5 * c_th2L * qdd(1);
+  out(1, 2) = k.k7 * qd(2) * t5 - k.k7 * c_th3 * qdd(2);
+  out(1, 3) = -(t0 * k.k25);
+  out(1, 4) = -(t1 * k.k27);
+  out(1, 5) = -(t2 * k.k29);
+  out(1, 6) = -t8;
+  out(1, 7) = -t9;
+  out(1, 8) = -t10;
+  out(2, 0) = qdd(0) * (t11 * k.k12 + t12 * k.k13 + t8 - k.k11 * t13) + qd(0) * qd(0) * (t14 * k.k30 + k.k24 * t15 + t16 * k.k33) + qdd(1) * (t17 - t9) + qdd(2) * (t18 - t10) + k.k46 + c_shankL * k.k14 - qd(2) * qd(2) * (t7 + t19) - qd(1) * qd(1) * (t6 + t20);
+  out(2, 1) = qd(1) * qd(1) * (t22 + t23 + t24 + t25) + qdd(1) * (t27 + s_th2L * k.k50 - t11 * k.k49 - k.k5 * t28) + qdd(0) * (t9 - t17) + k.k9 * t26 * qdd(2) + c_th2L * k.k15 - k.k12 * qd(0) * t14 * qd(0) - k.k9 * qd(2) * t21 * qd(2);
+  out(2, 2) = qd(2) * qd(2) * (t29 + t30 + t22 + t31) + qdd(2) * (s_th3 * k.k51 - t12 * k.k48 - t27 - k.k7 * t32) + qdd(0) * (t10 - t18) + c_th3 * k.k16 - k.k13 * qd(0) * t16 * qd(0) - k.k9 * qd(1) * t21 * qd(1) - k.k9 * t26 * qdd(1);
+  out(2, 3) = qd(0) * (t11 * k.k31 + t12 * k.k34 + s_shankL * k.k3 - k.k25 * t13);
+  out(2, 4) = qd(1) * (t33 + s_th2L * k.k54 - t11 * k.k53 - k.k27 * t28);
+  out(2, 5) = qd(2) * (s_th3 * k.k56 - t12 * k.k55 - t33 - k.k29 * t32);
+  out(2, 6) = -(t7 + t6 + t20 + t19 + k.k20 * t15 + k.k45 + c_shankL * k.k47);
+  out(2, 7) = -(t22 + t23 + t25 + t24 + k.k8);
+  out(2, 8) = -(t29 + t30 + t22 + t31 + k.k10);
   return out;
 }
 

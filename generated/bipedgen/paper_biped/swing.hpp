@@ -46,336 +46,266 @@ template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
 template <class S>
 struct Constants {
   S k0;  // 1/R
-  S k1;  // 2*b1*l1*m1/R^2 - I1/R^2 - b1^2*m1/R^2 - l1^2*m0/R^2 - l1^2*m1/R^2 - m0
-  S k2;  // 2*c_beta*l1*m0/R
-  S k3;  // 2*l1*m0*s_beta/R
+  S k1;  // beta
+  S k2;  // 2*b1*l1*m1/R^2 - I1/R^2 - b1^2*m1/R^2 - l1^2*m0/R^2 - l1^2*m1/R^2 - m0
+  S k3;  // 2*l1*m0/R
   S k4;  // l2*m0
-  S k5;  // b1*c_beta*l2*m1/R - c_beta*l1*l2*m0/R - c_beta*l1*l2*m1/R
-  S k6;  // b1*l2*m1*s_beta/R - l1*l2*m0*s_beta/R - l1*l2*m1*s_beta/R
-  S k7;  // 2*b2*l2*m2 - I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
-  S k8;  // l1*m0*s_beta/R^2
-  S k9;  // c_beta*l1*m0/R^2
-  S k10;  // b1*l2*m1*s_beta/R^2 - l1*l2*m0*s_beta/R^2 - l1*l2*m1*s_beta/R^2
-  S k11;  // b1*c_beta*l2*m1/R^2 - c_beta*l1*l2*m0/R^2 - c_beta*l1*l2*m1/R^2
-  S k12;  // b1*g*m1*s_beta/R - g*l1*m0*s_beta/R - g*l1*m1*s_beta/R
-  S k13;  // b1*c_beta*g*m1/R - c_beta*g*l1*m0/R - c_beta*g*l1*m1/R
-  S k14;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
-  S k15;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
-  S k16;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
-  S k17;  // c_beta*l1*m0/R
-  S k18;  // l1*m0*s_beta/R
-  S k19;  // R*g*m0
-  S k20;  // b1*c_beta*g*m1 - c_beta*g*l1*m0 - c_beta*g*l1*m1
-  S k21;  // b1*g*m1*s_beta - g*l1*m0*s_beta - g*l1*m1*s_beta
-  S k22;  // b1*c_beta*g*m1/R^2 - c_beta*g*l1*m0/R^2 - c_beta*g*l1*m1/R^2
-  S k23;  // 2*l1*m0*s_beta/R^2
-  S k24;  // c_beta*l1*m0/R^3
-  S k25;  // b1*g*m1*s_beta/R^2 - g*l1*m0*s_beta/R^2 - g*l1*m1*s_beta/R^2
-  S k26;  // 2*c_beta*l1*m0/R^2
-  S k27;  // l1*m0*s_beta/R^3
-  S k28;  // 2*l2*m0
-  S k29;  // 2*b1*l2*m1*s_beta/R - 2*l1*l2*m0*s_beta/R - 2*l1*l2*m1*s_beta/R
-  S k30;  // 2*b1*c_beta*l2*m1/R - 2*c_beta*l1*l2*m0/R - 2*c_beta*l1*l2*m1/R
-  S k31;  // b1*c_beta*l2*m1/R^3 - c_beta*l1*l2*m0/R^3 - c_beta*l1*l2*m1/R^3
-  S k32;  // b1*l2*m1*s_beta/R^3 - l1*l2*m0*s_beta/R^3 - l1*l2*m1*s_beta/R^3
-  S k33;  // 2*b1*l2*m1*s_beta/R^2 - 2*l1*l2*m0*s_beta/R^2 - 2*l1*l2*m1*s_beta/R^2
-  S k34;  // 2*b1*c_beta*l2*m1/R^2 - 2*c_beta*l1*l2*m0/R^2 - 2*c_beta*l1*l2*m1/R^2
-  S k35;  // b2 - l2
-  S k36;  // l2
-  S k37;  // b1*s_beta - l1*s_beta
-  S k38;  // b1*c_beta - c_beta*l1
-  S k39;  // l1*s_beta
-  S k40;  // c_beta*l1
-  S k41;  // R
-  S k42;  // b1*c_beta/R - c_beta*l1/R
-  S k43;  // b1*s_beta/R^2 - l1*s_beta/R^2
-  S k44;  // b1*s_beta/R - l1*s_beta/R
-  S k45;  // b1*c_beta/R^2 - c_beta*l1/R^2
-  S k46;  // c_beta*l1/R
-  S k47;  // l1*s_beta/R^2
-  S k48;  // l1*s_beta/R
-  S k49;  // c_beta*l1/R^2
+  S k5;  // b1*l2*m1/R - l1*l2*m0/R - l1*l2*m1/R
+  S k6;  // 2*b2*l2*m2 - I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
+  S k7;  // l1*m0/R^2
+  S k8;  // b1*l2*m1/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2
+  S k9;  // b1*g*m1/R - g*l1*m0/R - g*l1*m1/R
+  S k10;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
+  S k11;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
+  S k12;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
+  S k13;  // l1*m0/R
+  S k14;  // R*g*m0
+  S k15;  // b1*g*m1 - g*l1*m0 - g*l1*m1
+  S k16;  // b1*g*m1/R^2 - g*l1*m0/R^2 - g*l1*m1/R^2
+  S k17;  // l1*m0/R^3
+  S k18;  // 2*l1*m0/R^2
+  S k19;  // 2*b1*l2*m1/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R
+  S k20;  // 2*l2*m0
+  S k21;  // b1*l2*m1/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3
+  S k22;  // 2*b1*l2*m1/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2
+  S k23;  // b2 - l2
+  S k24;  // l2
+  S k25;  // b1 - l1
+  S k26;  // l1
+  S k27;  // R
+  S k28;  // b1/R - l1/R
+  S k29;  // b1/R^2 - l1/R^2
+  S k30;  // l1/R
+  S k31;  // l1/R^2
 };
 
 /// The constants for one set of parameters.
-/// Operations: 90 add/sub, 102 mul, 71 div, 0 sin/cos (263 in all).
+/// Operations: 60 add/sub, 66 mul, 41 div, 0 sin/cos (167 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
   using std::sin;
   Constants<S> k;
-  const S s_beta = sin(p.beta);
-  const S c_beta = cos(p.beta);
   const S t0 = p.R * p.R;
   const S t1 = p.b1 * p.b1;
   const S t2 = p.l1 * p.l1;
   const S t3 = p.b1 * S(2);
-  const S t4 = p.l1 * S(2) * c_beta;
+  const S t4 = p.l1 * S(2);
   const S t5 = p.m0 * t4;
-  const S t6 = p.l1 * S(2);
-  const S t7 = p.m0 * t6 * s_beta;
-  const S t8 = p.l1 * c_beta;
-  const S t9 = p.l2 * t8;
-  const S t10 = p.m0 * t9;
-  const S t11 = p.m1 * t9;
-  const S t12 = p.b1 * c_beta;
-  const S t13 = p.m1 * p.l2 * t12;
-  const S t14 = p.l1 * p.l2;
-  const S t15 = s_beta * p.m0 * t14;
-  const S t16 = s_beta * p.m1 * t14;
-  const S t17 = s_beta * p.m1 * p.b1 * p.l2;
-  const S t18 = p.b2 * p.b2;
-  const S t19 = p.l2 * p.l2;
-  const S t20 = s_beta * p.l1 * p.m0;
-  const S t21 = p.m0 * t8;
-  const S t22 = p.l1 * p.g;
-  const S t23 = s_beta * p.m0 * t22;
-  const S t24 = s_beta * p.m1 * t22;
-  const S t25 = s_beta * p.m1 * p.b1 * p.g;
-  const S t26 = p.l1 * c_beta * p.g;
-  const S t27 = p.m0 * t26;
-  const S t28 = p.m1 * t26;
-  const S t29 = p.m1 * t12 * p.g;
-  const S t30 = p.l2 * p.g;
-  const S t31 = t19 * (S(1) / S(2));
-  const S t32 = t2 * (S(1) / S(2));
-  const S t33 = p.R * t0;
-  const S t34 = t6 * p.l2;
-  const S t35 = s_beta * p.m0 * t34;
-  const S t36 = s_beta * p.m1 * t34;
-  const S t37 = s_beta * p.m1 * t3 * p.l2;
-  const S t38 = t4 * p.l2;
-  const S t39 = p.m0 * t38;
-  const S t40 = p.m1 * t38;
-  const S t41 = p.m1 * p.l2 * t3 * c_beta;
-  const S t42 = p.l1 * s_beta;
-  const S t43 = p.b1 * s_beta;
-  const S t44 = t8 / p.R;
-  const S t45 = t42 / t0;
-  const S t46 = t42 / p.R;
-  const S t47 = t8 / t0;
+  const S t6 = p.l1 * p.l2;
+  const S t7 = p.m0 * t6;
+  const S t8 = p.m1 * t6;
+  const S t9 = p.m1 * p.b1 * p.l2;
+  const S t10 = p.b2 * p.b2;
+  const S t11 = p.l2 * p.l2;
+  const S t12 = p.l1 * p.m0;
+  const S t13 = p.l1 * p.g;
+  const S t14 = p.m0 * t13;
+  const S t15 = p.m1 * t13;
+  const S t16 = p.m1 * p.b1 * p.g;
+  const S t17 = p.l2 * p.g;
+  const S t18 = t11 * (S(1) / S(2));
+  const S t19 = t2 * (S(1) / S(2));
+  const S t20 = p.R * t0;
+  const S t21 = t4 * p.l2;
+  const S t22 = p.m0 * t21;
+  const S t23 = p.m1 * t21;
+  const S t24 = p.m1 * t3 * p.l2;
+  const S t25 = p.l1 / p.R;
+  const S t26 = p.l1 / t0;
   k.k0 = S(1) / p.R;
-  k.k1 = -(p.I1 / t0) - t1 * p.m1 / t0 - t2 * p.m0 / t0 - p.m1 * t2 / t0 - p.m0 + p.m1 * p.l1 * t3 / t0;
-  k.k2 = t5 / p.R;
-  k.k3 = t7 / p.R;
+  k.k1 = p.beta;
+  k.k2 = -(p.I1 / t0) - t1 * p.m1 / t0 - t2 * p.m0 / t0 - p.m1 * t2 / t0 - p.m0 + p.m1 * p.l1 * t3 / t0;
+  k.k3 = t5 / p.R;
   k.k4 = p.m0 * p.l2;
-  k.k5 = -(t10 / p.R) - t11 / p.R + t13 / p.R;
-  k.k6 = -(t15 / p.R) - t16 / p.R + t17 / p.R;
-  k.k7 = -p.I2 - t18 * p.m2 - p.m0 * t19 - p.m1 * t19 - p.m2 * t19 + p.m2 * p.l2 * S(2) * p.b2;
-  k.k8 = t20 / t0;
-  k.k9 = t21 / t0;
-  k.k10 = -(t15 / t0) - t16 / t0 + t17 / t0;
-  k.k11 = -(t10 / t0) - t11 / t0 + t13 / t0;
-  k.k12 = -(t23 / p.R) - t24 / p.R + t25 / p.R;
-  k.k13 = -(t27 / p.R) - t28 / p.R + t29 / p.R;
-  k.k14 = -(p.m0 * t30) - p.m1 * t30 - p.m2 * t30 + p.m2 * p.b2 * p.g;
-  k.k15 = -(p.m2 * p.l2 * p.b2) + p.I2 * (S(1) / S(2)) + p.m2 * t18 * (S(1) / S(2)) + p.m0 * t31 + p.m1 * t31 + p.m2 * t31;
-  k.k16 = -(p.m1 * p.b1 * p.l1 / t0) + p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m0 * t32 / t0 + p.m1 * t32 / t0 + p.m0 * (S(1) / S(2));
-  k.k17 = t21 / p.R;
-  k.k18 = t20 / p.R;
-  k.k19 = p.m0 * p.R * p.g;
-  k.k20 = t29 + -t27 - t28;
-  k.k21 = t25 + -t23 - t24;
-  k.k22 = -(t27 / t0) - t28 / t0 + t29 / t0;
-  k.k23 = t7 / t0;
-  k.k24 = t21 / t33;
-  k.k25 = -(t23 / t0) - t24 / t0 + t25 / t0;
-  k.k26 = t5 / t0;
-  k.k27 = t20 / t33;
-  k.k28 = p.m0 * S(2) * p.l2;
-  k.k29 = -(t35 / p.R) - t36 / p.R + t37 / p.R;
-  k.k30 = -(t39 / p.R) - t40 / p.R + t41 / p.R;
-  k.k31 = -(t10 / t33) - t11 / t33 + t13 / t33;
-  k.k32 = -(t15 / t33) - t16 / t33 + t17 / t33;
-  k.k33 = -(t35 / t0) - t36 / t0 + t37 / t0;
-  k.k34 = -(t39 / t0) - t40 / t0 + t41 / t0;
-  k.k35 = p.b2 + -p.l2;
-  k.k36 = p.l2;
-  k.k37 = -t42 + t43;
-  k.k38 = t12 + -t8;
-  k.k39 = t42;
-  k.k40 = t8;
-  k.k41 = p.R;
-  k.k42 = -t44 + t12 / p.R;
-  k.k43 = -t45 + t43 / t0;
-  k.k44 = -t46 + t43 / p.R;
-  k.k45 = -t47 + t12 / t0;
-  k.k46 = t44;
-  k.k47 = t45;
-  k.k48 = t46;
-  k.k49 = t47;
+  k.k5 = -(t7 / p.R) - t8 / p.R + t9 / p.R;
+  k.k6 = -p.I2 - t10 * p.m2 - p.m0 * t11 - p.m1 * t11 - p.m2 * t11 + p.m2 * p.l2 * S(2) * p.b2;
+  k.k7 = t12 / t0;
+  k.k8 = -(t7 / t0) - t8 / t0 + t9 / t0;
+  k.k9 = -(t14 / p.R) - t15 / p.R + t16 / p.R;
+  k.k10 = -(p.m0 * t17) - p.m1 * t17 - p.m2 * t17 + p.m2 * p.b2 * p.g;
+  k.k11 = -(p.m2 * p.l2 * p.b2) + p.I2 * (S(1) / S(2)) + p.m2 * t10 * (S(1) / S(2)) + p.m0 * t18 + p.m1 * t18 + p.m2 * t18;
+  k.k12 = -(p.m1 * p.b1 * p.l1 / t0) + p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m0 * t19 / t0 + p.m1 * t19 / t0 + p.m0 * (S(1) / S(2));
+  k.k13 = t12 / p.R;
+  k.k14 = p.m0 * p.R * p.g;
+  k.k15 = t16 + -t14 - t15;
+  k.k16 = -(t14 / t0) - t15 / t0 + t16 / t0;
+  k.k17 = t12 / t20;
+  k.k18 = t5 / t0;
+  k.k19 = -(t22 / p.R) - t23 / p.R + t24 / p.R;
+  k.k20 = p.m0 * S(2) * p.l2;
+  k.k21 = -(t7 / t20) - t8 / t20 + t9 / t20;
+  k.k22 = -(t22 / t0) - t23 / t0 + t24 / t0;
+  k.k23 = p.b2 + -p.l2;
+  k.k24 = p.l2;
+  k.k25 = p.b1 + -p.l1;
+  k.k26 = p.l1;
+  k.k27 = p.R;
+  k.k28 = -t25 + p.b1 / p.R;
+  k.k29 = -t26 + p.b1 / t0;
+  k.k30 = t25;
+  k.k31 = t26;
   return k;
 }
 
 /// Mass matrix H(q) (symmetric positive definite).
-/// Operations: 7 add/sub, 9 mul, 0 div, 4 sin/cos (20 in all).
+/// Operations: 5 add/sub, 6 mul, 0 div, 4 sin/cos (15 in all).
 template <class S>
 Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Matrix<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = cos(q(1));
+  const S t2 = cos(q(1));
+  const S t3 = sin(t0);
   const S t4 = sin(q(1));
-  const S t5 = t3 * (t2 * k.k6 + k.k4 - t1 * k.k5) - t4 * (t1 * k.k6 + t2 * k.k5);
-  out(0, 0) = t1 * k.k2 - k.k1 - t2 * k.k3;
+  const S t5 = t2 * (k.k4 - t1 * k.k5) - k.k5 * t3 * t4;
+  out(0, 0) = t1 * k.k3 - k.k2;
   out(0, 1) = t5;
   out(1, 0) = t5;
-  out(1, 1) = -k.k7;
+  out(1, 1) = -k.k6;
   return out;
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 9 add/sub, 21 mul, 0 div, 4 sin/cos (34 in all).
+/// Operations: 5 add/sub, 13 mul, 0 div, 4 sin/cos (22 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Vector<S> out;
-  const S t0 = sin(q(1));
-  const S t1 = q(0) * k.k0;
-  const S t2 = cos(t1);
-  const S t3 = sin(t1);
-  const S t4 = cos(q(1));
-  out(0) = qd(1) * qd(1) * (t0 * (t2 * k.k5 - k.k4 - t3 * k.k6) - t4 * (t2 * k.k6 + t3 * k.k5)) - qd(0) * qd(0) * (t2 * k.k8 + t3 * k.k9);
-  out(1) = qd(0) * qd(0) * (t3 * (t4 * k.k11 + t0 * k.k10) + t2 * (t4 * k.k10 - t0 * k.k11));
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = sin(t0);
+  const S t2 = cos(q(1));
+  const S t3 = cos(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t1 * t2 - t3 * t4;
+  out(0) = -(qd(1) * qd(1) * (t5 * k.k5 + t4 * k.k4) + k.k7 * qd(0) * t1 * qd(0));
+  out(1) = k.k8 * qd(0) * t5 * qd(0);
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric.
-/// Operations: 9 add/sub, 18 mul, 0 div, 4 sin/cos (31 in all).
+/// Operations: 5 add/sub, 10 mul, 0 div, 4 sin/cos (19 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Matrix<S> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = sin(q(1));
-  const S t4 = cos(q(1));
-  out(0, 0) = -(qd(0) * (t1 * k.k8 + t2 * k.k9));
-  out(0, 1) = qd(1) * (t3 * (t1 * k.k5 - k.k4 - t2 * k.k6) - t4 * (t1 * k.k6 + t2 * k.k5));
-  out(1, 0) = qd(0) * (t2 * (t4 * k.k11 + t3 * k.k10) + t1 * (t4 * k.k10 - t3 * k.k11));
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = sin(t0);
+  const S t2 = cos(q(1));
+  const S t3 = cos(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t1 * t2 - t3 * t4;
+  out(0, 0) = -(k.k7 * t1 * qd(0));
+  out(0, 1) = -(qd(1) * (t5 * k.k5 + t4 * k.k4));
+  out(1, 0) = k.k8 * t5 * qd(0);
   out(1, 1) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq.
-/// Operations: 3 add/sub, 4 mul, 0 div, 3 sin/cos (10 in all).
+/// Operations: 3 add/sub, 3 mul, 0 div, 2 sin/cos (8 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Vector<S> out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = sin(q(1));
-  out(0) = -(t1 * k.k12 + t2 * k.k13);
-  out(1) = -(t3 * k.k14);
+  const S t0 = sin(q(0) * k.k0 + k.k1);
+  const S t1 = sin(q(1));
+  out(0) = -(t0 * k.k9);
+  out(1) = -(t1 * k.k10);
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 18 add/sub, 28 mul, 0 div, 4 sin/cos (50 in all).
+/// Operations: 11 add/sub, 20 mul, 0 div, 4 sin/cos (35 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   using std::cos;
   using std::sin;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
-  const S t2 = sin(t0);
-  const S t3 = cos(q(1));
-  const S t4 = t2 * k.k6;
-  const S t5 = t1 * k.k5;
-  const S t6 = sin(q(1));
-  const S t7 = t1 * k.k6 + t2 * k.k5;
-  const S t8 = t3 * (t4 + k.k4 - t5) - t6 * t7;
-  H(0, 0) = t1 * k.k2 - k.k1 - t2 * k.k3;
-  H(0, 1) = t8;
-  H(1, 0) = t8;
-  H(1, 1) = -k.k7;
-  c(0) = qd(1) * qd(1) * (t6 * (t5 - k.k4 - t4) - t3 * t7) - qd(0) * qd(0) * (t1 * k.k8 + t2 * k.k9);
-  c(1) = qd(0) * qd(0) * (t2 * (t3 * k.k11 + t6 * k.k10) + t1 * (t3 * k.k10 - t6 * k.k11));
-  G(0) = -(t1 * k.k12 + t2 * k.k13);
-  G(1) = -(t6 * k.k14);
+  const S t2 = cos(q(1));
+  const S t3 = sin(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t2 * k.k4 - (t3 * t4 + t1 * t2) * k.k5;
+  const S t6 = t3 * t2 - t1 * t4;
+  H(0, 0) = t1 * k.k3 - k.k2;
+  H(0, 1) = t5;
+  H(1, 0) = t5;
+  H(1, 1) = -k.k6;
+  c(0) = -(qd(1) * qd(1) * (t6 * k.k5 + t4 * k.k4) + k.k7 * qd(0) * t3 * qd(0));
+  c(1) = k.k8 * qd(0) * t6 * qd(0);
+  G(0) = -(t3 * k.k9);
+  G(1) = -(t4 * k.k10);
 }
 
 /// Kinetic energy T(q, q') by (9).
-/// Operations: 8 add/sub, 14 mul, 0 div, 4 sin/cos (26 in all).
+/// Operations: 6 add/sub, 11 mul, 0 div, 4 sin/cos (21 in all).
 template <class S>
 S T(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   S out;
   const S t0 = cos(q(1));
-  const S t1 = q(0) * k.k0;
-  const S t2 = sin(t1);
-  const S t3 = cos(t1);
+  const S t1 = q(0) * k.k0 + k.k1;
+  const S t2 = cos(t1);
+  const S t3 = sin(t1);
   const S t4 = sin(q(1));
-  out = qd(0) * (qd(1) * (t0 * (t2 * k.k6 + k.k4 - t3 * k.k5) - t4 * (t3 * k.k6 + t2 * k.k5)) + qd(0) * (k.k16 + t3 * k.k17 - t2 * k.k18)) + k.k15 * qd(1) * qd(1);
+  out = qd(0) * (qd(1) * (t0 * (k.k4 - t2 * k.k5) - k.k5 * t3 * t4) + qd(0) * (k.k12 + t2 * k.k13)) + k.k11 * qd(1) * qd(1);
   return out;
 }
 
 /// Potential energy P(q).
-/// Operations: 3 add/sub, 4 mul, 0 div, 3 sin/cos (10 in all).
+/// Operations: 3 add/sub, 3 mul, 0 div, 2 sin/cos (8 in all).
 template <class S>
 S P(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   S out;
-  const S t0 = q(0) * k.k0;
-  const S t1 = cos(t0);
-  const S t2 = cos(q(1));
-  const S t3 = sin(t0);
-  out = t1 * k.k20 + t2 * k.k14 - k.k19 - t3 * k.k21;
+  const S t0 = cos(q(0) * k.k0 + k.k1);
+  const S t1 = cos(q(1));
+  out = t0 * k.k15 + t1 * k.k10 - k.k14;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 59 add/sub, 93 mul, 0 div, 4 sin/cos (156 in all).
+/// Operations: 26 add/sub, 49 mul, 0 div, 4 sin/cos (79 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
   using std::sin;
-  const S t0 = q(0) * k.k0;
-  const S t1 = sin(t0);
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
   const S t2 = cos(q(1));
-  const S t3 = qdd(1) * k.k6;
-  const S t4 = qd(1) * qd(1);
-  const S t5 = k.k5 * t4;
-  const S t6 = qd(0) * qd(0);
-  const S t7 = sin(q(1));
-  const S t8 = qdd(1) * k.k5 + k.k6 * t4;
-  const S t9 = cos(t0);
-  const S t10 = t1 * (t6 * k.k10 - qdd(0) * k.k5) - (k.k14 + t9 * (qdd(0) * k.k6 + t6 * k.k11));
-  const S t11 = t1 * k.k6;
-  const S t12 = t9 * k.k5;
-  const S t13 = qd(0) * qd(0) * (t9 * k.k10 + t1 * k.k11);
-  const S t14 = qdd(1) * k.k10 - t4 * k.k11;
-  const S t15 = qdd(1) * k.k11 + t4 * k.k10;
-  const S t16 = t12 - k.k4 - t11;
-  const S t17 = t9 * k.k6 + t1 * k.k5;
-  const S t18 = qdd(0) * k.k10 + t6 * k.k31;
-  const S t19 = qdd(0) * k.k11;
-  const S t20 = t6 * k.k32;
-  tau(0) = t1 * (t2 * (t3 - t5) - (k.k9 * t6 + k.k13 + qdd(0) * k.k3) - t7 * t8) + t9 * (t7 * (t5 - t3) + qdd(0) * k.k2 - k.k12 - k.k8 * t6 - t2 * t8) + k.k4 * t2 * qdd(1) - qdd(0) * k.k1 - k.k4 * qd(1) * t7 * qd(1);
-  tau(1) = t7 * t10 + t2 * (qdd(0) * (t11 + k.k4 - t12) + t13) - qdd(1) * k.k7;
-  tau_q(0, 0) = t1 * (t7 * t14 + t2 * t15 + t6 * k.k27 + k.k25 - qdd(0) * k.k26) + t9 * (t2 * t14 - (t6 * k.k24 + k.k22 + qdd(0) * k.k23) - t7 * t15);
-  tau_qd(0, 0) = -(qd(0) * (t9 * k.k23 + t1 * k.k26));
-  tau_q(0, 1) = t7 * (qdd(1) * t16 + qd(1) * qd(1) * t17) + t2 * (qd(1) * qd(1) * t16 - qdd(1) * t17);
-  tau_qd(0, 1) = qd(1) * (t7 * (t9 * k.k30 - k.k28 - t1 * k.k29) - t2 * (t9 * k.k29 + t1 * k.k30));
-  tau_q(1, 0) = t1 * (t7 * t18 + t2 * (t19 - t20)) + t9 * (t7 * (t20 - t19) + t2 * t18);
-  tau_qd(1, 0) = qd(0) * (t1 * (t2 * k.k34 + t7 * k.k33) + t9 * (t2 * k.k33 - t7 * k.k34));
-  tau_q(1, 1) = t7 * (qdd(0) * t16 - t13) + t2 * t10;
+  const S t3 = t2 * k.k4;
+  const S t4 = sin(t0);
+  const S t5 = sin(q(1));
+  const S t6 = t4 * t5 + t1 * t2;
+  const S t7 = t6 * k.k5;
+  const S t8 = t3 - t7;
+  const S t9 = t4 * t2 - t1 * t5;
+  const S t10 = t9 * k.k5 + t5 * k.k4;
+  const S t11 = qd(0) * qd(0);
+  const S t12 = t9 * qd(0);
+  const S t13 = qd(0) * t6 * qd(0);
+  tau(0) = qdd(0) * (t1 * k.k3 - k.k2) + qdd(1) * t8 - qd(1) * qd(1) * t10 - t4 * (k.k9 + k.k7 * t11);
+  tau(1) = qdd(0) * t8 + k.k8 * qd(0) * t12 - qdd(1) * k.k6 - t5 * k.k10;
+  tau_q(0, 0) = k.k8 * t9 * qdd(1) - k.k18 * t4 * qdd(0) - k.k8 * qd(1) * t6 * qd(1) - t1 * (k.k16 + t11 * k.k17);
+  tau_qd(0, 0) = -(k.k18 * t4 * qd(0));
+  tau_q(0, 1) = qd(1) * qd(1) * (t7 - t3) - qdd(1) * t10;
+  tau_qd(0, 1) = -(qd(1) * (t9 * k.k19 + t5 * k.k20));
+  tau_q(1, 0) = k.k21 * t13 + k.k8 * t9 * qdd(0);
+  tau_qd(1, 0) = t12 * k.k22;
+  tau_q(1, 1) = -(qdd(0) * t10 + k.k8 * t13 + t2 * k.k10);
   tau_qd(1, 1) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up.
-/// Operations: 11 add/sub, 13 mul, 0 div, 4 sin/cos (28 in all).
+/// Operations: 9 add/sub, 9 mul, 0 div, 4 sin/cos (22 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
@@ -383,22 +313,22 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   BodyPoints<S> out;
   const S t0 = sin(q(1));
   const S t1 = cos(q(1));
-  const S t2 = q(0) * k.k0;
+  const S t2 = q(0) * k.k0 + k.k1;
   const S t3 = sin(t2);
-  const S t4 = cos(t2);
-  const S t5 = t0 * k.k36;
-  const S t6 = t1 * k.k36;
-  out(0, 0) = t0 * k.k35;
-  out(1, 0) = t1 * k.k35;
-  out(0, 1) = t3 * k.k38 + t4 * k.k37 - t5;
-  out(1, 1) = t4 * k.k38 - t6 - t3 * k.k37;
-  out(0, 2) = -(t3 * k.k40 + t4 * k.k39 + q(0) + t5);
-  out(1, 2) = t3 * k.k39 - k.k41 - t6 - t4 * k.k40;
+  const S t4 = t0 * k.k24;
+  const S t5 = cos(t2);
+  const S t6 = t1 * k.k24;
+  out(0, 0) = t0 * k.k23;
+  out(1, 0) = t1 * k.k23;
+  out(0, 1) = t3 * k.k25 - t4;
+  out(1, 1) = t5 * k.k25 - t6;
+  out(0, 2) = -(t3 * k.k26 + q(0) + t4);
+  out(1, 2) = -(t5 * k.k26 + t6 + k.k27);
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 21 add/sub, 37 mul, 0 div, 4 sin/cos (62 in all).
+/// Operations: 15 add/sub, 30 mul, 0 div, 4 sin/cos (49 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -410,55 +340,54 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   const S t3 = qd(1) * t2 * qd(1);
   const S t4 = qd(1) * t0 * qd(1);
   const S t5 = t2 * qdd(1);
-  const S t6 = q(0) * k.k0;
+  const S t6 = q(0) * k.k0 + k.k1;
   const S t7 = cos(t6);
-  const S t8 = qdd(0) * k.k42;
-  const S t9 = qd(0) * qd(0);
-  const S t10 = k.k43 * t9;
-  const S t11 = t3 * k.k36 - t1 * k.k36;
-  const S t12 = sin(t6);
-  const S t13 = qdd(0) * k.k44 + k.k45 * t9;
-  const S t14 = t4 * k.k36 + t5 * k.k36;
-  out(0, 0) = k.k35 * t1 - k.k35 * t3;
-  out(1, 0) = -(k.k35 * t4 + k.k35 * t5);
-  out(0, 1) = t7 * (t8 - t10) + t11 - t12 * t13;
-  out(1, 1) = t12 * (t10 - t8) + t14 - t7 * t13;
-  out(0, 2) = qdd(0) * (t12 * k.k48 - S(1) - t7 * k.k46) + t11 + qd(0) * qd(0) * (t7 * k.k47 + t12 * k.k49);
-  out(1, 2) = t12 * (qdd(0) * k.k46 - t9 * k.k47) + t14 + t7 * (qdd(0) * k.k48 + t9 * k.k49);
+  const S t8 = t3 * k.k24 - t1 * k.k24;
+  const S t9 = sin(t6);
+  const S t10 = qd(0) * t9 * qd(0);
+  const S t11 = t4 * k.k24 + t5 * k.k24;
+  const S t12 = qd(0) * t7 * qd(0);
+  const S t13 = t9 * qdd(0);
+  out(0, 0) = k.k23 * t1 - k.k23 * t3;
+  out(1, 0) = -(k.k23 * t4 + k.k23 * t5);
+  out(0, 1) = k.k28 * t7 * qdd(0) + t8 - k.k29 * t10;
+  out(1, 1) = t11 - k.k29 * t12 - k.k28 * t13;
+  out(0, 2) = t8 + t10 * k.k31 - qdd(0) * (t7 * k.k30 + S(1));
+  out(1, 2) = t13 * k.k30 + t11 + t12 * k.k31;
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order).
-/// Operations: 14 add/sub, 7 mul, 0 div, 4 sin/cos (25 in all).
+/// Operations: 13 add/sub, 5 mul, 0 div, 4 sin/cos (22 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Points<S> out;
   const S t0 = sin(q(1));
-  const S t1 = t0 * k.k36;
+  const S t1 = t0 * k.k24;
   const S t2 = cos(q(1));
-  const S t3 = t2 * k.k36;
-  const S t4 = q(0) * k.k0;
+  const S t3 = t2 * k.k24;
+  const S t4 = q(0) * k.k0 + k.k1;
   const S t5 = sin(t4);
-  const S t6 = t5 * k.k40;
+  const S t6 = t5 * k.k26;
   const S t7 = cos(t4);
-  const S t8 = t7 * k.k39;
-  const S t9 = t5 * k.k39;
-  const S t10 = t7 * k.k40;
+  const S t8 = t7 * k.k26;
   out(0, 0) = S(0);
   out(1, 0) = S(0);
   out(0, 1) = -t1;
   out(1, 1) = -t3;
-  out(0, 2) = -(t6 + t1 + t8);
-  out(1, 2) = t9 - t3 - t10;
-  out(0, 3) = -(t6 + t8 + q(0) + t1);
-  out(1, 3) = t9 - k.k41 - t3 - t10;
+  out(0, 2) = -(t1 + t6);
+  out(1, 2) = -(t3 + t8);
+  out(0, 3) = -(t6 + q(0) + t1);
+  out(1, 3) = -(t8 + t3 + k.k27);
   return out;
 }
 
+/// The angles whose sines and cosines the functions take.
+/// The absolute angles of bodies among them: shankR = beta + th1R.
 inline constexpr int kAngles = 2;
-inline constexpr const char* kAngleNames[kAngles] = {"th1R", "th2R"};
+inline constexpr const char* kAngleNames[kAngles] = {"shankR", "th2R"};
 
 /// Sine and cosine of each angle of the state (kAngleNames order).
 template <class S>
@@ -467,13 +396,13 @@ struct Trig {
 };
 
 /// The state's sines and cosines, once.
-/// Operations: 0 add/sub, 1 mul, 0 div, 4 sin/cos (5 in all).
+/// Operations: 1 add/sub, 1 mul, 0 div, 4 sin/cos (6 in all).
 template <class S>
 Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Trig<S> out;
-  const S t0 = q(0) * k.k0;
+  const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
   const S t2 = cos(t0);
   const S t3 = sin(q(1));
@@ -486,219 +415,207 @@ Trig<S> trig(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Mass matrix H(q) (symmetric positive definite). (The sines and cosines from trig(k, q).)
-/// Operations: 7 add/sub, 8 mul, 0 div, 0 sin/cos (15 in all).
+/// Operations: 4 add/sub, 5 mul, 0 div, 0 sin/cos (9 in all).
 template <class S>
 Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Matrix<S> out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
-  const S t0 = c_th2R * (s_th1R * k.k6 + k.k4 - c_th1R * k.k5) - s_th2R * (c_th1R * k.k6 + s_th1R * k.k5);
-  out(0, 0) = c_th1R * k.k2 - k.k1 - s_th1R * k.k3;
+  const S t0 = c_th2R * (k.k4 - c_shankR * k.k5) - k.k5 * s_shankR * s_th2R;
+  out(0, 0) = c_shankR * k.k3 - k.k2;
   out(0, 1) = t0;
   out(1, 0) = t0;
-  out(1, 1) = -k.k7;
+  out(1, 1) = -k.k6;
   return out;
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 9 add/sub, 20 mul, 0 div, 0 sin/cos (29 in all).
+/// Operations: 4 add/sub, 12 mul, 0 div, 0 sin/cos (16 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
-  const S s_th2R = tr.s[1];
+  const S c_shankR = tr.c[0];
+  const S s_shankR = tr.s[0];
   const S c_th2R = tr.c[1];
-  out(0) = qd(1) * qd(1) * (s_th2R * (c_th1R * k.k5 - k.k4 - s_th1R * k.k6) - c_th2R * (c_th1R * k.k6 + s_th1R * k.k5)) - qd(0) * qd(0) * (c_th1R * k.k8 + s_th1R * k.k9);
-  out(1) = qd(0) * qd(0) * (s_th1R * (c_th2R * k.k11 + s_th2R * k.k10) + c_th1R * (c_th2R * k.k10 - s_th2R * k.k11));
+  const S s_th2R = tr.s[1];
+  const S t0 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out(0) = -(qd(1) * qd(1) * (t0 * k.k5 + s_th2R * k.k4) + k.k7 * qd(0) * s_shankR * qd(0));
+  out(1) = k.k8 * qd(0) * t0 * qd(0);
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
-/// Operations: 9 add/sub, 17 mul, 0 div, 0 sin/cos (26 in all).
+/// Operations: 4 add/sub, 9 mul, 0 div, 0 sin/cos (13 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
-  const S s_th2R = tr.s[1];
+  const S c_shankR = tr.c[0];
+  const S s_shankR = tr.s[0];
   const S c_th2R = tr.c[1];
-  out(0, 0) = -(qd(0) * (c_th1R * k.k8 + s_th1R * k.k9));
-  out(0, 1) = qd(1) * (s_th2R * (c_th1R * k.k5 - k.k4 - s_th1R * k.k6) - c_th2R * (c_th1R * k.k6 + s_th1R * k.k5));
-  out(1, 0) = qd(0) * (s_th1R * (c_th2R * k.k11 + s_th2R * k.k10) + c_th1R * (c_th2R * k.k10 - s_th2R * k.k11));
+  const S s_th2R = tr.s[1];
+  const S t0 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out(0, 0) = -(k.k7 * s_shankR * qd(0));
+  out(0, 1) = -(qd(1) * (t0 * k.k5 + s_th2R * k.k4));
+  out(1, 0) = k.k8 * t0 * qd(0);
   out(1, 1) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
+/// Operations: 2 add/sub, 2 mul, 0 div, 0 sin/cos (4 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
+  const S s_shankR = tr.s[0];
   const S s_th2R = tr.s[1];
-  out(0) = -(c_th1R * k.k12 + s_th1R * k.k13);
-  out(1) = -(s_th2R * k.k14);
+  out(0) = -(s_shankR * k.k9);
+  out(1) = -(s_th2R * k.k10);
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 18 add/sub, 27 mul, 0 div, 0 sin/cos (45 in all).
+/// Operations: 10 add/sub, 19 mul, 0 div, 0 sin/cos (29 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
-  const S s_th2R = tr.s[1];
+  const S c_shankR = tr.c[0];
+  const S s_shankR = tr.s[0];
   const S c_th2R = tr.c[1];
-  const S t0 = s_th1R * k.k6;
-  const S t1 = c_th1R * k.k5;
-  const S t2 = c_th1R * k.k6 + s_th1R * k.k5;
-  const S t3 = c_th2R * (t0 + k.k4 - t1) - s_th2R * t2;
-  H(0, 0) = c_th1R * k.k2 - k.k1 - s_th1R * k.k3;
-  H(0, 1) = t3;
-  H(1, 0) = t3;
-  H(1, 1) = -k.k7;
-  c(0) = qd(1) * qd(1) * (s_th2R * (t1 - k.k4 - t0) - c_th2R * t2) - qd(0) * qd(0) * (c_th1R * k.k8 + s_th1R * k.k9);
-  c(1) = qd(0) * qd(0) * (s_th1R * (c_th2R * k.k11 + s_th2R * k.k10) + c_th1R * (c_th2R * k.k10 - s_th2R * k.k11));
-  G(0) = -(c_th1R * k.k12 + s_th1R * k.k13);
-  G(1) = -(s_th2R * k.k14);
+  const S s_th2R = tr.s[1];
+  const S t0 = c_th2R * k.k4 - (s_shankR * s_th2R + c_shankR * c_th2R) * k.k5;
+  const S t1 = s_shankR * c_th2R - c_shankR * s_th2R;
+  H(0, 0) = c_shankR * k.k3 - k.k2;
+  H(0, 1) = t0;
+  H(1, 0) = t0;
+  H(1, 1) = -k.k6;
+  c(0) = -(qd(1) * qd(1) * (t1 * k.k5 + s_th2R * k.k4) + k.k7 * qd(0) * s_shankR * qd(0));
+  c(1) = k.k8 * qd(0) * t1 * qd(0);
+  G(0) = -(s_shankR * k.k9);
+  G(1) = -(s_th2R * k.k10);
 }
 
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
-/// Operations: 8 add/sub, 13 mul, 0 div, 0 sin/cos (21 in all).
+/// Operations: 5 add/sub, 10 mul, 0 div, 0 sin/cos (15 in all).
 template <class S>
 S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   S out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
-  out = qd(0) * (qd(1) * (c_th2R * (s_th1R * k.k6 + k.k4 - c_th1R * k.k5) - s_th2R * (c_th1R * k.k6 + s_th1R * k.k5)) + qd(0) * (k.k16 + c_th1R * k.k17 - s_th1R * k.k18)) + k.k15 * qd(1) * qd(1);
+  out = qd(0) * (qd(1) * (c_th2R * (k.k4 - c_shankR * k.k5) - k.k5 * s_shankR * s_th2R) + qd(0) * (k.k12 + c_shankR * k.k13)) + k.k11 * qd(1) * qd(1);
   return out;
 }
 
 /// Potential energy P(q). (The sines and cosines from trig(k, q).)
-/// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
+/// Operations: 2 add/sub, 2 mul, 0 div, 0 sin/cos (4 in all).
 template <class S>
 S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   S out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
+  const S c_shankR = tr.c[0];
   const S c_th2R = tr.c[1];
-  out = c_th1R * k.k20 + c_th2R * k.k14 - k.k19 - s_th1R * k.k21;
+  out = c_shankR * k.k15 + c_th2R * k.k10 - k.k14;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 59 add/sub, 92 mul, 0 div, 0 sin/cos (151 in all).
+/// Operations: 25 add/sub, 48 mul, 0 div, 0 sin/cos (73 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
-  const S s_th2R = tr.s[1];
+  const S c_shankR = tr.c[0];
+  const S s_shankR = tr.s[0];
   const S c_th2R = tr.c[1];
-  const S t0 = qdd(1) * k.k6;
-  const S t1 = qd(1) * qd(1);
-  const S t2 = k.k5 * t1;
-  const S t3 = qd(0) * qd(0);
-  const S t4 = qdd(1) * k.k5 + k.k6 * t1;
-  const S t5 = s_th1R * (t3 * k.k10 - qdd(0) * k.k5) - (k.k14 + c_th1R * (qdd(0) * k.k6 + t3 * k.k11));
-  const S t6 = s_th1R * k.k6;
-  const S t7 = c_th1R * k.k5;
-  const S t8 = qd(0) * qd(0) * (c_th1R * k.k10 + s_th1R * k.k11);
-  const S t9 = qdd(1) * k.k10 - t1 * k.k11;
-  const S t10 = qdd(1) * k.k11 + t1 * k.k10;
-  const S t11 = t7 - k.k4 - t6;
-  const S t12 = c_th1R * k.k6 + s_th1R * k.k5;
-  const S t13 = qdd(0) * k.k10 + t3 * k.k31;
-  const S t14 = qdd(0) * k.k11;
-  const S t15 = t3 * k.k32;
-  tau(0) = s_th1R * (c_th2R * (t0 - t2) - (k.k9 * t3 + k.k13 + qdd(0) * k.k3) - s_th2R * t4) + c_th1R * (s_th2R * (t2 - t0) + qdd(0) * k.k2 - k.k12 - k.k8 * t3 - c_th2R * t4) + k.k4 * c_th2R * qdd(1) - qdd(0) * k.k1 - k.k4 * qd(1) * s_th2R * qd(1);
-  tau(1) = s_th2R * t5 + c_th2R * (qdd(0) * (t6 + k.k4 - t7) + t8) - qdd(1) * k.k7;
-  tau_q(0, 0) = s_th1R * (s_th2R * t9 + c_th2R * t10 + t3 * k.k27 + k.k25 - qdd(0) * k.k26) + c_th1R * (c_th2R * t9 - (t3 * k.k24 + k.k22 + qdd(0) * k.k23) - s_th2R * t10);
-  tau_qd(0, 0) = -(qd(0) * (c_th1R * k.k23 + s_th1R * k.k26));
-  tau_q(0, 1) = s_th2R * (qdd(1) * t11 + qd(1) * qd(1) * t12) + c_th2R * (qd(1) * qd(1) * t11 - qdd(1) * t12);
-  tau_qd(0, 1) = qd(1) * (s_th2R * (c_th1R * k.k30 - k.k28 - s_th1R * k.k29) - c_th2R * (c_th1R * k.k29 + s_th1R * k.k30));
-  tau_q(1, 0) = s_th1R * (s_th2R * t13 + c_th2R * (t14 - t15)) + c_th1R * (s_th2R * (t15 - t14) + c_th2R * t13);
-  tau_qd(1, 0) = qd(0) * (s_th1R * (c_th2R * k.k34 + s_th2R * k.k33) + c_th1R * (c_th2R * k.k33 - s_th2R * k.k34));
-  tau_q(1, 1) = s_th2R * (qdd(0) * t11 - t8) + c_th2R * t5;
+  const S s_th2R = tr.s[1];
+  const S t0 = c_th2R * k.k4;
+  const S t1 = s_shankR * s_th2R + c_shankR * c_th2R;
+  const S t2 = t1 * k.k5;
+  const S t3 = t0 - t2;
+  const S t4 = s_shankR * c_th2R - c_shankR * s_th2R;
+  const S t5 = t4 * k.k5 + s_th2R * k.k4;
+  const S t6 = qd(0) * qd(0);
+  const S t7 = t4 * qd(0);
+  const S t8 = qd(0) * t1 * qd(0);
+  tau(0) = qdd(0) * (c_shankR * k.k3 - k.k2) + qdd(1) * t3 - qd(1) * qd(1) * t5 - s_shankR * (k.k9 + k.k7 * t6);
+  tau(1) = qdd(0) * t3 + k.k8 * qd(0) * t7 - qdd(1) * k.k6 - s_th2R * k.k10;
+  tau_q(0, 0) = k.k8 * t4 * qdd(1) - k.k18 * s_shankR * qdd(0) - k.k8 * qd(1) * t1 * qd(1) - c_shankR * (k.k16 + t6 * k.k17);
+  tau_qd(0, 0) = -(k.k18 * s_shankR * qd(0));
+  tau_q(0, 1) = qd(1) * qd(1) * (t2 - t0) - qdd(1) * t5;
+  tau_qd(0, 1) = -(qd(1) * (t4 * k.k19 + s_th2R * k.k20));
+  tau_q(1, 0) = k.k21 * t8 + k.k8 * t4 * qdd(0);
+  tau_qd(1, 0) = t7 * k.k22;
+  tau_q(1, 1) = -(qdd(0) * t5 + k.k8 * t8 + c_th2R * k.k10);
   tau_qd(1, 1) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
-/// Operations: 11 add/sub, 12 mul, 0 div, 0 sin/cos (23 in all).
+/// Operations: 8 add/sub, 8 mul, 0 div, 0 sin/cos (16 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   BodyPoints<S> out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
-  const S t0 = s_th2R * k.k36;
-  const S t1 = c_th2R * k.k36;
-  out(0, 0) = s_th2R * k.k35;
-  out(1, 0) = c_th2R * k.k35;
-  out(0, 1) = s_th1R * k.k38 + c_th1R * k.k37 - t0;
-  out(1, 1) = c_th1R * k.k38 - t1 - s_th1R * k.k37;
-  out(0, 2) = -(s_th1R * k.k40 + c_th1R * k.k39 + q(0) + t0);
-  out(1, 2) = s_th1R * k.k39 - k.k41 - t1 - c_th1R * k.k40;
+  const S t0 = s_th2R * k.k24;
+  const S t1 = c_th2R * k.k24;
+  out(0, 0) = s_th2R * k.k23;
+  out(1, 0) = c_th2R * k.k23;
+  out(0, 1) = s_shankR * k.k25 - t0;
+  out(1, 1) = c_shankR * k.k25 - t1;
+  out(0, 2) = -(s_shankR * k.k26 + q(0) + t0);
+  out(1, 2) = -(c_shankR * k.k26 + t1 + k.k27);
   return out;
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 21 add/sub, 36 mul, 0 div, 0 sin/cos (57 in all).
+/// Operations: 14 add/sub, 29 mul, 0 div, 0 sin/cos (43 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
   const S t0 = c_th2R * qdd(1);
   const S t1 = qd(1) * s_th2R * qd(1);
   const S t2 = qd(1) * c_th2R * qd(1);
   const S t3 = s_th2R * qdd(1);
-  const S t4 = qdd(0) * k.k42;
-  const S t5 = qd(0) * qd(0);
-  const S t6 = k.k43 * t5;
-  const S t7 = t1 * k.k36 - t0 * k.k36;
-  const S t8 = qdd(0) * k.k44 + k.k45 * t5;
-  const S t9 = t2 * k.k36 + t3 * k.k36;
-  out(0, 0) = k.k35 * t0 - k.k35 * t1;
-  out(1, 0) = -(k.k35 * t2 + k.k35 * t3);
-  out(0, 1) = c_th1R * (t4 - t6) + t7 - s_th1R * t8;
-  out(1, 1) = s_th1R * (t6 - t4) + t9 - c_th1R * t8;
-  out(0, 2) = qdd(0) * (s_th1R * k.k48 - S(1) - c_th1R * k.k46) + t7 + qd(0) * qd(0) * (c_th1R * k.k47 + s_th1R * k.k49);
-  out(1, 2) = s_th1R * (qdd(0) * k.k46 - t5 * k.k47) + t9 + c_th1R * (qdd(0) * k.k48 + t5 * k.k49);
+  const S t4 = t1 * k.k24 - t0 * k.k24;
+  const S t5 = qd(0) * s_shankR * qd(0);
+  const S t6 = t2 * k.k24 + t3 * k.k24;
+  const S t7 = qd(0) * c_shankR * qd(0);
+  const S t8 = s_shankR * qdd(0);
+  out(0, 0) = k.k23 * t0 - k.k23 * t1;
+  out(1, 0) = -(k.k23 * t2 + k.k23 * t3);
+  out(0, 1) = k.k28 * c_shankR * qdd(0) + t4 - k.k29 * t5;
+  out(1, 1) = t6 - k.k29 * t7 - k.k28 * t8;
+  out(0, 2) = t4 + t5 * k.k31 - qdd(0) * (c_shankR * k.k30 + S(1));
+  out(1, 2) = t8 * k.k30 + t6 + t7 * k.k31;
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
-/// Operations: 14 add/sub, 6 mul, 0 div, 0 sin/cos (20 in all).
+/// Operations: 12 add/sub, 4 mul, 0 div, 0 sin/cos (16 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Points<S> out;
-  const S s_th1R = tr.s[0];
-  const S c_th1R = tr.c[0];
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
-  const S t0 = s_th2R * k.k36;
-  const S t1 = c_th2R * k.k36;
-  const S t2 = s_th1R * k.k40;
-  const S t3 = c_th1R * k.k39;
-  const S t4 = s_th1R * k.k39;
-  const S t5 = c_th1R * k.k40;
+  const S t0 = s_th2R * k.k24;
+  const S t1 = c_th2R * k.k24;
+  const S t2 = s_shankR * k.k26;
+  const S t3 = c_shankR * k.k26;
   out(0, 0) = S(0);
   out(1, 0) = S(0);
   out(0, 1) = -t0;
   out(1, 1) = -t1;
-  out(0, 2) = -(t2 + t0 + t3);
-  out(1, 2) = t4 - t1 - t5;
-  out(0, 3) = -(t2 + t3 + q(0) + t0);
-  out(1, 3) = t4 - k.k41 - t1 - t5;
+  out(0, 2) = -(t0 + t2);
+  out(1, 2) = -(t1 + t3);
+  out(0, 3) = -(t2 + q(0) + t0);
+  out(1, 3) = -(t3 + t1 + k.k27);
   return out;
 }
 

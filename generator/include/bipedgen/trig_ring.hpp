@@ -30,6 +30,13 @@ class TrigRing {
   // coordinate (e.g. th1L = d1L/R) or a plain symbol (th2L, beta).
   void add_angle(const std::string& name, const GiNaC::symbol& angle, const GiNaC::ex& in_coordinates,
                  const GiNaC::symbol* coordinate = nullptr);
+  // Registers an angle of another ring, keeping its symbols (s, c): a ring of
+  // other base angles over the same variables (e.g. the emitter's).
+  void add_angle(const BaseAngle& angle);
+
+  // The integer combination k with argument = sum_j k_j x_j over the base
+  // angles, in angle order. Throws std::invalid_argument for anything else.
+  std::vector<int> combination(const GiNaC::ex& argument) const { return decompose(argument); }
 
   // sin/cos of arbitrary integer combinations -> reduced ring polynomial.
   // Throws std::invalid_argument for an argument that is not such a combination.

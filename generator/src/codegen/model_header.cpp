@@ -44,7 +44,9 @@ class HeaderWriter {
         ring_(*m.kinematics.ring),
         options_(o),
         robot_ns_(robot_namespace(o.model_file_name)),
-        catalogue_(model_functions(m)) {}
+        catalogue_(model_functions(m)) {
+    choose_emitted_angles();
+  }
 
   std::string write() {
     std::string bodies, with_trig;
@@ -202,29 +204,109 @@ class HeaderWriter {
     return names;
   }
 
+  // ---- the emitted base angles ----------------------------------------------
+  // The emitted code picks its own base angles. Where a body's absolute angle
+  // is one state angle (coefficient +-1) plus parameter angles, e.g. the
+  // shank's beta + th1L, the code takes the sine and cosine of that absolute
+  // angle (named after the body) in place of the state angle's: the ring's
+  // s_th1L, c_th1L are rewritten through it (th1L = shankL - beta) and reduced
+  // in a ring of the emitted angles, so that sin and cos of beta cancel out of
+  // the expressions instead of being multiplied in through constants. The
+  // derivation and its ring are untouched; the plain twin is emitted as derived.
+  void choose_emitted_angles() {
+    const std::vector<BaseAngle>& base = ring_.angles();
+    const auto is_parameter = [&](size_t j) { return robot_.has_parameter(base[j].name); };
+    const auto in_model = [&](size_t j) {
+      return std::any_of(k_.q.begin(), k_.q.end(), [&](const Coordinate& c) { return base[j].in_coordinates.has(c.q); });
+    };
+    const auto taken = [&](const std::string& name) {
+      return robot_.has_parameter(name) || std::any_of(base.begin(), base.end(), [&](const BaseAngle& a) { return a.name == name; }) ||
+             std::any_of(k_.q.begin(), k_.q.end(), [&](const Coordinate& c) { return c.name == name; });
+    };
+    std::vector<const Body*> body_of(base.size(), nullptr);
+    std::vector<std::vector<int>> combination_of(base.size());
+    std::vector<bool> is_body_angle(base.size(), false);  // a body turns with the state angle itself: keep it
+    for (const BodyKinematics& b : k_.bodies) {
+      const Body& body = robot_.body(b.name);
+      if (!body.rotates) continue;
+      const std::vector<int> k = ring_.combination(body.angle);
+      int state = -1;
+      bool parameters = false, simple = true;
+      for (size_t j = 0; j < k.size(); ++j) {
+        if (k[j] == 0) continue;
+        if (is_parameter(j)) {
+          parameters = true;
+        } else if (state >= 0 || (k[j] != 1 && k[j] != -1) || !in_model(j)) {
+          simple = false;
+        } else {
+          state = static_cast<int>(j);
+        }
+      }
+      if (!simple || state < 0) continue;
+      const auto j = static_cast<size_t>(state);
+      if (!parameters) {
+        is_body_angle[j] = true;
+      } else if (body_of[j] == nullptr && !taken(body.name)) {
+        body_of[j] = &body;
+        combination_of[j] = k;
+      }
+    }
+    for (size_t j = 0; j < base.size(); ++j) {
+      if (body_of[j] == nullptr || is_body_angle[j]) {
+        emitted_ring_.add_angle(base[j]);
+        continue;
+      }
+      const std::vector<int>& k = combination_of[j];
+      ex in_coordinates = 0, parameters = 0;
+      for (size_t i = 0; i < k.size(); ++i) {
+        in_coordinates += k[i] * base[i].in_coordinates;
+        if (i != j) parameters += k[i] * base[i].angle;
+      }
+      const std::string& name = body_of[j]->name;
+      const BaseAngle body_angle{name, GiNaC::symbol(name), GiNaC::symbol("s_" + name), GiNaC::symbol("c_" + name), expand(in_coordinates)};
+      // body angle = sign * x_j + parameters  =>  x_j = sign * (body angle - parameters)
+      const ex sp = ring_.from_expression(sin(parameters)), cp = ring_.from_expression(cos(parameters));
+      to_emitted_[base[j].s] = k[j] * (body_angle.s * cp - body_angle.c * sp);
+      to_emitted_[base[j].c] = body_angle.c * cp + body_angle.s * sp;
+      emitted_definitions_[name] = to_text(ring_.in_angles(body_of[j]->angle));
+      emitted_ring_.add_angle(body_angle);
+    }
+  }
+
+  // A ring polynomial of the derivation in the emitted base angles.
+  [[nodiscard]] ex emitted(const ex& ring_value) const {
+    if (to_emitted_.empty()) return ring_value;
+    return emitted_ring_.reduce(ring_value.subs(to_emitted_, GiNaC::subs_options::no_pattern));
+  }
+
   // ---- optimised ------------------------------------------------------------
-  // The angles of this model's state, each a multiple of one coordinate.
+  // The angles of this model's state, each a multiple of one coordinate plus parameters.
   struct StateAngle {
     const BaseAngle* angle;
     size_t coordinate;
-    ex scale;
+    ex scale, offset;
   };
   [[nodiscard]] std::vector<StateAngle> state_angles() const {
     std::vector<StateAngle> out;
-    for (const BaseAngle& a : ring_.angles()) {
+    for (const BaseAngle& a : emitted_ring_.angles()) {
       if (robot_.has_parameter(a.name)) continue;  // parameter angles live in the constants
       const Coordinate* coordinate = nullptr;
       for (const Coordinate& c : k_.q)
         if (a.in_coordinates.has(c.q)) coordinate = &c;
       if (coordinate == nullptr) continue;  // an angle of coordinates outside this model
-      out.push_back({&a, static_cast<size_t>(coordinate - k_.q.data()), a.in_coordinates.diff(coordinate->q)});
+      const ex scale = a.in_coordinates.diff(coordinate->q);
+      out.push_back({&a, static_cast<size_t>(coordinate - k_.q.data()), scale, expand(a.in_coordinates - scale * coordinate->q)});
     }
     return out;
   }
 
   int angle_node(Dag& dag, const StateAngle& a) {
     const int q = dag.leaf(fmt::format("q({})", a.coordinate));
-    return a.scale == 1 ? q : dag.mul(to_node(dag, pool_.intern(a.scale, dag)), q);
+    const int scaled = a.scale == 1 ? q : dag.mul(to_node(dag, pool_.intern(a.scale, dag)), q);
+    if (a.offset.is_zero()) return scaled;
+    const Signed offset = pool_.intern(a.offset, dag);
+    const int magnitude = to_node(dag, {1, offset.node});
+    return offset.sign < 0 ? dag.sub(scaled, magnitude) : dag.add(scaled, magnitude);
   }
 
   std::vector<StateVariable> state_variables(Dag& dag) {
@@ -300,18 +382,131 @@ class HeaderWriter {
     std::string original, with_trig;  // the second takes the sines and cosines as a Trig argument
   };
 
-  OptimisedFunction optimised_function(const FunctionSpec& f) {
+  // One way of writing a function's outputs as DAG nodes.
+  struct Form {
     Dag dag;
-    PolynomialEmitter emitter(dag, pool_, state_variables(dag));
     std::vector<Output> outputs;
-    for (const auto& [target, value] : f.outputs) outputs.push_back({target, emitter.emit(value)});
+    EmittedBody body;
+  };
+
+  // As ring polynomials: products of one sine or cosine per angle, each output by Horner.
+  Form ring_form(const FunctionSpec& f) {
+    Form form;
+    Dag& dag = form.dag;
+    PolynomialEmitter emitter(dag, pool_, state_variables(dag));
+    for (const auto& [target, value] : f.outputs) form.outputs.push_back({target, emitter.emit(emitted(value))});
     for (const auto& [target, fraction] : f.fractions) {
-      outputs.push_back({target, dag.div(emitter.emit(fraction.first), emitter.emit(fraction.second))});
+      form.outputs.push_back({target, dag.div(emitter.emit(emitted(fraction.first)), emitter.emit(emitted(fraction.second)))});
     }
-    const EmittedBody body = emit_body(dag, outputs, "S");
+    form.body = emit_body(dag, form.outputs, "S");
+    return form;
+  }
+
+  // As harmonics: sums of a_k cos(k.x) + b_k sin(k.x) over integer combinations k of the
+  // state angles (the paper's form: cos(beta + th1L - th2L)), each sine and cosine of a
+  // combination formed once from those of the angles by the angle-sum identities and
+  // shared by every output; the coefficients (in q', q'') by Horner.
+  Form harmonic_form(const FunctionSpec& f) {
+    Form form;
+    Dag& dag = form.dag;
+    const std::vector<StateAngle> angles = state_angles();
+    TrigRing state_ring;                    // the state angles alone: sines and cosines of parameter angles stay in the coefficients
+    std::vector<std::pair<int, int>> base;  // sin and cos nodes of each state angle
+    for (const StateAngle& a : angles) {
+      state_ring.add_angle(*a.angle);
+      const int angle = angle_node(dag, a);
+      base.emplace_back(dag.sin(angle), dag.cos(angle));
+    }
+    struct HarmonicVariables {
+      GiNaC::symbol s, c;
+    };
+    std::map<std::vector<int>, HarmonicVariables> harmonics;
+    std::vector<GiNaC::ex> values;  // every output in harmonic variables
+    const auto to_harmonic = [&](const ex& ring_value) {
+      struct Replace : GiNaC::map_function {
+        const TrigRing& ring;
+        std::map<std::vector<int>, HarmonicVariables>& harmonics;
+        Replace(const TrigRing& r, std::map<std::vector<int>, HarmonicVariables>& h) : ring(r), harmonics(h) {}
+        ex operator()(const ex& e) override {
+          const bool is_sin = is_ex_the_function(e, GiNaC::sin), is_cos = is_ex_the_function(e, GiNaC::cos);
+          if (!is_sin && !is_cos) return e.map(*this);
+          const std::vector<int> k = ring.combination(e.op(0));
+          auto hit = harmonics.find(k);
+          if (hit == harmonics.end()) hit = harmonics.emplace(k, HarmonicVariables{GiNaC::symbol("h_s"), GiNaC::symbol("h_c")}).first;
+          return is_sin ? hit->second.s : hit->second.c;
+        }
+      } replace(state_ring, harmonics);
+      return replace(state_ring.to_harmonic(emitted(ring_value)));
+    };
+    for (const auto& [target, value] : f.outputs) values.push_back(to_harmonic(value));
+    for (const auto& [target, fraction] : f.fractions) {
+      values.push_back(to_harmonic(fraction.first));
+      values.push_back(to_harmonic(fraction.second));
+    }
+    // the variables: the harmonics (in frequency order), then q, q', q''
+    std::vector<StateVariable> variables;
+    for (const auto& [k, v] : harmonics) {
+      const auto [s, c] = harmonic_nodes(dag, k, base);
+      variables.push_back({v.s, s});
+      variables.push_back({v.c, c});
+    }
+    for (size_t i = 0; i < n(); ++i) {
+      variables.push_back({k_.q[i].q, dag.leaf(fmt::format("q({})", i))});
+      variables.push_back({k_.q[i].qd, dag.leaf(fmt::format("qd({})", i))});
+      variables.push_back({k_.q[i].qdd, dag.leaf(fmt::format("qdd({})", i))});
+    }
+    PolynomialEmitter emitter(dag, pool_, variables);
+    size_t next = 0;
+    for (const auto& [target, value] : f.outputs) form.outputs.push_back({target, emitter.emit(values[next++])});
+    for (const auto& [target, fraction] : f.fractions) {
+      const int top = emitter.emit(values[next++]);
+      form.outputs.push_back({target, dag.div(top, emitter.emit(values[next++]))});
+    }
+    form.body = emit_body(dag, form.outputs, "S");
+    return form;
+  }
+
+  // sin(k.x) and cos(k.x) from the angles' (k's first non-zero entry is positive), one
+  // angle at a time: sin(A + x) = sA cx + cA sx, cos(A + x) = cA cx - sA sx (and A - x).
+  static std::pair<int, int> harmonic_nodes(Dag& dag, const std::vector<int>& k, const std::vector<std::pair<int, int>>& base) {
+    int s = -1, c = -1;  // -1: the empty sum, sin 0 and cos 1
+    for (size_t j = 0; j < k.size(); ++j) {
+      const int steps = k[j] < 0 ? -k[j] : k[j];
+      const auto [sx, cx] = base[j];
+      for (int n = 0; n < steps; ++n) {
+        if (s < 0) {
+          if (k[j] < 0) throw std::logic_error("a harmonic must start with a positive multiple");
+          s = sx;
+          c = cx;
+        } else if (k[j] > 0) {
+          const int s_next = dag.add(dag.mul(s, cx), dag.mul(c, sx));
+          c = dag.sub(dag.mul(c, cx), dag.mul(s, sx));
+          s = s_next;
+        } else {
+          const int s_next = dag.sub(dag.mul(s, cx), dag.mul(c, sx));
+          c = dag.add(dag.mul(c, cx), dag.mul(s, sx));
+          s = s_next;
+        }
+      }
+    }
+    if (s < 0) throw std::logic_error("the constant harmonic has no sine or cosine node");
+    return {s, c};
+  }
+
+  // Code generation decides per function: the harmonic form where it takes fewer operations.
+  OptimisedFunction optimised_function(const FunctionSpec& f) {
+    const ConstantPool before = pool_;
+    Form ring = ring_form(f);
+    const ConstantPool with_ring = pool_;
+    pool_ = before;
+    Form harmonic = harmonic_form(f);
+    const bool use_harmonic = harmonic.body.ops.total() < ring.body.ops.total();
+    if (!use_harmonic) pool_ = with_ring;
+    const Form& form = use_harmonic ? harmonic : ring;
+    Dag dag = form.dag;  // trig_arguments adds nothing new: the angle nodes exist
     const TrigArguments trig = trig_arguments(dag);
-    const EmittedBody given = emit_body(dag, outputs, "S", trig.names);
-    return {assemble(f, body.lines, body.ops), assemble(f, with_named_trig(given, trig), given.ops, true)};
+    const EmittedBody given = emit_body(dag, form.outputs, "S", trig.names);
+    return {assemble(f, form.body.lines, form.body.ops), assemble(f, with_named_trig(given, trig), given.ops, true)};
   }
 
   // Trig: sin and cos of each state angle, computed once by trig(k, q), and an overload of
@@ -319,8 +514,14 @@ class HeaderWriter {
   // step's position and Jacobian, the torques' dynamics and accelerations) share them.
   std::string trig_section() {
     const std::vector<StateAngle> angles = state_angles();
-    std::string names;
-    for (const StateAngle& a : angles) names += (names.empty() ? "" : ", ") + ("\"" + a.angle->name + "\"");
+    std::string names, definitions;
+    for (const StateAngle& a : angles) {
+      names += (names.empty() ? "" : ", ") + ("\"" + a.angle->name + "\"");
+      const auto hit = emitted_definitions_.find(a.angle->name);
+      if (hit != emitted_definitions_.end())
+        definitions += fmt::format("{}{} = {}", definitions.empty() ? "" : ", ", hit->first, hit->second);
+    }
+    const std::string note = definitions.empty() ? "" : "/// The absolute angles of bodies among them: " + definitions + ".\n";
     Dag dag;
     std::vector<Output> outputs;
     for (size_t j = 0; j < angles.size(); ++j) {
@@ -330,13 +531,14 @@ class HeaderWriter {
     }
     const EmittedBody body = emit_body(dag, outputs, "S");
     std::string out = fmt::format(
+        "/// The angles whose sines and cosines the functions take.\n{}"
         "inline constexpr int kAngles = {};\n"
         "inline constexpr const char* kAngleNames[kAngles] = {{{}}};\n\n"
         "/// Sine and cosine of each angle of the state (kAngleNames order).\n"
         "template <class S>\nstruct Trig {{\n  S s[kAngles], c[kAngles];\n}};\n\n"
         "/// The state's sines and cosines, once.\n{}template <class S>\nTrig<S> trig(const Constants<S>& k, const Vector<S>& q) {{\n"
         "  using std::cos;\n  using std::sin;\n  Trig<S> out;\n",
-        angles.size(), names, ops_comment(body.ops));
+        note, angles.size(), names, ops_comment(body.ops));
     for (const std::string& l : body.lines) out += "  " + l + "\n";
     return out + "  return out;\n}\n\n";
   }
@@ -373,7 +575,13 @@ class HeaderWriter {
         "/// The constants for one set of parameters.\n" + ops_comment(body.ops) +
         "template <class S>\nConstants<S> constants(const Params<S>& p) {\n  using std::cos;\n  using std::sin;\n  Constants<S> k;\n";
     for (const BaseAngle& a : ring_.angles()) {
-      if (robot_.has_parameter(a.name)) out += fmt::format("  const S s_{0} = sin(p.{0});\n  const S c_{0} = cos(p.{0});\n", a.name);
+      if (!robot_.has_parameter(a.name)) continue;
+      // only what some constant reads (the emitted angles may have removed them)
+      const auto reads = [&](const GiNaC::symbol& v) {
+        return std::any_of(pool_.constants().begin(), pool_.constants().end(), [&](const NamedConstant& c) { return c.value.has(v); });
+      };
+      if (reads(a.s)) out += fmt::format("  const S s_{0} = sin(p.{0});\n", a.name);
+      if (reads(a.c)) out += fmt::format("  const S c_{0} = cos(p.{0});\n", a.name);
     }
     for (const std::string& l : body.lines) out += "  " + l + "\n";
     return out + "  return k;\n}\n\n";
@@ -406,6 +614,9 @@ class HeaderWriter {
   std::string robot_ns_;
   ModelFunctions catalogue_;
   ConstantPool pool_;
+  TrigRing emitted_ring_;                                   // the base angles of the emitted code
+  GiNaC::exmap to_emitted_;                                 // s_th1L -> s_shankL c_beta - c_shankL s_beta, ...
+  std::map<std::string, std::string> emitted_definitions_;  // shankL -> "beta + th1L"
 };
 
 }  // namespace
