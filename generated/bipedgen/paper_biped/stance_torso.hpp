@@ -228,15 +228,15 @@ Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
   const S t2 = sin(t0);
   const S t3 = sin(q(1));
   const S t4 = cos(q(1));
-  const S t5 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
-  const S t6 = sin(q(2));
-  const S t7 = cos(q(2));
-  const S t8 = (t2 * t6 + t1 * t7) * k.k6 + t7 * k.k7;
-  const S t9 = (t3 * t6 + t4 * t7) * k.k9;
+  const S t5 = sin(q(2));
+  const S t6 = cos(q(2));
+  const S t7 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
+  const S t8 = (t2 * t5 + t1 * t6) * k.k6 + t6 * k.k7;
+  const S t9 = (t3 * t5 + t4 * t6) * k.k9;
   out(0, 0) = k.k2 + t1 * k.k3;
-  out(0, 1) = t5;
+  out(0, 1) = t7;
   out(0, 2) = t8;
-  out(1, 0) = t5;
+  out(1, 0) = t7;
   out(1, 1) = k.k8;
   out(1, 2) = t9;
   out(2, 0) = t8;
@@ -246,7 +246,7 @@ Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 11 add/sub, 30 mul, 0 div, 6 sin/cos (47 in all).
+/// Operations: 11 add/sub, 25 mul, 0 div, 6 sin/cos (42 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -257,14 +257,17 @@ Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t2 = cos(q(1));
   const S t3 = cos(t0);
   const S t4 = sin(q(1));
-  const S t5 = t1 * t2 - t3 * t4;
-  const S t6 = cos(q(2));
-  const S t7 = sin(q(2));
-  const S t8 = t1 * t6 - t3 * t7;
-  const S t9 = t4 * t6 - t2 * t7;
-  out(0) = qd(1) * qd(1) * (t5 * k.k4 - t4 * k.k5) + qd(2) * qd(2) * (t8 * k.k6 - t7 * k.k7) - k.k11 * qd(0) * t1 * qd(0);
-  out(1) = k.k9 * qd(2) * t9 * qd(2) - k.k12 * qd(0) * t5 * qd(0);
-  out(2) = -(k.k13 * qd(0) * t8 * qd(0) + k.k9 * qd(1) * t9 * qd(1));
+  const S t5 = cos(q(2));
+  const S t6 = sin(q(2));
+  const S t7 = t1 * t2 - t3 * t4;
+  const S t8 = qd(1) * qd(1);
+  const S t9 = t1 * t5 - t3 * t6;
+  const S t10 = qd(2) * qd(2);
+  const S t11 = qd(0) * qd(0);
+  const S t12 = (t4 * t5 - t2 * t6) * k.k9;
+  out(0) = (t7 * k.k4 - t4 * k.k5) * t8 + (t9 * k.k6 - t6 * k.k7) * t10 - t1 * k.k11 * t11;
+  out(1) = t10 * t12 - t11 * t7 * k.k12;
+  out(2) = -(t11 * t9 * k.k13 + t8 * t12);
   return out;
 }
 
@@ -280,15 +283,15 @@ Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t2 = cos(q(1));
   const S t3 = cos(t0);
   const S t4 = sin(q(1));
-  const S t5 = t1 * t2 - t3 * t4;
-  const S t6 = cos(q(2));
-  const S t7 = sin(q(2));
-  const S t8 = t1 * t6 - t3 * t7;
-  const S t9 = t4 * t6 - t2 * t7;
+  const S t5 = cos(q(2));
+  const S t6 = sin(q(2));
+  const S t7 = t1 * t2 - t3 * t4;
+  const S t8 = t1 * t5 - t3 * t6;
+  const S t9 = t4 * t5 - t2 * t6;
   out(0, 0) = -(k.k11 * t1 * qd(0));
-  out(0, 1) = qd(1) * (t5 * k.k4 - t4 * k.k5);
-  out(0, 2) = qd(2) * (t8 * k.k6 - t7 * k.k7);
-  out(1, 0) = -(k.k12 * t5 * qd(0));
+  out(0, 1) = qd(1) * (t7 * k.k4 - t4 * k.k5);
+  out(0, 2) = qd(2) * (t8 * k.k6 - t6 * k.k7);
+  out(1, 0) = -(k.k12 * t7 * qd(0));
   out(1, 1) = S(0);
   out(1, 2) = k.k9 * t9 * qd(2);
   out(2, 0) = -(k.k13 * t8 * qd(0));
@@ -314,7 +317,7 @@ Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 20 add/sub, 45 mul, 0 div, 6 sin/cos (71 in all).
+/// Operations: 20 add/sub, 40 mul, 0 div, 6 sin/cos (66 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   using std::cos;
@@ -324,29 +327,32 @@ void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Ma
   const S t2 = sin(t0);
   const S t3 = sin(q(1));
   const S t4 = cos(q(1));
-  const S t5 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
-  const S t6 = sin(q(2));
-  const S t7 = cos(q(2));
-  const S t8 = (t2 * t6 + t1 * t7) * k.k6 + t7 * k.k7;
-  const S t9 = (t3 * t6 + t4 * t7) * k.k9;
+  const S t5 = sin(q(2));
+  const S t6 = cos(q(2));
+  const S t7 = (t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5;
+  const S t8 = (t2 * t5 + t1 * t6) * k.k6 + t6 * k.k7;
+  const S t9 = (t3 * t5 + t4 * t6) * k.k9;
   const S t10 = t2 * t4 - t1 * t3;
-  const S t11 = t2 * t7 - t1 * t6;
-  const S t12 = t3 * t7 - t4 * t6;
+  const S t11 = qd(1) * qd(1);
+  const S t12 = t2 * t6 - t1 * t5;
+  const S t13 = qd(2) * qd(2);
+  const S t14 = qd(0) * qd(0);
+  const S t15 = (t3 * t6 - t4 * t5) * k.k9;
   H(0, 0) = k.k2 + t1 * k.k3;
-  H(0, 1) = t5;
+  H(0, 1) = t7;
   H(0, 2) = t8;
-  H(1, 0) = t5;
+  H(1, 0) = t7;
   H(1, 1) = k.k8;
   H(1, 2) = t9;
   H(2, 0) = t8;
   H(2, 1) = t9;
   H(2, 2) = k.k10;
-  c(0) = qd(1) * qd(1) * (t10 * k.k4 - t3 * k.k5) + qd(2) * qd(2) * (t11 * k.k6 - t6 * k.k7) - k.k11 * qd(0) * t2 * qd(0);
-  c(1) = k.k9 * qd(2) * t12 * qd(2) - k.k12 * qd(0) * t10 * qd(0);
-  c(2) = -(k.k13 * qd(0) * t11 * qd(0) + k.k9 * qd(1) * t12 * qd(1));
+  c(0) = (t10 * k.k4 - t3 * k.k5) * t11 + (t12 * k.k6 - t5 * k.k7) * t13 - t2 * k.k11 * t14;
+  c(1) = t13 * t15 - t14 * t10 * k.k12;
+  c(2) = -(t14 * t12 * k.k13 + t11 * t15);
   G(0) = -(t2 * k.k14);
   G(1) = -(t3 * k.k15);
-  G(2) = -(t6 * k.k16);
+  G(2) = -(t5 * k.k16);
 }
 
 /// Kinetic energy T(q, q') by (9).
@@ -382,7 +388,7 @@ S P(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 57 add/sub, 112 mul, 0 div, 6 sin/cos (175 in all).
+/// Operations: 57 add/sub, 102 mul, 0 div, 6 sin/cos (165 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
@@ -392,49 +398,49 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const
   const S t2 = sin(t0);
   const S t3 = cos(q(1));
   const S t4 = sin(q(1));
-  const S t5 = t2 * t3 - t1 * t4;
-  const S t6 = t5 * k.k4 - t4 * k.k5;
-  const S t7 = t2 * t4 + t1 * t3;
-  const S t8 = t7 * k.k4 + t3 * k.k5;
-  const S t9 = cos(q(2));
-  const S t10 = sin(q(2));
-  const S t11 = t2 * t9 - t1 * t10;
-  const S t12 = t11 * k.k6 - t10 * k.k7;
-  const S t13 = t2 * t10 + t1 * t9;
-  const S t14 = t13 * k.k6 + t9 * k.k7;
-  const S t15 = qd(0) * qd(0);
-  const S t16 = t4 * t9 - t3 * t10;
-  const S t17 = t16 * qd(2);
-  const S t18 = t4 * t10 + t3 * t9;
-  const S t19 = t5 * qd(0);
-  const S t20 = t11 * qd(0);
-  const S t21 = t16 * qd(1);
-  const S t22 = qd(0) * t7 * qd(0);
-  const S t23 = k.k9 * qd(2) * t18 * qd(2);
-  const S t24 = k.k9 * t16 * qdd(2);
-  const S t25 = qd(0) * t13 * qd(0);
-  const S t26 = k.k9 * qd(1) * t18 * qd(1);
-  const S t27 = k.k9 * t16 * qdd(1);
-  tau(0) = qdd(0) * (k.k2 + t1 * k.k3) + qd(1) * qd(1) * t6 + qdd(1) * t8 + qd(2) * qd(2) * t12 + qdd(2) * t14 - t2 * (k.k14 + k.k11 * t15);
-  tau(1) = qdd(0) * t8 + k.k9 * qd(2) * t17 + k.k9 * t18 * qdd(2) + qdd(1) * k.k8 - k.k12 * qd(0) * t19 - t4 * k.k15;
-  tau(2) = qdd(0) * t14 + k.k9 * t18 * qdd(1) + qdd(2) * k.k10 - k.k13 * qd(0) * t20 - k.k9 * qd(1) * t21 - t10 * k.k16;
-  tau_q(0, 0) = k.k12 * qd(1) * t7 * qd(1) + k.k13 * qd(2) * t13 * qd(2) - k.k25 * t2 * qdd(0) - k.k13 * t11 * qdd(2) - k.k12 * t5 * qdd(1) - t1 * (k.k23 + t15 * k.k24);
+  const S t5 = cos(q(2));
+  const S t6 = sin(q(2));
+  const S t7 = t2 * t3 - t1 * t4;
+  const S t8 = t7 * k.k4 - t4 * k.k5;
+  const S t9 = qd(1) * qd(1);
+  const S t10 = t2 * t4 + t1 * t3;
+  const S t11 = t10 * k.k4 + t3 * k.k5;
+  const S t12 = t2 * t5 - t1 * t6;
+  const S t13 = t12 * k.k6 - t6 * k.k7;
+  const S t14 = qd(2) * qd(2);
+  const S t15 = t2 * t6 + t1 * t5;
+  const S t16 = t15 * k.k6 + t5 * k.k7;
+  const S t17 = qd(0) * qd(0);
+  const S t18 = t4 * t5 - t3 * t6;
+  const S t19 = t18 * k.k9;
+  const S t20 = t4 * t6 + t3 * t5;
+  const S t21 = t10 * k.k12;
+  const S t22 = t15 * k.k13;
+  const S t23 = t20 * k.k9;
+  const S t24 = t14 * t23;
+  const S t25 = k.k9 * t18 * qdd(2);
+  const S t26 = t9 * t23;
+  const S t27 = k.k9 * t18 * qdd(1);
+  tau(0) = qdd(0) * (k.k2 + t1 * k.k3) + t8 * t9 + qdd(1) * t11 + t13 * t14 + qdd(2) * t16 - t2 * (k.k14 + k.k11 * t17);
+  tau(1) = qdd(0) * t11 + t14 * t19 + k.k9 * t20 * qdd(2) + qdd(1) * k.k8 - t17 * t7 * k.k12 - t4 * k.k15;
+  tau(2) = qdd(0) * t16 + k.k9 * t20 * qdd(1) + qdd(2) * k.k10 - t17 * t12 * k.k13 - t9 * t19 - t6 * k.k16;
+  tau_q(0, 0) = t9 * t21 + t14 * t22 - k.k25 * t2 * qdd(0) - k.k13 * t12 * qdd(2) - k.k12 * t7 * qdd(1) - t1 * (k.k23 + t17 * k.k24);
   tau_qd(0, 0) = -(k.k25 * t2 * qd(0));
-  tau_q(0, 1) = qdd(1) * t6 - qd(1) * qd(1) * t8;
-  tau_qd(0, 1) = qd(1) * (t5 * k.k26 - t4 * k.k27);
-  tau_q(0, 2) = qdd(2) * t12 - qd(2) * qd(2) * t14;
-  tau_qd(0, 2) = qd(2) * (t11 * k.k28 - t10 * k.k29);
-  tau_q(1, 0) = -(k.k30 * t22 + k.k12 * t5 * qdd(0));
-  tau_qd(1, 0) = -(t19 * k.k31);
-  tau_q(1, 1) = qdd(0) * t6 + t23 + k.k12 * t22 - t3 * k.k15 - t24;
+  tau_q(0, 1) = qdd(1) * t8 - t9 * t11;
+  tau_qd(0, 1) = qd(1) * (t7 * k.k26 - t4 * k.k27);
+  tau_q(0, 2) = qdd(2) * t13 - t14 * t16;
+  tau_qd(0, 2) = qd(2) * (t12 * k.k28 - t6 * k.k29);
+  tau_q(1, 0) = -(t17 * t10 * k.k30 + k.k12 * t7 * qdd(0));
+  tau_qd(1, 0) = -(k.k31 * t7 * qd(0));
+  tau_q(1, 1) = qdd(0) * t8 + t24 + t17 * t21 - t3 * k.k15 - t25;
   tau_qd(1, 1) = S(0);
-  tau_q(1, 2) = t24 - t23;
-  tau_qd(1, 2) = t17 * k.k32;
-  tau_q(2, 0) = -(k.k33 * t25 + k.k13 * t11 * qdd(0));
-  tau_qd(2, 0) = -(t20 * k.k34);
+  tau_q(1, 2) = t25 - t24;
+  tau_qd(1, 2) = k.k32 * t18 * qd(2);
+  tau_q(2, 0) = -(t17 * t15 * k.k33 + k.k13 * t12 * qdd(0));
+  tau_qd(2, 0) = -(k.k34 * t12 * qd(0));
   tau_q(2, 1) = -(t26 + t27);
-  tau_qd(2, 1) = -(t21 * k.k32);
-  tau_q(2, 2) = qdd(0) * t12 + t27 + t26 + k.k13 * t25 - t9 * k.k16;
+  tau_qd(2, 1) = -(k.k32 * t18 * qd(1));
+  tau_q(2, 2) = qdd(0) * t13 + t27 + t26 + t17 * t22 - t5 * k.k16;
   tau_qd(2, 2) = S(0);
 }
 
@@ -449,26 +455,26 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t1 = sin(t0);
   const S t2 = cos(t0);
   const S t3 = sin(q(1));
-  const S t4 = q(0) + t1 * k.k37;
-  const S t5 = cos(q(1));
-  const S t6 = k.k36 + t2 * k.k37;
-  const S t7 = t4 + t3 * k.k39;
-  const S t8 = t6 + t5 * k.k39;
-  const S t9 = sin(q(2));
-  const S t10 = cos(q(2));
+  const S t4 = cos(q(1));
+  const S t5 = sin(q(2));
+  const S t6 = cos(q(2));
+  const S t7 = q(0) + t1 * k.k37;
+  const S t8 = k.k36 + t2 * k.k37;
+  const S t9 = t7 + t3 * k.k39;
+  const S t10 = t8 + t4 * k.k39;
   out(0, 0) = q(0) + t1 * k.k35;
   out(1, 0) = k.k36 + t2 * k.k35;
-  out(0, 1) = t3 * k.k38 + t4;
-  out(1, 1) = t5 * k.k38 + t6;
-  out(0, 2) = t7;
-  out(1, 2) = t8;
-  out(0, 3) = t7 + t9 * k.k40;
-  out(1, 3) = t8 + t10 * k.k40;
+  out(0, 1) = t3 * k.k38 + t7;
+  out(1, 1) = t4 * k.k38 + t8;
+  out(0, 2) = t9;
+  out(1, 2) = t10;
+  out(0, 3) = t9 + t5 * k.k40;
+  out(1, 3) = t10 + t6 * k.k40;
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 25 add/sub, 40 mul, 0 div, 6 sin/cos (71 in all).
+/// Operations: 25 add/sub, 41 mul, 0 div, 6 sin/cos (72 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -477,30 +483,29 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = sin(t0);
-  const S t3 = qd(0) * t2 * qd(0);
-  const S t4 = qd(0) * t1 * qd(0);
-  const S t5 = t2 * qdd(0);
-  const S t6 = qdd(0) * (S(1) + t1 * k.k43);
-  const S t7 = cos(q(1));
-  const S t8 = t7 * qdd(1);
-  const S t9 = t3 * k.k44;
-  const S t10 = sin(q(1));
-  const S t11 = qd(1) * t10 * qd(1);
-  const S t12 = t10 * qdd(1);
-  const S t13 = qd(1) * t7 * qd(1);
-  const S t14 = t4 * k.k44 + t5 * k.k43;
-  const S t15 = t8 * k.k39 - t9 - t11 * k.k39;
-  const S t16 = t12 * k.k39 + t14 + t13 * k.k39;
-  const S t17 = cos(q(2));
-  const S t18 = sin(q(2));
-  out(0, 0) = qdd(0) * (t1 * k.k41 + S(1)) - k.k42 * t3;
-  out(1, 0) = -(k.k42 * t4 + k.k41 * t5);
-  out(0, 1) = t6 + k.k38 * t8 - t9 - k.k38 * t11;
-  out(1, 1) = -(k.k38 * t12 + k.k38 * t13 + t14);
-  out(0, 2) = t6 + t15;
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(1));
+  const S t5 = cos(q(2));
+  const S t6 = sin(q(2));
+  const S t7 = qd(0) * qd(0);
+  const S t8 = t2 * qdd(0);
+  const S t9 = qdd(0) * (S(1) + t1 * k.k43);
+  const S t10 = t3 * qdd(1);
+  const S t11 = t7 * t2 * k.k44;
+  const S t12 = qd(1) * qd(1);
+  const S t13 = t4 * qdd(1);
+  const S t14 = t7 * t1 * k.k44 + t8 * k.k43;
+  const S t15 = t10 * k.k39 - t11 - t12 * t4 * k.k39;
+  const S t16 = t13 * k.k39 + t14 + t12 * t3 * k.k39;
+  const S t17 = qd(2) * qd(2);
+  out(0, 0) = qdd(0) * (t1 * k.k41 + S(1)) - t2 * k.k42 * t7;
+  out(1, 0) = -(t7 * t1 * k.k42 + k.k41 * t8);
+  out(0, 1) = t9 + k.k38 * t10 - t11 - t4 * k.k38 * t12;
+  out(1, 1) = -(k.k38 * t13 + t12 * t3 * k.k38 + t14);
+  out(0, 2) = t9 + t15;
   out(1, 2) = -t16;
-  out(0, 3) = t6 + t15 + k.k40 * t17 * qdd(2) - k.k40 * qd(2) * t18 * qd(2);
-  out(1, 3) = -(k.k40 * t18 * qdd(2) + t16 + k.k40 * qd(2) * t17 * qd(2));
+  out(0, 3) = t9 + t15 + k.k40 * t5 * qdd(2) - t6 * k.k40 * t17;
+  out(1, 3) = -(k.k40 * t6 * qdd(2) + t16 + t17 * t5 * k.k40);
   return out;
 }
 
@@ -513,22 +518,22 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   Points<S> out;
   const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = sin(t0);
-  const S t2 = q(0) + t1 * k.k37;
-  const S t3 = cos(t0);
-  const S t4 = k.k36 + t3 * k.k37;
-  const S t5 = sin(q(1));
-  const S t6 = cos(q(1));
+  const S t2 = cos(t0);
+  const S t3 = sin(q(1));
+  const S t4 = cos(q(1));
+  const S t5 = q(0) + t1 * k.k37;
+  const S t6 = k.k36 + t2 * k.k37;
   out(0, 0) = q(0);
   out(1, 0) = k.k36;
-  out(0, 1) = t2;
-  out(1, 1) = t4;
-  out(0, 2) = t2 + t5 * k.k39;
-  out(1, 2) = t4 + t6 * k.k39;
+  out(0, 1) = t5;
+  out(1, 1) = t6;
+  out(0, 2) = t5 + t3 * k.k39;
+  out(1, 2) = t6 + t4 * k.k39;
   return out;
 }
 
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes.
-/// Operations: 39 add/sub, 59 mul, 1 div, 6 sin/cos (105 in all).
+/// Operations: 39 add/sub, 54 mul, 1 div, 6 sin/cos (100 in all).
 template <class S>
 S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -541,19 +546,24 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t4 = sin(q(1));
   const S t5 = cos(q(2));
   const S t6 = sin(q(2));
-  const S t7 = k.k46 - k.k11 * qd(0) * t1 * qd(0) - k.k20 * t2 * qdd(0) - k.k5 * qd(1) * t3 * qd(1) - k.k5 * t4 * qdd(1) - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t6 * qdd(2);
-  const S t8 = t2 * t3 - t1 * t4;
-  const S t9 = t2 * t5 - t1 * t6;
-  const S t10 = (t4 * t5 - t3 * t6) * k.k9;
-  const S t11 = (t4 * t6 + t3 * t5) * k.k9;
-  const S t12 = t2 * t6 + t1 * t5;
-  const S t13 = t2 * t4 + t1 * t3;
-  out = (q(0) * t7 + qd(0) * qd(0) * (t8 * k.k12 + t2 * k.k20 + t9 * k.k13) + qd(1) * qd(1) * (t10 + t4 * k.k50 - t8 * k.k49) + qd(2) * qd(2) * (t6 * k.k51 - t9 * k.k48 - t10) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t11 + k.k10 + t12 * k.k48) - qdd(1) * (t11 + t3 * k.k50 + k.k8 + t13 * k.k49) - qdd(0) * (t5 * k.k7 + t3 * k.k5 + t13 * k.k4 + t12 * k.k6 + k.k45 + t1 * k.k47)) / t7;
+  const S t7 = qd(0) * qd(0);
+  const S t8 = t3 * k.k5;
+  const S t9 = qd(1) * qd(1);
+  const S t10 = t5 * k.k7;
+  const S t11 = qd(2) * qd(2);
+  const S t12 = k.k46 - t1 * k.k11 * t7 - k.k20 * t2 * qdd(0) - t8 * t9 - k.k5 * t4 * qdd(1) - t10 * t11 - k.k7 * t6 * qdd(2);
+  const S t13 = t2 * t3 - t1 * t4;
+  const S t14 = t2 * t5 - t1 * t6;
+  const S t15 = (t4 * t5 - t3 * t6) * k.k9;
+  const S t16 = (t4 * t6 + t3 * t5) * k.k9;
+  const S t17 = t2 * t6 + t1 * t5;
+  const S t18 = t2 * t4 + t1 * t3;
+  out = (q(0) * t12 + t7 * (t13 * k.k12 + t2 * k.k20 + t14 * k.k13) + t9 * (t15 + t4 * k.k50 - t13 * k.k49) + t11 * (t6 * k.k51 - t14 * k.k48 - t15) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t16 + k.k10 + t17 * k.k48) - qdd(1) * (t16 + t3 * k.k50 + k.k8 + t18 * k.k49) - qdd(0) * (t10 + t8 + t18 * k.k4 + t17 * k.k6 + k.k45 + t1 * k.k47)) / t12;
   return out;
 }
 
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.)
-/// Operations: 39 add/sub, 59 mul, 0 div, 6 sin/cos (104 in all).
+/// Operations: 39 add/sub, 54 mul, 0 div, 6 sin/cos (99 in all).
 template <class S>
 S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -566,13 +576,18 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t4 = sin(q(1));
   const S t5 = cos(q(2));
   const S t6 = sin(q(2));
-  const S t7 = t2 * t3 - t1 * t4;
-  const S t8 = t2 * t5 - t1 * t6;
-  const S t9 = (t4 * t5 - t3 * t6) * k.k9;
-  const S t10 = (t4 * t6 + t3 * t5) * k.k9;
-  const S t11 = t2 * t6 + t1 * t5;
-  const S t12 = t2 * t4 + t1 * t3;
-  out = q(0) * (k.k46 - k.k11 * qd(0) * t1 * qd(0) - k.k20 * t2 * qdd(0) - k.k5 * qd(1) * t3 * qd(1) - k.k5 * t4 * qdd(1) - k.k7 * qd(2) * t5 * qd(2) - k.k7 * t6 * qdd(2)) + qd(0) * qd(0) * (t7 * k.k12 + t2 * k.k20 + t8 * k.k13) + qd(1) * qd(1) * (t9 + t4 * k.k50 - t7 * k.k49) + qd(2) * qd(2) * (t6 * k.k51 - t8 * k.k48 - t9) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t10 + k.k10 + t11 * k.k48) - qdd(1) * (t10 + t3 * k.k50 + k.k8 + t12 * k.k49) - qdd(0) * (t5 * k.k7 + t3 * k.k5 + t12 * k.k4 + t11 * k.k6 + k.k45 + t1 * k.k47);
+  const S t7 = qd(0) * qd(0);
+  const S t8 = t3 * k.k5;
+  const S t9 = qd(1) * qd(1);
+  const S t10 = t5 * k.k7;
+  const S t11 = qd(2) * qd(2);
+  const S t12 = t2 * t3 - t1 * t4;
+  const S t13 = t2 * t5 - t1 * t6;
+  const S t14 = (t4 * t5 - t3 * t6) * k.k9;
+  const S t15 = (t4 * t6 + t3 * t5) * k.k9;
+  const S t16 = t2 * t6 + t1 * t5;
+  const S t17 = t2 * t4 + t1 * t3;
+  out = q(0) * (k.k46 - t1 * k.k11 * t7 - k.k20 * t2 * qdd(0) - t8 * t9 - k.k5 * t4 * qdd(1) - t10 * t11 - k.k7 * t6 * qdd(2)) + t7 * (t12 * k.k12 + t2 * k.k20 + t13 * k.k13) + t9 * (t14 + t4 * k.k50 - t12 * k.k49) + t11 * (t6 * k.k51 - t13 * k.k48 - t14) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t15 + k.k10 + t16 * k.k48) - qdd(1) * (t15 + t3 * k.k50 + k.k8 + t17 * k.k49) - qdd(0) * (t10 + t8 + t17 * k.k4 + t16 * k.k6 + k.k45 + t1 * k.k47);
   return out;
 }
 
@@ -590,12 +605,12 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   const S t4 = q(0) * k.k0 + k.k1;
   const S t5 = cos(t4);
   const S t6 = sin(t4);
-  out = k.k46 - k.k7 * qd(2) * t0 * qd(2) - k.k7 * t1 * qdd(2) - k.k5 * qd(1) * t2 * qd(1) - k.k5 * t3 * qdd(1) - k.k11 * qd(0) * t5 * qd(0) - k.k20 * t6 * qdd(0);
+  out = k.k46 - t0 * k.k7 * qd(2) * qd(2) - k.k7 * t1 * qdd(2) - t2 * k.k5 * qd(1) * qd(1) - k.k5 * t3 * qdd(1) - t5 * k.k11 * qd(0) * qd(0) - k.k20 * t6 * qdd(0);
   return out;
 }
 
 /// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.)
-/// Operations: 45 add/sub, 74 mul, 0 div, 6 sin/cos (125 in all).
+/// Operations: 45 add/sub, 66 mul, 0 div, 6 sin/cos (117 in all).
 template <class S>
 Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -608,21 +623,26 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q
   const S t4 = sin(t0);
   const S t5 = sin(q(1));
   const S t6 = sin(q(2));
-  const S t7 = k.k46 - k.k11 * qd(0) * t1 * qd(0) - k.k20 * t4 * qdd(0) - k.k5 * qd(1) * t3 * qd(1) - k.k5 * t5 * qdd(1) - k.k7 * qd(2) * t2 * qd(2) - k.k7 * t6 * qdd(2);
-  const S t8 = t4 * t3 - t1 * t5;
-  const S t9 = t4 * t2 - t1 * t6;
-  const S t10 = (t5 * t2 - t3 * t6) * k.k9;
-  const S t11 = (t5 * t6 + t3 * t2) * k.k9;
-  const S t12 = t4 * t6 + t1 * t2;
-  const S t13 = t4 * t5 + t1 * t3;
-  out(0) = qdd(0) * (k.k52 + t1 * k.k20) + k.k7 * t2 * qdd(2) + k.k5 * t3 * qdd(1) - k.k11 * qd(0) * t4 * qd(0) - k.k5 * qd(1) * t5 * qd(1) - k.k7 * qd(2) * t6 * qd(2);
-  out(1) = t7;
-  out(2) = q(0) * t7 + qd(0) * qd(0) * (t8 * k.k12 + t4 * k.k20 + t9 * k.k13) + qd(1) * qd(1) * (t10 + t5 * k.k50 - t8 * k.k49) + qd(2) * qd(2) * (t6 * k.k51 - t9 * k.k48 - t10) + t6 * k.k16 + t4 * k.k22 + t5 * k.k15 - qdd(2) * (t2 * k.k51 + t11 + k.k10 + t12 * k.k48) - qdd(1) * (t11 + t3 * k.k50 + k.k8 + t13 * k.k49) - qdd(0) * (t2 * k.k7 + t3 * k.k5 + t13 * k.k4 + t12 * k.k6 + k.k45 + t1 * k.k47);
+  const S t7 = qd(0) * qd(0);
+  const S t8 = qd(1) * qd(1);
+  const S t9 = qd(2) * qd(2);
+  const S t10 = t3 * k.k5;
+  const S t11 = t2 * k.k7;
+  const S t12 = k.k46 - t7 * t1 * k.k11 - k.k20 * t4 * qdd(0) - t8 * t10 - k.k5 * t5 * qdd(1) - t9 * t11 - k.k7 * t6 * qdd(2);
+  const S t13 = t4 * t3 - t1 * t5;
+  const S t14 = t4 * t2 - t1 * t6;
+  const S t15 = (t5 * t2 - t3 * t6) * k.k9;
+  const S t16 = (t5 * t6 + t3 * t2) * k.k9;
+  const S t17 = t4 * t6 + t1 * t2;
+  const S t18 = t4 * t5 + t1 * t3;
+  out(0) = qdd(0) * (k.k52 + t1 * k.k20) + k.k7 * t2 * qdd(2) + k.k5 * t3 * qdd(1) - t4 * k.k11 * t7 - t5 * k.k5 * t8 - t6 * k.k7 * t9;
+  out(1) = t12;
+  out(2) = q(0) * t12 + t7 * (t13 * k.k12 + t4 * k.k20 + t14 * k.k13) + t8 * (t15 + t5 * k.k50 - t13 * k.k49) + t9 * (t6 * k.k51 - t14 * k.k48 - t15) + t6 * k.k16 + t4 * k.k22 + t5 * k.k15 - qdd(2) * (t2 * k.k51 + t16 + k.k10 + t17 * k.k48) - qdd(1) * (t16 + t3 * k.k50 + k.k8 + t18 * k.k49) - qdd(0) * (t11 + t10 + t18 * k.k4 + t17 * k.k6 + k.k45 + t1 * k.k47);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order.
-/// Operations: 94 add/sub, 137 mul, 0 div, 6 sin/cos (237 in all).
+/// Operations: 94 add/sub, 125 mul, 0 div, 6 sin/cos (225 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -630,72 +650,68 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   Eigen::Matrix<S, 3, 3 * kDof> out;
   const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
-  const S t2 = t1 * qd(0);
-  const S t3 = sin(t0);
-  const S t4 = cos(q(1));
-  const S t5 = t4 * qd(1);
-  const S t6 = sin(q(1));
-  const S t7 = cos(q(2));
-  const S t8 = t7 * qd(2);
-  const S t9 = sin(q(2));
-  const S t10 = t3 * qd(0);
-  const S t11 = t6 * qd(1);
-  const S t12 = t9 * qd(2);
-  const S t13 = t4 * k.k5;
-  const S t14 = t7 * k.k7;
-  const S t15 = t3 * k.k20;
-  const S t16 = t6 * k.k5;
-  const S t17 = t9 * k.k7;
-  const S t18 = t3 * t4 - t1 * t6;
-  const S t19 = t3 * t7 - t1 * t9;
-  const S t20 = q(0) * t1;
-  const S t21 = t3 * t6 + t1 * t4;
-  const S t22 = q(0) * t3;
-  const S t23 = t3 * t9 + t1 * t7;
+  const S t2 = sin(t0);
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(1));
+  const S t5 = cos(q(2));
+  const S t6 = sin(q(2));
+  const S t7 = qd(0) * qd(0);
+  const S t8 = t3 * k.k5;
+  const S t9 = qd(1) * qd(1);
+  const S t10 = t5 * k.k7;
+  const S t11 = qd(2) * qd(2);
+  const S t12 = t4 * k.k5;
+  const S t13 = t6 * k.k7;
+  const S t14 = t2 * k.k20;
+  const S t15 = t2 * t3 - t1 * t4;
+  const S t16 = t2 * t5 - t1 * t6;
+  const S t17 = q(0) * t1;
+  const S t18 = t2 * t4 + t1 * t3;
+  const S t19 = q(0) * t2;
+  const S t20 = t2 * t6 + t1 * t5;
+  const S t21 = t15 * k.k4;
+  const S t22 = t16 * k.k6;
+  const S t23 = t20 * k.k6;
   const S t24 = t18 * k.k4;
-  const S t25 = t19 * k.k6;
-  const S t26 = t23 * k.k6;
-  const S t27 = t21 * k.k4;
-  const S t28 = t6 * t9 + t4 * t7;
-  const S t29 = t28 * k.k9;
-  const S t30 = k.k5 * q(0) * t6;
-  const S t31 = t21 * k.k49;
-  const S t32 = t4 * k.k50;
-  const S t33 = t6 * t7 - t4 * t9;
-  const S t34 = t33 * k.k9;
-  const S t35 = q(0) * t4;
-  const S t36 = k.k7 * q(0) * t9;
-  const S t37 = t7 * k.k51;
-  const S t38 = t23 * k.k48;
-  const S t39 = q(0) * t7;
-  const S t40 = t33 * k.k32;
-  out(0, 0) = -(k.k24 * qd(0) * t2 + k.k11 * t3 * qdd(0));
-  out(0, 1) = -(k.k5 * qd(1) * t5 + k.k5 * t6 * qdd(1));
-  out(0, 2) = -(k.k7 * qd(2) * t8 + k.k7 * t9 * qdd(2));
-  out(0, 3) = -(k.k25 * t10);
-  out(0, 4) = -(k.k27 * t11);
-  out(0, 5) = -(k.k29 * t12);
+  const S t25 = (t4 * t6 + t3 * t5) * k.k9;
+  const S t26 = k.k5 * q(0) * t4;
+  const S t27 = t18 * k.k49;
+  const S t28 = t3 * k.k50;
+  const S t29 = t4 * t5 - t3 * t6;
+  const S t30 = t29 * k.k9;
+  const S t31 = q(0) * t3;
+  const S t32 = k.k7 * q(0) * t6;
+  const S t33 = t5 * k.k51;
+  const S t34 = t20 * k.k48;
+  const S t35 = q(0) * t5;
+  const S t36 = t29 * k.k32;
+  out(0, 0) = -(t1 * k.k24 * t7 + k.k11 * t2 * qdd(0));
+  out(0, 1) = -(t8 * t9 + k.k5 * t4 * qdd(1));
+  out(0, 2) = -(t10 * t11 + k.k7 * t6 * qdd(2));
+  out(0, 3) = -(k.k25 * t2 * qd(0));
+  out(0, 4) = -(k.k27 * t4 * qd(1));
+  out(0, 5) = -(k.k29 * t6 * qd(2));
   out(0, 6) = k.k52 + t1 * k.k20;
-  out(0, 7) = t13;
-  out(0, 8) = t14;
-  out(1, 0) = k.k24 * qd(0) * t10 - k.k11 * t1 * qdd(0);
-  out(1, 1) = k.k5 * qd(1) * t11 - k.k5 * t4 * qdd(1);
-  out(1, 2) = k.k7 * qd(2) * t12 - k.k7 * t7 * qdd(2);
-  out(1, 3) = -(t2 * k.k25);
-  out(1, 4) = -(t5 * k.k27);
-  out(1, 5) = -(t8 * k.k29);
-  out(1, 6) = -t15;
-  out(1, 7) = -t16;
-  out(1, 8) = -t17;
-  out(2, 0) = qdd(0) * (t18 * k.k12 + t19 * k.k13 + t15 - k.k11 * t20) + qd(0) * qd(0) * (t21 * k.k30 + k.k24 * t22 + t23 * k.k33) + qdd(1) * (t24 - t16) + qdd(2) * (t25 - t17) + k.k46 + t1 * k.k14 - qd(2) * qd(2) * (t14 + t26) - qd(1) * qd(1) * (t13 + t27);
-  out(2, 1) = qd(1) * qd(1) * (t29 + t30 + t31 + t32) + qdd(1) * (t34 + t6 * k.k50 - t18 * k.k49 - k.k5 * t35) + qdd(0) * (t16 - t24) + k.k9 * t33 * qdd(2) + t4 * k.k15 - k.k12 * qd(0) * t21 * qd(0) - k.k9 * qd(2) * t28 * qd(2);
-  out(2, 2) = qd(2) * qd(2) * (t36 + t37 + t29 + t38) + qdd(2) * (t9 * k.k51 - t19 * k.k48 - t34 - k.k7 * t39) + qdd(0) * (t17 - t25) + t7 * k.k16 - k.k13 * qd(0) * t23 * qd(0) - k.k9 * qd(1) * t28 * qd(1) - k.k9 * t33 * qdd(1);
-  out(2, 3) = qd(0) * (t18 * k.k31 + t19 * k.k34 + t3 * k.k3 - k.k25 * t20);
-  out(2, 4) = qd(1) * (t40 + t6 * k.k54 - t18 * k.k53 - k.k27 * t35);
-  out(2, 5) = qd(2) * (t9 * k.k56 - t19 * k.k55 - t40 - k.k29 * t39);
-  out(2, 6) = -(t14 + t13 + t27 + t26 + k.k20 * t22 + k.k45 + t1 * k.k47);
-  out(2, 7) = -(t29 + t30 + t32 + t31 + k.k8);
-  out(2, 8) = -(t36 + t37 + t29 + t38 + k.k10);
+  out(0, 7) = t8;
+  out(0, 8) = t10;
+  out(1, 0) = t7 * t2 * k.k24 - k.k11 * t1 * qdd(0);
+  out(1, 1) = t9 * t12 - k.k5 * t3 * qdd(1);
+  out(1, 2) = t11 * t13 - k.k7 * t5 * qdd(2);
+  out(1, 3) = -(k.k25 * t1 * qd(0));
+  out(1, 4) = -(k.k27 * t3 * qd(1));
+  out(1, 5) = -(k.k29 * t5 * qd(2));
+  out(1, 6) = -t14;
+  out(1, 7) = -t12;
+  out(1, 8) = -t13;
+  out(2, 0) = qdd(0) * (t15 * k.k12 + t16 * k.k13 + t14 - k.k11 * t17) + t7 * (t18 * k.k30 + k.k24 * t19 + t20 * k.k33) + qdd(1) * (t21 - t12) + qdd(2) * (t22 - t13) + k.k46 + t1 * k.k14 - t11 * (t10 + t23) - t9 * (t8 + t24);
+  out(2, 1) = t9 * (t25 + t26 + t27 + t28) + qdd(1) * (t30 + t4 * k.k50 - t15 * k.k49 - k.k5 * t31) + qdd(0) * (t12 - t21) + k.k9 * t29 * qdd(2) + t3 * k.k15 - t7 * t18 * k.k12 - t11 * t25;
+  out(2, 2) = t11 * (t32 + t33 + t25 + t34) + qdd(2) * (t6 * k.k51 - t16 * k.k48 - t30 - k.k7 * t35) + qdd(0) * (t13 - t22) + t5 * k.k16 - t7 * t20 * k.k13 - t9 * t25 - k.k9 * t29 * qdd(1);
+  out(2, 3) = qd(0) * (t15 * k.k31 + t16 * k.k34 + t2 * k.k3 - k.k25 * t17);
+  out(2, 4) = qd(1) * (t36 + t4 * k.k54 - t15 * k.k53 - k.k27 * t31);
+  out(2, 5) = qd(2) * (t6 * k.k56 - t16 * k.k55 - t36 - k.k29 * t35);
+  out(2, 6) = -(t10 + t8 + t24 + t23 + k.k20 * t19 + k.k45 + t1 * k.k47);
+  out(2, 7) = -(t25 + t26 + t28 + t27 + k.k8);
+  out(2, 8) = -(t32 + t33 + t25 + t34 + k.k10);
   return out;
 }
 
@@ -760,7 +776,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 10 add/sub, 29 mul, 0 div, 0 sin/cos (39 in all).
+/// Operations: 10 add/sub, 24 mul, 0 div, 0 sin/cos (34 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
@@ -771,11 +787,14 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
   const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
-  const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t2 = s_th2L * c_th3 - c_th2L * s_th3;
-  out(0) = qd(1) * qd(1) * (t0 * k.k4 - s_th2L * k.k5) + qd(2) * qd(2) * (t1 * k.k6 - s_th3 * k.k7) - k.k11 * qd(0) * s_shankL * qd(0);
-  out(1) = k.k9 * qd(2) * t2 * qd(2) - k.k12 * qd(0) * t0 * qd(0);
-  out(2) = -(k.k13 * qd(0) * t1 * qd(0) + k.k9 * qd(1) * t2 * qd(1));
+  const S t1 = qd(1) * qd(1);
+  const S t2 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t3 = qd(2) * qd(2);
+  const S t4 = qd(0) * qd(0);
+  const S t5 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
+  out(0) = (t0 * k.k4 - s_th2L * k.k5) * t1 + (t2 * k.k6 - s_th3 * k.k7) * t3 - s_shankL * k.k11 * t4;
+  out(1) = t3 * t5 - t4 * t0 * k.k12;
+  out(2) = -(t4 * t2 * k.k13 + t1 * t5);
   return out;
 }
 
@@ -820,7 +839,7 @@ Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 19 add/sub, 44 mul, 0 div, 0 sin/cos (63 in all).
+/// Operations: 19 add/sub, 39 mul, 0 div, 0 sin/cos (58 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S c_shankL = tr.c[0];
@@ -833,8 +852,11 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const V
   const S t1 = (s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7;
   const S t2 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
   const S t3 = s_shankL * c_th2L - c_shankL * s_th2L;
-  const S t4 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t5 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t4 = qd(1) * qd(1);
+  const S t5 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t6 = qd(2) * qd(2);
+  const S t7 = qd(0) * qd(0);
+  const S t8 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
   H(0, 0) = k.k2 + c_shankL * k.k3;
   H(0, 1) = t0;
   H(0, 2) = t1;
@@ -844,9 +866,9 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const V
   H(2, 0) = t1;
   H(2, 1) = t2;
   H(2, 2) = k.k10;
-  c(0) = qd(1) * qd(1) * (t3 * k.k4 - s_th2L * k.k5) + qd(2) * qd(2) * (t4 * k.k6 - s_th3 * k.k7) - k.k11 * qd(0) * s_shankL * qd(0);
-  c(1) = k.k9 * qd(2) * t5 * qd(2) - k.k12 * qd(0) * t3 * qd(0);
-  c(2) = -(k.k13 * qd(0) * t4 * qd(0) + k.k9 * qd(1) * t5 * qd(1));
+  c(0) = (t3 * k.k4 - s_th2L * k.k5) * t4 + (t5 * k.k6 - s_th3 * k.k7) * t6 - s_shankL * k.k11 * t7;
+  c(1) = t6 * t8 - t7 * t3 * k.k12;
+  c(2) = -(t7 * t5 * k.k13 + t4 * t8);
   G(0) = -(s_shankL * k.k14);
   G(1) = -(s_th2L * k.k15);
   G(2) = -(s_th3 * k.k16);
@@ -880,7 +902,7 @@ S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 56 add/sub, 111 mul, 0 div, 0 sin/cos (167 in all).
+/// Operations: 56 add/sub, 101 mul, 0 div, 0 sin/cos (157 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   const S c_shankL = tr.c[0];
@@ -891,45 +913,45 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S s_th3 = tr.s[2];
   const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
   const S t1 = t0 * k.k4 - s_th2L * k.k5;
-  const S t2 = s_shankL * s_th2L + c_shankL * c_th2L;
-  const S t3 = t2 * k.k4 + c_th2L * k.k5;
-  const S t4 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t5 = t4 * k.k6 - s_th3 * k.k7;
-  const S t6 = s_shankL * s_th3 + c_shankL * c_th3;
-  const S t7 = t6 * k.k6 + c_th3 * k.k7;
-  const S t8 = qd(0) * qd(0);
-  const S t9 = s_th2L * c_th3 - c_th2L * s_th3;
-  const S t10 = t9 * qd(2);
-  const S t11 = s_th2L * s_th3 + c_th2L * c_th3;
-  const S t12 = t0 * qd(0);
-  const S t13 = t4 * qd(0);
-  const S t14 = t9 * qd(1);
-  const S t15 = qd(0) * t2 * qd(0);
-  const S t16 = k.k9 * qd(2) * t11 * qd(2);
-  const S t17 = k.k9 * t9 * qdd(2);
-  const S t18 = qd(0) * t6 * qd(0);
-  const S t19 = k.k9 * qd(1) * t11 * qd(1);
-  const S t20 = k.k9 * t9 * qdd(1);
-  tau(0) = qdd(0) * (k.k2 + c_shankL * k.k3) + qd(1) * qd(1) * t1 + qdd(1) * t3 + qd(2) * qd(2) * t5 + qdd(2) * t7 - s_shankL * (k.k14 + k.k11 * t8);
-  tau(1) = qdd(0) * t3 + k.k9 * qd(2) * t10 + k.k9 * t11 * qdd(2) + qdd(1) * k.k8 - k.k12 * qd(0) * t12 - s_th2L * k.k15;
-  tau(2) = qdd(0) * t7 + k.k9 * t11 * qdd(1) + qdd(2) * k.k10 - k.k13 * qd(0) * t13 - k.k9 * qd(1) * t14 - s_th3 * k.k16;
-  tau_q(0, 0) = k.k12 * qd(1) * t2 * qd(1) + k.k13 * qd(2) * t6 * qd(2) - k.k25 * s_shankL * qdd(0) - k.k13 * t4 * qdd(2) - k.k12 * t0 * qdd(1) - c_shankL * (k.k23 + t8 * k.k24);
+  const S t2 = qd(1) * qd(1);
+  const S t3 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t4 = t3 * k.k4 + c_th2L * k.k5;
+  const S t5 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t6 = t5 * k.k6 - s_th3 * k.k7;
+  const S t7 = qd(2) * qd(2);
+  const S t8 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t9 = t8 * k.k6 + c_th3 * k.k7;
+  const S t10 = qd(0) * qd(0);
+  const S t11 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t12 = t11 * k.k9;
+  const S t13 = s_th2L * s_th3 + c_th2L * c_th3;
+  const S t14 = t3 * k.k12;
+  const S t15 = t8 * k.k13;
+  const S t16 = t13 * k.k9;
+  const S t17 = t7 * t16;
+  const S t18 = k.k9 * t11 * qdd(2);
+  const S t19 = t2 * t16;
+  const S t20 = k.k9 * t11 * qdd(1);
+  tau(0) = qdd(0) * (k.k2 + c_shankL * k.k3) + t1 * t2 + qdd(1) * t4 + t6 * t7 + qdd(2) * t9 - s_shankL * (k.k14 + k.k11 * t10);
+  tau(1) = qdd(0) * t4 + t7 * t12 + k.k9 * t13 * qdd(2) + qdd(1) * k.k8 - t10 * t0 * k.k12 - s_th2L * k.k15;
+  tau(2) = qdd(0) * t9 + k.k9 * t13 * qdd(1) + qdd(2) * k.k10 - t10 * t5 * k.k13 - t2 * t12 - s_th3 * k.k16;
+  tau_q(0, 0) = t2 * t14 + t7 * t15 - k.k25 * s_shankL * qdd(0) - k.k13 * t5 * qdd(2) - k.k12 * t0 * qdd(1) - c_shankL * (k.k23 + t10 * k.k24);
   tau_qd(0, 0) = -(k.k25 * s_shankL * qd(0));
-  tau_q(0, 1) = qdd(1) * t1 - qd(1) * qd(1) * t3;
+  tau_q(0, 1) = qdd(1) * t1 - t2 * t4;
   tau_qd(0, 1) = qd(1) * (t0 * k.k26 - s_th2L * k.k27);
-  tau_q(0, 2) = qdd(2) * t5 - qd(2) * qd(2) * t7;
-  tau_qd(0, 2) = qd(2) * (t4 * k.k28 - s_th3 * k.k29);
-  tau_q(1, 0) = -(k.k30 * t15 + k.k12 * t0 * qdd(0));
-  tau_qd(1, 0) = -(t12 * k.k31);
-  tau_q(1, 1) = qdd(0) * t1 + t16 + k.k12 * t15 - c_th2L * k.k15 - t17;
+  tau_q(0, 2) = qdd(2) * t6 - t7 * t9;
+  tau_qd(0, 2) = qd(2) * (t5 * k.k28 - s_th3 * k.k29);
+  tau_q(1, 0) = -(t10 * t3 * k.k30 + k.k12 * t0 * qdd(0));
+  tau_qd(1, 0) = -(k.k31 * t0 * qd(0));
+  tau_q(1, 1) = qdd(0) * t1 + t17 + t10 * t14 - c_th2L * k.k15 - t18;
   tau_qd(1, 1) = S(0);
-  tau_q(1, 2) = t17 - t16;
-  tau_qd(1, 2) = t10 * k.k32;
-  tau_q(2, 0) = -(k.k33 * t18 + k.k13 * t4 * qdd(0));
-  tau_qd(2, 0) = -(t13 * k.k34);
+  tau_q(1, 2) = t18 - t17;
+  tau_qd(1, 2) = k.k32 * t11 * qd(2);
+  tau_q(2, 0) = -(t10 * t8 * k.k33 + k.k13 * t5 * qdd(0));
+  tau_qd(2, 0) = -(k.k34 * t5 * qd(0));
   tau_q(2, 1) = -(t19 + t20);
-  tau_qd(2, 1) = -(t14 * k.k32);
-  tau_q(2, 2) = qdd(0) * t5 + t20 + t19 + k.k13 * t18 - c_th3 * k.k16;
+  tau_qd(2, 1) = -(k.k32 * t11 * qd(1));
+  tau_q(2, 2) = qdd(0) * t6 + t20 + t19 + t10 * t15 - c_th3 * k.k16;
   tau_qd(2, 2) = S(0);
 }
 
@@ -960,7 +982,7 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_un
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 24 add/sub, 39 mul, 0 div, 0 sin/cos (63 in all).
+/// Operations: 24 add/sub, 40 mul, 0 div, 0 sin/cos (64 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
@@ -970,26 +992,25 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
-  const S t0 = qd(0) * s_shankL * qd(0);
-  const S t1 = qd(0) * c_shankL * qd(0);
-  const S t2 = s_shankL * qdd(0);
-  const S t3 = qdd(0) * (S(1) + c_shankL * k.k43);
-  const S t4 = c_th2L * qdd(1);
-  const S t5 = t0 * k.k44;
-  const S t6 = qd(1) * s_th2L * qd(1);
-  const S t7 = s_th2L * qdd(1);
-  const S t8 = qd(1) * c_th2L * qd(1);
-  const S t9 = t1 * k.k44 + t2 * k.k43;
-  const S t10 = t4 * k.k39 - t5 - t6 * k.k39;
-  const S t11 = t7 * k.k39 + t9 + t8 * k.k39;
-  out(0, 0) = qdd(0) * (c_shankL * k.k41 + S(1)) - k.k42 * t0;
-  out(1, 0) = -(k.k42 * t1 + k.k41 * t2);
-  out(0, 1) = t3 + k.k38 * t4 - t5 - k.k38 * t6;
-  out(1, 1) = -(k.k38 * t7 + k.k38 * t8 + t9);
-  out(0, 2) = t3 + t10;
-  out(1, 2) = -t11;
-  out(0, 3) = t3 + t10 + k.k40 * c_th3 * qdd(2) - k.k40 * qd(2) * s_th3 * qd(2);
-  out(1, 3) = -(k.k40 * s_th3 * qdd(2) + t11 + k.k40 * qd(2) * c_th3 * qd(2));
+  const S t0 = qd(0) * qd(0);
+  const S t1 = s_shankL * qdd(0);
+  const S t2 = qdd(0) * (S(1) + c_shankL * k.k43);
+  const S t3 = c_th2L * qdd(1);
+  const S t4 = t0 * s_shankL * k.k44;
+  const S t5 = qd(1) * qd(1);
+  const S t6 = s_th2L * qdd(1);
+  const S t7 = t0 * c_shankL * k.k44 + t1 * k.k43;
+  const S t8 = t3 * k.k39 - t4 - t5 * s_th2L * k.k39;
+  const S t9 = t6 * k.k39 + t7 + t5 * c_th2L * k.k39;
+  const S t10 = qd(2) * qd(2);
+  out(0, 0) = qdd(0) * (c_shankL * k.k41 + S(1)) - s_shankL * k.k42 * t0;
+  out(1, 0) = -(t0 * c_shankL * k.k42 + k.k41 * t1);
+  out(0, 1) = t2 + k.k38 * t3 - t4 - s_th2L * k.k38 * t5;
+  out(1, 1) = -(k.k38 * t6 + t5 * c_th2L * k.k38 + t7);
+  out(0, 2) = t2 + t8;
+  out(1, 2) = -t9;
+  out(0, 3) = t2 + t8 + k.k40 * c_th3 * qdd(2) - s_th3 * k.k40 * t10;
+  out(1, 3) = -(k.k40 * s_th3 * qdd(2) + t9 + t10 * c_th3 * k.k40);
   return out;
 }
 
@@ -1014,7 +1035,7 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
 }
 
 /// Zero-moment point x (ground frame) over this model's bodies, from first principles: where the moment of the gravity-plus-inertia forces vanishes. (The sines and cosines from trig(k, q).)
-/// Operations: 38 add/sub, 58 mul, 1 div, 0 sin/cos (97 in all).
+/// Operations: 38 add/sub, 53 mul, 1 div, 0 sin/cos (92 in all).
 template <class S>
 S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
@@ -1024,19 +1045,24 @@ S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<
   const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
-  const S t0 = k.k46 - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2);
-  const S t1 = s_shankL * c_th2L - c_shankL * s_th2L;
-  const S t2 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t3 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
-  const S t4 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
-  const S t5 = s_shankL * s_th3 + c_shankL * c_th3;
-  const S t6 = s_shankL * s_th2L + c_shankL * c_th2L;
-  out = (q(0) * t0 + qd(0) * qd(0) * (t1 * k.k12 + s_shankL * k.k20 + t2 * k.k13) + qd(1) * qd(1) * (t3 + s_th2L * k.k50 - t1 * k.k49) + qd(2) * qd(2) * (s_th3 * k.k51 - t2 * k.k48 - t3) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t4 + k.k10 + t5 * k.k48) - qdd(1) * (t4 + c_th2L * k.k50 + k.k8 + t6 * k.k49) - qdd(0) * (c_th3 * k.k7 + c_th2L * k.k5 + t6 * k.k4 + t5 * k.k6 + k.k45 + c_shankL * k.k47)) / t0;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = c_th2L * k.k5;
+  const S t2 = qd(1) * qd(1);
+  const S t3 = c_th3 * k.k7;
+  const S t4 = qd(2) * qd(2);
+  const S t5 = k.k46 - c_shankL * k.k11 * t0 - k.k20 * s_shankL * qdd(0) - t1 * t2 - k.k5 * s_th2L * qdd(1) - t3 * t4 - k.k7 * s_th3 * qdd(2);
+  const S t6 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t7 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t8 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
+  const S t9 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t10 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t11 = s_shankL * s_th2L + c_shankL * c_th2L;
+  out = (q(0) * t5 + t0 * (t6 * k.k12 + s_shankL * k.k20 + t7 * k.k13) + t2 * (t8 + s_th2L * k.k50 - t6 * k.k49) + t4 * (s_th3 * k.k51 - t7 * k.k48 - t8) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t9 + k.k10 + t10 * k.k48) - qdd(1) * (t9 + c_th2L * k.k50 + k.k8 + t11 * k.k49) - qdd(0) * (t3 + t1 + t11 * k.k4 + t10 * k.k6 + k.k45 + c_shankL * k.k47)) / t5;
   return out;
 }
 
 /// Moment about the origin of this model's gravity-plus-inertia forces, counter-clockwise: x_zmp = zmp_moment / zmp_vertical_force. (Add fixed bodies' weights m g x and m g to both.) (The sines and cosines from trig(k, q).)
-/// Operations: 38 add/sub, 58 mul, 0 div, 0 sin/cos (96 in all).
+/// Operations: 38 add/sub, 53 mul, 0 div, 0 sin/cos (91 in all).
 template <class S>
 S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   S out;
@@ -1046,13 +1072,18 @@ S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Ve
   const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
-  const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
-  const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t2 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
-  const S t3 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
-  const S t4 = s_shankL * s_th3 + c_shankL * c_th3;
-  const S t5 = s_shankL * s_th2L + c_shankL * c_th2L;
-  out = q(0) * (k.k46 - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2)) + qd(0) * qd(0) * (t0 * k.k12 + s_shankL * k.k20 + t1 * k.k13) + qd(1) * qd(1) * (t2 + s_th2L * k.k50 - t0 * k.k49) + qd(2) * qd(2) * (s_th3 * k.k51 - t1 * k.k48 - t2) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t3 + k.k10 + t4 * k.k48) - qdd(1) * (t3 + c_th2L * k.k50 + k.k8 + t5 * k.k49) - qdd(0) * (c_th3 * k.k7 + c_th2L * k.k5 + t5 * k.k4 + t4 * k.k6 + k.k45 + c_shankL * k.k47);
+  const S t0 = qd(0) * qd(0);
+  const S t1 = c_th2L * k.k5;
+  const S t2 = qd(1) * qd(1);
+  const S t3 = c_th3 * k.k7;
+  const S t4 = qd(2) * qd(2);
+  const S t5 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t6 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t7 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
+  const S t8 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t9 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t10 = s_shankL * s_th2L + c_shankL * c_th2L;
+  out = q(0) * (k.k46 - c_shankL * k.k11 * t0 - k.k20 * s_shankL * qdd(0) - t1 * t2 - k.k5 * s_th2L * qdd(1) - t3 * t4 - k.k7 * s_th3 * qdd(2)) + t0 * (t5 * k.k12 + s_shankL * k.k20 + t6 * k.k13) + t2 * (t7 + s_th2L * k.k50 - t5 * k.k49) + t4 * (s_th3 * k.k51 - t6 * k.k48 - t7) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t8 + k.k10 + t9 * k.k48) - qdd(1) * (t8 + c_th2L * k.k50 + k.k8 + t10 * k.k49) - qdd(0) * (t3 + t1 + t10 * k.k4 + t9 * k.k6 + k.k45 + c_shankL * k.k47);
   return out;
 }
 
@@ -1067,12 +1098,12 @@ S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] 
   const S c_th2L = tr.c[1];
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
-  out = k.k46 - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0);
+  out = k.k46 - c_th3 * k.k7 * qd(2) * qd(2) - k.k7 * s_th3 * qdd(2) - c_th2L * k.k5 * qd(1) * qd(1) - k.k5 * s_th2L * qdd(1) - c_shankL * k.k11 * qd(0) * qd(0) - k.k20 * s_shankL * qdd(0);
   return out;
 }
 
 /// Ground reaction on this model's bodies: horizontal force, vertical force (zmp_vertical_force), moment about the origin (zmp_moment). (Add fixed bodies' weights to the last two.) (The sines and cosines from trig(k, q).)
-/// Operations: 44 add/sub, 73 mul, 0 div, 0 sin/cos (117 in all).
+/// Operations: 44 add/sub, 65 mul, 0 div, 0 sin/cos (109 in all).
 template <class S>
 Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 1> out;
@@ -1082,21 +1113,26 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr,
   const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
-  const S t0 = k.k46 - k.k11 * qd(0) * c_shankL * qd(0) - k.k20 * s_shankL * qdd(0) - k.k5 * qd(1) * c_th2L * qd(1) - k.k5 * s_th2L * qdd(1) - k.k7 * qd(2) * c_th3 * qd(2) - k.k7 * s_th3 * qdd(2);
-  const S t1 = s_shankL * c_th2L - c_shankL * s_th2L;
-  const S t2 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t3 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
-  const S t4 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
-  const S t5 = s_shankL * s_th3 + c_shankL * c_th3;
-  const S t6 = s_shankL * s_th2L + c_shankL * c_th2L;
-  out(0) = qdd(0) * (k.k52 + c_shankL * k.k20) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - k.k11 * qd(0) * s_shankL * qd(0) - k.k5 * qd(1) * s_th2L * qd(1) - k.k7 * qd(2) * s_th3 * qd(2);
-  out(1) = t0;
-  out(2) = q(0) * t0 + qd(0) * qd(0) * (t1 * k.k12 + s_shankL * k.k20 + t2 * k.k13) + qd(1) * qd(1) * (t3 + s_th2L * k.k50 - t1 * k.k49) + qd(2) * qd(2) * (s_th3 * k.k51 - t2 * k.k48 - t3) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t4 + k.k10 + t5 * k.k48) - qdd(1) * (t4 + c_th2L * k.k50 + k.k8 + t6 * k.k49) - qdd(0) * (c_th3 * k.k7 + c_th2L * k.k5 + t6 * k.k4 + t5 * k.k6 + k.k45 + c_shankL * k.k47);
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qd(1) * qd(1);
+  const S t2 = qd(2) * qd(2);
+  const S t3 = c_th2L * k.k5;
+  const S t4 = c_th3 * k.k7;
+  const S t5 = k.k46 - t0 * c_shankL * k.k11 - k.k20 * s_shankL * qdd(0) - t1 * t3 - k.k5 * s_th2L * qdd(1) - t2 * t4 - k.k7 * s_th3 * qdd(2);
+  const S t6 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t7 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t8 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
+  const S t9 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t10 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t11 = s_shankL * s_th2L + c_shankL * c_th2L;
+  out(0) = qdd(0) * (k.k52 + c_shankL * k.k20) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - s_shankL * k.k11 * t0 - s_th2L * k.k5 * t1 - s_th3 * k.k7 * t2;
+  out(1) = t5;
+  out(2) = q(0) * t5 + t0 * (t6 * k.k12 + s_shankL * k.k20 + t7 * k.k13) + t1 * (t8 + s_th2L * k.k50 - t6 * k.k49) + t2 * (s_th3 * k.k51 - t7 * k.k48 - t8) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t9 + k.k10 + t10 * k.k48) - qdd(1) * (t9 + c_th2L * k.k50 + k.k8 + t11 * k.k49) - qdd(0) * (t4 + t3 + t11 * k.k4 + t10 * k.k6 + k.k45 + c_shankL * k.k47);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
-/// Operations: 93 add/sub, 136 mul, 0 div, 0 sin/cos (229 in all).
+/// Operations: 93 add/sub, 124 mul, 0 div, 0 sin/cos (217 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 3 * kDof> out;
@@ -1106,67 +1142,63 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
-  const S t0 = c_shankL * qd(0);
-  const S t1 = c_th2L * qd(1);
-  const S t2 = c_th3 * qd(2);
-  const S t3 = s_shankL * qd(0);
-  const S t4 = s_th2L * qd(1);
-  const S t5 = s_th3 * qd(2);
-  const S t6 = c_th2L * k.k5;
-  const S t7 = c_th3 * k.k7;
-  const S t8 = s_shankL * k.k20;
-  const S t9 = s_th2L * k.k5;
-  const S t10 = s_th3 * k.k7;
-  const S t11 = s_shankL * c_th2L - c_shankL * s_th2L;
-  const S t12 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t13 = q(0) * c_shankL;
-  const S t14 = s_shankL * s_th2L + c_shankL * c_th2L;
-  const S t15 = q(0) * s_shankL;
-  const S t16 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = c_th2L * k.k5;
+  const S t2 = qd(1) * qd(1);
+  const S t3 = c_th3 * k.k7;
+  const S t4 = qd(2) * qd(2);
+  const S t5 = s_th2L * k.k5;
+  const S t6 = s_th3 * k.k7;
+  const S t7 = s_shankL * k.k20;
+  const S t8 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t9 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t10 = q(0) * c_shankL;
+  const S t11 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t12 = q(0) * s_shankL;
+  const S t13 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t14 = t8 * k.k4;
+  const S t15 = t9 * k.k6;
+  const S t16 = t13 * k.k6;
   const S t17 = t11 * k.k4;
-  const S t18 = t12 * k.k6;
-  const S t19 = t16 * k.k6;
-  const S t20 = t14 * k.k4;
-  const S t21 = s_th2L * s_th3 + c_th2L * c_th3;
-  const S t22 = t21 * k.k9;
-  const S t23 = k.k5 * q(0) * s_th2L;
-  const S t24 = t14 * k.k49;
-  const S t25 = c_th2L * k.k50;
-  const S t26 = s_th2L * c_th3 - c_th2L * s_th3;
-  const S t27 = t26 * k.k9;
-  const S t28 = q(0) * c_th2L;
-  const S t29 = k.k7 * q(0) * s_th3;
-  const S t30 = c_th3 * k.k51;
-  const S t31 = t16 * k.k48;
-  const S t32 = q(0) * c_th3;
-  const S t33 = t26 * k.k32;
-  out(0, 0) = -(k.k24 * qd(0) * t0 + k.k11 * s_shankL * qdd(0));
-  out(0, 1) = -(k.k5 * qd(1) * t1 + k.k5 * s_th2L * qdd(1));
-  out(0, 2) = -(k.k7 * qd(2) * t2 + k.k7 * s_th3 * qdd(2));
-  out(0, 3) = -(k.k25 * t3);
-  out(0, 4) = -(k.k27 * t4);
-  out(0, 5) = -(k.k29 * t5);
+  const S t18 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
+  const S t19 = k.k5 * q(0) * s_th2L;
+  const S t20 = t11 * k.k49;
+  const S t21 = c_th2L * k.k50;
+  const S t22 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t23 = t22 * k.k9;
+  const S t24 = q(0) * c_th2L;
+  const S t25 = k.k7 * q(0) * s_th3;
+  const S t26 = c_th3 * k.k51;
+  const S t27 = t13 * k.k48;
+  const S t28 = q(0) * c_th3;
+  const S t29 = t22 * k.k32;
+  out(0, 0) = -(c_shankL * k.k24 * t0 + k.k11 * s_shankL * qdd(0));
+  out(0, 1) = -(t1 * t2 + k.k5 * s_th2L * qdd(1));
+  out(0, 2) = -(t3 * t4 + k.k7 * s_th3 * qdd(2));
+  out(0, 3) = -(k.k25 * s_shankL * qd(0));
+  out(0, 4) = -(k.k27 * s_th2L * qd(1));
+  out(0, 5) = -(k.k29 * s_th3 * qd(2));
   out(0, 6) = k.k52 + c_shankL * k.k20;
-  out(0, 7) = t6;
-  out(0, 8) = t7;
-  out(1, 0) = k.k24 * qd(0) * t3 - k.k11 * c_shankL * qdd(0);
-  out(1, 1) = k.k5 * qd(1) * t4 - k.k5 * c_th2L * qdd(1);
-  out(1, 2) = k.k7 * qd(2) * t5 - k.k7 * c_th3 * qdd(2);
-  out(1, 3) = -(t0 * k.k25);
-  out(1, 4) = -(t1 * k.k27);
-  out(1, 5) = -(t2 * k.k29);
-  out(1, 6) = -t8;
-  out(1, 7) = -t9;
-  out(1, 8) = -t10;
-  out(2, 0) = qdd(0) * (t11 * k.k12 + t12 * k.k13 + t8 - k.k11 * t13) + qd(0) * qd(0) * (t14 * k.k30 + k.k24 * t15 + t16 * k.k33) + qdd(1) * (t17 - t9) + qdd(2) * (t18 - t10) + k.k46 + c_shankL * k.k14 - qd(2) * qd(2) * (t7 + t19) - qd(1) * qd(1) * (t6 + t20);
-  out(2, 1) = qd(1) * qd(1) * (t22 + t23 + t24 + t25) + qdd(1) * (t27 + s_th2L * k.k50 - t11 * k.k49 - k.k5 * t28) + qdd(0) * (t9 - t17) + k.k9 * t26 * qdd(2) + c_th2L * k.k15 - k.k12 * qd(0) * t14 * qd(0) - k.k9 * qd(2) * t21 * qd(2);
-  out(2, 2) = qd(2) * qd(2) * (t29 + t30 + t22 + t31) + qdd(2) * (s_th3 * k.k51 - t12 * k.k48 - t27 - k.k7 * t32) + qdd(0) * (t10 - t18) + c_th3 * k.k16 - k.k13 * qd(0) * t16 * qd(0) - k.k9 * qd(1) * t21 * qd(1) - k.k9 * t26 * qdd(1);
-  out(2, 3) = qd(0) * (t11 * k.k31 + t12 * k.k34 + s_shankL * k.k3 - k.k25 * t13);
-  out(2, 4) = qd(1) * (t33 + s_th2L * k.k54 - t11 * k.k53 - k.k27 * t28);
-  out(2, 5) = qd(2) * (s_th3 * k.k56 - t12 * k.k55 - t33 - k.k29 * t32);
-  out(2, 6) = -(t7 + t6 + t20 + t19 + k.k20 * t15 + k.k45 + c_shankL * k.k47);
-  out(2, 7) = -(t22 + t23 + t25 + t24 + k.k8);
-  out(2, 8) = -(t29 + t30 + t22 + t31 + k.k10);
+  out(0, 7) = t1;
+  out(0, 8) = t3;
+  out(1, 0) = t0 * s_shankL * k.k24 - k.k11 * c_shankL * qdd(0);
+  out(1, 1) = t2 * t5 - k.k5 * c_th2L * qdd(1);
+  out(1, 2) = t4 * t6 - k.k7 * c_th3 * qdd(2);
+  out(1, 3) = -(k.k25 * c_shankL * qd(0));
+  out(1, 4) = -(k.k27 * c_th2L * qd(1));
+  out(1, 5) = -(k.k29 * c_th3 * qd(2));
+  out(1, 6) = -t7;
+  out(1, 7) = -t5;
+  out(1, 8) = -t6;
+  out(2, 0) = qdd(0) * (t8 * k.k12 + t9 * k.k13 + t7 - k.k11 * t10) + t0 * (t11 * k.k30 + k.k24 * t12 + t13 * k.k33) + qdd(1) * (t14 - t5) + qdd(2) * (t15 - t6) + k.k46 + c_shankL * k.k14 - t4 * (t3 + t16) - t2 * (t1 + t17);
+  out(2, 1) = t2 * (t18 + t19 + t20 + t21) + qdd(1) * (t23 + s_th2L * k.k50 - t8 * k.k49 - k.k5 * t24) + qdd(0) * (t5 - t14) + k.k9 * t22 * qdd(2) + c_th2L * k.k15 - t0 * t11 * k.k12 - t4 * t18;
+  out(2, 2) = t4 * (t25 + t26 + t18 + t27) + qdd(2) * (s_th3 * k.k51 - t9 * k.k48 - t23 - k.k7 * t28) + qdd(0) * (t6 - t15) + c_th3 * k.k16 - t0 * t13 * k.k13 - t2 * t18 - k.k9 * t22 * qdd(1);
+  out(2, 3) = qd(0) * (t8 * k.k31 + t9 * k.k34 + s_shankL * k.k3 - k.k25 * t10);
+  out(2, 4) = qd(1) * (t29 + s_th2L * k.k54 - t8 * k.k53 - k.k27 * t24);
+  out(2, 5) = qd(2) * (s_th3 * k.k56 - t9 * k.k55 - t29 - k.k29 * t28);
+  out(2, 6) = -(t3 + t1 + t17 + t16 + k.k20 * t12 + k.k45 + c_shankL * k.k47);
+  out(2, 7) = -(t18 + t19 + t21 + t20 + k.k8);
+  out(2, 8) = -(t25 + t26 + t18 + t27 + k.k10);
   return out;
 }
 

@@ -169,7 +169,7 @@ Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 5 add/sub, 13 mul, 0 div, 4 sin/cos (22 in all).
+/// Operations: 5 add/sub, 12 mul, 0 div, 4 sin/cos (21 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -181,8 +181,9 @@ Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t3 = cos(t0);
   const S t4 = sin(q(1));
   const S t5 = t1 * t2 - t3 * t4;
-  out(0) = -(qd(1) * qd(1) * (t5 * k.k5 + t4 * k.k4) + k.k7 * qd(0) * t1 * qd(0));
-  out(1) = k.k8 * qd(0) * t5 * qd(0);
+  const S t6 = qd(0) * qd(0);
+  out(0) = -((t5 * k.k5 + t4 * k.k4) * qd(1) * qd(1) + t1 * k.k7 * t6);
+  out(1) = t6 * t5 * k.k8;
   return out;
 }
 
@@ -221,7 +222,7 @@ Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 11 add/sub, 20 mul, 0 div, 4 sin/cos (35 in all).
+/// Operations: 11 add/sub, 19 mul, 0 div, 4 sin/cos (34 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   using std::cos;
@@ -233,12 +234,13 @@ void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Ma
   const S t4 = sin(q(1));
   const S t5 = t2 * k.k4 - (t3 * t4 + t1 * t2) * k.k5;
   const S t6 = t3 * t2 - t1 * t4;
+  const S t7 = qd(0) * qd(0);
   H(0, 0) = t1 * k.k3 - k.k2;
   H(0, 1) = t5;
   H(1, 0) = t5;
   H(1, 1) = -k.k6;
-  c(0) = -(qd(1) * qd(1) * (t6 * k.k5 + t4 * k.k4) + k.k7 * qd(0) * t3 * qd(0));
-  c(1) = k.k8 * qd(0) * t6 * qd(0);
+  c(0) = -((t6 * k.k5 + t4 * k.k4) * qd(1) * qd(1) + t3 * k.k7 * t7);
+  c(1) = t7 * t6 * k.k8;
   G(0) = -(t3 * k.k9);
   G(1) = -(t4 * k.k10);
 }
@@ -273,7 +275,7 @@ S P(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 26 add/sub, 49 mul, 0 div, 4 sin/cos (79 in all).
+/// Operations: 26 add/sub, 46 mul, 0 div, 4 sin/cos (76 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
@@ -281,26 +283,26 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const
   const S t0 = q(0) * k.k0 + k.k1;
   const S t1 = cos(t0);
   const S t2 = cos(q(1));
-  const S t3 = t2 * k.k4;
-  const S t4 = sin(t0);
-  const S t5 = sin(q(1));
-  const S t6 = t4 * t5 + t1 * t2;
+  const S t3 = sin(t0);
+  const S t4 = sin(q(1));
+  const S t5 = t2 * k.k4;
+  const S t6 = t3 * t4 + t1 * t2;
   const S t7 = t6 * k.k5;
-  const S t8 = t3 - t7;
-  const S t9 = t4 * t2 - t1 * t5;
-  const S t10 = t9 * k.k5 + t5 * k.k4;
-  const S t11 = qd(0) * qd(0);
-  const S t12 = t9 * qd(0);
-  const S t13 = qd(0) * t6 * qd(0);
-  tau(0) = qdd(0) * (t1 * k.k3 - k.k2) + qdd(1) * t8 - qd(1) * qd(1) * t10 - t4 * (k.k9 + k.k7 * t11);
-  tau(1) = qdd(0) * t8 + k.k8 * qd(0) * t12 - qdd(1) * k.k6 - t5 * k.k10;
-  tau_q(0, 0) = k.k8 * t9 * qdd(1) - k.k18 * t4 * qdd(0) - k.k8 * qd(1) * t6 * qd(1) - t1 * (k.k16 + t11 * k.k17);
-  tau_qd(0, 0) = -(k.k18 * t4 * qd(0));
-  tau_q(0, 1) = qd(1) * qd(1) * (t7 - t3) - qdd(1) * t10;
-  tau_qd(0, 1) = -(qd(1) * (t9 * k.k19 + t5 * k.k20));
-  tau_q(1, 0) = k.k21 * t13 + k.k8 * t9 * qdd(0);
-  tau_qd(1, 0) = t12 * k.k22;
-  tau_q(1, 1) = -(qdd(0) * t10 + k.k8 * t13 + t2 * k.k10);
+  const S t8 = t5 - t7;
+  const S t9 = t3 * t2 - t1 * t4;
+  const S t10 = t9 * k.k5 + t4 * k.k4;
+  const S t11 = qd(1) * qd(1);
+  const S t12 = qd(0) * qd(0);
+  const S t13 = t6 * k.k8;
+  tau(0) = qdd(0) * (t1 * k.k3 - k.k2) + qdd(1) * t8 - t10 * t11 - t3 * (k.k9 + k.k7 * t12);
+  tau(1) = qdd(0) * t8 + t12 * t9 * k.k8 - qdd(1) * k.k6 - t4 * k.k10;
+  tau_q(0, 0) = k.k8 * t9 * qdd(1) - k.k18 * t3 * qdd(0) - t11 * t13 - t1 * (k.k16 + t12 * k.k17);
+  tau_qd(0, 0) = -(k.k18 * t3 * qd(0));
+  tau_q(0, 1) = t11 * (t7 - t5) - qdd(1) * t10;
+  tau_qd(0, 1) = -(qd(1) * (t9 * k.k19 + t4 * k.k20));
+  tau_q(1, 0) = t12 * t6 * k.k21 + k.k8 * t9 * qdd(0);
+  tau_qd(1, 0) = k.k22 * t9 * qd(0);
+  tau_q(1, 1) = -(qdd(0) * t10 + t12 * t13 + t2 * k.k10);
   tau_qd(1, 1) = S(0);
 }
 
@@ -315,45 +317,43 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t1 = cos(q(1));
   const S t2 = q(0) * k.k0 + k.k1;
   const S t3 = sin(t2);
-  const S t4 = t0 * k.k24;
-  const S t5 = cos(t2);
+  const S t4 = cos(t2);
+  const S t5 = t0 * k.k24;
   const S t6 = t1 * k.k24;
   out(0, 0) = t0 * k.k23;
   out(1, 0) = t1 * k.k23;
-  out(0, 1) = t3 * k.k25 - t4;
-  out(1, 1) = t5 * k.k25 - t6;
-  out(0, 2) = -(t3 * k.k26 + q(0) + t4);
-  out(1, 2) = -(t5 * k.k26 + t6 + k.k27);
+  out(0, 1) = t3 * k.k25 - t5;
+  out(1, 1) = t4 * k.k25 - t6;
+  out(0, 2) = -(t3 * k.k26 + q(0) + t5);
+  out(1, 2) = -(t4 * k.k26 + t6 + k.k27);
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 15 add/sub, 30 mul, 0 div, 4 sin/cos (49 in all).
+/// Operations: 15 add/sub, 32 mul, 0 div, 4 sin/cos (51 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   BodyPoints<S> out;
   const S t0 = cos(q(1));
-  const S t1 = t0 * qdd(1);
-  const S t2 = sin(q(1));
-  const S t3 = qd(1) * t2 * qd(1);
-  const S t4 = qd(1) * t0 * qd(1);
-  const S t5 = t2 * qdd(1);
-  const S t6 = q(0) * k.k0 + k.k1;
-  const S t7 = cos(t6);
-  const S t8 = t3 * k.k24 - t1 * k.k24;
-  const S t9 = sin(t6);
-  const S t10 = qd(0) * t9 * qd(0);
-  const S t11 = t4 * k.k24 + t5 * k.k24;
-  const S t12 = qd(0) * t7 * qd(0);
-  const S t13 = t9 * qdd(0);
-  out(0, 0) = k.k23 * t1 - k.k23 * t3;
-  out(1, 0) = -(k.k23 * t4 + k.k23 * t5);
-  out(0, 1) = k.k28 * t7 * qdd(0) + t8 - k.k29 * t10;
-  out(1, 1) = t11 - k.k29 * t12 - k.k28 * t13;
-  out(0, 2) = t8 + t10 * k.k31 - qdd(0) * (t7 * k.k30 + S(1));
-  out(1, 2) = t13 * k.k30 + t11 + t12 * k.k31;
+  const S t1 = sin(q(1));
+  const S t2 = q(0) * k.k0 + k.k1;
+  const S t3 = cos(t2);
+  const S t4 = sin(t2);
+  const S t5 = t0 * qdd(1);
+  const S t6 = qd(1) * qd(1);
+  const S t7 = t1 * qdd(1);
+  const S t8 = t6 * t1 * k.k24 - t5 * k.k24;
+  const S t9 = qd(0) * qd(0);
+  const S t10 = t6 * t0 * k.k24 + t7 * k.k24;
+  const S t11 = t4 * qdd(0);
+  out(0, 0) = k.k23 * t5 - t1 * k.k23 * t6;
+  out(1, 0) = -(t6 * t0 * k.k23 + k.k23 * t7);
+  out(0, 1) = k.k28 * t3 * qdd(0) + t8 - t4 * k.k29 * t9;
+  out(1, 1) = t10 - t9 * t3 * k.k29 - k.k28 * t11;
+  out(0, 2) = t8 + t9 * t4 * k.k31 - qdd(0) * (t3 * k.k30 + S(1));
+  out(1, 2) = t11 * k.k30 + t10 + t9 * t3 * k.k31;
   return out;
 }
 
@@ -365,22 +365,22 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::sin;
   Points<S> out;
   const S t0 = sin(q(1));
-  const S t1 = t0 * k.k24;
-  const S t2 = cos(q(1));
-  const S t3 = t2 * k.k24;
-  const S t4 = q(0) * k.k0 + k.k1;
-  const S t5 = sin(t4);
-  const S t6 = t5 * k.k26;
-  const S t7 = cos(t4);
-  const S t8 = t7 * k.k26;
+  const S t1 = cos(q(1));
+  const S t2 = q(0) * k.k0 + k.k1;
+  const S t3 = sin(t2);
+  const S t4 = cos(t2);
+  const S t5 = t0 * k.k24;
+  const S t6 = t1 * k.k24;
+  const S t7 = t3 * k.k26;
+  const S t8 = t4 * k.k26;
   out(0, 0) = S(0);
   out(1, 0) = S(0);
-  out(0, 1) = -t1;
-  out(1, 1) = -t3;
-  out(0, 2) = -(t1 + t6);
-  out(1, 2) = -(t3 + t8);
-  out(0, 3) = -(t6 + q(0) + t1);
-  out(1, 3) = -(t8 + t3 + k.k27);
+  out(0, 1) = -t5;
+  out(1, 1) = -t6;
+  out(0, 2) = -(t5 + t7);
+  out(1, 2) = -(t6 + t8);
+  out(0, 3) = -(t7 + q(0) + t5);
+  out(1, 3) = -(t8 + t6 + k.k27);
   return out;
 }
 
@@ -432,7 +432,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 4 add/sub, 12 mul, 0 div, 0 sin/cos (16 in all).
+/// Operations: 4 add/sub, 11 mul, 0 div, 0 sin/cos (15 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
@@ -441,8 +441,9 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S c_th2R = tr.c[1];
   const S s_th2R = tr.s[1];
   const S t0 = s_shankR * c_th2R - c_shankR * s_th2R;
-  out(0) = -(qd(1) * qd(1) * (t0 * k.k5 + s_th2R * k.k4) + k.k7 * qd(0) * s_shankR * qd(0));
-  out(1) = k.k8 * qd(0) * t0 * qd(0);
+  const S t1 = qd(0) * qd(0);
+  out(0) = -((t0 * k.k5 + s_th2R * k.k4) * qd(1) * qd(1) + s_shankR * k.k7 * t1);
+  out(1) = t1 * t0 * k.k8;
   return out;
 }
 
@@ -476,7 +477,7 @@ Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 10 add/sub, 19 mul, 0 div, 0 sin/cos (29 in all).
+/// Operations: 10 add/sub, 18 mul, 0 div, 0 sin/cos (28 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S c_shankR = tr.c[0];
@@ -485,12 +486,13 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const V
   const S s_th2R = tr.s[1];
   const S t0 = c_th2R * k.k4 - (s_shankR * s_th2R + c_shankR * c_th2R) * k.k5;
   const S t1 = s_shankR * c_th2R - c_shankR * s_th2R;
+  const S t2 = qd(0) * qd(0);
   H(0, 0) = c_shankR * k.k3 - k.k2;
   H(0, 1) = t0;
   H(1, 0) = t0;
   H(1, 1) = -k.k6;
-  c(0) = -(qd(1) * qd(1) * (t1 * k.k5 + s_th2R * k.k4) + k.k7 * qd(0) * s_shankR * qd(0));
-  c(1) = k.k8 * qd(0) * t1 * qd(0);
+  c(0) = -((t1 * k.k5 + s_th2R * k.k4) * qd(1) * qd(1) + s_shankR * k.k7 * t2);
+  c(1) = t2 * t1 * k.k8;
   G(0) = -(s_shankR * k.k9);
   G(1) = -(s_th2R * k.k10);
 }
@@ -520,7 +522,7 @@ S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 25 add/sub, 48 mul, 0 div, 0 sin/cos (73 in all).
+/// Operations: 25 add/sub, 45 mul, 0 div, 0 sin/cos (70 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   const S c_shankR = tr.c[0];
@@ -533,18 +535,18 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S t3 = t0 - t2;
   const S t4 = s_shankR * c_th2R - c_shankR * s_th2R;
   const S t5 = t4 * k.k5 + s_th2R * k.k4;
-  const S t6 = qd(0) * qd(0);
-  const S t7 = t4 * qd(0);
-  const S t8 = qd(0) * t1 * qd(0);
-  tau(0) = qdd(0) * (c_shankR * k.k3 - k.k2) + qdd(1) * t3 - qd(1) * qd(1) * t5 - s_shankR * (k.k9 + k.k7 * t6);
-  tau(1) = qdd(0) * t3 + k.k8 * qd(0) * t7 - qdd(1) * k.k6 - s_th2R * k.k10;
-  tau_q(0, 0) = k.k8 * t4 * qdd(1) - k.k18 * s_shankR * qdd(0) - k.k8 * qd(1) * t1 * qd(1) - c_shankR * (k.k16 + t6 * k.k17);
+  const S t6 = qd(1) * qd(1);
+  const S t7 = qd(0) * qd(0);
+  const S t8 = t1 * k.k8;
+  tau(0) = qdd(0) * (c_shankR * k.k3 - k.k2) + qdd(1) * t3 - t5 * t6 - s_shankR * (k.k9 + k.k7 * t7);
+  tau(1) = qdd(0) * t3 + t7 * t4 * k.k8 - qdd(1) * k.k6 - s_th2R * k.k10;
+  tau_q(0, 0) = k.k8 * t4 * qdd(1) - k.k18 * s_shankR * qdd(0) - t6 * t8 - c_shankR * (k.k16 + t7 * k.k17);
   tau_qd(0, 0) = -(k.k18 * s_shankR * qd(0));
-  tau_q(0, 1) = qd(1) * qd(1) * (t2 - t0) - qdd(1) * t5;
+  tau_q(0, 1) = t6 * (t2 - t0) - qdd(1) * t5;
   tau_qd(0, 1) = -(qd(1) * (t4 * k.k19 + s_th2R * k.k20));
-  tau_q(1, 0) = k.k21 * t8 + k.k8 * t4 * qdd(0);
-  tau_qd(1, 0) = t7 * k.k22;
-  tau_q(1, 1) = -(qdd(0) * t5 + k.k8 * t8 + c_th2R * k.k10);
+  tau_q(1, 0) = t7 * t1 * k.k21 + k.k8 * t4 * qdd(0);
+  tau_qd(1, 0) = k.k22 * t4 * qd(0);
+  tau_q(1, 1) = -(qdd(0) * t5 + t7 * t8 + c_th2R * k.k10);
   tau_qd(1, 1) = S(0);
 }
 
@@ -569,7 +571,7 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_un
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 14 add/sub, 29 mul, 0 div, 0 sin/cos (43 in all).
+/// Operations: 14 add/sub, 31 mul, 0 div, 0 sin/cos (45 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
@@ -578,20 +580,18 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
   const S t0 = c_th2R * qdd(1);
-  const S t1 = qd(1) * s_th2R * qd(1);
-  const S t2 = qd(1) * c_th2R * qd(1);
-  const S t3 = s_th2R * qdd(1);
-  const S t4 = t1 * k.k24 - t0 * k.k24;
-  const S t5 = qd(0) * s_shankR * qd(0);
-  const S t6 = t2 * k.k24 + t3 * k.k24;
-  const S t7 = qd(0) * c_shankR * qd(0);
-  const S t8 = s_shankR * qdd(0);
-  out(0, 0) = k.k23 * t0 - k.k23 * t1;
-  out(1, 0) = -(k.k23 * t2 + k.k23 * t3);
-  out(0, 1) = k.k28 * c_shankR * qdd(0) + t4 - k.k29 * t5;
-  out(1, 1) = t6 - k.k29 * t7 - k.k28 * t8;
-  out(0, 2) = t4 + t5 * k.k31 - qdd(0) * (c_shankR * k.k30 + S(1));
-  out(1, 2) = t8 * k.k30 + t6 + t7 * k.k31;
+  const S t1 = qd(1) * qd(1);
+  const S t2 = s_th2R * qdd(1);
+  const S t3 = t1 * s_th2R * k.k24 - t0 * k.k24;
+  const S t4 = qd(0) * qd(0);
+  const S t5 = t1 * c_th2R * k.k24 + t2 * k.k24;
+  const S t6 = s_shankR * qdd(0);
+  out(0, 0) = k.k23 * t0 - s_th2R * k.k23 * t1;
+  out(1, 0) = -(t1 * c_th2R * k.k23 + k.k23 * t2);
+  out(0, 1) = k.k28 * c_shankR * qdd(0) + t3 - s_shankR * k.k29 * t4;
+  out(1, 1) = t5 - t4 * c_shankR * k.k29 - k.k28 * t6;
+  out(0, 2) = t3 + t4 * s_shankR * k.k31 - qdd(0) * (c_shankR * k.k30 + S(1));
+  out(1, 2) = t6 * k.k30 + t5 + t4 * c_shankR * k.k31;
   return out;
 }
 

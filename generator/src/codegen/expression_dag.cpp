@@ -57,6 +57,9 @@ class BodyWriter {
   EmittedBody write(const std::vector<Output>& outputs) {
     std::vector<bool> seen(dag_.size(), false);
     for (const Output& o : outputs) count(o.node, seen);
+    // every sine and cosine first, so that nothing computed is live across their calls
+    std::vector<bool> visited(dag_.size(), false);
+    for (const Output& o : outputs) hoist_trig(o.node, visited);
     for (const Output& o : outputs) materialize(o.node);
     for (const Output& o : outputs) body_.lines.push_back(o.target + " = " + text(o.node, 0) + ";");
     return body_;
@@ -103,6 +106,19 @@ class BodyWriter {
     const Node& n = dag_.node(id);
     if (n.op == Op::leaf) return false;
     return uses_[static_cast<size_t>(id)] > 1 || n.op == Op::sin || n.op == Op::cos;
+  }
+
+  void hoist_trig(int id, std::vector<bool>& visited) {
+    if (visited[static_cast<size_t>(id)]) return;
+    visited[static_cast<size_t>(id)] = true;
+    if (is_given(id)) return;
+    const Node& n = dag_.node(id);
+    if (n.op == Op::sin || n.op == Op::cos) {
+      materialize(id);
+      return;
+    }
+    if (n.a >= 0) hoist_trig(n.a, visited);
+    if (n.b >= 0) hoist_trig(n.b, visited);
   }
 
   // temporaries first, children before parents (post-order)

@@ -1,5 +1,6 @@
 #include "bipedgen/codegen/polynomial_emitter.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -33,15 +34,26 @@ Signed PolynomialEmitter::sum(const std::vector<Signed>& parts) {
   return {all_negative ? -1 : 1, acc};
 }
 
+int PolynomialEmitter::raised(size_t v, int k) {
+  int product = variables_[v].node;
+  for (int i = 1; i < k; ++i) product = dag_.mul(product, variables_[v].node);
+  return product;
+}
+
 Signed PolynomialEmitter::monomial(const Term& t) {
+  // the coefficient times the variables to the first power (k * sin(x), shared where it recurs),
+  // then the powers (qd0 * qd0 is one node, shared by every monomial that has it)
   int product = -1;
   for (size_t v = 0; v < t.exponents.size(); ++v) {
-    for (int k = 0; k < t.exponents[v]; ++k) {
-      product = product < 0 ? variables_[v].node : dag_.mul(product, variables_[v].node);
-    }
+    if (t.exponents[v] != 1) continue;
+    product = product < 0 ? variables_[v].node : dag_.mul(product, variables_[v].node);
   }
-  if (product < 0) return t.coefficient;
-  return times(product, t.coefficient);
+  Signed out = product < 0 ? t.coefficient : times(product, t.coefficient);
+  for (size_t v = 0; v < t.exponents.size(); ++v) {
+    if (t.exponents[v] < 2) continue;
+    out = times(raised(v, t.exponents[v]), out);
+  }
+  return out;
 }
 
 Signed PolynomialEmitter::horner(const std::vector<Term>& terms) {
@@ -63,17 +75,22 @@ Signed PolynomialEmitter::horner(const std::vector<Term>& terms) {
     for (const Term& t : terms) parts.push_back(monomial(t));
     return sum(parts);
   }
+  // factor out the variable's highest power common to those terms (qd0 * qd0: one node)
+  int common = 0;
+  for (const Term& t : terms) {
+    if (t.exponents[best] > 0) common = common == 0 ? t.exponents[best] : std::min(common, t.exponents[best]);
+  }
   std::vector<Term> with, without;
   for (const Term& t : terms) {
     if (t.exponents[best] > 0) {
       Term reduced = t;
-      --reduced.exponents[best];
+      reduced.exponents[best] -= common;
       with.push_back(reduced);
     } else {
       without.push_back(t);
     }
   }
-  const Signed factored = times(variables_[best].node, horner(with));
+  const Signed factored = times(raised(best, common), horner(with));
   if (without.empty()) return factored;
   return sum({factored, horner(without)});
 }

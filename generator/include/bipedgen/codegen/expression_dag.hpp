@@ -55,7 +55,8 @@ struct EmittedBody {
 };
 
 // Statements computing every output: nodes used more than once (and every
-// sin/cos) become `const S tN = ...;`, the rest are written inline.
+// sin/cos) become `const S tN = ...;`, the rest are written inline; the sines
+// and cosines come first, so that no other temporary is live across their calls.
 EmittedBody emit_body(const Dag& dag, const std::vector<Output>& outputs, const std::string& scalar);
 // The same with some nodes given as text (e.g. a sine passed in as an argument): they are
 // neither computed nor counted, nor is anything only they use.

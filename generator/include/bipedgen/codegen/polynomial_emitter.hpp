@@ -2,8 +2,8 @@
 // Turns a ring polynomial (in sines and cosines of the base angles and the
 // state q, q', q'') into DAG nodes: coefficients are hoisted into the
 // constant pool, the polynomial is evaluated by a greedy multivariate Horner
-// scheme (factor out the variable that occurs in most terms), and integer
-// powers become products, never pow().
+// scheme (factor out the variable that occurs in most terms, to its highest
+// power common to them), and integer powers become products, never pow().
 #include <ginac/ginac.h>
 
 #include <vector>
@@ -36,6 +36,7 @@ class PolynomialEmitter {
   Signed sum(const std::vector<Signed>& parts);
   Signed monomial(const Term& t);
   Signed times(int node, const Signed& s);
+  int raised(size_t variable, int exponent);  // variable^exponent as a product (hash-consed)
 
   Dag& dag_;
   ConstantPool& pool_;
