@@ -79,97 +79,140 @@ struct Constants {
   S k26;  // b2*l1*m2/R^2 + l1*l2*m/R^2 + l1*l2*m0/R^2 + l1*l2*m1/R^2 + l1*l2*m2/R^2 + l1*l2*m3/R^2
   S k27;  // b1*l2*m1/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2
   S k28;  // b3*l1*m3/R^2
-  S k29;  // l1*m0/R^2
-  S k30;  // b2*l1*m2/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2 - l1*l2*m2/R^2
-  S k31;  // 2*g*l1*m2/R + b1*g*m1/R + g*l1*m/R + g*l1*m0/R + g*l1*m1/R + g*l1*m3/R
-  S k32;  // b2*g*m2 + g*l2*m + g*l2*m0 + g*l2*m1 + g*l2*m2 + g*l2*m3
-  S k33;  // b3*g*m3
-  S k34;  // b1*g*m1/R - g*l1*m0/R - g*l1*m1/R
-  S k35;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
-  S k36;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
-  S k37;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
-  S k38;  // I3/2 + b3^2*m3/2
-  S k39;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2 + l2^2*m3/2
-  S k40;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + l1^2*m2/R^2 + l1^2*m3/(2*R^2) + m/2 + m0/2 + m1 + m2 + m3/2
-  S k41;  // 2*l1*m2/R + b1*m1/R + l1*m/R + l1*m0/R + l1*m1/R + l1*m3/R
-  S k42;  // 2*R*g*m1 + 2*R*g*m2 + R*g*m + R*g*m3
-  S k43;  // b1*g*m1 - g*l1*m0 - g*l1*m1
-  S k44;  // 2*g*l1*m2 + b1*g*m1 + g*l1*m + g*l1*m0 + g*l1*m1 + g*l1*m3
-  S k45;  // 2*g*l1*m2/R^2 + b1*g*m1/R^2 + g*l1*m/R^2 + g*l1*m0/R^2 + g*l1*m1/R^2 + g*l1*m3/R^2
-  S k46;  // 2*l1*m2/R^3 + b1*m1/R^3 + l1*m/R^3 + l1*m0/R^3 + l1*m1/R^3 + l1*m3/R^3
-  S k47;  // 2*b1*m1/R^2 + 2*l1*m/R^2 + 2*l1*m0/R^2 + 2*l1*m1/R^2 + 2*l1*m3/R^2 + 4*l1*m2/R^2
-  S k48;  // b1*l1*m1/R^4 - l1^2*m0/R^4 - l1^2*m1/R^4
-  S k49;  // 2*b2*l1*m2/R + 2*l1*l2*m/R + 2*l1*l2*m0/R + 2*l1*l2*m1/R + 2*l1*l2*m2/R + 2*l1*l2*m3/R
-  S k50;  // 2*b2*m2 + 2*l2*m + 2*l2*m0 + 2*l2*m1 + 2*l2*m2 + 2*l2*m3
-  S k51;  // 2*b3*l1*m3/R
-  S k52;  // 2*b3*m3
-  S k53;  // b1*m1/R^3 - l1*m0/R^3 - l1*m1/R^3
-  S k54;  // 2*b1*l1*m1/R^3 - 2*l1^2*m0/R^3 - 2*l1^2*m1/R^3
-  S k55;  // 2*b1*m1/R^2 - 2*l1*m0/R^2 - 2*l1*m1/R^2
-  S k56;  // 2*b2*l1*m2/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R - 2*l1*l2*m2/R
-  S k57;  // 2*b2*m2 - 2*l2*m0 - 2*l2*m1 - 2*l2*m2
-  S k58;  // b2*l1*m2/R^3 + l1*l2*m/R^3 + l1*l2*m0/R^3 + l1*l2*m1/R^3 + l1*l2*m2/R^3 + l1*l2*m3/R^3
-  S k59;  // 2*b2*l1*m2/R^2 + 2*l1*l2*m/R^2 + 2*l1*l2*m0/R^2 + 2*l1*l2*m1/R^2 + 2*l1*l2*m2/R^2 + 2*l1*l2*m3/R^2
-  S k60;  // 2*b3*l2*m3
-  S k61;  // b1*l2*m1/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3
-  S k62;  // 2*b1*l2*m1/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2
-  S k63;  // 2*b2*l2*m2 - 2*l2^2*m0 - 2*l2^2*m1 - 2*l2^2*m2
-  S k64;  // b3*l1*m3/R^3
-  S k65;  // 2*b3*l1*m3/R^2
-  S k66;  // l1*m0/R^3
-  S k67;  // 2*l1*m0/R^2
-  S k68;  // 2*b1*l2*m1/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R
-  S k69;  // 2*l2*m0
-  S k70;  // b1*g*m1/R^2 - g*l1*m0/R^2 - g*l1*m1/R^2
-  S k71;  // b2*l1*m2/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3 - l1*l2*m2/R^3
-  S k72;  // 2*b2*l1*m2/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2 - 2*l1*l2*m2/R^2
-  S k73;  // b1
-  S k74;  // R
-  S k75;  // l1
-  S k76;  // b2
-  S k77;  // l2
-  S k78;  // b3
-  S k79;  // b2 - l2
-  S k80;  // b1 - l1
-  S k81;  // b1/R
-  S k82;  // b1/R^2
-  S k83;  // l1/R
-  S k84;  // l1/R^2
-  S k85;  // b1/R - l1/R
-  S k86;  // b1/R^2 - l1/R^2
-  S k87;  // 2*b1*l1*m1/R - I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k88;  // g*m0
-  S k89;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R + I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
-  S k90;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
-  S k91;  // l1*m0
-  S k92;  // 2*b1*m1 + 2*l1*m + 2*l1*m1 + 2*l1*m3 + 4*l1*m2 + l1*m0
-  S k93;  // 2*l1*m2/R + b1*m1/R + l1*m/R + l1*m1/R + l1*m3/R
-  S k94;  // b2*l1*m2 - l1*l2*m0 - l1*l2*m1 - l1*l2*m2
-  S k95;  // b2*l1*m2 + l1*l2*m + l1*l2*m0 + l1*l2*m1 + l1*l2*m2 + l1*l2*m3
-  S k96;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
-  S k97;  // b1*m1 + l1*m0 - l1*m1
-  S k98;  // b1*m1 - l1*m0 - l1*m1
-  S k99;  // b1*m1/R - l1*m1/R
-  S k100;  // b1*l2*m1 - l1*l2*m0 - l1*l2*m1
-  S k101;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
-  S k102;  // R*b2*m2 - R*l2*m1 - R*l2*m2
-  S k103;  // R*b3*m3
-  S k104;  // b3*l1*m3
-  S k105;  // 2*m1 + 2*m2 + m + m0 + m3
-  S k106;  // 2*b1*m1/R + 2*l1*m/R + 2*l1*m1/R + 2*l1*m3/R + 4*l1*m2/R
-  S k107;  // 2*b1*l1*m1/R^2 - 2*l1^2*m0/R^2 - 2*l1^2*m1/R^2
-  S k108;  // 2*b2*l1*m2 + 2*l1*l2*m + 2*l1*l2*m0 + 2*l1*l2*m1 + 2*l1*l2*m2 + 2*l1*l2*m3
-  S k109;  // 2*b1*l2*m1 - 2*l1*l2*m0 - 2*l1*l2*m1
-  S k110;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m1 + 2*R*l2*m2 + 2*R*l2*m3
-  S k111;  // 2*b3*l1*m3
-  S k112;  // 2*R*b3*m3
-  S k113;  // 2*b1*m1/R - 2*l1*m1/R
-  S k114;  // 2*b2*l1*m2 - 2*l1*l2*m0 - 2*l1*l2*m1 - 2*l1*l2*m2
-  S k115;  // 2*R*b2*m2 - 2*R*l2*m1 - 2*R*l2*m2
+  S k29;  // -b3*l1*m3/R^2
+  S k30;  // l1*m0/R^2
+  S k31;  // b2*l1*m2/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2 - l1*l2*m2/R^2
+  S k32;  // -2*l1*m2/R^2 - b1*m1/R^2 - l1*m/R^2 - l1*m0/R^2 - l1*m1/R^2 - l1*m3/R^2
+  S k33;  // -b2*l1*m2/R^2 - l1*l2*m/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2 - l1*l2*m2/R^2 - l1*l2*m3/R^2
+  S k34;  // -b1*l2*m1/R^2 + l1*l2*m0/R^2 + l1*l2*m1/R^2
+  S k35;  // -b3*l2*m3
+  S k36;  // -l1*m0/R^2
+  S k37;  // -b2*l1*m2/R^2 + l1*l2*m0/R^2 + l1*l2*m1/R^2 + l1*l2*m2/R^2
+  S k38;  // -b2*l2*m2 + l2^2*m0 + l2^2*m1 + l2^2*m2
+  S k39;  // 2*g*l1*m2/R + b1*g*m1/R + g*l1*m/R + g*l1*m0/R + g*l1*m1/R + g*l1*m3/R
+  S k40;  // -2*g*l1*m2/R - b1*g*m1/R - g*l1*m/R - g*l1*m0/R - g*l1*m1/R - g*l1*m3/R
+  S k41;  // b2*g*m2 + g*l2*m + g*l2*m0 + g*l2*m1 + g*l2*m2 + g*l2*m3
+  S k42;  // -b2*g*m2 - g*l2*m - g*l2*m0 - g*l2*m1 - g*l2*m2 - g*l2*m3
+  S k43;  // b3*g*m3
+  S k44;  // -b3*g*m3
+  S k45;  // b1*g*m1/R - g*l1*m0/R - g*l1*m1/R
+  S k46;  // -b1*g*m1/R + g*l1*m0/R + g*l1*m1/R
+  S k47;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
+  S k48;  // -b2*g*m2 + g*l2*m0 + g*l2*m1 + g*l2*m2
+  S k49;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
+  S k50;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
+  S k51;  // I3/2 + b3^2*m3/2
+  S k52;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2 + l2^2*m3/2
+  S k53;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + l1^2*m2/R^2 + l1^2*m3/(2*R^2) + m/2 + m0/2 + m1 + m2 + m3/2
+  S k54;  // 2*l1*m2/R + b1*m1/R + l1*m/R + l1*m0/R + l1*m1/R + l1*m3/R
+  S k55;  // 2*R*g*m1 + 2*R*g*m2 + R*g*m + R*g*m3
+  S k56;  // b1*g*m1 - g*l1*m0 - g*l1*m1
+  S k57;  // 2*g*l1*m2 + b1*g*m1 + g*l1*m + g*l1*m0 + g*l1*m1 + g*l1*m3
+  S k58;  // 2*g*l1*m2/R^2 + b1*g*m1/R^2 + g*l1*m/R^2 + g*l1*m0/R^2 + g*l1*m1/R^2 + g*l1*m3/R^2
+  S k59;  // 2*l1*m2/R^3 + b1*m1/R^3 + l1*m/R^3 + l1*m0/R^3 + l1*m1/R^3 + l1*m3/R^3
+  S k60;  // 2*b1*m1/R^2 + 2*l1*m/R^2 + 2*l1*m0/R^2 + 2*l1*m1/R^2 + 2*l1*m3/R^2 + 4*l1*m2/R^2
+  S k61;  // b1*l1*m1/R^4 - l1^2*m0/R^4 - l1^2*m1/R^4
+  S k62;  // -2*b1*m1/R^2 - 2*l1*m/R^2 - 2*l1*m0/R^2 - 2*l1*m1/R^2 - 2*l1*m3/R^2 - 4*l1*m2/R^2
+  S k63;  // 2*b2*l1*m2/R + 2*l1*l2*m/R + 2*l1*l2*m0/R + 2*l1*l2*m1/R + 2*l1*l2*m2/R + 2*l1*l2*m3/R
+  S k64;  // 2*b2*m2 + 2*l2*m + 2*l2*m0 + 2*l2*m1 + 2*l2*m2 + 2*l2*m3
+  S k65;  // 2*b3*l1*m3/R
+  S k66;  // 2*b3*m3
+  S k67;  // b1*m1/R^3 - l1*m0/R^3 - l1*m1/R^3
+  S k68;  // 2*b1*l1*m1/R^3 - 2*l1^2*m0/R^3 - 2*l1^2*m1/R^3
+  S k69;  // 2*b1*m1/R^2 - 2*l1*m0/R^2 - 2*l1*m1/R^2
+  S k70;  // 2*b2*l1*m2/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R - 2*l1*l2*m2/R
+  S k71;  // 2*b2*m2 - 2*l2*m0 - 2*l2*m1 - 2*l2*m2
+  S k72;  // b2*l1*m2/R^3 + l1*l2*m/R^3 + l1*l2*m0/R^3 + l1*l2*m1/R^3 + l1*l2*m2/R^3 + l1*l2*m3/R^3
+  S k73;  // -b2*l1*m2/R^3 - l1*l2*m/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3 - l1*l2*m2/R^3 - l1*l2*m3/R^3
+  S k74;  // 2*b2*l1*m2/R^2 + 2*l1*l2*m/R^2 + 2*l1*l2*m0/R^2 + 2*l1*l2*m1/R^2 + 2*l1*l2*m2/R^2 + 2*l1*l2*m3/R^2
+  S k75;  // -2*b2*l1*m2/R^2 - 2*l1*l2*m/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2 - 2*l1*l2*m2/R^2 - 2*l1*l2*m3/R^2
+  S k76;  // 2*b3*l2*m3
+  S k77;  // b1*l2*m1/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3
+  S k78;  // -b1*l2*m1/R^3 + l1*l2*m0/R^3 + l1*l2*m1/R^3
+  S k79;  // 2*b1*l2*m1/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2
+  S k80;  // -2*b1*l2*m1/R^2 + 2*l1*l2*m0/R^2 + 2*l1*l2*m1/R^2
+  S k81;  // 2*b2*l2*m2 - 2*l2^2*m0 - 2*l2^2*m1 - 2*l2^2*m2
+  S k82;  // b3*l1*m3/R^3
+  S k83;  // -b3*l1*m3/R^3
+  S k84;  // 2*b3*l1*m3/R^2
+  S k85;  // -2*b3*l1*m3/R^2
+  S k86;  // -2*b3*l2*m3
+  S k87;  // l1*m0/R^3
+  S k88;  // 2*l1*m0/R^2
+  S k89;  // 2*b1*l2*m1/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R
+  S k90;  // 2*l2*m0
+  S k91;  // b1*g*m1/R^2 - g*l1*m0/R^2 - g*l1*m1/R^2
+  S k92;  // -2*l1*m0/R^2
+  S k93;  // b2*l1*m2/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3 - l1*l2*m2/R^3
+  S k94;  // -b2*l1*m2/R^3 + l1*l2*m0/R^3 + l1*l2*m1/R^3 + l1*l2*m2/R^3
+  S k95;  // 2*b2*l1*m2/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2 - 2*l1*l2*m2/R^2
+  S k96;  // -2*b2*l1*m2/R^2 + 2*l1*l2*m0/R^2 + 2*l1*l2*m1/R^2 + 2*l1*l2*m2/R^2
+  S k97;  // -2*b2*l2*m2 + 2*l2^2*m0 + 2*l2^2*m1 + 2*l2^2*m2
+  S k98;  // b1
+  S k99;  // R
+  S k100;  // l1
+  S k101;  // b2
+  S k102;  // l2
+  S k103;  // b3
+  S k104;  // b2 - l2
+  S k105;  // b1 - l1
+  S k106;  // b1/R
+  S k107;  // b1/R^2
+  S k108;  // -b1/R^2
+  S k109;  // l1/R
+  S k110;  // l1/R^2
+  S k111;  // -b2
+  S k112;  // -l2
+  S k113;  // -b3
+  S k114;  // -b2 + l2
+  S k115;  // b1/R - l1/R
+  S k116;  // b1/R^2 - l1/R^2
+  S k117;  // 2*b1*l1*m1/R - I1/R - b1^2*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k118;  // g*m0
+  S k119;  // 2*R*m1 + 2*R*m2 + 2*l1^2*m2/R + I1/R + R*m + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m0/R + l1^2*m1/R + l1^2*m3/R
+  S k120;  // 2*g*m1 + 2*g*m2 + g*m + g*m0 + g*m3
+  S k121;  // l1*m0
+  S k122;  // 2*b1*m1 + 2*l1*m + 2*l1*m1 + 2*l1*m3 + 4*l1*m2 + l1*m0
+  S k123;  // 2*l1*m2/R + b1*m1/R + l1*m/R + l1*m1/R + l1*m3/R
+  S k124;  // b2*l1*m2 - l1*l2*m0 - l1*l2*m1 - l1*l2*m2
+  S k125;  // b2*l1*m2 + l1*l2*m + l1*l2*m0 + l1*l2*m1 + l1*l2*m2 + l1*l2*m3
+  S k126;  // b1*l1*m1/R - l1^2*m0/R - l1^2*m1/R
+  S k127;  // b1*m1 + l1*m0 - l1*m1
+  S k128;  // b1*m1 - l1*m0 - l1*m1
+  S k129;  // b1*m1/R - l1*m1/R
+  S k130;  // b1*l2*m1 - l1*l2*m0 - l1*l2*m1
+  S k131;  // R*b2*m2 + R*l2*m + R*l2*m1 + R*l2*m2 + R*l2*m3
+  S k132;  // R*b2*m2 - R*l2*m1 - R*l2*m2
+  S k133;  // R*b3*m3
+  S k134;  // b3*l1*m3
+  S k135;  // 2*m1 + 2*m2 + m + m0 + m3
+  S k136;  // -2*l1*m2/R^3 - b1*m1/R^3 - l1*m/R^3 - l1*m0/R^3 - l1*m1/R^3 - l1*m3/R^3
+  S k137;  // -b2*m2 - l2*m - l2*m0 - l2*m1 - l2*m2 - l2*m3
+  S k138;  // -b3*m3
+  S k139;  // -b1*m1/R^3 + l1*m0/R^3 + l1*m1/R^3
+  S k140;  // -b2*m2 + l2*m0 + l2*m1 + l2*m2
+  S k141;  // -2*b2*m2 - 2*l2*m - 2*l2*m0 - 2*l2*m1 - 2*l2*m2 - 2*l2*m3
+  S k142;  // -2*b3*m3
+  S k143;  // -2*b1*m1/R^2 + 2*l1*m0/R^2 + 2*l1*m1/R^2
+  S k144;  // -2*b2*m2 + 2*l2*m0 + 2*l2*m1 + 2*l2*m2
+  S k145;  // -2*l1*m2/R - b1*m1/R - l1*m/R - l1*m0/R - l1*m1/R - l1*m3/R
+  S k146;  // -b1*m1/R + l1*m0/R + l1*m1/R
+  S k147;  // 2*b1*m1/R + 2*l1*m/R + 2*l1*m1/R + 2*l1*m3/R + 4*l1*m2/R
+  S k148;  // 2*b1*l1*m1/R^2 - 2*l1^2*m0/R^2 - 2*l1^2*m1/R^2
+  S k149;  // 2*b2*l1*m2 + 2*l1*l2*m + 2*l1*l2*m0 + 2*l1*l2*m1 + 2*l1*l2*m2 + 2*l1*l2*m3
+  S k150;  // 2*b1*l2*m1 - 2*l1*l2*m0 - 2*l1*l2*m1
+  S k151;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m1 + 2*R*l2*m2 + 2*R*l2*m3
+  S k152;  // 2*b3*l1*m3
+  S k153;  // 2*R*b3*m3
+  S k154;  // 2*b1*m1/R - 2*l1*m1/R
+  S k155;  // 2*b2*l1*m2 - 2*l1*l2*m0 - 2*l1*l2*m1 - 2*l1*l2*m2
+  S k156;  // 2*R*b2*m2 - 2*R*l2*m1 - 2*R*l2*m2
+  S k157;  // -l1/R
+  S k158;  // -l1/R^2
 };
 
 /// The constants for one set of parameters.
-/// Operations: 312 add/sub, 176 mul, 123 div, 0 sin/cos (611 in all).
+/// Operations: 435 add/sub, 176 mul, 123 div, 0 sin/cos (734 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -217,255 +260,352 @@ Constants<S> constants(const Params<S>& p) {
   const S t39 = t38 / p.R;
   const S t40 = p.m3 * t32;
   const S t41 = p.m2 * p.b2;
-  const S t42 = p.m0 * p.l2;
-  const S t43 = p.m1 * p.l2;
-  const S t44 = p.m2 * p.l2;
-  const S t45 = p.m3 * p.l1 * p.b3;
-  const S t46 = p.l1 * p.m0;
-  const S t47 = t46 / p.R;
-  const S t48 = p.m1 * p.l1 * p.b1;
-  const S t49 = t48 / t3;
-  const S t50 = p.l1 * p.m1;
-  const S t51 = t50 / p.R;
-  const S t52 = p.m1 * p.b1;
-  const S t53 = t52 / p.R;
-  const S t54 = -t35 - t37;
-  const S t55 = p.b2 * p.b2;
-  const S t56 = p.m2 * t55;
-  const S t57 = p.l2 * p.l2;
-  const S t58 = p.m0 * t57;
-  const S t59 = p.m1 * t57;
-  const S t60 = p.m2 * t57;
-  const S t61 = p.m1 * p.b1 * p.l2;
-  const S t62 = p.m2 * p.b2 * p.l2;
-  const S t63 = p.b3 * p.b3;
-  const S t64 = p.m1 * p.l1 * t16;
-  const S t65 = t64 / t3;
-  const S t66 = S(2) * p.b2;
-  const S t67 = p.m2 * p.l2 * t66;
-  const S t68 = p.m2 * t19;
-  const S t69 = t52 / t3;
-  const S t70 = p.l1 * p.m;
-  const S t71 = t46 / t3;
-  const S t72 = t50 / t3;
-  const S t73 = p.l1 * p.m3;
-  const S t74 = p.R * t3;
-  const S t75 = t30 / t3;
-  const S t76 = t34 / t3;
-  const S t77 = t36 / t3;
-  const S t78 = t38 / t3;
-  const S t79 = -t76 - t77;
-  const S t80 = S(2) * p.g;
-  const S t81 = p.m2 * p.l1 * t80;
-  const S t82 = p.m1 * p.b1 * p.g;
-  const S t83 = t82 / p.R;
-  const S t84 = p.l1 * p.g;
-  const S t85 = p.m * t84;
-  const S t86 = p.m0 * t84;
-  const S t87 = t86 / p.R;
-  const S t88 = p.m1 * t84;
-  const S t89 = t88 / p.R;
-  const S t90 = p.m3 * t84;
-  const S t91 = p.m2 * p.b2 * p.g;
-  const S t92 = p.l2 * p.g;
-  const S t93 = p.m0 * t92;
-  const S t94 = p.m1 * t92;
-  const S t95 = p.m2 * t92;
-  const S t96 = p.I2 * (S(1) / S(2));
-  const S t97 = p.m2 * t55 * (S(1) / S(2));
-  const S t98 = t57 * (S(1) / S(2));
-  const S t99 = p.m0 * t98;
-  const S t100 = p.m1 * t98;
-  const S t101 = p.m2 * t98;
-  const S t102 = p.I1 * (S(1) / S(2)) / t3;
-  const S t103 = p.m1 * t7 * (S(1) / S(2)) / t3;
-  const S t104 = t0 * (S(1) / S(2));
-  const S t105 = p.m0 * t104 / t3;
-  const S t106 = p.m1 * t104 / t3;
-  const S t107 = p.m0 * (S(1) / S(2));
-  const S t108 = t53 + t68 / p.R + t70 / p.R;
-  const S t109 = t73 / p.R;
-  const S t110 = p.R * S(2);
-  const S t111 = p.g * t110;
-  const S t112 = p.R * p.g;
-  const S t113 = t82 / t3;
-  const S t114 = t86 / t3;
-  const S t115 = t88 / t3;
-  const S t116 = t52 / t74;
-  const S t117 = t46 / t74;
-  const S t118 = t50 / t74;
-  const S t119 = t17 / t3;
-  const S t120 = t22 / t3;
-  const S t121 = t24 / t3;
-  const S t122 = p.R * t74;
-  const S t123 = p.m2 * p.l1 * t66;
-  const S t124 = t123 / p.R;
-  const S t125 = t19 * p.l2;
-  const S t126 = p.m * t125;
-  const S t127 = p.m0 * t125;
-  const S t128 = t127 / p.R;
-  const S t129 = p.m1 * t125;
-  const S t130 = t129 / p.R;
-  const S t131 = p.m2 * t125;
-  const S t132 = t131 / p.R;
-  const S t133 = p.m3 * t125;
-  const S t134 = p.m2 * t66;
-  const S t135 = S(2) * p.l2;
-  const S t136 = p.m0 * t135;
-  const S t137 = p.m1 * t135;
-  const S t138 = p.m2 * t135;
-  const S t139 = S(2) * p.b3;
-  const S t140 = p.m3 * p.l1 * t139;
-  const S t141 = t1 * p.m0;
-  const S t142 = t1 * p.m1;
-  const S t143 = -t128 - t130;
-  const S t144 = t30 / t74;
-  const S t145 = t34 / t74;
-  const S t146 = t36 / t74;
-  const S t147 = t38 / t74;
-  const S t148 = t123 / t3;
-  const S t149 = t127 / t3;
-  const S t150 = t129 / t3;
-  const S t151 = t131 / t3;
-  const S t152 = -t145 - t146;
-  const S t153 = -t149 - t150;
-  const S t154 = p.m1 * t16 * p.l2;
-  const S t155 = S(2) * t57;
-  const S t156 = p.b1 / p.R;
-  const S t157 = p.b1 / t3;
-  const S t158 = p.l1 / p.R;
-  const S t159 = p.l1 / t3;
-  const S t160 = p.I1 / p.R;
-  const S t161 = t8 / p.R;
-  const S t162 = t11 / p.R;
-  const S t163 = t13 / p.R;
-  const S t164 = p.m0 * p.g;
-  const S t165 = -t34 - t36;
-  const S t166 = p.m2 * p.R * p.b2;
-  const S t167 = p.R * p.l2;
-  const S t168 = p.m1 * t167;
-  const S t169 = p.m2 * t167;
-  const S t170 = -t127 - t129;
-  const S t171 = p.m2 * p.b2 * t110;
-  const S t172 = p.l2 * t110;
-  const S t173 = p.m1 * t172;
-  const S t174 = p.m2 * t172;
+  const S t42 = p.m * p.l2;
+  const S t43 = p.m0 * p.l2;
+  const S t44 = p.m1 * p.l2;
+  const S t45 = p.m2 * p.l2;
+  const S t46 = p.m3 * p.l2;
+  const S t47 = p.m3 * p.l1 * p.b3;
+  const S t48 = p.m3 * p.b3;
+  const S t49 = p.l1 * p.m0;
+  const S t50 = t49 / p.R;
+  const S t51 = p.m1 * p.l1 * p.b1;
+  const S t52 = t51 / t3;
+  const S t53 = p.l1 * p.m1;
+  const S t54 = t53 / p.R;
+  const S t55 = p.m1 * p.b1;
+  const S t56 = t55 / p.R;
+  const S t57 = -t35 - t37;
+  const S t58 = p.b2 * p.b2;
+  const S t59 = p.m2 * t58;
+  const S t60 = p.l2 * p.l2;
+  const S t61 = p.m0 * t60;
+  const S t62 = p.m1 * t60;
+  const S t63 = p.m2 * t60;
+  const S t64 = p.m3 * p.l2 * p.b3;
+  const S t65 = p.m1 * p.b1 * p.l2;
+  const S t66 = p.m2 * p.b2 * p.l2;
+  const S t67 = p.b3 * p.b3;
+  const S t68 = p.m1 * p.l1 * t16;
+  const S t69 = t68 / t3;
+  const S t70 = S(2) * p.b2;
+  const S t71 = p.m2 * p.l2 * t70;
+  const S t72 = p.m2 * t19;
+  const S t73 = t72 / t3;
+  const S t74 = t55 / t3;
+  const S t75 = p.l1 * p.m;
+  const S t76 = t75 / t3;
+  const S t77 = t49 / t3;
+  const S t78 = t53 / t3;
+  const S t79 = p.l1 * p.m3;
+  const S t80 = t79 / t3;
+  const S t81 = p.R * t3;
+  const S t82 = -t77;
+  const S t83 = t30 / t3;
+  const S t84 = t33 / t3;
+  const S t85 = t34 / t3;
+  const S t86 = t36 / t3;
+  const S t87 = t38 / t3;
+  const S t88 = t40 / t3;
+  const S t89 = -t85 - t86;
+  const S t90 = t65 / t3;
+  const S t91 = t47 / t3;
+  const S t92 = -t83;
+  const S t93 = -t66;
+  const S t94 = S(2) * p.g;
+  const S t95 = p.m2 * p.l1 * t94;
+  const S t96 = t95 / p.R;
+  const S t97 = p.m1 * p.b1 * p.g;
+  const S t98 = t97 / p.R;
+  const S t99 = p.l1 * p.g;
+  const S t100 = p.m * t99;
+  const S t101 = t100 / p.R;
+  const S t102 = p.m0 * t99;
+  const S t103 = t102 / p.R;
+  const S t104 = p.m1 * t99;
+  const S t105 = t104 / p.R;
+  const S t106 = p.m3 * t99;
+  const S t107 = t106 / p.R;
+  const S t108 = p.m2 * p.b2 * p.g;
+  const S t109 = p.l2 * p.g;
+  const S t110 = p.m * t109;
+  const S t111 = p.m0 * t109;
+  const S t112 = p.m1 * t109;
+  const S t113 = p.m2 * t109;
+  const S t114 = p.m3 * t109;
+  const S t115 = -t108;
+  const S t116 = p.m3 * p.b3 * p.g;
+  const S t117 = p.I2 * (S(1) / S(2));
+  const S t118 = p.m2 * t58 * (S(1) / S(2));
+  const S t119 = t60 * (S(1) / S(2));
+  const S t120 = p.m0 * t119;
+  const S t121 = p.m1 * t119;
+  const S t122 = p.m2 * t119;
+  const S t123 = p.I1 * (S(1) / S(2)) / t3;
+  const S t124 = p.m1 * t7 * (S(1) / S(2)) / t3;
+  const S t125 = t0 * (S(1) / S(2));
+  const S t126 = p.m0 * t125 / t3;
+  const S t127 = p.m1 * t125 / t3;
+  const S t128 = p.m0 * (S(1) / S(2));
+  const S t129 = t72 / p.R;
+  const S t130 = t75 / p.R;
+  const S t131 = t56 + t129 + t130;
+  const S t132 = t79 / p.R;
+  const S t133 = p.R * S(2);
+  const S t134 = p.g * t133;
+  const S t135 = p.R * p.g;
+  const S t136 = t97 / t3;
+  const S t137 = t102 / t3;
+  const S t138 = t104 / t3;
+  const S t139 = t72 / t81;
+  const S t140 = t55 / t81;
+  const S t141 = t75 / t81;
+  const S t142 = t49 / t81;
+  const S t143 = t53 / t81;
+  const S t144 = t79 / t81;
+  const S t145 = t17 / t3;
+  const S t146 = t20 / t3;
+  const S t147 = t22 / t3;
+  const S t148 = t24 / t3;
+  const S t149 = t26 / t3;
+  const S t150 = t28 / t3;
+  const S t151 = p.R * t81;
+  const S t152 = -t145;
+  const S t153 = p.m2 * p.l1 * t70;
+  const S t154 = t153 / p.R;
+  const S t155 = t19 * p.l2;
+  const S t156 = p.m * t155;
+  const S t157 = p.m0 * t155;
+  const S t158 = t157 / p.R;
+  const S t159 = p.m1 * t155;
+  const S t160 = t159 / p.R;
+  const S t161 = p.m2 * t155;
+  const S t162 = t161 / p.R;
+  const S t163 = p.m3 * t155;
+  const S t164 = p.m2 * t70;
+  const S t165 = S(2) * p.l2;
+  const S t166 = p.m * t165;
+  const S t167 = p.m0 * t165;
+  const S t168 = p.m1 * t165;
+  const S t169 = p.m2 * t165;
+  const S t170 = p.m3 * t165;
+  const S t171 = S(2) * p.b3;
+  const S t172 = p.m3 * p.l1 * t171;
+  const S t173 = p.m3 * t171;
+  const S t174 = t1 * p.m0;
+  const S t175 = t1 * p.m1;
+  const S t176 = -t147;
+  const S t177 = -t158 - t160;
+  const S t178 = t30 / t81;
+  const S t179 = t33 / t81;
+  const S t180 = t34 / t81;
+  const S t181 = t36 / t81;
+  const S t182 = t38 / t81;
+  const S t183 = t40 / t81;
+  const S t184 = -t178;
+  const S t185 = t153 / t3;
+  const S t186 = t156 / t3;
+  const S t187 = t157 / t3;
+  const S t188 = t159 / t3;
+  const S t189 = t161 / t3;
+  const S t190 = t163 / t3;
+  const S t191 = -t185;
+  const S t192 = p.m3 * p.l2 * t171;
+  const S t193 = -t180 - t181;
+  const S t194 = t65 / t81;
+  const S t195 = -t187 - t188;
+  const S t196 = p.m1 * t16 * p.l2;
+  const S t197 = t196 / t3;
+  const S t198 = S(2) * t60;
+  const S t199 = p.m0 * t198;
+  const S t200 = p.m1 * t198;
+  const S t201 = p.m2 * t198;
+  const S t202 = t47 / t81;
+  const S t203 = t172 / t3;
+  const S t204 = -p.l2;
+  const S t205 = p.b1 / p.R;
+  const S t206 = p.b1 / t3;
+  const S t207 = p.l1 / p.R;
+  const S t208 = p.l1 / t3;
+  const S t209 = -p.b2;
+  const S t210 = -t207;
+  const S t211 = -t208;
+  const S t212 = p.I1 / p.R;
+  const S t213 = t8 / p.R;
+  const S t214 = t11 / p.R;
+  const S t215 = t13 / p.R;
+  const S t216 = p.m0 * p.g;
+  const S t217 = -t34 - t36;
+  const S t218 = p.m2 * p.R * p.b2;
+  const S t219 = p.R * p.l2;
+  const S t220 = p.m1 * t219;
+  const S t221 = p.m2 * t219;
+  const S t222 = -t41;
+  const S t223 = -t164;
+  const S t224 = -t157 - t159;
+  const S t225 = p.m2 * p.b2 * t133;
+  const S t226 = p.l2 * t133;
+  const S t227 = p.m1 * t226;
+  const S t228 = p.m2 * t226;
   k.k0 = S(1) / p.R;
   k.k1 = p.beta;
   k.k2 = p.m3 + p.m0 + p.m + t2 / t3 + t4 + t5 + t6 + t9 + t10 / t3 + t12 + t14 + t15 / t3;
   k.k3 = t21 + t23 + t25 + t27 + t29;
   k.k4 = t31 + t33 / p.R + t35 + t37 + t39 + t40 / p.R;
-  k.k5 = t41 + p.m * p.l2 + t42 + t43 + t44 + p.m3 * p.l2;
-  k.k6 = t45 / p.R;
-  k.k7 = p.m3 * p.b3;
+  k.k5 = t41 + t42 + t43 + t44 + t45 + t46;
+  k.k6 = t47 / p.R;
+  k.k7 = t48;
   k.k8 = p.m0;
-  k.k9 = t47;
-  k.k10 = -t12 - t14 + t49;
-  k.k11 = -t47 - t51 + t53;
-  k.k12 = t31 + t54 - t39;
-  k.k13 = t41 + -t42 - t43 - t44;
-  k.k14 = p.I2 + t56 + p.m * t57 + t58 + t59 + t60 + p.m3 * t57;
-  k.k15 = p.m3 * p.l2 * p.b3;
-  k.k16 = t54 + t61 / p.R;
-  k.k17 = t42;
-  k.k18 = -t58 - t59 - t60 + t62;
-  k.k19 = p.I3 + p.m3 * t63;
-  k.k20 = -t6 - t9 - t12 - t14 - p.m0 + t65;
+  k.k9 = t50;
+  k.k10 = -t12 - t14 + t52;
+  k.k11 = -t50 - t54 + t56;
+  k.k12 = t31 + t57 - t39;
+  k.k13 = t41 + -t43 - t44 - t45;
+  k.k14 = p.I2 + t59 + p.m * t60 + t61 + t62 + t63 + p.m3 * t60;
+  k.k15 = t64;
+  k.k16 = t57 + t65 / p.R;
+  k.k17 = t43;
+  k.k18 = -t61 - t62 - t63 + t66;
+  k.k19 = p.I3 + p.m3 * t67;
+  k.k20 = -t6 - t9 - t12 - t14 - p.m0 + t69;
   k.k21 = t23;
-  k.k22 = -p.I2 - t56 - t58 - t59 - t60 + t67;
-  k.k23 = t68 / t3 + t69 + t70 / t3 + t71 + t72 + t73 / t3;
-  k.k24 = -(t11 / t74) - t13 / t74 + t48 / t74;
-  k.k25 = t69 + -t71 - t72;
-  k.k26 = t75 + t33 / t3 + t76 + t77 + t78 + t40 / t3;
-  k.k27 = t79 + t61 / t3;
-  k.k28 = t45 / t3;
-  k.k29 = t71;
-  k.k30 = t75 + t79 - t78;
-  k.k31 = t81 / p.R + t83 + t85 / p.R + t87 + t89 + t90 / p.R;
-  k.k32 = t91 + p.m * t92 + t93 + t94 + t95 + p.m3 * t92;
-  k.k33 = p.m3 * p.b3 * p.g;
-  k.k34 = t83 + -t87 - t89;
-  k.k35 = t91 + -t93 - t94 - t95;
-  k.k36 = -t62 + t96 + t97 + t99 + t100 + t101;
-  k.k37 = -t49 + t102 + t103 + t105 + t106 + t107;
-  k.k38 = p.I3 * (S(1) / S(2)) + p.m3 * t63 * (S(1) / S(2));
-  k.k39 = t101 + t100 + t99 + t96 + t97 + p.m * t98 + p.m3 * t98;
-  k.k40 = p.m2 + p.m1 + t107 + t106 + t105 + t102 + t103 + p.m * t104 / t3 + t0 * p.m2 / t3 + p.m3 * t104 / t3 + p.m * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
-  k.k41 = t51 + t47 + t108 + t109;
-  k.k42 = p.m1 * t111 + p.m2 * t111 + p.m * t112 + p.m3 * t112;
-  k.k43 = t82 + -t86 - t88;
-  k.k44 = t90 + t88 + t86 + t85 + t81 + t82;
-  k.k45 = t81 / t3 + t113 + t85 / t3 + t114 + t115 + t90 / t3;
-  k.k46 = t68 / t74 + t116 + t70 / t74 + t117 + t118 + t73 / t74;
-  k.k47 = t119 + t20 / t3 + t120 + t121 + t26 / t3 + t28 / t3;
-  k.k48 = -(t11 / t122) - t13 / t122 + t48 / t122;
-  k.k49 = t124 + t126 / p.R + t128 + t130 + t132 + t133 / p.R;
-  k.k50 = t134 + p.m * t135 + t136 + t137 + t138 + p.m3 * t135;
-  k.k51 = t140 / p.R;
-  k.k52 = p.m3 * t139;
-  k.k53 = t116 + -t117 - t118;
-  k.k54 = -(t141 / t74) - t142 / t74 + t64 / t74;
-  k.k55 = t119 + -t120 - t121;
-  k.k56 = t124 + t143 - t132;
-  k.k57 = t134 + -t136 - t137 - t138;
-  k.k58 = t144 + t33 / t74 + t145 + t146 + t147 + t40 / t74;
-  k.k59 = t148 + t126 / t3 + t149 + t150 + t151 + t133 / t3;
-  k.k60 = p.m3 * p.l2 * t139;
-  k.k61 = t152 + t61 / t74;
-  k.k62 = t153 + t154 / t3;
-  k.k63 = t67 + -(p.m0 * t155) - p.m1 * t155 - p.m2 * t155;
-  k.k64 = t45 / t74;
-  k.k65 = t140 / t3;
-  k.k66 = t117;
-  k.k67 = t120;
-  k.k68 = t143 + t154 / p.R;
-  k.k69 = t136;
-  k.k70 = t113 + -t114 - t115;
-  k.k71 = t144 + t152 - t147;
-  k.k72 = t148 + t153 - t151;
-  k.k73 = p.b1;
-  k.k74 = p.R;
-  k.k75 = p.l1;
-  k.k76 = p.b2;
-  k.k77 = p.l2;
-  k.k78 = p.b3;
-  k.k79 = p.b2 + -p.l2;
-  k.k80 = p.b1 + -p.l1;
-  k.k81 = t156;
-  k.k82 = t157;
-  k.k83 = t158;
-  k.k84 = t159;
-  k.k85 = t156 + -t158;
-  k.k86 = t157 + -t159;
-  k.k87 = -t160 - t161 - t162 - t163 + t64 / p.R;
-  k.k88 = t164;
-  k.k89 = t163 + t162 + t161 + t160 + p.m1 * t110 + p.m2 * t110 + t2 / p.R + p.R * p.m + p.R * p.m3 + t10 / p.R + t15 / p.R;
-  k.k90 = t164 + p.m1 * t80 + p.m2 * t80 + p.m * p.g + p.m3 * p.g;
-  k.k91 = t46;
-  k.k92 = t46 + t28 + t26 + t24 + t17 + t20;
-  k.k93 = t109 + t51 + t108;
-  k.k94 = t30 + t165 - t38;
-  k.k95 = t40 + t38 + t36 + t34 + t30 + t33;
-  k.k96 = -t162 - t163 + t48 / p.R;
-  k.k97 = t46 + t52 + -t50;
-  k.k98 = t52 + -t46 - t50;
-  k.k99 = t53 + -t51;
-  k.k100 = t61 + t165;
-  k.k101 = t166 + p.m * t167 + t168 + t169 + p.m3 * t167;
-  k.k102 = t166 + -t168 - t169;
-  k.k103 = p.m3 * p.R * p.b3;
-  k.k104 = t45;
-  k.k105 = p.m3 + p.m0 + p.m + t4 + t5;
-  k.k106 = t29 + t27 + t21 + t25;
-  k.k107 = t65 + -(t141 / t3) - t142 / t3;
-  k.k108 = t133 + t131 + t129 + t127 + t123 + t126;
-  k.k109 = t154 + t170;
-  k.k110 = t171 + p.m * t172 + t173 + t174 + p.m3 * t172;
-  k.k111 = t140;
-  k.k112 = p.m3 * p.b3 * t110;
-  k.k113 = t18 + -t25;
-  k.k114 = t123 + t170 - t131;
-  k.k115 = t171 + -t173 - t174;
+  k.k22 = -p.I2 - t59 - t61 - t62 - t63 + t71;
+  k.k23 = t73 + t74 + t76 + t77 + t78 + t80;
+  k.k24 = -(t11 / t81) - t13 / t81 + t51 / t81;
+  k.k25 = t74 + t82 - t78;
+  k.k26 = t83 + t84 + t85 + t86 + t87 + t88;
+  k.k27 = t89 + t90;
+  k.k28 = t91;
+  k.k29 = -t91;
+  k.k30 = t77;
+  k.k31 = t83 + t89 - t87;
+  k.k32 = -t73 - t74 - t76 - t77 - t78 - t80;
+  k.k33 = t92 - t84 - t85 - t86 - t87 - t88;
+  k.k34 = t86 + t85 + -t90;
+  k.k35 = -t64;
+  k.k36 = t82;
+  k.k37 = t87 + t86 + t85 + t92;
+  k.k38 = t63 + t62 + t61 + t93;
+  k.k39 = t96 + t98 + t101 + t103 + t105 + t107;
+  k.k40 = -t96 - t98 - t101 - t103 - t105 - t107;
+  k.k41 = t108 + t110 + t111 + t112 + t113 + t114;
+  k.k42 = t115 - t110 - t111 - t112 - t113 - t114;
+  k.k43 = t116;
+  k.k44 = -t116;
+  k.k45 = t98 + -t103 - t105;
+  k.k46 = t105 + t103 + -t98;
+  k.k47 = t108 + -t111 - t112 - t113;
+  k.k48 = t113 + t112 + t111 + t115;
+  k.k49 = t93 + t117 + t118 + t120 + t121 + t122;
+  k.k50 = -t52 + t123 + t124 + t126 + t127 + t128;
+  k.k51 = p.I3 * (S(1) / S(2)) + p.m3 * t67 * (S(1) / S(2));
+  k.k52 = t122 + t121 + t120 + t117 + t118 + p.m * t119 + p.m3 * t119;
+  k.k53 = p.m2 + p.m1 + t128 + t127 + t126 + t123 + t124 + p.m * t125 / t3 + t0 * p.m2 / t3 + p.m3 * t125 / t3 + p.m * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
+  k.k54 = t54 + t50 + t131 + t132;
+  k.k55 = p.m1 * t134 + p.m2 * t134 + p.m * t135 + p.m3 * t135;
+  k.k56 = t97 + -t102 - t104;
+  k.k57 = t106 + t104 + t102 + t100 + t95 + t97;
+  k.k58 = t95 / t3 + t136 + t100 / t3 + t137 + t138 + t106 / t3;
+  k.k59 = t139 + t140 + t141 + t142 + t143 + t144;
+  k.k60 = t145 + t146 + t147 + t148 + t149 + t150;
+  k.k61 = -(t11 / t151) - t13 / t151 + t51 / t151;
+  k.k62 = t152 - t146 - t147 - t148 - t149 - t150;
+  k.k63 = t154 + t156 / p.R + t158 + t160 + t162 + t163 / p.R;
+  k.k64 = t164 + t166 + t167 + t168 + t169 + t170;
+  k.k65 = t172 / p.R;
+  k.k66 = t173;
+  k.k67 = t140 + -t142 - t143;
+  k.k68 = -(t174 / t81) - t175 / t81 + t68 / t81;
+  k.k69 = t145 + t176 - t148;
+  k.k70 = t154 + t177 - t162;
+  k.k71 = t164 + -t167 - t168 - t169;
+  k.k72 = t178 + t179 + t180 + t181 + t182 + t183;
+  k.k73 = t184 - t179 - t180 - t181 - t182 - t183;
+  k.k74 = t185 + t186 + t187 + t188 + t189 + t190;
+  k.k75 = t191 - t186 - t187 - t188 - t189 - t190;
+  k.k76 = t192;
+  k.k77 = t193 + t194;
+  k.k78 = t181 + t180 + -t194;
+  k.k79 = t195 + t197;
+  k.k80 = t188 + t187 + -t197;
+  k.k81 = t71 + -t199 - t200 - t201;
+  k.k82 = t202;
+  k.k83 = -t202;
+  k.k84 = t203;
+  k.k85 = -t203;
+  k.k86 = -t192;
+  k.k87 = t142;
+  k.k88 = t147;
+  k.k89 = t177 + t196 / p.R;
+  k.k90 = t167;
+  k.k91 = t136 + -t137 - t138;
+  k.k92 = t176;
+  k.k93 = t178 + t193 - t182;
+  k.k94 = t182 + t181 + t180 + t184;
+  k.k95 = t185 + t195 - t189;
+  k.k96 = t189 + t188 + t187 + t191;
+  k.k97 = t201 + t200 + t199 + -t71;
+  k.k98 = p.b1;
+  k.k99 = p.R;
+  k.k100 = p.l1;
+  k.k101 = p.b2;
+  k.k102 = p.l2;
+  k.k103 = p.b3;
+  k.k104 = p.b2 + t204;
+  k.k105 = p.b1 + -p.l1;
+  k.k106 = t205;
+  k.k107 = t206;
+  k.k108 = -t206;
+  k.k109 = t207;
+  k.k110 = t208;
+  k.k111 = t209;
+  k.k112 = t204;
+  k.k113 = -p.b3;
+  k.k114 = p.l2 + t209;
+  k.k115 = t205 + t210;
+  k.k116 = t206 + t211;
+  k.k117 = -t212 - t213 - t214 - t215 + t68 / p.R;
+  k.k118 = t216;
+  k.k119 = t215 + t214 + t213 + t212 + p.m1 * t133 + p.m2 * t133 + t2 / p.R + p.R * p.m + p.R * p.m3 + t10 / p.R + t15 / p.R;
+  k.k120 = t216 + p.m1 * t94 + p.m2 * t94 + p.m * p.g + p.m3 * p.g;
+  k.k121 = t49;
+  k.k122 = t49 + t28 + t26 + t24 + t17 + t20;
+  k.k123 = t132 + t54 + t131;
+  k.k124 = t30 + t217 - t38;
+  k.k125 = t40 + t38 + t36 + t34 + t30 + t33;
+  k.k126 = -t214 - t215 + t51 / p.R;
+  k.k127 = t49 + t55 + -t53;
+  k.k128 = t55 + -t49 - t53;
+  k.k129 = t56 + -t54;
+  k.k130 = t65 + t217;
+  k.k131 = t218 + p.m * t219 + t220 + t221 + p.m3 * t219;
+  k.k132 = t218 + -t220 - t221;
+  k.k133 = p.m3 * p.R * p.b3;
+  k.k134 = t47;
+  k.k135 = p.m3 + p.m0 + p.m + t4 + t5;
+  k.k136 = -t139 - t140 - t141 - t142 - t143 - t144;
+  k.k137 = t222 - t42 - t43 - t44 - t45 - t46;
+  k.k138 = -t48;
+  k.k139 = t143 + t142 + -t140;
+  k.k140 = t45 + t44 + t43 + t222;
+  k.k141 = t223 - t166 - t167 - t168 - t169 - t170;
+  k.k142 = -t173;
+  k.k143 = t148 + t147 + t152;
+  k.k144 = t169 + t168 + t167 + t223;
+  k.k145 = -t129 - t56 - t130 - t50 - t54 - t132;
+  k.k146 = t54 + t50 + -t56;
+  k.k147 = t29 + t27 + t21 + t25;
+  k.k148 = t69 + -(t174 / t3) - t175 / t3;
+  k.k149 = t163 + t161 + t159 + t157 + t153 + t156;
+  k.k150 = t196 + t224;
+  k.k151 = t225 + p.m * t226 + t227 + t228 + p.m3 * t226;
+  k.k152 = t172;
+  k.k153 = p.m3 * p.b3 * t133;
+  k.k154 = t18 + -t25;
+  k.k155 = t153 + t224 - t161;
+  k.k156 = t225 + -t227 - t228;
+  k.k157 = t210;
+  k.k158 = t211;
   return k;
 }
 
@@ -525,7 +665,7 @@ Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 31 add/sub, 63 mul, 0 div, 10 sin/cos (104 in all).
+/// Operations: 30 add/sub, 63 mul, 0 div, 10 sin/cos (103 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -558,14 +698,14 @@ Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t24 = t9 * t10 - t8 * t11;
   out(0) = (t12 * k.k4 - t4 * k.k5) * t13 + (t14 * k.k6 - t6 * k.k7) * t15 + (t16 - t9 * k.k25) * t17 + (t18 * k.k12 - t11 * k.k13) * t19 - t1 * k.k23 * t20;
   out(1) = t15 * t21 + t19 * t22 - t20 * t12 * k.k26 - t17 * t23 * k.k27;
-  out(2) = -(t20 * t14 * k.k28 + t13 * t21);
-  out(3) = t20 * (t1 * k.k29 - t16) + t13 * (t23 * k.k16 + t4 * k.k17) - (t19 * (t24 * k.k16 + t11 * k.k17) + t17 * t9 * k.k29);
-  out(4) = t17 * t24 * k.k27 - t20 * t18 * k.k30 - t13 * t22;
+  out(2) = t20 * t14 * k.k29 - t13 * t21;
+  out(3) = t20 * (t1 * k.k30 - t16) + t13 * (t23 * k.k16 + t4 * k.k17) - (t19 * (t24 * k.k16 + t11 * k.k17) + t17 * t9 * k.k30);
+  out(4) = t17 * t24 * k.k27 - t20 * t18 * k.k31 - t13 * t22;
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric.
-/// Operations: 26 add/sub, 60 mul, 0 div, 10 sin/cos (96 in all).
+/// Operations: 18 add/sub, 60 mul, 0 div, 10 sin/cos (88 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -591,28 +731,28 @@ Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t17 = t9 * t2 - t8 * t4;
   const S t18 = t4 * t10 - t2 * t11;
   const S t19 = t9 * t10 - t8 * t11;
-  out(0, 0) = -(k.k23 * t1 * qd(0));
+  out(0, 0) = t1 * qd(0) * k.k32;
   out(0, 1) = qd(1) * (t12 * k.k4 - t4 * k.k5);
   out(0, 2) = qd(2) * (t13 * k.k6 - t6 * k.k7);
   out(0, 3) = qd(3) * (t14 - t9 * k.k25);
   out(0, 4) = qd(4) * (t15 * k.k12 - t11 * k.k13);
-  out(1, 0) = -(k.k26 * t12 * qd(0));
+  out(1, 0) = t12 * qd(0) * k.k33;
   out(1, 1) = S(0);
   out(1, 2) = k.k15 * t16 * qd(2);
-  out(1, 3) = -(k.k27 * t17 * qd(3));
+  out(1, 3) = t17 * qd(3) * k.k34;
   out(1, 4) = k.k18 * t18 * qd(4);
-  out(2, 0) = -(k.k28 * t13 * qd(0));
-  out(2, 1) = -(k.k15 * t16 * qd(1));
+  out(2, 0) = t13 * qd(0) * k.k29;
+  out(2, 1) = t16 * qd(1) * k.k35;
   out(2, 2) = S(0);
   out(2, 3) = S(0);
   out(2, 4) = S(0);
-  out(3, 0) = qd(0) * (t1 * k.k29 - t14);
+  out(3, 0) = qd(0) * (t1 * k.k30 - t14);
   out(3, 1) = qd(1) * (t17 * k.k16 + t4 * k.k17);
   out(3, 2) = S(0);
-  out(3, 3) = -(k.k29 * t9 * qd(3));
+  out(3, 3) = t9 * qd(3) * k.k36;
   out(3, 4) = -(qd(4) * (t19 * k.k16 + t11 * k.k17));
-  out(4, 0) = -(k.k30 * t15 * qd(0));
-  out(4, 1) = -(k.k18 * t18 * qd(1));
+  out(4, 0) = t15 * qd(0) * k.k37;
+  out(4, 1) = t18 * qd(1) * k.k38;
   out(4, 2) = S(0);
   out(4, 3) = k.k27 * t19 * qd(3);
   out(4, 4) = S(0);
@@ -620,7 +760,7 @@ Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
 }
 
 /// Gravity vector G(q) = dP/dq.
-/// Operations: 7 add/sub, 7 mul, 0 div, 5 sin/cos (19 in all).
+/// Operations: 2 add/sub, 7 mul, 0 div, 5 sin/cos (14 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
@@ -631,16 +771,16 @@ Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   const S t2 = sin(q(2));
   const S t3 = sin(k.k1 + k.k0 * q(3));
   const S t4 = sin(q(4));
-  out(0) = -(t0 * k.k31);
-  out(1) = -(t1 * k.k32);
-  out(2) = -(t2 * k.k33);
-  out(3) = -(t3 * k.k34);
-  out(4) = -(t4 * k.k35);
+  out(0) = t0 * k.k40;
+  out(1) = t1 * k.k42;
+  out(2) = t2 * k.k44;
+  out(3) = t3 * k.k46;
+  out(4) = t4 * k.k48;
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 55 add/sub, 101 mul, 0 div, 10 sin/cos (166 in all).
+/// Operations: 49 add/sub, 101 mul, 0 div, 10 sin/cos (160 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   using std::cos;
@@ -705,14 +845,14 @@ void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Ma
   H(4, 4) = -k.k22;
   c(0) = (t20 * k.k4 - t3 * k.k5) * t21 + (t22 * k.k6 - t5 * k.k7) * t23 + (t24 - t9 * k.k25) * t25 + (t26 * k.k12 - t10 * k.k13) * t27 - t2 * k.k23 * t28;
   c(1) = t23 * t29 + t27 * t30 - t28 * t20 * k.k26 - t25 * t31 * k.k27;
-  c(2) = -(t28 * t22 * k.k28 + t21 * t29);
-  c(3) = t28 * (t2 * k.k29 - t24) + t21 * (t31 * k.k16 + t3 * k.k17) - (t27 * (t32 * k.k16 + t10 * k.k17) + t25 * t9 * k.k29);
-  c(4) = t25 * t32 * k.k27 - t28 * t26 * k.k30 - t21 * t30;
-  G(0) = -(t2 * k.k31);
-  G(1) = -(t3 * k.k32);
-  G(2) = -(t5 * k.k33);
-  G(3) = -(t9 * k.k34);
-  G(4) = -(t10 * k.k35);
+  c(2) = t28 * t22 * k.k29 - t21 * t29;
+  c(3) = t28 * (t2 * k.k30 - t24) + t21 * (t31 * k.k16 + t3 * k.k17) - (t27 * (t32 * k.k16 + t10 * k.k17) + t25 * t9 * k.k30);
+  c(4) = t25 * t32 * k.k27 - t28 * t26 * k.k31 - t21 * t30;
+  G(0) = t2 * k.k40;
+  G(1) = t3 * k.k42;
+  G(2) = t5 * k.k44;
+  G(3) = t9 * k.k46;
+  G(4) = t10 * k.k48;
 }
 
 /// Kinetic energy T(q, q') by (9).
@@ -741,7 +881,7 @@ S T(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t16 = t10 * qd(4);
   const S t17 = t11 * qd(2);
   const S t18 = t3 * k.k16;
-  out = qd(0) * (t1 * (qd(3) * (t3 * k.k10 - k.k9) + k.k4 * t12 + k.k6 * t13 + qd(0) * k.k41 + k.k12 * t14) + t7 * (k.k10 * t15 + k.k4 * t9 * qd(1) + k.k12 * t16 + k.k6 * t17) + qd(3) * (t3 * k.k11 - k.k8) + k.k5 * t12 + k.k7 * t13 + qd(0) * k.k40 + k.k13 * t14) + qd(1) * (t4 * (qd(3) * (t18 - k.k17) + k.k18 * t14 + k.k15 * t13) + t9 * (k.k16 * t15 + k.k18 * t16 + k.k15 * t17) + qd(1) * k.k39) + qd(3) * (qd(4) * (t6 * (k.k17 - t18) - k.k16 * t8 * t10) + qd(3) * (k.k37 + t3 * k.k9)) + k.k36 * qd(4) * qd(4) + k.k38 * qd(2) * qd(2);
+  out = qd(0) * (t1 * (qd(3) * (t3 * k.k10 - k.k9) + k.k4 * t12 + k.k6 * t13 + qd(0) * k.k54 + k.k12 * t14) + t7 * (k.k10 * t15 + k.k4 * t9 * qd(1) + k.k12 * t16 + k.k6 * t17) + qd(3) * (t3 * k.k11 - k.k8) + k.k5 * t12 + k.k7 * t13 + qd(0) * k.k53 + k.k13 * t14) + qd(1) * (t4 * (qd(3) * (t18 - k.k17) + k.k18 * t14 + k.k15 * t13) + t9 * (k.k16 * t15 + k.k18 * t16 + k.k15 * t17) + qd(1) * k.k52) + qd(3) * (qd(4) * (t6 * (k.k17 - t18) - k.k16 * t8 * t10) + qd(3) * (k.k50 + t3 * k.k9)) + k.k49 * qd(4) * qd(4) + k.k51 * qd(2) * qd(2);
   return out;
 }
 
@@ -757,12 +897,12 @@ S P(const Constants<S>& k, const Vector<S>& q) {
   const S t2 = cos(q(1));
   const S t3 = cos(q(2));
   const S t4 = cos(q(4));
-  out = t0 * k.k44 + t1 * k.k43 + t2 * k.k32 + t3 * k.k33 + k.k42 + t4 * k.k35;
+  out = t0 * k.k57 + t1 * k.k56 + t2 * k.k41 + t3 * k.k43 + k.k55 + t4 * k.k47;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 161 add/sub, 275 mul, 0 div, 10 sin/cos (446 in all).
+/// Operations: 147 add/sub, 279 mul, 0 div, 10 sin/cos (436 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
@@ -811,7 +951,7 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const
   const S t41 = t7 * t11 + t6 * t10;
   const S t42 = t4 * t7 + t1 * t6;
   const S t43 = t4 * t6 - t1 * t7;
-  const S t44 = t3 * k.k29 - t25;
+  const S t44 = t3 * k.k30 - t25;
   const S t45 = t43 * k.k16 + t7 * k.k17;
   const S t46 = t42 * k.k16;
   const S t47 = t6 * k.k17;
@@ -821,11 +961,11 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const
   const S t51 = t4 * t10 - t1 * t11;
   const S t52 = t51 * k.k16 + t11 * k.k17;
   const S t53 = t35 + qdd(0) * k.k13;
-  const S t54 = t12 * k.k48;
+  const S t54 = t12 * k.k61;
   const S t55 = t17 * k.k26;
   const S t56 = t22 * k.k28;
-  const S t57 = t31 * k.k30;
-  const S t58 = t24 * k.k54;
+  const S t57 = t31 * k.k31;
+  const S t58 = t24 * k.k68;
   const S t59 = t14 * qdd(0);
   const S t60 = t38 * k.k15;
   const S t61 = t21 * t60;
@@ -835,67 +975,65 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const
   const S t65 = t42 * k.k27;
   const S t66 = k.k18 * t39 * qdd(4);
   const S t67 = k.k15 * t36 * qdd(2);
-  const S t68 = t16 * t60;
-  const S t69 = k.k15 * t36 * qdd(1);
-  const S t70 = t49 * k.k27;
-  const S t71 = t28 * qdd(0);
-  const S t72 = t16 * t62;
-  const S t73 = k.k18 * t39 * qdd(1);
-  const S t74 = t51 * qdd(3);
-  tau(0) = qdd(3) * t13 + qdd(0) * (k.k2 + t5 * k.k3) + t15 * t16 + qdd(1) * t18 + t20 * t21 + qdd(2) * t23 + t26 * t27 + t29 * t30 + qdd(4) * t32 - t3 * (k.k31 + k.k23 * t33);
-  tau(1) = t6 * (t34 - t35) + t21 * t37 + k.k15 * t38 * qdd(2) + t30 * t40 + k.k18 * t41 * qdd(4) + k.k16 * t42 * qdd(3) + qdd(1) * k.k14 + k.k4 * t17 * qdd(0) - t33 * t14 * k.k26 - t27 * t43 * k.k27 - t7 * k.k32;
-  tau(2) = qdd(0) * t23 + k.k15 * t38 * qdd(1) + qdd(2) * k.k19 - t33 * t19 * k.k28 - t16 * t37 - t9 * k.k33;
-  tau(3) = qdd(0) * t13 + t33 * t44 + t16 * t45 + qdd(1) * (t46 - t47) + qdd(3) * (t1 * k.k21 - k.k20) + qdd(4) * (t48 - t50) - t30 * t52 - t4 * (k.k34 + t27 * k.k29);
-  tau(4) = t10 * t53 + k.k18 * t41 * qdd(1) + t27 * t51 * k.k27 + k.k12 * t31 * qdd(0) - qdd(4) * k.k22 - t33 * t28 * k.k30 - k.k16 * t49 * qdd(3) - t16 * t40 - t11 * k.k35;
-  tau_q(0, 0) = t3 * (qdd(3) * k.k29 - qdd(0) * k.k47) + t27 * t54 + t16 * t55 + t21 * t56 + t30 * t57 - k.k30 * t28 * qdd(4) - k.k28 * t19 * qdd(2) - k.k26 * t14 * qdd(1) - k.k24 * t24 * qdd(3) - t5 * (k.k45 + t33 * k.k46);
-  tau_qd(0, 0) = -(k.k47 * t3 * qd(0));
+  const S t68 = k.k15 * t36 * qdd(1);
+  const S t69 = t49 * k.k27;
+  const S t70 = t28 * qdd(0);
+  const S t71 = k.k18 * t39 * qdd(1);
+  const S t72 = t51 * qdd(3);
+  tau(0) = qdd(3) * t13 + qdd(0) * (k.k2 + t5 * k.k3) + t15 * t16 + qdd(1) * t18 + t20 * t21 + qdd(2) * t23 + t26 * t27 + t29 * t30 + qdd(4) * t32 - t3 * (k.k39 + k.k23 * t33);
+  tau(1) = t6 * (t34 - t35) + t21 * t37 + k.k15 * t38 * qdd(2) + t30 * t40 + k.k18 * t41 * qdd(4) + k.k16 * t42 * qdd(3) + qdd(1) * k.k14 + k.k4 * t17 * qdd(0) - t33 * t14 * k.k26 - t27 * t43 * k.k27 - t7 * k.k41;
+  tau(2) = qdd(0) * t23 + k.k15 * t38 * qdd(1) + qdd(2) * k.k19 - t33 * t19 * k.k28 - t16 * t37 - t9 * k.k43;
+  tau(3) = qdd(0) * t13 + t33 * t44 + t16 * t45 + qdd(1) * (t46 - t47) + qdd(3) * (t1 * k.k21 - k.k20) + qdd(4) * (t48 - t50) - t30 * t52 - t4 * (k.k45 + t27 * k.k30);
+  tau(4) = t10 * t53 + k.k18 * t41 * qdd(1) + t27 * t51 * k.k27 + k.k12 * t31 * qdd(0) - qdd(4) * k.k22 - t33 * t28 * k.k31 - k.k16 * t49 * qdd(3) - t16 * t40 - t11 * k.k47;
+  tau_q(0, 0) = t3 * (qdd(3) * k.k30 - qdd(0) * k.k60) + t27 * t54 + t16 * t55 + t21 * t56 + t30 * t57 - k.k31 * t28 * qdd(4) - k.k28 * t19 * qdd(2) - k.k26 * t14 * qdd(1) - k.k24 * t24 * qdd(3) - t5 * (k.k58 + t33 * k.k59);
+  tau_qd(0, 0) = t3 * qd(0) * k.k62;
   tau_q(0, 1) = qdd(1) * t15 - t16 * t18;
-  tau_qd(0, 1) = qd(1) * (t14 * k.k49 - t7 * k.k50);
+  tau_qd(0, 1) = qd(1) * (t14 * k.k63 - t7 * k.k64);
   tau_q(0, 2) = qdd(2) * t20 - t21 * t23;
-  tau_qd(0, 2) = qd(2) * (t19 * k.k51 - t9 * k.k52);
-  tau_q(0, 3) = qdd(3) * t26 - t27 * (t54 + t1 * k.k53);
-  tau_qd(0, 3) = qd(3) * (t58 - t4 * k.k55);
+  tau_qd(0, 2) = qd(2) * (t19 * k.k65 - t9 * k.k66);
+  tau_q(0, 3) = qdd(3) * t26 - t27 * (t54 + t1 * k.k67);
+  tau_qd(0, 3) = qd(3) * (t58 - t4 * k.k69);
   tau_q(0, 4) = qdd(4) * t29 - t30 * t32;
-  tau_qd(0, 4) = qd(4) * (t28 * k.k56 - t11 * k.k57);
-  tau_q(1, 0) = -(t33 * t17 * k.k58 + k.k26 * t59);
-  tau_qd(1, 0) = -(k.k59 * t14 * qd(0));
-  tau_q(1, 1) = t7 * (t35 - t34) + t61 + t63 + k.k16 * t64 + t27 * t65 + t33 * t55 + k.k4 * t59 - t6 * k.k32 - t66 - t67;
+  tau_qd(0, 4) = qd(4) * (t28 * k.k70 - t11 * k.k71);
+  tau_q(1, 0) = t33 * t17 * k.k73 - k.k26 * t59;
+  tau_qd(1, 0) = t14 * qd(0) * k.k75;
+  tau_q(1, 1) = t7 * (t35 - t34) + t61 + t63 + k.k16 * t64 + t27 * t65 + t33 * t55 + k.k4 * t59 - t6 * k.k41 - t66 - t67;
   tau_qd(1, 1) = S(0);
   tau_q(1, 2) = t67 - t61;
-  tau_qd(1, 2) = k.k60 * t36 * qd(2);
-  tau_q(1, 3) = -(t27 * t42 * k.k61 + k.k27 * t64);
-  tau_qd(1, 3) = -(k.k62 * t43 * qd(3));
+  tau_qd(1, 2) = k.k76 * t36 * qd(2);
+  tau_q(1, 3) = t27 * t42 * k.k78 - k.k27 * t64;
+  tau_qd(1, 3) = t43 * qd(3) * k.k80;
   tau_q(1, 4) = t66 - t63;
-  tau_qd(1, 4) = k.k63 * t39 * qd(4);
-  tau_q(2, 0) = -(t33 * t22 * k.k64 + k.k28 * t19 * qdd(0));
-  tau_qd(2, 0) = -(k.k65 * t19 * qd(0));
-  tau_q(2, 1) = -(t68 + t69);
-  tau_qd(2, 1) = -(k.k60 * t36 * qd(1));
-  tau_q(2, 2) = qdd(0) * t20 + t69 + t68 + t33 * t56 - t8 * k.k33;
+  tau_qd(1, 4) = k.k81 * t39 * qd(4);
+  tau_q(2, 0) = t33 * t22 * k.k83 - k.k28 * t19 * qdd(0);
+  tau_qd(2, 0) = t19 * qd(0) * k.k85;
+  tau_q(2, 1) = t16 * t38 * k.k35 - t68;
+  tau_qd(2, 1) = t36 * qd(1) * k.k86;
+  tau_q(2, 2) = qdd(0) * t20 + t68 + t16 * t60 + t33 * t56 - t8 * k.k43;
   tau_qd(2, 2) = S(0);
   tau_q(2, 3) = S(0);
   tau_qd(2, 3) = S(0);
   tau_q(2, 4) = S(0);
   tau_qd(2, 4) = S(0);
-  tau_q(3, 0) = t33 * (t5 * k.k66 - t54) + qdd(0) * t44;
-  tau_qd(3, 0) = qd(0) * (t3 * k.k67 - t58);
+  tau_q(3, 0) = t33 * (t5 * k.k87 - t54) + qdd(0) * t44;
+  tau_qd(3, 0) = qd(0) * (t3 * k.k88 - t58);
   tau_q(3, 1) = t16 * (t47 - t46) + qdd(1) * t45;
-  tau_qd(3, 1) = qd(1) * (t43 * k.k68 + t7 * k.k69);
+  tau_qd(3, 1) = qd(1) * (t43 * k.k89 + t7 * k.k90);
   tau_q(3, 2) = S(0);
   tau_qd(3, 2) = S(0);
-  tau_q(3, 3) = t16 * t65 + k.k27 * t51 * qdd(4) + t33 * t54 + k.k24 * t24 * qdd(0) - t30 * t70 - k.k27 * t43 * qdd(1) - t1 * (k.k70 + t27 * k.k66) - t4 * (qdd(3) * k.k67 + qdd(0) * k.k25);
-  tau_qd(3, 3) = -(k.k67 * t4 * qd(3));
+  tau_q(3, 3) = t16 * t65 + k.k27 * t51 * qdd(4) + t33 * t54 + k.k24 * t24 * qdd(0) - t30 * t69 - k.k27 * t43 * qdd(1) - t1 * (k.k91 + t27 * k.k87) - t4 * (qdd(3) * k.k88 + qdd(0) * k.k25);
+  tau_qd(3, 3) = t4 * qd(3) * k.k92;
   tau_q(3, 4) = t30 * (t50 - t48) - qdd(4) * t52;
-  tau_qd(3, 4) = -(qd(4) * (t51 * k.k68 + t11 * k.k69));
-  tau_q(4, 0) = -(t33 * t31 * k.k71 + k.k30 * t71);
-  tau_qd(4, 0) = -(k.k72 * t28 * qd(0));
-  tau_q(4, 1) = -(t72 + t73);
-  tau_qd(4, 1) = -(k.k63 * t39 * qd(1));
+  tau_qd(3, 4) = -(qd(4) * (t51 * k.k89 + t11 * k.k90));
+  tau_q(4, 0) = t33 * t31 * k.k94 - k.k31 * t70;
+  tau_qd(4, 0) = t28 * qd(0) * k.k96;
+  tau_q(4, 1) = t16 * t41 * k.k38 - t71;
+  tau_qd(4, 1) = t39 * qd(1) * k.k97;
   tau_q(4, 2) = S(0);
   tau_qd(4, 2) = S(0);
-  tau_q(4, 3) = t27 * t49 * k.k61 + k.k27 * t74;
-  tau_qd(4, 3) = k.k62 * t51 * qd(3);
-  tau_q(4, 4) = t73 + t72 + t33 * t57 + k.k12 * t71 - t27 * t70 - k.k16 * t74 - t10 * k.k35 - t11 * t53;
+  tau_q(4, 3) = t27 * t49 * k.k77 + k.k27 * t72;
+  tau_qd(4, 3) = k.k79 * t51 * qd(3);
+  tau_q(4, 4) = t71 + t16 * t62 + t33 * t57 + k.k12 * t70 - t27 * t69 - k.k16 * t72 - t10 * k.k47 - t11 * t53;
   tau_qd(4, 4) = S(0);
 }
 
@@ -918,35 +1056,35 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t9 = k.k1 + k.k0 * q(3);
   const S t10 = sin(t9);
   const S t11 = cos(t9);
-  const S t12 = t1 * k.k75;
+  const S t12 = t1 * k.k100;
   const S t13 = q(0) + t12;
-  const S t14 = t2 * k.k75;
-  const S t15 = k.k74 + t14;
-  const S t16 = t3 * k.k77;
+  const S t14 = t2 * k.k100;
+  const S t15 = k.k99 + t14;
+  const S t16 = t3 * k.k102;
   const S t17 = t13 + t16;
-  const S t18 = t4 * k.k77;
+  const S t18 = t4 * k.k102;
   const S t19 = t15 + t18;
-  const S t20 = t7 * k.k77;
-  const S t21 = t8 * k.k77;
-  out(0, 0) = q(0) + t1 * k.k73;
-  out(1, 0) = k.k74 + t2 * k.k73;
-  out(0, 1) = t3 * k.k76 + t13;
-  out(1, 1) = t4 * k.k76 + t15;
+  const S t20 = t7 * k.k102;
+  const S t21 = t8 * k.k102;
+  out(0, 0) = q(0) + t1 * k.k98;
+  out(1, 0) = k.k99 + t2 * k.k98;
+  out(0, 1) = t3 * k.k101 + t13;
+  out(1, 1) = t4 * k.k101 + t15;
   out(0, 2) = t17;
   out(1, 2) = t19;
-  out(0, 3) = t17 + t5 * k.k78;
-  out(1, 3) = t19 + t6 * k.k78;
-  out(0, 4) = t17 + t7 * k.k79;
-  out(1, 4) = t19 + t8 * k.k79;
-  out(0, 5) = t16 + t13 + t10 * k.k80 - t20;
-  out(1, 5) = t18 + t15 + t11 * k.k80 - t21;
-  out(0, 6) = t16 + t12 + q(0) - q(3) - t10 * k.k75 - t20;
-  out(1, 6) = t18 + t14 - t11 * k.k75 - t21;
+  out(0, 3) = t17 + t5 * k.k103;
+  out(1, 3) = t19 + t6 * k.k103;
+  out(0, 4) = t17 + t7 * k.k104;
+  out(1, 4) = t19 + t8 * k.k104;
+  out(0, 5) = t16 + t13 + t10 * k.k105 - t20;
+  out(1, 5) = t18 + t15 + t11 * k.k105 - t21;
+  out(0, 6) = t16 + t12 + q(0) - q(3) - t10 * k.k100 - t20;
+  out(1, 6) = t18 + t14 - t11 * k.k100 - t21;
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 61 add/sub, 73 mul, 0 div, 10 sin/cos (144 in all).
+/// Operations: 57 add/sub, 74 mul, 0 div, 10 sin/cos (141 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -966,44 +1104,45 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   const S t11 = sin(t9);
   const S t12 = qd(0) * qd(0);
   const S t13 = t2 * qdd(0);
-  const S t14 = qdd(0) * (S(1) + t1 * k.k83);
+  const S t14 = qdd(0) * (S(1) + t1 * k.k109);
   const S t15 = t3 * qdd(1);
-  const S t16 = t12 * t2 * k.k84;
+  const S t16 = t12 * t2 * k.k110;
   const S t17 = qd(1) * qd(1);
   const S t18 = t4 * qdd(1);
-  const S t19 = t12 * t1 * k.k84;
-  const S t20 = t13 * k.k83;
+  const S t19 = t12 * t1 * k.k110;
+  const S t20 = t13 * k.k109;
   const S t21 = t19 + t20;
-  const S t22 = t15 * k.k77;
-  const S t23 = t17 * t4 * k.k77;
+  const S t22 = t15 * k.k102;
+  const S t23 = t17 * t4 * k.k102;
   const S t24 = t22 - t16 - t23;
-  const S t25 = t18 * k.k77;
-  const S t26 = t17 * t3 * k.k77;
-  const S t27 = t25 + t21 + t26;
-  const S t28 = qd(2) * qd(2);
-  const S t29 = t7 * qdd(4);
-  const S t30 = qd(4) * qd(4);
-  const S t31 = t8 * qdd(4);
-  const S t32 = t30 * t8 * k.k77;
-  const S t33 = qd(3) * qd(3);
-  const S t34 = k.k77 * t29;
-  const S t35 = k.k77 * t31;
-  const S t36 = t30 * t7 * k.k77;
-  const S t37 = t11 * qdd(3);
-  out(0, 0) = qdd(0) * (t1 * k.k81 + S(1)) - t2 * k.k82 * t12;
-  out(1, 0) = -(t12 * t1 * k.k82 + k.k81 * t13);
-  out(0, 1) = t14 + k.k76 * t15 - t16 - t4 * k.k76 * t17;
-  out(1, 1) = -(k.k76 * t18 + t17 * t3 * k.k76 + t21);
+  const S t25 = t17 * t3 * k.k102;
+  const S t26 = t21 + t25;
+  const S t27 = qd(2) * qd(2);
+  const S t28 = t18 * k.k102;
+  const S t29 = t28 + t26;
+  const S t30 = t7 * qdd(4);
+  const S t31 = qd(4) * qd(4);
+  const S t32 = t8 * qdd(4);
+  const S t33 = t31 * t8 * k.k102;
+  const S t34 = qd(3) * qd(3);
+  const S t35 = k.k102 * t30;
+  const S t36 = k.k102 * t32;
+  const S t37 = t31 * t7 * k.k102;
+  const S t38 = t11 * qdd(3);
+  out(0, 0) = qdd(0) * (t1 * k.k106 + S(1)) - t2 * k.k107 * t12;
+  out(1, 0) = t12 * t1 * k.k108 - k.k106 * t13;
+  out(0, 1) = t14 + k.k101 * t15 - t16 - t4 * k.k101 * t17;
+  out(1, 1) = t18 * k.k111 - (t17 * t3 * k.k101 + t21);
   out(0, 2) = t14 + t24;
-  out(1, 2) = -t27;
-  out(0, 3) = t14 + t24 + k.k78 * t5 * qdd(2) - t6 * k.k78 * t28;
-  out(1, 3) = -(k.k78 * t6 * qdd(2) + t27 + t28 * t5 * k.k78);
-  out(0, 4) = t14 + t24 + k.k79 * t29 - t8 * k.k79 * t30;
-  out(1, 4) = -(k.k79 * t31 + t27 + t30 * t7 * k.k79);
-  out(0, 5) = t14 + t32 + t22 + k.k85 * t10 * qdd(3) - t16 - t11 * k.k86 * t33 - t23 - t34;
-  out(1, 5) = t35 + t36 - t19 - t20 - t33 * t10 * k.k86 - k.k85 * t37 - t26 - t25;
-  out(0, 6) = t14 + t32 + t22 + t33 * t11 * k.k84 - t16 - t23 - t34 - qdd(3) * (S(1) + t10 * k.k83);
-  out(1, 6) = t35 + t36 + k.k83 * t37 + t33 * t10 * k.k84 - t19 - t20 - t26 - t25;
+  out(1, 2) = t18 * k.k112 - t26;
+  out(0, 3) = t14 + t24 + k.k103 * t5 * qdd(2) - t6 * k.k103 * t27;
+  out(1, 3) = t6 * qdd(2) * k.k113 - (t29 + t27 * t5 * k.k103);
+  out(0, 4) = t14 + t24 + k.k104 * t30 - t8 * k.k104 * t31;
+  out(1, 4) = t32 * k.k114 - (t29 + t31 * t7 * k.k104);
+  out(0, 5) = t14 + t33 + t22 + k.k115 * t10 * qdd(3) - t16 - t11 * k.k116 * t34 - t23 - t35;
+  out(1, 5) = t36 + t37 - t19 - t20 - t34 * t10 * k.k116 - k.k115 * t38 - t25 - t28;
+  out(0, 6) = t14 + t33 + t22 + t34 * t11 * k.k110 - t16 - t23 - t35 - qdd(3) * (S(1) + t10 * k.k109);
+  out(1, 6) = t36 + t37 + k.k109 * t38 + t34 * t10 * k.k110 - t19 - t20 - t25 - t28;
   return out;
 }
 
@@ -1024,20 +1163,20 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t7 = k.k1 + k.k0 * q(3);
   const S t8 = sin(t7);
   const S t9 = cos(t7);
-  const S t10 = t1 * k.k75;
+  const S t10 = t1 * k.k100;
   const S t11 = q(0) + t10;
-  const S t12 = t2 * k.k75;
-  const S t13 = k.k74 + t12;
-  const S t14 = t3 * k.k77;
+  const S t12 = t2 * k.k100;
+  const S t13 = k.k99 + t12;
+  const S t14 = t3 * k.k102;
   const S t15 = t11 + t14;
-  const S t16 = t4 * k.k77;
+  const S t16 = t4 * k.k102;
   const S t17 = t13 + t16;
-  const S t18 = t5 * k.k77;
-  const S t19 = t6 * k.k77;
-  const S t20 = t8 * k.k75;
-  const S t21 = t9 * k.k75;
+  const S t18 = t5 * k.k102;
+  const S t19 = t6 * k.k102;
+  const S t20 = t8 * k.k100;
+  const S t21 = t9 * k.k100;
   out(0, 0) = q(0);
-  out(1, 0) = k.k74;
+  out(1, 0) = k.k99;
   out(0, 1) = t11;
   out(1, 1) = t13;
   out(0, 2) = t15;
@@ -1052,7 +1191,7 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force).
-/// Operations: 100 add/sub, 122 mul, 0 div, 8 sin/cos (230 in all).
+/// Operations: 99 add/sub, 124 mul, 0 div, 8 sin/cos (231 in all).
 template <class S>
 void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
   using std::cos;
@@ -1070,7 +1209,7 @@ void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, c
   const S t10 = q(3) * k.k9;
   const S t11 = t2 * k.k13;
   const S t12 = t3 * k.k5;
-  const S t13 = (t1 * t6 + t7 * t5) * k.k96;
+  const S t13 = (t1 * t6 + t7 * t5) * k.k126;
   const S t14 = t1 * t8 + t7 * t3;
   const S t15 = t1 * t9 + t7 * t2;
   const S t16 = t3 * k.k17;
@@ -1078,7 +1217,7 @@ void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, c
   const S t18 = t6 * t8 + t5 * t3;
   const S t19 = t2 * k.k17;
   const S t20 = qd(0) * qd(0);
-  const S t21 = k.k90 - t7 * k.k23 * t20;
+  const S t21 = k.k120 - t7 * k.k23 * t20;
   const S t22 = qd(3) * qd(3);
   const S t23 = t5 * k.k25 * t22;
   const S t24 = qd(1) * qd(1);
@@ -1097,26 +1236,25 @@ void zmp_split(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, c
   const S t37 = t6 * t3 - t5 * t8;
   const S t38 = t6 * t2 - t5 * t9;
   const S t39 = t1 * qdd(0);
-  const S t40 = t8 * k.k15;
-  const S t41 = t3 * k.k15;
-  const S t42 = t41 + k.k103 + t7 * k.k104;
-  const S t43 = -(t40 + q(0) * k.k7 + t1 * k.k104);
-  const S t44 = -k.k7;
-  moment[0] = qdd(0) * (t1 * (t10 - q(0) * k.k41) - (t11 + t12 + t5 * k.k98 + t13 + t14 * k.k4 + t15 * k.k12 + k.k89 + t7 * k.k92)) + qdd(3) * (t16 + t17 * k.k16 + k.k87 + t7 * k.k91 - t13 - t5 * k.k97 - t18 * k.k16 - t19 - t6 * (t10 + q(0) * k.k11)) + q(0) * (t21 - t23 - t25 - t27 - t29 - t31) + q(3) * (k.k17 * t26 + t16 * t24 + t20 * t7 * k.k29 - k.k88 - t22 * t5 * k.k29 - t19 * t28 - k.k17 * t30) + qdd(4) * (t17 * k.k100 + k.k22 - t15 * k.k94 - t32 - t2 * k.k102) + t20 * (t33 + t34 * k.k26 + t1 * k.k93 + t35 * k.k30) + t24 * (t36 + t8 * k.k101 - t34 * k.k95 - t37 * k.k100) + t22 * (t37 * k.k27 + t6 * k.k99 - t33 - t38 * k.k27) + t28 * (t9 * k.k102 + t38 * k.k100 - t35 * k.k94 - t36) + t9 * k.k35 + t8 * k.k32 + t1 * k.k44 + t6 * k.k43 - qdd(1) * (t32 + t3 * k.k101 + t18 * k.k100 + k.k14 + t14 * k.k95);
-  force[0] = t21 - k.k41 * t39 - t23 - k.k11 * t6 * qdd(3) - t25 - t27 - t29 - t31;
+  const S t40 = k.k133 + t7 * k.k134;
+  const S t41 = t8 * k.k35 - (q(0) * k.k7 + t1 * k.k134);
+  const S t42 = -k.k7;
+  const S t43 = t3 * k.k15;
+  moment[0] = qdd(0) * (t1 * (t10 - q(0) * k.k54) - (t11 + t12 + t5 * k.k128 + t13 + t14 * k.k4 + t15 * k.k12 + k.k119 + t7 * k.k122)) + qdd(3) * (t16 + t17 * k.k16 + k.k117 + t7 * k.k121 - t13 - t5 * k.k127 - t18 * k.k16 - t19 - t6 * (t10 + q(0) * k.k11)) + q(0) * (t21 - t23 - t25 - t27 - t29 - t31) + q(3) * (k.k17 * t26 + t16 * t24 + t20 * t7 * k.k30 - k.k118 - t22 * t5 * k.k30 - t19 * t28 - k.k17 * t30) + qdd(4) * (t17 * k.k130 + k.k22 - t15 * k.k124 - t32 - t2 * k.k132) + t20 * (t33 + t34 * k.k26 + t1 * k.k123 + t35 * k.k31) + t24 * (t36 + t8 * k.k131 - t34 * k.k125 - t37 * k.k130) + t22 * (t37 * k.k27 + t6 * k.k129 - t33 - t38 * k.k27) + t28 * (t9 * k.k132 + t38 * k.k130 - t35 * k.k124 - t36) + t9 * k.k47 + t8 * k.k41 + t1 * k.k57 + t6 * k.k56 - qdd(1) * (t32 + t3 * k.k131 + t18 * k.k130 + k.k14 + t14 * k.k125);
+  force[0] = t21 - k.k54 * t39 - t23 - k.k11 * t6 * qdd(3) - t25 - t27 - t29 - t31;
   moment[1] = -k.k19;
   force[1] = S(0);
-  moment[2] = t24 * t40 + t20 * t1 * k.k28 - k.k15 * t3 * qdd(1) - qdd(0) * (k.k7 + t7 * k.k6);
+  moment[2] = t24 * t8 * k.k15 + t20 * t1 * k.k28 - k.k15 * t3 * qdd(1) - qdd(0) * (k.k7 + t7 * k.k6);
   force[2] = S(0);
-  moment[3] = -t42;
+  moment[3] = t3 * k.k35 - t40;
   force[3] = S(0);
-  moment[4] = t43;
-  force[4] = t44;
-  moment[5] = k.k33 - t20 * t7 * k.k28 - t39 * k.k6 - t24 * t41 - t26 * k.k15;
+  moment[4] = t41;
+  force[4] = t42;
+  moment[5] = k.k43 - t20 * t7 * k.k28 - t39 * k.k6 - t24 * t43 - t26 * k.k15;
   force[5] = S(0);
-  moment[6] = t43;
-  force[6] = t44;
-  moment[7] = t42;
+  moment[6] = t41;
+  force[6] = t42;
+  moment[7] = t43 + t40;
   force[7] = S(0);
 }
 
@@ -1142,12 +1280,12 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t12 = t2 * k.k13;
   const S t13 = t3 * k.k7;
   const S t14 = t4 * k.k5;
-  const S t15 = (t1 * t7 + t8 * t6) * k.k96;
+  const S t15 = (t1 * t7 + t8 * t6) * k.k126;
   const S t16 = t1 * t9 + t8 * t4;
   const S t17 = t1 * t10 + t8 * t3;
   const S t18 = t1 * t11 + t8 * t2;
   const S t19 = qd(0) * qd(0);
-  const S t20 = k.k90 - t8 * k.k23 * t19;
+  const S t20 = k.k120 - t8 * k.k23 * t19;
   const S t21 = qd(3) * qd(3);
   const S t22 = t6 * k.k25 * t21;
   const S t23 = k.k11 * t7 * qdd(3);
@@ -1172,7 +1310,7 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t42 = (t9 * t2 - t4 * t11) * k.k18;
   const S t43 = t7 * t4 - t6 * t9;
   const S t44 = t7 * t2 - t6 * t11;
-  out = (qdd(0) * (t1 * (q(3) * k.k9 - q(0) * k.k41) - (t12 + t13 + t14 + t6 * k.k98 + t15 + t16 * k.k4 + t17 * k.k6 + t18 * k.k12 + k.k89 + t8 * k.k92)) + q(0) * (t20 - t22 - t23 - t25 - t26 - t28 - t29 - t31 - t32) + qdd(3) * (t4 * k.k17 + t33 * k.k16 + k.k87 + t8 * k.k91 - t15 - t6 * k.k97 - k.k9 * q(3) * t7 - t34 * k.k16 - t2 * k.k17) + qdd(1) * (k.k17 * q(3) * t9 - k.k14 - t16 * k.k95 - t34 * k.k100 - t4 * k.k101 - t35 - t36) + t19 * (t37 + t38 * k.k26 + t39 * k.k28 + t40 * k.k30 + k.k29 * t8 * q(3) + t1 * k.k93) + t24 * (t41 + t42 + t9 * k.k101 + k.k17 * q(3) * t4 - t38 * k.k95 - t43 * k.k100) + qdd(4) * (t33 * k.k100 + k.k22 - t18 * k.k94 - t35 - t2 * k.k102 - k.k17 * q(3) * t11) + t21 * (t43 * k.k27 + t7 * k.k99 - t37 - k.k29 * q(3) * t6 - t44 * k.k27) + t30 * (t11 * k.k102 + t44 * k.k100 - t40 * k.k94 - t42 - k.k17 * q(3) * t2) + t27 * (t10 * k.k103 - t39 * k.k104 - t41) + t11 * k.k35 + t10 * k.k33 + t9 * k.k32 + t7 * k.k43 + t1 * k.k44 - q(3) * k.k88 - qdd(2) * (t3 * k.k103 + t36 + k.k19 + t17 * k.k104)) / (t20 - k.k41 * t1 * qdd(0) - t22 - t23 - t25 - t26 - t28 - t29 - t31 - t32);
+  out = (qdd(0) * (t1 * (q(3) * k.k9 - q(0) * k.k54) - (t12 + t13 + t14 + t6 * k.k128 + t15 + t16 * k.k4 + t17 * k.k6 + t18 * k.k12 + k.k119 + t8 * k.k122)) + q(0) * (t20 - t22 - t23 - t25 - t26 - t28 - t29 - t31 - t32) + qdd(3) * (t4 * k.k17 + t33 * k.k16 + k.k117 + t8 * k.k121 - t15 - t6 * k.k127 - k.k9 * q(3) * t7 - t34 * k.k16 - t2 * k.k17) + qdd(1) * (k.k17 * q(3) * t9 - k.k14 - t16 * k.k125 - t34 * k.k130 - t4 * k.k131 - t35 - t36) + t19 * (t37 + t38 * k.k26 + t39 * k.k28 + t40 * k.k31 + k.k30 * t8 * q(3) + t1 * k.k123) + t24 * (t41 + t42 + t9 * k.k131 + k.k17 * q(3) * t4 - t38 * k.k125 - t43 * k.k130) + qdd(4) * (t33 * k.k130 + k.k22 - t18 * k.k124 - t35 - t2 * k.k132 - k.k17 * q(3) * t11) + t21 * (t43 * k.k27 + t7 * k.k129 - t37 - k.k30 * q(3) * t6 - t44 * k.k27) + t30 * (t11 * k.k132 + t44 * k.k130 - t40 * k.k124 - t42 - k.k17 * q(3) * t2) + t27 * (t10 * k.k133 - t39 * k.k134 - t41) + t11 * k.k47 + t10 * k.k43 + t9 * k.k41 + t7 * k.k56 + t1 * k.k57 - q(3) * k.k118 - qdd(2) * (t3 * k.k133 + t36 + k.k19 + t17 * k.k134)) / (t20 - k.k54 * t1 * qdd(0) - t22 - t23 - t25 - t26 - t28 - t29 - t31 - t32);
   return out;
 }
 
@@ -1198,7 +1336,7 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t12 = t2 * k.k13;
   const S t13 = t3 * k.k7;
   const S t14 = t4 * k.k5;
-  const S t15 = (t1 * t7 + t8 * t6) * k.k96;
+  const S t15 = (t1 * t7 + t8 * t6) * k.k126;
   const S t16 = t1 * t9 + t8 * t4;
   const S t17 = t1 * t10 + t8 * t3;
   const S t18 = t1 * t11 + t8 * t2;
@@ -1219,7 +1357,7 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t33 = (t9 * t2 - t4 * t11) * k.k18;
   const S t34 = t7 * t4 - t6 * t9;
   const S t35 = t7 * t2 - t6 * t11;
-  out = qdd(0) * (t1 * (q(3) * k.k9 - q(0) * k.k41) - (t12 + t13 + t14 + t6 * k.k98 + t15 + t16 * k.k4 + t17 * k.k6 + t18 * k.k12 + k.k89 + t8 * k.k92)) + q(0) * (k.k90 - t8 * k.k23 * t19 - t6 * k.k25 * t20 - k.k11 * t7 * qdd(3) - t14 * t21 - k.k5 * t9 * qdd(1) - t13 * t22 - k.k7 * t10 * qdd(2) - t12 * t23 - k.k13 * t11 * qdd(4)) + qdd(3) * (t4 * k.k17 + t24 * k.k16 + k.k87 + t8 * k.k91 - t15 - t6 * k.k97 - k.k9 * q(3) * t7 - t25 * k.k16 - t2 * k.k17) + qdd(1) * (k.k17 * q(3) * t9 - k.k14 - t16 * k.k95 - t25 * k.k100 - t4 * k.k101 - t26 - t27) + t19 * (t28 + t29 * k.k26 + t30 * k.k28 + t31 * k.k30 + k.k29 * t8 * q(3) + t1 * k.k93) + t21 * (t32 + t33 + t9 * k.k101 + k.k17 * q(3) * t4 - t29 * k.k95 - t34 * k.k100) + qdd(4) * (t24 * k.k100 + k.k22 - t18 * k.k94 - t26 - t2 * k.k102 - k.k17 * q(3) * t11) + t20 * (t34 * k.k27 + t7 * k.k99 - t28 - k.k29 * q(3) * t6 - t35 * k.k27) + t23 * (t11 * k.k102 + t35 * k.k100 - t31 * k.k94 - t33 - k.k17 * q(3) * t2) + t22 * (t10 * k.k103 - t30 * k.k104 - t32) + t11 * k.k35 + t10 * k.k33 + t9 * k.k32 + t7 * k.k43 + t1 * k.k44 - q(3) * k.k88 - qdd(2) * (t3 * k.k103 + t27 + k.k19 + t17 * k.k104);
+  out = qdd(0) * (t1 * (q(3) * k.k9 - q(0) * k.k54) - (t12 + t13 + t14 + t6 * k.k128 + t15 + t16 * k.k4 + t17 * k.k6 + t18 * k.k12 + k.k119 + t8 * k.k122)) + q(0) * (k.k120 - t8 * k.k23 * t19 - t6 * k.k25 * t20 - k.k11 * t7 * qdd(3) - t14 * t21 - k.k5 * t9 * qdd(1) - t13 * t22 - k.k7 * t10 * qdd(2) - t12 * t23 - k.k13 * t11 * qdd(4)) + qdd(3) * (t4 * k.k17 + t24 * k.k16 + k.k117 + t8 * k.k121 - t15 - t6 * k.k127 - k.k9 * q(3) * t7 - t25 * k.k16 - t2 * k.k17) + qdd(1) * (k.k17 * q(3) * t9 - k.k14 - t16 * k.k125 - t25 * k.k130 - t4 * k.k131 - t26 - t27) + t19 * (t28 + t29 * k.k26 + t30 * k.k28 + t31 * k.k31 + k.k30 * t8 * q(3) + t1 * k.k123) + t21 * (t32 + t33 + t9 * k.k131 + k.k17 * q(3) * t4 - t29 * k.k125 - t34 * k.k130) + qdd(4) * (t24 * k.k130 + k.k22 - t18 * k.k124 - t26 - t2 * k.k132 - k.k17 * q(3) * t11) + t20 * (t34 * k.k27 + t7 * k.k129 - t28 - k.k30 * q(3) * t6 - t35 * k.k27) + t23 * (t11 * k.k132 + t35 * k.k130 - t31 * k.k124 - t33 - k.k17 * q(3) * t2) + t22 * (t10 * k.k133 - t30 * k.k134 - t32) + t11 * k.k47 + t10 * k.k43 + t9 * k.k41 + t7 * k.k56 + t1 * k.k57 - q(3) * k.k118 - qdd(2) * (t3 * k.k133 + t27 + k.k19 + t17 * k.k134);
   return out;
 }
 
@@ -1242,7 +1380,7 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   const S t9 = q(0) * k.k0 + k.k1;
   const S t10 = cos(t9);
   const S t11 = sin(t9);
-  out = k.k90 - t0 * k.k13 * qd(4) * qd(4) - k.k13 * t1 * qdd(4) - t2 * k.k7 * qd(2) * qd(2) - k.k7 * t3 * qdd(2) - t4 * k.k5 * qd(1) * qd(1) - k.k5 * t5 * qdd(1) - t7 * k.k25 * qd(3) * qd(3) - k.k11 * t8 * qdd(3) - t10 * k.k23 * qd(0) * qd(0) - k.k41 * t11 * qdd(0);
+  out = k.k120 - t0 * k.k13 * qd(4) * qd(4) - k.k13 * t1 * qdd(4) - t2 * k.k7 * qd(2) * qd(2) - k.k7 * t3 * qdd(2) - t4 * k.k5 * qd(1) * qd(1) - k.k5 * t5 * qdd(1) - t7 * k.k25 * qd(3) * qd(3) - k.k11 * t8 * qdd(3) - t10 * k.k23 * qd(0) * qd(0) - k.k54 * t11 * qdd(0);
   return out;
 }
 
@@ -1270,7 +1408,7 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q
   const S t14 = qd(1) * qd(1);
   const S t15 = qd(2) * qd(2);
   const S t16 = qd(4) * qd(4);
-  const S t17 = k.k90 - t12 * t1 * k.k23;
+  const S t17 = k.k120 - t12 * t1 * k.k23;
   const S t18 = t13 * t3 * k.k25;
   const S t19 = k.k11 * t8 * qdd(3);
   const S t20 = t6 * k.k5;
@@ -1282,7 +1420,7 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q
   const S t26 = t4 * k.k13;
   const S t27 = t16 * t26;
   const S t28 = k.k13 * t11 * qdd(4);
-  const S t29 = (t7 * t8 + t1 * t3) * k.k96;
+  const S t29 = (t7 * t8 + t1 * t3) * k.k126;
   const S t30 = t7 * t9 + t1 * t6;
   const S t31 = t7 * t10 + t1 * t5;
   const S t32 = t7 * t11 + t1 * t4;
@@ -1298,14 +1436,14 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q
   const S t42 = (t9 * t4 - t6 * t11) * k.k18;
   const S t43 = t8 * t6 - t3 * t9;
   const S t44 = t8 * t4 - t3 * t11;
-  out(0) = qdd(0) * (k.k105 + t1 * k.k41) + qdd(3) * (t3 * k.k11 - k.k8) + k.k13 * t4 * qdd(4) + k.k7 * t5 * qdd(2) + k.k5 * t6 * qdd(1) - t7 * k.k23 * t12 - t8 * k.k25 * t13 - t9 * k.k5 * t14 - t10 * k.k7 * t15 - t11 * k.k13 * t16;
-  out(1) = t17 - k.k41 * t7 * qdd(0) - t18 - t19 - t21 - t22 - t24 - t25 - t27 - t28;
-  out(2) = qdd(0) * (t7 * (q(3) * k.k9 - q(0) * k.k41) - (t26 + t23 + t20 + t3 * k.k98 + t29 + t30 * k.k4 + t31 * k.k6 + t32 * k.k12 + k.k89 + t1 * k.k92)) + q(0) * (t17 - t18 - t19 - t21 - t22 - t24 - t25 - t27 - t28) + qdd(3) * (t6 * k.k17 + t33 * k.k16 + k.k87 + t1 * k.k91 - t29 - t3 * k.k97 - k.k9 * q(3) * t8 - t34 * k.k16 - t4 * k.k17) + qdd(1) * (k.k17 * q(3) * t9 - k.k14 - t30 * k.k95 - t34 * k.k100 - t6 * k.k101 - t35 - t36) + t12 * (t37 + t38 * k.k26 + t39 * k.k28 + t40 * k.k30 + k.k29 * t1 * q(3) + t7 * k.k93) + t14 * (t41 + t42 + t9 * k.k101 + k.k17 * q(3) * t6 - t38 * k.k95 - t43 * k.k100) + qdd(4) * (t33 * k.k100 + k.k22 - t32 * k.k94 - t35 - t4 * k.k102 - k.k17 * q(3) * t11) + t13 * (t43 * k.k27 + t8 * k.k99 - t37 - k.k29 * q(3) * t3 - t44 * k.k27) + t16 * (t11 * k.k102 + t44 * k.k100 - t40 * k.k94 - t42 - k.k17 * q(3) * t4) + t15 * (t10 * k.k103 - t39 * k.k104 - t41) + t11 * k.k35 + t10 * k.k33 + t9 * k.k32 + t8 * k.k43 + t7 * k.k44 - q(3) * k.k88 - qdd(2) * (t5 * k.k103 + t36 + k.k19 + t31 * k.k104);
+  out(0) = qdd(0) * (k.k135 + t1 * k.k54) + qdd(3) * (t3 * k.k11 - k.k8) + k.k13 * t4 * qdd(4) + k.k7 * t5 * qdd(2) + k.k5 * t6 * qdd(1) - t7 * k.k23 * t12 - t8 * k.k25 * t13 - t9 * k.k5 * t14 - t10 * k.k7 * t15 - t11 * k.k13 * t16;
+  out(1) = t17 - k.k54 * t7 * qdd(0) - t18 - t19 - t21 - t22 - t24 - t25 - t27 - t28;
+  out(2) = qdd(0) * (t7 * (q(3) * k.k9 - q(0) * k.k54) - (t26 + t23 + t20 + t3 * k.k128 + t29 + t30 * k.k4 + t31 * k.k6 + t32 * k.k12 + k.k119 + t1 * k.k122)) + q(0) * (t17 - t18 - t19 - t21 - t22 - t24 - t25 - t27 - t28) + qdd(3) * (t6 * k.k17 + t33 * k.k16 + k.k117 + t1 * k.k121 - t29 - t3 * k.k127 - k.k9 * q(3) * t8 - t34 * k.k16 - t4 * k.k17) + qdd(1) * (k.k17 * q(3) * t9 - k.k14 - t30 * k.k125 - t34 * k.k130 - t6 * k.k131 - t35 - t36) + t12 * (t37 + t38 * k.k26 + t39 * k.k28 + t40 * k.k31 + k.k30 * t1 * q(3) + t7 * k.k123) + t14 * (t41 + t42 + t9 * k.k131 + k.k17 * q(3) * t6 - t38 * k.k125 - t43 * k.k130) + qdd(4) * (t33 * k.k130 + k.k22 - t32 * k.k124 - t35 - t4 * k.k132 - k.k17 * q(3) * t11) + t13 * (t43 * k.k27 + t8 * k.k129 - t37 - k.k30 * q(3) * t3 - t44 * k.k27) + t16 * (t11 * k.k132 + t44 * k.k130 - t40 * k.k124 - t42 - k.k17 * q(3) * t4) + t15 * (t10 * k.k133 - t39 * k.k134 - t41) + t11 * k.k47 + t10 * k.k43 + t9 * k.k41 + t8 * k.k56 + t7 * k.k57 - q(3) * k.k118 - qdd(2) * (t5 * k.k133 + t36 + k.k19 + t31 * k.k134);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order.
-/// Operations: 224 add/sub, 285 mul, 0 div, 10 sin/cos (519 in all).
+/// Operations: 203 add/sub, 293 mul, 0 div, 10 sin/cos (506 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -1324,44 +1462,44 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t10 = cos(q(4));
   const S t11 = sin(q(4));
   const S t12 = qd(0) * qd(0);
-  const S t13 = t3 * k.k5;
-  const S t14 = qd(1) * qd(1);
-  const S t15 = t5 * k.k7;
-  const S t16 = qd(2) * qd(2);
-  const S t17 = qd(3) * qd(3);
-  const S t18 = t10 * k.k13;
-  const S t19 = qd(4) * qd(4);
+  const S t13 = qd(1) * qd(1);
+  const S t14 = qd(2) * qd(2);
+  const S t15 = qd(3) * qd(3);
+  const S t16 = qd(4) * qd(4);
+  const S t17 = t3 * k.k5;
+  const S t18 = t5 * k.k7;
+  const S t19 = t10 * k.k13;
   const S t20 = t4 * k.k5;
   const S t21 = t6 * k.k7;
   const S t22 = t11 * k.k13;
-  const S t23 = t9 * k.k11;
-  const S t24 = q(3) * k.k66;
-  const S t25 = t2 * t9 + t1 * t8;
-  const S t26 = t25 * k.k24;
-  const S t27 = t2 * t4 + t1 * t3;
-  const S t28 = t2 * t6 + t1 * t5;
-  const S t29 = t2 * t11 + t1 * t10;
-  const S t30 = t1 * k.k29;
-  const S t31 = q(3) * k.k29;
-  const S t32 = t2 * t8 - t1 * t9;
-  const S t33 = t32 * k.k10;
-  const S t34 = t2 * t3 - t1 * t4;
-  const S t35 = t2 * t5 - t1 * t6;
-  const S t36 = t2 * t10 - t1 * t11;
-  const S t37 = t2 * k.k9;
-  const S t38 = t35 * k.k6;
-  const S t39 = t29 * k.k12;
-  const S t40 = t26 + t8 * k.k25;
-  const S t41 = t28 * k.k6;
-  const S t42 = t27 * k.k4;
+  const S t23 = q(3) * k.k87;
+  const S t24 = t2 * t9 + t1 * t8;
+  const S t25 = t24 * k.k24;
+  const S t26 = t2 * t4 + t1 * t3;
+  const S t27 = t2 * t6 + t1 * t5;
+  const S t28 = t2 * t11 + t1 * t10;
+  const S t29 = t1 * k.k30;
+  const S t30 = q(3) * k.k30;
+  const S t31 = t2 * t8 - t1 * t9;
+  const S t32 = t31 * k.k10;
+  const S t33 = t2 * t3 - t1 * t4;
+  const S t34 = t2 * t5 - t1 * t6;
+  const S t35 = t2 * t10 - t1 * t11;
+  const S t36 = t2 * k.k9;
+  const S t37 = t9 * k.k11;
+  const S t38 = t34 * k.k6;
+  const S t39 = t28 * k.k12;
+  const S t40 = t25 + t8 * k.k25;
+  const S t41 = t27 * k.k6;
+  const S t42 = t26 * k.k4;
   const S t43 = q(0) * k.k5;
   const S t44 = q(3) * k.k17;
   const S t45 = (t4 * t6 + t3 * t5) * k.k15;
   const S t46 = (t4 * t11 + t3 * t10) * k.k18;
-  const S t47 = t3 * k.k101;
-  const S t48 = t27 * k.k95;
+  const S t47 = t3 * k.k131;
+  const S t48 = t26 * k.k125;
   const S t49 = t9 * t4 + t8 * t3;
-  const S t50 = t49 * k.k100;
+  const S t50 = t49 * k.k130;
   const S t51 = t44 - t43;
   const S t52 = t4 * t5 - t3 * t6;
   const S t53 = t52 * k.k15;
@@ -1369,9 +1507,9 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t55 = t54 * k.k18;
   const S t56 = t9 * t3 - t8 * t4;
   const S t57 = qdd(3) * k.k17;
-  const S t58 = k.k7 * q(0) * t6;
-  const S t59 = t5 * k.k103;
-  const S t60 = t28 * k.k104;
+  const S t58 = q(0) * t6;
+  const S t59 = t5 * k.k133;
+  const S t60 = t27 * k.k134;
   const S t61 = q(0) * t5;
   const S t62 = t9 * t11 + t8 * t10;
   const S t63 = t9 * t10 - t8 * t11;
@@ -1381,60 +1519,60 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t67 = t10 * k.k17;
   const S t68 = t44 + q(0) * k.k13;
   const S t69 = t11 * t68;
-  const S t70 = t10 * k.k102;
-  const S t71 = t29 * k.k94;
-  const S t72 = t62 * k.k100;
-  const S t73 = q(3) * k.k67;
-  const S t74 = t32 * k.k107;
-  const S t75 = q(3) * k.k69;
-  const S t76 = t52 * k.k60;
-  const S t77 = t54 * k.k63;
+  const S t70 = t10 * k.k132;
+  const S t71 = t28 * k.k124;
+  const S t72 = t62 * k.k130;
+  const S t73 = q(3) * k.k88;
+  const S t74 = t31 * k.k148;
+  const S t75 = q(3) * k.k90;
+  const S t76 = t52 * k.k76;
+  const S t77 = t54 * k.k81;
   const S t78 = q(3) * k.k9;
-  const S t79 = t25 * k.k96;
-  out(0, 0) = -(t1 * k.k46 * t12 + k.k23 * t2 * qdd(0));
-  out(0, 1) = -(t13 * t14 + k.k5 * t4 * qdd(1));
-  out(0, 2) = -(t15 * t16 + k.k7 * t6 * qdd(2));
-  out(0, 3) = -(t8 * k.k53 * t17 + k.k25 * t9 * qdd(3));
-  out(0, 4) = -(t18 * t19 + k.k13 * t11 * qdd(4));
-  out(0, 5) = -(k.k47 * t2 * qd(0));
-  out(0, 6) = -(k.k50 * t4 * qd(1));
-  out(0, 7) = -(k.k52 * t6 * qd(2));
-  out(0, 8) = -(k.k55 * t9 * qd(3));
-  out(0, 9) = -(k.k57 * t11 * qd(4));
-  out(0, 10) = k.k105 + t1 * k.k41;
-  out(0, 11) = t13;
-  out(0, 12) = t15;
+  const S t79 = t24 * k.k126;
+  out(0, 0) = t12 * t1 * k.k136 - k.k23 * t2 * qdd(0);
+  out(0, 1) = t13 * t3 * k.k137 - k.k5 * t4 * qdd(1);
+  out(0, 2) = t14 * t5 * k.k138 - k.k7 * t6 * qdd(2);
+  out(0, 3) = t15 * t8 * k.k139 - k.k25 * t9 * qdd(3);
+  out(0, 4) = t16 * t10 * k.k140 - k.k13 * t11 * qdd(4);
+  out(0, 5) = t2 * qd(0) * k.k62;
+  out(0, 6) = t4 * qd(1) * k.k141;
+  out(0, 7) = t6 * qd(2) * k.k142;
+  out(0, 8) = t9 * qd(3) * k.k143;
+  out(0, 9) = t11 * qd(4) * k.k144;
+  out(0, 10) = k.k135 + t1 * k.k54;
+  out(0, 11) = t17;
+  out(0, 12) = t18;
   out(0, 13) = t8 * k.k11 - k.k8;
-  out(0, 14) = t18;
-  out(1, 0) = t12 * t2 * k.k46 - k.k23 * t1 * qdd(0);
-  out(1, 1) = t14 * t20 - k.k5 * t3 * qdd(1);
-  out(1, 2) = t16 * t21 - k.k7 * t5 * qdd(2);
-  out(1, 3) = t17 * t9 * k.k53 - k.k25 * t8 * qdd(3);
-  out(1, 4) = t19 * t22 - k.k13 * t10 * qdd(4);
-  out(1, 5) = -(k.k47 * t1 * qd(0));
-  out(1, 6) = -(k.k50 * t3 * qd(1));
-  out(1, 7) = -(k.k52 * t5 * qd(2));
-  out(1, 8) = -(k.k55 * t8 * qd(3));
-  out(1, 9) = -(k.k57 * t10 * qd(4));
-  out(1, 10) = -(t2 * k.k41);
-  out(1, 11) = -t20;
-  out(1, 12) = -t21;
-  out(1, 13) = -t23;
-  out(1, 14) = -t22;
-  out(2, 0) = t12 * (t2 * (q(0) * k.k46 - t24) + t26 + t27 * k.k58 + t28 * k.k64 + t29 * k.k71 - t30) + qdd(0) * (t1 * (t31 - q(0) * k.k23) + t33 + t34 * k.k26 + t35 * k.k28 + t2 * k.k93 + t36 * k.k30) + qdd(3) * (t33 - t37 - t23) + qdd(1) * (t34 * k.k4 - t20) + qdd(2) * (t38 - t21) + qdd(4) * (t36 * k.k12 - t22) + k.k90 + t1 * k.k31 - t19 * (t18 + t39) - t17 * t40 - t16 * (t15 + t41) - t14 * (t13 + t42);
-  out(2, 1) = t14 * (t4 * (t43 - t44) + t45 + t46 + t47 + t48 + t50) + qdd(1) * (t3 * t51 + t53 + t55 + t4 * k.k101 - t34 * k.k95 - t56 * k.k100) + t4 * (qdd(0) * k.k5 - t57) + k.k15 * t52 * qdd(2) + k.k18 * t54 * qdd(4) + t3 * k.k32 - t12 * t27 * k.k26 - k.k4 * t34 * qdd(0) - t17 * t49 * k.k27 - k.k16 * t56 * qdd(3) - t19 * t46 - t16 * t45;
-  out(2, 2) = t16 * (t58 + t59 + t45 + t60) + qdd(2) * (t6 * k.k103 - t35 * k.k104 - t53 - k.k7 * t61) + qdd(0) * (t21 - t38) + t5 * k.k33 - t12 * t28 * k.k28 - t14 * t45 - k.k15 * t52 * qdd(1);
-  out(2, 3) = t17 * (t9 * (t24 + q(0) * k.k53) + t49 * k.k61 + t40 - t62 * k.k61) + qdd(3) * (t56 * k.k27 + t9 * k.k99 - t33 - t63 * k.k27 - t8 * (t31 + q(0) * k.k25)) + qdd(0) * (t23 + t37 - t33) + t12 * (t30 - t26) + t14 * (t64 - t65) + qdd(1) * (t56 * k.k16 + t4 * k.k17) + t19 * (t66 - t67) + t8 * k.k34 - k.k88 - qdd(4) * (t63 * k.k16 + t11 * k.k17);
-  out(2, 4) = t19 * (t69 + t70 + t46 + t71 - t72) + qdd(4) * (t11 * k.k102 + t63 * k.k100 - t36 * k.k94 - t55 - t10 * t68) + t11 * (t57 + qdd(0) * k.k13) + t10 * k.k35 + k.k16 * t63 * qdd(3) + t17 * t62 * k.k27 - t12 * t29 * k.k30 - k.k12 * t36 * qdd(0) - t14 * t46 - k.k18 * t54 * qdd(1);
-  out(2, 5) = qd(0) * (t1 * (t73 - q(0) * k.k47) + t74 + t34 * k.k59 + t35 * k.k65 + t2 * k.k106 + t36 * k.k72);
-  out(2, 6) = qd(1) * (t3 * (t75 - q(0) * k.k50) + t76 + t77 + t4 * k.k110 - t34 * k.k108 - t56 * k.k109);
-  out(2, 7) = qd(2) * (t6 * k.k112 - t35 * k.k111 - t76 - k.k52 * t61);
-  out(2, 8) = qd(3) * (t56 * k.k62 + t9 * k.k113 - t74 - t63 * k.k62 - t8 * (t73 + q(0) * k.k55));
-  out(2, 9) = qd(4) * (t11 * k.k115 + t63 * k.k109 - t36 * k.k114 - t77 - t10 * (t75 + q(0) * k.k57));
-  out(2, 10) = t2 * (t78 - q(0) * k.k41) - (t18 + t15 + t13 + t8 * k.k98 + t79 + t42 + t41 + t39 + k.k89 + t1 * k.k92);
+  out(0, 14) = t19;
+  out(1, 0) = t12 * t2 * k.k59 - k.k23 * t1 * qdd(0);
+  out(1, 1) = t13 * t20 - k.k5 * t3 * qdd(1);
+  out(1, 2) = t14 * t21 - k.k7 * t5 * qdd(2);
+  out(1, 3) = t15 * t9 * k.k67 - k.k25 * t8 * qdd(3);
+  out(1, 4) = t16 * t22 - k.k13 * t10 * qdd(4);
+  out(1, 5) = k.k62 * t1 * qd(0);
+  out(1, 6) = k.k141 * t3 * qd(1);
+  out(1, 7) = k.k142 * t5 * qd(2);
+  out(1, 8) = k.k143 * t8 * qd(3);
+  out(1, 9) = k.k144 * t10 * qd(4);
+  out(1, 10) = t2 * k.k145;
+  out(1, 11) = t4 * k.k137;
+  out(1, 12) = t6 * k.k138;
+  out(1, 13) = t9 * k.k146;
+  out(1, 14) = t11 * k.k140;
+  out(2, 0) = t12 * (t2 * (q(0) * k.k59 - t23) + t25 + t26 * k.k72 + t27 * k.k82 + t28 * k.k93 - t29) + qdd(0) * (t1 * (t30 - q(0) * k.k23) + t32 + t33 * k.k26 + t34 * k.k28 + t2 * k.k123 + t35 * k.k31) + qdd(3) * (t32 - t36 - t37) + qdd(1) * (t33 * k.k4 - t20) + qdd(2) * (t38 - t21) + qdd(4) * (t35 * k.k12 - t22) + k.k120 + t1 * k.k39 - t16 * (t19 + t39) - t15 * t40 - t14 * (t18 + t41) - t13 * (t17 + t42);
+  out(2, 1) = t13 * (t4 * (t43 - t44) + t45 + t46 + t47 + t48 + t50) + qdd(1) * (t3 * t51 + t53 + t55 + t4 * k.k131 - t33 * k.k125 - t56 * k.k130) + t4 * (qdd(0) * k.k5 - t57) + k.k15 * t52 * qdd(2) + k.k18 * t54 * qdd(4) + t3 * k.k41 - t12 * t26 * k.k26 - k.k4 * t33 * qdd(0) - t15 * t49 * k.k27 - k.k16 * t56 * qdd(3) - t16 * t46 - t14 * t45;
+  out(2, 2) = t14 * (k.k7 * t58 + t59 + t45 + t60) + qdd(2) * (t6 * k.k133 - t34 * k.k134 - t53 - k.k7 * t61) + qdd(0) * (t21 - t38) + t5 * k.k43 - t12 * t27 * k.k28 - t13 * t45 - k.k15 * t52 * qdd(1);
+  out(2, 3) = t15 * (t9 * (t23 + q(0) * k.k67) + t49 * k.k77 + t40 - t62 * k.k77) + qdd(3) * (t56 * k.k27 + t9 * k.k129 - t32 - t63 * k.k27 - t8 * (t30 + q(0) * k.k25)) + qdd(0) * (t37 + t36 - t32) + t12 * (t29 - t25) + t13 * (t64 - t65) + qdd(1) * (t56 * k.k16 + t4 * k.k17) + t16 * (t66 - t67) + t8 * k.k45 - k.k118 - qdd(4) * (t63 * k.k16 + t11 * k.k17);
+  out(2, 4) = t16 * (t69 + t70 + t46 + t71 - t72) + qdd(4) * (t11 * k.k132 + t63 * k.k130 - t35 * k.k124 - t55 - t10 * t68) + t11 * (t57 + qdd(0) * k.k13) + t10 * k.k47 + k.k16 * t63 * qdd(3) + t15 * t62 * k.k27 - t12 * t28 * k.k31 - k.k12 * t35 * qdd(0) - t13 * t46 - k.k18 * t54 * qdd(1);
+  out(2, 5) = qd(0) * (t1 * (t73 - q(0) * k.k60) + t74 + t33 * k.k74 + t34 * k.k84 + t2 * k.k147 + t35 * k.k95);
+  out(2, 6) = qd(1) * (t3 * (t75 - q(0) * k.k64) + t76 + t77 + t4 * k.k151 - t33 * k.k149 - t56 * k.k150);
+  out(2, 7) = qd(2) * (t6 * k.k153 - t34 * k.k152 - t76 - k.k66 * t61);
+  out(2, 8) = qd(3) * (t56 * k.k79 + t9 * k.k154 - t74 - t63 * k.k79 - t8 * (t73 + q(0) * k.k69));
+  out(2, 9) = qd(4) * (t11 * k.k156 + t63 * k.k150 - t35 * k.k155 - t77 - t10 * (t75 + q(0) * k.k71));
+  out(2, 10) = t2 * (t78 - q(0) * k.k54) - (t19 + t18 + t17 + t8 * k.k128 + t79 + t42 + t41 + t39 + k.k119 + t1 * k.k122);
   out(2, 11) = t4 * t51 - (t45 + t46 + t47 + t50 + t48 + k.k14);
-  out(2, 12) = -(t58 + t59 + t45 + t60 + k.k19);
-  out(2, 13) = t64 + t66 + k.k87 + t1 * k.k91 - t79 - t8 * k.k97 - t65 - t67 - t9 * (t78 + q(0) * k.k11);
+  out(2, 12) = k.k138 * t58 - (t59 + t45 + t60 + k.k19);
+  out(2, 13) = t64 + t66 + k.k117 + t1 * k.k121 - t79 - t8 * k.k127 - t65 - t67 - t9 * (t78 + q(0) * k.k11);
   out(2, 14) = t72 + k.k22 - t71 - t46 - t70 - t69;
   return out;
 }
@@ -1456,13 +1594,13 @@ Point<S> soleR_position(const Constants<S>& k, const Vector<S>& q) {
   const S t7 = cos(q(1));
   const S t8 = cos(q(4));
   const S t9 = cos(t4);
-  out(0) = t1 * k.k75 + t2 * k.k77 + q(0) - q(3) - t3 * k.k77 - t5 * k.k75;
-  out(1) = t6 * k.k75 + t7 * k.k77 - t8 * k.k77 - t9 * k.k75;
+  out(0) = t1 * k.k100 + t2 * k.k102 + q(0) - q(3) - t3 * k.k102 - t5 * k.k100;
+  out(1) = t6 * k.k100 + t7 * k.k102 - t8 * k.k102 - t9 * k.k100;
   return out;
 }
 
 /// Jacobian d(soleR)/dq.
-/// Operations: 8 add/sub, 10 mul, 0 div, 8 sin/cos (26 in all).
+/// Operations: 4 add/sub, 10 mul, 0 div, 8 sin/cos (22 in all).
 template <class S>
 PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
@@ -1478,16 +1616,16 @@ PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Vector<S>& q) {
   const S t7 = sin(q(1));
   const S t8 = sin(t3);
   const S t9 = sin(q(4));
-  out(0, 0) = t1 * k.k83 + S(1);
-  out(0, 1) = t2 * k.k77;
+  out(0, 0) = t1 * k.k109 + S(1);
+  out(0, 1) = t2 * k.k102;
   out(0, 2) = S(0);
-  out(0, 3) = -(S(1) + t4 * k.k83);
-  out(0, 4) = -(t5 * k.k77);
-  out(1, 0) = -(t6 * k.k83);
-  out(1, 1) = -(t7 * k.k77);
+  out(0, 3) = t4 * k.k157 - S(1);
+  out(0, 4) = t5 * k.k112;
+  out(1, 0) = t6 * k.k157;
+  out(1, 1) = t7 * k.k112;
   out(1, 2) = S(0);
-  out(1, 3) = t8 * k.k83;
-  out(1, 4) = t9 * k.k77;
+  out(1, 3) = t8 * k.k109;
+  out(1, 4) = t9 * k.k102;
   return out;
 }
 
@@ -1512,13 +1650,13 @@ Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Vector<S>& q, const 
   const S t11 = qd(4) * qd(4);
   const S t12 = qd(1) * qd(1);
   const S t13 = qd(0) * qd(0);
-  out(0) = t1 * k.k84 * t10 + t2 * k.k77 * t11 - t3 * k.k77 * t12 - t5 * k.k84 * t13;
-  out(1) = t10 * t6 * k.k84 + t11 * t7 * k.k77 - t12 * t8 * k.k77 - t13 * t9 * k.k84;
+  out(0) = t1 * k.k110 * t10 + t2 * k.k102 * t11 - t3 * k.k102 * t12 - t5 * k.k110 * t13;
+  out(1) = t10 * t6 * k.k110 + t11 * t7 * k.k102 - t12 * t8 * k.k102 - t13 * t9 * k.k110;
   return out;
 }
 
 /// d(J q')/dq of point soleR: with soleR_jacobian (d(J q')/dq' = J) the Jacobians of its velocity.
-/// Operations: 6 add/sub, 18 mul, 0 div, 8 sin/cos (32 in all).
+/// Operations: 2 add/sub, 18 mul, 0 div, 8 sin/cos (28 in all).
 template <class S>
 PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -1534,16 +1672,16 @@ PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Vector<S>&
   const S t7 = cos(q(1));
   const S t8 = cos(t3);
   const S t9 = cos(q(4));
-  out(0, 0) = -(k.k84 * t1 * qd(0));
-  out(0, 1) = -(k.k77 * t2 * qd(1));
+  out(0, 0) = t1 * qd(0) * k.k158;
+  out(0, 1) = t2 * qd(1) * k.k112;
   out(0, 2) = S(0);
-  out(0, 3) = k.k84 * t4 * qd(3);
-  out(0, 4) = k.k77 * t5 * qd(4);
-  out(1, 0) = -(k.k84 * t6 * qd(0));
-  out(1, 1) = -(k.k77 * t7 * qd(1));
+  out(0, 3) = k.k110 * t4 * qd(3);
+  out(0, 4) = k.k102 * t5 * qd(4);
+  out(1, 0) = k.k158 * t6 * qd(0);
+  out(1, 1) = k.k112 * t7 * qd(1);
   out(1, 2) = S(0);
-  out(1, 3) = k.k84 * t8 * qd(3);
-  out(1, 4) = k.k77 * t9 * qd(4);
+  out(1, 3) = k.k110 * t8 * qd(3);
+  out(1, 4) = k.k102 * t9 * qd(4);
   return out;
 }
 
@@ -1642,7 +1780,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 29 add/sub, 61 mul, 0 div, 0 sin/cos (90 in all).
+/// Operations: 28 add/sub, 61 mul, 0 div, 0 sin/cos (89 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
@@ -1671,14 +1809,14 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S t12 = s_shankR * c_th2R - c_shankR * s_th2R;
   out(0) = (t0 * k.k4 - s_th2L * k.k5) * t1 + (t2 * k.k6 - s_th3 * k.k7) * t3 + (t4 - s_shankR * k.k25) * t5 + (t6 * k.k12 - s_th2R * k.k13) * t7 - s_shankL * k.k23 * t8;
   out(1) = t3 * t9 + t7 * t10 - t8 * t0 * k.k26 - t5 * t11 * k.k27;
-  out(2) = -(t8 * t2 * k.k28 + t1 * t9);
-  out(3) = t8 * (s_shankL * k.k29 - t4) + t1 * (t11 * k.k16 + s_th2L * k.k17) - (t7 * (t12 * k.k16 + s_th2R * k.k17) + t5 * s_shankR * k.k29);
-  out(4) = t5 * t12 * k.k27 - t8 * t6 * k.k30 - t1 * t10;
+  out(2) = t8 * t2 * k.k29 - t1 * t9;
+  out(3) = t8 * (s_shankL * k.k30 - t4) + t1 * (t11 * k.k16 + s_th2L * k.k17) - (t7 * (t12 * k.k16 + s_th2R * k.k17) + t5 * s_shankR * k.k30);
+  out(4) = t5 * t12 * k.k27 - t8 * t6 * k.k31 - t1 * t10;
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
-/// Operations: 24 add/sub, 58 mul, 0 div, 0 sin/cos (82 in all).
+/// Operations: 16 add/sub, 58 mul, 0 div, 0 sin/cos (74 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
@@ -1700,28 +1838,28 @@ Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S t5 = s_shankR * c_th2L - c_shankR * s_th2L;
   const S t6 = s_th2L * c_th2R - c_th2L * s_th2R;
   const S t7 = s_shankR * c_th2R - c_shankR * s_th2R;
-  out(0, 0) = -(k.k23 * s_shankL * qd(0));
+  out(0, 0) = s_shankL * qd(0) * k.k32;
   out(0, 1) = qd(1) * (t0 * k.k4 - s_th2L * k.k5);
   out(0, 2) = qd(2) * (t1 * k.k6 - s_th3 * k.k7);
   out(0, 3) = qd(3) * (t2 - s_shankR * k.k25);
   out(0, 4) = qd(4) * (t3 * k.k12 - s_th2R * k.k13);
-  out(1, 0) = -(k.k26 * t0 * qd(0));
+  out(1, 0) = t0 * qd(0) * k.k33;
   out(1, 1) = S(0);
   out(1, 2) = k.k15 * t4 * qd(2);
-  out(1, 3) = -(k.k27 * t5 * qd(3));
+  out(1, 3) = t5 * qd(3) * k.k34;
   out(1, 4) = k.k18 * t6 * qd(4);
-  out(2, 0) = -(k.k28 * t1 * qd(0));
-  out(2, 1) = -(k.k15 * t4 * qd(1));
+  out(2, 0) = t1 * qd(0) * k.k29;
+  out(2, 1) = t4 * qd(1) * k.k35;
   out(2, 2) = S(0);
   out(2, 3) = S(0);
   out(2, 4) = S(0);
-  out(3, 0) = qd(0) * (s_shankL * k.k29 - t2);
+  out(3, 0) = qd(0) * (s_shankL * k.k30 - t2);
   out(3, 1) = qd(1) * (t5 * k.k16 + s_th2L * k.k17);
   out(3, 2) = S(0);
-  out(3, 3) = -(k.k29 * s_shankR * qd(3));
+  out(3, 3) = s_shankR * qd(3) * k.k36;
   out(3, 4) = -(qd(4) * (t7 * k.k16 + s_th2R * k.k17));
-  out(4, 0) = -(k.k30 * t3 * qd(0));
-  out(4, 1) = -(k.k18 * t6 * qd(1));
+  out(4, 0) = t3 * qd(0) * k.k37;
+  out(4, 1) = t6 * qd(1) * k.k38;
   out(4, 2) = S(0);
   out(4, 3) = k.k27 * t7 * qd(3);
   out(4, 4) = S(0);
@@ -1729,7 +1867,7 @@ Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 5 add/sub, 5 mul, 0 div, 0 sin/cos (10 in all).
+/// Operations: 0 add/sub, 5 mul, 0 div, 0 sin/cos (5 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
@@ -1738,16 +1876,16 @@ Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S s_th2L = tr.s[2];
   const S s_th3 = tr.s[3];
   const S s_th2R = tr.s[4];
-  out(0) = -(s_shankL * k.k31);
-  out(1) = -(s_th2L * k.k32);
-  out(2) = -(s_th3 * k.k33);
-  out(3) = -(s_shankR * k.k34);
-  out(4) = -(s_th2R * k.k35);
+  out(0) = s_shankL * k.k40;
+  out(1) = s_th2L * k.k42;
+  out(2) = s_th3 * k.k44;
+  out(3) = s_shankR * k.k46;
+  out(4) = s_th2R * k.k48;
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 53 add/sub, 99 mul, 0 div, 0 sin/cos (152 in all).
+/// Operations: 47 add/sub, 99 mul, 0 div, 0 sin/cos (146 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S c_shankL = tr.c[0];
@@ -1808,14 +1946,14 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const V
   H(4, 4) = -k.k22;
   c(0) = (t8 * k.k4 - s_th2L * k.k5) * t9 + (t10 * k.k6 - s_th3 * k.k7) * t11 + (t12 - s_shankR * k.k25) * t13 + (t14 * k.k12 - s_th2R * k.k13) * t15 - s_shankL * k.k23 * t16;
   c(1) = t11 * t17 + t15 * t18 - t16 * t8 * k.k26 - t13 * t19 * k.k27;
-  c(2) = -(t16 * t10 * k.k28 + t9 * t17);
-  c(3) = t16 * (s_shankL * k.k29 - t12) + t9 * (t19 * k.k16 + s_th2L * k.k17) - (t15 * (t20 * k.k16 + s_th2R * k.k17) + t13 * s_shankR * k.k29);
-  c(4) = t13 * t20 * k.k27 - t16 * t14 * k.k30 - t9 * t18;
-  G(0) = -(s_shankL * k.k31);
-  G(1) = -(s_th2L * k.k32);
-  G(2) = -(s_th3 * k.k33);
-  G(3) = -(s_shankR * k.k34);
-  G(4) = -(s_th2R * k.k35);
+  c(2) = t16 * t10 * k.k29 - t9 * t17;
+  c(3) = t16 * (s_shankL * k.k30 - t12) + t9 * (t19 * k.k16 + s_th2L * k.k17) - (t15 * (t20 * k.k16 + s_th2R * k.k17) + t13 * s_shankR * k.k30);
+  c(4) = t13 * t20 * k.k27 - t16 * t14 * k.k31 - t9 * t18;
+  G(0) = s_shankL * k.k40;
+  G(1) = s_th2L * k.k42;
+  G(2) = s_th3 * k.k44;
+  G(3) = s_shankR * k.k46;
+  G(4) = s_th2R * k.k48;
 }
 
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
@@ -1840,7 +1978,7 @@ S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   const S t4 = s_th2R * qd(4);
   const S t5 = s_th3 * qd(2);
   const S t6 = c_shankR * k.k16;
-  out = qd(0) * (c_shankL * (qd(3) * (c_shankR * k.k10 - k.k9) + k.k4 * t0 + k.k6 * t1 + qd(0) * k.k41 + k.k12 * t2) + s_shankL * (k.k10 * t3 + k.k4 * s_th2L * qd(1) + k.k12 * t4 + k.k6 * t5) + qd(3) * (c_shankR * k.k11 - k.k8) + k.k5 * t0 + k.k7 * t1 + qd(0) * k.k40 + k.k13 * t2) + qd(1) * (c_th2L * (qd(3) * (t6 - k.k17) + k.k18 * t2 + k.k15 * t1) + s_th2L * (k.k16 * t3 + k.k18 * t4 + k.k15 * t5) + qd(1) * k.k39) + qd(3) * (qd(4) * (c_th2R * (k.k17 - t6) - k.k16 * s_shankR * s_th2R) + qd(3) * (k.k37 + c_shankR * k.k9)) + k.k36 * qd(4) * qd(4) + k.k38 * qd(2) * qd(2);
+  out = qd(0) * (c_shankL * (qd(3) * (c_shankR * k.k10 - k.k9) + k.k4 * t0 + k.k6 * t1 + qd(0) * k.k54 + k.k12 * t2) + s_shankL * (k.k10 * t3 + k.k4 * s_th2L * qd(1) + k.k12 * t4 + k.k6 * t5) + qd(3) * (c_shankR * k.k11 - k.k8) + k.k5 * t0 + k.k7 * t1 + qd(0) * k.k53 + k.k13 * t2) + qd(1) * (c_th2L * (qd(3) * (t6 - k.k17) + k.k18 * t2 + k.k15 * t1) + s_th2L * (k.k16 * t3 + k.k18 * t4 + k.k15 * t5) + qd(1) * k.k52) + qd(3) * (qd(4) * (c_th2R * (k.k17 - t6) - k.k16 * s_shankR * s_th2R) + qd(3) * (k.k50 + c_shankR * k.k9)) + k.k49 * qd(4) * qd(4) + k.k51 * qd(2) * qd(2);
   return out;
 }
 
@@ -1854,12 +1992,12 @@ S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   const S c_th2L = tr.c[2];
   const S c_th3 = tr.c[3];
   const S c_th2R = tr.c[4];
-  out = c_shankL * k.k44 + c_shankR * k.k43 + c_th2L * k.k32 + c_th3 * k.k33 + k.k42 + c_th2R * k.k35;
+  out = c_shankL * k.k57 + c_shankR * k.k56 + c_th2L * k.k41 + c_th3 * k.k43 + k.k55 + c_th2R * k.k47;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 159 add/sub, 273 mul, 0 div, 0 sin/cos (432 in all).
+/// Operations: 145 add/sub, 277 mul, 0 div, 0 sin/cos (422 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   const S c_shankL = tr.c[0];
@@ -1904,7 +2042,7 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S t29 = s_th2L * s_th2R + c_th2L * c_th2R;
   const S t30 = s_shankR * s_th2L + c_shankR * c_th2L;
   const S t31 = s_shankR * c_th2L - c_shankR * s_th2L;
-  const S t32 = s_shankL * k.k29 - t13;
+  const S t32 = s_shankL * k.k30 - t13;
   const S t33 = t31 * k.k16 + s_th2L * k.k17;
   const S t34 = t30 * k.k16;
   const S t35 = c_th2L * k.k17;
@@ -1914,11 +2052,11 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S t39 = s_shankR * c_th2R - c_shankR * s_th2R;
   const S t40 = t39 * k.k16 + s_th2R * k.k17;
   const S t41 = t23 + qdd(0) * k.k13;
-  const S t42 = t0 * k.k48;
+  const S t42 = t0 * k.k61;
   const S t43 = t5 * k.k26;
   const S t44 = t10 * k.k28;
-  const S t45 = t19 * k.k30;
-  const S t46 = t12 * k.k54;
+  const S t45 = t19 * k.k31;
+  const S t46 = t12 * k.k68;
   const S t47 = t2 * qdd(0);
   const S t48 = t26 * k.k15;
   const S t49 = t9 * t48;
@@ -1928,67 +2066,65 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S t53 = t30 * k.k27;
   const S t54 = k.k18 * t27 * qdd(4);
   const S t55 = k.k15 * t24 * qdd(2);
-  const S t56 = t4 * t48;
-  const S t57 = k.k15 * t24 * qdd(1);
-  const S t58 = t37 * k.k27;
-  const S t59 = t16 * qdd(0);
-  const S t60 = t4 * t50;
-  const S t61 = k.k18 * t27 * qdd(1);
-  const S t62 = t39 * qdd(3);
-  tau(0) = qdd(3) * t1 + qdd(0) * (k.k2 + c_shankL * k.k3) + t3 * t4 + qdd(1) * t6 + t8 * t9 + qdd(2) * t11 + t14 * t15 + t17 * t18 + qdd(4) * t20 - s_shankL * (k.k31 + k.k23 * t21);
-  tau(1) = c_th2L * (t22 - t23) + t9 * t25 + k.k15 * t26 * qdd(2) + t18 * t28 + k.k18 * t29 * qdd(4) + k.k16 * t30 * qdd(3) + qdd(1) * k.k14 + k.k4 * t5 * qdd(0) - t21 * t2 * k.k26 - t15 * t31 * k.k27 - s_th2L * k.k32;
-  tau(2) = qdd(0) * t11 + k.k15 * t26 * qdd(1) + qdd(2) * k.k19 - t21 * t7 * k.k28 - t4 * t25 - s_th3 * k.k33;
-  tau(3) = qdd(0) * t1 + t21 * t32 + t4 * t33 + qdd(1) * (t34 - t35) + qdd(3) * (c_shankR * k.k21 - k.k20) + qdd(4) * (t36 - t38) - t18 * t40 - s_shankR * (k.k34 + t15 * k.k29);
-  tau(4) = c_th2R * t41 + k.k18 * t29 * qdd(1) + t15 * t39 * k.k27 + k.k12 * t19 * qdd(0) - qdd(4) * k.k22 - t21 * t16 * k.k30 - k.k16 * t37 * qdd(3) - t4 * t28 - s_th2R * k.k35;
-  tau_q(0, 0) = s_shankL * (qdd(3) * k.k29 - qdd(0) * k.k47) + t15 * t42 + t4 * t43 + t9 * t44 + t18 * t45 - k.k30 * t16 * qdd(4) - k.k28 * t7 * qdd(2) - k.k26 * t2 * qdd(1) - k.k24 * t12 * qdd(3) - c_shankL * (k.k45 + t21 * k.k46);
-  tau_qd(0, 0) = -(k.k47 * s_shankL * qd(0));
+  const S t56 = k.k15 * t24 * qdd(1);
+  const S t57 = t37 * k.k27;
+  const S t58 = t16 * qdd(0);
+  const S t59 = k.k18 * t27 * qdd(1);
+  const S t60 = t39 * qdd(3);
+  tau(0) = qdd(3) * t1 + qdd(0) * (k.k2 + c_shankL * k.k3) + t3 * t4 + qdd(1) * t6 + t8 * t9 + qdd(2) * t11 + t14 * t15 + t17 * t18 + qdd(4) * t20 - s_shankL * (k.k39 + k.k23 * t21);
+  tau(1) = c_th2L * (t22 - t23) + t9 * t25 + k.k15 * t26 * qdd(2) + t18 * t28 + k.k18 * t29 * qdd(4) + k.k16 * t30 * qdd(3) + qdd(1) * k.k14 + k.k4 * t5 * qdd(0) - t21 * t2 * k.k26 - t15 * t31 * k.k27 - s_th2L * k.k41;
+  tau(2) = qdd(0) * t11 + k.k15 * t26 * qdd(1) + qdd(2) * k.k19 - t21 * t7 * k.k28 - t4 * t25 - s_th3 * k.k43;
+  tau(3) = qdd(0) * t1 + t21 * t32 + t4 * t33 + qdd(1) * (t34 - t35) + qdd(3) * (c_shankR * k.k21 - k.k20) + qdd(4) * (t36 - t38) - t18 * t40 - s_shankR * (k.k45 + t15 * k.k30);
+  tau(4) = c_th2R * t41 + k.k18 * t29 * qdd(1) + t15 * t39 * k.k27 + k.k12 * t19 * qdd(0) - qdd(4) * k.k22 - t21 * t16 * k.k31 - k.k16 * t37 * qdd(3) - t4 * t28 - s_th2R * k.k47;
+  tau_q(0, 0) = s_shankL * (qdd(3) * k.k30 - qdd(0) * k.k60) + t15 * t42 + t4 * t43 + t9 * t44 + t18 * t45 - k.k31 * t16 * qdd(4) - k.k28 * t7 * qdd(2) - k.k26 * t2 * qdd(1) - k.k24 * t12 * qdd(3) - c_shankL * (k.k58 + t21 * k.k59);
+  tau_qd(0, 0) = s_shankL * qd(0) * k.k62;
   tau_q(0, 1) = qdd(1) * t3 - t4 * t6;
-  tau_qd(0, 1) = qd(1) * (t2 * k.k49 - s_th2L * k.k50);
+  tau_qd(0, 1) = qd(1) * (t2 * k.k63 - s_th2L * k.k64);
   tau_q(0, 2) = qdd(2) * t8 - t9 * t11;
-  tau_qd(0, 2) = qd(2) * (t7 * k.k51 - s_th3 * k.k52);
-  tau_q(0, 3) = qdd(3) * t14 - t15 * (t42 + c_shankR * k.k53);
-  tau_qd(0, 3) = qd(3) * (t46 - s_shankR * k.k55);
+  tau_qd(0, 2) = qd(2) * (t7 * k.k65 - s_th3 * k.k66);
+  tau_q(0, 3) = qdd(3) * t14 - t15 * (t42 + c_shankR * k.k67);
+  tau_qd(0, 3) = qd(3) * (t46 - s_shankR * k.k69);
   tau_q(0, 4) = qdd(4) * t17 - t18 * t20;
-  tau_qd(0, 4) = qd(4) * (t16 * k.k56 - s_th2R * k.k57);
-  tau_q(1, 0) = -(t21 * t5 * k.k58 + k.k26 * t47);
-  tau_qd(1, 0) = -(k.k59 * t2 * qd(0));
-  tau_q(1, 1) = s_th2L * (t23 - t22) + t49 + t51 + k.k16 * t52 + t15 * t53 + t21 * t43 + k.k4 * t47 - c_th2L * k.k32 - t54 - t55;
+  tau_qd(0, 4) = qd(4) * (t16 * k.k70 - s_th2R * k.k71);
+  tau_q(1, 0) = t21 * t5 * k.k73 - k.k26 * t47;
+  tau_qd(1, 0) = t2 * qd(0) * k.k75;
+  tau_q(1, 1) = s_th2L * (t23 - t22) + t49 + t51 + k.k16 * t52 + t15 * t53 + t21 * t43 + k.k4 * t47 - c_th2L * k.k41 - t54 - t55;
   tau_qd(1, 1) = S(0);
   tau_q(1, 2) = t55 - t49;
-  tau_qd(1, 2) = k.k60 * t24 * qd(2);
-  tau_q(1, 3) = -(t15 * t30 * k.k61 + k.k27 * t52);
-  tau_qd(1, 3) = -(k.k62 * t31 * qd(3));
+  tau_qd(1, 2) = k.k76 * t24 * qd(2);
+  tau_q(1, 3) = t15 * t30 * k.k78 - k.k27 * t52;
+  tau_qd(1, 3) = t31 * qd(3) * k.k80;
   tau_q(1, 4) = t54 - t51;
-  tau_qd(1, 4) = k.k63 * t27 * qd(4);
-  tau_q(2, 0) = -(t21 * t10 * k.k64 + k.k28 * t7 * qdd(0));
-  tau_qd(2, 0) = -(k.k65 * t7 * qd(0));
-  tau_q(2, 1) = -(t56 + t57);
-  tau_qd(2, 1) = -(k.k60 * t24 * qd(1));
-  tau_q(2, 2) = qdd(0) * t8 + t57 + t56 + t21 * t44 - c_th3 * k.k33;
+  tau_qd(1, 4) = k.k81 * t27 * qd(4);
+  tau_q(2, 0) = t21 * t10 * k.k83 - k.k28 * t7 * qdd(0);
+  tau_qd(2, 0) = t7 * qd(0) * k.k85;
+  tau_q(2, 1) = t4 * t26 * k.k35 - t56;
+  tau_qd(2, 1) = t24 * qd(1) * k.k86;
+  tau_q(2, 2) = qdd(0) * t8 + t56 + t4 * t48 + t21 * t44 - c_th3 * k.k43;
   tau_qd(2, 2) = S(0);
   tau_q(2, 3) = S(0);
   tau_qd(2, 3) = S(0);
   tau_q(2, 4) = S(0);
   tau_qd(2, 4) = S(0);
-  tau_q(3, 0) = t21 * (c_shankL * k.k66 - t42) + qdd(0) * t32;
-  tau_qd(3, 0) = qd(0) * (s_shankL * k.k67 - t46);
+  tau_q(3, 0) = t21 * (c_shankL * k.k87 - t42) + qdd(0) * t32;
+  tau_qd(3, 0) = qd(0) * (s_shankL * k.k88 - t46);
   tau_q(3, 1) = t4 * (t35 - t34) + qdd(1) * t33;
-  tau_qd(3, 1) = qd(1) * (t31 * k.k68 + s_th2L * k.k69);
+  tau_qd(3, 1) = qd(1) * (t31 * k.k89 + s_th2L * k.k90);
   tau_q(3, 2) = S(0);
   tau_qd(3, 2) = S(0);
-  tau_q(3, 3) = t4 * t53 + k.k27 * t39 * qdd(4) + t21 * t42 + k.k24 * t12 * qdd(0) - t18 * t58 - k.k27 * t31 * qdd(1) - c_shankR * (k.k70 + t15 * k.k66) - s_shankR * (qdd(3) * k.k67 + qdd(0) * k.k25);
-  tau_qd(3, 3) = -(k.k67 * s_shankR * qd(3));
+  tau_q(3, 3) = t4 * t53 + k.k27 * t39 * qdd(4) + t21 * t42 + k.k24 * t12 * qdd(0) - t18 * t57 - k.k27 * t31 * qdd(1) - c_shankR * (k.k91 + t15 * k.k87) - s_shankR * (qdd(3) * k.k88 + qdd(0) * k.k25);
+  tau_qd(3, 3) = s_shankR * qd(3) * k.k92;
   tau_q(3, 4) = t18 * (t38 - t36) - qdd(4) * t40;
-  tau_qd(3, 4) = -(qd(4) * (t39 * k.k68 + s_th2R * k.k69));
-  tau_q(4, 0) = -(t21 * t19 * k.k71 + k.k30 * t59);
-  tau_qd(4, 0) = -(k.k72 * t16 * qd(0));
-  tau_q(4, 1) = -(t60 + t61);
-  tau_qd(4, 1) = -(k.k63 * t27 * qd(1));
+  tau_qd(3, 4) = -(qd(4) * (t39 * k.k89 + s_th2R * k.k90));
+  tau_q(4, 0) = t21 * t19 * k.k94 - k.k31 * t58;
+  tau_qd(4, 0) = t16 * qd(0) * k.k96;
+  tau_q(4, 1) = t4 * t29 * k.k38 - t59;
+  tau_qd(4, 1) = t27 * qd(1) * k.k97;
   tau_q(4, 2) = S(0);
   tau_qd(4, 2) = S(0);
-  tau_q(4, 3) = t15 * t37 * k.k61 + k.k27 * t62;
-  tau_qd(4, 3) = k.k62 * t39 * qd(3);
-  tau_q(4, 4) = t61 + t60 + t21 * t45 + k.k12 * t59 - t15 * t58 - k.k16 * t62 - c_th2R * k.k35 - s_th2R * t41;
+  tau_q(4, 3) = t15 * t37 * k.k77 + k.k27 * t60;
+  tau_qd(4, 3) = k.k79 * t39 * qd(3);
+  tau_q(4, 4) = t59 + t4 * t50 + t21 * t45 + k.k12 * t58 - t15 * t57 - k.k16 * t60 - c_th2R * k.k47 - s_th2R * t41;
   tau_qd(4, 4) = S(0);
 }
 
@@ -2007,35 +2143,35 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_un
   const S s_th3 = tr.s[3];
   const S c_th2R = tr.c[4];
   const S s_th2R = tr.s[4];
-  const S t0 = s_shankL * k.k75;
+  const S t0 = s_shankL * k.k100;
   const S t1 = q(0) + t0;
-  const S t2 = c_shankL * k.k75;
-  const S t3 = k.k74 + t2;
-  const S t4 = s_th2L * k.k77;
+  const S t2 = c_shankL * k.k100;
+  const S t3 = k.k99 + t2;
+  const S t4 = s_th2L * k.k102;
   const S t5 = t1 + t4;
-  const S t6 = c_th2L * k.k77;
+  const S t6 = c_th2L * k.k102;
   const S t7 = t3 + t6;
-  const S t8 = s_th2R * k.k77;
-  const S t9 = c_th2R * k.k77;
-  out(0, 0) = q(0) + s_shankL * k.k73;
-  out(1, 0) = k.k74 + c_shankL * k.k73;
-  out(0, 1) = s_th2L * k.k76 + t1;
-  out(1, 1) = c_th2L * k.k76 + t3;
+  const S t8 = s_th2R * k.k102;
+  const S t9 = c_th2R * k.k102;
+  out(0, 0) = q(0) + s_shankL * k.k98;
+  out(1, 0) = k.k99 + c_shankL * k.k98;
+  out(0, 1) = s_th2L * k.k101 + t1;
+  out(1, 1) = c_th2L * k.k101 + t3;
   out(0, 2) = t5;
   out(1, 2) = t7;
-  out(0, 3) = t5 + s_th3 * k.k78;
-  out(1, 3) = t7 + c_th3 * k.k78;
-  out(0, 4) = t5 + s_th2R * k.k79;
-  out(1, 4) = t7 + c_th2R * k.k79;
-  out(0, 5) = t4 + t1 + s_shankR * k.k80 - t8;
-  out(1, 5) = t6 + t3 + c_shankR * k.k80 - t9;
-  out(0, 6) = t4 + t0 + q(0) - q(3) - s_shankR * k.k75 - t8;
-  out(1, 6) = t6 + t2 - c_shankR * k.k75 - t9;
+  out(0, 3) = t5 + s_th3 * k.k103;
+  out(1, 3) = t7 + c_th3 * k.k103;
+  out(0, 4) = t5 + s_th2R * k.k104;
+  out(1, 4) = t7 + c_th2R * k.k104;
+  out(0, 5) = t4 + t1 + s_shankR * k.k105 - t8;
+  out(1, 5) = t6 + t3 + c_shankR * k.k105 - t9;
+  out(0, 6) = t4 + t0 + q(0) - q(3) - s_shankR * k.k100 - t8;
+  out(1, 6) = t6 + t2 - c_shankR * k.k100 - t9;
   return out;
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 59 add/sub, 71 mul, 0 div, 0 sin/cos (130 in all).
+/// Operations: 55 add/sub, 72 mul, 0 div, 0 sin/cos (127 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
@@ -2051,44 +2187,45 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S s_th2R = tr.s[4];
   const S t0 = qd(0) * qd(0);
   const S t1 = s_shankL * qdd(0);
-  const S t2 = qdd(0) * (S(1) + c_shankL * k.k83);
+  const S t2 = qdd(0) * (S(1) + c_shankL * k.k109);
   const S t3 = c_th2L * qdd(1);
-  const S t4 = t0 * s_shankL * k.k84;
+  const S t4 = t0 * s_shankL * k.k110;
   const S t5 = qd(1) * qd(1);
   const S t6 = s_th2L * qdd(1);
-  const S t7 = t0 * c_shankL * k.k84;
-  const S t8 = t1 * k.k83;
+  const S t7 = t0 * c_shankL * k.k110;
+  const S t8 = t1 * k.k109;
   const S t9 = t7 + t8;
-  const S t10 = t3 * k.k77;
-  const S t11 = t5 * s_th2L * k.k77;
+  const S t10 = t3 * k.k102;
+  const S t11 = t5 * s_th2L * k.k102;
   const S t12 = t10 - t4 - t11;
-  const S t13 = t6 * k.k77;
-  const S t14 = t5 * c_th2L * k.k77;
-  const S t15 = t13 + t9 + t14;
-  const S t16 = qd(2) * qd(2);
-  const S t17 = c_th2R * qdd(4);
-  const S t18 = qd(4) * qd(4);
-  const S t19 = s_th2R * qdd(4);
-  const S t20 = t18 * s_th2R * k.k77;
-  const S t21 = qd(3) * qd(3);
-  const S t22 = k.k77 * t17;
-  const S t23 = k.k77 * t19;
-  const S t24 = t18 * c_th2R * k.k77;
-  const S t25 = s_shankR * qdd(3);
-  out(0, 0) = qdd(0) * (c_shankL * k.k81 + S(1)) - s_shankL * k.k82 * t0;
-  out(1, 0) = -(t0 * c_shankL * k.k82 + k.k81 * t1);
-  out(0, 1) = t2 + k.k76 * t3 - t4 - s_th2L * k.k76 * t5;
-  out(1, 1) = -(k.k76 * t6 + t5 * c_th2L * k.k76 + t9);
+  const S t13 = t5 * c_th2L * k.k102;
+  const S t14 = t9 + t13;
+  const S t15 = qd(2) * qd(2);
+  const S t16 = t6 * k.k102;
+  const S t17 = t16 + t14;
+  const S t18 = c_th2R * qdd(4);
+  const S t19 = qd(4) * qd(4);
+  const S t20 = s_th2R * qdd(4);
+  const S t21 = t19 * s_th2R * k.k102;
+  const S t22 = qd(3) * qd(3);
+  const S t23 = k.k102 * t18;
+  const S t24 = k.k102 * t20;
+  const S t25 = t19 * c_th2R * k.k102;
+  const S t26 = s_shankR * qdd(3);
+  out(0, 0) = qdd(0) * (c_shankL * k.k106 + S(1)) - s_shankL * k.k107 * t0;
+  out(1, 0) = t0 * c_shankL * k.k108 - k.k106 * t1;
+  out(0, 1) = t2 + k.k101 * t3 - t4 - s_th2L * k.k101 * t5;
+  out(1, 1) = t6 * k.k111 - (t5 * c_th2L * k.k101 + t9);
   out(0, 2) = t2 + t12;
-  out(1, 2) = -t15;
-  out(0, 3) = t2 + t12 + k.k78 * c_th3 * qdd(2) - s_th3 * k.k78 * t16;
-  out(1, 3) = -(k.k78 * s_th3 * qdd(2) + t15 + t16 * c_th3 * k.k78);
-  out(0, 4) = t2 + t12 + k.k79 * t17 - s_th2R * k.k79 * t18;
-  out(1, 4) = -(k.k79 * t19 + t15 + t18 * c_th2R * k.k79);
-  out(0, 5) = t2 + t20 + t10 + k.k85 * c_shankR * qdd(3) - t4 - s_shankR * k.k86 * t21 - t11 - t22;
-  out(1, 5) = t23 + t24 - t7 - t8 - t21 * c_shankR * k.k86 - k.k85 * t25 - t14 - t13;
-  out(0, 6) = t2 + t20 + t10 + t21 * s_shankR * k.k84 - t4 - t11 - t22 - qdd(3) * (S(1) + c_shankR * k.k83);
-  out(1, 6) = t23 + t24 + k.k83 * t25 + t21 * c_shankR * k.k84 - t7 - t8 - t14 - t13;
+  out(1, 2) = t6 * k.k112 - t14;
+  out(0, 3) = t2 + t12 + k.k103 * c_th3 * qdd(2) - s_th3 * k.k103 * t15;
+  out(1, 3) = s_th3 * qdd(2) * k.k113 - (t17 + t15 * c_th3 * k.k103);
+  out(0, 4) = t2 + t12 + k.k104 * t18 - s_th2R * k.k104 * t19;
+  out(1, 4) = t20 * k.k114 - (t17 + t19 * c_th2R * k.k104);
+  out(0, 5) = t2 + t21 + t10 + k.k115 * c_shankR * qdd(3) - t4 - s_shankR * k.k116 * t22 - t11 - t23;
+  out(1, 5) = t24 + t25 - t7 - t8 - t22 * c_shankR * k.k116 - k.k115 * t26 - t13 - t16;
+  out(0, 6) = t2 + t21 + t10 + t22 * s_shankR * k.k110 - t4 - t11 - t23 - qdd(3) * (S(1) + c_shankR * k.k109);
+  out(1, 6) = t24 + t25 + k.k109 * t26 + t22 * c_shankR * k.k110 - t7 - t8 - t13 - t16;
   return out;
 }
 
@@ -2105,20 +2242,20 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
   const S s_th2L = tr.s[2];
   const S c_th2R = tr.c[4];
   const S s_th2R = tr.s[4];
-  const S t0 = s_shankL * k.k75;
+  const S t0 = s_shankL * k.k100;
   const S t1 = q(0) + t0;
-  const S t2 = c_shankL * k.k75;
-  const S t3 = k.k74 + t2;
-  const S t4 = s_th2L * k.k77;
+  const S t2 = c_shankL * k.k100;
+  const S t3 = k.k99 + t2;
+  const S t4 = s_th2L * k.k102;
   const S t5 = t1 + t4;
-  const S t6 = c_th2L * k.k77;
+  const S t6 = c_th2L * k.k102;
   const S t7 = t3 + t6;
-  const S t8 = s_th2R * k.k77;
-  const S t9 = c_th2R * k.k77;
-  const S t10 = s_shankR * k.k75;
-  const S t11 = c_shankR * k.k75;
+  const S t8 = s_th2R * k.k102;
+  const S t9 = c_th2R * k.k102;
+  const S t10 = s_shankR * k.k100;
+  const S t11 = c_shankR * k.k100;
   out(0, 0) = q(0);
-  out(1, 0) = k.k74;
+  out(1, 0) = k.k99;
   out(0, 1) = t1;
   out(1, 1) = t3;
   out(0, 2) = t5;
@@ -2133,7 +2270,7 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
 }
 
 /// The ZMP's moment and vertical force split on the balance coordinate th3: zmp_moment = sum_i moment[i] * sin^e0 cos^e1 rate^e2 acceleration^e3 of th3 with e = kZmpSplitExponents[i] (the same for the force). (The sines and cosines from trig(k, q).)
-/// Operations: 98 add/sub, 120 mul, 0 div, 0 sin/cos (218 in all).
+/// Operations: 97 add/sub, 122 mul, 0 div, 0 sin/cos (219 in all).
 template <class S>
 void zmp_split(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, std::array<S, kZmpSplitTerms>& moment, std::array<S, kZmpSplitTerms>& force) {
   const S c_shankL = tr.c[0];
@@ -2147,7 +2284,7 @@ void zmp_split(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const 
   const S t0 = q(3) * k.k9;
   const S t1 = c_th2R * k.k13;
   const S t2 = c_th2L * k.k5;
-  const S t3 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t3 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k126;
   const S t4 = s_shankL * s_th2L + c_shankL * c_th2L;
   const S t5 = s_shankL * s_th2R + c_shankL * c_th2R;
   const S t6 = c_th2L * k.k17;
@@ -2155,7 +2292,7 @@ void zmp_split(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const 
   const S t8 = s_shankR * s_th2L + c_shankR * c_th2L;
   const S t9 = c_th2R * k.k17;
   const S t10 = qd(0) * qd(0);
-  const S t11 = k.k90 - c_shankL * k.k23 * t10;
+  const S t11 = k.k120 - c_shankL * k.k23 * t10;
   const S t12 = qd(3) * qd(3);
   const S t13 = c_shankR * k.k25 * t12;
   const S t14 = qd(1) * qd(1);
@@ -2174,26 +2311,25 @@ void zmp_split(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const 
   const S t27 = s_shankR * c_th2L - c_shankR * s_th2L;
   const S t28 = s_shankR * c_th2R - c_shankR * s_th2R;
   const S t29 = s_shankL * qdd(0);
-  const S t30 = s_th2L * k.k15;
-  const S t31 = c_th2L * k.k15;
-  const S t32 = t31 + k.k103 + c_shankL * k.k104;
-  const S t33 = -(t30 + q(0) * k.k7 + s_shankL * k.k104);
-  const S t34 = -k.k7;
-  moment[0] = qdd(0) * (s_shankL * (t0 - q(0) * k.k41) - (t1 + t2 + c_shankR * k.k98 + t3 + t4 * k.k4 + t5 * k.k12 + k.k89 + c_shankL * k.k92)) + qdd(3) * (t6 + t7 * k.k16 + k.k87 + c_shankL * k.k91 - t3 - c_shankR * k.k97 - t8 * k.k16 - t9 - s_shankR * (t0 + q(0) * k.k11)) + q(0) * (t11 - t13 - t15 - t17 - t19 - t21) + q(3) * (k.k17 * t16 + t6 * t14 + t10 * c_shankL * k.k29 - k.k88 - t12 * c_shankR * k.k29 - t9 * t18 - k.k17 * t20) + qdd(4) * (t7 * k.k100 + k.k22 - t5 * k.k94 - t22 - c_th2R * k.k102) + t10 * (t23 + t24 * k.k26 + s_shankL * k.k93 + t25 * k.k30) + t14 * (t26 + s_th2L * k.k101 - t24 * k.k95 - t27 * k.k100) + t12 * (t27 * k.k27 + s_shankR * k.k99 - t23 - t28 * k.k27) + t18 * (s_th2R * k.k102 + t28 * k.k100 - t25 * k.k94 - t26) + s_th2R * k.k35 + s_th2L * k.k32 + s_shankL * k.k44 + s_shankR * k.k43 - qdd(1) * (t22 + c_th2L * k.k101 + t8 * k.k100 + k.k14 + t4 * k.k95);
-  force[0] = t11 - k.k41 * t29 - t13 - k.k11 * s_shankR * qdd(3) - t15 - t17 - t19 - t21;
+  const S t30 = k.k133 + c_shankL * k.k134;
+  const S t31 = s_th2L * k.k35 - (q(0) * k.k7 + s_shankL * k.k134);
+  const S t32 = -k.k7;
+  const S t33 = c_th2L * k.k15;
+  moment[0] = qdd(0) * (s_shankL * (t0 - q(0) * k.k54) - (t1 + t2 + c_shankR * k.k128 + t3 + t4 * k.k4 + t5 * k.k12 + k.k119 + c_shankL * k.k122)) + qdd(3) * (t6 + t7 * k.k16 + k.k117 + c_shankL * k.k121 - t3 - c_shankR * k.k127 - t8 * k.k16 - t9 - s_shankR * (t0 + q(0) * k.k11)) + q(0) * (t11 - t13 - t15 - t17 - t19 - t21) + q(3) * (k.k17 * t16 + t6 * t14 + t10 * c_shankL * k.k30 - k.k118 - t12 * c_shankR * k.k30 - t9 * t18 - k.k17 * t20) + qdd(4) * (t7 * k.k130 + k.k22 - t5 * k.k124 - t22 - c_th2R * k.k132) + t10 * (t23 + t24 * k.k26 + s_shankL * k.k123 + t25 * k.k31) + t14 * (t26 + s_th2L * k.k131 - t24 * k.k125 - t27 * k.k130) + t12 * (t27 * k.k27 + s_shankR * k.k129 - t23 - t28 * k.k27) + t18 * (s_th2R * k.k132 + t28 * k.k130 - t25 * k.k124 - t26) + s_th2R * k.k47 + s_th2L * k.k41 + s_shankL * k.k57 + s_shankR * k.k56 - qdd(1) * (t22 + c_th2L * k.k131 + t8 * k.k130 + k.k14 + t4 * k.k125);
+  force[0] = t11 - k.k54 * t29 - t13 - k.k11 * s_shankR * qdd(3) - t15 - t17 - t19 - t21;
   moment[1] = -k.k19;
   force[1] = S(0);
-  moment[2] = t14 * t30 + t10 * s_shankL * k.k28 - k.k15 * c_th2L * qdd(1) - qdd(0) * (k.k7 + c_shankL * k.k6);
+  moment[2] = t14 * s_th2L * k.k15 + t10 * s_shankL * k.k28 - k.k15 * c_th2L * qdd(1) - qdd(0) * (k.k7 + c_shankL * k.k6);
   force[2] = S(0);
-  moment[3] = -t32;
+  moment[3] = c_th2L * k.k35 - t30;
   force[3] = S(0);
-  moment[4] = t33;
-  force[4] = t34;
-  moment[5] = k.k33 - t10 * c_shankL * k.k28 - t29 * k.k6 - t14 * t31 - t16 * k.k15;
+  moment[4] = t31;
+  force[4] = t32;
+  moment[5] = k.k43 - t10 * c_shankL * k.k28 - t29 * k.k6 - t14 * t33 - t16 * k.k15;
   force[5] = S(0);
-  moment[6] = t33;
-  force[6] = t34;
-  moment[7] = t32;
+  moment[6] = t31;
+  force[6] = t32;
+  moment[7] = t33 + t30;
   force[7] = S(0);
 }
 
@@ -2215,12 +2351,12 @@ S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<
   const S t0 = c_th2R * k.k13;
   const S t1 = c_th3 * k.k7;
   const S t2 = c_th2L * k.k5;
-  const S t3 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t3 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k126;
   const S t4 = s_shankL * s_th2L + c_shankL * c_th2L;
   const S t5 = s_shankL * s_th3 + c_shankL * c_th3;
   const S t6 = s_shankL * s_th2R + c_shankL * c_th2R;
   const S t7 = qd(0) * qd(0);
-  const S t8 = k.k90 - c_shankL * k.k23 * t7;
+  const S t8 = k.k120 - c_shankL * k.k23 * t7;
   const S t9 = qd(3) * qd(3);
   const S t10 = c_shankR * k.k25 * t9;
   const S t11 = k.k11 * s_shankR * qdd(3);
@@ -2245,7 +2381,7 @@ S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<
   const S t30 = (s_th2L * c_th2R - c_th2L * s_th2R) * k.k18;
   const S t31 = s_shankR * c_th2L - c_shankR * s_th2L;
   const S t32 = s_shankR * c_th2R - c_shankR * s_th2R;
-  out = (qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k41) - (t0 + t1 + t2 + c_shankR * k.k98 + t3 + t4 * k.k4 + t5 * k.k6 + t6 * k.k12 + k.k89 + c_shankL * k.k92)) + q(0) * (t8 - t10 - t11 - t13 - t14 - t16 - t17 - t19 - t20) + qdd(3) * (c_th2L * k.k17 + t21 * k.k16 + k.k87 + c_shankL * k.k91 - t3 - c_shankR * k.k97 - k.k9 * q(3) * s_shankR - t22 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t4 * k.k95 - t22 * k.k100 - c_th2L * k.k101 - t23 - t24) + t7 * (t25 + t26 * k.k26 + t27 * k.k28 + t28 * k.k30 + k.k29 * c_shankL * q(3) + s_shankL * k.k93) + t12 * (t29 + t30 + s_th2L * k.k101 + k.k17 * q(3) * c_th2L - t26 * k.k95 - t31 * k.k100) + qdd(4) * (t21 * k.k100 + k.k22 - t6 * k.k94 - t23 - c_th2R * k.k102 - k.k17 * q(3) * s_th2R) + t9 * (t31 * k.k27 + s_shankR * k.k99 - t25 - k.k29 * q(3) * c_shankR - t32 * k.k27) + t18 * (s_th2R * k.k102 + t32 * k.k100 - t28 * k.k94 - t30 - k.k17 * q(3) * c_th2R) + t15 * (s_th3 * k.k103 - t27 * k.k104 - t29) + s_th2R * k.k35 + s_th3 * k.k33 + s_th2L * k.k32 + s_shankR * k.k43 + s_shankL * k.k44 - q(3) * k.k88 - qdd(2) * (c_th3 * k.k103 + t24 + k.k19 + t5 * k.k104)) / (t8 - k.k41 * s_shankL * qdd(0) - t10 - t11 - t13 - t14 - t16 - t17 - t19 - t20);
+  out = (qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k54) - (t0 + t1 + t2 + c_shankR * k.k128 + t3 + t4 * k.k4 + t5 * k.k6 + t6 * k.k12 + k.k119 + c_shankL * k.k122)) + q(0) * (t8 - t10 - t11 - t13 - t14 - t16 - t17 - t19 - t20) + qdd(3) * (c_th2L * k.k17 + t21 * k.k16 + k.k117 + c_shankL * k.k121 - t3 - c_shankR * k.k127 - k.k9 * q(3) * s_shankR - t22 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t4 * k.k125 - t22 * k.k130 - c_th2L * k.k131 - t23 - t24) + t7 * (t25 + t26 * k.k26 + t27 * k.k28 + t28 * k.k31 + k.k30 * c_shankL * q(3) + s_shankL * k.k123) + t12 * (t29 + t30 + s_th2L * k.k131 + k.k17 * q(3) * c_th2L - t26 * k.k125 - t31 * k.k130) + qdd(4) * (t21 * k.k130 + k.k22 - t6 * k.k124 - t23 - c_th2R * k.k132 - k.k17 * q(3) * s_th2R) + t9 * (t31 * k.k27 + s_shankR * k.k129 - t25 - k.k30 * q(3) * c_shankR - t32 * k.k27) + t18 * (s_th2R * k.k132 + t32 * k.k130 - t28 * k.k124 - t30 - k.k17 * q(3) * c_th2R) + t15 * (s_th3 * k.k133 - t27 * k.k134 - t29) + s_th2R * k.k47 + s_th3 * k.k43 + s_th2L * k.k41 + s_shankR * k.k56 + s_shankL * k.k57 - q(3) * k.k118 - qdd(2) * (c_th3 * k.k133 + t24 + k.k19 + t5 * k.k134)) / (t8 - k.k54 * s_shankL * qdd(0) - t10 - t11 - t13 - t14 - t16 - t17 - t19 - t20);
   return out;
 }
 
@@ -2267,7 +2403,7 @@ S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Ve
   const S t0 = c_th2R * k.k13;
   const S t1 = c_th3 * k.k7;
   const S t2 = c_th2L * k.k5;
-  const S t3 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t3 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k126;
   const S t4 = s_shankL * s_th2L + c_shankL * c_th2L;
   const S t5 = s_shankL * s_th3 + c_shankL * c_th3;
   const S t6 = s_shankL * s_th2R + c_shankL * c_th2R;
@@ -2288,7 +2424,7 @@ S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Ve
   const S t21 = (s_th2L * c_th2R - c_th2L * s_th2R) * k.k18;
   const S t22 = s_shankR * c_th2L - c_shankR * s_th2L;
   const S t23 = s_shankR * c_th2R - c_shankR * s_th2R;
-  out = qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k41) - (t0 + t1 + t2 + c_shankR * k.k98 + t3 + t4 * k.k4 + t5 * k.k6 + t6 * k.k12 + k.k89 + c_shankL * k.k92)) + q(0) * (k.k90 - c_shankL * k.k23 * t7 - c_shankR * k.k25 * t8 - k.k11 * s_shankR * qdd(3) - t2 * t9 - k.k5 * s_th2L * qdd(1) - t1 * t10 - k.k7 * s_th3 * qdd(2) - t0 * t11 - k.k13 * s_th2R * qdd(4)) + qdd(3) * (c_th2L * k.k17 + t12 * k.k16 + k.k87 + c_shankL * k.k91 - t3 - c_shankR * k.k97 - k.k9 * q(3) * s_shankR - t13 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t4 * k.k95 - t13 * k.k100 - c_th2L * k.k101 - t14 - t15) + t7 * (t16 + t17 * k.k26 + t18 * k.k28 + t19 * k.k30 + k.k29 * c_shankL * q(3) + s_shankL * k.k93) + t9 * (t20 + t21 + s_th2L * k.k101 + k.k17 * q(3) * c_th2L - t17 * k.k95 - t22 * k.k100) + qdd(4) * (t12 * k.k100 + k.k22 - t6 * k.k94 - t14 - c_th2R * k.k102 - k.k17 * q(3) * s_th2R) + t8 * (t22 * k.k27 + s_shankR * k.k99 - t16 - k.k29 * q(3) * c_shankR - t23 * k.k27) + t11 * (s_th2R * k.k102 + t23 * k.k100 - t19 * k.k94 - t21 - k.k17 * q(3) * c_th2R) + t10 * (s_th3 * k.k103 - t18 * k.k104 - t20) + s_th2R * k.k35 + s_th3 * k.k33 + s_th2L * k.k32 + s_shankR * k.k43 + s_shankL * k.k44 - q(3) * k.k88 - qdd(2) * (c_th3 * k.k103 + t15 + k.k19 + t5 * k.k104);
+  out = qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k54) - (t0 + t1 + t2 + c_shankR * k.k128 + t3 + t4 * k.k4 + t5 * k.k6 + t6 * k.k12 + k.k119 + c_shankL * k.k122)) + q(0) * (k.k120 - c_shankL * k.k23 * t7 - c_shankR * k.k25 * t8 - k.k11 * s_shankR * qdd(3) - t2 * t9 - k.k5 * s_th2L * qdd(1) - t1 * t10 - k.k7 * s_th3 * qdd(2) - t0 * t11 - k.k13 * s_th2R * qdd(4)) + qdd(3) * (c_th2L * k.k17 + t12 * k.k16 + k.k117 + c_shankL * k.k121 - t3 - c_shankR * k.k127 - k.k9 * q(3) * s_shankR - t13 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t4 * k.k125 - t13 * k.k130 - c_th2L * k.k131 - t14 - t15) + t7 * (t16 + t17 * k.k26 + t18 * k.k28 + t19 * k.k31 + k.k30 * c_shankL * q(3) + s_shankL * k.k123) + t9 * (t20 + t21 + s_th2L * k.k131 + k.k17 * q(3) * c_th2L - t17 * k.k125 - t22 * k.k130) + qdd(4) * (t12 * k.k130 + k.k22 - t6 * k.k124 - t14 - c_th2R * k.k132 - k.k17 * q(3) * s_th2R) + t8 * (t22 * k.k27 + s_shankR * k.k129 - t16 - k.k30 * q(3) * c_shankR - t23 * k.k27) + t11 * (s_th2R * k.k132 + t23 * k.k130 - t19 * k.k124 - t21 - k.k17 * q(3) * c_th2R) + t10 * (s_th3 * k.k133 - t18 * k.k134 - t20) + s_th2R * k.k47 + s_th3 * k.k43 + s_th2L * k.k41 + s_shankR * k.k56 + s_shankL * k.k57 - q(3) * k.k118 - qdd(2) * (c_th3 * k.k133 + t15 + k.k19 + t5 * k.k134);
   return out;
 }
 
@@ -2307,7 +2443,7 @@ S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] 
   const S c_th3 = tr.c[3];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out = k.k90 - c_th2R * k.k13 * qd(4) * qd(4) - k.k13 * s_th2R * qdd(4) - c_th3 * k.k7 * qd(2) * qd(2) - k.k7 * s_th3 * qdd(2) - c_th2L * k.k5 * qd(1) * qd(1) - k.k5 * s_th2L * qdd(1) - c_shankR * k.k25 * qd(3) * qd(3) - k.k11 * s_shankR * qdd(3) - c_shankL * k.k23 * qd(0) * qd(0) - k.k41 * s_shankL * qdd(0);
+  out = k.k120 - c_th2R * k.k13 * qd(4) * qd(4) - k.k13 * s_th2R * qdd(4) - c_th3 * k.k7 * qd(2) * qd(2) - k.k7 * s_th3 * qdd(2) - c_th2L * k.k5 * qd(1) * qd(1) - k.k5 * s_th2L * qdd(1) - c_shankR * k.k25 * qd(3) * qd(3) - k.k11 * s_shankR * qdd(3) - c_shankL * k.k23 * qd(0) * qd(0) - k.k54 * s_shankL * qdd(0);
   return out;
 }
 
@@ -2331,7 +2467,7 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr,
   const S t2 = qd(1) * qd(1);
   const S t3 = qd(2) * qd(2);
   const S t4 = qd(4) * qd(4);
-  const S t5 = k.k90 - t0 * c_shankL * k.k23;
+  const S t5 = k.k120 - t0 * c_shankL * k.k23;
   const S t6 = t1 * c_shankR * k.k25;
   const S t7 = k.k11 * s_shankR * qdd(3);
   const S t8 = c_th2L * k.k5;
@@ -2343,7 +2479,7 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr,
   const S t14 = c_th2R * k.k13;
   const S t15 = t4 * t14;
   const S t16 = k.k13 * s_th2R * qdd(4);
-  const S t17 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k96;
+  const S t17 = (s_shankL * s_shankR + c_shankL * c_shankR) * k.k126;
   const S t18 = s_shankL * s_th2L + c_shankL * c_th2L;
   const S t19 = s_shankL * s_th3 + c_shankL * c_th3;
   const S t20 = s_shankL * s_th2R + c_shankL * c_th2R;
@@ -2359,14 +2495,14 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr,
   const S t30 = (s_th2L * c_th2R - c_th2L * s_th2R) * k.k18;
   const S t31 = s_shankR * c_th2L - c_shankR * s_th2L;
   const S t32 = s_shankR * c_th2R - c_shankR * s_th2R;
-  out(0) = qdd(0) * (k.k105 + c_shankL * k.k41) + qdd(3) * (c_shankR * k.k11 - k.k8) + k.k13 * c_th2R * qdd(4) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - s_shankL * k.k23 * t0 - s_shankR * k.k25 * t1 - s_th2L * k.k5 * t2 - s_th3 * k.k7 * t3 - s_th2R * k.k13 * t4;
-  out(1) = t5 - k.k41 * s_shankL * qdd(0) - t6 - t7 - t9 - t10 - t12 - t13 - t15 - t16;
-  out(2) = qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k41) - (t14 + t11 + t8 + c_shankR * k.k98 + t17 + t18 * k.k4 + t19 * k.k6 + t20 * k.k12 + k.k89 + c_shankL * k.k92)) + q(0) * (t5 - t6 - t7 - t9 - t10 - t12 - t13 - t15 - t16) + qdd(3) * (c_th2L * k.k17 + t21 * k.k16 + k.k87 + c_shankL * k.k91 - t17 - c_shankR * k.k97 - k.k9 * q(3) * s_shankR - t22 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t18 * k.k95 - t22 * k.k100 - c_th2L * k.k101 - t23 - t24) + t0 * (t25 + t26 * k.k26 + t27 * k.k28 + t28 * k.k30 + k.k29 * c_shankL * q(3) + s_shankL * k.k93) + t2 * (t29 + t30 + s_th2L * k.k101 + k.k17 * q(3) * c_th2L - t26 * k.k95 - t31 * k.k100) + qdd(4) * (t21 * k.k100 + k.k22 - t20 * k.k94 - t23 - c_th2R * k.k102 - k.k17 * q(3) * s_th2R) + t1 * (t31 * k.k27 + s_shankR * k.k99 - t25 - k.k29 * q(3) * c_shankR - t32 * k.k27) + t4 * (s_th2R * k.k102 + t32 * k.k100 - t28 * k.k94 - t30 - k.k17 * q(3) * c_th2R) + t3 * (s_th3 * k.k103 - t27 * k.k104 - t29) + s_th2R * k.k35 + s_th3 * k.k33 + s_th2L * k.k32 + s_shankR * k.k43 + s_shankL * k.k44 - q(3) * k.k88 - qdd(2) * (c_th3 * k.k103 + t24 + k.k19 + t19 * k.k104);
+  out(0) = qdd(0) * (k.k135 + c_shankL * k.k54) + qdd(3) * (c_shankR * k.k11 - k.k8) + k.k13 * c_th2R * qdd(4) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - s_shankL * k.k23 * t0 - s_shankR * k.k25 * t1 - s_th2L * k.k5 * t2 - s_th3 * k.k7 * t3 - s_th2R * k.k13 * t4;
+  out(1) = t5 - k.k54 * s_shankL * qdd(0) - t6 - t7 - t9 - t10 - t12 - t13 - t15 - t16;
+  out(2) = qdd(0) * (s_shankL * (q(3) * k.k9 - q(0) * k.k54) - (t14 + t11 + t8 + c_shankR * k.k128 + t17 + t18 * k.k4 + t19 * k.k6 + t20 * k.k12 + k.k119 + c_shankL * k.k122)) + q(0) * (t5 - t6 - t7 - t9 - t10 - t12 - t13 - t15 - t16) + qdd(3) * (c_th2L * k.k17 + t21 * k.k16 + k.k117 + c_shankL * k.k121 - t17 - c_shankR * k.k127 - k.k9 * q(3) * s_shankR - t22 * k.k16 - c_th2R * k.k17) + qdd(1) * (k.k17 * q(3) * s_th2L - k.k14 - t18 * k.k125 - t22 * k.k130 - c_th2L * k.k131 - t23 - t24) + t0 * (t25 + t26 * k.k26 + t27 * k.k28 + t28 * k.k31 + k.k30 * c_shankL * q(3) + s_shankL * k.k123) + t2 * (t29 + t30 + s_th2L * k.k131 + k.k17 * q(3) * c_th2L - t26 * k.k125 - t31 * k.k130) + qdd(4) * (t21 * k.k130 + k.k22 - t20 * k.k124 - t23 - c_th2R * k.k132 - k.k17 * q(3) * s_th2R) + t1 * (t31 * k.k27 + s_shankR * k.k129 - t25 - k.k30 * q(3) * c_shankR - t32 * k.k27) + t4 * (s_th2R * k.k132 + t32 * k.k130 - t28 * k.k124 - t30 - k.k17 * q(3) * c_th2R) + t3 * (s_th3 * k.k133 - t27 * k.k134 - t29) + s_th2R * k.k47 + s_th3 * k.k43 + s_th2L * k.k41 + s_shankR * k.k56 + s_shankL * k.k57 - q(3) * k.k118 - qdd(2) * (c_th3 * k.k133 + t24 + k.k19 + t19 * k.k134);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
-/// Operations: 222 add/sub, 283 mul, 0 div, 0 sin/cos (505 in all).
+/// Operations: 201 add/sub, 291 mul, 0 div, 0 sin/cos (492 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 3 * kDof> out;
@@ -2381,44 +2517,44 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S c_th2R = tr.c[4];
   const S s_th2R = tr.s[4];
   const S t0 = qd(0) * qd(0);
-  const S t1 = c_th2L * k.k5;
-  const S t2 = qd(1) * qd(1);
-  const S t3 = c_th3 * k.k7;
-  const S t4 = qd(2) * qd(2);
-  const S t5 = qd(3) * qd(3);
-  const S t6 = c_th2R * k.k13;
-  const S t7 = qd(4) * qd(4);
+  const S t1 = qd(1) * qd(1);
+  const S t2 = qd(2) * qd(2);
+  const S t3 = qd(3) * qd(3);
+  const S t4 = qd(4) * qd(4);
+  const S t5 = c_th2L * k.k5;
+  const S t6 = c_th3 * k.k7;
+  const S t7 = c_th2R * k.k13;
   const S t8 = s_th2L * k.k5;
   const S t9 = s_th3 * k.k7;
   const S t10 = s_th2R * k.k13;
-  const S t11 = s_shankR * k.k11;
-  const S t12 = q(3) * k.k66;
-  const S t13 = s_shankL * s_shankR + c_shankL * c_shankR;
-  const S t14 = t13 * k.k24;
-  const S t15 = s_shankL * s_th2L + c_shankL * c_th2L;
-  const S t16 = s_shankL * s_th3 + c_shankL * c_th3;
-  const S t17 = s_shankL * s_th2R + c_shankL * c_th2R;
-  const S t18 = c_shankL * k.k29;
-  const S t19 = q(3) * k.k29;
-  const S t20 = s_shankL * c_shankR - c_shankL * s_shankR;
-  const S t21 = t20 * k.k10;
-  const S t22 = s_shankL * c_th2L - c_shankL * s_th2L;
-  const S t23 = s_shankL * c_th3 - c_shankL * s_th3;
-  const S t24 = s_shankL * c_th2R - c_shankL * s_th2R;
-  const S t25 = s_shankL * k.k9;
-  const S t26 = t23 * k.k6;
-  const S t27 = t17 * k.k12;
-  const S t28 = t14 + c_shankR * k.k25;
-  const S t29 = t16 * k.k6;
-  const S t30 = t15 * k.k4;
+  const S t11 = q(3) * k.k87;
+  const S t12 = s_shankL * s_shankR + c_shankL * c_shankR;
+  const S t13 = t12 * k.k24;
+  const S t14 = s_shankL * s_th2L + c_shankL * c_th2L;
+  const S t15 = s_shankL * s_th3 + c_shankL * c_th3;
+  const S t16 = s_shankL * s_th2R + c_shankL * c_th2R;
+  const S t17 = c_shankL * k.k30;
+  const S t18 = q(3) * k.k30;
+  const S t19 = s_shankL * c_shankR - c_shankL * s_shankR;
+  const S t20 = t19 * k.k10;
+  const S t21 = s_shankL * c_th2L - c_shankL * s_th2L;
+  const S t22 = s_shankL * c_th3 - c_shankL * s_th3;
+  const S t23 = s_shankL * c_th2R - c_shankL * s_th2R;
+  const S t24 = s_shankL * k.k9;
+  const S t25 = s_shankR * k.k11;
+  const S t26 = t22 * k.k6;
+  const S t27 = t16 * k.k12;
+  const S t28 = t13 + c_shankR * k.k25;
+  const S t29 = t15 * k.k6;
+  const S t30 = t14 * k.k4;
   const S t31 = q(0) * k.k5;
   const S t32 = q(3) * k.k17;
   const S t33 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k15;
   const S t34 = (s_th2L * s_th2R + c_th2L * c_th2R) * k.k18;
-  const S t35 = c_th2L * k.k101;
-  const S t36 = t15 * k.k95;
+  const S t35 = c_th2L * k.k131;
+  const S t36 = t14 * k.k125;
   const S t37 = s_shankR * s_th2L + c_shankR * c_th2L;
-  const S t38 = t37 * k.k100;
+  const S t38 = t37 * k.k130;
   const S t39 = t32 - t31;
   const S t40 = s_th2L * c_th3 - c_th2L * s_th3;
   const S t41 = t40 * k.k15;
@@ -2426,9 +2562,9 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t43 = t42 * k.k18;
   const S t44 = s_shankR * c_th2L - c_shankR * s_th2L;
   const S t45 = qdd(3) * k.k17;
-  const S t46 = k.k7 * q(0) * s_th3;
-  const S t47 = c_th3 * k.k103;
-  const S t48 = t16 * k.k104;
+  const S t46 = q(0) * s_th3;
+  const S t47 = c_th3 * k.k133;
+  const S t48 = t15 * k.k134;
   const S t49 = q(0) * c_th3;
   const S t50 = s_shankR * s_th2R + c_shankR * c_th2R;
   const S t51 = s_shankR * c_th2R - c_shankR * s_th2R;
@@ -2438,60 +2574,60 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t55 = c_th2R * k.k17;
   const S t56 = t32 + q(0) * k.k13;
   const S t57 = s_th2R * t56;
-  const S t58 = c_th2R * k.k102;
-  const S t59 = t17 * k.k94;
-  const S t60 = t50 * k.k100;
-  const S t61 = q(3) * k.k67;
-  const S t62 = t20 * k.k107;
-  const S t63 = q(3) * k.k69;
-  const S t64 = t40 * k.k60;
-  const S t65 = t42 * k.k63;
+  const S t58 = c_th2R * k.k132;
+  const S t59 = t16 * k.k124;
+  const S t60 = t50 * k.k130;
+  const S t61 = q(3) * k.k88;
+  const S t62 = t19 * k.k148;
+  const S t63 = q(3) * k.k90;
+  const S t64 = t40 * k.k76;
+  const S t65 = t42 * k.k81;
   const S t66 = q(3) * k.k9;
-  const S t67 = t13 * k.k96;
-  out(0, 0) = -(c_shankL * k.k46 * t0 + k.k23 * s_shankL * qdd(0));
-  out(0, 1) = -(t1 * t2 + k.k5 * s_th2L * qdd(1));
-  out(0, 2) = -(t3 * t4 + k.k7 * s_th3 * qdd(2));
-  out(0, 3) = -(c_shankR * k.k53 * t5 + k.k25 * s_shankR * qdd(3));
-  out(0, 4) = -(t6 * t7 + k.k13 * s_th2R * qdd(4));
-  out(0, 5) = -(k.k47 * s_shankL * qd(0));
-  out(0, 6) = -(k.k50 * s_th2L * qd(1));
-  out(0, 7) = -(k.k52 * s_th3 * qd(2));
-  out(0, 8) = -(k.k55 * s_shankR * qd(3));
-  out(0, 9) = -(k.k57 * s_th2R * qd(4));
-  out(0, 10) = k.k105 + c_shankL * k.k41;
-  out(0, 11) = t1;
-  out(0, 12) = t3;
+  const S t67 = t12 * k.k126;
+  out(0, 0) = t0 * c_shankL * k.k136 - k.k23 * s_shankL * qdd(0);
+  out(0, 1) = t1 * c_th2L * k.k137 - k.k5 * s_th2L * qdd(1);
+  out(0, 2) = t2 * c_th3 * k.k138 - k.k7 * s_th3 * qdd(2);
+  out(0, 3) = t3 * c_shankR * k.k139 - k.k25 * s_shankR * qdd(3);
+  out(0, 4) = t4 * c_th2R * k.k140 - k.k13 * s_th2R * qdd(4);
+  out(0, 5) = s_shankL * qd(0) * k.k62;
+  out(0, 6) = s_th2L * qd(1) * k.k141;
+  out(0, 7) = s_th3 * qd(2) * k.k142;
+  out(0, 8) = s_shankR * qd(3) * k.k143;
+  out(0, 9) = s_th2R * qd(4) * k.k144;
+  out(0, 10) = k.k135 + c_shankL * k.k54;
+  out(0, 11) = t5;
+  out(0, 12) = t6;
   out(0, 13) = c_shankR * k.k11 - k.k8;
-  out(0, 14) = t6;
-  out(1, 0) = t0 * s_shankL * k.k46 - k.k23 * c_shankL * qdd(0);
-  out(1, 1) = t2 * t8 - k.k5 * c_th2L * qdd(1);
-  out(1, 2) = t4 * t9 - k.k7 * c_th3 * qdd(2);
-  out(1, 3) = t5 * s_shankR * k.k53 - k.k25 * c_shankR * qdd(3);
-  out(1, 4) = t7 * t10 - k.k13 * c_th2R * qdd(4);
-  out(1, 5) = -(k.k47 * c_shankL * qd(0));
-  out(1, 6) = -(k.k50 * c_th2L * qd(1));
-  out(1, 7) = -(k.k52 * c_th3 * qd(2));
-  out(1, 8) = -(k.k55 * c_shankR * qd(3));
-  out(1, 9) = -(k.k57 * c_th2R * qd(4));
-  out(1, 10) = -(s_shankL * k.k41);
-  out(1, 11) = -t8;
-  out(1, 12) = -t9;
-  out(1, 13) = -t11;
-  out(1, 14) = -t10;
-  out(2, 0) = t0 * (s_shankL * (q(0) * k.k46 - t12) + t14 + t15 * k.k58 + t16 * k.k64 + t17 * k.k71 - t18) + qdd(0) * (c_shankL * (t19 - q(0) * k.k23) + t21 + t22 * k.k26 + t23 * k.k28 + s_shankL * k.k93 + t24 * k.k30) + qdd(3) * (t21 - t25 - t11) + qdd(1) * (t22 * k.k4 - t8) + qdd(2) * (t26 - t9) + qdd(4) * (t24 * k.k12 - t10) + k.k90 + c_shankL * k.k31 - t7 * (t6 + t27) - t5 * t28 - t4 * (t3 + t29) - t2 * (t1 + t30);
-  out(2, 1) = t2 * (s_th2L * (t31 - t32) + t33 + t34 + t35 + t36 + t38) + qdd(1) * (c_th2L * t39 + t41 + t43 + s_th2L * k.k101 - t22 * k.k95 - t44 * k.k100) + s_th2L * (qdd(0) * k.k5 - t45) + k.k15 * t40 * qdd(2) + k.k18 * t42 * qdd(4) + c_th2L * k.k32 - t0 * t15 * k.k26 - k.k4 * t22 * qdd(0) - t5 * t37 * k.k27 - k.k16 * t44 * qdd(3) - t7 * t34 - t4 * t33;
-  out(2, 2) = t4 * (t46 + t47 + t33 + t48) + qdd(2) * (s_th3 * k.k103 - t23 * k.k104 - t41 - k.k7 * t49) + qdd(0) * (t9 - t26) + c_th3 * k.k33 - t0 * t16 * k.k28 - t2 * t33 - k.k15 * t40 * qdd(1);
-  out(2, 3) = t5 * (s_shankR * (t12 + q(0) * k.k53) + t37 * k.k61 + t28 - t50 * k.k61) + qdd(3) * (t44 * k.k27 + s_shankR * k.k99 - t21 - t51 * k.k27 - c_shankR * (t19 + q(0) * k.k25)) + qdd(0) * (t11 + t25 - t21) + t0 * (t18 - t14) + t2 * (t52 - t53) + qdd(1) * (t44 * k.k16 + s_th2L * k.k17) + t7 * (t54 - t55) + c_shankR * k.k34 - k.k88 - qdd(4) * (t51 * k.k16 + s_th2R * k.k17);
-  out(2, 4) = t7 * (t57 + t58 + t34 + t59 - t60) + qdd(4) * (s_th2R * k.k102 + t51 * k.k100 - t24 * k.k94 - t43 - c_th2R * t56) + s_th2R * (t45 + qdd(0) * k.k13) + c_th2R * k.k35 + k.k16 * t51 * qdd(3) + t5 * t50 * k.k27 - t0 * t17 * k.k30 - k.k12 * t24 * qdd(0) - t2 * t34 - k.k18 * t42 * qdd(1);
-  out(2, 5) = qd(0) * (c_shankL * (t61 - q(0) * k.k47) + t62 + t22 * k.k59 + t23 * k.k65 + s_shankL * k.k106 + t24 * k.k72);
-  out(2, 6) = qd(1) * (c_th2L * (t63 - q(0) * k.k50) + t64 + t65 + s_th2L * k.k110 - t22 * k.k108 - t44 * k.k109);
-  out(2, 7) = qd(2) * (s_th3 * k.k112 - t23 * k.k111 - t64 - k.k52 * t49);
-  out(2, 8) = qd(3) * (t44 * k.k62 + s_shankR * k.k113 - t62 - t51 * k.k62 - c_shankR * (t61 + q(0) * k.k55));
-  out(2, 9) = qd(4) * (s_th2R * k.k115 + t51 * k.k109 - t24 * k.k114 - t65 - c_th2R * (t63 + q(0) * k.k57));
-  out(2, 10) = s_shankL * (t66 - q(0) * k.k41) - (t6 + t3 + t1 + c_shankR * k.k98 + t67 + t30 + t29 + t27 + k.k89 + c_shankL * k.k92);
+  out(0, 14) = t7;
+  out(1, 0) = t0 * s_shankL * k.k59 - k.k23 * c_shankL * qdd(0);
+  out(1, 1) = t1 * t8 - k.k5 * c_th2L * qdd(1);
+  out(1, 2) = t2 * t9 - k.k7 * c_th3 * qdd(2);
+  out(1, 3) = t3 * s_shankR * k.k67 - k.k25 * c_shankR * qdd(3);
+  out(1, 4) = t4 * t10 - k.k13 * c_th2R * qdd(4);
+  out(1, 5) = k.k62 * c_shankL * qd(0);
+  out(1, 6) = k.k141 * c_th2L * qd(1);
+  out(1, 7) = k.k142 * c_th3 * qd(2);
+  out(1, 8) = k.k143 * c_shankR * qd(3);
+  out(1, 9) = k.k144 * c_th2R * qd(4);
+  out(1, 10) = s_shankL * k.k145;
+  out(1, 11) = s_th2L * k.k137;
+  out(1, 12) = s_th3 * k.k138;
+  out(1, 13) = s_shankR * k.k146;
+  out(1, 14) = s_th2R * k.k140;
+  out(2, 0) = t0 * (s_shankL * (q(0) * k.k59 - t11) + t13 + t14 * k.k72 + t15 * k.k82 + t16 * k.k93 - t17) + qdd(0) * (c_shankL * (t18 - q(0) * k.k23) + t20 + t21 * k.k26 + t22 * k.k28 + s_shankL * k.k123 + t23 * k.k31) + qdd(3) * (t20 - t24 - t25) + qdd(1) * (t21 * k.k4 - t8) + qdd(2) * (t26 - t9) + qdd(4) * (t23 * k.k12 - t10) + k.k120 + c_shankL * k.k39 - t4 * (t7 + t27) - t3 * t28 - t2 * (t6 + t29) - t1 * (t5 + t30);
+  out(2, 1) = t1 * (s_th2L * (t31 - t32) + t33 + t34 + t35 + t36 + t38) + qdd(1) * (c_th2L * t39 + t41 + t43 + s_th2L * k.k131 - t21 * k.k125 - t44 * k.k130) + s_th2L * (qdd(0) * k.k5 - t45) + k.k15 * t40 * qdd(2) + k.k18 * t42 * qdd(4) + c_th2L * k.k41 - t0 * t14 * k.k26 - k.k4 * t21 * qdd(0) - t3 * t37 * k.k27 - k.k16 * t44 * qdd(3) - t4 * t34 - t2 * t33;
+  out(2, 2) = t2 * (k.k7 * t46 + t47 + t33 + t48) + qdd(2) * (s_th3 * k.k133 - t22 * k.k134 - t41 - k.k7 * t49) + qdd(0) * (t9 - t26) + c_th3 * k.k43 - t0 * t15 * k.k28 - t1 * t33 - k.k15 * t40 * qdd(1);
+  out(2, 3) = t3 * (s_shankR * (t11 + q(0) * k.k67) + t37 * k.k77 + t28 - t50 * k.k77) + qdd(3) * (t44 * k.k27 + s_shankR * k.k129 - t20 - t51 * k.k27 - c_shankR * (t18 + q(0) * k.k25)) + qdd(0) * (t25 + t24 - t20) + t0 * (t17 - t13) + t1 * (t52 - t53) + qdd(1) * (t44 * k.k16 + s_th2L * k.k17) + t4 * (t54 - t55) + c_shankR * k.k45 - k.k118 - qdd(4) * (t51 * k.k16 + s_th2R * k.k17);
+  out(2, 4) = t4 * (t57 + t58 + t34 + t59 - t60) + qdd(4) * (s_th2R * k.k132 + t51 * k.k130 - t23 * k.k124 - t43 - c_th2R * t56) + s_th2R * (t45 + qdd(0) * k.k13) + c_th2R * k.k47 + k.k16 * t51 * qdd(3) + t3 * t50 * k.k27 - t0 * t16 * k.k31 - k.k12 * t23 * qdd(0) - t1 * t34 - k.k18 * t42 * qdd(1);
+  out(2, 5) = qd(0) * (c_shankL * (t61 - q(0) * k.k60) + t62 + t21 * k.k74 + t22 * k.k84 + s_shankL * k.k147 + t23 * k.k95);
+  out(2, 6) = qd(1) * (c_th2L * (t63 - q(0) * k.k64) + t64 + t65 + s_th2L * k.k151 - t21 * k.k149 - t44 * k.k150);
+  out(2, 7) = qd(2) * (s_th3 * k.k153 - t22 * k.k152 - t64 - k.k66 * t49);
+  out(2, 8) = qd(3) * (t44 * k.k79 + s_shankR * k.k154 - t62 - t51 * k.k79 - c_shankR * (t61 + q(0) * k.k69));
+  out(2, 9) = qd(4) * (s_th2R * k.k156 + t51 * k.k150 - t23 * k.k155 - t65 - c_th2R * (t63 + q(0) * k.k71));
+  out(2, 10) = s_shankL * (t66 - q(0) * k.k54) - (t7 + t6 + t5 + c_shankR * k.k128 + t67 + t30 + t29 + t27 + k.k119 + c_shankL * k.k122);
   out(2, 11) = s_th2L * t39 - (t33 + t34 + t35 + t38 + t36 + k.k14);
-  out(2, 12) = -(t46 + t47 + t33 + t48 + k.k19);
-  out(2, 13) = t52 + t54 + k.k87 + c_shankL * k.k91 - t67 - c_shankR * k.k97 - t53 - t55 - s_shankR * (t66 + q(0) * k.k11);
+  out(2, 12) = k.k138 * t46 - (t47 + t33 + t48 + k.k19);
+  out(2, 13) = t52 + t54 + k.k117 + c_shankL * k.k121 - t67 - c_shankR * k.k127 - t53 - t55 - s_shankR * (t66 + q(0) * k.k11);
   out(2, 14) = t60 + k.k22 - t59 - t34 - t58 - t57;
   return out;
 }
@@ -2509,13 +2645,13 @@ Point<S> soleR_position(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0) = s_shankL * k.k75 + s_th2L * k.k77 + q(0) - q(3) - s_th2R * k.k77 - s_shankR * k.k75;
-  out(1) = c_shankL * k.k75 + c_th2L * k.k77 - c_th2R * k.k77 - c_shankR * k.k75;
+  out(0) = s_shankL * k.k100 + s_th2L * k.k102 + q(0) - q(3) - s_th2R * k.k102 - s_shankR * k.k100;
+  out(1) = c_shankL * k.k100 + c_th2L * k.k102 - c_th2R * k.k102 - c_shankR * k.k100;
   return out;
 }
 
 /// Jacobian d(soleR)/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 6 add/sub, 8 mul, 0 div, 0 sin/cos (14 in all).
+/// Operations: 2 add/sub, 8 mul, 0 div, 0 sin/cos (10 in all).
 template <class S>
 PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   PointJacobian<S> out;
@@ -2527,16 +2663,16 @@ PointJacobian<S> soleR_jacobian(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0, 0) = c_shankL * k.k83 + S(1);
-  out(0, 1) = c_th2L * k.k77;
+  out(0, 0) = c_shankL * k.k109 + S(1);
+  out(0, 1) = c_th2L * k.k102;
   out(0, 2) = S(0);
-  out(0, 3) = -(S(1) + c_shankR * k.k83);
-  out(0, 4) = -(c_th2R * k.k77);
-  out(1, 0) = -(s_shankL * k.k83);
-  out(1, 1) = -(s_th2L * k.k77);
+  out(0, 3) = c_shankR * k.k157 - S(1);
+  out(0, 4) = c_th2R * k.k112;
+  out(1, 0) = s_shankL * k.k157;
+  out(1, 1) = s_th2L * k.k112;
   out(1, 2) = S(0);
-  out(1, 3) = s_shankR * k.k83;
-  out(1, 4) = s_th2R * k.k77;
+  out(1, 3) = s_shankR * k.k109;
+  out(1, 4) = s_th2R * k.k102;
   return out;
 }
 
@@ -2557,13 +2693,13 @@ Point<S> soleR_jacobian_dot_qd(const Constants<S>& k, const Trig<S>& tr, [[maybe
   const S t1 = qd(4) * qd(4);
   const S t2 = qd(1) * qd(1);
   const S t3 = qd(0) * qd(0);
-  out(0) = s_shankR * k.k84 * t0 + s_th2R * k.k77 * t1 - s_th2L * k.k77 * t2 - s_shankL * k.k84 * t3;
-  out(1) = t0 * c_shankR * k.k84 + t1 * c_th2R * k.k77 - t2 * c_th2L * k.k77 - t3 * c_shankL * k.k84;
+  out(0) = s_shankR * k.k110 * t0 + s_th2R * k.k102 * t1 - s_th2L * k.k102 * t2 - s_shankL * k.k110 * t3;
+  out(1) = t0 * c_shankR * k.k110 + t1 * c_th2R * k.k102 - t2 * c_th2L * k.k102 - t3 * c_shankL * k.k110;
   return out;
 }
 
 /// d(J q')/dq of point soleR: with soleR_jacobian (d(J q')/dq' = J) the Jacobians of its velocity. (The sines and cosines from trig(k, q).)
-/// Operations: 4 add/sub, 16 mul, 0 div, 0 sin/cos (20 in all).
+/// Operations: 0 add/sub, 16 mul, 0 div, 0 sin/cos (16 in all).
 template <class S>
 PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   PointJacobian<S> out;
@@ -2575,16 +2711,16 @@ PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Trig<S>& t
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0, 0) = -(k.k84 * s_shankL * qd(0));
-  out(0, 1) = -(k.k77 * s_th2L * qd(1));
+  out(0, 0) = s_shankL * qd(0) * k.k158;
+  out(0, 1) = s_th2L * qd(1) * k.k112;
   out(0, 2) = S(0);
-  out(0, 3) = k.k84 * s_shankR * qd(3);
-  out(0, 4) = k.k77 * s_th2R * qd(4);
-  out(1, 0) = -(k.k84 * c_shankL * qd(0));
-  out(1, 1) = -(k.k77 * c_th2L * qd(1));
+  out(0, 3) = k.k110 * s_shankR * qd(3);
+  out(0, 4) = k.k102 * s_th2R * qd(4);
+  out(1, 0) = k.k158 * c_shankL * qd(0);
+  out(1, 1) = k.k112 * c_th2L * qd(1);
   out(1, 2) = S(0);
-  out(1, 3) = k.k84 * c_shankR * qd(3);
-  out(1, 4) = k.k77 * c_th2R * qd(4);
+  out(1, 3) = k.k110 * c_shankR * qd(3);
+  out(1, 4) = k.k102 * c_th2R * qd(4);
   return out;
 }
 

@@ -59,53 +59,76 @@ struct Constants {
   S k11;  // b1*m1/R^2 + l1*m/R^2 + l1*m2/R^2 + l1*m3/R^2
   S k12;  // b2*l1*m2/R^2 + l1*l2*m/R^2 + l1*l2*m3/R^2
   S k13;  // b3*l1*m3/R^2
-  S k14;  // b1*g*m1/R + g*l1*m/R + g*l1*m2/R + g*l1*m3/R
-  S k15;  // b2*g*m2 + g*l2*m + g*l2*m3
-  S k16;  // b3*g*m3
-  S k17;  // I3/2 + b3^2*m3/2
-  S k18;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m3/2
-  S k19;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m2/(2*R^2) + l1^2*m3/(2*R^2) + m/2 + m1/2 + m2/2 + m3/2
-  S k20;  // b1*m1/R + l1*m/R + l1*m2/R + l1*m3/R
-  S k21;  // R*g*m + R*g*m1 + R*g*m2 + R*g*m3
-  S k22;  // b1*g*m1 + g*l1*m + g*l1*m2 + g*l1*m3
-  S k23;  // b1*g*m1/R^2 + g*l1*m/R^2 + g*l1*m2/R^2 + g*l1*m3/R^2
-  S k24;  // b1*m1/R^3 + l1*m/R^3 + l1*m2/R^3 + l1*m3/R^3
-  S k25;  // 2*b1*m1/R^2 + 2*l1*m/R^2 + 2*l1*m2/R^2 + 2*l1*m3/R^2
-  S k26;  // 2*b2*l1*m2/R + 2*l1*l2*m/R + 2*l1*l2*m3/R
-  S k27;  // 2*b2*m2 + 2*l2*m + 2*l2*m3
-  S k28;  // 2*b3*l1*m3/R
-  S k29;  // 2*b3*m3
-  S k30;  // b2*l1*m2/R^3 + l1*l2*m/R^3 + l1*l2*m3/R^3
-  S k31;  // 2*b2*l1*m2/R^2 + 2*l1*l2*m/R^2 + 2*l1*l2*m3/R^2
-  S k32;  // 2*b3*l2*m3
-  S k33;  // b3*l1*m3/R^3
-  S k34;  // 2*b3*l1*m3/R^2
-  S k35;  // b1
-  S k36;  // R
-  S k37;  // l1
-  S k38;  // b2
-  S k39;  // l2
-  S k40;  // b3
-  S k41;  // b1/R
-  S k42;  // b1/R^2
-  S k43;  // l1/R
-  S k44;  // l1/R^2
-  S k45;  // I1/R + R*m + R*m1 + R*m2 + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m2/R + l1^2*m3/R
-  S k46;  // g*m + g*m1 + g*m2 + g*m3
-  S k47;  // 2*b1*m1 + 2*l1*m + 2*l1*m2 + 2*l1*m3
-  S k48;  // b3*l1*m3
-  S k49;  // b2*l1*m2 + l1*l2*m + l1*l2*m3
-  S k50;  // R*b2*m2 + R*l2*m + R*l2*m3
-  S k51;  // R*b3*m3
-  S k52;  // m + m1 + m2 + m3
-  S k53;  // 2*b2*l1*m2 + 2*l1*l2*m + 2*l1*l2*m3
-  S k54;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m3
-  S k55;  // 2*b3*l1*m3
-  S k56;  // 2*R*b3*m3
+  S k14;  // -b3*l1*m3/R^2
+  S k15;  // -b1*m1/R^2 - l1*m/R^2 - l1*m2/R^2 - l1*m3/R^2
+  S k16;  // -b2*l1*m2/R^2 - l1*l2*m/R^2 - l1*l2*m3/R^2
+  S k17;  // -b3*l2*m3
+  S k18;  // b1*g*m1/R + g*l1*m/R + g*l1*m2/R + g*l1*m3/R
+  S k19;  // -b1*g*m1/R - g*l1*m/R - g*l1*m2/R - g*l1*m3/R
+  S k20;  // b2*g*m2 + g*l2*m + g*l2*m3
+  S k21;  // -b2*g*m2 - g*l2*m - g*l2*m3
+  S k22;  // b3*g*m3
+  S k23;  // -b3*g*m3
+  S k24;  // I3/2 + b3^2*m3/2
+  S k25;  // I2/2 + b2^2*m2/2 + l2^2*m/2 + l2^2*m3/2
+  S k26;  // I1/(2*R^2) + b1^2*m1/(2*R^2) + l1^2*m/(2*R^2) + l1^2*m2/(2*R^2) + l1^2*m3/(2*R^2) + m/2 + m1/2 + m2/2 + m3/2
+  S k27;  // b1*m1/R + l1*m/R + l1*m2/R + l1*m3/R
+  S k28;  // R*g*m + R*g*m1 + R*g*m2 + R*g*m3
+  S k29;  // b1*g*m1 + g*l1*m + g*l1*m2 + g*l1*m3
+  S k30;  // b1*g*m1/R^2 + g*l1*m/R^2 + g*l1*m2/R^2 + g*l1*m3/R^2
+  S k31;  // b1*m1/R^3 + l1*m/R^3 + l1*m2/R^3 + l1*m3/R^3
+  S k32;  // 2*b1*m1/R^2 + 2*l1*m/R^2 + 2*l1*m2/R^2 + 2*l1*m3/R^2
+  S k33;  // -2*b1*m1/R^2 - 2*l1*m/R^2 - 2*l1*m2/R^2 - 2*l1*m3/R^2
+  S k34;  // 2*b2*l1*m2/R + 2*l1*l2*m/R + 2*l1*l2*m3/R
+  S k35;  // 2*b2*m2 + 2*l2*m + 2*l2*m3
+  S k36;  // 2*b3*l1*m3/R
+  S k37;  // 2*b3*m3
+  S k38;  // b2*l1*m2/R^3 + l1*l2*m/R^3 + l1*l2*m3/R^3
+  S k39;  // -b2*l1*m2/R^3 - l1*l2*m/R^3 - l1*l2*m3/R^3
+  S k40;  // 2*b2*l1*m2/R^2 + 2*l1*l2*m/R^2 + 2*l1*l2*m3/R^2
+  S k41;  // -2*b2*l1*m2/R^2 - 2*l1*l2*m/R^2 - 2*l1*l2*m3/R^2
+  S k42;  // 2*b3*l2*m3
+  S k43;  // b3*l1*m3/R^3
+  S k44;  // -b3*l1*m3/R^3
+  S k45;  // 2*b3*l1*m3/R^2
+  S k46;  // -2*b3*l1*m3/R^2
+  S k47;  // -2*b3*l2*m3
+  S k48;  // b1
+  S k49;  // R
+  S k50;  // l1
+  S k51;  // b2
+  S k52;  // l2
+  S k53;  // b3
+  S k54;  // b1/R
+  S k55;  // b1/R^2
+  S k56;  // -b1/R^2
+  S k57;  // l1/R
+  S k58;  // l1/R^2
+  S k59;  // -b2
+  S k60;  // -l2
+  S k61;  // -b3
+  S k62;  // I1/R + R*m + R*m1 + R*m2 + R*m3 + b1^2*m1/R + l1^2*m/R + l1^2*m2/R + l1^2*m3/R
+  S k63;  // g*m + g*m1 + g*m2 + g*m3
+  S k64;  // 2*b1*m1 + 2*l1*m + 2*l1*m2 + 2*l1*m3
+  S k65;  // b3*l1*m3
+  S k66;  // b2*l1*m2 + l1*l2*m + l1*l2*m3
+  S k67;  // R*b2*m2 + R*l2*m + R*l2*m3
+  S k68;  // R*b3*m3
+  S k69;  // m + m1 + m2 + m3
+  S k70;  // -b1*m1/R^3 - l1*m/R^3 - l1*m2/R^3 - l1*m3/R^3
+  S k71;  // -b2*m2 - l2*m - l2*m3
+  S k72;  // -b3*m3
+  S k73;  // -2*b2*m2 - 2*l2*m - 2*l2*m3
+  S k74;  // -2*b3*m3
+  S k75;  // -b1*m1/R - l1*m/R - l1*m2/R - l1*m3/R
+  S k76;  // 2*b2*l1*m2 + 2*l1*l2*m + 2*l1*l2*m3
+  S k77;  // 2*R*b2*m2 + 2*R*l2*m + 2*R*l2*m3
+  S k78;  // 2*b3*l1*m3
+  S k79;  // 2*R*b3*m3
 };
 
 /// The constants for one set of parameters.
-/// Operations: 92 add/sub, 115 mul, 68 div, 0 sin/cos (275 in all).
+/// Operations: 142 add/sub, 115 mul, 68 div, 0 sin/cos (325 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -127,92 +150,162 @@ Constants<S> constants(const Params<S>& p) {
   const S t13 = p.l1 * p.l2;
   const S t14 = p.m * t13;
   const S t15 = p.m3 * t13;
-  const S t16 = p.m3 * p.l1 * p.b3;
-  const S t17 = p.b2 * p.b2;
-  const S t18 = p.l2 * p.l2;
-  const S t19 = p.b3 * p.b3;
-  const S t20 = p.b1 * p.m1;
-  const S t21 = p.l1 * p.m;
-  const S t22 = p.l1 * p.m2;
-  const S t23 = p.l1 * p.m3;
-  const S t24 = p.m1 * p.b1 * p.g;
-  const S t25 = p.l1 * p.g;
-  const S t26 = p.m * t25;
-  const S t27 = p.m2 * t25;
-  const S t28 = p.m3 * t25;
-  const S t29 = p.l2 * p.g;
-  const S t30 = t18 * (S(1) / S(2));
-  const S t31 = t3 * (S(1) / S(2));
-  const S t32 = p.R * p.g;
-  const S t33 = p.R * t0;
-  const S t34 = S(2) * p.b2;
-  const S t35 = p.m2 * p.l1 * t34;
-  const S t36 = t8 * p.l2;
-  const S t37 = p.m * t36;
-  const S t38 = p.m3 * t36;
-  const S t39 = S(2) * p.l2;
-  const S t40 = S(2) * p.b3;
-  const S t41 = p.m3 * p.l1 * t40;
-  const S t42 = p.R * p.l2;
-  const S t43 = p.R * S(2);
-  const S t44 = p.l2 * t43;
+  const S t16 = p.m2 * p.b2;
+  const S t17 = p.m * p.l2;
+  const S t18 = p.m3 * p.l2;
+  const S t19 = p.m3 * p.l1 * p.b3;
+  const S t20 = p.m3 * p.b3;
+  const S t21 = p.b2 * p.b2;
+  const S t22 = p.l2 * p.l2;
+  const S t23 = p.m3 * p.l2 * p.b3;
+  const S t24 = p.b3 * p.b3;
+  const S t25 = p.b1 * p.m1;
+  const S t26 = t25 / t0;
+  const S t27 = p.l1 * p.m;
+  const S t28 = t27 / t0;
+  const S t29 = p.l1 * p.m2;
+  const S t30 = t29 / t0;
+  const S t31 = p.l1 * p.m3;
+  const S t32 = t31 / t0;
+  const S t33 = t12 / t0;
+  const S t34 = t14 / t0;
+  const S t35 = t15 / t0;
+  const S t36 = t19 / t0;
+  const S t37 = p.m1 * p.b1 * p.g;
+  const S t38 = t37 / p.R;
+  const S t39 = p.l1 * p.g;
+  const S t40 = p.m * t39;
+  const S t41 = t40 / p.R;
+  const S t42 = p.m2 * t39;
+  const S t43 = t42 / p.R;
+  const S t44 = p.m3 * t39;
+  const S t45 = t44 / p.R;
+  const S t46 = p.m2 * p.b2 * p.g;
+  const S t47 = p.l2 * p.g;
+  const S t48 = p.m * t47;
+  const S t49 = p.m3 * t47;
+  const S t50 = p.m3 * p.b3 * p.g;
+  const S t51 = t22 * (S(1) / S(2));
+  const S t52 = t3 * (S(1) / S(2));
+  const S t53 = t25 / p.R;
+  const S t54 = t27 / p.R;
+  const S t55 = t29 / p.R;
+  const S t56 = t31 / p.R;
+  const S t57 = p.R * p.g;
+  const S t58 = p.R * t0;
+  const S t59 = t25 / t58;
+  const S t60 = t27 / t58;
+  const S t61 = t29 / t58;
+  const S t62 = t31 / t58;
+  const S t63 = t7 / t0;
+  const S t64 = t9 / t0;
+  const S t65 = t10 / t0;
+  const S t66 = t11 / t0;
+  const S t67 = S(2) * p.b2;
+  const S t68 = p.m2 * p.l1 * t67;
+  const S t69 = t8 * p.l2;
+  const S t70 = p.m * t69;
+  const S t71 = p.m3 * t69;
+  const S t72 = p.m2 * t67;
+  const S t73 = S(2) * p.l2;
+  const S t74 = p.m * t73;
+  const S t75 = p.m3 * t73;
+  const S t76 = S(2) * p.b3;
+  const S t77 = p.m3 * p.l1 * t76;
+  const S t78 = p.m3 * t76;
+  const S t79 = t12 / t58;
+  const S t80 = t14 / t58;
+  const S t81 = t15 / t58;
+  const S t82 = t68 / t0;
+  const S t83 = t70 / t0;
+  const S t84 = t71 / t0;
+  const S t85 = p.m3 * p.l2 * t76;
+  const S t86 = t19 / t58;
+  const S t87 = t77 / t0;
+  const S t88 = p.b1 / t0;
+  const S t89 = p.R * p.l2;
+  const S t90 = p.R * S(2);
+  const S t91 = p.l2 * t90;
   k.k0 = S(1) / p.R;
   k.k1 = p.beta;
   k.k2 = p.m3 + p.m2 + p.m1 + p.m + p.I1 / t0 + t2 / t0 + t4 / t0 + t5 / t0 + t6 / t0;
   k.k3 = t7 / p.R + t9 / p.R + t10 / p.R + t11 / p.R;
   k.k4 = t12 / p.R + t14 / p.R + t15 / p.R;
-  k.k5 = p.m2 * p.b2 + p.m * p.l2 + p.m3 * p.l2;
-  k.k6 = t16 / p.R;
-  k.k7 = p.m3 * p.b3;
-  k.k8 = p.I2 + p.m2 * t17 + p.m * t18 + p.m3 * t18;
-  k.k9 = p.m3 * p.l2 * p.b3;
-  k.k10 = p.I3 + p.m3 * t19;
-  k.k11 = t20 / t0 + t21 / t0 + t22 / t0 + t23 / t0;
-  k.k12 = t12 / t0 + t14 / t0 + t15 / t0;
-  k.k13 = t16 / t0;
-  k.k14 = t24 / p.R + t26 / p.R + t27 / p.R + t28 / p.R;
-  k.k15 = p.m2 * p.b2 * p.g + p.m * t29 + p.m3 * t29;
-  k.k16 = p.m3 * p.b3 * p.g;
-  k.k17 = p.I3 * (S(1) / S(2)) + p.m3 * t19 * (S(1) / S(2));
-  k.k18 = p.I2 * (S(1) / S(2)) + p.m2 * t17 * (S(1) / S(2)) + p.m * t30 + p.m3 * t30;
-  k.k19 = p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m * t31 / t0 + p.m2 * t31 / t0 + p.m3 * t31 / t0 + p.m * (S(1) / S(2)) + p.m1 * (S(1) / S(2)) + p.m2 * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
-  k.k20 = t20 / p.R + t21 / p.R + t22 / p.R + t23 / p.R;
-  k.k21 = p.m * t32 + p.m1 * t32 + p.m2 * t32 + p.m3 * t32;
-  k.k22 = t28 + t27 + t24 + t26;
-  k.k23 = t24 / t0 + t26 / t0 + t27 / t0 + t28 / t0;
-  k.k24 = t20 / t33 + t21 / t33 + t22 / t33 + t23 / t33;
-  k.k25 = t7 / t0 + t9 / t0 + t10 / t0 + t11 / t0;
-  k.k26 = t35 / p.R + t37 / p.R + t38 / p.R;
-  k.k27 = p.m2 * t34 + p.m * t39 + p.m3 * t39;
-  k.k28 = t41 / p.R;
-  k.k29 = p.m3 * t40;
-  k.k30 = t12 / t33 + t14 / t33 + t15 / t33;
-  k.k31 = t35 / t0 + t37 / t0 + t38 / t0;
-  k.k32 = p.m3 * p.l2 * t40;
-  k.k33 = t16 / t33;
-  k.k34 = t41 / t0;
-  k.k35 = p.b1;
-  k.k36 = p.R;
-  k.k37 = p.l1;
-  k.k38 = p.b2;
-  k.k39 = p.l2;
-  k.k40 = p.b3;
-  k.k41 = p.b1 / p.R;
-  k.k42 = p.b1 / t0;
-  k.k43 = p.l1 / p.R;
-  k.k44 = p.l1 / t0;
-  k.k45 = p.I1 / p.R + p.R * p.m + p.R * p.m1 + p.R * p.m2 + p.R * p.m3 + t2 / p.R + t4 / p.R + t5 / p.R + t6 / p.R;
-  k.k46 = p.m * p.g + p.m1 * p.g + p.m2 * p.g + p.m3 * p.g;
-  k.k47 = t11 + t10 + t7 + t9;
-  k.k48 = t16;
-  k.k49 = t15 + t12 + t14;
-  k.k50 = p.m2 * p.R * p.b2 + p.m * t42 + p.m3 * t42;
-  k.k51 = p.m3 * p.R * p.b3;
-  k.k52 = p.m3 + p.m2 + p.m1 + p.m;
-  k.k53 = t38 + t35 + t37;
-  k.k54 = p.m2 * p.b2 * t43 + p.m * t44 + p.m3 * t44;
-  k.k55 = t41;
-  k.k56 = p.m3 * p.b3 * t43;
+  k.k5 = t16 + t17 + t18;
+  k.k6 = t19 / p.R;
+  k.k7 = t20;
+  k.k8 = p.I2 + p.m2 * t21 + p.m * t22 + p.m3 * t22;
+  k.k9 = t23;
+  k.k10 = p.I3 + p.m3 * t24;
+  k.k11 = t26 + t28 + t30 + t32;
+  k.k12 = t33 + t34 + t35;
+  k.k13 = t36;
+  k.k14 = -t36;
+  k.k15 = -t26 - t28 - t30 - t32;
+  k.k16 = -t33 - t34 - t35;
+  k.k17 = -t23;
+  k.k18 = t38 + t41 + t43 + t45;
+  k.k19 = -t38 - t41 - t43 - t45;
+  k.k20 = t46 + t48 + t49;
+  k.k21 = -t46 - t48 - t49;
+  k.k22 = t50;
+  k.k23 = -t50;
+  k.k24 = p.I3 * (S(1) / S(2)) + p.m3 * t24 * (S(1) / S(2));
+  k.k25 = p.I2 * (S(1) / S(2)) + p.m2 * t21 * (S(1) / S(2)) + p.m * t51 + p.m3 * t51;
+  k.k26 = p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m * t52 / t0 + p.m2 * t52 / t0 + p.m3 * t52 / t0 + p.m * (S(1) / S(2)) + p.m1 * (S(1) / S(2)) + p.m2 * (S(1) / S(2)) + p.m3 * (S(1) / S(2));
+  k.k27 = t53 + t54 + t55 + t56;
+  k.k28 = p.m * t57 + p.m1 * t57 + p.m2 * t57 + p.m3 * t57;
+  k.k29 = t44 + t42 + t37 + t40;
+  k.k30 = t37 / t0 + t40 / t0 + t42 / t0 + t44 / t0;
+  k.k31 = t59 + t60 + t61 + t62;
+  k.k32 = t63 + t64 + t65 + t66;
+  k.k33 = -t63 - t64 - t65 - t66;
+  k.k34 = t68 / p.R + t70 / p.R + t71 / p.R;
+  k.k35 = t72 + t74 + t75;
+  k.k36 = t77 / p.R;
+  k.k37 = t78;
+  k.k38 = t79 + t80 + t81;
+  k.k39 = -t79 - t80 - t81;
+  k.k40 = t82 + t83 + t84;
+  k.k41 = -t82 - t83 - t84;
+  k.k42 = t85;
+  k.k43 = t86;
+  k.k44 = -t86;
+  k.k45 = t87;
+  k.k46 = -t87;
+  k.k47 = -t85;
+  k.k48 = p.b1;
+  k.k49 = p.R;
+  k.k50 = p.l1;
+  k.k51 = p.b2;
+  k.k52 = p.l2;
+  k.k53 = p.b3;
+  k.k54 = p.b1 / p.R;
+  k.k55 = t88;
+  k.k56 = -t88;
+  k.k57 = p.l1 / p.R;
+  k.k58 = p.l1 / t0;
+  k.k59 = -p.b2;
+  k.k60 = -p.l2;
+  k.k61 = -p.b3;
+  k.k62 = p.I1 / p.R + p.R * p.m + p.R * p.m1 + p.R * p.m2 + p.R * p.m3 + t2 / p.R + t4 / p.R + t5 / p.R + t6 / p.R;
+  k.k63 = p.m * p.g + p.m1 * p.g + p.m2 * p.g + p.m3 * p.g;
+  k.k64 = t11 + t10 + t7 + t9;
+  k.k65 = t19;
+  k.k66 = t15 + t12 + t14;
+  k.k67 = p.m2 * p.R * p.b2 + p.m * t89 + p.m3 * t89;
+  k.k68 = p.m3 * p.R * p.b3;
+  k.k69 = p.m3 + p.m2 + p.m1 + p.m;
+  k.k70 = -t59 - t60 - t61 - t62;
+  k.k71 = -t16 - t17 - t18;
+  k.k72 = -t20;
+  k.k73 = -t72 - t74 - t75;
+  k.k74 = -t78;
+  k.k75 = -t53 - t54 - t55 - t56;
+  k.k76 = t71 + t68 + t70;
+  k.k77 = p.m2 * p.b2 * t90 + p.m * t91 + p.m3 * t91;
+  k.k78 = t77;
+  k.k79 = p.m3 * p.b3 * t90;
   return k;
 }
 
@@ -246,7 +339,7 @@ Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 11 add/sub, 25 mul, 0 div, 6 sin/cos (42 in all).
+/// Operations: 10 add/sub, 25 mul, 0 div, 6 sin/cos (41 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -267,12 +360,12 @@ Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t12 = (t4 * t5 - t2 * t6) * k.k9;
   out(0) = (t7 * k.k4 - t4 * k.k5) * t8 + (t9 * k.k6 - t6 * k.k7) * t10 - t1 * k.k11 * t11;
   out(1) = t10 * t12 - t11 * t7 * k.k12;
-  out(2) = -(t11 * t9 * k.k13 + t8 * t12);
+  out(2) = t11 * t9 * k.k14 - t8 * t12;
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric.
-/// Operations: 10 add/sub, 23 mul, 0 div, 6 sin/cos (39 in all).
+/// Operations: 6 add/sub, 23 mul, 0 div, 6 sin/cos (35 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -288,20 +381,20 @@ Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t7 = t1 * t2 - t3 * t4;
   const S t8 = t1 * t5 - t3 * t6;
   const S t9 = t4 * t5 - t2 * t6;
-  out(0, 0) = -(k.k11 * t1 * qd(0));
+  out(0, 0) = t1 * qd(0) * k.k15;
   out(0, 1) = qd(1) * (t7 * k.k4 - t4 * k.k5);
   out(0, 2) = qd(2) * (t8 * k.k6 - t6 * k.k7);
-  out(1, 0) = -(k.k12 * t7 * qd(0));
+  out(1, 0) = t7 * qd(0) * k.k16;
   out(1, 1) = S(0);
   out(1, 2) = k.k9 * t9 * qd(2);
-  out(2, 0) = -(k.k13 * t8 * qd(0));
-  out(2, 1) = -(k.k9 * t9 * qd(1));
+  out(2, 0) = t8 * qd(0) * k.k14;
+  out(2, 1) = t9 * qd(1) * k.k17;
   out(2, 2) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq.
-/// Operations: 4 add/sub, 4 mul, 0 div, 3 sin/cos (11 in all).
+/// Operations: 1 add/sub, 4 mul, 0 div, 3 sin/cos (8 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
@@ -310,14 +403,14 @@ Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   const S t0 = sin(q(0) * k.k0 + k.k1);
   const S t1 = sin(q(1));
   const S t2 = sin(q(2));
-  out(0) = -(t0 * k.k14);
-  out(1) = -(t1 * k.k15);
-  out(2) = -(t2 * k.k16);
+  out(0) = t0 * k.k19;
+  out(1) = t1 * k.k21;
+  out(2) = t2 * k.k23;
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 20 add/sub, 40 mul, 0 div, 6 sin/cos (66 in all).
+/// Operations: 16 add/sub, 40 mul, 0 div, 6 sin/cos (62 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   using std::cos;
@@ -349,10 +442,10 @@ void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Ma
   H(2, 2) = k.k10;
   c(0) = (t10 * k.k4 - t3 * k.k5) * t11 + (t12 * k.k6 - t5 * k.k7) * t13 - t2 * k.k11 * t14;
   c(1) = t13 * t15 - t14 * t10 * k.k12;
-  c(2) = -(t14 * t12 * k.k13 + t11 * t15);
-  G(0) = -(t2 * k.k14);
-  G(1) = -(t3 * k.k15);
-  G(2) = -(t5 * k.k16);
+  c(2) = t14 * t12 * k.k14 - t11 * t15;
+  G(0) = t2 * k.k19;
+  G(1) = t3 * k.k21;
+  G(2) = t5 * k.k23;
 }
 
 /// Kinetic energy T(q, q') by (9).
@@ -369,7 +462,7 @@ S T(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t4 = cos(q(1));
   const S t5 = sin(q(2));
   const S t6 = cos(q(2));
-  out = qd(0) * (qd(0) * (k.k19 + t1 * k.k20) + qd(1) * ((t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5) + qd(2) * ((t2 * t5 + t1 * t6) * k.k6 + t6 * k.k7)) + qd(1) * (qd(1) * k.k18 + k.k9 * (t3 * t5 + t4 * t6) * qd(2)) + k.k17 * qd(2) * qd(2);
+  out = qd(0) * (qd(0) * (k.k26 + t1 * k.k27) + qd(1) * ((t2 * t3 + t1 * t4) * k.k4 + t4 * k.k5) + qd(2) * ((t2 * t5 + t1 * t6) * k.k6 + t6 * k.k7)) + qd(1) * (qd(1) * k.k25 + k.k9 * (t3 * t5 + t4 * t6) * qd(2)) + k.k24 * qd(2) * qd(2);
   return out;
 }
 
@@ -383,12 +476,12 @@ S P(const Constants<S>& k, const Vector<S>& q) {
   const S t0 = cos(q(0) * k.k0 + k.k1);
   const S t1 = cos(q(1));
   const S t2 = cos(q(2));
-  out = t0 * k.k22 + t1 * k.k15 + k.k21 + t2 * k.k16;
+  out = t0 * k.k29 + t1 * k.k20 + k.k28 + t2 * k.k22;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 57 add/sub, 102 mul, 0 div, 6 sin/cos (165 in all).
+/// Operations: 50 add/sub, 104 mul, 0 div, 6 sin/cos (160 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
@@ -419,28 +512,27 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const
   const S t23 = t20 * k.k9;
   const S t24 = t14 * t23;
   const S t25 = k.k9 * t18 * qdd(2);
-  const S t26 = t9 * t23;
-  const S t27 = k.k9 * t18 * qdd(1);
-  tau(0) = qdd(0) * (k.k2 + t1 * k.k3) + t8 * t9 + qdd(1) * t11 + t13 * t14 + qdd(2) * t16 - t2 * (k.k14 + k.k11 * t17);
-  tau(1) = qdd(0) * t11 + t14 * t19 + k.k9 * t20 * qdd(2) + qdd(1) * k.k8 - t17 * t7 * k.k12 - t4 * k.k15;
-  tau(2) = qdd(0) * t16 + k.k9 * t20 * qdd(1) + qdd(2) * k.k10 - t17 * t12 * k.k13 - t9 * t19 - t6 * k.k16;
-  tau_q(0, 0) = t9 * t21 + t14 * t22 - k.k25 * t2 * qdd(0) - k.k13 * t12 * qdd(2) - k.k12 * t7 * qdd(1) - t1 * (k.k23 + t17 * k.k24);
-  tau_qd(0, 0) = -(k.k25 * t2 * qd(0));
+  const S t26 = k.k9 * t18 * qdd(1);
+  tau(0) = qdd(0) * (k.k2 + t1 * k.k3) + t8 * t9 + qdd(1) * t11 + t13 * t14 + qdd(2) * t16 - t2 * (k.k18 + k.k11 * t17);
+  tau(1) = qdd(0) * t11 + t14 * t19 + k.k9 * t20 * qdd(2) + qdd(1) * k.k8 - t17 * t7 * k.k12 - t4 * k.k20;
+  tau(2) = qdd(0) * t16 + k.k9 * t20 * qdd(1) + qdd(2) * k.k10 - t17 * t12 * k.k13 - t9 * t19 - t6 * k.k22;
+  tau_q(0, 0) = t9 * t21 + t14 * t22 - k.k32 * t2 * qdd(0) - k.k13 * t12 * qdd(2) - k.k12 * t7 * qdd(1) - t1 * (k.k30 + t17 * k.k31);
+  tau_qd(0, 0) = t2 * qd(0) * k.k33;
   tau_q(0, 1) = qdd(1) * t8 - t9 * t11;
-  tau_qd(0, 1) = qd(1) * (t7 * k.k26 - t4 * k.k27);
+  tau_qd(0, 1) = qd(1) * (t7 * k.k34 - t4 * k.k35);
   tau_q(0, 2) = qdd(2) * t13 - t14 * t16;
-  tau_qd(0, 2) = qd(2) * (t12 * k.k28 - t6 * k.k29);
-  tau_q(1, 0) = -(t17 * t10 * k.k30 + k.k12 * t7 * qdd(0));
-  tau_qd(1, 0) = -(k.k31 * t7 * qd(0));
-  tau_q(1, 1) = qdd(0) * t8 + t24 + t17 * t21 - t3 * k.k15 - t25;
+  tau_qd(0, 2) = qd(2) * (t12 * k.k36 - t6 * k.k37);
+  tau_q(1, 0) = t17 * t10 * k.k39 - k.k12 * t7 * qdd(0);
+  tau_qd(1, 0) = t7 * qd(0) * k.k41;
+  tau_q(1, 1) = qdd(0) * t8 + t24 + t17 * t21 - t3 * k.k20 - t25;
   tau_qd(1, 1) = S(0);
   tau_q(1, 2) = t25 - t24;
-  tau_qd(1, 2) = k.k32 * t18 * qd(2);
-  tau_q(2, 0) = -(t17 * t15 * k.k33 + k.k13 * t12 * qdd(0));
-  tau_qd(2, 0) = -(k.k34 * t12 * qd(0));
-  tau_q(2, 1) = -(t26 + t27);
-  tau_qd(2, 1) = -(k.k32 * t18 * qd(1));
-  tau_q(2, 2) = qdd(0) * t13 + t27 + t26 + t17 * t22 - t5 * k.k16;
+  tau_qd(1, 2) = k.k42 * t18 * qd(2);
+  tau_q(2, 0) = t17 * t15 * k.k44 - k.k13 * t12 * qdd(0);
+  tau_qd(2, 0) = t12 * qd(0) * k.k46;
+  tau_q(2, 1) = t9 * t20 * k.k17 - t26;
+  tau_qd(2, 1) = t18 * qd(1) * k.k47;
+  tau_q(2, 2) = qdd(0) * t13 + t26 + t9 * t23 + t17 * t22 - t5 * k.k22;
   tau_qd(2, 2) = S(0);
 }
 
@@ -458,23 +550,23 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t4 = cos(q(1));
   const S t5 = sin(q(2));
   const S t6 = cos(q(2));
-  const S t7 = q(0) + t1 * k.k37;
-  const S t8 = k.k36 + t2 * k.k37;
-  const S t9 = t7 + t3 * k.k39;
-  const S t10 = t8 + t4 * k.k39;
-  out(0, 0) = q(0) + t1 * k.k35;
-  out(1, 0) = k.k36 + t2 * k.k35;
-  out(0, 1) = t3 * k.k38 + t7;
-  out(1, 1) = t4 * k.k38 + t8;
+  const S t7 = q(0) + t1 * k.k50;
+  const S t8 = k.k49 + t2 * k.k50;
+  const S t9 = t7 + t3 * k.k52;
+  const S t10 = t8 + t4 * k.k52;
+  out(0, 0) = q(0) + t1 * k.k48;
+  out(1, 0) = k.k49 + t2 * k.k48;
+  out(0, 1) = t3 * k.k51 + t7;
+  out(1, 1) = t4 * k.k51 + t8;
   out(0, 2) = t9;
   out(1, 2) = t10;
-  out(0, 3) = t9 + t5 * k.k40;
-  out(1, 3) = t10 + t6 * k.k40;
+  out(0, 3) = t9 + t5 * k.k53;
+  out(1, 3) = t10 + t6 * k.k53;
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 25 add/sub, 41 mul, 0 div, 6 sin/cos (72 in all).
+/// Operations: 22 add/sub, 42 mul, 0 div, 6 sin/cos (70 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -489,23 +581,23 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   const S t6 = sin(q(2));
   const S t7 = qd(0) * qd(0);
   const S t8 = t2 * qdd(0);
-  const S t9 = qdd(0) * (S(1) + t1 * k.k43);
+  const S t9 = qdd(0) * (S(1) + t1 * k.k57);
   const S t10 = t3 * qdd(1);
-  const S t11 = t7 * t2 * k.k44;
+  const S t11 = t7 * t2 * k.k58;
   const S t12 = qd(1) * qd(1);
   const S t13 = t4 * qdd(1);
-  const S t14 = t7 * t1 * k.k44 + t8 * k.k43;
-  const S t15 = t10 * k.k39 - t11 - t12 * t4 * k.k39;
-  const S t16 = t13 * k.k39 + t14 + t12 * t3 * k.k39;
+  const S t14 = t7 * t1 * k.k58 + t8 * k.k57;
+  const S t15 = t10 * k.k52 - t11 - t12 * t4 * k.k52;
+  const S t16 = t14 + t12 * t3 * k.k52;
   const S t17 = qd(2) * qd(2);
-  out(0, 0) = qdd(0) * (t1 * k.k41 + S(1)) - t2 * k.k42 * t7;
-  out(1, 0) = -(t7 * t1 * k.k42 + k.k41 * t8);
-  out(0, 1) = t9 + k.k38 * t10 - t11 - t4 * k.k38 * t12;
-  out(1, 1) = -(k.k38 * t13 + t12 * t3 * k.k38 + t14);
+  out(0, 0) = qdd(0) * (t1 * k.k54 + S(1)) - t2 * k.k55 * t7;
+  out(1, 0) = t7 * t1 * k.k56 - k.k54 * t8;
+  out(0, 1) = t9 + k.k51 * t10 - t11 - t4 * k.k51 * t12;
+  out(1, 1) = t13 * k.k59 - (t12 * t3 * k.k51 + t14);
   out(0, 2) = t9 + t15;
-  out(1, 2) = -t16;
-  out(0, 3) = t9 + t15 + k.k40 * t5 * qdd(2) - t6 * k.k40 * t17;
-  out(1, 3) = -(k.k40 * t6 * qdd(2) + t16 + t17 * t5 * k.k40);
+  out(1, 2) = t13 * k.k60 - t16;
+  out(0, 3) = t9 + t15 + k.k53 * t5 * qdd(2) - t6 * k.k53 * t17;
+  out(1, 3) = t6 * qdd(2) * k.k61 - (t13 * k.k52 + t16 + t17 * t5 * k.k53);
   return out;
 }
 
@@ -521,14 +613,14 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t2 = cos(t0);
   const S t3 = sin(q(1));
   const S t4 = cos(q(1));
-  const S t5 = q(0) + t1 * k.k37;
-  const S t6 = k.k36 + t2 * k.k37;
+  const S t5 = q(0) + t1 * k.k50;
+  const S t6 = k.k49 + t2 * k.k50;
   out(0, 0) = q(0);
-  out(1, 0) = k.k36;
+  out(1, 0) = k.k49;
   out(0, 1) = t5;
   out(1, 1) = t6;
-  out(0, 2) = t5 + t3 * k.k39;
-  out(1, 2) = t6 + t4 * k.k39;
+  out(0, 2) = t5 + t3 * k.k52;
+  out(1, 2) = t6 + t4 * k.k52;
   return out;
 }
 
@@ -551,14 +643,14 @@ S x_zmp(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Ve
   const S t9 = qd(1) * qd(1);
   const S t10 = t5 * k.k7;
   const S t11 = qd(2) * qd(2);
-  const S t12 = k.k46 - t1 * k.k11 * t7 - k.k20 * t2 * qdd(0) - t8 * t9 - k.k5 * t4 * qdd(1) - t10 * t11 - k.k7 * t6 * qdd(2);
+  const S t12 = k.k63 - t1 * k.k11 * t7 - k.k27 * t2 * qdd(0) - t8 * t9 - k.k5 * t4 * qdd(1) - t10 * t11 - k.k7 * t6 * qdd(2);
   const S t13 = t2 * t3 - t1 * t4;
   const S t14 = t2 * t5 - t1 * t6;
   const S t15 = (t4 * t5 - t3 * t6) * k.k9;
   const S t16 = (t4 * t6 + t3 * t5) * k.k9;
   const S t17 = t2 * t6 + t1 * t5;
   const S t18 = t2 * t4 + t1 * t3;
-  out = (q(0) * t12 + t7 * (t13 * k.k12 + t2 * k.k20 + t14 * k.k13) + t9 * (t15 + t4 * k.k50 - t13 * k.k49) + t11 * (t6 * k.k51 - t14 * k.k48 - t15) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t16 + k.k10 + t17 * k.k48) - qdd(1) * (t16 + t3 * k.k50 + k.k8 + t18 * k.k49) - qdd(0) * (t10 + t8 + t18 * k.k4 + t17 * k.k6 + k.k45 + t1 * k.k47)) / t12;
+  out = (q(0) * t12 + t7 * (t13 * k.k12 + t2 * k.k27 + t14 * k.k13) + t9 * (t15 + t4 * k.k67 - t13 * k.k66) + t11 * (t6 * k.k68 - t14 * k.k65 - t15) + t6 * k.k22 + t2 * k.k29 + t4 * k.k20 - qdd(2) * (t5 * k.k68 + t16 + k.k10 + t17 * k.k65) - qdd(1) * (t16 + t3 * k.k67 + k.k8 + t18 * k.k66) - qdd(0) * (t10 + t8 + t18 * k.k4 + t17 * k.k6 + k.k62 + t1 * k.k64)) / t12;
   return out;
 }
 
@@ -587,7 +679,7 @@ S zmp_moment(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, con
   const S t15 = (t4 * t6 + t3 * t5) * k.k9;
   const S t16 = t2 * t6 + t1 * t5;
   const S t17 = t2 * t4 + t1 * t3;
-  out = q(0) * (k.k46 - t1 * k.k11 * t7 - k.k20 * t2 * qdd(0) - t8 * t9 - k.k5 * t4 * qdd(1) - t10 * t11 - k.k7 * t6 * qdd(2)) + t7 * (t12 * k.k12 + t2 * k.k20 + t13 * k.k13) + t9 * (t14 + t4 * k.k50 - t12 * k.k49) + t11 * (t6 * k.k51 - t13 * k.k48 - t14) + t6 * k.k16 + t2 * k.k22 + t4 * k.k15 - qdd(2) * (t5 * k.k51 + t15 + k.k10 + t16 * k.k48) - qdd(1) * (t15 + t3 * k.k50 + k.k8 + t17 * k.k49) - qdd(0) * (t10 + t8 + t17 * k.k4 + t16 * k.k6 + k.k45 + t1 * k.k47);
+  out = q(0) * (k.k63 - t1 * k.k11 * t7 - k.k27 * t2 * qdd(0) - t8 * t9 - k.k5 * t4 * qdd(1) - t10 * t11 - k.k7 * t6 * qdd(2)) + t7 * (t12 * k.k12 + t2 * k.k27 + t13 * k.k13) + t9 * (t14 + t4 * k.k67 - t12 * k.k66) + t11 * (t6 * k.k68 - t13 * k.k65 - t14) + t6 * k.k22 + t2 * k.k29 + t4 * k.k20 - qdd(2) * (t5 * k.k68 + t15 + k.k10 + t16 * k.k65) - qdd(1) * (t15 + t3 * k.k67 + k.k8 + t17 * k.k66) - qdd(0) * (t10 + t8 + t17 * k.k4 + t16 * k.k6 + k.k62 + t1 * k.k64);
   return out;
 }
 
@@ -605,7 +697,7 @@ S zmp_vertical_force(const Constants<S>& k, const Vector<S>& q, const Vector<S>&
   const S t4 = q(0) * k.k0 + k.k1;
   const S t5 = cos(t4);
   const S t6 = sin(t4);
-  out = k.k46 - t0 * k.k7 * qd(2) * qd(2) - k.k7 * t1 * qdd(2) - t2 * k.k5 * qd(1) * qd(1) - k.k5 * t3 * qdd(1) - t5 * k.k11 * qd(0) * qd(0) - k.k20 * t6 * qdd(0);
+  out = k.k63 - t0 * k.k7 * qd(2) * qd(2) - k.k7 * t1 * qdd(2) - t2 * k.k5 * qd(1) * qd(1) - k.k5 * t3 * qdd(1) - t5 * k.k11 * qd(0) * qd(0) - k.k27 * t6 * qdd(0);
   return out;
 }
 
@@ -628,21 +720,21 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Vector<S>& q
   const S t9 = qd(2) * qd(2);
   const S t10 = t3 * k.k5;
   const S t11 = t2 * k.k7;
-  const S t12 = k.k46 - t7 * t1 * k.k11 - k.k20 * t4 * qdd(0) - t8 * t10 - k.k5 * t5 * qdd(1) - t9 * t11 - k.k7 * t6 * qdd(2);
+  const S t12 = k.k63 - t7 * t1 * k.k11 - k.k27 * t4 * qdd(0) - t8 * t10 - k.k5 * t5 * qdd(1) - t9 * t11 - k.k7 * t6 * qdd(2);
   const S t13 = t4 * t3 - t1 * t5;
   const S t14 = t4 * t2 - t1 * t6;
   const S t15 = (t5 * t2 - t3 * t6) * k.k9;
   const S t16 = (t5 * t6 + t3 * t2) * k.k9;
   const S t17 = t4 * t6 + t1 * t2;
   const S t18 = t4 * t5 + t1 * t3;
-  out(0) = qdd(0) * (k.k52 + t1 * k.k20) + k.k7 * t2 * qdd(2) + k.k5 * t3 * qdd(1) - t4 * k.k11 * t7 - t5 * k.k5 * t8 - t6 * k.k7 * t9;
+  out(0) = qdd(0) * (k.k69 + t1 * k.k27) + k.k7 * t2 * qdd(2) + k.k5 * t3 * qdd(1) - t4 * k.k11 * t7 - t5 * k.k5 * t8 - t6 * k.k7 * t9;
   out(1) = t12;
-  out(2) = q(0) * t12 + t7 * (t13 * k.k12 + t4 * k.k20 + t14 * k.k13) + t8 * (t15 + t5 * k.k50 - t13 * k.k49) + t9 * (t6 * k.k51 - t14 * k.k48 - t15) + t6 * k.k16 + t4 * k.k22 + t5 * k.k15 - qdd(2) * (t2 * k.k51 + t16 + k.k10 + t17 * k.k48) - qdd(1) * (t16 + t3 * k.k50 + k.k8 + t18 * k.k49) - qdd(0) * (t11 + t10 + t18 * k.k4 + t17 * k.k6 + k.k45 + t1 * k.k47);
+  out(2) = q(0) * t12 + t7 * (t13 * k.k12 + t4 * k.k27 + t14 * k.k13) + t8 * (t15 + t5 * k.k67 - t13 * k.k66) + t9 * (t6 * k.k68 - t14 * k.k65 - t15) + t6 * k.k22 + t4 * k.k29 + t5 * k.k20 - qdd(2) * (t2 * k.k68 + t16 + k.k10 + t17 * k.k65) - qdd(1) * (t16 + t3 * k.k67 + k.k8 + t18 * k.k66) - qdd(0) * (t11 + t10 + t18 * k.k4 + t17 * k.k6 + k.k62 + t1 * k.k64);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order.
-/// Operations: 94 add/sub, 125 mul, 0 div, 6 sin/cos (225 in all).
+/// Operations: 79 add/sub, 132 mul, 0 div, 6 sin/cos (217 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -656,13 +748,13 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t5 = cos(q(2));
   const S t6 = sin(q(2));
   const S t7 = qd(0) * qd(0);
-  const S t8 = t3 * k.k5;
-  const S t9 = qd(1) * qd(1);
-  const S t10 = t5 * k.k7;
-  const S t11 = qd(2) * qd(2);
-  const S t12 = t4 * k.k5;
-  const S t13 = t6 * k.k7;
-  const S t14 = t2 * k.k20;
+  const S t8 = qd(1) * qd(1);
+  const S t9 = qd(2) * qd(2);
+  const S t10 = t5 * k.k72;
+  const S t11 = t3 * k.k5;
+  const S t12 = t5 * k.k7;
+  const S t13 = t4 * k.k5;
+  const S t14 = t6 * k.k7;
   const S t15 = t2 * t3 - t1 * t4;
   const S t16 = t2 * t5 - t1 * t6;
   const S t17 = q(0) * t1;
@@ -673,45 +765,46 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t22 = t16 * k.k6;
   const S t23 = t20 * k.k6;
   const S t24 = t18 * k.k4;
-  const S t25 = (t4 * t6 + t3 * t5) * k.k9;
-  const S t26 = k.k5 * q(0) * t4;
-  const S t27 = t18 * k.k49;
-  const S t28 = t3 * k.k50;
-  const S t29 = t4 * t5 - t3 * t6;
-  const S t30 = t29 * k.k9;
-  const S t31 = q(0) * t3;
-  const S t32 = k.k7 * q(0) * t6;
-  const S t33 = t5 * k.k51;
-  const S t34 = t20 * k.k48;
-  const S t35 = q(0) * t5;
-  const S t36 = t29 * k.k32;
-  out(0, 0) = -(t1 * k.k24 * t7 + k.k11 * t2 * qdd(0));
-  out(0, 1) = -(t8 * t9 + k.k5 * t4 * qdd(1));
-  out(0, 2) = -(t10 * t11 + k.k7 * t6 * qdd(2));
-  out(0, 3) = -(k.k25 * t2 * qd(0));
-  out(0, 4) = -(k.k27 * t4 * qd(1));
-  out(0, 5) = -(k.k29 * t6 * qd(2));
-  out(0, 6) = k.k52 + t1 * k.k20;
-  out(0, 7) = t8;
-  out(0, 8) = t10;
-  out(1, 0) = t7 * t2 * k.k24 - k.k11 * t1 * qdd(0);
-  out(1, 1) = t9 * t12 - k.k5 * t3 * qdd(1);
-  out(1, 2) = t11 * t13 - k.k7 * t5 * qdd(2);
-  out(1, 3) = -(k.k25 * t1 * qd(0));
-  out(1, 4) = -(k.k27 * t3 * qd(1));
-  out(1, 5) = -(k.k29 * t5 * qd(2));
-  out(1, 6) = -t14;
-  out(1, 7) = -t12;
-  out(1, 8) = -t13;
-  out(2, 0) = qdd(0) * (t15 * k.k12 + t16 * k.k13 + t14 - k.k11 * t17) + t7 * (t18 * k.k30 + k.k24 * t19 + t20 * k.k33) + qdd(1) * (t21 - t12) + qdd(2) * (t22 - t13) + k.k46 + t1 * k.k14 - t11 * (t10 + t23) - t9 * (t8 + t24);
-  out(2, 1) = t9 * (t25 + t26 + t27 + t28) + qdd(1) * (t30 + t4 * k.k50 - t15 * k.k49 - k.k5 * t31) + qdd(0) * (t12 - t21) + k.k9 * t29 * qdd(2) + t3 * k.k15 - t7 * t18 * k.k12 - t11 * t25;
-  out(2, 2) = t11 * (t32 + t33 + t25 + t34) + qdd(2) * (t6 * k.k51 - t16 * k.k48 - t30 - k.k7 * t35) + qdd(0) * (t13 - t22) + t5 * k.k16 - t7 * t20 * k.k13 - t9 * t25 - k.k9 * t29 * qdd(1);
-  out(2, 3) = qd(0) * (t15 * k.k31 + t16 * k.k34 + t2 * k.k3 - k.k25 * t17);
-  out(2, 4) = qd(1) * (t36 + t4 * k.k54 - t15 * k.k53 - k.k27 * t31);
-  out(2, 5) = qd(2) * (t6 * k.k56 - t16 * k.k55 - t36 - k.k29 * t35);
-  out(2, 6) = -(t10 + t8 + t24 + t23 + k.k20 * t19 + k.k45 + t1 * k.k47);
-  out(2, 7) = -(t25 + t26 + t28 + t27 + k.k8);
-  out(2, 8) = -(t32 + t33 + t25 + t34 + k.k10);
+  const S t25 = t4 * t6 + t3 * t5;
+  const S t26 = t25 * k.k9;
+  const S t27 = k.k5 * q(0) * t4;
+  const S t28 = t18 * k.k66;
+  const S t29 = t3 * k.k67;
+  const S t30 = t4 * t5 - t3 * t6;
+  const S t31 = t30 * k.k9;
+  const S t32 = q(0) * t3;
+  const S t33 = q(0) * t6;
+  const S t34 = t5 * k.k68;
+  const S t35 = t20 * k.k65;
+  const S t36 = q(0) * t5;
+  const S t37 = t30 * k.k42;
+  out(0, 0) = t7 * t1 * k.k70 - k.k11 * t2 * qdd(0);
+  out(0, 1) = t8 * t3 * k.k71 - k.k5 * t4 * qdd(1);
+  out(0, 2) = t9 * t10 - k.k7 * t6 * qdd(2);
+  out(0, 3) = t2 * qd(0) * k.k33;
+  out(0, 4) = t4 * qd(1) * k.k73;
+  out(0, 5) = t6 * qd(2) * k.k74;
+  out(0, 6) = k.k69 + t1 * k.k27;
+  out(0, 7) = t11;
+  out(0, 8) = t12;
+  out(1, 0) = t7 * t2 * k.k31 - k.k11 * t1 * qdd(0);
+  out(1, 1) = t8 * t13 - k.k5 * t3 * qdd(1);
+  out(1, 2) = t9 * t14 - k.k7 * t5 * qdd(2);
+  out(1, 3) = k.k33 * t1 * qd(0);
+  out(1, 4) = k.k73 * t3 * qd(1);
+  out(1, 5) = k.k74 * t5 * qd(2);
+  out(1, 6) = t2 * k.k75;
+  out(1, 7) = t4 * k.k71;
+  out(1, 8) = t6 * k.k72;
+  out(2, 0) = qdd(0) * (t15 * k.k12 + t16 * k.k13 + t2 * k.k27 - k.k11 * t17) + t7 * (t18 * k.k38 + k.k31 * t19 + t20 * k.k43) + qdd(1) * (t21 - t13) + qdd(2) * (t22 - t14) + k.k63 + t1 * k.k18 - t9 * (t12 + t23) - t8 * (t11 + t24);
+  out(2, 1) = t8 * (t26 + t27 + t28 + t29) + qdd(1) * (t31 + t4 * k.k67 - t15 * k.k66 - k.k5 * t32) + qdd(0) * (t13 - t21) + k.k9 * t30 * qdd(2) + t3 * k.k20 - t7 * t18 * k.k12 - t9 * t26;
+  out(2, 2) = t9 * (k.k7 * t33 + t34 + t26 + t35) + qdd(2) * (t6 * k.k68 - t16 * k.k65 - t31 - k.k7 * t36) + qdd(0) * (t14 - t22) + t5 * k.k22 - t7 * t20 * k.k13 - t8 * t26 - k.k9 * t30 * qdd(1);
+  out(2, 3) = qd(0) * (t15 * k.k40 + t16 * k.k45 + t2 * k.k3 - k.k32 * t17);
+  out(2, 4) = qd(1) * (t37 + t4 * k.k77 - t15 * k.k76 - k.k35 * t32);
+  out(2, 5) = qd(2) * (t6 * k.k79 - t16 * k.k78 - t37 - k.k37 * t36);
+  out(2, 6) = t10 - (t11 + t24 + t23 + k.k27 * t19 + k.k62 + t1 * k.k64);
+  out(2, 7) = t25 * k.k17 - (t27 + t29 + t28 + k.k8);
+  out(2, 8) = k.k72 * t33 - (t34 + t26 + t35 + k.k10);
   return out;
 }
 
@@ -776,7 +869,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 10 add/sub, 24 mul, 0 div, 0 sin/cos (34 in all).
+/// Operations: 9 add/sub, 24 mul, 0 div, 0 sin/cos (33 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
@@ -794,12 +887,12 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S t5 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
   out(0) = (t0 * k.k4 - s_th2L * k.k5) * t1 + (t2 * k.k6 - s_th3 * k.k7) * t3 - s_shankL * k.k11 * t4;
   out(1) = t3 * t5 - t4 * t0 * k.k12;
-  out(2) = -(t4 * t2 * k.k13 + t1 * t5);
+  out(2) = t4 * t2 * k.k14 - t1 * t5;
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
-/// Operations: 9 add/sub, 22 mul, 0 div, 0 sin/cos (31 in all).
+/// Operations: 5 add/sub, 22 mul, 0 div, 0 sin/cos (27 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
@@ -812,34 +905,34 @@ Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S t0 = s_shankL * c_th2L - c_shankL * s_th2L;
   const S t1 = s_shankL * c_th3 - c_shankL * s_th3;
   const S t2 = s_th2L * c_th3 - c_th2L * s_th3;
-  out(0, 0) = -(k.k11 * s_shankL * qd(0));
+  out(0, 0) = s_shankL * qd(0) * k.k15;
   out(0, 1) = qd(1) * (t0 * k.k4 - s_th2L * k.k5);
   out(0, 2) = qd(2) * (t1 * k.k6 - s_th3 * k.k7);
-  out(1, 0) = -(k.k12 * t0 * qd(0));
+  out(1, 0) = t0 * qd(0) * k.k16;
   out(1, 1) = S(0);
   out(1, 2) = k.k9 * t2 * qd(2);
-  out(2, 0) = -(k.k13 * t1 * qd(0));
-  out(2, 1) = -(k.k9 * t2 * qd(1));
+  out(2, 0) = t1 * qd(0) * k.k14;
+  out(2, 1) = t2 * qd(1) * k.k17;
   out(2, 2) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 3 add/sub, 3 mul, 0 div, 0 sin/cos (6 in all).
+/// Operations: 0 add/sub, 3 mul, 0 div, 0 sin/cos (3 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
   const S s_shankL = tr.s[0];
   const S s_th2L = tr.s[1];
   const S s_th3 = tr.s[2];
-  out(0) = -(s_shankL * k.k14);
-  out(1) = -(s_th2L * k.k15);
-  out(2) = -(s_th3 * k.k16);
+  out(0) = s_shankL * k.k19;
+  out(1) = s_th2L * k.k21;
+  out(2) = s_th3 * k.k23;
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 19 add/sub, 39 mul, 0 div, 0 sin/cos (58 in all).
+/// Operations: 15 add/sub, 39 mul, 0 div, 0 sin/cos (54 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S c_shankL = tr.c[0];
@@ -868,10 +961,10 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const V
   H(2, 2) = k.k10;
   c(0) = (t3 * k.k4 - s_th2L * k.k5) * t4 + (t5 * k.k6 - s_th3 * k.k7) * t6 - s_shankL * k.k11 * t7;
   c(1) = t6 * t8 - t7 * t3 * k.k12;
-  c(2) = -(t7 * t5 * k.k13 + t4 * t8);
-  G(0) = -(s_shankL * k.k14);
-  G(1) = -(s_th2L * k.k15);
-  G(2) = -(s_th3 * k.k16);
+  c(2) = t7 * t5 * k.k14 - t4 * t8;
+  G(0) = s_shankL * k.k19;
+  G(1) = s_th2L * k.k21;
+  G(2) = s_th3 * k.k23;
 }
 
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
@@ -885,7 +978,7 @@ S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
-  out = qd(0) * (qd(0) * (k.k19 + c_shankL * k.k20) + qd(1) * ((s_shankL * s_th2L + c_shankL * c_th2L) * k.k4 + c_th2L * k.k5) + qd(2) * ((s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7)) + qd(1) * (qd(1) * k.k18 + k.k9 * (s_th2L * s_th3 + c_th2L * c_th3) * qd(2)) + k.k17 * qd(2) * qd(2);
+  out = qd(0) * (qd(0) * (k.k26 + c_shankL * k.k27) + qd(1) * ((s_shankL * s_th2L + c_shankL * c_th2L) * k.k4 + c_th2L * k.k5) + qd(2) * ((s_shankL * s_th3 + c_shankL * c_th3) * k.k6 + c_th3 * k.k7)) + qd(1) * (qd(1) * k.k25 + k.k9 * (s_th2L * s_th3 + c_th2L * c_th3) * qd(2)) + k.k24 * qd(2) * qd(2);
   return out;
 }
 
@@ -897,12 +990,12 @@ S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   const S c_shankL = tr.c[0];
   const S c_th2L = tr.c[1];
   const S c_th3 = tr.c[2];
-  out = c_shankL * k.k22 + c_th2L * k.k15 + k.k21 + c_th3 * k.k16;
+  out = c_shankL * k.k29 + c_th2L * k.k20 + k.k28 + c_th3 * k.k22;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 56 add/sub, 101 mul, 0 div, 0 sin/cos (157 in all).
+/// Operations: 49 add/sub, 103 mul, 0 div, 0 sin/cos (152 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   const S c_shankL = tr.c[0];
@@ -930,28 +1023,27 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S t16 = t13 * k.k9;
   const S t17 = t7 * t16;
   const S t18 = k.k9 * t11 * qdd(2);
-  const S t19 = t2 * t16;
-  const S t20 = k.k9 * t11 * qdd(1);
-  tau(0) = qdd(0) * (k.k2 + c_shankL * k.k3) + t1 * t2 + qdd(1) * t4 + t6 * t7 + qdd(2) * t9 - s_shankL * (k.k14 + k.k11 * t10);
-  tau(1) = qdd(0) * t4 + t7 * t12 + k.k9 * t13 * qdd(2) + qdd(1) * k.k8 - t10 * t0 * k.k12 - s_th2L * k.k15;
-  tau(2) = qdd(0) * t9 + k.k9 * t13 * qdd(1) + qdd(2) * k.k10 - t10 * t5 * k.k13 - t2 * t12 - s_th3 * k.k16;
-  tau_q(0, 0) = t2 * t14 + t7 * t15 - k.k25 * s_shankL * qdd(0) - k.k13 * t5 * qdd(2) - k.k12 * t0 * qdd(1) - c_shankL * (k.k23 + t10 * k.k24);
-  tau_qd(0, 0) = -(k.k25 * s_shankL * qd(0));
+  const S t19 = k.k9 * t11 * qdd(1);
+  tau(0) = qdd(0) * (k.k2 + c_shankL * k.k3) + t1 * t2 + qdd(1) * t4 + t6 * t7 + qdd(2) * t9 - s_shankL * (k.k18 + k.k11 * t10);
+  tau(1) = qdd(0) * t4 + t7 * t12 + k.k9 * t13 * qdd(2) + qdd(1) * k.k8 - t10 * t0 * k.k12 - s_th2L * k.k20;
+  tau(2) = qdd(0) * t9 + k.k9 * t13 * qdd(1) + qdd(2) * k.k10 - t10 * t5 * k.k13 - t2 * t12 - s_th3 * k.k22;
+  tau_q(0, 0) = t2 * t14 + t7 * t15 - k.k32 * s_shankL * qdd(0) - k.k13 * t5 * qdd(2) - k.k12 * t0 * qdd(1) - c_shankL * (k.k30 + t10 * k.k31);
+  tau_qd(0, 0) = s_shankL * qd(0) * k.k33;
   tau_q(0, 1) = qdd(1) * t1 - t2 * t4;
-  tau_qd(0, 1) = qd(1) * (t0 * k.k26 - s_th2L * k.k27);
+  tau_qd(0, 1) = qd(1) * (t0 * k.k34 - s_th2L * k.k35);
   tau_q(0, 2) = qdd(2) * t6 - t7 * t9;
-  tau_qd(0, 2) = qd(2) * (t5 * k.k28 - s_th3 * k.k29);
-  tau_q(1, 0) = -(t10 * t3 * k.k30 + k.k12 * t0 * qdd(0));
-  tau_qd(1, 0) = -(k.k31 * t0 * qd(0));
-  tau_q(1, 1) = qdd(0) * t1 + t17 + t10 * t14 - c_th2L * k.k15 - t18;
+  tau_qd(0, 2) = qd(2) * (t5 * k.k36 - s_th3 * k.k37);
+  tau_q(1, 0) = t10 * t3 * k.k39 - k.k12 * t0 * qdd(0);
+  tau_qd(1, 0) = t0 * qd(0) * k.k41;
+  tau_q(1, 1) = qdd(0) * t1 + t17 + t10 * t14 - c_th2L * k.k20 - t18;
   tau_qd(1, 1) = S(0);
   tau_q(1, 2) = t18 - t17;
-  tau_qd(1, 2) = k.k32 * t11 * qd(2);
-  tau_q(2, 0) = -(t10 * t8 * k.k33 + k.k13 * t5 * qdd(0));
-  tau_qd(2, 0) = -(k.k34 * t5 * qd(0));
-  tau_q(2, 1) = -(t19 + t20);
-  tau_qd(2, 1) = -(k.k32 * t11 * qd(1));
-  tau_q(2, 2) = qdd(0) * t6 + t20 + t19 + t10 * t15 - c_th3 * k.k16;
+  tau_qd(1, 2) = k.k42 * t11 * qd(2);
+  tau_q(2, 0) = t10 * t8 * k.k44 - k.k13 * t5 * qdd(0);
+  tau_qd(2, 0) = t5 * qd(0) * k.k46;
+  tau_q(2, 1) = t2 * t13 * k.k17 - t19;
+  tau_qd(2, 1) = t11 * qd(1) * k.k47;
+  tau_q(2, 2) = qdd(0) * t6 + t19 + t2 * t16 + t10 * t15 - c_th3 * k.k22;
   tau_qd(2, 2) = S(0);
 }
 
@@ -966,23 +1058,23 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_un
   const S s_th2L = tr.s[1];
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
-  const S t0 = q(0) + s_shankL * k.k37;
-  const S t1 = k.k36 + c_shankL * k.k37;
-  const S t2 = t0 + s_th2L * k.k39;
-  const S t3 = t1 + c_th2L * k.k39;
-  out(0, 0) = q(0) + s_shankL * k.k35;
-  out(1, 0) = k.k36 + c_shankL * k.k35;
-  out(0, 1) = s_th2L * k.k38 + t0;
-  out(1, 1) = c_th2L * k.k38 + t1;
+  const S t0 = q(0) + s_shankL * k.k50;
+  const S t1 = k.k49 + c_shankL * k.k50;
+  const S t2 = t0 + s_th2L * k.k52;
+  const S t3 = t1 + c_th2L * k.k52;
+  out(0, 0) = q(0) + s_shankL * k.k48;
+  out(1, 0) = k.k49 + c_shankL * k.k48;
+  out(0, 1) = s_th2L * k.k51 + t0;
+  out(1, 1) = c_th2L * k.k51 + t1;
   out(0, 2) = t2;
   out(1, 2) = t3;
-  out(0, 3) = t2 + s_th3 * k.k40;
-  out(1, 3) = t3 + c_th3 * k.k40;
+  out(0, 3) = t2 + s_th3 * k.k53;
+  out(1, 3) = t3 + c_th3 * k.k53;
   return out;
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 24 add/sub, 40 mul, 0 div, 0 sin/cos (64 in all).
+/// Operations: 21 add/sub, 41 mul, 0 div, 0 sin/cos (62 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
@@ -994,23 +1086,23 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S s_th3 = tr.s[2];
   const S t0 = qd(0) * qd(0);
   const S t1 = s_shankL * qdd(0);
-  const S t2 = qdd(0) * (S(1) + c_shankL * k.k43);
+  const S t2 = qdd(0) * (S(1) + c_shankL * k.k57);
   const S t3 = c_th2L * qdd(1);
-  const S t4 = t0 * s_shankL * k.k44;
+  const S t4 = t0 * s_shankL * k.k58;
   const S t5 = qd(1) * qd(1);
   const S t6 = s_th2L * qdd(1);
-  const S t7 = t0 * c_shankL * k.k44 + t1 * k.k43;
-  const S t8 = t3 * k.k39 - t4 - t5 * s_th2L * k.k39;
-  const S t9 = t6 * k.k39 + t7 + t5 * c_th2L * k.k39;
+  const S t7 = t0 * c_shankL * k.k58 + t1 * k.k57;
+  const S t8 = t3 * k.k52 - t4 - t5 * s_th2L * k.k52;
+  const S t9 = t7 + t5 * c_th2L * k.k52;
   const S t10 = qd(2) * qd(2);
-  out(0, 0) = qdd(0) * (c_shankL * k.k41 + S(1)) - s_shankL * k.k42 * t0;
-  out(1, 0) = -(t0 * c_shankL * k.k42 + k.k41 * t1);
-  out(0, 1) = t2 + k.k38 * t3 - t4 - s_th2L * k.k38 * t5;
-  out(1, 1) = -(k.k38 * t6 + t5 * c_th2L * k.k38 + t7);
+  out(0, 0) = qdd(0) * (c_shankL * k.k54 + S(1)) - s_shankL * k.k55 * t0;
+  out(1, 0) = t0 * c_shankL * k.k56 - k.k54 * t1;
+  out(0, 1) = t2 + k.k51 * t3 - t4 - s_th2L * k.k51 * t5;
+  out(1, 1) = t6 * k.k59 - (t5 * c_th2L * k.k51 + t7);
   out(0, 2) = t2 + t8;
-  out(1, 2) = -t9;
-  out(0, 3) = t2 + t8 + k.k40 * c_th3 * qdd(2) - s_th3 * k.k40 * t10;
-  out(1, 3) = -(k.k40 * s_th3 * qdd(2) + t9 + t10 * c_th3 * k.k40);
+  out(1, 2) = t6 * k.k60 - t9;
+  out(0, 3) = t2 + t8 + k.k53 * c_th3 * qdd(2) - s_th3 * k.k53 * t10;
+  out(1, 3) = s_th3 * qdd(2) * k.k61 - (t6 * k.k52 + t9 + t10 * c_th3 * k.k53);
   return out;
 }
 
@@ -1023,14 +1115,14 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
   const S s_shankL = tr.s[0];
   const S c_th2L = tr.c[1];
   const S s_th2L = tr.s[1];
-  const S t0 = q(0) + s_shankL * k.k37;
-  const S t1 = k.k36 + c_shankL * k.k37;
+  const S t0 = q(0) + s_shankL * k.k50;
+  const S t1 = k.k49 + c_shankL * k.k50;
   out(0, 0) = q(0);
-  out(1, 0) = k.k36;
+  out(1, 0) = k.k49;
   out(0, 1) = t0;
   out(1, 1) = t1;
-  out(0, 2) = t0 + s_th2L * k.k39;
-  out(1, 2) = t1 + c_th2L * k.k39;
+  out(0, 2) = t0 + s_th2L * k.k52;
+  out(1, 2) = t1 + c_th2L * k.k52;
   return out;
 }
 
@@ -1050,14 +1142,14 @@ S x_zmp(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<
   const S t2 = qd(1) * qd(1);
   const S t3 = c_th3 * k.k7;
   const S t4 = qd(2) * qd(2);
-  const S t5 = k.k46 - c_shankL * k.k11 * t0 - k.k20 * s_shankL * qdd(0) - t1 * t2 - k.k5 * s_th2L * qdd(1) - t3 * t4 - k.k7 * s_th3 * qdd(2);
+  const S t5 = k.k63 - c_shankL * k.k11 * t0 - k.k27 * s_shankL * qdd(0) - t1 * t2 - k.k5 * s_th2L * qdd(1) - t3 * t4 - k.k7 * s_th3 * qdd(2);
   const S t6 = s_shankL * c_th2L - c_shankL * s_th2L;
   const S t7 = s_shankL * c_th3 - c_shankL * s_th3;
   const S t8 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
   const S t9 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
   const S t10 = s_shankL * s_th3 + c_shankL * c_th3;
   const S t11 = s_shankL * s_th2L + c_shankL * c_th2L;
-  out = (q(0) * t5 + t0 * (t6 * k.k12 + s_shankL * k.k20 + t7 * k.k13) + t2 * (t8 + s_th2L * k.k50 - t6 * k.k49) + t4 * (s_th3 * k.k51 - t7 * k.k48 - t8) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t9 + k.k10 + t10 * k.k48) - qdd(1) * (t9 + c_th2L * k.k50 + k.k8 + t11 * k.k49) - qdd(0) * (t3 + t1 + t11 * k.k4 + t10 * k.k6 + k.k45 + c_shankL * k.k47)) / t5;
+  out = (q(0) * t5 + t0 * (t6 * k.k12 + s_shankL * k.k27 + t7 * k.k13) + t2 * (t8 + s_th2L * k.k67 - t6 * k.k66) + t4 * (s_th3 * k.k68 - t7 * k.k65 - t8) + s_th3 * k.k22 + s_shankL * k.k29 + s_th2L * k.k20 - qdd(2) * (c_th3 * k.k68 + t9 + k.k10 + t10 * k.k65) - qdd(1) * (t9 + c_th2L * k.k67 + k.k8 + t11 * k.k66) - qdd(0) * (t3 + t1 + t11 * k.k4 + t10 * k.k6 + k.k62 + c_shankL * k.k64)) / t5;
   return out;
 }
 
@@ -1083,7 +1175,7 @@ S zmp_moment(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Ve
   const S t8 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
   const S t9 = s_shankL * s_th3 + c_shankL * c_th3;
   const S t10 = s_shankL * s_th2L + c_shankL * c_th2L;
-  out = q(0) * (k.k46 - c_shankL * k.k11 * t0 - k.k20 * s_shankL * qdd(0) - t1 * t2 - k.k5 * s_th2L * qdd(1) - t3 * t4 - k.k7 * s_th3 * qdd(2)) + t0 * (t5 * k.k12 + s_shankL * k.k20 + t6 * k.k13) + t2 * (t7 + s_th2L * k.k50 - t5 * k.k49) + t4 * (s_th3 * k.k51 - t6 * k.k48 - t7) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t8 + k.k10 + t9 * k.k48) - qdd(1) * (t8 + c_th2L * k.k50 + k.k8 + t10 * k.k49) - qdd(0) * (t3 + t1 + t10 * k.k4 + t9 * k.k6 + k.k45 + c_shankL * k.k47);
+  out = q(0) * (k.k63 - c_shankL * k.k11 * t0 - k.k27 * s_shankL * qdd(0) - t1 * t2 - k.k5 * s_th2L * qdd(1) - t3 * t4 - k.k7 * s_th3 * qdd(2)) + t0 * (t5 * k.k12 + s_shankL * k.k27 + t6 * k.k13) + t2 * (t7 + s_th2L * k.k67 - t5 * k.k66) + t4 * (s_th3 * k.k68 - t6 * k.k65 - t7) + s_th3 * k.k22 + s_shankL * k.k29 + s_th2L * k.k20 - qdd(2) * (c_th3 * k.k68 + t8 + k.k10 + t9 * k.k65) - qdd(1) * (t8 + c_th2L * k.k67 + k.k8 + t10 * k.k66) - qdd(0) * (t3 + t1 + t10 * k.k4 + t9 * k.k6 + k.k62 + c_shankL * k.k64);
   return out;
 }
 
@@ -1098,7 +1190,7 @@ S zmp_vertical_force(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] 
   const S c_th2L = tr.c[1];
   const S s_th3 = tr.s[2];
   const S c_th3 = tr.c[2];
-  out = k.k46 - c_th3 * k.k7 * qd(2) * qd(2) - k.k7 * s_th3 * qdd(2) - c_th2L * k.k5 * qd(1) * qd(1) - k.k5 * s_th2L * qdd(1) - c_shankL * k.k11 * qd(0) * qd(0) - k.k20 * s_shankL * qdd(0);
+  out = k.k63 - c_th3 * k.k7 * qd(2) * qd(2) - k.k7 * s_th3 * qdd(2) - c_th2L * k.k5 * qd(1) * qd(1) - k.k5 * s_th2L * qdd(1) - c_shankL * k.k11 * qd(0) * qd(0) - k.k27 * s_shankL * qdd(0);
   return out;
 }
 
@@ -1118,21 +1210,21 @@ Eigen::Matrix<S, 3, 1> ground_reaction(const Constants<S>& k, const Trig<S>& tr,
   const S t2 = qd(2) * qd(2);
   const S t3 = c_th2L * k.k5;
   const S t4 = c_th3 * k.k7;
-  const S t5 = k.k46 - t0 * c_shankL * k.k11 - k.k20 * s_shankL * qdd(0) - t1 * t3 - k.k5 * s_th2L * qdd(1) - t2 * t4 - k.k7 * s_th3 * qdd(2);
+  const S t5 = k.k63 - t0 * c_shankL * k.k11 - k.k27 * s_shankL * qdd(0) - t1 * t3 - k.k5 * s_th2L * qdd(1) - t2 * t4 - k.k7 * s_th3 * qdd(2);
   const S t6 = s_shankL * c_th2L - c_shankL * s_th2L;
   const S t7 = s_shankL * c_th3 - c_shankL * s_th3;
   const S t8 = (s_th2L * c_th3 - c_th2L * s_th3) * k.k9;
   const S t9 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
   const S t10 = s_shankL * s_th3 + c_shankL * c_th3;
   const S t11 = s_shankL * s_th2L + c_shankL * c_th2L;
-  out(0) = qdd(0) * (k.k52 + c_shankL * k.k20) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - s_shankL * k.k11 * t0 - s_th2L * k.k5 * t1 - s_th3 * k.k7 * t2;
+  out(0) = qdd(0) * (k.k69 + c_shankL * k.k27) + k.k7 * c_th3 * qdd(2) + k.k5 * c_th2L * qdd(1) - s_shankL * k.k11 * t0 - s_th2L * k.k5 * t1 - s_th3 * k.k7 * t2;
   out(1) = t5;
-  out(2) = q(0) * t5 + t0 * (t6 * k.k12 + s_shankL * k.k20 + t7 * k.k13) + t1 * (t8 + s_th2L * k.k50 - t6 * k.k49) + t2 * (s_th3 * k.k51 - t7 * k.k48 - t8) + s_th3 * k.k16 + s_shankL * k.k22 + s_th2L * k.k15 - qdd(2) * (c_th3 * k.k51 + t9 + k.k10 + t10 * k.k48) - qdd(1) * (t9 + c_th2L * k.k50 + k.k8 + t11 * k.k49) - qdd(0) * (t4 + t3 + t11 * k.k4 + t10 * k.k6 + k.k45 + c_shankL * k.k47);
+  out(2) = q(0) * t5 + t0 * (t6 * k.k12 + s_shankL * k.k27 + t7 * k.k13) + t1 * (t8 + s_th2L * k.k67 - t6 * k.k66) + t2 * (s_th3 * k.k68 - t7 * k.k65 - t8) + s_th3 * k.k22 + s_shankL * k.k29 + s_th2L * k.k20 - qdd(2) * (c_th3 * k.k68 + t9 + k.k10 + t10 * k.k65) - qdd(1) * (t9 + c_th2L * k.k67 + k.k8 + t11 * k.k66) - qdd(0) * (t4 + t3 + t11 * k.k4 + t10 * k.k6 + k.k62 + c_shankL * k.k64);
   return out;
 }
 
 /// Jacobian of ground_reaction with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
-/// Operations: 93 add/sub, 124 mul, 0 div, 0 sin/cos (217 in all).
+/// Operations: 78 add/sub, 131 mul, 0 div, 0 sin/cos (209 in all).
 template <class S>
 Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   Eigen::Matrix<S, 3, 3 * kDof> out;
@@ -1143,13 +1235,13 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S c_th3 = tr.c[2];
   const S s_th3 = tr.s[2];
   const S t0 = qd(0) * qd(0);
-  const S t1 = c_th2L * k.k5;
-  const S t2 = qd(1) * qd(1);
-  const S t3 = c_th3 * k.k7;
-  const S t4 = qd(2) * qd(2);
-  const S t5 = s_th2L * k.k5;
-  const S t6 = s_th3 * k.k7;
-  const S t7 = s_shankL * k.k20;
+  const S t1 = qd(1) * qd(1);
+  const S t2 = qd(2) * qd(2);
+  const S t3 = c_th3 * k.k72;
+  const S t4 = c_th2L * k.k5;
+  const S t5 = c_th3 * k.k7;
+  const S t6 = s_th2L * k.k5;
+  const S t7 = s_th3 * k.k7;
   const S t8 = s_shankL * c_th2L - c_shankL * s_th2L;
   const S t9 = s_shankL * c_th3 - c_shankL * s_th3;
   const S t10 = q(0) * c_shankL;
@@ -1160,45 +1252,46 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   const S t15 = t9 * k.k6;
   const S t16 = t13 * k.k6;
   const S t17 = t11 * k.k4;
-  const S t18 = (s_th2L * s_th3 + c_th2L * c_th3) * k.k9;
-  const S t19 = k.k5 * q(0) * s_th2L;
-  const S t20 = t11 * k.k49;
-  const S t21 = c_th2L * k.k50;
-  const S t22 = s_th2L * c_th3 - c_th2L * s_th3;
-  const S t23 = t22 * k.k9;
-  const S t24 = q(0) * c_th2L;
-  const S t25 = k.k7 * q(0) * s_th3;
-  const S t26 = c_th3 * k.k51;
-  const S t27 = t13 * k.k48;
-  const S t28 = q(0) * c_th3;
-  const S t29 = t22 * k.k32;
-  out(0, 0) = -(c_shankL * k.k24 * t0 + k.k11 * s_shankL * qdd(0));
-  out(0, 1) = -(t1 * t2 + k.k5 * s_th2L * qdd(1));
-  out(0, 2) = -(t3 * t4 + k.k7 * s_th3 * qdd(2));
-  out(0, 3) = -(k.k25 * s_shankL * qd(0));
-  out(0, 4) = -(k.k27 * s_th2L * qd(1));
-  out(0, 5) = -(k.k29 * s_th3 * qd(2));
-  out(0, 6) = k.k52 + c_shankL * k.k20;
-  out(0, 7) = t1;
-  out(0, 8) = t3;
-  out(1, 0) = t0 * s_shankL * k.k24 - k.k11 * c_shankL * qdd(0);
-  out(1, 1) = t2 * t5 - k.k5 * c_th2L * qdd(1);
-  out(1, 2) = t4 * t6 - k.k7 * c_th3 * qdd(2);
-  out(1, 3) = -(k.k25 * c_shankL * qd(0));
-  out(1, 4) = -(k.k27 * c_th2L * qd(1));
-  out(1, 5) = -(k.k29 * c_th3 * qd(2));
-  out(1, 6) = -t7;
-  out(1, 7) = -t5;
-  out(1, 8) = -t6;
-  out(2, 0) = qdd(0) * (t8 * k.k12 + t9 * k.k13 + t7 - k.k11 * t10) + t0 * (t11 * k.k30 + k.k24 * t12 + t13 * k.k33) + qdd(1) * (t14 - t5) + qdd(2) * (t15 - t6) + k.k46 + c_shankL * k.k14 - t4 * (t3 + t16) - t2 * (t1 + t17);
-  out(2, 1) = t2 * (t18 + t19 + t20 + t21) + qdd(1) * (t23 + s_th2L * k.k50 - t8 * k.k49 - k.k5 * t24) + qdd(0) * (t5 - t14) + k.k9 * t22 * qdd(2) + c_th2L * k.k15 - t0 * t11 * k.k12 - t4 * t18;
-  out(2, 2) = t4 * (t25 + t26 + t18 + t27) + qdd(2) * (s_th3 * k.k51 - t9 * k.k48 - t23 - k.k7 * t28) + qdd(0) * (t6 - t15) + c_th3 * k.k16 - t0 * t13 * k.k13 - t2 * t18 - k.k9 * t22 * qdd(1);
-  out(2, 3) = qd(0) * (t8 * k.k31 + t9 * k.k34 + s_shankL * k.k3 - k.k25 * t10);
-  out(2, 4) = qd(1) * (t29 + s_th2L * k.k54 - t8 * k.k53 - k.k27 * t24);
-  out(2, 5) = qd(2) * (s_th3 * k.k56 - t9 * k.k55 - t29 - k.k29 * t28);
-  out(2, 6) = -(t3 + t1 + t17 + t16 + k.k20 * t12 + k.k45 + c_shankL * k.k47);
-  out(2, 7) = -(t18 + t19 + t21 + t20 + k.k8);
-  out(2, 8) = -(t25 + t26 + t18 + t27 + k.k10);
+  const S t18 = s_th2L * s_th3 + c_th2L * c_th3;
+  const S t19 = t18 * k.k9;
+  const S t20 = k.k5 * q(0) * s_th2L;
+  const S t21 = t11 * k.k66;
+  const S t22 = c_th2L * k.k67;
+  const S t23 = s_th2L * c_th3 - c_th2L * s_th3;
+  const S t24 = t23 * k.k9;
+  const S t25 = q(0) * c_th2L;
+  const S t26 = q(0) * s_th3;
+  const S t27 = c_th3 * k.k68;
+  const S t28 = t13 * k.k65;
+  const S t29 = q(0) * c_th3;
+  const S t30 = t23 * k.k42;
+  out(0, 0) = t0 * c_shankL * k.k70 - k.k11 * s_shankL * qdd(0);
+  out(0, 1) = t1 * c_th2L * k.k71 - k.k5 * s_th2L * qdd(1);
+  out(0, 2) = t2 * t3 - k.k7 * s_th3 * qdd(2);
+  out(0, 3) = s_shankL * qd(0) * k.k33;
+  out(0, 4) = s_th2L * qd(1) * k.k73;
+  out(0, 5) = s_th3 * qd(2) * k.k74;
+  out(0, 6) = k.k69 + c_shankL * k.k27;
+  out(0, 7) = t4;
+  out(0, 8) = t5;
+  out(1, 0) = t0 * s_shankL * k.k31 - k.k11 * c_shankL * qdd(0);
+  out(1, 1) = t1 * t6 - k.k5 * c_th2L * qdd(1);
+  out(1, 2) = t2 * t7 - k.k7 * c_th3 * qdd(2);
+  out(1, 3) = k.k33 * c_shankL * qd(0);
+  out(1, 4) = k.k73 * c_th2L * qd(1);
+  out(1, 5) = k.k74 * c_th3 * qd(2);
+  out(1, 6) = s_shankL * k.k75;
+  out(1, 7) = s_th2L * k.k71;
+  out(1, 8) = s_th3 * k.k72;
+  out(2, 0) = qdd(0) * (t8 * k.k12 + t9 * k.k13 + s_shankL * k.k27 - k.k11 * t10) + t0 * (t11 * k.k38 + k.k31 * t12 + t13 * k.k43) + qdd(1) * (t14 - t6) + qdd(2) * (t15 - t7) + k.k63 + c_shankL * k.k18 - t2 * (t5 + t16) - t1 * (t4 + t17);
+  out(2, 1) = t1 * (t19 + t20 + t21 + t22) + qdd(1) * (t24 + s_th2L * k.k67 - t8 * k.k66 - k.k5 * t25) + qdd(0) * (t6 - t14) + k.k9 * t23 * qdd(2) + c_th2L * k.k20 - t0 * t11 * k.k12 - t2 * t19;
+  out(2, 2) = t2 * (k.k7 * t26 + t27 + t19 + t28) + qdd(2) * (s_th3 * k.k68 - t9 * k.k65 - t24 - k.k7 * t29) + qdd(0) * (t7 - t15) + c_th3 * k.k22 - t0 * t13 * k.k13 - t1 * t19 - k.k9 * t23 * qdd(1);
+  out(2, 3) = qd(0) * (t8 * k.k40 + t9 * k.k45 + s_shankL * k.k3 - k.k32 * t10);
+  out(2, 4) = qd(1) * (t30 + s_th2L * k.k77 - t8 * k.k76 - k.k35 * t25);
+  out(2, 5) = qd(2) * (s_th3 * k.k79 - t9 * k.k78 - t30 - k.k37 * t29);
+  out(2, 6) = t3 - (t4 + t17 + t16 + k.k27 * t12 + k.k62 + c_shankL * k.k64);
+  out(2, 7) = t18 * k.k17 - (t20 + t22 + t21 + k.k8);
+  out(2, 8) = k.k72 * t26 - (t27 + t19 + t28 + k.k10);
   return out;
 }
 

@@ -53,34 +53,41 @@ struct Constants {
   S k5;  // b1*l2*m1/R - l1*l2*m0/R - l1*l2*m1/R
   S k6;  // 2*b2*l2*m2 - I2 - b2^2*m2 - l2^2*m0 - l2^2*m1 - l2^2*m2
   S k7;  // l1*m0/R^2
-  S k8;  // b1*l2*m1/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2
-  S k9;  // b1*g*m1/R - g*l1*m0/R - g*l1*m1/R
-  S k10;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
-  S k11;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
-  S k12;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
-  S k13;  // l1*m0/R
-  S k14;  // R*g*m0
-  S k15;  // b1*g*m1 - g*l1*m0 - g*l1*m1
-  S k16;  // b1*g*m1/R^2 - g*l1*m0/R^2 - g*l1*m1/R^2
-  S k17;  // l1*m0/R^3
-  S k18;  // 2*l1*m0/R^2
-  S k19;  // 2*b1*l2*m1/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R
-  S k20;  // 2*l2*m0
-  S k21;  // b1*l2*m1/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3
-  S k22;  // 2*b1*l2*m1/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2
-  S k23;  // b2 - l2
-  S k24;  // l2
-  S k25;  // b1 - l1
-  S k26;  // l1
-  S k27;  // R
-  S k28;  // b1/R - l1/R
-  S k29;  // b1/R^2 - l1/R^2
-  S k30;  // l1/R
-  S k31;  // l1/R^2
+  S k8;  // -l1*m0/R^2
+  S k9;  // b1*l2*m1/R^2 - l1*l2*m0/R^2 - l1*l2*m1/R^2
+  S k10;  // b1*g*m1/R - g*l1*m0/R - g*l1*m1/R
+  S k11;  // -b1*g*m1/R + g*l1*m0/R + g*l1*m1/R
+  S k12;  // b2*g*m2 - g*l2*m0 - g*l2*m1 - g*l2*m2
+  S k13;  // -b2*g*m2 + g*l2*m0 + g*l2*m1 + g*l2*m2
+  S k14;  // I2/2 - b2*l2*m2 + b2^2*m2/2 + l2^2*m0/2 + l2^2*m1/2 + l2^2*m2/2
+  S k15;  // I1/(2*R^2) - b1*l1*m1/R^2 + b1^2*m1/(2*R^2) + l1^2*m0/(2*R^2) + l1^2*m1/(2*R^2) + m0/2
+  S k16;  // l1*m0/R
+  S k17;  // R*g*m0
+  S k18;  // b1*g*m1 - g*l1*m0 - g*l1*m1
+  S k19;  // b1*g*m1/R^2 - g*l1*m0/R^2 - g*l1*m1/R^2
+  S k20;  // l1*m0/R^3
+  S k21;  // 2*l1*m0/R^2
+  S k22;  // -2*l1*m0/R^2
+  S k23;  // 2*b1*l2*m1/R - 2*l1*l2*m0/R - 2*l1*l2*m1/R
+  S k24;  // 2*l2*m0
+  S k25;  // b1*l2*m1/R^3 - l1*l2*m0/R^3 - l1*l2*m1/R^3
+  S k26;  // 2*b1*l2*m1/R^2 - 2*l1*l2*m0/R^2 - 2*l1*l2*m1/R^2
+  S k27;  // b2 - l2
+  S k28;  // l2
+  S k29;  // b1 - l1
+  S k30;  // l1
+  S k31;  // -l1
+  S k32;  // R
+  S k33;  // -b2 + l2
+  S k34;  // b1/R - l1/R
+  S k35;  // b1/R^2 - l1/R^2
+  S k36;  // l1/R
+  S k37;  // l1/R^2
+  S k38;  // -l2
 };
 
 /// The constants for one set of parameters.
-/// Operations: 60 add/sub, 66 mul, 41 div, 0 sin/cos (167 in all).
+/// Operations: 71 add/sub, 66 mul, 41 div, 0 sin/cos (178 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -99,20 +106,31 @@ Constants<S> constants(const Params<S>& p) {
   const S t10 = p.b2 * p.b2;
   const S t11 = p.l2 * p.l2;
   const S t12 = p.l1 * p.m0;
-  const S t13 = p.l1 * p.g;
-  const S t14 = p.m0 * t13;
-  const S t15 = p.m1 * t13;
-  const S t16 = p.m1 * p.b1 * p.g;
-  const S t17 = p.l2 * p.g;
-  const S t18 = t11 * (S(1) / S(2));
-  const S t19 = t2 * (S(1) / S(2));
-  const S t20 = p.R * t0;
-  const S t21 = t4 * p.l2;
+  const S t13 = t12 / t0;
+  const S t14 = p.l1 * p.g;
+  const S t15 = p.m0 * t14;
+  const S t16 = t15 / p.R;
+  const S t17 = p.m1 * t14;
+  const S t18 = t17 / p.R;
+  const S t19 = p.m1 * p.b1 * p.g;
+  const S t20 = t19 / p.R;
+  const S t21 = p.l2 * p.g;
   const S t22 = p.m0 * t21;
   const S t23 = p.m1 * t21;
-  const S t24 = p.m1 * t3 * p.l2;
-  const S t25 = p.l1 / p.R;
-  const S t26 = p.l1 / t0;
+  const S t24 = p.m2 * t21;
+  const S t25 = p.m2 * p.b2 * p.g;
+  const S t26 = t11 * (S(1) / S(2));
+  const S t27 = t2 * (S(1) / S(2));
+  const S t28 = p.R * t0;
+  const S t29 = t5 / t0;
+  const S t30 = t4 * p.l2;
+  const S t31 = p.m0 * t30;
+  const S t32 = p.m1 * t30;
+  const S t33 = p.m1 * t3 * p.l2;
+  const S t34 = -p.l2;
+  const S t35 = -p.l1;
+  const S t36 = p.l1 / p.R;
+  const S t37 = p.l1 / t0;
   k.k0 = S(1) / p.R;
   k.k1 = p.beta;
   k.k2 = -(p.I1 / t0) - t1 * p.m1 / t0 - t2 * p.m0 / t0 - p.m1 * t2 / t0 - p.m0 + p.m1 * p.l1 * t3 / t0;
@@ -120,31 +138,38 @@ Constants<S> constants(const Params<S>& p) {
   k.k4 = p.m0 * p.l2;
   k.k5 = -(t7 / p.R) - t8 / p.R + t9 / p.R;
   k.k6 = -p.I2 - t10 * p.m2 - p.m0 * t11 - p.m1 * t11 - p.m2 * t11 + p.m2 * p.l2 * S(2) * p.b2;
-  k.k7 = t12 / t0;
-  k.k8 = -(t7 / t0) - t8 / t0 + t9 / t0;
-  k.k9 = -(t14 / p.R) - t15 / p.R + t16 / p.R;
-  k.k10 = -(p.m0 * t17) - p.m1 * t17 - p.m2 * t17 + p.m2 * p.b2 * p.g;
-  k.k11 = -(p.m2 * p.l2 * p.b2) + p.I2 * (S(1) / S(2)) + p.m2 * t10 * (S(1) / S(2)) + p.m0 * t18 + p.m1 * t18 + p.m2 * t18;
-  k.k12 = -(p.m1 * p.b1 * p.l1 / t0) + p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m0 * t19 / t0 + p.m1 * t19 / t0 + p.m0 * (S(1) / S(2));
-  k.k13 = t12 / p.R;
-  k.k14 = p.m0 * p.R * p.g;
-  k.k15 = t16 + -t14 - t15;
-  k.k16 = -(t14 / t0) - t15 / t0 + t16 / t0;
-  k.k17 = t12 / t20;
-  k.k18 = t5 / t0;
-  k.k19 = -(t22 / p.R) - t23 / p.R + t24 / p.R;
-  k.k20 = p.m0 * S(2) * p.l2;
-  k.k21 = -(t7 / t20) - t8 / t20 + t9 / t20;
-  k.k22 = -(t22 / t0) - t23 / t0 + t24 / t0;
-  k.k23 = p.b2 + -p.l2;
-  k.k24 = p.l2;
-  k.k25 = p.b1 + -p.l1;
-  k.k26 = p.l1;
-  k.k27 = p.R;
-  k.k28 = -t25 + p.b1 / p.R;
-  k.k29 = -t26 + p.b1 / t0;
-  k.k30 = t25;
-  k.k31 = t26;
+  k.k7 = t13;
+  k.k8 = -t13;
+  k.k9 = -(t7 / t0) - t8 / t0 + t9 / t0;
+  k.k10 = -t16 - t18 + t20;
+  k.k11 = t18 + t16 + -t20;
+  k.k12 = -t22 - t23 - t24 + t25;
+  k.k13 = t24 + t23 + t22 + -t25;
+  k.k14 = -(p.m2 * p.l2 * p.b2) + p.I2 * (S(1) / S(2)) + p.m2 * t10 * (S(1) / S(2)) + p.m0 * t26 + p.m1 * t26 + p.m2 * t26;
+  k.k15 = -(p.m1 * p.b1 * p.l1 / t0) + p.I1 * (S(1) / S(2)) / t0 + p.m1 * t1 * (S(1) / S(2)) / t0 + p.m0 * t27 / t0 + p.m1 * t27 / t0 + p.m0 * (S(1) / S(2));
+  k.k16 = t12 / p.R;
+  k.k17 = p.m0 * p.R * p.g;
+  k.k18 = t19 + -t15 - t17;
+  k.k19 = -(t15 / t0) - t17 / t0 + t19 / t0;
+  k.k20 = t12 / t28;
+  k.k21 = t29;
+  k.k22 = -t29;
+  k.k23 = -(t31 / p.R) - t32 / p.R + t33 / p.R;
+  k.k24 = p.m0 * S(2) * p.l2;
+  k.k25 = -(t7 / t28) - t8 / t28 + t9 / t28;
+  k.k26 = -(t31 / t0) - t32 / t0 + t33 / t0;
+  k.k27 = p.b2 + t34;
+  k.k28 = p.l2;
+  k.k29 = p.b1 + t35;
+  k.k30 = p.l1;
+  k.k31 = t35;
+  k.k32 = p.R;
+  k.k33 = p.l2 + -p.b2;
+  k.k34 = -t36 + p.b1 / p.R;
+  k.k35 = -t37 + p.b1 / t0;
+  k.k36 = t36;
+  k.k37 = t37;
+  k.k38 = t34;
   return k;
 }
 
@@ -169,7 +194,7 @@ Matrix<S> H(const Constants<S>& k, const Vector<S>& q) {
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq.
-/// Operations: 5 add/sub, 12 mul, 0 div, 4 sin/cos (21 in all).
+/// Operations: 4 add/sub, 12 mul, 0 div, 4 sin/cos (20 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -180,15 +205,15 @@ Vector<S> c(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t2 = cos(q(1));
   const S t3 = cos(t0);
   const S t4 = sin(q(1));
-  const S t5 = t1 * t2 - t3 * t4;
-  const S t6 = qd(0) * qd(0);
-  out(0) = -((t5 * k.k5 + t4 * k.k4) * qd(1) * qd(1) + t1 * k.k7 * t6);
-  out(1) = t6 * t5 * k.k8;
+  const S t5 = qd(0) * qd(0);
+  const S t6 = t1 * t2 - t3 * t4;
+  out(0) = t5 * t1 * k.k8 - (t6 * k.k5 + t4 * k.k4) * qd(1) * qd(1);
+  out(1) = t5 * t6 * k.k9;
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric.
-/// Operations: 5 add/sub, 10 mul, 0 div, 4 sin/cos (19 in all).
+/// Operations: 4 add/sub, 10 mul, 0 div, 4 sin/cos (18 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   using std::cos;
@@ -200,15 +225,15 @@ Matrix<S> C(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t3 = cos(t0);
   const S t4 = sin(q(1));
   const S t5 = t1 * t2 - t3 * t4;
-  out(0, 0) = -(k.k7 * t1 * qd(0));
+  out(0, 0) = t1 * qd(0) * k.k8;
   out(0, 1) = -(qd(1) * (t5 * k.k5 + t4 * k.k4));
-  out(1, 0) = k.k8 * t5 * qd(0);
+  out(1, 0) = k.k9 * t5 * qd(0);
   out(1, 1) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq.
-/// Operations: 3 add/sub, 3 mul, 0 div, 2 sin/cos (8 in all).
+/// Operations: 1 add/sub, 3 mul, 0 div, 2 sin/cos (6 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
@@ -216,13 +241,13 @@ Vector<S> G(const Constants<S>& k, const Vector<S>& q) {
   Vector<S> out;
   const S t0 = sin(q(0) * k.k0 + k.k1);
   const S t1 = sin(q(1));
-  out(0) = -(t0 * k.k9);
-  out(1) = -(t1 * k.k10);
+  out(0) = t0 * k.k11;
+  out(1) = t1 * k.k13;
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics).
-/// Operations: 11 add/sub, 19 mul, 0 div, 4 sin/cos (34 in all).
+/// Operations: 8 add/sub, 19 mul, 0 div, 4 sin/cos (31 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   using std::cos;
@@ -233,16 +258,16 @@ void dynamics(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Ma
   const S t3 = sin(t0);
   const S t4 = sin(q(1));
   const S t5 = t2 * k.k4 - (t3 * t4 + t1 * t2) * k.k5;
-  const S t6 = t3 * t2 - t1 * t4;
-  const S t7 = qd(0) * qd(0);
+  const S t6 = qd(0) * qd(0);
+  const S t7 = t3 * t2 - t1 * t4;
   H(0, 0) = t1 * k.k3 - k.k2;
   H(0, 1) = t5;
   H(1, 0) = t5;
   H(1, 1) = -k.k6;
-  c(0) = -((t6 * k.k5 + t4 * k.k4) * qd(1) * qd(1) + t3 * k.k7 * t7);
-  c(1) = t7 * t6 * k.k8;
-  G(0) = -(t3 * k.k9);
-  G(1) = -(t4 * k.k10);
+  c(0) = t6 * t3 * k.k8 - (t7 * k.k5 + t4 * k.k4) * qd(1) * qd(1);
+  c(1) = t6 * t7 * k.k9;
+  G(0) = t3 * k.k11;
+  G(1) = t4 * k.k13;
 }
 
 /// Kinetic energy T(q, q') by (9).
@@ -257,7 +282,7 @@ S T(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
   const S t2 = cos(t1);
   const S t3 = sin(t1);
   const S t4 = sin(q(1));
-  out = qd(0) * (qd(1) * (t0 * (k.k4 - t2 * k.k5) - k.k5 * t3 * t4) + qd(0) * (k.k12 + t2 * k.k13)) + k.k11 * qd(1) * qd(1);
+  out = qd(0) * (qd(1) * (t0 * (k.k4 - t2 * k.k5) - k.k5 * t3 * t4) + qd(0) * (k.k15 + t2 * k.k16)) + k.k14 * qd(1) * qd(1);
   return out;
 }
 
@@ -270,12 +295,12 @@ S P(const Constants<S>& k, const Vector<S>& q) {
   S out;
   const S t0 = cos(q(0) * k.k0 + k.k1);
   const S t1 = cos(q(1));
-  out = t0 * k.k15 + t1 * k.k10 - k.k14;
+  out = t0 * k.k18 + t1 * k.k12 - k.k17;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H).
-/// Operations: 26 add/sub, 46 mul, 0 div, 4 sin/cos (76 in all).
+/// Operations: 25 add/sub, 46 mul, 0 div, 4 sin/cos (75 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   using std::cos;
@@ -293,21 +318,21 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Vector<S>& q, const
   const S t10 = t9 * k.k5 + t4 * k.k4;
   const S t11 = qd(1) * qd(1);
   const S t12 = qd(0) * qd(0);
-  const S t13 = t6 * k.k8;
-  tau(0) = qdd(0) * (t1 * k.k3 - k.k2) + qdd(1) * t8 - t10 * t11 - t3 * (k.k9 + k.k7 * t12);
-  tau(1) = qdd(0) * t8 + t12 * t9 * k.k8 - qdd(1) * k.k6 - t4 * k.k10;
-  tau_q(0, 0) = k.k8 * t9 * qdd(1) - k.k18 * t3 * qdd(0) - t11 * t13 - t1 * (k.k16 + t12 * k.k17);
-  tau_qd(0, 0) = -(k.k18 * t3 * qd(0));
+  const S t13 = t6 * k.k9;
+  tau(0) = qdd(0) * (t1 * k.k3 - k.k2) + qdd(1) * t8 - t10 * t11 - t3 * (k.k10 + k.k7 * t12);
+  tau(1) = qdd(0) * t8 + t12 * t9 * k.k9 - qdd(1) * k.k6 - t4 * k.k12;
+  tau_q(0, 0) = k.k9 * t9 * qdd(1) - k.k21 * t3 * qdd(0) - t11 * t13 - t1 * (k.k19 + t12 * k.k20);
+  tau_qd(0, 0) = t3 * qd(0) * k.k22;
   tau_q(0, 1) = t11 * (t7 - t5) - qdd(1) * t10;
-  tau_qd(0, 1) = -(qd(1) * (t9 * k.k19 + t4 * k.k20));
-  tau_q(1, 0) = t12 * t6 * k.k21 + k.k8 * t9 * qdd(0);
-  tau_qd(1, 0) = k.k22 * t9 * qd(0);
-  tau_q(1, 1) = -(qdd(0) * t10 + t12 * t13 + t2 * k.k10);
+  tau_qd(0, 1) = -(qd(1) * (t9 * k.k23 + t4 * k.k24));
+  tau_q(1, 0) = t12 * t6 * k.k25 + k.k9 * t9 * qdd(0);
+  tau_qd(1, 0) = k.k26 * t9 * qd(0);
+  tau_q(1, 1) = -(qdd(0) * t10 + t12 * t13 + t2 * k.k12);
   tau_qd(1, 1) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up.
-/// Operations: 9 add/sub, 9 mul, 0 div, 4 sin/cos (22 in all).
+/// Operations: 7 add/sub, 9 mul, 0 div, 4 sin/cos (20 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
@@ -318,19 +343,19 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t2 = q(0) * k.k0 + k.k1;
   const S t3 = sin(t2);
   const S t4 = cos(t2);
-  const S t5 = t0 * k.k24;
-  const S t6 = t1 * k.k24;
-  out(0, 0) = t0 * k.k23;
-  out(1, 0) = t1 * k.k23;
-  out(0, 1) = t3 * k.k25 - t5;
-  out(1, 1) = t4 * k.k25 - t6;
-  out(0, 2) = -(t3 * k.k26 + q(0) + t5);
-  out(1, 2) = -(t4 * k.k26 + t6 + k.k27);
+  const S t5 = t0 * k.k28;
+  const S t6 = t1 * k.k28;
+  out(0, 0) = t0 * k.k27;
+  out(1, 0) = t1 * k.k27;
+  out(0, 1) = t3 * k.k29 - t5;
+  out(1, 1) = t4 * k.k29 - t6;
+  out(0, 2) = t3 * k.k31 - (q(0) + t5);
+  out(1, 2) = t4 * k.k31 - (t6 + k.k32);
   return out;
 }
 
 /// Accelerations of the centres of mass.
-/// Operations: 15 add/sub, 32 mul, 0 div, 4 sin/cos (51 in all).
+/// Operations: 14 add/sub, 32 mul, 0 div, 4 sin/cos (50 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   using std::cos;
@@ -344,21 +369,21 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Vector<S>& q, const
   const S t5 = t0 * qdd(1);
   const S t6 = qd(1) * qd(1);
   const S t7 = t1 * qdd(1);
-  const S t8 = t6 * t1 * k.k24 - t5 * k.k24;
+  const S t8 = t6 * t1 * k.k28 - t5 * k.k28;
   const S t9 = qd(0) * qd(0);
-  const S t10 = t6 * t0 * k.k24 + t7 * k.k24;
+  const S t10 = t6 * t0 * k.k28 + t7 * k.k28;
   const S t11 = t4 * qdd(0);
-  out(0, 0) = k.k23 * t5 - t1 * k.k23 * t6;
-  out(1, 0) = -(t6 * t0 * k.k23 + k.k23 * t7);
-  out(0, 1) = k.k28 * t3 * qdd(0) + t8 - t4 * k.k29 * t9;
-  out(1, 1) = t10 - t9 * t3 * k.k29 - k.k28 * t11;
-  out(0, 2) = t8 + t9 * t4 * k.k31 - qdd(0) * (t3 * k.k30 + S(1));
-  out(1, 2) = t11 * k.k30 + t10 + t9 * t3 * k.k31;
+  out(0, 0) = k.k27 * t5 - t1 * k.k27 * t6;
+  out(1, 0) = t6 * t0 * k.k33 - k.k27 * t7;
+  out(0, 1) = k.k34 * t3 * qdd(0) + t8 - t4 * k.k35 * t9;
+  out(1, 1) = t10 - t9 * t3 * k.k35 - k.k34 * t11;
+  out(0, 2) = t8 + t9 * t4 * k.k37 - qdd(0) * (t3 * k.k36 + S(1));
+  out(1, 2) = t11 * k.k36 + t10 + t9 * t3 * k.k37;
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order).
-/// Operations: 13 add/sub, 5 mul, 0 div, 4 sin/cos (22 in all).
+/// Operations: 7 add/sub, 5 mul, 0 div, 4 sin/cos (16 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   using std::cos;
@@ -369,18 +394,18 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   const S t2 = q(0) * k.k0 + k.k1;
   const S t3 = sin(t2);
   const S t4 = cos(t2);
-  const S t5 = t0 * k.k24;
-  const S t6 = t1 * k.k24;
-  const S t7 = t3 * k.k26;
-  const S t8 = t4 * k.k26;
+  const S t5 = t0 * k.k38;
+  const S t6 = t1 * k.k38;
+  const S t7 = t3 * k.k30;
+  const S t8 = t4 * k.k30;
   out(0, 0) = S(0);
   out(1, 0) = S(0);
-  out(0, 1) = -t5;
-  out(1, 1) = -t6;
-  out(0, 2) = -(t5 + t7);
-  out(1, 2) = -(t6 + t8);
-  out(0, 3) = -(t7 + q(0) + t5);
-  out(1, 3) = -(t8 + t6 + k.k27);
+  out(0, 1) = t5;
+  out(1, 1) = t6;
+  out(0, 2) = t5 - t7;
+  out(1, 2) = t6 - t8;
+  out(0, 3) = t5 - (q(0) + t7);
+  out(1, 3) = t6 - (t8 + k.k32);
   return out;
 }
 
@@ -432,7 +457,7 @@ Matrix<S> H(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
 }
 
 /// Coriolis and centrifugal vector c(q, q') = H'(q) q' - dT/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 4 add/sub, 11 mul, 0 div, 0 sin/cos (15 in all).
+/// Operations: 3 add/sub, 11 mul, 0 div, 0 sin/cos (14 in all).
 template <class S>
 Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Vector<S> out;
@@ -440,15 +465,15 @@ Vector<S> c(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S s_shankR = tr.s[0];
   const S c_th2R = tr.c[1];
   const S s_th2R = tr.s[1];
-  const S t0 = s_shankR * c_th2R - c_shankR * s_th2R;
-  const S t1 = qd(0) * qd(0);
-  out(0) = -((t0 * k.k5 + s_th2R * k.k4) * qd(1) * qd(1) + s_shankR * k.k7 * t1);
-  out(1) = t1 * t0 * k.k8;
+  const S t0 = qd(0) * qd(0);
+  const S t1 = s_shankR * c_th2R - c_shankR * s_th2R;
+  out(0) = t0 * s_shankR * k.k8 - (t1 * k.k5 + s_th2R * k.k4) * qd(1) * qd(1);
+  out(1) = t0 * t1 * k.k9;
   return out;
 }
 
 /// Christoffel matrix C(q, q'): C q' = c and H' - 2C is skew-symmetric. (The sines and cosines from trig(k, q).)
-/// Operations: 4 add/sub, 9 mul, 0 div, 0 sin/cos (13 in all).
+/// Operations: 3 add/sub, 9 mul, 0 div, 0 sin/cos (12 in all).
 template <class S>
 Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
   Matrix<S> out;
@@ -457,27 +482,27 @@ Matrix<S> C(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vec
   const S c_th2R = tr.c[1];
   const S s_th2R = tr.s[1];
   const S t0 = s_shankR * c_th2R - c_shankR * s_th2R;
-  out(0, 0) = -(k.k7 * s_shankR * qd(0));
+  out(0, 0) = s_shankR * qd(0) * k.k8;
   out(0, 1) = -(qd(1) * (t0 * k.k5 + s_th2R * k.k4));
-  out(1, 0) = k.k8 * t0 * qd(0);
+  out(1, 0) = k.k9 * t0 * qd(0);
   out(1, 1) = S(0);
   return out;
 }
 
 /// Gravity vector G(q) = dP/dq. (The sines and cosines from trig(k, q).)
-/// Operations: 2 add/sub, 2 mul, 0 div, 0 sin/cos (4 in all).
+/// Operations: 0 add/sub, 2 mul, 0 div, 0 sin/cos (2 in all).
 template <class S>
 Vector<S> G(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Vector<S> out;
   const S s_shankR = tr.s[0];
   const S s_th2R = tr.s[1];
-  out(0) = -(s_shankR * k.k9);
-  out(1) = -(s_th2R * k.k10);
+  out(0) = s_shankR * k.k11;
+  out(1) = s_th2R * k.k13;
   return out;
 }
 
 /// H, c and G together, sharing all common work (the inner loop of inverse and forward dynamics). (The sines and cosines from trig(k, q).)
-/// Operations: 10 add/sub, 18 mul, 0 div, 0 sin/cos (28 in all).
+/// Operations: 7 add/sub, 18 mul, 0 div, 0 sin/cos (25 in all).
 template <class S>
 void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, Matrix<S>& H, Vector<S>& c, Vector<S>& G) {
   const S c_shankR = tr.c[0];
@@ -485,16 +510,16 @@ void dynamics(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const V
   const S c_th2R = tr.c[1];
   const S s_th2R = tr.s[1];
   const S t0 = c_th2R * k.k4 - (s_shankR * s_th2R + c_shankR * c_th2R) * k.k5;
-  const S t1 = s_shankR * c_th2R - c_shankR * s_th2R;
-  const S t2 = qd(0) * qd(0);
+  const S t1 = qd(0) * qd(0);
+  const S t2 = s_shankR * c_th2R - c_shankR * s_th2R;
   H(0, 0) = c_shankR * k.k3 - k.k2;
   H(0, 1) = t0;
   H(1, 0) = t0;
   H(1, 1) = -k.k6;
-  c(0) = -((t1 * k.k5 + s_th2R * k.k4) * qd(1) * qd(1) + s_shankR * k.k7 * t2);
-  c(1) = t2 * t1 * k.k8;
-  G(0) = -(s_shankR * k.k9);
-  G(1) = -(s_th2R * k.k10);
+  c(0) = t1 * s_shankR * k.k8 - (t2 * k.k5 + s_th2R * k.k4) * qd(1) * qd(1);
+  c(1) = t1 * t2 * k.k9;
+  G(0) = s_shankR * k.k11;
+  G(1) = s_th2R * k.k13;
 }
 
 /// Kinetic energy T(q, q') by (9). (The sines and cosines from trig(k, q).)
@@ -506,7 +531,7 @@ S T(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   const S c_shankR = tr.c[0];
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
-  out = qd(0) * (qd(1) * (c_th2R * (k.k4 - c_shankR * k.k5) - k.k5 * s_shankR * s_th2R) + qd(0) * (k.k12 + c_shankR * k.k13)) + k.k11 * qd(1) * qd(1);
+  out = qd(0) * (qd(1) * (c_th2R * (k.k4 - c_shankR * k.k5) - k.k5 * s_shankR * s_th2R) + qd(0) * (k.k15 + c_shankR * k.k16)) + k.k14 * qd(1) * qd(1);
   return out;
 }
 
@@ -517,12 +542,12 @@ S P(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& 
   S out;
   const S c_shankR = tr.c[0];
   const S c_th2R = tr.c[1];
-  out = c_shankR * k.k15 + c_th2R * k.k10 - k.k14;
+  out = c_shankR * k.k18 + c_th2R * k.k12 - k.k17;
   return out;
 }
 
 /// Inverse dynamics tau = H q'' + c + G and its Jacobians d tau/dq, d tau/dq' (d tau/dq'' is H). (The sines and cosines from trig(k, q).)
-/// Operations: 25 add/sub, 45 mul, 0 div, 0 sin/cos (70 in all).
+/// Operations: 24 add/sub, 45 mul, 0 div, 0 sin/cos (69 in all).
 template <class S>
 void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd, Vector<S>& tau, Matrix<S>& tau_q, Matrix<S>& tau_qd) {
   const S c_shankR = tr.c[0];
@@ -537,21 +562,21 @@ void inverse_dynamics_jacobians(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S t5 = t4 * k.k5 + s_th2R * k.k4;
   const S t6 = qd(1) * qd(1);
   const S t7 = qd(0) * qd(0);
-  const S t8 = t1 * k.k8;
-  tau(0) = qdd(0) * (c_shankR * k.k3 - k.k2) + qdd(1) * t3 - t5 * t6 - s_shankR * (k.k9 + k.k7 * t7);
-  tau(1) = qdd(0) * t3 + t7 * t4 * k.k8 - qdd(1) * k.k6 - s_th2R * k.k10;
-  tau_q(0, 0) = k.k8 * t4 * qdd(1) - k.k18 * s_shankR * qdd(0) - t6 * t8 - c_shankR * (k.k16 + t7 * k.k17);
-  tau_qd(0, 0) = -(k.k18 * s_shankR * qd(0));
+  const S t8 = t1 * k.k9;
+  tau(0) = qdd(0) * (c_shankR * k.k3 - k.k2) + qdd(1) * t3 - t5 * t6 - s_shankR * (k.k10 + k.k7 * t7);
+  tau(1) = qdd(0) * t3 + t7 * t4 * k.k9 - qdd(1) * k.k6 - s_th2R * k.k12;
+  tau_q(0, 0) = k.k9 * t4 * qdd(1) - k.k21 * s_shankR * qdd(0) - t6 * t8 - c_shankR * (k.k19 + t7 * k.k20);
+  tau_qd(0, 0) = s_shankR * qd(0) * k.k22;
   tau_q(0, 1) = t6 * (t2 - t0) - qdd(1) * t5;
-  tau_qd(0, 1) = -(qd(1) * (t4 * k.k19 + s_th2R * k.k20));
-  tau_q(1, 0) = t7 * t1 * k.k21 + k.k8 * t4 * qdd(0);
-  tau_qd(1, 0) = k.k22 * t4 * qd(0);
-  tau_q(1, 1) = -(qdd(0) * t5 + t7 * t8 + c_th2R * k.k10);
+  tau_qd(0, 1) = -(qd(1) * (t4 * k.k23 + s_th2R * k.k24));
+  tau_q(1, 0) = t7 * t1 * k.k25 + k.k9 * t4 * qdd(0);
+  tau_qd(1, 0) = k.k26 * t4 * qd(0);
+  tau_q(1, 1) = -(qdd(0) * t5 + t7 * t8 + c_th2R * k.k12);
   tau_qd(1, 1) = S(0);
 }
 
 /// Centres of mass of the bodies (columns in kBodyNames order), x forward, y up. (The sines and cosines from trig(k, q).)
-/// Operations: 8 add/sub, 8 mul, 0 div, 0 sin/cos (16 in all).
+/// Operations: 6 add/sub, 8 mul, 0 div, 0 sin/cos (14 in all).
 template <class S>
 BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   BodyPoints<S> out;
@@ -559,19 +584,19 @@ BodyPoints<S> com_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_un
   const S c_shankR = tr.c[0];
   const S s_th2R = tr.s[1];
   const S c_th2R = tr.c[1];
-  const S t0 = s_th2R * k.k24;
-  const S t1 = c_th2R * k.k24;
-  out(0, 0) = s_th2R * k.k23;
-  out(1, 0) = c_th2R * k.k23;
-  out(0, 1) = s_shankR * k.k25 - t0;
-  out(1, 1) = c_shankR * k.k25 - t1;
-  out(0, 2) = -(s_shankR * k.k26 + q(0) + t0);
-  out(1, 2) = -(c_shankR * k.k26 + t1 + k.k27);
+  const S t0 = s_th2R * k.k28;
+  const S t1 = c_th2R * k.k28;
+  out(0, 0) = s_th2R * k.k27;
+  out(1, 0) = c_th2R * k.k27;
+  out(0, 1) = s_shankR * k.k29 - t0;
+  out(1, 1) = c_shankR * k.k29 - t1;
+  out(0, 2) = s_shankR * k.k31 - (q(0) + t0);
+  out(1, 2) = c_shankR * k.k31 - (t1 + k.k32);
   return out;
 }
 
 /// Accelerations of the centres of mass. (The sines and cosines from trig(k, q).)
-/// Operations: 14 add/sub, 31 mul, 0 div, 0 sin/cos (45 in all).
+/// Operations: 13 add/sub, 31 mul, 0 div, 0 sin/cos (44 in all).
 template <class S>
 BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
   BodyPoints<S> out;
@@ -582,40 +607,40 @@ BodyPoints<S> com_accelerations(const Constants<S>& k, const Trig<S>& tr, [[mayb
   const S t0 = c_th2R * qdd(1);
   const S t1 = qd(1) * qd(1);
   const S t2 = s_th2R * qdd(1);
-  const S t3 = t1 * s_th2R * k.k24 - t0 * k.k24;
+  const S t3 = t1 * s_th2R * k.k28 - t0 * k.k28;
   const S t4 = qd(0) * qd(0);
-  const S t5 = t1 * c_th2R * k.k24 + t2 * k.k24;
+  const S t5 = t1 * c_th2R * k.k28 + t2 * k.k28;
   const S t6 = s_shankR * qdd(0);
-  out(0, 0) = k.k23 * t0 - s_th2R * k.k23 * t1;
-  out(1, 0) = -(t1 * c_th2R * k.k23 + k.k23 * t2);
-  out(0, 1) = k.k28 * c_shankR * qdd(0) + t3 - s_shankR * k.k29 * t4;
-  out(1, 1) = t5 - t4 * c_shankR * k.k29 - k.k28 * t6;
-  out(0, 2) = t3 + t4 * s_shankR * k.k31 - qdd(0) * (c_shankR * k.k30 + S(1));
-  out(1, 2) = t6 * k.k30 + t5 + t4 * c_shankR * k.k31;
+  out(0, 0) = k.k27 * t0 - s_th2R * k.k27 * t1;
+  out(1, 0) = t1 * c_th2R * k.k33 - k.k27 * t2;
+  out(0, 1) = k.k34 * c_shankR * qdd(0) + t3 - s_shankR * k.k35 * t4;
+  out(1, 1) = t5 - t4 * c_shankR * k.k35 - k.k34 * t6;
+  out(0, 2) = t3 + t4 * s_shankR * k.k37 - qdd(0) * (c_shankR * k.k36 + S(1));
+  out(1, 2) = t6 * k.k36 + t5 + t4 * c_shankR * k.k37;
   return out;
 }
 
 /// The named points of the model file that move with this model (columns in kPointNames order). (The sines and cosines from trig(k, q).)
-/// Operations: 12 add/sub, 4 mul, 0 div, 0 sin/cos (16 in all).
+/// Operations: 6 add/sub, 4 mul, 0 div, 0 sin/cos (10 in all).
 template <class S>
 Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   Points<S> out;
-  const S s_shankR = tr.s[0];
   const S c_shankR = tr.c[0];
-  const S s_th2R = tr.s[1];
+  const S s_shankR = tr.s[0];
   const S c_th2R = tr.c[1];
-  const S t0 = s_th2R * k.k24;
-  const S t1 = c_th2R * k.k24;
-  const S t2 = s_shankR * k.k26;
-  const S t3 = c_shankR * k.k26;
+  const S s_th2R = tr.s[1];
+  const S t0 = s_th2R * k.k38;
+  const S t1 = c_th2R * k.k38;
+  const S t2 = s_shankR * k.k30;
+  const S t3 = c_shankR * k.k30;
   out(0, 0) = S(0);
   out(1, 0) = S(0);
-  out(0, 1) = -t0;
-  out(1, 1) = -t1;
-  out(0, 2) = -(t0 + t2);
-  out(1, 2) = -(t1 + t3);
-  out(0, 3) = -(t2 + q(0) + t0);
-  out(1, 3) = -(t3 + t1 + k.k27);
+  out(0, 1) = t0;
+  out(1, 1) = t1;
+  out(0, 2) = t0 - t2;
+  out(1, 2) = t1 - t3;
+  out(0, 3) = t0 - (q(0) + t2);
+  out(1, 3) = t1 - (t3 + k.k32);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "bipedgen/codegen/constant_pool.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,6 +42,21 @@ Signed ConstantPool::intern(const ex& parameter_expression, Dag& dag) {
     constants_.push_back({"k" + std::to_string(constants_.size()), e});
   }
   return {sign, dag.leaf("k." + constants_[hit->second].name)};
+}
+
+int ConstantPool::negated(const std::string& leaf, Dag& dag) {
+  const std::string prefix = "k.";
+  if (leaf.rfind(prefix, 0) != 0) return -1;
+  const auto named = std::find_if(constants_.begin(), constants_.end(), [&](const NamedConstant& c) { return prefix + c.name == leaf; });
+  if (named == constants_.end()) return -1;
+  const ex e = expand(-named->value);
+  const std::string text = to_text(e);  // leads with '-' where intern() keeps none: no clash
+  auto hit = by_text_.find(text);
+  if (hit == by_text_.end()) {
+    hit = by_text_.emplace(text, constants_.size()).first;
+    constants_.push_back({"k" + std::to_string(constants_.size()), e});
+  }
+  return dag.leaf(prefix + constants_[hit->second].name);
 }
 
 }  // namespace bipedgen::codegen

@@ -128,6 +128,34 @@ Signed PolynomialEmitter::emit_signed(const ex& polynomial) {
   return horner(terms);
 }
 
-int PolynomialEmitter::emit(const ex& polynomial) { return to_node(dag_, emit_signed(polynomial)); }
+int PolynomialEmitter::with_negated_constant(int node) {
+  const Node n = dag_.node(node);
+  if (n.op != Op::mul) return -1;
+  for (const auto& [factor, other] : {std::pair{n.b, n.a}, std::pair{n.a, n.b}}) {
+    const Node f = dag_.node(factor);
+    // a constant factor, or one inside a factor that is itself a product
+    const int negated_factor = f.op == Op::leaf ? pool_.negated(f.text, dag_) : with_negated_constant(factor);
+    if (negated_factor >= 0) return dag_.mul(other, negated_factor);
+  }
+  return -1;
+}
+
+int PolynomialEmitter::negated(int node) {
+  const Node n = dag_.node(node);
+  if (n.op == Op::neg) return n.a;
+  if (n.op == Op::sub) return dag_.sub(n.b, n.a);  // -(a - b) = b - a
+  if (const int m = with_negated_constant(node); m >= 0) return m;
+  if (n.op == Op::add) {  // -(a + b) = (-a) - b where -a takes the sign into a constant
+    if (const int a = with_negated_constant(n.a); a >= 0) return dag_.sub(a, n.b);
+    if (const int b = with_negated_constant(n.b); b >= 0) return dag_.sub(b, n.a);
+  }
+  return dag_.neg(node);
+}
+
+int PolynomialEmitter::emit(const ex& polynomial) {
+  const Signed s = emit_signed(polynomial);
+  if (s.sign > 0 || s.node < 0) return to_node(dag_, s);
+  return negated(s.node);
+}
 
 }  // namespace bipedgen::codegen

@@ -27,6 +27,9 @@ class ConstantPool {
  public:
   // The coefficient as a DAG leaf referring to a constant (or a literal).
   Signed intern(const GiNaC::ex& parameter_expression, Dag& dag);
+  // The leaf of the constant with the opposite value of the constant leaf `leaf` ("k.k3"), as a
+  // constant of its own (its value keeps the sign), or -1 when `leaf` names no constant.
+  int negated(const std::string& leaf, Dag& dag);
   [[nodiscard]] const std::vector<NamedConstant>& constants() const { return constants_; }
 
  private:

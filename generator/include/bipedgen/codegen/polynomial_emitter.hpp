@@ -23,7 +23,9 @@ class PolynomialEmitter {
   PolynomialEmitter(Dag& dag, ConstantPool& pool, std::vector<StateVariable> variables)
       : dag_(dag), pool_(pool), variables_(std::move(variables)) {}
 
-  int emit(const GiNaC::ex& polynomial);  // a node with the value
+  // A node with the value; a negative result takes its sign into a constant or a
+  // subtraction where it can (-(a * k) as a * k' with k' = -k, -(a - b) as b - a).
+  int emit(const GiNaC::ex& polynomial);
   Signed emit_signed(const GiNaC::ex& polynomial);
 
  private:
@@ -36,6 +38,8 @@ class PolynomialEmitter {
   Signed sum(const std::vector<Signed>& parts);
   Signed monomial(const Term& t);
   Signed times(int node, const Signed& s);
+  int negated(int node);                      // -node, without a negation where the sign fits elsewhere
+  int with_negated_constant(int node);        // a product with a constant factor k, written with -k; or -1
   int raised(size_t variable, int exponent);  // variable^exponent as a product (hash-consed)
 
   Dag& dag_;
