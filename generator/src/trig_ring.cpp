@@ -229,19 +229,20 @@ std::vector<TrigRing::Harmonic> TrigRing::harmonics_of(const ex& monomial) const
 }
 
 ex TrigRing::to_harmonic(const ex& e) const {
-  // Convert each distinct ring monomial once, then collect by frequency.
-  std::map<std::vector<int>, std::pair<ex, ex>> by_frequency;
+  // Convert each distinct ring monomial once, then collect by frequency (the terms of each
+  // sum gathered first and added once: adding them one by one is quadratic in their number).
+  std::map<std::vector<int>, std::pair<exvector, exvector>> by_frequency;
   for (const auto& [monomial, coefficient] : split_monomials(reduce(e), ring_variables())) {
     for (const Harmonic& h : harmonics_of(monomial)) {
       auto& [a, b] = by_frequency[h.k];
-      a += coefficient * h.cos_coefficient;
-      b += coefficient * h.sin_coefficient;
+      a.push_back(coefficient * h.cos_coefficient);
+      b.push_back(coefficient * h.sin_coefficient);
     }
   }
   ex out = 0;
   for (const auto& [k, ab] : by_frequency) {
     const ex arg = harmonic_term(k);
-    out += expand(ab.first) * cos(arg) + expand(ab.second) * sin(arg);
+    out += expand(add(ab.first)) * cos(arg) + expand(add(ab.second)) * sin(arg);
   }
   return out;
 }

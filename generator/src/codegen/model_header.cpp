@@ -15,6 +15,7 @@
 #include "bipedgen/codegen/polynomial_emitter.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/expression_text.hpp"
+#include "bipedgen/monomial_split.hpp"
 
 namespace bipedgen::codegen {
 using GiNaC::ex;
@@ -273,10 +274,23 @@ class HeaderWriter {
     }
   }
 
-  // A ring polynomial of the derivation in the emitted base angles.
+  // A ring polynomial of the derivation in the emitted base angles, monomial by monomial:
+  // each distinct monomial in the sines and cosines is rewritten and reduced once, and the
+  // coefficients are collected per monomial of the emitted ring (no expansion of products).
   [[nodiscard]] ex emitted(const ex& ring_value) const {
     if (to_emitted_.empty()) return ring_value;
-    return emitted_ring_.reduce(ring_value.subs(to_emitted_, GiNaC::subs_options::no_pattern));
+    std::map<ex, GiNaC::exvector, GiNaC::ex_is_less> by_monomial;  // the terms of each coefficient, added once
+    for (const auto& [monomial, coefficient] : split_monomials(ring_value, ring_.ring_variables())) {
+      auto hit = rewritten_.find(monomial);
+      if (hit == rewritten_.end()) {
+        const ex rewritten = emitted_ring_.reduce(monomial.subs(to_emitted_, GiNaC::subs_options::no_pattern));
+        hit = rewritten_.emplace(monomial, split_monomials(rewritten, emitted_ring_.ring_variables())).first;
+      }
+      for (const auto& [m, k] : hit->second) by_monomial[m].push_back(coefficient * k);
+    }
+    GiNaC::exvector out;
+    for (const auto& [m, terms] : by_monomial) out.push_back(expand(GiNaC::add(terms) * m));
+    return GiNaC::add(out);
   }
 
   // ---- optimised ------------------------------------------------------------
@@ -390,13 +404,26 @@ class HeaderWriter {
   };
 
   // As ring polynomials: products of one sine or cosine per angle, each output by Horner.
-  Form ring_form(const FunctionSpec& f) {
+  // The outputs of a function in the emitted angles, computed once for both forms.
+  struct EmittedValues {
+    std::vector<ex> outputs;
+    std::vector<std::pair<ex, ex>> fractions;
+  };
+  EmittedValues emitted_values(const FunctionSpec& f) const {
+    EmittedValues v;
+    for (const auto& output : f.outputs) v.outputs.push_back(emitted(output.second));
+    for (const auto& fraction : f.fractions) v.fractions.emplace_back(emitted(fraction.second.first), emitted(fraction.second.second));
+    return v;
+  }
+
+  Form ring_form(const FunctionSpec& f, const EmittedValues& v) {
     Form form;
     Dag& dag = form.dag;
     PolynomialEmitter emitter(dag, pool_, state_variables(dag));
-    for (const auto& [target, value] : f.outputs) form.outputs.push_back({target, emitter.emit(emitted(value))});
-    for (const auto& [target, fraction] : f.fractions) {
-      form.outputs.push_back({target, dag.div(emitter.emit(emitted(fraction.first)), emitter.emit(emitted(fraction.second)))});
+    for (size_t i = 0; i < f.outputs.size(); ++i) form.outputs.push_back({f.outputs[i].first, emitter.emit(v.outputs[i])});
+    for (size_t i = 0; i < f.fractions.size(); ++i) {
+      const auto& [top, bottom] = v.fractions[i];
+      form.outputs.push_back({f.fractions[i].first, dag.div(emitter.emit(top), emitter.emit(bottom))});
     }
     form.body = emit_body(dag, form.outputs, "S");
     return form;
@@ -406,7 +433,7 @@ class HeaderWriter {
   // state angles (the paper's form: cos(beta + th1L - th2L)), each sine and cosine of a
   // combination formed once from those of the angles by the angle-sum identities and
   // shared by every output; the coefficients (in q', q'') by Horner.
-  Form harmonic_form(const FunctionSpec& f) {
+  Form harmonic_form(const FunctionSpec& f, const EmittedValues& v) {
     Form form;
     Dag& dag = form.dag;
     const std::vector<StateAngle> angles = state_angles();
@@ -436,12 +463,12 @@ class HeaderWriter {
           return is_sin ? hit->second.s : hit->second.c;
         }
       } replace(state_ring, harmonics);
-      return replace(state_ring.to_harmonic(emitted(ring_value)));
+      return replace(state_ring.to_harmonic(ring_value));
     };
-    for (const auto& [target, value] : f.outputs) values.push_back(to_harmonic(value));
-    for (const auto& [target, fraction] : f.fractions) {
-      values.push_back(to_harmonic(fraction.first));
-      values.push_back(to_harmonic(fraction.second));
+    for (const ex& value : v.outputs) values.push_back(to_harmonic(value));
+    for (const auto& [top, bottom] : v.fractions) {
+      values.push_back(to_harmonic(top));
+      values.push_back(to_harmonic(bottom));
     }
     // the variables: the harmonics (in frequency order), then q, q', q''
     std::vector<StateVariable> variables;
@@ -495,11 +522,12 @@ class HeaderWriter {
 
   // Code generation decides per function: the harmonic form where it takes fewer operations.
   OptimisedFunction optimised_function(const FunctionSpec& f) {
+    const EmittedValues values = emitted_values(f);
     const ConstantPool before = pool_;
-    Form ring = ring_form(f);
+    Form ring = ring_form(f, values);
     const ConstantPool with_ring = pool_;
     pool_ = before;
-    Form harmonic = harmonic_form(f);
+    Form harmonic = harmonic_form(f, values);
     const bool use_harmonic = harmonic.body.ops.total() < ring.body.ops.total();
     if (!use_harmonic) pool_ = with_ring;
     const Form& form = use_harmonic ? harmonic : ring;
@@ -614,9 +642,10 @@ class HeaderWriter {
   std::string robot_ns_;
   ModelFunctions catalogue_;
   ConstantPool pool_;
-  TrigRing emitted_ring_;                                   // the base angles of the emitted code
-  GiNaC::exmap to_emitted_;                                 // s_th1L -> s_shankL c_beta - c_shankL s_beta, ...
-  std::map<std::string, std::string> emitted_definitions_;  // shankL -> "beta + th1L"
+  TrigRing emitted_ring_;                                           // the base angles of the emitted code
+  GiNaC::exmap to_emitted_;                                         // s_th1L -> s_shankL c_beta - c_shankL s_beta, ...
+  std::map<std::string, std::string> emitted_definitions_;          // shankL -> "beta + th1L"
+  mutable std::map<ex, MonomialMap, GiNaC::ex_is_less> rewritten_;  // a monomial of the derivation in the emitted angles
 };
 
 }  // namespace
