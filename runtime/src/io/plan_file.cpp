@@ -37,7 +37,7 @@ class RowReader {
  public:
   RowReader(const std::string& file, const std::array<std::string, kColumns>& names) : file_(file), names_(names) {}
 
-  WalkSample sample(const Row& row, int line) const {
+  [[nodiscard]] WalkSample sample(const Row& row, int line) const {
     size_t c = 0;
     WalkSample s{};
     s.t = number(row, line, c++);
@@ -64,7 +64,7 @@ class RowReader {
   [[noreturn]] void fail(int line, const std::string& problem) const { throw bipedgen::InputError(file_, "", line, problem); }
 
  private:
-  double number(const Row& row, int line, size_t column) const {
+  [[nodiscard]] double number(const Row& row, int line, size_t column) const {
     const bipedgen::NumberReading r = bipedgen::read_number(row[column]);
     if (!r.value) fail(line, column, r.problem);
     return *r.value;

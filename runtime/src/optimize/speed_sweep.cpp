@@ -25,6 +25,7 @@ std::vector<double> sweep_speeds(const std::string& range, const char* option) {
   const double count = std::floor((to - from) / step + 1e-9) + 1;  // in floating point: no overflow
   if (count > kMaxSweepSpeeds) fail(fmt::format("{:.3g} speeds; the limit is {}", count, kMaxSweepSpeeds));
   std::vector<double> speeds;
+  speeds.reserve(static_cast<size_t>(count));
   for (int i = 0; i < static_cast<int>(count); ++i) speeds.push_back(from + i * step);
   return speeds;
 }
