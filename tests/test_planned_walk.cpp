@@ -47,7 +47,7 @@ namespace {
 struct ScriptedWalk {
   ParameterSet robot = load_parameters(BIPED_ROBOT_FILE);
   GaitSpec gait = load_gait(BIPED_GAIT_FILE);
-  Walk with_steps(int steps) const {
+  [[nodiscard]] Walk with_steps(int steps) const {
     GaitSpec g = gait;
     g.steps = steps;
     return plan_walk(robot, g);
