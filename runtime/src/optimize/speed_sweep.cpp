@@ -64,10 +64,6 @@ std::vector<SweepPoint> sweep_speed(const ParameterSet& robot, const ProblemSpec
   return points;
 }
 
-}  // namespace biped
-
-namespace biped {
-
 double step_torque_cost(const Walk& walk) {
   double cost = 0;
   for (const WalkSample& s : walk.samples) {

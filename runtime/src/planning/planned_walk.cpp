@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "biped/planning/quintic_hermite.hpp"
+#include "biped/planning/step_placement.hpp"
 #include "biped/planning/work_limits.hpp"
 
 namespace biped {
@@ -60,13 +61,7 @@ Walk walk_from_step(const PlannedStep& step, const GaitSpec& feet, int steps) {
   g.sample_period = step.step_period / n;  // a whole number of samples per step
   const std::vector<WalkSample> one = resampled(step, n);
   walk.samples.reserve(static_cast<size_t>(n) * static_cast<size_t>(steps) + 1);
-  const auto add = [&](const WalkSample& s, int k) {
-    const double offset = k * step.step_length;
-    const auto physical = [&](const Q& v) { return k % 2 == 1 ? swap_legs(v) : v; };
-    walk.samples.push_back({k * step.step_period + s.t, k, s.phase, physical(s.q), physical(s.qd), physical(s.qdd), s.x_zmp + offset,
-                            s.zmp_reference + offset, s.kappa, physical(s.tau_decoupled), physical(s.tau_coupled), s.swing_x + offset,
-                            s.swing_y, offset});
-  };
+  const auto add = [&](const WalkSample& s, int k) { walk.samples.push_back(placed_in_walk(s, k, step.step_period, step.step_length)); };
   for (int k = 0; k < steps; ++k)
     for (const WalkSample& s : one) add(s, k);
   // the walk ends in the state the next step would start in, so its last landing is replayed too

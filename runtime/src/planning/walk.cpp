@@ -1,4 +1,5 @@
 #include "biped/planning/walk.hpp"
+#include "biped/planning/step_placement.hpp"
 #include "biped/planning/support_polygon.hpp"
 #include "biped/planning/work_limits.hpp"
 #include "bipedgen/common/input_error.hpp"
@@ -167,14 +168,23 @@ Walk plan_walk(const ParameterSet& robot, const GaitSpec& gait) {
 
   // the walk: the same step, legs swapped on odd steps, shifted one step forward each time
   for (int k = 0; k < gait.steps; ++k) {
-    const double offset = k * gait.step_length;
-    const bool swapped = k % 2 == 1;
     for (size_t i = 0; i < step.lower.samples.size(); ++i) {
       const LowerBodySample& l = step.lower.samples[i];
-      const auto physical = [&](const Q& v) { return swapped ? swap_legs(v) : v; };
-      walk.samples.push_back({k * gait.step_period + l.t, k, l.phase, physical(l.q), physical(l.qd), physical(l.qdd), step.zmp[i] + offset,
-                              zmp_reference(gait, l.t) + offset, step.kappa[i], physical(step.tau_decoupled[i]),
-                              physical(step.tau_coupled[i]), l.swing_x + offset, l.swing_y, offset});
+      const WalkSample in_step{l.t,
+                               0,
+                               l.phase,
+                               l.q,
+                               l.qd,
+                               l.qdd,
+                               step.zmp[i],
+                               zmp_reference(gait, l.t),
+                               step.kappa[i],
+                               step.tau_decoupled[i],
+                               step.tau_coupled[i],
+                               l.swing_x,
+                               l.swing_y,
+                               0};
+      walk.samples.push_back(placed_in_walk(in_step, k, gait.step_period, gait.step_length));
     }
   }
   sum.samples = static_cast<int>(walk.samples.size());

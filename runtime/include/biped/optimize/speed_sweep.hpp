@@ -30,10 +30,6 @@ std::vector<SweepPoint> sweep_speed(const ParameterSet& robot, const ProblemSpec
                                     const std::function<std::string(double)>& log_file,
                                     const std::function<void(const SweepPoint&, size_t, size_t)>& progress);
 
-}  // namespace biped
-
-namespace biped {
-
 // The optimiser's objective (the integral of |tau|^2 over one step) for a planned walk's first
 // step, from its coupled torques (full_ss with the rear foot's share in double support): where
 // the scripted gait sits on the sweep's figure.
