@@ -23,6 +23,7 @@ add_library(biped_runtime
   src/io/gait_output.cpp
   src/io/gnuplot_figures.cpp
   src/io/gait_plots.cpp
+  src/io/stick_figure.cpp
   src/mujoco/mujoco_model.cpp
   src/mujoco/walker_pose.cpp
   src/mujoco/walk_tracking.cpp
@@ -41,7 +42,9 @@ target_compile_options(biped_runtime PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:G
 add_library(biped_optimize
   src/io/problem_file.cpp
   src/io/optimised_gait_output.cpp
+  src/io/optimised_gait_plots.cpp
   src/optimize/node_constraints.cpp
+  src/optimize/step_objective.cpp
   src/optimize/gait_nlp.cpp
   src/optimize/initial_guess.cpp
   src/optimize/gait_optimizer.cpp

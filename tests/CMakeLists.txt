@@ -18,6 +18,7 @@ add_executable(runtime_tests
   test_emitted_derivatives.cpp
   test_optimize_cli.cpp
   test_planned_walk.cpp
+  test_step_objective.cpp
 )
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(runtime_tests PRIVATE bipedgen_test_main biped_runtime biped_optimize)

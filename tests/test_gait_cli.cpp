@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "figure_check.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -37,12 +38,7 @@ TEST_CASE("biped gait writes the CSV, the summary and the figures", "[gait][cli]
   size_t rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   CHECK(rows == j["samples"].get<size_t>());
-  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
-    for (const char* f : {"joints", "swing_path", "torso", "zmp", "torques", "stick_figures"}) {
-      CHECK(std::filesystem::file_size(out / (std::string(f) + ".svg")) > 1000);
-      CHECK(std::filesystem::file_size(out / (std::string(f) + ".png")) > 1000);
-    }
-  }
+  test::check_figures(out, {"joints", "swing_path", "torso", "zmp", "torques", "stick_figures"});
   for (const auto& e : std::filesystem::directory_iterator(out)) CHECK(e.path().filename().string()[0] != '.');  // no temporaries left
   std::filesystem::remove_all(out);
 }

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,8 +17,10 @@
 
 #include "biped/io/parameter_file.hpp"
 #include "biped/io/problem_file.hpp"
+#include "biped/optimize/step_objective.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "biped/planning/state.hpp"
+#include "figure_check.hpp"
 #include "run_command.hpp"
 
 namespace fs = bipedgen::paper_biped::full_ss;
@@ -59,22 +62,15 @@ Table read_csv(const std::filesystem::path& file) {
   return t;
 }
 
-}  // namespace
+// What the step in DIR integrates to, from gait.csv's columns alone.
+struct StepIntegrals {
+  double torque_squared = 0;  // integral of |tau|^2 (trapezoidal over the nodes)
+  double positive_work = 0;   // integral of sum_j max(0, tau_j q'_j)
+};
 
-TEST_CASE("biped optimize solves the default problem, and its gait.csv meets every constraint when re-evaluated", "[optimize][cli]") {
-  const auto out = test::fresh_dir("biped_optimize_out_");
-  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize.yaml";
-  const test::CommandResult r = test::run_command(optimize(problem_file, out));
-  INFO(r.err);
-  REQUIRE(r.status == 0);
-  CHECK(r.out.find("EXIT:") == std::string::npos);  // IPOPT's output is in the log, not on stdout
-  CHECK(std::filesystem::file_size(out / "ipopt.log") > 1000);
-  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-  for (const char* key : {"speed", "step_length", "step_period", "cost", "cost_of_transport", "torque_peak", "cop_margin_min",
-                          "max_constraint_violation", "solve_time_s", "iterations"})
-    CHECK(summary.contains(key));
-
-  const biped::ProblemSpec p = biped::load_problem(problem_file);
+// Re-evaluates the step written in `out` by the generated model on gait.csv's columns: every
+// constraint of the problem holds, q and q' integrate q'', the step closes with the legs swapped.
+StepIntegrals recheck_step(const std::filesystem::path& out, const biped::ProblemSpec& p) {
   const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
   const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
   const double foot_weight = robot("m0") * robot("g"), R = robot("R"), beta = robot("beta");
@@ -82,17 +78,19 @@ TEST_CASE("biped optimize solves the default problem, and its gait.csv meets eve
   REQUIRE(t.rows.size() == static_cast<size_t>(p.nodes + 1));
   const double tol = 1e-5;  // IPOPT's constraint tolerance is 1e-7 on the scaled rows
   const size_t last = t.rows.size() - 1;
-  double cost = 0;
+  StepIntegrals integrals;
   for (size_t i = 0; i < t.rows.size(); ++i) {
     INFO("row " << i);
     const biped::Q q = t.vector(i, "q_"), qd = t.vector(i, "qd_"), qdd = t.vector(i, "qdd_");
     const biped::Q tau = fs::inverse_dynamics(k, q, qd, qdd);
     CHECK((tau - t.vector(i, "tau_coupled_")).norm() < 1e-9 * (1 + tau.norm()));
+    const double weight = (i == 0 || i == last ? 0.5 : 1.0) * p.step_period() / p.nodes;
     for (int j = 0; j < fs::kDof; ++j) {
       CHECK(std::abs(tau(j)) <= p.torque_limit[static_cast<size_t>(j)] * (1 + tol));
       CHECK(std::abs(qd(j)) <= p.rate_limit[static_cast<size_t>(j)] * (1 + tol));
+      integrals.positive_work += weight * std::max(0.0, tau(j) * qd(j));
     }
-    cost += (i == 0 || i == last ? 0.5 : 1.0) * p.step_period() / p.nodes * tau.squaredNorm();
+    integrals.torque_squared += weight * tau.squaredNorm();
     // the centre of pressure from the emitted ZMP (the fixed foot's weight added at the sole centre)
     const double force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight, cop = fs::zmp_moment(k, q, qd, qdd) / force;
     CHECK(force >= p.normal_force_min - tol);
@@ -121,14 +119,77 @@ TEST_CASE("biped optimize solves the default problem, and its gait.csv meets eve
       CHECK((t.vector(i + 1, "q_") - q - h * qd - h * h / 6 * (2 * qdd + a1)).norm() < tol);
     }
   }
-  CHECK(cost == Approx(summary["cost"].get<double>()).epsilon(1e-9));
   // touch-down: the swing sole at the step length on the floor, at rest; then the legs swap and the step repeats
   const biped::Q q_end = t.vector(last, "q_"), qd_end = t.vector(last, "qd_");
   CHECK((fs::soleR_position(k, q_end) - fs::Point<double>(p.step_length, 0)).norm() < tol);
   CHECK((fs::soleR_jacobian(k, q_end) * qd_end).norm() < tol);
   for (const char* prefix : {"q_", "qd_", "qdd_"}) CHECK((t.vector(0, prefix) - biped::swap_legs(t.vector(last, prefix))).norm() < tol);
   CHECK(t.at(last, "time") / p.step_length * p.speed == Approx(1.0).epsilon(1e-12));
+  return integrals;
+}
+
+// The robot's weight, from its parameter file: two legs of foot, shank and thigh, the hip mass, the torso.
+double robot_weight() {
+  const biped::ParameterSet r = biped::load_parameters(BIPED_ROBOT_FILE);
+  return (2 * (r("m0") + r("m1") + r("m2")) + r("m") + r("m3")) * r("g");
+}
+
+}  // namespace
+
+TEST_CASE("biped optimize solves the default problem, and its gait.csv meets every constraint when re-evaluated", "[optimize][cli]") {
+  const auto out = test::fresh_dir("biped_optimize_out_");
+  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize.yaml";
+  const test::CommandResult r = test::run_command(optimize(problem_file, out));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("EXIT:") == std::string::npos);  // IPOPT's output is in the log, not on stdout
+  CHECK(std::filesystem::file_size(out / "ipopt.log") > 1000);
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  for (const char* key : {"speed", "step_length", "step_period", "objective", "cost", "cost_of_transport", "torque_peak", "cop_margin_min",
+                          "max_constraint_violation", "solve_time_s", "iterations"})
+    CHECK(summary.contains(key));
+  CHECK(summary["objective"] == "torque_squared");
+  // the six figures of biped gait, for the optimised step
+  test::check_figures(out, {"joints", "swing_path", "torso", "zmp", "torques", "stick_figures"});
+  const biped::ProblemSpec p = biped::load_problem(problem_file);
+  const StepIntegrals step = recheck_step(out, p);
+  CHECK(step.torque_squared == Approx(summary["cost"].get<double>()).epsilon(1e-9));
+  CHECK(step.positive_work / (robot_weight() * p.step_length) == Approx(summary["cost_of_transport"].get<double>()).epsilon(1e-9));
   std::filesystem::remove_all(out);
+}
+
+TEST_CASE("biped optimize with objective cost_of_transport walks on less positive work than the least-effort step", "[optimize][cli]") {
+  const std::string bundled = std::string(BIPED_CONFIG_DIR) + "/optimize.yaml";
+  const auto problem_file = std::filesystem::temp_directory_path() / ("cot_problem_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ifstream in(bundled);
+    std::ofstream out(problem_file);
+    for (std::string line; std::getline(in, line);)
+      out << (line.rfind("objective:", 0) == 0 ? "objective: cost_of_transport" : line) << '\n';
+  }
+  const biped::ProblemSpec p = biped::load_problem(problem_file.string());
+  REQUIRE(p.objective == biped::Objective::cost_of_transport);
+  const auto least_effort = test::fresh_dir("biped_optimize_effort_"), least_work = test::fresh_dir("biped_optimize_cot_");
+  REQUIRE(test::run_command(optimize(bundled, least_effort)).status == 0);
+  const test::CommandResult r = test::run_command(optimize(problem_file.string(), least_work));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto summary = nlohmann::json::parse(std::ifstream(least_work / "summary.json"));
+  CHECK(summary["objective"] == "cost_of_transport");
+  const double scale = 1 / (robot_weight() * p.step_length);
+  const StepIntegrals effort = recheck_step(least_effort, p), work = recheck_step(least_work, p);
+  const double cot = work.positive_work * scale;
+  CHECK(cot == Approx(summary["cost_of_transport"].get<double>()).epsilon(1e-9));
+  // the objective is the smoothed cost of transport, above it by at most e/2 per joint over the step, and the regularisation
+  const double smoothing = 5 * biped::kPowerSmoothing / 2 * p.step_period() * scale,
+               regularisation = biped::kTorqueRegularisation * work.torque_squared;
+  CHECK(summary["cost"].get<double>() >= cot + regularisation - 1e-9);
+  CHECK(summary["cost"].get<double>() <= cot + regularisation + smoothing + 1e-9);
+  CHECK(std::filesystem::exists(least_work / "ipopt_least_effort.log"));  // solved from the least-effort step
+  CHECK(cot < 0.9 * effort.positive_work * scale);
+  CHECK(work.torque_squared > effort.torque_squared);  // each is the other's worse: neither optimum is the other
+  std::filesystem::remove(problem_file);
+  for (const auto* d : {&least_effort, &least_work}) std::filesystem::remove_all(*d);
 }
 
 TEST_CASE("biped optimize reports an infeasible problem with the violated constraint, and writes no gait", "[optimize][cli]") {

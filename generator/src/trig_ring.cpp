@@ -163,10 +163,7 @@ ex TrigRing::to_trig(const ex& e) const {
 }
 
 bool TrigRing::depends_on_angles(const ex& e) const {
-  for (const BaseAngle& a : angles_) {
-    if (e.has(a.s) || e.has(a.c)) return true;
-  }
-  return false;
+  return std::ranges::any_of(angles_, [&](const BaseAngle& a) { return e.has(a.s) || e.has(a.c); });
 }
 
 lst TrigRing::ring_variables() const {

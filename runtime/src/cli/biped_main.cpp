@@ -18,6 +18,7 @@
 #include "biped/io/gait_file.hpp"
 #include "biped/io/gait_output.hpp"
 #include "biped/io/optimised_gait_output.hpp"
+#include "biped/io/optimised_gait_plots.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/io/plan_file.hpp"
 #include "biped/io/problem_file.hpp"
@@ -173,7 +174,7 @@ int biped_main(int argc, char** argv) {
         bundled(scripted_gait, nullptr, "gait.yaml", "gait (the scripted gait's point)");
         const biped::Walk scripted = biped::plan_walk(robot, biped::load_gait(scripted_gait));
         const biped::ScriptedPoint point{scripted.gait.step_length / scripted.gait.step_period, scripted.gait.step_length,
-                                         biped::step_torque_cost(scripted)};
+                                         biped::scripted_step_cost(scripted, problem, biped::stance_model_of(robot)), problem.objective};
         const auto files = biped::write_sweep(points, point, opt_out);
         std::cout << biped::sweep_summary_json(points, point).dump(2) << "\n";
         std::cerr << "wrote " << files.size() << " files in " << opt_out << "\n";
@@ -183,7 +184,8 @@ int biped_main(int argc, char** argv) {
       const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
       std::cerr << "biped: IPOPT's output goes to " << log << "\n";
       const biped::OptimisedGait gait = biped::optimise_gait(robot, problem, log);
-      const auto files = biped::write_optimised_gait(gait, opt_out);
+      std::vector<std::string> files = biped::write_optimised_gait(gait, opt_out);
+      for (std::string& f : biped::render_optimised_plots(gait, biped::stance_model_of(robot).k, opt_out)) files.push_back(std::move(f));
       std::cout << biped::optimised_summary_json(gait).dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }

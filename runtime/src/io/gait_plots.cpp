@@ -11,9 +11,9 @@
 #include <numbers>
 
 #include "biped/io/gnuplot_figures.hpp"
+#include "biped/io/stick_figure.hpp"
 
 namespace biped {
-namespace fs = bipedgen::paper_biped::full_ss;
 namespace {
 
 constexpr double kDeg = 180 / std::numbers::pi;
@@ -54,15 +54,7 @@ std::string data_files(const Walk& w, const std::filesystem::path& dir) {
     const int every = std::max(1, static_cast<int>(std::lround(0.1 / g.sample_period)));
     for (size_t i = 0; i < w.samples.size(); i += static_cast<size_t>(every)) {
       const WalkSample& s = w.samples[i];
-      const Q q = s.step % 2 == 1 ? swap_legs(s.q) : s.q;
-      const fs::Points<double> p = fs::point_positions(w.full, q);
-      const fs::BodyPoints<double> c = fs::com_positions(w.full, q);
-      const auto pt = [&](int col) { return fmt::format("{} {}\n", 100 * (p(0, col) + s.stance_x), 100 * p(1, col)); };
-      const double torso_x = p(0, 2) + 2 * (c(0, 3) - p(0, 2)), torso_y = p(1, 2) + 2 * (c(1, 3) - p(1, 2));
-      out << fmt::format("{} 0\n", 100 * (s.stance_x)) << pt(0) << pt(1) << pt(2) << pt(3) << pt(4) << pt(5) << "\n";
-      out << pt(2) << fmt::format("{} {}\n\n", 100 * (torso_x + s.stance_x), 100 * torso_y);
-      const SupportPolygon sole = support_polygon(g, s.stance_x, false);
-      out << fmt::format("{} 0\n{} 0\n\n", 100 * sole.back, 100 * sole.front);
+      out << stick_figure(w.full, s.step % 2 == 1 ? swap_legs(s.q) : s.q, s.stance_x, g.sole_length);
     }
   }
   const double Tds = g.double_support_time();

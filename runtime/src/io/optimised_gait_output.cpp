@@ -1,6 +1,7 @@
 #include "biped/io/optimised_gait_output.hpp"
 
 #include "biped/io/gait_output.hpp"
+#include "biped/optimize/step_objective.hpp"
 #include "bipedgen/common/atomic_file.hpp"
 
 namespace biped {
@@ -35,6 +36,7 @@ nlohmann::ordered_json optimised_summary_json(const OptimisedGait& g) {
   j["speed"] = g.problem.speed;
   j["step_length"] = g.problem.step_length;
   j["step_period"] = g.problem.step_period();
+  j["objective"] = objective_name(g.problem.objective);
   j["cost"] = g.cost;
   j["cost_of_transport"] = g.cost_of_transport;
   nlohmann::ordered_json peak;

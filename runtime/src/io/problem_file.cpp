@@ -45,16 +45,20 @@ class ProblemReader : bipedgen::YamlReader {
     const double nodes = number(root, "nodes", "");
     if (nodes < 4 || nodes > 400 || nodes != std::floor(nodes)) fail("nodes", root["nodes"], "must be a whole number from 4 to 400");
     p.nodes = static_cast<int>(nodes);
-    if (root["objective"]) {
-      const std::string objective = scalar(root, "objective");
-      if (objective != "torque_squared")
-        fail("objective", root["objective"],
-             "only torque_squared is implemented (cost_of_transport and zmp_margin are not), got '" + objective + "'");
-    }
+    if (root["objective"]) p.objective = objective(root);
     return p;
   }
 
  private:
+  [[nodiscard]] Objective objective(const YAML::Node& root) const {
+    const std::string name = scalar(root, "objective");
+    if (name == "torque_squared") return Objective::torque_squared;
+    if (name == "cost_of_transport") return Objective::cost_of_transport;
+    if (name == "zmp_margin")
+      fail("objective", root["objective"], "zmp_margin is not implemented (torque_squared and cost_of_transport are)");
+    fail("objective", root["objective"], "expected torque_squared or cost_of_transport, got '" + name + "'");
+  }
+
   // {d1L: v, th2L: v, ...} with every full_ss coordinate, each > 0.
   [[nodiscard]] std::array<double, 5> per_joint(const YAML::Node& root, const std::string& key) const {
     const YAML::Node n = required(root, key);

@@ -9,6 +9,7 @@
 
 #include "biped/io/gnuplot_figures.hpp"
 #include "biped/io/optimised_gait_output.hpp"
+#include "biped/optimize/step_objective.hpp"
 #include "bipedgen/common/atomic_file.hpp"
 #include "bipedgen/common/number_format.hpp"
 
@@ -42,13 +43,13 @@ std::string figure_script(const std::vector<SweepPoint>& points, const ScriptedP
   for (const char* format : {"svg", "png"}) {
     script += fmt::format(
         "set terminal {} size 720,420\nset output 'sweep_cost.{}'\nset logscale y\nset grid\nset key top center\n"
-        "set xlabel 'speed (m/s)'\nset ylabel 'cost: integral of |tau|^2 over one step'\n"
-        "set title 'least-effort periodic step against speed (biped optimize --sweep)'\n{}"
+        "set xlabel 'speed (m/s)'\nset ylabel 'cost: {}'\n"
+        "set title 'optimal periodic step against speed (biped optimize --sweep)'\n{}"
         "plot 'sweep.dat' using 1:2 with linespoints lw 2 pt 7 title 'optimised, {:.2f} m steps', "
         "'scripted.dat' using 1:2 with points pt 5 ps 1.8 lc rgb 'red' title 'scripted gait (biped gait), {:.2f} m steps'\n"
         "unset label\nunset output\n",
-        std::string(format) == "png" ? "pngcairo" : "svg", format, mark, best != nullptr ? best->gait->problem.step_length : 0.0,
-        scripted.step_length);
+        std::string(format) == "png" ? "pngcairo" : "svg", format, objective_description(scripted.objective), mark,
+        best != nullptr ? best->gait->problem.step_length : 0.0, scripted.step_length);
   }
   return script;
 }
@@ -76,6 +77,7 @@ std::string sweep_csv(const std::vector<SweepPoint>& points) {
 nlohmann::ordered_json sweep_summary_json(const std::vector<SweepPoint>& points, const ScriptedPoint& scripted) {
   nlohmann::ordered_json j;
   const SweepPoint* best = fastest(points);
+  j["objective"] = objective_name(scripted.objective);
   j["fastest_feasible_speed"] = best != nullptr ? nlohmann::ordered_json(best->speed) : nlohmann::ordered_json(nullptr);
   j["scripted_gait"] = {{"speed", scripted.speed}, {"step_length", scripted.step_length}, {"cost", scripted.cost}};
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();

@@ -1,5 +1,7 @@
 #include "biped/optimize/gait_nlp.hpp"
 
+#include "biped/optimize/step_objective.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -99,7 +101,7 @@ double GaitNlp::objective(const double* x) const {
   double f = 0;
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeState s = node_state(x, k);
-    f += t_.weight(k) * fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd).squaredNorm();
+    f += t_.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd));
   }
   return f;
 }
@@ -116,13 +118,10 @@ bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/
     Q tau;
     fs::Matrix<double> tau_q, tau_qd;
     fs::inverse_dynamics_jacobians(model_.k, s.q, s.qd, s.qdd, tau, tau_q, tau_qd);
-    const Q gq = 2 * t_.weight(k) * tau_q.transpose() * tau, gqd = 2 * t_.weight(k) * tau_qd.transpose() * tau,
-            gqdd = 2 * t_.weight(k) * fs::H(model_.k, s.q).transpose() * tau;
-    for (int i = 0; i < kDof; ++i) {
-      grad_f[Transcription::q(k, i)] = gq(i);
-      grad_f[Transcription::qd(k, i)] = gqd(i);
-      grad_f[Transcription::qdd(k, i)] = gqdd(i);
-    }
+    TorqueJacobian tau_jacobian;
+    tau_jacobian << tau_q, tau_qd, fs::H(model_.k, s.q);
+    const NodeGradient g = t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, tau, tau_jacobian);
+    for (int j = 0; j < Transcription::kNodeVariables; ++j) grad_f[k * Transcription::kNodeVariables + j] = g(j);
   }
   return true;
 }
@@ -222,7 +221,7 @@ Eigen::Matrix<double, Transcription::kNodeVariables, 1> GaitNlp::node_lagrangian
   const NodeConstraints c = node_constraints(model_, problem_, s);
   Eigen::Map<const Eigen::Matrix<double, kNodeRows, 1>> multipliers(lambda + layout_.nodes + static_cast<ptrdiff_t>(k) * kNodeRows);
   Eigen::Matrix<double, Transcription::kNodeVariables, 1> g =
-      2 * obj_factor * t_.weight(k) * c.tau_jacobian.transpose() * c.tau + c.jacobian.transpose() * multipliers;
+      obj_factor * t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, c.tau, c.tau_jacobian) + c.jacobian.transpose() * multipliers;
   if (k == t_.intervals()) {  // the touch-down rows: position (q) and velocity (q, q')
     const fs::PointJacobian<double> J = fs::soleR_jacobian(model_.k, s.q), Jv = fs::soleR_velocity_jacobian(model_.k, s.q, s.qd);
     const Eigen::Vector2d position(lambda[layout_.touchdown], lambda[layout_.touchdown + 1]),

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 
 #include "biped/optimize/gait_nlp.hpp"
 #include "biped/optimize/initial_guess.hpp"
@@ -35,7 +36,7 @@ Violation worst_violation(const GaitNlp& nlp, const std::vector<double>& x) {
   return v;
 }
 
-OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const GaitNlp& nlp, const ParameterSet& robot) {
+OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const GaitNlp& nlp) {
   OptimisedGait out;
   out.problem = p;
   const Transcription& t = nlp.transcription();
@@ -59,10 +60,7 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
       work += t.weight(k) * std::max(0.0, tau(i) * s.qd(i));
     }
   }
-  double mass = 0;
-  for (const char* part : {"m0", "m1", "m2", "m", "m3"}) mass += robot(part);
-  mass += robot("m0") + robot("m1") + robot("m2");  // the second leg
-  out.cost_of_transport = work / (mass * robot("g") * p.step_length);
+  out.cost_of_transport = work / (model.weight * p.step_length);
   out.max_constraint_violation = worst_violation(nlp, x).amount;
   return out;
 }
@@ -86,9 +84,8 @@ NlpPoint warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) 
   return start;
 }
 
-OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
-                            const NlpPoint& start_point) {
-  const StanceModel model = stance_model_of(robot);
+namespace {
+OptimisedGait solve(const StanceModel& model, const ProblemSpec& problem, const std::string& log_file, const NlpPoint& start_point) {
   const Transcription t(problem.nodes, problem.step_period());
   if (!start_point.x.empty() && start_point.x.size() != static_cast<size_t>(t.variables()))
     throw bipedgen::InternalError("optimise_gait: the start has the wrong number of variables");
@@ -119,10 +116,32 @@ OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& proble
         fmt::format("{}: no feasible step found (IPOPT status {}, after {:.2f} s); the constraint violated most: {}, by {:.4g}",
                     problem.file, static_cast<int>(status), seconds, v.row < 0 ? "none" : nlp->layout().describe(v.row), v.amount));
   }
-  OptimisedGait out = measure(model, problem, *nlp, robot);
+  OptimisedGait out = measure(model, problem, *nlp);
   out.solve_time_s = seconds;
   out.iterations = app->Statistics()->IterationCount();
   out.solution = nlp->solution_point();
+  return out;
+}
+
+// IPOPT's log for the least-effort step solved first: ipopt.log -> ipopt_least_effort.log.
+std::string least_effort_log(const std::string& log_file) {
+  std::filesystem::path p(log_file);
+  return (p.parent_path() / (p.stem().string() + "_least_effort" + p.extension().string())).string();
+}
+}  // namespace
+
+OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
+                            const NlpPoint& start_point) {
+  const StanceModel model = stance_model_of(robot);
+  if (!start_point.x.empty() || problem.objective == Objective::torque_squared) return solve(model, problem, log_file, start_point);
+  // Measured on the bundled problem: from the cold guess IPOPT does not converge on the cost of
+  // transport in 500 iterations; from the least-effort step it does (135). So that step first.
+  ProblemSpec effort = problem;
+  effort.objective = Objective::torque_squared;
+  const OptimisedGait first = solve(model, effort, least_effort_log(log_file), {});
+  OptimisedGait out = solve(model, problem, log_file, first.solution);
+  out.solve_time_s += first.solve_time_s;
+  out.iterations += first.iterations;
   return out;
 }
 

@@ -21,7 +21,9 @@ const std::array<const char*, kNodeRows> kNodeRowNames = {"torque d1L",
                                                           "swing knee flexion >= 0"};
 
 StanceModel stance_model_of(const ParameterSet& robot) {
-  return {fs::constants(params_of(robot)), robot("m0") * robot("g"), robot("R"), robot("beta")};
+  double mass = robot("m") + robot("m3");  // hip and torso, then the two legs
+  for (const char* part : {"m0", "m1", "m2"}) mass += 2 * robot(part);
+  return {fs::constants(params_of(robot)), robot("m0") * robot("g"), robot("R"), robot("beta"), mass * robot("g")};
 }
 
 NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "biped/optimize/step_objective.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
 
 namespace biped {
@@ -64,11 +65,11 @@ std::vector<SweepPoint> sweep_speed(const ParameterSet& robot, const ProblemSpec
   return points;
 }
 
-double step_torque_cost(const Walk& walk) {
+double scripted_step_cost(const Walk& walk, const ProblemSpec& problem, const StanceModel& model) {
   double cost = 0;
   for (const WalkSample& s : walk.samples) {
     if (s.step != 0) break;
-    cost += s.tau_coupled.squaredNorm() * walk.gait.sample_period;
+    cost += node_cost(problem, model, s.qd, s.tau_coupled) * walk.gait.sample_period;
   }
   return cost;
 }

@@ -13,9 +13,10 @@
 
 namespace biped {
 
-// The scripted gait's point on the figure: its speed, step length and step_torque_cost.
+// The scripted gait's point on the figure: its speed, step length and scripted_step_cost.
 struct ScriptedPoint {
   double speed = 0, step_length = 0, cost = 0;
+  Objective objective = Objective::torque_squared;  // what cost measures: the sweep's objective
 };
 
 std::string sweep_csv(const std::vector<SweepPoint>& points);

@@ -3,7 +3,7 @@
 // Ipopt::TNLP interface of Debian's 3.11): variables and linear collocation of
 // transcription.hpp, periodicity with the legs swapped, touch-down of the swing
 // sole at the step length with zero velocity (no impact), the node constraints
-// of node_constraints.hpp; objective the integral of |tau|^2 over the step.
+// of node_constraints.hpp; objective of step_objective.hpp.
 // Gradients and the sparse constraint Jacobian are exact (the generator's
 // emitted derivatives). The Hessian of the Lagrangian is block diagonal (one
 // 15 x 15 block per node: the collocation and periodicity rows are linear);

@@ -17,7 +17,7 @@ struct OptimisedGait {
   std::vector<Q> tau;       // full_ss inverse dynamics at each node
   std::vector<double> cop;  // centre of pressure on the stance sole (m, from its centre)
   std::vector<Eigen::Vector2d> swing_sole;
-  double cost = 0;               // integral of |tau|^2 over the step (N^2 m^2 s, racks N^2 s)
+  double cost = 0;               // the objective (step_objective.hpp) at the optimum
   double cost_of_transport = 0;  // positive mechanical work / (weight * step length)
   std::array<double, 5> torque_peak{};
   double cop_margin_min = 0;  // m, least distance of the centre of pressure to the sole's edge
@@ -36,7 +36,9 @@ class InfeasibleProblem : public bipedgen::InputError {
 };
 
 // From the cold-start guess (initial_guess.hpp), or from `start_point` when given (with its
-// multipliers, if it has them: IPOPT's warm start).
+// multipliers, if it has them: IPOPT's warm start). With no start and an objective other than
+// torque_squared, the least-effort step is solved first (its log beside log_file, named
+// *_least_effort.log) and the objective from there; solve_time_s and iterations count both.
 OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
                             const NlpPoint& start_point = {});
 

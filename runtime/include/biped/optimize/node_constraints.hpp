@@ -18,6 +18,7 @@ struct StanceModel {
   FullConstants k{};
   double foot_weight = 0;  // m0 g, N, carried by the stance sole at its centre (the origin)
   double R = 0, beta = 0;
+  double weight = 0;  // m g of the whole robot (both legs), N
 };
 StanceModel stance_model_of(const ParameterSet& robot);
 

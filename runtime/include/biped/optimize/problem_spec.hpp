@@ -6,6 +6,9 @@
 
 namespace biped {
 
+// What the step minimises (optimize/step_objective.hpp has the formulas).
+enum class Objective { torque_squared, cost_of_transport };
+
 struct ProblemSpec {
   std::string file;                      // where it was read (named in messages)
   double speed = 0;                      // m/s
@@ -19,6 +22,7 @@ struct ProblemSpec {
   std::array<double, 5> torque_limit{};  // N m (N for the racks d1), per full_ss coordinate
   std::array<double, 5> rate_limit{};    // rad/s (m/s for d1), per full_ss coordinate
   int nodes = 0;                         // collocation intervals over the step
+  Objective objective = Objective::torque_squared;
   [[nodiscard]] double step_period() const { return step_length / speed; }
 };
 

@@ -30,9 +30,9 @@ std::vector<SweepPoint> sweep_speed(const ParameterSet& robot, const ProblemSpec
                                     const std::function<std::string(double)>& log_file,
                                     const std::function<void(const SweepPoint&, size_t, size_t)>& progress);
 
-// The optimiser's objective (the integral of |tau|^2 over one step) for a planned walk's first
-// step, from its coupled torques (full_ss with the rear foot's share in double support): where
-// the scripted gait sits on the sweep's figure.
-double step_torque_cost(const Walk& walk);
+// The problem's objective (step_objective.hpp) for a planned walk's first step, from its coupled
+// torques (full_ss with the rear foot's share in double support), integrated at the walk's
+// sample period: where the scripted gait sits on the sweep's figure.
+double scripted_step_cost(const Walk& walk, const ProblemSpec& problem, const StanceModel& model);
 
 }  // namespace biped

@@ -1,0 +1,40 @@
+#pragma once
+// The step's objective as a sum over its nodes, J = sum_k w_k c(z_k) (w_k the trapezoidal
+// weights of transcription.hpp), with the node cost c and its gradient over the node's
+// (q, q', q''), tau being the full_ss inverse dynamics of the node:
+//   torque_squared:    c = |tau|^2 (N^2 m^2, the racks N^2): the least-effort walk;
+//   cost_of_transport: c = sum_j pos(tau_j q'_j) / (m g L) + r |tau|^2: the first term's integral
+//                      is the joints' positive mechanical work over the step per weight and
+//                      step length, the dimensionless cost of transport.
+// pos(p) = (p + sqrt(p^2 + e^2)) / 2 is max(0, p) made smooth, as IPOPT's Newton steps need a
+// twice-differentiable objective; it exceeds max(0, p) by at most e / 2, e = kPowerSmoothing.
+// r = kTorqueRegularisation keeps the torques of joints that do no work from drifting. Measured
+// on the bundled problem (from the least-effort step): e = 0.1 W or 0.5 W with r up to 1e-4 did
+// not converge in 500 iterations; e = 1 W with r = 1e-5 did in 135 (cost of transport 0.0117),
+// e = 2 W in 83 (0.0150), e = 5 W in 96 (0.0230).
+#include <Eigen/Dense>
+
+#include "biped/optimize/node_constraints.hpp"
+
+namespace biped {
+
+inline constexpr double kPowerSmoothing = 1.0;         // W
+inline constexpr double kTorqueRegularisation = 1e-5;  // 1 / (N^2 m^2 s)
+
+using NodeGradient = Eigen::Matrix<double, Transcription::kNodeVariables, 1>;
+using TorqueJacobian = Eigen::Matrix<double, Transcription::kDof, Transcription::kNodeVariables>;
+
+// As the problem file spells it.
+const char* objective_name(Objective objective);
+// What the cost measures, for a figure's axis.
+const char* objective_description(Objective objective);
+
+// max(0, p), smooth: (p + sqrt(p^2 + e^2)) / 2.
+double smooth_positive(double power);
+
+double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau);
+// d c / d (q, q', q'') from tau's Jacobian over the same (NodeConstraints::tau_jacobian).
+NodeGradient node_cost_gradient(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau,
+                                const TorqueJacobian& tau_jacobian);
+
+}  // namespace biped

@@ -1,0 +1,54 @@
+#include "biped/optimize/step_objective.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace biped {
+
+namespace {
+// d pos / d p
+double smooth_positive_slope(double power) { return 0.5 * (1 + power / std::hypot(power, kPowerSmoothing)); }
+
+// 1 / (m g L): the cost of transport's per-node scale.
+double per_weight_and_length(const ProblemSpec& problem, const StanceModel& model) { return 1 / (model.weight * problem.step_length); }
+}  // namespace
+
+namespace {
+struct ObjectiveText {
+  const char* name;         // as the problem file spells it
+  const char* description;  // for a figure's axis
+};
+// Indexed by Objective.
+constexpr std::array<ObjectiveText, 2> kObjectives = {{
+    {"torque_squared", "integral of |tau|^2 over one step"},
+    {"cost_of_transport", "cost of transport, positive joint work / (m g L)"},
+}};
+}  // namespace
+
+const char* objective_name(Objective objective) { return kObjectives.at(static_cast<size_t>(objective)).name; }
+
+const char* objective_description(Objective objective) { return kObjectives.at(static_cast<size_t>(objective)).description; }
+
+double smooth_positive(double power) { return 0.5 * (power + std::hypot(power, kPowerSmoothing)); }
+
+double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau) {
+  if (problem.objective == Objective::torque_squared) return tau.squaredNorm();
+  double work_rate = 0;
+  for (int j = 0; j < Transcription::kDof; ++j) work_rate += smooth_positive(tau(j) * qd(j));
+  return work_rate * per_weight_and_length(problem, model) + kTorqueRegularisation * tau.squaredNorm();
+}
+
+NodeGradient node_cost_gradient(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau,
+                                const TorqueJacobian& tau_jacobian) {
+  if (problem.objective == Objective::torque_squared) return 2 * tau_jacobian.transpose() * tau;
+  // d pos(tau_j q'_j) = pos'(.) (q'_j d tau_j + tau_j d q'_j)
+  NodeGradient g = NodeGradient::Zero();
+  for (int j = 0; j < Transcription::kDof; ++j) {
+    const double slope = smooth_positive_slope(tau(j) * qd(j));
+    g += slope * qd(j) * tau_jacobian.row(j).transpose();
+    g(Transcription::kDof + j) += slope * tau(j);
+  }
+  return g * per_weight_and_length(problem, model) + 2 * kTorqueRegularisation * tau_jacobian.transpose() * tau;
+}
+
+}  // namespace biped
