@@ -17,6 +17,7 @@ int exit_of(std::vector<std::string> args, const Error* error) {
   app.add_option("--value", value);
   std::vector<char*> argv;
   args.insert(args.begin(), "test");
+  argv.reserve(args.size());
   for (std::string& a : args) argv.push_back(a.data());
   return bipedgen::run_command_line(app, static_cast<int>(argv.size()), argv.data(), [&] {
     if (error != nullptr) throw *error;

@@ -3,6 +3,7 @@
 // independent Newton-Euler computation; and the rejections.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -146,13 +147,13 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
     const auto at = [&](double dt) { return fs::com_positions(k, Q(s.q + dt * s.qd + 0.5 * dt * dt * s.qdd)); };
     const fs::BodyPoints<double> r = at(0), a = (at(h) - 2 * r + at(-h)) / (h * h);
     // angular accelerations of the rotating bodies: shanks d1/R, thighs th2, torso th3 (fs::kBodyNames order)
-    const double w_dot[fs::kBodies] = {s.qdd(d1L) / R, s.qdd(th2L), 0, s.qdd(th3), s.qdd(th2R), s.qdd(d1R) / R, 0};
-    const double inertia[fs::kBodies] = {robot()("I1"), robot()("I2"), 0, robot()("I3"), robot()("I2"), robot()("I1"), 0};
+    const std::array<double, fs::kBodies> w_dot = {s.qdd(d1L) / R, s.qdd(th2L), 0, s.qdd(th3), s.qdd(th2R), s.qdd(d1R) / R, 0};
+    const std::array<double, fs::kBodies> inertia = {robot()("I1"), robot()("I2"), 0, robot()("I3"), robot()("I2"), robot()("I1"), 0};
     double fy = robot()("m0") * g, moment = 0;  // the fixed stance foot: weight at x = 0
     for (int b = 0; b < fs::kBodies; ++b) {
       const double fx_b = masses(b) * a(0, b), fy_b = masses(b) * (a(1, b) + g);
       fy += fy_b;
-      moment += r(0, b) * fy_b - r(1, b) * fx_b - inertia[b] * w_dot[b];
+      moment += r(0, b) * fy_b - r(1, b) * fx_b - inertia[static_cast<size_t>(b)] * w_dot[static_cast<size_t>(b)];
     }
     INFO("t = " << s.t);
     CHECK(s.x_zmp == Approx(moment / fy).margin(1e-6));  // m; the differences' error

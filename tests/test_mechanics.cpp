@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
+#include <array>
 
 #include "bipedgen/lagrange.hpp"
 #include "bipedgen/model_file.hpp"
@@ -21,7 +22,7 @@ struct Derived {
   explicit Derived(const std::string& model) : kinematics(build_kinematics(robot, model, ring)), mechanics(derive_mechanics(kinematics)) {}
 };
 
-const char* const kModels[] = {"stance_torso", "swing", "full_ss"};
+constexpr std::array<const char*, 3> kModels = {"stance_torso", "swing", "full_ss"};
 
 // T(q, q') at fixed parameters, as a numeric function for finite differences.
 double kinetic(const test::StateEvaluator& ev, const Mechanics& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {

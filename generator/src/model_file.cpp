@@ -69,7 +69,7 @@ class ModelReader : YamlReader {
   GiNaC::ex expression(const YAML::Node& n, const std::string& key) {
     if (!n.IsScalar()) fail(key, n, "expected an expression");
     const int line = n.Mark().line + 1;
-    const std::string text = n.as<std::string>();
+    const auto text = n.as<std::string>();
     if (text.size() > kMaxExpressionLength) {
       fail(key, n, fmt::format("an expression of {} characters; the limit is {}", text.size(), kMaxExpressionLength));
     }
@@ -82,8 +82,9 @@ class ModelReader : YamlReader {
   // Every name becomes a C++ identifier in the emitted headers (a Params member, an index
   // constant, a namespace): letters, digits and '_', not starting with a digit or '_'.
   void check_identifier(const std::string& name, const std::string& key, const YAML::Node& n) const {
-    const bool ok = !name.empty() && std::isalpha(static_cast<unsigned char>(name[0])) &&
-                    std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    const bool ok =
+        !name.empty() && std::isalpha(static_cast<unsigned char>(name[0])) != 0 &&
+        std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; });
     if (!ok) fail(key, n, "the name '" + name + "' must be an identifier (letters, digits, '_'; a letter first): it names C++ code");
   }
 
@@ -105,20 +106,7 @@ class ModelReader : YamlReader {
       const auto name = kv.first.as<std::string>();
       const std::string key = join("parameters", name);
       check_unique(name, key, kv.first);
-      const std::string kind = scalar(kv.second, "kind", key);
-      ParameterKind k;
-      if (kind == "mass")
-        k = ParameterKind::mass;
-      else if (kind == "inertia")
-        k = ParameterKind::inertia;
-      else if (kind == "length")
-        k = ParameterKind::length;
-      else if (kind == "angle")
-        k = ParameterKind::angle;
-      else if (kind == "acceleration")
-        k = ParameterKind::acceleration;
-      else
-        fail(join(key, "kind"), kv.second["kind"], "unknown kind '" + kind + "' (mass, inertia, length, angle, acceleration)");
+      const ParameterKind k = parameter_kind(kv.second, key);
       const std::string doc = kv.second["doc"] ? kv.second["doc"].as<std::string>() : "";
       robot_.parameters.push_back({name, k, GiNaC::symbol(name), doc});
       table_[name] = robot_.parameters.back().symbol;
@@ -288,14 +276,20 @@ class ModelReader : YamlReader {
   }
 
   [[nodiscard]] bool is_coordinate(const std::string& name) const {
-    for (const Coordinate& c : robot_.coordinates)
-      if (c.name == name) return true;
-    return false;
+    return std::ranges::any_of(robot_.coordinates, [&](const Coordinate& c) { return c.name == name; });
   }
   [[nodiscard]] bool is_body(const std::string& name) const {
-    for (const Body& b : robot_.bodies)
-      if (b.name == name) return true;
-    return false;
+    return std::ranges::any_of(robot_.bodies, [&](const Body& b) { return b.name == name; });
+  }
+
+  [[nodiscard]] ParameterKind parameter_kind(const YAML::Node& parameter, const std::string& key) const {
+    const std::string kind = scalar(parameter, "kind", key);
+    if (kind == "mass") return ParameterKind::mass;
+    if (kind == "inertia") return ParameterKind::inertia;
+    if (kind == "length") return ParameterKind::length;
+    if (kind == "angle") return ParameterKind::angle;
+    if (kind == "acceleration") return ParameterKind::acceleration;
+    fail(join(key, "kind"), parameter["kind"], "unknown kind '" + kind + "' (mass, inertia, length, angle, acceleration)");
   }
 
   // Each body of a view must move with the view's coordinates and with

@@ -1,5 +1,6 @@
 #include "bipedgen/monomial_split.hpp"
 
+#include <algorithm>
 #include <set>
 
 namespace bipedgen {
@@ -13,9 +14,7 @@ MonomialMap split_monomials(const ex& e, const lst& variables) {
     if (is_a<symbol>(f)) return lookup.contains(f);
     if (is_a<power>(f) && is_a<symbol>(f.op(0))) return lookup.contains(f.op(0));
     if (is_a<numeric>(f)) return false;
-    for (const ex& v : variables)
-      if (f.has(v)) return true;
-    return false;
+    return std::any_of(variables.begin(), variables.end(), [&](const ex& v) { return f.has(v); });
   };
   const auto add_term = [&](const ex& t) {
     ex mono = 1, coef = 1;

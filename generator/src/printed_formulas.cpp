@@ -43,7 +43,7 @@ class PrintedReader : YamlReader {
       for (const auto& kv : n["symbols"]) {
         const auto paper = kv.first.as<std::string>(), model = kv.second.as<std::string>();
         const GiNaC::symtab all = robot_.symbols();
-        if (!all.contains(model)) fail(key + ".symbols." + paper, kv.second, "'" + model + "' is not a model symbol");
+        if (!all.contains(model)) fail(join(join(key, "symbols"), paper), kv.second, "'" + model + "' is not a model symbol");
         g.table[paper] = all.at(model);
         if (all.contains(model + "_dot")) g.table[paper + "_dot"] = all.at(model + "_dot");
       }
@@ -69,9 +69,9 @@ class PrintedReader : YamlReader {
 
   GiNaC::ex parse(PrintedGroup& g, const std::string& text, const std::string& key, const YAML::Node& n) {
     std::vector<std::string> unknown;
-    const GiNaC::ex e = parse_expression_lenient(text, g.table, {file(), key, n.Mark().line + 1}, unknown);
+    GiNaC::ex e = parse_expression_lenient(text, g.table, {file(), key, n.Mark().line + 1}, unknown);
     for (const std::string& name : unknown) {
-      if (!paper_only_.count(name)) {
+      if (!paper_only_.contains(name)) {
         fail(key, n,
              "unknown name '" + name +
                  "': neither a model symbol, a coefficient nor one of the group's paper_only_symbols "
@@ -126,7 +126,7 @@ class PrintedReader : YamlReader {
     std::string out;
     const std::string& t = f.text;
     for (size_t i = 0; i < t.size();) {
-      if (t.compare(i, 4, "sum(") == 0 && (i == 0 || !std::isalnum(static_cast<unsigned char>(t[i - 1])))) {
+      if (t.compare(i, 4, "sum(") == 0 && (i == 0 || std::isalnum(static_cast<unsigned char>(t[i - 1])) == 0)) {
         size_t depth = 1, j = i + 4;
         for (; j < t.size() && depth > 0; ++j) depth += t[j] == '(' ? 1 : t[j] == ')' ? -1 : 0;
         if (depth != 0) fail(key + ".expr", n, "unbalanced parentheses in sum(...)");

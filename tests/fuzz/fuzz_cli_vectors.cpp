@@ -23,6 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     app.add_option("--qd", request.qd)->delimiter(',');
     app.add_option("--qdd", qdd)->delimiter(',');
     std::vector<char*> argv;
+    argv.reserve(args.size());
     for (std::string& a : args) argv.push_back(a.data());
     try {
       app.parse(static_cast<int>(argv.size()), argv.data());

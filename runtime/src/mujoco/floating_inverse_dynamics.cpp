@@ -33,8 +33,8 @@ const mjModel* walker_checked(const mjModel* m) {
 }
 }  // namespace
 
-SoleContacts carrying_soles(bool ds, bool left_stance, double kappa) {
-  const bool front = !ds || kappa > 0, rear = ds && kappa < 1;  // the left sole is the front one when it stands
+SoleContacts carrying_soles(bool double_support, bool left_stance, double kappa) {
+  const bool front = !double_support || kappa > 0, rear = double_support && kappa < 1;  // the left sole is the front one when it stands
   return {left_stance ? front : rear, left_stance ? rear : front, !left_stance, 1 - kappa};
 }
 
@@ -50,7 +50,7 @@ InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> q
   for (int j = 0; j < kNv; ++j) d_->qpos[j] = qpos[static_cast<size_t>(j)], d_->qvel[j] = qvel[static_cast<size_t>(j)];
   Eigen::Matrix<double, kNv, kNv, Eigen::RowMajor> M;
   JointVector bias;
-  mass_and_bias(m_, d_.get(), {M.data(), kNv * kNv}, {bias.data(), kNv});
+  mass_and_bias(m_, d_.get(), {M.data(), static_cast<size_t>(kNv) * kNv}, {bias.data(), kNv});
   const std::array<bool, 2> on_ground = {soles.left, soles.right};
   const bool both = soles.left && soles.right;
   const int n = 6 + 2 + 3 * (int(soles.left) + int(soles.right)), rows = kNv + (both ? 3 : 0);
@@ -85,8 +85,8 @@ InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> q
   }
   const SystemVector u = B.partialPivLu().solve(rhs);
   InverseDynamicsSolution out{u.head<6>(), {}, {}, u.segment<2>(6)};
-  SoleWrench* wrench[2] = {&out.left, &out.right};
-  for (int side = 0; side < 2; ++side)
+  const std::array<SoleWrench*, 2> wrench = {&out.left, &out.right};
+  for (size_t side = 0; side < 2; ++side)
     if (first_wrench_column[side] >= 0) {
       const int c = first_wrench_column[side];
       *wrench[side] = {u(c), u(c + 1), u(c + 2)};

@@ -34,7 +34,7 @@ double zmp_from_split(const ZmpEquation& e, double foot_weight, double th, doubl
 void fill_zmp_equations(const TorsoBalanceProblem& p, std::vector<ZmpEquation>& out) {
   out.clear();
   out.reserve(p.lower_body->size());
-  std::array<double, fs::kZmpSplitTerms> moment, force;
+  std::array<double, fs::kZmpSplitTerms> moment{}, force{};
   for (size_t i = 0; i < p.lower_body->size(); ++i) {
     const LowerBodySample& s = (*p.lower_body)[i];
     fs::zmp_split(*p.k, s.q, s.qd, s.qdd, moment, force);
@@ -83,10 +83,10 @@ Residual residual(const ZmpEquation& e, double th, double rate, double acc) {
     r.value += w * ps * pc * pr * pa;
     // d(s^a c^b)/dth = a s^(a-1) c^(b+1) - b s^(a+1) c^(b-1)
     const double dtrig =
-        (x[0] ? x[0] * power(s, x[0] - 1) * power(c, x[1] + 1) : 0) - (x[1] ? x[1] * power(s, x[0] + 1) * power(c, x[1] - 1) : 0);
+        (x[0] != 0 ? x[0] * power(s, x[0] - 1) * power(c, x[1] + 1) : 0) - (x[1] != 0 ? x[1] * power(s, x[0] + 1) * power(c, x[1] - 1) : 0);
     r.d_theta += w * dtrig * pr * pa;
-    if (x[2]) r.d_rate += w * ps * pc * x[2] * power(rate, x[2] - 1) * pa;
-    if (x[3]) r.d_acceleration += w * ps * pc * pr * x[3] * power(acc, x[3] - 1);
+    if (x[2] != 0) r.d_rate += w * ps * pc * x[2] * power(rate, x[2] - 1) * pa;
+    if (x[3] != 0) r.d_acceleration += w * ps * pc * pr * x[3] * power(acc, x[3] - 1);
   }
   return r;
 }
@@ -273,11 +273,11 @@ TorsoTrajectory march_torso(const TorsoBalanceProblem& p, double start) {
     if (!converged || !std::isfinite(next) || std::abs(next) > std::numbers::pi / 2) {
       out.diverged = true;
       out.diverged_at = (i + 1) * dt;
-      th.resize(static_cast<size_t>(i + 1));
+      th.resize(u + 1);
       break;
     }
-    th[static_cast<size_t>(i + 1)] = next;
-    guess = 2 * next - th[static_cast<size_t>(i)];
+    th[u + 1] = next;
+    guess = 2 * next - th[u];
   }
   out.theta = th;
   const size_t n = th.size();

@@ -38,9 +38,9 @@ class PolynomialEmitter {
   Signed sum(const std::vector<Signed>& parts);
   Signed monomial(const Term& t);
   Signed times(int node, const Signed& s);
-  int negated(int node);                      // -node, without a negation where the sign fits elsewhere
-  int with_negated_constant(int node);        // a product with a constant factor k, written with -k; or -1
-  int raised(size_t variable, int exponent);  // variable^exponent as a product (hash-consed)
+  int negated(int node);                // -node, without a negation where the sign fits elsewhere
+  int with_negated_constant(int node);  // a product with a constant factor k, written with -k; or -1
+  int raised(size_t v, int k);          // variable v to the power k as a product (hash-consed)
 
   Dag& dag_;
   ConstantPool& pool_;

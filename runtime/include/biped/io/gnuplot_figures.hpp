@@ -14,7 +14,7 @@ namespace biped {
 // script, which must write <figure>.svg and <figure>.png for every name in `figures`.
 // Returns the files written; none (and a warning on stderr) without gnuplot; throws with
 // gnuplot's first line of output when it fails.
-std::vector<std::string> render_figures(const std::filesystem::path& directory, const std::vector<std::string>& figures,
+std::vector<std::string> render_figures(const std::filesystem::path& out, const std::vector<std::string>& figures,
                                         const std::function<std::string(const std::filesystem::path& stage)>& prepare);
 
 }  // namespace biped

@@ -14,6 +14,6 @@ double zmp_reference(const GaitSpec& gait, double t);
 // (right) and front (left) sole centres, i.e. linear between them; beyond a
 // sole centre 1 or 0 (that sole carries alone: (19) as printed would fold
 // back there); 1 in single support.
-double kappa(double x_zmp, double rear_sole_x, bool double_support);
+double kappa(double x, double rear_x, bool double_support);
 
 }  // namespace biped
