@@ -28,6 +28,10 @@ YAML::Node parse_yaml(const std::string& text, const std::string& name) {
   }
 }
 
+InputError yaml_input_error(const std::string& name, const YAML::Exception& e) {
+  return {name, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg};
+}
+
 NumberReading read_number(const std::string& text) {
   const std::string quoted = "'" + text + "'";
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) != 0)

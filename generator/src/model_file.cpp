@@ -324,12 +324,7 @@ class ModelReader : YamlReader {
 }  // namespace
 
 RobotDescription parse_robot(const std::string& yaml_text, const std::string& name) {
-  const YAML::Node root = parse_yaml(yaml_text, name);
-  try {
-    return ModelReader(name).read(root);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
-  }
+  return read_yaml(yaml_text, name, [&](const YAML::Node& root) { return ModelReader(name).read(root); });
 }
 
 RobotDescription load_robot(const std::string& path) { return parse_robot(read_text_file(path, "model file"), path); }

@@ -148,12 +148,7 @@ class PrintedReader : YamlReader {
 }  // namespace
 
 PrintedPaper parse_printed_formulas(const std::string& yaml_text, const std::string& name, const RobotDescription& robot) {
-  const YAML::Node root = parse_yaml(yaml_text, name);
-  try {
-    return PrintedReader(name, robot).read(root);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
-  }
+  return read_yaml(yaml_text, name, [&](const YAML::Node& root) { return PrintedReader(name, robot).read(root); });
 }
 
 PrintedPaper load_printed_formulas(const std::string& path, const RobotDescription& robot) {

@@ -66,7 +66,7 @@ class GaitReader : bipedgen::YamlReader {
 }  // namespace
 
 GaitSpec parse_gait(const std::string& yaml_text, const std::string& name) {
-  return GaitReader(name).read(bipedgen::parse_yaml(yaml_text, name));
+  return bipedgen::read_yaml(yaml_text, name, [&](const YAML::Node& root) { return GaitReader(name).read(root); });
 }
 
 GaitSpec load_gait(const std::string& path) { return parse_gait(bipedgen::read_text_file(path, "gait file"), path); }

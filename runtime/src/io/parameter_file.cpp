@@ -78,7 +78,7 @@ class ParameterReader : bipedgen::YamlReader {
 }  // namespace
 
 ParameterSet parse_parameters(const std::string& yaml_text, const std::string& name) {
-  return ParameterReader(name).read(bipedgen::parse_yaml(yaml_text, name));
+  return bipedgen::read_yaml(yaml_text, name, [&](const YAML::Node& root) { return ParameterReader(name).read(root); });
 }
 
 ParameterSet load_parameters(const std::string& path) { return parse_parameters(bipedgen::read_text_file(path, "parameter file"), path); }

@@ -73,7 +73,7 @@ class ProblemReader : bipedgen::YamlReader {
 }  // namespace
 
 ProblemSpec parse_problem(const std::string& yaml_text, const std::string& name) {
-  return ProblemReader(name).read(bipedgen::parse_yaml(yaml_text, name));
+  return bipedgen::read_yaml(yaml_text, name, [&](const YAML::Node& root) { return ProblemReader(name).read(root); });
 }
 
 ProblemSpec load_problem(const std::string& path) { return parse_problem(bipedgen::read_text_file(path, "problem file"), path); }

@@ -9,6 +9,8 @@
 #include <set>
 #include <string>
 
+#include "bipedgen/common/input_error.hpp"
+
 namespace bipedgen {
 
 // The whole text of a file; InputError "cannot open the <what>".
@@ -24,6 +26,20 @@ struct NumberReading {
 NumberReading read_number(const std::string& text);
 // 1-based line of a node, 0 when it has none (an absent node).
 int line_of(const YAML::Node& node);
+
+// A yaml-cpp error as bad input in `name`, at its line.
+InputError yaml_input_error(const std::string& name, const YAML::Exception& e);
+// The text parsed and read by read(root). A yaml-cpp error that escapes read (a key or a value
+// of the wrong node type, e.g. a sequence where a name belongs) is bad input at its line too.
+template <class Read>
+auto read_yaml(const std::string& text, const std::string& name, Read&& read) {
+  const YAML::Node root = parse_yaml(text, name);
+  try {
+    return read(root);
+  } catch (const YAML::Exception& e) {
+    throw yaml_input_error(name, e);
+  }
+}
 
 class YamlReader {
  public:
