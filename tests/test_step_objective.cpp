@@ -26,12 +26,8 @@ double cost_at(const biped::ProblemSpec& p, const biped::StanceModel& m, const N
 
 biped::NodeGradient gradient_at(const biped::ProblemSpec& p, const biped::StanceModel& m, const Node& z) {
   const biped::NodeState s = state_of(z);
-  biped::Q tau;
-  fs::Matrix<double> tau_q, tau_qd;
-  fs::inverse_dynamics_jacobians(m.k, s.q, s.qd, s.qdd, tau, tau_q, tau_qd);
-  biped::TorqueJacobian dtau;
-  dtau << tau_q, tau_qd, fs::H(m.k, s.q);
-  return biped::node_cost_gradient(p, m, s.qd, tau, dtau);
+  const biped::NodeTorque torque = biped::node_torque(m.k, s);
+  return biped::node_cost_gradient(p, m, s.qd, torque.tau, torque.jacobian);
 }
 
 }  // namespace

@@ -115,12 +115,8 @@ bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/
   std::fill(grad_f, grad_f + n, 0.0);
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeState s = node_state(x, k);
-    Q tau;
-    fs::Matrix<double> tau_q, tau_qd;
-    fs::inverse_dynamics_jacobians(model_.k, s.q, s.qd, s.qdd, tau, tau_q, tau_qd);
-    TorqueJacobian tau_jacobian;
-    tau_jacobian << tau_q, tau_qd, fs::H(model_.k, s.q);
-    const NodeGradient g = t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, tau, tau_jacobian);
+    const NodeTorque torque = node_torque(model_.k, s);
+    const NodeGradient g = t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, torque.tau, torque.jacobian);
     for (int j = 0; j < Transcription::kNodeVariables; ++j) grad_f[k * Transcription::kNodeVariables + j] = g(j);
   }
   return true;

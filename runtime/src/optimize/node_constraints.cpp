@@ -26,17 +26,23 @@ StanceModel stance_model_of(const ParameterSet& robot) {
   return {fs::constants(params_of(robot)), robot("m0") * robot("g"), robot("R"), robot("beta"), mass * robot("g")};
 }
 
+NodeTorque node_torque(const FullConstants& k, const NodeState& s) {
+  NodeTorque out;
+  fs::Matrix<double> tau_q, tau_qd;
+  fs::inverse_dynamics_jacobians(k, s.q, s.qd, s.qdd, out.tau, tau_q, tau_qd);
+  out.jacobian << tau_q, tau_qd, fs::H(k, s.q);
+  return out;
+}
+
 NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s) {
   constexpr int n = Transcription::kDof;
   NodeConstraints out;
   out.value.setZero();
   out.jacobian.setZero();
-  Q tau;
-  fs::Matrix<double> tau_q, tau_qd;
-  fs::inverse_dynamics_jacobians(m.k, s.q, s.qd, s.qdd, tau, tau_q, tau_qd);
-  out.tau = tau;
-  out.tau_jacobian << tau_q, tau_qd, fs::H(m.k, s.q);
-  out.value.head<n>() = tau;
+  const NodeTorque torque = node_torque(m.k, s);
+  out.tau = torque.tau;
+  out.tau_jacobian = torque.jacobian;
+  out.value.head<n>() = torque.tau;
   out.jacobian.topRows<n>() = out.tau_jacobian;
 
   // ground reaction (Fx, Fy, moment about the sole centre) and its Jacobian; the fixed foot adds its weight at x = 0

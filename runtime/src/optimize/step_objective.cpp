@@ -11,9 +11,7 @@ double smooth_positive_slope(double power) { return 0.5 * (1 + power / std::hypo
 
 // 1 / (m g L): the cost of transport's per-node scale.
 double per_weight_and_length(const ProblemSpec& problem, const StanceModel& model) { return 1 / (model.weight * problem.step_length); }
-}  // namespace
 
-namespace {
 struct ObjectiveText {
   const char* name;         // as the problem file spells it
   const char* description;  // for a figure's axis

@@ -37,11 +37,20 @@ enum NodeRow : int {
 // Names of the rows, for messages.
 extern const std::array<const char*, kNodeRows> kNodeRowNames;
 
+using TorqueJacobian = Eigen::Matrix<double, Transcription::kDof, Transcription::kNodeVariables>;
+
+// The full_ss inverse dynamics at a node and its Jacobian over (q, q', q'') (d tau / d q'' = H).
+struct NodeTorque {
+  Q tau;
+  TorqueJacobian jacobian;
+};
+NodeTorque node_torque(const FullConstants& k, const NodeState& s);
+
 struct NodeConstraints {
   Eigen::Matrix<double, kNodeRows, 1> value;
   Eigen::Matrix<double, kNodeRows, Transcription::kNodeVariables> jacobian;
   Q tau;
-  Eigen::Matrix<double, 5, Transcription::kNodeVariables> tau_jacobian;
+  TorqueJacobian tau_jacobian;
 };
 
 NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s);

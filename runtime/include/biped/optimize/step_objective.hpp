@@ -22,7 +22,6 @@ inline constexpr double kPowerSmoothing = 1.0;         // W
 inline constexpr double kTorqueRegularisation = 1e-5;  // 1 / (N^2 m^2 s)
 
 using NodeGradient = Eigen::Matrix<double, Transcription::kNodeVariables, 1>;
-using TorqueJacobian = Eigen::Matrix<double, Transcription::kDof, Transcription::kNodeVariables>;
 
 // As the problem file spells it.
 const char* objective_name(Objective objective);
