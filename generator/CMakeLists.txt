@@ -19,6 +19,7 @@ add_library(bipedgen_generator
   src/expression_text.cpp
   src/monomial_split.cpp
   src/expression_parser.cpp
+  src/zero_divisor_guard.cpp
   src/robot_description.cpp
   src/model_file.cpp
   src/kinematics.cpp

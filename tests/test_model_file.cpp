@@ -120,3 +120,23 @@ TEST_CASE("a model too large to derive is refused with the limit, before any alg
   CHECK_THAT(error_of(replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + many)),
              Catch::Contains("coordinates") && Catch::Contains("the limit is 16"));
 }
+
+TEST_CASE("a division by zero in an expression is refused before GiNaC evaluates it", "[model]") {
+  // GiNaC's own error on 1/0 leaks the half-built power (LeakSanitizer): the guard answers first.
+  for (const char* divisor : {"0", "(b1 - b1)", "(2.5e-1 - 0.25)"}) {
+    const std::string text = replaced("length: b2, angle: th2L", std::string("length: b2/") + divisor + ", angle: th2L");
+    const std::string message = error_of(text);
+    CHECK_THAT(message, Catch::Contains("robot.yaml:" + std::to_string(line_of(text, "b2/"))));
+    CHECK_THAT(message, Catch::Contains("com.length"));
+    CHECK_THAT(message, Catch::Contains("division by zero ('"));  // the guard's words, not GiNaC's
+  }
+  CHECK_THAT(error_of(replaced("length: b2, angle: th2L", "length: b2*(b1 - b1)^0, angle: th2L")), Catch::Contains("0^0 is undefined"));
+}
+
+TEST_CASE("divisors that are not zero pass the guard unchanged", "[model]") {
+  // A divisor is zero only once its names and numbers are put in: nothing may cancel before.
+  for (const char* length : {"b2/2", "b2*(l2 - b2)^(-1)*b2", "b2*(b1 - b1)^2/l2 + b2", "b2^-1*b2^2", "(1/2)^(-1)*b2/2"}) {
+    const std::string text = replaced("length: b2, angle: th2L", std::string("length: ") + length + ", angle: th2L");
+    CHECK_NOTHROW(parse_robot(text, "robot.yaml"));
+  }
+}
