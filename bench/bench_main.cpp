@@ -143,6 +143,19 @@ Table generator_table(const Results& r) {
           {{ms("generator/end_to_end"), ms("generator/derive_emit_all"), ms("generator/derive_full_ss")}}};
 }
 
+// IPOPT's solves of the bundled problem, by the KKT systems' ordering (bench_optimize.cpp)
+Table optimiser_table(const Results& r) {
+  const auto ms = [&](const std::string& name) { return Results::cell(r.ns(name) < 0 ? -1 : r.ns(name) / 1e6, "{:.0f}"); };
+  const auto row = [&](const char* what, const std::string& amd, const std::string& automatic) {
+    return std::vector<std::string>{what, ms(amd), ms(automatic), Results::cell(Results::ratio(r.ns(amd), r.ns(automatic)), "{:.3f}"),
+                                    Results::cell(r.ns(amd + "#ipopt_iterations"), "{:.0f}")};
+  };
+  return {"Gait optimiser, the bundled 0.7 m/s problem (ms per solve; AMD / automatic: below 1 AMD is faster)",
+          {"solve", "MUMPS with AMD (biped optimize)", "MUMPS's automatic ordering (IPOPT's default)", "AMD / automatic", "iterations"},
+          {row("cold, from the initial guess", "optimize/cold_amd", "optimize/cold_mumps_automatic"),
+           row("warm, from the 0.65 m/s step and its multipliers", "optimize/warm_amd", "optimize/warm_mumps_automatic")}};
+}
+
 // bipedgen against the SymPy pipeline (bench/sympy_pipeline.py), all measured in this run: by the wall
 // clock, and by CPU time, which waiting for a shared machine's other jobs does not inflate
 Table sympy_table(const Results& r) {
@@ -199,8 +212,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const Results results(reporter.nanoseconds, reporter.skipped);
   std::string page = "# Performance\n\nWhat `make bench` measured, all in one run (Google Benchmark, real time), on " + machine() + ".\n\n";
-  for (const Table& t :
-       {dynamics_table(results), planning_table(results), replay_table(results), generator_table(results), sympy_table(results)}) {
+  for (const Table& t : {dynamics_table(results), planning_table(results), optimiser_table(results), replay_table(results),
+                         generator_table(results), sympy_table(results)}) {
     page += t.markdown();
   }
   std::cout << "\n" << page;

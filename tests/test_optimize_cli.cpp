@@ -64,8 +64,10 @@ Table read_csv(const std::filesystem::path& file) {
 
 // What the step in DIR integrates to, from gait.csv's columns alone.
 struct StepIntegrals {
-  double torque_squared = 0;  // integral of |tau|^2 (trapezoidal over the nodes)
-  double positive_work = 0;   // integral of sum_j max(0, tau_j q'_j)
+  double torque_squared = 0;      // integral of |tau|^2 (trapezoidal over the nodes)
+  double positive_work = 0;       // integral of sum_j max(0, tau_j q'_j)
+  double cop_offset_squared = 0;  // integral of (x_cop / (sole_length / 2))^2
+  double cop_margin_min = 1e300;  // m, least distance of the centre of pressure to the sole's edge
 };
 
 // Re-evaluates the step written in `out` by the generated model on gait.csv's columns: every
@@ -96,6 +98,8 @@ StepIntegrals recheck_step(const std::filesystem::path& out, const biped::Proble
     CHECK(force >= p.normal_force_min - tol);
     CHECK(std::abs(cop) <= p.sole_length / 2 - p.cop_margin + tol);
     CHECK(cop == Approx(t.at(i, "x_zmp")).margin(1e-9));
+    integrals.cop_offset_squared += weight * cop * cop * 4 / (p.sole_length * p.sole_length);
+    integrals.cop_margin_min = std::min(integrals.cop_margin_min, p.sole_length / 2 - std::abs(cop));
     // friction: the horizontal force is sum m a_x over the generated centres of mass
     const fs::BodyPoints<double> acc = fs::com_accelerations(k, q, qd, qdd);
     const std::map<std::string, double> masses{{"shankL", robot("m1")}, {"thighL", robot("m2")}, {"hipmass", robot("m")},
@@ -134,6 +138,15 @@ double robot_weight() {
   return (2 * (r("m0") + r("m1") + r("m2")) + r("m") + r("m3")) * r("g");
 }
 
+// The bundled problem with another objective, in a file of its own.
+std::filesystem::path bundled_problem_with(const std::string& objective) {
+  const auto file = std::filesystem::temp_directory_path() / (objective + "_problem_" + std::to_string(::getpid()) + ".yaml");
+  std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
+  std::ofstream out(file);
+  for (std::string line; std::getline(in, line);) out << (line.rfind("objective:", 0) == 0 ? "objective: " + objective : line) << '\n';
+  return file;
+}
+
 }  // namespace
 
 TEST_CASE("biped optimize solves the default problem, and its gait.csv meets every constraint when re-evaluated", "[optimize][cli]") {
@@ -158,38 +171,70 @@ TEST_CASE("biped optimize solves the default problem, and its gait.csv meets eve
   std::filesystem::remove_all(out);
 }
 
-TEST_CASE("biped optimize with objective cost_of_transport walks on less positive work than the least-effort step", "[optimize][cli]") {
-  const std::string bundled = std::string(BIPED_CONFIG_DIR) + "/optimize.yaml";
-  const auto problem_file = std::filesystem::temp_directory_path() / ("cot_problem_" + std::to_string(::getpid()) + ".yaml");
-  {
-    std::ifstream in(bundled);
-    std::ofstream out(problem_file);
-    for (std::string line; std::getline(in, line);)
-      out << (line.rfind("objective:", 0) == 0 ? "objective: cost_of_transport" : line) << '\n';
+namespace {
+// The bundled problem solved twice, with torque_squared (its own objective) and with another,
+// each step re-checked by recheck_step; the folders go when this does.
+struct ObjectivePair {
+  biped::ProblemSpec problem;
+  std::filesystem::path least_effort, other;
+  StepIntegrals effort, step;
+  nlohmann::json summary;  // the other objective's
+  ObjectivePair(const ObjectivePair&) = delete;
+  ObjectivePair& operator=(const ObjectivePair&) = delete;
+  ObjectivePair(ObjectivePair&&) = delete;
+  ObjectivePair& operator=(ObjectivePair&&) = delete;
+  ~ObjectivePair() {
+    for (const auto* d : {&least_effort, &other}) std::filesystem::remove_all(*d);
   }
-  const biped::ProblemSpec p = biped::load_problem(problem_file.string());
-  REQUIRE(p.objective == biped::Objective::cost_of_transport);
-  const auto least_effort = test::fresh_dir("biped_optimize_effort_"), least_work = test::fresh_dir("biped_optimize_cot_");
-  REQUIRE(test::run_command(optimize(bundled, least_effort)).status == 0);
-  const test::CommandResult r = test::run_command(optimize(problem_file.string(), least_work));
-  INFO(r.err);
-  REQUIRE(r.status == 0);
-  const auto summary = nlohmann::json::parse(std::ifstream(least_work / "summary.json"));
-  CHECK(summary["objective"] == "cost_of_transport");
+  explicit ObjectivePair(const std::string& objective)
+      : least_effort(test::fresh_dir("biped_optimize_effort_")), other(test::fresh_dir("biped_optimize_" + objective + "_")) {
+    const auto problem_file = bundled_problem_with(objective);
+    problem = biped::load_problem(problem_file.string());
+    REQUIRE(biped::objective_name(problem.objective) == objective);
+    REQUIRE(test::run_command(optimize(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml", least_effort)).status == 0);
+    const test::CommandResult r = test::run_command(optimize(problem_file.string(), other));
+    std::filesystem::remove(problem_file);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    summary = nlohmann::json::parse(std::ifstream(other / "summary.json"));
+    CHECK(summary["objective"] == objective);
+    CHECK(std::filesystem::exists(other / "ipopt_least_effort.log"));  // solved from the least-effort step
+    effort = recheck_step(least_effort, problem);
+    step = recheck_step(other, problem);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("biped optimize with objective cost_of_transport walks on less positive work than the least-effort step", "[optimize][cli]") {
+  const ObjectivePair run("cost_of_transport");
+  const biped::ProblemSpec& p = run.problem;
   const double scale = 1 / (robot_weight() * p.step_length);
-  const StepIntegrals effort = recheck_step(least_effort, p), work = recheck_step(least_work, p);
-  const double cot = work.positive_work * scale;
-  CHECK(cot == Approx(summary["cost_of_transport"].get<double>()).epsilon(1e-9));
+  const double cot = run.step.positive_work * scale, cost = run.summary["cost"].get<double>();
+  CHECK(cot == Approx(run.summary["cost_of_transport"].get<double>()).epsilon(1e-9));
   // the objective is the smoothed cost of transport, above it by at most e/2 per joint over the step, and the regularisation
   const double smoothing = 5 * biped::kPowerSmoothing / 2 * p.step_period() * scale,
-               regularisation = biped::kTorqueRegularisation * work.torque_squared;
-  CHECK(summary["cost"].get<double>() >= cot + regularisation - 1e-9);
-  CHECK(summary["cost"].get<double>() <= cot + regularisation + smoothing + 1e-9);
-  CHECK(std::filesystem::exists(least_work / "ipopt_least_effort.log"));  // solved from the least-effort step
-  CHECK(cot < 0.9 * effort.positive_work * scale);
-  CHECK(work.torque_squared > effort.torque_squared);  // each is the other's worse: neither optimum is the other
-  std::filesystem::remove(problem_file);
-  for (const auto* d : {&least_effort, &least_work}) std::filesystem::remove_all(*d);
+               regularisation = biped::kTorqueRegularisation * run.step.torque_squared;
+  CHECK(cost >= cot + regularisation - 1e-9);
+  CHECK(cost <= cot + regularisation + smoothing + 1e-9);
+  CHECK(cot < 0.9 * run.effort.positive_work * scale);
+  CHECK(run.step.torque_squared > run.effort.torque_squared);  // each is the other's worse: neither optimum is the other
+}
+
+TEST_CASE("biped optimize with objective zmp_margin keeps the centre of pressure nearer the sole's middle than the least-effort step",
+          "[optimize][cli]") {
+  const ObjectivePair run("zmp_margin");
+  const biped::ProblemSpec& p = run.problem;
+  // the cost is the centre of pressure's mean-square offset in half soles plus the small torque term
+  CHECK(run.summary["cost"].get<double>() ==
+        Approx(run.step.cop_offset_squared + biped::kZmpTorqueRegularisation * run.step.torque_squared).epsilon(1e-6));
+  CHECK(run.summary["cop_margin_min"].get<double>() == Approx(run.step.cop_margin_min).margin(1e-9));
+  // the least-effort step leans on its margin (cop_margin); this one keeps the centre of pressure
+  // within a fifth of the half sole of the middle (measured: 6 mm of 100 mm)
+  CHECK(run.effort.cop_margin_min < p.cop_margin + 1e-4);
+  CHECK(run.step.cop_margin_min > 0.8 * p.sole_length / 2);
+  CHECK(run.step.cop_offset_squared < 0.1 * run.effort.cop_offset_squared);
+  CHECK(run.step.torque_squared > run.effort.torque_squared);
 }
 
 TEST_CASE("biped optimize reports an infeasible problem with the violated constraint, and writes no gait", "[optimize][cli]") {

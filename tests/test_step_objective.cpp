@@ -1,7 +1,8 @@
 // The optimiser's objectives (optimize/step_objective.hpp): each node cost's gradient, which
 // the solver's gradient and Hessian are built from, against central differences of the cost
 // evaluated on the generated inverse dynamics alone (the gradient goes through its emitted
-// Jacobians); and the smooth positive part against max(0, p).
+// Jacobians, the centre of pressure through the ground reaction's); and the smooth positive
+// part against max(0, p).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,13 +22,15 @@ biped::NodeState state_of(const Node& z) { return {z.head<5>(), z.segment<5>(5),
 
 double cost_at(const biped::ProblemSpec& p, const biped::StanceModel& m, const Node& z) {
   const biped::NodeState s = state_of(z);
-  return biped::node_cost(p, m, s.qd, fs::inverse_dynamics(m.k, s.q, s.qd, s.qdd));
+  // the centre of pressure from the generated ground reaction itself (the gradient uses its emitted Jacobian)
+  const Eigen::Vector3d r = fs::ground_reaction(m.k, s.q, s.qd, s.qdd);
+  return biped::node_cost(p, m, s.qd, fs::inverse_dynamics(m.k, s.q, s.qd, s.qdd), r(2) / (r(1) + m.foot_weight));
 }
 
 biped::NodeGradient gradient_at(const biped::ProblemSpec& p, const biped::StanceModel& m, const Node& z) {
   const biped::NodeState s = state_of(z);
   const biped::NodeTorque torque = biped::node_torque(m.k, s);
-  return biped::node_cost_gradient(p, m, s.qd, torque.tau, torque.jacobian);
+  return biped::node_cost_gradient(p, m, s.qd, torque.tau, torque.jacobian, biped::stance_cop_offset(m, s));
 }
 
 }  // namespace
@@ -36,9 +39,11 @@ TEST_CASE("each objective's node gradient equals central differences of its cost
   const biped::StanceModel model = biped::stance_model_of(biped::load_parameters(BIPED_ROBOT_FILE));
   biped::ProblemSpec problem;
   problem.step_length = 0.4;
+  problem.sole_length = 0.2;  // zmp_margin measures the centre of pressure in half soles
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-0.5, 0.5), rate(-3, 3), acceleration(-20, 20);
-  for (const biped::Objective objective : {biped::Objective::torque_squared, biped::Objective::cost_of_transport}) {
+  for (const biped::Objective objective :
+       {biped::Objective::torque_squared, biped::Objective::cost_of_transport, biped::Objective::zmp_margin}) {
     problem.objective = objective;
     for (int trial = 0; trial < 20; ++trial) {
       Node z;

@@ -54,9 +54,8 @@ class ProblemReader : bipedgen::YamlReader {
     const std::string name = scalar(root, "objective");
     if (name == "torque_squared") return Objective::torque_squared;
     if (name == "cost_of_transport") return Objective::cost_of_transport;
-    if (name == "zmp_margin")
-      fail("objective", root["objective"], "zmp_margin is not implemented (torque_squared and cost_of_transport are)");
-    fail("objective", root["objective"], "expected torque_squared or cost_of_transport, got '" + name + "'");
+    if (name == "zmp_margin") return Objective::zmp_margin;
+    fail("objective", root["objective"], "expected torque_squared, cost_of_transport or zmp_margin, got '" + name + "'");
   }
 
   // {d1L: v, th2L: v, ...} with every full_ss coordinate, each > 0.

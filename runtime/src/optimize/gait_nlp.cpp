@@ -101,7 +101,8 @@ double GaitNlp::objective(const double* x) const {
   double f = 0;
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeState s = node_state(x, k);
-    f += t_.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd));
+    const double cop_x = problem_.objective == Objective::zmp_margin ? stance_cop_offset(model_, s).x : 0;
+    f += t_.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd), cop_x);
   }
   return f;
 }
@@ -116,7 +117,8 @@ bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeState s = node_state(x, k);
     const NodeTorque torque = node_torque(model_.k, s);
-    const NodeGradient g = t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, torque.tau, torque.jacobian);
+    const CopOffset cop = problem_.objective == Objective::zmp_margin ? stance_cop_offset(model_, s) : CopOffset{};
+    const NodeGradient g = t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, torque.tau, torque.jacobian, cop);
     for (int j = 0; j < Transcription::kNodeVariables; ++j) grad_f[k * Transcription::kNodeVariables + j] = g(j);
   }
   return true;
@@ -217,7 +219,8 @@ Eigen::Matrix<double, Transcription::kNodeVariables, 1> GaitNlp::node_lagrangian
   const NodeConstraints c = node_constraints(model_, problem_, s);
   Eigen::Map<const Eigen::Matrix<double, kNodeRows, 1>> multipliers(lambda + layout_.nodes + static_cast<ptrdiff_t>(k) * kNodeRows);
   Eigen::Matrix<double, Transcription::kNodeVariables, 1> g =
-      obj_factor * t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, c.tau, c.tau_jacobian) + c.jacobian.transpose() * multipliers;
+      obj_factor * t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, c.tau, c.tau_jacobian, c.cop) +
+      c.jacobian.transpose() * multipliers;
   if (k == t_.intervals()) {  // the touch-down rows: position (q) and velocity (q, q')
     const fs::PointJacobian<double> J = fs::soleR_jacobian(model_.k, s.q), Jv = fs::soleR_velocity_jacobian(model_.k, s.q, s.qd);
     const Eigen::Vector2d position(lambda[layout_.touchdown], lambda[layout_.touchdown + 1]),

@@ -85,7 +85,8 @@ NlpPoint warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) 
 }
 
 namespace {
-OptimisedGait solve(const StanceModel& model, const ProblemSpec& problem, const std::string& log_file, const NlpPoint& start_point) {
+OptimisedGait solve(const StanceModel& model, const ProblemSpec& problem, const std::string& log_file, const NlpPoint& start_point,
+                    KktOrdering ordering) {
   const Transcription t(problem.nodes, problem.step_period());
   if (!start_point.x.empty() && start_point.x.size() != static_cast<size_t>(t.variables()))
     throw bipedgen::InternalError("optimise_gait: the start has the wrong number of variables");
@@ -96,6 +97,7 @@ OptimisedGait solve(const StanceModel& model, const ProblemSpec& problem, const 
   app->Options()->SetStringValue("output_file", log_file);
   app->Options()->SetIntegerValue("file_print_level", 5);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetIntegerValue("mumps_pivot_order", static_cast<int>(ordering));
   app->Options()->SetNumericValue("tol", 1e-6);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
   app->Options()->SetIntegerValue("max_iter", 500);  // the feasible problems measured converge in at most 150
@@ -130,16 +132,18 @@ std::string least_effort_log(const std::string& log_file) {
 }
 }  // namespace
 
-OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
-                            const NlpPoint& start_point) {
+OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file, const NlpPoint& start_point,
+                            KktOrdering ordering) {
   const StanceModel model = stance_model_of(robot);
-  if (!start_point.x.empty() || problem.objective == Objective::torque_squared) return solve(model, problem, log_file, start_point);
+  if (!start_point.x.empty() || problem.objective == Objective::torque_squared)
+    return solve(model, problem, log_file, start_point, ordering);
   // Measured on the bundled problem: from the cold guess IPOPT does not converge on the cost of
-  // transport in 500 iterations; from the least-effort step it does (135). So that step first.
+  // transport in 500 iterations; from the least-effort step it does (135). So that step first,
+  // for zmp_margin too (its torque term is small: the least-effort step is a good start).
   ProblemSpec effort = problem;
   effort.objective = Objective::torque_squared;
-  const OptimisedGait first = solve(model, effort, least_effort_log(log_file), {});
-  OptimisedGait out = solve(model, problem, log_file, first.solution);
+  const OptimisedGait first = solve(model, effort, least_effort_log(log_file), {}, ordering);
+  OptimisedGait out = solve(model, problem, log_file, first.solution, ordering);
   out.solve_time_s += first.solve_time_s;
   out.iterations += first.iterations;
   return out;

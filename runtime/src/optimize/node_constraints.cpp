@@ -34,6 +34,23 @@ NodeTorque node_torque(const FullConstants& k, const NodeState& s) {
   return out;
 }
 
+namespace {
+using GroundReactionJacobian = Eigen::Matrix<double, 3, Transcription::kNodeVariables>;
+
+// x = M / N with N = Fy + m0 g (the fixed foot's weight acts at the sole centre)
+CopOffset cop_offset_of(const Eigen::Vector3d& r, const GroundReactionJacobian& dr, double foot_weight) {
+  const double normal = r(1) + foot_weight;
+  CopOffset cop;
+  cop.x = r(2) / normal;
+  cop.gradient = (dr.row(2) - cop.x * dr.row(1)) / normal;
+  return cop;
+}
+}  // namespace
+
+CopOffset stance_cop_offset(const StanceModel& m, const NodeState& s) {
+  return cop_offset_of(fs::ground_reaction(m.k, s.q, s.qd, s.qdd), fs::ground_reaction_jacobian(m.k, s.q, s.qd, s.qdd), m.foot_weight);
+}
+
 NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s) {
   constexpr int n = Transcription::kDof;
   NodeConstraints out;
@@ -47,7 +64,8 @@ NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, con
 
   // ground reaction (Fx, Fy, moment about the sole centre) and its Jacobian; the fixed foot adds its weight at x = 0
   const Eigen::Vector3d r = fs::ground_reaction(m.k, s.q, s.qd, s.qdd);
-  const Eigen::Matrix<double, 3, Transcription::kNodeVariables> dr = fs::ground_reaction_jacobian(m.k, s.q, s.qd, s.qdd);
+  const GroundReactionJacobian dr = fs::ground_reaction_jacobian(m.k, s.q, s.qd, s.qdd);
+  out.cop = cop_offset_of(r, dr, m.foot_weight);
   const double normal = r(1) + m.foot_weight, rear = -p.sole_length / 2 + p.cop_margin, front = p.sole_length / 2 - p.cop_margin;
   out.value(normal_force) = normal;
   out.jacobian.row(normal_force) = dr.row(1);

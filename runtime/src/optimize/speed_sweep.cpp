@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "biped/optimize/step_objective.hpp"
@@ -65,11 +66,20 @@ std::vector<SweepPoint> sweep_speed(const ParameterSet& robot, const ProblemSpec
   return points;
 }
 
+namespace {
+// The ZMP ahead of the loaded sole's centre; in double support, outside the segment between
+// the two soles' centres (the rear sole one step behind the stance sole).
+double scripted_cop_offset(const Walk& walk, const WalkSample& s) {
+  const double rear = s.phase == Phase::double_support ? s.stance_x - walk.gait.step_length : s.stance_x;
+  return s.x_zmp - std::clamp(s.x_zmp, rear, s.stance_x);
+}
+}  // namespace
+
 double scripted_step_cost(const Walk& walk, const ProblemSpec& problem, const StanceModel& model) {
   double cost = 0;
   for (const WalkSample& s : walk.samples) {
     if (s.step != 0) break;
-    cost += node_cost(problem, model, s.qd, s.tau_coupled) * walk.gait.sample_period;
+    cost += node_cost(problem, model, s.qd, s.tau_coupled, scripted_cop_offset(walk, s)) * walk.gait.sample_period;
   }
   return cost;
 }

@@ -17,10 +17,14 @@ struct ObjectiveText {
   const char* description;  // for a figure's axis
 };
 // Indexed by Objective.
-constexpr std::array<ObjectiveText, 2> kObjectives = {{
+constexpr std::array<ObjectiveText, 3> kObjectives = {{
     {"torque_squared", "integral of |tau|^2 over one step"},
     {"cost_of_transport", "cost of transport, positive joint work / (m g L)"},
+    {"zmp_margin", "integral of (COP offset / half sole)^2 over one step"},
 }};
+
+// 1 / (l / 2)^2: the centre of pressure's offset as a fraction of the half sole.
+double per_half_sole_squared(const ProblemSpec& problem) { return 4 / (problem.sole_length * problem.sole_length); }
 }  // namespace
 
 const char* objective_name(Objective objective) { return kObjectives.at(static_cast<size_t>(objective)).name; }
@@ -29,16 +33,21 @@ const char* objective_description(Objective objective) { return kObjectives.at(s
 
 double smooth_positive(double power) { return 0.5 * (power + std::hypot(power, kPowerSmoothing)); }
 
-double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau) {
+double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau, double cop_x) {
   if (problem.objective == Objective::torque_squared) return tau.squaredNorm();
+  if (problem.objective == Objective::zmp_margin)
+    return cop_x * cop_x * per_half_sole_squared(problem) + kZmpTorqueRegularisation * tau.squaredNorm();
   double work_rate = 0;
   for (int j = 0; j < Transcription::kDof; ++j) work_rate += smooth_positive(tau(j) * qd(j));
   return work_rate * per_weight_and_length(problem, model) + kTorqueRegularisation * tau.squaredNorm();
 }
 
 NodeGradient node_cost_gradient(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau,
-                                const TorqueJacobian& tau_jacobian) {
+                                const TorqueJacobian& tau_jacobian, const CopOffset& cop) {
   if (problem.objective == Objective::torque_squared) return 2 * tau_jacobian.transpose() * tau;
+  if (problem.objective == Objective::zmp_margin)
+    return 2 * cop.x * per_half_sole_squared(problem) * cop.gradient.transpose() +
+           2 * kZmpTorqueRegularisation * tau_jacobian.transpose() * tau;
   // d pos(tau_j q'_j) = pos'(.) (q'_j d tau_j + tau_j d q'_j)
   NodeGradient g = NodeGradient::Zero();
   for (int j = 0; j < Transcription::kDof; ++j) {

@@ -35,12 +35,17 @@ class InfeasibleProblem : public bipedgen::InputError {
   explicit InfeasibleProblem(const std::string& message) : InputError(message) {}
 };
 
+// MUMPS's fill-reducing ordering of IPOPT's KKT systems (its option mumps_pivot_order). The
+// KKT systems of one step are banded (node after node); measured in bench/bench_optimize.cpp,
+// AMD factors them faster than the ordering MUMPS picks by itself.
+enum class KktOrdering { amd = 0, mumps_automatic = 7 };
+
 // From the cold-start guess (initial_guess.hpp), or from `start_point` when given (with its
 // multipliers, if it has them: IPOPT's warm start). With no start and an objective other than
 // torque_squared, the least-effort step is solved first (its log beside log_file, named
 // *_least_effort.log) and the objective from there; solve_time_s and iterations count both.
 OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
-                            const NlpPoint& start_point = {});
+                            const NlpPoint& start_point = {}, KktOrdering ordering = KktOrdering::amd);
 
 // A start for `problem` from a gait solved at another speed with the same nodes and step length:
 // the same path in the new time, q' and q'' scaled by the ratio of the speeds and its square; the

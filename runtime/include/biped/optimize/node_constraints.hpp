@@ -46,11 +46,20 @@ struct NodeTorque {
 };
 NodeTorque node_torque(const FullConstants& k, const NodeState& s);
 
+// The stance sole's centre of pressure ahead of the sole's centre, x = moment / normal force (m),
+// and its gradient over the node's (q, q', q'').
+struct CopOffset {
+  double x = 0;
+  Eigen::Matrix<double, 1, Transcription::kNodeVariables> gradient = Eigen::Matrix<double, 1, Transcription::kNodeVariables>::Zero();
+};
+CopOffset stance_cop_offset(const StanceModel& m, const NodeState& s);
+
 struct NodeConstraints {
   Eigen::Matrix<double, kNodeRows, 1> value;
   Eigen::Matrix<double, kNodeRows, Transcription::kNodeVariables> jacobian;
   Q tau;
   TorqueJacobian tau_jacobian;
+  CopOffset cop;
 };
 
 NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s);

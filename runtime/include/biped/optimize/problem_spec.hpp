@@ -7,7 +7,7 @@
 namespace biped {
 
 // What the step minimises (optimize/step_objective.hpp has the formulas).
-enum class Objective { torque_squared, cost_of_transport };
+enum class Objective { torque_squared, cost_of_transport, zmp_margin };
 
 struct ProblemSpec {
   std::string file;                      // where it was read (named in messages)

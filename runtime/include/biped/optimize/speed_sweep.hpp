@@ -32,7 +32,9 @@ std::vector<SweepPoint> sweep_speed(const ParameterSet& robot, const ProblemSpec
 
 // The problem's objective (step_objective.hpp) for a planned walk's first step, from its coupled
 // torques (full_ss with the rear foot's share in double support), integrated at the walk's
-// sample period: where the scripted gait sits on the sweep's figure.
+// sample period: where the scripted gait sits on the sweep's figure. For zmp_margin its ZMP's
+// offset is measured from the stance sole's centre, in double support from the segment
+// between the two soles' centres.
 double scripted_step_cost(const Walk& walk, const ProblemSpec& problem, const StanceModel& model);
 
 }  // namespace biped

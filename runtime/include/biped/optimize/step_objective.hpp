@@ -5,7 +5,12 @@
 //   torque_squared:    c = |tau|^2 (N^2 m^2, the racks N^2): the least-effort walk;
 //   cost_of_transport: c = sum_j pos(tau_j q'_j) / (m g L) + r |tau|^2: the first term's integral
 //                      is the joints' positive mechanical work over the step per weight and
-//                      step length, the dimensionless cost of transport.
+//                      step length, the dimensionless cost of transport;
+//   zmp_margin:        c = (x / (l / 2))^2 + r_z |tau|^2, x the stance sole's centre of pressure
+//                      ahead of its centre, l the sole length: the walk that keeps the centre of
+//                      pressure nearest the middle of the sole (the widest margin to its edges,
+//                      in the mean square: a smooth stand-in for the least margin), r_z =
+//                      kZmpTorqueRegularisation choosing the least effort among such walks.
 // pos(p) = (p + sqrt(p^2 + e^2)) / 2 is max(0, p) made smooth, as IPOPT's Newton steps need a
 // twice-differentiable objective; it exceeds max(0, p) by at most e / 2, e = kPowerSmoothing.
 // r = kTorqueRegularisation keeps the torques of joints that do no work from drifting. Measured
@@ -18,8 +23,9 @@
 
 namespace biped {
 
-inline constexpr double kPowerSmoothing = 1.0;         // W
-inline constexpr double kTorqueRegularisation = 1e-5;  // 1 / (N^2 m^2 s)
+inline constexpr double kPowerSmoothing = 1.0;            // W
+inline constexpr double kTorqueRegularisation = 1e-5;     // 1 / (N^2 m^2 s)
+inline constexpr double kZmpTorqueRegularisation = 1e-4;  // 1 / (N^2 m^2)
 
 using NodeGradient = Eigen::Matrix<double, Transcription::kNodeVariables, 1>;
 
@@ -31,9 +37,10 @@ const char* objective_description(Objective objective);
 // max(0, p), smooth: (p + sqrt(p^2 + e^2)) / 2.
 double smooth_positive(double power);
 
-double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau);
-// d c / d (q, q', q'') from tau's Jacobian over the same (NodeConstraints::tau_jacobian).
+// cop_x: the centre of pressure ahead of the loaded sole's centre (m; zmp_margin only).
+double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau, double cop_x);
+// d c / d (q, q', q'') from tau's and the centre of pressure's over the same (NodeConstraints).
 NodeGradient node_cost_gradient(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau,
-                                const TorqueJacobian& tau_jacobian);
+                                const TorqueJacobian& tau_jacobian, const CopOffset& cop);
 
 }  // namespace biped
