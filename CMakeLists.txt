@@ -14,6 +14,13 @@ include(BipedgenGenerate)
 
 option(BIPEDGEN_FUZZ "Also build the libFuzzer targets (clang, make fuzz)" OFF)
 option(BIPEDGEN_REGENERATE "Regenerate the model headers at build time (needs GiNaC)" ${GINAC_FOUND})
+# Portable by default (baseline x86-64: 2-lane packs for the batch dynamics); ON builds
+# everything for this machine's vector width (-march=native), and its results may then differ
+# from a portable build's in the last bits.
+option(BIPEDGEN_NATIVE "Build for this machine's instruction set and vector width (-march=native)" OFF)
+if(BIPEDGEN_NATIVE)
+  add_compile_options(-march=native)
+endif()
 set(BIPEDGEN_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/generator/models/paper_biped.yaml)
 set(BIPEDGEN_MODELS stance_torso swing full_ss)
 

@@ -1,5 +1,5 @@
 # Benchmarks (Google Benchmark): `make bench`. Not part of ctest.
-add_executable(bipedgen_bench EXCLUDE_FROM_ALL bench_main.cpp bench_dynamics.cpp bench_gait.cpp bench_derivatives.cpp)
+add_executable(bipedgen_bench EXCLUDE_FROM_ALL bench_main.cpp bench_dynamics.cpp bench_batch.cpp bench_gait.cpp bench_derivatives.cpp)
 target_include_directories(bipedgen_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bipedgen_bench PRIVATE biped_runtime bipedgen_common benchmark::benchmark fmt::fmt)
 if(TARGET bipedgen_plain_models)

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_batch.hpp"
 #include "bipedgen/common/atomic_file.hpp"
 
 namespace {
@@ -102,7 +103,8 @@ class Results {
 Table dynamics_table(const Results& r) {
   Table t{"H + c + G per state (ns), and generated / peer (below 1: the generated code is faster)",
           {"model", "generated", "plain", "hand-written, at its best", "paper closed form, as printed", "MuJoCo minimal",
-           "MuJoCo mj_forward", "gen / plain", "gen / hand", "gen / paper", "gen / MuJoCo minimal", "gen / mj_forward"},
+           "MuJoCo mj_forward", "gen / plain", "gen / hand", "gen / paper", "gen / MuJoCo minimal", "gen / mj_forward",
+           "generated, batch (default lanes)", "batch on the target's packs", "packs / scalar generated"},
           {}};
   for (const std::string m : {"stance_torso", "swing", "full_ss"}) {
     const double g = r.ns(m + "/generated");
@@ -113,8 +115,20 @@ Table dynamics_table(const Results& r) {
       ratios.push_back(Results::cell(Results::ratio(g, r.ns(m + peer)), "{:.3f}"));
     }
     row.insert(row.end(), ratios.begin(), ratios.end());
+    const auto per_state = [&](const std::string& name) {
+      return r.ns(name) < 0 ? -1 : r.ns(name) / static_cast<double>(bipedgen::bench::kBatchStates);
+    };
+    row.push_back(Results::cell(per_state(m + "/batch"), "{:.1f}"));
+    row.push_back(Results::cell(per_state(m + "/batch_packs"), "{:.1f}"));
+    row.push_back(Results::cell(Results::ratio(per_state(m + "/batch_packs"), g), "{:.3f}"));
     t.rows.push_back(row);
   }
+  const double lanes = r.ns("stance_torso/batch#lanes"), pack = r.ns("stance_torso/batch_packs#lanes");
+  if (lanes > 0)
+    t.notes = fmt::format(
+        "Batch: {} states per call in structure-of-arrays layout, per state; the default evaluates {:.0f} state(s) at a time, the "
+        "target's packs {:.0f} (-DBIPEDGEN_NATIVE=ON builds for this machine's width).",
+        bipedgen::bench::kBatchStates, lanes, pack);
   return t;
 }
 

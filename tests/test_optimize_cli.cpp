@@ -140,7 +140,7 @@ double robot_weight() {
 
 // The bundled problem with another objective, in a file of its own.
 std::filesystem::path bundled_problem_with(const std::string& objective) {
-  const auto file = std::filesystem::temp_directory_path() / (objective + "_problem_" + std::to_string(::getpid()) + ".yaml");
+  auto file = std::filesystem::temp_directory_path() / (objective + "_problem_" + std::to_string(::getpid()) + ".yaml");
   std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
   std::ofstream out(file);
   for (std::string line; std::getline(in, line);) out << (line.rfind("objective:", 0) == 0 ? "objective: " + objective : line) << '\n';
