@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "biped/batch/batch_dynamics.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "python_inputs.hpp"
@@ -40,6 +41,43 @@ struct Bind {
   }
 
   static std::vector<std::string> names(const char* const* list, int n) { return {list, list + n}; }
+
+  static std::string shape_of(const Array& a) {
+    return py::str(py::tuple(py::cast(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()))));
+  }
+
+  // (H, c, G) at n states, the rows of q and qd (n x dof): transposed into the batch's
+  // structure-of-arrays layout, evaluated without the GIL, returned as n x dof x dof, n x dof, n x dof.
+  static py::tuple dynamics_batch(const py::object& p, const Array& q, const Array& qd) {
+    constexpr py::ssize_t N = Model::dof;
+    if (q.ndim() != 2 || q.shape(1) != N || qd.ndim() != 2 || qd.shape(0) != q.shape(0) || qd.shape(1) != N)
+      throw bipedgen::InputError(std::string("dynamics_batch: model ") + Model::name + " needs q and qd of shape (n, " + std::to_string(N) +
+                                 "), one state per row; got q " + shape_of(q) + ", qd " + shape_of(qd));
+    const biped::BatchDynamics<Model> batch(parameters_from(p));
+    const py::ssize_t n = q.shape(0);
+    const auto states = static_cast<size_t>(n), values = static_cast<size_t>(N) * states;
+    std::vector<double> qs(values), qds(values), H(static_cast<size_t>(N) * values), c(values), G(values);
+    const auto qv = q.unchecked<2>(), qdv = qd.unchecked<2>();
+    for (py::ssize_t s = 0; s < n; ++s)
+      for (py::ssize_t i = 0; i < N; ++i) {
+        qs[static_cast<size_t>(i * n + s)] = qv(s, i);
+        qds[static_cast<size_t>(i * n + s)] = qdv(s, i);
+      }
+    {
+      const py::gil_scoped_release unlocked;
+      batch(qs, qds, H, c, G);
+    }
+    py::array_t<double> H_out({n, N, N}), c_out({n, N}), G_out({n, N});
+    auto Hv = H_out.mutable_unchecked<3>();
+    auto cv = c_out.mutable_unchecked<2>(), Gv = G_out.mutable_unchecked<2>();
+    for (py::ssize_t s = 0; s < n; ++s)
+      for (py::ssize_t i = 0; i < N; ++i) {
+        cv(s, i) = c[static_cast<size_t>(i * n + s)];
+        Gv(s, i) = G[static_cast<size_t>(i * n + s)];
+        for (py::ssize_t j = 0; j < N; ++j) Hv(s, i, j) = H[static_cast<size_t>((i * N + j) * n + s)];
+      }
+    return py::make_tuple(H_out, c_out, G_out);
+  }
 
   // A generated function of the state, bound as f(params, q[, qd[, x]]): params as constants_from takes them.
   template <class F>
@@ -100,6 +138,11 @@ struct Bind {
         py::arg("params"), py::arg("q"), py::arg("qd"),
         "(H, c, G) of H(q) qdd + c(q, qd) + G(q) = tau: the mass matrix H (kg m^2, kg m, kg by coordinate), the Coriolis and "
         "centrifugal vector c and the gravity vector G (N m for angles, N for rack travel), by Lagrange.");
+    m.def("dynamics_batch", &dynamics_batch, py::arg("params"), py::arg("q"), py::arg("qd"),
+          "dynamics at many states in one call: q and qd of shape (n, dof), one state per row; returns (H, c, G) of shapes "
+          "(n, dof, dof), (n, dof), (n, dof), equal to dynamics() row by row. params: anything load_parameters accepts (not "
+          "a Constants object). Evaluated by the runtime's batch (SIMD packs where the build's vector width has 4 lanes or "
+          "more), without the GIL.");
     def_q(
         m, "H", [](const K& k, const V& q) { return H(k, q); }, "The mass matrix H(q), symmetric positive definite (dof x dof).");
     def_q_qd(

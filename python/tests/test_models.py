@@ -120,3 +120,23 @@ def test_the_command_line_eval_agrees(biped_exe, robot_file):
     np.testing.assert_array_equal(c, cli["c"])
     np.testing.assert_array_equal(G, cli["G"])
     assert models.full_ss.x_zmp(None, q, qd, qdd) == cli["x_zmp"]
+
+
+@pytest.mark.parametrize("model", ALL, ids=models.names)
+def test_dynamics_batch_equals_dynamics_row_by_row(model):
+    # 37 states: packs and a scalar tail whatever the build's vector width
+    q = RNG.uniform(-0.6, 0.6, (37, model.dof))
+    qd = RNG.uniform(-2.0, 2.0, (37, model.dof))
+    H, c, G = model.dynamics_batch(None, q, qd)
+    assert H.shape == (37, model.dof, model.dof) and c.shape == G.shape == (37, model.dof)
+    k = model.constants(None)
+    for s in range(37):
+        Hs, cs, Gs = model.dynamics(k, q[s], qd[s])
+        np.testing.assert_allclose(H[s], Hs, rtol=0, atol=1e-13 * np.abs(Hs).max())
+        np.testing.assert_allclose(c[s], cs, rtol=0, atol=1e-13 * np.abs(cs).max())
+        np.testing.assert_allclose(G[s], Gs, rtol=0, atol=1e-13 * np.abs(Gs).max())
+
+
+def test_dynamics_batch_names_a_bad_shape():
+    with pytest.raises(ValueError, match=r"shape \(n, 2\)"):
+        models.swing.dynamics_batch(None, np.zeros((4, 3)), np.zeros((4, 3)))
