@@ -98,6 +98,27 @@ std::optional<std::string> first_zero_divisor(const GiNaC::ex& e, const GiNaC::e
 
 }  // namespace
 
+namespace {
+// GiNaC's message about the lifted text, with each stand-in's name put back as the token it replaced.
+std::string in_original_tokens(std::string message, const LiftedText& lifted) {
+  static const std::string prefix = "bipedgen_token_";
+  for (std::size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at)) {
+    std::size_t end = at + prefix.size();
+    while (end < message.size() && is_digit(message[end])) ++end;
+    const auto stand_in = lifted.symbols.find(message.substr(at, end - at));
+    if (stand_in == lifted.symbols.end()) {
+      at = end;
+      continue;
+    }
+    std::ostringstream token;
+    token << stand_in->second;
+    message.replace(at, end - at, token.str());
+    at += token.str().size();
+  }
+  return message;
+}
+}  // namespace
+
 std::optional<std::string> find_zero_divisor(const std::string& text, const GiNaC::symtab& table) {
   if (text.find('/') == std::string::npos && text.find('^') == std::string::npos) return std::nullopt;
   const LiftedText lifted = lift(text, table);
@@ -105,8 +126,10 @@ std::optional<std::string> find_zero_divisor(const std::string& text, const GiNa
   try {
     GiNaC::parser reader(lifted.symbols, /*strict=*/false);
     structure = reader(lifted.text);
-  } catch (const std::exception&) {
-    return std::nullopt;  // a syntax error: the parser proper reports it
+  } catch (const std::exception& e) {
+    // Text that does not read: GiNaC's parser proper would evaluate as far as the error, and a
+    // zero divisor before it would leak as above, so the error is reported from here.
+    return in_original_tokens(e.what(), lifted);
   }
   return first_zero_divisor(structure, lifted.values);
 }

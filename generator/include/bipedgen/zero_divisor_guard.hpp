@@ -14,7 +14,9 @@ namespace bipedgen {
 // zero once the names of `table` and the numbers are put in, or nothing. Every name
 // and number occurrence is parsed as its own symbol first, so nothing can
 // cancel, and no pole be evaluated, before the divisors are checked one by one
-// from the innermost out. Text that does not parse is left to the parser.
+// from the innermost out. Text that does not parse gets GiNaC's syntax error (its tokens as
+// written) from here too: the parser proper evaluates as it reads, so a zero divisor ahead of
+// the error would leak the same way.
 std::optional<std::string> find_zero_divisor(const std::string& text, const GiNaC::symtab& table);
 
 }  // namespace bipedgen
