@@ -2,10 +2,14 @@
 
 #include <cctype>
 #include <sstream>
+#include <string_view>
 
 namespace bipedgen {
 
 namespace {
+
+// The stand-ins' names in the lifted text: this prefix and the token's index.
+constexpr std::string_view kTokenPrefix = "bipedgen_token_";
 
 bool starts_name(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 bool in_name(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
@@ -61,7 +65,7 @@ LiftedText lift(const std::string& text, const GiNaC::symtab& table) {
       i = end;
       continue;
     }
-    const std::string key = "bipedgen_token_" + std::to_string(lifted.symbols.size());
+    const std::string key = std::string(kTokenPrefix) + std::to_string(lifted.symbols.size());
     const GiNaC::symbol stand_in(token);
     GiNaC::ex value;
     if (number) {
@@ -96,14 +100,10 @@ std::optional<std::string> first_zero_divisor(const GiNaC::ex& e, const GiNaC::e
   return problem.str();
 }
 
-}  // namespace
-
-namespace {
 // GiNaC's message about the lifted text, with each stand-in's name put back as the token it replaced.
 std::string in_original_tokens(std::string message, const LiftedText& lifted) {
-  static const std::string prefix = "bipedgen_token_";
-  for (std::size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at)) {
-    std::size_t end = at + prefix.size();
+  for (std::size_t at = message.find(kTokenPrefix); at != std::string::npos; at = message.find(kTokenPrefix, at)) {
+    std::size_t end = at + kTokenPrefix.size();
     while (end < message.size() && is_digit(message[end])) ++end;
     const auto stand_in = lifted.symbols.find(message.substr(at, end - at));
     if (stand_in == lifted.symbols.end()) {

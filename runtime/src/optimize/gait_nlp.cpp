@@ -101,7 +101,7 @@ double GaitNlp::objective(const double* x) const {
   double f = 0;
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeState s = node_state(x, k);
-    const double cop_x = problem_.objective == Objective::zmp_margin ? stance_cop_offset(model_, s).x : 0;
+    const double cop_x = problem_.objective == Objective::zmp_margin ? stance_cop_x(model_, s) : 0;
     f += t_.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd), cop_x);
   }
   return f;

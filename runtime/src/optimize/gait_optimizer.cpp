@@ -47,8 +47,7 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
   for (int k = 0; k < t.nodes(); ++k) {
     const NodeState s = node_state(x.data(), k);
     const Q tau = fs::inverse_dynamics(model.k, s.q, s.qd, s.qdd);
-    const Eigen::Vector3d r = fs::ground_reaction(model.k, s.q, s.qd, s.qdd);
-    const double cop = r(2) / (r(1) + model.foot_weight);
+    const double cop = stance_cop_x(model, s);
     out.time.push_back(k * t.h());
     out.nodes.push_back(s);
     out.tau.push_back(tau);

@@ -38,17 +38,22 @@ namespace {
 using GroundReactionJacobian = Eigen::Matrix<double, 3, Transcription::kNodeVariables>;
 
 // x = M / N with N = Fy + m0 g (the fixed foot's weight acts at the sole centre)
+double cop_x_of(const Eigen::Vector3d& r, double foot_weight) { return r(2) / (r(1) + foot_weight); }
+
 CopOffset cop_offset_of(const Eigen::Vector3d& r, const GroundReactionJacobian& dr, double foot_weight) {
-  const double normal = r(1) + foot_weight;
   CopOffset cop;
-  cop.x = r(2) / normal;
-  cop.gradient = (dr.row(2) - cop.x * dr.row(1)) / normal;
+  cop.x = cop_x_of(r, foot_weight);
+  cop.gradient = (dr.row(2) - cop.x * dr.row(1)) / (r(1) + foot_weight);
   return cop;
 }
 }  // namespace
 
 CopOffset stance_cop_offset(const StanceModel& m, const NodeState& s) {
   return cop_offset_of(fs::ground_reaction(m.k, s.q, s.qd, s.qdd), fs::ground_reaction_jacobian(m.k, s.q, s.qd, s.qdd), m.foot_weight);
+}
+
+double stance_cop_x(const StanceModel& m, const NodeState& s) {
+  return cop_x_of(fs::ground_reaction(m.k, s.q, s.qd, s.qdd), m.foot_weight);
 }
 
 NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s) {

@@ -53,6 +53,8 @@ struct CopOffset {
   Eigen::Matrix<double, 1, Transcription::kNodeVariables> gradient = Eigen::Matrix<double, 1, Transcription::kNodeVariables>::Zero();
 };
 CopOffset stance_cop_offset(const StanceModel& m, const NodeState& s);
+// x alone, without its gradient: for the objective's value and the solved step's report.
+double stance_cop_x(const StanceModel& m, const NodeState& s);
 
 struct NodeConstraints {
   Eigen::Matrix<double, kNodeRows, 1> value;
