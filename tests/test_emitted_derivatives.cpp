@@ -196,3 +196,39 @@ TEST_CASE("emitted velocity Jacobian of the swing sole equals AutoDiff and centr
     CHECK(relative(full_ss::soleR_velocity_jacobian(k, q, qd) * qd, full_ss::soleR_jacobian_dot_qd(k, q, qd)) < 1e-13);
   }
 }
+
+// The sole's acceleration a = J(q) q'' + J'(q, q') q', held at zero in double support.
+template <class S>
+full_ss::Point<S> sole_acceleration(const Eigen::Matrix<S, 3 * full_ss::kDof, 1>& x) {
+  constexpr int n = full_ss::kDof;
+  const auto k = constants_of<full_ss::Traits, S>();
+  const full_ss::Vector<S> q = x.template head<n>(), qd = x.template segment<n>(n), qdd = x.template tail<n>();
+  return full_ss::soleR_jacobian(k, q) * qdd + full_ss::soleR_jacobian_dot_qd(k, q, qd);
+}
+
+TEST_CASE("emitted acceleration Jacobian of the swing sole equals AutoDiff and central differences", "[derivatives]") {
+  constexpr int n = full_ss::kDof;
+  using AD3 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 3 * n, 1>>;
+  std::mt19937 rng(17);
+  const auto k = constants_of<full_ss::Traits, double>();
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Matrix<double, 3 * n, 1> x = random_state<n>(rng);
+    const Eigen::Matrix<double, 2, 3 * n> emitted =
+        full_ss::soleR_acceleration_jacobian<double>(k, x.head<n>(), x.segment<n>(n), x.tail<n>());
+    Eigen::Matrix<AD3, 3 * n, 1> xa;
+    for (int i = 0; i < 3 * n; ++i) xa(i) = AD3(x(i), 3 * n, i);
+    const full_ss::Point<AD3> a = sole_acceleration<AD3>(xa);
+    Eigen::Matrix<double, 2, 3 * n> by_autodiff, by_differences;
+    for (int r = 0; r < 2; ++r) by_autodiff.row(r) = a(r).derivatives().transpose();
+    const double h = 1e-6;
+    for (int j = 0; j < 3 * n; ++j) {
+      Eigen::Matrix<double, 3 * n, 1> up = x, down = x;
+      up(j) += h;
+      down(j) -= h;
+      by_differences.col(j) = (sole_acceleration<double>(up) - sole_acceleration<double>(down)) / (2 * h);
+    }
+    INFO("trial " << trial);
+    CHECK(relative(emitted, by_autodiff) < 1e-13);
+    CHECK(relative(emitted, by_differences) < 1e-7);
+  }
+}

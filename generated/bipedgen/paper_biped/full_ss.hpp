@@ -209,10 +209,16 @@ struct Constants {
   S k156;  // 2*R*b2*m2 - 2*R*l2*m1 - 2*R*l2*m2
   S k157;  // -l1/R
   S k158;  // -l1/R^2
+  S k159;  // l1/R^3
+  S k160;  // -l1/R^3
+  S k161;  // 2*l1/R^2
+  S k162;  // -2*l1/R^2
+  S k163;  // 2*l2
+  S k164;  // -2*l2
 };
 
 /// The constants for one set of parameters.
-/// Operations: 435 add/sub, 176 mul, 123 div, 0 sin/cos (734 in all).
+/// Operations: 438 add/sub, 176 mul, 125 div, 0 sin/cos (739 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -447,6 +453,8 @@ Constants<S> constants(const Params<S>& p) {
   const S t226 = p.l2 * t133;
   const S t227 = p.m1 * t226;
   const S t228 = p.m2 * t226;
+  const S t229 = p.l1 / t81;
+  const S t230 = t19 / t3;
   k.k0 = S(1) / p.R;
   k.k1 = p.beta;
   k.k2 = p.m3 + p.m0 + p.m + t2 / t3 + t4 + t5 + t6 + t9 + t10 / t3 + t12 + t14 + t15 / t3;
@@ -606,6 +614,12 @@ Constants<S> constants(const Params<S>& p) {
   k.k156 = t225 + -t227 - t228;
   k.k157 = t210;
   k.k158 = t211;
+  k.k159 = t229;
+  k.k160 = -t229;
+  k.k161 = t230;
+  k.k162 = -t230;
+  k.k163 = t165;
+  k.k164 = -t165;
   return k;
 }
 
@@ -1685,6 +1699,61 @@ PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Vector<S>&
   return out;
 }
 
+/// Jacobian of the acceleration J q'' + J' q' of point soleR with respect to (q, q', q''), in that column order.
+/// Operations: 12 add/sub, 61 mul, 0 div, 8 sin/cos (81 in all).
+template <class S>
+Eigen::Matrix<S, 2, 3 * kDof> soleR_acceleration_jacobian(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 2, 3 * kDof> out;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(1));
+  const S t5 = k.k1 + k.k0 * q(3);
+  const S t6 = cos(t5);
+  const S t7 = sin(t5);
+  const S t8 = cos(q(4));
+  const S t9 = sin(q(4));
+  const S t10 = qd(0) * qd(0);
+  const S t11 = qd(1) * qd(1);
+  const S t12 = qd(3) * qd(3);
+  const S t13 = qd(4) * qd(4);
+  const S t14 = t9 * k.k102;
+  out(0, 0) = t10 * t1 * k.k160 - k.k110 * t2 * qdd(0);
+  out(0, 1) = t11 * t3 * k.k112 - k.k102 * t4 * qdd(1);
+  out(0, 2) = S(0);
+  out(0, 3) = t6 * k.k159 * t12 + k.k110 * t7 * qdd(3);
+  out(0, 4) = t8 * k.k102 * t13 + k.k102 * t9 * qdd(4);
+  out(0, 5) = t2 * qd(0) * k.k162;
+  out(0, 6) = t4 * qd(1) * k.k164;
+  out(0, 7) = S(0);
+  out(0, 8) = k.k161 * t7 * qd(3);
+  out(0, 9) = k.k163 * t9 * qd(4);
+  out(0, 10) = t1 * k.k109 + S(1);
+  out(0, 11) = t3 * k.k102;
+  out(0, 12) = S(0);
+  out(0, 13) = t6 * k.k157 - S(1);
+  out(0, 14) = t8 * k.k112;
+  out(1, 0) = t10 * t2 * k.k159 - k.k110 * t1 * qdd(0);
+  out(1, 1) = t11 * t4 * k.k102 - k.k102 * t3 * qdd(1);
+  out(1, 2) = S(0);
+  out(1, 3) = k.k110 * t6 * qdd(3) - t12 * t7 * k.k159;
+  out(1, 4) = k.k102 * t8 * qdd(4) - t13 * t14;
+  out(1, 5) = k.k162 * t1 * qd(0);
+  out(1, 6) = k.k164 * t3 * qd(1);
+  out(1, 7) = S(0);
+  out(1, 8) = k.k161 * t6 * qd(3);
+  out(1, 9) = k.k163 * t8 * qd(4);
+  out(1, 10) = t2 * k.k157;
+  out(1, 11) = t4 * k.k112;
+  out(1, 12) = S(0);
+  out(1, 13) = t7 * k.k109;
+  out(1, 14) = t14;
+  return out;
+}
+
 /// The angles whose sines and cosines the functions take.
 /// The absolute angles of bodies among them: shankL = beta + th1L, shankR = beta + th1R.
 inline constexpr int kAngles = 5;
@@ -2724,6 +2793,57 @@ PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Trig<S>& t
   return out;
 }
 
+/// Jacobian of the acceleration J q'' + J' q' of point soleR with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
+/// Operations: 10 add/sub, 59 mul, 0 div, 0 sin/cos (69 in all).
+template <class S>
+Eigen::Matrix<S, 2, 3 * kDof> soleR_acceleration_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Eigen::Matrix<S, 2, 3 * kDof> out;
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
+  const S s_th2L = tr.s[2];
+  const S c_th2L = tr.c[2];
+  const S s_th2R = tr.s[4];
+  const S c_th2R = tr.c[4];
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qd(1) * qd(1);
+  const S t2 = qd(3) * qd(3);
+  const S t3 = qd(4) * qd(4);
+  const S t4 = s_th2R * k.k102;
+  out(0, 0) = t0 * c_shankL * k.k160 - k.k110 * s_shankL * qdd(0);
+  out(0, 1) = t1 * c_th2L * k.k112 - k.k102 * s_th2L * qdd(1);
+  out(0, 2) = S(0);
+  out(0, 3) = c_shankR * k.k159 * t2 + k.k110 * s_shankR * qdd(3);
+  out(0, 4) = c_th2R * k.k102 * t3 + k.k102 * s_th2R * qdd(4);
+  out(0, 5) = s_shankL * qd(0) * k.k162;
+  out(0, 6) = s_th2L * qd(1) * k.k164;
+  out(0, 7) = S(0);
+  out(0, 8) = k.k161 * s_shankR * qd(3);
+  out(0, 9) = k.k163 * s_th2R * qd(4);
+  out(0, 10) = c_shankL * k.k109 + S(1);
+  out(0, 11) = c_th2L * k.k102;
+  out(0, 12) = S(0);
+  out(0, 13) = c_shankR * k.k157 - S(1);
+  out(0, 14) = c_th2R * k.k112;
+  out(1, 0) = t0 * s_shankL * k.k159 - k.k110 * c_shankL * qdd(0);
+  out(1, 1) = t1 * s_th2L * k.k102 - k.k102 * c_th2L * qdd(1);
+  out(1, 2) = S(0);
+  out(1, 3) = k.k110 * c_shankR * qdd(3) - t2 * s_shankR * k.k159;
+  out(1, 4) = k.k102 * c_th2R * qdd(4) - t3 * t4;
+  out(1, 5) = k.k162 * c_shankL * qd(0);
+  out(1, 6) = k.k164 * c_th2L * qd(1);
+  out(1, 7) = S(0);
+  out(1, 8) = k.k161 * c_shankR * qd(3);
+  out(1, 9) = k.k163 * c_th2R * qd(4);
+  out(1, 10) = s_shankL * k.k157;
+  out(1, 11) = s_th2L * k.k112;
+  out(1, 12) = S(0);
+  out(1, 13) = s_shankR * k.k109;
+  out(1, 14) = t4;
+  return out;
+}
+
 /// Masses of the bodies, in kBodyNames order.
 template <class S>
 Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
@@ -2779,7 +2899,7 @@ struct Traits {
   static constexpr bool has_zmp = true;
   /// zmp_split on a balance coordinate.
   static constexpr bool has_zmp_split = true;
-  /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd.
+  /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd, _velocity_jacobian, _acceleration_jacobian.
   static constexpr int constraints = 1;
   static constexpr std::array<const char*, constraints> constraint_names = {"soleR"};
   template <class S> using Vector = full_ss::Vector<S>;

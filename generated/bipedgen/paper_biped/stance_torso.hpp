@@ -1347,7 +1347,7 @@ struct Traits {
   static constexpr bool has_zmp = true;
   /// zmp_split on a balance coordinate.
   static constexpr bool has_zmp_split = false;
-  /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd.
+  /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd, _velocity_jacobian, _acceleration_jacobian.
   static constexpr int constraints = 0;
   static constexpr std::array<const char*, constraints> constraint_names = {};
   template <class S> using Vector = stance_torso::Vector<S>;

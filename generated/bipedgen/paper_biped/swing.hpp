@@ -695,7 +695,7 @@ struct Traits {
   static constexpr bool has_zmp = false;
   /// zmp_split on a balance coordinate.
   static constexpr bool has_zmp_split = false;
-  /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd.
+  /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd, _velocity_jacobian, _acceleration_jacobian.
   static constexpr int constraints = 0;
   static constexpr std::array<const char*, constraints> constraint_names = {};
   template <class S> using Vector = swing::Vector<S>;

@@ -224,6 +224,27 @@ FunctionSpec velocity_jacobian_function(const ConstraintMechanics& con, const Mo
   return f;
 }
 
+// The point's acceleration J q'' + J' q' over (q, q', q''): held at zero in double support, so
+// the closed chain's constraint rows need its third derivatives in q, which only the generator has.
+FunctionSpec acceleration_jacobian_function(const ConstraintMechanics& con, const ModelKinematics& k) {
+  const std::string type = "Eigen::Matrix<S, 2, 3 * kDof>";
+  FunctionSpec f{"Jacobian of the acceleration J q'' + J' q' of point " + con.name + " with respect to (q, q', q''), in that column order.",
+                 type,
+                 con.name + "_acceleration_jacobian",
+                 {vq, vqd, vqdd},
+                 type + " out;",
+                 {},
+                 {}};
+  const size_t n = k.q.size();
+  for (unsigned a = 0; a < 2; ++a) {
+    GiNaC::ex acceleration = con.Jdot_qd(a, 0);
+    for (size_t j = 0; j < n; ++j) acceleration += con.J(a, static_cast<unsigned>(j)) * k.q[j].qdd;
+    for (size_t j = 0; j < 3 * n; ++j)
+      f.outputs.emplace_back(fmt::format("out({}, {})", a, j), k.ring->reduce(state_partial(k, acceleration, j)));
+  }
+  return f;
+}
+
 void append(std::vector<FunctionSpec>& to, std::vector<FunctionSpec> more) {
   for (FunctionSpec& f : more) to.push_back(std::move(f));
 }
@@ -249,6 +270,7 @@ ModelFunctions model_functions(const Mechanics& m) {
   for (const ConstraintMechanics& con : m.constraints) {
     append(out.functions, constraint_functions(con, m.dof()));
     out.functions.push_back(velocity_jacobian_function(con, k));
+    out.functions.push_back(acceleration_jacobian_function(con, k));
   }
   return out;
 }
