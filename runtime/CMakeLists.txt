@@ -44,11 +44,13 @@ add_library(biped_optimize
   src/io/optimised_gait_output.cpp
   src/io/optimised_gait_plots.cpp
   src/optimize/node_constraints.cpp
+  src/optimize/double_support_constraints.cpp
   src/optimize/step_objective.cpp
   src/optimize/gait_nlp.cpp
   src/optimize/initial_guess.cpp
   src/optimize/gait_optimizer.cpp
   src/optimize/speed_sweep.cpp
+  src/optimize/scripted_start.cpp
   src/io/sweep_output.cpp
 )
 target_include_directories(biped_optimize PUBLIC include)

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -56,7 +57,7 @@ Table read_csv(const std::filesystem::path& file) {
   while (std::getline(in, line)) {
     std::vector<double> row;
     for (std::stringstream fields(line); std::getline(fields, cell, ',');)
-      row.push_back(cell == "SS" || cell == "DS" ? 0.0 : std::stod(cell));
+      row.push_back(cell == "SS" ? 0.0 : (cell == "DS" ? 1.0 : std::stod(cell)));  // the phase: 1 in double support
     t.rows.push_back(row);
   }
   return t;
@@ -66,8 +67,9 @@ Table read_csv(const std::filesystem::path& file) {
 struct StepIntegrals {
   double torque_squared = 0;      // integral of |tau|^2 (trapezoidal over the nodes)
   double positive_work = 0;       // integral of sum_j max(0, tau_j q'_j)
-  double cop_offset_squared = 0;  // integral of (x_cop / (sole_length / 2))^2
-  double cop_margin_min = 1e300;  // m, least distance of the centre of pressure to the sole's edge
+  double cop_offset_squared = 0;  // integral of (x_cop / (sole_length / 2))^2, single support
+  double cop_margin_min = 1e300;  // m, least distance of the centre of pressure to the sole's edge, single support
+  int double_support_rows = 0;
 };
 
 // Re-evaluates the step written in `out` by the generated model on gait.csv's columns: every
@@ -80,41 +82,64 @@ StepIntegrals recheck_step(const std::filesystem::path& out, const biped::Proble
   REQUIRE(t.rows.size() == static_cast<size_t>(p.nodes + 1));
   const double tol = 1e-5;  // IPOPT's constraint tolerance is 1e-7 on the scaled rows
   const size_t last = t.rows.size() - 1;
+  size_t lift_off = 0;  // the first single-support row
+  while (lift_off < last && t.at(lift_off, "phase") == 1.0) ++lift_off;
   StepIntegrals integrals;
   for (size_t i = 0; i < t.rows.size(); ++i) {
     INFO("row " << i);
     const biped::Q q = t.vector(i, "q_"), qd = t.vector(i, "qd_"), qdd = t.vector(i, "qdd_");
-    const biped::Q tau = fs::inverse_dynamics(k, q, qd, qdd);
-    CHECK((tau - t.vector(i, "tau_coupled_")).norm() < 1e-9 * (1 + tau.norm()));
     const double weight = (i == 0 || i == last ? 0.5 : 1.0) * p.step_period() / p.nodes;
+    const biped::Q tau = t.vector(i, "tau_coupled_");
     for (int j = 0; j < fs::kDof; ++j) {
       CHECK(std::abs(tau(j)) <= p.torque_limit[static_cast<size_t>(j)] * (1 + tol));
       CHECK(std::abs(qd(j)) <= p.rate_limit[static_cast<size_t>(j)] * (1 + tol));
       integrals.positive_work += weight * std::max(0.0, tau(j) * qd(j));
     }
     integrals.torque_squared += weight * tau.squaredNorm();
-    // the centre of pressure from the emitted ZMP (the fixed foot's weight added at the sole centre)
+    // the whole reaction the motion needs: its centre of pressure from the emitted ZMP (the fixed
+    // foot's weight added at the sole centre), its horizontal force sum m a_x over the generated centres of mass
     const double force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight, cop = fs::zmp_moment(k, q, qd, qdd) / force;
-    CHECK(force >= p.normal_force_min - tol);
-    CHECK(std::abs(cop) <= p.sole_length / 2 - p.cop_margin + tol);
     CHECK(cop == Approx(t.at(i, "x_zmp")).margin(1e-9));
-    integrals.cop_offset_squared += weight * cop * cop * 4 / (p.sole_length * p.sole_length);
-    integrals.cop_margin_min = std::min(integrals.cop_margin_min, p.sole_length / 2 - std::abs(cop));
-    // friction: the horizontal force is sum m a_x over the generated centres of mass
     const fs::BodyPoints<double> acc = fs::com_accelerations(k, q, qd, qdd);
     const std::map<std::string, double> masses{{"shankL", robot("m1")}, {"thighL", robot("m2")}, {"hipmass", robot("m")},
                                                {"torso", robot("m3")},  {"thighR", robot("m2")}, {"shankR", robot("m1")},
                                                {"footR", robot("m0")}};
     double fx = 0;
     for (int b = 0; b < fs::kBodies; ++b) fx += masses.at(fs::kBodyNames[b]) * acc(0, b);
-    CHECK(std::abs(fx) <= p.friction * force + tol);
-    // the swing sole, and the knees (flexion beta + d1/R - th2)
     const fs::Point<double> sole = fs::soleR_position(k, q);
     CHECK(sole(0) == Approx(t.at(i, "swing_x")).margin(1e-12));
-    const double s = static_cast<double>(i) / p.nodes;
-    if (i > 0 && i < last) CHECK(sole(1) >= (std::abs(s - 0.5) <= p.clearance_window / 2 ? p.swing_clearance : 0.0) - tol);
     CHECK(beta + q(biped::d1L) / R - q(biped::th2L) >= -tol);
     CHECK(beta + q(biped::d1R) / R - q(biped::th2R) >= -tol);
+    if (t.at(i, "phase") == 1.0) {
+      // double support: the torques are the closed chain's, tau = ID - J^T f, so the difference lies in
+      // J^T's range; f is the rear sole's force, pushing, inside its friction cone; the front sole
+      // carries the rest; the rear sole stays on the floor a step behind
+      const fs::PointJacobian<double> J = fs::soleR_jacobian(k, q);
+      const biped::Q difference = fs::inverse_dynamics(k, q, qd, qdd) - tau;
+      const Eigen::Vector2d rear = (J * J.transpose()).ldlt().solve(J * difference);
+      CHECK((J.transpose() * rear - difference).norm() < 1e-6 * (1 + difference.norm()));
+      const double front_normal = force - rear(1);
+      CHECK(rear(1) >= -tol);
+      CHECK(front_normal >= -tol);
+      CHECK(std::abs(rear(0)) <= p.friction * rear(1) + tol);
+      CHECK(std::abs(fx - rear(0)) <= p.friction * front_normal + tol);
+      CHECK(t.at(i, "kappa") == Approx(front_normal / force).margin(1e-9));
+      CHECK((sole - fs::Point<double>(-p.step_length, 0)).norm() < 1e-4);     // docs/optimize.md: 0.03 mm
+      CHECK(cop >= -p.step_length - p.sole_length / 2 + p.cop_margin - tol);  // inside the support polygon
+      CHECK(cop <= p.sole_length / 2 - p.cop_margin + tol);
+      ++integrals.double_support_rows;
+    } else {  // single support: the stance sole carries everything; the torques are full_ss's inverse dynamics
+      CHECK((fs::inverse_dynamics(k, q, qd, qdd) - tau).norm() < 1e-9 * (1 + tau.norm()));
+      CHECK(force >= p.normal_force_min - tol);
+      CHECK(std::abs(cop) <= p.sole_length / 2 - p.cop_margin + tol);
+      integrals.cop_offset_squared += weight * cop * cop * 4 / (p.sole_length * p.sole_length);
+      integrals.cop_margin_min = std::min(integrals.cop_margin_min, p.sole_length / 2 - std::abs(cop));
+      CHECK(std::abs(fx) <= p.friction * force + tol);
+      // the swing sole over the middle of single support (lift-off is the first row after double support)
+      const double s = static_cast<double>(i - lift_off) / static_cast<double>(p.nodes - lift_off);
+      if (i > lift_off && i < last) CHECK(sole(1) >= (std::abs(s - 0.5) <= p.clearance_window / 2 ? p.swing_clearance : 0.0) - tol);
+      CHECK(t.at(i, "kappa") == 1.0);
+    }
     // q' and q'' are the rates of q: with q'' linear between samples, q' and q (a cubic spline) are its exact integrals
     if (i < last) {
       const double h = t.at(i + 1, "time") - t.at(i, "time");
@@ -130,6 +155,17 @@ StepIntegrals recheck_step(const std::filesystem::path& out, const biped::Proble
   for (const char* prefix : {"q_", "qd_", "qdd_"}) CHECK((t.vector(0, prefix) - biped::swap_legs(t.vector(last, prefix))).norm() < tol);
   CHECK(t.at(last, "time") / p.step_length * p.speed == Approx(1.0).epsilon(1e-12));
   return integrals;
+}
+
+// The scripted step's least-effort cost from `biped gait`'s gait.csv in DIR: the coupled torques
+// squared over step 0, at the file's sample period.
+double scripted_torque_squared(const std::filesystem::path& dir) {
+  const Table scripted = read_csv(dir / "gait.csv");
+  double cost = 0;
+  const double dt = scripted.at(1, "time") - scripted.at(0, "time");
+  for (size_t i = 0; i < scripted.rows.size() && scripted.at(i, "step") == 0; ++i)
+    cost += scripted.vector(i, "tau_coupled_").squaredNorm() * dt;
+  return cost;
 }
 
 // The robot's weight, from its parameter file: two legs of foot, shank and thigh, the hip mass, the torso.
@@ -168,6 +204,35 @@ TEST_CASE("biped optimize solves the default problem, and its gait.csv meets eve
   const StepIntegrals step = recheck_step(out, p);
   CHECK(step.torque_squared == Approx(summary["cost"].get<double>()).epsilon(1e-9));
   CHECK(step.positive_work / (robot_weight() * p.step_length) == Approx(summary["cost_of_transport"].get<double>()).epsilon(1e-9));
+  std::filesystem::remove_all(out);
+}
+
+TEST_CASE("biped optimize with double support: the closed chain's step meets every constraint when re-evaluated", "[optimize][cli]") {
+  const auto out = test::fresh_dir("biped_optimize_double_support_");
+  const auto problem_file = std::filesystem::temp_directory_path() / ("double_support_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
+    std::ofstream(problem_file) << in.rdbuf() << "double_support_fraction: 0.2\n";
+  }
+  const biped::ProblemSpec p = biped::load_problem(problem_file.string());
+  const test::CommandResult r = test::run_command(optimize(problem_file.string(), out));
+  std::filesystem::remove(problem_file);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  CHECK(summary["double_support_fraction"].get<double>() == Approx(0.2));
+  const StepIntegrals step = recheck_step(out, p);
+  CHECK(step.double_support_rows == 8);  // rows 0..7 of 40 intervals; row 8 is the lift-off
+  CHECK(step.torque_squared == Approx(summary["cost"].get<double>()).epsilon(1e-9));
+  CHECK(summary["cop_margin_min"].get<double>() >= p.cop_margin - 1e-6);
+  // the load passes without a jump: at touch-down (row 0) the front sole carries only its foot (at lift-off the
+  // rear sole carries nothing: kappa 1 in the lift-off row, checked with single support's rows)
+  const Table t = read_csv(out / "gait.csv");
+  const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
+  const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
+  const biped::Q q = t.vector(0, "q_"), qd = t.vector(0, "qd_"), qdd = t.vector(0, "qdd_");
+  const double foot_weight = robot("m0") * robot("g"), force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight;
+  CHECK(t.at(0, "kappa") * force == Approx(foot_weight).margin(1e-4));
   std::filesystem::remove_all(out);
 }
 
@@ -263,6 +328,21 @@ TEST_CASE("biped optimize names the file, key and line of a bad problem file, an
   std::filesystem::remove(problem);
 }
 
+TEST_CASE("the problem file's double_support_fraction: from 0 to 0.5, and at least two intervals when there is any", "[optimize]") {
+  std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
+  const std::string bundled((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const int line = static_cast<int>(std::count(bundled.begin(), bundled.end(), '\n')) + 1;
+  const auto parse = [&](const std::string& value) {
+    return biped::parse_problem(bundled + "double_support_fraction: " + value + "\n", "p.yaml");
+  };
+  CHECK(parse("0.2").double_support_intervals() == 8);
+  CHECK(parse("0").double_support_intervals() == 0);
+  const std::string where = "p.yaml:" + std::to_string(line);
+  CHECK_THROWS_WITH(parse("0.6"), Catch::Contains(where) && Catch::Contains("double_support_fraction") && Catch::Contains("from 0 to 0.5"));
+  CHECK_THROWS_WITH(parse("-0.1"), Catch::Contains("from 0 to 0.5"));
+  CHECK_THROWS_WITH(parse("0.02"), Catch::Contains(where) && Catch::Contains("fewer than 2 of the 40 intervals"));
+}
+
 TEST_CASE("biped optimize --sweep solves each speed warm-started, as a cold start would, and marks the scripted gait",
           "[optimize][cli][sweep]") {
   const auto out = test::fresh_dir("biped_sweep_out_");
@@ -297,11 +377,7 @@ TEST_CASE("biped optimize --sweep solves each speed warm-started, as a cold star
   REQUIRE(test::run_command(std::string(BIPED_EXE) + " gait --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
                             gait_dir.string())
               .status == 0);
-  const Table scripted = read_csv(gait_dir / "gait.csv");
-  double cost = 0;
-  const double dt = scripted.at(1, "time") - scripted.at(0, "time");
-  for (size_t i = 0; i < scripted.rows.size() && scripted.at(i, "step") == 0; ++i)
-    cost += scripted.vector(i, "tau_coupled_").squaredNorm() * dt;
+  const double cost = scripted_torque_squared(gait_dir);
   CHECK(summary["scripted_gait"]["cost"].get<double>() == Approx(cost).epsilon(1e-9));
   CHECK(summary["scripted_gait"]["cost"].get<double>() > 10 * sweep.at(2, "cost"));  // the optimum is far cheaper
   for (const auto* d : {&out, &cold_dir, &gait_dir}) std::filesystem::remove_all(*d);
@@ -315,4 +391,39 @@ TEST_CASE("biped optimize --sweep solves each speed warm-started, as a cold star
     CHECK_THAT(bad.err, Catch::Contains("--sweep"));
     CHECK_FALSE(std::filesystem::exists(none));
   }
+}
+
+TEST_CASE("biped optimize --from-scripted starts at the scripted gait's point and ends below its cost, every constraint met",
+          "[optimize][cli][scripted]") {
+  // the scripted step's cost from biped gait's own gait.csv: the coupled torques squared over step 0
+  const auto gait_dir = test::fresh_dir("biped_scripted_gait_");
+  REQUIRE(test::run_command(std::string(BIPED_EXE) + " gait --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
+                            gait_dir.string())
+              .status == 0);
+  const double scripted_cost = scripted_torque_squared(gait_dir);
+
+  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize_scripted_point.yaml";
+  const auto out = test::fresh_dir("biped_scripted_start_");
+  const test::CommandResult r = test::run_command(optimize(problem_file, out) + " --from-scripted --gait " + BIPED_GAIT_FILE);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  CHECK(summary["start"] == "scripted gait");
+  CHECK(summary["scripted_cost"].get<double>() == Approx(scripted_cost).epsilon(1e-9));
+  // the target: no dearer than the scripted step at its own speed, step and double support (measured: 0.012)
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() == Approx(summary["cost"].get<double>() / scripted_cost).epsilon(1e-9));
+  const biped::ProblemSpec p = biped::load_problem(problem_file);
+  const StepIntegrals step = recheck_step(out, p);
+  CHECK(step.double_support_rows == 8);
+  CHECK(step.torque_squared == Approx(summary["cost"].get<double>()).epsilon(1e-9));
+
+  // a problem at another speed cannot start there: exit 2 naming the key, nothing written
+  const auto none = test::fresh_dir("biped_scripted_bad_");
+  const test::CommandResult bad =
+      test::run_command(optimize(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml", none) + " --from-scripted --gait " + BIPED_GAIT_FILE);
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Catch::Contains("optimize.yaml: speed is 0.7 m/s") && Catch::Contains("scripted gait"));
+  CHECK_FALSE(std::filesystem::exists(none));
+  for (const auto* d : {&gait_dir, &out}) std::filesystem::remove_all(*d);
 }

@@ -24,7 +24,8 @@ double cost_at(const biped::ProblemSpec& p, const biped::StanceModel& m, const N
   const biped::NodeState s = state_of(z);
   // the centre of pressure from the generated ground reaction itself (the gradient uses its emitted Jacobian)
   const Eigen::Vector3d r = fs::ground_reaction(m.k, s.q, s.qd, s.qdd);
-  return biped::node_cost(p, m, s.qd, fs::inverse_dynamics(m.k, s.q, s.qd, s.qdd), r(2) / (r(1) + m.foot_weight));
+  const double x = r(2) / (r(1) + m.foot_weight);
+  return biped::node_cost(p, m, s.qd, fs::inverse_dynamics(m.k, s.q, s.qd, s.qdd), x * x);
 }
 
 biped::NodeGradient gradient_at(const biped::ProblemSpec& p, const biped::StanceModel& m, const Node& z) {

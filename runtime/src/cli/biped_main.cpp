@@ -1,7 +1,8 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait [--params FILE] [--gait FILE] --out DIR        (the bundled robot and gait when omitted)
-//   biped optimize [--params FILE] [--problem FILE] [--sweep FROM:TO:STEP] --out DIR  (bundled robot and problem when omitted)
+//   biped optimize [--params FILE] [--problem FILE] [--sweep FROM:TO:STEP] [--from-scripted [--gait FILE]] --out DIR
+//                  (bundled robot and problem when omitted)
 //   biped simulate [--params FILE] [--gait FILE] [--plan DIR] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "biped/cli/eval_command.hpp"
 #include "biped/io/gait_file.hpp"
@@ -23,6 +25,7 @@
 #include "biped/io/plan_file.hpp"
 #include "biped/io/problem_file.hpp"
 #include "biped/io/sweep_output.hpp"
+#include "biped/optimize/scripted_start.hpp"
 #include "biped/planning/walk.hpp"
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
@@ -77,9 +80,15 @@ int biped_main(int argc, char** argv) {
   optimize->add_option("--sweep", sweep_range,
                        "FROM:TO:STEP (m/s): solve at each speed, warm-started from the last feasible one; DIR gets sweep.csv, "
                        "sweep_summary.json, the figure sweep_cost and each feasible step in speed_<v>/");
+  bool from_scripted = false;
+  optimize->add_flag("--from-scripted", from_scripted,
+                     "start from the scripted gait (biped gait's walk of --gait) instead of the cold guess; the problem must ask "
+                     "for its speed, step length and double-support fraction; summary.json gets its cost and the ratio");
+  CLI::Option* opt_gait = optimize->add_option("--gait", gait_file, "gait file of --from-scripted (YAML; default: the bundled gait)");
   optimize->footer(
       "Example: biped optimize --out brisk/   (the bundled robot and problem: 0.7 m/s)\n"
-      "         biped optimize --sweep 0.1:1.0:0.1 --out sweep/");
+      "         biped optimize --sweep 0.1:1.0:0.1 --out sweep/\n"
+      "         biped optimize --problem runtime/config/optimize_scripted_point.yaml --from-scripted --out paper_point/");
 #ifdef BIPED_HAVE_MUJOCO
   std::string sim_out;
   int sim_steps = 10;
@@ -180,13 +189,28 @@ int biped_main(int argc, char** argv) {
         std::cerr << "wrote " << files.size() << " files in " << opt_out << "\n";
         return 0;
       }
+      const biped::StanceModel model = biped::stance_model_of(robot);
+      std::optional<biped::Walk> scripted;
+      biped::NlpPoint start;
+      if (from_scripted) {  // checked before anything is written
+        bundled(gait_file, opt_gait, "gait.yaml", "gait (the scripted start)");
+        scripted = biped::plan_walk(robot, biped::load_gait(gait_file));
+        start = biped::scripted_start(*scripted, problem, model);
+      }
       std::filesystem::create_directories(opt_out);
       const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
       std::cerr << "biped: IPOPT's output goes to " << log << "\n";
-      const biped::OptimisedGait gait = biped::optimise_gait(robot, problem, log);
-      std::vector<std::string> files = biped::write_optimised_gait(gait, opt_out);
-      for (std::string& f : biped::render_optimised_plots(gait, biped::stance_model_of(robot).k, opt_out)) files.push_back(std::move(f));
-      std::cout << biped::optimised_summary_json(gait).dump(2) << "\n";
+      const biped::OptimisedGait gait = biped::optimise_gait(robot, problem, log, start);
+      nlohmann::ordered_json summary = biped::optimised_summary_json(gait);
+      if (scripted) {  // where the scripted gait stands under the same objective
+        const double scripted_cost = biped::scripted_step_cost(*scripted, problem, model);
+        summary["start"] = "scripted gait";
+        summary["scripted_cost"] = scripted_cost;
+        summary["cost_ratio_to_scripted"] = gait.cost / scripted_cost;
+      }
+      std::vector<std::string> files = biped::write_optimised_gait(gait, summary, opt_out);
+      for (std::string& f : biped::render_optimised_plots(gait, model.k, opt_out)) files.push_back(std::move(f));
+      std::cout << summary.dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
 #ifdef BIPED_HAVE_MUJOCO

@@ -9,20 +9,21 @@ namespace biped {
 namespace {
 constexpr const auto& kJoints = bipedgen::paper_biped::full_ss::kCoordinateNames;
 
-// One node as a sample of a walk, so gait.csv has one writer: a single-support step,
-// the centre of pressure as both the ZMP and its reference, the inverse-dynamics torque
-// in both torque columns (one model: no decoupling, no blend).
+// One node as a sample of a walk, so gait.csv has one writer: the whole reaction's centre
+// of pressure as both the ZMP and its reference, the closed chain's torque in both torque
+// columns (one model: no decoupling, no blend), kappa the front sole's share of the load
+// (as the scripted gait's kappa splits it).
 WalkSample walk_sample(const OptimisedGait& g, size_t k) {
   const NodeState& s = g.nodes[k];
   return WalkSample{.t = g.time[k],
                     .step = 0,
-                    .phase = Phase::single_support,
+                    .phase = static_cast<int>(k) < g.lift_off ? Phase::double_support : Phase::single_support,
                     .q = s.q,
                     .qd = s.qd,
                     .qdd = s.qdd,
                     .x_zmp = g.cop[k],
                     .zmp_reference = g.cop[k],
-                    .kappa = 1.0,
+                    .kappa = g.front_share[k],
                     .tau_decoupled = g.tau[k],
                     .tau_coupled = g.tau[k],
                     .swing_x = g.swing_sole[k](0),
@@ -47,7 +48,7 @@ nlohmann::ordered_json optimised_summary_json(const OptimisedGait& g) {
   j["solve_time_s"] = g.solve_time_s;
   j["iterations"] = g.iterations;
   j["nodes"] = g.problem.nodes;
-  j["double_support_fraction"] = 0.0;
+  j["double_support_fraction"] = static_cast<double>(g.lift_off) / g.problem.nodes;
   return j;
 }
 
@@ -58,10 +59,10 @@ std::string optimised_gait_csv(const OptimisedGait& g) {
   return gait_csv(walk);
 }
 
-std::vector<std::string> write_optimised_gait(const OptimisedGait& g, const std::string& directory) {
+std::vector<std::string> write_optimised_gait(const OptimisedGait& g, const nlohmann::ordered_json& summary, const std::string& directory) {
   const std::filesystem::path dir(directory);
   const std::vector<bipedgen::FileContent> files = {{dir / "gait.csv", optimised_gait_csv(g)},
-                                                    {dir / "summary.json", optimised_summary_json(g).dump(2) + "\n"}};
+                                                    {dir / "summary.json", summary.dump(2) + "\n"}};
   bipedgen::write_files_atomically(files);
   std::vector<std::string> names;
   names.reserve(files.size());

@@ -17,7 +17,7 @@ class ProblemReader : bipedgen::YamlReader {
   [[nodiscard]] ProblemSpec read(const YAML::Node& root) const {
     if (!root.IsMap()) fail("", root, "expected a mapping of problem keys");
     only_keys(root, {"speed", "step_length", "sole_length", "cop_margin", "swing_clearance", "clearance_window", "friction",
-                     "normal_force_min", "torque_limit", "rate_limit", "nodes", "objective"});
+                     "normal_force_min", "torque_limit", "rate_limit", "nodes", "objective", "double_support_fraction"});
     ProblemSpec p;
     p.file = file();
     p.speed = positive(root, "speed");
@@ -46,6 +46,7 @@ class ProblemReader : bipedgen::YamlReader {
     if (nodes < 4 || nodes > 400 || nodes != std::floor(nodes)) fail("nodes", root["nodes"], "must be a whole number from 4 to 400");
     p.nodes = static_cast<int>(nodes);
     if (root["objective"]) p.objective = objective(root);
+    if (root["double_support_fraction"]) double_support(root, p);
     return p;
   }
 
@@ -56,6 +57,17 @@ class ProblemReader : bipedgen::YamlReader {
     if (name == "cost_of_transport") return Objective::cost_of_transport;
     if (name == "zmp_margin") return Objective::zmp_margin;
     fail("objective", root["objective"], "expected torque_squared, cost_of_transport or zmp_margin, got '" + name + "'");
+  }
+
+  // At least two intervals when there is double support at all, and single support left for the swing.
+  void double_support(const YAML::Node& root, ProblemSpec& p) const {
+    p.double_support_fraction = number(root, "double_support_fraction", "");
+    if (!(p.double_support_fraction >= 0 && p.double_support_fraction <= 0.5))
+      fail("double_support_fraction", root["double_support_fraction"], "must be from 0 to 0.5");
+    const int intervals = p.double_support_intervals();
+    if (p.double_support_fraction > 0 && intervals < 2)
+      fail("double_support_fraction", root["double_support_fraction"],
+           "gives fewer than 2 of the " + std::to_string(p.nodes) + " intervals (more nodes, or 0 for none)");
   }
 
   // {d1L: v, th2L: v, ...} with every full_ss coordinate, each > 0.

@@ -14,12 +14,37 @@ namespace fs = bipedgen::paper_biped::full_ss;
 
 namespace {
 constexpr int kDof = Transcription::kDof;
+constexpr int kJointState = Transcription::kNodeVariables;
 constexpr const auto& kJoints = fs::kCoordinateNames;
 // The leg swap as an index map: coordinate i of the next step is coordinate swapped(i) of this one.
 constexpr std::array<int, kDof> kSwapped = {d1R, th2R, th3, d1L, th2L};
-// The lower triangle of one node's 15 x 15 block.
-constexpr int kHessianBlock = Transcription::kNodeVariables * (Transcription::kNodeVariables + 1) / 2;
+constexpr int kLoadTransferRows = 3;
+
+// The lower triangle of an n x n block.
+int triangle(int n) { return n * (n + 1) / 2; }
+
+NodeState joint_state(const NodeVariables& v) {
+  NodeState s;
+  s.q = v.segment<kDof>(0);
+  s.qd = v.segment<kDof>(kDof);
+  s.qdd = v.segment<kDof>(Eigen::Index{2} * kDof);
+  return s;
+}
 }  // namespace
+
+ConstraintLayout::ConstraintLayout(const Transcription& t)
+    : double_support_nodes(t.double_support_nodes()),
+      last_node(t.intervals()),
+      periodicity(10 * t.intervals()),
+      touchdown(periodicity + 15),
+      load_transfer(touchdown + 4),
+      nodes(load_transfer + (t.double_support_nodes() > 0 ? kLoadTransferRows : 0)),
+      total(node_row(last_node + 1)) {}
+
+int ConstraintLayout::node_row(int k) const {
+  if (k <= double_support_nodes) return nodes + k * kDoubleSupportRows;
+  return nodes + double_support_nodes * kDoubleSupportRows + (k - double_support_nodes) * kNodeRows;
+}
 
 std::string ConstraintLayout::describe(int row) const {
   if (row < periodicity) {
@@ -30,19 +55,60 @@ std::string ConstraintLayout::describe(int row) const {
     const int i = row - periodicity;
     return fmt::format("periodicity of {}{} with the legs swapped", i < 5 ? "q_" : (i < 10 ? "qd_" : "qdd_"), kJoints[i % 5]);
   }
-  if (row < nodes) {
+  if (row < load_transfer) {
     constexpr std::array<const char*, 4> what = {"touch-down sole x = step_length", "touch-down sole y = 0",
                                                  "touch-down sole velocity x = 0", "touch-down sole velocity y = 0"};
     return what[static_cast<size_t>(row - touchdown)];
   }
-  const int k = (row - nodes) / kNodeRows, r = (row - nodes) % kNodeRows;
-  return fmt::format("{} at node {}", kNodeRowNames[static_cast<size_t>(r)], k);
+  if (row < nodes) {
+    constexpr std::array<const char*, kLoadTransferRows> what = {"front sole unloaded at touch-down (Fx = 0)",
+                                                                 "front sole unloaded at touch-down (Fy = its foot's weight)",
+                                                                 "front sole unloaded at touch-down (moment = 0)"};
+    return what[static_cast<size_t>(row - load_transfer)];
+  }
+  int k = 0;
+  while (node_row(k + 1) <= row) ++k;
+  const auto r = static_cast<size_t>(row - node_row(k));
+  return fmt::format("{} at node {}", k < double_support_nodes ? kDoubleSupportRowNames.at(r) : kNodeRowNames.at(r), k);
 }
 
 GaitNlp::GaitNlp(const StanceModel& model, const ProblemSpec& problem, NlpPoint initial)
-    : model_(model), problem_(problem), t_(problem.nodes, problem.step_period()), layout_(problem.nodes), initial_(std::move(initial)) {
+    : model_(model), problem_(problem), t_(problem), layout_(t_), initial_(std::move(initial)) {
   std::vector<double> zero(static_cast<size_t>(t_.variables()), 0.0);
   jacobian_entries(zero.data(), [&](int, int, double) { ++nonzeros_; });
+  for (int k = 0; k < t_.nodes(); ++k) hessian_nonzeros_ += triangle(t_.double_support(k) ? kDoubleSupportColumns : kJointState);
+}
+
+NodeVariables GaitNlp::node_variables(const double* x, int k) const {
+  NodeVariables v(t_.double_support(k) ? kDoubleSupportColumns : kJointState);
+  for (int j = 0; j < v.size(); ++j) v(j) = x[column(k, j)];
+  return v;
+}
+
+int GaitNlp::column(int k, int j) const { return j < kJointState ? k * kJointState + j : t_.force(k, j - kJointState); }
+
+NodeBlock GaitNlp::node_block(int k, const NodeVariables& v) const {
+  NodeBlock b;
+  const NodeState s = joint_state(v);
+  const double w = t_.weight(k);
+  if (t_.double_support(k)) {
+    const DoubleSupportConstraints c =
+        double_support_constraints(model_, problem_, {s, v.tail<Transcription::kForceVariables>(), kSoleStabilisation / t_.h()});
+    b.value = c.value;
+    b.jacobian = c.jacobian;
+    b.tau = c.tau;
+    b.front = c.front;
+    b.cost = w * node_cost(problem_, model_, s.qd, c.tau, c.cop_square);
+    b.cost_gradient = w * node_cost_gradient<kDoubleSupportColumns>(problem_, model_, s.qd, c.tau, c.tau_jacobian, c.cop_square_gradient);
+    return b;
+  }
+  const NodeConstraints c = node_constraints(model_, problem_, s);
+  b.value = c.value;
+  b.jacobian = c.jacobian;
+  b.tau = c.tau;
+  b.cost = w * node_cost(problem_, model_, s.qd, c.tau, c.cop.x * c.cop.x);
+  b.cost_gradient = w * node_cost_gradient(problem_, model_, s.qd, c.tau, c.tau_jacobian, c.cop);
+  return b;
 }
 
 bool GaitNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
@@ -50,7 +116,7 @@ bool GaitNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_j
   n = t_.variables();
   m = layout_.total;
   nnz_jac_g = nonzeros_;
-  nnz_h_lag = t_.nodes() * kHessianBlock;  // the Gauss-Newton blocks, one per node
+  nnz_h_lag = hessian_nonzeros_;  // the Gauss-Newton blocks, one per node
   index_style = C_STYLE;
   return true;
 }
@@ -69,18 +135,31 @@ bool GaitNlp::get_bounds_info(Ipopt::Index /*n*/, Ipopt::Number* x_l, Ipopt::Num
       x_u[Transcription::qdd(k, i)] = kInfinity;
     }
   }
+  for (int k = 0; k < t_.double_support_nodes(); ++k) {
+    // the rear sole pushes (Fy >= 0); at lift-off it carries nothing
+    const bool lift_off = k == t_.lift_off();
+    for (int a = 0; a < Transcription::kForceVariables; ++a) {
+      x_l[t_.force(k, a)] = lift_off || a == 1 ? 0.0 : -kInfinity;
+      x_u[t_.force(k, a)] = lift_off ? 0.0 : kInfinity;
+    }
+  }
   constraint_bounds(g_l, g_u);
   return true;
 }
 
 void GaitNlp::constraint_bounds(double* g_l, double* g_u) const {
-  std::fill(g_l, g_l + layout_.nodes, 0.0);  // collocation, periodicity and touch-down are equalities
+  std::fill(g_l, g_l + layout_.nodes, 0.0);  // collocation, periodicity, touch-down and load transfer are equalities
   std::fill(g_u, g_u + layout_.nodes, 0.0);
   for (int k = 0; k < t_.nodes(); ++k) {
-    const Bounds b = node_bounds(problem_, k, t_.intervals());
-    for (int r = 0; r < kNodeRows; ++r) {
-      g_l[layout_.nodes + k * kNodeRows + r] = b.lower(r);
-      g_u[layout_.nodes + k * kNodeRows + r] = b.upper(r);
+    const int first = layout_.node_row(k);
+    if (t_.double_support(k)) {
+      const DoubleSupportBounds b = double_support_bounds(problem_);
+      std::copy(b.lower.begin(), b.lower.end(), g_l + first);
+      std::copy(b.upper.begin(), b.upper.end(), g_u + first);
+    } else {
+      const Bounds b = node_bounds(problem_, k, t_);
+      std::copy(b.lower.begin(), b.lower.end(), g_l + first);
+      std::copy(b.upper.begin(), b.upper.end(), g_u + first);
     }
   }
 }
@@ -99,11 +178,7 @@ bool GaitNlp::get_starting_point(Ipopt::Index n, bool /*init_x*/, Ipopt::Number*
 
 double GaitNlp::objective(const double* x) const {
   double f = 0;
-  for (int k = 0; k < t_.nodes(); ++k) {
-    const NodeState s = node_state(x, k);
-    const double cop_x = problem_.objective == Objective::zmp_margin ? stance_cop_x(model_, s) : 0;
-    f += t_.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd), cop_x);
-  }
+  for (int k = 0; k < t_.nodes(); ++k) f += node_block(k, node_variables(x, k)).cost;
   return f;
 }
 
@@ -115,11 +190,8 @@ bool GaitNlp::eval_f(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
 bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number* grad_f) {
   std::fill(grad_f, grad_f + n, 0.0);
   for (int k = 0; k < t_.nodes(); ++k) {
-    const NodeState s = node_state(x, k);
-    const NodeTorque torque = node_torque(model_.k, s);
-    const CopOffset cop = problem_.objective == Objective::zmp_margin ? stance_cop_offset(model_, s) : CopOffset{};
-    const NodeGradient g = t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, torque.tau, torque.jacobian, cop);
-    for (int j = 0; j < Transcription::kNodeVariables; ++j) grad_f[k * Transcription::kNodeVariables + j] = g(j);
+    const NodeBlock b = node_block(k, node_variables(x, k));
+    for (int j = 0; j < b.cost_gradient.size(); ++j) grad_f[column(k, j)] = b.cost_gradient(j);
   }
   return true;
 }
@@ -138,8 +210,7 @@ void GaitNlp::constraints(const double* x, double* g) const {
   for (int part = 0; part < 3; ++part)
     for (int i = 0; i < kDof; ++i) {
       const int offset = part * kDof;
-      g[layout_.periodicity + offset + i] =
-          x[offset + i] - x[last * Transcription::kNodeVariables + offset + kSwapped[static_cast<size_t>(i)]];
+      g[layout_.periodicity + offset + i] = x[offset + i] - x[last * kJointState + offset + kSwapped[static_cast<size_t>(i)]];
     }
   const NodeState end = node_state(x, last);
   const fs::Point<double> sole = fs::soleR_position(model_.k, end.q), velocity = fs::soleR_jacobian(model_.k, end.q) * end.qd;
@@ -148,8 +219,9 @@ void GaitNlp::constraints(const double* x, double* g) const {
   g[layout_.touchdown + 2] = velocity(0);
   g[layout_.touchdown + 3] = velocity(1);
   for (int k = 0; k < t_.nodes(); ++k) {
-    const NodeConstraints c = node_constraints(model_, problem_, node_state(x, k));
-    for (int r = 0; r < kNodeRows; ++r) g[layout_.nodes + k * kNodeRows + r] = c.value(r);
+    const NodeBlock b = node_block(k, node_variables(x, k));
+    std::copy(b.value.begin(), b.value.end(), g + layout_.node_row(k));
+    if (k == 0 && t_.double_support(0)) std::copy(b.front.value.begin(), b.front.value.end(), g + layout_.load_transfer);
   }
 }
 
@@ -180,7 +252,7 @@ void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
     for (int i = 0; i < kDof; ++i) {
       const int offset = part * kDof, row = layout_.periodicity + offset + i;
       emit(row, offset + i, 1.0);
-      emit(row, last * Transcription::kNodeVariables + offset + kSwapped[static_cast<size_t>(i)], -1.0);
+      emit(row, last * kJointState + offset + kSwapped[static_cast<size_t>(i)], -1.0);
     }
   const NodeState end = node_state(x, last);
   const fs::PointJacobian<double> J = fs::soleR_jacobian(model_.k, end.q), Jv = fs::soleR_velocity_jacobian(model_.k, end.q, end.qd);
@@ -191,10 +263,13 @@ void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
     for (int j = 0; j < kDof; ++j) emit(layout_.touchdown + 2 + a, Transcription::qd(last, j), J(a, j));
   }
   for (int k = 0; k < t_.nodes(); ++k) {
-    const NodeConstraints c = node_constraints(model_, problem_, node_state(x, k));
-    for (int r = 0; r < kNodeRows; ++r)
-      for (int j = 0; j < Transcription::kNodeVariables; ++j)
-        emit(layout_.nodes + k * kNodeRows + r, k * Transcription::kNodeVariables + j, c.jacobian(r, j));
+    const NodeBlock b = node_block(k, node_variables(x, k));
+    const int first = layout_.node_row(k);
+    if (k == 0 && t_.double_support(0))
+      for (int r = 0; r < kLoadTransferRows; ++r)
+        for (int j = 0; j < b.front.jacobian.cols(); ++j) emit(layout_.load_transfer + r, column(k, j), b.front.jacobian(r, j));
+    for (int r = 0; r < b.jacobian.rows(); ++r)
+      for (int j = 0; j < b.jacobian.cols(); ++j) emit(first + r, column(k, j), b.jacobian(r, j));
   }
 }
 
@@ -214,14 +289,16 @@ bool GaitNlp::eval_jac_g(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_
   return true;
 }
 
-Eigen::Matrix<double, Transcription::kNodeVariables, 1> GaitNlp::node_lagrangian_gradient(int k, const NodeState& s, double obj_factor,
-                                                                                          const double* lambda) const {
-  const NodeConstraints c = node_constraints(model_, problem_, s);
-  Eigen::Map<const Eigen::Matrix<double, kNodeRows, 1>> multipliers(lambda + layout_.nodes + static_cast<ptrdiff_t>(k) * kNodeRows);
-  Eigen::Matrix<double, Transcription::kNodeVariables, 1> g =
-      obj_factor * t_.weight(k) * node_cost_gradient(problem_, model_, s.qd, c.tau, c.tau_jacobian, c.cop) +
-      c.jacobian.transpose() * multipliers;
+NodeVariables GaitNlp::node_lagrangian_gradient(int k, const NodeVariables& v, double obj_factor, const double* lambda) const {
+  const NodeBlock b = node_block(k, v);
+  const Eigen::Map<const Eigen::VectorXd> multipliers(lambda + layout_.node_row(k), b.jacobian.rows());
+  NodeVariables g = obj_factor * b.cost_gradient + b.jacobian.transpose() * multipliers;
+  if (k == 0 && t_.double_support(0)) {
+    const Eigen::Map<const Eigen::Vector3d> load(lambda + layout_.load_transfer);
+    g += b.front.jacobian.transpose() * load;
+  }
   if (k == t_.intervals()) {  // the touch-down rows: position (q) and velocity (q, q')
+    const NodeState s = joint_state(v);
     const fs::PointJacobian<double> J = fs::soleR_jacobian(model_.k, s.q), Jv = fs::soleR_velocity_jacobian(model_.k, s.q, s.qd);
     const Eigen::Vector2d position(lambda[layout_.touchdown], lambda[layout_.touchdown + 1]),
         velocity(lambda[layout_.touchdown + 2], lambda[layout_.touchdown + 3]);
@@ -234,19 +311,17 @@ Eigen::Matrix<double, Transcription::kNodeVariables, 1> GaitNlp::node_lagrangian
 bool GaitNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number obj_factor, Ipopt::Index /*m*/,
                      const Ipopt::Number* lambda, bool /*new_lambda*/, Ipopt::Index /*nele_hess*/, Ipopt::Index* iRow, Ipopt::Index* jCol,
                      Ipopt::Number* values) {
-  constexpr int v = Transcription::kNodeVariables;
   int e = 0;
   for (int k = 0; k < t_.nodes(); ++k) {
-    Eigen::Matrix<double, v, v> block;
+    const int v = t_.double_support(k) ? kDoubleSupportColumns : kJointState;
+    NodeJacobian block(v, v);
     if (values != nullptr) {
-      const NodeState s = node_state(x, k);
+      const NodeVariables at = node_variables(x, k);
       for (int j = 0; j < v; ++j) {
-        NodeState up = s, down = s;
-        double& u = j < kDof ? up.q(j) : (j < 2 * kDof ? up.qd(j - kDof) : up.qdd(j - 2 * kDof));
-        double& d = j < kDof ? down.q(j) : (j < 2 * kDof ? down.qd(j - kDof) : down.qdd(j - 2 * kDof));
-        const double delta = 1e-6 * std::max(1.0, std::abs(u));
-        u += delta;
-        d -= delta;
+        NodeVariables up = at, down = at;
+        const double delta = 1e-6 * std::max(1.0, std::abs(at(j)));
+        up(j) += delta;
+        down(j) -= delta;
         block.col(j) =
             (node_lagrangian_gradient(k, up, obj_factor, lambda) - node_lagrangian_gradient(k, down, obj_factor, lambda)) / (2 * delta);
       }
@@ -255,8 +330,8 @@ bool GaitNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
     for (int r = 0; r < v; ++r)
       for (int c = 0; c <= r; ++c, ++e) {
         if (values == nullptr) {
-          iRow[e] = k * v + r;
-          jCol[e] = k * v + c;
+          iRow[e] = column(k, r);
+          jCol[e] = column(k, c);
         } else {
           values[e] = block(r, c);
         }

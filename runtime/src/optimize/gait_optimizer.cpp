@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "biped/optimize/double_support_constraints.hpp"
 #include "biped/optimize/gait_nlp.hpp"
 #include "biped/optimize/initial_guess.hpp"
 
@@ -36,6 +37,12 @@ Violation worst_violation(const GaitNlp& nlp, const std::vector<double>& x) {
   return v;
 }
 
+// The least distance of a loaded sole's centre of pressure to its edges; a sole with less
+// than a thousandth of the weight on it is not loaded (its centre of pressure is 0 / 0 at lift-off).
+double sole_margin(double half_sole, double cop_x, double normal, double weight) {
+  return normal > 1e-3 * weight ? half_sole - std::abs(cop_x) : std::numeric_limits<double>::infinity();
+}
+
 OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const GaitNlp& nlp) {
   OptimisedGait out;
   out.problem = p;
@@ -43,17 +50,28 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
   const std::vector<double>& x = nlp.solution();
   out.cost = nlp.objective(x.data());
   out.cop_margin_min = std::numeric_limits<double>::infinity();
+  out.lift_off = t.lift_off();
   double work = 0;
   for (int k = 0; k < t.nodes(); ++k) {
     const NodeState s = node_state(x.data(), k);
-    const Q tau = fs::inverse_dynamics(model.k, s.q, s.qd, s.qdd);
-    const double cop = stance_cop_x(model, s);
+    Q tau = fs::inverse_dynamics(model.k, s.q, s.qd, s.qdd);
+    double front_share = 1, margin = p.sole_length / 2 - std::abs(stance_cop_x(model, s));
+    if (t.double_support(k)) {
+      const DoubleSupportState ds{s, Eigen::Vector3d(x[t.force(k, 0)], x[t.force(k, 1)], x[t.force(k, 2)])};
+      tau -= fs::soleR_jacobian(model.k, s.q).transpose() * ds.rear_force.head<2>();
+      const SoleLoads loads = double_support_loads(model, ds);
+      front_share = loads.front_normal / (loads.front_normal + loads.rear_normal);
+      margin = std::min(sole_margin(p.sole_length / 2, loads.front_x, loads.front_normal, model.weight),
+                        sole_margin(p.sole_length / 2, loads.rear_x, loads.rear_normal, model.weight));
+      out.rear_force.push_back(ds.rear_force);
+    }
     out.time.push_back(k * t.h());
     out.nodes.push_back(s);
     out.tau.push_back(tau);
-    out.cop.push_back(cop);
+    out.cop.push_back(stance_cop_x(model, s));
+    out.front_share.push_back(front_share);
     out.swing_sole.push_back(fs::soleR_position(model.k, s.q));
-    out.cop_margin_min = std::min(out.cop_margin_min, p.sole_length / 2 - std::abs(cop));
+    out.cop_margin_min = std::min(out.cop_margin_min, margin);
     for (int i = 0; i < Transcription::kDof; ++i) {
       out.torque_peak[static_cast<size_t>(i)] = std::max(out.torque_peak[static_cast<size_t>(i)], std::abs(tau(i)));
       work += t.weight(k) * std::max(0.0, tau(i) * s.qd(i));
@@ -68,12 +86,13 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
 
 NlpPoint warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) {
   const ProblemSpec& before = neighbour.problem;
-  if (before.nodes != problem.nodes || before.step_length != problem.step_length || neighbour.solution.x.empty())
-    throw bipedgen::InternalError("warm_start: the neighbour has other nodes or another step length");
+  if (before.nodes != problem.nodes || before.step_length != problem.step_length ||
+      before.double_support_intervals() != problem.double_support_intervals() || neighbour.solution.x.empty())
+    throw bipedgen::InternalError("warm_start: the neighbour has other nodes, another step length or another double support");
   const double r = problem.speed / before.speed;
   NlpPoint start = neighbour.solution;
   std::vector<double>& x = start.x;
-  const Transcription t(problem.nodes, problem.step_period());
+  const Transcription t(problem);
   for (int k = 0; k < t.nodes(); ++k) {
     for (int i = 0; i < Transcription::kDof; ++i) {
       x[static_cast<size_t>(Transcription::qd(k, i))] *= r;
@@ -86,7 +105,7 @@ NlpPoint warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) 
 namespace {
 OptimisedGait solve(const StanceModel& model, const ProblemSpec& problem, const std::string& log_file, const NlpPoint& start_point,
                     KktOrdering ordering) {
-  const Transcription t(problem.nodes, problem.step_period());
+  const Transcription t(problem);
   if (!start_point.x.empty() && start_point.x.size() != static_cast<size_t>(t.variables()))
     throw bipedgen::InternalError("optimise_gait: the start has the wrong number of variables");
   Ipopt::SmartPtr<GaitNlp> nlp =

@@ -1,5 +1,6 @@
 #include "biped/optimize/initial_guess.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -35,20 +36,29 @@ Q start_pose(const StanceModel& m, const ProblemSpec& p) {
 
 std::vector<double> initial_guess(const StanceModel& m, const ProblemSpec& p, const Transcription& t) {
   const Q q0 = start_pose(m, p), q1 = swap_legs(q0);
-  const double T = p.step_period(), w = std::numbers::pi / T;
-  // mid-step lift: the swing shank swings back against its thigh (knee flexion grows by `lift` rad)
+  const double T = p.step_period(), lift_off = t.lift_off() * t.h(), w = std::numbers::pi / (T - lift_off);
+  // in single support the swing shank swings back against its thigh (knee flexion grows by `lift` rad)
   const double lift = 0.6;
   std::vector<double> x(static_cast<size_t>(t.variables()));
   for (int k = 0; k < t.nodes(); ++k) {
-    const double time = k * t.h(), s = time / T;
+    const double time = k * t.h(), s = time / T, swing = std::max(0.0, time - lift_off);
     Q q = (1 - s) * q0 + s * q1, qd = (q1 - q0) / T, qdd = Q::Zero();
-    q(d1R) += m.R * lift * std::sin(w * time);
-    qd(d1R) += m.R * lift * w * std::cos(w * time);
-    qdd(d1R) -= m.R * lift * w * w * std::sin(w * time);
+    q(d1R) += m.R * lift * std::sin(w * swing);
+    if (time >= lift_off) {
+      qd(d1R) += m.R * lift * w * std::cos(w * swing);
+      qdd(d1R) -= m.R * lift * w * w * std::sin(w * swing);
+    }
     for (int i = 0; i < Transcription::kDof; ++i) {
       x[static_cast<size_t>(Transcription::q(k, i))] = q(i);
       x[static_cast<size_t>(Transcription::qd(k, i))] = qd(i);
       x[static_cast<size_t>(Transcription::qdd(k, i))] = qdd(i);
+    }
+    if (t.double_support(k)) {  // the load passes linearly from the rear sole to the front one
+      const Eigen::Vector3d r = fs::ground_reaction(m.k, q, qd, qdd);
+      const double rear_share = 1 - static_cast<double>(k) / t.lift_off();
+      x[static_cast<size_t>(t.force(k, 0))] = rear_share * r(0);
+      x[static_cast<size_t>(t.force(k, 1))] = rear_share * r(1);
+      x[static_cast<size_t>(t.force(k, 2))] = 0;
     }
   }
   return x;

@@ -56,6 +56,15 @@ double stance_cop_x(const StanceModel& m, const NodeState& s) {
   return cop_x_of(fs::ground_reaction(m.k, s.q, s.qd, s.qdd), m.foot_weight);
 }
 
+KneeFlexion knee_flexion(const StanceModel& m, const Q& q) {
+  KneeFlexion out;
+  out.value << m.beta + q(d1L) / m.R - q(th2L), m.beta + q(d1R) / m.R - q(th2R);
+  out.jacobian.setZero();
+  out.jacobian(0, d1L) = out.jacobian(1, d1R) = 1 / m.R;
+  out.jacobian(0, th2L) = out.jacobian(1, th2R) = -1;
+  return out;
+}
+
 NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, const NodeState& s) {
   constexpr int n = Transcription::kDof;
   NodeConstraints out;
@@ -86,16 +95,13 @@ NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, con
   out.value(swing_height) = fs::soleR_position(m.k, s.q)(1);
   out.jacobian.block<1, n>(swing_height, 0) = fs::soleR_jacobian(m.k, s.q).row(1);
 
-  out.value(stance_knee) = m.beta + s.q(d1L) / m.R - s.q(th2L);
-  out.jacobian(stance_knee, d1L) = 1 / m.R;
-  out.jacobian(stance_knee, th2L) = -1;
-  out.value(swing_knee) = m.beta + s.q(d1R) / m.R - s.q(th2R);
-  out.jacobian(swing_knee, d1R) = 1 / m.R;
-  out.jacobian(swing_knee, th2R) = -1;
+  const KneeFlexion knees = knee_flexion(m, s.q);
+  out.value.segment<2>(stance_knee) = knees.value;
+  out.jacobian.block<2, n>(stance_knee, 0) = knees.jacobian;
   return out;
 }
 
-Bounds node_bounds(const ProblemSpec& p, int k, int intervals) {
+Bounds node_bounds(const ProblemSpec& p, int k, const Transcription& t) {
   Bounds b;
   b.upper.setConstant(kInfinity);
   b.lower.setZero();
@@ -104,10 +110,11 @@ Bounds node_bounds(const ProblemSpec& p, int k, int intervals) {
     b.upper(i) = p.torque_limit[static_cast<size_t>(i)];
   }
   b.lower(normal_force) = p.normal_force_min;
-  const double t = static_cast<double>(k) / intervals;
-  if (k == 0 || k == intervals)
+  const int lift_off = t.lift_off(), touchdown = t.intervals();
+  const double phase = static_cast<double>(k - lift_off) / (touchdown - lift_off);  // of single support
+  if (k == lift_off || k == touchdown)
     b.lower(swing_height) = -kInfinity;
-  else if (std::abs(t - 0.5) <= p.clearance_window / 2)
+  else if (std::abs(phase - 0.5) <= p.clearance_window / 2)
     b.lower(swing_height) = p.swing_clearance;
   return b;
 }

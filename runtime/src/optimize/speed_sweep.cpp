@@ -79,7 +79,8 @@ double scripted_step_cost(const Walk& walk, const ProblemSpec& problem, const St
   double cost = 0;
   for (const WalkSample& s : walk.samples) {
     if (s.step != 0) break;
-    cost += node_cost(problem, model, s.qd, s.tau_coupled, scripted_cop_offset(walk, s)) * walk.gait.sample_period;
+    const double offset = scripted_cop_offset(walk, s);
+    cost += node_cost(problem, model, s.qd, s.tau_coupled, offset * offset) * walk.gait.sample_period;
   }
   return cost;
 }

@@ -33,29 +33,44 @@ const char* objective_description(Objective objective) { return kObjectives.at(s
 
 double smooth_positive(double power) { return 0.5 * (power + std::hypot(power, kPowerSmoothing)); }
 
-double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau, double cop_x) {
+double node_cost(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau, double cop_square) {
   if (problem.objective == Objective::torque_squared) return tau.squaredNorm();
   if (problem.objective == Objective::zmp_margin)
-    return cop_x * cop_x * per_half_sole_squared(problem) + kZmpTorqueRegularisation * tau.squaredNorm();
+    return cop_square * per_half_sole_squared(problem) + kZmpTorqueRegularisation * tau.squaredNorm();
   double work_rate = 0;
   for (int j = 0; j < Transcription::kDof; ++j) work_rate += smooth_positive(tau(j) * qd(j));
   return work_rate * per_weight_and_length(problem, model) + kTorqueRegularisation * tau.squaredNorm();
 }
 
-NodeGradient node_cost_gradient(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau,
-                                const TorqueJacobian& tau_jacobian, const CopOffset& cop) {
+template <int Columns>
+CostGradient<Columns> node_cost_gradient(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau,
+                                         const Eigen::Matrix<double, Transcription::kDof, Columns>& tau_jacobian,
+                                         const Eigen::Matrix<double, 1, Columns>& cop_square_gradient) {
   if (problem.objective == Objective::torque_squared) return 2 * tau_jacobian.transpose() * tau;
   if (problem.objective == Objective::zmp_margin)
-    return 2 * cop.x * per_half_sole_squared(problem) * cop.gradient.transpose() +
-           2 * kZmpTorqueRegularisation * tau_jacobian.transpose() * tau;
+    return per_half_sole_squared(problem) * cop_square_gradient.transpose() + 2 * kZmpTorqueRegularisation * tau_jacobian.transpose() * tau;
   // d pos(tau_j q'_j) = pos'(.) (q'_j d tau_j + tau_j d q'_j)
-  NodeGradient g = NodeGradient::Zero();
+  CostGradient<Columns> g = CostGradient<Columns>::Zero();
   for (int j = 0; j < Transcription::kDof; ++j) {
     const double slope = smooth_positive_slope(tau(j) * qd(j));
     g += slope * qd(j) * tau_jacobian.row(j).transpose();
     g(Transcription::kDof + j) += slope * tau(j);
   }
   return g * per_weight_and_length(problem, model) + 2 * kTorqueRegularisation * tau_jacobian.transpose() * tau;
+}
+
+template CostGradient<Transcription::kNodeVariables> node_cost_gradient(
+    const ProblemSpec&, const StanceModel&, const Q&, const Q&,
+    const Eigen::Matrix<double, Transcription::kDof, Transcription::kNodeVariables>&,
+    const Eigen::Matrix<double, 1, Transcription::kNodeVariables>&);
+template CostGradient<Transcription::kNodeVariables + Transcription::kForceVariables> node_cost_gradient(
+    const ProblemSpec&, const StanceModel&, const Q&, const Q&,
+    const Eigen::Matrix<double, Transcription::kDof, Transcription::kNodeVariables + Transcription::kForceVariables>&,
+    const Eigen::Matrix<double, 1, Transcription::kNodeVariables + Transcription::kForceVariables>&);
+
+NodeGradient node_cost_gradient(const ProblemSpec& problem, const StanceModel& model, const Q& qd, const Q& tau,
+                                const TorqueJacobian& tau_jacobian, const CopOffset& cop) {
+  return node_cost_gradient<Transcription::kNodeVariables>(problem, model, qd, tau, tau_jacobian, 2 * cop.x * cop.gradient);
 }
 
 }  // namespace biped

@@ -12,10 +12,13 @@
 namespace biped {
 
 nlohmann::ordered_json optimised_summary_json(const OptimisedGait& gait);
-// One row per node. Single support throughout (phase SS); x_zmp and zmp_reference are both the
-// centre of pressure (the optimiser has no reference), kappa 1, tau_decoupled and tau_coupled
-// both the full_ss inverse dynamics (nothing is decoupled).
+// One row per node, phase DS over the double-support nodes but the lift-off, SS after; x_zmp
+// and zmp_reference are both the whole reaction's centre of pressure (the optimiser has no
+// reference), kappa the front sole's share of the normal force (1 in single support),
+// tau_decoupled and tau_coupled both the closed chain's torques (nothing is decoupled).
 std::string optimised_gait_csv(const OptimisedGait& gait);
-std::vector<std::string> write_optimised_gait(const OptimisedGait& gait, const std::string& directory);
+// gait.csv and `summary` (optimised_summary_json, with what the caller adds) as summary.json.
+std::vector<std::string> write_optimised_gait(const OptimisedGait& gait, const nlohmann::ordered_json& summary,
+                                              const std::string& directory);
 
 }  // namespace biped

@@ -1,32 +1,56 @@
 #pragma once
-// One periodic single-support step as an IPOPT nonlinear program (the old
-// Ipopt::TNLP interface of Debian's 3.11): variables and linear collocation of
-// transcription.hpp, periodicity with the legs swapped, touch-down of the swing
-// sole at the step length with zero velocity (no impact), the node constraints
-// of node_constraints.hpp; objective of step_objective.hpp.
+// One periodic step as an IPOPT nonlinear program (the old Ipopt::TNLP interface
+// of Debian's 3.11): variables and linear collocation of transcription.hpp,
+// periodicity with the legs swapped, touch-down of the swing sole at the step
+// length with zero velocity (no impact); the node constraints of
+// double_support_constraints.hpp over the first part of the step if it has
+// double support (the front sole unloaded at its first node, the rear sole at its
+// last: the load passes from one sole to the other without a jump, so the
+// torques are continuous too), of node_constraints.hpp over single support;
+// objective of step_objective.hpp.
 // Gradients and the sparse constraint Jacobian are exact (the generator's
 // emitted derivatives). The Hessian of the Lagrangian is block diagonal (one
 // 15 x 15 block per node: the collocation and periodicity rows are linear);
 // each block is the central difference of the exact gradient of that node's
-// part of the Lagrangian (objective, node constraints, touch-down), 30
-// evaluations of the emitted Jacobians. Measured first on the default problem:
+// part of the Lagrangian (objective, node constraints, touch-down, load
+// transfer), 30 (36 in double support) evaluations of the emitted Jacobians. Measured first on the default problem:
 // IPOPT's limited-memory quasi-Newton and the objective's Gauss-Newton term
 // alone both stopped at 3000 iterations without converging.
 #include <IpTNLP.hpp>
 #include <string>
 #include <vector>
 
+#include "biped/optimize/double_support_constraints.hpp"
 #include "biped/optimize/node_constraints.hpp"
 
 namespace biped {
 
 // Where each group of constraint rows starts, for the solver and for messages.
 struct ConstraintLayout {
-  explicit ConstraintLayout(int intervals)
-      : periodicity(10 * intervals), touchdown(periodicity + 15), nodes(touchdown + 4), total(nodes + kNodeRows * (intervals + 1)) {}
-  int collocation = 0, periodicity, touchdown, nodes, total;
+  explicit ConstraintLayout(const Transcription& t);
+  int double_support_nodes, last_node;
+  int collocation = 0, periodicity, touchdown, load_transfer, nodes;
+  int total;  // after the others: node_row needs them
+  // The first row of node k's path constraints (their number is its phase's).
+  [[nodiscard]] int node_row(int k) const;
   // What row r constrains, e.g. "torque th2L at node 12".
   [[nodiscard]] std::string describe(int row) const;
+};
+
+// Up to a double-support node's 18 rows and 18 columns, on the stack.
+using NodeValues = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kDoubleSupportRows, 1>;
+using NodeVariables = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kDoubleSupportColumns, 1>;
+using NodeJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kDoubleSupportRows, kDoubleSupportColumns>;
+
+// One node's share of the NLP: its path constraints, its objective term (weighted), and at the
+// first double-support node the load-transfer rows, all over the node's own variables.
+struct NodeBlock {
+  NodeValues value;
+  NodeJacobian jacobian;
+  double cost = 0;
+  NodeVariables cost_gradient;
+  Q tau;
+  FrontLoad front;  // double support only
 };
 
 class GaitNlp : public Ipopt::TNLP {
@@ -63,17 +87,19 @@ class GaitNlp : public Ipopt::TNLP {
   // Calls emit(row, column, value) for every structural non-zero, in one fixed order.
   template <class Emit>
   void jacobian_entries(const double* x, Emit&& emit) const;
+  // Node k's variables: (q, q', q''), then the rear sole's force in double support; and where they sit in x.
+  [[nodiscard]] NodeVariables node_variables(const double* x, int k) const;
+  [[nodiscard]] int column(int k, int j) const;
+  [[nodiscard]] NodeBlock node_block(int k, const NodeVariables& v) const;
   // The gradient with respect to node k's variables of node k's part of the Lagrangian.
-  [[nodiscard]] Eigen::Matrix<double, Transcription::kNodeVariables, 1> node_lagrangian_gradient(int k, const NodeState& s,
-                                                                                                 double obj_factor,
-                                                                                                 const double* lambda) const;
+  [[nodiscard]] NodeVariables node_lagrangian_gradient(int k, const NodeVariables& v, double obj_factor, const double* lambda) const;
 
   StanceModel model_;
   ProblemSpec problem_;
   Transcription t_;
   ConstraintLayout layout_;
   NlpPoint initial_, solution_;
-  int nonzeros_ = 0;
+  int nonzeros_ = 0, hessian_nonzeros_ = 0;
 };
 
 }  // namespace biped

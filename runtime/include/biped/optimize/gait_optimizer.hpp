@@ -14,13 +14,16 @@ struct OptimisedGait {
   ProblemSpec problem;
   std::vector<double> time;
   std::vector<NodeState> nodes;
-  std::vector<Q> tau;       // full_ss inverse dynamics at each node
-  std::vector<double> cop;  // centre of pressure on the stance sole (m, from its centre)
+  std::vector<Q> tau;                       // full_ss inverse dynamics at each node
+  std::vector<double> cop;                  // the whole ground reaction's centre of pressure (m, from the stance sole's centre)
+  std::vector<double> front_share;          // of the normal force on the front (stance) sole: 1 in single support
+  std::vector<Eigen::Vector3d> rear_force;  // Fx, Fy, M about its centre on the rear sole, at the double-support nodes
   std::vector<Eigen::Vector2d> swing_sole;
+  int lift_off = 0;              // the first single-support node (0: no double support)
   double cost = 0;               // the objective (step_objective.hpp) at the optimum
   double cost_of_transport = 0;  // positive mechanical work / (weight * step length)
   std::array<double, 5> torque_peak{};
-  double cop_margin_min = 0;  // m, least distance of the centre of pressure to the sole's edge
+  double cop_margin_min = 0;  // m, least distance of a loaded sole's centre of pressure to its edge
   double max_constraint_violation = 0;
   double solve_time_s = 0;
   int iterations = 0;

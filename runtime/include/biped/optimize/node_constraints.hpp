@@ -56,6 +56,14 @@ CopOffset stance_cop_offset(const StanceModel& m, const NodeState& s);
 // x alone, without its gradient: for the objective's value and the solved step's report.
 double stance_cop_x(const StanceModel& m, const NodeState& s);
 
+// Knee flexion beta + d1/R - th2 of the stance (L) and the other (R) leg, each >= 0 on the
+// walk, and its Jacobian over q (constant).
+struct KneeFlexion {
+  Eigen::Vector2d value;
+  Eigen::Matrix<double, 2, Transcription::kDof> jacobian;
+};
+KneeFlexion knee_flexion(const StanceModel& m, const Q& q);
+
 struct NodeConstraints {
   Eigen::Matrix<double, kNodeRows, 1> value;
   Eigen::Matrix<double, kNodeRows, Transcription::kNodeVariables> jacobian;
@@ -69,9 +77,9 @@ NodeConstraints node_constraints(const StanceModel& m, const ProblemSpec& p, con
 struct Bounds {
   Eigen::Matrix<double, kNodeRows, 1> lower, upper;
 };
-// Node k's bounds: the swing height is free at the end nodes (touch-down and
-// lift-off fix it), >= the clearance inside the window, >= 0 elsewhere.
-Bounds node_bounds(const ProblemSpec& p, int k, int intervals);
+// Node k's bounds (a single-support node): the swing height is free at lift-off and touch-down
+// (their rows fix it), >= the clearance inside the window (centred in single support), >= 0 elsewhere.
+Bounds node_bounds(const ProblemSpec& p, int k, const Transcription& t);
 
 // IPOPT's infinity.
 inline constexpr double kInfinity = 1e19;

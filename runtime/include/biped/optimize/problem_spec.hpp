@@ -2,6 +2,7 @@
 // What `biped optimize` is asked for (the problem file, runtime/config/optimize.yaml):
 // one periodic step at a speed, with the limits the walk must keep. SI units, radians.
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace biped {
@@ -22,8 +23,11 @@ struct ProblemSpec {
   std::array<double, 5> torque_limit{};  // N m (N for the racks d1), per full_ss coordinate
   std::array<double, 5> rate_limit{};    // rad/s (m/s for d1), per full_ss coordinate
   int nodes = 0;                         // collocation intervals over the step
+  double double_support_fraction = 0;    // of the step, at its start (0: the load passes at touch-down)
   Objective objective = Objective::torque_squared;
   [[nodiscard]] double step_period() const { return step_length / speed; }
+  // Intervals of double support: the fraction of the nodes, rounded (the step's nodes are evenly spaced).
+  [[nodiscard]] int double_support_intervals() const { return static_cast<int>(std::lround(double_support_fraction * nodes)); }
 };
 
 }  // namespace biped

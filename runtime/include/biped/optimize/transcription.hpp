@@ -10,8 +10,12 @@
 // (torques = inverse dynamics of the motion) and there is no ODE defect to
 // approximate; only the kinematic chain q -> q' -> q'' needs integrating,
 // which this does exactly. Path constraints are imposed at the nodes.
+// A step that starts in double support has its first D intervals there (nodes 0..D, node D the
+// lift-off); each of those nodes has three more variables, the floor's force on the rear sole
+// (double_support_constraints.hpp), after all the nodes' joint states.
 #include <vector>
 
+#include "biped/optimize/problem_spec.hpp"
 #include "biped/planning/state.hpp"
 
 namespace biped {
@@ -20,12 +24,21 @@ class Transcription {
  public:
   static constexpr int kDof = 5;
   static constexpr int kNodeVariables = 3 * kDof;  // q, q', q''
+  static constexpr int kForceVariables = 3;        // Fx, Fy, M on the rear sole, double support
 
-  Transcription(int intervals, double period) : intervals_(intervals), h_(period / intervals) {}
+  Transcription(int intervals, double period, int double_support_intervals = 0)
+      : intervals_(intervals), double_support_(double_support_intervals), h_(period / intervals) {}
+  explicit Transcription(const ProblemSpec& p) : Transcription(p.nodes, p.step_period(), p.double_support_intervals()) {}
   [[nodiscard]] int intervals() const { return intervals_; }
   [[nodiscard]] int nodes() const { return intervals_ + 1; }
   [[nodiscard]] double h() const { return h_; }
-  [[nodiscard]] int variables() const { return nodes() * kNodeVariables; }
+  // The node where single support starts (0 when there is no double support).
+  [[nodiscard]] int lift_off() const { return double_support_; }
+  [[nodiscard]] int double_support_nodes() const { return double_support_ > 0 ? double_support_ + 1 : 0; }
+  [[nodiscard]] bool double_support(int k) const { return k < double_support_nodes(); }
+  [[nodiscard]] int variables() const { return nodes() * kNodeVariables + double_support_nodes() * kForceVariables; }
+  // Index of the rear sole's force component a (Fx, Fy, M) at double-support node k.
+  [[nodiscard]] int force(int k, int a) const { return nodes() * kNodeVariables + k * kForceVariables + a; }
   // Index of node k's q_i, q'_i, q''_i.
   [[nodiscard]] static int q(int k, int i) { return k * kNodeVariables + i; }
   [[nodiscard]] static int qd(int k, int i) { return k * kNodeVariables + kDof + i; }
@@ -34,7 +47,7 @@ class Transcription {
   [[nodiscard]] double weight(int k) const { return (k == 0 || k == intervals_) ? h_ / 2 : h_; }
 
  private:
-  int intervals_;
+  int intervals_, double_support_;
   double h_;
 };
 
