@@ -35,7 +35,19 @@ fs::Matrix<double> force_jacobian(const FullConstants& k, const Q& q, const Eige
   return out;
 }
 
-// The front sole's reaction from the whole reaction r (the bodies' needs) less the rear sole's force.
+// The front sole's reaction (Fx, normal force with its foot's weight, moment about its centre, the
+// origin) from the whole reaction r (the bodies' needs) less the rear sole's force f at p.
+Eigen::Vector3d front_values(const Eigen::Vector3d& r, const fs::Point<double>& p, const Eigen::Vector3d& f, double foot_weight) {
+  // the rear force's moment about the origin: x Fy - y Fx at the rear sole, and its own M
+  return {r(0) - f(0), r(1) + foot_weight - f(1), r(2) - (p(0) * f(1) - p(1) * f(0)) - f(2)};
+}
+
+// sum over the soles of (moment about its centre / N)^2, N the whole normal force r_y + m0 g
+double cop_square_of(double front_moment, double rear_moment, double total) {
+  return (front_moment * front_moment + rear_moment * rear_moment) / (total * total);
+}
+
+// front_values with its gradient over the node's variables.
 struct FrontReaction {
   double fx = 0, normal = 0, moment = 0;  // moment about the front sole's centre (the origin)
   DoubleSupportGradient dfx, dnormal, dmoment;
@@ -43,10 +55,10 @@ struct FrontReaction {
 FrontReaction front_reaction(const Eigen::Vector3d& r, const Eigen::Matrix<double, 3, Transcription::kNodeVariables>& dr,
                              const fs::Point<double>& p, const fs::PointJacobian<double>& J, const Eigen::Vector3d& f, double foot_weight) {
   FrontReaction out;
-  out.fx = r(0) - f(0);
-  out.normal = r(1) + foot_weight - f(1);
-  // the rear force's moment about the origin: x Fy - y Fx at the rear sole, and its own M
-  out.moment = r(2) - (p(0) * f(1) - p(1) * f(0)) - f(2);
+  const Eigen::Vector3d value = front_values(r, p, f, foot_weight);
+  out.fx = value(0);
+  out.normal = value(1);
+  out.moment = value(2);
   out.dfx.setZero();
   out.dnormal.setZero();
   out.dmoment.setZero();
@@ -130,25 +142,22 @@ DoubleSupportConstraints double_support_constraints(const StanceModel& m, const 
   out.front.value << front.fx, front.normal - m.foot_weight, front.moment;
   out.front.jacobian << front.dfx, front.dnormal, front.dmoment;
 
-  // (M_front^2 + M_rear^2) / N^2, N the whole normal force r_y + m0 g (the front foot's weight)
-  const double total = r(1) + m.foot_weight, squares = front.moment * front.moment + f(2) * f(2);
+  const double total = r(1) + m.foot_weight;
   DoubleSupportGradient dtotal = DoubleSupportGradient::Zero();
   dtotal.head<Transcription::kNodeVariables>() = dr.row(1);
-  out.cop_square = squares / (total * total);
+  out.cop_square = cop_square_of(front.moment, f(2), total);
   out.cop_square_gradient = 2 * (front.moment * front.dmoment + f(2) * unit(kM)) / (total * total) - 2 * out.cop_square / total * dtotal;
   return out;
 }
 
-SoleLoads double_support_loads(const StanceModel& m, const DoubleSupportState& x) {
+DoubleSupportValues double_support_values(const StanceModel& m, const DoubleSupportState& x) {
   const NodeState& s = x.s;
   const Eigen::Vector3d& f = x.rear_force;
   const Eigen::Vector3d r = fs::ground_reaction(m.k, s.q, s.qd, s.qdd);
-  const fs::Point<double> p = fs::soleR_position(m.k, s.q);
-  SoleLoads out;
-  out.front_normal = r(1) + m.foot_weight - f(1);
-  out.front_x = (r(2) - (p(0) * f(1) - p(1) * f(0)) - f(2)) / out.front_normal;
-  out.rear_normal = f(1);
-  out.rear_x = f(2) / f(1);
+  DoubleSupportValues out;
+  out.tau = fs::inverse_dynamics(m.k, s.q, s.qd, s.qdd) - fs::soleR_jacobian(m.k, s.q).transpose() * f.head<2>();
+  out.front = front_values(r, fs::soleR_position(m.k, s.q), f, m.foot_weight);
+  out.cop_square = cop_square_of(out.front(2), f(2), r(1) + m.foot_weight);
   return out;
 }
 

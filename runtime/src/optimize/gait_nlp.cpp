@@ -177,8 +177,19 @@ bool GaitNlp::get_starting_point(Ipopt::Index n, bool /*init_x*/, Ipopt::Number*
 }
 
 double GaitNlp::objective(const double* x) const {
+  // the values alone: no Jacobians for IPOPT's line search
   double f = 0;
-  for (int k = 0; k < t_.nodes(); ++k) f += node_block(k, node_variables(x, k)).cost;
+  for (int k = 0; k < t_.nodes(); ++k) {
+    const NodeState s = node_state(x, k);
+    if (t_.double_support(k)) {
+      const DoubleSupportValues v =
+          double_support_values(model_, {s, Eigen::Vector3d(x[t_.force(k, 0)], x[t_.force(k, 1)], x[t_.force(k, 2)])});
+      f += t_.weight(k) * node_cost(problem_, model_, s.qd, v.tau, v.cop_square);
+    } else {
+      const double cop_x = problem_.objective == Objective::zmp_margin ? stance_cop_x(model_, s) : 0;
+      f += t_.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd), cop_x * cop_x);
+    }
+  }
   return f;
 }
 

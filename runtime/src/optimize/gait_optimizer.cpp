@@ -54,21 +54,22 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
   double work = 0;
   for (int k = 0; k < t.nodes(); ++k) {
     const NodeState s = node_state(x.data(), k);
+    const double cop = stance_cop_x(model, s);
     Q tau = fs::inverse_dynamics(model.k, s.q, s.qd, s.qdd);
-    double front_share = 1, margin = p.sole_length / 2 - std::abs(stance_cop_x(model, s));
+    double front_share = 1, margin = p.sole_length / 2 - std::abs(cop);
     if (t.double_support(k)) {
-      const DoubleSupportState ds{s, Eigen::Vector3d(x[t.force(k, 0)], x[t.force(k, 1)], x[t.force(k, 2)])};
-      tau -= fs::soleR_jacobian(model.k, s.q).transpose() * ds.rear_force.head<2>();
-      const SoleLoads loads = double_support_loads(model, ds);
-      front_share = loads.front_normal / (loads.front_normal + loads.rear_normal);
-      margin = std::min(sole_margin(p.sole_length / 2, loads.front_x, loads.front_normal, model.weight),
-                        sole_margin(p.sole_length / 2, loads.rear_x, loads.rear_normal, model.weight));
-      out.rear_force.push_back(ds.rear_force);
+      const Eigen::Vector3d rear(x[t.force(k, 0)], x[t.force(k, 1)], x[t.force(k, 2)]);
+      const DoubleSupportValues v = double_support_values(model, {s, rear});
+      tau = v.tau;
+      front_share = v.front(1) / (v.front(1) + rear(1));
+      margin = std::min(sole_margin(p.sole_length / 2, v.front(2) / v.front(1), v.front(1), model.weight),
+                        sole_margin(p.sole_length / 2, rear(2) / rear(1), rear(1), model.weight));
+      out.rear_force.push_back(rear);
     }
     out.time.push_back(k * t.h());
     out.nodes.push_back(s);
     out.tau.push_back(tau);
-    out.cop.push_back(stance_cop_x(model, s));
+    out.cop.push_back(cop);
     out.front_share.push_back(front_share);
     out.swing_sole.push_back(fs::soleR_position(model.k, s.q));
     out.cop_margin_min = std::min(out.cop_margin_min, margin);

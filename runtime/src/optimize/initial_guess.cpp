@@ -48,11 +48,7 @@ std::vector<double> initial_guess(const StanceModel& m, const ProblemSpec& p, co
       qd(d1R) += m.R * lift * w * std::cos(w * swing);
       qdd(d1R) -= m.R * lift * w * w * std::sin(w * swing);
     }
-    for (int i = 0; i < Transcription::kDof; ++i) {
-      x[static_cast<size_t>(Transcription::q(k, i))] = q(i);
-      x[static_cast<size_t>(Transcription::qd(k, i))] = qd(i);
-      x[static_cast<size_t>(Transcription::qdd(k, i))] = qdd(i);
-    }
+    set_node_state(x, k, {q, qd, qdd});
     if (t.double_support(k)) {  // the load passes linearly from the rear sole to the front one
       const Eigen::Vector3d r = fs::ground_reaction(m.k, q, qd, qdd);
       const double rear_share = 1 - static_cast<double>(k) / t.lift_off();

@@ -52,11 +52,7 @@ NlpPoint scripted_start(const Walk& walk, const ProblemSpec& problem, const Stan
       const NodeState first = state_at(walk, 0);
       s = {swap_legs(first.q), swap_legs(first.qd), swap_legs(first.qdd)};
     }
-    for (int i = 0; i < Transcription::kDof; ++i) {
-      start.x[static_cast<size_t>(Transcription::q(k, i))] = s.q(i);
-      start.x[static_cast<size_t>(Transcription::qd(k, i))] = s.qd(i);
-      start.x[static_cast<size_t>(Transcription::qdd(k, i))] = s.qdd(i);
-    }
+    set_node_state(start.x, k, s);
     if (!t.double_support(k)) continue;
     const Eigen::Vector3d r = fs::ground_reaction(model.k, s.q, s.qd, s.qdd);
     const double rear_share = k == t.lift_off() ? 0.0 : 1 - kappa_at(walk, k * t.h());

@@ -76,12 +76,15 @@ struct DoubleSupportConstraints {
 
 DoubleSupportConstraints double_support_constraints(const StanceModel& m, const ProblemSpec& p, const DoubleSupportState& x);
 
-// The centres of pressure of the two soles (m from each sole's centre) and their normal forces,
-// without derivatives: for the solved step's report.
-struct SoleLoads {
-  double front_x = 0, front_normal = 0, rear_x = 0, rear_normal = 0;
+// The node's values without derivatives, for the objective's value and the solved step's report:
+// the closed chain's torques, the front sole's reaction (Fx, normal force with its foot's weight,
+// moment about its centre) and cop_square.
+struct DoubleSupportValues {
+  Q tau;
+  Eigen::Vector3d front;
+  double cop_square = 0;
 };
-SoleLoads double_support_loads(const StanceModel& m, const DoubleSupportState& x);
+DoubleSupportValues double_support_values(const StanceModel& m, const DoubleSupportState& x);
 
 struct DoubleSupportBounds {
   Eigen::Matrix<double, kDoubleSupportRows, 1> lower, upper;

@@ -62,6 +62,15 @@ struct NlpPoint {
   [[nodiscard]] bool has_multipliers() const { return !lambda.empty(); }
 };
 
+// Node k's (q, q', q'') written into the decision vector: node_state's inverse.
+inline void set_node_state(std::vector<double>& x, int k, const NodeState& s) {
+  for (int i = 0; i < Transcription::kDof; ++i) {
+    x[static_cast<size_t>(Transcription::q(k, i))] = s.q(i);
+    x[static_cast<size_t>(Transcription::qd(k, i))] = s.qd(i);
+    x[static_cast<size_t>(Transcription::qdd(k, i))] = s.qdd(i);
+  }
+}
+
 inline NodeState node_state(const double* x, int k) {
   NodeState s;
   for (int i = 0; i < Transcription::kDof; ++i) {
