@@ -18,6 +18,7 @@ add_library(biped_runtime
   src/planning/planned_walk.cpp
   src/io/parameter_file.cpp
   src/io/gait_file.cpp
+  src/io/paper_gait_keys.cpp
   src/io/gait_columns.cpp
   src/io/plan_file.cpp
   src/io/gait_output.cpp
@@ -45,6 +46,7 @@ add_library(biped_optimize
   src/io/optimised_gait_plots.cpp
   src/optimize/node_constraints.cpp
   src/optimize/double_support_constraints.cpp
+  src/optimize/paper_constraints.cpp
   src/optimize/step_objective.cpp
   src/optimize/gait_nlp.cpp
   src/optimize/initial_guess.cpp

@@ -20,6 +20,7 @@ add_executable(runtime_tests
   test_planned_walk.cpp
   test_step_objective.cpp
   test_double_support_constraints.cpp
+  test_paper_constraints.cpp
   test_batch_dynamics.cpp
 )
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)

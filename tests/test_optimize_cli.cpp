@@ -8,11 +8,13 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -426,4 +428,95 @@ TEST_CASE("biped optimize --from-scripted starts at the scripted gait's point an
   CHECK_THAT(bad.err, Catch::Contains("optimize.yaml: speed is 0.7 m/s") && Catch::Contains("scripted gait"));
   CHECK_FALSE(std::filesystem::exists(none));
   for (const auto* d : {&gait_dir, &out}) std::filesystem::remove_all(*d);
+}
+
+namespace {
+// The paper's ZMP reference as gait.yaml asks for it (section 4; written out here, not taken from
+// the runtime): a minimum-jerk passage from the rear sole's front margin to the front sole's
+// rear one in double support, then heel to toe by single_support_travel in single support.
+double paper_reference(double t, double step_length, double step_period, double double_support_time, double travel) {
+  const auto min_jerk = [](double s) { return s * s * s * (10 - 15 * s + 6 * s * s); };
+  const double half = travel / 2;
+  if (t < double_support_time) return -step_length + half + (step_length - 2 * half) * min_jerk(t / double_support_time);
+  return -half + travel * min_jerk((t - double_support_time) / (step_period - double_support_time));
+}
+}  // namespace
+
+TEST_CASE("biped optimize with paper_constraints keeps the scripted gait's straight knee, alpha and ZMP reference, below its cost",
+          "[optimize][cli][scripted]") {
+  const auto gait_dir = test::fresh_dir("biped_paper_gait_");
+  REQUIRE(test::run_command(std::string(BIPED_EXE) + " gait --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
+                            gait_dir.string())
+              .status == 0);
+  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize_paper.yaml";
+  const auto out = test::fresh_dir("biped_paper_point_");
+  const test::CommandResult r = test::run_command(optimize(problem_file, out) + " --from-scripted --gait " + BIPED_GAIT_FILE);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const biped::ProblemSpec p = biped::load_problem(problem_file);
+  REQUIRE(p.paper.on);
+  recheck_step(out, p);  // and every constraint of the problem itself
+
+  const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
+  const double R = robot("R"), beta = robot("beta"), alpha = 14 * std::numbers::pi / 180;  // gait.yaml's alpha_deg
+  const Table t = read_csv(out / "gait.csv"), scripted = read_csv(gait_dir / "gait.csv");
+  const double period = p.step_period(), double_support_time = 0.2 * period;
+  size_t lift_off = 0;
+  while (t.at(lift_off, "phase") == 1.0) ++lift_off;
+  CHECK(static_cast<int>(lift_off) == p.double_support_intervals());
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    INFO("row " << i);
+    const double time = t.at(i, "time");
+    CHECK(beta + t.at(i, "q_d1L") / R - t.at(i, "q_th2L") == Approx(0).margin(1e-6));  // the stance knee straight
+    CHECK(t.at(i, "qd_d1L") / R - t.at(i, "qd_th2L") == Approx(0).margin(1e-6));
+    const double reference = paper_reference(time, p.step_length, period, double_support_time, 0.10);
+    CHECK(t.at(i, "x_zmp") == Approx(reference).margin(1e-6));  // x_zmp re-derived from the model by recheck_step
+    CHECK(t.at(i, "zmp_reference") == Approx(reference).margin(1e-12));
+    // the scripted gait's own reference at the same instant, where a node falls on a sample (every other one)
+    const double sample = time / (scripted.at(1, "time") - scripted.at(0, "time"));
+    if (std::abs(sample - std::round(sample)) < 1e-6 && i + 1 < t.rows.size())
+      CHECK(scripted.at(static_cast<size_t>(std::lround(sample)), "zmp_reference") == Approx(reference).margin(1e-9));
+  }
+  CHECK(beta + t.at(lift_off, "q_d1R") / R - t.at(lift_off, "q_th2R") == Approx(alpha).margin(1e-6));  // the rear knee at lift-off
+
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  CHECK(summary["paper_constraints"] == true);
+  CHECK(summary["scripted_cost"].get<double>() == Approx(scripted_torque_squared(gait_dir)).epsilon(1e-9));
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);  // measured 0.142: the scripted gait is one feasible point
+
+  // another alpha than the scripted gait's cannot start from it: exit 2 naming the key, nothing written
+  const auto other = std::filesystem::temp_directory_path() / ("paper_alpha_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ifstream in(problem_file);
+    std::ofstream o(other);
+    for (std::string line; std::getline(in, line);) o << (line.rfind("alpha_deg:", 0) == 0 ? "alpha_deg: 10" : line) << '\n';
+  }
+  const auto none = test::fresh_dir("biped_paper_bad_");
+  const test::CommandResult bad = test::run_command(optimize(other.string(), none) + " --from-scripted --gait " + BIPED_GAIT_FILE);
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Catch::Contains("alpha_deg is 10 deg") && Catch::Contains("scripted gait"));
+  CHECK_FALSE(std::filesystem::exists(none));
+  std::filesystem::remove(other);
+  for (const auto* d : {&gait_dir, &out}) std::filesystem::remove_all(*d);
+}
+
+TEST_CASE("the problem file's paper_constraints: true or false, with double support, alpha_deg and zmp_reference only with it",
+          "[optimize]") {
+  std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
+  const std::string bundled((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto parse = [&](const std::string& extra) { return biped::parse_problem(bundled + extra, "p.yaml"); };
+  const biped::ProblemSpec p =
+      parse("double_support_fraction: 0.2\npaper_constraints: true\nzmp_reference: {shape: linear, single_support_travel: 0.08}\n");
+  CHECK(p.paper.on);
+  CHECK(p.paper.alpha == Approx(14 * std::numbers::pi / 180));  // the paper's, by default
+  CHECK(p.paper.zmp_shape == biped::ZmpShape::linear);
+  CHECK(p.paper.zmp_single_support_travel == 0.08);
+  CHECK_FALSE(parse("").paper.on);
+  CHECK_THROWS_WITH(parse("paper_constraints: yes please\n"), Catch::Contains("paper_constraints") && Catch::Contains("true or false"));
+  CHECK_THROWS_WITH(parse("paper_constraints: true\n"), Catch::Contains("paper_constraints") && Catch::Contains("needs double support"));
+  CHECK_THROWS_WITH(parse("alpha_deg: 14\n"), Catch::Contains("alpha_deg") && Catch::Contains("only with paper_constraints: true"));
+  CHECK_THROWS_WITH(parse("double_support_fraction: 0.2\npaper_constraints: true\nalpha_deg: 95\n"),
+                    Catch::Contains("alpha_deg") && Catch::Contains("between 0 and 90"));
+  CHECK_THROWS_WITH(parse("double_support_fraction: 0.2\npaper_constraints: true\nzmp_reference: {single_support_travel: 0.3}\n"),
+                    Catch::Contains("zmp_reference.single_support_travel") && Catch::Contains("shorter than the sole"));
 }

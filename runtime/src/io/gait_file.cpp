@@ -1,8 +1,8 @@
 #include "biped/io/gait_file.hpp"
 
 #include <cmath>
-#include <numbers>
 
+#include "biped/io/paper_gait_keys.hpp"
 #include "biped/planning/work_limits.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
 
@@ -25,8 +25,7 @@ class GaitReader : bipedgen::YamlReader {
     if (!(g.double_support_fraction > 0 && g.double_support_fraction < 1)) {
       fail("double_support_fraction", root["double_support_fraction"], "must be between 0 and 1");
     }
-    g.alpha = (root["alpha_deg"] ? number(root, "alpha_deg", "") : 14.0) * std::numbers::pi / 180;
-    if (!(g.alpha > 0 && g.alpha < std::numbers::pi / 2)) fail("alpha_deg", root["alpha_deg"], "must be between 0 and 90 degrees");
+    g.alpha = read_alpha(*this, root);
     g.swing_clearance = positive(root, "swing_clearance");
     g.sole_length = positive(root, "sole_length");
     if (root["sample_period"]) g.sample_period = positive(root, "sample_period");
@@ -37,29 +36,12 @@ class GaitReader : bipedgen::YamlReader {
     if (steps < 1 || steps != std::floor(steps) || steps > 10000) fail("steps", root["steps"], "must be a whole number from 1 to 10000");
     g.steps = static_cast<int>(steps);
     if (const auto too_much = walk_size_problem(g)) fail(too_much->key, root[too_much->key], too_much->problem);
-    if (root["zmp_reference"]) read_zmp(root["zmp_reference"], g);
+    if (root["zmp_reference"]) {
+      const ZmpReferenceKeys zmp = read_zmp_reference(*this, root["zmp_reference"], g.sole_length);
+      g.zmp_shape = zmp.shape;
+      g.zmp_single_support_travel = zmp.single_support_travel;
+    }
     return g;
-  }
-
- private:
-  void read_zmp(const YAML::Node& n, GaitSpec& g) const {
-    if (!n.IsMap()) fail("zmp_reference", n, "expected {shape: smooth|linear, single_support_travel: m}");
-    only_keys(n, {"shape", "single_support_travel"}, "zmp_reference");
-    if (n["shape"]) {
-      const auto shape = n["shape"].as<std::string>();
-      if (shape == "smooth")
-        g.zmp_shape = ZmpShape::smooth;
-      else if (shape == "linear")
-        g.zmp_shape = ZmpShape::linear;
-      else
-        fail("zmp_reference.shape", n["shape"], "expected smooth or linear, got '" + shape + "'");
-    }
-    if (n["single_support_travel"]) {
-      g.zmp_single_support_travel = number(n, "single_support_travel", "zmp_reference");
-      if (g.zmp_single_support_travel < 0 || g.zmp_single_support_travel >= g.sole_length) {
-        fail("zmp_reference.single_support_travel", n["single_support_travel"], "must be at least 0 and shorter than the sole");
-      }
-    }
   }
 };
 

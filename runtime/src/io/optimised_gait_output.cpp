@@ -10,7 +10,7 @@ namespace {
 constexpr const auto& kJoints = bipedgen::paper_biped::full_ss::kCoordinateNames;
 
 // One node as a sample of a walk, so gait.csv has one writer: the whole reaction's centre
-// of pressure as both the ZMP and its reference, the closed chain's torque in both torque
+// of pressure as the ZMP, and as its reference too unless the paper's was imposed, the closed chain's torque in both torque
 // columns (one model: no decoupling, no blend), kappa the front sole's share of the load
 // (as the scripted gait's kappa splits it).
 WalkSample walk_sample(const OptimisedGait& g, size_t k) {
@@ -22,7 +22,7 @@ WalkSample walk_sample(const OptimisedGait& g, size_t k) {
                     .qd = s.qd,
                     .qdd = s.qdd,
                     .x_zmp = g.cop[k],
-                    .zmp_reference = g.cop[k],
+                    .zmp_reference = g.zmp_reference[k],
                     .kappa = g.front_share[k],
                     .tau_decoupled = g.tau[k],
                     .tau_coupled = g.tau[k],
@@ -49,6 +49,7 @@ nlohmann::ordered_json optimised_summary_json(const OptimisedGait& g) {
   j["iterations"] = g.iterations;
   j["nodes"] = g.problem.nodes;
   j["double_support_fraction"] = static_cast<double>(g.lift_off) / g.problem.nodes;
+  j["paper_constraints"] = g.problem.paper.on;
   return j;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "biped/io/paper_gait_keys.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
 
@@ -17,7 +18,8 @@ class ProblemReader : bipedgen::YamlReader {
   [[nodiscard]] ProblemSpec read(const YAML::Node& root) const {
     if (!root.IsMap()) fail("", root, "expected a mapping of problem keys");
     only_keys(root, {"speed", "step_length", "sole_length", "cop_margin", "swing_clearance", "clearance_window", "friction",
-                     "normal_force_min", "torque_limit", "rate_limit", "nodes", "objective", "double_support_fraction"});
+                     "normal_force_min", "torque_limit", "rate_limit", "nodes", "objective", "double_support_fraction", "paper_constraints",
+                     "alpha_deg", "zmp_reference"});
     ProblemSpec p;
     p.file = file();
     p.speed = positive(root, "speed");
@@ -47,6 +49,7 @@ class ProblemReader : bipedgen::YamlReader {
     p.nodes = static_cast<int>(nodes);
     if (root["objective"]) p.objective = objective(root);
     if (root["double_support_fraction"]) double_support(root, p);
+    paper_constraints(root, p);
     return p;
   }
 
@@ -68,6 +71,27 @@ class ProblemReader : bipedgen::YamlReader {
     if (p.double_support_fraction > 0 && intervals < 2)
       fail("double_support_fraction", root["double_support_fraction"],
            "gives fewer than 2 of the " + std::to_string(p.nodes) + " intervals (more nodes, or 0 for none)");
+  }
+
+  // The paper's gait has double support (its ZMP reference passes from sole to sole there) and
+  // needs alpha and the reference only when it is asked for.
+  void paper_constraints(const YAML::Node& root, ProblemSpec& p) const {
+    if (root["paper_constraints"]) {
+      const std::string on = scalar(root, "paper_constraints");
+      if (on != "true" && on != "false") fail("paper_constraints", root["paper_constraints"], "expected true or false, got '" + on + "'");
+      p.paper.on = on == "true";
+    }
+    for (const char* key : {"alpha_deg", "zmp_reference"})
+      if (root[key] && !p.paper.on) fail(key, root[key], "is read only with paper_constraints: true");
+    if (!p.paper.on) return;
+    if (p.double_support_intervals() == 0)
+      fail("paper_constraints", root["paper_constraints"], "needs double support (double_support_fraction > 0), as the paper's gait has");
+    p.paper.alpha = read_alpha(*this, root);
+    if (root["zmp_reference"]) {
+      const ZmpReferenceKeys zmp = read_zmp_reference(*this, root["zmp_reference"], p.sole_length);
+      p.paper.zmp_shape = zmp.shape;
+      p.paper.zmp_single_support_travel = zmp.single_support_travel;
+    }
   }
 
   // {d1L: v, th2L: v, ...} with every full_ss coordinate, each > 0.

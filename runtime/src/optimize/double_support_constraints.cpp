@@ -161,7 +161,7 @@ DoubleSupportValues double_support_values(const StanceModel& m, const DoubleSupp
   return out;
 }
 
-DoubleSupportBounds double_support_bounds(const ProblemSpec& p) {
+DoubleSupportBounds double_support_bounds(const ProblemSpec& p, int k, const Transcription& t) {
   DoubleSupportBounds b;
   b.upper.setConstant(kInfinity);
   b.lower.setZero();
@@ -171,6 +171,10 @@ DoubleSupportBounds double_support_bounds(const ProblemSpec& p) {
   }
   b.upper(rear_sole_held_x) = 0;
   b.upper(rear_sole_held_y) = 0;
+  if (p.paper.on) {
+    b.upper(ds_stance_knee) = 0;  // straight
+    if (k == t.lift_off()) b.lower(ds_swing_knee) = b.upper(ds_swing_knee) = p.paper.alpha;
+  }
   return b;
 }
 

@@ -32,14 +32,19 @@ NodeState joint_state(const NodeVariables& v) {
 }
 }  // namespace
 
-ConstraintLayout::ConstraintLayout(const Transcription& t)
+ConstraintLayout::ConstraintLayout(const Transcription& t, const ProblemSpec& p)
     : double_support_nodes(t.double_support_nodes()),
       last_node(t.intervals()),
       periodicity(10 * t.intervals()),
       touchdown(periodicity + 15),
       load_transfer(touchdown + 4),
       nodes(load_transfer + (t.double_support_nodes() > 0 ? kLoadTransferRows : 0)),
-      total(node_row(last_node + 1)) {}
+      total(node_row(last_node + 1)) {
+  for (int k = 0; k <= t.nodes(); ++k) {
+    paper_first.push_back(total);
+    if (p.paper.on && k < t.nodes()) total += paper_row_count(t, k);
+  }
+}
 
 int ConstraintLayout::node_row(int k) const {
   if (k <= double_support_nodes) return nodes + k * kDoubleSupportRows;
@@ -66,6 +71,12 @@ std::string ConstraintLayout::describe(int row) const {
                                                                  "front sole unloaded at touch-down (moment = 0)"};
     return what[static_cast<size_t>(row - load_transfer)];
   }
+  if (row >= paper_first.front()) {
+    int k = 0;
+    while (paper_row(k + 1) <= row) ++k;
+    const int first = k == last_node ? stance_knee_rate : zmp_on_reference;  // first_paper_row's
+    return fmt::format("{} at node {}", kPaperRowNames.at(static_cast<size_t>(first + row - paper_row(k))), k);
+  }
   int k = 0;
   while (node_row(k + 1) <= row) ++k;
   const auto r = static_cast<size_t>(row - node_row(k));
@@ -73,7 +84,9 @@ std::string ConstraintLayout::describe(int row) const {
 }
 
 GaitNlp::GaitNlp(const StanceModel& model, const ProblemSpec& problem, NlpPoint initial)
-    : model_(model), problem_(problem), t_(problem), layout_(t_), initial_(std::move(initial)) {
+    : model_(model), problem_(problem), t_(problem), layout_(t_, problem), initial_(std::move(initial)) {
+  if (problem_.paper.on)
+    for (int k = 0; k < t_.nodes(); ++k) zmp_reference_.push_back(paper_zmp_reference(problem_, t_, k));
   std::vector<double> zero(static_cast<size_t>(t_.variables()), 0.0);
   jacobian_entries(zero.data(), [&](int, int, double) { ++nonzeros_; });
   for (int k = 0; k < t_.nodes(); ++k) hessian_nonzeros_ += triangle(t_.double_support(k) ? kDoubleSupportColumns : kJointState);
@@ -91,6 +104,7 @@ NodeBlock GaitNlp::node_block(int k, const NodeVariables& v) const {
   NodeBlock b;
   const NodeState s = joint_state(v);
   const double w = t_.weight(k);
+  if (problem_.paper.on) b.paper = paper_rows(model_, s, zmp_reference_[static_cast<size_t>(k)]);
   if (t_.double_support(k)) {
     const DoubleSupportConstraints c =
         double_support_constraints(model_, problem_, {s, v.tail<Transcription::kForceVariables>(), kSoleStabilisation / t_.h()});
@@ -150,10 +164,12 @@ bool GaitNlp::get_bounds_info(Ipopt::Index /*n*/, Ipopt::Number* x_l, Ipopt::Num
 void GaitNlp::constraint_bounds(double* g_l, double* g_u) const {
   std::fill(g_l, g_l + layout_.nodes, 0.0);  // collocation, periodicity, touch-down and load transfer are equalities
   std::fill(g_u, g_u + layout_.nodes, 0.0);
+  std::fill(g_l + layout_.paper_row(0), g_l + layout_.total, 0.0);  // and the paper's rows
+  std::fill(g_u + layout_.paper_row(0), g_u + layout_.total, 0.0);
   for (int k = 0; k < t_.nodes(); ++k) {
     const int first = layout_.node_row(k);
     if (t_.double_support(k)) {
-      const DoubleSupportBounds b = double_support_bounds(problem_);
+      const DoubleSupportBounds b = double_support_bounds(problem_, k, t_);
       std::copy(b.lower.begin(), b.lower.end(), g_l + first);
       std::copy(b.upper.begin(), b.upper.end(), g_u + first);
     } else {
@@ -233,6 +249,10 @@ void GaitNlp::constraints(const double* x, double* g) const {
     const NodeBlock b = node_block(k, node_variables(x, k));
     std::copy(b.value.begin(), b.value.end(), g + layout_.node_row(k));
     if (k == 0 && t_.double_support(0)) std::copy(b.front.value.begin(), b.front.value.end(), g + layout_.load_transfer);
+    if (problem_.paper.on) {
+      const int first = first_paper_row(t_, k), own = paper_row_count(t_, k);
+      std::copy(b.paper.value.begin() + first, b.paper.value.begin() + first + own, g + layout_.paper_row(k));
+    }
   }
 }
 
@@ -281,6 +301,11 @@ void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
         for (int j = 0; j < b.front.jacobian.cols(); ++j) emit(layout_.load_transfer + r, column(k, j), b.front.jacobian(r, j));
     for (int r = 0; r < b.jacobian.rows(); ++r)
       for (int j = 0; j < b.jacobian.cols(); ++j) emit(first + r, column(k, j), b.jacobian(r, j));
+    if (problem_.paper.on) {
+      const int first = first_paper_row(t_, k), own = paper_row_count(t_, k);
+      for (int r = 0; r < own; ++r)
+        for (int j = 0; j < kJointState; ++j) emit(layout_.paper_row(k) + r, column(k, j), b.paper.jacobian(first + r, j));
+    }
   }
 }
 
@@ -307,6 +332,11 @@ NodeVariables GaitNlp::node_lagrangian_gradient(int k, const NodeVariables& v, d
   if (k == 0 && t_.double_support(0)) {
     const Eigen::Map<const Eigen::Vector3d> load(lambda + layout_.load_transfer);
     g += b.front.jacobian.transpose() * load;
+  }
+  if (problem_.paper.on) {
+    const int first = first_paper_row(t_, k), own = paper_row_count(t_, k);
+    const Eigen::Map<const Eigen::VectorXd> paper(lambda + layout_.paper_row(k), own);
+    g.head<kJointState>() += b.paper.jacobian.middleRows(first, own).transpose() * paper;
   }
   if (k == t_.intervals()) {  // the touch-down rows: position (q) and velocity (q, q')
     const NodeState s = joint_state(v);

@@ -12,6 +12,7 @@
 #include "biped/optimize/double_support_constraints.hpp"
 #include "biped/optimize/gait_nlp.hpp"
 #include "biped/optimize/initial_guess.hpp"
+#include "biped/optimize/paper_constraints.hpp"
 
 namespace biped {
 
@@ -70,6 +71,7 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
     out.nodes.push_back(s);
     out.tau.push_back(tau);
     out.cop.push_back(cop);
+    out.zmp_reference.push_back(p.paper.on ? paper_zmp_reference(p, t, k) : cop);
     out.front_share.push_back(front_share);
     out.swing_sole.push_back(fs::soleR_position(model.k, s.q));
     out.cop_margin_min = std::min(out.cop_margin_min, margin);

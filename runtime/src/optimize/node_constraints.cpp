@@ -110,6 +110,7 @@ Bounds node_bounds(const ProblemSpec& p, int k, const Transcription& t) {
     b.upper(i) = p.torque_limit[static_cast<size_t>(i)];
   }
   b.lower(normal_force) = p.normal_force_min;
+  if (p.paper.on) b.upper(stance_knee) = 0;  // straight
   const int lift_off = t.lift_off(), touchdown = t.intervals();
   const double phase = static_cast<double>(k - lift_off) / (touchdown - lift_off);  // of single support
   if (k == lift_off || k == touchdown)

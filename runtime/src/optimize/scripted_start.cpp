@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace biped {
 
@@ -41,6 +42,14 @@ NlpPoint scripted_start(const Walk& walk, const ProblemSpec& problem, const Stan
   require_same(problem, "speed", problem.speed, g.step_length / g.step_period, "m/s");
   require_same(problem, "step_length", problem.step_length, g.step_length, "m");
   require_same(problem, "double_support_fraction", problem.double_support_fraction, g.double_support_fraction, "");
+  if (problem.paper.on) {  // the same constraints the scripted gait keeps
+    constexpr double degree = std::numbers::pi / 180;
+    require_same(problem, "alpha_deg", problem.paper.alpha / degree, g.alpha / degree, "deg");
+    require_same(problem, "zmp_reference.single_support_travel", problem.paper.zmp_single_support_travel, g.zmp_single_support_travel, "m");
+    if (problem.paper.zmp_shape != g.zmp_shape)
+      throw bipedgen::InputError(
+          fmt::format("{}: zmp_reference.shape is not the scripted gait's: a start from the scripted gait needs the same", problem.file));
+  }
   if (walk.samples.size() < static_cast<size_t>(g.samples_per_step()) + 1)
     throw bipedgen::InternalError("scripted_start: the walk has less than one step of samples");
   const Transcription t(problem);

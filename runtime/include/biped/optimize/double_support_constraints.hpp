@@ -89,6 +89,8 @@ DoubleSupportValues double_support_values(const StanceModel& m, const DoubleSupp
 struct DoubleSupportBounds {
   Eigen::Matrix<double, kDoubleSupportRows, 1> lower, upper;
 };
-DoubleSupportBounds double_support_bounds(const ProblemSpec& p);
+// Node k's bounds (a double-support node); with paper_constraints the stance knee straight and,
+// at lift-off, the rear knee's flexion alpha.
+DoubleSupportBounds double_support_bounds(const ProblemSpec& p, int k, const Transcription& t);
 
 }  // namespace biped

@@ -22,15 +22,19 @@
 
 #include "biped/optimize/double_support_constraints.hpp"
 #include "biped/optimize/node_constraints.hpp"
+#include "biped/optimize/paper_constraints.hpp"
 
 namespace biped {
 
 // Where each group of constraint rows starts, for the solver and for messages.
 struct ConstraintLayout {
-  explicit ConstraintLayout(const Transcription& t);
+  ConstraintLayout(const Transcription& t, const ProblemSpec& p);
   int double_support_nodes, last_node;
   int collocation = 0, periodicity, touchdown, load_transfer, nodes;
+  // paper_constraints: node k's rows (paper_row_count of them) from paper_row(k), after the nodes' own rows
+  std::vector<int> paper_first;
   int total;  // after the others: node_row needs them
+  [[nodiscard]] int paper_row(int k) const { return paper_first[static_cast<size_t>(k)]; }
   // The first row of node k's path constraints (their number is its phase's).
   [[nodiscard]] int node_row(int k) const;
   // What row r constrains, e.g. "torque th2L at node 12".
@@ -51,6 +55,7 @@ struct NodeBlock {
   NodeVariables cost_gradient;
   Q tau;
   FrontLoad front;  // double support only
+  PaperRows paper;  // paper_constraints only
 };
 
 class GaitNlp : public Ipopt::TNLP {
@@ -98,6 +103,7 @@ class GaitNlp : public Ipopt::TNLP {
   ProblemSpec problem_;
   Transcription t_;
   ConstraintLayout layout_;
+  std::vector<double> zmp_reference_;  // at each node, with paper_constraints
   NlpPoint initial_, solution_;
   int nonzeros_ = 0, hessian_nonzeros_ = 0;
 };

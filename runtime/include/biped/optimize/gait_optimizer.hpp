@@ -16,6 +16,7 @@ struct OptimisedGait {
   std::vector<NodeState> nodes;
   std::vector<Q> tau;                       // full_ss inverse dynamics at each node
   std::vector<double> cop;                  // the whole ground reaction's centre of pressure (m, from the stance sole's centre)
+  std::vector<double> zmp_reference;        // the paper's with paper_constraints, else cop (the optimiser has no other)
   std::vector<double> front_share;          // of the normal force on the front (stance) sole: 1 in single support
   std::vector<Eigen::Vector3d> rear_force;  // Fx, Fy, M about its centre on the rear sole, at the double-support nodes
   std::vector<Eigen::Vector2d> swing_sole;

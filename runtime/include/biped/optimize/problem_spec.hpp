@@ -5,10 +5,22 @@
 #include <cmath>
 #include <string>
 
+#include "biped/planning/gait_spec.hpp"
+
 namespace biped {
 
 // What the step minimises (optimize/step_objective.hpp has the formulas).
 enum class Objective { torque_squared, cost_of_transport, zmp_margin };
+
+// paper_constraints: true: the scripted gait's own constraints on top of the problem's (the
+// stance knee straight all step, the rear knee's flexion alpha at lift-off, the whole reaction's
+// centre of pressure on the paper's ZMP reference at every node; docs/optimize.md).
+struct PaperConstraints {
+  bool on = false;
+  double alpha = 0;  // rad, the rear knee's flexion at lift-off
+  ZmpShape zmp_shape = ZmpShape::smooth;
+  double zmp_single_support_travel = 0;  // m, as the gait file's zmp_reference
+};
 
 struct ProblemSpec {
   std::string file;                      // where it was read (named in messages)
@@ -25,6 +37,7 @@ struct ProblemSpec {
   int nodes = 0;                         // collocation intervals over the step
   double double_support_fraction = 0;    // of the step, at its start (0: the load passes at touch-down)
   Objective objective = Objective::torque_squared;
+  PaperConstraints paper;
   [[nodiscard]] double step_period() const { return step_length / speed; }
   // Intervals of double support: the fraction of the nodes, rounded (the step's nodes are evenly spaced).
   [[nodiscard]] int double_support_intervals() const { return static_cast<int>(std::lround(double_support_fraction * nodes)); }
