@@ -175,10 +175,11 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
     REQUIRE(r.status == 0);
     return r.out;
   };
-  // the scripted walk through its gait.csv: the same replay as planning it here (to the CSV's round trip)
+  // the scripted walk through its gait.csv: the same replay as planning it here (to the CSV's round trip),
+  // with the same split of double support (by the commanded motion's ZMP)
   run("gait" + robot + " --gait " + BIPED_GAIT_FILE + " --out " + (dir / "gait").string());
-  const auto replayed = nlohmann::json::parse(
-      run("simulate" + robot + " --steps 3 --plan " + (dir / "gait").string() + " --out " + (dir / "replayed").string()))["planned_torso"];
+  const auto replayed = nlohmann::json::parse(run("simulate" + robot + " --steps 3 --split motion --plan " + (dir / "gait").string() +
+                                                  " --out " + (dir / "replayed").string()))["planned_torso"];
   const auto planned = nlohmann::json::parse(
       run("simulate" + robot + " --steps 3 --gait " + BIPED_GAIT_FILE + " --out " + (dir / "planned").string()))["planned_torso"];
   CHECK(replayed["fell"] == planned["fell"]);
@@ -198,6 +199,32 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
   CHECK(brisk["planned_torso"]["cop_error_rms"].get<double>() < 0.028);
   CHECK(brisk["planned_torso"]["foot_slip_max"].get<double>() < 9e-4);
   CHECK(brisk["torso_fixed"]["fell"] == true);
+
+  // with double support (a fifth of the step): the plan's split decides which soles carry (the
+  // front one nothing at touch-down, the rear one nothing at lift-off) and their horizontal shares.
+  // Ten steps upright with it (docs/optimize.md: COP 36 mm RMS from the plan's); split by the
+  // commanded motion's ZMP instead, the front sole carries from touch-down and the robot tips.
+  const std::string ds_problem = (dir / "double_support.yaml").string();
+  {
+    std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
+    std::ofstream out(ds_problem);
+    out << in.rdbuf() << "\ndouble_support_fraction: 0.2\n";
+  }
+  run("optimize" + robot + " --problem " + ds_problem + " --out " + (dir / "ds").string());
+  const auto ds =
+      nlohmann::json::parse(run("simulate" + robot + " --plan " + (dir / "ds").string() + " --out " + (dir / "ds_replay").string()));
+  CHECK(ds["planned_torso"]["fell"] == false);
+  CHECK(ds["planned_torso"]["steps_completed"].get<int>() >= 9);
+  CHECK(ds["planned_torso"]["cop_error_rms"].get<double>() < 0.06);
+  const auto by_motion = nlohmann::json::parse(
+      run("simulate" + robot + " --split motion --plan " + (dir / "ds").string() + " --out " + (dir / "ds_motion").string()));
+  CHECK(by_motion["planned_torso"]["fell"] == true);
+  // the generated controller has no split but the motion's: asked for the plan's, exit 2, nothing written
+  const test::CommandResult generated = test::run_command(exe + "simulate" + robot + " --controller generated --split plan --plan " +
+                                                          (dir / "ds").string() + " --out " + (dir / "ds_generated").string());
+  CHECK(generated.status == 2);
+  CHECK_THAT(generated.err, Catch::Contains("--split motion"));
+  CHECK_FALSE(std::filesystem::exists(dir / "ds_generated"));
 
   // no gait.csv there: exit 2 naming it, nothing written
   const test::CommandResult missing =

@@ -4,7 +4,7 @@
 //   biped optimize [--params FILE] [--problem FILE] [--sweep FROM:TO:STEP] [--from-scripted [--gait FILE]] --out DIR
 //                  (bundled robot and problem when omitted)
 //   biped simulate [--params FILE] [--gait FILE] [--plan DIR] --out DIR [--steps N] [--bandwidth W] [--timestep H]
-//                  [--contact-timeconst T] [--controller mujoco|generated] [--true-params FILE] [--push T,F[,D]]
+//                  [--contact-timeconst T] [--controller mujoco|generated] [--split motion|plan] [--true-params FILE] [--push T,F[,D]]
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -114,6 +114,15 @@ int biped_main(int argc, char** argv) {
                    "motor forces by inverse dynamics in MuJoCo's model, or from the generated model")
       ->transform(CLI::CheckedTransformer(controllers, CLI::ignore_case))
       ->capture_default_str();
+  const std::map<std::string, biped::DoubleSupportSplit> splits = {{"motion", biped::DoubleSupportSplit::commanded_motion},
+                                                                   {"plan", biped::DoubleSupportSplit::plan}};
+  CLI::Option* sim_split =
+      simulate
+          ->add_option("--split", sim_options.split,
+                       "double support's split of the ground reaction between the soles: by the ZMP of the commanded motion "
+                       "(default with --gait and with the generated controller), or as the plan's kappa column says: which soles carry and "
+                       "their shares of the horizontal force (default with --plan; the mujoco controller only)")
+          ->transform(CLI::CheckedTransformer(splits, CLI::ignore_case));
   simulate
       ->add_option("--contact-timeconst", sim_options.contact.contact_timeconst,
                    "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
@@ -225,6 +234,8 @@ int biped_main(int argc, char** argv) {
       std::optional<biped::Walk> planned;
       if (!plan_dir.empty())
         planned = biped::walk_from_step(biped::read_planned_step((std::filesystem::path(plan_dir) / "gait.csv").string()), spec, sim_steps);
+      if (planned && sim_split->count() == 0 && sim_options.controller == biped::ControllerKind::mujoco_inverse_dynamics)
+        sim_options.split = biped::DoubleSupportSplit::plan;
       const double step_period = planned ? planned->gait.step_period : spec.step_period;
       if (!push.empty()) sim_options.push = biped::push_from(push, sim_steps, step_period, "--push");
 #ifdef BIPED_HAVE_VIDEO

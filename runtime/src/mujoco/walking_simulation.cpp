@@ -25,8 +25,8 @@ PlanState plan_at(const Walk& walk, double t, bool torso_fixed, const WalkSample
   const bool same_step = a.step == b.step && a.phase == b.phase;  // do not blend across a phase switch
   const double w = same_step ? f : 0.0;
   *sample = &a;
-  PlanState s{(1 - w) * a.q + w * b.q, (1 - w) * a.qd + w * b.qd, (1 - w) * a.qdd + w * b.qdd, a.phase == Phase::double_support,
-              a.step % 2 == 0};
+  PlanState s{(1 - w) * a.q + w * b.q,          (1 - w) * a.qd + w * b.qd, (1 - w) * a.qdd + w * b.qdd,
+              a.phase == Phase::double_support, a.step % 2 == 0,           (1 - w) * a.kappa + w * b.kappa};
   if (torso_fixed) {
     s.q(th3) = walk.samples.front().q(th3);
     s.qd(th3) = s.qdd(th3) = 0;
@@ -74,7 +74,8 @@ SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, cons
   const TorqueModels models = torque_models(robot);
   // the controller's own MuJoCo model: the robot it knows
   const ModelHandle known = options.true_robot ? load_walker(robot, walk.gait, options.contact) : ModelHandle();
-  const std::unique_ptr<Controller> controller = make_controller(options.controller, known ? known.get() : m, robot, walk.gait);
+  const std::unique_ptr<Controller> controller =
+      make_controller(options.controller, known ? known.get() : m, robot, walk.gait, options.split);
 
   // start in the plan's first state, soles flat on the floor
   const WalkSample* sample = nullptr;

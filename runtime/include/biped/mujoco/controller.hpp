@@ -32,6 +32,14 @@ class Controller {
   [[nodiscard]] virtual MotorForces motor_forces(const ControlInput& in) = 0;
 };
 
+// How a controller splits the ground reaction between the soles in double support: by the ZMP of
+// the motion it commands (kappa of that ZMP, as the paper's double support does), or as the
+// plan splits it (PlanState::kappa: an optimised step's split is a decision of its own).
+enum class DoubleSupportSplit {
+  commanded_motion,
+  plan,
+};
+
 enum class ControllerKind {
   mujoco_inverse_dynamics,  // InverseDynamicsController
   generated,                // GeneratedController
@@ -40,6 +48,7 @@ enum class ControllerKind {
 struct ParameterSet;
 struct GaitSpec;
 // model: the MuJoCo model of the robot the controller knows (used by the inverse-dynamics controller only).
-std::unique_ptr<Controller> make_controller(ControllerKind kind, const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait);
+std::unique_ptr<Controller> make_controller(ControllerKind kind, const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait,
+                                            DoubleSupportSplit split = DoubleSupportSplit::commanded_motion);
 
 }  // namespace biped

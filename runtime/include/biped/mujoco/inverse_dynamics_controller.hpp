@@ -2,7 +2,7 @@
 // The replay's motor forces by floating-base inverse dynamics in MuJoCo's own
 // model of the robot the controller knows (floating_inverse_dynamics.hpp): the
 // desired acceleration mapped onto MuJoCo's joints at the measured state, the
-// soles' wrenches split by kappa of the commanded motion.
+// soles' wrenches split by kappa of the commanded motion or the plan's.
 #include "biped/mujoco/controller.hpp"
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
 #include "biped/planning/joint_torques.hpp"
@@ -11,7 +11,7 @@ namespace biped {
 
 class InverseDynamicsController final : public Controller {
  public:
-  InverseDynamicsController(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait);
+  InverseDynamicsController(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait, DoubleSupportSplit split);
   [[nodiscard]] MotorForces motor_forces(const ControlInput& in) override;
 
  private:
@@ -20,6 +20,7 @@ class InverseDynamicsController final : public Controller {
   RobotGeometry geometry_;
   TorqueModels models_;
   double step_length_;
+  DoubleSupportSplit split_;
 };
 
 }  // namespace biped

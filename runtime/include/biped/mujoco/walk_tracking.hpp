@@ -20,6 +20,7 @@ struct PlanState {
   Q q, qd, qdd;
   bool double_support;
   bool left_stance;
+  double kappa = 1;  // the plan's front (stance) sole share of the normal force: 1 in single support
 };
 
 WalkerCoordinates desired_acceleration(const FullConstants& k, const PlanState& plan, const WalkerCoordinates& measured,

@@ -30,6 +30,7 @@ struct SimulationOptions {
     double at = 0, force = 0, duration = 0.1;
   } push;
   ControllerKind controller = ControllerKind::mujoco_inverse_dynamics;
+  DoubleSupportSplit split = DoubleSupportSplit::commanded_motion;
   double frame_period = 0;  // s, > 0: keep MuJoCo's qpos this often (the animation's frames, walk_video.hpp)
   WalkerContact contact;
   TrackingGains gains;
