@@ -53,6 +53,7 @@ add_library(biped_optimize
   src/optimize/gait_optimizer.cpp
   src/optimize/speed_sweep.cpp
   src/optimize/scripted_start.cpp
+  src/optimize/paper_lower_body.cpp
   src/io/sweep_output.cpp
 )
 target_include_directories(biped_optimize PUBLIC include)

@@ -482,7 +482,7 @@ TEST_CASE("biped optimize with paper_constraints keeps the scripted gait's strai
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   CHECK(summary["paper_constraints"] == true);
   CHECK(summary["scripted_cost"].get<double>() == Approx(scripted_torque_squared(gait_dir)).epsilon(1e-9));
-  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);  // measured 0.142: the scripted gait is one feasible point
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);  // measured 0.122: the scripted gait is one feasible point
 
   // another alpha than the scripted gait's cannot start from it: exit 2 naming the key, nothing written
   const auto other = std::filesystem::temp_directory_path() / ("paper_alpha_" + std::to_string(::getpid()) + ".yaml");
@@ -497,6 +497,53 @@ TEST_CASE("biped optimize with paper_constraints keeps the scripted gait's strai
   CHECK_THAT(bad.err, Catch::Contains("alpha_deg is 10 deg") && Catch::Contains("scripted gait"));
   CHECK_FALSE(std::filesystem::exists(none));
   std::filesystem::remove(other);
+  for (const auto* d : {&gait_dir, &out}) std::filesystem::remove_all(*d);
+}
+
+// The scripted gait's state at `time` (linear between its 1 ms samples), step 0.
+biped::Q scripted_at(const Table& scripted, double time, const std::string& prefix) {
+  const double dt = scripted.at(1, "time") - scripted.at(0, "time");
+  const size_t i = std::min(static_cast<size_t>(time / dt), scripted.rows.size() - 2);
+  const double w = (time - scripted.at(i, "time")) / dt;
+  return (1 - w) * scripted.vector(i, prefix) + w * scripted.vector(i + 1, prefix);
+}
+
+TEST_CASE("biped optimize with paper_lower_body finds biped gait's torso from the ZMP reference: the scripted motion again",
+          "[optimize][cli][scripted]") {
+  const auto gait_dir = test::fresh_dir("biped_paper_motion_gait_");
+  REQUIRE(test::run_command(std::string(BIPED_EXE) + " gait --params " + BIPED_ROBOT_FILE + " --gait " + BIPED_GAIT_FILE + " --out " +
+                            gait_dir.string())
+              .status == 0);
+  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize_paper_motion.yaml";
+  const auto out = test::fresh_dir("biped_paper_motion_");
+  const test::CommandResult r = test::run_command(optimize(problem_file, out) + " --gait " + BIPED_GAIT_FILE);  // a cold start
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const biped::ProblemSpec p = biped::load_problem(problem_file);
+  REQUIRE(p.paper.lower_body);
+  recheck_step(out, p);
+  // Every node against the scripted gait at its instant: the lower body is held at most nodes, but
+  // the torso is the optimiser's, from the ZMP rows, where biped gait solves the paper's periodic
+  // torso problem (torso_balance.hpp): measured within 2.2 mrad, the hips 0.05 mm, the ZMP 0.3 mm.
+  const Table t = read_csv(out / "gait.csv"), scripted = read_csv(gait_dir / "gait.csv");
+  double torso_worst = 0;
+  for (size_t i = 0; i + 1 < t.rows.size(); ++i) {
+    INFO("row " << i << ", t = " << t.at(i, "time"));
+    const biped::Q q = t.vector(i, "q_"), s = scripted_at(scripted, t.at(i, "time"), "q_");
+    for (int j : {biped::d1L, biped::d1R}) CHECK(q(j) == Approx(s(j)).margin(5e-4));                // m
+    for (int j : {biped::th2L, biped::th3, biped::th2R}) CHECK(q(j) == Approx(s(j)).margin(5e-3));  // rad
+    torso_worst = std::max(torso_worst, std::abs(q(biped::th3) - s(biped::th3)));
+  }
+  CHECK(torso_worst > 0);  // the torso was not copied
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);  // measured 0.851: the load's split is the optimiser's
+
+  // the scripted lower body is of one speed: not in a sweep (exit 2, nothing written)
+  const auto none = test::fresh_dir("biped_paper_motion_sweep_");
+  const test::CommandResult sweep = test::run_command(optimize(problem_file, none) + " --sweep 0.1:0.2:0.1");
+  CHECK(sweep.status == 2);
+  CHECK_THAT(sweep.err, Catch::Contains("paper_lower_body") && Catch::Contains("--sweep"));
+  CHECK_FALSE(std::filesystem::exists(none));
   for (const auto* d : {&gait_dir, &out}) std::filesystem::remove_all(*d);
 }
 
@@ -515,6 +562,12 @@ TEST_CASE("the problem file's paper_constraints: true or false, with double supp
   CHECK_THROWS_WITH(parse("paper_constraints: yes please\n"), Catch::Contains("paper_constraints") && Catch::Contains("true or false"));
   CHECK_THROWS_WITH(parse("paper_constraints: true\n"), Catch::Contains("paper_constraints") && Catch::Contains("needs double support"));
   CHECK_THROWS_WITH(parse("alpha_deg: 14\n"), Catch::Contains("alpha_deg") && Catch::Contains("only with paper_constraints: true"));
+  CHECK_FALSE(p.paper.lower_body);
+  CHECK(parse("double_support_fraction: 0.2\npaper_constraints: true\npaper_lower_body: true\n").paper.lower_body);
+  CHECK_THROWS_WITH(parse("paper_lower_body: true\n"),
+                    Catch::Contains("paper_lower_body") && Catch::Contains("only with paper_constraints: true"));
+  CHECK_THROWS_WITH(parse("double_support_fraction: 0.2\npaper_constraints: true\npaper_lower_body: 1\n"),
+                    Catch::Contains("paper_lower_body") && Catch::Contains("true or false"));
   CHECK_THROWS_WITH(parse("double_support_fraction: 0.2\npaper_constraints: true\nalpha_deg: 95\n"),
                     Catch::Contains("alpha_deg") && Catch::Contains("between 0 and 90"));
   CHECK_THROWS_WITH(parse("double_support_fraction: 0.2\npaper_constraints: true\nzmp_reference: {single_support_travel: 0.3}\n"),

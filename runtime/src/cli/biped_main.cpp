@@ -25,6 +25,7 @@
 #include "biped/io/plan_file.hpp"
 #include "biped/io/problem_file.hpp"
 #include "biped/io/sweep_output.hpp"
+#include "biped/optimize/paper_lower_body.hpp"
 #include "biped/optimize/scripted_start.hpp"
 #include "biped/planning/walk.hpp"
 #include "bipedgen/common/exit_policy.hpp"
@@ -173,8 +174,11 @@ int biped_main(int argc, char** argv) {
       bundled(params, opt_params, "robot.yaml", "robot");
       bundled(problem_file, opt_problem, "optimize.yaml", "problem");
       const biped::ParameterSet robot = biped::load_parameters(params);
-      const biped::ProblemSpec problem = biped::load_problem(problem_file);
+      biped::ProblemSpec problem = biped::load_problem(problem_file);
       if (!sweep_range.empty()) {
+        if (problem.paper.lower_body)
+          throw bipedgen::InputError(problem_file +
+                                     ": paper_lower_body holds the scripted gait's lower body, at its own speed: not with --sweep");
         const std::vector<double> speeds = biped::sweep_speeds(sweep_range, "--sweep");
         const std::filesystem::path logs = std::filesystem::path(opt_out) / "ipopt_logs";
         std::filesystem::create_directories(logs);
@@ -201,10 +205,12 @@ int biped_main(int argc, char** argv) {
       const biped::StanceModel model = biped::stance_model_of(robot);
       std::optional<biped::Walk> scripted;
       biped::NlpPoint start;
-      if (from_scripted) {  // checked before anything is written
-        bundled(gait_file, opt_gait, "gait.yaml", "gait (the scripted start)");
+      if (from_scripted || problem.paper.lower_body) {  // checked before anything is written
+        bundled(gait_file, opt_gait, "gait.yaml", from_scripted ? "gait (the scripted start)" : "gait (the scripted lower body)");
         scripted = biped::plan_walk(robot, biped::load_gait(gait_file));
-        start = biped::scripted_start(*scripted, problem, model);
+        const biped::NlpPoint on_scripted = biped::scripted_start(*scripted, problem, model);
+        if (problem.paper.lower_body) problem.pins = biped::paper_lower_body_pins(on_scripted, biped::Transcription(problem));
+        if (from_scripted) start = on_scripted;
       }
       std::filesystem::create_directories(opt_out);
       const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
@@ -213,7 +219,7 @@ int biped_main(int argc, char** argv) {
       nlohmann::ordered_json summary = biped::optimised_summary_json(gait);
       if (scripted) {  // where the scripted gait stands under the same objective
         const double scripted_cost = biped::scripted_step_cost(*scripted, problem, model);
-        summary["start"] = "scripted gait";
+        if (from_scripted) summary["start"] = "scripted gait";
         summary["scripted_cost"] = scripted_cost;
         summary["cost_ratio_to_scripted"] = gait.cost / scripted_cost;
       }

@@ -19,7 +19,7 @@ class ProblemReader : bipedgen::YamlReader {
     if (!root.IsMap()) fail("", root, "expected a mapping of problem keys");
     only_keys(root, {"speed", "step_length", "sole_length", "cop_margin", "swing_clearance", "clearance_window", "friction",
                      "normal_force_min", "torque_limit", "rate_limit", "nodes", "objective", "double_support_fraction", "paper_constraints",
-                     "alpha_deg", "zmp_reference"});
+                     "alpha_deg", "zmp_reference", "paper_lower_body"});
     ProblemSpec p;
     p.file = file();
     p.speed = positive(root, "speed");
@@ -76,22 +76,26 @@ class ProblemReader : bipedgen::YamlReader {
   // The paper's gait has double support (its ZMP reference passes from sole to sole there) and
   // needs alpha and the reference only when it is asked for.
   void paper_constraints(const YAML::Node& root, ProblemSpec& p) const {
-    if (root["paper_constraints"]) {
-      const std::string on = scalar(root, "paper_constraints");
-      if (on != "true" && on != "false") fail("paper_constraints", root["paper_constraints"], "expected true or false, got '" + on + "'");
-      p.paper.on = on == "true";
-    }
-    for (const char* key : {"alpha_deg", "zmp_reference"})
+    if (root["paper_constraints"]) p.paper.on = flag(root, "paper_constraints");
+    for (const char* key : {"alpha_deg", "zmp_reference", "paper_lower_body"})
       if (root[key] && !p.paper.on) fail(key, root[key], "is read only with paper_constraints: true");
     if (!p.paper.on) return;
     if (p.double_support_intervals() == 0)
       fail("paper_constraints", root["paper_constraints"], "needs double support (double_support_fraction > 0), as the paper's gait has");
     p.paper.alpha = read_alpha(*this, root);
+    if (root["paper_lower_body"]) p.paper.lower_body = flag(root, "paper_lower_body");
     if (root["zmp_reference"]) {
       const ZmpReferenceKeys zmp = read_zmp_reference(*this, root["zmp_reference"], p.sole_length);
       p.paper.zmp_shape = zmp.shape;
       p.paper.zmp_single_support_travel = zmp.single_support_travel;
     }
+  }
+
+  // key: true | false
+  [[nodiscard]] bool flag(const YAML::Node& root, const char* key) const {
+    const std::string on = scalar(root, key);
+    if (on != "true" && on != "false") fail(key, root[key], "expected true or false, got '" + on + "'");
+    return on == "true";
   }
 
   // {d1L: v, th2L: v, ...} with every full_ss coordinate, each > 0.

@@ -37,8 +37,10 @@ ConstraintLayout::ConstraintLayout(const Transcription& t, const ProblemSpec& p)
       last_node(t.intervals()),
       periodicity(10 * t.intervals()),
       touchdown(periodicity + 15),
+      // the paper lets the load jump onto the front sole at touch-down (its kappa-blend)
+      has_load_transfer(t.double_support_nodes() > 0 && !p.paper.on),
       load_transfer(touchdown + 4),
-      nodes(load_transfer + (t.double_support_nodes() > 0 ? kLoadTransferRows : 0)),
+      nodes(load_transfer + (has_load_transfer ? kLoadTransferRows : 0)),
       total(node_row(last_node + 1)) {
   for (int k = 0; k <= t.nodes(); ++k) {
     paper_first.push_back(total);
@@ -85,6 +87,8 @@ std::string ConstraintLayout::describe(int row) const {
 
 GaitNlp::GaitNlp(const StanceModel& model, const ProblemSpec& problem, NlpPoint initial)
     : model_(model), problem_(problem), t_(problem), layout_(t_, problem), initial_(std::move(initial)) {
+  if (problem_.paper.lower_body && problem_.pins.empty())
+    throw bipedgen::InternalError("GaitNlp: paper_lower_body without the scripted gait's pins (paper_lower_body_pins)");
   if (problem_.paper.on)
     for (int k = 0; k < t_.nodes(); ++k) zmp_reference_.push_back(paper_zmp_reference(problem_, t_, k));
   std::vector<double> zero(static_cast<size_t>(t_.variables()), 0.0);
@@ -157,6 +161,7 @@ bool GaitNlp::get_bounds_info(Ipopt::Index /*n*/, Ipopt::Number* x_l, Ipopt::Num
       x_u[t_.force(k, a)] = lift_off ? 0.0 : kInfinity;
     }
   }
+  for (const VariablePin& pin : problem_.pins) x_l[pin.variable] = x_u[pin.variable] = pin.value;  // paper_lower_body
   constraint_bounds(g_l, g_u);
   return true;
 }
@@ -248,7 +253,7 @@ void GaitNlp::constraints(const double* x, double* g) const {
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeBlock b = node_block(k, node_variables(x, k));
     std::copy(b.value.begin(), b.value.end(), g + layout_.node_row(k));
-    if (k == 0 && t_.double_support(0)) std::copy(b.front.value.begin(), b.front.value.end(), g + layout_.load_transfer);
+    if (k == 0 && layout_.has_load_transfer) std::copy(b.front.value.begin(), b.front.value.end(), g + layout_.load_transfer);
     if (problem_.paper.on) {
       const int first = first_paper_row(t_, k), own = paper_row_count(t_, k);
       std::copy(b.paper.value.begin() + first, b.paper.value.begin() + first + own, g + layout_.paper_row(k));
@@ -296,7 +301,7 @@ void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeBlock b = node_block(k, node_variables(x, k));
     const int first = layout_.node_row(k);
-    if (k == 0 && t_.double_support(0))
+    if (k == 0 && layout_.has_load_transfer)
       for (int r = 0; r < kLoadTransferRows; ++r)
         for (int j = 0; j < b.front.jacobian.cols(); ++j) emit(layout_.load_transfer + r, column(k, j), b.front.jacobian(r, j));
     for (int r = 0; r < b.jacobian.rows(); ++r)
@@ -329,7 +334,7 @@ NodeVariables GaitNlp::node_lagrangian_gradient(int k, const NodeVariables& v, d
   const NodeBlock b = node_block(k, v);
   const Eigen::Map<const Eigen::VectorXd> multipliers(lambda + layout_.node_row(k), b.jacobian.rows());
   NodeVariables g = obj_factor * b.cost_gradient + b.jacobian.transpose() * multipliers;
-  if (k == 0 && t_.double_support(0)) {
+  if (k == 0 && layout_.has_load_transfer) {
     const Eigen::Map<const Eigen::Vector3d> load(lambda + layout_.load_transfer);
     g += b.front.jacobian.transpose() * load;
   }

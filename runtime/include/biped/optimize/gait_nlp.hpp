@@ -6,7 +6,7 @@
 // double_support_constraints.hpp over the first part of the step if it has
 // double support (the front sole unloaded at its first node, the rear sole at its
 // last: the load passes from one sole to the other without a jump, so the
-// torques are continuous too), of node_constraints.hpp over single support;
+// torques are continuous too; with paper_constraints it may jump at touch-down), of node_constraints.hpp over single support;
 // objective of step_objective.hpp.
 // Gradients and the sparse constraint Jacobian are exact (the generator's
 // emitted derivatives). The Hessian of the Lagrangian is block diagonal (one
@@ -30,7 +30,9 @@ namespace biped {
 struct ConstraintLayout {
   ConstraintLayout(const Transcription& t, const ProblemSpec& p);
   int double_support_nodes, last_node;
-  int collocation = 0, periodicity, touchdown, load_transfer, nodes;
+  int collocation = 0, periodicity, touchdown;
+  bool has_load_transfer;  // the front sole unloaded at touch-down: with double support, unless paper_constraints
+  int load_transfer, nodes;
   // paper_constraints: node k's rows (paper_row_count of them) from paper_row(k), after the nodes' own rows
   std::vector<int> paper_first;
   int total;  // after the others: node_row needs them

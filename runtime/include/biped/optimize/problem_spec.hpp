@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "biped/planning/gait_spec.hpp"
 
@@ -14,12 +15,21 @@ enum class Objective { torque_squared, cost_of_transport, zmp_margin };
 
 // paper_constraints: true: the scripted gait's own constraints on top of the problem's (the
 // stance knee straight all step, the rear knee's flexion alpha at lift-off, the whole reaction's
-// centre of pressure on the paper's ZMP reference at every node; docs/optimize.md).
+// centre of pressure on the paper's ZMP reference at every node, and the load free to jump onto
+// the front sole at touch-down, as the paper's kappa-blend has it; docs/optimize.md).
+// paper_lower_body: true: the scripted gait's lower body too (paper_lower_body.hpp).
 struct PaperConstraints {
   bool on = false;
+  bool lower_body = false;
   double alpha = 0;  // rad, the rear knee's flexion at lift-off
   ZmpShape zmp_shape = ZmpShape::smooth;
   double zmp_single_support_travel = 0;  // m, as the gait file's zmp_reference
+};
+
+// A decision variable held at a value (its bounds both the value).
+struct VariablePin {
+  int variable;
+  double value;
 };
 
 struct ProblemSpec {
@@ -38,6 +48,7 @@ struct ProblemSpec {
   double double_support_fraction = 0;    // of the step, at its start (0: the load passes at touch-down)
   Objective objective = Objective::torque_squared;
   PaperConstraints paper;
+  std::vector<VariablePin> pins;  // not in the file: paper_lower_body's, from the scripted gait (paper_lower_body.hpp)
   [[nodiscard]] double step_period() const { return step_length / speed; }
   // Intervals of double support: the fraction of the nodes, rounded (the step's nodes are evenly spaced).
   [[nodiscard]] int double_support_intervals() const { return static_cast<int>(std::lround(double_support_fraction * nodes)); }
