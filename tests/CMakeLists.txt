@@ -21,6 +21,7 @@ add_executable(runtime_tests
   test_step_objective.cpp
   test_double_support_constraints.cpp
   test_paper_constraints.cpp
+  test_free_double_support.cpp
   test_batch_dynamics.cpp
 )
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)

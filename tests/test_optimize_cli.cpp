@@ -90,7 +90,9 @@ StepIntegrals recheck_step(const std::filesystem::path& out, const biped::Proble
   for (size_t i = 0; i < t.rows.size(); ++i) {
     INFO("row " << i);
     const biped::Q q = t.vector(i, "q_"), qd = t.vector(i, "qd_"), qdd = t.vector(i, "qdd_");
-    const double weight = (i == 0 || i == last ? 0.5 : 1.0) * p.step_period() / p.nodes;
+    // the trapezoidal weight from the written times (a free double-support time spaces its nodes apart from single support's)
+    const double weight =
+        ((i > 0 ? t.at(i, "time") - t.at(i - 1, "time") : 0) + (i < last ? t.at(i + 1, "time") - t.at(i, "time") : 0)) / 2;
     const biped::Q tau = t.vector(i, "tau_coupled_");
     for (int j = 0; j < fs::kDof; ++j) {
       CHECK(std::abs(tau(j)) <= p.torque_limit[static_cast<size_t>(j)] * (1 + tol));
@@ -236,6 +238,39 @@ TEST_CASE("biped optimize with double support: the closed chain's step meets eve
   const double foot_weight = robot("m0") * robot("g"), force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight;
   CHECK(t.at(0, "kappa") * force == Approx(foot_weight).margin(1e-4));
   std::filesystem::remove_all(out);
+}
+
+TEST_CASE("biped optimize with a free double-support fraction: within its bounds, no dearer than a fixed fraction inside them",
+          "[optimize][cli]") {
+  const auto solve = [](const std::string& fraction, const std::string& name) {
+    const auto out = test::fresh_dir("biped_optimize_" + name + "_");
+    const auto problem_file = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".yaml");
+    {
+      std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
+      std::ofstream(problem_file) << in.rdbuf() << "double_support_fraction: " << fraction << "\n";
+    }
+    const biped::ProblemSpec p = biped::load_problem(problem_file.string());
+    const test::CommandResult r = test::run_command(optimize(problem_file.string(), out));
+    std::filesystem::remove(problem_file);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const StepIntegrals step = recheck_step(out, p);
+    const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+    CHECK(step.torque_squared == Approx(summary["cost"].get<double>()).epsilon(1e-9));
+    std::filesystem::remove_all(out);
+    return std::pair{summary, step};
+  };
+  // {0.1, 0.3}: 8 intervals of 40 in double support, as the fixed 0.2, whose step is the free one's at
+  // T_ds = 0.2 T: the free optimum is no dearer. Measured: 562.5 at the lower bound, 0.1 (fixed 0.2: 1025.3;
+  // fixed 0.1, on 4 intervals: 562.8)
+  const auto [free, free_step] = solve("{min: 0.1, max: 0.3}", "free_ds");
+  const auto [fixed, fixed_step] = solve("0.2", "fixed_ds");
+  CHECK(free_step.double_support_rows == 8);
+  const double fraction = free["double_support_fraction"].get<double>();
+  CHECK(fraction >= 0.1 - 1e-9);
+  CHECK(fraction <= 0.3 + 1e-9);
+  CHECK(free["cost"].get<double>() <= fixed["cost"].get<double>() * (1 + 1e-6));
+  CHECK(free["cost"].get<double>() < 0.9 * fixed["cost"].get<double>());  // and the freedom is used
 }
 
 namespace {

@@ -12,4 +12,4 @@ torque_limit: {d1L: 400, th2L: 150, th3: 150, d1R: 400, th2R: 150}   # N (racks)
 rate_limit: {d1L: 2, th2L: 10, th3: 10, d1R: 2, th2R: 10}           # m/s (racks) and rad/s
 nodes: 40
 objective: torque_squared   # or cost_of_transport, zmp_margin (docs/optimize.md)
-# double_support_fraction: 0.2   # a step that starts in double support (docs/optimize.md); 0 here
+# double_support_fraction: 0.2   # a step that starts in double support (docs/optimize.md); 0 here; {min: 0.1, max: 0.3}: free

@@ -48,7 +48,7 @@ nlohmann::ordered_json optimised_summary_json(const OptimisedGait& g) {
   j["solve_time_s"] = g.solve_time_s;
   j["iterations"] = g.iterations;
   j["nodes"] = g.problem.nodes;
-  j["double_support_fraction"] = static_cast<double>(g.lift_off) / g.problem.nodes;
+  j["double_support_fraction"] = g.double_support_time / g.problem.step_period();
   j["paper_constraints"] = g.problem.paper.on;
   return j;
 }

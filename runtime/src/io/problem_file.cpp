@@ -62,9 +62,20 @@ class ProblemReader : bipedgen::YamlReader {
     fail("objective", root["objective"], "expected torque_squared, cost_of_transport or zmp_margin, got '" + name + "'");
   }
 
-  // At least two intervals when there is double support at all, and single support left for the swing.
+  // A number, or {min: a, max: b} for a free fraction (0 < a < b). At least two intervals when there
+  // is double support at all, and single support left for the swing.
   void double_support(const YAML::Node& root, ProblemSpec& p) const {
-    p.double_support_fraction = number(root, "double_support_fraction", "");
+    const YAML::Node n = root["double_support_fraction"];
+    if (n.IsMap()) {
+      only_keys(n, {"min", "max"}, "double_support_fraction");
+      p.double_support_min = number(n, "min", "double_support_fraction");
+      p.double_support_max = number(n, "max", "double_support_fraction");
+      if (!(p.double_support_min > 0 && p.double_support_max > p.double_support_min && p.double_support_max <= 0.5))
+        fail("double_support_fraction", n, "needs 0 < min < max <= 0.5");
+      p.double_support_fraction = (p.double_support_min + p.double_support_max) / 2;
+    } else {
+      p.double_support_fraction = p.double_support_min = p.double_support_max = number(root, "double_support_fraction", "");
+    }
     if (!(p.double_support_fraction >= 0 && p.double_support_fraction <= 0.5))
       fail("double_support_fraction", root["double_support_fraction"], "must be from 0 to 0.5");
     const int intervals = p.double_support_intervals();
@@ -82,6 +93,8 @@ class ProblemReader : bipedgen::YamlReader {
     if (!p.paper.on) return;
     if (p.double_support_intervals() == 0)
       fail("paper_constraints", root["paper_constraints"], "needs double support (double_support_fraction > 0), as the paper's gait has");
+    if (p.double_support_free())
+      fail("paper_constraints", root["paper_constraints"], "needs a fixed double_support_fraction: the paper's reference is timed by it");
     p.paper.alpha = read_alpha(*this, root);
     if (root["paper_lower_body"]) p.paper.lower_body = flag(root, "paper_lower_body");
     if (root["zmp_reference"]) {

@@ -93,7 +93,11 @@ GaitNlp::GaitNlp(const StanceModel& model, const ProblemSpec& problem, NlpPoint 
     for (int k = 0; k < t_.nodes(); ++k) zmp_reference_.push_back(paper_zmp_reference(problem_, t_, k));
   std::vector<double> zero(static_cast<size_t>(t_.variables()), 0.0);
   jacobian_entries(zero.data(), [&](int, int, double) { ++nonzeros_; });
-  for (int k = 0; k < t_.nodes(); ++k) hessian_nonzeros_ += triangle(t_.double_support(k) ? kDoubleSupportColumns : kJointState);
+  for (int k = 0; k < t_.nodes(); ++k) {
+    const int v = t_.double_support(k) ? kDoubleSupportColumns : kJointState;
+    hessian_nonzeros_ += triangle(v) + (t_.free_double_support() ? v : 0);
+  }
+  if (t_.free_double_support()) ++hessian_nonzeros_;  // the double-support time with itself
 }
 
 NodeVariables GaitNlp::node_variables(const double* x, int k) const {
@@ -104,14 +108,16 @@ NodeVariables GaitNlp::node_variables(const double* x, int k) const {
 
 int GaitNlp::column(int k, int j) const { return j < kJointState ? k * kJointState + j : t_.force(k, j - kJointState); }
 
-NodeBlock GaitNlp::node_block(int k, const NodeVariables& v) const {
+NodeBlock GaitNlp::node_block(int k, const NodeVariables& v, const StepTiming& timing) const {
   NodeBlock b;
   const NodeState s = joint_state(v);
-  const double w = t_.weight(k);
+  const double w = timing.weight(k);
   if (problem_.paper.on) b.paper = paper_rows(model_, s, zmp_reference_[static_cast<size_t>(k)]);
   if (t_.double_support(k)) {
     const DoubleSupportConstraints c =
-        double_support_constraints(model_, problem_, {s, v.tail<Transcription::kForceVariables>(), kSoleStabilisation / t_.h()});
+        double_support_constraints(model_, problem_,
+                                   {s, v.tail<Transcription::kForceVariables>(),
+                                    kSoleStabilisation / t_.h()});  // h: the even spacing, also with a free double-support time
     b.value = c.value;
     b.jacobian = c.jacobian;
     b.tau = c.tau;
@@ -162,6 +168,10 @@ bool GaitNlp::get_bounds_info(Ipopt::Index /*n*/, Ipopt::Number* x_l, Ipopt::Num
     }
   }
   for (const VariablePin& pin : problem_.pins) x_l[pin.variable] = x_u[pin.variable] = pin.value;  // paper_lower_body
+  if (t_.free_double_support()) {
+    x_l[t_.double_support_time()] = problem_.double_support_min * problem_.step_period();
+    x_u[t_.double_support_time()] = problem_.double_support_max * problem_.step_period();
+  }
   constraint_bounds(g_l, g_u);
   return true;
 }
@@ -199,16 +209,17 @@ bool GaitNlp::get_starting_point(Ipopt::Index n, bool /*init_x*/, Ipopt::Number*
 
 double GaitNlp::objective(const double* x) const {
   // the values alone: no Jacobians for IPOPT's line search
+  const StepTiming timing = t_.timing(x);
   double f = 0;
   for (int k = 0; k < t_.nodes(); ++k) {
     const NodeState s = node_state(x, k);
     if (t_.double_support(k)) {
       const DoubleSupportValues v =
           double_support_values(model_, {s, Eigen::Vector3d(x[t_.force(k, 0)], x[t_.force(k, 1)], x[t_.force(k, 2)])});
-      f += t_.weight(k) * node_cost(problem_, model_, s.qd, v.tau, v.cop_square);
+      f += timing.weight(k) * node_cost(problem_, model_, s.qd, v.tau, v.cop_square);
     } else {
       const double cop_x = problem_.objective == Objective::zmp_margin ? stance_cop_x(model_, s) : 0;
-      f += t_.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd), cop_x * cop_x);
+      f += timing.weight(k) * node_cost(problem_, model_, s.qd, fs::inverse_dynamics(model_.k, s.q, s.qd, s.qdd), cop_x * cop_x);
     }
   }
   return f;
@@ -221,16 +232,20 @@ bool GaitNlp::eval_f(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
 
 bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number* grad_f) {
   std::fill(grad_f, grad_f + n, 0.0);
+  const StepTiming timing = t_.timing(x);
   for (int k = 0; k < t_.nodes(); ++k) {
-    const NodeBlock b = node_block(k, node_variables(x, k));
+    const NodeBlock b = node_block(k, node_variables(x, k), timing);
     for (int j = 0; j < b.cost_gradient.size(); ++j) grad_f[column(k, j)] = b.cost_gradient(j);
+    // a free double-support time moves every node's weight: the cost per unit weight times that
+    if (t_.free_double_support()) grad_f[t_.double_support_time()] += timing.weight_derivative(k) * b.cost / timing.weight(k);
   }
   return true;
 }
 
 void GaitNlp::constraints(const double* x, double* g) const {
-  const double h = t_.h();
+  const StepTiming timing = t_.timing(x);
   for (int k = 0; k < t_.intervals(); ++k) {
+    const double h = timing.h(k);
     const NodeState a = node_state(x, k), b = node_state(x, k + 1);
     const Q velocity = b.qd - a.qd - h / 2 * (a.qdd + b.qdd), position = b.q - a.q - h * a.qd - h * h / 6 * (2 * a.qdd + b.qdd);
     for (int i = 0; i < kDof; ++i) {
@@ -251,7 +266,7 @@ void GaitNlp::constraints(const double* x, double* g) const {
   g[layout_.touchdown + 2] = velocity(0);
   g[layout_.touchdown + 3] = velocity(1);
   for (int k = 0; k < t_.nodes(); ++k) {
-    const NodeBlock b = node_block(k, node_variables(x, k));
+    const NodeBlock b = node_block(k, node_variables(x, k), timing);
     std::copy(b.value.begin(), b.value.end(), g + layout_.node_row(k));
     if (k == 0 && layout_.has_load_transfer) std::copy(b.front.value.begin(), b.front.value.end(), g + layout_.load_transfer);
     if (problem_.paper.on) {
@@ -268,8 +283,10 @@ bool GaitNlp::eval_g(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
 
 template <class Emit>
 void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
-  const double h = t_.h();
+  const StepTiming timing = t_.timing(x);
   for (int k = 0; k < t_.intervals(); ++k) {
+    const double h = timing.h(k), dh = timing.dh(k);
+    const NodeState a = node_state(x, k), b = node_state(x, k + 1);
     for (int i = 0; i < kDof; ++i) {
       const int rv = 10 * k + i, rp = 10 * k + 5 + i;
       emit(rv, Transcription::qd(k, i), -1.0);
@@ -281,6 +298,10 @@ void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
       emit(rp, Transcription::qd(k, i), -h);
       emit(rp, Transcription::qdd(k, i), -h * h / 3);
       emit(rp, Transcription::qdd(k + 1, i), -h * h / 6);
+      if (!t_.free_double_support()) continue;
+      const int time = t_.double_support_time();
+      emit(rv, time, -(a.qdd(i) + b.qdd(i)) / 2 * dh);
+      emit(rp, time, (-a.qd(i) - h / 3 * (2 * a.qdd(i) + b.qdd(i))) * dh);
     }
   }
   const int last = t_.intervals();
@@ -299,7 +320,7 @@ void GaitNlp::jacobian_entries(const double* x, Emit&& emit) const {
     for (int j = 0; j < kDof; ++j) emit(layout_.touchdown + 2 + a, Transcription::qd(last, j), J(a, j));
   }
   for (int k = 0; k < t_.nodes(); ++k) {
-    const NodeBlock b = node_block(k, node_variables(x, k));
+    const NodeBlock b = node_block(k, node_variables(x, k), timing);
     const int first = layout_.node_row(k);
     if (k == 0 && layout_.has_load_transfer)
       for (int r = 0; r < kLoadTransferRows; ++r)
@@ -330,8 +351,9 @@ bool GaitNlp::eval_jac_g(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_
   return true;
 }
 
-NodeVariables GaitNlp::node_lagrangian_gradient(int k, const NodeVariables& v, double obj_factor, const double* lambda) const {
-  const NodeBlock b = node_block(k, v);
+NodeVariables GaitNlp::node_lagrangian_gradient(int k, const NodeVariables& v, double obj_factor, const double* lambda,
+                                                const StepTiming& timing) const {
+  const NodeBlock b = node_block(k, v, timing);
   const Eigen::Map<const Eigen::VectorXd> multipliers(lambda + layout_.node_row(k), b.jacobian.rows());
   NodeVariables g = obj_factor * b.cost_gradient + b.jacobian.transpose() * multipliers;
   if (k == 0 && layout_.has_load_transfer) {
@@ -358,6 +380,7 @@ bool GaitNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
                      const Ipopt::Number* lambda, bool /*new_lambda*/, Ipopt::Index /*nele_hess*/, Ipopt::Index* iRow, Ipopt::Index* jCol,
                      Ipopt::Number* values) {
   int e = 0;
+  const StepTiming timing = values != nullptr ? t_.timing(x) : StepTiming{};
   for (int k = 0; k < t_.nodes(); ++k) {
     const int v = t_.double_support(k) ? kDoubleSupportColumns : kJointState;
     NodeJacobian block(v, v);
@@ -369,7 +392,8 @@ bool GaitNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
         up(j) += delta;
         down(j) -= delta;
         block.col(j) =
-            (node_lagrangian_gradient(k, up, obj_factor, lambda) - node_lagrangian_gradient(k, down, obj_factor, lambda)) / (2 * delta);
+            (node_lagrangian_gradient(k, up, obj_factor, lambda, timing) - node_lagrangian_gradient(k, down, obj_factor, lambda, timing)) /
+            (2 * delta);
       }
       block = (0.5 * (block + block.transpose())).eval();
     }
@@ -383,7 +407,57 @@ bool GaitNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* x, bool /*new_x*/,
         }
       }
   }
+  if (!t_.free_double_support()) return true;
+  const int time = t_.double_support_time();  // the last variable: its row is below every other
+  for (int k = 0; k < t_.nodes(); ++k) {
+    const int v = t_.double_support(k) ? kDoubleSupportColumns : kJointState;
+    const NodeVariables row = values != nullptr ? double_support_time_hessian(k, x, obj_factor, lambda, timing) : NodeVariables::Zero(v);
+    for (int j = 0; j < v; ++j, ++e) {
+      if (values == nullptr) {
+        iRow[e] = time;
+        jCol[e] = column(k, j);
+      } else {
+        values[e] = row(j);
+      }
+    }
+  }
+  if (values == nullptr) {
+    iRow[e] = jCol[e] = time;
+  } else {
+    values[e] = double_support_time_curvature(x, lambda, timing);
+  }
   return true;
+}
+
+// The collocation rows of interval j: velocity  q'_{j+1} - q'_j - h/2 (q''_j + q''_{j+1}),
+// position  q_{j+1} - q_j - h q'_j - h^2/6 (2 q''_j + q''_{j+1}), h = h(T_ds) linear in T_ds.
+NodeVariables GaitNlp::double_support_time_hessian(int k, const double* x, double obj_factor, const double* lambda,
+                                                   const StepTiming& timing) const {
+  const NodeBlock b = node_block(k, node_variables(x, k), timing);
+  NodeVariables row = obj_factor * timing.weight_derivative(k) / timing.weight(k) * b.cost_gradient;
+  for (int i = 0; i < kDof; ++i) {
+    if (k < t_.intervals()) {  // node k starts interval k
+      const double h = timing.h(k), dh = timing.dh(k), velocity = lambda[10 * k + i], position = lambda[10 * k + 5 + i];
+      row(kDof + i) -= dh * position;
+      row(2 * kDof + i) -= dh * (velocity / 2 + 2 * h / 3 * position);
+    }
+    if (k > 0) {  // and ends interval k - 1
+      const int j = k - 1;
+      const double h = timing.h(j), dh = timing.dh(j), velocity = lambda[10 * j + i], position = lambda[10 * j + 5 + i];
+      row(2 * kDof + i) -= dh * (velocity / 2 + h / 3 * position);
+    }
+  }
+  return row;
+}
+
+double GaitNlp::double_support_time_curvature(const double* x, const double* lambda, const StepTiming& timing) const {
+  double curvature = 0;  // the objective is linear in T_ds (its weights are)
+  for (int j = 0; j < t_.intervals(); ++j) {
+    const NodeState a = node_state(x, j), b = node_state(x, j + 1);
+    const double dh = timing.dh(j);
+    for (int i = 0; i < kDof; ++i) curvature -= lambda[10 * j + 5 + i] * dh * dh * (2 * a.qdd(i) + b.qdd(i)) / 3;
+  }
+  return curvature;
 }
 
 void GaitNlp::finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,

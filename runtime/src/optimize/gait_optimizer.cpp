@@ -52,6 +52,8 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
   out.cost = nlp.objective(x.data());
   out.cop_margin_min = std::numeric_limits<double>::infinity();
   out.lift_off = t.lift_off();
+  const StepTiming timing = t.timing(x.data());
+  out.double_support_time = timing.time(t.lift_off());
   double work = 0;
   for (int k = 0; k < t.nodes(); ++k) {
     const NodeState s = node_state(x.data(), k);
@@ -67,7 +69,7 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
                         sole_margin(p.sole_length / 2, rear(2) / rear(1), rear(1), model.weight));
       out.rear_force.push_back(rear);
     }
-    out.time.push_back(k * t.h());
+    out.time.push_back(timing.time(k));
     out.nodes.push_back(s);
     out.tau.push_back(tau);
     out.cop.push_back(cop);
@@ -77,7 +79,7 @@ OptimisedGait measure(const StanceModel& model, const ProblemSpec& p, const Gait
     out.cop_margin_min = std::min(out.cop_margin_min, margin);
     for (int i = 0; i < Transcription::kDof; ++i) {
       out.torque_peak[static_cast<size_t>(i)] = std::max(out.torque_peak[static_cast<size_t>(i)], std::abs(tau(i)));
-      work += t.weight(k) * std::max(0.0, tau(i) * s.qd(i));
+      work += timing.weight(k) * std::max(0.0, tau(i) * s.qd(i));
     }
   }
   out.cost_of_transport = work / (model.weight * p.step_length);
@@ -102,6 +104,7 @@ NlpPoint warm_start(const OptimisedGait& neighbour, const ProblemSpec& problem) 
       x[static_cast<size_t>(Transcription::qdd(k, i))] *= r * r;
     }
   }
+  if (t.free_double_support()) x[static_cast<size_t>(t.double_support_time())] /= r;  // the same share of a shorter step
   return start;
 }
 

@@ -57,6 +57,7 @@ std::vector<double> initial_guess(const StanceModel& m, const ProblemSpec& p, co
       x[static_cast<size_t>(t.force(k, 2))] = 0;
     }
   }
+  if (t.free_double_support()) x[static_cast<size_t>(t.double_support_time())] = t.lift_off() * t.h();  // as spaced above
   return x;
 }
 

@@ -39,6 +39,11 @@ double kappa_at(const Walk& walk, double t) {
 
 NlpPoint scripted_start(const Walk& walk, const ProblemSpec& problem, const StanceModel& model) {
   const GaitSpec& g = walk.gait;
+  if (problem.double_support_free())
+    throw bipedgen::InputError(
+        fmt::format("{}: double_support_fraction is free: a start from the scripted gait needs it fixed, as the "
+                    "scripted gait's {:.6g}",
+                    problem.file, walk.gait.double_support_fraction));
   require_same(problem, "speed", problem.speed, g.step_length / g.step_period, "m/s");
   require_same(problem, "step_length", problem.step_length, g.step_length, "m");
   require_same(problem, "double_support_fraction", problem.double_support_fraction, g.double_support_fraction, "");

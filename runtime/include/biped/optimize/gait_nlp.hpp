@@ -97,9 +97,16 @@ class GaitNlp : public Ipopt::TNLP {
   // Node k's variables: (q, q', q''), then the rear sole's force in double support; and where they sit in x.
   [[nodiscard]] NodeVariables node_variables(const double* x, int k) const;
   [[nodiscard]] int column(int k, int j) const;
-  [[nodiscard]] NodeBlock node_block(int k, const NodeVariables& v) const;
+  // The weight of its objective term is the quadrature weight at `timing` (its share of the step).
+  [[nodiscard]] NodeBlock node_block(int k, const NodeVariables& v, const StepTiming& timing) const;
   // The gradient with respect to node k's variables of node k's part of the Lagrangian.
-  [[nodiscard]] NodeVariables node_lagrangian_gradient(int k, const NodeVariables& v, double obj_factor, const double* lambda) const;
+  [[nodiscard]] NodeVariables node_lagrangian_gradient(int k, const NodeVariables& v, double obj_factor, const double* lambda,
+                                                       const StepTiming& timing) const;
+  // A free double-support time's row of the Lagrangian's Hessian: against node k's variables (its
+  // objective term's weight and the collocation rows of the intervals beside it), and itself.
+  [[nodiscard]] NodeVariables double_support_time_hessian(int k, const double* x, double obj_factor, const double* lambda,
+                                                          const StepTiming& timing) const;
+  [[nodiscard]] double double_support_time_curvature(const double* x, const double* lambda, const StepTiming& timing) const;
 
   StanceModel model_;
   ProblemSpec problem_;

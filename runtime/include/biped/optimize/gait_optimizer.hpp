@@ -20,9 +20,10 @@ struct OptimisedGait {
   std::vector<double> front_share;          // of the normal force on the front (stance) sole: 1 in single support
   std::vector<Eigen::Vector3d> rear_force;  // Fx, Fy, M about its centre on the rear sole, at the double-support nodes
   std::vector<Eigen::Vector2d> swing_sole;
-  int lift_off = 0;              // the first single-support node (0: no double support)
-  double cost = 0;               // the objective (step_objective.hpp) at the optimum
-  double cost_of_transport = 0;  // positive mechanical work / (weight * step length)
+  int lift_off = 0;                // the first single-support node (0: no double support)
+  double double_support_time = 0;  // s, from touch-down to lift-off (the optimiser's with a free fraction)
+  double cost = 0;                 // the objective (step_objective.hpp) at the optimum
+  double cost_of_transport = 0;    // positive mechanical work / (weight * step length)
   std::array<double, 5> torque_peak{};
   double cop_margin_min = 0;  // m, least distance of a loaded sole's centre of pressure to its edge
   double max_constraint_violation = 0;

@@ -45,11 +45,16 @@ struct ProblemSpec {
   std::array<double, 5> torque_limit{};  // N m (N for the racks d1), per full_ss coordinate
   std::array<double, 5> rate_limit{};    // rad/s (m/s for d1), per full_ss coordinate
   int nodes = 0;                         // collocation intervals over the step
-  double double_support_fraction = 0;    // of the step, at its start (0: the load passes at touch-down)
+  double double_support_fraction = 0;    // of the step, at its start (0: the load passes at touch-down); free: the middle of its bounds
+  // double_support_fraction: {min: a, max: b}: the double-support time a decision variable within
+  // [a, b] of the step period (the step's first double_support_intervals() intervals stretched or
+  // shrunk together, single support's the other way); equal when the fraction is fixed
+  double double_support_min = 0, double_support_max = 0;
   Objective objective = Objective::torque_squared;
   PaperConstraints paper;
   std::vector<VariablePin> pins;  // not in the file: paper_lower_body's, from the scripted gait (paper_lower_body.hpp)
   [[nodiscard]] double step_period() const { return step_length / speed; }
+  [[nodiscard]] bool double_support_free() const { return double_support_max > double_support_min; }
   // Intervals of double support: the fraction of the nodes, rounded (the step's nodes are evenly spaced).
   [[nodiscard]] int double_support_intervals() const { return static_cast<int>(std::lround(double_support_fraction * nodes)); }
 };

@@ -13,6 +13,10 @@
 // A step that starts in double support has its first D intervals there (nodes 0..D, node D the
 // lift-off); each of those nodes has three more variables, the floor's force on the rear sole
 // (double_support_constraints.hpp), after all the nodes' joint states.
+// With a free double-support fraction the double-support time T_ds is the last variable: double
+// support's D intervals are T_ds / D long, single support's (T - T_ds) / (N - D), so the
+// collocation rows and the quadrature weights depend on it (StepTiming); the nodes stay D and N - D.
+#include <algorithm>
 #include <vector>
 
 #include "biped/optimize/problem_spec.hpp"
@@ -20,15 +24,30 @@
 
 namespace biped {
 
+// The intervals' lengths at one point of the NLP, and their derivatives with respect to the
+// double-support time (0 when the fraction is fixed).
+struct StepTiming {
+  int lift_off = 0, intervals = 0;
+  double h_ds = 0, h_ss = 0, dh_ds = 0, dh_ss = 0;
+  [[nodiscard]] double h(int interval) const { return interval < lift_off ? h_ds : h_ss; }
+  [[nodiscard]] double dh(int interval) const { return interval < lift_off ? dh_ds : dh_ss; }
+  // Node k's time from the step's start.
+  [[nodiscard]] double time(int k) const { return std::min(k, lift_off) * h_ds + std::max(0, k - lift_off) * h_ss; }
+  // The trapezoidal quadrature weight of node k, and its derivative.
+  [[nodiscard]] double weight(int k) const { return ((k > 0 ? h(k - 1) : 0) + (k < intervals ? h(k) : 0)) / 2; }
+  [[nodiscard]] double weight_derivative(int k) const { return ((k > 0 ? dh(k - 1) : 0) + (k < intervals ? dh(k) : 0)) / 2; }
+};
+
 class Transcription {
  public:
   static constexpr int kDof = 5;
   static constexpr int kNodeVariables = 3 * kDof;  // q, q', q''
   static constexpr int kForceVariables = 3;        // Fx, Fy, M on the rear sole, double support
 
-  Transcription(int intervals, double period, int double_support_intervals = 0)
-      : intervals_(intervals), double_support_(double_support_intervals), h_(period / intervals) {}
-  explicit Transcription(const ProblemSpec& p) : Transcription(p.nodes, p.step_period(), p.double_support_intervals()) {}
+  Transcription(int intervals, double period, int double_support_intervals = 0, bool free_double_support = false)
+      : intervals_(intervals), double_support_(double_support_intervals), free_(free_double_support), h_(period / intervals) {}
+  explicit Transcription(const ProblemSpec& p)
+      : Transcription(p.nodes, p.step_period(), p.double_support_intervals(), p.double_support_free()) {}
   [[nodiscard]] int intervals() const { return intervals_; }
   [[nodiscard]] int nodes() const { return intervals_ + 1; }
   [[nodiscard]] double h() const { return h_; }
@@ -36,18 +55,29 @@ class Transcription {
   [[nodiscard]] int lift_off() const { return double_support_; }
   [[nodiscard]] int double_support_nodes() const { return double_support_ > 0 ? double_support_ + 1 : 0; }
   [[nodiscard]] bool double_support(int k) const { return k < double_support_nodes(); }
-  [[nodiscard]] int variables() const { return nodes() * kNodeVariables + double_support_nodes() * kForceVariables; }
+  [[nodiscard]] int variables() const { return nodes() * kNodeVariables + double_support_nodes() * kForceVariables + (free_ ? 1 : 0); }
+  [[nodiscard]] bool free_double_support() const { return free_; }
+  // Index of the double-support time (free fraction only).
+  [[nodiscard]] int double_support_time() const { return nodes() * kNodeVariables + double_support_nodes() * kForceVariables; }
+  // The intervals at x: evenly spaced (h()) unless the double-support time is free.
+  [[nodiscard]] StepTiming timing(const double* x) const {
+    if (!free_) return {double_support_, intervals_, h_, h_, 0, 0};
+    const double T = h_ * intervals_, t_ds = x[double_support_time()];
+    const int ss = intervals_ - double_support_;
+    return {double_support_, intervals_, t_ds / double_support_, (T - t_ds) / ss, 1.0 / double_support_, -1.0 / ss};
+  }
   // Index of the rear sole's force component a (Fx, Fy, M) at double-support node k.
   [[nodiscard]] int force(int k, int a) const { return nodes() * kNodeVariables + k * kForceVariables + a; }
   // Index of node k's q_i, q'_i, q''_i.
   [[nodiscard]] static int q(int k, int i) { return k * kNodeVariables + i; }
   [[nodiscard]] static int qd(int k, int i) { return k * kNodeVariables + kDof + i; }
   [[nodiscard]] static int qdd(int k, int i) { return k * kNodeVariables + 2 * kDof + i; }
-  // The trapezoidal quadrature weight of node k (for integrals over the step).
+  // The trapezoidal quadrature weight of node k at even spacing (for integrals over the step).
   [[nodiscard]] double weight(int k) const { return (k == 0 || k == intervals_) ? h_ / 2 : h_; }
 
  private:
   int intervals_, double_support_;
+  bool free_;
   double h_;
 };
 
