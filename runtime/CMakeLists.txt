@@ -21,6 +21,7 @@ add_library(biped_runtime
   src/io/paper_gait_keys.cpp
   src/io/gait_columns.cpp
   src/io/plan_file.cpp
+  src/io/double_support_file.cpp
   src/io/gait_output.cpp
   src/io/gnuplot_figures.cpp
   src/io/gait_plots.cpp

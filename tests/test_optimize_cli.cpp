@@ -237,6 +237,23 @@ TEST_CASE("biped optimize with double support: the closed chain's step meets eve
   const biped::Q q = t.vector(0, "q_"), qd = t.vector(0, "qd_"), qdd = t.vector(0, "qdd_");
   const double foot_weight = robot("m0") * robot("g"), force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight;
   CHECK(t.at(0, "kappa") * force == Approx(foot_weight).margin(1e-4));
+  // double_support.csv: the rear sole's force at each double-support node, the one gait.csv's torques
+  // imply (tau = ID - J^T f, recovered here from them), its centre of pressure inside the rear sole
+  const Table rear = read_csv(out / "double_support.csv");
+  REQUIRE(rear.rows.size() == 9);  // nodes 0..8, the last the lift-off
+  for (size_t i = 0; i < rear.rows.size(); ++i) {
+    INFO("double-support row " << i);
+    CHECK(rear.at(i, "time") == t.at(i, "time"));
+    const biped::Q qi = t.vector(i, "q_");
+    const fs::PointJacobian<double> J = fs::soleR_jacobian(k, qi);
+    const biped::Q difference = fs::inverse_dynamics(k, qi, t.vector(i, "qd_"), t.vector(i, "qdd_")) - t.vector(i, "tau_coupled_");
+    const Eigen::Vector2d implied = (J * J.transpose()).ldlt().solve(J * difference);
+    CHECK(rear.at(i, "rear_fx") == Approx(implied(0)).margin(1e-6 * (1 + implied.norm())));
+    CHECK(rear.at(i, "rear_fy") == Approx(implied(1)).margin(1e-6 * (1 + implied.norm())));
+    if (rear.at(i, "rear_fy") > 1)
+      CHECK(std::abs(rear.at(i, "rear_moment") / rear.at(i, "rear_fy")) <= p.sole_length / 2 - p.cop_margin + 1e-5);
+  }
+  CHECK(rear.at(8, "rear_fy") == 0.0);  // unloaded at lift-off
   std::filesystem::remove_all(out);
 }
 

@@ -1,5 +1,6 @@
 #include "biped/io/optimised_gait_output.hpp"
 
+#include "biped/io/double_support_file.hpp"
 #include "biped/io/gait_output.hpp"
 #include "biped/optimize/step_objective.hpp"
 #include "bipedgen/common/atomic_file.hpp"
@@ -62,8 +63,12 @@ std::string optimised_gait_csv(const OptimisedGait& g) {
 
 std::vector<std::string> write_optimised_gait(const OptimisedGait& g, const nlohmann::ordered_json& summary, const std::string& directory) {
   const std::filesystem::path dir(directory);
-  const std::vector<bipedgen::FileContent> files = {{dir / "gait.csv", optimised_gait_csv(g)},
-                                                    {dir / "summary.json", summary.dump(2) + "\n"}};
+  std::vector<bipedgen::FileContent> files = {{dir / "gait.csv", optimised_gait_csv(g)}, {dir / "summary.json", summary.dump(2) + "\n"}};
+  if (!g.rear_force.empty()) {  // what gait.csv's kappa does not say of double support
+    std::vector<RearSoleForce> rows;
+    for (size_t k = 0; k < g.rear_force.size(); ++k) rows.push_back({g.time[k], g.rear_force[k]});
+    files.push_back({dir / "double_support.csv", double_support_csv(rows)});
+  }
   bipedgen::write_files_atomically(files);
   std::vector<std::string> names;
   names.reserve(files.size());
