@@ -288,6 +288,21 @@ TEST_CASE("biped optimize with a free double-support fraction: within its bounds
   CHECK(fraction <= 0.3 + 1e-9);
   CHECK(free["cost"].get<double>() <= fixed["cost"].get<double>() * (1 + 1e-6));
   CHECK(free["cost"].get<double>() < 0.9 * fixed["cost"].get<double>());  // and the freedom is used
+
+  // the scripted gait's fraction is fixed: no start from it (exit 2, nothing written)
+  const auto problem_file = std::filesystem::temp_directory_path() / ("free_scripted_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize_scripted_point.yaml");
+    std::ofstream o(problem_file);
+    for (std::string line; std::getline(in, line);)
+      o << (line.rfind("double_support_fraction:", 0) == 0 ? "double_support_fraction: {min: 0.1, max: 0.3}" : line) << '\n';
+  }
+  const auto none = test::fresh_dir("biped_free_scripted_");
+  const test::CommandResult bad = test::run_command(optimize(problem_file.string(), none) + " --from-scripted --gait " + BIPED_GAIT_FILE);
+  std::filesystem::remove(problem_file);
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Catch::Contains("double_support_fraction is free"));
+  CHECK_FALSE(std::filesystem::exists(none));
 }
 
 namespace {

@@ -57,7 +57,9 @@ std::vector<double> initial_guess(const StanceModel& m, const ProblemSpec& p, co
       x[static_cast<size_t>(t.force(k, 2))] = 0;
     }
   }
-  if (t.free_double_support()) x[static_cast<size_t>(t.double_support_time())] = t.lift_off() * t.h();  // as spaced above
+  if (t.free_double_support())  // as spaced above, inside its bounds (round(mid N) / N may not be, for narrow ones)
+    x[static_cast<size_t>(t.double_support_time())] =
+        std::clamp(t.lift_off() * t.h(), p.double_support_min * p.step_period(), p.double_support_max * p.step_period());
   return x;
 }
 

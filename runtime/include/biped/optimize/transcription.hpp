@@ -50,6 +50,7 @@ class Transcription {
       : Transcription(p.nodes, p.step_period(), p.double_support_intervals(), p.double_support_free()) {}
   [[nodiscard]] int intervals() const { return intervals_; }
   [[nodiscard]] int nodes() const { return intervals_ + 1; }
+  // The even spacing T / N: with a free double-support time only the start's; a point's own is timing(x).
   [[nodiscard]] double h() const { return h_; }
   // The node where single support starts (0 when there is no double support).
   [[nodiscard]] int lift_off() const { return double_support_; }
@@ -72,7 +73,7 @@ class Transcription {
   [[nodiscard]] static int q(int k, int i) { return k * kNodeVariables + i; }
   [[nodiscard]] static int qd(int k, int i) { return k * kNodeVariables + kDof + i; }
   [[nodiscard]] static int qdd(int k, int i) { return k * kNodeVariables + 2 * kDof + i; }
-  // The trapezoidal quadrature weight of node k at even spacing (for integrals over the step).
+  // The trapezoidal quadrature weight of node k at even spacing (for integrals over the step; timing(x).weight(k) in general).
   [[nodiscard]] double weight(int k) const { return (k == 0 || k == intervals_) ? h_ / 2 : h_; }
 
  private:
