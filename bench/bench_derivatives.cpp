@@ -115,7 +115,9 @@ void sole_velocity_emitted(benchmark::State& state) {
   const StateSamples& s = samples();
   int i = 0;
   for (auto _ : state) {
-    const fs::PointJacobian<double> Jq = fs::soleR_velocity_jacobian(k, s.q[i], s.qd[i]), J = fs::soleR_jacobian(k, s.q[i]);
+    // one set of sines and cosines for both, as the AutoDiff pass below has one for both
+    const fs::Trig<double> tr = fs::trig(k, s.q[i]);
+    const fs::PointJacobian<double> Jq = fs::soleR_velocity_jacobian(k, tr, s.q[i], s.qd[i]), J = fs::soleR_jacobian(k, tr, s.q[i]);
     benchmark::DoNotOptimize(Jq.data());
     benchmark::DoNotOptimize(J.data());
     i = (i + 1) & (kStates - 1);
