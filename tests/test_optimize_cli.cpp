@@ -178,13 +178,25 @@ double robot_weight() {
   return (2 * (r("m0") + r("m1") + r("m2")) + r("m") + r("m3")) * r("g");
 }
 
+// A problem file with `key: value` in place of its own line for the key (added if it has none),
+// in a file of its own named after `name`.
+std::filesystem::path problem_with(const std::string& source, const std::string& key, const std::string& value, const std::string& name) {
+  auto file = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".yaml");
+  std::ifstream in(source);
+  std::ofstream out(file);
+  bool replaced = false;
+  for (std::string line; std::getline(in, line);) {
+    const bool ours = line.rfind(key + ":", 0) == 0;
+    replaced = replaced || ours;
+    out << (ours ? key + ": " + value : line) << '\n';
+  }
+  if (!replaced) out << key << ": " << value << '\n';
+  return file;
+}
+
 // The bundled problem with another objective, in a file of its own.
 std::filesystem::path bundled_problem_with(const std::string& objective) {
-  auto file = std::filesystem::temp_directory_path() / (objective + "_problem_" + std::to_string(::getpid()) + ".yaml");
-  std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
-  std::ofstream out(file);
-  for (std::string line; std::getline(in, line);) out << (line.rfind("objective:", 0) == 0 ? "objective: " + objective : line) << '\n';
-  return file;
+  return problem_with(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml", "objective", objective, objective + "_problem");
 }
 
 }  // namespace
@@ -213,11 +225,8 @@ TEST_CASE("biped optimize solves the default problem, and its gait.csv meets eve
 
 TEST_CASE("biped optimize with double support: the closed chain's step meets every constraint when re-evaluated", "[optimize][cli]") {
   const auto out = test::fresh_dir("biped_optimize_double_support_");
-  const auto problem_file = std::filesystem::temp_directory_path() / ("double_support_" + std::to_string(::getpid()) + ".yaml");
-  {
-    std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
-    std::ofstream(problem_file) << in.rdbuf() << "double_support_fraction: 0.2\n";
-  }
+  const auto problem_file =
+      problem_with(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml", "double_support_fraction", "0.2", "double_support");
   const biped::ProblemSpec p = biped::load_problem(problem_file.string());
   const test::CommandResult r = test::run_command(optimize(problem_file.string(), out));
   std::filesystem::remove(problem_file);
@@ -261,11 +270,7 @@ TEST_CASE("biped optimize with a free double-support fraction: within its bounds
           "[optimize][cli]") {
   const auto solve = [](const std::string& fraction, const std::string& name) {
     const auto out = test::fresh_dir("biped_optimize_" + name + "_");
-    const auto problem_file = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".yaml");
-    {
-      std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml");
-      std::ofstream(problem_file) << in.rdbuf() << "double_support_fraction: " << fraction << "\n";
-    }
+    const auto problem_file = problem_with(std::string(BIPED_CONFIG_DIR) + "/optimize.yaml", "double_support_fraction", fraction, name);
     const biped::ProblemSpec p = biped::load_problem(problem_file.string());
     const test::CommandResult r = test::run_command(optimize(problem_file.string(), out));
     std::filesystem::remove(problem_file);
@@ -290,13 +295,8 @@ TEST_CASE("biped optimize with a free double-support fraction: within its bounds
   CHECK(free["cost"].get<double>() < 0.9 * fixed["cost"].get<double>());  // and the freedom is used
 
   // the scripted gait's fraction is fixed: no start from it (exit 2, nothing written)
-  const auto problem_file = std::filesystem::temp_directory_path() / ("free_scripted_" + std::to_string(::getpid()) + ".yaml");
-  {
-    std::ifstream in(std::string(BIPED_CONFIG_DIR) + "/optimize_scripted_point.yaml");
-    std::ofstream o(problem_file);
-    for (std::string line; std::getline(in, line);)
-      o << (line.rfind("double_support_fraction:", 0) == 0 ? "double_support_fraction: {min: 0.1, max: 0.3}" : line) << '\n';
-  }
+  const auto problem_file = problem_with(std::string(BIPED_CONFIG_DIR) + "/optimize_scripted_point.yaml", "double_support_fraction",
+                                         "{min: 0.1, max: 0.3}", "free_scripted");
   const auto none = test::fresh_dir("biped_free_scripted_");
   const test::CommandResult bad = test::run_command(optimize(problem_file.string(), none) + " --from-scripted --gait " + BIPED_GAIT_FILE);
   std::filesystem::remove(problem_file);
@@ -552,12 +552,7 @@ TEST_CASE("biped optimize with paper_constraints keeps the scripted gait's strai
   CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);  // measured 0.122: the scripted gait is one feasible point
 
   // another alpha than the scripted gait's cannot start from it: exit 2 naming the key, nothing written
-  const auto other = std::filesystem::temp_directory_path() / ("paper_alpha_" + std::to_string(::getpid()) + ".yaml");
-  {
-    std::ifstream in(problem_file);
-    std::ofstream o(other);
-    for (std::string line; std::getline(in, line);) o << (line.rfind("alpha_deg:", 0) == 0 ? "alpha_deg: 10" : line) << '\n';
-  }
+  const auto other = problem_with(problem_file, "alpha_deg", "10", "paper_alpha");
   const auto none = test::fresh_dir("biped_paper_bad_");
   const test::CommandResult bad = test::run_command(optimize(other.string(), none) + " --from-scripted --gait " + BIPED_GAIT_FILE);
   CHECK(bad.status == 2);
