@@ -37,6 +37,9 @@ add_library(bipedgen_generator
   src/codegen/function_catalogue.cpp
   src/codegen/header_templates.cpp
   src/codegen/model_header.cpp
+  src/codegen/mjcf_emitter.cpp
+  src/mjcf_tree.cpp
+  src/mjcf_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
 )
 target_include_directories(bipedgen_generator PUBLIC include)

@@ -45,6 +45,18 @@ if(TARGET biped_mujoco)
     BIPED_EXE="$<TARGET_FILE:biped>")
   add_dependencies(mujoco_tests biped)
   catch_discover_tests(mujoco_tests)
+
+  # The MJCF of a robot nobody wrote a MuJoCo model of (tests/data/models/wheel_pogo.yaml): its
+  # headers generated at build time, its MJCF by `bipedgen mjcf`.
+  if(TARGET bipedgen::bipedgen)
+    bipedgen_generate(TARGET wheel_pogo_models MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/models/wheel_pogo.yaml MODELS whole upper
+                      OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/wheel_pogo)
+    add_executable(mjcf_tests test_generated_mjcf.cpp)
+    target_link_libraries(mjcf_tests PRIVATE bipedgen_test_main biped_mujoco wheel_pogo_models nlohmann_json::nlohmann_json)
+    target_compile_definitions(mjcf_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
+    add_dependencies(mjcf_tests bipedgen)
+    catch_discover_tests(mjcf_tests)
+  endif()
 endif()
 
 if(TARGET bipedgen_generator)

@@ -140,3 +140,61 @@ TEST_CASE("divisors that are not zero pass the guard unchanged", "[model]") {
     CHECK_NOTHROW(parse_robot(text, "robot.yaml"));
   }
 }
+
+TEST_CASE("walking roles are read: contacts, legs, actuation, limits, parameter constraints", "[model][walking]") {
+  const RobotDescription r = load_robot(BIPEDGEN_MODEL);
+  REQUIRE(r.contacts.size() == 2);
+  CHECK(r.contact("soleR").shape == ContactShape::rolling);
+  CHECK(r.contact("soleR").coordinate == "d1R");
+  REQUIRE(r.legs.has_value());
+  CHECK(r.legs->stance == "soleL");
+  CHECK(r.legs->swap[0].source == "d1R");  // d1L <- d1R
+  CHECK(r.actuated.size() == 5);
+  REQUIRE(r.limits.size() == 2);
+  CHECK(r.limits[0].name == "knee_flexion_L");
+  REQUIRE(r.parameter_constraints.size() == 2);
+  CHECK((r.parameter_constraints[0].value - (r.parameter("l1").symbol - r.parameter("b1").symbol)).expand().is_zero());
+}
+
+TEST_CASE("bad walking roles name the key and the problem", "[model][walking]") {
+  struct Case {
+    std::string from, to, key, problem;
+  };
+  const std::vector<Case> cases = {
+      {"soleR: {point: soleR, rolling", "soleR: {point: toe, rolling", "contacts.soleR.point", "unknown point 'toe'"},
+      {"rolling: {radius: R, coordinate: d1R", "rolling: {radius: l1, coordinate: d1R", "contacts.soleR.rolling.coordinate",
+       "rolling needs d = radius * theta"},
+      {"rolling: {radius: R, coordinate: d1R", "rolling: {radius: R, coordinate: th2R", "contacts.soleR.rolling.coordinate",
+       "not a length coordinate"},
+      {"rolling: {radius: R, coordinate: d1R, length: 0.2}", "rolling: {radius: R, coordinate: d1R, length: 0}",
+       "contacts.soleR.rolling.length", "must be positive"},
+      {"rolling: {radius: R, coordinate: d1R, length: 0.2}", "rolling: {radius: d1R, coordinate: d1R, length: 0.2}",
+       "contacts.soleR.rolling.radius", "in the parameters only"},
+      {"soleR: {point: soleR, rolling: {radius: R, coordinate: d1R, length: 0.2}}", "soleR: {point: soleR, shape: point, flat: {length: 1}}",
+       "contacts.soleR", "a contact has one shape"},
+      {"  swing: soleR\n", "  swing: soleL\n", "legs.swing", "must differ"},
+      {"  swing: soleR\n", "  swing: heel\n", "legs.swing", "'heel' is not a contact"},
+      {"th2R: th2L}", "th2R: th3}", "legs.swap.th2R", "already the source"},
+      {"th2R: th2L}", "th2R: 2*th2L}", "legs.swap.th2R", "a permutation with signs or offsets"},
+      {"th2R: th2L}", "th2R: th2L + d1L}", "legs.swap.th2R", "a permutation with signs or offsets"},
+      {"d1R: d1L, th2R: th2L}", "d1R: d1L}", "legs.swap", "no entry for coordinate 'th2R'"},
+      {"actuated: [d1L, th2L", "actuated: [d1L, d1L", "actuated", "listed twice"},
+      {"actuated: [d1L, th2L", "actuated: [d1L, knee", "actuated", "unknown coordinate 'knee'"},
+      {"\"beta + th1L - th2L >= 0\"", "\"beta + th1L - th2L\"", "limits.knee_flexion_L", "one '>=' or '<='"},
+      {"\"beta + th1L - th2L >= 0\"", "\"beta >= 0\"", "limits.knee_flexion_L", "a limit names a coordinate"},
+      {"\"beta + th1L - th2L >= 0\"", "\"th2L_dot >= 0\"", "limits.knee_flexion_L", "no rates"},
+      {"\"b1 <= l1\"", "\"b1 <= d1L\"", "parameter_constraints.b1", "names parameters only"},
+      {"\"b1 <= l1\"", "\"b1 <= l9\"", "parameter_constraints.b1", "l9"},
+      {"actuated: [", "actuators: [", "actuators", "unknown key"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.to);
+    const std::string e = error_of(replaced(c.from, c.to));
+    CHECK_THAT(e, Catch::Contains("robot.yaml:") && Catch::Contains("'" + c.key + "'") && Catch::Contains(c.problem));
+  }
+}
+
+TEST_CASE("decimal literals are read exactly", "[model]") {
+  const RobotDescription r = load_robot(BIPEDGEN_MODEL);
+  CHECK(r.contact("soleL").length == GiNaC::numeric(1, 5));
+}

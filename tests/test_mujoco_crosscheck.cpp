@@ -1,6 +1,7 @@
-// The generated H, c and G against MuJoCo's on the same robot (the MJCF
-// written from the same parameters), for 1000 random parameter sets and
-// states per model; and a negative control that must fail.
+// The generated H, c and G against MuJoCo's on the same robot (the MJCF the
+// generated header writes from the model file's chain, for the same
+// parameters), for 1000 random parameter sets and states per model; and a
+// negative control that must fail.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -32,6 +33,8 @@ struct Worst {
   double H = 0, c = 0, G = 0;
 };
 
+// rolling_sign -1: the map with the rolling constraint reversed (d = -R theta: the hinges'
+// share of the first coordinate, a rack travel, negated), a deliberately wrong map.
 template <class Model>
 Worst compare(const char* name, int trials, double rolling_sign) {
   std::mt19937 rng(2024);
@@ -39,7 +42,11 @@ Worst compare(const char* name, int trials, double rolling_sign) {
   Worst worst;
   for (int t = 0; t < trials; ++t) {
     const ParameterSet p = random_robot(rng);
-    MujocoDynamics mj(mujoco_model(p, name, rolling_sign));
+    MujocoModel model = mujoco_model(p, name);
+    for (int r = 0; r < model.J.rows(); ++r) {
+      if (std::string(Model::qpos_names[r]).ends_with("_hinge")) model.J(r, 0) *= rolling_sign;
+    }
+    MujocoDynamics mj(model);
     const auto k = biped::constants_of<Model>(p);
     typename Model::template Vector<double> q, qd;
     for (int i = 0; i < Model::dof; ++i) {

@@ -72,7 +72,7 @@ TEST_CASE("numbers out of a double's range are named as such, and parameters out
   CHECK_THAT(error_of(replaced("m3: 12.0", "m3: 1e9")), Catch::Contains("'m3'") && Catch::Contains("kg"));
   CHECK_THAT(error_of(replaced("beta: 0.0", "beta: 2.0")), Catch::Contains("'beta'") && Catch::Contains("pi/2"));
   // a centre of mass beyond its link's end
-  CHECK_THAT(error_of(replaced("b1: 0.22", "b1: 0.45")), Catch::Contains("'b1'") && Catch::Contains("beyond the link's end"));
+  CHECK_THAT(error_of(replaced("b1: 0.22", "b1: 0.45")), Catch::Contains("'b1'") && Catch::Contains("b1 <= l1 does not hold"));
   CHECK_THAT(error_of(replaced("b2: 0.20", "b2: 0.43")), Catch::Contains("'b2'") && Catch::Contains("l2"));
   CHECK_NOTHROW(biped::parse_parameters(replaced("b1: 0.22", "b1: 0.40"), "robot.yaml"));  // at the knee: allowed
 }

@@ -42,6 +42,7 @@ points:              # the chain from the stance foot, eqs. (2)-(7)
   kneeR: {from: hip, length: -l2, angle: th2R}           # (5)
   aR:    {from: kneeR, length: -l1, angle: beta + th1R}  # (6)
   soleR: {from: aR, offset: [-d1R, -R]}                  # (7) centre of the swing sole
+  soleL: {at: [0, 0]}                                    # centre of the stance sole: the origin
 
 bodies:              # mass, inertia about the COM, COM, absolute angle
   shankL: {mass: m1, inertia: I1, com: {from: aL, length: b1, angle: beta + th1L}, angle: beta + th1L}
@@ -68,3 +69,19 @@ models:              # views of the one description above
     bodies: [shankL, thighL, hipmass, torso, thighR, shankR, footR]
     constraints: [soleR]
     balance: th3             # the torso balances the ZMP (section 4): emit the ZMP split on it
+
+# Walking roles (docs/model_file.md): what a simulator and the runtime need beyond the dynamics.
+contacts:            # the soles roll on their racks (d = R theta); 0.20 m soles, as runtime/config/gait.yaml
+  soleL: {point: soleL, rolling: {radius: R, coordinate: d1L, length: 0.2}}
+  soleR: {point: soleR, rolling: {radius: R, coordinate: d1R, length: 0.2}}
+legs:                # at touch-down the swing leg becomes the stance leg
+  stance: soleL
+  swing: soleR
+  swap: {d1L: d1R, th2L: th2R, th3: th3, d1R: d1L, th2R: th2L}
+actuated: [d1L, th2L, th3, d1R, th2R]
+limits:              # the knees bend one way only: shank axis at or ahead of the thigh
+  knee_flexion_L: {holds: "beta + th1L - th2L >= 0", doc: stance knee}
+  knee_flexion_R: {holds: "beta + th1R - th2R >= 0", doc: swing knee}
+parameter_constraints:   # a parameter file must satisfy these
+  b1: {holds: "b1 <= l1", doc: "the shank's centre of mass lies on the shank"}
+  b2: {holds: "b2 <= l2", doc: "the thigh's centre of mass lies on the thigh"}

@@ -52,6 +52,17 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
     }
     if (!foreign) k.points.push_back({p.name, relative(ring, p.position, origin)});
   }
+  for (const Contact& c : robot.contacts) {
+    for (const PointKinematics& p : k.points) {
+      if (p.name == c.point) k.contacts.push_back({c.name, p.position});
+    }
+  }
+  for (const Inequality& limit : robot.limits) {
+    const bool in_view = std::none_of(robot.coordinates.begin(), robot.coordinates.end(), [&](const Coordinate& c) {
+      return limit.value.has(c.q) && std::find(view.coordinates.begin(), view.coordinates.end(), c.name) == view.coordinates.end();
+    });
+    if (in_view) k.limits.emplace_back(limit.name, ring.from_expression(limit.value));
+  }
   for (const std::string& name : view.constraints) {
     k.constraints.push_back({name, relative(ring, robot.point(name).position, origin)});
   }

@@ -79,7 +79,7 @@ ConstraintMechanics constraint(const ModelKinematics& k, const PointKinematics& 
 
 Mechanics derive_mechanics(const ModelKinematics& k) {
   const size_t n = k.q.size();
-  Mechanics m{k, kinetic_energy(k), potential_energy(k), matrix(n, n), matrix(n, 1), matrix(n, n), matrix(n, 1), {}};
+  Mechanics m{k, kinetic_energy(k), potential_energy(k), matrix(n, n), matrix(n, 1), matrix(n, n), matrix(n, 1), {}, {}};
   m.H = mass_matrix(k, m.T);
   m.C = christoffel(k, m.H);
   // c = C q' (equal to H' q' - dT/dq, eq. 11; the tests check that route)
@@ -90,6 +90,7 @@ Mechanics derive_mechanics(const ModelKinematics& k) {
     m.G(i, 0) = k.partial(m.P, i);
   }
   for (const PointKinematics& p : k.constraints) m.constraints.push_back(constraint(k, p));
+  for (const PointKinematics& p : k.contacts) m.contacts.push_back(constraint(k, p));
   return m;
 }
 

@@ -1,7 +1,8 @@
 // bipedgen: the generator's command line. `verify` checks the paper's printed
-// formulas against the derivation; `emit` writes the C++ headers.
+// formulas against the derivation; `emit` writes the C++ headers; `mjcf` a view's MJCF.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/lagrange.hpp"
+#include "bipedgen/mjcf_file.hpp"
 #include "bipedgen/model_file.hpp"
 #include "bipedgen/paper_check.hpp"
 #include "bipedgen/printed_formulas.hpp"
@@ -72,6 +74,22 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
   return 0;
 }
 
+// Writes <out>/<view>.xml and <out>/<view>.qpos.json for one parameter file, both or neither.
+int run_mjcf(const std::string& model_path, const std::string& view, const std::string& params_path, const std::string& out_dir) {
+  const bipedgen::RobotDescription robot = bipedgen::load_robot(model_path);
+  if (std::none_of(robot.models.begin(), robot.models.end(), [&](const bipedgen::ModelView& v) { return v.name == view; })) {
+    throw bipedgen::InputError(model_path, "models", 0, "no model named '" + view + "'");
+  }
+  const std::map<std::string, double> values = bipedgen::load_parameter_values(params_path, robot);
+  if (!std::filesystem::is_directory(out_dir)) throw bipedgen::InputError(out_dir, "--out", 0, "not a directory");
+  const bipedgen::TrigRing ring = robot.ring();
+  const bipedgen::MjcfTree tree = bipedgen::mjcf_tree(robot, bipedgen::build_kinematics(robot, view, ring));
+  const std::filesystem::path folder(out_dir);
+  bipedgen::write_files_atomically({{folder / (view + ".xml"), bipedgen::mjcf_text(tree, robot, values)},
+                                    {folder / (view + ".qpos.json"), bipedgen::qpos_json(tree, robot, values)}});
+  return 0;
+}
+
 }  // namespace
 
 namespace {
@@ -94,8 +112,16 @@ int bipedgen_main(int argc, char** argv) {
   emit->add_option("--out", out_dir, "output directory")->required();
   emit->add_flag("--plain", plain, "also write <model>_plain.hpp: no CSE, no hoisting (for benchmarks; not for committing)");
   emit->add_option("--models", models, "only these models (default: all)")->delimiter(',');
+  std::string view, params;
+  CLI::App* mjcf =
+      app.add_subcommand("mjcf", "write <out>/<view>.xml (MJCF) and <out>/<view>.qpos.json (qpos = A q + b) for a parameter file");
+  mjcf->add_option("--model", model, "model file (YAML)")->capture_default_str();
+  mjcf->add_option("--view", view, "the model (view) to write")->required();
+  mjcf->add_option("--params", params, "parameter file (YAML)")->required();
+  mjcf->add_option("--out", out_dir, "output directory")->required();
   return bipedgen::run_command_line(app, argc, argv, [&] {
     if (verify->parsed()) return run_verify(model, printed, json);
+    if (mjcf->parsed()) return run_mjcf(model, view, params, out_dir);
     return run_emit(model, out_dir, plain, models);
   });
 }

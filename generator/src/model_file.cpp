@@ -15,13 +15,60 @@
 namespace bipedgen {
 namespace {
 
-// The largest model the generator takes on (the derivation's cost grows steeply with the
-// coordinates: full_ss, 5 of them, takes 70 ms): checked while reading, before any algebra.
-constexpr size_t kMaxParameters = 64, kMaxCoordinates = 16, kMaxModelCoordinates = 8, kMaxPoints = 64, kMaxBodies = 32, kMaxModels = 16,
+// The largest model the generator takes on, checked while reading, before any algebra: a
+// 16-link chain (16 coordinates, 4 parameters a link) within the time docs/model_file.md states.
+constexpr size_t kMaxParameters = 256, kMaxCoordinates = 32, kMaxModelCoordinates = 16, kMaxPoints = 128, kMaxBodies = 64, kMaxModels = 16,
                  kMaxExpressionLength = 400, kMaxExpressionDepth = 12;
 
 void check_size(const YamlReader& in, const YAML::Node& n, const std::string& key, size_t limit, const char* what) {
   if (n.size() > limit) in.fail(key, n, fmt::format("{} {} asked for; the limit is {}", n.size(), what, limit));
+}
+
+// Decimal literals as exact fractions ("0.2" -> "(2/10)", "1.5e-3" -> "(15/10000)"), so that the
+// derivation stays exact and the emitted code holds rationals; names with digits (m1) untouched.
+std::string exact_decimals(const std::string& text) {
+  std::string out;
+  size_t i = 0;
+  const auto digit = [&](size_t at) { return at < text.size() && std::isdigit(static_cast<unsigned char>(text[at])) != 0; };
+  while (i < text.size()) {
+    const bool starts =
+        (digit(i) || (text[i] == '.' && digit(i + 1))) &&
+        (i == 0 || (std::isalnum(static_cast<unsigned char>(text[i - 1])) == 0 && text[i - 1] != '_' && text[i - 1] != '.'));
+    if (!starts) {
+      out += text[i++];
+      continue;
+    }
+    std::string mantissa;
+    long long scale = 0;
+    while (digit(i)) mantissa += text[i++];
+    if (i < text.size() && text[i] == '.') {
+      ++i;
+      while (digit(i)) {
+        mantissa += text[i++];
+        --scale;
+      }
+    }
+    if (i < text.size() && (text[i] == 'e' || text[i] == 'E') &&
+        (digit(i + 1) || ((text[i + 1] == '-' || text[i + 1] == '+') && digit(i + 2)))) {
+      ++i;
+      const bool negative = text[i] == '-';
+      if (text[i] == '-' || text[i] == '+') ++i;
+      long long exponent = 0;
+      while (digit(i) && exponent < 1000) exponent = 10 * exponent + (text[i++] - '0');
+      while (digit(i)) ++i;
+      scale += negative ? -exponent : exponent;
+    }
+    if (scale == 0) {
+      out += mantissa;
+    } else if (scale > 0 && scale < 400) {
+      out += "(" + mantissa + std::string(static_cast<size_t>(scale), '0') + ")";
+    } else if (scale < 0 && scale > -400) {
+      out += "(" + mantissa + "/1" + std::string(static_cast<size_t>(-scale), '0') + ")";
+    } else {
+      out += mantissa + "e" + std::to_string(scale);  // left to the parser, which refuses what it cannot hold
+    }
+  }
+  return out;
 }
 
 // Parenthesis nesting of an expression's text.
@@ -42,6 +89,8 @@ class ModelReader : YamlReader {
 
   RobotDescription read(const YAML::Node& root) {
     if (!root.IsMap()) fail("", root, "the model file must be a YAML mapping");
+    only_keys(root, {"name", "gravity", "parameters", "coordinates", "derived_angles", "points", "bodies", "models", "contacts", "legs",
+                     "actuated", "limits", "parameter_constraints"});
     robot_.file = file();
     robot_.name = scalar(root, "name", "");
     read_parameters(required(root, "parameters", ""));
@@ -52,6 +101,12 @@ class ModelReader : YamlReader {
     read_points(required(root, "points", ""));
     read_bodies(required(root, "bodies", ""));
     read_models(required(root, "models", ""));
+    if (root["contacts"]) read_contacts(root["contacts"]);
+    if (root["legs"]) read_legs(root["legs"]);
+    if (root["actuated"]) read_actuated(root["actuated"]);
+    if (root["limits"]) robot_.limits = inequalities(root["limits"], "limits", true);
+    if (root["parameter_constraints"])
+      robot_.parameter_constraints = inequalities(root["parameter_constraints"], "parameter_constraints", false);
     return robot_;
   }
 
@@ -76,7 +131,7 @@ class ModelReader : YamlReader {
     if (nesting(text) > kMaxExpressionDepth) {
       fail(key, n, fmt::format("parentheses nested {} deep; the limit is {}", nesting(text), kMaxExpressionDepth));
     }
-    return parse_expression(text, table_, {file(), key, line});
+    return parse_expression(exact_decimals(text), table_, {file(), key, line});
   }
 
   // Every name becomes a C++ identifier in the emitted headers (a Params member, an index
@@ -156,19 +211,31 @@ class ModelReader : YamlReader {
     }
   }
 
-  Vec2 point_spec(const YAML::Node& n, const std::string& key) {
+  // A point's definition: its position and how it was built (for the MJCF writer).
+  std::pair<Vec2, PointSpec> point_spec(const YAML::Node& n, const std::string& key) {
     if (!n.IsMap()) fail(key, n, "expected {at: [x, y]}, {from: P, length: l, angle: a}, {from: P, offset: [dx, dy]} or {point: P}");
-    if (n["point"]) return known_point(n["point"], join(key, "point"));
-    if (n["at"]) return pair(n["at"], join(key, "at"));
+    PointSpec spec;
+    if (n["point"]) {
+      spec.kind = PointSpec::Kind::same;
+      spec.from = n["point"].IsScalar() ? n["point"].as<std::string>() : "";
+      return {known_point(n["point"], join(key, "point")), spec};
+    }
+    if (n["at"]) {
+      spec.offset = pair(n["at"], join(key, "at"));
+      return {spec.offset, spec};
+    }
     if (!n["from"]) fail(key, n, "a point needs 'at', 'point' or 'from'");
     const Vec2 base = known_point(n["from"], join(key, "from"));
+    spec.from = n["from"].as<std::string>();
     if (n["offset"]) {
-      const Vec2 d = pair(n["offset"], join(key, "offset"));
-      return {base[0] + d[0], base[1] + d[1]};
+      spec.kind = PointSpec::Kind::offset;
+      spec.offset = pair(n["offset"], join(key, "offset"));
+      return {{base[0] + spec.offset[0], base[1] + spec.offset[1]}, spec};
     }
-    const GiNaC::ex l = expression(required(n, "length", key), join(key, "length"));
-    const GiNaC::ex a = expression(required(n, "angle", key), join(key, "angle"));
-    return {base[0] + l * GiNaC::sin(a), base[1] + l * GiNaC::cos(a)};
+    spec.kind = PointSpec::Kind::along;
+    spec.length = expression(required(n, "length", key), join(key, "length"));
+    spec.angle = expression(required(n, "angle", key), join(key, "angle"));
+    return {{base[0] + spec.length * GiNaC::sin(spec.angle), base[1] + spec.length * GiNaC::cos(spec.angle)}, spec};
   }
 
   Vec2 known_point(const YAML::Node& n, const std::string& key) {
@@ -192,7 +259,8 @@ class ModelReader : YamlReader {
       const auto name = kv.first.as<std::string>();
       const std::string key = join("points", name);
       check_unique(name, key, kv.first);
-      robot_.points.push_back({name, point_spec(kv.second, key)});
+      auto [position, spec] = point_spec(kv.second, key);
+      robot_.points.push_back({name, position, spec});
     }
   }
 
@@ -205,8 +273,8 @@ class ModelReader : YamlReader {
       check_unique(name, key, kv.first);
       const YAML::Node& b = kv.second;
       if (!b.IsMap()) fail(key, b, "expected {mass, com, [inertia, angle]}");
-      Body body{name,  expression(required(b, "mass", key), join(key, "mass")), 0,
-                false, point_spec(required(b, "com", key), join(key, "com")),   0};
+      auto [com, com_spec] = point_spec(required(b, "com", key), join(key, "com"));
+      Body body{name, expression(required(b, "mass", key), join(key, "mass")), 0, false, com, 0, com_spec};
       if (b["inertia"]) {
         body.inertia = expression(b["inertia"], join(key, "inertia"));
         body.angle = expression(required(b, "angle", key), join(key, "angle"));
@@ -222,9 +290,9 @@ class ModelReader : YamlReader {
 
   // A literal number given as a mass must be positive (symbols are checked
   // when a parameter file gives them values).
-  void check_positive_constant(const GiNaC::ex& e, const std::string& key, const YAML::Node& n) {
+  void check_positive_constant(const GiNaC::ex& e, const std::string& key, const YAML::Node& n, const std::string& what = "a mass") {
     if (GiNaC::is_a<GiNaC::numeric>(e) && !(GiNaC::ex_to<GiNaC::numeric>(e) > 0)) {
-      fail(key, n, "a mass must be positive, got " + to_text(e));
+      fail(key, n, what + " must be positive, got " + to_text(e));
     }
   }
 
@@ -273,6 +341,171 @@ class ModelReader : YamlReader {
       robot_.models.push_back(view);
       check_view_dependencies(robot_.models.back(), key, m);
     }
+  }
+
+  // ---- walking roles ---------------------------------------------------------
+  // True when e holds no coordinate, rate or acceleration (a parameter expression or a number).
+  [[nodiscard]] bool parameters_only(const GiNaC::ex& e) const {
+    return std::ranges::none_of(robot_.coordinates, [&](const Coordinate& c) { return e.has(c.q) || e.has(c.qd) || e.has(c.qdd); });
+  }
+  [[nodiscard]] bool has_rates(const GiNaC::ex& e) const {
+    return std::ranges::any_of(robot_.coordinates, [&](const Coordinate& c) { return e.has(c.qd) || e.has(c.qdd); });
+  }
+
+  GiNaC::ex parameter_expression(const YAML::Node& n, const std::string& key) {
+    const GiNaC::ex e = expression(n, key);
+    if (!parameters_only(e)) fail(key, n, "expected an expression in the parameters only, got " + to_text(e));
+    return e;
+  }
+
+  // contacts: {name: {point: P, shape: point} | {point: P, flat: {length, offset}} | {point: P, rolling: {radius, coordinate, length}}}
+  void read_contacts(const YAML::Node& n) {
+    if (!n.IsMap() || n.size() == 0) fail("contacts", n, "expected a mapping of contacts");
+    for (const auto& kv : n) {
+      const auto name = kv.first.as<std::string>();
+      const std::string key = join("contacts", name);
+      check_identifier(name, key, kv.first);  // contacts have names of their own (often their point's)
+      const YAML::Node& c = kv.second;
+      if (!c.IsMap()) fail(key, c, "expected {point: P, shape: point}, {point: P, flat: {...}} or {point: P, rolling: {...}}");
+      only_keys(c, {"point", "shape", "flat", "rolling", "doc"}, key);
+      Contact contact;
+      contact.name = name;
+      contact.point = scalar(c, "point", key);
+      if (!robot_.has_point(contact.point)) fail(join(key, "point"), c["point"], "unknown point '" + contact.point + "'");
+      const int shapes = (c["shape"] ? 1 : 0) + (c["flat"] ? 1 : 0) + (c["rolling"] ? 1 : 0);
+      if (shapes != 1)
+        fail(key, c, "a contact has one shape: 'shape: point', 'flat: {length, offset}' or 'rolling: {radius, coordinate, length}'");
+      if (c["shape"] && scalar(c, "shape", key) != "point") {
+        fail(join(key, "shape"), c["shape"], "'shape' names a point contact ('shape: point'); a sole is 'flat: {...}' or 'rolling: {...}'");
+      }
+      if (c["flat"]) read_flat(c["flat"], join(key, "flat"), contact);
+      if (c["rolling"]) read_rolling(c["rolling"], join(key, "rolling"), contact);
+      robot_.contacts.push_back(contact);
+    }
+  }
+
+  void read_flat(const YAML::Node& n, const std::string& key, Contact& contact) {
+    if (!n.IsMap()) fail(key, n, "expected {length: L, offset: o}");
+    only_keys(n, {"length", "offset"}, key);
+    contact.shape = ContactShape::flat;
+    contact.length = parameter_expression(required(n, "length", key), join(key, "length"));
+    check_positive_constant(contact.length, join(key, "length"), n["length"], "a sole's length");
+    if (n["offset"]) contact.offset = parameter_expression(n["offset"], join(key, "offset"));
+  }
+
+  // The rolling foot (d = R theta): the coordinate d must have a derived angle d / radius.
+  void read_rolling(const YAML::Node& n, const std::string& key, Contact& contact) {
+    if (!n.IsMap()) fail(key, n, "expected {radius: R, coordinate: d, length: L}");
+    only_keys(n, {"radius", "coordinate", "length"}, key);
+    contact.shape = ContactShape::rolling;
+    contact.radius = parameter_expression(required(n, "radius", key), join(key, "radius"));
+    contact.length = parameter_expression(required(n, "length", key), join(key, "length"));
+    check_positive_constant(contact.length, join(key, "length"), n["length"], "a sole's length");
+    contact.coordinate = scalar(n, "coordinate", key);
+    if (!robot_.has_coordinate(contact.coordinate) || robot_.coordinate(contact.coordinate).is_angle) {
+      fail(join(key, "coordinate"), n["coordinate"], "'" + contact.coordinate + "' is not a length coordinate");
+    }
+    const GiNaC::symbol& d = robot_.coordinate(contact.coordinate).q;
+    const bool rolls = std::ranges::any_of(robot_.derived_angles, [&](const DerivedAngle& a) {
+      return a.coordinate == contact.coordinate && (a.definition * contact.radius - d).normal().is_zero();
+    });
+    if (!rolls) {
+      fail(join(key, "coordinate"), n["coordinate"],
+           "no derived angle is " + contact.coordinate + "/(" + to_text(contact.radius) + "): rolling needs d = radius * theta");
+    }
+  }
+
+  // legs: {stance: C, swing: C, swap: {coordinate: +-coordinate + offset, ...}}
+  void read_legs(const YAML::Node& n) {
+    if (!n.IsMap()) fail("legs", n, "expected {stance, swing, swap}");
+    only_keys(n, {"stance", "swing", "swap"}, "legs");
+    Legs legs{scalar(n, "stance", "legs"), scalar(n, "swing", "legs"), {}};
+    for (const char* role : {"stance", "swing"}) {
+      const std::string name = n[role].as<std::string>();
+      if (std::ranges::none_of(robot_.contacts, [&](const Contact& c) { return c.name == name; })) {
+        fail(join("legs", role), n[role], "'" + name + "' is not a contact");
+      }
+    }
+    if (legs.stance == legs.swing) fail("legs.swing", n["swing"], "the swing contact must differ from the stance contact");
+    const YAML::Node swap = required(n, "swap", "legs");
+    if (!swap.IsMap()) fail("legs.swap", swap, "expected a mapping coordinate: expression, one per coordinate");
+    std::set<std::string> sources;
+    for (const Coordinate& target : robot_.coordinates) {
+      const std::string key = join("legs.swap", target.name);
+      if (!swap[target.name]) fail("legs.swap", swap, "no entry for coordinate '" + target.name + "' (the swap maps every coordinate)");
+      legs.swap.push_back(swap_entry(swap[target.name], key, target.name));
+      if (!sources.insert(legs.swap.back().source).second) {
+        fail(key, swap[target.name],
+             "'" + legs.swap.back().source + "' is already the source of another coordinate: the swap is a permutation");
+      }
+    }
+    if (swap.size() != robot_.coordinates.size()) fail("legs.swap", swap, "an entry for something that is not a coordinate");
+    robot_.legs = legs;
+  }
+
+  SwapEntry swap_entry(const YAML::Node& n, const std::string& key, const std::string& target) {
+    const GiNaC::ex e = expression(n, key);
+    SwapEntry entry{target, "", 1, 0};
+    for (const Coordinate& c : robot_.coordinates) {
+      const GiNaC::ex k = e.diff(c.q);
+      if (k.is_zero()) continue;
+      if (!entry.source.empty() || !(k == 1 || k == -1)) {
+        fail(key, n, "expected +-coordinate + offset (a permutation with signs or offsets), got " + to_text(e));
+      }
+      entry.source = c.name;
+      entry.sign = k == 1 ? 1 : -1;
+    }
+    if (entry.source.empty()) fail(key, n, "names no coordinate: expected +-coordinate + offset");
+    entry.offset = (e - entry.sign * robot_.coordinate(entry.source).q).expand();
+    if (!parameters_only(entry.offset)) fail(key, n, "the offset must be an expression in the parameters, got " + to_text(entry.offset));
+    return entry;
+  }
+
+  void read_actuated(const YAML::Node& n) {
+    const std::vector<std::string> names = name_list(n, "actuated");
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (!robot_.has_coordinate(names[i])) fail("actuated", n[i], "unknown coordinate '" + names[i] + "'");
+      if (std::count(names.begin(), names.end(), names[i]) > 1) fail("actuated", n[i], "'" + names[i] + "' is listed twice");
+    }
+    for (const Coordinate& c : robot_.coordinates) {
+      if (std::ranges::find(names, c.name) != names.end()) robot_.actuated.push_back(c.name);
+    }
+  }
+
+  // {name: "a >= b"} or {name: {holds: "a <= b", doc: ...}}: value = a - b (or b - a) >= 0.
+  std::vector<Inequality> inequalities(const YAML::Node& n, const std::string& section, bool coordinates_allowed) {
+    if (!n.IsMap()) fail(section, n, "expected a mapping name: \"expression >= expression\"");
+    std::vector<Inequality> out;
+    for (const auto& kv : n) {
+      const auto name = kv.first.as<std::string>();
+      const std::string key = join(section, name);
+      check_identifier(name, key, kv.first);
+      const YAML::Node text_node = kv.second.IsMap() ? required(kv.second, "holds", key) : kv.second;
+      if (kv.second.IsMap()) only_keys(kv.second, {"holds", "doc"}, key);
+      if (!text_node.IsScalar()) fail(key, text_node, "expected \"expression >= expression\" or \"expression <= expression\"");
+      const auto text = text_node.as<std::string>();
+      const size_t ge = text.find(">="), le = text.find("<=");
+      if ((ge == std::string::npos) == (le == std::string::npos) ||
+          text.find(ge != std::string::npos ? ">=" : "<=", std::min(ge, le) + 2) != std::string::npos) {
+        fail(key, text_node, "expected one '>=' or '<=' between two expressions, got '" + text + "'");
+      }
+      const size_t at = std::min(ge, le);
+      const GiNaC::ex lhs = expression_text(text.substr(0, at), key, text_node), rhs = expression_text(text.substr(at + 2), key, text_node);
+      const GiNaC::ex value = (ge != std::string::npos ? lhs - rhs : rhs - lhs);
+      if (has_rates(value)) fail(key, text_node, "a limit is on positions: no rates or accelerations");
+      if (!coordinates_allowed && !parameters_only(value)) fail(key, text_node, "a parameter constraint names parameters only");
+      if (coordinates_allowed && parameters_only(value))
+        fail(key, text_node, "a limit names a coordinate (a parameter-only one belongs in parameter_constraints)");
+      const std::string doc = kv.second.IsMap() && kv.second["doc"] ? kv.second["doc"].as<std::string>() : "";
+      out.push_back({name, value, text, doc});
+    }
+    return out;
+  }
+
+  // An expression given as part of a node's text (one side of an inequality).
+  GiNaC::ex expression_text(const std::string& text, const std::string& key, const YAML::Node& n) {
+    if (text.size() > kMaxExpressionLength || nesting(text) > kMaxExpressionDepth) fail(key, n, "the expression is too long or too deep");
+    return parse_expression(exact_decimals(text), table_, {file(), key, n.Mark().line + 1});
   }
 
   [[nodiscard]] bool is_coordinate(const std::string& name) const {

@@ -23,6 +23,18 @@ const char* to_string(ParameterKind kind) {
 
 bool must_be_positive(ParameterKind kind) { return kind != ParameterKind::angle; }
 
+const char* to_string(ContactShape shape) {
+  switch (shape) {
+    case ContactShape::point:
+      return "point";
+    case ContactShape::flat:
+      return "flat";
+    case ContactShape::rolling:
+      return "rolling";
+  }
+  return "?";
+}
+
 namespace {
 template <class T>
 const T& find_named(const std::vector<T>& items, const std::string& name, const char* what) {
@@ -37,9 +49,18 @@ const Coordinate& RobotDescription::coordinate(const std::string& n) const { ret
 const Body& RobotDescription::body(const std::string& n) const { return find_named(bodies, n, "body"); }
 const NamedPoint& RobotDescription::point(const std::string& n) const { return find_named(points, n, "point"); }
 const ModelView& RobotDescription::model(const std::string& n) const { return find_named(models, n, "model"); }
+const Contact& RobotDescription::contact(const std::string& n) const { return find_named(contacts, n, "contact"); }
 
 bool RobotDescription::has_parameter(const std::string& n) const {
   return std::any_of(parameters.begin(), parameters.end(), [&](const Parameter& p) { return p.name == n; });
+}
+
+bool RobotDescription::has_coordinate(const std::string& n) const {
+  return std::any_of(coordinates.begin(), coordinates.end(), [&](const Coordinate& c) { return c.name == n; });
+}
+
+bool RobotDescription::has_point(const std::string& n) const {
+  return std::any_of(points.begin(), points.end(), [&](const NamedPoint& p) { return p.name == n; });
 }
 
 GiNaC::symtab RobotDescription::symbols() const {

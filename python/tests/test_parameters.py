@@ -22,7 +22,7 @@ def test_every_digit_of_a_dict_value_reaches_the_reader(robot_dict):
         ({"m3": -12.0}, ["parameters dict", "'m3'", "positive"]),
         ({"l2": "long"}, ["'l2'", "number"]),
         ({"mass": 3.0}, ["'mass'", "unknown"]),
-        ({"b1": 0.5}, ["'b1'", "beyond the link's end"]),
+        ({"b1": 0.5}, ["'b1'", "b1 <= l1 does not hold"]),
         ({"beta": 2.0}, ["'beta'", "angle"]),
     ],
 )

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "bipedgen/paper_biped/parameters.hpp"
 
@@ -19,8 +21,8 @@ inline constexpr int kDof = 5;
 inline constexpr int kBodies = 7;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1L", "th2L", "th3", "d1R", "th2R"};
 inline constexpr const char* kBodyNames[kBodies] = {"shankL", "thighL", "hipmass", "torso", "thighR", "shankR", "footR"};
-inline constexpr int kPoints = 6;
-inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip", "kneeR", "aR", "soleR"};
+inline constexpr int kPoints = 7;
+inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip", "kneeR", "aR", "soleR", "soleL"};
 
 /// Index of each coordinate in q (coordinate::name).
 namespace coordinate {
@@ -32,7 +34,7 @@ enum Index : int { shankL = 0, thighL = 1, hipmass = 2, torso = 3, thighR = 4, s
 }  // namespace body
 /// Index of each point's column in kPointNames order (point::name).
 namespace point {
-enum Index : int { aL = 0, kneeL = 1, hip = 2, kneeR = 3, aR = 4, soleR = 5 };
+enum Index : int { aL = 0, kneeL = 1, hip = 2, kneeR = 3, aR = 4, soleR = 5, soleL = 6 };
 }  // namespace point
 
 template <class S> using Vector = Eigen::Matrix<S, kDof, 1>;
@@ -41,6 +43,22 @@ template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
 template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
+
+/// The contacts that move with this model (model file order) and their shapes (point, flat, rolling).
+inline constexpr int kContacts = 2;
+inline constexpr std::array<const char*, kContacts> kContactNames = {"soleL", "soleR"};
+inline constexpr std::array<const char*, kContacts> kContactShapes = {"rolling", "rolling"};
+/// The joint limits in this model's coordinates: limits(q) >= 0.
+inline constexpr int kLimits = 2;
+inline constexpr std::array<const char*, kLimits> kLimitNames = {"knee_flexion_L", "knee_flexion_R"};
+/// The coordinates with a motor, as indices into q (the actuation matrix's columns).
+inline constexpr int kActuated = 5;
+inline constexpr std::array<int, kActuated> kActuatedCoordinates = {0, 1, 2, 3, 4};
+template <class S> using ContactPoints = Eigen::Matrix<S, 2, kContacts>;
+template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>;
+/// The leg swap at touch-down: the next step starts at q_next(i) = kSwapSign[i] * q(kSwapSource[i]) + swap_offsets(p)(i).
+inline constexpr std::array<int, kDof> kSwapSource = {3, 4, 2, 0, 1};
+inline constexpr std::array<int, kDof> kSwapSign = {1, 1, 1, 1, 1};
 
 /// The balance coordinate of zmp_split, and its monomials: exponents of (sin, cos, rate, acceleration).
 inline constexpr int kBalanceCoordinate = 2;
@@ -208,13 +226,13 @@ struct Constants {
   S k155;  // 2*b2*l1*m2 - 2*l1*l2*m0 - 2*l1*l2*m1 - 2*l1*l2*m2
   S k156;  // 2*R*b2*m2 - 2*R*l2*m1 - 2*R*l2*m2
   S k157;  // -l1/R
-  S k158;  // -l1/R^2
-  S k159;  // l1/R^3
-  S k160;  // -l1/R^3
-  S k161;  // 2*l1/R^2
-  S k162;  // -2*l1/R^2
-  S k163;  // 2*l2
-  S k164;  // -2*l2
+  S k158;  // l1/R^3
+  S k159;  // -l1/R^3
+  S k160;  // 2*l1/R^2
+  S k161;  // -2*l1/R^2
+  S k162;  // 2*l2
+  S k163;  // -2*l2
+  S k164;  // -l1/R^2
 };
 
 /// The constants for one set of parameters.
@@ -613,13 +631,13 @@ Constants<S> constants(const Params<S>& p) {
   k.k155 = t153 + t224 - t161;
   k.k156 = t225 + -t227 - t228;
   k.k157 = t210;
-  k.k158 = t211;
-  k.k159 = t229;
-  k.k160 = -t229;
-  k.k161 = t230;
-  k.k162 = -t230;
-  k.k163 = t165;
-  k.k164 = -t165;
+  k.k158 = t229;
+  k.k159 = -t229;
+  k.k160 = t230;
+  k.k161 = -t230;
+  k.k162 = t165;
+  k.k163 = -t165;
+  k.k164 = t211;
   return k;
 }
 
@@ -1201,6 +1219,8 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   out(1, 4) = t16 + t13 - t21 - t19;
   out(0, 5) = t14 + t10 + q(0) - q(3) - t20 - t18;
   out(1, 5) = t16 + t12 - t21 - t19;
+  out(0, 6) = S(0);
+  out(1, 6) = S(0);
   return out;
 }
 
@@ -1591,6 +1611,216 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   return out;
 }
 
+/// Positions of the contacts (columns in kContactNames order).
+/// Operations: 10 add/sub, 10 mul, 0 div, 8 sin/cos (28 in all).
+template <class S>
+ContactPoints<S> contact_positions(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  ContactPoints<S> out;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = sin(t0);
+  const S t2 = sin(q(1));
+  const S t3 = sin(q(4));
+  const S t4 = k.k1 + k.k0 * q(3);
+  const S t5 = sin(t4);
+  const S t6 = cos(t0);
+  const S t7 = cos(q(1));
+  const S t8 = cos(q(4));
+  const S t9 = cos(t4);
+  out(0, 0) = S(0);
+  out(1, 0) = S(0);
+  out(0, 1) = t1 * k.k100 + t2 * k.k102 + q(0) - q(3) - t3 * k.k102 - t5 * k.k100;
+  out(1, 1) = t6 * k.k100 + t7 * k.k102 - t8 * k.k102 - t9 * k.k100;
+  return out;
+}
+
+/// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y.
+/// Operations: 4 add/sub, 10 mul, 0 div, 8 sin/cos (22 in all).
+template <class S>
+ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  ContactJacobian<S> out;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = cos(q(1));
+  const S t3 = k.k1 + k.k0 * q(3);
+  const S t4 = cos(t3);
+  const S t5 = cos(q(4));
+  const S t6 = sin(t0);
+  const S t7 = sin(q(1));
+  const S t8 = sin(t3);
+  const S t9 = sin(q(4));
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = S(0);
+  out(1, 4) = S(0);
+  out(2, 0) = t1 * k.k109 + S(1);
+  out(2, 1) = t2 * k.k102;
+  out(2, 2) = S(0);
+  out(2, 3) = t4 * k.k157 - S(1);
+  out(2, 4) = t5 * k.k112;
+  out(3, 0) = t6 * k.k157;
+  out(3, 1) = t7 * k.k112;
+  out(3, 2) = S(0);
+  out(3, 3) = t8 * k.k109;
+  out(3, 4) = t9 * k.k102;
+  return out;
+}
+
+/// J'(q, q') q' of the contacts (rows as contact_jacobians).
+/// Operations: 8 add/sub, 22 mul, 0 div, 8 sin/cos (38 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 2 * kContacts, 1> out;
+  const S t0 = k.k1 + k.k0 * q(3);
+  const S t1 = sin(t0);
+  const S t2 = sin(q(4));
+  const S t3 = sin(q(1));
+  const S t4 = q(0) * k.k0 + k.k1;
+  const S t5 = sin(t4);
+  const S t6 = cos(t0);
+  const S t7 = cos(q(4));
+  const S t8 = cos(q(1));
+  const S t9 = cos(t4);
+  const S t10 = qd(3) * qd(3);
+  const S t11 = qd(4) * qd(4);
+  const S t12 = qd(1) * qd(1);
+  const S t13 = qd(0) * qd(0);
+  out(0) = S(0);
+  out(1) = S(0);
+  out(2) = t1 * k.k110 * t10 + t2 * k.k102 * t11 - t3 * k.k102 * t12 - t5 * k.k110 * t13;
+  out(3) = t10 * t6 * k.k110 + t11 * t7 * k.k102 - t12 * t8 * k.k102 - t13 * t9 * k.k110;
+  return out;
+}
+
+/// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order.
+/// Operations: 12 add/sub, 61 mul, 0 div, 8 sin/cos (81 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(1));
+  const S t5 = k.k1 + k.k0 * q(3);
+  const S t6 = cos(t5);
+  const S t7 = sin(t5);
+  const S t8 = cos(q(4));
+  const S t9 = sin(q(4));
+  const S t10 = qd(0) * qd(0);
+  const S t11 = qd(1) * qd(1);
+  const S t12 = qd(3) * qd(3);
+  const S t13 = qd(4) * qd(4);
+  const S t14 = t9 * k.k102;
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(0, 5) = S(0);
+  out(0, 6) = S(0);
+  out(0, 7) = S(0);
+  out(0, 8) = S(0);
+  out(0, 9) = S(0);
+  out(0, 10) = S(0);
+  out(0, 11) = S(0);
+  out(0, 12) = S(0);
+  out(0, 13) = S(0);
+  out(0, 14) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = S(0);
+  out(1, 4) = S(0);
+  out(1, 5) = S(0);
+  out(1, 6) = S(0);
+  out(1, 7) = S(0);
+  out(1, 8) = S(0);
+  out(1, 9) = S(0);
+  out(1, 10) = S(0);
+  out(1, 11) = S(0);
+  out(1, 12) = S(0);
+  out(1, 13) = S(0);
+  out(1, 14) = S(0);
+  out(2, 0) = t10 * t1 * k.k159 - k.k110 * t2 * qdd(0);
+  out(2, 1) = t11 * t3 * k.k112 - k.k102 * t4 * qdd(1);
+  out(2, 2) = S(0);
+  out(2, 3) = t6 * k.k158 * t12 + k.k110 * t7 * qdd(3);
+  out(2, 4) = t8 * k.k102 * t13 + k.k102 * t9 * qdd(4);
+  out(2, 5) = t2 * qd(0) * k.k161;
+  out(2, 6) = t4 * qd(1) * k.k163;
+  out(2, 7) = S(0);
+  out(2, 8) = k.k160 * t7 * qd(3);
+  out(2, 9) = k.k162 * t9 * qd(4);
+  out(2, 10) = t1 * k.k109 + S(1);
+  out(2, 11) = t3 * k.k102;
+  out(2, 12) = S(0);
+  out(2, 13) = t6 * k.k157 - S(1);
+  out(2, 14) = t8 * k.k112;
+  out(3, 0) = t10 * t2 * k.k158 - k.k110 * t1 * qdd(0);
+  out(3, 1) = t11 * t4 * k.k102 - k.k102 * t3 * qdd(1);
+  out(3, 2) = S(0);
+  out(3, 3) = k.k110 * t6 * qdd(3) - t12 * t7 * k.k158;
+  out(3, 4) = k.k102 * t8 * qdd(4) - t13 * t14;
+  out(3, 5) = k.k161 * t1 * qd(0);
+  out(3, 6) = k.k163 * t3 * qd(1);
+  out(3, 7) = S(0);
+  out(3, 8) = k.k160 * t6 * qd(3);
+  out(3, 9) = k.k162 * t8 * qd(4);
+  out(3, 10) = t2 * k.k157;
+  out(3, 11) = t4 * k.k112;
+  out(3, 12) = S(0);
+  out(3, 13) = t7 * k.k109;
+  out(3, 14) = t14;
+  return out;
+}
+
+/// The limits' values (kLimitNames order); each must stay >= 0.
+/// Operations: 4 add/sub, 2 mul, 0 div, 0 sin/cos (6 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, kLimits, 1> out;
+  out(0) = q(0) * k.k0 + k.k1 - q(1);
+  out(1) = k.k0 * q(3) + k.k1 - q(4);
+  return out;
+}
+
+/// Jacobian of limits(q).
+/// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, kLimits, kDof> out;
+  const S t0 = -S(1);
+  out(0, 0) = k.k0;
+  out(0, 1) = t0;
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = k.k0;
+  out(1, 4) = t0;
+  return out;
+}
+
 /// Position of point soleR (double support: it stays on the ground).
 /// Operations: 10 add/sub, 10 mul, 0 div, 8 sin/cos (28 in all).
 template <class S>
@@ -1686,12 +1916,12 @@ PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Vector<S>&
   const S t7 = cos(q(1));
   const S t8 = cos(t3);
   const S t9 = cos(q(4));
-  out(0, 0) = t1 * qd(0) * k.k158;
+  out(0, 0) = t1 * qd(0) * k.k164;
   out(0, 1) = t2 * qd(1) * k.k112;
   out(0, 2) = S(0);
   out(0, 3) = k.k110 * t4 * qd(3);
   out(0, 4) = k.k102 * t5 * qd(4);
-  out(1, 0) = k.k158 * t6 * qd(0);
+  out(1, 0) = k.k164 * t6 * qd(0);
   out(1, 1) = k.k112 * t7 * qd(1);
   out(1, 2) = S(0);
   out(1, 3) = k.k110 * t8 * qd(3);
@@ -1721,31 +1951,31 @@ Eigen::Matrix<S, 2, 3 * kDof> soleR_acceleration_jacobian(const Constants<S>& k,
   const S t12 = qd(3) * qd(3);
   const S t13 = qd(4) * qd(4);
   const S t14 = t9 * k.k102;
-  out(0, 0) = t10 * t1 * k.k160 - k.k110 * t2 * qdd(0);
+  out(0, 0) = t10 * t1 * k.k159 - k.k110 * t2 * qdd(0);
   out(0, 1) = t11 * t3 * k.k112 - k.k102 * t4 * qdd(1);
   out(0, 2) = S(0);
-  out(0, 3) = t6 * k.k159 * t12 + k.k110 * t7 * qdd(3);
+  out(0, 3) = t6 * k.k158 * t12 + k.k110 * t7 * qdd(3);
   out(0, 4) = t8 * k.k102 * t13 + k.k102 * t9 * qdd(4);
-  out(0, 5) = t2 * qd(0) * k.k162;
-  out(0, 6) = t4 * qd(1) * k.k164;
+  out(0, 5) = t2 * qd(0) * k.k161;
+  out(0, 6) = t4 * qd(1) * k.k163;
   out(0, 7) = S(0);
-  out(0, 8) = k.k161 * t7 * qd(3);
-  out(0, 9) = k.k163 * t9 * qd(4);
+  out(0, 8) = k.k160 * t7 * qd(3);
+  out(0, 9) = k.k162 * t9 * qd(4);
   out(0, 10) = t1 * k.k109 + S(1);
   out(0, 11) = t3 * k.k102;
   out(0, 12) = S(0);
   out(0, 13) = t6 * k.k157 - S(1);
   out(0, 14) = t8 * k.k112;
-  out(1, 0) = t10 * t2 * k.k159 - k.k110 * t1 * qdd(0);
+  out(1, 0) = t10 * t2 * k.k158 - k.k110 * t1 * qdd(0);
   out(1, 1) = t11 * t4 * k.k102 - k.k102 * t3 * qdd(1);
   out(1, 2) = S(0);
-  out(1, 3) = k.k110 * t6 * qdd(3) - t12 * t7 * k.k159;
+  out(1, 3) = k.k110 * t6 * qdd(3) - t12 * t7 * k.k158;
   out(1, 4) = k.k102 * t8 * qdd(4) - t13 * t14;
-  out(1, 5) = k.k162 * t1 * qd(0);
-  out(1, 6) = k.k164 * t3 * qd(1);
+  out(1, 5) = k.k161 * t1 * qd(0);
+  out(1, 6) = k.k163 * t3 * qd(1);
   out(1, 7) = S(0);
-  out(1, 8) = k.k161 * t6 * qd(3);
-  out(1, 9) = k.k163 * t8 * qd(4);
+  out(1, 8) = k.k160 * t6 * qd(3);
+  out(1, 9) = k.k162 * t8 * qd(4);
   out(1, 10) = t2 * k.k157;
   out(1, 11) = t4 * k.k112;
   out(1, 12) = S(0);
@@ -2335,6 +2565,8 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
   out(1, 4) = t6 + t3 - t11 - t9;
   out(0, 5) = t4 + t0 + q(0) - q(3) - t10 - t8;
   out(1, 5) = t6 + t2 - t11 - t9;
+  out(0, 6) = S(0);
+  out(1, 6) = S(0);
   return out;
 }
 
@@ -2701,6 +2933,196 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   return out;
 }
 
+/// Positions of the contacts (columns in kContactNames order). (The sines and cosines from trig(k, q).)
+/// Operations: 8 add/sub, 8 mul, 0 div, 0 sin/cos (16 in all).
+template <class S>
+ContactPoints<S> contact_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  ContactPoints<S> out;
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
+  const S s_th2L = tr.s[2];
+  const S c_th2L = tr.c[2];
+  const S s_th2R = tr.s[4];
+  const S c_th2R = tr.c[4];
+  out(0, 0) = S(0);
+  out(1, 0) = S(0);
+  out(0, 1) = s_shankL * k.k100 + s_th2L * k.k102 + q(0) - q(3) - s_th2R * k.k102 - s_shankR * k.k100;
+  out(1, 1) = c_shankL * k.k100 + c_th2L * k.k102 - c_th2R * k.k102 - c_shankR * k.k100;
+  return out;
+}
+
+/// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y. (The sines and cosines from trig(k, q).)
+/// Operations: 2 add/sub, 8 mul, 0 div, 0 sin/cos (10 in all).
+template <class S>
+ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  ContactJacobian<S> out;
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
+  const S s_th2L = tr.s[2];
+  const S c_th2L = tr.c[2];
+  const S s_th2R = tr.s[4];
+  const S c_th2R = tr.c[4];
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = S(0);
+  out(1, 4) = S(0);
+  out(2, 0) = c_shankL * k.k109 + S(1);
+  out(2, 1) = c_th2L * k.k102;
+  out(2, 2) = S(0);
+  out(2, 3) = c_shankR * k.k157 - S(1);
+  out(2, 4) = c_th2R * k.k112;
+  out(3, 0) = s_shankL * k.k157;
+  out(3, 1) = s_th2L * k.k112;
+  out(3, 2) = S(0);
+  out(3, 3) = s_shankR * k.k109;
+  out(3, 4) = s_th2R * k.k102;
+  return out;
+}
+
+/// J'(q, q') q' of the contacts (rows as contact_jacobians). (The sines and cosines from trig(k, q).)
+/// Operations: 6 add/sub, 20 mul, 0 div, 0 sin/cos (26 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
+  Eigen::Matrix<S, 2 * kContacts, 1> out;
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
+  const S s_th2L = tr.s[2];
+  const S c_th2L = tr.c[2];
+  const S s_th2R = tr.s[4];
+  const S c_th2R = tr.c[4];
+  const S t0 = qd(3) * qd(3);
+  const S t1 = qd(4) * qd(4);
+  const S t2 = qd(1) * qd(1);
+  const S t3 = qd(0) * qd(0);
+  out(0) = S(0);
+  out(1) = S(0);
+  out(2) = s_shankR * k.k110 * t0 + s_th2R * k.k102 * t1 - s_th2L * k.k102 * t2 - s_shankL * k.k110 * t3;
+  out(3) = t0 * c_shankR * k.k110 + t1 * c_th2R * k.k102 - t2 * c_th2L * k.k102 - t3 * c_shankL * k.k110;
+  return out;
+}
+
+/// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
+/// Operations: 10 add/sub, 59 mul, 0 div, 0 sin/cos (69 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
+  const S s_shankL = tr.s[0];
+  const S c_shankL = tr.c[0];
+  const S s_shankR = tr.s[1];
+  const S c_shankR = tr.c[1];
+  const S s_th2L = tr.s[2];
+  const S c_th2L = tr.c[2];
+  const S s_th2R = tr.s[4];
+  const S c_th2R = tr.c[4];
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qd(1) * qd(1);
+  const S t2 = qd(3) * qd(3);
+  const S t3 = qd(4) * qd(4);
+  const S t4 = s_th2R * k.k102;
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(0, 5) = S(0);
+  out(0, 6) = S(0);
+  out(0, 7) = S(0);
+  out(0, 8) = S(0);
+  out(0, 9) = S(0);
+  out(0, 10) = S(0);
+  out(0, 11) = S(0);
+  out(0, 12) = S(0);
+  out(0, 13) = S(0);
+  out(0, 14) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = S(0);
+  out(1, 4) = S(0);
+  out(1, 5) = S(0);
+  out(1, 6) = S(0);
+  out(1, 7) = S(0);
+  out(1, 8) = S(0);
+  out(1, 9) = S(0);
+  out(1, 10) = S(0);
+  out(1, 11) = S(0);
+  out(1, 12) = S(0);
+  out(1, 13) = S(0);
+  out(1, 14) = S(0);
+  out(2, 0) = t0 * c_shankL * k.k159 - k.k110 * s_shankL * qdd(0);
+  out(2, 1) = t1 * c_th2L * k.k112 - k.k102 * s_th2L * qdd(1);
+  out(2, 2) = S(0);
+  out(2, 3) = c_shankR * k.k158 * t2 + k.k110 * s_shankR * qdd(3);
+  out(2, 4) = c_th2R * k.k102 * t3 + k.k102 * s_th2R * qdd(4);
+  out(2, 5) = s_shankL * qd(0) * k.k161;
+  out(2, 6) = s_th2L * qd(1) * k.k163;
+  out(2, 7) = S(0);
+  out(2, 8) = k.k160 * s_shankR * qd(3);
+  out(2, 9) = k.k162 * s_th2R * qd(4);
+  out(2, 10) = c_shankL * k.k109 + S(1);
+  out(2, 11) = c_th2L * k.k102;
+  out(2, 12) = S(0);
+  out(2, 13) = c_shankR * k.k157 - S(1);
+  out(2, 14) = c_th2R * k.k112;
+  out(3, 0) = t0 * s_shankL * k.k158 - k.k110 * c_shankL * qdd(0);
+  out(3, 1) = t1 * s_th2L * k.k102 - k.k102 * c_th2L * qdd(1);
+  out(3, 2) = S(0);
+  out(3, 3) = k.k110 * c_shankR * qdd(3) - t2 * s_shankR * k.k158;
+  out(3, 4) = k.k102 * c_th2R * qdd(4) - t3 * t4;
+  out(3, 5) = k.k161 * c_shankL * qd(0);
+  out(3, 6) = k.k163 * c_th2L * qd(1);
+  out(3, 7) = S(0);
+  out(3, 8) = k.k160 * c_shankR * qd(3);
+  out(3, 9) = k.k162 * c_th2R * qd(4);
+  out(3, 10) = s_shankL * k.k157;
+  out(3, 11) = s_th2L * k.k112;
+  out(3, 12) = S(0);
+  out(3, 13) = s_shankR * k.k109;
+  out(3, 14) = t4;
+  return out;
+}
+
+/// The limits' values (kLimitNames order); each must stay >= 0. (The sines and cosines from trig(k, q).)
+/// Operations: 4 add/sub, 2 mul, 0 div, 0 sin/cos (6 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  Eigen::Matrix<S, kLimits, 1> out;
+  out(0) = q(0) * k.k0 + k.k1 - q(1);
+  out(1) = k.k0 * q(3) + k.k1 - q(4);
+  return out;
+}
+
+/// Jacobian of limits(q). (The sines and cosines from trig(k, q).)
+/// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  Eigen::Matrix<S, kLimits, kDof> out;
+  const S t0 = -S(1);
+  out(0, 0) = k.k0;
+  out(0, 1) = t0;
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = k.k0;
+  out(1, 4) = t0;
+  return out;
+}
+
 /// Position of point soleR (double support: it stays on the ground). (The sines and cosines from trig(k, q).)
 /// Operations: 8 add/sub, 8 mul, 0 div, 0 sin/cos (16 in all).
 template <class S>
@@ -2780,12 +3202,12 @@ PointJacobian<S> soleR_velocity_jacobian(const Constants<S>& k, const Trig<S>& t
   const S c_th2L = tr.c[2];
   const S s_th2R = tr.s[4];
   const S c_th2R = tr.c[4];
-  out(0, 0) = s_shankL * qd(0) * k.k158;
+  out(0, 0) = s_shankL * qd(0) * k.k164;
   out(0, 1) = s_th2L * qd(1) * k.k112;
   out(0, 2) = S(0);
   out(0, 3) = k.k110 * s_shankR * qd(3);
   out(0, 4) = k.k102 * s_th2R * qd(4);
-  out(1, 0) = k.k158 * c_shankL * qd(0);
+  out(1, 0) = k.k164 * c_shankL * qd(0);
   out(1, 1) = k.k112 * c_th2L * qd(1);
   out(1, 2) = S(0);
   out(1, 3) = k.k110 * c_shankR * qd(3);
@@ -2811,31 +3233,31 @@ Eigen::Matrix<S, 2, 3 * kDof> soleR_acceleration_jacobian(const Constants<S>& k,
   const S t2 = qd(3) * qd(3);
   const S t3 = qd(4) * qd(4);
   const S t4 = s_th2R * k.k102;
-  out(0, 0) = t0 * c_shankL * k.k160 - k.k110 * s_shankL * qdd(0);
+  out(0, 0) = t0 * c_shankL * k.k159 - k.k110 * s_shankL * qdd(0);
   out(0, 1) = t1 * c_th2L * k.k112 - k.k102 * s_th2L * qdd(1);
   out(0, 2) = S(0);
-  out(0, 3) = c_shankR * k.k159 * t2 + k.k110 * s_shankR * qdd(3);
+  out(0, 3) = c_shankR * k.k158 * t2 + k.k110 * s_shankR * qdd(3);
   out(0, 4) = c_th2R * k.k102 * t3 + k.k102 * s_th2R * qdd(4);
-  out(0, 5) = s_shankL * qd(0) * k.k162;
-  out(0, 6) = s_th2L * qd(1) * k.k164;
+  out(0, 5) = s_shankL * qd(0) * k.k161;
+  out(0, 6) = s_th2L * qd(1) * k.k163;
   out(0, 7) = S(0);
-  out(0, 8) = k.k161 * s_shankR * qd(3);
-  out(0, 9) = k.k163 * s_th2R * qd(4);
+  out(0, 8) = k.k160 * s_shankR * qd(3);
+  out(0, 9) = k.k162 * s_th2R * qd(4);
   out(0, 10) = c_shankL * k.k109 + S(1);
   out(0, 11) = c_th2L * k.k102;
   out(0, 12) = S(0);
   out(0, 13) = c_shankR * k.k157 - S(1);
   out(0, 14) = c_th2R * k.k112;
-  out(1, 0) = t0 * s_shankL * k.k159 - k.k110 * c_shankL * qdd(0);
+  out(1, 0) = t0 * s_shankL * k.k158 - k.k110 * c_shankL * qdd(0);
   out(1, 1) = t1 * s_th2L * k.k102 - k.k102 * c_th2L * qdd(1);
   out(1, 2) = S(0);
-  out(1, 3) = k.k110 * c_shankR * qdd(3) - t2 * s_shankR * k.k159;
+  out(1, 3) = k.k110 * c_shankR * qdd(3) - t2 * s_shankR * k.k158;
   out(1, 4) = k.k102 * c_th2R * qdd(4) - t3 * t4;
-  out(1, 5) = k.k162 * c_shankL * qd(0);
-  out(1, 6) = k.k164 * c_th2L * qd(1);
+  out(1, 5) = k.k161 * c_shankL * qd(0);
+  out(1, 6) = k.k163 * c_th2L * qd(1);
   out(1, 7) = S(0);
-  out(1, 8) = k.k161 * c_shankR * qd(3);
-  out(1, 9) = k.k163 * c_th2R * qd(4);
+  out(1, 8) = k.k160 * c_shankR * qd(3);
+  out(1, 9) = k.k162 * c_th2R * qd(4);
   out(1, 10) = s_shankL * k.k157;
   out(1, 11) = s_th2L * k.k112;
   out(1, 12) = S(0);
@@ -2855,6 +3277,217 @@ Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
   out(4) = p.m2;  // thighR
   out(5) = p.m1;  // shankR
   out(6) = p.m0;  // footR
+  return out;
+}
+
+/// The actuation matrix B (generalised forces B u for the motors' torques u, kActuatedCoordinates order).
+template <class S>
+Eigen::Matrix<S, kDof, kActuated> actuation_matrix() {
+  Eigen::Matrix<S, kDof, kActuated> out = Eigen::Matrix<S, kDof, kActuated>::Zero();
+  for (int j = 0; j < kActuated; ++j) out(kActuatedCoordinates[static_cast<size_t>(j)], j) = S(1);
+  return out;
+}
+
+/// The swap's offsets (parameters only).
+template <class S>
+Vector<S> swap_offsets([[maybe_unused]] const Params<S>& p) {
+  Vector<S> out;
+  out(0) = S(0);  // d1L
+  out(1) = S(0);  // th2L
+  out(2) = S(0);  // th3
+  out(3) = S(0);  // d1R
+  out(4) = S(0);  // th2R
+  return out;
+}
+
+/// The next step's start from the state at touch-down: q and q' through the leg swap.
+template <class S>
+void swap_legs(const Params<S>& p, const Vector<S>& q, const Vector<S>& qd, Vector<S>& q_next, Vector<S>& qd_next) {
+  const Vector<S> offsets = swap_offsets(p);
+  for (int i = 0; i < kDof; ++i) {
+    const auto at = static_cast<size_t>(i);
+    q_next(i) = S(kSwapSign[at]) * q(kSwapSource[at]) + offsets(i);
+    qd_next(i) = S(kSwapSign[at]) * qd(kSwapSource[at]);
+  }
+}
+
+/// MuJoCo's joints in this model's MJCF, in qpos order: qpos = A q + b, qvel = A q'.
+inline constexpr int kQpos = 8;
+inline constexpr std::array<const char*, kQpos> kQposNames = {"aL_x", "shankL_link_hinge", "thighL_link_hinge", "torso_link_hinge", "thighR_link_hinge", "shankR_link_hinge", "soleR_hinge", "soleR_x"};
+
+/// qpos = A q + b for one set of parameters.
+inline void qpos_map([[maybe_unused]] const Params<double>& p, Eigen::Matrix<double, kQpos, kDof>& A, Eigen::Matrix<double, kQpos, 1>& b) {
+  using S = double;
+  A.setZero();
+  b.setZero();
+  A(0, 0) = S(1);
+  A(1, 0) = (S(1) / (p.R));
+  b(1) = p.beta;
+  A(2, 0) = ((-S(1)) * (S(1) / (p.R)));
+  A(2, 1) = S(1);
+  b(2) = ((-S(1)) * p.beta);
+  A(3, 1) = (-S(1));
+  A(3, 2) = S(1);
+  A(4, 1) = (-S(1));
+  A(4, 4) = S(1);
+  A(5, 3) = (S(1) / (p.R));
+  A(5, 4) = (-S(1));
+  b(5) = p.beta;
+  A(6, 3) = ((-S(1)) * (S(1) / (p.R)));
+  b(6) = ((-S(1)) * p.beta);
+  A(7, 3) = (-S(1));
+}
+
+/// A number as MJCF text: 17 significant digits, so that MuJoCo reads back the same double.
+inline std::string mjcf_number(double v) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.17g", v);
+  return text.data();
+}
+
+/// The MJCF of this model (its base fixed at the origin; the rows of qpos_map beyond its rank as equalities) for one set of parameters.
+inline std::string mjcf(const Params<double>& p) {
+  using S = double;
+  std::string out;
+  out += R"mjcf(<mujoco model="paper_biped.full_ss">
+  <compiler angle="radian" inertiafromgeom="false" boundmass="1e-15" boundinertia="1e-15"/>
+  <option gravity="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.g));
+  out += R"mjcf(" timestep="0.0005"/>
+  <default><geom contype="0" conaffinity="0" rgba="0.3 0.5 0.8 1"/></default>
+  <worldbody>
+    <geom name="soleL" type="box" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 0.01"/>
+    <body name="aL" pos="0 0 0">
+      <joint name="aL_x" type="slide" axis="1 0 0"/>
+      <body name="shankL_link" pos="0 0 )mjcf";
+  out += mjcf_number(p.R);
+  out += R"mjcf(">
+        <joint name="shankL_link_hinge" type="hinge" axis="0 1 0"/>
+        <body name="shankL" pos="0 0 )mjcf";
+  out += mjcf_number(p.b1);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m1);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf("/></body>
+        <body name="thighL_link" pos="0 0 )mjcf";
+  out += mjcf_number(p.l1);
+  out += R"mjcf(">
+          <joint name="thighL_link_hinge" type="hinge" axis="0 1 0"/>
+          <body name="thighL" pos="0 0 )mjcf";
+  out += mjcf_number(p.b2);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m2);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf("/></body>
+          <body name="hipmass" pos="0 0 )mjcf";
+  out += mjcf_number(p.l2);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m);
+  out += R"mjcf(" diaginertia="0 0 0"/></body>
+          <body name="torso_link" pos="0 0 )mjcf";
+  out += mjcf_number(p.l2);
+  out += R"mjcf(">
+            <joint name="torso_link_hinge" type="hinge" axis="0 1 0"/>
+            <body name="torso" pos="0 0 )mjcf";
+  out += mjcf_number(p.b3);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m3);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I3);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I3);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I3);
+  out += R"mjcf("/></body>
+          </body>
+          <body name="thighR_link" pos="0 0 )mjcf";
+  out += mjcf_number(p.l2);
+  out += R"mjcf(">
+            <joint name="thighR_link_hinge" type="hinge" axis="0 1 0"/>
+            <body name="thighR" pos="0 0 )mjcf";
+  out += mjcf_number((((-S(1)) * p.l2) + p.b2));
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m2);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf("/></body>
+            <body name="shankR_link" pos="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.l2));
+  out += R"mjcf(">
+              <joint name="shankR_link_hinge" type="hinge" axis="0 1 0"/>
+              <body name="shankR" pos="0 0 )mjcf";
+  out += mjcf_number((((-S(1)) * p.l1) + p.b1));
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m1);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf("/></body>
+              <body name="soleR" pos="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.l1));
+  out += R"mjcf(">
+                <joint name="soleR_hinge" type="hinge" axis="0 1 0"/>
+                <joint name="soleR_x" type="slide" axis="1 0 0"/>
+                <geom name="soleR" type="box" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 )mjcf";
+  out += mjcf_number((((-S(1)) * p.R) + (S(1) / S(100))));
+  out += R"mjcf("/>
+                <body name="footR" pos="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.R));
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m0);
+  out += R"mjcf(" diaginertia="0 0 0"/></body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <tendon>
+    <fixed name="shankR_link_hinge_tie">
+      <joint joint="shankR_link_hinge" coef="1"/>
+      <joint joint="aL_x" coef=")mjcf";
+  out += mjcf_number((S(1) / (p.R)));
+  out += R"mjcf("/>
+      <joint joint="soleR_hinge" coef="1"/>
+      <joint joint="thighL_link_hinge" coef="1"/>
+      <joint joint="thighR_link_hinge" coef="1"/>
+    </fixed>
+  </tendon>
+  <equality>
+    <joint joint1="shankL_link_hinge" joint2="aL_x" polycoef=")mjcf";
+  out += mjcf_number(p.beta);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number((S(1) / (p.R)));
+  out += R"mjcf( 0 0 0" solref="0.001 1"/>
+    <joint joint1="soleR_x" joint2="soleR_hinge" polycoef=")mjcf";
+  out += mjcf_number((p.R * p.beta));
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.R);
+  out += R"mjcf( 0 0 0" solref="0.001 1"/>
+    <tendon tendon1="shankR_link_hinge_tie" polycoef=")mjcf";
+  out += mjcf_number(((-S(1)) * p.beta));
+  out += R"mjcf( 0 0 0 0" solref="0.001 1"/>
+  </equality>
+</mujoco>
+)mjcf";
   return out;
 }
 
@@ -2902,11 +3535,23 @@ struct Traits {
   /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd, _velocity_jacobian, _acceleration_jacobian.
   static constexpr int constraints = 1;
   static constexpr std::array<const char*, constraints> constraint_names = {"soleR"};
+  /// Contacts by index (contact_positions, contact_jacobians, ...), limits, motors and the leg swap.
+  static constexpr int contacts = kContacts;
+  static constexpr int limits = kLimits;
+  static constexpr int actuated = kActuated;
+  static constexpr bool has_swap = true;
+  /// mjcf(), qpos_map() and kQposNames.
+  static constexpr bool has_mjcf = true;
   template <class S> using Vector = full_ss::Vector<S>;
   template <class S> using Matrix = full_ss::Matrix<S>;
   template <class S> using Constants = full_ss::Constants<S>;
   /// The constants of every function of this model, for one set of parameters.
   template <class S> static Constants<S> constants(const Params<S>& p) { return full_ss::constants(p); }
+  /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).
+  static constexpr int qpos = kQpos;
+  static constexpr const char* const* qpos_names = kQposNames.data();
+  static std::string mjcf(const Params<double>& p) { return full_ss::mjcf(p); }
+  static void qpos_map(const Params<double>& p, Eigen::Matrix<double, kQpos, kDof>& A, Eigen::Matrix<double, kQpos, 1>& b) { full_ss::qpos_map(p, A, b); }
 };
 
 }  // namespace bipedgen::paper_biped::full_ss

@@ -3,6 +3,8 @@
 // The robot's parameters, shared by every model of paper_biped.yaml.
 #pragma once
 
+#include <array>
+
 namespace bipedgen::paper_biped {
 
 /// The robot's parameters, the paper's symbols (SI units, radians).
@@ -52,6 +54,20 @@ Params<S> make_params(Lookup&& value_of) {
   p.beta = value_of("beta");
   p.g = value_of("g");
   return p;
+}
+
+/// The parameter constraints of the model file: parameter_constraint_values(p)[i] >= 0 must hold.
+inline constexpr int kParameterConstraints = 2;
+inline constexpr std::array<const char*, kParameterConstraints> kParameterConstraintNames = {"b1", "b2"};
+inline constexpr std::array<const char*, kParameterConstraints> kParameterConstraintTexts = {"b1 <= l1", "b2 <= l2"};
+inline constexpr std::array<const char*, kParameterConstraints> kParameterConstraintDocs = {"the shank's centre of mass lies on the shank", "the thigh's centre of mass lies on the thigh"};
+
+template <class S>
+std::array<S, kParameterConstraints> parameter_constraint_values([[maybe_unused]] const Params<S>& p) {
+  std::array<S, kParameterConstraints> out{};
+  out[0] = (((-S(1)) * p.b1) + p.l1);  // b1 <= l1
+  out[1] = (((-S(1)) * p.b2) + p.l2);  // b2 <= l2
+  return out;
 }
 
 }  // namespace bipedgen::paper_biped

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "bipedgen/paper_biped/parameters.hpp"
 
@@ -19,8 +21,8 @@ inline constexpr int kDof = 3;
 inline constexpr int kBodies = 4;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1L", "th2L", "th3"};
 inline constexpr const char* kBodyNames[kBodies] = {"shankL", "thighL", "hipmass", "torso"};
-inline constexpr int kPoints = 3;
-inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip"};
+inline constexpr int kPoints = 4;
+inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip", "soleL"};
 
 /// Index of each coordinate in q (coordinate::name).
 namespace coordinate {
@@ -32,7 +34,7 @@ enum Index : int { shankL = 0, thighL = 1, hipmass = 2, torso = 3 };
 }  // namespace body
 /// Index of each point's column in kPointNames order (point::name).
 namespace point {
-enum Index : int { aL = 0, kneeL = 1, hip = 2 };
+enum Index : int { aL = 0, kneeL = 1, hip = 2, soleL = 3 };
 }  // namespace point
 
 template <class S> using Vector = Eigen::Matrix<S, kDof, 1>;
@@ -41,6 +43,19 @@ template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
 template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
+
+/// The contacts that move with this model (model file order) and their shapes (point, flat, rolling).
+inline constexpr int kContacts = 1;
+inline constexpr std::array<const char*, kContacts> kContactNames = {"soleL"};
+inline constexpr std::array<const char*, kContacts> kContactShapes = {"rolling"};
+/// The joint limits in this model's coordinates: limits(q) >= 0.
+inline constexpr int kLimits = 1;
+inline constexpr std::array<const char*, kLimits> kLimitNames = {"knee_flexion_L"};
+/// The coordinates with a motor, as indices into q (the actuation matrix's columns).
+inline constexpr int kActuated = 3;
+inline constexpr std::array<int, kActuated> kActuatedCoordinates = {0, 1, 2};
+template <class S> using ContactPoints = Eigen::Matrix<S, 2, kContacts>;
+template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>;
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
 template <class S>
@@ -621,6 +636,8 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   out(1, 1) = t6;
   out(0, 2) = t5 + t3 * k.k52;
   out(1, 2) = t6 + t4 * k.k52;
+  out(0, 3) = S(0);
+  out(1, 3) = S(0);
   return out;
 }
 
@@ -805,6 +822,98 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   out(2, 6) = t10 - (t11 + t24 + t23 + k.k27 * t19 + k.k62 + t1 * k.k64);
   out(2, 7) = t25 * k.k17 - (t27 + t29 + t28 + k.k8);
   out(2, 8) = k.k72 * t33 - (t34 + t26 + t35 + k.k10);
+  return out;
+}
+
+/// Positions of the contacts (columns in kContactNames order).
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+ContactPoints<S> contact_positions(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  ContactPoints<S> out;
+  out(0, 0) = S(0);
+  out(1, 0) = S(0);
+  return out;
+}
+
+/// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y.
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  ContactJacobian<S> out;
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  return out;
+}
+
+/// J'(q, q') q' of the contacts (rows as contact_jacobians).
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 2 * kContacts, 1> out;
+  out(0) = S(0);
+  out(1) = S(0);
+  return out;
+}
+
+/// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order.
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(0, 5) = S(0);
+  out(0, 6) = S(0);
+  out(0, 7) = S(0);
+  out(0, 8) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = S(0);
+  out(1, 4) = S(0);
+  out(1, 5) = S(0);
+  out(1, 6) = S(0);
+  out(1, 7) = S(0);
+  out(1, 8) = S(0);
+  return out;
+}
+
+/// The limits' values (kLimitNames order); each must stay >= 0.
+/// Operations: 2 add/sub, 1 mul, 0 div, 0 sin/cos (3 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, kLimits, 1> out;
+  out(0) = q(0) * k.k0 + k.k1 - q(1);
+  return out;
+}
+
+/// Jacobian of limits(q).
+/// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, kLimits, kDof> out;
+  out(0, 0) = k.k0;
+  out(0, 1) = -S(1);
+  out(0, 2) = S(0);
   return out;
 }
 
@@ -1123,6 +1232,8 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
   out(1, 1) = t1;
   out(0, 2) = t0 + s_th2L * k.k52;
   out(1, 2) = t1 + c_th2L * k.k52;
+  out(0, 3) = S(0);
+  out(1, 3) = S(0);
   return out;
 }
 
@@ -1295,6 +1406,86 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
   return out;
 }
 
+/// Positions of the contacts (columns in kContactNames order). (The sines and cosines from trig(k, q).)
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+ContactPoints<S> contact_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  ContactPoints<S> out;
+  out(0, 0) = S(0);
+  out(1, 0) = S(0);
+  return out;
+}
+
+/// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y. (The sines and cosines from trig(k, q).)
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  ContactJacobian<S> out;
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  return out;
+}
+
+/// J'(q, q') q' of the contacts (rows as contact_jacobians). (The sines and cosines from trig(k, q).)
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
+  Eigen::Matrix<S, 2 * kContacts, 1> out;
+  out(0) = S(0);
+  out(1) = S(0);
+  return out;
+}
+
+/// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
+/// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
+  out(0, 0) = S(0);
+  out(0, 1) = S(0);
+  out(0, 2) = S(0);
+  out(0, 3) = S(0);
+  out(0, 4) = S(0);
+  out(0, 5) = S(0);
+  out(0, 6) = S(0);
+  out(0, 7) = S(0);
+  out(0, 8) = S(0);
+  out(1, 0) = S(0);
+  out(1, 1) = S(0);
+  out(1, 2) = S(0);
+  out(1, 3) = S(0);
+  out(1, 4) = S(0);
+  out(1, 5) = S(0);
+  out(1, 6) = S(0);
+  out(1, 7) = S(0);
+  out(1, 8) = S(0);
+  return out;
+}
+
+/// The limits' values (kLimitNames order); each must stay >= 0. (The sines and cosines from trig(k, q).)
+/// Operations: 2 add/sub, 1 mul, 0 div, 0 sin/cos (3 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  Eigen::Matrix<S, kLimits, 1> out;
+  out(0) = q(0) * k.k0 + k.k1 - q(1);
+  return out;
+}
+
+/// Jacobian of limits(q). (The sines and cosines from trig(k, q).)
+/// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  Eigen::Matrix<S, kLimits, kDof> out;
+  out(0, 0) = k.k0;
+  out(0, 1) = -S(1);
+  out(0, 2) = S(0);
+  return out;
+}
+
 /// Masses of the bodies, in kBodyNames order.
 template <class S>
 Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
@@ -1303,6 +1494,121 @@ Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
   out(1) = p.m2;  // thighL
   out(2) = p.m;  // hipmass
   out(3) = p.m3;  // torso
+  return out;
+}
+
+/// The actuation matrix B (generalised forces B u for the motors' torques u, kActuatedCoordinates order).
+template <class S>
+Eigen::Matrix<S, kDof, kActuated> actuation_matrix() {
+  Eigen::Matrix<S, kDof, kActuated> out = Eigen::Matrix<S, kDof, kActuated>::Zero();
+  for (int j = 0; j < kActuated; ++j) out(kActuatedCoordinates[static_cast<size_t>(j)], j) = S(1);
+  return out;
+}
+
+/// MuJoCo's joints in this model's MJCF, in qpos order: qpos = A q + b, qvel = A q'.
+inline constexpr int kQpos = 4;
+inline constexpr std::array<const char*, kQpos> kQposNames = {"aL_x", "shankL_link_hinge", "thighL_link_hinge", "torso_link_hinge"};
+
+/// qpos = A q + b for one set of parameters.
+inline void qpos_map([[maybe_unused]] const Params<double>& p, Eigen::Matrix<double, kQpos, kDof>& A, Eigen::Matrix<double, kQpos, 1>& b) {
+  using S = double;
+  A.setZero();
+  b.setZero();
+  A(0, 0) = S(1);
+  A(1, 0) = (S(1) / (p.R));
+  b(1) = p.beta;
+  A(2, 0) = ((-S(1)) * (S(1) / (p.R)));
+  A(2, 1) = S(1);
+  b(2) = ((-S(1)) * p.beta);
+  A(3, 1) = (-S(1));
+  A(3, 2) = S(1);
+}
+
+/// A number as MJCF text: 17 significant digits, so that MuJoCo reads back the same double.
+inline std::string mjcf_number(double v) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.17g", v);
+  return text.data();
+}
+
+/// The MJCF of this model (its base fixed at the origin; the rows of qpos_map beyond its rank as equalities) for one set of parameters.
+inline std::string mjcf(const Params<double>& p) {
+  using S = double;
+  std::string out;
+  out += R"mjcf(<mujoco model="paper_biped.stance_torso">
+  <compiler angle="radian" inertiafromgeom="false" boundmass="1e-15" boundinertia="1e-15"/>
+  <option gravity="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.g));
+  out += R"mjcf(" timestep="0.0005"/>
+  <default><geom contype="0" conaffinity="0" rgba="0.3 0.5 0.8 1"/></default>
+  <worldbody>
+    <geom name="soleL" type="box" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 0.01"/>
+    <body name="aL" pos="0 0 0">
+      <joint name="aL_x" type="slide" axis="1 0 0"/>
+      <body name="shankL_link" pos="0 0 )mjcf";
+  out += mjcf_number(p.R);
+  out += R"mjcf(">
+        <joint name="shankL_link_hinge" type="hinge" axis="0 1 0"/>
+        <body name="shankL" pos="0 0 )mjcf";
+  out += mjcf_number(p.b1);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m1);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf("/></body>
+        <body name="thighL_link" pos="0 0 )mjcf";
+  out += mjcf_number(p.l1);
+  out += R"mjcf(">
+          <joint name="thighL_link_hinge" type="hinge" axis="0 1 0"/>
+          <body name="thighL" pos="0 0 )mjcf";
+  out += mjcf_number(p.b2);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m2);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf("/></body>
+          <body name="hipmass" pos="0 0 )mjcf";
+  out += mjcf_number(p.l2);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m);
+  out += R"mjcf(" diaginertia="0 0 0"/></body>
+          <body name="torso_link" pos="0 0 )mjcf";
+  out += mjcf_number(p.l2);
+  out += R"mjcf(">
+            <joint name="torso_link_hinge" type="hinge" axis="0 1 0"/>
+            <body name="torso" pos="0 0 )mjcf";
+  out += mjcf_number(p.b3);
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m3);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I3);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I3);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I3);
+  out += R"mjcf("/></body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <equality>
+    <joint joint1="shankL_link_hinge" joint2="aL_x" polycoef=")mjcf";
+  out += mjcf_number(p.beta);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number((S(1) / (p.R)));
+  out += R"mjcf( 0 0 0" solref="0.001 1"/>
+  </equality>
+</mujoco>
+)mjcf";
   return out;
 }
 
@@ -1350,11 +1656,23 @@ struct Traits {
   /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd, _velocity_jacobian, _acceleration_jacobian.
   static constexpr int constraints = 0;
   static constexpr std::array<const char*, constraints> constraint_names = {};
+  /// Contacts by index (contact_positions, contact_jacobians, ...), limits, motors and the leg swap.
+  static constexpr int contacts = kContacts;
+  static constexpr int limits = kLimits;
+  static constexpr int actuated = kActuated;
+  static constexpr bool has_swap = false;
+  /// mjcf(), qpos_map() and kQposNames.
+  static constexpr bool has_mjcf = true;
   template <class S> using Vector = stance_torso::Vector<S>;
   template <class S> using Matrix = stance_torso::Matrix<S>;
   template <class S> using Constants = stance_torso::Constants<S>;
   /// The constants of every function of this model, for one set of parameters.
   template <class S> static Constants<S> constants(const Params<S>& p) { return stance_torso::constants(p); }
+  /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).
+  static constexpr int qpos = kQpos;
+  static constexpr const char* const* qpos_names = kQposNames.data();
+  static std::string mjcf(const Params<double>& p) { return stance_torso::mjcf(p); }
+  static void qpos_map(const Params<double>& p, Eigen::Matrix<double, kQpos, kDof>& A, Eigen::Matrix<double, kQpos, 1>& b) { stance_torso::qpos_map(p, A, b); }
 };
 
 }  // namespace bipedgen::paper_biped::stance_torso

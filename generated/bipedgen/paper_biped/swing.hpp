@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "bipedgen/paper_biped/parameters.hpp"
 
@@ -41,6 +43,19 @@ template <class S> using BodyPoints = Eigen::Matrix<S, 2, kBodies>;
 template <class S> using Point = Eigen::Matrix<S, 2, 1>;
 template <class S> using Points = Eigen::Matrix<S, 2, kPoints>;
 template <class S> using PointJacobian = Eigen::Matrix<S, 2, kDof>;
+
+/// The contacts that move with this model (model file order) and their shapes (point, flat, rolling).
+inline constexpr int kContacts = 1;
+inline constexpr std::array<const char*, kContacts> kContactNames = {"soleR"};
+inline constexpr std::array<const char*, kContacts> kContactShapes = {"rolling"};
+/// The joint limits in this model's coordinates: limits(q) >= 0.
+inline constexpr int kLimits = 1;
+inline constexpr std::array<const char*, kLimits> kLimitNames = {"knee_flexion_R"};
+/// The coordinates with a motor, as indices into q (the actuation matrix's columns).
+inline constexpr int kActuated = 2;
+inline constexpr std::array<int, kActuated> kActuatedCoordinates = {0, 1};
+template <class S> using ContactPoints = Eigen::Matrix<S, 2, kContacts>;
+template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>;
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
 template <class S>
@@ -84,10 +99,14 @@ struct Constants {
   S k36;  // l1/R
   S k37;  // l1/R^2
   S k38;  // -l2
+  S k39;  // -l1/R
+  S k40;  // l1/R^3
+  S k41;  // 2*l1/R^2
+  S k42;  // 2*l2
 };
 
 /// The constants for one set of parameters.
-/// Operations: 71 add/sub, 66 mul, 41 div, 0 sin/cos (178 in all).
+/// Operations: 71 add/sub, 66 mul, 43 div, 0 sin/cos (180 in all).
 template <class S>
 Constants<S> constants(const Params<S>& p) {
   using std::cos;
@@ -127,10 +146,12 @@ Constants<S> constants(const Params<S>& p) {
   const S t31 = p.m0 * t30;
   const S t32 = p.m1 * t30;
   const S t33 = p.m1 * t3 * p.l2;
-  const S t34 = -p.l2;
-  const S t35 = -p.l1;
-  const S t36 = p.l1 / p.R;
-  const S t37 = p.l1 / t0;
+  const S t34 = S(2) * p.l2;
+  const S t35 = -p.l2;
+  const S t36 = -p.l1;
+  const S t37 = p.l1 / p.R;
+  const S t38 = -t37;
+  const S t39 = p.l1 / t0;
   k.k0 = S(1) / p.R;
   k.k1 = p.beta;
   k.k2 = -(p.I1 / t0) - t1 * p.m1 / t0 - t2 * p.m0 / t0 - p.m1 * t2 / t0 - p.m0 + p.m1 * p.l1 * t3 / t0;
@@ -155,21 +176,25 @@ Constants<S> constants(const Params<S>& p) {
   k.k21 = t29;
   k.k22 = -t29;
   k.k23 = -(t31 / p.R) - t32 / p.R + t33 / p.R;
-  k.k24 = p.m0 * S(2) * p.l2;
+  k.k24 = p.m0 * t34;
   k.k25 = -(t7 / t28) - t8 / t28 + t9 / t28;
   k.k26 = -(t31 / t0) - t32 / t0 + t33 / t0;
-  k.k27 = p.b2 + t34;
+  k.k27 = p.b2 + t35;
   k.k28 = p.l2;
-  k.k29 = p.b1 + t35;
+  k.k29 = p.b1 + t36;
   k.k30 = p.l1;
-  k.k31 = t35;
+  k.k31 = t36;
   k.k32 = p.R;
   k.k33 = p.l2 + -p.b2;
-  k.k34 = -t36 + p.b1 / p.R;
-  k.k35 = -t37 + p.b1 / t0;
-  k.k36 = t36;
-  k.k37 = t37;
-  k.k38 = t34;
+  k.k34 = t38 + p.b1 / p.R;
+  k.k35 = -t39 + p.b1 / t0;
+  k.k36 = t37;
+  k.k37 = t39;
+  k.k38 = t35;
+  k.k39 = t38;
+  k.k40 = p.l1 / t28;
+  k.k41 = t4 / t0;
+  k.k42 = t34;
   return k;
 }
 
@@ -409,6 +434,114 @@ Points<S> point_positions(const Constants<S>& k, const Vector<S>& q) {
   return out;
 }
 
+/// Positions of the contacts (columns in kContactNames order).
+/// Operations: 5 add/sub, 5 mul, 0 div, 4 sin/cos (14 in all).
+template <class S>
+ContactPoints<S> contact_positions(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  ContactPoints<S> out;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = sin(t0);
+  const S t2 = sin(q(1));
+  const S t3 = cos(t0);
+  const S t4 = cos(q(1));
+  out(0, 0) = t1 * k.k31 - (q(0) + t2 * k.k28);
+  out(1, 0) = t3 * k.k31 - (k.k32 + t4 * k.k28);
+  return out;
+}
+
+/// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y.
+/// Operations: 2 add/sub, 5 mul, 0 div, 4 sin/cos (11 in all).
+template <class S>
+ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  ContactJacobian<S> out;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = cos(q(1));
+  const S t3 = sin(t0);
+  const S t4 = sin(q(1));
+  out(0, 0) = t1 * k.k39 - S(1);
+  out(0, 1) = t2 * k.k38;
+  out(1, 0) = t3 * k.k36;
+  out(1, 1) = t4 * k.k28;
+  return out;
+}
+
+/// J'(q, q') q' of the contacts (rows as contact_jacobians).
+/// Operations: 3 add/sub, 11 mul, 0 div, 4 sin/cos (18 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 2 * kContacts, 1> out;
+  const S t0 = sin(q(1));
+  const S t1 = q(0) * k.k0 + k.k1;
+  const S t2 = sin(t1);
+  const S t3 = cos(q(1));
+  const S t4 = cos(t1);
+  const S t5 = qd(1) * qd(1);
+  const S t6 = qd(0) * qd(0);
+  out(0) = t0 * k.k28 * t5 + t2 * k.k37 * t6;
+  out(1) = t5 * t3 * k.k28 + t6 * t4 * k.k37;
+  return out;
+}
+
+/// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order.
+/// Operations: 6 add/sub, 30 mul, 0 div, 4 sin/cos (40 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
+  const S t0 = q(0) * k.k0 + k.k1;
+  const S t1 = cos(t0);
+  const S t2 = sin(t0);
+  const S t3 = cos(q(1));
+  const S t4 = sin(q(1));
+  const S t5 = qd(0) * qd(0);
+  const S t6 = qd(1) * qd(1);
+  const S t7 = t4 * k.k28;
+  out(0, 0) = t1 * k.k40 * t5 + k.k37 * t2 * qdd(0);
+  out(0, 1) = t3 * k.k28 * t6 + k.k28 * t4 * qdd(1);
+  out(0, 2) = k.k41 * t2 * qd(0);
+  out(0, 3) = k.k42 * t4 * qd(1);
+  out(0, 4) = t1 * k.k39 - S(1);
+  out(0, 5) = t3 * k.k38;
+  out(1, 0) = k.k37 * t1 * qdd(0) - t5 * t2 * k.k40;
+  out(1, 1) = k.k28 * t3 * qdd(1) - t6 * t7;
+  out(1, 2) = k.k41 * t1 * qd(0);
+  out(1, 3) = k.k42 * t3 * qd(1);
+  out(1, 4) = t2 * k.k36;
+  out(1, 5) = t7;
+  return out;
+}
+
+/// The limits' values (kLimitNames order); each must stay >= 0.
+/// Operations: 2 add/sub, 1 mul, 0 div, 0 sin/cos (3 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, kLimits, 1> out;
+  out(0) = q(0) * k.k0 + k.k1 - q(1);
+  return out;
+}
+
+/// Jacobian of limits(q).
+/// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Vector<S>& q) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<S, kLimits, kDof> out;
+  out(0, 0) = k.k0;
+  out(0, 1) = -S(1);
+  return out;
+}
+
 /// The angles whose sines and cosines the functions take.
 /// The absolute angles of bodies among them: shankR = beta + th1R.
 inline constexpr int kAngles = 2;
@@ -644,6 +777,98 @@ Points<S> point_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unus
   return out;
 }
 
+/// Positions of the contacts (columns in kContactNames order). (The sines and cosines from trig(k, q).)
+/// Operations: 4 add/sub, 4 mul, 0 div, 0 sin/cos (8 in all).
+template <class S>
+ContactPoints<S> contact_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  ContactPoints<S> out;
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
+  const S s_th2R = tr.s[1];
+  const S c_th2R = tr.c[1];
+  out(0, 0) = s_shankR * k.k31 - (q(0) + s_th2R * k.k28);
+  out(1, 0) = c_shankR * k.k31 - (k.k32 + c_th2R * k.k28);
+  return out;
+}
+
+/// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y. (The sines and cosines from trig(k, q).)
+/// Operations: 1 add/sub, 4 mul, 0 div, 0 sin/cos (5 in all).
+template <class S>
+ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  ContactJacobian<S> out;
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
+  const S s_th2R = tr.s[1];
+  const S c_th2R = tr.c[1];
+  out(0, 0) = c_shankR * k.k39 - S(1);
+  out(0, 1) = c_th2R * k.k38;
+  out(1, 0) = s_shankR * k.k36;
+  out(1, 1) = s_th2R * k.k28;
+  return out;
+}
+
+/// J'(q, q') q' of the contacts (rows as contact_jacobians). (The sines and cosines from trig(k, q).)
+/// Operations: 2 add/sub, 10 mul, 0 div, 0 sin/cos (12 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
+  Eigen::Matrix<S, 2 * kContacts, 1> out;
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
+  const S s_th2R = tr.s[1];
+  const S c_th2R = tr.c[1];
+  const S t0 = qd(1) * qd(1);
+  const S t1 = qd(0) * qd(0);
+  out(0) = s_th2R * k.k28 * t0 + s_shankR * k.k37 * t1;
+  out(1) = t0 * c_th2R * k.k28 + t1 * c_shankR * k.k37;
+  return out;
+}
+
+/// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
+/// Operations: 5 add/sub, 29 mul, 0 div, 0 sin/cos (34 in all).
+template <class S>
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+  Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
+  const S s_shankR = tr.s[0];
+  const S c_shankR = tr.c[0];
+  const S s_th2R = tr.s[1];
+  const S c_th2R = tr.c[1];
+  const S t0 = qd(0) * qd(0);
+  const S t1 = qd(1) * qd(1);
+  const S t2 = s_th2R * k.k28;
+  out(0, 0) = c_shankR * k.k40 * t0 + k.k37 * s_shankR * qdd(0);
+  out(0, 1) = c_th2R * k.k28 * t1 + k.k28 * s_th2R * qdd(1);
+  out(0, 2) = k.k41 * s_shankR * qd(0);
+  out(0, 3) = k.k42 * s_th2R * qd(1);
+  out(0, 4) = c_shankR * k.k39 - S(1);
+  out(0, 5) = c_th2R * k.k38;
+  out(1, 0) = k.k37 * c_shankR * qdd(0) - t0 * s_shankR * k.k40;
+  out(1, 1) = k.k28 * c_th2R * qdd(1) - t1 * t2;
+  out(1, 2) = k.k41 * c_shankR * qd(0);
+  out(1, 3) = k.k42 * c_th2R * qd(1);
+  out(1, 4) = s_shankR * k.k36;
+  out(1, 5) = t2;
+  return out;
+}
+
+/// The limits' values (kLimitNames order); each must stay >= 0. (The sines and cosines from trig(k, q).)
+/// Operations: 2 add/sub, 1 mul, 0 div, 0 sin/cos (3 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  Eigen::Matrix<S, kLimits, 1> out;
+  out(0) = q(0) * k.k0 + k.k1 - q(1);
+  return out;
+}
+
+/// Jacobian of limits(q). (The sines and cosines from trig(k, q).)
+/// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
+template <class S>
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+  Eigen::Matrix<S, kLimits, kDof> out;
+  out(0, 0) = k.k0;
+  out(0, 1) = -S(1);
+  return out;
+}
+
 /// Masses of the bodies, in kBodyNames order.
 template <class S>
 Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
@@ -651,6 +876,115 @@ Eigen::Matrix<S, 1, kBodies> body_masses(const Params<S>& p) {
   out(0) = p.m2;  // thighR
   out(1) = p.m1;  // shankR
   out(2) = p.m0;  // footR
+  return out;
+}
+
+/// The actuation matrix B (generalised forces B u for the motors' torques u, kActuatedCoordinates order).
+template <class S>
+Eigen::Matrix<S, kDof, kActuated> actuation_matrix() {
+  Eigen::Matrix<S, kDof, kActuated> out = Eigen::Matrix<S, kDof, kActuated>::Zero();
+  for (int j = 0; j < kActuated; ++j) out(kActuatedCoordinates[static_cast<size_t>(j)], j) = S(1);
+  return out;
+}
+
+/// MuJoCo's joints in this model's MJCF, in qpos order: qpos = A q + b, qvel = A q'.
+inline constexpr int kQpos = 4;
+inline constexpr std::array<const char*, kQpos> kQposNames = {"thighR_link_hinge", "shankR_link_hinge", "soleR_hinge", "soleR_x"};
+
+/// qpos = A q + b for one set of parameters.
+inline void qpos_map([[maybe_unused]] const Params<double>& p, Eigen::Matrix<double, kQpos, kDof>& A, Eigen::Matrix<double, kQpos, 1>& b) {
+  using S = double;
+  A.setZero();
+  b.setZero();
+  A(0, 1) = S(1);
+  A(1, 0) = (S(1) / (p.R));
+  A(1, 1) = (-S(1));
+  b(1) = p.beta;
+  A(2, 0) = ((-S(1)) * (S(1) / (p.R)));
+  b(2) = ((-S(1)) * p.beta);
+  A(3, 0) = (-S(1));
+}
+
+/// A number as MJCF text: 17 significant digits, so that MuJoCo reads back the same double.
+inline std::string mjcf_number(double v) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.17g", v);
+  return text.data();
+}
+
+/// The MJCF of this model (its base fixed at the origin; the rows of qpos_map beyond its rank as equalities) for one set of parameters.
+inline std::string mjcf(const Params<double>& p) {
+  using S = double;
+  std::string out;
+  out += R"mjcf(<mujoco model="paper_biped.swing">
+  <compiler angle="radian" inertiafromgeom="false" boundmass="1e-15" boundinertia="1e-15"/>
+  <option gravity="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.g));
+  out += R"mjcf(" timestep="0.0005"/>
+  <default><geom contype="0" conaffinity="0" rgba="0.3 0.5 0.8 1"/></default>
+  <worldbody>
+    <body name="thighR_link" pos="0 0 0">
+      <joint name="thighR_link_hinge" type="hinge" axis="0 1 0"/>
+      <body name="thighR" pos="0 0 )mjcf";
+  out += mjcf_number((((-S(1)) * p.l2) + p.b2));
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m2);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I2);
+  out += R"mjcf("/></body>
+      <body name="shankR_link" pos="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.l2));
+  out += R"mjcf(">
+        <joint name="shankR_link_hinge" type="hinge" axis="0 1 0"/>
+        <body name="shankR" pos="0 0 )mjcf";
+  out += mjcf_number((((-S(1)) * p.l1) + p.b1));
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m1);
+  out += R"mjcf(" diaginertia=")mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.I1);
+  out += R"mjcf("/></body>
+        <body name="soleR" pos="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.l1));
+  out += R"mjcf(">
+          <joint name="soleR_hinge" type="hinge" axis="0 1 0"/>
+          <joint name="soleR_x" type="slide" axis="1 0 0"/>
+          <geom name="soleR" type="box" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 )mjcf";
+  out += mjcf_number((((-S(1)) * p.R) + (S(1) / S(100))));
+  out += R"mjcf("/>
+          <body name="footR" pos="0 0 )mjcf";
+  out += mjcf_number(((-S(1)) * p.R));
+  out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
+  out += mjcf_number(p.m0);
+  out += R"mjcf(" diaginertia="0 0 0"/></body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <tendon>
+    <fixed name="shankR_link_hinge_tie">
+      <joint joint="shankR_link_hinge" coef="1"/>
+      <joint joint="thighR_link_hinge" coef="1"/>
+      <joint joint="soleR_hinge" coef="1"/>
+    </fixed>
+  </tendon>
+  <equality>
+    <joint joint1="soleR_x" joint2="soleR_hinge" polycoef=")mjcf";
+  out += mjcf_number((p.R * p.beta));
+  out += R"mjcf( )mjcf";
+  out += mjcf_number(p.R);
+  out += R"mjcf( 0 0 0" solref="0.001 1"/>
+    <tendon tendon1="shankR_link_hinge_tie" polycoef="0 0 0 0 0" solref="0.001 1"/>
+  </equality>
+</mujoco>
+)mjcf";
   return out;
 }
 
@@ -698,11 +1032,23 @@ struct Traits {
   /// Points held on the ground in double support: <name>_position, _jacobian, _jacobian_dot_qd, _velocity_jacobian, _acceleration_jacobian.
   static constexpr int constraints = 0;
   static constexpr std::array<const char*, constraints> constraint_names = {};
+  /// Contacts by index (contact_positions, contact_jacobians, ...), limits, motors and the leg swap.
+  static constexpr int contacts = kContacts;
+  static constexpr int limits = kLimits;
+  static constexpr int actuated = kActuated;
+  static constexpr bool has_swap = false;
+  /// mjcf(), qpos_map() and kQposNames.
+  static constexpr bool has_mjcf = true;
   template <class S> using Vector = swing::Vector<S>;
   template <class S> using Matrix = swing::Matrix<S>;
   template <class S> using Constants = swing::Constants<S>;
   /// The constants of every function of this model, for one set of parameters.
   template <class S> static Constants<S> constants(const Params<S>& p) { return swing::constants(p); }
+  /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).
+  static constexpr int qpos = kQpos;
+  static constexpr const char* const* qpos_names = kQposNames.data();
+  static std::string mjcf(const Params<double>& p) { return swing::mjcf(p); }
+  static void qpos_map(const Params<double>& p, Eigen::Matrix<double, kQpos, kDof>& A, Eigen::Matrix<double, kQpos, 1>& b) { swing::qpos_map(p, A, b); }
 };
 
 }  // namespace bipedgen::paper_biped::swing

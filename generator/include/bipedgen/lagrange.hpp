@@ -23,6 +23,7 @@ struct Mechanics {
   GiNaC::matrix C;  // n x n
   GiNaC::matrix G;  // n x 1
   std::vector<ConstraintMechanics> constraints;
+  std::vector<ConstraintMechanics> contacts;  // every contact of the model, by index (kinematics.contacts)
   size_t dof() const { return kinematics.q.size(); }
 };
 

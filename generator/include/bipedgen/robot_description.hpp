@@ -5,6 +5,7 @@
 #include <ginac/ginac.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,9 +41,21 @@ struct DerivedAngle {  // e.g. th1L = d1L / R, the rolling constraint (1)
   std::string coordinate;
 };
 
+// How a point was defined (the chain's structure, which the MJCF writer turns into bodies and
+// joints): at [x, y] in the ground frame, from a point by a length along an absolute angle, from a
+// point by a ground-aligned offset, or another point itself.
+struct PointSpec {
+  enum class Kind { at, along, offset, same };
+  Kind kind = Kind::at;
+  std::string from;              // the base point (along, offset, same)
+  GiNaC::ex length, angle;       // along: from + length (sin angle, cos angle)
+  Vec2 offset{GiNaC::ex(0), 0};  // at, offset: the ground-aligned vector
+};
+
 struct NamedPoint {
   std::string name;
   Vec2 position;  // functions of coordinates (sin/cos allowed)
+  PointSpec spec;
 };
 
 struct Body {
@@ -52,6 +65,42 @@ struct Body {
   bool rotates;       // has an absolute angle (and so rotational energy)
   Vec2 com;
   GiNaC::ex angle;  // absolute angle from the vertical (0 if !rotates)
+  PointSpec com_spec;
+};
+
+// A named point that touches the ground, and its shape.
+enum class ContactShape { point, flat, rolling };
+const char* to_string(ContactShape shape);
+struct Contact {
+  std::string name;
+  std::string point;  // the named point on the ground (a flat or rolling sole's reference point)
+  ContactShape shape = ContactShape::point;
+  GiNaC::ex length = 0;    // flat, rolling: the sole's length (parameters only)
+  GiNaC::ex offset = 0;    // flat: the sole centre's x offset from the point
+  GiNaC::ex radius = 0;    // rolling: d = radius * theta
+  std::string coordinate;  // rolling: the coordinate d that rolls
+};
+
+// One coordinate of the next step's start, from the state at touch-down: sign * source + offset.
+struct SwapEntry {
+  std::string target, source;
+  int sign = 1;
+  GiNaC::ex offset = 0;  // parameters only
+};
+
+// The stance/swing pairing of two contacts and the leg-swap map (one entry per coordinate, in
+// coordinate order; the sources a permutation of the coordinates).
+struct Legs {
+  std::string stance, swing;
+  std::vector<SwapEntry> swap;
+};
+
+// value >= 0 must hold: a joint limit (in coordinates and parameters) or a parameter constraint.
+struct Inequality {
+  std::string name;
+  GiNaC::ex value;
+  std::string text;  // as written, e.g. "beta + th1L - th2L >= 0"
+  std::string doc;
 };
 
 struct ModelView {
@@ -74,6 +123,12 @@ struct RobotDescription {
   std::vector<NamedPoint> points;
   std::vector<Body> bodies;
   std::vector<ModelView> models;
+  // walking roles (all optional)
+  std::vector<Contact> contacts;
+  std::optional<Legs> legs;
+  std::vector<std::string> actuated;  // coordinates with a motor, in coordinate order
+  std::vector<Inequality> limits;
+  std::vector<Inequality> parameter_constraints;
 
   [[nodiscard]] const Parameter& parameter(const std::string& name) const;
   [[nodiscard]] const Coordinate& coordinate(const std::string& name) const;
@@ -81,6 +136,9 @@ struct RobotDescription {
   [[nodiscard]] const NamedPoint& point(const std::string& name) const;
   [[nodiscard]] const ModelView& model(const std::string& name) const;
   [[nodiscard]] bool has_parameter(const std::string& name) const;
+  [[nodiscard]] bool has_coordinate(const std::string& name) const;
+  [[nodiscard]] bool has_point(const std::string& name) const;
+  [[nodiscard]] const Contact& contact(const std::string& name) const;
 
   // Name -> expression: parameters, coordinates with _dot/_ddot, and derived
   // angles (th1L -> d1L/R), for parsing expressions against this robot.

@@ -245,6 +245,73 @@ FunctionSpec acceleration_jacobian_function(const ConstraintMechanics& con, cons
   return f;
 }
 
+// Every contact by index (rows 2i, 2i + 1: contact i's x and y), for code written once for any
+// robot: positions, Jacobians, J' q' and the Jacobian of the acceleration over (q, q', q'').
+std::vector<FunctionSpec> contact_functions(const Mechanics& m) {
+  const ModelKinematics& k = m.kinematics;
+  const size_t n = m.dof();
+  const std::string rows = "2 * kContacts";
+  FunctionSpec r{"Positions of the contacts (columns in kContactNames order).",
+                 "ContactPoints<S>",
+                 "contact_positions",
+                 {vq},
+                 "ContactPoints<S> out;",
+                 {},
+                 {}};
+  FunctionSpec J{"Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y.",
+                 "ContactJacobian<S>",
+                 "contact_jacobians",
+                 {vq},
+                 "ContactJacobian<S> out;",
+                 {},
+                 {}};
+  const std::string vec = "Eigen::Matrix<S, " + rows + ", 1>", acc = "Eigen::Matrix<S, " + rows + ", 3 * kDof>";
+  FunctionSpec Jd{
+      "J'(q, q') q' of the contacts (rows as contact_jacobians).", vec, "contact_jacobians_dot_qd", {vq, vqd}, vec + " out;", {}, {}};
+  FunctionSpec Ja{"Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order.",
+                  acc,
+                  "contact_acceleration_jacobians",
+                  {vq, vqd, vqdd},
+                  acc + " out;",
+                  {},
+                  {}};
+  for (size_t i = 0; i < m.contacts.size(); ++i) {
+    const ConstraintMechanics& con = m.contacts[i];
+    for (unsigned a = 0; a < 2; ++a) {
+      const size_t row = 2 * i + a;
+      r.outputs.emplace_back(fmt::format("out({}, {})", a, i), con.r(a, 0));
+      Jd.outputs.emplace_back(fmt::format("out({})", row), con.Jdot_qd(a, 0));
+      GiNaC::ex acceleration = con.Jdot_qd(a, 0);
+      for (size_t j = 0; j < n; ++j) {
+        J.outputs.emplace_back(fmt::format("out({}, {})", row, j), con.J(a, static_cast<unsigned>(j)));
+        acceleration += con.J(a, static_cast<unsigned>(j)) * k.q[j].qdd;
+      }
+      for (size_t j = 0; j < 3 * n; ++j)
+        Ja.outputs.emplace_back(fmt::format("out({}, {})", row, j), k.ring->reduce(state_partial(k, acceleration, j)));
+    }
+  }
+  return {r, J, Jd, Ja};
+}
+
+// The joint limits in this model's coordinates (each value >= 0) and their Jacobian.
+std::vector<FunctionSpec> limit_functions(const ModelKinematics& k) {
+  FunctionSpec v{"The limits' values (kLimitNames order); each must stay >= 0.",
+                 "Eigen::Matrix<S, kLimits, 1>",
+                 "limits",
+                 {vq},
+                 "Eigen::Matrix<S, kLimits, 1> out;",
+                 {},
+                 {}};
+  FunctionSpec J{
+      "Jacobian of limits(q).", "Eigen::Matrix<S, kLimits, kDof>", "limits_jacobian", {vq}, "Eigen::Matrix<S, kLimits, kDof> out;", {}, {}};
+  for (size_t i = 0; i < k.limits.size(); ++i) {
+    v.outputs.emplace_back(fmt::format("out({})", i), k.limits[i].second);
+    for (size_t j = 0; j < k.q.size(); ++j)
+      J.outputs.emplace_back(fmt::format("out({}, {})", i, j), k.ring->reduce(k.partial(k.limits[i].second, j)));
+  }
+  return {v, J};
+}
+
 void append(std::vector<FunctionSpec>& to, std::vector<FunctionSpec> more) {
   for (FunctionSpec& f : more) to.push_back(std::move(f));
 }
@@ -267,6 +334,8 @@ ModelFunctions model_functions(const Mechanics& m) {
     append(out.functions, ground_reaction_functions(k, z));
     out.has_zmp = true;
   }
+  if (!m.contacts.empty()) append(out.functions, contact_functions(m));
+  if (!k.limits.empty()) append(out.functions, limit_functions(k));
   for (const ConstraintMechanics& con : m.constraints) {
     append(out.functions, constraint_functions(con, m.dof()));
     out.functions.push_back(velocity_jacobian_function(con, k));

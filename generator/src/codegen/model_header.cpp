@@ -6,12 +6,14 @@
 #include <array>
 #include <cctype>
 #include <map>
+#include <optional>
 
 #include "bipedgen/codegen/constant_pool.hpp"
 #include "bipedgen/codegen/cpp_expression.hpp"
 #include "bipedgen/codegen/expression_dag.hpp"
 #include "bipedgen/codegen/function_catalogue.hpp"
 #include "bipedgen/codegen/header_templates.hpp"
+#include "bipedgen/codegen/mjcf_emitter.hpp"
 #include "bipedgen/codegen/polynomial_emitter.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/expression_text.hpp"
@@ -47,6 +49,11 @@ class HeaderWriter {
         robot_ns_(robot_namespace(o.model_file_name)),
         catalogue_(model_functions(m)) {
     choose_emitted_angles();
+    try {
+      mjcf_tree_ = mjcf_tree(robot, m.kinematics);
+    } catch (const InputError& e) {
+      mjcf_problem_ = e.what();
+    }
   }
 
   std::string write() {
@@ -61,9 +68,10 @@ class HeaderWriter {
       with_trig += o.with_trig;
     }
     if (!options_.plain) bodies += trig_section() + with_trig;
-    std::string out = banner() + includes() + "namespace bipedgen::" + ns() + " {\n\n" + declarations() + zmp_split_declarations();
+    std::string out = banner() + includes() + "namespace bipedgen::" + ns() + " {\n\n" + declarations() + walking_declarations() +
+                      zmp_split_declarations();
     if (!options_.plain) out += constants_struct() + constants_function();
-    out += bodies + body_masses() + wrappers() + traits() + "}  // namespace bipedgen::" + ns() + "\n";
+    out += bodies + body_masses() + walking_functions() + mjcf() + wrappers() + traits() + "}  // namespace bipedgen::" + ns() + "\n";
     return out;
   }
 
@@ -84,8 +92,9 @@ class HeaderWriter {
   }
 
   [[nodiscard]] std::string includes() const {
-    return "#include <Eigen/Cholesky>\n#include <Eigen/Core>\n#include <array>\n#include <cmath>\n\n#include \"bipedgen/" + robot_ns_ +
-           "/parameters.hpp\"\n\n";
+    return "#include <Eigen/Cholesky>\n#include <Eigen/Core>\n#include <array>\n#include <cmath>\n#include <cstdio>\n#include <string>\n\n"
+           "#include \"bipedgen/" +
+           robot_ns_ + "/parameters.hpp\"\n\n";
   }
 
   template <class Items, class Name>
@@ -169,6 +178,13 @@ class HeaderWriter {
         "_acceleration_jacobian.\n"
         "  static constexpr int constraints = {4};\n"
         "  static constexpr std::array<const char*, constraints> constraint_names = {{{6}}};\n"
+        "  /// Contacts by index (contact_positions, contact_jacobians, ...), limits, motors and the leg swap.\n"
+        "  static constexpr int contacts = kContacts;\n"
+        "  static constexpr int limits = kLimits;\n"
+        "  static constexpr int actuated = kActuated;\n"
+        "  static constexpr bool has_swap = {8};\n"
+        "  /// mjcf(), qpos_map() and kQposNames.\n"
+        "  static constexpr bool has_mjcf = {9};\n"
         "  template <class S> using Vector = {1}::Vector<S>;\n"
         "  template <class S> using Matrix = {1}::Matrix<S>;\n"
         "{7}"
@@ -179,8 +195,117 @@ class HeaderWriter {
             ? ""
             : fmt::format("  template <class S> using Constants = {0}::Constants<S>;\n"
                           "  /// The constants of every function of this model, for one set of parameters.\n"
-                          "  template <class S> static Constants<S> constants(const Params<S>& p) {{ return {0}::constants(p); }}\n",
-                          model_name()));
+                          "  template <class S> static Constants<S> constants(const Params<S>& p) {{ return {0}::constants(p); }}\n{1}",
+                          model_name(),
+                          mjcf_tree_ ? fmt::format("  /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).\n"
+                                                   "  static constexpr int qpos = kQpos;\n"
+                                                   "  static constexpr const char* const* qpos_names = kQposNames.data();\n"
+                                                   "  static std::string mjcf(const Params<double>& p) {{ return {0}::mjcf(p); }}\n"
+                                                   "  static void qpos_map(const Params<double>& p, Eigen::Matrix<double, kQpos, kDof>& A, "
+                                                   "Eigen::Matrix<double, kQpos, 1>& b) {{ {0}::qpos_map(p, A, b); }}\n",
+                                                   model_name())
+                                     : ""),
+        has_swap() ? "true" : "false", mjcf_tree_ && !options_.plain ? "true" : "false");
+  }
+
+  // ---- walking roles ----------------------------------------------------------
+  // The coordinates of this model with a motor, as indices into q.
+  [[nodiscard]] std::vector<size_t> actuated() const {
+    std::vector<size_t> out;
+    for (size_t i = 0; i < n(); ++i) {
+      if (std::find(robot_.actuated.begin(), robot_.actuated.end(), k_.q[i].name) != robot_.actuated.end()) out.push_back(i);
+    }
+    return out;
+  }
+  // The leg swap applies to a model that has every coordinate of the model file.
+  [[nodiscard]] bool has_swap() const { return robot_.legs.has_value() && n() == robot_.coordinates.size(); }
+  [[nodiscard]] size_t index_of(const std::string& coordinate) const {
+    for (size_t i = 0; i < n(); ++i) {
+      if (k_.q[i].name == coordinate) return i;
+    }
+    return n();
+  }
+
+  [[nodiscard]] std::string walking_declarations() const {
+    std::string contact_names, shapes, limit_names, actuated_indices;
+    for (const PointKinematics& c : k_.contacts) {
+      contact_names += (contact_names.empty() ? "\"" : ", \"") + c.name + "\"";
+      shapes += (shapes.empty() ? "\"" : ", \"") + std::string(to_string(robot_.contact(c.name).shape)) + "\"";
+    }
+    for (const auto& l : k_.limits) limit_names += (limit_names.empty() ? "\"" : ", \"") + l.first + "\"";
+    for (const size_t i : actuated()) actuated_indices += fmt::format("{}{}", actuated_indices.empty() ? "" : ", ", i);
+    std::string out = fmt::format(
+        "/// The contacts that move with this model (model file order) and their shapes (point, flat, rolling).\n"
+        "inline constexpr int kContacts = {0};\n"
+        "inline constexpr std::array<const char*, kContacts> kContactNames = {{{1}}};\n"
+        "inline constexpr std::array<const char*, kContacts> kContactShapes = {{{2}}};\n"
+        "/// The joint limits in this model's coordinates: limits(q) >= 0.\n"
+        "inline constexpr int kLimits = {3};\n"
+        "inline constexpr std::array<const char*, kLimits> kLimitNames = {{{4}}};\n"
+        "/// The coordinates with a motor, as indices into q (the actuation matrix's columns).\n"
+        "inline constexpr int kActuated = {5};\n"
+        "inline constexpr std::array<int, kActuated> kActuatedCoordinates = {{{6}}};\n"
+        "template <class S> using ContactPoints = Eigen::Matrix<S, 2, kContacts>;\n"
+        "template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>;\n",
+        k_.contacts.size(), contact_names, shapes, k_.limits.size(), limit_names, actuated().size(), actuated_indices);
+    if (has_swap()) {
+      std::string sources, signs;
+      for (size_t i = 0; i < n(); ++i) {
+        const SwapEntry& e = swap_entry(i);
+        sources += fmt::format("{}{}", i == 0 ? "" : ", ", index_of(e.source));
+        signs += fmt::format("{}{}", i == 0 ? "" : ", ", e.sign);
+      }
+      out += fmt::format(
+          "/// The leg swap at touch-down: the next step starts at q_next(i) = kSwapSign[i] * q(kSwapSource[i]) + swap_offsets(p)(i).\n"
+          "inline constexpr std::array<int, kDof> kSwapSource = {{{}}};\n"
+          "inline constexpr std::array<int, kDof> kSwapSign = {{{}}};\n",
+          sources, signs);
+    }
+    return out + "\n";
+  }
+
+  // The MJCF writer (not in a plain twin); a view MuJoCo's tree cannot hold has none, and says why.
+  [[nodiscard]] std::string mjcf() const {
+    if (options_.plain) return "";
+    if (!mjcf_problem_.empty()) return "// No MJCF: " + mjcf_problem_ + "\n\n";
+    return mjcf_functions(*mjcf_tree_, parameter_names());
+  }
+
+  [[nodiscard]] const SwapEntry& swap_entry(size_t i) const {
+    for (const SwapEntry& e : robot_.legs->swap) {
+      if (e.target == k_.q[i].name) return e;
+    }
+    throw std::logic_error("no swap entry for " + k_.q[i].name);
+  }
+
+  [[nodiscard]] std::string walking_functions() const {
+    std::string out =
+        "/// The actuation matrix B (generalised forces B u for the motors' torques u, kActuatedCoordinates order).\n"
+        "template <class S>\nEigen::Matrix<S, kDof, kActuated> actuation_matrix() {\n"
+        "  Eigen::Matrix<S, kDof, kActuated> out = Eigen::Matrix<S, kDof, kActuated>::Zero();\n"
+        "  for (int j = 0; j < kActuated; ++j) out(kActuatedCoordinates[static_cast<size_t>(j)], j) = S(1);\n"
+        "  return out;\n}\n\n";
+    if (!has_swap()) return out;
+    const SymbolNames names = parameter_names();
+    OpCount ops;
+    std::string lines;
+    for (size_t i = 0; i < n(); ++i) {
+      lines += fmt::format("  out({}) = {};  // {}\n", i, to_plain_cpp(swap_entry(i).offset, names, ops), k_.q[i].name);
+    }
+    return out +
+           "/// The swap's offsets (parameters only).\ntemplate <class S>\nVector<S> swap_offsets([[maybe_unused]] const Params<S>& p) {\n"
+           "  Vector<S> out;\n" +
+           lines +
+           "  return out;\n}\n\n"
+           "/// The next step's start from the state at touch-down: q and q' through the leg swap.\n"
+           "template <class S>\nvoid swap_legs(const Params<S>& p, const Vector<S>& q, const Vector<S>& qd, Vector<S>& q_next, Vector<S>& "
+           "qd_next) {\n"
+           "  const Vector<S> offsets = swap_offsets(p);\n"
+           "  for (int i = 0; i < kDof; ++i) {\n"
+           "    const auto at = static_cast<size_t>(i);\n"
+           "    q_next(i) = S(kSwapSign[at]) * q(kSwapSource[at]) + offsets(i);\n"
+           "    qd_next(i) = S(kSwapSign[at]) * qd(kSwapSource[at]);\n"
+           "  }\n}\n\n";
   }
 
   // ---- names ---------------------------------------------------------------
@@ -642,6 +767,8 @@ class HeaderWriter {
   HeaderOptions options_;
   std::string robot_ns_;
   ModelFunctions catalogue_;
+  std::optional<MjcfTree> mjcf_tree_;
+  std::string mjcf_problem_;
   ConstantPool pool_;
   TrigRing emitted_ring_;                                           // the base angles of the emitted code
   GiNaC::exmap to_emitted_;                                         // s_th1L -> s_shankL c_beta - c_shankL s_beta, ...
@@ -654,6 +781,32 @@ class HeaderWriter {
 std::string model_header(const RobotDescription& robot, const Mechanics& mechanics, const HeaderOptions& options) {
   return HeaderWriter(robot, mechanics, options).write();
 }
+
+namespace {
+// The model file's parameter constraints: each value must be >= 0 for a parameter file to be accepted.
+std::string parameter_constraints(const RobotDescription& robot) {
+  std::string names, texts, docs, lines;
+  SymbolNames symbols;
+  for (const Parameter& p : robot.parameters) symbols[p.name] = "p." + p.name;
+  OpCount ops;
+  for (size_t i = 0; i < robot.parameter_constraints.size(); ++i) {
+    const Inequality& c = robot.parameter_constraints[i];
+    names += (names.empty() ? "\"" : ", \"") + c.name + "\"";
+    texts += (texts.empty() ? "\"" : ", \"") + c.text + "\"";
+    docs += (docs.empty() ? "\"" : ", \"") + c.doc + "\"";
+    lines += fmt::format("  out[{}] = {};  // {}\n", i, to_plain_cpp(c.value, symbols, ops), c.text);
+  }
+  return fmt::format(
+      "/// The parameter constraints of the model file: parameter_constraint_values(p)[i] >= 0 must hold.\n"
+      "inline constexpr int kParameterConstraints = {0};\n"
+      "inline constexpr std::array<const char*, kParameterConstraints> kParameterConstraintNames = {{{1}}};\n"
+      "inline constexpr std::array<const char*, kParameterConstraints> kParameterConstraintTexts = {{{2}}};\n"
+      "inline constexpr std::array<const char*, kParameterConstraints> kParameterConstraintDocs = {{{3}}};\n\n"
+      "template <class S>\nstd::array<S, kParameterConstraints> parameter_constraint_values([[maybe_unused]] const Params<S>& p) {{\n"
+      "  std::array<S, kParameterConstraints> out{{}};\n{4}  return out;\n}}\n\n",
+      robot.parameter_constraints.size(), names, texts, docs, lines);
+}
+}  // namespace
 
 std::string parameters_header(const RobotDescription& robot, const std::string& model_file_name) {
   const std::string ns = robot_namespace(model_file_name);
@@ -669,6 +822,7 @@ std::string parameters_header(const RobotDescription& robot, const std::string& 
                                                 {"model_file", model_file_name},
                                                 {"doc", "The robot's parameters, shared by every model of " + model_file_name + "."}}) +
          fmt::format(
+             "#include <array>\n\n"
              "namespace bipedgen::{0} {{\n\n"
              "/// The robot's parameters, the paper's symbols (SI units, radians).\n"
              "template <class S>\nstruct Params {{\n{1}}};\n\n"
@@ -678,8 +832,9 @@ std::string parameters_header(const RobotDescription& robot, const std::string& 
              "inline constexpr const char* kParameterKinds[kParameters] = {{{4}}};\n\n"
              "/// Params from a lookup by name, e.g. a parameter file: value_of(\"m1\").\n"
              "template <class S, class Lookup>\nParams<S> make_params(Lookup&& value_of) {{\n  Params<S> p;\n{5}  return p;\n}}\n\n"
+             "{6}"
              "}}  // namespace bipedgen::{0}\n",
-             ns, params, robot.parameters.size(), names, kinds, setters);
+             ns, params, robot.parameters.size(), names, kinds, setters, parameter_constraints(robot));
 }
 
 std::string models_header(const std::vector<std::string>& models, const std::string& model_file_name) {

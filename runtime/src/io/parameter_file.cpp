@@ -64,12 +64,14 @@ class ParameterReader : bipedgen::YamlReader {
     for (const char* name : robot_model::kParameterNames) {
       if (!set.values.contains(name)) fail(name, YAML::Node(), "missing parameter");
     }
-    // a link's centre of mass lies on the link: b1 from the circle centre towards the knee, b2 from the knee towards the hip
-    for (const auto& [com, length] : {std::pair{"b1", "l1"}, std::pair{"b2", "l2"}}) {
-      if (set(com) > set(length)) {
-        fail(com, root[com],
-             fmt::format("the centre of mass lies beyond the link's end: {} = {:g} m > {} = {:g} m", com, set(com), length, set(length)));
-      }
+    // the model file's parameter constraints (e.g. a link's centre of mass lies on the link)
+    const auto values = robot_model::parameter_constraint_values(params_of(set));
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (values[i] >= 0) continue;
+      const std::string key = robot_model::kParameterConstraintNames[i];
+      fail(key, root[key],
+           fmt::format("{} does not hold ({}; short by {:g})", robot_model::kParameterConstraintTexts[i],
+                       robot_model::kParameterConstraintDocs[i], -values[i]));
     }
     return set;
   }

@@ -1,14 +1,7 @@
 #pragma once
-// The MuJoCo model (MJCF) of one of the generated models, written from the
-// same parameter file: no second copy of the geometry to keep in step.
-//
-// The paper's plane x-y is MuJoCo's x-z; hinges turn about +y, so a positive
-// MuJoCo angle tilts +z towards +x, as the paper's angles do. Every body's
-// default frame is upright; the rolling foot (d = R theta) is a slide along x
-// followed by a hinge at the circle centre; the hip point mass is fused into
-// the stance thigh exactly (mass, centre of mass, inertia by parallel axes).
-// MuJoCo's joints are relative, the paper's angles absolute: the two are
-// related by a constant map, qpos = J q + q0, qvel = J q'.
+// The MuJoCo model (MJCF) of a generated model, as its header writes it (mjcf(), from the model
+// file's chain: docs/generated_code.md#the-mjcf), with the linear map between MuJoCo's joints and
+// the model's coordinates, qpos = J q + q0, qvel = J q'. Nothing here restates the robot.
 #include <Eigen/Core>
 #include <string>
 
@@ -17,14 +10,22 @@
 namespace biped {
 
 struct MujocoModel {
-  std::string model;   // stance_torso, swing or full_ss
+  std::string model;   // the generated model's name
   std::string xml;     // MJCF
   Eigen::MatrixXd J;   // nv x n: qvel = J q'
   Eigen::VectorXd q0;  // qpos = J q + q0
 };
 
-// rolling_sign = -1 builds J with the rolling constraint reversed (d = -R theta):
-// a deliberately wrong map, for the negative control of the cross-check.
-MujocoModel mujoco_model(const ParameterSet& p, const std::string& model, double rolling_sign = 1.0);
+// The MJCF and qpos map of a generated model (by its Traits) for one set of parameters.
+template <class Traits>
+MujocoModel mujoco_model_of(const robot_model::Params<double>& p) {
+  Eigen::Matrix<double, Traits::qpos, Traits::dof> A;
+  Eigen::Matrix<double, Traits::qpos, 1> b;
+  Traits::qpos_map(p, A, b);
+  return {Traits::name, Traits::mjcf(p), A, b};
+}
+
+// The same by the model's name (stance_torso, swing, full_ss); std::invalid_argument for another.
+MujocoModel mujoco_model(const ParameterSet& p, const std::string& model);
 
 }  // namespace biped
