@@ -30,6 +30,8 @@ add_library(bipedgen_generator
   src/correction_search.cpp
   src/paper_check.cpp
   src/verify_report.cpp
+  src/compiled_expressions.cpp
+  src/physics_check.cpp
   src/codegen/expression_dag.cpp
   src/codegen/constant_pool.cpp
   src/codegen/polynomial_emitter.cpp
@@ -41,6 +43,8 @@ add_library(bipedgen_generator
 )
 target_include_directories(bipedgen_generator PUBLIC include)
 target_link_libraries(bipedgen_generator PUBLIC bipedgen_common PkgConfig::GINAC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+# Eigen: the physics check's eigenvalues and the linear solves of its simulation
+target_link_libraries(bipedgen_generator PRIVATE Eigen3::Eigen)
 target_compile_definitions(bipedgen_generator PRIVATE BIPEDGEN_VERSION="${PROJECT_VERSION}")
 # -Wno-restrict: a known false positive of GCC 12 in std::string concatenation
 target_compile_options(bipedgen_generator PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

@@ -54,6 +54,7 @@ if(TARGET bipedgen_generator)
     test_paper_check.cpp
     test_model_file.cpp
     test_verify_cli.cpp
+    test_physics_check.cpp
     test_generated_models.cpp
     test_header_templates.cpp
     test_paper_golden.cpp
