@@ -1,5 +1,5 @@
 // bipedgen: the generator's command line. `verify` checks the paper's printed
-// formulas against the derivation; `emit` writes the C++ headers.
+// formulas against the derivation, and the physics of any model; `emit` writes the C++ headers.
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -12,6 +12,7 @@
 #include "bipedgen/lagrange.hpp"
 #include "bipedgen/model_file.hpp"
 #include "bipedgen/paper_check.hpp"
+#include "bipedgen/physics_check.hpp"
 #include "bipedgen/printed_formulas.hpp"
 #include "bipedgen/verify_report.hpp"
 
@@ -21,19 +22,46 @@
 
 namespace {
 
-int run_verify(const std::string& model_path, const std::string& printed_path, bool json) {
-  const bipedgen::RobotDescription robot = bipedgen::load_robot(model_path);
-  const bipedgen::PrintedPaper paper = bipedgen::load_printed_formulas(printed_path, robot);
-  const std::vector<bipedgen::CheckResult> checks = bipedgen::check_paper(robot, paper);
-  for (const bipedgen::CheckResult& c : checks) {
-    if (!c.numeric_agrees) {
-      throw bipedgen::InternalError("verify: the exact and the numeric verdicts disagree on " + c.id);
+const std::string kBundledModel = std::string(BIPEDGEN_DATA_DIR) + "/models/paper_biped.yaml";
+
+// What `verify` runs: the paper check for the bundled model (or with --printed), the physics
+// checks for any other model (or with --physics).
+struct VerifyRequest {
+  std::string model, printed;
+  bool printed_given = false, physics = false, json = false;
+};
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return std::filesystem::equivalent(a, b, ec);
+}
+
+int run_verify(const VerifyRequest& request) {
+  const bipedgen::RobotDescription robot = bipedgen::load_robot(request.model);
+  const bool paper = request.printed_given || same_file(request.model, kBundledModel);
+  std::vector<bipedgen::CheckResult> checks;
+  if (paper) {
+    checks = bipedgen::check_paper(robot, bipedgen::load_printed_formulas(request.printed, robot));
+    for (const bipedgen::CheckResult& c : checks) {
+      if (!c.numeric_agrees) {
+        throw bipedgen::InternalError("verify: the exact and the numeric verdicts disagree on " + c.id);
+      }
     }
   }
-  if (json) {
-    std::cout << bipedgen::verify_json(checks).dump(2) << "\n";
+  const std::vector<bipedgen::PhysicsVerdict> physics =
+      paper && !request.physics ? std::vector<bipedgen::PhysicsVerdict>{} : bipedgen::check_physics(robot);
+  if (request.json) {
+    std::cout << bipedgen::verify_json(checks, physics).dump(2) << "\n";
   } else {
-    std::cout << bipedgen::verify_table(checks);
+    if (paper) std::cout << bipedgen::verify_table(checks);
+    if (paper && !physics.empty()) std::cout << "\n";
+    if (!physics.empty()) std::cout << bipedgen::physics_table(physics);
+  }
+  std::string failed;
+  for (const bipedgen::PhysicsVerdict& v : physics) failed += v.pass ? "" : " " + v.id;
+  if (!failed.empty()) {  // the derivation contradicts mechanics: exit 3, after the verdicts are printed
+    std::cerr << "bipedgen: verify: physics checks failed:" << failed << "\n";
+    return bipedgen::kExitInternal;
   }
   return 0;
 }
@@ -78,13 +106,16 @@ namespace {
 int bipedgen_main(int argc, char** argv) {
   CLI::App app{"bipedgen: derives the rolling-foot biped's dynamics, checks the paper, emits C++", "bipedgen"};
   app.require_subcommand(1);
-  std::string model = std::string(BIPEDGEN_DATA_DIR) + "/models/paper_biped.yaml";
-  std::string printed = std::string(BIPEDGEN_DATA_DIR) + "/paper/printed_formulas.yaml";
-  bool json = false;
-  CLI::App* verify = app.add_subcommand("verify", "check every printed formula of the paper by derivation");
+  std::string model = kBundledModel;
+  VerifyRequest request{model, std::string(BIPEDGEN_DATA_DIR) + "/paper/printed_formulas.yaml"};
+  CLI::App* verify = app.add_subcommand(
+      "verify", "check every printed formula of the paper by derivation (the bundled model), or the physics of any model");
   verify->add_option("--model", model, "model file (YAML)")->capture_default_str();
-  verify->add_option("--printed", printed, "the paper's printed formulas (YAML)")->capture_default_str();
-  verify->add_flag("--json", json, "print JSON instead of a table");
+  const CLI::Option* printed =
+      verify->add_option("--printed", request.printed, "the paper's printed formulas (YAML); given, they are checked for any model")
+          ->capture_default_str();
+  verify->add_flag("--physics", request.physics, "also the physics checks (implied for a model other than the bundled one)");
+  verify->add_flag("--json", request.json, "print JSON instead of a table");
   std::string out_dir;
   bool plain = false;
   std::vector<std::string> models;
@@ -95,7 +126,11 @@ int bipedgen_main(int argc, char** argv) {
   emit->add_flag("--plain", plain, "also write <model>_plain.hpp: no CSE, no hoisting (for benchmarks; not for committing)");
   emit->add_option("--models", models, "only these models (default: all)")->delimiter(',');
   return bipedgen::run_command_line(app, argc, argv, [&] {
-    if (verify->parsed()) return run_verify(model, printed, json);
+    if (verify->parsed()) {
+      request.model = model;
+      request.printed_given = printed->count() > 0;
+      return run_verify(request);
+    }
     return run_emit(model, out_dir, plain, models);
   });
 }

@@ -35,4 +35,25 @@ std::string verify_table(const std::vector<CheckResult>& checks) {
   return out;
 }
 
+nlohmann::ordered_json verify_json(const std::vector<CheckResult>& checks, const std::vector<PhysicsVerdict>& physics) {
+  nlohmann::ordered_json out = verify_json(checks);
+  for (const PhysicsVerdict& v : physics) {
+    out["checks"].push_back(
+        {{"id", v.id}, {"group", "physics"}, {"verdict", v.pass ? "pass" : "fail"}, {"residual", v.residual}, {"detail", v.detail}});
+  }
+  return out;
+}
+
+std::string physics_table(const std::vector<PhysicsVerdict>& physics) {
+  std::string out = fmt::format("{:<40} {:<7} {:<10} {}\n", "id", "verdict", "residual", "detail");
+  out += std::string(100, '-') + "\n";
+  size_t failed = 0;
+  for (const PhysicsVerdict& v : physics) {
+    failed += v.pass ? 0 : 1;
+    out += fmt::format("{:<40} {:<7} {:<10.3g} {}\n", v.id, v.pass ? "pass" : "FAIL", v.residual, v.detail);
+  }
+  out += fmt::format("\n{} physics checks: {} pass, {} fail\n", physics.size(), physics.size() - failed, failed);
+  return out;
+}
+
 }  // namespace bipedgen
