@@ -1,4 +1,7 @@
 include(Catch)
+# Each discovered test runs its case by name: --warn NoTests fails it when the name matches no case
+# (a name CMake splits, e.g. at a ';', would otherwise run nothing and pass).
+set(catch_discovery EXTRA_ARGS --warn NoTests)
 
 add_library(bipedgen_test_main OBJECT test_main.cpp)
 target_link_libraries(bipedgen_test_main PUBLIC Catch2::Catch2)
@@ -33,7 +36,7 @@ target_compile_definitions(runtime_tests PRIVATE
   BIPED_EXE="$<TARGET_FILE:biped>"
   BIPEDGEN_SYMPY_SCRIPT="${PROJECT_SOURCE_DIR}/bench/sympy_pipeline.py")
 add_dependencies(runtime_tests biped)
-catch_discover_tests(runtime_tests)
+catch_discover_tests(runtime_tests ${catch_discovery})
 
 if(TARGET biped_mujoco)
   add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp)
@@ -44,7 +47,7 @@ if(TARGET biped_mujoco)
     BIPED_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config"
     BIPED_EXE="$<TARGET_FILE:biped>")
   add_dependencies(mujoco_tests biped)
-  catch_discover_tests(mujoco_tests)
+  catch_discover_tests(mujoco_tests ${catch_discovery})
 
   # The MJCF of a robot nobody wrote a MuJoCo model of (tests/data/models/wheel_pogo.yaml): its
   # headers generated at build time, its MJCF by `bipedgen mjcf`.
@@ -55,7 +58,7 @@ if(TARGET biped_mujoco)
     target_link_libraries(mjcf_tests PRIVATE bipedgen_test_main biped_mujoco wheel_pogo_models nlohmann_json::nlohmann_json)
     target_compile_definitions(mjcf_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
     add_dependencies(mjcf_tests bipedgen)
-    catch_discover_tests(mjcf_tests)
+    catch_discover_tests(mjcf_tests ${catch_discovery})
   endif()
 endif()
 
@@ -79,7 +82,7 @@ if(TARGET bipedgen_generator)
     BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
   add_dependencies(generator_tests bipedgen)
-  catch_discover_tests(generator_tests)
+  catch_discover_tests(generator_tests ${catch_discovery})
 
   add_test(NAME generated_headers_are_fresh
            COMMAND ${CMAKE_COMMAND} -DBIPEDGEN=$<TARGET_FILE:bipedgen> -DMODEL=${BIPEDGEN_MODEL_FILE}

@@ -70,7 +70,7 @@ TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simul
   CHECK(r.foot_slip_max < 6e-5);
 }
 
-TEST_CASE("a model error in the mass distribution costs tracking, not the walk; the geometry must match", "[mujoco][simulate]") {
+TEST_CASE("a model error in the mass distribution costs tracking, not the walk: the geometry must match", "[mujoco][simulate]") {
   const auto& [robot, gait, walk] = ten_steps();
   const SimulationResult exact = simulate_walk(robot, walk, {});
   SimulationOptions heavier;
