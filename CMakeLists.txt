@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(BipedgenRequire)  # BIPEDGEN_REQUIRE_ALL and bipedgen_require()
 include(BipedgenDependencies)
 include(BipedgenGenerate)
 

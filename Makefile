@@ -8,6 +8,10 @@
 BUILD ?= build
 JOBS  ?= 2
 DEMO_OUT ?= $(BUILD)/demo
+# BIPEDGEN_REQUIRE_ALL (cmake/BipedgenRequire.cmake): ON for test and sanitize, where a missing
+# optional dependency must fail the configure step instead of dropping its tests.
+REQUIRE_ALL ?= OFF
+test sanitize: REQUIRE_ALL = ON
 
 .PHONY: demo test bench deps configure build clean sanitize fuzz replay-tables lint format format-check
 
@@ -15,7 +19,7 @@ deps:
 	@bash cmake/install_deps.sh
 
 configure: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DBIPEDGEN_REQUIRE_ALL=$(REQUIRE_ALL) > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
@@ -35,7 +39,7 @@ demo: build
 	@echo "  the optimised 0.7 m/s walk in $(DEMO_OUT)/brisk/ (its MuJoCo replay in brisk/mujoco/), the speed sweep in $(DEMO_OUT)/sweep/ (sweep_cost.svg)"
 
 test: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j$(JOBS)
 
 bench: build
 	@cmake --build $(BUILD) -j$(JOBS) --target bipedgen_bench
@@ -51,11 +55,11 @@ SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:de
           LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp
 sanitize: deps
-	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="$(SAN_FLAGS)" \
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="$(SAN_FLAGS)" -DBIPEDGEN_REQUIRE_ALL=$(REQUIRE_ALL) \
 	  -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" \
 	  > $(SAN_BUILD).configure.log 2>&1 || { cat $(SAN_BUILD).configure.log; exit 1; }
 	@$(SAN_ENV) cmake --build $(SAN_BUILD) -j$(JOBS)
-	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -E consumer_project
+	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) --output-on-failure --no-tests=error -j$(JOBS) -E consumer_project
 
 # libFuzzer (clang) on every parser of outside input, FUZZ_SECONDS each; the committed headers
 # (no generation at build time). Reports executions and coverage per target.

@@ -10,10 +10,15 @@ if(CMAKE_BUILD_TYPE MATCHES "^(Sanitize|Fuzz)$")
 endif()
 set(Python_EXECUTABLE ${BIPEDGEN_PYTHON})
 set(PYBIND11_FINDPYTHON ON)
+set(lost "the Python module and its tests (python_module_pytest, the examples' tests, simulate_video) are left out")
 find_package(Python 3 EXACT COMPONENTS Interpreter Development.Module)
+bipedgen_require(Python_FOUND PACKAGE python3-dev WHAT "${BIPEDGEN_PYTHON} or its development files (Python.h) not found: ${lost}")
+if(NOT Python_FOUND)
+  return()
+endif()
 find_package(pybind11 CONFIG)
-if(NOT pybind11_FOUND OR NOT Python_FOUND)
-  message(STATUS "bipedgen: pybind11 or ${BIPEDGEN_PYTHON} not found: the Python module is not built")
+bipedgen_require(pybind11_FOUND PACKAGE python3-pybind11 WHAT "pybind11 not found: ${lost}")
+if(NOT pybind11_FOUND)
   return()
 endif()
 message(STATUS "bipedgen: Python module for ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
@@ -72,8 +77,8 @@ add_test(NAME example_design_sweep
                  ${PROJECT_SOURCE_DIR}/examples/tests/test_design_sweep.py)
 set_tests_properties(example_design_sweep PROPERTIES TIMEOUT 120)
 
-# biped simulate --video (runtime/src/mujoco/walk_video.cpp), its GIF read back with Pillow.
-if(TARGET biped_mujoco)
+# biped simulate --video (runtime/src/mujoco/walk_video.cpp, with MuJoCo and OSMesa), its GIF read back with Pillow.
+if(BIPED_HAVE_VIDEO)
   add_test(NAME simulate_video COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                        ${PROJECT_SOURCE_DIR}/tests/video/test_simulate_video.py)
   set_tests_properties(simulate_video PROPERTIES TIMEOUT 120)

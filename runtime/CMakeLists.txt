@@ -70,6 +70,9 @@ target_compile_definitions(biped PRIVATE BIPED_CONFIG_DIR="${CMAKE_CURRENT_SOURC
 # library and header are used directly.
 find_library(MUJOCO_LIBRARY mujoco)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+bipedgen_require(MUJOCO_LIBRARY MUJOCO_INCLUDE_DIR PACKAGE libmujoco-dev
+                 WHAT "MuJoCo not found: biped simulate, the MuJoCo cross-check and replay tests (mujoco_tests), the mjcf_writer \
+fuzz replay, simulate_video and the Python module's simulate() are left out")
 if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
   add_library(biped_mujoco
     src/mujoco/mujoco_calls.cpp
@@ -91,16 +94,14 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
   # by Pillow under Debian's interpreter (runtime/scripts/frames_to_gif.py).
   find_library(OSMESA_LIBRARY OSMesa)
   find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+  bipedgen_require(OSMESA_LIBRARY OSMESA_INCLUDE_DIR PACKAGE libosmesa6-dev
+                   WHAT "OSMesa not found: biped simulate --video and its test simulate_video are left out")
   if(OSMESA_LIBRARY AND OSMESA_INCLUDE_DIR)
     target_sources(biped_mujoco PRIVATE src/mujoco/walk_video.cpp)
     target_include_directories(biped_mujoco PRIVATE ${OSMESA_INCLUDE_DIR})
     target_link_libraries(biped_mujoco PRIVATE ${OSMESA_LIBRARY})
     target_compile_definitions(biped_mujoco PRIVATE BIPED_PYTHON="${BIPEDGEN_PYTHON}" BIPED_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
     target_compile_definitions(biped PRIVATE BIPED_HAVE_VIDEO)
-    set(BIPED_HAVE_VIDEO ON PARENT_SCOPE)  # for the Python module's simulate(video=...)
-  else()
-    message(STATUS "bipedgen: OSMesa not found: biped simulate has no --video")
+    set(BIPED_HAVE_VIDEO ON PARENT_SCOPE)  # for the Python module's simulate(video=...) and its test
   endif()
-else()
-  message(STATUS "bipedgen: MuJoCo not found: the MuJoCo cross-check is not built")
 endif()

@@ -3,6 +3,17 @@ include(Catch)
 # (a name CMake splits, e.g. at a ';', would otherwise run nothing and pass).
 set(catch_discovery EXTRA_ARGS --warn NoTests)
 
+# What some tests check only when it is there (they pass without checking otherwise): the figures
+# (gnuplot, on PATH as the commands look for it) and the SymPy cross-check (under /usr/bin/python3,
+# bench/sympy_check.hpp's interpreter).
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+bipedgen_require(GNUPLOT_EXECUTABLE PACKAGE gnuplot-nox WHAT "gnuplot not found: biped draws no figures and the tests skip their figure checks")
+execute_process(COMMAND /usr/bin/python3 -c "import sympy" RESULT_VARIABLE sympy_import OUTPUT_QUIET ERROR_QUIET)
+if(sympy_import EQUAL 0)
+  set(SYMPY_FOUND TRUE)
+endif()
+bipedgen_require(SYMPY_FOUND PACKAGE python3-sympy WHAT "SymPy not found for /usr/bin/python3: the SymPy cross-check of full_ss checks nothing")
+
 add_library(bipedgen_test_main OBJECT test_main.cpp)
 target_link_libraries(bipedgen_test_main PUBLIC Catch2::Catch2)
 
