@@ -106,7 +106,7 @@ TEST_CASE("a name that cannot be a C++ identifier is refused with its key", "[mo
   CHECK_THAT(model, Catch::Contains("models.2full_ss") && Catch::Contains("identifier"));
 }
 
-TEST_CASE("a model too large to derive is refused with the limit, before any algebra", "[model][limits]") {
+TEST_CASE("a model too large to derive is refused with the limit before any algebra", "[model][limits]") {
   const std::string deep = "l1" + std::string(20, ')');
   const std::string nested =
       error_of(replaced("kneeL: {from: aL, length: l1,", "kneeL: {from: aL, length: " + std::string(20, '(') + deep + ","));
@@ -116,9 +116,17 @@ TEST_CASE("a model too large to derive is refused with the limit, before any alg
   CHECK_THAT(error_of(replaced("kneeL: {from: aL, length: l1,", "kneeL: {from: aL, length: " + sum + ",")),
              Catch::Contains("characters") && Catch::Contains("limit is 400"));
   std::string many;
-  for (int i = 0; i < 20; ++i) many += "  extra" + std::to_string(i) + ": {kind: angle}\n";
+  for (int i = 0; i < 30; ++i) many += "  extra" + std::to_string(i) + ": {kind: angle}\n";
   CHECK_THAT(error_of(replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + many)),
-             Catch::Contains("coordinates") && Catch::Contains("the limit is 16"));
+             Catch::Contains("coordinates") && Catch::Contains("the limit is 32"));
+  std::string few;  // 12 more: 17 in the file, within its limit, but 17 in one model
+  for (int i = 0; i < 12; ++i) few += "  extra" + std::to_string(i) + ": {kind: angle}\n";
+  std::string names = "d1L, th2L, th3, d1R, th2R";
+  for (int i = 0; i < 12; ++i) names += ", extra" + std::to_string(i);
+  std::string text = replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + few);
+  const std::string list = "coordinates: [d1L, th2L, th3, d1R, th2R]";
+  text.replace(text.find(list), list.size(), "coordinates: [" + names + "]");
+  CHECK_THAT(error_of(text), Catch::Contains("models.full_ss.coordinates") && Catch::Contains("the limit is 16"));
 }
 
 TEST_CASE("a division by zero in an expression is refused before GiNaC evaluates it", "[model]") {
@@ -170,8 +178,8 @@ TEST_CASE("bad walking roles name the key and the problem", "[model][walking]") 
        "contacts.soleR.rolling.length", "must be positive"},
       {"rolling: {radius: R, coordinate: d1R, length: 0.2}", "rolling: {radius: d1R, coordinate: d1R, length: 0.2}",
        "contacts.soleR.rolling.radius", "in the parameters only"},
-      {"soleR: {point: soleR, rolling: {radius: R, coordinate: d1R, length: 0.2}}", "soleR: {point: soleR, shape: point, flat: {length: 1}}",
-       "contacts.soleR", "a contact has one shape"},
+      {"soleR: {point: soleR, rolling: {radius: R, coordinate: d1R, length: 0.2}}",
+       "soleR: {point: soleR, shape: point, flat: {length: 1}}", "contacts.soleR", "a contact has one shape"},
       {"  swing: soleR\n", "  swing: soleL\n", "legs.swing", "must differ"},
       {"  swing: soleR\n", "  swing: heel\n", "legs.swing", "'heel' is not a contact"},
       {"th2R: th2L}", "th2R: th3}", "legs.swap.th2R", "already the source"},
@@ -182,7 +190,7 @@ TEST_CASE("bad walking roles name the key and the problem", "[model][walking]") 
       {"actuated: [d1L, th2L", "actuated: [d1L, knee", "actuated", "unknown coordinate 'knee'"},
       {"\"beta + th1L - th2L >= 0\"", "\"beta + th1L - th2L\"", "limits.knee_flexion_L", "one '>=' or '<='"},
       {"\"beta + th1L - th2L >= 0\"", "\"beta >= 0\"", "limits.knee_flexion_L", "a limit names a coordinate"},
-      {"\"beta + th1L - th2L >= 0\"", "\"th2L_dot >= 0\"", "limits.knee_flexion_L", "no rates"},
+      {"\"beta + th1L - th2L >= 0\"", "\"th2L_dot >= 0\"", "limits.knee_flexion_L", "th2L_dot"},  // rates are no names here
       {"\"b1 <= l1\"", "\"b1 <= d1L\"", "parameter_constraints.b1", "names parameters only"},
       {"\"b1 <= l1\"", "\"b1 <= l9\"", "parameter_constraints.b1", "l9"},
       {"actuated: [", "actuators: [", "actuators", "unknown key"},

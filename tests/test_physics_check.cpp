@@ -89,7 +89,7 @@ TEST_CASE("a symmetric but wrong H fails the skew and the energy checks", "[phys
   CHECK_FALSE(v.at("energy_balance").pass);
 }
 
-TEST_CASE("-H fails the definiteness check", "[physics]") {
+TEST_CASE("a negated H fails the definiteness check", "[physics]") {
   Derived d;
   d.mechanics.H = d.mechanics.H.mul_scalar(-1);
   const auto v = by_check(check_mechanics(d.robot, d.mechanics));
