@@ -29,8 +29,8 @@ struct ModelKinematics {
   std::vector<Coordinate> q;
   std::vector<BodyKinematics> bodies;
   std::vector<PointKinematics> constraints;
-  std::vector<PointKinematics> points;  // every named point that moves with this model's coordinates only
-  std::vector<PointKinematics> contacts;  // the robot's contacts at such points (contact name, its point's position)
+  std::vector<PointKinematics> points;                    // every named point that moves with this model's coordinates only
+  std::vector<PointKinematics> contacts;                  // the robot's contacts at such points (contact name, its point's position)
   std::vector<std::pair<std::string, GiNaC::ex>> limits;  // the limits in this model's coordinates: value >= 0
   GiNaC::ex gravity;
   std::string origin;   // the point positions are measured from ("" : the ground frame)
