@@ -1,11 +1,13 @@
 # bipedgen_common: what the generator and the runtime both need, and nothing
 # of either: atomic file output, the input error type and its message format,
-# YAML reading helpers, number formatting and the command lines' exit codes.
+# YAML reading helpers, the parameter file's values, number formatting and the command
+# lines' exit codes.
 add_library(bipedgen_common
   src/atomic_file.cpp
   src/input_error.cpp
   src/yaml_reader.cpp
   src/number_format.cpp
+  src/parameter_values.cpp
   src/exit_policy.cpp
 )
 target_include_directories(bipedgen_common PUBLIC include)

@@ -1,11 +1,10 @@
 #include "bipedgen/mjcf_file.hpp"
 
-#include <fmt/format.h>
-
-#include <cmath>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "bipedgen/common/number_format.hpp"
+#include "bipedgen/common/parameter_values.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
 #include "bipedgen/expression_text.hpp"
 
@@ -29,24 +28,13 @@ double evaluate(const GiNaC::ex& e, const GiNaC::exmap& values) {
 std::map<std::string, double> load_parameter_values(const std::string& path, const RobotDescription& robot) {
   return read_yaml(read_text_file(path, "parameter file"), path, [&](const YAML::Node& root) {
     const YamlReader in(path);
-    if (!root.IsMap()) in.fail("", root, "expected a mapping of parameter: value");
-    std::map<std::string, double> values;
-    for (const auto& kv : root) {
-      const auto key = kv.first.as<std::string>();
-      if (!robot.has_parameter(key)) in.fail(key, kv.first, "unknown parameter (not in " + robot.file + ")");
-      const double v = in.number(kv.second, key);
-      if (must_be_positive(robot.parameter(key).kind) && !(v > 0)) {
-        in.fail(key, kv.second, fmt::format("a {} must be positive, got {:g}", to_string(robot.parameter(key).kind), v));
-      }
-      values[key] = v;
-    }
-    for (const Parameter& p : robot.parameters) {
-      if (!values.contains(p.name)) in.fail(p.name, root, "missing parameter");
-    }
+    std::vector<DeclaredParameter> declared;
+    for (const Parameter& p : robot.parameters) declared.push_back({p.name, to_string(p.kind)});
+    std::map<std::string, double> values = read_parameter_values(in, root, declared, "not in " + robot.file);
     const GiNaC::exmap map = substitution(robot, values);
     for (const Inequality& c : robot.parameter_constraints) {
       const double v = evaluate(c.value, map);
-      if (v < 0) in.fail(c.name, root[c.name], fmt::format("{} does not hold ({}; short by {:g})", c.text, c.doc, -v));
+      if (v < 0) in.fail(c.name, root[c.name], parameter_constraint_problem(c.text, c.doc, v));
     }
     return values;
   });

@@ -9,8 +9,9 @@
 
 namespace bipedgen {
 
-// A parameter file's values for this robot: keys exactly its parameters, finite numbers, the
-// positive kinds positive and every parameter constraint holding; an InputError otherwise.
+// A parameter file's values for this robot: keys exactly its parameters, each within its kind's
+// range (common's read_parameter_values, as the runtime reads them) and every parameter
+// constraint holding; an InputError otherwise.
 std::map<std::string, double> load_parameter_values(const std::string& path, const RobotDescription& robot);
 
 // The MJCF text, and {"qpos_names": [...], "A": [[...]], "b": [...]}.
