@@ -17,6 +17,13 @@ namespace {
 Vec2 relative(const TrigRing& ring, const Vec2& p, const Vec2& origin) {
   return {ring.from_expression(p[0] - origin[0]), ring.from_expression(p[1] - origin[1])};
 }
+
+// True when e depends on a coordinate that is not one of the view's.
+bool depends_outside(const RobotDescription& robot, const ModelView& view, const GiNaC::ex& e) {
+  return std::any_of(robot.coordinates.begin(), robot.coordinates.end(), [&](const Coordinate& c) {
+    return e.has(c.q) && std::find(view.coordinates.begin(), view.coordinates.end(), c.name) == view.coordinates.end();
+  });
+}
 }  // namespace
 
 ModelKinematics build_kinematics(const RobotDescription& robot, const std::string& model, const TrigRing& ring) {
@@ -45,12 +52,9 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
   }
   for (const NamedPoint& p : robot.points) {
     const Vec2 raw{(p.position[0] - origin[0]).expand(), (p.position[1] - origin[1]).expand()};
-    bool foreign = false;
-    for (const Coordinate& c : robot.coordinates) {
-      const bool in_view = std::find(view.coordinates.begin(), view.coordinates.end(), c.name) != view.coordinates.end();
-      foreign = foreign || (!in_view && (raw[0].has(c.q) || raw[1].has(c.q)));
+    if (!depends_outside(robot, view, raw[0]) && !depends_outside(robot, view, raw[1])) {
+      k.points.push_back({p.name, relative(ring, p.position, origin)});
     }
-    if (!foreign) k.points.push_back({p.name, relative(ring, p.position, origin)});
   }
   for (const Contact& c : robot.contacts) {
     for (const PointKinematics& p : k.points) {
@@ -58,10 +62,7 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
     }
   }
   for (const Inequality& limit : robot.limits) {
-    const bool in_view = std::none_of(robot.coordinates.begin(), robot.coordinates.end(), [&](const Coordinate& c) {
-      return limit.value.has(c.q) && std::find(view.coordinates.begin(), view.coordinates.end(), c.name) == view.coordinates.end();
-    });
-    if (in_view) k.limits.emplace_back(limit.name, ring.from_expression(limit.value));
+    if (!depends_outside(robot, view, limit.value)) k.limits.emplace_back(limit.name, ring.from_expression(limit.value));
   }
   for (const std::string& name : view.constraints) {
     k.constraints.push_back({name, relative(ring, robot.point(name).position, origin)});

@@ -8,6 +8,7 @@
 
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/common/number_format.hpp"
+#include "bipedgen/common/yaml_reader.hpp"
 #include "bipedgen/expression_text.hpp"
 
 namespace bipedgen {
@@ -45,11 +46,15 @@ class TreeBuilder {
   [[nodiscard]] bool moves(const ex& e) const {
     return std::any_of(k_.q.begin(), k_.q.end(), [&](const Coordinate& c) { return e.has(c.q); });
   }
-  // The part of e that moves with the coordinates, which must be linear in them.
-  [[nodiscard]] ex moving_part(const ex& e, const std::string& key) const {
+  // e with every coordinate at zero.
+  [[nodiscard]] ex at_zero(const ex& e) const {
     ex constant = e.expand();
     for (const Coordinate& c : k_.q) constant = constant.subs(c.q == 0);
-    const ex moving = (e - constant).expand();
+    return constant.expand();
+  }
+  // The part of e that moves with the coordinates, which must be linear in them.
+  [[nodiscard]] ex moving_part(const ex& e, const std::string& key) const {
+    const ex moving = (e - at_zero(e)).expand();
     for (const Coordinate& c : k_.q) {
       if (moves(moving.diff(c.q))) fail(key, "'" + to_text(e) + "' is not linear in the coordinates (MuJoCo's joints are)");
     }
@@ -90,7 +95,7 @@ class TreeBuilder {
   Location locate_point(const std::string& name) {
     if (name == view_.origin) return {};
     if (const auto it = located_.find(name); it != located_.end()) return it->second;
-    const Location at = locate(robot_.point(name).spec, join("points", name), name);
+    const Location at = locate(robot_.point(name).spec, YamlReader::join("points", name), name);
     located_[name] = at;
     return at;
   }
@@ -118,11 +123,9 @@ class TreeBuilder {
     return child(base, (-angle_of(base.body)).expand(), dx, dz, {(offset[0] - dx).expand(), (offset[1] - dz).expand()}, name);
   }
 
-  static std::string join(const std::string& a, const std::string& b) { return a + "." + b; }
-
   void place_mass(const Body& b) {
-    const std::string key = join("bodies", b.name);
-    Location at = locate(b.com_spec, join(key, "com"), b.name + "_link");
+    const std::string key = YamlReader::join("bodies", b.name);
+    Location at = locate(b.com_spec, YamlReader::join(key, "com"), b.name + "_link");
     const ex turn = (b.angle - angle_of(at.body)).expand();
     if (b.rotates && !b.inertia.is_zero() && moves(turn)) {
       at = child(at, turn, 0, 0, {ex(0), 0}, b.name + "_link");  // e.g. a wheel turning on its axle
@@ -171,12 +174,10 @@ class TreeBuilder {
     tree_.A = GiNaC::matrix(static_cast<unsigned>(joints.size()), static_cast<unsigned>(k_.q.size()));
     for (size_t r = 0; r < joints.size(); ++r) {
       tree_.qpos_names.push_back(joints[r]->name);
-      ex constant = joints[r]->value;
       for (size_t i = 0; i < k_.q.size(); ++i) {
         tree_.A(static_cast<unsigned>(r), static_cast<unsigned>(i)) = joints[r]->value.diff(k_.q[i].q).normal();
-        constant = constant.subs(k_.q[i].q == 0);
       }
-      tree_.b.push_back(constant.expand());
+      tree_.b.push_back(at_zero(joints[r]->value));
     }
   }
 

@@ -123,15 +123,18 @@ class ModelReader : YamlReader {
 
   GiNaC::ex expression(const YAML::Node& n, const std::string& key) {
     if (!n.IsScalar()) fail(key, n, "expected an expression");
-    const int line = n.Mark().line + 1;
-    const auto text = n.as<std::string>();
+    return expression_text(n.as<std::string>(), key, n);
+  }
+
+  // An expression's text (a whole node's, or one side of an inequality), bounded before parsing.
+  GiNaC::ex expression_text(const std::string& text, const std::string& key, const YAML::Node& n) {
     if (text.size() > kMaxExpressionLength) {
       fail(key, n, fmt::format("an expression of {} characters; the limit is {}", text.size(), kMaxExpressionLength));
     }
     if (nesting(text) > kMaxExpressionDepth) {
       fail(key, n, fmt::format("parentheses nested {} deep; the limit is {}", nesting(text), kMaxExpressionDepth));
     }
-    return parse_expression(exact_decimals(text), table_, {file(), key, line});
+    return parse_expression(exact_decimals(text), table_, {file(), key, n.Mark().line + 1});
   }
 
   // Every name becomes a C++ identifier in the emitted headers (a Params member, an index
@@ -314,7 +317,7 @@ class ModelReader : YamlReader {
                      {},
                      ""};
       for (size_t i = 0; i < view.coordinates.size(); ++i) {
-        if (!table_.contains(view.coordinates[i]) || !is_coordinate(view.coordinates[i])) {
+        if (!table_.contains(view.coordinates[i]) || !robot_.has_coordinate(view.coordinates[i])) {
           fail(join(key, "coordinates"), m["coordinates"][i], "unknown coordinate '" + view.coordinates[i] + "'");
         }
       }
@@ -344,12 +347,10 @@ class ModelReader : YamlReader {
   }
 
   // ---- walking roles ---------------------------------------------------------
-  // True when e holds no coordinate, rate or acceleration (a parameter expression or a number).
+  // True when e holds no coordinate (a parameter expression or a number); rates and
+  // accelerations are no names in a model file, so its parser refuses them already.
   [[nodiscard]] bool parameters_only(const GiNaC::ex& e) const {
-    return std::ranges::none_of(robot_.coordinates, [&](const Coordinate& c) { return e.has(c.q) || e.has(c.qd) || e.has(c.qdd); });
-  }
-  [[nodiscard]] bool has_rates(const GiNaC::ex& e) const {
-    return std::ranges::any_of(robot_.coordinates, [&](const Coordinate& c) { return e.has(c.qd) || e.has(c.qdd); });
+    return std::ranges::none_of(robot_.coordinates, [&](const Coordinate& c) { return e.has(c.q); });
   }
 
   GiNaC::ex parameter_expression(const YAML::Node& n, const std::string& key) {
@@ -492,7 +493,6 @@ class ModelReader : YamlReader {
       const size_t at = std::min(ge, le);
       const GiNaC::ex lhs = expression_text(text.substr(0, at), key, text_node), rhs = expression_text(text.substr(at + 2), key, text_node);
       const GiNaC::ex value = (ge != std::string::npos ? lhs - rhs : rhs - lhs);
-      if (has_rates(value)) fail(key, text_node, "a limit is on positions: no rates or accelerations");
       if (!coordinates_allowed && !parameters_only(value)) fail(key, text_node, "a parameter constraint names parameters only");
       if (coordinates_allowed && parameters_only(value))
         fail(key, text_node, "a limit names a coordinate (a parameter-only one belongs in parameter_constraints)");
@@ -502,15 +502,6 @@ class ModelReader : YamlReader {
     return out;
   }
 
-  // An expression given as part of a node's text (one side of an inequality).
-  GiNaC::ex expression_text(const std::string& text, const std::string& key, const YAML::Node& n) {
-    if (text.size() > kMaxExpressionLength || nesting(text) > kMaxExpressionDepth) fail(key, n, "the expression is too long or too deep");
-    return parse_expression(exact_decimals(text), table_, {file(), key, n.Mark().line + 1});
-  }
-
-  [[nodiscard]] bool is_coordinate(const std::string& name) const {
-    return std::ranges::any_of(robot_.coordinates, [&](const Coordinate& c) { return c.name == name; });
-  }
   [[nodiscard]] bool is_body(const std::string& name) const {
     return std::ranges::any_of(robot_.bodies, [&](const Body& b) { return b.name == name; });
   }

@@ -224,6 +224,16 @@ FunctionSpec velocity_jacobian_function(const ConstraintMechanics& con, const Mo
   return f;
 }
 
+// Row `axis` of the Jacobian of a point's acceleration J q'' + J' q' over (q, q', q'').
+std::vector<GiNaC::ex> acceleration_jacobian_row(const ConstraintMechanics& con, const ModelKinematics& k, unsigned axis) {
+  const size_t n = k.q.size();
+  GiNaC::ex acceleration = con.Jdot_qd(axis, 0);
+  for (size_t j = 0; j < n; ++j) acceleration += con.J(axis, static_cast<unsigned>(j)) * k.q[j].qdd;
+  std::vector<GiNaC::ex> row;
+  for (size_t j = 0; j < 3 * n; ++j) row.push_back(k.ring->reduce(state_partial(k, acceleration, j)));
+  return row;
+}
+
 // The point's acceleration J q'' + J' q' over (q, q', q''): held at zero in double support, so
 // the closed chain's constraint rows need its third derivatives in q, which only the generator has.
 FunctionSpec acceleration_jacobian_function(const ConstraintMechanics& con, const ModelKinematics& k) {
@@ -235,12 +245,9 @@ FunctionSpec acceleration_jacobian_function(const ConstraintMechanics& con, cons
                  type + " out;",
                  {},
                  {}};
-  const size_t n = k.q.size();
   for (unsigned a = 0; a < 2; ++a) {
-    GiNaC::ex acceleration = con.Jdot_qd(a, 0);
-    for (size_t j = 0; j < n; ++j) acceleration += con.J(a, static_cast<unsigned>(j)) * k.q[j].qdd;
-    for (size_t j = 0; j < 3 * n; ++j)
-      f.outputs.emplace_back(fmt::format("out({}, {})", a, j), k.ring->reduce(state_partial(k, acceleration, j)));
+    const std::vector<GiNaC::ex> row = acceleration_jacobian_row(con, k, a);
+    for (size_t j = 0; j < row.size(); ++j) f.outputs.emplace_back(fmt::format("out({}, {})", a, j), row[j]);
   }
   return f;
 }
@@ -281,13 +288,9 @@ std::vector<FunctionSpec> contact_functions(const Mechanics& m) {
       const size_t row = 2 * i + a;
       r.outputs.emplace_back(fmt::format("out({}, {})", a, i), con.r(a, 0));
       Jd.outputs.emplace_back(fmt::format("out({})", row), con.Jdot_qd(a, 0));
-      GiNaC::ex acceleration = con.Jdot_qd(a, 0);
-      for (size_t j = 0; j < n; ++j) {
-        J.outputs.emplace_back(fmt::format("out({}, {})", row, j), con.J(a, static_cast<unsigned>(j)));
-        acceleration += con.J(a, static_cast<unsigned>(j)) * k.q[j].qdd;
-      }
-      for (size_t j = 0; j < 3 * n; ++j)
-        Ja.outputs.emplace_back(fmt::format("out({}, {})", row, j), k.ring->reduce(state_partial(k, acceleration, j)));
+      for (size_t j = 0; j < n; ++j) J.outputs.emplace_back(fmt::format("out({}, {})", row, j), con.J(a, static_cast<unsigned>(j)));
+      const std::vector<GiNaC::ex> jacobian = acceleration_jacobian_row(con, k, a);
+      for (size_t j = 0; j < jacobian.size(); ++j) Ja.outputs.emplace_back(fmt::format("out({}, {})", row, j), jacobian[j]);
     }
   }
   return {r, J, Jd, Ja};

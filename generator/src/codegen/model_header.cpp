@@ -1,6 +1,7 @@
 #include "bipedgen/codegen/model_header.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -38,6 +39,14 @@ std::string robot_namespace(const std::filesystem::path& model_file) {
 
 namespace {
 
+// "a", "b", ...: the names of items as a C++ initialiser list's elements.
+template <class Items, class Name>
+std::string quoted_names(const Items& items, Name&& name) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "\"" : ", \"") + name(item) + "\"";
+  return out;
+}
+
 class HeaderWriter {
  public:
   HeaderWriter(const RobotDescription& robot, const Mechanics& m, const HeaderOptions& o)
@@ -49,10 +58,12 @@ class HeaderWriter {
         robot_ns_(robot_namespace(o.model_file_name)),
         catalogue_(model_functions(m)) {
     choose_emitted_angles();
-    try {
-      mjcf_tree_ = mjcf_tree(robot, m.kinematics);
-    } catch (const InputError& e) {
-      mjcf_problem_ = e.what();
+    if (!o.plain) {  // a plain twin has no MJCF writer
+      try {
+        mjcf_tree_ = mjcf_tree(robot, m.kinematics);
+      } catch (const InputError& e) {
+        mjcf_problem_ = e.what();
+      }
     }
   }
 
@@ -95,13 +106,6 @@ class HeaderWriter {
     return "#include <Eigen/Cholesky>\n#include <Eigen/Core>\n#include <array>\n#include <cmath>\n#include <cstdio>\n#include <string>\n\n"
            "#include \"bipedgen/" +
            robot_ns_ + "/parameters.hpp\"\n\n";
-  }
-
-  template <class Items, class Name>
-  static std::string quoted_names(const Items& items, Name&& name) {
-    std::string out;
-    for (const auto& item : items) out += (out.empty() ? "\"" : ", \"") + name(item) + "\"";
-    return out;
   }
 
   template <class Items, class Name>
@@ -205,7 +209,7 @@ class HeaderWriter {
                                                    "Eigen::Matrix<double, kQpos, 1>& b) {{ {0}::qpos_map(p, A, b); }}\n",
                                                    model_name())
                                      : ""),
-        has_swap() ? "true" : "false", mjcf_tree_ && !options_.plain ? "true" : "false");
+        has_swap() ? "true" : "false", mjcf_tree_ ? "true" : "false");
   }
 
   // ---- walking roles ----------------------------------------------------------
@@ -227,13 +231,11 @@ class HeaderWriter {
   }
 
   [[nodiscard]] std::string walking_declarations() const {
-    std::string contact_names, shapes, limit_names, actuated_indices;
-    for (const PointKinematics& c : k_.contacts) {
-      contact_names += (contact_names.empty() ? "\"" : ", \"") + c.name + "\"";
-      shapes += (shapes.empty() ? "\"" : ", \"") + std::string(to_string(robot_.contact(c.name).shape)) + "\"";
-    }
-    for (const auto& l : k_.limits) limit_names += (limit_names.empty() ? "\"" : ", \"") + l.first + "\"";
-    for (const size_t i : actuated()) actuated_indices += fmt::format("{}{}", actuated_indices.empty() ? "" : ", ", i);
+    const std::string contact_names = quoted_names(k_.contacts, [](const PointKinematics& c) { return c.name; });
+    const std::string shapes =
+        quoted_names(k_.contacts, [&](const PointKinematics& c) { return std::string(to_string(robot_.contact(c.name).shape)); });
+    const std::string limit_names = quoted_names(k_.limits, [](const auto& l) { return l.first; });
+    const std::string actuated_indices = fmt::format("{}", fmt::join(actuated(), ", "));
     std::string out = fmt::format(
         "/// The contacts that move with this model (model file order) and their shapes (point, flat, rolling).\n"
         "inline constexpr int kContacts = {0};\n"
@@ -249,26 +251,25 @@ class HeaderWriter {
         "template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>;\n",
         k_.contacts.size(), contact_names, shapes, k_.limits.size(), limit_names, actuated().size(), actuated_indices);
     if (has_swap()) {
-      std::string sources, signs;
+      std::vector<size_t> sources;
+      std::vector<int> signs;
       for (size_t i = 0; i < n(); ++i) {
-        const SwapEntry& e = swap_entry(i);
-        sources += fmt::format("{}{}", i == 0 ? "" : ", ", index_of(e.source));
-        signs += fmt::format("{}{}", i == 0 ? "" : ", ", e.sign);
+        sources.push_back(index_of(swap_entry(i).source));
+        signs.push_back(swap_entry(i).sign);
       }
       out += fmt::format(
           "/// The leg swap at touch-down: the next step starts at q_next(i) = kSwapSign[i] * q(kSwapSource[i]) + swap_offsets(p)(i).\n"
           "inline constexpr std::array<int, kDof> kSwapSource = {{{}}};\n"
           "inline constexpr std::array<int, kDof> kSwapSign = {{{}}};\n",
-          sources, signs);
+          fmt::join(sources, ", "), fmt::join(signs, ", "));
     }
     return out + "\n";
   }
 
   // The MJCF writer (not in a plain twin); a view MuJoCo's tree cannot hold has none, and says why.
   [[nodiscard]] std::string mjcf() const {
-    if (options_.plain) return "";
     if (!mjcf_problem_.empty()) return "// No MJCF: " + mjcf_problem_ + "\n\n";
-    return mjcf_functions(*mjcf_tree_, parameter_names());
+    return mjcf_tree_ ? mjcf_functions(*mjcf_tree_, parameter_names()) : "";
   }
 
   [[nodiscard]] const SwapEntry& swap_entry(size_t i) const {
@@ -785,16 +786,16 @@ std::string model_header(const RobotDescription& robot, const Mechanics& mechani
 namespace {
 // The model file's parameter constraints: each value must be >= 0 for a parameter file to be accepted.
 std::string parameter_constraints(const RobotDescription& robot) {
-  std::string names, texts, docs, lines;
+  const std::vector<Inequality>& constraints = robot.parameter_constraints;
+  const std::string names = quoted_names(constraints, [](const Inequality& c) { return c.name; });
+  const std::string texts = quoted_names(constraints, [](const Inequality& c) { return c.text; });
+  const std::string docs = quoted_names(constraints, [](const Inequality& c) { return c.doc; });
   SymbolNames symbols;
   for (const Parameter& p : robot.parameters) symbols[p.name] = "p." + p.name;
   OpCount ops;
-  for (size_t i = 0; i < robot.parameter_constraints.size(); ++i) {
-    const Inequality& c = robot.parameter_constraints[i];
-    names += (names.empty() ? "\"" : ", \"") + c.name + "\"";
-    texts += (texts.empty() ? "\"" : ", \"") + c.text + "\"";
-    docs += (docs.empty() ? "\"" : ", \"") + c.doc + "\"";
-    lines += fmt::format("  out[{}] = {};  // {}\n", i, to_plain_cpp(c.value, symbols, ops), c.text);
+  std::string lines;
+  for (size_t i = 0; i < constraints.size(); ++i) {
+    lines += fmt::format("  out[{}] = {};  // {}\n", i, to_plain_cpp(constraints[i].value, symbols, ops), constraints[i].text);
   }
   return fmt::format(
       "/// The parameter constraints of the model file: parameter_constraint_values(p)[i] >= 0 must hold.\n"
