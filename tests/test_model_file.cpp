@@ -206,3 +206,9 @@ TEST_CASE("decimal literals are read exactly", "[model]") {
   const RobotDescription r = load_robot(BIPEDGEN_MODEL);
   CHECK(r.contact("soleL").length == GiNaC::numeric(1, 5));
 }
+
+TEST_CASE("the largest model accepted: a 16-link chain loads", "[model][limits]") {
+  const RobotDescription r = load_robot(std::string(BIPEDGEN_TEST_DATA) + "/models/chain16.yaml");
+  CHECK(r.model("chain").coordinates.size() == 16);
+  CHECK(r.parameters.size() == 65);
+}
