@@ -23,7 +23,7 @@ if(BIPEDGEN_NATIVE)
   add_compile_options(-march=native)
 endif()
 set(BIPEDGEN_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/generator/models/paper_biped.yaml)
-set(BIPEDGEN_MODELS stance_torso swing full_ss)
+set(BIPEDGEN_MODELS stance_torso swing full_ss floating)
 
 add_subdirectory(common)
 if(GINAC_FOUND)

@@ -10,9 +10,12 @@
 
 namespace {
 
+// The views on the ground (stance_torso, swing, full_ss): the floating view, which the SymPy peer
+// has no counterpart of, is left out so that the ratios compare the same work as before it.
 void derive_and_emit_all(const bipedgen::RobotDescription& robot) {
   const bipedgen::TrigRing ring = robot.ring();
   for (const bipedgen::ModelView& v : robot.models) {
+    if (!v.base.empty()) continue;
     const bipedgen::Mechanics m = bipedgen::derive_mechanics(bipedgen::build_kinematics(robot, v.name, ring));
     const std::string header = bipedgen::codegen::model_header(robot, m, {false, "paper_biped.yaml"});
     benchmark::DoNotOptimize(header.data());

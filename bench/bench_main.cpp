@@ -153,7 +153,7 @@ Table replay_table(const Results& r) {
 Table generator_table(const Results& r) {
   const auto ms = [&](const char* name) { return Results::cell(r.ns(name) < 0 ? -1 : r.ns(name) / 1e6, "{:.1f}"); };
   return {"Generator, in process (ms)",
-          {"derive + verify + emit, all models", "derive + emit, all models", "derive full_ss alone"},
+          {"derive + verify + emit, the ground views", "derive + emit, the ground views", "derive full_ss alone"},
           {{ms("generator/end_to_end"), ms("generator/derive_emit_all"), ms("generator/derive_full_ss")}}};
 }
 
@@ -191,9 +191,9 @@ Table sympy_table(const Results& r) {
           {"measured", "bipedgen, wall", "SymPy, wall", "ratio, wall", "bipedgen, CPU", "SymPy, CPU", "ratio, CPU", "target"},
           {row("(a) `bipedgen verify` vs the SymPy pipeline, whole process", "process/bipedgen_verify", "process/bipedgen_verify#cpu_ns",
                sympy, sympy_cpu, "0.033"),
-           row("(b) `bipedgen emit` (all models) vs the SymPy pipeline, whole process", "process/bipedgen_emit",
+           row("(b) `bipedgen emit` (the ground views) vs the SymPy pipeline, whole process", "process/bipedgen_emit",
                "process/bipedgen_emit#cpu_ns", sympy, sympy_cpu, "0.033"),
-           row("(c) in process: derive + emit (all models) vs SymPy's derive + cse + ccode", "generator/derive_emit_all",
+           row("(c) in process: derive + emit (the ground views) vs SymPy's derive + cse + ccode", "generator/derive_emit_all",
                "generator/derive_emit_all#cpu_ns", sympy + "#in_process_ns", sympy + "#in_process_cpu_ns", "0.1")}};
   const double ops = r.ns("process/sympy_pipeline#operations");
   if (ops >= 0) t.notes = fmt::format("SymPy's cse output of H, c, G: {:.0f} operations (sympy.count_ops).", ops);

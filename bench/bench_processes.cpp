@@ -1,5 +1,5 @@
 // Whole processes, wall clock, each started afresh: `bipedgen verify`,
-// `bipedgen emit` of all models, and the SymPy pipeline (sympy_pipeline.py,
+// `bipedgen emit` of the three views on the ground, and the SymPy pipeline (sympy_pipeline.py,
 // run by Debian's /usr/bin/python3; CPU time of each too), whose own timer of derive + cse + ccode
 // is kept as the counters "in_process_ns" and "in_process_cpu_ns". Before SymPy is timed, its H, c, G
 // are compared with the generated full_ss at one state (sympy_check.hpp):
@@ -47,7 +47,9 @@ void bipedgen_verify(benchmark::State& state) {
 void bipedgen_emit(benchmark::State& state) {
   const auto out = std::filesystem::temp_directory_path() / fmt::format("bipedgen_bench_emit_{}", ::getpid());
   std::filesystem::create_directories(out);  // emit writes into an existing folder
-  time_process(state, {BIPEDGEN_EXE, "emit", "--model", BIPEDGEN_MODEL_FILE, "--out", out.string()});
+  // the views on the ground, as bench_generator.cpp (the floating view has no SymPy counterpart)
+  time_process(state,
+               {BIPEDGEN_EXE, "emit", "--model", BIPEDGEN_MODEL_FILE, "--out", out.string(), "--models", "stance_torso,swing,full_ss"});
   std::filesystem::remove_all(out);
 }
 

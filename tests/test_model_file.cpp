@@ -36,6 +36,18 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
+// The bundled model with `from` replaced by `to` must be refused naming `key` and the problem.
+struct Rejection {
+  std::string from, to, key, problem;
+};
+void check_rejections(const std::vector<Rejection>& cases) {
+  for (const Rejection& c : cases) {
+    INFO(c.to);
+    const std::string e = error_of(replaced(c.from, c.to));
+    CHECK_THAT(e, Catch::Contains("robot.yaml:") && Catch::Contains("'" + c.key + "'") && Catch::Contains(c.problem));
+  }
+}
+
 int line_of(const std::string& text, const std::string& needle) {
   const size_t at = text.find(needle);
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
@@ -47,7 +59,7 @@ TEST_CASE("the bundled model loads with the paper's symbols", "[model]") {
   for (const char* p : {"m0", "m1", "m2", "m", "m3", "I1", "I2", "I3", "b1", "b2", "b3", "l1", "l2", "R", "beta", "g"}) {
     CHECK(r.has_parameter(p));
   }
-  CHECK(r.models.size() == 3);
+  CHECK(r.models.size() == 4);
   CHECK(r.model("full_ss").coordinates.size() == 5);
 }
 
@@ -165,10 +177,7 @@ TEST_CASE("walking roles are read: contacts, legs, actuation, limits, parameter 
 }
 
 TEST_CASE("bad walking roles name the key and the problem", "[model][walking]") {
-  struct Case {
-    std::string from, to, key, problem;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<Rejection> cases = {
       {"soleR: {point: soleR, rolling", "soleR: {point: toe, rolling", "contacts.soleR.point", "unknown point 'toe'"},
       {"rolling: {radius: R, coordinate: d1R", "rolling: {radius: l1, coordinate: d1R", "contacts.soleR.rolling.coordinate",
        "rolling needs d = radius * theta"},
@@ -195,11 +204,28 @@ TEST_CASE("bad walking roles name the key and the problem", "[model][walking]") 
       {"\"b1 <= l1\"", "\"b1 <= l9\"", "parameter_constraints.b1", "l9"},
       {"actuated: [", "actuators: [", "actuators", "unknown key"},
   };
-  for (const Case& c : cases) {
-    INFO(c.to);
-    const std::string e = error_of(replaced(c.from, c.to));
-    CHECK_THAT(e, Catch::Contains("robot.yaml:") && Catch::Contains("'" + c.key + "'") && Catch::Contains(c.problem));
-  }
+  check_rejections(cases);
+}
+
+TEST_CASE("a floating view gets the free base's coordinates before its own", "[model][floating]") {
+  const RobotDescription r = load_robot(BIPEDGEN_MODEL);
+  CHECK(r.model("floating").base == "soleL");
+  REQUIRE(r.base_coordinates.size() == 3);
+  CHECK(r.base_coordinates[0].name == "base_x");
+  CHECK_FALSE(r.base_coordinates[1].is_angle);
+  CHECK(r.base_coordinates[2].is_angle);
+  CHECK(r.model("full_ss").base.empty());
+}
+
+TEST_CASE("bad floating views name the key and the problem", "[model][floating]") {
+  const std::vector<Rejection> cases = {
+      {"    base: soleL\n", "    base: heel\n", "models.floating.base", "'heel' is not a contact"},
+      {"    base: soleL\n", "    base: soleR\n", "models.floating.base", "moves with the coordinates"},
+      {"    base: soleL\n", "    base: soleL\n    origin: hip\n", "models.floating.base", "no fixed 'origin'"},
+      {"    base: soleL\n", "    bass: soleL\n", "models.floating.bass", "unknown key"},
+      {"  th2R: {kind: angle", "  base_x: {kind: length}\n  th2R: {kind: angle", "models.floating.base", "'base_x' is already defined"},
+  };
+  check_rejections(cases);
 }
 
 TEST_CASE("decimal literals are read exactly", "[model]") {

@@ -38,23 +38,22 @@ struct Worst {
 template <class Model>
 Worst compare(const char* name, int trials, double rolling_sign) {
   std::mt19937 rng(2024);
-  std::uniform_real_distribution<double> angle(-0.8, 0.8), rack(-0.05, 0.05), rate(-3, 3);
+  std::uniform_real_distribution<double> angle(-0.8, 0.8), rack(-0.05, 0.05), base(-0.5, 0.5), rate(-3, 3);
   Worst worst;
   for (int t = 0; t < trials; ++t) {
     const ParameterSet p = random_robot(rng);
     MujocoModel model = mujoco_model(p, name);
     for (int r = 0; r < model.J.rows(); ++r) {
-      if (std::string(Model::qpos_names[r]).ends_with("_hinge")) model.J(r, 0) *= rolling_sign;
+      if (std::string(Model::qpos_names[r]).ends_with("_hinge")) model.J(r, Model::free_base ? 3 : 0) *= rolling_sign;
     }
     MujocoDynamics mj(model);
     const auto k = biped::constants_of<Model>(p);
     typename Model::template Vector<double> q, qd;
     for (int i = 0; i < Model::dof; ++i) {
-      const bool is_rack = i == 0 || (Model::dof == 5 && i == 3);  // d1L (and d1R) are rack travels
-      q(i) = is_rack ? rack(rng) : angle(rng);
+      const bool on_base = Model::free_base && i < 3;  // a free base's x and y reach further than a rack
+      q(i) = Model::coordinate_is_angle[i] ? angle(rng) : on_base ? base(rng) : rack(rng);
       qd(i) = rate(rng);
     }
-    if (Model::dof == 2) q(0) = rack(rng);  // swing: [d1R, th2R]
     typename Model::template Matrix<double> H;
     typename Model::template Vector<double> c, G;
     dynamics(k, q, qd, H, c, G);
@@ -86,9 +85,14 @@ TEST_CASE("MuJoCo agrees with the generated full_ss to 1e-12", "[mujoco]") {
   check_agreement(compare<FullSingleSupport>("full_ss", 1000, 1.0));
 }
 
+TEST_CASE("MuJoCo agrees with the generated floating view to 1e-12", "[mujoco]") {
+  check_agreement(compare<bipedgen::paper_biped::floating::Traits>("floating", 1000, 1.0));
+}
+
 TEST_CASE("negative control: the rolling constraint reversed in the map fails the cross-check", "[mujoco]") {
-  for (const Worst& w : {compare<StanceTorso>("stance_torso", 20, -1.0), compare<Swing>("swing", 20, -1.0),
-                         compare<FullSingleSupport>("full_ss", 20, -1.0)}) {
+  for (const Worst& w :
+       {compare<StanceTorso>("stance_torso", 20, -1.0), compare<Swing>("swing", 20, -1.0), compare<FullSingleSupport>("full_ss", 20, -1.0),
+        compare<bipedgen::paper_biped::floating::Traits>("floating", 20, -1.0)}) {
     CHECK(w.H > 1e-3);
   }
 }

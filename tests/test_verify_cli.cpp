@@ -80,7 +80,7 @@ TEST_CASE("verify --physics adds the physics checks after the paper's, which sta
   const Run both = run("verify --json --physics");
   REQUIRE(both.status == 0);
   const auto p = nlohmann::json::parse(plain.out), b = nlohmann::json::parse(both.out);
-  REQUIRE(b["checks"].size() == p["checks"].size() + 18);  // three models, six checks each
+  REQUIRE(b["checks"].size() == p["checks"].size() + 24);  // four models (the floating view too), six checks each
   for (size_t i = 0; i < p["checks"].size(); ++i) CHECK(b["checks"][i] == p["checks"][i]);
   for (size_t i = p["checks"].size(); i < b["checks"].size(); ++i) {
     INFO(b["checks"][i].dump());

@@ -52,6 +52,7 @@ bodies:              # mass, inertia about the COM, COM, absolute angle
   thighR: {mass: m2, inertia: I2, com: {from: hip, length: -(l2 - b2), angle: th2R}, angle: th2R}
   shankR: {mass: m1, inertia: I1, com: {from: kneeR, length: -(l1 - b1), angle: beta + th1R}, angle: beta + th1R}
   footR:  {mass: m0, com: {point: soleR}}                # the foot does not rotate (3)
+  footL:  {mass: m0, com: {point: soleL}}                # the stance foot: it moves on a free base only
 
 models:              # views of the one description above
   stance_torso:
@@ -69,6 +70,11 @@ models:              # views of the one description above
     bodies: [shankL, thighL, hipmass, torso, thighR, shankR, footR]
     constraints: [soleR]
     balance: th3             # the torso balances the ZMP (section 4): emit the ZMP split on it
+  floating:
+    doc: "full_ss on a free base at the stance sole (base_x, base_y, base_pitch): the whole robot in flight, for simulation and impacts; the swing sole stays parallel to the stance sole"
+    base: soleL
+    coordinates: [d1L, th2L, th3, d1R, th2R]
+    bodies: [footL, shankL, thighL, hipmass, torso, thighR, shankR, footR]
 
 # Walking roles (docs/model_file.md): what a simulator and the runtime need beyond the dynamics.
 contacts:            # the soles roll on their racks (d = R theta); 0.20 m soles, as runtime/config/gait.yaml

@@ -24,6 +24,27 @@ bool depends_outside(const RobotDescription& robot, const ModelView& view, const
     return e.has(c.q) && std::find(view.coordinates.begin(), view.coordinates.end(), c.name) == view.coordinates.end();
   });
 }
+
+// The ground frame of a view: the identity, or a floating view's free base, which carries the
+// model file's ground frame by (base_x, base_y) and turns it by base_pitch about the base point.
+struct Frame {
+  Vec2 base{GiNaC::ex(0), 0};  // the base point in the model file's frame
+  Vec2 shift{GiNaC::ex(0), 0};
+  GiNaC::ex pitch = 0;
+
+  [[nodiscard]] Vec2 place(const Vec2& p) const {
+    if (pitch.is_zero()) return p;
+    const GiNaC::ex u = p[0] - base[0], w = p[1] - base[1];
+    return {base[0] + shift[0] + u * GiNaC::cos(pitch) + w * GiNaC::sin(pitch),
+            base[1] + shift[1] - u * GiNaC::sin(pitch) + w * GiNaC::cos(pitch)};
+  }
+};
+
+Frame view_frame(const RobotDescription& robot, const ModelView& view) {
+  if (view.base.empty()) return {};
+  const std::vector<Coordinate>& b = robot.base_coordinates;
+  return {robot.point(robot.contact(view.base).point).position, {b[0].q, b[1].q}, b[2].q};
+}
 }  // namespace
 
 ModelKinematics build_kinematics(const RobotDescription& robot, const std::string& model, const TrigRing& ring) {
@@ -34,18 +55,22 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
   k.gravity = robot.parameter(robot.gravity).symbol;
   k.origin = view.origin;
   k.balance = view.balance;
+  if (!view.base.empty()) k.q = robot.base_coordinates;
   for (const std::string& name : view.coordinates) k.q.push_back(robot.coordinate(name));
+  const Frame frame = view_frame(robot, view);
   const Vec2 origin = view.origin.empty() ? Vec2{0, 0} : robot.point(view.origin).position;
 
   for (const std::string& name : view.bodies) {
     const Body& b = robot.body(name);
-    BodyKinematics body{b.name, b.mass, b.inertia, b.rotates, relative(ring, b.com, origin), {}, {}, 0, 0};
+    // on a free base a body with inertia turns with the base even where the model file gives it no angle
+    const bool rotates = b.rotates || (!frame.pitch.is_zero() && !b.inertia.is_zero());
+    BodyKinematics body{b.name, b.mass, b.inertia, rotates, relative(ring, frame.place(b.com), origin), {}, {}, 0, 0};
     for (int a = 0; a < 2; ++a) {
       body.velocity[a] = k.time_derivative(body.position[a]);
       body.acceleration[a] = k.time_derivative(body.velocity[a]);
     }
-    if (b.rotates) {
-      body.omega = k.time_derivative(ring.from_expression(b.angle));
+    if (rotates) {
+      body.omega = k.time_derivative(ring.from_expression(b.angle + frame.pitch));
       body.omega_dot = k.time_derivative(body.omega);
     }
     k.bodies.push_back(body);
@@ -53,7 +78,7 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
   for (const NamedPoint& p : robot.points) {
     const Vec2 raw{(p.position[0] - origin[0]).expand(), (p.position[1] - origin[1]).expand()};
     if (!depends_outside(robot, view, raw[0]) && !depends_outside(robot, view, raw[1])) {
-      k.points.push_back({p.name, relative(ring, p.position, origin)});
+      k.points.push_back({p.name, relative(ring, frame.place(p.position), origin)});
     }
   }
   for (const Contact& c : robot.contacts) {
@@ -65,7 +90,7 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
     if (!depends_outside(robot, view, limit.value)) k.limits.emplace_back(limit.name, ring.from_expression(limit.value));
   }
   for (const std::string& name : view.constraints) {
-    k.constraints.push_back({name, relative(ring, robot.point(name).position, origin)});
+    k.constraints.push_back({name, relative(ring, frame.place(robot.point(name).position), origin)});
   }
   return k;
 }

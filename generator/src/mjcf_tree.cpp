@@ -30,6 +30,7 @@ class TreeBuilder {
     tree_.robot = robot_.name;
     tree_.model = k_.model;
     tree_.gravity = robot_.parameter(robot_.gravity).symbol;
+    if (!view_.base.empty()) add_free_base();
     for (const std::string& name : view_.bodies) place_mass(robot_.body(name));
     for (const PointKinematics& c : k_.contacts) place_contact(robot_.contact(c.name));
     depth_first_order();
@@ -92,6 +93,26 @@ class TreeBuilder {
     return {static_cast<int>(tree_.bodies.size() - 1), after};
   }
 
+  // A floating view's ground frame is the body "base" at the base contact's point: slid along x
+  // and z, then turned, by the base coordinates; the chain hangs from it as from the ground.
+  void add_free_base() {
+    const auto named_base = [](const auto& item) { return item.name == "base" || item.name + "_link" == "base"; };
+    if (std::ranges::any_of(robot_.points, named_base) || std::ranges::any_of(robot_.bodies, named_base))
+      fail(YamlReader::join(YamlReader::join("models", k_.model), "base"),
+           "the free base's MuJoCo body is 'base', a name the model file uses");
+    const Vec2& at = robot_.point(robot_.contact(view_.base).point).position;
+    const std::vector<Coordinate>& q = robot_.base_coordinates;
+    tree_.bodies.push_back(
+        {"base",
+         -1,
+         at,
+         {{"", MjcfJoint::Type::slide_x, q[0].q}, {"", MjcfJoint::Type::slide_z, q[1].q}, {"", MjcfJoint::Type::hinge, q[2].q}},
+         {},
+         {},
+         0});
+    ground_ = {0, {-at[0], -at[1]}};
+  }
+
   Location locate_point(const std::string& name) {
     if (name == view_.origin) return {};
     if (const auto it = located_.find(name); it != located_.end()) return it->second;
@@ -106,7 +127,7 @@ class TreeBuilder {
         return locate_point(spec.from);
       case PointSpec::Kind::at:
         if (!view_.origin.empty()) fail(key, "a point 'at' ground coordinates in a view whose origin '" + view_.origin + "' moves");
-        return ground_aligned({}, spec.offset, key, name);
+        return ground_aligned(ground_, spec.offset, key, name);
       case PointSpec::Kind::offset:
         return ground_aligned(locate_point(spec.from), spec.offset, key, name);
       case PointSpec::Kind::along: {
@@ -229,6 +250,7 @@ class TreeBuilder {
   const ModelView& view_;
   MjcfTree tree_;
   std::map<std::string, Location> located_;
+  Location ground_;  // the model file's ground frame: the world, or a floating view's base
 };
 
 // ---- the document --------------------------------------------------------------------------

@@ -102,6 +102,7 @@ class ModelReader : YamlReader {
     read_bodies(required(root, "bodies", ""));
     read_models(required(root, "models", ""));
     if (root["contacts"]) read_contacts(root["contacts"]);
+    check_floating_bases(root["models"]);
     if (root["legs"]) read_legs(root["legs"]);
     if (root["actuated"]) read_actuated(root["actuated"]);
     if (root["limits"]) robot_.limits = inequalities(root["limits"], "limits", true);
@@ -307,7 +308,8 @@ class ModelReader : YamlReader {
       const std::string key = join("models", name);
       check_identifier(name, key, kv.first);
       const YAML::Node& m = kv.second;
-      if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, doc]}");
+      if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, balance, base, doc]}");
+      only_keys(m, {"doc", "coordinates", "bodies", "origin", "constraints", "balance", "base"}, key);
       check_size(*this, required(m, "coordinates", key), join(key, "coordinates"), kMaxModelCoordinates, "coordinates in one model");
       ModelView view{name,
                      m["doc"] ? m["doc"].as<std::string>() : "",
@@ -315,6 +317,7 @@ class ModelReader : YamlReader {
                      name_list(required(m, "bodies", key), join(key, "bodies")),
                      "",
                      {},
+                     "",
                      ""};
       for (size_t i = 0; i < view.coordinates.size(); ++i) {
         if (!table_.contains(view.coordinates[i]) || !robot_.has_coordinate(view.coordinates[i])) {
@@ -341,8 +344,41 @@ class ModelReader : YamlReader {
           fail(join(key, "balance"), m["balance"], "'" + view.balance + "' is not an angle coordinate of model '" + name + "'");
         }
       }
+      if (m["base"]) {
+        if (m["origin"]) fail(join(key, "base"), m["base"], "a floating view ('base') has no fixed 'origin'");
+        view.base = scalar(m, "base", key);
+        add_base_coordinates(m["base"], join(key, "base"));
+      }
       robot_.models.push_back(view);
       check_view_dependencies(robot_.models.back(), key, m);
+    }
+  }
+
+  // base_x, base_y, base_pitch: one set shared by every floating view, named nowhere else.
+  void add_base_coordinates(const YAML::Node& n, const std::string& key) {
+    if (!robot_.base_coordinates.empty()) return;
+    for (const char* name : {"base_x", "base_y", "base_pitch"}) {
+      if (names_.contains(name))
+        fail(key, n, std::string("'") + name + "' is already defined: a floating view's base coordinates are base_x, base_y, base_pitch");
+      const std::string s = name;
+      robot_.base_coordinates.push_back({s, s == "base_pitch", GiNaC::symbol(s), GiNaC::symbol(s + "_dot"), GiNaC::symbol(s + "_ddot"),
+                                         s == "base_pitch" ? "pitch of the free base" : "position of the free base"});
+    }
+  }
+
+  // A floating view's base is a contact (read after the models) whose point does not move in the
+  // model file's ground frame: the free base turns about it.
+  void check_floating_bases(const YAML::Node& models) {
+    for (const ModelView& view : robot_.models) {
+      if (view.base.empty()) continue;
+      const YAML::Node n = models[view.name]["base"];
+      const std::string key = join(join("models", view.name), "base");
+      const auto contact = std::ranges::find_if(robot_.contacts, [&](const Contact& c) { return c.name == view.base; });
+      if (contact == robot_.contacts.end()) fail(key, n, "'" + view.base + "' is not a contact");
+      const Vec2& at = robot_.point(contact->point).position;
+      if (!parameters_only(at[0]) || !parameters_only(at[1])) {
+        fail(key, n, "the base contact's point '" + contact->point + "' moves with the coordinates: a free base needs a fixed one");
+      }
     }
   }
 
@@ -534,7 +570,7 @@ class ModelReader : YamlReader {
         }
         moves = moves || depends;
       }
-      if (!moves) {
+      if (!moves && view.base.empty()) {  // on a free base, every body moves
         fail(join(key, "bodies"), m["bodies"][i], "body '" + b.name + "' depends on no coordinate of model '" + view.name + "'");
       }
     }

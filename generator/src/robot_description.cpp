@@ -86,6 +86,9 @@ TrigRing RobotDescription::ring() const {
   for (const Parameter& p : parameters) {
     if (p.kind == ParameterKind::angle) ring.add_angle(p.name, p.symbol, p.symbol);
   }
+  for (const Coordinate& c : base_coordinates) {
+    if (c.is_angle) ring.add_angle(c.name, c.q, c.q);
+  }
   return ring;
 }
 

@@ -1,4 +1,4 @@
-# Type stubs of bipedgen.models: one module per generated model (stance_torso, swing, full_ss).
+# Type stubs of bipedgen.models: one module per generated model (stance_torso, swing, full_ss, floating).
 from typing import Any, Protocol, Sequence, Union
 
 import numpy as np
@@ -42,3 +42,4 @@ names: list[str]
 stance_torso: _ZmpModel
 swing: _Model
 full_ss: _ZmpModel
+floating: _ZmpModel

@@ -31,7 +31,8 @@ ALL = [getattr(models, name) for name in models.names]
 
 
 def test_every_generated_model_is_bound_with_its_facts():
-    assert models.names == ["stance_torso", "swing", "full_ss"]
+    assert models.names == ["stance_torso", "swing", "full_ss", "floating"]
+    assert models.floating.coordinate_names == ["base_x", "base_y", "base_pitch", "d1L", "th2L", "th3", "d1R", "th2R"]
     assert models.full_ss.coordinate_names == ["d1L", "th2L", "th3", "d1R", "th2R"]
     assert models.full_ss.constraint_names == ["soleR"]
     assert models.full_ss.has_zmp and not models.swing.has_zmp

@@ -20,6 +20,8 @@ using paper_biped::make_params;
 inline constexpr int kDof = 5;
 inline constexpr int kBodies = 7;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1L", "th2L", "th3", "d1R", "th2R"};
+/// true for an angle, false for a length.
+inline constexpr bool kCoordinateIsAngle[kDof] = {false, true, true, false, true};
 inline constexpr const char* kBodyNames[kBodies] = {"shankL", "thighL", "hipmass", "torso", "thighR", "shankR", "footR"};
 inline constexpr int kPoints = 7;
 inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip", "kneeR", "aR", "soleR", "soleL"};
@@ -3526,6 +3528,9 @@ struct Traits {
   static constexpr int bodies = kBodies;
   static constexpr int points = kPoints;
   static constexpr const char* const* coordinate_names = kCoordinateNames;
+  static constexpr const bool* coordinate_is_angle = kCoordinateIsAngle;
+  /// The first three coordinates are a free base's base_x, base_y, base_pitch (a floating view).
+  static constexpr bool free_base = false;
   static constexpr const char* const* body_names = kBodyNames;
   static constexpr const char* const* point_names = kPointNames;
   /// x_zmp, zmp_moment and zmp_vertical_force (the model's origin is fixed to the ground).

@@ -8,10 +8,11 @@
 #include "bipedgen/paper_biped/stance_torso.hpp"
 #include "bipedgen/paper_biped/swing.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
+#include "bipedgen/paper_biped/floating.hpp"
 
 namespace bipedgen::paper_biped {
 
 /// The Traits of every model, in the model file's order.
-using Models = std::tuple<stance_torso::Traits, swing::Traits, full_ss::Traits>;
+using Models = std::tuple<stance_torso::Traits, swing::Traits, full_ss::Traits, floating::Traits>;
 
 }  // namespace bipedgen::paper_biped

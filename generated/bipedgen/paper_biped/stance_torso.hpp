@@ -20,6 +20,8 @@ using paper_biped::make_params;
 inline constexpr int kDof = 3;
 inline constexpr int kBodies = 4;
 inline constexpr const char* kCoordinateNames[kDof] = {"d1L", "th2L", "th3"};
+/// true for an angle, false for a length.
+inline constexpr bool kCoordinateIsAngle[kDof] = {false, true, true};
 inline constexpr const char* kBodyNames[kBodies] = {"shankL", "thighL", "hipmass", "torso"};
 inline constexpr int kPoints = 4;
 inline constexpr const char* kPointNames[kPoints] = {"aL", "kneeL", "hip", "soleL"};
@@ -1647,6 +1649,9 @@ struct Traits {
   static constexpr int bodies = kBodies;
   static constexpr int points = kPoints;
   static constexpr const char* const* coordinate_names = kCoordinateNames;
+  static constexpr const bool* coordinate_is_angle = kCoordinateIsAngle;
+  /// The first three coordinates are a free base's base_x, base_y, base_pitch (a floating view).
+  static constexpr bool free_base = false;
   static constexpr const char* const* body_names = kBodyNames;
   static constexpr const char* const* point_names = kPointNames;
   /// x_zmp, zmp_moment and zmp_vertical_force (the model's origin is fixed to the ground).

@@ -111,6 +111,9 @@ struct ModelView {
   std::string origin;                    // point held fixed (positions relative to it), or ""
   std::vector<std::string> constraints;  // points that must stay on the ground (double support)
   std::string balance;                   // coordinate that balances the ZMP (the torso), or ""
+  // The floating view's free base: a contact whose point is held by base_x, base_y, base_pitch
+  // (RobotDescription::base_coordinates, before the view's own), or "" for a view on the ground.
+  std::string base;
 };
 
 struct RobotDescription {
@@ -129,6 +132,9 @@ struct RobotDescription {
   std::vector<std::string> actuated;  // coordinates with a motor, in coordinate order
   std::vector<Inequality> limits;
   std::vector<Inequality> parameter_constraints;
+  // base_x, base_y, base_pitch: the free base of the floating views (empty when there is none);
+  // no model file expression names them.
+  std::vector<Coordinate> base_coordinates;
 
   [[nodiscard]] const Parameter& parameter(const std::string& name) const;
   [[nodiscard]] const Coordinate& coordinate(const std::string& name) const;

@@ -126,6 +126,8 @@ class HeaderWriter {
         "inline constexpr int kDof = {1};\n"
         "inline constexpr int kBodies = {2};\n"
         "inline constexpr const char* kCoordinateNames[kDof] = {{{3}}};\n"
+        "/// true for an angle, false for a length.\n"
+        "inline constexpr bool kCoordinateIsAngle[kDof] = {{{10}}};\n"
         "inline constexpr const char* kBodyNames[kBodies] = {{{4}}};\n"
         "inline constexpr int kPoints = {5};\n"
         "inline constexpr const char* kPointNames[kPoints] = {{{6}}};\n\n"
@@ -139,7 +141,13 @@ class HeaderWriter {
         robot_ns_, n(), k_.bodies.size(), quoted_names(k_.q, coordinate), quoted_names(k_.bodies, body), k_.points.size(),
         quoted_names(k_.points, point), index_enum("coordinate", "coordinate in q", k_.q, coordinate),
         index_enum("body", "body's column in kBodyNames order", k_.bodies, body),
-        index_enum("point", "point's column in kPointNames order", k_.points, point));
+        index_enum("point", "point's column in kPointNames order", k_.points, point), is_angle_list());
+  }
+
+  [[nodiscard]] std::string is_angle_list() const {
+    std::vector<std::string> out;
+    for (const Coordinate& c : k_.q) out.emplace_back(c.is_angle ? "true" : "false");
+    return fmt::format("{}", fmt::join(out, ", "));
   }
 
   [[nodiscard]] std::string zmp_split_declarations() const {
@@ -172,6 +180,9 @@ class HeaderWriter {
         "  static constexpr int bodies = kBodies;\n"
         "  static constexpr int points = kPoints;\n"
         "  static constexpr const char* const* coordinate_names = kCoordinateNames;\n"
+        "  static constexpr const bool* coordinate_is_angle = kCoordinateIsAngle;\n"
+        "  /// The first three coordinates are a free base's base_x, base_y, base_pitch (a floating view).\n"
+        "  static constexpr bool free_base = {10};\n"
         "  static constexpr const char* const* body_names = kBodyNames;\n"
         "  static constexpr const char* const* point_names = kPointNames;\n"
         "  /// x_zmp, zmp_moment and zmp_vertical_force (the model's origin is fixed to the ground).\n"
@@ -209,7 +220,7 @@ class HeaderWriter {
                                                    "Eigen::Matrix<double, kQpos, 1>& b) {{ {0}::qpos_map(p, A, b); }}\n",
                                                    model_name())
                                      : ""),
-        has_swap() ? "true" : "false", mjcf_tree_ ? "true" : "false");
+        has_swap() ? "true" : "false", mjcf_tree_ ? "true" : "false", robot_.model(k_.model).base.empty() ? "false" : "true");
   }
 
   // ---- walking roles ----------------------------------------------------------
