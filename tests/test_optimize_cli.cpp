@@ -479,8 +479,8 @@ TEST_CASE("biped optimize --from-scripted starts at the scripted gait's point an
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   CHECK(summary["start"] == "scripted gait");
   CHECK(summary["scripted_cost"].get<double>() == Approx(scripted_cost).epsilon(1e-9));
-  // the target: no dearer than the scripted step at its own speed, step and double support (measured: 0.012)
-  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);
+  // README and docs/optimize.md: cost 0.012x the scripted step's at its own speed, step and double support
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() == Approx(0.012).epsilon(0.1));
   CHECK(summary["cost_ratio_to_scripted"].get<double>() == Approx(summary["cost"].get<double>() / scripted_cost).epsilon(1e-9));
   const biped::ProblemSpec p = biped::load_problem(problem_file);
   const StepIntegrals step = recheck_step(out, p);
@@ -549,7 +549,8 @@ TEST_CASE("biped optimize with paper_constraints keeps the scripted gait's strai
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   CHECK(summary["paper_constraints"] == true);
   CHECK(summary["scripted_cost"].get<double>() == Approx(scripted_torque_squared(gait_dir)).epsilon(1e-9));
-  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);  // measured 0.122: the scripted gait is one feasible point
+  // README and docs/optimize.md: 0.122x (the scripted gait is one feasible point of this problem)
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() == Approx(0.122).epsilon(0.05));
 
   // another alpha than the scripted gait's cannot start from it: exit 2 naming the key, nothing written
   const auto other = problem_with(problem_file, "alpha_deg", "10", "paper_alpha");
@@ -586,19 +587,31 @@ TEST_CASE("biped optimize with paper_lower_body finds biped gait's torso from th
   recheck_step(out, p);
   // Every node against the scripted gait at its instant: the lower body is held at most nodes, but
   // the torso is the optimiser's, from the ZMP rows, where biped gait solves the paper's periodic
-  // torso problem (torso_balance.hpp): measured within 2.2 mrad, the hips 0.05 mm, the ZMP 0.3 mm.
+  // torso problem (torso_balance.hpp); the last node, the touch-down, is the next step's first.
   const Table t = read_csv(out / "gait.csv"), scripted = read_csv(gait_dir / "gait.csv");
-  double torso_worst = 0;
+  biped::Q worst = biped::Q::Zero();
+  double zmp_worst = 0;
   for (size_t i = 0; i + 1 < t.rows.size(); ++i) {
     INFO("row " << i << ", t = " << t.at(i, "time"));
     const biped::Q q = t.vector(i, "q_"), s = scripted_at(scripted, t.at(i, "time"), "q_");
     for (int j : {biped::d1L, biped::d1R}) CHECK(q(j) == Approx(s(j)).margin(5e-4));                // m
     for (int j : {biped::th2L, biped::th3, biped::th2R}) CHECK(q(j) == Approx(s(j)).margin(5e-3));  // rad
-    torso_worst = std::max(torso_worst, std::abs(q(biped::th3) - s(biped::th3)));
+    worst = worst.cwiseMax((q - s).cwiseAbs());
+    const double dt = scripted.at(1, "time") - scripted.at(0, "time");
+    const size_t k = std::min(static_cast<size_t>(t.at(i, "time") / dt), scripted.rows.size() - 2);
+    const double w = (t.at(i, "time") - scripted.at(k, "time")) / dt;
+    zmp_worst = std::max(zmp_worst, std::abs(t.at(i, "x_zmp") - ((1 - w) * scripted.at(k, "x_zmp") + w * scripted.at(k + 1, "x_zmp"))));
   }
-  CHECK(torso_worst > 0);  // the torso was not copied
+  // docs/optimize.md and the README: th3 within 1.8 mrad of the scripted torso (a band with a floor:
+  // the torso was not copied), th2L 0.51 mrad, th2R 1.5 mrad, the rolls 0.05 mm, the ZMP 1 um
+  CHECK(worst(biped::th3) == Approx(1.8e-3).epsilon(0.1));
+  CHECK(worst(biped::th2L) == Approx(0.51e-3).epsilon(0.1));
+  CHECK(worst(biped::th2R) == Approx(1.5e-3).epsilon(0.1));
+  CHECK(std::max(worst(biped::d1L), worst(biped::d1R)) == Approx(0.05e-3).epsilon(0.1));
+  CHECK(zmp_worst < 1e-6);
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-  CHECK(summary["cost_ratio_to_scripted"].get<double>() <= 1.0);  // measured 0.851: the load's split is the optimiser's
+  CHECK(summary["cost_ratio_to_scripted"].get<double>() == Approx(0.851).epsilon(0.02));  // README: 0.851x
+  CHECK(std::abs(summary["iterations"].get<int>() - 17) <= 4);                            // README: 17 iterations
 
   // the scripted lower body is of one speed: not in a sweep (exit 2, nothing written)
   const auto none = test::fresh_dir("biped_paper_motion_sweep_");
