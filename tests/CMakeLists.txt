@@ -35,6 +35,7 @@ add_executable(runtime_tests
   test_step_objective.cpp
   test_double_support_constraints.cpp
   test_paper_constraints.cpp
+  test_nlp_jacobian.cpp
   test_free_double_support.cpp
   test_batch_dynamics.cpp
 )

@@ -1,8 +1,7 @@
 // paper_constraints (optimize/paper_constraints.hpp): the rows' Jacobian against central
-// differences of their values; the whole NLP's sparse constraint Jacobian, with the paper's rows
-// placed among the others, against central differences of all its constraints (so a row put at
-// the wrong place, or a node's rows counted wrongly, shows); the reference continuous from one
-// step to the next.
+// differences of their values; where the NLP places the rows among the others (the whole NLP's
+// Jacobian with them against central differences: test_nlp_jacobian.cpp); the reference
+// continuous from one step to the next.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -54,41 +53,17 @@ TEST_CASE("the paper's rows and their Jacobian: central differences of the value
   }
 }
 
-TEST_CASE("the NLP with paper_constraints: its sparse constraint Jacobian equals central differences of its constraints",
-          "[optimize][paper]") {
+TEST_CASE(
+    "the NLP with paper_constraints: the paper's rows after the nodes' own, a ZMP row per node but the last, the knee's rate at both ends",
+    "[optimize][paper]") {
   const Fixture f;
   const biped::Transcription t(f.problem);
-  std::vector<double> x = biped::initial_guess(f.model, f.problem, t);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> noise(-0.02, 0.02);
-  for (double& xi : x) xi += noise(rng) * (1 + std::abs(xi));  // off the guess's symmetries
-  biped::GaitNlp nlp(f.model, f.problem, {x, {}, {}, {}});
+  biped::GaitNlp nlp(f.model, f.problem, {biped::initial_guess(f.model, f.problem, t), {}, {}, {}});
   Ipopt::Index n = 0, m = 0, nnz = 0, nnz_h = 0;
   Ipopt::TNLP::IndexStyleEnum style{};
   REQUIRE(nlp.get_nlp_info(n, m, nnz, nnz_h, style));
   CHECK(m == nlp.layout().total);
-  // rows: every node's ZMP but the last, and the knee's rate at the first and the last node
   CHECK(nlp.layout().total - nlp.layout().paper_row(0) == t.nodes() - 1 + 2);
-  std::vector<Ipopt::Index> rows(static_cast<size_t>(nnz)), cols(rows.size());
-  std::vector<double> values(rows.size());
-  REQUIRE(nlp.eval_jac_g(n, x.data(), true, m, nnz, rows.data(), cols.data(), nullptr));
-  REQUIRE(nlp.eval_jac_g(n, x.data(), true, m, nnz, nullptr, nullptr, values.data()));
-  Eigen::MatrixXd analytic = Eigen::MatrixXd::Zero(m, n), by_differences(m, n);
-  for (size_t e = 0; e < rows.size(); ++e) analytic(rows[e], cols[e]) += values[e];
-  std::vector<double> up(static_cast<size_t>(m)), down(up.size());
-  for (Ipopt::Index j = 0; j < n; ++j) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[static_cast<size_t>(j)]));
-    std::vector<double> xu = x, xd = x;
-    xu[static_cast<size_t>(j)] += h;
-    xd[static_cast<size_t>(j)] -= h;
-    nlp.constraints(xu.data(), up.data());
-    nlp.constraints(xd.data(), down.data());
-    for (Ipopt::Index r = 0; r < m; ++r) by_differences(r, j) = (up[static_cast<size_t>(r)] - down[static_cast<size_t>(r)]) / (2 * h);
-  }
-  for (Ipopt::Index r = nlp.layout().nodes; r < m; ++r) {  // the path constraints and the paper's rows (the others are linear)
-    INFO(nlp.layout().describe(r));
-    CHECK((analytic.row(r) - by_differences.row(r)).norm() <= 1e-5 * (1 + analytic.row(r).norm()));
-  }
   CHECK_THAT(nlp.layout().describe(nlp.layout().paper_row(0)), Catch::Contains("ZMP reference at node 0"));
   CHECK_THAT(nlp.layout().describe(m - 1),
              Catch::Contains("stance knee flexion rate") && Catch::Contains("node " + std::to_string(t.intervals())));
