@@ -51,7 +51,8 @@ add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests ${catch_discovery})
 
 if(TARGET biped_mujoco)
-  add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp)
+  add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp
+                             test_double_support_mujoco.cpp)
   target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize)
   target_compile_definitions(mujoco_tests PRIVATE
     BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
