@@ -1,6 +1,6 @@
 #pragma once
 // Test helpers for the command-line tests: run a command line (its exit status, stdout and
-// stderr), and a fresh, empty temporary folder for its output.
+// stderr), a fresh, empty temporary folder for its output, and the files a folder holds.
 #include <sys/wait.h>
 #include <unistd.h>
 #include <array>
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace test {
 
@@ -39,7 +40,17 @@ inline CommandResult run_command(const std::string& command) {
   std::stringstream err;
   err << e.rdbuf();
   std::filesystem::remove(err_file);
-  return {WEXITSTATUS(status), out, err.str()};
+  // a command killed by a signal is 128 + the signal, as the shell reports it (WEXITSTATUS would read 0)
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out, err.str()};
+}
+
+// Every file under `dir` (none if it does not exist): what a rejected command must not have written.
+inline std::vector<std::string> files_under(const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  if (!std::filesystem::exists(dir)) return files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (!e.is_directory()) files.push_back(e.path().string());
+  return files;
 }
 
 }  // namespace test

@@ -141,28 +141,44 @@ TEST_CASE("biped simulate writes the CSV, the summary and the figures, and nothi
   std::filesystem::remove_all(again);
   std::filesystem::remove_all(out);
 
-  const test::CommandResult bad_option = test::run_command(common + " --gait " + BIPED_GAIT_FILE + " --timestep 0.01");
-  CHECK(bad_option.status != 0);
-  CHECK(bad_option.out.empty());
-  CHECK_THAT(bad_option.err, Catch::Contains("--timestep"));
-  const test::CommandResult bad_push = test::run_command(common + " --gait " + BIPED_GAIT_FILE + " --push -1,20");
-  CHECK(bad_push.status != 0);
-  CHECK(bad_push.out.empty());
-  CHECK_THAT(bad_push.err, Catch::Contains("--push"));
-  const test::CommandResult bad_controller = test::run_command(common + " --gait " + BIPED_GAIT_FILE + " --controller magic");
-  CHECK(bad_controller.status != 0);
-  CHECK(bad_controller.out.empty());
-  CHECK_THAT(bad_controller.err, Catch::Contains("--controller"));
-  CHECK_FALSE(std::filesystem::exists(out / "simulation.csv"));
-
-  const auto bad = std::filesystem::temp_directory_path() / ("bad_sim_gait_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(bad) << "step_length: -0.2\n";
-  const test::CommandResult failed = test::run_command(common + " --gait " + bad.string());
-  CHECK(failed.status != 0);
-  CHECK(failed.out.empty());
-  CHECK_THAT(failed.err, Catch::Contains(bad.string()));
-  CHECK_FALSE(std::filesystem::exists(out / "simulation.csv"));
-  std::filesystem::remove(bad);
+  // bad input (docs/cli.md): exit 2, a message naming the file or option on stderr, nothing on stdout, no file written
+  const auto temporary = [](const std::string& name) {
+    return std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()) + ".yaml");
+  };
+  const auto bad_gait = temporary("bad_sim_gait_"), longer = temporary("longer_sim_robot_");
+  std::ofstream(bad_gait) << "step_length: -0.2\n";
+  {
+    std::ifstream in(BIPED_ROBOT_FILE);
+    std::ofstream to(longer);
+    for (std::string line; std::getline(in, line);) to << (line.rfind("l1:", 0) == 0 ? "l1: 0.41" : line) << "\n";
+  }
+  const std::string robot = " --params " + std::string(BIPED_ROBOT_FILE), gait = " --gait " + std::string(BIPED_GAIT_FILE);
+  struct Rejection {
+    std::string args, named;
+  };
+  const std::vector<Rejection> rejections = {
+      {robot + gait + " --timestep 0.01", "--timestep"},
+      {robot + gait + " --push -1,20", "--push"},
+      {robot + gait + " --controller magic", "--controller"},
+      {robot + gait + " --split sideways", "--split"},
+      {robot + gait + " --steps 0", "--steps"},
+      {robot + gait + " --bandwidth 0.5", "--bandwidth"},
+      {robot + gait + " --contact-timeconst 1", "--contact-timeconst"},
+      {robot + gait + " --no-such-option", "--no-such-option"},
+      {robot + " --gait " + bad_gait.string(), bad_gait.string()},
+      {robot + gait + " --steps 1 --true-params " + longer.string(), longer.string()},
+      {" --params /nonexistent/robot.yaml" + gait, "/nonexistent/robot.yaml"},
+  };
+  for (const Rejection& r : rejections) {
+    const test::CommandResult failed = test::run_command(std::string(BIPED_EXE) + " simulate --out " + out.string() + r.args);
+    INFO("biped simulate" << r.args << "\n" << failed.err);
+    CHECK(failed.status == 2);
+    CHECK(failed.out.empty());
+    CHECK_THAT(failed.err, Catch::Contains(r.named));
+    CHECK(test::files_under(out).empty());
+  }
+  std::filesystem::remove(bad_gait);
+  std::filesystem::remove(longer);
 }
 
 TEST_CASE("biped simulate --plan replays a written step: the scripted one as planned, the optimised brisk walk upright",
@@ -219,18 +235,18 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
   const auto by_motion = nlohmann::json::parse(
       run("simulate" + robot + " --split motion --plan " + (dir / "ds").string() + " --out " + (dir / "ds_motion").string()));
   CHECK(by_motion["planned_torso"]["fell"] == true);
-  // the generated controller has no split but the motion's: asked for the plan's, exit 2, nothing written
-  const test::CommandResult generated = test::run_command(exe + "simulate" + robot + " --controller generated --split plan --plan " +
-                                                          (dir / "ds").string() + " --out " + (dir / "ds_generated").string());
-  CHECK(generated.status == 2);
-  CHECK_THAT(generated.err, Catch::Contains("--split motion"));
-  CHECK_FALSE(std::filesystem::exists(dir / "ds_generated"));
-
-  // no gait.csv there: exit 2 naming it, nothing written
-  const test::CommandResult missing =
-      test::run_command(exe + "simulate" + robot + " --plan " + (dir / "nowhere").string() + " --out " + (dir / "none").string());
-  CHECK(missing.status == 2);
-  CHECK_THAT(missing.err, Catch::Contains("nowhere/gait.csv"));
-  CHECK_FALSE(std::filesystem::exists(dir / "none"));
+  // bad input (docs/cli.md): exit 2 naming it, nothing on stdout, nothing written
+  const auto rejected = [&](const std::string& args, const std::filesystem::path& out, const std::vector<std::string>& named) {
+    const test::CommandResult r = test::run_command(exe + "simulate" + robot + args + " --out " + out.string());
+    INFO("biped simulate" << args << "\n" << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    for (const std::string& n : named) CHECK_THAT(r.err, Catch::Contains(n));
+    CHECK(test::files_under(out).empty());
+  };
+  // the generated controller has no split but the motion's: asked for the plan's
+  rejected(" --controller generated --split plan --plan " + (dir / "ds").string(), dir / "ds_generated", {"--split motion"});
+  // no gait.csv there
+  rejected(" --plan " + (dir / "nowhere").string(), dir / "none", {"nowhere/gait.csv"});
   std::filesystem::remove_all(dir);
 }
