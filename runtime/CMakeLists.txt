@@ -16,6 +16,7 @@ add_library(biped_runtime
   src/planning/work_limits.cpp
   src/planning/walk.cpp
   src/planning/planned_walk.cpp
+  src/planning/plan_limits.cpp
   src/io/parameter_file.cpp
   src/io/gait_file.cpp
   src/io/paper_gait_keys.cpp

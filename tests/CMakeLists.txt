@@ -45,6 +45,7 @@ target_compile_definitions(runtime_tests PRIVATE
   BIPED_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml"
   BIPED_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config"
   BIPED_EXE="$<TARGET_FILE:biped>"
+  BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BIPEDGEN_SYMPY_SCRIPT="${PROJECT_SOURCE_DIR}/bench/sympy_pipeline.py")
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests ${catch_discovery})

@@ -21,8 +21,9 @@ TEST_CASE("biped optimize's torques are MuJoCo's inverse dynamics of its motion,
                                                   problem_file + " --out " + dir.string());
   INFO(r.err);
   REQUIRE(r.status == 0);
-  const PlannedStep step = read_planned_step((dir / "gait.csv").string());
   const ProblemSpec problem = load_problem(problem_file);
+  const PlannedStep step =
+      read_planned_step((dir / "gait.csv").string(), PlanLimits(load_parameters(BIPED_ROBOT_FILE), problem.sole_length));
   REQUIRE(step.nodes.size() == static_cast<size_t>(problem.nodes + 1));
 
   MujocoDynamics mujoco(mujoco_model(load_parameters(BIPED_ROBOT_FILE), "full_ss"));

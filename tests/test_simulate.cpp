@@ -9,6 +9,7 @@
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/mujoco/walking_simulation.hpp"
+#include "csv_cell.hpp"
 #include "run_command.hpp"
 
 using namespace biped;
@@ -248,5 +249,13 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
   rejected(" --controller generated --split plan --plan " + (dir / "ds").string(), dir / "ds_generated", {"--split motion"});
   // no gait.csv there
   rejected(" --plan " + (dir / "nowhere").string(), dir / "none", {"nowhere/gait.csv"});
+  // a gait.csv outside the robot's limits (the unit tests hold every limit): refused before anything is simulated
+  const auto bad_plan = dir / "bad_plan";
+  std::filesystem::create_directories(bad_plan);
+  {
+    std::ifstream in(dir / "gait" / "gait.csv");
+    std::ofstream(bad_plan / "gait.csv") << test::with_cell(std::string(std::istreambuf_iterator<char>(in), {}), 5, 3, "1e300");
+  }
+  rejected(" --plan " + bad_plan.string(), dir / "bad_replay", {(bad_plan / "gait.csv").string() + ":5: key 'q_d1L'", "|q_d1L| <= 0.1 m"});
   std::filesystem::remove_all(dir);
 }

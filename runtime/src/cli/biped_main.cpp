@@ -239,7 +239,9 @@ int biped_main(int argc, char** argv) {
       const biped::GaitSpec spec = biped::load_gait(gait_file);
       std::optional<biped::Walk> planned;
       if (!plan_dir.empty())
-        planned = biped::walk_from_step(biped::read_planned_step((std::filesystem::path(plan_dir) / "gait.csv").string()), spec, sim_steps);
+        planned = biped::walk_from_step(
+            biped::read_planned_step((std::filesystem::path(plan_dir) / "gait.csv").string(), biped::PlanLimits(robot, spec.sole_length)),
+            spec, sim_steps);
       if (planned && sim_split->count() == 0 && sim_options.controller == biped::ControllerKind::mujoco_inverse_dynamics)
         sim_options.split = biped::DoubleSupportSplit::plan;
       const double step_period = planned ? planned->gait.step_period : spec.step_period;

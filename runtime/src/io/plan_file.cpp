@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "biped/io/gait_columns.hpp"
+#include "biped/planning/plan_limits.hpp"
 #include "biped/planning/work_limits.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
@@ -113,8 +114,21 @@ std::vector<std::pair<int, WalkSample>> step_rows(const std::string& text, const
   return read;
 }
 
+// Every row within the robot's limits, and the motion between each two (PlanLimits), before anything is replayed.
+void check_limits(const std::vector<std::pair<int, WalkSample>>& rows, const PlanLimits& limits, const std::string& file) {
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const auto& [line, s] = rows[r];
+    if (const auto broken = limits.at_row(s, s.step == 0)) throw bipedgen::InputError(file, broken->column, line, broken->problem);
+    if (r == 0) continue;
+    const int previous = rows[r - 1].first;
+    if (const auto broken = limits.between_rows(rows[r - 1].second, s))
+      throw bipedgen::InputError(file, broken->column, broken->at_next_row ? line : previous,
+                                 fmt::format("{} (the motion between lines {} and {})", broken->problem, previous, line));
+  }
+}
+
 // The step from its rows: the closing state, the step length and period, the double support.
-PlannedStep step_of(const std::vector<std::pair<int, WalkSample>>& rows, const std::string& file) {
+PlannedStep step_of(const std::vector<std::pair<int, WalkSample>>& rows, const std::string& file, const PlanLimits& limits) {
   if (rows.size() < 2 || rows[1].second.step != 0) throw bipedgen::InputError(file, "step", 0, "step 0 needs at least two rows");
   PlannedStep p;
   p.file = file;
@@ -141,6 +155,7 @@ PlannedStep step_of(const std::vector<std::pair<int, WalkSample>>& rows, const s
   p.step_length = -first.swing_x;
   if (!(p.step_length > 0))
     throw bipedgen::InputError(file, "swing_x", rows.front().first, "the rear sole must start behind the stance sole (swing_x < 0)");
+  check_limits(rows, limits, file);
   const auto single = std::find_if(p.nodes.begin(), p.nodes.end(), [](const WalkSample& s) { return s.phase == Phase::single_support; });
   p.double_support_time = single == p.nodes.end() ? p.step_period : single->t;
   for (const WalkSample& s : p.nodes) p.swing_clearance = std::max(p.swing_clearance, s.swing_y);
@@ -158,10 +173,12 @@ PlannedStep step_of(const std::vector<std::pair<int, WalkSample>>& rows, const s
 
 }  // namespace
 
-PlannedStep parse_planned_step(const std::string& text, const std::string& file) { return step_of(step_rows(text, file), file); }
+PlannedStep parse_planned_step(const std::string& text, const std::string& file, const PlanLimits& limits) {
+  return step_of(step_rows(text, file), file, limits);
+}
 
-PlannedStep read_planned_step(const std::string& csv_file) {
-  return parse_planned_step(bipedgen::read_text_file(csv_file, "plan"), csv_file);
+PlannedStep read_planned_step(const std::string& csv_file, const PlanLimits& limits) {
+  return parse_planned_step(bipedgen::read_text_file(csv_file, "plan"), csv_file, limits);
 }
 
 }  // namespace biped
