@@ -1,10 +1,12 @@
-"""simulate (MuJoCo) and verify (the generator's paper check) against their command lines."""
+"""simulate (MuJoCo) and verify (the generator's paper check) against their command lines; simulate
+releases the GIL."""
 import json
 import subprocess
 
 import pytest
 
 import bipedgen
+from gil_probe import longest_pause
 
 
 @pytest.mark.skipif(not bipedgen.has_mujoco, reason="built without MuJoCo")
@@ -35,6 +37,13 @@ def test_simulate_rejects_bad_options():
         bipedgen.simulate(steps=1, push=[100.0, 10.0])
     with pytest.raises(ValueError, match="controller"):
         bipedgen.simulate(steps=1, controller="pid")
+
+
+@pytest.mark.skipif(not bipedgen.has_mujoco, reason="built without MuJoCo")
+def test_simulate_releases_the_gil():
+    duration, pause = longest_pause(lambda: bipedgen.simulate(steps=2))  # two replays of 2.8 s in MuJoCo
+    assert duration > 0.1
+    assert pause < 0.2 * duration  # with the GIL held: the whole call
 
 
 @pytest.mark.skipif(not hasattr(bipedgen, "verify"), reason="built without the generator")

@@ -2,13 +2,13 @@
 the runtime's messages for bad gaits, and the GIL released while planning."""
 import json
 import subprocess
-import threading
 
 import numpy as np
 import pytest
 import yaml
 
 import bipedgen
+from gil_probe import longest_pause
 
 
 @pytest.fixture(scope="module")
@@ -57,18 +57,10 @@ def test_a_bad_gait_raises_the_runtime_message(gait_file):
         bipedgen.plan_gait(dict(bipedgen.load_parameters().values, m3=-1.0))
 
 
-def test_planning_releases_the_gil():
-    # While one thread plans, another runs Python: with the GIL held it could not run at all.
-    started, ticks = threading.Event(), [0]
-
-    def plan():
-        started.set()
-        bipedgen.plan_gait()
-
-    worker = threading.Thread(target=plan)
-    worker.start()
-    started.wait()
-    while worker.is_alive():
-        ticks[0] += 1
-    worker.join()
-    assert ticks[0] > 1000
+def test_planning_releases_the_gil(gait_file):
+    # a walk of 60 steps: about 0.25 s in plan_walk (plan_gait's and gait_summary's planner, without the
+    # GIL); gait_summary's result is small, so the call is that much
+    gait = dict(yaml.safe_load(gait_file.read_text()), steps=60)
+    duration, pause = longest_pause(lambda: bipedgen.gait_summary(None, gait))
+    assert duration > 0.1
+    assert pause < 0.2 * duration  # with the GIL held: the whole call
