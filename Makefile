@@ -47,12 +47,14 @@ bench: build
 
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer in its own folder
 # (-O1 and line tables only, -g1: lean, and enough for the reports' stack traces; the benchmark is
-# not built). Any finding fails the run (-fno-sanitize-recover).
+# not built). Any finding fails the run (-fno-sanitize-recover). LeakSanitizer prints what it
+# suppressed at each process's exit (print_suppressions=1), and check_lsan_suppressions.sh fails the
+# run unless that is CLN's start-up block alone (tests/sanitizers/lsan.supp says why it must count).
 # The environment reaches the build too: the instrumented generator writes the headers.
 SAN_BUILD ?= build-sanitize
 SAN_FLAGS = -O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1 \
-          LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
+          LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=1 \
           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp
 sanitize: deps
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="$(SAN_FLAGS)" -DBIPEDGEN_REQUIRE_ALL=$(REQUIRE_ALL) \
@@ -60,6 +62,7 @@ sanitize: deps
 	  > $(SAN_BUILD).configure.log 2>&1 || { cat $(SAN_BUILD).configure.log; exit 1; }
 	@$(SAN_ENV) cmake --build $(SAN_BUILD) -j$(JOBS)
 	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) --output-on-failure --no-tests=error -j$(JOBS) -E consumer_project
+	@bash tests/sanitizers/check_lsan_suppressions.sh $(SAN_BUILD)/Testing/Temporary/LastTest.log
 
 # libFuzzer (clang) on every parser of outside input, FUZZ_SECONDS each; the committed headers
 # (no generation at build time). Reports executions and coverage per target.
