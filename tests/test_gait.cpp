@@ -77,7 +77,7 @@ TEST_CASE("the torso motion is periodic", "[gait]") {
 
 TEST_CASE("double support: rear sole on the ground, stance knee straight, rear knee bending to alpha", "[gait]") {
   const auto k = constants_of<FullSingleSupport>(robot());
-  const double R = robot()("R"), beta = robot()("beta");
+  const double R = robot().values.at("R"), beta = robot().values.at("beta");
   double last_flex = 0;
   for (const LowerBodySample& s : walk().step_lower_body) {
     INFO("t = " << s.t);
@@ -137,10 +137,10 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
   // (their second derivative at h = 0 is the COM acceleration; the generated com_accelerations are not used).
   // (the paper's angles grow clockwise, towards +x: a body spun that way needs the ground's push behind it,
   // so its I w' moves the ZMP backwards; the sign is also checked against MuJoCo in test_walker.cpp)
-  const auto p = fs::make_params<double>(robot());
+  const auto p = biped::params_of(robot());
   const auto k = fs::constants(p);
   const auto masses = fs::body_masses(p);
-  const double g = robot()("g"), R = robot()("R");
+  const double g = robot().values.at("g"), R = robot().values.at("R");
   for (size_t i = 0; i < walk().step_lower_body.size(); i += 97) {
     const WalkSample& s = walk().samples[i];  // step 0: stance = left, no swap
     const double h = 1e-4;                    // error O(h^2) from the path, O(eps / h^2) = 1e-8 from rounding
@@ -148,8 +148,9 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
     const fs::BodyPoints<double> r = at(0), a = (at(h) - 2 * r + at(-h)) / (h * h);
     // angular accelerations of the rotating bodies: shanks d1/R, thighs th2, torso th3 (fs::kBodyNames order)
     const std::array<double, fs::kBodies> w_dot = {s.qdd(d1L) / R, s.qdd(th2L), 0, s.qdd(th3), s.qdd(th2R), s.qdd(d1R) / R, 0};
-    const std::array<double, fs::kBodies> inertia = {robot()("I1"), robot()("I2"), 0, robot()("I3"), robot()("I2"), robot()("I1"), 0};
-    double fy = robot()("m0") * g, moment = 0;  // the fixed stance foot: weight at x = 0
+    const std::array<double, fs::kBodies> inertia = {robot().values.at("I1"), robot().values.at("I2"), 0, robot().values.at("I3"),
+                                                     robot().values.at("I2"), robot().values.at("I1"), 0};
+    double fy = robot().values.at("m0") * g, moment = 0;  // the fixed stance foot: weight at x = 0
     for (int b = 0; b < fs::kBodies; ++b) {
       const double fx_b = masses(b) * a(0, b), fy_b = masses(b) * (a(1, b) + g);
       fy += fy_b;
@@ -163,8 +164,16 @@ TEST_CASE("the generated ZMP equals the ZMP of the ground reaction by Newton-Eul
 TEST_CASE("the torso torque is the same in the decoupled and the coupled model", "[gait]") {
   // the swing leg acts on the torso only through the hip, whose motion both models share
   CHECK(walk().summary.decoupling_torque_error[th3] < 1e-12);
-  // while the legs' torques differ: the paper's decoupling is an approximation
-  CHECK(walk().summary.decoupling_torque_error[d1L] > 1e-3);
+  // while the legs' torques differ: the paper's decoupling is an approximation. docs/walk.md and the
+  // README: off by up to 44 % of the legs' torques (d1L 0.44, th2L 0.44, d1R 0.36, th2R 0.22), the
+  // kappa-blend up to 39 % (d1L 0.18, th2L 0.17, d1R 0.34, th2R 0.39): each held within 0.01
+  const auto& decoupling = walk().summary.decoupling_torque_error;
+  const auto& blend = walk().summary.blend_torque_error;
+  const std::array<std::pair<int, double>, 4> single = {{{d1L, 0.44}, {th2L, 0.44}, {d1R, 0.36}, {th2R, 0.22}}};
+  const std::array<std::pair<int, double>, 4> double_support = {{{d1L, 0.18}, {th2L, 0.17}, {d1R, 0.34}, {th2R, 0.39}}};
+  for (const auto& [j, figure] : single) CHECK(decoupling[j] == Approx(figure).margin(0.01));
+  for (const auto& [j, figure] : double_support) CHECK(blend[j] == Approx(figure).margin(0.01));
+  CHECK(blend[th3] < 1e-12);
 }
 
 TEST_CASE("gait output is deterministic", "[gait]") { CHECK(gait_csv(plan_walk(robot(), gait())) == gait_csv(walk())); }

@@ -79,7 +79,7 @@ struct StepIntegrals {
 StepIntegrals recheck_step(const std::filesystem::path& out, const biped::ProblemSpec& p) {
   const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
   const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
-  const double foot_weight = robot("m0") * robot("g"), R = robot("R"), beta = robot("beta");
+  const double foot_weight = robot.values.at("m0") * robot.values.at("g"), R = robot.values.at("R"), beta = robot.values.at("beta");
   const Table t = read_csv(out / "gait.csv");
   REQUIRE(t.rows.size() == static_cast<size_t>(p.nodes + 1));
   const double tol = 1e-5;  // IPOPT's constraint tolerance is 1e-7 on the scaled rows
@@ -105,9 +105,10 @@ StepIntegrals recheck_step(const std::filesystem::path& out, const biped::Proble
     const double force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight, cop = fs::zmp_moment(k, q, qd, qdd) / force;
     CHECK(cop == Approx(t.at(i, "x_zmp")).margin(1e-9));
     const fs::BodyPoints<double> acc = fs::com_accelerations(k, q, qd, qdd);
-    const std::map<std::string, double> masses{{"shankL", robot("m1")}, {"thighL", robot("m2")}, {"hipmass", robot("m")},
-                                               {"torso", robot("m3")},  {"thighR", robot("m2")}, {"shankR", robot("m1")},
-                                               {"footR", robot("m0")}};
+    const std::map<std::string, double> masses{{"shankL", robot.values.at("m1")}, {"thighL", robot.values.at("m2")},
+                                               {"hipmass", robot.values.at("m")}, {"torso", robot.values.at("m3")},
+                                               {"thighR", robot.values.at("m2")}, {"shankR", robot.values.at("m1")},
+                                               {"footR", robot.values.at("m0")}};
     double fx = 0;
     for (int b = 0; b < fs::kBodies; ++b) fx += masses.at(fs::kBodyNames[b]) * acc(0, b);
     const fs::Point<double> sole = fs::soleR_position(k, q);
@@ -175,7 +176,7 @@ double scripted_torque_squared(const std::filesystem::path& dir) {
 // The robot's weight, from its parameter file: two legs of foot, shank and thigh, the hip mass, the torso.
 double robot_weight() {
   const biped::ParameterSet r = biped::load_parameters(BIPED_ROBOT_FILE);
-  return (2 * (r("m0") + r("m1") + r("m2")) + r("m") + r("m3")) * r("g");
+  return (2 * (r.values.at("m0") + r.values.at("m1") + r.values.at("m2")) + r.values.at("m") + r.values.at("m3")) * r.values.at("g");
 }
 
 // A problem file with `key: value` in place of its own line for the key (added if it has none),
@@ -220,6 +221,10 @@ TEST_CASE("biped optimize solves the default problem, and its gait.csv meets eve
   const StepIntegrals step = recheck_step(out, p);
   CHECK(step.torque_squared == Approx(summary["cost"].get<double>()).epsilon(1e-9));
   CHECK(step.positive_work / (robot_weight() * p.step_length) == Approx(summary["cost_of_transport"].get<double>()).epsilon(1e-9));
+  // README and docs/optimize.md: cost 256 (cost of transport 0.1406) in 33 iterations
+  CHECK(summary["cost"].get<double>() == Approx(256).epsilon(0.01));
+  CHECK(summary["cost_of_transport"].get<double>() == Approx(0.1406).epsilon(0.01));
+  CHECK(std::abs(summary["iterations"].get<int>() - 33) <= 4);
   std::filesystem::remove_all(out);
 }
 
@@ -237,6 +242,7 @@ TEST_CASE("biped optimize with double support: the closed chain's step meets eve
   const StepIntegrals step = recheck_step(out, p);
   CHECK(step.double_support_rows == 8);  // rows 0..7 of 40 intervals; row 8 is the lift-off
   CHECK(step.torque_squared == Approx(summary["cost"].get<double>()).epsilon(1e-9));
+  CHECK(std::abs(summary["iterations"].get<int>() - 64) <= 6);  // README and docs/optimize.md: 64 iterations
   CHECK(summary["cop_margin_min"].get<double>() >= p.cop_margin - 1e-6);
   // the load passes without a jump: at touch-down (row 0) the front sole carries only its foot (at lift-off the
   // rear sole carries nothing: kappa 1 in the lift-off row, checked with single support's rows)
@@ -244,7 +250,7 @@ TEST_CASE("biped optimize with double support: the closed chain's step meets eve
   const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
   const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
   const biped::Q q = t.vector(0, "q_"), qd = t.vector(0, "qd_"), qdd = t.vector(0, "qdd_");
-  const double foot_weight = robot("m0") * robot("g"), force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight;
+  const double foot_weight = robot.values.at("m0") * robot.values.at("g"), force = fs::zmp_vertical_force(k, q, qd, qdd) + foot_weight;
   CHECK(t.at(0, "kappa") * force == Approx(foot_weight).margin(1e-4));
   // double_support.csv: the rear sole's force at each double-support node, the one gait.csv's torques
   // imply (tau = ID - J^T f, recovered here from them), its centre of pressure inside the rear sole
@@ -293,6 +299,10 @@ TEST_CASE("biped optimize with a free double-support fraction: within its bounds
   CHECK(fraction <= 0.3 + 1e-9);
   CHECK(free["cost"].get<double>() <= fixed["cost"].get<double>() * (1 + 1e-6));
   CHECK(free["cost"].get<double>() < 0.9 * fixed["cost"].get<double>());  // and the freedom is used
+  // README and docs/optimize.md: the optimiser keeps 0.1, cost 0.55x the fixed 0.2's, 57 iterations
+  CHECK(fraction == Approx(0.1).margin(1e-6));
+  CHECK(free["cost"].get<double>() / fixed["cost"].get<double>() == Approx(0.55).margin(0.01));
+  CHECK(std::abs(free["iterations"].get<int>() - 57) <= 6);
 
   // the scripted gait's fraction is fixed: no start from it (exit 2, nothing written)
   const auto problem_file = problem_with(std::string(BIPED_CONFIG_DIR) + "/optimize_scripted_point.yaml", "double_support_fraction",
@@ -352,6 +362,9 @@ TEST_CASE("biped optimize with objective cost_of_transport walks on less positiv
   CHECK(cost >= cot + regularisation - 1e-9);
   CHECK(cost <= cot + regularisation + smoothing + 1e-9);
   CHECK(cot < 0.9 * run.effort.positive_work * scale);
+  // README and docs/optimize.md: 0.0177 against the least-effort step's 0.1406 (measured 2026-12-19;
+  // 0.0117 when the objective came, before later changes to the NLP)
+  CHECK(cot == Approx(0.0177).epsilon(0.05));
   CHECK(run.step.torque_squared > run.effort.torque_squared);  // each is the other's worse: neither optimum is the other
 }
 
@@ -367,6 +380,7 @@ TEST_CASE("biped optimize with objective zmp_margin keeps the centre of pressure
   // within a fifth of the half sole of the middle (measured: 6 mm of 100 mm)
   CHECK(run.effort.cop_margin_min < p.cop_margin + 1e-4);
   CHECK(run.step.cop_margin_min > 0.8 * p.sole_length / 2);
+  CHECK(run.step.cop_margin_min == Approx(0.0939).margin(1e-3));  // README and docs/optimize.md: 93.9 mm
   CHECK(run.step.cop_offset_squared < 0.1 * run.effort.cop_offset_squared);
   CHECK(run.step.torque_squared > run.effort.torque_squared);
 }
@@ -479,6 +493,7 @@ TEST_CASE("biped optimize --from-scripted starts at the scripted gait's point an
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   CHECK(summary["start"] == "scripted gait");
   CHECK(summary["scripted_cost"].get<double>() == Approx(scripted_cost).epsilon(1e-9));
+  CHECK(scripted_cost == Approx(9713).epsilon(1e-3));  // README and docs/optimize.md: the scripted step's 9713
   // README and docs/optimize.md: cost 0.012x the scripted step's at its own speed, step and double support
   CHECK(summary["cost_ratio_to_scripted"].get<double>() == Approx(0.012).epsilon(0.1));
   CHECK(summary["cost_ratio_to_scripted"].get<double>() == Approx(summary["cost"].get<double>() / scripted_cost).epsilon(1e-9));
@@ -525,7 +540,7 @@ TEST_CASE("biped optimize with paper_constraints keeps the scripted gait's strai
   recheck_step(out, p);  // and every constraint of the problem itself
 
   const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
-  const double R = robot("R"), beta = robot("beta"), alpha = 14 * std::numbers::pi / 180;  // gait.yaml's alpha_deg
+  const double R = robot.values.at("R"), beta = robot.values.at("beta"), alpha = 14 * std::numbers::pi / 180;  // gait.yaml's alpha_deg
   const Table t = read_csv(out / "gait.csv"), scripted = read_csv(gait_dir / "gait.csv");
   const double period = p.step_period(), double_support_time = 0.2 * period;
   size_t lift_off = 0;
