@@ -116,7 +116,8 @@ TEST_CASE("biped optimize's double support balances in MuJoCo: tau + J^T f = M q
   INFO(r.err);
   REQUIRE(r.status == 0);
   const ProblemSpec problem = load_problem(problem_file);
-  const PlannedStep step = read_planned_step((dir / "gait.csv").string());
+  const PlannedStep step =
+      read_planned_step((dir / "gait.csv").string(), PlanLimits(load_parameters(BIPED_ROBOT_FILE), problem.sole_length));
   const std::vector<Eigen::Vector3d> rear = read_rear_forces(dir / "double_support.csv");
   REQUIRE(rear.size() == static_cast<size_t>(problem.double_support_intervals() + 1));  // to lift-off, where it is 0
   for (size_t k = 0; k + 1 < rear.size(); ++k) CHECK(step.nodes[k].phase == Phase::double_support);

@@ -59,8 +59,8 @@ TEST_CASE("every full_ss function is the same with the sines and cosines given",
   for (int j = 0; j < fs::kAngles; ++j) {
     const std::string name = fs::kAngleNames[j];
     // the shanks' absolute angles beta + th1 (th1 = d1/R), the thighs' and the torso's
-    const double angle = name == "shankL"   ? tilted("beta") + q(d1L) / tilted("R")
-                         : name == "shankR" ? tilted("beta") + q(d1R) / tilted("R")
+    const double angle = name == "shankL"   ? tilted.values.at("beta") + q(d1L) / tilted.values.at("R")
+                         : name == "shankR" ? tilted.values.at("beta") + q(d1R) / tilted.values.at("R")
                          : name == "th2L"   ? q(th2L)
                          : name == "th2R"   ? q(th2R)
                          : name == "th3"    ? q(th3)

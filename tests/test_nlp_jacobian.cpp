@@ -92,7 +92,7 @@ struct Derivatives {
 double step_unit(const biped::Transcription& t, int j) {
   if (j >= t.nodes() * biped::Transcription::kNodeVariables) return 1;
   const int coordinate = j % biped::Transcription::kNodeVariables % biped::Transcription::kDof;
-  return coordinate == biped::d1L || coordinate == biped::d1R ? robot()("R") : 1;
+  return coordinate == biped::d1L || coordinate == biped::d1R ? robot().values.at("R") : 1;
 }
 
 // Central differences of the constraints and the objective along variable j, step h.

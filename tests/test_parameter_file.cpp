@@ -37,7 +37,7 @@ std::string error_of(const std::string& text) {
 TEST_CASE("the shipped robot loads", "[params]") {
   const biped::ParameterSet p = biped::load_parameters(BIPED_ROBOT_FILE);
   CHECK(p.values.size() == 16);
-  CHECK(p("m3") > p("m2"));  // the heavy torso the paper asks for
+  CHECK(p.values.at("m3") > p.values.at("m2"));  // the heavy torso the paper asks for
 }
 
 TEST_CASE("bad parameter files are rejected with file, key and line", "[params]") {

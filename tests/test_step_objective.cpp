@@ -81,6 +81,7 @@ TEST_CASE("the cost of transport's scale is the whole robot's weight", "[optimiz
   const biped::ParameterSet robot = biped::load_parameters(BIPED_ROBOT_FILE);
   const biped::StanceModel model = biped::stance_model_of(robot);
   // two legs of foot, shank and thigh, the hip mass and the torso
-  const double mass = 2 * (robot("m0") + robot("m1") + robot("m2")) + robot("m") + robot("m3");
-  CHECK(model.weight == Approx(mass * robot("g")).epsilon(1e-14));
+  const double mass =
+      2 * (robot.values.at("m0") + robot.values.at("m1") + robot.values.at("m2")) + robot.values.at("m") + robot.values.at("m3");
+  CHECK(model.weight == Approx(mass * robot.values.at("g")).epsilon(1e-14));
 }

@@ -65,7 +65,7 @@ struct Fixture {
   [[nodiscard]] int foot(int side) const { return mj_name2id(model.get(), mjOBJ_BODY, side == 0 ? "footL" : "footR"); }
   // the sole centre in MuJoCo: R below the foot frame, along the foot's z axis
   Eigen::Vector2d sole(const mjData* d, int side) const {
-    const std::array<double, 3> c = sole_centre(d, foot(side), robot("R"));
+    const std::array<double, 3> c = sole_centre(d, foot(side), robot.values.at("R"));
     return {c[0], c[2]};
   }
 };
@@ -104,8 +104,9 @@ TEST_CASE("measured_coordinates inverts walker_pose, the swing sole's pitch incl
     CHECK((back.q - c.q).cwiseAbs().maxCoeff() < 1e-14);
     CHECK(back.psiL == Approx(c.psiL).margin(1e-14));
     CHECK(back.psiR == Approx(c.psiR).margin(1e-14));
-    CHECK(j[rackL] == Approx(f.robot("R") * (j[levelL] + f.robot("beta"))).margin(1e-14));  // the rolling equality holds
-    CHECK(j[rackR] == Approx(f.robot("R") * (j[levelR] + f.robot("beta"))).margin(1e-14));
+    CHECK(j[rackL] ==
+          Approx(f.robot.values.at("R") * (j[levelL] + f.robot.values.at("beta"))).margin(1e-14));  // the rolling equality holds
+    CHECK(j[rackR] == Approx(f.robot.values.at("R") * (j[levelR] + f.robot.values.at("beta"))).margin(1e-14));
   }
 }
 
@@ -142,10 +143,10 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
   // motor forces, rolling-equality forces and sole wrenches must add up to it.
   const Fixture f;
   mjModel* m = f.model.get();
-  FloatingInverseDynamics inverse(m, f.robot("R"));
+  FloatingInverseDynamics inverse(m, f.robot.values.at("R"));
   m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_EQUALITY;
   const DataHandle d = make_data(m);
-  const double R = f.robot("R");
+  const double R = f.robot.values.at("R");
   for (const WalkSample* s : f.samples()) {
     f.set_state(d.get(), *s);
     const WalkerVector a = f.acceleration(*s);
@@ -182,9 +183,9 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
 
 TEST_CASE("in single support the inverse dynamics at the plan is the generated model's torques on the motors", "[mujoco][walker]") {
   const Fixture f;
-  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  FloatingInverseDynamics inverse(f.model.get(), f.robot.values.at("R"));
   const DataHandle d = make_data(f.model.get());
-  const double r = 1 / f.robot("R");
+  const double r = 1 / f.robot.values.at("R");
   int checked = 0;
   double level_keeping_max = 0;
   for (const WalkSample* s : f.samples()) {
@@ -212,7 +213,7 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
         bipedgen::paper_biped::full_ss::com_accelerations(f.k, flip(s->q), flip(s->qd), flip(s->qdd))(1, 6);  // footR
     Eigen::Matrix<double, 6, 1> rhs;
     rhs.head<5>() = generalized;
-    rhs(5) = f.robot("m0") * (sole_vertical + f.robot("g")) * s->q(left_stance ? d1R : d1L);
+    rhs(5) = f.robot.values.at("m0") * (sole_vertical + f.robot.values.at("g")) * s->q(left_stance ? d1R : d1L);
     const Eigen::Matrix<double, 6, 1> expected = A.transpose().fullPivLu().solve(rhs);
     CHECK((sol.tau - expected).cwiseAbs().maxCoeff() < 1e-6 * expected.cwiseAbs().maxCoeff());
     level_keeping_max = std::max(level_keeping_max, std::abs(rhs(5)));
@@ -224,7 +225,7 @@ TEST_CASE("in single support the inverse dynamics at the plan is the generated m
 
 TEST_CASE("the generated control's motor forces equal the floating-base inverse dynamics in both phases", "[mujoco][walker]") {
   const Fixture f;
-  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  FloatingInverseDynamics inverse(f.model.get(), f.robot.values.at("R"));
   const GeneratedController generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
   const DataHandle d = make_data(f.model.get());
   std::array<int, 2> phases = {0, 0};
@@ -247,7 +248,7 @@ TEST_CASE("off the plan too, the two controllers give the same motor forces", "[
   // support by kappa of that commanded motion (motion_kappa), so they must still agree. (Which
   // kappa, the plan's or the commanded motion's, made a 2 N m difference in a first version.)
   const Fixture f;
-  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  FloatingInverseDynamics inverse(f.model.get(), f.robot.values.at("R"));
   const GeneratedController generated(f.robot, f.gait, sole_inertia(f.robot, f.gait));
   const TorqueModels tm = torque_models(f.robot);
   const DataHandle d = make_data(f.model.get());
@@ -285,7 +286,7 @@ TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenche
   // centre of pressure, sum(x Fz - My) / sum(Fz), must be the generated ZMP (moment over force, the
   // stance sole's weight included). This caught the sign of the bodies' I w' term in a first version.
   const Fixture f;
-  FloatingInverseDynamics inverse(f.model.get(), f.robot("R"));
+  FloatingInverseDynamics inverse(f.model.get(), f.robot.values.at("R"));
   const DataHandle d = make_data(f.model.get());
   const TorqueModels tm = torque_models(f.robot);
   double rotation_effect = 0;
@@ -306,7 +307,7 @@ TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenche
                                                (bipedgen::paper_biped::full_ss::zmp_vertical_force(tm.full, q, qd, qdd) + tm.foot_weight);
     CHECK(moment / force == Approx(generated).margin(1e-9));
     CHECK(s->x_zmp == Approx(generated).margin(1e-9));  // and it is what the plan balanced
-    rotation_effect = std::max(rotation_effect, std::abs(f.robot("I3") * s->qdd(th3)) / force);
+    rotation_effect = std::max(rotation_effect, std::abs(f.robot.values.at("I3") * s->qdd(th3)) / force);
   }
   CHECK(rotation_effect > 0.005);  // the torso's I w' alone moves the ZMP by more than 5 mm: the check has teeth
 }

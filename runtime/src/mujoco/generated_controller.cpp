@@ -9,7 +9,7 @@ GeneratedController::GeneratedController(const ParameterSet& robot, const GaitSp
     : models_(torque_models(robot)),
       geometry_(geometry_of(robot)),
       step_length_(gait.step_length),
-      m0_(robot("m0")),
+      m0_(params_of(robot).m0),
       sole_inertia_(sole_inertia) {}
 
 MotorForces GeneratedController::torques(const PlanState& plan, const WalkerCoordinates& measured, const WalkerCoordinates& rate,

@@ -9,7 +9,7 @@ namespace biped {
 
 InverseDynamicsController::InverseDynamicsController(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait,
                                                      DoubleSupportSplit split)
-    : inverse_(model, robot("R")),
+    : inverse_(model, params_of(robot).R),
       k_(constants_of<FullSingleSupport>(robot)),
       geometry_(geometry_of(robot)),
       models_(torque_models(robot)),

@@ -168,7 +168,7 @@ void write_walk_video(const ParameterSet& robot, const Walk& walk, const Simulat
     const SimulationSample& s = sample_at(tracked, pose.t);
     std::vector<std::pair<double, const Colour*>> marks = {{s.zmp_planned, &kZmpColour}};
     if (std::isfinite(s.cop_x)) marks.emplace_back(s.cop_x, &kCopColour);
-    renderer.render(d, stick_frame(m, d, robot("b3"), robot("R")), marks, frames.data() + f * frame_bytes);
+    renderer.render(d, stick_frame(m, d, params_of(robot).b3, params_of(robot).R), marks, frames.data() + f * frame_bytes);
   }
 
   const fsys::path work = fsys::temp_directory_path() / ("biped_video_" + std::to_string(getpid()));

@@ -9,6 +9,7 @@
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -52,8 +53,12 @@ void check_options(const Walk& walk, const SimulationOptions& o) {
 
 // A model error may be in the mass distribution only: the plan's poses must fit the simulated robot.
 void check_same_geometry(const ParameterSet& known, const ParameterSet& simulated) {
-  for (const char* key : {"l1", "l2", "R", "beta", "g"})
-    if (known(key) != simulated(key))
+  using P = robot_model::Params<double>;
+  const P k = params_of(known), s = params_of(simulated);
+  constexpr std::array<std::pair<const char*, double P::*>, 5> kGeometry = {
+      {{"l1", &P::l1}, {"l2", &P::l2}, {"R", &P::R}, {"beta", &P::beta}, {"g", &P::g}}};
+  for (const auto& [key, member] : kGeometry)
+    if (k.*member != s.*member)
       throw bipedgen::InputError(
           simulated.file + ": key '" + key + "' differs from " + known.file +
           ": a model error may change masses, inertias and centres of mass (m0 m1 m2 m m3 I1 I2 I3 b1 b2 b3), not the geometry");

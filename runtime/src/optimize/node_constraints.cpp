@@ -21,9 +21,9 @@ const std::array<const char*, kNodeRows> kNodeRowNames = {"torque d1L",
                                                           "swing knee flexion >= 0"};
 
 StanceModel stance_model_of(const ParameterSet& robot) {
-  double mass = robot("m") + robot("m3");  // hip and torso, then the two legs
-  for (const char* part : {"m0", "m1", "m2"}) mass += 2 * robot(part);
-  return {fs::constants(params_of(robot)), robot("m0") * robot("g"), robot("R"), robot("beta"), mass * robot("g")};
+  const robot_model::Params<double> p = params_of(robot);
+  const double mass = p.m + p.m3 + 2 * (p.m0 + p.m1 + p.m2);  // hip and torso, then the two legs
+  return {fs::constants(p), p.m0 * p.g, p.R, p.beta, mass * p.g};
 }
 
 NodeTorque node_torque(const FullConstants& k, const NodeState& s) {

@@ -49,9 +49,9 @@ TorqueModels torque_models(const ParameterSet& robot) {
   TorqueModels m{constants_of<StanceTorso>(robot),
                  constants_of<Swing>(robot),
                  constants_of<FullSingleSupport>(robot),
-                 fs::body_masses(fs::make_params<double>(robot)),
-                 robot("m0") * robot("g"),
-                 robot("g"),
+                 fs::body_masses(params_of(robot)),
+                 params_of(robot).m0 * params_of(robot).g,
+                 params_of(robot).g,
                  {},
                  {},
                  {}};

@@ -2,7 +2,10 @@
 
 namespace biped {
 
-RobotGeometry geometry_of(const ParameterSet& robot) { return {robot("R"), robot("beta"), robot("l1"), robot("l2")}; }
+RobotGeometry geometry_of(const ParameterSet& robot) {
+  const robot_model::Params<double> p = params_of(robot);
+  return {p.R, p.beta, p.l1, p.l2};
+}
 
 Q swap_legs(const Q& v) {
   Q w = v;

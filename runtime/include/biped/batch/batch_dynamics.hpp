@@ -26,7 +26,8 @@ class BatchDynamics {
   static constexpr std::size_t kLanesPerCall = kLanes<Lane>;
 
   explicit BatchDynamics(const ParameterSet& robot)
-      : scalar_(constants_of<Traits>(robot)), packed_(Traits::constants(robot_model::make_params<Lane>(robot))) {}
+      : scalar_(constants_of<Traits>(robot)),
+        packed_(Traits::constants(robot_model::make_params<Lane>([&](const char* name) { return Lane(robot.values.at(name)); }))) {}
 
   // n = q.size() / N states; throws std::invalid_argument if the spans' sizes do not agree.
   void operator()(std::span<const double> q, std::span<const double> qd, std::span<double> H, std::span<double> c,

@@ -1,7 +1,7 @@
 #pragma once
-// The robot's parameters by the paper's symbols (the names and kinds the
-// generator emitted in <bipedgen/paper_biped/parameters.hpp>; SI units,
-// radians), and the generated models' Params from them.
+// The robot's parameters as a parameter file gives them (name -> value, for messages and the
+// Python module; SI units, radians), and the generated models' typed Params from them, which the
+// runtime reads: no runtime code looks a parameter up by a name it typed.
 #include <map>
 #include <string>
 
@@ -14,9 +14,11 @@ namespace robot_model = bipedgen::paper_biped;
 struct ParameterSet {
   std::string file;  // where they were read (named in messages)
   std::map<std::string, double> values;
-  double operator()(const char* name) const { return values.at(name); }
 };
 
-inline robot_model::Params<double> params_of(const ParameterSet& p) { return robot_model::make_params<double>(p); }
+// Every name of the emitted Params must be in `values` (the parameter file reader checks it).
+inline robot_model::Params<double> params_of(const ParameterSet& p) {
+  return robot_model::make_params<double>([&](const char* name) { return p.values.at(name); });
+}
 
 }  // namespace biped
