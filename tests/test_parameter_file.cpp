@@ -47,6 +47,7 @@ TEST_CASE("bad parameter files are rejected with file, key and line", "[params]"
   CHECK_THAT(error_of(replaced("l2: 0.42", "l2: long")), Catch::Contains("'l2'") && Catch::Contains("number"));
   CHECK_THAT(error_of(replaced("I3: 0.36\n", "")), Catch::Contains("'I3'") && Catch::Contains("missing"));
   CHECK_THAT(error_of(replaced("g: 9.81", "g: 9.81\nmass: 3")), Catch::Contains("'mass'") && Catch::Contains("unknown"));
+  CHECK_THAT(error_of(replaced("g: 9.81", "g: 9.81\nm3: 13")), Catch::Contains("'m3'") && Catch::Contains("duplicate key (first at line"));
   CHECK_THAT(error_of(replaced("b1: 0.22", "b1: [0.22]")), Catch::Contains("'b1'"));
   CHECK_THAT(error_of("m0: [1, 2"), Catch::Contains("malformed YAML"));
   CHECK_THAT(error_of(replaced("m1: 1.2", "m1: .nan")), Catch::Contains("'m1'"));

@@ -41,6 +41,7 @@ std::string parameter_range_problem(std::string_view kind, double v) {
 std::map<std::string, double> read_parameter_values(const YamlReader& in, const YAML::Node& root,
                                                     const std::vector<DeclaredParameter>& declared, const std::string& unknown_hint) {
   if (!root.IsMap()) in.fail("", root, "expected a mapping of parameter: value");
+  in.unique_keys(root);
   std::map<std::string, double> values;
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();

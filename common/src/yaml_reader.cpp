@@ -1,12 +1,16 @@
 #include "bipedgen/common/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "bipedgen/common/input_error.hpp"
 
@@ -20,9 +24,54 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   return text.str();
 }
 
+namespace {
+
+// Where each document of a YAML stream starts, the documents parsed but not built.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+  void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+  void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/, const std::string& /*value*/) override {}
+  void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                       YAML::EmitterStyle::value /*style*/) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  YAML::EmitterStyle::value /*style*/) override {}
+  void OnMapEnd() override {}
+};
+
+// The 1-based line where a second document starts, 0 when there is none. Only two are read:
+// yaml-cpp 0.7's LoadAll loops forever, allocating, on text its parser cannot advance over (","
+// alone: yaml-cpp issue 1040), one empty "document" after another at the same place; a
+// document that starts where the first did is no second one.
+int second_document_line(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts documents;
+  if (!parser.HandleNextDocument(documents) || !parser.HandleNextDocument(documents) || documents.starts.size() < 2) return 0;
+  const YAML::Mark& second = documents.starts[1];
+  return second.pos > documents.starts[0].pos ? second.line + 1 : 0;
+}
+
+// parent's key node `key`: where a null value ("key:" and nothing) is reported, as yaml-cpp marks
+// a null at the token after it, often the next line's.
+YAML::Node key_node(const YAML::Node& parent, const std::string& key) {
+  for (const auto& kv : parent)
+    if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first;
+  return parent;
+}
+
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::string& name) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);  // the first document: the rest, even malformed, it ignores
+    if (const int line = second_document_line(text); line > 0)
+      throw InputError(name, "", line, "a second YAML document ('---'): expected one");
+    return root;
   } catch (const YAML::Exception& e) {
     throw InputError(name, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg);
   }
@@ -73,6 +122,7 @@ YAML::Node YamlReader::required(const YAML::Node& parent, const std::string& key
 
 std::string YamlReader::scalar(const YAML::Node& parent, const std::string& key, const std::string& path) const {
   const YAML::Node n = required(parent, key, path);
+  if (n.IsNull()) fail(join(path, key), key_node(parent, key), "has no value");
   if (!n.IsScalar()) fail(join(path, key), n, "expected a single value");
   return n.as<std::string>();
 }
@@ -85,7 +135,9 @@ double YamlReader::number(const YAML::Node& node, const std::string& key) const 
 }
 
 double YamlReader::number(const YAML::Node& parent, const std::string& key, const std::string& path) const {
-  return number(required(parent, key, path), join(path, key));
+  const YAML::Node n = required(parent, key, path);
+  if (n.IsNull()) fail(join(path, key), key_node(parent, key), "has no value (expected a number)");
+  return number(n, join(path, key));
 }
 
 double YamlReader::positive(const YAML::Node& parent, const std::string& key, const std::string& path) const {
@@ -94,7 +146,18 @@ double YamlReader::positive(const YAML::Node& parent, const std::string& key, co
   return v;
 }
 
+void YamlReader::unique_keys(const YAML::Node& mapping, const std::string& path) const {
+  std::map<std::string, int> first_line;
+  for (const auto& kv : mapping) {
+    if (!kv.first.IsScalar()) fail(path, kv.first, "expected a name as key, got a sequence or a mapping");
+    const auto key = kv.first.as<std::string>();
+    const auto [first, inserted] = first_line.emplace(key, line_of(kv.first));
+    if (!inserted) fail(join(path, key), kv.first, "duplicate key (first at line " + std::to_string(first->second) + ")");
+  }
+}
+
 void YamlReader::only_keys(const YAML::Node& mapping, const std::set<std::string>& known, const std::string& path) const {
+  unique_keys(mapping, path);
   for (const auto& kv : mapping) {
     const auto key = kv.first.as<std::string>();
     if (!known.contains(key)) fail(join(path, key), kv.first, "unknown key");

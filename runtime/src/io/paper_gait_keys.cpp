@@ -15,7 +15,7 @@ ZmpReferenceKeys read_zmp_reference(const bipedgen::YamlReader& reader, const YA
   reader.only_keys(n, {"shape", "single_support_travel"}, "zmp_reference");
   ZmpReferenceKeys out;
   if (n["shape"]) {
-    const auto shape = n["shape"].as<std::string>();
+    const std::string shape = reader.scalar(n, "shape", "zmp_reference");
     if (shape == "smooth")
       out.shape = ZmpShape::smooth;
     else if (shape == "linear")

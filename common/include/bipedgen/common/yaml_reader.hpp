@@ -15,7 +15,7 @@ namespace bipedgen {
 
 // The whole text of a file; InputError "cannot open the <what>".
 std::string read_text_file(const std::string& path, const std::string& what);
-// YAML text parsed; InputError "malformed YAML: ..." at its line.
+// YAML text parsed, one document; InputError "malformed YAML: ..." at its line, or at a second document's.
 YAML::Node parse_yaml(const std::string& text, const std::string& name);
 // The whole text read as one normal, finite double; or what it is instead (a word, a
 // number too large for a double, a denormal or one that underflows to zero, inf, nan).
@@ -52,14 +52,17 @@ class YamlReader {
 
   // parent[key], or "missing required key" naming path.key at the parent's line.
   [[nodiscard]] YAML::Node required(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
-  // parent[key] as one scalar value.
+  // parent[key] as one scalar value (a null one, "key:" alone, "has no value" at the key's line).
   [[nodiscard]] std::string scalar(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
   // A node that must be one finite number (key names it in messages).
   [[nodiscard]] double number(const YAML::Node& node, const std::string& key) const;
-  // parent[key] as a finite number; positive() also > 0.
+  // parent[key] as a finite number (a null one as scalar()'s); positive() also > 0.
   [[nodiscard]] double number(const YAML::Node& parent, const std::string& key, const std::string& path) const;
   [[nodiscard]] double positive(const YAML::Node& parent, const std::string& key, const std::string& path = "") const;
-  // Every key of the mapping is one of known, else "unknown key".
+  // Every key of the mapping a name, given once (yaml-cpp keeps both of a repeated key, and
+  // parent[key] reads the first: the second would be ignored silently).
+  void unique_keys(const YAML::Node& mapping, const std::string& path = "") const;
+  // unique_keys, and every key one of known, else "unknown key".
   void only_keys(const YAML::Node& mapping, const std::set<std::string>& known, const std::string& path = "") const;
 
  private:
