@@ -31,6 +31,7 @@ add_executable(runtime_tests
   test_sympy_crosscheck.cpp
   test_emitted_derivatives.cpp
   test_optimize_cli.cpp
+  test_problem_file.cpp
   test_planned_walk.cpp
   test_step_objective.cpp
   test_double_support_constraints.cpp
