@@ -1,7 +1,8 @@
 # Fuzz targets for every parser of outside input (fuzz_target.hpp). Each is
 # built as a replay of its regression inputs, which ctest runs in every build,
 # and with BIPEDGEN_FUZZ (clang; `make fuzz`) as a libFuzzer executable.
-# The shipped files of each target seed its corpus (tests/fuzz/run_fuzzers.sh) and are replayed too.
+# The shipped files of each target seed its corpus (tests/fuzz/run_fuzzers.sh) and are replayed too,
+# as accepted; each regression input's outcome is in its folder's expected_outcomes.txt (README.md).
 set(fuzz_targets parameter_file gait_file plan_file cli_vectors)
 set(fuzz_seeds_parameter_file ${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml)
 set(fuzz_seeds_gait_file ${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml)
@@ -42,4 +43,6 @@ foreach(t IN LISTS fuzz_targets)
                                               BIPED_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml")
   endforeach()
   add_test(NAME fuzz_regressions_${t} COMMAND replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t} ${fuzz_seeds_${t}})
+  # replay_main.cpp limits each input to 20 s and the address space to 2 GiB; this bounds the whole replay
+  set_tests_properties(fuzz_regressions_${t} PROPERTIES TIMEOUT 120)
 endforeach()

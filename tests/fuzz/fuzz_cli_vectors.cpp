@@ -27,8 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (std::string& a : args) argv.push_back(a.data());
     try {
       app.parse(static_cast<int>(argv.size()), argv.data());
-    } catch (const CLI::ParseError&) {
-      return;  // a usage error: exit 2 in the real command line
+    } catch (const CLI::ParseError& e) {  // a usage error: exit 2 in the real command line, as bad input
+      throw bipedgen::InputError(std::string("usage: ") + e.what());
     }
     request.parameters = robot;
     if (!qdd.empty()) request.qdd = qdd;

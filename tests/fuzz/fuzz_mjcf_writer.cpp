@@ -10,7 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return fuzz::accept_or_reject(data, size, [](const std::string& text) {
     const size_t split = text.find("\n---\n");
-    if (split == std::string::npos) return;
+    if (split == std::string::npos) throw bipedgen::InputError("fuzz input: no line '---' between the parameter and the gait file");
     const biped::ParameterSet robot = biped::parse_parameters(text.substr(0, split), "robot.yaml");
     const biped::GaitSpec gait = biped::parse_gait(text.substr(split + 5), "gait.yaml");
     (void)biped::walker_mjcf(robot, gait, biped::WalkerContact{});

@@ -2,7 +2,8 @@
 # make fuzz: runs every libFuzzer target of BUILD for SECONDS each, its corpus
 # seeded from the project's shipped files and regression inputs, and reports
 # executions and coverage. A crash or hang leaves its input in
-# BUILD/fuzz_artifacts/<target>/: copy it into tests/fuzz/regressions/<target>/
+# BUILD/fuzz_artifacts/<target>/: copy it into tests/fuzz/regressions/<target>/,
+# with its expected outcome in that folder's expected_outcomes.txt (README.md),
 # so that ctest replays it from then on.
 set -uo pipefail
 build=$1
@@ -31,7 +32,7 @@ for exe in "$build"/tests/fuzz/fuzz_*; do
   corpus="$build/fuzz_corpus/$target"; artifacts="$build/fuzz_artifacts/$target/"
   mkdir -p "$corpus" "$artifacts"
   for f in $(seed "$target"); do cp "$f" "$corpus/"; done
-  cp "$root/tests/fuzz/regressions/$target/"* "$corpus/" 2>/dev/null
+  find "$root/tests/fuzz/regressions/$target" -type f ! -name expected_outcomes.txt -exec cp {} "$corpus/" \; 2>/dev/null
   log="$build/fuzz_$target.log"
   "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=8192 -print_final_stats=1 \
          -artifact_prefix="$artifacts" "$corpus" > "$log" 2>&1

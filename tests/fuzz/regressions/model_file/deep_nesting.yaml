@@ -2,6 +2,6 @@ name: x
 parameters: {m: {kind: mass}}
 gravity: m
 coordinates: {q: {kind: angle}}
-points: {p: {from: origin, length: ((((((((((((((m)))))))))))))), angle: q}}
+points: {p: {at: [((((((((((((((m)))))))))))))), 0]}}
 bodies: {b: {mass: m, com: {point: p}}}
 models: {only: {coordinates: [q], bodies: [b]}}
