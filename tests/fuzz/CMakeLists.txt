@@ -3,15 +3,17 @@
 # and with BIPEDGEN_FUZZ (clang; `make fuzz`) as a libFuzzer executable.
 # The shipped files of each target seed its corpus (tests/fuzz/run_fuzzers.sh) and are replayed too,
 # as accepted; each regression input's outcome is in its folder's expected_outcomes.txt (README.md).
-set(fuzz_targets parameter_file gait_file plan_file cli_vectors)
+set(fuzz_targets parameter_file gait_file plan_file problem_file cli_vectors)
 set(fuzz_seeds_parameter_file ${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml)
 set(fuzz_seeds_gait_file ${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml)
 set(fuzz_seeds_plan_file ${PROJECT_SOURCE_DIR}/tests/data/brisk_step_gait.csv)
+file(GLOB fuzz_seeds_problem_file CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/config/optimize*.yaml)
 set(fuzz_seeds_model_file ${PROJECT_SOURCE_DIR}/generator/models/paper_biped.yaml)
 set(fuzz_seeds_printed_formulas ${PROJECT_SOURCE_DIR}/generator/paper/printed_formulas.yaml ${PROJECT_SOURCE_DIR}/tests/data/printed_corrected.yaml)
 set(fuzz_libs_parameter_file biped_runtime)
 set(fuzz_libs_gait_file biped_runtime)
 set(fuzz_libs_plan_file biped_runtime)
+set(fuzz_libs_problem_file biped_optimize)
 set(fuzz_libs_cli_vectors biped_runtime CLI11::CLI11)
 if(TARGET biped_mujoco)
   list(APPEND fuzz_targets mjcf_writer)

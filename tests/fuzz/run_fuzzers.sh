@@ -17,6 +17,7 @@ seed() {  # target -> the shipped files that seed it
     parameter_file) echo "$root/runtime/config/robot.yaml" ;;
     gait_file) echo "$root/runtime/config/gait.yaml" ;;
     plan_file) echo "$root/tests/data/brisk_step_gait.csv" ;;
+    problem_file) echo "$root"/runtime/config/optimize*.yaml ;;
     model_file) echo "$root/generator/models/paper_biped.yaml" ;;
     printed_formulas) echo "$root/generator/paper/printed_formulas.yaml $root/tests/data/printed_corrected.yaml" ;;
     mjcf_writer)
