@@ -111,7 +111,14 @@ std::optional<LimitBreak> PlanLimits::between_rows(const WalkSample& a, const Wa
     const Motion1 from{a.q(i), a.qd(i), a.qdd(i)}, to{b.q(i), b.qd(i), b.qdd(i)};
     for (int part = 1; part < kBetweenParts; ++part) {
       const double s = static_cast<double>(part) / kBetweenParts;
-      const auto e = out_of_range(i, quintic_hermite(from, to, h, s).q);
+      const double value = quintic_hermite(from, to, h, s).q;
+      if (!std::isfinite(value))  // finite rows, too far apart for their rates (e.g. 1e300 s): blame the time
+        return LimitBreak{"time",
+                          fmt::format("{:.6g} s: the motion the replay follows from the row before (the quintic through both rows' "
+                                      "q, q' and q'') is not finite {:.6g} s after it",
+                                      b.t, h),
+                          true};
+      const auto e = out_of_range(i, value);
       if (!e) continue;
       // the quintic is linear in its end values: the rate or acceleration with the largest term there is blamed
       struct Term {
