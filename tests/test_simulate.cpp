@@ -1,10 +1,13 @@
 // `biped simulate` end to end: the planned walk walks in MuJoCo, the
 // torso-fixed ablation falls, and the command keeps its output contract.
 #include <catch2/catch.hpp>
+
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
@@ -37,11 +40,11 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
   CHECK(r.samples.back().t > 10 * gait.step_period - 0.01);
-  // near what docs/mujoco.md claims (2.7 mm RMS, margin +22.6 mm, slip 0.03 mm, rolling 8.5 um): within about 2x
-  CHECK(r.cop_margin_min > 0.011);
-  CHECK(r.cop_error_rms < 0.0055);
-  CHECK(r.foot_slip_max < 6e-5);
-  CHECK(r.rolling_violation_max < 1.7e-5);
+  // docs/mujoco.md and the README: 2.7 mm RMS, margin +22.6 mm, slip 0.03 mm, rolling 8.5 um; each within 10 %
+  CHECK(r.cop_margin_min == Approx(0.0226).epsilon(0.1));
+  CHECK(r.cop_error_rms == Approx(0.0027).epsilon(0.1));
+  CHECK(r.foot_slip_max == Approx(3e-5).epsilon(0.1));
+  CHECK(r.rolling_violation_max == Approx(8.5e-6).epsilon(0.1));
   // the robot moved forward by the planned ten steps
   CHECK(r.stick_frames.back().points[1][0] > 9 * gait.step_length);
 
@@ -49,8 +52,8 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   fixed.torso_fixed = true;
   const SimulationResult ablation = simulate_walk(robot, walk, fixed);
   CHECK(ablation.fell);
-  CHECK(ablation.fell_at < gait.step_period);
-  CHECK(ablation.steps_completed == 0);  // counted from the soles' landings, not from the clock
+  CHECK(ablation.fell_at == Approx(0.29).margin(0.01));  // README and docs/mujoco.md: falls at 0.29 s
+  CHECK(ablation.steps_completed == 0);                  // counted from the soles' landings, not from the clock
   // the generated ZMP of the fixed-torso motion predicts it: it leaves the polygon before the fall
   CHECK(ablation.planned_zmp_margin_min < 0);
   CHECK(ablation.planned_zmp_outside_at > 0);
@@ -65,10 +68,10 @@ TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simul
   const SimulationResult r = simulate_walk(robot, walk, options);
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
-  // the same claims as the MuJoCo controller's (docs/mujoco.md: 2.7 mm RMS, slip 0.03 mm), within about 2x
-  CHECK(r.cop_margin_min > 0.008);  // docs: +15.8 mm
-  CHECK(r.cop_error_rms < 0.0055);
-  CHECK(r.foot_slip_max < 6e-5);
+  // docs/mujoco.md: 2.7 mm RMS, margin +15.8 mm, slip 0.03 mm; each within 10 %
+  CHECK(r.cop_margin_min == Approx(0.0158).epsilon(0.1));
+  CHECK(r.cop_error_rms == Approx(0.0027).epsilon(0.1));
+  CHECK(r.foot_slip_max == Approx(3e-5).epsilon(0.1));
 }
 
 TEST_CASE("a model error in the mass distribution costs tracking, not the walk: the geometry must match", "[mujoco][simulate]") {
@@ -78,14 +81,17 @@ TEST_CASE("a model error in the mass distribution costs tracking, not the walk: 
   heavier.true_robot = robot;  // MuJoCo's torso 20 % heavier than the plan and the controller know
   heavier.true_robot->values["m3"] *= 1.2;
   heavier.true_robot->values["I3"] *= 1.2;
-  for (ControllerKind c : {ControllerKind::mujoco_inverse_dynamics, ControllerKind::generated}) {
+  // docs/mujoco.md, torso x 1.2: 14.7 / 14.1 mm RMS, tilt 1.1 / 1.2 mrad (MuJoCo's inverse dynamics /
+  // the generated model): each within 10 %
+  const std::array<std::tuple<ControllerKind, double, double>, 2> figures = {
+      {{ControllerKind::mujoco_inverse_dynamics, 0.0147, 1.1e-3}, {ControllerKind::generated, 0.0141, 1.2e-3}}};
+  for (const auto& [c, rms, tilt] : figures) {
     heavier.controller = c;
     const SimulationResult r = simulate_walk(robot, walk, heavier);
     CHECK_FALSE(r.fell);
     CHECK(r.cop_error_rms > 2 * exact.cop_error_rms);  // the error is felt
-    // docs/mujoco.md, torso x 1.2: 14.7 / 14.1 mm RMS, tilt 1.1 / 1.2 mrad: within about 2x
-    CHECK(r.cop_error_rms < 0.03);
-    CHECK(r.sole_tilt_max < 0.0025);
+    CHECK(r.cop_error_rms == Approx(rms).epsilon(0.1));
+    CHECK(r.sole_tilt_max == Approx(tilt).epsilon(0.1));
   }
   SimulationOptions longer = heavier;
   longer.true_robot->values["l1"] += 0.01;
@@ -206,15 +212,15 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
 
   // biped optimize's brisk walk (0.7 m/s, single support, the support passed on at touch-down):
   // ten steps in MuJoCo upright; near what docs/optimize.md reports (COP 13.6 mm RMS from the
-  // plan's, a stance sole slipping 0.44 mm): within about 2x. The tenth landing is the replay's
+  // plan's, a stance sole slipping 0.44 mm): each within 10 %. The tenth landing is the replay's
   // last instant, before that sole carries: nine are counted.
   run("optimize" + robot + " --out " + (dir / "brisk").string());
   const auto brisk =
       nlohmann::json::parse(run("simulate" + robot + " --plan " + (dir / "brisk").string() + " --out " + (dir / "brisk_replay").string()));
   CHECK(brisk["planned_torso"]["fell"] == false);
   CHECK(brisk["planned_torso"]["steps_completed"].get<int>() >= 9);
-  CHECK(brisk["planned_torso"]["cop_error_rms"].get<double>() < 0.028);
-  CHECK(brisk["planned_torso"]["foot_slip_max"].get<double>() < 9e-4);
+  CHECK(brisk["planned_torso"]["cop_error_rms"].get<double>() == Approx(0.0136).epsilon(0.1));
+  CHECK(brisk["planned_torso"]["foot_slip_max"].get<double>() == Approx(0.44e-3).epsilon(0.1));
   CHECK(brisk["torso_fixed"]["fell"] == true);
 
   // with double support (a fifth of the step): the plan's split decides which soles carry (the
@@ -232,7 +238,7 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
       nlohmann::json::parse(run("simulate" + robot + " --plan " + (dir / "ds").string() + " --out " + (dir / "ds_replay").string()));
   CHECK(ds["planned_torso"]["fell"] == false);
   CHECK(ds["planned_torso"]["steps_completed"].get<int>() >= 9);
-  CHECK(ds["planned_torso"]["cop_error_rms"].get<double>() < 0.06);
+  CHECK(ds["planned_torso"]["cop_error_rms"].get<double>() == Approx(0.036).epsilon(0.1));  // docs/optimize.md: 36 mm
   const auto by_motion = nlohmann::json::parse(
       run("simulate" + robot + " --split motion --plan " + (dir / "ds").string() + " --out " + (dir / "ds_motion").string()));
   CHECK(by_motion["planned_torso"]["fell"] == true);
