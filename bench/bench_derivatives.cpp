@@ -56,8 +56,7 @@ fs::Vector<AD<M>> seeded(const fs::Vector<double>& v, int first) {
 
 template <int M>
 fs::Constants<AD<M>> autodiff_constants() {
-  const biped::ParameterSet p = robot();
-  return fs::constants(bipedgen::paper_biped::make_params<AD<M>>([&](const char* n) { return AD<M>(p(n)); }));
+  return fs::constants(biped::params_of<AD<M>>(robot()));
 }
 
 void inverse_dynamics_emitted(benchmark::State& state) {

@@ -60,21 +60,21 @@ void run_generated(benchmark::State& state) {
 
 #ifdef BIPEDGEN_HAVE_PLAIN
 // NOLINTNEXTLINE(cppcoreguidelines-macro-usage): the model namespace and its _plain twin are tokens
-#define PLAIN_BENCH(NS)                                                                                                         \
-  void NS##_plain(benchmark::State& state) {                                                                                    \
-    const auto p = bipedgen::paper_biped::NS##_plain::make_params<double>([&](const char* n) { return robot().values.at(n); }); \
-    static const States<bipedgen::paper_biped::NS##_plain::kDof> s;                                                             \
-    bipedgen::paper_biped::NS##_plain::Matrix<double> H;                                                                        \
-    bipedgen::paper_biped::NS##_plain::Vector<double> c, G;                                                                     \
-    int i = 0;                                                                                                                  \
-    for (auto _ : state) {                                                                                                      \
-      bipedgen::paper_biped::NS##_plain::dynamics(p, s.q[i], s.qd[i], H, c, G);                                                 \
-      benchmark::DoNotOptimize(H.data());                                                                                       \
-      benchmark::DoNotOptimize(c.data());                                                                                       \
-      benchmark::DoNotOptimize(G.data());                                                                                       \
-      i = (i + 1) & (kStates - 1);                                                                                              \
-    }                                                                                                                           \
-  }                                                                                                                             \
+#define PLAIN_BENCH(NS)                                                         \
+  void NS##_plain(benchmark::State& state) {                                    \
+    const auto p = biped::params_of(robot());                                   \
+    static const States<bipedgen::paper_biped::NS##_plain::kDof> s;             \
+    bipedgen::paper_biped::NS##_plain::Matrix<double> H;                        \
+    bipedgen::paper_biped::NS##_plain::Vector<double> c, G;                     \
+    int i = 0;                                                                  \
+    for (auto _ : state) {                                                      \
+      bipedgen::paper_biped::NS##_plain::dynamics(p, s.q[i], s.qd[i], H, c, G); \
+      benchmark::DoNotOptimize(H.data());                                       \
+      benchmark::DoNotOptimize(c.data());                                       \
+      benchmark::DoNotOptimize(G.data());                                       \
+      i = (i + 1) & (kStates - 1);                                              \
+    }                                                                           \
+  }                                                                             \
   BENCHMARK(NS##_plain)->Name(#NS "/plain");
 PLAIN_BENCH(stance_torso)
 PLAIN_BENCH(swing)
@@ -99,12 +99,12 @@ void run_peer(benchmark::State& state, const Evaluate& evaluate) {
 }
 
 const bipedgen::paper::StanceCoefficients& stance_coefficients() {
-  static const auto a = bipedgen::paper::stance_coefficients(bipedgen::paper_biped::stance_torso::make_params<double>(robot()));
+  static const auto a = bipedgen::paper::stance_coefficients(biped::params_of(robot()));
   return a;
 }
 
 const bipedgen::paper::SwingCoefficients& swing_coefficients() {
-  static const auto b = bipedgen::paper::swing_coefficients(bipedgen::paper_biped::swing::make_params<double>(robot()));
+  static const auto b = bipedgen::paper::swing_coefficients(biped::params_of(robot()));
   return b;
 }
 

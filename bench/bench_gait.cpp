@@ -8,6 +8,7 @@
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/planning/generated_models.hpp"
+#include "biped/planning/state.hpp"
 #include "biped/planning/walk.hpp"
 
 namespace {
@@ -39,8 +40,7 @@ void gait_lower_body(benchmark::State& state) {
   const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
   const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
   for (auto _ : state) {
-    const auto plan =
-        biped::plan_lower_body(k, {robot.values.at("R"), robot.values.at("beta"), robot.values.at("l1"), robot.values.at("l2")}, gait);
+    const auto plan = biped::plan_lower_body(k, biped::geometry_of(robot), gait);
     benchmark::DoNotOptimize(plan.samples.data());
   }
 }
@@ -49,9 +49,9 @@ void gait_torso_march(benchmark::State& state) {
   const biped::ParameterSet robot = biped::load_parameters(BIPEDGEN_ROBOT_FILE);
   const biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
   const auto k = biped::constants_of<biped::FullSingleSupport>(robot);
-  const auto lower =
-      biped::plan_lower_body(k, {robot.values.at("R"), robot.values.at("beta"), robot.values.at("l1"), robot.values.at("l2")}, gait);
-  const biped::TorsoBalanceProblem problem = biped::balance_problem(k, lower.samples, gait, robot.values.at("m0") * robot.values.at("g"));
+  const auto lower = biped::plan_lower_body(k, biped::geometry_of(robot), gait);
+  const auto p = biped::params_of(robot);
+  const biped::TorsoBalanceProblem problem = biped::balance_problem(k, lower.samples, gait, p.m0 * p.g);
   for (auto _ : state) {
     const auto march = biped::march_torso(problem, -6 * std::numbers::pi / 180);
     benchmark::DoNotOptimize(march.theta.data());

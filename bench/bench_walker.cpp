@@ -44,7 +44,7 @@ struct WalkerBench {
 
 void walker_control_step(benchmark::State& state) {
   WalkerBench b;
-  biped::FloatingInverseDynamics inverse(b.model.get(), b.robot.values.at("R"));
+  biped::FloatingInverseDynamics inverse(b.model.get(), biped::params_of(b.robot).R);
   size_t i = 0;
   for (auto _ : state) {
     const biped::WalkerCoordinates measured = biped::measured_coordinates(b.geometry, b.qpos[i].data());
@@ -74,7 +74,7 @@ void walker_generated_control_step(benchmark::State& state) {
 
 void walker_mujoco_inverse_dynamics(benchmark::State& state) {
   WalkerBench b;
-  biped::FloatingInverseDynamics inverse(b.model.get(), b.robot.values.at("R"));
+  biped::FloatingInverseDynamics inverse(b.model.get(), biped::params_of(b.robot).R);
   std::vector<biped::WalkerVector> qacc;
   for (const biped::WalkSample* s : b.single_support) {
     qacc.push_back(biped::walker_acceleration(b.k, b.geometry, biped::level_soles(s->q), biped::level_soles(s->qd),

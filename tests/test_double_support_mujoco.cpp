@@ -21,11 +21,9 @@
 #include <vector>
 
 #include "biped/io/parameter_file.hpp"
-#include "biped/io/plan_file.hpp"
-#include "biped/io/problem_file.hpp"
 #include "biped/mujoco/mujoco_calls.hpp"
 #include "biped/mujoco/mujoco_model.hpp"
-#include "run_command.hpp"
+#include "optimized_step.hpp"
 
 using namespace biped;
 
@@ -110,14 +108,7 @@ Balance balance(const PlannedStep& step, const std::vector<Eigen::Vector3d>& rea
 TEST_CASE("biped optimize's double support balances in MuJoCo: tau + J^T f = M q'' + bias at the rear sole's site",
           "[mujoco][optimize][double_support]") {
   const auto dir = test::fresh_dir("biped_ds_mujoco_");
-  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize_scripted_point.yaml";
-  const test::CommandResult r = test::run_command(std::string(BIPED_EXE) + " optimize --params " + BIPED_ROBOT_FILE + " --problem " +
-                                                  problem_file + " --out " + dir.string());
-  INFO(r.err);
-  REQUIRE(r.status == 0);
-  const ProblemSpec problem = load_problem(problem_file);
-  const PlannedStep step =
-      read_planned_step((dir / "gait.csv").string(), PlanLimits(load_parameters(BIPED_ROBOT_FILE), problem.sole_length));
+  const auto [problem, step] = test::optimize_bundled("optimize_scripted_point.yaml", dir);
   const std::vector<Eigen::Vector3d> rear = read_rear_forces(dir / "double_support.csv");
   REQUIRE(rear.size() == static_cast<size_t>(problem.double_support_intervals() + 1));  // to lift-off, where it is 0
   for (size_t k = 0; k + 1 < rear.size(); ++k) CHECK(step.nodes[k].phase == Phase::double_support);

@@ -7,23 +7,14 @@
 #include <filesystem>
 
 #include "biped/io/parameter_file.hpp"
-#include "biped/io/plan_file.hpp"
-#include "biped/io/problem_file.hpp"
 #include "biped/mujoco/mujoco_dynamics.hpp"
-#include "run_command.hpp"
+#include "optimized_step.hpp"
 
 using namespace biped;
 
 TEST_CASE("biped optimize's torques are MuJoCo's inverse dynamics of its motion, within the torque limits", "[mujoco][optimize]") {
   const auto dir = test::fresh_dir("biped_opt_mujoco_");
-  const std::string problem_file = std::string(BIPED_CONFIG_DIR) + "/optimize.yaml";
-  const test::CommandResult r = test::run_command(std::string(BIPED_EXE) + " optimize --params " + BIPED_ROBOT_FILE + " --problem " +
-                                                  problem_file + " --out " + dir.string());
-  INFO(r.err);
-  REQUIRE(r.status == 0);
-  const ProblemSpec problem = load_problem(problem_file);
-  const PlannedStep step =
-      read_planned_step((dir / "gait.csv").string(), PlanLimits(load_parameters(BIPED_ROBOT_FILE), problem.sole_length));
+  const auto [problem, step] = test::optimize_bundled("optimize.yaml", dir);
   REQUIRE(step.nodes.size() == static_cast<size_t>(problem.nodes + 1));
 
   MujocoDynamics mujoco(mujoco_model(load_parameters(BIPED_ROBOT_FILE), "full_ss"));

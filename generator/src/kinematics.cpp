@@ -43,7 +43,7 @@ struct Frame {
 Frame view_frame(const RobotDescription& robot, const ModelView& view) {
   if (view.base.empty()) return {};
   const std::vector<Coordinate>& b = robot.base_coordinates;
-  return {robot.point(robot.contact(view.base).point).position, {b[0].q, b[1].q}, b[2].q};
+  return {robot.base_point(view), {b[0].q, b[1].q}, b[2].q};
 }
 }  // namespace
 

@@ -100,7 +100,7 @@ class TreeBuilder {
     if (std::ranges::any_of(robot_.points, named_base) || std::ranges::any_of(robot_.bodies, named_base))
       fail(YamlReader::join(YamlReader::join("models", k_.model), "base"),
            "the free base's MuJoCo body is 'base', a name the model file uses");
-    const Vec2& at = robot_.point(robot_.contact(view_.base).point).position;
+    const Vec2& at = robot_.base_point(view_);
     const std::vector<Coordinate>& q = robot_.base_coordinates;
     tree_.bodies.push_back(
         {"base",

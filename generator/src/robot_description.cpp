@@ -50,6 +50,7 @@ const Body& RobotDescription::body(const std::string& n) const { return find_nam
 const NamedPoint& RobotDescription::point(const std::string& n) const { return find_named(points, n, "point"); }
 const ModelView& RobotDescription::model(const std::string& n) const { return find_named(models, n, "model"); }
 const Contact& RobotDescription::contact(const std::string& n) const { return find_named(contacts, n, "contact"); }
+const Vec2& RobotDescription::base_point(const ModelView& view) const { return point(contact(view.base).point).position; }
 
 bool RobotDescription::has_parameter(const std::string& n) const {
   return std::any_of(parameters.begin(), parameters.end(), [&](const Parameter& p) { return p.name == n; });

@@ -145,6 +145,8 @@ struct RobotDescription {
   [[nodiscard]] bool has_coordinate(const std::string& name) const;
   [[nodiscard]] bool has_point(const std::string& name) const;
   [[nodiscard]] const Contact& contact(const std::string& name) const;
+  // A floating view's base point: its base contact's point, in the model file's frame.
+  [[nodiscard]] const Vec2& base_point(const ModelView& view) const;
 
   // Name -> expression: parameters, coordinates with _dot/_ddot, and derived
   // angles (th1L -> d1L/R), for parsing expressions against this robot.

@@ -72,17 +72,13 @@ StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radi
   return f;
 }
 
-ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, GaitSpec gait, size_t timesteps)
-    : m_(m),
-      R_(params_of(robot).R),
-      beta_(params_of(robot).beta),
-      b3_(params_of(robot).b3),
-      leg_(params_of(robot).l1 + params_of(robot).l2 + params_of(robot).R),
-      gait_(std::move(gait)) {
+ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, GaitSpec gait, size_t timesteps) : m_(m), gait_(std::move(gait)) {
+  const robot_model::Params<double> p = params_of(robot);
+  R_ = p.R, beta_ = p.beta, b3_ = p.b3, leg_ = p.l1 + p.l2 + p.R;
   result_.samples.reserve(timesteps);
   double mass = 0;
   for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];
-  weight_ = mass * params_of(robot).g;
+  weight_ = mass * p.g;
   floor_ = mj_name2id(m, mjOBJ_GEOM, "floor");
   foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
   foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");

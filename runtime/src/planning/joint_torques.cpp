@@ -46,12 +46,13 @@ std::array<int, N> angle_indices(const char* const (&names)[N], bool rear) {
 }  // namespace
 
 TorqueModels torque_models(const ParameterSet& robot) {
+  const robot_model::Params<double> p = params_of(robot);
   TorqueModels m{constants_of<StanceTorso>(robot),
                  constants_of<Swing>(robot),
                  constants_of<FullSingleSupport>(robot),
-                 fs::body_masses(params_of(robot)),
-                 params_of(robot).m0 * params_of(robot).g,
-                 params_of(robot).g,
+                 fs::body_masses(p),
+                 p.m0 * p.g,
+                 p.g,
                  {},
                  {},
                  {}};

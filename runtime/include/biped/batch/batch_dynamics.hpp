@@ -26,8 +26,7 @@ class BatchDynamics {
   static constexpr std::size_t kLanesPerCall = kLanes<Lane>;
 
   explicit BatchDynamics(const ParameterSet& robot)
-      : scalar_(constants_of<Traits>(robot)),
-        packed_(Traits::constants(robot_model::make_params<Lane>([&](const char* name) { return Lane(robot.values.at(name)); }))) {}
+      : scalar_(constants_of<Traits>(robot)), packed_(Traits::constants(params_of<Lane>(robot))) {}
 
   // n = q.size() / N states; throws std::invalid_argument if the spans' sizes do not agree.
   void operator()(std::span<const double> q, std::span<const double> qd, std::span<double> H, std::span<double> c,

@@ -16,9 +16,11 @@ struct ParameterSet {
   std::map<std::string, double> values;
 };
 
-// Every name of the emitted Params must be in `values` (the parameter file reader checks it).
-inline robot_model::Params<double> params_of(const ParameterSet& p) {
-  return robot_model::make_params<double>([&](const char* name) { return p.values.at(name); });
+// Every name of the emitted Params must be in `values` (the parameter file reader checks it); S
+// another scalar (a SIMD pack) takes each value as it takes a double.
+template <class S = double>
+robot_model::Params<S> params_of(const ParameterSet& p) {
+  return robot_model::make_params<S>([&](const char* name) { return S(p.values.at(name)); });
 }
 
 }  // namespace biped
