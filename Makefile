@@ -38,7 +38,10 @@ demo: build
 	@echo "bipedgen demo: the walk's gait.csv, summary.json and figures (SVG, PNG) are in $(DEMO_OUT)/, the MuJoCo replay in $(DEMO_OUT)/mujoco/, its animation $(DEMO_OUT)/walk.gif;"
 	@echo "  the optimised 0.7 m/s walk in $(DEMO_OUT)/brisk/ (its MuJoCo replay in brisk/mujoco/), the speed sweep in $(DEMO_OUT)/sweep/ (sweep_cost.svg)"
 
+# The benchmark is compiled in every test run (it runs only with make bench): a bench that no
+# longer builds fails here, not at the next make bench.
 test: build
+	@cmake --build $(BUILD) -j$(JOBS) --target bipedgen_bench
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j$(JOBS)
 
 bench: build
