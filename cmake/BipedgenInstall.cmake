@@ -8,7 +8,7 @@ set(BIPEDGEN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/bipedgen)
 # the committed headers, as <bipedgen/paper_biped/*.hpp> (never the _plain twins: they are not committed)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/generated/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "*_plain.hpp" EXCLUDE)
-install(FILES ${BIPEDGEN_MODEL_FILE} DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedgen/models)
+install(FILES ${BIPEDGEN_BUNDLED_MODEL_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedgen/models)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/generator/paper/printed_formulas.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedgen/paper)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/cmake/BipedgenGenerate.cmake DESTINATION ${BIPEDGEN_CMAKE_DIR})
 if(TARGET bipedgen)

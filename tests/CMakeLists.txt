@@ -99,8 +99,10 @@ if(TARGET bipedgen_generator)
   add_dependencies(generator_tests bipedgen)
   catch_discover_tests(generator_tests ${catch_discovery})
 
+  # every bundled model file, '|'-separated (a ';' would split the argument)
+  list(JOIN BIPEDGEN_BUNDLED_MODEL_FILES "|" bundled_models)
   add_test(NAME generated_headers_are_fresh
-           COMMAND ${CMAKE_COMMAND} -DBIPEDGEN=$<TARGET_FILE:bipedgen> -DMODEL=${BIPEDGEN_MODEL_FILE}
+           COMMAND ${CMAKE_COMMAND} -DBIPEDGEN=$<TARGET_FILE:bipedgen> -DMODELS=${bundled_models}
                    -DCOMMITTED=${PROJECT_SOURCE_DIR}/generated -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fresh
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_fresh.cmake)
 endif()

@@ -1,12 +1,15 @@
-# ctest: regenerate every header into a temporary folder and compare it byte
-# for byte with the committed generated/. Run as
-#   cmake -DBIPEDGEN=<exe> -DMODEL=<file> -DCOMMITTED=<dir> -DWORK=<dir> -P check_generated_fresh.cmake
+# ctest: regenerate every header of every bundled model file into a temporary folder and compare
+# it byte for byte with the committed generated/. Run as
+#   cmake -DBIPEDGEN=<exe> -DMODELS=<file>[|<file>...] -DCOMMITTED=<dir> -DWORK=<dir> -P check_generated_fresh.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-execute_process(COMMAND "${BIPEDGEN}" emit --model "${MODEL}" --out "${WORK}" RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "bipedgen emit failed (${rc})")
-endif()
+string(REPLACE "|" ";" model_files "${MODELS}")
+foreach(model IN LISTS model_files)
+  execute_process(COMMAND "${BIPEDGEN}" emit --model "${model}" --out "${WORK}" RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "bipedgen emit --model ${model} failed (${rc})")
+  endif()
+endforeach()
 file(GLOB_RECURSE fresh RELATIVE "${WORK}" "${WORK}/*")
 file(GLOB_RECURSE committed RELATIVE "${COMMITTED}" "${COMMITTED}/*")
 if(NOT fresh STREQUAL committed)
@@ -15,7 +18,7 @@ endif()
 foreach(f IN LISTS fresh)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/${f}" "${COMMITTED}/${f}" RESULT_VARIABLE differs)
   if(differs)
-    message(FATAL_ERROR "generated/${f} is stale: regenerate with `bipedgen emit --model ${MODEL} --out generated` and commit")
+    message(FATAL_ERROR "generated/${f} is stale: regenerate with `bipedgen emit --model <file> --out generated` for each of ${MODELS} and commit")
   endif()
 endforeach()
 message(STATUS "generated/ is fresh (${fresh})")

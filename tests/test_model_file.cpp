@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "bipedgen/common/input_error.hpp"
+#include "bipedgen/kinematics.hpp"
 #include "bipedgen/model_file.hpp"
 
 using namespace bipedgen;
@@ -224,8 +226,23 @@ TEST_CASE("bad floating views name the key and the problem", "[model][floating]"
       {"    base: soleL\n", "    base: soleL\n    origin: hip\n", "models.floating.base", "no fixed 'origin'"},
       {"    base: soleL\n", "    bass: soleL\n", "models.floating.bass", "unknown key"},
       {"  th2R: {kind: angle", "  base_x: {kind: length}\n  th2R: {kind: angle", "models.floating.base", "'base_x' is already defined"},
+      {"    base: soleL\n", "    base: soleL\n    base_pitch: maybe\n", "models.floating.base_pitch", "expected true or false"},
+      {"    balance: th3", "    base_pitch: false\n    balance: th3", "models.full_ss.base_pitch", "belongs to a floating view"},
   };
   check_rejections(cases);
+}
+
+TEST_CASE("a floating view with base_pitch: false only slides: the compass gait", "[model][floating]") {
+  const RobotDescription r = load_robot((std::filesystem::path(BIPEDGEN_MODEL).parent_path() / "compass_gait.yaml").string());
+  CHECK(r.model("floating").base == "foot_st");
+  CHECK_FALSE(r.model("floating").base_pitch);
+  CHECK(r.model("single_support").base.empty());
+  const TrigRing ring = r.ring();
+  const ModelKinematics k = build_kinematics(r, "floating", ring);
+  REQUIRE(k.q.size() == 4);
+  CHECK(k.q[0].name == "base_x");
+  CHECK(k.q[1].name == "base_y");
+  CHECK(k.q[2].name == "th_st");
 }
 
 TEST_CASE("decimal literals are read exactly", "[model]") {

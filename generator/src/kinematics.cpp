@@ -33,7 +33,7 @@ struct Frame {
   GiNaC::ex pitch = 0;
 
   [[nodiscard]] Vec2 place(const Vec2& p) const {
-    if (pitch.is_zero()) return p;
+    if (pitch.is_zero() && shift[0].is_zero() && shift[1].is_zero()) return p;
     const GiNaC::ex u = p[0] - base[0], w = p[1] - base[1];
     return {base[0] + shift[0] + u * GiNaC::cos(pitch) + w * GiNaC::sin(pitch),
             base[1] + shift[1] - u * GiNaC::sin(pitch) + w * GiNaC::cos(pitch)};
@@ -43,7 +43,7 @@ struct Frame {
 Frame view_frame(const RobotDescription& robot, const ModelView& view) {
   if (view.base.empty()) return {};
   const std::vector<Coordinate>& b = robot.base_coordinates;
-  return {robot.base_point(view), {b[0].q, b[1].q}, b[2].q};
+  return {robot.base_point(view), {b[0].q, b[1].q}, view.base_pitch ? GiNaC::ex(b[2].q) : GiNaC::ex(0)};
 }
 }  // namespace
 
@@ -56,6 +56,7 @@ ModelKinematics build_kinematics(const RobotDescription& robot, const std::strin
   k.origin = view.origin;
   k.balance = view.balance;
   if (!view.base.empty()) k.q = robot.base_coordinates;
+  if (!view.base.empty() && !view.base_pitch) k.q.pop_back();  // base_x, base_y only
   for (const std::string& name : view.coordinates) k.q.push_back(robot.coordinate(name));
   const Frame frame = view_frame(robot, view);
   const Vec2 origin = view.origin.empty() ? Vec2{0, 0} : robot.point(view.origin).position;

@@ -102,14 +102,9 @@ class TreeBuilder {
            "the free base's MuJoCo body is 'base', a name the model file uses");
     const Vec2& at = robot_.base_point(view_);
     const std::vector<Coordinate>& q = robot_.base_coordinates;
-    tree_.bodies.push_back(
-        {"base",
-         -1,
-         at,
-         {{"", MjcfJoint::Type::slide_x, q[0].q}, {"", MjcfJoint::Type::slide_z, q[1].q}, {"", MjcfJoint::Type::hinge, q[2].q}},
-         {},
-         {},
-         0});
+    std::vector<MjcfJoint> joints{{"", MjcfJoint::Type::slide_x, q[0].q}, {"", MjcfJoint::Type::slide_z, q[1].q}};
+    if (view_.base_pitch) joints.push_back({"", MjcfJoint::Type::hinge, q[2].q});
+    tree_.bodies.push_back({"base", -1, at, joints, {}, {}, 0});
     ground_ = {0, {-at[0], -at[1]}};
   }
 

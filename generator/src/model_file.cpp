@@ -308,8 +308,8 @@ class ModelReader : YamlReader {
       const std::string key = join("models", name);
       check_identifier(name, key, kv.first);
       const YAML::Node& m = kv.second;
-      if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, balance, base, doc]}");
-      only_keys(m, {"doc", "coordinates", "bodies", "origin", "constraints", "balance", "base"}, key);
+      if (!m.IsMap()) fail(key, m, "expected {coordinates, bodies, [origin, constraints, balance, base, base_pitch, doc]}");
+      only_keys(m, {"doc", "coordinates", "bodies", "origin", "constraints", "balance", "base", "base_pitch"}, key);
       check_size(*this, required(m, "coordinates", key), join(key, "coordinates"), kMaxModelCoordinates, "coordinates in one model");
       ModelView view{name,
                      m["doc"] ? m["doc"].as<std::string>() : "",
@@ -348,6 +348,14 @@ class ModelReader : YamlReader {
         if (m["origin"]) fail(join(key, "base"), m["base"], "a floating view ('base') has no fixed 'origin'");
         view.base = scalar(m, "base", key);
         add_base_coordinates(m["base"], join(key, "base"));
+      }
+      if (m["base_pitch"]) {
+        if (!m["base"]) fail(join(key, "base_pitch"), m["base_pitch"], "'base_pitch' belongs to a floating view ('base')");
+        bool pitch = true;
+        if (!m["base_pitch"].IsScalar() || !YAML::convert<bool>::decode(m["base_pitch"], pitch)) {
+          fail(join(key, "base_pitch"), m["base_pitch"], "expected true or false");
+        }
+        view.base_pitch = pitch;
       }
       robot_.models.push_back(view);
       check_view_dependencies(robot_.models.back(), key, m);

@@ -58,6 +58,13 @@ inline constexpr int kActuated = 5;
 inline constexpr std::array<int, kActuated> kActuatedCoordinates = {3, 4, 5, 6, 7};
 template <class S> using ContactPoints = Eigen::Matrix<S, 2, kContacts>;
 template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>;
+/// The leg swap at touch-down: the next step starts at q_next(i) = kSwapSign[i] * q(kSwapSource[i]) + swap_offsets(p)(i) + the base's move to the swing contact (swap_legs); the swing contact is kContactNames[1].
+inline constexpr std::array<int, kDof> kSwapSource = {0, 1, 2, 6, 7, 5, 3, 4};
+inline constexpr std::array<int, kDof> kSwapSign = {1, 1, 1, 1, 1, 1, 1, 1};
+inline constexpr int kStanceContact = 0;
+inline constexpr int kSwingContact = 1;
+/// The free base's coordinates, first in q: base_x, base_y, base_pitch.
+inline constexpr int kBaseCoordinates = 3;
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
 template <class S>
@@ -6010,6 +6017,79 @@ Eigen::Matrix<S, kDof, kActuated> actuation_matrix() {
   return out;
 }
 
+/// The plastic impact of one contact (kContactNames order) at q: the rates jump from qd_minus to
+/// qd_plus under the contact's impulse (N s, x forward, y up, on the robot at the contact's point),
+///   H (qd_plus - qd_minus) = J^T impulse,   J qd_plus = 0,
+/// J the contact's two rows of contact_jacobians: impulse = -(J H^-1 J^T)^-1 J qd_minus. The
+/// contact ends at rest; nothing else is held (no moment: a point impact). Fixed-size LDLT, no heap.
+template <class S>
+void impact(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd_minus, int contact, Vector<S>& qd_plus, Eigen::Matrix<S, 2, 1>& impulse) {
+  const Eigen::LDLT<Matrix<S>> H_(H(k, q));
+  const Eigen::Matrix<S, 2, kDof> J = contact_jacobians(k, q).template middleRows<2>(2 * contact);
+  const Eigen::Matrix<S, kDof, 2> Hinv_Jt = H_.solve(J.transpose());
+  const Eigen::Matrix<S, 2, 2> J_Hinv_Jt = J * Hinv_Jt;
+  impulse = -Eigen::LDLT<Eigen::Matrix<S, 2, 2>>(J_Hinv_Jt).solve(J * qd_minus);
+  qd_plus = qd_minus + Hinv_Jt * impulse;
+}
+
+/// impact() of contact soleL (index 0).
+template <class S>
+void impact_soleL(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd_minus, Vector<S>& qd_plus, Eigen::Matrix<S, 2, 1>& impulse) {
+  impact(k, q, qd_minus, 0, qd_plus, impulse);
+}
+
+/// impact() of contact soleR (index 1).
+template <class S>
+void impact_soleR(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd_minus, Vector<S>& qd_plus, Eigen::Matrix<S, 2, 1>& impulse) {
+  impact(k, q, qd_minus, 1, qd_plus, impulse);
+}
+
+/// The swap's offsets (parameters only).
+template <class S>
+Vector<S> swap_offsets([[maybe_unused]] const Params<S>& p) {
+  Vector<S> out;
+  out(0) = S(0);  // base_x
+  out(1) = S(0);  // base_y
+  out(2) = S(0);  // base_pitch
+  out(3) = S(0);  // d1L
+  out(4) = S(0);  // th2L
+  out(5) = S(0);  // th3
+  out(6) = S(0);  // d1R
+  out(7) = S(0);  // th2R
+  return out;
+}
+
+/// The next step's start from the state at touch-down, on the free base: the view's own coordinates through
+/// the leg swap (kSwapSource, kSwapSign, swap_offsets), and the base moved from the stance contact (soleL) to the
+/// swing contact (soleR): base_x, base_y (and their rates) gain the swing contact's position (velocity) less the
+/// stance contact's, so that every point of the robot stays where it is, relabelled; base_pitch is kept.
+template <class S>
+void swap_legs(const Params<S>& p, const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, Vector<S>& q_next, Vector<S>& qd_next) {
+  const Vector<S> offsets = swap_offsets(p);
+  const ContactPoints<S> at = contact_positions(k, q);
+  const Eigen::Matrix<S, 2 * kContacts, 1> velocity = contact_jacobians(k, q) * qd;
+  for (int i = 0; i < kDof; ++i) {
+    const auto j = static_cast<size_t>(i);
+    q_next(i) = S(kSwapSign[j]) * q(kSwapSource[j]) + offsets(i);
+    qd_next(i) = S(kSwapSign[j]) * qd(kSwapSource[j]);
+  }
+  for (int a = 0; a < 2; ++a) {
+    q_next(a) += at(a, kSwingContact) - at(a, kStanceContact);
+    qd_next(a) += velocity(2 * kSwingContact + a) - velocity(2 * kStanceContact + a);
+  }
+}
+
+/// Heel strike: the plastic impact of the swing contact (soleR, impact()), then swap_legs. The next step starts
+/// at (q_next, qd_next) with the struck foot as its stance foot, at rest (qd_next's base_x, base_y rates are 0);
+/// impulse is the one impact() gives.
+template <class S>
+void impact_and_swap(const Params<S>& p, const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd_minus, Vector<S>& q_next, Vector<S>& qd_next,
+                     Eigen::Matrix<S, 2, 1>& impulse) {
+  Vector<S> qd_plus;
+  impact(k, q, qd_minus, kSwingContact, qd_plus, impulse);
+  swap_legs(p, k, q, qd_plus, q_next, qd_next);
+}
+
 /// MuJoCo's joints in this model's MJCF, in qpos order: qpos = A q + b, qvel = A q'.
 inline constexpr int kQpos = 11;
 inline constexpr std::array<const char*, kQpos> kQposNames = {"base_x", "base_z", "base_hinge", "aL_x", "shankL_link_hinge", "thighL_link_hinge", "torso_link_hinge", "thighR_link_hinge", "shankR_link_hinge", "soleR_hinge", "soleR_x"};
@@ -6237,8 +6317,11 @@ struct Traits {
   static constexpr int points = kPoints;
   static constexpr const char* const* coordinate_names = kCoordinateNames;
   static constexpr const bool* coordinate_is_angle = kCoordinateIsAngle;
-  /// The first three coordinates are a free base's base_x, base_y, base_pitch (a floating view).
+  /// The first coordinates are a free base's base_x, base_y and (but for `base_pitch: false`) base_pitch (a floating view).
   static constexpr bool free_base = true;
+  static constexpr int base_coordinates = 3;
+  /// impact(), impact_<contact>() per contact (a floating view); impact_and_swap() where it swaps legs.
+  static constexpr bool has_impact = true;
   static constexpr const char* const* body_names = kBodyNames;
   static constexpr const char* const* point_names = kPointNames;
   /// x_zmp, zmp_moment and zmp_vertical_force (the model's origin is fixed to the ground).
@@ -6252,7 +6335,7 @@ struct Traits {
   static constexpr int contacts = kContacts;
   static constexpr int limits = kLimits;
   static constexpr int actuated = kActuated;
-  static constexpr bool has_swap = false;
+  static constexpr bool has_swap = true;
   /// mjcf(), qpos_map() and kQposNames.
   static constexpr bool has_mjcf = true;
   template <class S> using Vector = floating::Vector<S>;

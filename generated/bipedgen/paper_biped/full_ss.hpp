@@ -3529,8 +3529,11 @@ struct Traits {
   static constexpr int points = kPoints;
   static constexpr const char* const* coordinate_names = kCoordinateNames;
   static constexpr const bool* coordinate_is_angle = kCoordinateIsAngle;
-  /// The first three coordinates are a free base's base_x, base_y, base_pitch (a floating view).
+  /// The first coordinates are a free base's base_x, base_y and (but for `base_pitch: false`) base_pitch (a floating view).
   static constexpr bool free_base = false;
+  static constexpr int base_coordinates = 0;
+  /// impact(), impact_<contact>() per contact (a floating view); impact_and_swap() where it swaps legs.
+  static constexpr bool has_impact = false;
   static constexpr const char* const* body_names = kBodyNames;
   static constexpr const char* const* point_names = kPointNames;
   /// x_zmp, zmp_moment and zmp_vertical_force (the model's origin is fixed to the ground).

@@ -114,6 +114,9 @@ struct ModelView {
   // The floating view's free base: a contact whose point is held by base_x, base_y, base_pitch
   // (RobotDescription::base_coordinates, before the view's own), or "" for a view on the ground.
   std::string base;
+  // false (the model file's `base_pitch: false`): the free base only slides (base_x, base_y), for a
+  // point foot whose leg's absolute angle already turns the robot about it (the compass gait).
+  bool base_pitch = true;
 };
 
 struct RobotDescription {

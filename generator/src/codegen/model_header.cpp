@@ -181,8 +181,11 @@ class HeaderWriter {
         "  static constexpr int points = kPoints;\n"
         "  static constexpr const char* const* coordinate_names = kCoordinateNames;\n"
         "  static constexpr const bool* coordinate_is_angle = kCoordinateIsAngle;\n"
-        "  /// The first three coordinates are a free base's base_x, base_y, base_pitch (a floating view).\n"
+        "  /// The first coordinates are a free base's base_x, base_y and (but for `base_pitch: false`) base_pitch (a floating view).\n"
         "  static constexpr bool free_base = {10};\n"
+        "  static constexpr int base_coordinates = {11};\n"
+        "  /// impact(), impact_<contact>() per contact (a floating view); impact_and_swap() where it swaps legs.\n"
+        "  static constexpr bool has_impact = {12};\n"
         "  static constexpr const char* const* body_names = kBodyNames;\n"
         "  static constexpr const char* const* point_names = kPointNames;\n"
         "  /// x_zmp, zmp_moment and zmp_vertical_force (the model's origin is fixed to the ground).\n"
@@ -220,7 +223,8 @@ class HeaderWriter {
                                                    "Eigen::Matrix<double, kQpos, 1>& b) {{ {0}::qpos_map(p, A, b); }}\n",
                                                    model_name())
                                      : ""),
-        has_swap() ? "true" : "false", mjcf_tree_ ? "true" : "false", robot_.model(k_.model).base.empty() ? "false" : "true");
+        has_swap() || floating_swap() ? "true" : "false", mjcf_tree_ ? "true" : "false",
+        robot_.model(k_.model).base.empty() ? "false" : "true", base_count(), has_impact() ? "true" : "false");
   }
 
   // ---- walking roles ----------------------------------------------------------
@@ -234,6 +238,24 @@ class HeaderWriter {
   }
   // The leg swap applies to a model that has every coordinate of the model file.
   [[nodiscard]] bool has_swap() const { return robot_.legs.has_value() && n() == robot_.coordinates.size(); }
+  // A floating view's free base: base_x, base_y and, unless `base_pitch: false`, base_pitch (0 on the ground).
+  [[nodiscard]] size_t base_count() const {
+    const ModelView& view = robot_.model(k_.model);
+    return view.base.empty() ? 0 : view.base_pitch ? 3 : 2;
+  }
+  // A floating view has an impact map per contact.
+  [[nodiscard]] bool has_impact() const { return base_count() > 0 && !k_.contacts.empty(); }
+  // A floating view swaps legs when it has every coordinate and its base is the stance contact.
+  [[nodiscard]] bool floating_swap() const {
+    return robot_.legs.has_value() && base_count() > 0 && robot_.model(k_.model).base == robot_.legs->stance &&
+           n() == base_count() + robot_.coordinates.size() && contact_index(robot_.legs->swing) < k_.contacts.size();
+  }
+  [[nodiscard]] size_t contact_index(const std::string& name) const {
+    for (size_t i = 0; i < k_.contacts.size(); ++i) {
+      if (k_.contacts[i].name == name) return i;
+    }
+    return k_.contacts.size();
+  }
   [[nodiscard]] size_t index_of(const std::string& coordinate) const {
     for (size_t i = 0; i < n(); ++i) {
       if (k_.q[i].name == coordinate) return i;
@@ -261,19 +283,30 @@ class HeaderWriter {
         "template <class S> using ContactPoints = Eigen::Matrix<S, 2, kContacts>;\n"
         "template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>;\n",
         k_.contacts.size(), contact_names, shapes, k_.limits.size(), limit_names, actuated().size(), actuated_indices);
-    if (has_swap()) {
+    if (has_swap() || floating_swap()) {
       std::vector<size_t> sources;
       std::vector<int> signs;
       for (size_t i = 0; i < n(); ++i) {
-        sources.push_back(index_of(swap_entry(i).source));
-        signs.push_back(swap_entry(i).sign);
+        sources.push_back(i < base_count() ? i : index_of(swap_entry(i).source));
+        signs.push_back(i < base_count() ? 1 : swap_entry(i).sign);
       }
+      const std::string base_note =
+          floating_swap() ? fmt::format(" + the base's move to the swing contact (swap_legs); the swing contact is kContactNames[{}]",
+                                        contact_index(robot_.legs->swing))
+                          : "";
       out += fmt::format(
-          "/// The leg swap at touch-down: the next step starts at q_next(i) = kSwapSign[i] * q(kSwapSource[i]) + swap_offsets(p)(i).\n"
+          "/// The leg swap at touch-down: the next step starts at q_next(i) = kSwapSign[i] * q(kSwapSource[i]) + swap_offsets(p)(i){}.\n"
           "inline constexpr std::array<int, kDof> kSwapSource = {{{}}};\n"
           "inline constexpr std::array<int, kDof> kSwapSign = {{{}}};\n",
-          fmt::join(sources, ", "), fmt::join(signs, ", "));
+          base_note, fmt::join(sources, ", "), fmt::join(signs, ", "));
+      if (floating_swap()) {
+        out += fmt::format("inline constexpr int kStanceContact = {};\ninline constexpr int kSwingContact = {};\n",
+                           contact_index(robot_.legs->stance), contact_index(robot_.legs->swing));
+      }
     }
+    if (base_count() > 0)
+      out += fmt::format("/// The free base's coordinates, first in q: base_x, base_y{}.\ninline constexpr int kBaseCoordinates = {};\n",
+                         base_count() == 3 ? ", base_pitch" : " (no pitch: `base_pitch: false`)", base_count());
     return out + "\n";
   }
 
@@ -297,18 +330,21 @@ class HeaderWriter {
         "  Eigen::Matrix<S, kDof, kActuated> out = Eigen::Matrix<S, kDof, kActuated>::Zero();\n"
         "  for (int j = 0; j < kActuated; ++j) out(kActuatedCoordinates[static_cast<size_t>(j)], j) = S(1);\n"
         "  return out;\n}\n\n";
-    if (!has_swap()) return out;
+    if (has_impact()) out += impact_functions();
+    if (!has_swap() && !floating_swap()) return out;
     const SymbolNames names = parameter_names();
     OpCount ops;
     std::string lines;
     for (size_t i = 0; i < n(); ++i) {
-      lines += fmt::format("  out({}) = {};  // {}\n", i, to_plain_cpp(swap_entry(i).offset, names, ops), k_.q[i].name);
+      const std::string offset = i < base_count() ? "S(0)" : to_plain_cpp(swap_entry(i).offset, names, ops);
+      lines += fmt::format("  out({}) = {};  // {}\n", i, offset, k_.q[i].name);
     }
+    out +=
+        "/// The swap's offsets (parameters only).\ntemplate <class S>\nVector<S> swap_offsets([[maybe_unused]] const Params<S>& p) {\n"
+        "  Vector<S> out;\n" +
+        lines + "  return out;\n}\n\n";
+    if (floating_swap()) return out + floating_swap_functions();
     return out +
-           "/// The swap's offsets (parameters only).\ntemplate <class S>\nVector<S> swap_offsets([[maybe_unused]] const Params<S>& p) {\n"
-           "  Vector<S> out;\n" +
-           lines +
-           "  return out;\n}\n\n"
            "/// The next step's start from the state at touch-down: q and q' through the leg swap.\n"
            "template <class S>\nvoid swap_legs(const Params<S>& p, const Vector<S>& q, const Vector<S>& qd, Vector<S>& q_next, Vector<S>& "
            "qd_next) {\n"
@@ -318,6 +354,62 @@ class HeaderWriter {
            "    q_next(i) = S(kSwapSign[at]) * q(kSwapSource[at]) + offsets(i);\n"
            "    qd_next(i) = S(kSwapSign[at]) * qd(kSwapSource[at]);\n"
            "  }\n}\n\n";
+  }
+
+  // The impact map of each contact (impact_functions.in), by index and by name.
+  [[nodiscard]] std::string impact_functions() const {
+    std::string out = fill_template(templates::impact_functions, {{"first", first_argument()}, {"pass", options_.plain ? "p" : "k"}});
+    for (size_t i = 0; i < k_.contacts.size(); ++i) {
+      out += fmt::format(
+          "/// impact() of contact {0} (index {1}).\n"
+          "template <class S>\n"
+          "void impact_{0}({2}, const Vector<S>& q, const Vector<S>& qd_minus, Vector<S>& qd_plus, Eigen::Matrix<S, 2, 1>& impulse) {{\n"
+          "  impact({3}, q, qd_minus, {1}, qd_plus, impulse);\n"
+          "}}\n\n",
+          k_.contacts[i].name, i, first_argument(), options_.plain ? "p" : "k");
+    }
+    return out;
+  }
+
+  // A floating view's leg swap: the view's own coordinates through kSwapSource, kSwapSign and
+  // swap_offsets as a fixed view's; the base moves from the stance contact to the swing contact
+  // (base_pitch, where there is one, is kept: the model file's angles are measured in the base's frame).
+  [[nodiscard]] std::string floating_swap_functions() const {
+    const std::string first = options_.plain ? "" : "const Constants<S>& k, ";
+    const std::string pass = options_.plain ? "p" : "k";
+    const std::string swing = robot_.legs->swing, stance = robot_.legs->stance;
+    return fmt::format(
+        "/// The next step's start from the state at touch-down, on the free base: the view's own coordinates through\n"
+        "/// the leg swap (kSwapSource, kSwapSign, swap_offsets), and the base moved from the stance contact ({0}) to the\n"
+        "/// swing contact ({1}): base_x, base_y (and their rates) gain the swing contact's position (velocity) less the\n"
+        "/// stance contact's, so that every point of the robot stays where it is, relabelled; base_pitch is kept.\n"
+        "template <class S>\n"
+        "void swap_legs(const Params<S>& p, {2}const Vector<S>& q, const Vector<S>& qd, Vector<S>& q_next, Vector<S>& qd_next) {{\n"
+        "  const Vector<S> offsets = swap_offsets(p);\n"
+        "  const ContactPoints<S> at = contact_positions({3}, q);\n"
+        "  const Eigen::Matrix<S, 2 * kContacts, 1> velocity = contact_jacobians({3}, q) * qd;\n"
+        "  for (int i = 0; i < kDof; ++i) {{\n"
+        "    const auto j = static_cast<size_t>(i);\n"
+        "    q_next(i) = S(kSwapSign[j]) * q(kSwapSource[j]) + offsets(i);\n"
+        "    qd_next(i) = S(kSwapSign[j]) * qd(kSwapSource[j]);\n"
+        "  }}\n"
+        "  for (int a = 0; a < 2; ++a) {{\n"
+        "    q_next(a) += at(a, kSwingContact) - at(a, kStanceContact);\n"
+        "    qd_next(a) += velocity(2 * kSwingContact + a) - velocity(2 * kStanceContact + a);\n"
+        "  }}\n"
+        "}}\n\n"
+        "/// Heel strike: the plastic impact of the swing contact ({1}, impact()), then swap_legs. The next step starts\n"
+        "/// at (q_next, qd_next) with the struck foot as its stance foot, at rest (qd_next's base_x, base_y rates are 0);\n"
+        "/// impulse is the one impact() gives.\n"
+        "template <class S>\n"
+        "void impact_and_swap(const Params<S>& p, {2}const Vector<S>& q, const Vector<S>& qd_minus, Vector<S>& q_next, Vector<S>& "
+        "qd_next,\n"
+        "                     Eigen::Matrix<S, 2, 1>& impulse) {{\n"
+        "  Vector<S> qd_plus;\n"
+        "  impact({3}, q, qd_minus, kSwingContact, qd_plus, impulse);\n"
+        "  swap_legs(p, {4}q, qd_plus, q_next, qd_next);\n"
+        "}}\n\n",
+        stance, swing, first, pass, options_.plain ? "" : "k, ");
   }
 
   // ---- names ---------------------------------------------------------------

@@ -12,6 +12,7 @@ extern const char* const model_banner;
 extern const char* const file_banner;
 extern const char* const dynamics_wrappers;
 extern const char* const trig_dynamics_wrappers;
+extern const char* const impact_functions;
 }  // namespace templates
 
 // The template with every @name@ replaced by its value; an unknown or unfilled
