@@ -52,7 +52,20 @@ target_compile_definitions(runtime_tests PRIVATE
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests ${catch_discovery})
 
+# The impact map of the floating views (tests/test_impact_map.cpp): the compass gait by hand.
+add_executable(impact_tests test_impact_map.cpp)
+target_link_libraries(impact_tests PRIVATE bipedgen_test_main compass_gait_models yaml-cpp)
+target_compile_definitions(impact_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(impact_tests ${catch_discovery})
+
 if(TARGET biped_mujoco)
+  # The same impacts against MuJoCo's matrices on the generated MJCF (the compass gait's and the paper's).
+  add_executable(impact_mujoco_tests test_impact_mujoco.cpp)
+  target_link_libraries(impact_mujoco_tests PRIVATE bipedgen_test_main biped_mujoco compass_gait_models yaml-cpp)
+  target_compile_definitions(impact_mujoco_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                         BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
+  catch_discover_tests(impact_mujoco_tests ${catch_discovery})
+
   add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp
                              test_double_support_mujoco.cpp)
   target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize)
