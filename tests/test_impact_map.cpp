@@ -90,8 +90,8 @@ Residuals residuals(const cg::Params<double>& p, const Vec4& q, const Vec4& qd_m
 
 // A heel-strike state on level ground: the legs at +-0.2 rad (both feet down), the stance foot at
 // rest, the stance leg rotating forward and the swing foot coming down ahead of it.
-Vec4 heel_strike_q() { return Vec4(0.3, 0.0, 0.2, -0.2); }
-Vec4 heel_strike_qd() { return Vec4(0.0, 0.0, 1.1, 0.4); }
+Vec4 heel_strike_q() { return {0.3, 0.0, 0.2, -0.2}; }
+Vec4 heel_strike_qd() { return {0.0, 0.0, 1.1, 0.4}; }
 
 }  // namespace
 

@@ -13,9 +13,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <catch2/catch.hpp>
+#include <cstddef>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "biped/io/parameter_file.hpp"
 #include "biped/mujoco/mujoco_calls.hpp"
@@ -52,15 +55,16 @@ MujocoImpact mujoco_impact(const mjModel* m, mjData* d, const std::string& conta
   mj_fwdPosition(m, d);  // kinematics, the mass matrix and the constraint rows
   RowMajor M(nv, nv);
   mj_fullM(m, M.data(), d->qM);
-  const int geom = mj_name2id(m, mjOBJ_GEOM, contact.c_str());
-  REQUIRE(geom >= 0);
+  const int id = mj_name2id(m, mjOBJ_GEOM, contact.c_str());
+  REQUIRE(id >= 0);
+  const std::ptrdiff_t geom = id;
   // the geom's lowest point in its own frame: a point foot's sphere or a sole's box rests on it
   const double depth = m->geom_type[geom] == mjGEOM_SPHERE ? m->geom_size[3 * geom] : m->geom_size[3 * geom + 2];
-  mjtNum point[3];
-  for (int a = 0; a < 3; ++a) point[a] = d->geom_xpos[3 * geom + a] - depth * d->geom_xmat[9 * geom + 3 * a + 2];
+  std::array<mjtNum, 3> point{};
+  for (std::ptrdiff_t a = 0; a < 3; ++a) point.at(a) = d->geom_xpos[3 * geom + a] - depth * d->geom_xmat[9 * geom + 3 * a + 2];
   RowMajor jacp(3, nv);
-  mj_jac(m, d, jacp.data(), nullptr, point, m->geom_bodyid[geom]);
-  std::vector<int> equality_rows;
+  mj_jac(m, d, jacp.data(), nullptr, point.data(), m->geom_bodyid[geom]);
+  std::vector<std::ptrdiff_t> equality_rows;
   for (int r = 0; r < d->nefc; ++r) {
     if (d->efc_type[r] == mjCNSTR_EQUALITY) equality_rows.push_back(r);
   }
