@@ -52,10 +52,11 @@ target_compile_definitions(runtime_tests PRIVATE
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests ${catch_discovery})
 
-# The impact map of the floating views (tests/test_impact_map.cpp): the compass gait by hand.
+# The impact map of the floating views (tests/test_impact_map.cpp): the compass gait by hand, the paper's swap.
 add_executable(impact_tests test_impact_map.cpp)
-target_link_libraries(impact_tests PRIVATE bipedgen_test_main compass_gait_models yaml-cpp)
-target_compile_definitions(impact_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(impact_tests PRIVATE bipedgen_test_main compass_gait_models bipedgen_models yaml-cpp)
+target_compile_definitions(impact_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
 catch_discover_tests(impact_tests ${catch_discovery})
 
 if(TARGET biped_mujoco)

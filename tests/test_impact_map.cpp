@@ -9,7 +9,8 @@
 //   - the linear momentum jumps by the impulse;
 //   - the struck foot ends at rest; at a heel-strike state the impulse pushes (up) and lies in a
 //     friction cone;
-//   - the leg swap relabels the robot without moving it.
+//   - the leg swap relabels the robot without moving it (and the paper's floating view's too: its
+//     chain (2)-(7) on the turned base, by hand).
 // Negative controls feed the same checks broken maps (the jump's sign flipped, the impulse at the
 // wrong foot): they must fail.
 #include <yaml-cpp/yaml.h>
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "bipedgen/compass_gait/floating.hpp"
+#include "bipedgen/paper_biped/floating.hpp"
 
 namespace {
 namespace cg = bipedgen::compass_gait;
@@ -197,4 +199,69 @@ TEST_CASE("negative control: broken impact maps fail the independent checks", "[
   const Residuals wrong_foot = residuals(p, q, moving, qd_stance, impulse_stance);
   CHECK(wrong_foot.whole > 1e-3);
   CHECK(wrong_foot.foot_speed > 1e-3);
+}
+
+namespace {
+namespace paper = bipedgen::paper_biped;
+using Vec8 = paper::floating::Vector<double>;
+
+paper::Params<double> paper_params() {
+  const YAML::Node file = YAML::LoadFile(BIPED_ROBOT_FILE);
+  return paper::make_params<double>([&](const std::string& name) { return file[name].as<double>(); });
+}
+
+// The paper's points (2)-(7) by hand on the free base: columns aL, kneeL, hip, kneeR, aR, soleR, soleL.
+Eigen::Matrix<double, 2, 7> paper_points(const paper::Params<double>& p, const Vec8& q) {
+  const double d1L = q(3), th2L = q(4), d1R = q(6), th2R = q(7);
+  const auto along = [](double length, double angle) { return Eigen::Vector2d(length * std::sin(angle), length * std::cos(angle)); };
+  Eigen::Matrix<double, 2, 7> model;  // in the model file's frame, the stance sole at the origin
+  model.col(0) = Eigen::Vector2d(d1L, p.R);
+  model.col(1) = model.col(0) + along(p.l1, p.beta + d1L / p.R);
+  model.col(2) = model.col(1) + along(p.l2, th2L);
+  model.col(3) = model.col(2) - along(p.l2, th2R);
+  model.col(4) = model.col(3) - along(p.l1, p.beta + d1R / p.R);
+  model.col(5) = model.col(4) - Eigen::Vector2d(d1R, p.R);
+  model.col(6) = Eigen::Vector2d::Zero();
+  const double c = std::cos(q(2)), s = std::sin(q(2));
+  Eigen::Matrix2d turn;
+  turn << c, s, -s, c;  // base_pitch turns the frame about the stance sole
+  return (turn * model).colwise() + Eigen::Vector2d(q(0), q(1));
+}
+}  // namespace
+
+TEST_CASE("the paper's heel strike then leg swap: every point relabelled, not moved", "[impact]") {
+  namespace fl = paper::floating;
+  const paper::Params<double> p = paper_params();
+  const auto k = fl::constants(p);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-0.5, 0.5), rack(-0.05, 0.05), base(-0.5, 0.5), rate(-2, 2);
+  const std::array<int, 7> relabelled = {4, 3, 2, 1, 0, 6, 5};  // aL <-> aR, kneeL <-> kneeR, hip, soleR <-> soleL
+  double worst_position = 0, worst_velocity = 0, worst_rest = 0;
+  const double h = 1e-7;  // central differences along q' at both states: O(h^2) apart (the two lines only touch)
+  for (int t = 0; t < 200; ++t) {
+    Vec8 q, qd;
+    for (int i = 0; i < fl::kDof; ++i) {
+      q(i) = fl::kCoordinateIsAngle[i] ? angle(rng) : i < fl::kBaseCoordinates ? base(rng) : rack(rng);
+      qd(i) = rate(rng);
+    }
+    Vec8 q_next, qd_next, qd_plus;
+    Eigen::Vector2d impulse;
+    fl::impact_and_swap(p, k, q, qd, q_next, qd_next, impulse);
+    fl::impact_soleR(k, q, qd, qd_plus, impulse);
+    const Eigen::Matrix<double, 2, 7> before = paper_points(p, q), after = paper_points(p, q_next);
+    const Eigen::Matrix<double, 2, 7> v_before = (paper_points(p, q + h * qd_plus) - paper_points(p, q - h * qd_plus)) / (2 * h);
+    const Eigen::Matrix<double, 2, 7> v_after = (paper_points(p, q_next + h * qd_next) - paper_points(p, q_next - h * qd_next)) / (2 * h);
+    for (size_t i = 0; i < relabelled.size(); ++i) {
+      const auto n = static_cast<Eigen::Index>(i), o = static_cast<Eigen::Index>(relabelled.at(i));
+      worst_position = std::max(worst_position, (after.col(n) - before.col(o)).cwiseAbs().maxCoeff());
+      worst_velocity = std::max(worst_velocity, (v_after.col(n) - v_before.col(o)).cwiseAbs().maxCoeff());
+    }
+    worst_rest = std::max(worst_rest, v_after.col(6).cwiseAbs().maxCoeff());  // the new stance sole, struck: at rest
+  }
+  WARN("paper floating view, impact_and_swap over 200 states: worst point moved by the swap "
+       << worst_position << " m, velocity changed " << worst_velocity << " m/s (central differences), new stance sole's speed "
+       << worst_rest);
+  CHECK(worst_position < 1e-12);
+  CHECK(worst_velocity < 1e-6);
+  CHECK(worst_rest < 1e-6);
 }
