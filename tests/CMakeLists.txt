@@ -52,7 +52,21 @@ target_compile_definitions(runtime_tests PRIVATE
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests ${catch_discovery})
 
+# The impact map of the floating views (tests/test_impact_map.cpp): the compass gait by hand, the paper's swap.
+add_executable(impact_tests test_impact_map.cpp)
+target_link_libraries(impact_tests PRIVATE bipedgen_test_main compass_gait_models bipedgen_models yaml-cpp)
+target_compile_definitions(impact_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
+catch_discover_tests(impact_tests ${catch_discovery})
+
 if(TARGET biped_mujoco)
+  # The same impacts against MuJoCo's matrices on the generated MJCF (the compass gait's and the paper's).
+  add_executable(impact_mujoco_tests test_impact_mujoco.cpp)
+  target_link_libraries(impact_mujoco_tests PRIVATE bipedgen_test_main biped_mujoco compass_gait_models yaml-cpp)
+  target_compile_definitions(impact_mujoco_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                         BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
+  catch_discover_tests(impact_mujoco_tests ${catch_discovery})
+
   add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp
                              test_double_support_mujoco.cpp)
   target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize)
@@ -99,8 +113,10 @@ if(TARGET bipedgen_generator)
   add_dependencies(generator_tests bipedgen)
   catch_discover_tests(generator_tests ${catch_discovery})
 
+  # every bundled model file, '|'-separated (a ';' would split the argument)
+  list(JOIN BIPEDGEN_BUNDLED_MODEL_FILES "|" bundled_models)
   add_test(NAME generated_headers_are_fresh
-           COMMAND ${CMAKE_COMMAND} -DBIPEDGEN=$<TARGET_FILE:bipedgen> -DMODEL=${BIPEDGEN_MODEL_FILE}
+           COMMAND ${CMAKE_COMMAND} -DBIPEDGEN=$<TARGET_FILE:bipedgen> -DMODELS=${bundled_models}
                    -DCOMMITTED=${PROJECT_SOURCE_DIR}/generated -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fresh
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_fresh.cmake)
 endif()
