@@ -10,8 +10,9 @@ target_compile_definitions(bipedgen_bench PRIVATE BIPEDGEN_BENCH_TABLE="${CMAKE_
                                                   BIPEDGEN_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
                                                   BIPEDGEN_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml")
 if(TARGET bipedgen_generator)
-  # in process (bench_generator.cpp) and as whole processes against SymPy (bench_processes.cpp)
-  target_sources(bipedgen_bench PRIVATE bench_generator.cpp bench_processes.cpp)
+  # in process (bench_generator.cpp) and as whole processes against SymPy (bench_processes.cpp, and the
+  # N-link chains of bench_chain.cpp)
+  target_sources(bipedgen_bench PRIVATE bench_generator.cpp bench_processes.cpp bench_chain.cpp)
   target_link_libraries(bipedgen_bench PRIVATE bipedgen_generator)
   add_dependencies(bipedgen_bench bipedgen)
   target_compile_definitions(bipedgen_bench PRIVATE

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench_batch.hpp"
+#include "bench_chain.hpp"
 #include "bipedgen/common/atomic_file.hpp"
 
 namespace {
@@ -204,6 +205,38 @@ Table sympy_table(const Results& r) {
   return t;
 }
 
+// The chain-scaling benchmark (bench_chain.cpp): whole processes, seconds; the ratio by CPU time
+Table chain_table(const Results& r) {
+  Table t{
+      "How the generator scales: `bipedgen emit` of an N-link chain against the SymPy pipeline (s; bipedgen / SymPy: below 1 bipedgen "
+      "is faster)",
+      {"N", "bipedgen, wall", "bipedgen, CPU", "SymPy, wall", "SymPy, CPU", "ratio, CPU", "ratio, wall", "ops bipedgen dynamics()",
+       "ops SymPy cse", "ops bipedgen / SymPy"},
+      {}};
+  const auto s = [](double ns, const char* format = "{:.3f}") { return Results::cell(ns < 0 ? -1 : ns / 1e9, format); };
+  std::string skipped;
+  for (int n = bipedgen::bench::kChainMin; n <= bipedgen::bench::kChainMax; ++n) {
+    const std::string g = fmt::format("chain/bipedgen_emit/{}", n), y = fmt::format("chain/sympy/{}", n);
+    const double g_ops = r.ns(g) < 0 ? -1 : r.ns(g + "#operations"), y_ops = r.ns(y) < 0 ? -1 : r.ns(y + "#operations");
+    t.rows.push_back({std::to_string(n), s(r.ns(g)), s(r.ns(g + "#cpu_ns")), s(r.ns(y), "{:.2f}"), s(r.ns(y + "#cpu_ns"), "{:.2f}"),
+                      Results::cell(Results::ratio(r.ns(g + "#cpu_ns"), r.ns(y + "#cpu_ns")), "{:.4f}"),
+                      Results::cell(Results::ratio(r.ns(g), r.ns(y)), "{:.4f}"), Results::cell(g_ops, "{:.0f}"),
+                      Results::cell(y_ops, "{:.0f}"), Results::cell(Results::ratio(g_ops, y_ops), "{:.3f}")});
+    for (const std::string& name : {g, y}) {
+      const std::string why = r.why_skipped(name);
+      if (!why.empty()) skipped += fmt::format(" {}: {}.", name, why);
+    }
+  }
+  t.notes =
+      "bipedgen: the whole process `bipedgen emit` (load, derive, every function of the model, the headers written; the median of 3 "
+      "processes up to N = 8, one process above); SymPy: derive H, c, G, cse, ccode, by its own timer (its start-up and import "
+      "excluded), one process. ops: the emitted `dynamics()` (H, c, G at a state; the parameters' constants are computed once per "
+      "robot, outside it) and SymPy's cse output of the same H, c, G (sympy.count_ops). Targets: derive + emit of N = 20 within 2 s, "
+      "ratio at most 0.03, ops no more than SymPy's." +
+      skipped;
+  return t;
+}
+
 // "the machine": CPU model, cores, compiler (so the page names what it was measured on)
 std::string machine() {
   std::ifstream cpuinfo("/proc/cpuinfo");
@@ -227,7 +260,7 @@ int main(int argc, char** argv) {
   const Results results(reporter.nanoseconds, reporter.skipped);
   std::string page = "# Performance\n\nWhat `make bench` measured, all in one run (Google Benchmark, real time), on " + machine() + ".\n\n";
   for (const Table& t : {dynamics_table(results), planning_table(results), optimiser_table(results), replay_table(results),
-                         generator_table(results), sympy_table(results)}) {
+                         generator_table(results), sympy_table(results), chain_table(results)}) {
     page += t.markdown();
   }
   std::cout << "\n" << page;

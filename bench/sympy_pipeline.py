@@ -15,6 +15,11 @@ time.process_time, import and start-up excluded),
 --check JSON ({"parameter": value, ..., "q": [5], "qd": [5]}) it also
 evaluates H, c, G there (after the timer) and adds them, so the benchmark can
 confirm that SymPy derived the same model as the generator.
+
+With --chain N it derives an N-link planar chain instead (fixed base, absolute
+angles th0..th(N-1), link i of length l_i with its COM at c_i along it, mass
+m_i, inertia I_i: tests/data/models/chain16.yaml's kinematics, the model files
+bench/bench_chain.cpp writes), the same pipeline and the same JSON.
 """
 import json
 import sys
@@ -53,11 +58,21 @@ def full_ss_bodies(s, q):
     ]
 
 
-def derive(s, q, qd):
-    """H, c, G of full_ss by Lagrange: T, P, H = Hessian of T in q', c from the Christoffel symbols, G = dP/dq"""
+def chain_bodies(s, q):
+    """(mass, inertia, COM, absolute angle) of the links of an N-link chain: p0 = 0, p(i+1) = p(i) + l_i (sin th_i, cos th_i)"""
+    p = sp.Matrix([0, 0])
+    bodies = []
+    for i, th in enumerate(q):
+        bodies.append((s[f"m{i}"], s[f"I{i}"], link(p, s[f"c{i}"], th), th))
+        p = link(p, s[f"l{i}"], th)
+    return bodies
+
+
+def derive(s, q, qd, bodies=full_ss_bodies):
+    """H, c, G of full_ss (or of the model `bodies` gives) by Lagrange: T, P, H = Hessian of T in q', c from the Christoffel symbols, G = dP/dq"""
     T = 0
     P = 0
-    for mass, inertia, com, angle in full_ss_bodies(s, q):
+    for mass, inertia, com, angle in bodies(s, q):
         v = com.jacobian(q) * qd
         w = sp.Matrix([angle]).jacobian(q) * qd
         T += mass * (v[0] ** 2 + v[1] ** 2) / 2 + inertia * w[0] ** 2 / 2
@@ -95,17 +110,23 @@ def evaluate(s, q, qd, H, c, G, at):
 
 
 def main():
-    at = None
+    at, links = None, 0
     if len(sys.argv) == 3 and sys.argv[1] == "--check":
         at = json.loads(sys.argv[2])
+    elif len(sys.argv) == 3 and sys.argv[1] == "--chain" and sys.argv[2].isdigit() and int(sys.argv[2]) >= 1:
+        links = int(sys.argv[2])
     elif len(sys.argv) != 1:
-        print("usage: sympy_pipeline.py [--check JSON]", file=sys.stderr)
+        print("usage: sympy_pipeline.py [--check JSON | --chain N]", file=sys.stderr)
         return 2
     start, start_cpu = time.perf_counter(), time.process_time()
-    s = {name: sp.Symbol(name, real=True) for name in PARAMETERS.split()}
-    q = sp.Matrix(sp.symbols(COORDINATES, real=True))
-    qd = sp.Matrix(sp.symbols(" ".join(n + "_dot" for n in COORDINATES.split()), real=True))
-    H, c, G = derive(s, q, qd)
+    parameters, coordinates, bodies = PARAMETERS, COORDINATES, full_ss_bodies
+    if links > 0:
+        parameters = " ".join(f"m{i} I{i} l{i} c{i}" for i in range(links)) + " g"
+        coordinates, bodies = " ".join(f"th{i}" for i in range(links)), chain_bodies
+    s = {name: sp.Symbol(name, real=True) for name in parameters.split()}
+    q = sp.Matrix(sp.symbols(coordinates, real=True))
+    qd = sp.Matrix(sp.symbols(" ".join(n + "_dot" for n in coordinates.split()), real=True))
+    H, c, G = derive(s, q, qd, bodies)
     code, operations = emit(H, c, G)
     result = {"seconds": time.perf_counter() - start, "cpu_seconds": time.process_time() - start_cpu, "operations": operations, "code_chars": len(code)}
     if at is not None:
