@@ -6,11 +6,26 @@ namespace bipedgen {
 using GiNaC::ex;
 
 ex ModelKinematics::time_derivative(const ex& e) const {
-  ex d = 0;
-  for (size_t i = 0; i < q.size(); ++i) {
-    d += partial(e, i) * q[i].qd + e.diff(q[i].qd) * q[i].qdd;
+  std::vector<std::pair<GiNaC::symbol, ex>> along;
+  for (const Coordinate& c : q) {
+    along.emplace_back(c.q, c.qd);
+    along.emplace_back(c.qd, c.qdd);
   }
-  return ring->reduce(d);
+  return ring->derivative(e, along);
+}
+
+std::vector<ex> ModelKinematics::partials(const ex& e) const {
+  std::vector<TrigRing::Direction> directions;
+  for (const Coordinate& c : q) directions.push_back({{c.q, 1}});
+  return ring->gradient(e, directions);
+}
+
+std::vector<ex> ModelKinematics::state_partials(const ex& e) const {
+  std::vector<TrigRing::Direction> directions;
+  for (const Coordinate& c : q) directions.push_back({{c.q, 1}});
+  for (const Coordinate& c : q) directions.push_back({{c.qd, 1}});
+  for (const Coordinate& c : q) directions.push_back({{c.qdd, 1}});
+  return ring->gradient(e, directions);
 }
 
 namespace {

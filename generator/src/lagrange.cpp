@@ -46,9 +46,11 @@ matrix mass_matrix(const ModelKinematics& k, const ex& T) {
 matrix christoffel(const ModelKinematics& k, const matrix& H) {
   const size_t n = k.q.size();
   std::vector<matrix> dH(n, matrix(n, n));  // dH[m](i,j) = dH_ij / dq_m, computed once
-  for (size_t m = 0; m < n; ++m)
-    for (size_t i = 0; i < n; ++i)
-      for (size_t j = i; j < n; ++j) dH[m](i, j) = dH[m](j, i) = k.partial(H(i, j), m);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j) {
+      const std::vector<ex> d = k.partials(H(i, j));
+      for (size_t m = 0; m < n; ++m) dH[m](i, j) = dH[m](j, i) = d[m];
+    }
   matrix C(n, n);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j) {
@@ -67,8 +69,9 @@ ConstraintMechanics constraint(const ModelKinematics& k, const PointKinematics& 
   for (int a = 0; a < 2; ++a) {
     c.r(a, 0) = p.position[a];
     ex jdot_qd = 0;
+    const std::vector<ex> row = k.partials(p.position[a]);
     for (size_t j = 0; j < n; ++j) {
-      c.J(a, j) = k.partial(p.position[a], j);
+      c.J(a, j) = row[j];
       jdot_qd += k.time_derivative(c.J(a, j)) * k.q[j].qd;
     }
     c.Jdot_qd(a, 0) = k.ring->reduce(jdot_qd);
@@ -83,11 +86,12 @@ Mechanics derive_mechanics(const ModelKinematics& k) {
   m.H = mass_matrix(k, m.T);
   m.C = christoffel(k, m.H);
   // c = C q' (equal to H' q' - dT/dq, eq. 11; the tests check that route)
+  const std::vector<ex> G = k.partials(m.P);
   for (size_t i = 0; i < n; ++i) {
     ex ci = 0;
     for (size_t j = 0; j < n; ++j) ci += m.C(i, j) * k.q[j].qd;
     m.c(i, 0) = k.ring->reduce(ci);
-    m.G(i, 0) = k.partial(m.P, i);
+    m.G(i, 0) = G[i];
   }
   for (const PointKinematics& p : k.constraints) m.constraints.push_back(constraint(k, p));
   for (const PointKinematics& p : k.contacts) m.contacts.push_back(constraint(k, p));

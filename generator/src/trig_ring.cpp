@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace bipedgen {
 using namespace GiNaC;
@@ -121,14 +122,146 @@ ex TrigRing::reduce(const ex& e) const {
   return add(terms);
 }
 
-ex TrigRing::diff(const ex& e, const symbol& q) const {
-  ex d = e.diff(q);
-  for (const BaseAngle& a : angles_) {
-    const ex dx = a.in_coordinates.diff(q);
-    if (dx.is_zero()) continue;
-    d += dx * (a.c * e.diff(a.s) - a.s * e.diff(a.c));
+std::vector<std::pair<size_t, ex>> TrigRing::turning(const Direction& along) const {
+  std::vector<std::pair<size_t, ex>> out;
+  for (size_t j = 0; j < angles_.size(); ++j) {
+    ex rate = 0;
+    for (const auto& [v, w] : along) rate += angles_[j].in_coordinates.diff(v) * w;
+    if (!rate.is_zero()) out.emplace_back(j, rate);
   }
-  return reduce(d);
+  return out;
+}
+
+namespace {
+// What a gradient looks for in each term: the symbols of its directions and the sines and
+// cosines of the angles they turn, each a slot; a term's exponents are read into the slots.
+struct Slots {
+  struct Use {
+    size_t direction;
+    ex weight;  // w of w d/dv, or the angle's rate
+  };
+  std::vector<ex> symbol;                 // by slot
+  std::vector<std::vector<Use>> plain;    // by slot: the directions along this symbol
+  std::vector<std::vector<Use>> turning;  // by slot of a sine: the directions that turn its angle
+  std::vector<int> cosine_of;             // by slot of a sine: its cosine's slot, else -1
+  std::vector<int> angle_of;              // by slot of a turning angle's sine or cosine: the sine's slot, else -1
+  std::unordered_multimap<unsigned, size_t> by_hash;
+
+  size_t slot(const ex& v) {
+    const unsigned h = v.gethash();
+    for (auto [it, end] = by_hash.equal_range(h); it != end; ++it) {
+      if (symbol[it->second].is_equal(v)) return it->second;
+    }
+    symbol.push_back(v);
+    plain.emplace_back();
+    turning.emplace_back();
+    cosine_of.push_back(-1);
+    angle_of.push_back(-1);
+    by_hash.emplace(h, symbol.size() - 1);
+    return symbol.size() - 1;
+  }
+  [[nodiscard]] int find(const ex& v) const {
+    for (auto [it, end] = by_hash.equal_range(v.gethash()); it != end; ++it) {
+      if (symbol[it->second].is_equal(v)) return static_cast<int>(it->second);
+    }
+    return -1;
+  }
+};
+}  // namespace
+
+std::vector<ex> TrigRing::gradient(const ex& e, const std::vector<Direction>& directions) const {
+  Slots slots;
+  for (size_t d = 0; d < directions.size(); ++d) {
+    for (const auto& [v, w] : directions[d]) slots.plain[slots.slot(v)].push_back({d, w});
+    for (const auto& [j, rate] : turning(directions[d])) {
+      const size_t s = slots.slot(angles_[j].s), c = slots.slot(angles_[j].c);
+      slots.turning[s].push_back({d, rate});
+      slots.cosine_of[s] = static_cast<int>(c);
+      slots.angle_of[s] = slots.angle_of[c] = static_cast<int>(s);
+    }
+  }
+  // each term t: w p t / v for v^p; for an angle, t = K s^p c^r (r <= 1 in the ring) gives
+  // K p s^(p-1) c (r = 0) or, with c^2 = 1 - s^2, K (p s^(p-1) - (p + 1) s^(p+1)) (r = 1)
+  std::vector<exvector> out(directions.size());
+  std::vector<int> exponent(slots.symbol.size(), 0);
+  std::vector<size_t> touched;
+  std::vector<size_t> seen(slots.symbol.size(), 0);  // the term (stamp) an angle was last taken for
+  size_t stamp = 0;
+  const auto put = [&](size_t d, const ex& term) { out[d].push_back(is_a<add>(term) ? expand(term) : term); };
+  // false where t is not a monomial or not reduced in an angle it turns
+  const auto term_derivative = [&](const ex& t) {
+    touched.clear();
+    ++stamp;
+    bool monomial = true;
+    const auto read = [&](const ex& f) {
+      if (is_a<numeric>(f)) return;
+      const bool is_power = is_a<power>(f);
+      const ex& base = is_power ? f.op(0) : f;
+      if (!is_a<symbol>(base) || (is_power && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_integer()))) {
+        monomial = false;
+        return;
+      }
+      if (const int slot = slots.find(base); slot >= 0) {
+        exponent[static_cast<size_t>(slot)] = is_power ? ex_to<numeric>(f.op(1)).to_int() : 1;
+        touched.push_back(static_cast<size_t>(slot));
+      }
+    };
+    if (is_a<mul>(t)) {
+      for (const ex& f : t) read(f);
+    } else {
+      read(t);
+    }
+    bool fine = monomial;
+    for (const size_t slot : touched) {
+      const int p = exponent[slot];
+      const ex& v = slots.symbol[slot];
+      for (const Slots::Use& u : slots.plain[slot]) put(u.direction, t * pow(v, -1) * u.weight * p);
+    }
+    // the angles that turn, each once, touched by its sine or its cosine
+    for (const size_t slot : touched) {
+      const int angle = slots.angle_of[slot];
+      if (!fine || angle < 0 || seen[static_cast<size_t>(angle)] == stamp) continue;
+      const auto s = static_cast<size_t>(angle), c = static_cast<size_t>(slots.cosine_of[s]);
+      seen[s] = stamp;
+      const int p = exponent[s], r = exponent[c];
+      const ex& sine = slots.symbol[s];
+      const ex& cosine = slots.symbol[c];
+      for (const Slots::Use& u : slots.turning[s]) {
+        if (r == 0) {
+          put(u.direction, t * cosine * pow(sine, -1) * u.weight * p);
+        } else if (r == 1) {
+          const ex rest = t * pow(cosine, -1) * u.weight;
+          if (p != 0) put(u.direction, rest * pow(sine, -1) * p);
+          put(u.direction, rest * sine * (-(p + 1)));
+        } else {
+          fine = false;  // c^2 or a power of 1/c: not a reduced ring polynomial
+        }
+      }
+    }
+    for (const size_t slot : touched) exponent[slot] = 0;
+    return fine;
+  };
+  bool termwise = true;
+  if (is_a<add>(e)) {
+    for (auto t = e.begin(); t != e.end() && termwise; ++t) termwise = term_derivative(*t);
+  } else {
+    termwise = term_derivative(e);
+  }
+  std::vector<ex> result;
+  result.reserve(directions.size());
+  for (size_t d = 0; d < directions.size(); ++d) {
+    if (termwise) {
+      result.emplace_back(add(out[d]));
+      continue;
+    }
+    ex by_ginac = 0;
+    for (const auto& [v, w] : directions[d]) by_ginac += w * e.diff(v);
+    for (const auto& [j, rate] : turning(directions[d])) {
+      by_ginac += rate * (angles_[j].c * e.diff(angles_[j].s) - angles_[j].s * e.diff(angles_[j].c));
+    }
+    result.push_back(reduce(by_ginac));
+  }
+  return result;
 }
 
 namespace {

@@ -43,6 +43,10 @@ struct ModelKinematics {
   GiNaC::ex time_derivative(const GiNaC::ex& e) const;
   // Partial derivative with respect to coordinate i.
   GiNaC::ex partial(const GiNaC::ex& e, size_t i) const { return ring->diff(e, q[i].q); }
+  // The partials with respect to every coordinate (q order), in one pass over e.
+  std::vector<GiNaC::ex> partials(const GiNaC::ex& e) const;
+  // The same over the state (q, q', q''), in that order: 3n derivatives.
+  std::vector<GiNaC::ex> state_partials(const GiNaC::ex& e) const;
 };
 
 // The ring must outlive the result.

@@ -12,6 +12,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bipedgen {
@@ -43,8 +44,16 @@ class TrigRing {
   GiNaC::ex from_expression(const GiNaC::ex& e) const;
   // Expands and reduces c_j^2 -> 1 - s_j^2 for every angle.
   GiNaC::ex reduce(const GiNaC::ex& e) const;
+  // A derivative sum_v w_v d/dv along symbols v (coordinates, rates: d/dt is
+  // sum q' d/dq + q'' d/dq'); the chain rule takes it through the angles.
+  using Direction = std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>;
   // Partial derivative with respect to a coordinate, inside the ring.
-  GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& q) const;
+  GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& q) const { return derivative(e, {{q, 1}}); }
+  GiNaC::ex derivative(const GiNaC::ex& e, const Direction& along) const { return gradient(e, {along}).front(); }
+  // The derivatives of e along each direction, reduced, in one pass over e: on an expanded ring
+  // polynomial term by term, each term's derivatives one or two monomials written down directly
+  // (no expansion of the whole); anything else is differentiated by GiNaC and reduced.
+  std::vector<GiNaC::ex> gradient(const GiNaC::ex& e, const std::vector<Direction>& directions) const;
   // Exact zero test (also for rational functions of ring variables).
   bool is_zero(const GiNaC::ex& e) const;
 
@@ -73,6 +82,8 @@ class TrigRing {
     GiNaC::ex cos_coefficient, sin_coefficient;
   };
   std::vector<Harmonic> harmonics_of(const GiNaC::ex& monomial) const;
+  // The base angles that move along `along`, with d x_j / d(along) (the chain rule through in_coordinates).
+  std::vector<std::pair<size_t, GiNaC::ex>> turning(const Direction& along) const;
 
   std::vector<BaseAngle> angles_;
   GiNaC::exmap coordinate_to_angle_;  // d1L -> R*th1L, used on arguments only

@@ -138,13 +138,6 @@ std::vector<FunctionSpec> constraint_functions(const ConstraintMechanics& con, s
 
 // ---- derivatives for the optimiser (exact, by GiNaC, on the derived polynomials) ----
 
-// d e / d(q, q', q''): the partials in the ring for q, plain ones for the rates.
-GiNaC::ex state_partial(const ModelKinematics& k, const GiNaC::ex& e, size_t column) {
-  const size_t n = k.q.size(), i = column % n;
-  if (column < n) return k.partial(e, i);
-  return e.diff(column < 2 * n ? k.q[i].qd : k.q[i].qdd);
-}
-
 FunctionSpec inverse_dynamics_jacobians_function(const Mechanics& m) {
   const ModelKinematics& k = m.kinematics;
   const size_t n = m.dof();
@@ -160,12 +153,15 @@ FunctionSpec inverse_dynamics_jacobians_function(const Mechanics& m) {
     tau[i] = m.c(i, 0) + m.G(i, 0);
     for (size_t j = 0; j < n; ++j) tau[i] += m.H(i, j) * k.q[j].qdd;
     f.outputs.emplace_back(fmt::format("tau({})", i), tau[i]);
+    tau[i] = k.ring->reduce(tau[i]);  // expanded once: each partial below is then taken term by term
   }
-  for (size_t i = 0; i < n; ++i)
+  for (size_t i = 0; i < n; ++i) {
+    const std::vector<GiNaC::ex> d = k.state_partials(tau[i]);  // over q, q', q'': the first 2n are taken
     for (size_t j = 0; j < n; ++j) {
-      f.outputs.emplace_back(fmt::format("tau_q({}, {})", i, j), k.ring->reduce(k.partial(tau[i], j)));
-      f.outputs.emplace_back(fmt::format("tau_qd({}, {})", i, j), k.ring->reduce(tau[i].diff(k.q[j].qd)));
+      f.outputs.emplace_back(fmt::format("tau_q({}, {})", i, j), d[j]);
+      f.outputs.emplace_back(fmt::format("tau_qd({}, {})", i, j), d[n + j]);
     }
+  }
   return f;
 }
 
@@ -201,8 +197,8 @@ std::vector<FunctionSpec> ground_reaction_functions(const ModelKinematics& k, co
   const size_t columns = 3 * k.q.size();
   for (size_t a = 0; a < 3; ++a) {
     r.outputs.emplace_back(fmt::format("out({})", a), reaction[a]);
-    for (size_t j = 0; j < columns; ++j)
-      J.outputs.emplace_back(fmt::format("out({}, {})", a, j), k.ring->reduce(state_partial(k, reaction[a], j)));
+    const std::vector<GiNaC::ex> row = k.state_partials(reaction[a]);
+    for (size_t j = 0; j < columns; ++j) J.outputs.emplace_back(fmt::format("out({}, {})", a, j), row[j]);
   }
   return {r, J};
 }
@@ -218,8 +214,8 @@ FunctionSpec velocity_jacobian_function(const ConstraintMechanics& con, const Mo
   for (unsigned a = 0; a < 2; ++a) {
     GiNaC::ex velocity = 0;
     for (size_t j = 0; j < k.q.size(); ++j) velocity += con.J(a, static_cast<unsigned>(j)) * k.q[j].qd;
-    for (size_t j = 0; j < k.q.size(); ++j)
-      f.outputs.emplace_back(fmt::format("out({}, {})", a, j), k.ring->reduce(k.partial(velocity, j)));
+    const std::vector<GiNaC::ex> row = k.partials(k.ring->reduce(velocity));
+    for (size_t j = 0; j < k.q.size(); ++j) f.outputs.emplace_back(fmt::format("out({}, {})", a, j), row[j]);
   }
   return f;
 }
@@ -229,9 +225,7 @@ std::vector<GiNaC::ex> acceleration_jacobian_row(const ConstraintMechanics& con,
   const size_t n = k.q.size();
   GiNaC::ex acceleration = con.Jdot_qd(axis, 0);
   for (size_t j = 0; j < n; ++j) acceleration += con.J(axis, static_cast<unsigned>(j)) * k.q[j].qdd;
-  std::vector<GiNaC::ex> row;
-  for (size_t j = 0; j < 3 * n; ++j) row.push_back(k.ring->reduce(state_partial(k, acceleration, j)));
-  return row;
+  return k.state_partials(k.ring->reduce(acceleration));
 }
 
 // The point's acceleration J q'' + J' q' over (q, q', q''): held at zero in double support, so
@@ -309,8 +303,8 @@ std::vector<FunctionSpec> limit_functions(const ModelKinematics& k) {
       "Jacobian of limits(q).", "Eigen::Matrix<S, kLimits, kDof>", "limits_jacobian", {vq}, "Eigen::Matrix<S, kLimits, kDof> out;", {}, {}};
   for (size_t i = 0; i < k.limits.size(); ++i) {
     v.outputs.emplace_back(fmt::format("out({})", i), k.limits[i].second);
-    for (size_t j = 0; j < k.q.size(); ++j)
-      J.outputs.emplace_back(fmt::format("out({}, {})", i, j), k.ring->reduce(k.partial(k.limits[i].second, j)));
+    const std::vector<GiNaC::ex> row = k.partials(k.limits[i].second);
+    for (size_t j = 0; j < k.q.size(); ++j) J.outputs.emplace_back(fmt::format("out({}, {})", i, j), row[j]);
   }
   return {v, J};
 }

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <map>
 #include <optional>
+#include <unordered_map>
 
 #include "bipedgen/codegen/constant_pool.hpp"
 #include "bipedgen/codegen/cpp_expression.hpp"
@@ -575,10 +576,9 @@ class HeaderWriter {
     Form form;
     Dag& dag = form.dag;
     const std::vector<StateAngle> angles = state_angles();
-    TrigRing state_ring;                    // the state angles alone: sines and cosines of parameter angles stay in the coefficients
+    const TrigRing& state_ring = state_angle_ring();
     std::vector<std::pair<int, int>> base;  // sin and cos nodes of each state angle
     for (const StateAngle& a : angles) {
-      state_ring.add_angle(*a.angle);
       const int angle = angle_node(dag, a);
       base.emplace_back(dag.sin(angle), dag.cos(angle));
     }
@@ -601,7 +601,9 @@ class HeaderWriter {
           return is_sin ? hit->second.s : hit->second.c;
         }
       } replace(state_ring, harmonics);
-      return replace(state_ring.to_harmonic(ring_value));
+      auto hit = harmonic_values_.find(ring_value);  // an output of several functions (H in H, dynamics) is converted once
+      if (hit == harmonic_values_.end()) hit = harmonic_values_.emplace(ring_value, state_ring.to_harmonic(ring_value)).first;
+      return replace(hit->second);
     };
     for (const ex& value : v.outputs) values.push_back(to_harmonic(value));
     for (const auto& [top, bottom] : v.fractions) {
@@ -629,6 +631,16 @@ class HeaderWriter {
     }
     form.body = emit_body(dag, form.outputs, "S");
     return form;
+  }
+
+  // The state angles alone, as a ring: the sines and cosines of parameter angles stay in the
+  // coefficients. One for every function, so that each monomial's harmonics are found once.
+  const TrigRing& state_angle_ring() {
+    if (!state_ring_) {
+      state_ring_.emplace();
+      for (const StateAngle& a : state_angles()) state_ring_->add_angle(*a.angle);
+    }
+    return *state_ring_;
   }
 
   // sin(k.x) and cos(k.x) from the angles' (k's first non-zero entry is positive), one
@@ -786,6 +798,11 @@ class HeaderWriter {
   GiNaC::exmap to_emitted_;                                         // s_th1L -> s_shankL c_beta - c_shankL s_beta, ...
   std::map<std::string, std::string> emitted_definitions_;          // shankL -> "beta + th1L"
   mutable std::map<ex, MonomialMap, GiNaC::ex_is_less> rewritten_;  // a monomial of the derivation in the emitted angles
+  std::optional<TrigRing> state_ring_;                              // state_angle_ring()
+  struct ExHash {
+    size_t operator()(const ex& e) const { return e.gethash(); }
+  };
+  std::unordered_map<ex, ex, ExHash, GiNaC::ex_is_equal> harmonic_values_;  // a value in the emitted angles -> its harmonic form
 };
 
 }  // namespace
