@@ -16,14 +16,19 @@ MonomialMap split_monomials(const ex& e, const lst& variables) {
     if (is_a<numeric>(f)) return false;
     return std::any_of(variables.begin(), variables.end(), [&](const ex& v) { return f.has(v); });
   };
+  // each product and each sum built once from its parts (term by term, a coefficient of m terms
+  // took m additions, each copying the sum so far)
+  std::map<ex, exvector, ex_is_less> coefficients;
+  exvector mono, coef;
   const auto add_term = [&](const ex& t) {
-    ex mono = 1, coef = 1;
+    mono.clear();
+    coef.clear();
     if (is_a<mul>(t)) {
-      for (const ex& f : t) (is_variable(f) ? mono : coef) *= f;
+      for (const ex& f : t) (is_variable(f) ? mono : coef).push_back(f);
     } else {
-      (is_variable(t) ? mono : coef) *= t;
+      (is_variable(t) ? mono : coef).push_back(t);
     }
-    parts[mono] += coef;
+    coefficients[mul(mono)].push_back(mul(coef));
   };
   const ex x = expand(e);
   if (is_a<add>(x)) {
@@ -31,6 +36,7 @@ MonomialMap split_monomials(const ex& e, const lst& variables) {
   } else if (!x.is_zero()) {
     add_term(x);
   }
+  for (auto& [m, terms] : coefficients) parts.emplace_hint(parts.end(), m, add(terms));
   return parts;
 }
 

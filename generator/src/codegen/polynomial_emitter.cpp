@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "bipedgen/expression_text.hpp"
-#include "bipedgen/monomial_split.hpp"
 
 namespace bipedgen::codegen {
 using namespace GiNaC;
@@ -96,33 +96,57 @@ Signed PolynomialEmitter::horner(const std::vector<Term>& terms) {
 }
 
 Signed PolynomialEmitter::emit_signed(const ex& polynomial) {
-  lst state;
-  for (const StateVariable& v : variables_) state.append(v.symbol);
-  std::map<ex, size_t, ex_is_less> index;
-  for (size_t v = 0; v < variables_.size(); ++v) index.emplace(variables_[v].symbol, v);
-  std::map<Exponents, ex> grouped;  // ordered by exponents: deterministic
-  for (const auto& [monomial, coefficient] : split_monomials(polynomial, state)) {
+  // the state variables by hash (a symbol's hash is its serial number's): one look-up per factor
+  std::unordered_multimap<unsigned, size_t> index;
+  for (size_t v = 0; v < variables_.size(); ++v) index.emplace(variables_[v].symbol.gethash(), v);
+  const auto variable = [&](const ex& f) -> int {
+    for (auto [it, end] = index.equal_range(f.gethash()); it != end; ++it) {
+      if (f.is_equal(variables_[it->second].symbol)) return static_cast<int>(it->second);
+    }
+    return -1;
+  };
+  // each term's exponents in the state and its coefficient (the other factors), read in one pass;
+  // the coefficients of each monomial added once
+  std::map<Exponents, exvector> grouped;  // ordered by exponents: deterministic
+  exvector coefficient;
+  const auto add_term = [&](const ex& t) {
     Exponents e(variables_.size(), 0);
+    coefficient.clear();
     const auto take = [&](const ex& f) {
       const bool is_power = is_a<power>(f);
-      const auto hit = index.find(is_power ? f.op(0) : f);
-      // a state variable in a denominator or inside a function is no monomial
-      if (hit == index.end() || (is_power && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer()))) {
-        throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
+      const ex& base = is_power ? f.op(0) : f;
+      const int v = is_a<symbol>(base) ? variable(base) : -1;
+      if (v < 0) {
+        // a state variable in a denominator or inside a function is no monomial
+        // (a number, a parameter or its power holds none)
+        if (!is_a<numeric>(f) && !is_a<symbol>(base) &&
+            std::any_of(variables_.begin(), variables_.end(), [&](const StateVariable& s) { return f.has(s.symbol); }))
+          throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
+        coefficient.push_back(f);
+        return;
       }
-      e[hit->second] += is_power ? ex_to<numeric>(f.op(1)).to_int() : 1;
+      if (is_power && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer()))
+        throw std::invalid_argument("not a polynomial in the state: " + to_text(f));
+      e[static_cast<size_t>(v)] += is_power ? ex_to<numeric>(f.op(1)).to_int() : 1;
     };
-    if (is_a<mul>(monomial)) {
-      for (const ex& f : monomial) take(f);
-    } else if (!(is_a<numeric>(monomial) && ex_to<numeric>(monomial).is_equal(1))) {
-      take(monomial);
+    if (is_a<mul>(t)) {
+      for (const ex& f : t) take(f);
+    } else {
+      take(t);
     }
-    grouped[e] += coefficient;
+    grouped[e].push_back(mul(coefficient));
+  };
+  const ex x = expand(polynomial);
+  if (is_a<add>(x)) {
+    for (const ex& t : x) add_term(t);
+  } else if (!x.is_zero()) {
+    add_term(x);
   }
   std::vector<Term> terms;
-  for (const auto& [exponents, coefficient] : grouped) {
-    if (expand(coefficient).is_zero()) continue;
-    terms.push_back({exponents, pool_.intern(coefficient, dag_)});
+  for (const auto& [exponents, parts] : grouped) {
+    const ex coefficient_sum = add(parts);
+    if (expand(coefficient_sum).is_zero()) continue;
+    terms.push_back({exponents, pool_.intern(coefficient_sum, dag_)});
   }
   if (terms.empty()) return {1, dag_.leaf("S(0)")};
   return horner(terms);

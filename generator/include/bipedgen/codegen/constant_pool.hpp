@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "bipedgen/codegen/expression_dag.hpp"
@@ -33,8 +34,19 @@ class ConstantPool {
   [[nodiscard]] const std::vector<NamedConstant>& constants() const { return constants_; }
 
  private:
+  struct Interned {
+    int sign;
+    std::string leaf;  // "" for sign * 1
+  };
+  Interned interned(const GiNaC::ex& parameter_expression);
+  struct ExHash {
+    size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+  };
   std::map<std::string, size_t> by_text_;
   std::vector<NamedConstant> constants_;
+  // what intern() gave for an expression before (the same coefficient recurs across outputs):
+  // its expansion and its text are made once
+  std::unordered_map<GiNaC::ex, Interned, ExHash, GiNaC::ex_is_equal> interned_;
 };
 
 // A numeric literal as C++ text of scalar type S, e.g. "S(3)" or "(S(1) / S(2))".
