@@ -19,15 +19,24 @@ void TrigRing::add_angle(const std::string& name, const symbol& angle, const ex&
   }
   cache_.clear();
   harmonic_cache_.clear();
+  combination_cache_.clear();
 }
 
 void TrigRing::add_angle(const BaseAngle& angle) {
   angles_.push_back(angle);
   cache_.clear();
   harmonic_cache_.clear();
+  combination_cache_.clear();
 }
 
 std::vector<int> TrigRing::decompose(const ex& argument) const {
+  if (auto hit = combination_cache_.find(argument); hit != combination_cache_.end()) return hit->second;
+  std::vector<int> k = decompose_anew(argument);
+  combination_cache_.emplace(argument, k);
+  return k;
+}
+
+std::vector<int> TrigRing::decompose_anew(const ex& argument) const {
   ex rest = argument.subs(coordinate_to_angle_, subs_options::no_pattern).expand();
   std::vector<int> k(angles_.size(), 0);
   for (size_t j = 0; j < angles_.size(); ++j) {
@@ -316,22 +325,27 @@ ex TrigRing::harmonic_term(const std::vector<int>& k) const {
 
 std::vector<TrigRing::Harmonic> TrigRing::harmonics_of(const ex& monomial) const {
   if (auto hit = harmonic_cache_.find(monomial); hit != harmonic_cache_.end()) return hit->second;
-  // s = (z - 1/z)/(2i), c = (z + 1/z)/2; group z^k with z^-k
+  // s = (z - 1/z)/(2i), c = (z + 1/z)/2; group z^k with z^-k. Only the angles the monomial
+  // has get a z (the others' frequencies are 0): a term's exponents are read for those alone.
   std::vector<symbol> z;
+  std::vector<size_t> angle_of_z;
   exmap m;
-  for (const BaseAngle& a : angles_) {
+  for (size_t j = 0; j < angles_.size(); ++j) {
+    const BaseAngle& a = angles_[j];
+    if (!monomial.has(a.s) && !monomial.has(a.c)) continue;
     z.emplace_back("z_" + a.name);
+    angle_of_z.push_back(j);
     m[a.s] = (z.back() - pow(z.back(), -1)) / (2 * I);
     m[a.c] = (z.back() + pow(z.back(), -1)) / 2;
   }
   const ex laurent = expand(monomial.subs(m, subs_options::no_pattern));
   std::map<std::vector<int>, ex> coefficient;
   const auto add_term = [&](const ex& term) {
-    std::vector<int> k(z.size(), 0);
+    std::vector<int> k(angles_.size(), 0);
     ex rest = term;
     for (size_t j = 0; j < z.size(); ++j) {
       const int d = term.degree(z[j]);
-      k[j] = d != 0 ? d : term.ldegree(z[j]);
+      k[angle_of_z[j]] = d != 0 ? d : term.ldegree(z[j]);
       rest = rest.subs(z[j] == 1);
     }
     coefficient[k] += rest;
@@ -369,12 +383,13 @@ ex TrigRing::to_harmonic(const ex& e) const {
       b.push_back(coefficient * h.sin_coefficient);
     }
   }
-  ex out = 0;
+  exvector out;
   for (const auto& [k, ab] : by_frequency) {
     const ex arg = harmonic_term(k);
-    out += expand(add(ab.first)) * cos(arg) + expand(add(ab.second)) * sin(arg);
+    out.push_back(expand(add(ab.first)) * cos(arg));
+    out.push_back(expand(add(ab.second)) * sin(arg));
   }
-  return out;
+  return add(out);
 }
 
 }  // namespace bipedgen

@@ -12,6 +12,7 @@
 
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -75,7 +76,8 @@ class TrigRing {
 
  private:
   std::pair<GiNaC::ex, GiNaC::ex> sin_cos(const GiNaC::ex& argument) const;
-  std::vector<int> decompose(const GiNaC::ex& argument) const;
+  std::vector<int> decompose(const GiNaC::ex& argument) const;  // remembered per argument
+  std::vector<int> decompose_anew(const GiNaC::ex& argument) const;
   GiNaC::ex harmonic_term(const std::vector<int>& k) const;
   struct Harmonic {
     std::vector<int> k;  // frequency vector, first non-zero entry positive
@@ -89,6 +91,10 @@ class TrigRing {
   GiNaC::exmap coordinate_to_angle_;  // d1L -> R*th1L, used on arguments only
   mutable std::map<std::vector<int>, std::pair<GiNaC::ex, GiNaC::ex>> cache_;
   mutable std::map<GiNaC::ex, std::vector<Harmonic>, GiNaC::ex_is_less> harmonic_cache_;
+  struct ExHash {
+    size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+  };
+  mutable std::unordered_map<GiNaC::ex, std::vector<int>, ExHash, GiNaC::ex_is_equal> combination_cache_;
 };
 
 }  // namespace bipedgen

@@ -144,8 +144,8 @@ Signed PolynomialEmitter::emit_signed(const ex& polynomial) {
   }
   std::vector<Term> terms;
   for (const auto& [exponents, parts] : grouped) {
-    const ex coefficient_sum = add(parts);
-    if (expand(coefficient_sum).is_zero()) continue;
+    const ex coefficient_sum = add(parts);  // of the terms of an expanded polynomial: zero only if it is 0
+    if (coefficient_sum.is_zero()) continue;
     terms.push_back({exponents, pool_.intern(coefficient_sum, dag_)});
   }
   if (terms.empty()) return {1, dag_.leaf("S(0)")};
