@@ -1,5 +1,5 @@
 // How the generator scales: an N-link planar chain (fixed base, absolute angles, 4 parameters a
-// link, as tests/data/models/chain16.yaml) for N = 3 to 20, its model file written by this
+// link, as tests/data/models/chain20.yaml) for N = 3 to 20, its model file written by this
 // benchmark into a temporary folder. Timed as whole processes, each started afresh:
 // `bipedgen emit --model chainN.yaml` (load, derive, emit every function of the model, write the
 // headers), and the SymPy pipeline `sympy_pipeline.py --chain N` (derive H, c, G; cse; ccode;

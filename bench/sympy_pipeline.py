@@ -18,7 +18,7 @@ confirm that SymPy derived the same model as the generator.
 
 With --chain N it derives an N-link planar chain instead (fixed base, absolute
 angles th0..th(N-1), link i of length l_i with its COM at c_i along it, mass
-m_i, inertia I_i: tests/data/models/chain16.yaml's kinematics, the model files
+m_i, inertia I_i: tests/data/models/chain20.yaml's kinematics, the model files
 bench/bench_chain.cpp writes), the same pipeline and the same JSON.
 """
 import json

@@ -131,14 +131,14 @@ TEST_CASE("a model too large to derive is refused with the limit before any alge
   for (int i = 0; i < 30; ++i) many += "  extra" + std::to_string(i) + ": {kind: angle}\n";
   CHECK_THAT(error_of(replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + many)),
              Catch::Contains("coordinates") && Catch::Contains("the limit is 32"));
-  std::string few;  // 12 more: 17 in the file, within its limit, but 17 in one model
-  for (int i = 0; i < 12; ++i) few += "  extra" + std::to_string(i) + ": {kind: angle}\n";
+  std::string few;  // 16 more: 21 in the file, within its limit, but 21 in one model
+  for (int i = 0; i < 16; ++i) few += "  extra" + std::to_string(i) + ": {kind: angle}\n";
   std::string names = "d1L, th2L, th3, d1R, th2R";
-  for (int i = 0; i < 12; ++i) names += ", extra" + std::to_string(i);
+  for (int i = 0; i < 16; ++i) names += ", extra" + std::to_string(i);
   std::string text = replaced("coordinates:         # the paper's joint variables\n", "coordinates:\n" + few);
   const std::string list = "coordinates: [d1L, th2L, th3, d1R, th2R]";
   text.replace(text.find(list), list.size(), "coordinates: [" + names + "]");
-  CHECK_THAT(error_of(text), Catch::Contains("models.full_ss.coordinates") && Catch::Contains("the limit is 16"));
+  CHECK_THAT(error_of(text), Catch::Contains("models.full_ss.coordinates") && Catch::Contains("the limit is 20"));
 }
 
 TEST_CASE("a division by zero in an expression is refused before GiNaC evaluates it", "[model]") {
@@ -233,8 +233,8 @@ TEST_CASE("decimal literals are read exactly", "[model]") {
   CHECK(r.contact("soleL").length == GiNaC::numeric(1, 5));
 }
 
-TEST_CASE("the largest model accepted: a 16-link chain loads", "[model][limits]") {
-  const RobotDescription r = load_robot(std::string(BIPEDGEN_TEST_DATA) + "/models/chain16.yaml");
-  CHECK(r.model("chain").coordinates.size() == 16);
-  CHECK(r.parameters.size() == 65);
+TEST_CASE("the largest model accepted: a 20-link chain loads", "[model][limits]") {
+  const RobotDescription r = load_robot(std::string(BIPEDGEN_TEST_DATA) + "/models/chain20.yaml");
+  CHECK(r.model("chain").coordinates.size() == 20);
+  CHECK(r.parameters.size() == 81);
 }

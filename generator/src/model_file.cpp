@@ -16,8 +16,8 @@ namespace bipedgen {
 namespace {
 
 // The largest model the generator takes on, checked while reading, before any algebra: a
-// 16-link chain (16 coordinates, 4 parameters a link) within the time docs/model_file.md states.
-constexpr size_t kMaxParameters = 256, kMaxCoordinates = 32, kMaxModelCoordinates = 16, kMaxPoints = 128, kMaxBodies = 64, kMaxModels = 16,
+// 20-link chain (20 coordinates, 4 parameters a link) within the time docs/model_file.md states.
+constexpr size_t kMaxParameters = 256, kMaxCoordinates = 32, kMaxModelCoordinates = 20, kMaxPoints = 128, kMaxBodies = 64, kMaxModels = 16,
                  kMaxExpressionLength = 400, kMaxExpressionDepth = 12;
 
 void check_size(const YamlReader& in, const YAML::Node& n, const std::string& key, size_t limit, const char* what) {

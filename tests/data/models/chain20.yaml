@@ -1,6 +1,6 @@
-# A planar chain of 16 links on a fixed base, absolute angles (4 parameters a link): the largest
+# A planar chain of 20 links on a fixed base, absolute angles (4 parameters a link): the largest
 # model the generator accepts (docs/model_file.md#size measures its derive + emit time with it).
-name: chain16
+name: chain20
 gravity: g
 parameters:
   m0: {kind: mass}
@@ -67,6 +67,22 @@ parameters:
   I15: {kind: inertia}
   l15: {kind: length}
   c15: {kind: length}
+  m16: {kind: mass}
+  I16: {kind: inertia}
+  l16: {kind: length}
+  c16: {kind: length}
+  m17: {kind: mass}
+  I17: {kind: inertia}
+  l17: {kind: length}
+  c17: {kind: length}
+  m18: {kind: mass}
+  I18: {kind: inertia}
+  l18: {kind: length}
+  c18: {kind: length}
+  m19: {kind: mass}
+  I19: {kind: inertia}
+  l19: {kind: length}
+  c19: {kind: length}
   g: {kind: acceleration}
 coordinates:
   th0: {kind: angle}
@@ -85,6 +101,10 @@ coordinates:
   th13: {kind: angle}
   th14: {kind: angle}
   th15: {kind: angle}
+  th16: {kind: angle}
+  th17: {kind: angle}
+  th18: {kind: angle}
+  th19: {kind: angle}
 points:
   p0: {at: [0, 0]}
   p1: {from: p0, length: l0, angle: th0}
@@ -103,6 +123,10 @@ points:
   p14: {from: p13, length: l13, angle: th13}
   p15: {from: p14, length: l14, angle: th14}
   p16: {from: p15, length: l15, angle: th15}
+  p17: {from: p16, length: l16, angle: th16}
+  p18: {from: p17, length: l17, angle: th17}
+  p19: {from: p18, length: l18, angle: th18}
+  p20: {from: p19, length: l19, angle: th19}
 bodies:
   link0: {mass: m0, inertia: I0, com: {from: p0, length: c0, angle: th0}, angle: th0}
   link1: {mass: m1, inertia: I1, com: {from: p1, length: c1, angle: th1}, angle: th1}
@@ -120,5 +144,9 @@ bodies:
   link13: {mass: m13, inertia: I13, com: {from: p13, length: c13, angle: th13}, angle: th13}
   link14: {mass: m14, inertia: I14, com: {from: p14, length: c14, angle: th14}, angle: th14}
   link15: {mass: m15, inertia: I15, com: {from: p15, length: c15, angle: th15}, angle: th15}
+  link16: {mass: m16, inertia: I16, com: {from: p16, length: c16, angle: th16}, angle: th16}
+  link17: {mass: m17, inertia: I17, com: {from: p17, length: c17, angle: th17}, angle: th17}
+  link18: {mass: m18, inertia: I18, com: {from: p18, length: c18, angle: th18}, angle: th18}
+  link19: {mass: m19, inertia: I19, com: {from: p19, length: c19, angle: th19}, angle: th19}
 models:
-  chain: {coordinates: [th0, th1, th2, th3, th4, th5, th6, th7, th8, th9, th10, th11, th12, th13, th14, th15], bodies: [link0, link1, link2, link3, link4, link5, link6, link7, link8, link9, link10, link11, link12, link13, link14, link15]}
+  chain: {coordinates: [th0, th1, th2, th3, th4, th5, th6, th7, th8, th9, th10, th11, th12, th13, th14, th15, th16, th17, th18, th19], bodies: [link0, link1, link2, link3, link4, link5, link6, link7, link8, link9, link10, link11, link12, link13, link14, link15, link16, link17, link18, link19]}
