@@ -95,6 +95,13 @@ ex TrigRing::from_expression(const ex& e) const {
 }
 
 namespace {
+// A sum of expanded terms, marked as expanded: GiNaC's expand() of it is then the sum itself,
+// not another pass over its terms.
+ex expanded(const ex& sum) {
+  if (is_a<add>(sum)) ex_to<basic>(sum).setflag(status_flags::expanded);
+  return sum;
+}
+
 // c^k -> c^(k mod 2) (1 - s^2)^(k div 2) for every angle, in one term.
 ex reduce_factor(const ex& f, const std::map<ex, ex, ex_is_less>& sine_of) {
   if (!is_a<power>(f)) return f;
@@ -127,8 +134,13 @@ ex TrigRing::reduce(const ex& e) const {
   if (!is_a<add>(x)) return reduce_term(x);
   exvector terms;
   terms.reserve(x.nops());
-  for (const ex& t : x) terms.push_back(reduce_term(t));
-  return add(terms);
+  bool changed = false;
+  for (const ex& t : x) {
+    terms.push_back(reduce_term(t));
+    changed = changed || !are_ex_trivially_equal(terms.back(), t);
+  }
+  if (!changed) return x;  // already reduced: the expansion itself, not a copy of it
+  return expanded(add(terms));
 }
 
 std::vector<std::pair<size_t, ex>> TrigRing::turning(const Direction& along) const {
@@ -260,7 +272,7 @@ std::vector<ex> TrigRing::gradient(const ex& e, const std::vector<Direction>& di
   result.reserve(directions.size());
   for (size_t d = 0; d < directions.size(); ++d) {
     if (termwise) {
-      result.emplace_back(add(out[d]));
+      result.push_back(expanded(add(out[d])));  // monomials, and expanded sums of them
       continue;
     }
     ex by_ginac = 0;
