@@ -12,6 +12,8 @@
 
 #include <map>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace bipedgen {
@@ -43,8 +45,16 @@ class TrigRing {
   GiNaC::ex from_expression(const GiNaC::ex& e) const;
   // Expands and reduces c_j^2 -> 1 - s_j^2 for every angle.
   GiNaC::ex reduce(const GiNaC::ex& e) const;
+  // A derivative sum_v w_v d/dv along symbols v (coordinates, rates: d/dt is
+  // sum q' d/dq + q'' d/dq'); the chain rule takes it through the angles.
+  using Direction = std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>;
   // Partial derivative with respect to a coordinate, inside the ring.
-  GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& q) const;
+  GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& q) const { return derivative(e, {{q, 1}}); }
+  GiNaC::ex derivative(const GiNaC::ex& e, const Direction& along) const { return gradient(e, {along}).front(); }
+  // The derivatives of e along each direction, reduced, in one pass over e: on an expanded ring
+  // polynomial term by term, each term's derivatives one or two monomials written down directly
+  // (no expansion of the whole); anything else is differentiated by GiNaC and reduced.
+  std::vector<GiNaC::ex> gradient(const GiNaC::ex& e, const std::vector<Direction>& directions) const;
   // Exact zero test (also for rational functions of ring variables).
   bool is_zero(const GiNaC::ex& e) const;
 
@@ -66,18 +76,25 @@ class TrigRing {
 
  private:
   std::pair<GiNaC::ex, GiNaC::ex> sin_cos(const GiNaC::ex& argument) const;
-  std::vector<int> decompose(const GiNaC::ex& argument) const;
+  std::vector<int> decompose(const GiNaC::ex& argument) const;  // remembered per argument
+  std::vector<int> decompose_anew(const GiNaC::ex& argument) const;
   GiNaC::ex harmonic_term(const std::vector<int>& k) const;
   struct Harmonic {
     std::vector<int> k;  // frequency vector, first non-zero entry positive
     GiNaC::ex cos_coefficient, sin_coefficient;
   };
   std::vector<Harmonic> harmonics_of(const GiNaC::ex& monomial) const;
+  // The base angles that move along `along`, with d x_j / d(along) (the chain rule through in_coordinates).
+  std::vector<std::pair<size_t, GiNaC::ex>> turning(const Direction& along) const;
 
   std::vector<BaseAngle> angles_;
   GiNaC::exmap coordinate_to_angle_;  // d1L -> R*th1L, used on arguments only
   mutable std::map<std::vector<int>, std::pair<GiNaC::ex, GiNaC::ex>> cache_;
   mutable std::map<GiNaC::ex, std::vector<Harmonic>, GiNaC::ex_is_less> harmonic_cache_;
+  struct ExHash {
+    size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+  };
+  mutable std::unordered_map<GiNaC::ex, std::vector<int>, ExHash, GiNaC::ex_is_equal> combination_cache_;
 };
 
 }  // namespace bipedgen
