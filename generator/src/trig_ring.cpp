@@ -169,16 +169,13 @@ struct Slots {
   std::unordered_multimap<unsigned, size_t> by_hash;
 
   size_t slot(const ex& v) {
-    const unsigned h = v.gethash();
-    for (auto [it, end] = by_hash.equal_range(h); it != end; ++it) {
-      if (symbol[it->second].is_equal(v)) return it->second;
-    }
+    if (const int known = find(v); known >= 0) return static_cast<size_t>(known);
     symbol.push_back(v);
     plain.emplace_back();
     turning.emplace_back();
     cosine_of.push_back(-1);
     angle_of.push_back(-1);
-    by_hash.emplace(h, symbol.size() - 1);
+    by_hash.emplace(v.gethash(), symbol.size() - 1);
     return symbol.size() - 1;
   }
   [[nodiscard]] int find(const ex& v) const {

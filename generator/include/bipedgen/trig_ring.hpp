@@ -12,9 +12,10 @@
 
 #include <map>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
+
+#include "bipedgen/ex_hash.hpp"
 
 namespace bipedgen {
 
@@ -91,10 +92,7 @@ class TrigRing {
   GiNaC::exmap coordinate_to_angle_;  // d1L -> R*th1L, used on arguments only
   mutable std::map<std::vector<int>, std::pair<GiNaC::ex, GiNaC::ex>> cache_;
   mutable std::map<GiNaC::ex, std::vector<Harmonic>, GiNaC::ex_is_less> harmonic_cache_;
-  struct ExHash {
-    size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
-  };
-  mutable std::unordered_map<GiNaC::ex, std::vector<int>, ExHash, GiNaC::ex_is_equal> combination_cache_;
+  mutable ExHashMap<std::vector<int>> combination_cache_;
 };
 
 }  // namespace bipedgen

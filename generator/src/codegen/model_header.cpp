@@ -8,7 +8,6 @@
 #include <cctype>
 #include <map>
 #include <optional>
-#include <unordered_map>
 
 #include "bipedgen/codegen/constant_pool.hpp"
 #include "bipedgen/codegen/cpp_expression.hpp"
@@ -18,6 +17,7 @@
 #include "bipedgen/codegen/mjcf_emitter.hpp"
 #include "bipedgen/codegen/polynomial_emitter.hpp"
 #include "bipedgen/common/input_error.hpp"
+#include "bipedgen/ex_hash.hpp"
 #include "bipedgen/expression_text.hpp"
 #include "bipedgen/monomial_split.hpp"
 
@@ -92,6 +92,8 @@ class HeaderWriter {
   [[nodiscard]] std::string ns() const { return robot_ns_ + "::" + model_name(); }
   [[nodiscard]] size_t n() const { return m_.dof(); }
   [[nodiscard]] std::string first_argument() const { return options_.plain ? "const Params<S>& p" : "const Constants<S>& k"; }
+  // first_argument()'s name, as a call passes it on
+  [[nodiscard]] std::string pass_argument() const { return options_.plain ? "p" : "k"; }
 
   [[nodiscard]] std::string banner() const {
     return fill_template(templates::model_banner, {{"file", header_file_name(k_.model, options_.plain)},
@@ -359,7 +361,7 @@ class HeaderWriter {
 
   // The impact map of each contact (impact_functions.in), by index and by name.
   [[nodiscard]] std::string impact_functions() const {
-    std::string out = fill_template(templates::impact_functions, {{"first", first_argument()}, {"pass", options_.plain ? "p" : "k"}});
+    std::string out = fill_template(templates::impact_functions, {{"first", first_argument()}, {"pass", pass_argument()}});
     for (size_t i = 0; i < k_.contacts.size(); ++i) {
       out += fmt::format(
           "/// impact() of contact {0} (index {1}).\n"
@@ -367,7 +369,7 @@ class HeaderWriter {
           "void impact_{0}({2}, const Vector<S>& q, const Vector<S>& qd_minus, Vector<S>& qd_plus, Eigen::Matrix<S, 2, 1>& impulse) {{\n"
           "  impact({3}, q, qd_minus, {1}, qd_plus, impulse);\n"
           "}}\n\n",
-          k_.contacts[i].name, i, first_argument(), options_.plain ? "p" : "k");
+          k_.contacts[i].name, i, first_argument(), pass_argument());
     }
     return out;
   }
@@ -377,7 +379,7 @@ class HeaderWriter {
   // (base_pitch, where there is one, is kept: the model file's angles are measured in the base's frame).
   [[nodiscard]] std::string floating_swap_functions() const {
     const std::string first = options_.plain ? "" : "const Constants<S>& k, ";
-    const std::string pass = options_.plain ? "p" : "k";
+    const std::string pass = pass_argument();
     const std::string swing = robot_.legs->swing, stance = robot_.legs->stance;
     return fmt::format(
         "/// The next step's start from the state at touch-down, on the free base: the view's own coordinates through\n"
@@ -871,7 +873,7 @@ class HeaderWriter {
   }
 
   [[nodiscard]] std::string wrappers() const {
-    std::string out = fill_template(templates::dynamics_wrappers, {{"first", first_argument()}, {"pass", options_.plain ? "p" : "k"}});
+    std::string out = fill_template(templates::dynamics_wrappers, {{"first", first_argument()}, {"pass", pass_argument()}});
     if (!options_.plain) out += templates::trig_dynamics_wrappers;
     return out;
   }
@@ -891,10 +893,7 @@ class HeaderWriter {
   std::map<std::string, std::string> emitted_definitions_;          // shankL -> "beta + th1L"
   mutable std::map<ex, MonomialMap, GiNaC::ex_is_less> rewritten_;  // a monomial of the derivation in the emitted angles
   std::optional<TrigRing> state_ring_;                              // state_angle_ring()
-  struct ExHash {
-    size_t operator()(const ex& e) const { return e.gethash(); }
-  };
-  std::unordered_map<ex, ex, ExHash, GiNaC::ex_is_equal> harmonic_values_;  // a value in the emitted angles -> its harmonic form
+  ExHashMap<ex> harmonic_values_;                                   // a value in the emitted angles -> its harmonic form
 };
 
 }  // namespace

@@ -7,10 +7,10 @@
 
 #include <map>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "bipedgen/codegen/expression_dag.hpp"
+#include "bipedgen/ex_hash.hpp"
 
 namespace bipedgen::codegen {
 
@@ -39,14 +39,11 @@ class ConstantPool {
     std::string leaf;  // "" for sign * 1
   };
   Interned interned(const GiNaC::ex& parameter_expression);
-  struct ExHash {
-    size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
-  };
   std::map<std::string, size_t> by_text_;
   std::vector<NamedConstant> constants_;
   // what intern() gave for an expression before (the same coefficient recurs across outputs):
   // its expansion and its text are made once
-  std::unordered_map<GiNaC::ex, Interned, ExHash, GiNaC::ex_is_equal> interned_;
+  ExHashMap<Interned> interned_;
 };
 
 // A numeric literal as C++ text of scalar type S, e.g. "S(3)" or "(S(1) / S(2))".
