@@ -11,9 +11,10 @@
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
+#include "biped/mujoco/floating_walker.hpp"
 #include "biped/mujoco/generated_controller.hpp"
 #include "biped/mujoco/walk_tracking.hpp"
-#include "biped/mujoco/walker_mjcf.hpp"
+#include "biped/mujoco/walker_pose.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "biped/planning/walk.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
@@ -25,64 +26,73 @@ struct WalkerBench {
   biped::GaitSpec gait = biped::load_gait(BIPEDGEN_GAIT_FILE);
   biped::Walk walk = biped::plan_walk(robot, gait);
   biped::FullConstants k = biped::constants_of<biped::FullSingleSupport>(robot);
-  biped::RobotGeometry geometry = biped::geometry_of(robot);
-  biped::ModelHandle model = biped::load_walker(robot, gait, {});
-  biped::DataHandle data = biped::make_data(model.get());
+  biped::FloatingConstants floating = biped::Floating::constants(biped::params_of(robot));
+  biped::FloatingWalker walker{robot, {}};
+  biped::DataHandle data = biped::make_data(walker.model());
   std::vector<const biped::WalkSample*> single_support;
-  std::vector<biped::WalkerVector> qpos, qvel;
+  std::vector<biped::QposVector> qpos, qvel;
 
   WalkerBench() {
+    mjData* d = data.get();
     for (const biped::WalkSample& s : walk.samples)
       if (s.step == 0 && s.phase == biped::Phase::single_support) single_support.push_back(&s);
     for (const biped::WalkSample* s : single_support) {
-      qpos.push_back(biped::walker_pose(k, geometry, biped::level_soles(s->q), {true, 0}));
-      qvel.push_back(biped::walker_velocity(k, geometry, biped::level_soles(s->q), biped::level_soles(s->qd), {true, 0}));
+      walker.set_state(d, biped::walker_state(floating, s->q, s->qd, {true, 0}));
+      qpos.emplace_back(Eigen::Map<const biped::QposVector>(d->qpos));
+      qvel.emplace_back(Eigen::Map<const biped::QposVector>(d->qvel));
     }
   }
   static biped::PlanState plan(const biped::WalkSample& s) { return {s.q, s.qd, s.qdd, false, true}; }
+  // MuJoCo's state i, as the replay reads it
+  biped::FloatingState measured(size_t i) {
+    mjData* d = data.get();
+    Eigen::Map<biped::QposVector>(d->qpos) = qpos[i];
+    Eigen::Map<biped::QposVector>(d->qvel) = qvel[i];
+    return walker.state(d);
+  }
+  std::span<const double> span(const biped::QposVector& v) const { return {v.data(), static_cast<size_t>(v.size())}; }
 };
 
 void walker_control_step(benchmark::State& state) {
   WalkerBench b;
-  biped::FloatingInverseDynamics inverse(b.model.get(), biped::params_of(b.robot).R);
+  biped::FloatingInverseDynamics inverse(b.walker);
   size_t i = 0;
   for (auto _ : state) {
-    const biped::WalkerCoordinates measured = biped::measured_coordinates(b.geometry, b.qpos[i].data());
-    const biped::WalkerCoordinates rate = biped::measured_rates(b.geometry, b.qvel[i].data());
-    const biped::WalkerCoordinates wanted = biped::desired_acceleration(b.k, WalkerBench::plan(*b.single_support[i]), measured, rate, {});
-    const biped::WalkerVector qacc = biped::walker_acceleration(b.k, b.geometry, measured, rate, wanted, {true, 0});
-    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i], b.qvel[i], qacc, {true, false, false, 0});
-    benchmark::DoNotOptimize(sol.tau.data());
+    const biped::FloatingState measured = b.measured(i);
+    const biped::Q wanted = biped::desired_acceleration(b.k, WalkerBench::plan(*b.single_support[i]), biped::joints_of(measured.q),
+                                                        biped::joints_of(measured.qd), {});
+    const biped::FloatingQ qdd = biped::walker_acceleration(b.floating, measured, wanted, true);
+    const biped::InverseDynamicsSolution sol = inverse.solve(b.span(b.qpos[i]), b.span(b.qvel[i]), qdd, {true, false, false, 0});
+    const biped::QposVector qfrc = b.walker.generalized_forces(sol.tau);
+    benchmark::DoNotOptimize(qfrc.data());
     i = (i + 1) % b.single_support.size();
   }
 }
 
 void walker_generated_control_step(benchmark::State& state) {
   WalkerBench b;
-  const biped::GeneratedController control(b.robot, b.gait, biped::sole_inertia(b.robot, b.gait));
+  const biped::GeneratedController control(b.robot, b.gait);
   size_t i = 0;
   for (auto _ : state) {
-    const biped::WalkerCoordinates measured = biped::measured_coordinates(b.geometry, b.qpos[i].data());
-    const biped::WalkerCoordinates rate = biped::measured_rates(b.geometry, b.qvel[i].data());
+    const biped::FloatingState measured = b.measured(i);
     const biped::PlanState plan = WalkerBench::plan(*b.single_support[i]);
-    const biped::WalkerCoordinates wanted = biped::desired_acceleration(b.k, plan, measured, rate, {});
-    const Eigen::Matrix<double, 6, 1> tau = control.torques(plan, measured, rate, wanted);
-    benchmark::DoNotOptimize(tau.data());
+    const biped::Q q = biped::joints_of(measured.q), qd = biped::joints_of(measured.qd);
+    const biped::Q wanted = biped::desired_acceleration(b.k, plan, q, qd, {});
+    const biped::QposVector qfrc = b.walker.generalized_forces(control.torques(plan, q, qd, wanted));
+    benchmark::DoNotOptimize(qfrc.data());
     i = (i + 1) % b.single_support.size();
   }
 }
 
 void walker_mujoco_inverse_dynamics(benchmark::State& state) {
   WalkerBench b;
-  biped::FloatingInverseDynamics inverse(b.model.get(), biped::params_of(b.robot).R);
-  std::vector<biped::WalkerVector> qacc;
-  for (const biped::WalkSample* s : b.single_support) {
-    qacc.push_back(biped::walker_acceleration(b.k, b.geometry, biped::level_soles(s->q), biped::level_soles(s->qd),
-                                              biped::level_soles(s->qdd), {true, 0}));
-  }
+  biped::FloatingInverseDynamics inverse(b.walker);
+  std::vector<biped::FloatingQ> qdd;
+  for (size_t i = 0; i < b.single_support.size(); ++i)
+    qdd.push_back(biped::walker_acceleration(b.floating, b.measured(i), b.single_support[i]->qdd, true));
   size_t i = 0;
   for (auto _ : state) {
-    const biped::InverseDynamicsSolution sol = inverse.solve(b.qpos[i], b.qvel[i], qacc[i], {true, false, false, 0});
+    const biped::InverseDynamicsSolution sol = inverse.solve(b.span(b.qpos[i]), b.span(b.qvel[i]), qdd[i], {true, false, false, 0});
     benchmark::DoNotOptimize(sol.tau.data());
     i = (i + 1) % b.single_support.size();
   }
@@ -101,14 +111,14 @@ void walker_generated_inverse_dynamics(benchmark::State& state) {
 
 void walker_mj_step(benchmark::State& state) {
   WalkerBench b;
-  mjModel* m = b.model.get();
+  mjModel* m = b.walker.model();
   mjData* d = b.data.get();
   size_t i = 0;
   for (auto _ : state) {
-    // (the 22-number copy is in the timing: a few ns)
-    for (int j = 0; j < biped::kWalkerJoints; ++j)
-      d->qpos[j] = b.qpos[i][static_cast<size_t>(j)], d->qvel[j] = b.qvel[i][static_cast<size_t>(j)];
-    d->qpos[biped::root_z] -= 2e-4;  // the stance sole pressed into the floor as in the replay
+    // (the state's copy is in the timing: a few ns)
+    Eigen::Map<biped::QposVector>(d->qpos) = b.qpos[i];
+    Eigen::Map<biped::QposVector>(d->qvel) = b.qvel[i];
+    d->qpos[1] -= 2e-4;  // base_z: the stance sole pressed into the floor as in the replay
     mj_step(m, d);
     i = (i + 1) % b.single_support.size();
   }

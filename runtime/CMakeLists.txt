@@ -1,7 +1,7 @@
 # The runtime: gait and ZMP computation on the generated model headers, in
 # folders that follow the data flow: planning/ (the walk), io/ (files in and
 # out), mujoco/ (the independent engine: cross-check and replay; the walker's
-# pose map, tracking law and motor map need no MuJoCo library), cli/.
+# pose map, tracking law and the generated controller need no MuJoCo library), cli/.
 
 add_library(biped_runtime
   src/planning/state.cpp
@@ -30,7 +30,6 @@ add_library(biped_runtime
   src/mujoco/mujoco_model.cpp
   src/mujoco/walker_pose.cpp
   src/mujoco/walk_tracking.cpp
-  src/mujoco/motor_map.cpp
   src/mujoco/generated_controller.cpp
   src/cli/eval_command.cpp
 )
@@ -78,7 +77,7 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
   add_library(biped_mujoco
     src/mujoco/mujoco_calls.cpp
     src/mujoco/mujoco_dynamics.cpp
-    src/mujoco/walker_mjcf.cpp
+    src/mujoco/floating_walker.cpp
     src/mujoco/floating_inverse_dynamics.cpp
     src/mujoco/inverse_dynamics_controller.cpp
     src/mujoco/replay_metrics.cpp

@@ -31,6 +31,7 @@ class TreeBuilder {
     tree_.model = k_.model;
     tree_.gravity = robot_.parameter(robot_.gravity).symbol;
     if (!view_.base.empty()) add_free_base();
+    tree_.floor = !view_.base.empty();
     for (const std::string& name : view_.bodies) place_mass(robot_.body(name));
     for (const PointKinematics& c : k_.contacts) place_contact(robot_.contact(c.name));
     depth_first_order();
@@ -100,6 +101,9 @@ class TreeBuilder {
     if (std::ranges::any_of(robot_.points, named_base) || std::ranges::any_of(robot_.bodies, named_base))
       fail(YamlReader::join(YamlReader::join("models", k_.model), "base"),
            "the free base's MuJoCo body is 'base', a name the model file uses");
+    if (std::ranges::any_of(robot_.contacts, [](const auto& c) { return c.name == "floor"; }))
+      fail(YamlReader::join(YamlReader::join("models", k_.model), "base"),
+           "a floating view stands on MuJoCo's geom 'floor', a contact's name in the model file");
     const Vec2& at = robot_.base_point(view_);
     const std::vector<Coordinate>& q = robot_.base_coordinates;
     tree_.bodies.push_back(
@@ -269,6 +273,7 @@ class DocumentWriter {
     text("\" timestep=\"0.0005\"/>\n");
     text("  <default><geom contype=\"0\" conaffinity=\"0\" rgba=\"0.3 0.5 0.8 1\"/></default>\n");
     text("  <worldbody>\n");
+    if (tree_.floor) text("    <geom name=\"floor\" type=\"plane\" size=\"100 1 0.1\" conaffinity=\"1\"/>\n");
     for (const MjcfGeom& g : tree_.world_geoms) geom(g, 2);
     for (size_t i = 0; i < tree_.bodies.size(); ++i) {
       if (tree_.bodies[i].parent < 0) body(i, 2);
@@ -332,12 +337,14 @@ class DocumentWriter {
   }
 
   // A sole: a box 2 cm thick whose lower face holds the contact point; a point contact: a 1 cm ball.
+  // On a floor, contacts touch the floor only (contype 1, conaffinity 0: the soles pass each other).
   void geom(const MjcfGeom& g, int depth) {
+    const std::string touches = tree_.floor ? " contype=\"1\"" : "";
     if (g.shape == ContactShape::point) {
-      text(indent(depth) + "<geom name=\"" + g.contact + "\" type=\"sphere\" size=\"0.01\" pos=\"");
+      text(indent(depth) + "<geom name=\"" + g.contact + "\" type=\"sphere\" size=\"0.01\"" + touches + " pos=\"");
       numbers({g.pos[0], 0, g.pos[1] + ex(1) / 100});
     } else {
-      text(indent(depth) + "<geom name=\"" + g.contact + "\" type=\"box\" size=\"");
+      text(indent(depth) + "<geom name=\"" + g.contact + "\" type=\"box\"" + touches + " size=\"");
       numbers({g.length / 2, ex(5) / 100, ex(1) / 100});
       text("\" pos=\"");
       numbers({g.pos[0], 0, g.pos[1] + ex(1) / 100});

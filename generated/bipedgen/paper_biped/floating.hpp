@@ -6058,11 +6058,12 @@ inline std::string mjcf(const Params<double>& p) {
   out += R"mjcf(" timestep="0.0005"/>
   <default><geom contype="0" conaffinity="0" rgba="0.3 0.5 0.8 1"/></default>
   <worldbody>
+    <geom name="floor" type="plane" size="100 1 0.1" conaffinity="1"/>
     <body name="base" pos="0 0 0">
       <joint name="base_x" type="slide" axis="1 0 0"/>
       <joint name="base_z" type="slide" axis="0 0 1"/>
       <joint name="base_hinge" type="hinge" axis="0 1 0"/>
-      <geom name="soleL" type="box" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 0.01"/>
+      <geom name="soleL" type="box" contype="1" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 0.01"/>
       <body name="footL" pos="0 0 0"><inertial pos="0 0 0" mass=")mjcf";
   out += mjcf_number(p.m0);
   out += R"mjcf(" diaginertia="0 0 0"/></body>
@@ -6154,7 +6155,7 @@ inline std::string mjcf(const Params<double>& p) {
   out += R"mjcf(">
                   <joint name="soleR_hinge" type="hinge" axis="0 1 0"/>
                   <joint name="soleR_x" type="slide" axis="1 0 0"/>
-                  <geom name="soleR" type="box" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 )mjcf";
+                  <geom name="soleR" type="box" contype="1" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 )mjcf";
   out += mjcf_number((((-S(1)) * p.R) + (S(1) / S(100))));
   out += R"mjcf("/>
                   <body name="footR" pos="0 0 )mjcf";

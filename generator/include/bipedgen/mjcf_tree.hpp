@@ -68,6 +68,9 @@ struct MjcfTree {
   GiNaC::matrix A;                      // qpos x dof, parameters only
   std::vector<GiNaC::ex> b;
   std::vector<MjcfEquality> equalities;
+  // A floating view stands on a floor (the model file's ground, y = 0: MuJoCo's plane "floor"),
+  // and its contacts' geoms collide with it, and with nothing else.
+  bool floor = false;
 };
 
 // An InputError naming the model file and the point or body the tree cannot hold (a position

@@ -1,36 +1,25 @@
 #include "biped/mujoco/floating_inverse_dynamics.hpp"
 
-#include "bipedgen/common/input_error.hpp"
-
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
 #include <array>
-#include <stdexcept>
 
-#include "biped/mujoco/mujoco_calls.hpp"
-#include "biped/mujoco/walker_mjcf.hpp"
+#include "biped/mujoco/walker_pose.hpp"
+#include "bipedgen/common/input_error.hpp"
 
 namespace biped {
 namespace {
 
-constexpr int kNv = kWalkerJoints;
-constexpr int kUnknownsMax = 6 + 2 + 2 * 3;  // motors, equalities, two sole wrenches
-// Square in both phases (single support nv x nv, double support nv + 3 x nv + 3);
+constexpr int kNv = Floating::qpos, kDof = Floating::dof, kTau = Floating::actuated;
+constexpr int kUnknownsMax = kTau + 2 * 3;  // the generalized forces, two sole wrenches
+// Square in both phases (single support dof x dof, double support dof + 3 x dof + 3);
 // fixed capacity so that a timestep allocates nothing.
 using System = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kUnknownsMax, kUnknownsMax>;
 using SystemVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kUnknownsMax, 1>;
-using JointVector = Eigen::Matrix<double, kNv, 1>;
+using MjMatrix = Eigen::Matrix<double, kNv, kNv, Eigen::RowMajor>;
+static_assert(kTau + 3 == kDof, "single support is square: the base's three rows meet one sole wrench");
 
-}  // namespace
-
-namespace {
-// checked before anything is allocated: a throwing constructor runs no destructor
-const mjModel* walker_checked(const mjModel* m) {
-  if (m->nv != kNv || mj_name2id(m, mjOBJ_BODY, "footL") < 0 || mj_name2id(m, mjOBJ_BODY, "footR") < 0)
-    throw bipedgen::InternalError("FloatingInverseDynamics: the model is not the walker (nv != 11 or no feet)");
-  return m;
-}
 }  // namespace
 
 SoleContacts carrying_soles(bool double_support, bool left_stance, double kappa) {
@@ -38,53 +27,50 @@ SoleContacts carrying_soles(bool double_support, bool left_stance, double kappa)
   return {left_stance ? front : rear, left_stance ? rear : front, !left_stance, 1 - kappa};
 }
 
-FloatingInverseDynamics::FloatingInverseDynamics(const mjModel* m, double R) : m_(walker_checked(m)), d_(make_data(m)), R_(R) {
-  foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
-  foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");
-}
+FloatingInverseDynamics::FloatingInverseDynamics(const FloatingWalker& walker) : walker_(walker), d_(make_data(walker.model())) {}
 
-InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> qpos, std::span<const double> qvel, const WalkerVector& qacc,
+InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> qpos, std::span<const double> qvel, const FloatingQ& qdd,
                                                        const SoleContacts& soles) {
   if (qpos.size() != static_cast<size_t>(kNv) || qvel.size() != static_cast<size_t>(kNv))
-    throw bipedgen::InternalError("FloatingInverseDynamics: qpos and qvel need 11 entries each");
-  for (int j = 0; j < kNv; ++j) d_->qpos[j] = qpos[static_cast<size_t>(j)], d_->qvel[j] = qvel[static_cast<size_t>(j)];
-  Eigen::Matrix<double, kNv, kNv, Eigen::RowMajor> M;
-  JointVector bias;
-  mass_and_bias(m_, d_.get(), {M.data(), static_cast<size_t>(kNv) * kNv}, {bias.data(), kNv});
+    throw bipedgen::InternalError("FloatingInverseDynamics: qpos and qvel need one entry per MuJoCo dof of the walker");
+  const mjModel* m = walker_.model();
+  mjData* d = d_.get();
+  for (int j = 0; j < kNv; ++j) d->qpos[j] = qpos[static_cast<size_t>(j)], d->qvel[j] = qvel[static_cast<size_t>(j)];
+  MjMatrix M;
+  QposVector bias;
+  mass_and_bias(m, d, {M.data(), static_cast<size_t>(kNv) * kNv}, {bias.data(), kNv});
+  const Eigen::Matrix<double, kNv, kDof>& A = walker_.map();
   const std::array<bool, 2> on_ground = {soles.left, soles.right};
   const bool both = soles.left && soles.right;
-  const int n = 6 + 2 + 3 * (int(soles.left) + int(soles.right)), rows = kNv + (both ? 3 : 0);
+  const int n = kTau + 3 * (int(soles.left) + int(soles.right)), rows = kDof + (both ? 3 : 0);
   System B = System::Zero(rows, n);
   SystemVector rhs = SystemVector::Zero(rows);
-  rhs.head(kNv) = M * Eigen::Map<const JointVector>(qacc.data()) + bias;
-  int column = 0;
-  for (int j : kWalkerActuated) B(j, column++) = 1;
-  for (const auto& [rack, level] : {std::pair{rackL, levelL}, std::pair{rackR, levelR}}) {  // rack - R level = R beta
-    B(rack, column) = 1;
-    B(level, column++) = -R_;
-  }
+  rhs.head(kDof) = A.transpose() * (M * walker_.qacc(qdd) + bias);
+  B.block(0, 0, kDof, kTau) = bipedgen::paper_biped::floating::actuation_matrix<double>();
+  int column = kTau;
   std::array<int, 2> first_wrench_column = {-1, -1};
   for (int side = 0; side < 2; ++side) {
-    if (!on_ground[side]) continue;
-    const int body = foot_[static_cast<size_t>(side)];
-    const std::array<double, 3> centre = sole_centre(d_.get(), body, R_);
+    if (!on_ground[static_cast<size_t>(side)]) continue;
+    const int body = m->geom_bodyid[walker_.contact_geom(side)];
+    const Eigen::Vector2d point = walker_.contact_point(d, side);
+    const std::array<mjtNum, 3> at = {point.x(), 0, point.y()};
     Eigen::Matrix<double, 3, kNv, Eigen::RowMajor> jacp, jacr;
-    mj_jac(m_, d_.get(), jacp.data(), jacr.data(), centre.data(), body);
-    first_wrench_column[side] = column;
-    B.block<kNv, 1>(0, column++) = jacp.row(0).transpose();  // Fx
-    B.block<kNv, 1>(0, column++) = jacp.row(2).transpose();  // Fz
-    B.block<kNv, 1>(0, column++) = jacr.row(1).transpose();  // My
+    mj_jac(m, d, jacp.data(), jacr.data(), at.data(), body);
+    first_wrench_column[static_cast<size_t>(side)] = column;
+    B.block<kDof, 1>(0, column++) = (jacp.row(0) * A).transpose();  // Fx
+    B.block<kDof, 1>(0, column++) = (jacp.row(2) * A).transpose();  // Fz
+    B.block<kDof, 1>(0, column++) = (jacr.row(1) * A).transpose();  // My
   }
   if (both) {
     const int L = first_wrench_column[0], R = first_wrench_column[1];
-    B(kNv, L + 2) = 1;      // My left = 0
-    B(kNv + 1, R + 2) = 1;  // My right = 0
+    B(kDof, L + 2) = 1;      // My left = 0
+    B(kDof + 1, R + 2) = 1;  // My right = 0
     const int rear = soles.left_is_rear ? L : R, front = soles.left_is_rear ? R : L;
-    B(kNv + 2, rear) = 1 - soles.rear_share;  // Fx_rear = share (Fx_rear + Fx_front)
-    B(kNv + 2, front) = -soles.rear_share;
+    B(kDof + 2, rear) = 1 - soles.rear_share;  // Fx_rear = share (Fx_rear + Fx_front)
+    B(kDof + 2, front) = -soles.rear_share;
   }
   const SystemVector u = B.partialPivLu().solve(rhs);
-  InverseDynamicsSolution out{u.head<6>(), {}, {}, u.segment<2>(6)};
+  InverseDynamicsSolution out{u.head<kTau>(), {}, {}};
   const std::array<SoleWrench*, 2> wrench = {&out.left, &out.right};
   for (size_t side = 0; side < 2; ++side)
     if (first_wrench_column[side] >= 0) {

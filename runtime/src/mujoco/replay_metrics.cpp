@@ -1,4 +1,5 @@
 #include "biped/mujoco/replay_metrics.hpp"
+#include "biped/mujoco/walker_pose.hpp"
 #include "biped/planning/support_polygon.hpp"
 
 #include <mujoco/mujoco.h>
@@ -7,13 +8,14 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "bipedgen/common/input_error.hpp"
 #include <utility>
 
 namespace biped {
 namespace {
-
-// Row `id` of one of MuJoCo's per-object arrays of `width` numbers (xpos: 3, xmat: 9), the offset in ptrdiff_t.
-const mjtNum* row_of(const mjtNum* array, int id, int width) { return array + static_cast<ptrdiff_t>(width) * id; }
 
 // Centre of pressure and total normal force of the soles' contacts with the floor.
 std::pair<double, double> centre_of_pressure(const mjModel* m, const mjData* d, int floor) {
@@ -31,82 +33,78 @@ std::pair<double, double> centre_of_pressure(const mjModel* m, const mjData* d, 
 }
 
 // The normal force of each sole's contacts with the floor (left, right).
-std::array<double, 2> sole_normal_forces(const mjModel* m, const mjData* d, int floor, const std::array<int, 2>& foot) {
+std::array<double, 2> sole_normal_forces(const FloatingWalker& w, const mjData* d) {
+  const int floor = w.floor_geom();
   std::array<double, 2> fz{};
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (con.geom1 != floor && con.geom2 != floor) continue;
-    const int body = m->geom_bodyid[con.geom1 == floor ? con.geom2 : con.geom1];
+    const int geom = con.geom1 == floor ? con.geom2 : con.geom1;
     std::array<mjtNum, 6> f{};
-    mj_contactForce(m, d, c, f.data());
+    mj_contactForce(w.model(), d, c, f.data());
     for (int side = 0; side < 2; ++side)
-      if (body == foot[side]) fz[static_cast<size_t>(side)] += std::abs(f[0] * con.frame[2]);
+      if (geom == w.contact_geom(side)) fz[static_cast<size_t>(side)] += std::abs(f[0] * con.frame[2]);
   }
   return fz;
 }
 
+int point_index(const char* name) {
+  namespace fl = bipedgen::paper_biped::floating;
+  for (int i = 0; i < fl::kPoints; ++i)
+    if (std::string_view(fl::kPointNames[i]) == name) return i;
+  throw bipedgen::InternalError(std::string("the floating view has no point '") + name + "'");
+}
+
+double torso_pitch(const FloatingQ& q) { return q(2) + q(kBaseCoordinates + th3); }
+
 }  // namespace
 
-StickFrame stick_frame(const mjModel* m, const mjData* d, double b3, double radius) {
+StickFrame stick_frame(const FloatingWalker& walker, const FloatingConstants& k, double b3, const mjData* d) {
+  // torso tip, hip, then per leg (left, right) knee, circle centre a, sole centre
+  static const std::array<int, 7> kPoints = {point_index("hip"),   point_index("kneeL"), point_index("aL"), point_index("soleL"),
+                                             point_index("kneeR"), point_index("aR"),    point_index("soleR")};
+  const FloatingQ q = walker.state(d).q;
+  const bipedgen::paper_biped::floating::Points<double> p = bipedgen::paper_biped::floating::point_positions(k, q);
+  const double pitch = torso_pitch(q);
   StickFrame f{d->time, {}};
-  const auto body = [&](const char* name) { return mj_name2id(m, mjOBJ_BODY, name); };
-  const auto xz = [](const mjtNum* v) { return std::array<double, 2>{v[0], v[2]}; };
-  const int torso = body("torso");
-  const double pitch = d->qpos[root_pitch];
-  const mjtNum* torso_x = row_of(d->xpos, torso, 3);
-  f.points[0] = {torso_x[0] + 2 * b3 * std::sin(pitch), torso_x[2] + 2 * b3 * std::cos(pitch)};
-  f.points[1] = xz(torso_x);
-  constexpr std::array<const char*, 2> shanks = {"shankL", "shankR"};
-  constexpr std::array<const char*, 2> feet = {"footL", "footR"};
-  constexpr std::array<int, 2> racks = {rackL, rackR};
-  for (size_t side = 0; side < 2; ++side) {
-    const int shank = body(shanks[side]), foot = body(feet[side]);
-    const mjtNum* x = row_of(d->xpos, foot, 3);
-    const mjtNum* R = row_of(d->xmat, foot, 9);  // row-major: column 0 is the foot's x axis, column 2 its z axis
-    const double rack = d->qpos[racks[side]];
-    f.points[2 + 3 * side] = xz(row_of(d->xpos, shank, 3));
-    f.points[3 + 3 * side] = {x[0] - rack * R[0], x[2] - rack * R[6]};
-    const std::array<double, 3> sole = sole_centre(d, foot, radius);
-    f.points[4 + 3 * side] = {sole[0], sole[2]};
-  }
+  f.points[0] = {p(0, kPoints[0]) + 2 * b3 * std::sin(pitch), p(1, kPoints[0]) + 2 * b3 * std::cos(pitch)};
+  for (size_t i = 0; i < kPoints.size(); ++i) f.points[i + 1] = {p(0, kPoints[i]), p(1, kPoints[i])};
   return f;
 }
 
-ReplayMetrics::ReplayMetrics(const mjModel* m, const ParameterSet& robot, GaitSpec gait, size_t timesteps) : m_(m), gait_(std::move(gait)) {
+ReplayMetrics::ReplayMetrics(const FloatingWalker& walker, const ParameterSet& robot, GaitSpec gait, size_t timesteps)
+    : walker_(walker), k_(Floating::constants(params_of(robot))), gait_(std::move(gait)) {
   const robot_model::Params<double> p = params_of(robot);
-  R_ = p.R, beta_ = p.beta, b3_ = p.b3, leg_ = p.l1 + p.l2 + p.R;
+  b3_ = p.b3, leg_ = p.l1 + p.l2 + p.R;
   result_.samples.reserve(timesteps);
+  const mjModel* m = walker.model();
   double mass = 0;
   for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];
   weight_ = mass * p.g;
-  floor_ = mj_name2id(m, mjOBJ_GEOM, "floor");
-  foot_[0] = mj_name2id(m, mjOBJ_BODY, "footL");
-  foot_[1] = mj_name2id(m, mjOBJ_BODY, "footR");
-  if (floor_ < 0 || foot_[0] < 0 || foot_[1] < 0)
-    throw std::invalid_argument("ReplayMetrics: the model is not the walker (no floor or feet)");
   stick_every_ = std::max(1, static_cast<int>(std::lround(0.2 / m->opt.timestep)));
   result_.cop_margin_min = result_.planned_zmp_margin_min = 1e9;
 }
 
 void ReplayMetrics::record(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp) {
-  record_cop(d, plan, s, planned_zmp);
+  static const int hip = point_index("hip");
+  const FloatingQ q = walker_.state(d).q;
+  const double pitch = torso_pitch(q), hip_height = bipedgen::paper_biped::floating::point_positions(k_, q)(1, hip);
+  record_cop(d, plan, s, planned_zmp, pitch, hip_height);
   record_stance_slip(d, plan, s);
   for (int side = 0; side < 2; ++side) {
     const bool carrying = plan.double_support || (side == 0) == plan.left_stance;
-    const mjtNum* R = row_of(d->xmat, foot_[side], 9);
-    const double pitch = std::atan2(R[2], R[0]);  // the sole z axis's tilt towards +x
-    if (carrying) result_.sole_tilt_max = std::max(result_.sole_tilt_max, std::abs(pitch));
+    if (carrying) result_.sole_tilt_max = std::max(result_.sole_tilt_max, std::abs(walker_.contact_pitch(d, side)));
   }
-  for (const auto& [level, rack] : {std::pair{levelL, rackL}, std::pair{levelR, rackR}})
-    result_.rolling_violation_max = std::max(result_.rolling_violation_max, std::abs(d->qpos[rack] - R_ * (d->qpos[level] + beta_)));
-  record_fall(d);
+  result_.rolling_violation_max = std::max(result_.rolling_violation_max, walker_.rolling_violation(d));
+  record_fall(d->time, hip_height, pitch);
   record_touchdowns(d);
-  if (timesteps_++ % stick_every_ == 0) result_.stick_frames.push_back(stick_frame(m_, d, b3_, R_));
+  if (timesteps_++ % stick_every_ == 0) result_.stick_frames.push_back(stick_frame(walker_, k_, b3_, d));
 }
 
-void ReplayMetrics::record_cop(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp) {
-  const auto [cop, fz] = centre_of_pressure(m_, d, floor_);
-  result_.samples.push_back({d->time, cop, planned_zmp, d->qpos[root_pitch], plan.q(th3), d->qpos[root_z], fz});
+void ReplayMetrics::record_cop(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp, double torso_pitch,
+                               double hip_height) {
+  const auto [cop, fz] = centre_of_pressure(walker_.model(), d, walker_.floor_geom());
+  result_.samples.push_back({d->time, cop, planned_zmp, torso_pitch, plan.q(th3), hip_height, fz});
   const SupportPolygon polygon = support_polygon(gait_, s.stance_x, plan.double_support);
   const double planned_margin = polygon.margin(planned_zmp);
   if (planned_margin < 0 && result_.planned_zmp_margin_min >= 0) result_.planned_zmp_outside_at = d->time;
@@ -121,13 +119,12 @@ void ReplayMetrics::record_cop(const mjData* d, const PlanState& plan, const Wal
 
 // the stance sole's drift from where it was when its single support began
 void ReplayMetrics::record_stance_slip(const mjData* d, const PlanState& plan, const WalkSample& s) {
-  const int body = foot_[plan.left_stance ? 0 : 1];
+  const double x = walker_.contact_point(d, stance_contact(plan.left_stance)).x();
   if (s.step != last_stance_step_ && !plan.double_support) {
-    stance_sole_start_ = row_of(d->xpos, body, 3)[0];
+    stance_sole_start_ = x;
     last_stance_step_ = s.step;
   }
-  if (s.step == last_stance_step_)
-    result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(row_of(d->xpos, body, 3)[0] - stance_sole_start_));
+  if (s.step == last_stance_step_) result_.foot_slip_max = std::max(result_.foot_slip_max, std::abs(x - stance_sole_start_));
 }
 
 // A step is completed when a swung sole lands: it rose above half the swing clearance, and its
@@ -136,21 +133,21 @@ void ReplayMetrics::record_stance_slip(const mjData* d, const PlanState& plan, c
 // chatter from counting as steps (the ablation's soles tip while it falls).
 void ReplayMetrics::record_touchdowns(const mjData* d) {
   if (result_.fell) return;
-  const std::array<double, 2> fz = sole_normal_forces(m_, d, floor_, foot_);
+  const std::array<double, 2> fz = sole_normal_forces(walker_, d);
   for (size_t side = 0; side < 2; ++side) {
-    const std::array<double, 3> sole = sole_centre(d, foot_[side], R_);
-    if (sole[2] > 0.5 * gait_.swing_clearance) swung_[side] = true;
+    const Eigen::Vector2d sole = walker_.contact_point(d, static_cast<int>(side));
+    if (sole.y() > 0.5 * gait_.swing_clearance) swung_[side] = true;
     if (fz[side] <= 0.05 * weight_) continue;
-    if (swung_[side] && sole[0] - carried_at_[side] > 0.5 * gait_.step_length) ++result_.steps_completed;
+    if (swung_[side] && sole.x() - carried_at_[side] > 0.5 * gait_.step_length) ++result_.steps_completed;
     swung_[side] = false;
-    carried_at_[side] = sole[0];
+    carried_at_[side] = sole.x();
   }
 }
 
-void ReplayMetrics::record_fall(const mjData* d) {
-  if (d->qpos[root_z] < 0.6 * leg_ || std::abs(d->qpos[root_pitch]) > 1.0) {
+void ReplayMetrics::record_fall(double time, double hip_height, double torso_pitch) {
+  if (hip_height < 0.6 * leg_ || std::abs(torso_pitch) > 1.0) {
     result_.fell = true;
-    result_.fell_at = d->time;
+    result_.fell_at = time;
   }
 }
 

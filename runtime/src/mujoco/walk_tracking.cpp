@@ -17,18 +17,12 @@ Q on_closed_chain(const FullConstants& k, const Q& local_q, const Q& local_qd, c
 
 }  // namespace
 
-WalkerCoordinates desired_acceleration(const FullConstants& k, const PlanState& plan, const WalkerCoordinates& measured,
-                                       const WalkerCoordinates& rate, const TrackingGains& gains) {
+Q desired_acceleration(const FullConstants& k, const PlanState& plan, const Q& measured, const Q& rate, const TrackingGains& gains) {
   const double kp = gains.omega * gains.omega, kd = 2 * gains.zeta * gains.omega;
-  WalkerCoordinates a;
-  a.q = plan.qdd + kp * (plan.q - measured.q) + kd * (plan.qd - rate.q);
-  a.psiL = -kp * measured.psiL - kd * rate.psiL;
-  a.psiR = -kp * measured.psiR - kd * rate.psiR;
-  if (plan.double_support) {
-    const bool left = plan.left_stance;
-    a.q = stance_first(on_closed_chain(k, stance_first(measured.q, left), stance_first(rate.q, left), stance_first(a.q, left)), left);
-  }
-  return a;
+  const Q a = plan.qdd + kp * (plan.q - measured) + kd * (plan.qd - rate);
+  if (!plan.double_support) return a;
+  const bool left = plan.left_stance;
+  return stance_first(on_closed_chain(k, stance_first(measured, left), stance_first(rate, left), stance_first(a, left)), left);
 }
 
 }  // namespace biped

@@ -147,8 +147,9 @@ void write_walk_video(const ParameterSet& robot, const Walk& walk, const Simulat
   const fsys::path target = fsys::absolute(file);
   check_video_file(file);
   if (tracked.pose_frames.empty()) throw std::logic_error("write_walk_video: the replay recorded no frames (frame_period 0)");
-  const ModelHandle model = load_walker(robot, walk.gait, contact);
-  mjModel* m = model.get();
+  const FloatingWalker walker(robot, contact);
+  const FloatingConstants k = Floating::constants(params_of(robot));
+  mjModel* m = walker.model();
   m->vis.headlight.ambient[0] = m->vis.headlight.ambient[1] = m->vis.headlight.ambient[2] = 0.45F;  // a lit scene, no lights in the MJCF
   m->vis.headlight.diffuse[0] = m->vis.headlight.diffuse[1] = m->vis.headlight.diffuse[2] = 0.6F;
   const DataHandle data = make_data(m);
@@ -161,7 +162,7 @@ void write_walk_video(const ParameterSet& robot, const Walk& walk, const Simulat
   static constexpr Colour kCopColour = {0.1F, 0.3F, 0.9F, 1};   // simulated centre of pressure
   const size_t frame_bytes = static_cast<size_t>(video.width) * video.height * 3;
   std::vector<unsigned char> frames(frame_bytes * tracked.pose_frames.size());
-  const robot_model::Params<double> p = params_of(robot);
+  const double b3 = params_of(robot).b3;
   for (size_t f = 0; f < tracked.pose_frames.size(); ++f) {
     const PoseFrame& pose = tracked.pose_frames[f];
     std::copy(pose.qpos.begin(), pose.qpos.end(), d->qpos);
@@ -169,7 +170,7 @@ void write_walk_video(const ParameterSet& robot, const Walk& walk, const Simulat
     const SimulationSample& s = sample_at(tracked, pose.t);
     std::vector<std::pair<double, const Colour*>> marks = {{s.zmp_planned, &kZmpColour}};
     if (std::isfinite(s.cop_x)) marks.emplace_back(s.cop_x, &kCopColour);
-    renderer.render(d, stick_frame(m, d, p.b3, p.R), marks, frames.data() + f * frame_bytes);
+    renderer.render(d, stick_frame(walker, k, b3, d), marks, frames.data() + f * frame_bytes);
   }
 
   const fsys::path work = fsys::temp_directory_path() / ("biped_video_" + std::to_string(getpid()));

@@ -4,12 +4,14 @@
 
 #include "biped/mujoco/controller.hpp"
 #include "biped/mujoco/replay_metrics.hpp"
+#include "biped/mujoco/walker_pose.hpp"
 #include "biped/planning/generated_models.hpp"
 #include "biped/planning/work_limits.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/paper_biped/full_ss.hpp"
 
 #include <array>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -70,46 +72,43 @@ SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, cons
   check_options(walk, options);
   if (options.true_robot) check_same_geometry(robot, *options.true_robot);
   const ParameterSet& simulated = options.true_robot ? *options.true_robot : robot;
-  const ModelHandle model = load_walker(simulated, walk.gait, options.contact);
-  mjModel* m = model.get();
+  const FloatingWalker walker(simulated, options.contact);
+  mjModel* m = walker.model();
   const DataHandle data = make_data(m);
   mjData* d = data.get();
   const FullConstants k = constants_of<FullSingleSupport>(robot);
-  const RobotGeometry geometry = geometry_of(robot);
+  const FloatingConstants floating = Floating::constants(params_of(robot));
   const TorqueModels models = torque_models(robot);
-  // the controller's own MuJoCo model: the robot it knows
-  const ModelHandle known = options.true_robot ? load_walker(robot, walk.gait, options.contact) : ModelHandle();
-  const std::unique_ptr<Controller> controller =
-      make_controller(options.controller, known ? known.get() : m, robot, walk.gait, options.split);
+  // the controller's own MuJoCo walker: the robot it knows
+  const std::optional<FloatingWalker> known =
+      options.true_robot ? std::optional<FloatingWalker>(std::in_place, robot, options.contact) : std::nullopt;
+  const std::unique_ptr<Controller> controller = make_controller(options.controller, known ? *known : walker, robot, walk.gait, options.split);
 
   // start in the plan's first state, soles flat on the floor
   const WalkSample* sample = nullptr;
   const PlanState start = plan_at(walk, 0, options.torso_fixed, &sample);
-  const WalkerFrame start_frame{start.left_stance, sample->stance_x};
-  const WalkerVector q0 = walker_pose(k, geometry, level_soles(start.q), start_frame);
-  const WalkerVector v0 = walker_velocity(k, geometry, level_soles(start.q), level_soles(start.qd), start_frame);
-  for (int j = 0; j < kWalkerJoints; ++j) d->qpos[j] = q0[static_cast<size_t>(j)], d->qvel[j] = v0[static_cast<size_t>(j)];
+  walker.set_state(d, walker_state(floating, start.q, start.qd, {start.left_stance, sample->stance_x}));
   mj_forward(m, d);
 
   const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
   const double end = walk.samples.back().t;
   const int max_steps = static_cast<int>(end / options.contact.timestep) + 10;
-  ReplayMetrics metrics(m, simulated, walk.gait, static_cast<size_t>(max_steps));
+  ReplayMetrics metrics(walker, simulated, walk.gait, static_cast<size_t>(max_steps));
   std::vector<PoseFrame> frames;
   double next_frame = 0;
   for (int n = 0; d->time < end && n < max_steps && !metrics.fell(); ++n) {
     const PlanState plan = plan_at(walk, d->time, options.torso_fixed, &sample);
     const WalkSample& s = *sample;
     // computed torque: the plan's acceleration plus PD, through the inverse dynamics at the measured state
-    const WalkerCoordinates measured = measured_coordinates(geometry, d->qpos), rate = measured_rates(geometry, d->qvel);
-    const WalkerCoordinates wanted = desired_acceleration(k, plan, measured, rate, options.gains);
-    const MotorForces tau = controller->motor_forces(
-        {plan, s.stance_x, measured, rate, wanted, {d->qpos, static_cast<size_t>(m->nq)}, {d->qvel, static_cast<size_t>(m->nv)}});
-    mju_zero(d->qfrc_applied, m->nv);
-    for (size_t a = 0; a < kWalkerActuated.size(); ++a) d->qfrc_applied[kWalkerActuated[a]] = tau(static_cast<int>(a));
+    const FloatingState measured = walker.state(d);
+    const Q wanted = desired_acceleration(k, plan, joints_of(measured.q), joints_of(measured.qd), options.gains);
+    const FloatingQ qdd = walker_acceleration(floating, measured, wanted, plan.left_stance);
+    const ActuatedForces tau =
+        controller->forces({plan, s.stance_x, measured, qdd, {d->qpos, static_cast<size_t>(m->nq)}, {d->qvel, static_cast<size_t>(m->nv)}});
+    Eigen::Map<QposVector>(d->qfrc_applied) = walker.generalized_forces(tau);
     const bool pushed = d->time >= options.push.at && d->time < options.push.at + options.push.duration;
     d->xfrc_applied[6 * static_cast<ptrdiff_t>(torso)] =
-        pushed ? options.push.force : 0;  // at the torso body's centre of mass (with the hip mass)
+        pushed ? options.push.force : 0;  // at the torso's centre of mass
     mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number > 0) {  // MuJoCo reset the unstable simulation
       metrics.record_instability(d);

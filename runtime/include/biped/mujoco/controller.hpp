@@ -1,7 +1,8 @@
 #pragma once
-// The replay's controller: every timestep, the forces of the six motors
-// (kWalkerActuated order) that give the desired acceleration of the tracking
-// law (walk_tracking.hpp) at the measured state. Two implementations:
+// The replay's controller: every timestep, the generalized forces on the
+// actuated coordinates (the emitted actuation's order: the paper's five, of the
+// physical legs) that give the desired acceleration of the tracking law
+// (walk_tracking.hpp) at the measured state. Two implementations:
 // InverseDynamicsController (floating-base inverse dynamics in MuJoCo's own
 // model) and GeneratedController (the generated full_ss model alone).
 #include <Eigen/Core>
@@ -10,26 +11,24 @@
 #include <span>
 
 #include "biped/mujoco/walk_tracking.hpp"
+#include "biped/mujoco/walker_pose.hpp"
 
 struct mjModel_;
 
 namespace biped {
 
-using MotorForces = Eigen::Matrix<double, 6, 1>;
-
 struct ControlInput {
   const PlanState& plan;
-  double stance_x;                        // world x of this step's stance sole centre
-  const WalkerCoordinates& measured;      // the paper's coordinates (and the soles' pitch) read from MuJoCo
-  const WalkerCoordinates& rate;          // their rates
-  const WalkerCoordinates& acceleration;  // desired
-  std::span<const double> qpos, qvel;     // MuJoCo's own state (kWalkerJoints each)
+  double stance_x;                     // world x of this step's stance sole centre
+  const FloatingState& measured;       // the walker's floating coordinates and rates read from MuJoCo
+  const FloatingQ& acceleration;       // desired (walker_acceleration of the tracking law's)
+  std::span<const double> qpos, qvel;  // MuJoCo's own state (Floating::qpos each)
 };
 
 class Controller {
  public:
   virtual ~Controller() = default;
-  [[nodiscard]] virtual MotorForces motor_forces(const ControlInput& in) = 0;
+  [[nodiscard]] virtual ActuatedForces forces(const ControlInput& in) = 0;
 };
 
 // How a controller splits the ground reaction between the soles in double support: by the ZMP of
@@ -47,8 +46,9 @@ enum class ControllerKind {
 
 struct ParameterSet;
 struct GaitSpec;
-// model: the MuJoCo model of the robot the controller knows (used by the inverse-dynamics controller only).
-std::unique_ptr<Controller> make_controller(ControllerKind kind, const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait,
+// walker: the MuJoCo walker of the robot the controller knows (used by the inverse-dynamics controller only).
+class FloatingWalker;
+std::unique_ptr<Controller> make_controller(ControllerKind kind, const FloatingWalker& walker, const ParameterSet& robot, const GaitSpec& gait,
                                             DoubleSupportSplit split = DoubleSupportSplit::commanded_motion);
 
 }  // namespace biped

@@ -1,5 +1,5 @@
 #pragma once
-// The replay's motor forces by floating-base inverse dynamics in MuJoCo's own
+// The replay's generalized forces by floating-base inverse dynamics in MuJoCo's own
 // model of the robot the controller knows (floating_inverse_dynamics.hpp): the
 // desired acceleration mapped onto MuJoCo's joints at the measured state, the
 // soles' wrenches split by kappa of the commanded motion or the plan's.
@@ -11,13 +11,11 @@ namespace biped {
 
 class InverseDynamicsController final : public Controller {
  public:
-  InverseDynamicsController(const mjModel_* model, const ParameterSet& robot, const GaitSpec& gait, DoubleSupportSplit split);
-  [[nodiscard]] MotorForces motor_forces(const ControlInput& in) override;
+  InverseDynamicsController(const FloatingWalker& walker, const ParameterSet& robot, const GaitSpec& gait, DoubleSupportSplit split);
+  [[nodiscard]] ActuatedForces forces(const ControlInput& in) override;
 
  private:
   FloatingInverseDynamics inverse_;
-  FullConstants k_;
-  RobotGeometry geometry_;
   TorqueModels models_;
   double step_length_;
   DoubleSupportSplit split_;

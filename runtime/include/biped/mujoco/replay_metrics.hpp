@@ -3,9 +3,11 @@
 // (from the soles' contact forces) against the planned ZMP and the support
 // polygon, the stance sole's slip, the rolling-equality violation, the fall
 // criteria (hip below 60 % of the leg, torso beyond 1 rad), and the stick
-// frames of the figure.
+// frames of the figure. Poses are read in the walker's floating coordinates
+// (FloatingWalker::state), forces and sole poses from MuJoCo's contacts and geoms.
 #include <array>
 
+#include "biped/mujoco/floating_walker.hpp"
 #include "biped/mujoco/walking_simulation.hpp"
 
 struct mjModel_;
@@ -13,13 +15,13 @@ struct mjData_;
 
 namespace biped {
 
-// MuJoCo's body positions now as a stick figure (StickFrame's points); b3: the torso's COM height, radius: R.
-StickFrame stick_frame(const mjModel_* m, const mjData_* d, double b3, double radius);
+// MuJoCo's pose now as a stick figure (StickFrame's points), through the floating view's points; b3: the torso's COM height.
+StickFrame stick_frame(const FloatingWalker& walker, const FloatingConstants& k, double b3, const mjData_* d);
 
 class ReplayMetrics {
  public:
   // timesteps: how many are expected (the samples are reserved for them)
-  ReplayMetrics(const mjModel_* model, const ParameterSet& robot, GaitSpec gait, size_t timesteps);
+  ReplayMetrics(const FloatingWalker& walker, const ParameterSet& robot, GaitSpec gait, size_t timesteps);
 
   // plan: what was followed at this time; planned_zmp: the ZMP of that motion (world x)
   void record(const mjData_* d, const PlanState& plan, const WalkSample& sample, double planned_zmp);
@@ -28,16 +30,15 @@ class ReplayMetrics {
   SimulationResult finish();
 
  private:
-  void record_cop(const mjData_* d, const PlanState& plan, const WalkSample& s, double planned_zmp);
+  void record_cop(const mjData_* d, const PlanState& plan, const WalkSample& s, double planned_zmp, double torso_pitch, double hip_height);
   void record_stance_slip(const mjData_* d, const PlanState& plan, const WalkSample& s);
-  void record_fall(const mjData_* d);
+  void record_fall(double time, double hip_height, double torso_pitch);
   void record_touchdowns(const mjData_* d);
 
-  const mjModel_* m_;
-  double R_, beta_, b3_, leg_, weight_;
+  const FloatingWalker& walker_;
+  FloatingConstants k_;
+  double b3_, leg_, weight_;
   GaitSpec gait_;
-  int floor_;
-  std::array<int, 2> foot_{};
   SimulationResult result_;
   double err2_ = 0;
   int contact_samples_ = 0, last_stance_step_ = -1, stick_every_, timesteps_ = 0;

@@ -3,10 +3,10 @@
 // coordinates is the plan's acceleration plus PD feedback on every
 // coordinate, the torso's th3 included (a computed-torque law: the feedback
 // goes through the same inverse dynamics as the feed-forward, so the
-// unactuated torso is steered through the stance leg). The swing sole's
-// pitch is driven to zero. In double support the result is projected onto
-// the closed chain (the rear sole (7) does not accelerate).
-#include "biped/mujoco/walker_pose.hpp"
+// unactuated torso is steered through the stance leg). In double support the
+// result is projected onto the closed chain (the rear sole (7) does not
+// accelerate).
+#include "biped/planning/lower_body.hpp"
 
 namespace biped {
 
@@ -23,7 +23,7 @@ struct PlanState {
   double kappa = 1;  // the plan's front (stance) sole share of the normal force: 1 in single support
 };
 
-WalkerCoordinates desired_acceleration(const FullConstants& k, const PlanState& plan, const WalkerCoordinates& measured,
-                                       const WalkerCoordinates& measured_rate, const TrackingGains& gains);
+// measured: the paper's coordinates of the physical legs, and their rates
+Q desired_acceleration(const FullConstants& k, const PlanState& plan, const Q& measured, const Q& measured_rate, const TrackingGains& gains);
 
 }  // namespace biped

@@ -1,12 +1,12 @@
 #pragma once
-// The planned walk replayed in MuJoCo with real contacts: the planar
-// floating walker of walker_mjcf.hpp on a plane, started in the plan's first
-// state. Every timestep the motors (hips, knees, the shanks' gears) get the
+// The planned walk replayed in MuJoCo with real contacts: the generated
+// floating walker (floating_walker.hpp) on its floor, started in the plan's
+// first state. Every timestep the actuated coordinates get the generalized
 // forces of the floating-base inverse dynamics (in MuJoCo's model, or from the
 // generated model) for the plan's acceleration plus PD feedback on the
 // paper's coordinates (walk_tracking.hpp), with the soles' wrenches split as
-// kappa intends. The
-// centre of pressure comes from the contact forces at every step.
+// kappa intends. The centre of pressure comes from the contact forces at
+// every step.
 #include <array>
 #include <optional>
 #include <string>
@@ -14,7 +14,7 @@
 
 #include "biped/mujoco/controller.hpp"
 #include "biped/mujoco/walk_tracking.hpp"
-#include "biped/mujoco/walker_mjcf.hpp"
+#include "biped/mujoco/floating_walker.hpp"
 #include "biped/planning/walk.hpp"
 
 namespace biped {
@@ -40,7 +40,7 @@ struct SimulationSample {
   double t, cop_x, zmp_planned, torso, torso_planned, hip_height, normal_force;  // zmp_planned: of the motion followed
 };
 
-// MuJoCo's body positions at one instant, x and z: torso tip (2 b3 along the torso), hip,
+// The robot's points at one instant, x and z: torso tip (2 b3 along the torso), hip,
 // then per leg (left, right) knee, circle centre a and sole centre.
 struct StickFrame {
   double t;
@@ -63,7 +63,7 @@ struct SimulationResult {
   double planned_zmp_margin_min = 0;            // m, the same for the ZMP of the motion followed (the ablation's: torso fixed)
   double planned_zmp_outside_at = -1;           // s, when that ZMP first leaves the polygon (-1: never)
   double foot_slip_max = 0;                     // m, drift of a stance sole during its single support
-  double rolling_violation_max = 0;             // m, |rack - R (level + beta)|
+  double rolling_violation_max = 0;             // m, the largest slip of a rolling equality (d = R theta)
   double sole_tilt_max = 0;                     // rad, the pitch of a sole the plan has on the floor (a tipping sole)
   std::vector<StickFrame> stick_frames;         // every 0.2 s
   std::vector<PoseFrame> pose_frames;           // every options.frame_period (none when 0)
