@@ -27,6 +27,7 @@ struct WalkerBench {
   biped::Walk walk = biped::plan_walk(robot, gait);
   biped::FullConstants k = biped::constants_of<biped::FullSingleSupport>(robot);
   biped::FloatingConstants floating = biped::Floating::constants(biped::params_of(robot));
+  double R = biped::params_of(robot).R;
   biped::FloatingWalker walker{robot, {}};
   biped::DataHandle data = biped::make_data(walker.model());
   std::vector<const biped::WalkSample*> single_support;
@@ -44,7 +45,7 @@ struct WalkerBench {
   }
   static biped::PlanState plan(const biped::WalkSample& s) { return {s.q, s.qd, s.qdd, false, true}; }
   // MuJoCo's state i, as the replay reads it
-  biped::FloatingState measured(size_t i) {
+  biped::WalkerState measured(size_t i) {
     mjData* d = data.get();
     Eigen::Map<biped::QposVector>(d->qpos) = qpos[i];
     Eigen::Map<biped::QposVector>(d->qvel) = qvel[i];
@@ -58,10 +59,10 @@ void walker_control_step(benchmark::State& state) {
   biped::FloatingInverseDynamics inverse(b.walker);
   size_t i = 0;
   for (auto _ : state) {
-    const biped::FloatingState measured = b.measured(i);
-    const biped::Q wanted = biped::desired_acceleration(b.k, WalkerBench::plan(*b.single_support[i]), biped::joints_of(measured.q),
-                                                        biped::joints_of(measured.qd), {});
-    const biped::FloatingQ qdd = biped::walker_acceleration(b.floating, measured, wanted, true);
+    const biped::WalkerState measured = b.measured(i);
+    const biped::Q q = biped::absolute_joints(measured.q, b.R), qd = biped::absolute_joints(measured.qd, b.R);
+    const biped::Q wanted = biped::desired_acceleration(b.k, WalkerBench::plan(*b.single_support[i]), q, qd, {});
+    const biped::WalkerQ qdd = biped::walker_acceleration(b.floating, b.R, measured, wanted, biped::level_tie(measured, true, {}), true);
     const biped::InverseDynamicsSolution sol = inverse.solve(b.span(b.qpos[i]), b.span(b.qvel[i]), qdd, {true, false, false, 0});
     const biped::QposVector qfrc = b.walker.generalized_forces(sol.tau);
     benchmark::DoNotOptimize(qfrc.data());
@@ -71,14 +72,14 @@ void walker_control_step(benchmark::State& state) {
 
 void walker_generated_control_step(benchmark::State& state) {
   WalkerBench b;
-  const biped::GeneratedController control(b.robot, b.gait);
+  const biped::GeneratedController control(b.robot, b.gait, b.walker.sole_inertia(1));
   size_t i = 0;
   for (auto _ : state) {
-    const biped::FloatingState measured = b.measured(i);
+    const biped::WalkerState measured = b.measured(i);
     const biped::PlanState plan = WalkerBench::plan(*b.single_support[i]);
-    const biped::Q q = biped::joints_of(measured.q), qd = biped::joints_of(measured.qd);
+    const biped::Q q = biped::absolute_joints(measured.q, b.R), qd = biped::absolute_joints(measured.qd, b.R);
     const biped::Q wanted = biped::desired_acceleration(b.k, plan, q, qd, {});
-    const biped::QposVector qfrc = b.walker.generalized_forces(control.torques(plan, q, qd, wanted));
+    const biped::QposVector qfrc = b.walker.generalized_forces(control.torques(plan, q, qd, wanted, biped::level_tie(measured, true, {})));
     benchmark::DoNotOptimize(qfrc.data());
     i = (i + 1) % b.single_support.size();
   }
@@ -87,9 +88,9 @@ void walker_generated_control_step(benchmark::State& state) {
 void walker_mujoco_inverse_dynamics(benchmark::State& state) {
   WalkerBench b;
   biped::FloatingInverseDynamics inverse(b.walker);
-  std::vector<biped::FloatingQ> qdd;
+  std::vector<biped::WalkerQ> qdd;
   for (size_t i = 0; i < b.single_support.size(); ++i)
-    qdd.push_back(biped::walker_acceleration(b.floating, b.measured(i), b.single_support[i]->qdd, true));
+    qdd.push_back(biped::walker_acceleration(b.floating, b.R, b.measured(i), b.single_support[i]->qdd, 0, true));
   size_t i = 0;
   for (auto _ : state) {
     const biped::InverseDynamicsSolution sol = inverse.solve(b.span(b.qpos[i]), b.span(b.qvel[i]), qdd[i], {true, false, false, 0});

@@ -46,6 +46,7 @@ struct Fixture {
   Walk walk = plan_walk(robot, gait);
   FullConstants k = constants_of<FullSingleSupport>(robot);
   FloatingConstants floating = Floating::constants(params_of(robot));
+  double R = params_of(robot).R;
   FloatingWalker walker{robot, {}};
 
   // every 37th sample over the first two steps: both phases, both stance legs
@@ -55,9 +56,9 @@ struct Fixture {
     return out;
   }
   static WalkerFrame frame(const WalkSample& s) { return {s.step % 2 == 0, s.stance_x}; }
-  [[nodiscard]] FloatingState state(const WalkSample& s) const { return walker_state(floating, s.q, s.qd, frame(s)); }
-  [[nodiscard]] FloatingQ acceleration(const WalkSample& s) const {
-    return walker_acceleration(floating, state(s), s.qdd, s.step % 2 == 0);
+  [[nodiscard]] WalkerState state(const WalkSample& s) const { return walker_state(floating, s.q, s.qd, frame(s)); }
+  [[nodiscard]] WalkerQ acceleration(const WalkSample& s, double tie = 0) const {
+    return walker_acceleration(floating, R, state(s), s.qdd, tie, s.step % 2 == 0);
   }
   [[nodiscard]] int sole_body(int side) const { return walker.model()->geom_bodyid[walker.contact_geom(side)]; }
 };
@@ -75,25 +76,33 @@ Eigen::MatrixXd equality_jacobian(const mjModel* m, const mjData* d) {
 
 }  // namespace
 
-TEST_CASE("the generated walker's map keeps MuJoCo's equalities, and state() inverts set_state()", "[mujoco][walker]") {
+TEST_CASE("the walker's map keeps MuJoCo's rolling equalities, its tie is the tendon's length, state() inverts set_state()",
+          "[mujoco][walker]") {
   const Fixture f;
   mjModel* m = f.walker.model();
   const DataHandle d = make_data(m);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
+  REQUIRE(m->ntendon == 1);
+  int tie = -1;
+  for (int e = 0; e < m->neq; ++e)
+    if (m->eq_type[e] == mjEQ_TENDON) tie = e;
+  REQUIRE(tie >= 0);
+  const double held_at = m->eq_data[mjNEQDATA * tie];  // the tendon's length where the generated model holds it
   for (int n = 0; n < 100; ++n) {
-    FloatingState s;
-    for (int i = 0; i < Floating::dof; ++i) s.q(i) = u(rng), s.qd(i) = 3 * u(rng);
+    WalkerState s;
+    for (int i = 0; i < kWalkerDof; ++i) s.q(i) = u(rng), s.qd(i) = 3 * u(rng);
     f.walker.set_state(d.get(), s);
     mj_forward(m, d.get());
     const Eigen::MatrixXd J = equality_jacobian(m, d.get());
-    REQUIRE(J.rows() == 3);  // two rolling soles, the swing sole kept parallel
+    REQUIRE(J.rows() == 2);  // the two rolling soles (the tie is a motor's)
     double position = 0;
     for (int r = 0; r < d->nefc; ++r)
       if (d->efc_type[r] == mjCNSTR_EQUALITY) position = std::max(position, std::abs(d->efc_pos[r]));
     CHECK(position < 1e-12);
     CHECK((J * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv)).cwiseAbs().maxCoeff() < 1e-12);  // the rates too
-    const FloatingState back = f.walker.state(d.get());
+    CHECK(d->ten_length[0] - held_at == Approx(s.q(kTie)).margin(1e-12));  // the swing sole's tie to the base: MuJoCo's fixed tendon
+    const WalkerState back = f.walker.state(d.get());
     CHECK((back.q - s.q).cwiseAbs().maxCoeff() < 1e-13);
     CHECK((back.qd - s.qd).cwiseAbs().maxCoeff() < 1e-13);
     CHECK(f.walker.rolling_violation(d.get()) < 1e-13);
@@ -117,33 +126,37 @@ TEST_CASE("walker_state puts the stance sole flat at its place and the swing sol
 }
 
 TEST_CASE("walker_state's rates and walker_acceleration keep the stance sole still in MuJoCo's body kinematics", "[mujoco][walker]") {
+  // with the tie accelerated too: it turns the right sole, and in right stance the base back
   const Fixture f;
   mjModel* m = f.walker.model();
   m->opt.disableflags |= mjDSBL_GRAVITY | mjDSBL_CONTACT | mjDSBL_EQUALITY;  // cacc then holds the bodies' own accelerations
   const DataHandle d = make_data(m);
   double moving_max = 0;
   for (const WalkSample* s : f.samples()) {
-    f.walker.set_state(d.get(), f.state(*s));
-    mj_forward(m, d.get());
-    Eigen::Map<QposVector>(d->qacc) = f.walker.qacc(f.acceleration(*s));
-    mj_rnePostConstraint(m, d.get());
-    const int stance = s->step % 2 == 0 ? 0 : 1;
-    std::array<mjtNum, 6> velocity{}, acceleration{};
-    mj_objectVelocity(m, d.get(), mjOBJ_GEOM, f.walker.contact_geom(stance), velocity.data(), 0);
-    mj_objectAcceleration(m, d.get(), mjOBJ_GEOM, f.walker.contact_geom(stance), acceleration.data(), 0);
-    for (int i = 0; i < 6; ++i) {
-      CHECK(std::abs(velocity[i]) < 1e-12);
-      CHECK(std::abs(acceleration[i]) < 1e-10);
+    for (const double tie : {0.0, 0.7}) {
+      f.walker.set_state(d.get(), f.state(*s));
+      mj_forward(m, d.get());
+      Eigen::Map<QposVector>(d->qacc) = f.walker.qacc(f.acceleration(*s, tie));
+      mj_rnePostConstraint(m, d.get());
+      const int stance = s->step % 2 == 0 ? 0 : 1;
+      std::array<mjtNum, 6> velocity{}, acceleration{};
+      mj_objectVelocity(m, d.get(), mjOBJ_GEOM, f.walker.contact_geom(stance), velocity.data(), 0);
+      mj_objectAcceleration(m, d.get(), mjOBJ_GEOM, f.walker.contact_geom(stance), acceleration.data(), 0);
+      for (int i = 0; i < 6; ++i) {
+        CHECK(std::abs(velocity[i]) < 1e-12);
+        CHECK(std::abs(acceleration[i]) < 1e-10);
+      }
+      // the swing sole does move, and turns as the tie says (the checks above could not pass by a frozen model)
+      mj_objectVelocity(m, d.get(), mjOBJ_GEOM, f.walker.contact_geom(1 - stance), velocity.data(), 0);
+      mj_objectAcceleration(m, d.get(), mjOBJ_GEOM, f.walker.contact_geom(1 - stance), acceleration.data(), 0);
+      CHECK(acceleration[1] == Approx(stance == 0 ? tie : -tie).margin(1e-10));  // angular, about y
+      if (s->phase == Phase::single_support) moving_max = std::max(moving_max, std::abs(velocity[3]));
     }
-    // the swing sole does move (the check above could not pass by a frozen model)
-    mj_objectVelocity(m, d.get(), mjOBJ_GEOM, f.walker.contact_geom(1 - stance), velocity.data(), 0);
-    if (s->phase == Phase::single_support) moving_max = std::max(moving_max, std::abs(velocity[3]));
   }
   CHECK(moving_max > 0.1);
 }
 
-TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dynamics up to MuJoCo's equality forces",
-          "[mujoco][walker]") {
+TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dynamics up to MuJoCo's equality forces", "[mujoco][walker]") {
   // mj_inverse (its own pipeline, constraints disabled) gives M qacc + bias; the generalized forces
   // and the soles' wrenches (mapped by mj_applyFT) must leave only what MuJoCo's equality
   // constraints can carry: a combination of the rows of its equality Jacobian.
@@ -151,11 +164,12 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
   mjModel* m = f.walker.model();
   FloatingInverseDynamics inverse(f.walker);
   const DataHandle d = make_data(m);
+  double carried = 0;
   for (const WalkSample* s : f.samples()) {
     f.walker.set_state(d.get(), f.state(*s));
     mj_forward(m, d.get());
     const Eigen::MatrixXd Jeq = equality_jacobian(m, d.get());
-    const FloatingQ a = f.acceleration(*s);
+    const WalkerQ a = f.acceleration(*s);
     const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
     const SoleContacts soles{ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa};
     const InverseDynamicsSolution sol =
@@ -175,7 +189,7 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
     const Eigen::VectorXd rest = needed - supplied;
     const Eigen::VectorXd lambda = Jeq.transpose().colPivHouseholderQr().solve(rest);
     CHECK((rest - Jeq.transpose() * lambda).cwiseAbs().maxCoeff() < 1e-9 * needed.cwiseAbs().maxCoeff());
-    CHECK(rest.cwiseAbs().maxCoeff() > 1e-3 * needed.cwiseAbs().maxCoeff());  // the equalities do carry forces
+    carried = std::max(carried, rest.cwiseAbs().maxCoeff() / needed.cwiseAbs().maxCoeff());
     if (ds) {  // the closing conditions: both centres of pressure at the sole centres, the horizontal split
       CHECK(sol.left.my == Approx(0).margin(1e-9));
       CHECK(sol.right.my == Approx(0).margin(1e-9));
@@ -188,41 +202,49 @@ TEST_CASE("the floating-base inverse dynamics balances MuJoCo's own inverse dyna
       CHECK((left_stance ? sol.left : sol.right).fz == Approx(carried).epsilon(1e-10));
     }
   }
+  CHECK(carried > 1e-3);  // the rolling equalities do carry forces
 }
 
-TEST_CASE("in single support the inverse dynamics at the plan is the generated model's torques", "[mujoco][walker]") {
+TEST_CASE("in single support the inverse dynamics at the plan is full_ss's torques, and a tie force", "[mujoco][walker]") {
   const Fixture f;
   FloatingInverseDynamics inverse(f.walker);
   const DataHandle d = make_data(f.walker.model());
   int checked = 0;
+  double level_keeping_max = 0;
   for (const WalkSample* s : f.samples()) {
     if (s->phase != Phase::single_support) continue;
     const bool left_stance = s->step % 2 == 0;
     f.walker.set_state(d.get(), f.state(*s));
-    const InverseDynamicsSolution sol = inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, f.acceleration(*s),
-                                                      {left_stance, !left_stance, false, 0});
+    const InverseDynamicsSolution sol =
+        inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, f.acceleration(*s), {left_stance, !left_stance, false, 0});
     const auto flip = [&](const Q& v) { return stance_first(v, left_stance); };  // physical <-> stance first (its own inverse)
     const Q expected = flip(fs::inverse_dynamics(f.k, flip(s->q), flip(s->qd), flip(s->qdd)));
-    CHECK((sol.tau - expected).cwiseAbs().maxCoeff() < 1e-10 * expected.cwiseAbs().maxCoeff());
+    CHECK((sol.tau.head<5>() - expected).cwiseAbs().maxCoeff() < 1e-10 * expected.cwiseAbs().maxCoeff());
+    level_keeping_max = std::max(level_keeping_max, std::abs(sol.tau(5)));
     ++checked;
   }
   CHECK(checked > 10);
+  CHECK(level_keeping_max > 0.03);  // the tie's motor works (the level-keeping torque, up to ~0.1 N m here): the checks have teeth
 }
 
 TEST_CASE("the generated control's forces equal the floating-base inverse dynamics in both phases", "[mujoco][walker]") {
   const Fixture f;
   FloatingInverseDynamics inverse(f.walker);
-  const GeneratedController generated(f.robot, f.gait);
+  const GeneratedController generated(f.robot, f.gait, f.walker.sole_inertia(1));
   const DataHandle d = make_data(f.walker.model());
   std::array<int, 2> phases = {0, 0};
   for (const WalkSample* s : f.samples()) {
     const bool ds = s->phase == Phase::double_support, left_stance = s->step % 2 == 0;
     f.walker.set_state(d.get(), f.state(*s));
     const SoleContacts soles{ds || left_stance, ds || !left_stance, !left_stance, 1 - s->kappa};
-    const ActuatedForces mujoco = inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, f.acceleration(*s), soles).tau;
     const PlanState plan{s->q, s->qd, s->qdd, ds, left_stance};
-    const ActuatedForces ours = generated.torques(plan, s->q, s->qd, s->qdd);
+    const WalkerForces mujoco = inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, f.acceleration(*s), soles).tau;
+    const WalkerForces ours = generated.torques(plan, s->q, s->qd, s->qdd);
     CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 1e-9 * mujoco.cwiseAbs().maxCoeff());
+    if (!ds && left_stance) {  // a turning swing sole: the tie's force (the legs' then differ by the sole's coupling, a few mN m)
+      const double turning = inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, f.acceleration(*s, 0.7), soles).tau(5);
+      CHECK(generated.torques(plan, s->q, s->qd, s->qdd, 0.7)(5) == Approx(turning).epsilon(1e-9));
+    }
     ++phases[ds ? 1 : 0];
   }
   CHECK(phases[0] > 10);
@@ -235,7 +257,7 @@ TEST_CASE("off the plan too, the two controllers give the same forces", "[mujoco
   // kappa, the plan's or the commanded motion's, made a 2 N m difference in a first version.)
   const Fixture f;
   FloatingInverseDynamics inverse(f.walker);
-  const GeneratedController generated(f.robot, f.gait);
+  const GeneratedController generated(f.robot, f.gait, f.walker.sole_inertia(1));
   const TorqueModels tm = torque_models(f.robot);
   const DataHandle d = make_data(f.walker.model());
   std::mt19937 rng(5);
@@ -254,15 +276,17 @@ TEST_CASE("off the plan too, the two controllers give the same forces", "[mujoco
     }
     const PlanState plan{s->q, s->qd, s->qdd, ds, left};
     const Q wanted = desired_acceleration(f.k, plan, measured, rate, {});
-    const FloatingState state = walker_state(f.floating, measured, rate, {left, s->stance_x});
+    const WalkerState state = walker_state(f.floating, measured, rate, {left, s->stance_x});
     f.walker.set_state(d.get(), state);
-    const FloatingQ qdd = walker_acceleration(f.floating, state, wanted, left);
-    const double kappa = ds ? motion_kappa(tm, stance_first(measured, left), stance_first(rate, left), stance_first(wanted, left),
-                                           f.gait.step_length)
-                            : 1.0;
-    const ActuatedForces mujoco =
-        inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, qdd, carrying_soles(ds, left, kappa)).tau;
-    const ActuatedForces ours = generated.torques(plan, measured, rate, wanted);
+    const WalkerQ qdd = walker_acceleration(f.floating, f.R, state, wanted, 0, left);
+    const double kappa =
+        ds ? motion_kappa(tm, stance_first(measured, left), stance_first(rate, left), stance_first(wanted, left), f.gait.step_length) : 1.0;
+    const InverseDynamicsSolution sol =
+        inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, qdd, carrying_soles(ds, left, kappa));
+    const WalkerForces mujoco = sol.tau;
+    const WalkerForces ours = generated.torques(plan, measured, rate, wanted);
+    INFO("ds " << ds << " left " << left << " ours " << ours.transpose() << " mujoco " << mujoco.transpose() << " R " << sol.right.fx << " "
+               << sol.right.fz << " " << sol.right.my << " L " << sol.left.fz << " " << sol.left.my << " d1R " << measured(d1R));
     CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 1e-9 * mujoco.cwiseAbs().maxCoeff());
   }
 }

@@ -11,7 +11,7 @@
 namespace biped {
 namespace {
 
-constexpr int kNv = Floating::qpos, kDof = Floating::dof, kTau = Floating::actuated;
+constexpr int kNv = Floating::qpos, kDof = kWalkerDof, kTau = Floating::actuated + kTies;
 constexpr int kUnknownsMax = kTau + 2 * 3;  // the generalized forces, two sole wrenches
 // Square in both phases (single support dof x dof, double support dof + 3 x dof + 3);
 // fixed capacity so that a timestep allocates nothing.
@@ -29,7 +29,7 @@ SoleContacts carrying_soles(bool double_support, bool left_stance, double kappa)
 
 FloatingInverseDynamics::FloatingInverseDynamics(const FloatingWalker& walker) : walker_(walker), d_(make_data(walker.model())) {}
 
-InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> qpos, std::span<const double> qvel, const FloatingQ& qdd,
+InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> qpos, std::span<const double> qvel, const WalkerQ& qdd,
                                                        const SoleContacts& soles) {
   if (qpos.size() != static_cast<size_t>(kNv) || qvel.size() != static_cast<size_t>(kNv))
     throw bipedgen::InternalError("FloatingInverseDynamics: qpos and qvel need one entry per MuJoCo dof of the walker");
@@ -39,14 +39,14 @@ InverseDynamicsSolution FloatingInverseDynamics::solve(std::span<const double> q
   MjMatrix M;
   QposVector bias;
   mass_and_bias(m, d, {M.data(), static_cast<size_t>(kNv) * kNv}, {bias.data(), kNv});
-  const Eigen::Matrix<double, kNv, kDof>& A = walker_.map();
+  const WalkerMap& A = walker_.map();
   const std::array<bool, 2> on_ground = {soles.left, soles.right};
   const bool both = soles.left && soles.right;
   const int n = kTau + 3 * (int(soles.left) + int(soles.right)), rows = kDof + (both ? 3 : 0);
   System B = System::Zero(rows, n);
   SystemVector rhs = SystemVector::Zero(rows);
   rhs.head(kDof) = A.transpose() * (M * walker_.qacc(qdd) + bias);
-  B.block(0, 0, kDof, kTau) = bipedgen::paper_biped::floating::actuation_matrix<double>();
+  B.block(0, 0, kDof, kTau) = FloatingWalker::selection();
   int column = kTau;
   std::array<int, 2> first_wrench_column = {-1, -1};
   for (int side = 0; side < 2; ++side) {

@@ -10,18 +10,18 @@ InverseDynamicsController::InverseDynamicsController(const FloatingWalker& walke
                                                      DoubleSupportSplit split)
     : inverse_(walker), models_(torque_models(robot)), step_length_(gait.step_length), split_(split) {}
 
-ActuatedForces InverseDynamicsController::forces(const ControlInput& in) {
+WalkerForces InverseDynamicsController::forces(const ControlInput& in) {
   const bool left = in.plan.left_stance;
   const bool by_motion = in.plan.double_support && split_ == DoubleSupportSplit::commanded_motion;
-  const auto local = [left](const FloatingQ& v) { return stance_first(joints_of(v), left); };
-  const double kappa = by_motion ? motion_kappa(models_, local(in.measured.q), local(in.measured.qd), local(in.acceleration), step_length_)
+  const auto local = [left](const Q& v) { return stance_first(v, left); };
+  const double kappa = by_motion ? motion_kappa(models_, local(in.joints), local(in.joint_rates), local(in.wanted), step_length_)
                        : in.plan.double_support ? in.plan.kappa
                                                 : 1.0;
   return inverse_.solve(in.qpos, in.qvel, in.acceleration, carrying_soles(in.plan.double_support, left, kappa)).tau;
 }
 
-std::unique_ptr<Controller> make_controller(ControllerKind kind, const FloatingWalker& walker, const ParameterSet& robot, const GaitSpec& gait,
-                                            DoubleSupportSplit split) {
+std::unique_ptr<Controller> make_controller(ControllerKind kind, const FloatingWalker& walker, const ParameterSet& robot,
+                                            const GaitSpec& gait, DoubleSupportSplit split) {
   switch (kind) {
     case ControllerKind::mujoco_inverse_dynamics:
       return std::make_unique<InverseDynamicsController>(walker, robot, gait, split);
@@ -30,7 +30,7 @@ std::unique_ptr<Controller> make_controller(ControllerKind kind, const FloatingW
       if (split == DoubleSupportSplit::plan)
         throw bipedgen::InputError(
             "the generated controller splits double support by the ZMP of the motion only: use --split motion, or the mujoco controller");
-      return std::make_unique<GeneratedController>(robot, gait);
+      return std::make_unique<GeneratedController>(robot, gait, walker.sole_inertia(1));
   }
   throw bipedgen::InternalError("make_controller: unknown controller kind");
 }

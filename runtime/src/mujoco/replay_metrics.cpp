@@ -11,8 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "bipedgen/common/input_error.hpp"
 #include <utility>
+#include "bipedgen/common/input_error.hpp"
 
 namespace biped {
 namespace {
@@ -55,15 +55,15 @@ int point_index(const char* name) {
   throw bipedgen::InternalError(std::string("the floating view has no point '") + name + "'");
 }
 
-double torso_pitch(const FloatingQ& q) { return q(2) + q(kBaseCoordinates + th3); }
+double torso_pitch(const FloatingQ& q) { return q(2) + q(kBaseCoordinates + th3); }  // the base's, then relative to it
 
 }  // namespace
 
 StickFrame stick_frame(const FloatingWalker& walker, const FloatingConstants& k, double b3, const mjData* d) {
   // torso tip, hip, then per leg (left, right) knee, circle centre a, sole centre
-  static const std::array<int, 7> kPoints = {point_index("hip"),   point_index("kneeL"), point_index("aL"), point_index("soleL"),
+  static const std::array<int, 7> kPoints = {point_index("hip"),   point_index("kneeL"), point_index("aL"),   point_index("soleL"),
                                              point_index("kneeR"), point_index("aR"),    point_index("soleR")};
-  const FloatingQ q = walker.state(d).q;
+  const FloatingQ q = walker.state(d).floating_q();
   const bipedgen::paper_biped::floating::Points<double> p = bipedgen::paper_biped::floating::point_positions(k, q);
   const double pitch = torso_pitch(q);
   StickFrame f{d->time, {}};
@@ -87,7 +87,7 @@ ReplayMetrics::ReplayMetrics(const FloatingWalker& walker, const ParameterSet& r
 
 void ReplayMetrics::record(const mjData* d, const PlanState& plan, const WalkSample& s, double planned_zmp) {
   static const int hip = point_index("hip");
-  const FloatingQ q = walker_.state(d).q;
+  const FloatingQ q = walker_.state(d).floating_q();
   const double pitch = torso_pitch(q), hip_height = bipedgen::paper_biped::floating::point_positions(k_, q)(1, hip);
   record_cop(d, plan, s, planned_zmp, pitch, hip_height);
   record_stance_slip(d, plan, s);

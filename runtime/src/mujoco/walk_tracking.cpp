@@ -17,6 +17,12 @@ Q on_closed_chain(const FullConstants& k, const Q& local_q, const Q& local_qd, c
 
 }  // namespace
 
+double level_tie(const WalkerState& measured, bool left_stance, const TrackingGains& gains) {
+  const double kp = gains.omega * gains.omega, kd = 2 * gains.zeta * gains.omega;
+  if (left_stance) return -kp * (measured.q(2) + measured.q(kTie)) - kd * (measured.qd(2) + measured.qd(kTie));
+  return kp * measured.q(2) + kd * measured.qd(2);  // = -(the base's level-keeping acceleration)
+}
+
 Q desired_acceleration(const FullConstants& k, const PlanState& plan, const Q& measured, const Q& rate, const TrackingGains& gains) {
   const double kp = gains.omega * gains.omega, kd = 2 * gains.zeta * gains.omega;
   const Q a = plan.qdd + kp * (plan.q - measured) + kd * (plan.qd - rate);

@@ -11,8 +11,8 @@
 #include "bipedgen/paper_biped/full_ss.hpp"
 
 #include <array>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace biped {
@@ -79,10 +79,12 @@ SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, cons
   const FullConstants k = constants_of<FullSingleSupport>(robot);
   const FloatingConstants floating = Floating::constants(params_of(robot));
   const TorqueModels models = torque_models(robot);
+  const double R = params_of(robot).R;
   // the controller's own MuJoCo walker: the robot it knows
   const std::optional<FloatingWalker> known =
       options.true_robot ? std::optional<FloatingWalker>(std::in_place, robot, options.contact) : std::nullopt;
-  const std::unique_ptr<Controller> controller = make_controller(options.controller, known ? *known : walker, robot, walk.gait, options.split);
+  const std::unique_ptr<Controller> controller =
+      make_controller(options.controller, known ? *known : walker, robot, walk.gait, options.split);
 
   // start in the plan's first state, soles flat on the floor
   const WalkSample* sample = nullptr;
@@ -100,15 +102,24 @@ SimulationResult simulate_walk(const ParameterSet& robot, const Walk& walk, cons
     const PlanState plan = plan_at(walk, d->time, options.torso_fixed, &sample);
     const WalkSample& s = *sample;
     // computed torque: the plan's acceleration plus PD, through the inverse dynamics at the measured state
-    const FloatingState measured = walker.state(d);
-    const Q wanted = desired_acceleration(k, plan, joints_of(measured.q), joints_of(measured.qd), options.gains);
-    const FloatingQ qdd = walker_acceleration(floating, measured, wanted, plan.left_stance);
-    const ActuatedForces tau =
-        controller->forces({plan, s.stance_x, measured, qdd, {d->qpos, static_cast<size_t>(m->nq)}, {d->qvel, static_cast<size_t>(m->nv)}});
+    const WalkerState measured = walker.state(d);
+    const Q joints = absolute_joints(measured.q, R), rates = absolute_joints(measured.qd, R);
+    const Q wanted = desired_acceleration(k, plan, joints, rates, options.gains);
+    // in double support the floor holds both soles flat: the tie is not driven
+    const WalkerQ qdd = walker_acceleration(
+        floating, R, measured, wanted, plan.double_support ? 0 : level_tie(measured, plan.left_stance, options.gains), plan.left_stance);
+    const WalkerForces tau = controller->forces({plan,
+                                                 s.stance_x,
+                                                 joints,
+                                                 rates,
+                                                 wanted,
+                                                 measured,
+                                                 qdd,
+                                                 {d->qpos, static_cast<size_t>(m->nq)},
+                                                 {d->qvel, static_cast<size_t>(m->nv)}});
     Eigen::Map<QposVector>(d->qfrc_applied) = walker.generalized_forces(tau);
     const bool pushed = d->time >= options.push.at && d->time < options.push.at + options.push.duration;
-    d->xfrc_applied[6 * static_cast<ptrdiff_t>(torso)] =
-        pushed ? options.push.force : 0;  // at the torso's centre of mass
+    d->xfrc_applied[6 * static_cast<ptrdiff_t>(torso)] = pushed ? options.push.force : 0;  // at the torso's centre of mass
     mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number > 0) {  // MuJoCo reset the unstable simulation
       metrics.record_instability(d);

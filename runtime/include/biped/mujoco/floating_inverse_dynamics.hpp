@@ -1,11 +1,11 @@
 #pragma once
 // Floating-base inverse dynamics of the MuJoCo walker in MuJoCo's own model:
-//   M qacc + bias = B tau + J_eq^T lambda + sum_soles J_sole^T f_sole
-// (B = FloatingWalker::generalized_forces' matrix) for the generalized forces tau on the
-// actuated coordinates and, per sole on the ground, a wrench f = (Fx, Fz, My) at the sole's
-// point, with qacc = A q'' on the equalities' tangent space (qpos = A q + b). The equality
-// forces J_eq^T lambda are what A^T annihilates: the problem is solved in the floating
-// coordinates, A^T (M A q'' + bias) = S tau + (J_sole A)^T f (S the actuation matrix).
+//   M qacc + bias = B f + J_eq^T lambda + sum_soles J_sole^T w_sole
+// (B = FloatingWalker::generalized_forces' matrix) for the generalized forces f on the
+// actuated coordinates and the ties and, per sole on the ground, a wrench w = (Fx, Fz, My) at
+// the sole's point, with qacc = W q'' on the rolling equalities' tangent space (W the walker's
+// map). The equality forces J_eq^T lambda are what W^T annihilates: the problem is solved in
+// the walker's coordinates, W^T (M W q'' + bias) = S f + (J_sole W)^T w (S the selection).
 // In single support it is square. In double support three conditions close it: each sole's
 // centre of pressure at its centre (My = 0, which leaves the vertical split to the motion:
 // kappa (19) of its ZMP, while that lies between the sole centres) and the rear sole's share
@@ -32,7 +32,7 @@ struct SoleWrench {
 };
 
 struct InverseDynamicsSolution {
-  ActuatedForces tau;     // the emitted actuation's order
+  WalkerForces tau;        // the emitted actuation's order, then the ties'
   SoleWrench left, right;  // zero for a sole off the floor
 };
 
@@ -45,8 +45,8 @@ class FloatingInverseDynamics {
  public:
   explicit FloatingInverseDynamics(const FloatingWalker& walker);
 
-  // qpos, qvel: MuJoCo's state (Floating::qpos entries each); qdd: the floating accelerations
-  [[nodiscard]] InverseDynamicsSolution solve(std::span<const double> qpos, std::span<const double> qvel, const FloatingQ& qdd,
+  // qpos, qvel: MuJoCo's state (Floating::qpos entries each); qdd: the walker's accelerations
+  [[nodiscard]] InverseDynamicsSolution solve(std::span<const double> qpos, std::span<const double> qvel, const WalkerQ& qdd,
                                               const SoleContacts& soles);
 
  private:

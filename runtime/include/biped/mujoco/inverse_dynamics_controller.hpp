@@ -12,7 +12,7 @@ namespace biped {
 class InverseDynamicsController final : public Controller {
  public:
   InverseDynamicsController(const FloatingWalker& walker, const ParameterSet& robot, const GaitSpec& gait, DoubleSupportSplit split);
-  [[nodiscard]] ActuatedForces forces(const ControlInput& in) override;
+  [[nodiscard]] WalkerForces forces(const ControlInput& in) override;
 
  private:
   FloatingInverseDynamics inverse_;

@@ -6,6 +6,7 @@
 // unactuated torso is steered through the stance leg). In double support the
 // result is projected onto the closed chain (the rear sole (7) does not
 // accelerate).
+#include "biped/mujoco/walker_pose.hpp"
 #include "biped/planning/lower_body.hpp"
 
 namespace biped {
@@ -23,7 +24,13 @@ struct PlanState {
   double kappa = 1;  // the plan's front (stance) sole share of the normal force: 1 in single support
 };
 
+// The tie's acceleration (the right sole's pitch against the base's) that turns the swing sole
+// level with the floor, with the same gains: in left stance the right sole's own pitch (base's
+// plus tie), in right stance the base's (the left sole's; the tie then turns the base back).
+double level_tie(const WalkerState& measured, bool left_stance, const TrackingGains& gains);
+
 // measured: the paper's coordinates of the physical legs, and their rates
-Q desired_acceleration(const FullConstants& k, const PlanState& plan, const Q& measured, const Q& measured_rate, const TrackingGains& gains);
+Q desired_acceleration(const FullConstants& k, const PlanState& plan, const Q& measured, const Q& measured_rate,
+                       const TrackingGains& gains);
 
 }  // namespace biped

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "biped/mujoco/controller.hpp"
-#include "biped/mujoco/walk_tracking.hpp"
 #include "biped/mujoco/floating_walker.hpp"
+#include "biped/mujoco/walk_tracking.hpp"
 #include "biped/planning/walk.hpp"
 
 namespace biped {
