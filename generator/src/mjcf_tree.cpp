@@ -320,7 +320,12 @@ class DocumentWriter {
       text(indent(depth + 1) + "<joint name=\"" + j.name + "\" type=\"" + (j.type == MjcfJoint::Type::hinge ? "hinge" : "slide") +
            "\" axis=\"" + axis + "\"/>\n");
     }
-    for (const MjcfGeom& g : b.geoms) geom(g, depth + 1);
+    // a contact's geom sits in the body of the masses at its point, if any (MuJoCo weighs a contact by its geom's body)
+    const auto at_mass = [&](const MjcfGeom& g, const MjcfMass& m) {
+      return (g.pos[0] - m.pos[0]).expand().is_zero() && (g.pos[1] - m.pos[1]).expand().is_zero();
+    };
+    for (const MjcfGeom& g : b.geoms)
+      if (std::none_of(b.masses.begin(), b.masses.end(), [&](const MjcfMass& m) { return at_mass(g, m); })) geom(g, depth + 1);
     for (const MjcfMass& m : b.masses) {
       text(indent(depth + 1) + "<body name=\"" + m.name + "\" pos=\"");
       numbers({m.pos[0], 0, m.pos[1]});
@@ -328,7 +333,16 @@ class DocumentWriter {
       number(m.mass);
       text("\" diaginertia=\"");
       numbers({m.inertia, m.inertia, m.inertia});  // only I_yy acts in the plane
-      text("\"/></body>\n");
+      text("\"/>");
+      for (const MjcfGeom& g : b.geoms)
+        if (at_mass(g, m)) {
+          MjcfGeom local = g;
+          local.pos = {ex(0), ex(0)};
+          text("\n");
+          geom(local, depth + 2);
+          text(indent(depth + 1));
+        }
+      text("</body>\n");
     }
     for (size_t c = 0; c < tree_.bodies.size(); ++c) {
       if (tree_.bodies[c].parent == static_cast<int>(i)) body(c, depth + 1);

@@ -55,7 +55,8 @@ std::array<double, Floating::contacts> give_soles_inertia(mjModel* m, const std:
     const int sole = m->geom_bodyid[g];
     const double length = 2 * m->geom_size[3 * g], x = m->geom_pos[3 * g], z = m->geom_pos[3 * g + 2] - m->geom_size[3 * g + 2];
     for (int b = 1; b < m->nbody; ++b) {
-      const bool at_point = std::abs(m->body_pos[3 * b] - x) < 1e-12 && std::abs(m->body_pos[3 * b + 2] - z) < 1e-12;
+      const double bx = b == sole ? 0 : m->body_pos[3 * b], bz = b == sole ? 0 : m->body_pos[3 * b + 2];  // in the sole's body
+      const bool at_point = std::abs(bx - x) < 1e-12 && std::abs(bz - z) < 1e-12;
       if ((b != sole && m->body_parentid[b] != sole) || m->body_jntnum[b] != 0 || !at_point) continue;
       const double plate = m->body_mass[b] * length * length / 12;
       for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] = plate;
