@@ -291,6 +291,40 @@ TEST_CASE("off the plan too, the two controllers give the same forces", "[mujoco
   }
 }
 
+TEST_CASE("a turning swing sole: the generated tie force follows MuJoCo's in both stances", "[mujoco][walker]") {
+  // The level-keeping law turns the swing sole in single support: the right one by the tie in left
+  // stance, the base (the left sole) back by it in right stance. The paper's model holds its soles
+  // level by fiat; the generated controller adds each sole's inertia against the tie. What it still
+  // leaves out is the sole's coupling to the racks, a few mN m per rad/s^2 (docs/mujoco.md): without
+  // the right stance's inertia the tie had no feedback there, and the replay diverged (560 rad/s^2).
+  const Fixture f;
+  FloatingInverseDynamics inverse(f.walker);
+  const GeneratedController generated(f.robot, f.gait, f.walker.sole_inertia(1));
+  const DataHandle d = make_data(f.walker.model());
+  std::array<int, 2> stances = {0, 0};
+  for (const WalkSample* s : f.samples()) {
+    if (s->phase == Phase::double_support) continue;
+    const bool left = s->step % 2 == 0;
+    f.walker.set_state(d.get(), f.state(*s));
+    const PlanState plan{s->q, s->qd, s->qdd, false, left};
+    const SoleContacts soles{left, !left, false, 0};
+    // the part of each controller's forces that a unit tie acceleration adds
+    const auto mujoco_at = [&](double tie) {
+      const WalkerQ qdd = walker_acceleration(f.floating, f.R, f.state(*s), s->qdd, tie, left);
+      return WalkerForces(inverse.solve({d->qpos, Floating::qpos}, {d->qvel, Floating::qpos}, qdd, soles).tau);
+    };
+    const WalkerForces mujoco = mujoco_at(1) - mujoco_at(0);
+    const WalkerForces ours = generated.torques(plan, s->q, s->qd, s->qdd, 1) - generated.torques(plan, s->q, s->qd, s->qdd, 0);
+    INFO("left stance " << left << " ours " << ours.transpose() << " mujoco " << mujoco.transpose());
+    CHECK(ours(Floating::actuated) > 0.4 * mujoco(Floating::actuated));  // the tie's own inertia: what feeds the level-keeping law back
+    CHECK(ours(Floating::actuated) < 2.5 * mujoco(Floating::actuated));
+    CHECK((ours - mujoco).cwiseAbs().maxCoeff() < 0.02);  // N m per rad/s^2
+    ++stances[left ? 0 : 1];
+  }
+  CHECK(stances[0] > 5);
+  CHECK(stances[1] > 5);
+}
+
 TEST_CASE("the generated ZMP is the centre of pressure of MuJoCo's floor wrenches for the same motion", "[mujoco][walker]") {
   // The floating-base inverse dynamics gives the soles' wrenches (Fx, Fz, My) the motion needs; their
   // centre of pressure, sum(x Fz - My) / sum(Fz), must be the generated ZMP (moment over force, the

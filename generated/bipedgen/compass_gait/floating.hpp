@@ -1461,10 +1461,11 @@ inline std::string mjcf(const Params<double>& p) {
   out += R"mjcf(" timestep="0.0005"/>
   <default><geom contype="0" conaffinity="0" rgba="0.3 0.5 0.8 1"/></default>
   <worldbody>
+    <geom name="floor" type="plane" size="100 1 0.1" conaffinity="1"/>
     <body name="base" pos="0 0 0">
       <joint name="base_x" type="slide" axis="1 0 0"/>
       <joint name="base_z" type="slide" axis="0 0 1"/>
-      <geom name="foot_st" type="sphere" size="0.01" pos="0 0 0.01"/>
+      <geom name="foot_st" type="sphere" size="0.01" contype="1" pos="0 0 0.01"/>
       <body name="leg_st_link" pos="0 0 0">
         <joint name="leg_st_link_hinge" type="hinge" axis="0 1 0"/>
         <body name="leg_st" pos="0 0 )mjcf";
@@ -1481,7 +1482,7 @@ inline std::string mjcf(const Params<double>& p) {
   out += mjcf_number((p.a + p.b));
   out += R"mjcf(">
           <joint name="leg_sw_link_hinge" type="hinge" axis="0 1 0"/>
-          <geom name="foot_sw" type="sphere" size="0.01" pos="0 0 )mjcf";
+          <geom name="foot_sw" type="sphere" size="0.01" contype="1" pos="0 0 )mjcf";
   out += mjcf_number((((-S(1)) * p.a) + ((-S(1)) * p.b) + (S(1) / S(100))));
   out += R"mjcf("/>
           <body name="leg_sw" pos="0 0 )mjcf";

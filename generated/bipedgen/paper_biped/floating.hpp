@@ -6143,10 +6143,11 @@ inline std::string mjcf(const Params<double>& p) {
       <joint name="base_x" type="slide" axis="1 0 0"/>
       <joint name="base_z" type="slide" axis="0 0 1"/>
       <joint name="base_hinge" type="hinge" axis="0 1 0"/>
-      <geom name="soleL" type="box" contype="1" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 0.01"/>
       <body name="footL" pos="0 0 0"><inertial pos="0 0 0" mass=")mjcf";
   out += mjcf_number(p.m0);
-  out += R"mjcf(" diaginertia="0 0 0"/></body>
+  out += R"mjcf(" diaginertia="0 0 0"/>
+        <geom name="soleL" type="box" contype="1" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 0.01"/>
+      </body>
       <body name="aL" pos="0 0 0">
         <joint name="aL_x" type="slide" axis="1 0 0"/>
         <body name="shankL_link" pos="0 0 )mjcf";
@@ -6235,14 +6236,13 @@ inline std::string mjcf(const Params<double>& p) {
   out += R"mjcf(">
                   <joint name="soleR_hinge" type="hinge" axis="0 1 0"/>
                   <joint name="soleR_x" type="slide" axis="1 0 0"/>
-                  <geom name="soleR" type="box" contype="1" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 )mjcf";
-  out += mjcf_number((((-S(1)) * p.R) + (S(1) / S(100))));
-  out += R"mjcf("/>
                   <body name="footR" pos="0 0 )mjcf";
   out += mjcf_number(((-S(1)) * p.R));
   out += R"mjcf("><inertial pos="0 0 0" mass=")mjcf";
   out += mjcf_number(p.m0);
-  out += R"mjcf(" diaginertia="0 0 0"/></body>
+  out += R"mjcf(" diaginertia="0 0 0"/>
+                    <geom name="soleR" type="box" contype="1" size="0.10000000000000001 0.050000000000000003 0.01" pos="0 0 0.01"/>
+                  </body>
                 </body>
               </body>
             </body>

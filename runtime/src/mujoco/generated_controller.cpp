@@ -40,6 +40,7 @@ WalkerForces GeneratedController::torques(const PlanState& plan, const Q& measur
   } else {
     push = fs::zmp_vertical_force(models_.full, tr, q, qd, qdd) + models_.foot_weight - floor_on_other.y();
     moment = front_moment;
+    turn = tie_acceleration;  // it turns the base, the left sole, back: the same inertia
   }
   f(Q::RowsAtCompileTime) = m0_ * (lift + models_.g) * rack + sole_inertia_ * turn - push * rack - moment;
   return f;
