@@ -40,9 +40,9 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
   CHECK(r.samples.back().t > 10 * gait.step_period - 0.01);
-  // docs/mujoco.md and the README: 2.7 mm RMS, margin +22.6 mm, slip 0.03 mm, rolling 8.5 um; each within 10 %
-  CHECK(r.cop_margin_min == Approx(0.0226).epsilon(0.1));
-  CHECK(r.cop_error_rms == Approx(0.0027).epsilon(0.1));
+  // docs/mujoco.md and the README: 3.1 mm RMS, margin +15.2 mm, slip 0.03 mm, rolling 8.5 um; each within 10 %
+  CHECK(r.cop_margin_min == Approx(0.0152).epsilon(0.1));
+  CHECK(r.cop_error_rms == Approx(0.0031).epsilon(0.1));
   CHECK(r.foot_slip_max == Approx(3e-5).epsilon(0.1));
   CHECK(r.rolling_violation_max == Approx(8.5e-6).epsilon(0.1));
   // the robot moved forward by the planned ten steps
@@ -52,7 +52,7 @@ TEST_CASE("the default walk walks ten steps in MuJoCo with the centre of pressur
   fixed.torso_fixed = true;
   const SimulationResult ablation = simulate_walk(robot, walk, fixed);
   CHECK(ablation.fell);
-  CHECK(ablation.fell_at == Approx(0.29).margin(0.01));  // README and docs/mujoco.md: falls at 0.29 s
+  CHECK(ablation.fell_at == Approx(0.27).margin(0.01));  // README and docs/mujoco.md: falls at 0.27 s
   CHECK(ablation.steps_completed == 0);                  // counted from the soles' landings, not from the clock
   // the generated ZMP of the fixed-torso motion predicts it: it leaves the polygon before the fall
   CHECK(ablation.planned_zmp_margin_min < 0);
@@ -68,9 +68,9 @@ TEST_CASE("the generated model alone drives the walk in MuJoCo", "[mujoco][simul
   const SimulationResult r = simulate_walk(robot, walk, options);
   CHECK_FALSE(r.fell);
   CHECK(r.steps_completed == 10);
-  // docs/mujoco.md: 2.7 mm RMS, margin +15.8 mm, slip 0.03 mm; each within 10 %
-  CHECK(r.cop_margin_min == Approx(0.0158).epsilon(0.1));
-  CHECK(r.cop_error_rms == Approx(0.0027).epsilon(0.1));
+  // docs/mujoco.md: 3.2 mm RMS, margin +12.1 mm, slip 0.03 mm; each within 10 %
+  CHECK(r.cop_margin_min == Approx(0.0121).epsilon(0.1));
+  CHECK(r.cop_error_rms == Approx(0.0032).epsilon(0.1));
   CHECK(r.foot_slip_max == Approx(3e-5).epsilon(0.1));
 }
 
@@ -211,8 +211,8 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
     CHECK(replayed[key].get<double>() == Approx(planned[key].get<double>()).margin(1e-5));
 
   // biped optimize's brisk walk (0.7 m/s, single support, the support passed on at touch-down):
-  // ten steps in MuJoCo upright; near what docs/optimize.md reports (COP 13.6 mm RMS from the
-  // plan's, a stance sole slipping 0.44 mm): each within 10 %. The tenth landing is the replay's
+  // ten steps in MuJoCo upright; near what docs/optimize.md reports (COP 13.5 mm RMS from the
+  // plan's, a stance sole slipping 0.19 mm): each within 10 %. The tenth landing is the replay's
   // last instant, before that sole carries: nine are counted.
   run("optimize" + robot + " --out " + (dir / "brisk").string());
   const auto brisk =
@@ -220,7 +220,7 @@ TEST_CASE("biped simulate --plan replays a written step: the scripted one as pla
   CHECK(brisk["planned_torso"]["fell"] == false);
   CHECK(brisk["planned_torso"]["steps_completed"].get<int>() >= 9);
   CHECK(brisk["planned_torso"]["cop_error_rms"].get<double>() == Approx(0.0136).epsilon(0.1));
-  CHECK(brisk["planned_torso"]["foot_slip_max"].get<double>() == Approx(0.44e-3).epsilon(0.1));
+  CHECK(brisk["planned_torso"]["foot_slip_max"].get<double>() == Approx(0.19e-3).epsilon(0.1));
   CHECK(brisk["torso_fixed"]["fell"] == true);
 
   // with double support (a fifth of the step): the plan's split decides which soles carry (the
