@@ -15,6 +15,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# biped passive integrates the compass gait's stance phase by CVODE (its root finding for heel strike):
+# Debian libsundials-dev (6.4). Required: without it the configure step fails.
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 # biped simulate --plan reads a gait.csv back: Debian libfccp-dev (fast-cpp-csv-parser, one header)
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h)
 if(NOT FCCP_INCLUDE_DIR)

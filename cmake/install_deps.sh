@@ -8,10 +8,12 @@ packages=(cmake g++ make pkg-config
           catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox libmujoco-dev
           coinor-libipopt-dev           # biped optimize (IPOPT, the NLP solver)
           libfccp-dev                   # biped simulate --plan (reads a gait.csv back)
+          libsundials-dev               # biped passive (CVODE, its root finding for heel strike)
           clang libclang-rt-14-dev      # make fuzz (libFuzzer)
           clang-tidy clang-format       # make lint, make format
           python3-sympy                 # make bench: the SymPy peer (bench/sympy_pipeline.py)
           python3-dev python3-pybind11 python3-numpy python3-pytest python3-yaml  # import bipedgen (python/) and its tests
+          python3-scipy                 # tests/passive_goswami.py: the passive walk by an independent route
           python3-matplotlib python3-pil   # examples/plot_walk.py and its test
           python3-distributed              # examples/design_sweep.py (dask.distributed)
           libosmesa6-dev)                  # biped simulate --video: MuJoCo offscreen, headless (the GIF by python3-pil)

@@ -27,6 +27,7 @@ add_library(biped_runtime
   src/io/gnuplot_figures.cpp
   src/io/gait_plots.cpp
   src/io/stick_figure.cpp
+  src/io/range_option.cpp
   src/mujoco/mujoco_model.cpp
   src/mujoco/walker_pose.cpp
   src/mujoco/walk_tracking.cpp
@@ -62,8 +63,18 @@ target_include_directories(biped_optimize PUBLIC include)
 target_link_libraries(biped_optimize PUBLIC biped_runtime PkgConfig::IPOPT)
 target_compile_options(biped_optimize PRIVATE -Wall -Wextra)
 
+# biped passive: the compass gait's passive walk (CVODE with root finding, Newton on the stride map).
+add_library(biped_passive
+  src/passive/passive_walk.cpp
+  src/io/passive_output.cpp
+)
+target_include_directories(biped_passive PUBLIC include)
+target_link_libraries(biped_passive PUBLIC biped_runtime compass_gait_models
+                      SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+target_compile_options(biped_passive PRIVATE -Wall -Wextra)
+
 add_executable(biped src/cli/biped_main.cpp)
-target_link_libraries(biped PRIVATE biped_runtime biped_optimize CLI11::CLI11)
+target_link_libraries(biped PRIVATE biped_runtime biped_optimize biped_passive CLI11::CLI11)
 target_compile_definitions(biped PRIVATE BIPED_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")  # the bundled robot and gait
 
 # MuJoCo as an independent engine (cross-check, replay, benchmark). Debian's

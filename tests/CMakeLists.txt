@@ -59,6 +59,29 @@ target_compile_definitions(impact_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURR
                                                 BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
 catch_discover_tests(impact_tests ${catch_discovery})
 
+# biped passive (tests/test_passive.cpp): the simplest walking model's gait, bad input, determinism.
+add_executable(passive_tests test_passive.cpp)
+target_link_libraries(passive_tests PRIVATE bipedgen_test_main nlohmann_json::nlohmann_json)
+target_compile_definitions(passive_tests PRIVATE BIPED_EXE="$<TARGET_FILE:biped>" BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(passive_tests biped)
+catch_discover_tests(passive_tests ${catch_discovery})
+
+# The same walk by an independent route (tests/passive_goswami.py): Goswami et al.'s closed-form
+# equations and impact, scipy's solve_ivp and fsolve; under Debian's interpreter, which must have scipy.
+execute_process(COMMAND /usr/bin/python3 -c "import scipy, numpy, yaml" RESULT_VARIABLE scipy_import OUTPUT_QUIET ERROR_QUIET)
+if(scipy_import EQUAL 0)
+  set(SCIPY_FOUND TRUE)
+endif()
+bipedgen_require(SCIPY_FOUND PACKAGE python3-scipy python3-numpy python3-yaml
+                 WHAT "SciPy not found for /usr/bin/python3: the passive walk's independent check (passive_goswami_crosscheck) is left out")
+if(SCIPY_FOUND)
+  add_test(NAME passive_goswami_crosscheck
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/passive_goswami.py $<TARGET_FILE:biped> ${CMAKE_CURRENT_BINARY_DIR}/passive_goswami
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/compass_gait_params.yaml:3
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/compass_gait_params_light_hip.yaml:4
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/compass_gait_params.yaml:5)
+endif()
+
 if(TARGET biped_mujoco)
   # The same impacts against MuJoCo's matrices on the generated MJCF (the compass gait's and the paper's).
   add_executable(impact_mujoco_tests test_impact_mujoco.cpp)

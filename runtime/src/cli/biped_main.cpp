@@ -5,15 +5,18 @@
 //                  (bundled robot and problem when omitted)
 //   biped simulate [--params FILE] [--gait FILE] [--plan DIR] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--split motion|plan] [--true-params FILE] [--push T,F[,D]]
+//   biped passive [--robot compass_gait] [--params FILE] --slope DEG [--guess FILE] | --slope-sweep FROM:TO:STEP [--guess FILE] --out DIR
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <numbers>
 #include <optional>
 
 #include "biped/cli/eval_command.hpp"
@@ -22,6 +25,7 @@
 #include "biped/io/optimised_gait_output.hpp"
 #include "biped/io/optimised_gait_plots.hpp"
 #include "biped/io/parameter_file.hpp"
+#include "biped/io/passive_output.hpp"
 #include "biped/io/plan_file.hpp"
 #include "biped/io/problem_file.hpp"
 #include "biped/io/sweep_output.hpp"
@@ -52,6 +56,89 @@ void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo
 #endif
 
 namespace {
+// biped passive (docs/passive.md): everything solved before anything is written.
+int passive_command(const std::string& robot, std::string params, bool params_given, bool slope_given, double slope_deg,
+                    const std::string& guess_file, const std::string& sweep, const std::string& out) {
+  namespace pw = biped::passive;
+  if (robot != pw::stance_view::Traits::robot)
+    throw bipedgen::InputError(
+        fmt::format("--robot {}: biped passive walks a robot with no motor whose floating view declares the heel-strike contact "
+                    "(impact_and_swap) and whose single_support view carries it: {}",
+                    robot, pw::stance_view::Traits::robot));
+  if (slope_given == !sweep.empty())
+    throw bipedgen::InputError("biped passive: give --slope DEG or --slope-sweep FROM:TO:STEP (one of them)");
+  if (!params_given) {
+    params = std::string(BIPED_CONFIG_DIR) + "/compass_gait.yaml";
+    std::cerr << "biped: using the bundled robot " << params << "\n";
+  }
+  const pw::Params p = pw::load_compass_parameters(params);
+  std::optional<pw::Section> guess;
+  if (!guess_file.empty()) guess = pw::load_guess(guess_file);
+  const std::vector<double> slopes = sweep.empty() ? std::vector<double>{} : pw::sweep_slopes(sweep, "--slope-sweep");
+  if (sweep.empty() && !(slope_deg >= 0 && slope_deg < 45))
+    throw bipedgen::InputError(fmt::format("--slope {}: expected a slope in [0, 45) degrees", slope_deg));
+  constexpr double kRad = std::numbers::pi / 180;
+  // one gait: from the guess, or from the default guesses in turn
+  const auto solve = [&](double deg, const std::optional<pw::Section>& start, std::string& why) -> std::optional<pw::Gait> {
+    const pw::Walker walker(p, deg * kRad);
+    if (start) return walker.solve(*start, &why);
+    for (const pw::Section& z : walker.default_guesses())
+      if (auto g = walker.solve(z, &why)) return g;
+    why = "none of the default guesses converges (the last: " + why + "); give one with --guess";
+    return std::nullopt;
+  };
+  const auto clock = std::chrono::steady_clock::now;
+  if (sweep.empty()) {
+    std::string why;
+    const auto t0 = clock();
+    const auto gait = solve(slope_deg, guess, why);
+    const double seconds = std::chrono::duration<double>(clock() - t0).count();
+    if (!gait)
+      throw bipedgen::InputError(fmt::format("biped passive: no period-one gait at slope {} deg from {}: {}", slope_deg,
+                                             guess_file.empty() ? "the default guesses" : guess_file, why));
+    std::cerr << fmt::format("biped: period-one gait at {} deg in {} Newton iterations, {:.2f} s\n", slope_deg, gait->iterations, seconds);
+    if (gait->step.liftoff_speed < 0 || gait->step.impulse_normal <= 0)
+      std::cerr << fmt::format(
+          "biped: warning: at heel strike the slope pulls (impulse {:.3g} N s along its normal) or the old stance "
+          "foot moves into it ({:.3g} m/s): not a physical gait of this model\n",
+          gait->step.impulse_normal, gait->step.liftoff_speed);
+    const auto files = pw::write_gait(*gait, out);
+    std::cout << pw::summary_json(*gait).dump(2) << "\n";
+    for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+    return 0;
+  }
+  std::vector<pw::SweepPoint> points;
+  std::string stopped;
+  std::optional<pw::Section> start = guess;
+  for (size_t i = 0; i < slopes.size(); ++i) {
+    std::string why;
+    const auto t0 = clock();
+    auto gait = solve(slopes[i], start, why);
+    const double seconds = std::chrono::duration<double>(clock() - t0).count();
+    if (!gait) {
+      stopped = fmt::format("no period-one gait at {} deg (continued from {}): {}", slopes[i],
+                            points.empty() ? "the guess" : fmt::format("{} deg", points.back().slope_deg), why);
+      break;
+    }
+    double largest = 0;
+    for (const auto& e : gait->eigenvalues) largest = std::max(largest, std::abs(e));
+    std::cerr << fmt::format("biped: [{}/{}] {} deg: max |eigenvalue| {:.4f} ({}), {} iterations, {:.2f} s\n", i + 1, slopes.size(),
+                             slopes[i], largest, gait->stable ? "stable" : "unstable", gait->iterations, seconds);
+    start = pw::Walker::reduce(gait->fixed_point);
+    points.push_back({slopes[i], std::move(*gait)});
+  }
+  if (points.empty()) throw bipedgen::InputError("biped passive --slope-sweep " + sweep + ": " + stopped);
+  if (!stopped.empty()) std::cerr << "biped: the sweep stops: " << stopped << "\n";
+  for (size_t i = 1; i < points.size(); ++i)
+    if (points[i].gait.stable != points[i - 1].gait.stable)
+      std::cerr << fmt::format("biped: stability {} between {} and {} deg\n", points[i].gait.stable ? "gained" : "lost",
+                               points[i - 1].slope_deg, points[i].slope_deg);
+  const auto files = pw::write_sweep(points, stopped, out);
+  std::cout << pw::sweep_summary_json(points, stopped).dump(2) << "\n";
+  for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+  return 0;
+}
+
 int biped_main(int argc, char** argv) {
   CLI::App app{"biped: dynamics, gait and ZMP of the rolling-foot biped, on the generated models", "biped"};
   app.require_subcommand(1);
@@ -145,6 +232,22 @@ int biped_main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1e-5, 2e-3));
 #endif
+  std::string passive_robot = "compass_gait", passive_guess, passive_sweep, passive_out;
+  double passive_slope = 0;
+  CLI::App* passive =
+      app.add_subcommand("passive", "the compass gait's passive walk down a slope: period-one gait, its stability; CSV, JSON");
+  passive->add_option("--robot", passive_robot, "the passive walker (its generated single_support and floating views)")
+      ->capture_default_str();
+  CLI::Option* passive_params =
+      passive->add_option("--params", params, "parameter file (YAML: m, mh, a, b, g; default: the bundled compass_gait.yaml)");
+  CLI::Option* passive_slope_option = passive->add_option("--slope", passive_slope, "slope (deg, downhill towards +x)");
+  passive->add_option("--guess", passive_guess,
+                      "start of Newton (YAML or JSON: the state just after heel strike by coordinate name, e.g. a summary.json)");
+  passive->add_option("--slope-sweep", passive_sweep,
+                      "FROM:TO:STEP (deg): continuation in the slope, each gait the next one's guess; DIR gets sweep.csv, "
+                      "sweep_summary.json and the figure sweep_eigenvalues");
+  passive->add_option("--out", passive_out, "output directory")->required();
+  passive->footer("Example: biped passive --slope 3 --out walk3/\n         biped passive --slope-sweep 1:6:0.5 --out sweep/");
   eval->footer("Example: biped eval --model full_ss --params runtime/config/robot.yaml --q 0,0.1,0,0,-0.1 --qd 0,0,0,0,0 --qdd 0,0,0,0,0");
   app.footer("Example: biped gait --out walk/   (biped <command> --help for each command's options)");
   return bipedgen::run_command_line(app, argc, argv, [&] {
@@ -228,6 +331,9 @@ int biped_main(int argc, char** argv) {
       std::cout << summary.dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
+    if (passive->parsed())
+      return passive_command(passive_robot, params, passive_params->count() > 0, passive_slope_option->count() > 0, passive_slope,
+                             passive_guess, passive_sweep, passive_out);
 #ifdef BIPED_HAVE_MUJOCO
     if (simulate->parsed()) {
       bundled(params, sim_params, "robot.yaml", "robot");

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
+#include "biped/io/range_option.hpp"
 #include "biped/optimize/step_objective.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
 
@@ -12,16 +14,7 @@ namespace biped {
 
 std::vector<double> sweep_speeds(const std::string& range, const char* option) {
   const auto fail = [&](const std::string& problem) { throw bipedgen::InputError(fmt::format("{} {}: {}", option, range, problem)); };
-  std::vector<double> parts;
-  size_t begin = 0;
-  for (size_t end = 0; end <= range.size(); ++end) {
-    if (end < range.size() && range[end] != ':') continue;
-    const bipedgen::NumberReading r = bipedgen::read_number(range.substr(begin, end - begin));
-    if (!r.value) fail(r.problem);
-    parts.push_back(*r.value);
-    begin = end + 1;
-  }
-  if (parts.size() != 3) fail("expected FROM:TO:STEP, e.g. 0.1:1.0:0.1 (m/s)");
+  const std::array<double, 3> parts = range_parts(range, option, "0.1:1.0:0.1 (m/s)");
   const double from = parts[0], to = parts[1], step = parts[2];
   if (!(from > 0) || !(to >= from) || !(step > 0)) fail("the speeds must be positive, TO >= FROM, and STEP > 0");
   const double count = std::floor((to - from) / step + 1e-9) + 1;  // in floating point: no overflow
