@@ -70,6 +70,23 @@ TEST_CASE("biped passive: the simplest walking model's stable gait at gamma = 0.
   std::filesystem::remove_all(out);
 }
 
+// Garcia et al. report the period-one gait losing its stability at gamma ~ 0.0151 rad (a period
+// doubling follows), as we recall it; measured here (|eigenvalue| 0.9837 at 0.0150 rad, 1.0057 at
+// 0.0151 rad, docs/passive.md): at about 0.01507 rad. The sweep 0.014, 0.015, 0.016 rad brackets it.
+TEST_CASE("biped passive --slope-sweep: the simplest walker's gait loses stability near gamma = 0.0151 (Garcia et al. 1998)", "[passive]") {
+  const auto out = test::fresh_dir("bipedgen_passive_garcia_sweep");
+  const auto r = test::run_command(passive("--params " + data("simplest_walker_params.yaml") + " --slope-sweep " + slope_deg(0.0140) + ":" +
+                                           slope_deg(0.0160) + ":" + slope_deg(0.0010) + " --out " + out.string()));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const nlohmann::json s = read_json(out / "sweep_summary.json");
+  REQUIRE(s["slopes_deg"].size() == 3);  // 0.014, 0.015, 0.016 rad
+  REQUIRE(s["stability_changes"].size() == 1);
+  CHECK(s["stability_changes"][0]["from_deg"].get<double>() == Approx(0.0150 * 180 / M_PI).epsilon(1e-9));
+  CHECK_FALSE(s["stability_changes"][0]["stable_after"].get<bool>());
+  std::filesystem::remove_all(out);
+}
+
 TEST_CASE("biped passive: a guess file (an earlier summary.json) gives the same gait, and its steps are the summary's", "[passive]") {
   const auto first = test::fresh_dir("bipedgen_passive_first"), second = test::fresh_dir("bipedgen_passive_second");
   REQUIRE(test::run_command(passive("--slope 3 --out " + first.string())).status == 0);

@@ -81,9 +81,13 @@ int passive_command(const std::string& robot, std::string params, bool params_gi
   // one gait: from the guess, or from the default guesses in turn
   const auto solve = [&](double deg, const std::optional<pw::Section>& start, std::string& why) -> std::optional<pw::Gait> {
     const pw::Walker walker(p, deg * kRad);
-    if (start) return walker.solve(*start, &why);
+    const auto in_degrees = [&](std::optional<pw::Gait> g) {
+      if (g) g->slope_deg = deg;
+      return g;
+    };
+    if (start) return in_degrees(walker.solve(*start, &why));
     for (const pw::Section& z : walker.default_guesses())
-      if (auto g = walker.solve(z, &why)) return g;
+      if (auto g = walker.solve(z, &why)) return in_degrees(std::move(g));
     why = "none of the default guesses converges (the last: " + why + "); give one with --guess";
     return std::nullopt;
   };
@@ -116,13 +120,13 @@ int passive_command(const std::string& robot, std::string params, bool params_gi
     auto gait = solve(slopes[i], start, why);
     const double seconds = std::chrono::duration<double>(clock() - t0).count();
     if (!gait) {
-      stopped = fmt::format("no period-one gait at {} deg (continued from {}): {}", slopes[i],
-                            points.empty() ? "the guess" : fmt::format("{} deg", points.back().slope_deg), why);
+      stopped = fmt::format("no period-one gait at {:g} deg (continued from {}): {}", slopes[i],
+                            points.empty() ? "the guess" : fmt::format("{:g} deg", points.back().slope_deg), why);
       break;
     }
     double largest = 0;
     for (const auto& e : gait->eigenvalues) largest = std::max(largest, std::abs(e));
-    std::cerr << fmt::format("biped: [{}/{}] {} deg: max |eigenvalue| {:.4f} ({}), {} iterations, {:.2f} s\n", i + 1, slopes.size(),
+    std::cerr << fmt::format("biped: [{}/{}] {:g} deg: max |eigenvalue| {:.4f} ({}), {} iterations, {:.2f} s\n", i + 1, slopes.size(),
                              slopes[i], largest, gait->stable ? "stable" : "unstable", gait->iterations, seconds);
     start = pw::Walker::reduce(gait->fixed_point);
     points.push_back({slopes[i], std::move(*gait)});
@@ -131,7 +135,7 @@ int passive_command(const std::string& robot, std::string params, bool params_gi
   if (!stopped.empty()) std::cerr << "biped: the sweep stops: " << stopped << "\n";
   for (size_t i = 1; i < points.size(); ++i)
     if (points[i].gait.stable != points[i - 1].gait.stable)
-      std::cerr << fmt::format("biped: stability {} between {} and {} deg\n", points[i].gait.stable ? "gained" : "lost",
+      std::cerr << fmt::format("biped: stability {} between {:g} and {:g} deg\n", points[i].gait.stable ? "gained" : "lost",
                                points[i - 1].slope_deg, points[i].slope_deg);
   const auto files = pw::write_sweep(points, stopped, out);
   std::cout << pw::sweep_summary_json(points, stopped).dump(2) << "\n";

@@ -102,7 +102,7 @@ std::string limit_cycle_script(const Gait& g, const std::filesystem::path& stage
         "plot 'step.dat' using 2:4 with lines lw 2 title '{} (stance)', '' using 3:5 with lines lw 2 title '{} (swing)', "
         "'jumps.dat' index 0 using 1:2 with linespoints dt 2 lc rgb 'black' pt 7 title 'heel strike (impact and swap)', "
         "'' index 1 using 1:2 with linespoints dt 2 lc rgb 'black' pt 7 notitle\nunset output\n",
-        std::string(format) == "png" ? "pngcairo" : "svg", format, kDeg * g.slope, g.step_period, g.step_length,
+        std::string(format) == "png" ? "pngcairo" : "svg", format, g.slope_deg, g.step_period, g.step_length,
         g.stable ? "stable" : "unstable", gnuplot_text(n[0]), gnuplot_text(n[1]));
   }
   return script;
@@ -150,7 +150,7 @@ nlohmann::ordered_json summary_json(const Gait& g) {
   nlohmann::ordered_json j;
   j["robot"] = stance_view::Traits::robot;
   j["model"] = stance_view::Traits::name;
-  j["slope_deg"] = kDeg * g.slope;
+  j["slope_deg"] = g.slope_deg;
   j["section"] = "just after heel strike (impact and leg swap); angles from the vertical, positive towards +x (downhill)";
   j["fixed_point"] = fp;
   j["step_period"] = g.step_period;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
 #include "biped/io/range_option.hpp"
@@ -118,7 +119,6 @@ std::vector<std::string> state_names() {
 Walker::Walker(const Params& p, double slope_rad, Options options)
     : p_(p), ks_(stance_view::Traits::constants(p)), kf_(impact_view::Traits::constants(p)), slope_(slope_rad), options_(options) {
   static_assert(impact_view::Traits::has_impact && impact_view::Traits::has_swap, "the floating view must have impact_and_swap");
-  static_assert(stance_view::Traits::actuated == 0 || true, "torques are zero in any case");
   if (stance_contact() < 0 || swing_contact() < 0)
     throw bipedgen::InternalError("single_support lacks the floating view's stance or swing contact");
   const auto points = stance_view::point_positions(ks_, Vec::Zero().eval());
@@ -303,6 +303,7 @@ std::optional<Gait> Walker::solve(const Section& guess, std::string* why) const 
   // the gait: its step, the Jacobian's eigenvalues at the solution
   Gait g;
   g.slope = slope_;
+  g.slope_deg = slope_ * 180 / std::numbers::pi;
   g.fixed_point = section_state(z);
   g.iterations = it;
   g.residual = F.cwiseAbs().maxCoeff();

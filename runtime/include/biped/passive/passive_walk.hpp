@@ -63,6 +63,7 @@ struct Sample {
 
 struct Gait {
   double slope = 0;                                    // rad
+  double slope_deg = 0;                                // as asked for (biped passive sets it: no round trip through radians)
   State fixed_point;                                   // just after heel strike
   double step_period = 0, step_length = 0, speed = 0;  // s, m along the slope, m/s
   std::vector<std::complex<double>> eigenvalues;       // of dP/dz, by modulus (largest first), then re, im
