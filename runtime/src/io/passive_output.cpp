@@ -46,6 +46,7 @@ class GuessReader : bipedgen::YamlReader {
 
 std::vector<bipedgen::DeclaredParameter> declared() {
   std::vector<bipedgen::DeclaredParameter> out;
+  out.reserve(bipedgen::compass_gait::kParameters);
   for (int i = 0; i < bipedgen::compass_gait::kParameters; ++i)
     out.push_back({bipedgen::compass_gait::kParameterNames[i], bipedgen::compass_gait::kParameterKinds[i]});
   return out;
@@ -187,6 +188,7 @@ std::vector<std::string> write_gait(const Gait& g, const std::string& dir) {
   const std::vector<bipedgen::FileContent> files = {{d / "summary.json", summary_json(g).dump(2) + "\n"}, {d / "gait.csv", gait_csv(g)}};
   bipedgen::write_files_atomically(files);
   std::vector<std::string> names;
+  names.reserve(files.size() + 2);
   for (const auto& f : files) names.push_back(f.path.string());
   for (std::string& f :
        render_figures(d, {"limit_cycle"}, [&](const std::filesystem::path& stage) { return limit_cycle_script(g, stage); }))
@@ -235,6 +237,7 @@ std::vector<std::string> write_sweep(const std::vector<SweepPoint>& points, cons
                                                     {d / "sweep_summary.json", sweep_summary_json(points, stopped).dump(2) + "\n"}};
   bipedgen::write_files_atomically(files);
   std::vector<std::string> names;
+  names.reserve(files.size() + 2);
   for (const auto& f : files) names.push_back(f.path.string());
   for (std::string& f :
        render_figures(d, {"sweep_eigenvalues"}, [&](const std::filesystem::path& stage) { return sweep_script(points, stage); }))

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -111,6 +112,7 @@ void check(int flag, const char* call) {
 
 std::vector<std::string> state_names() {
   std::vector<std::string> out;
+  out.reserve(kState);
   for (int i = 0; i < kDof; ++i) out.emplace_back(stance_view::Traits::coordinate_names[i]);
   for (int i = 0; i < kDof; ++i) out.push_back(std::string(stance_view::Traits::coordinate_names[i]) + "_dot");
   return out;
@@ -150,7 +152,8 @@ State Walker::section_state(const Section& z) const {
     const double h = c * pos(1, sw) + s * pos(0, sw);
     if (std::abs(h) < 1e-15 * length_scale_) break;
     const auto J = stance_view::contact_jacobians(ks_, q);
-    const double dh = c * J(2 * sw + 1, kDof - 1) + s * J(2 * sw, kDof - 1);
+    const Eigen::Index row = 2 * static_cast<Eigen::Index>(sw);
+    const double dh = c * J(row + 1, kDof - 1) + s * J(row, kDof - 1);
     if (dh == 0) break;
     last -= h / dh;
   }
@@ -175,8 +178,8 @@ std::optional<Step> Walker::step(const State& x0, std::string* why, std::vector<
   check(CVodeSetLinearSolver(cv.mem, cv.LS, cv.A), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(cv.mem, 200000), "CVodeSetMaxNumSteps");
   check(CVodeRootInit(cv.mem, 2, roots), "CVodeRootInit");
-  int directions[2] = {-1, -1};  // the foot coming down; the body going down
-  check(CVodeSetRootDirection(cv.mem, directions), "CVodeSetRootDirection");
+  std::array<int, 2> directions = {-1, -1};  // the foot coming down; the body going down
+  check(CVodeSetRootDirection(cv.mem, directions.data()), "CVodeSetRootDirection");
   const double t_max = 20 * time_scale_;
   check(CVodeSetStopTime(cv.mem, t_max), "CVodeSetStopTime");
   // the foot must be in front by more than this: where the legs pass each other at mid-stance the
@@ -204,8 +207,8 @@ std::optional<Step> Walker::step(const State& x0, std::string* why, std::vector<
     const int flag = CVode(cv.mem, tout, cv.y, &t, CV_NORMAL);
     if (flag < 0) return fail(fmt::format("CVODE failed at t = {:.4g} s ({})", t, flag));
     if (flag == CV_ROOT_RETURN) {
-      int found[2] = {0, 0};
-      check(CVodeGetRootInfo(cv.mem, found), "CVodeGetRootInfo");
+      std::array<int, 2> found = {0, 0};
+      check(CVodeGetRootInfo(cv.mem, found.data()), "CVodeGetRootInfo");
       if (found[1] != 0) return fail(fmt::format("the robot falls (its body reaches the slope at t = {:.4g} s)", t));
       const State x = state_now();
       const Vec q = x.head(kDof);
@@ -232,7 +235,8 @@ std::optional<Step> Walker::step(const State& x0, std::string* why, std::vector<
       out.impulse = impulse;
       // the new swing foot (the old stance foot) must leave the slope: its speed away from it
       const FContacts v = impact_view::contact_jacobians(kf_, q_next) * qd_next;
-      out.liftoff_speed = ph.c * v(2 * impact_view::kSwingContact + 1) + ph.s * v(2 * impact_view::kSwingContact);
+      const Eigen::Index row = 2 * static_cast<Eigen::Index>(impact_view::kSwingContact);
+      out.liftoff_speed = ph.c * v(row + 1) + ph.s * v(row);
       out.impulse_normal = ph.c * impulse(1) + ph.s * impulse(0);
       if (samples != nullptr && dt > 0) samples->push_back({t, x});
       return out;
@@ -361,6 +365,7 @@ std::vector<double> sweep_slopes(const std::string& range, const char* option) {
   const double count = std::floor((to - from) / step + 1e-9) + 1;
   if (count > 1000) fail(fmt::format("{:.3g} slopes; the limit is 1000", count));
   std::vector<double> out;
+  out.reserve(static_cast<size_t>(count));
   for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(from + i * step);
   return out;
 }
