@@ -104,12 +104,17 @@ def solve(model, z0):
     z, info, ier, msg = fsolve(lambda z: model.stride(z) - z, z0, xtol=1e-13, full_output=True)
     if ier != 1:
         raise RuntimeError("fsolve: " + msg)
-    h = 1e-4  # as biped passive's difference step: the same O(h^2) truncation, so the two agree beyond it
-    J = np.zeros((3, 3))
-    for j in range(3):
-        e = np.zeros(3)
-        e[j] = h
-        J[:, j] = (model.stride(z + e) - model.stride(z - e)) / (2 * h)
+    # central differences at h and h/2, Richardson-extrapolated (their h^2 error cancels): the
+    # eigenvalues to about 1e-7, so the comparison below judges both routes' accuracy
+    def central(h):
+        D = np.zeros((3, 3))
+        for j in range(3):
+            e = np.zeros(3)
+            e[j] = h
+            D[:, j] = (model.stride(z + e) - model.stride(z - e)) / (2 * h)
+        return D
+
+    J = (4 * central(5e-5) - central(1e-4)) / 3
     return z, np.linalg.eigvals(J)
 
 

@@ -257,13 +257,20 @@ std::optional<Section> Walker::stride(const Section& z, std::string* why) const 
 }
 
 std::optional<Eigen::Matrix<double, kSection, kSection>> Walker::stride_jacobian(const Section& z, std::string* why) const {
+  // central differences at h and h/2, combined by Richardson's extrapolation: (4 D(h/2) - D(h)) / 3
+  // cancels the h^2 term of the truncation error (left: O(h^4), and CVODE's error over h)
   Eigen::Matrix<double, kSection, kSection> J;
+  const double h = options_.difference_step;
   for (int j = 0; j < kSection; ++j) {
-    Section e = Section::Zero();
-    e(j) = options_.difference_step;
-    const auto plus = stride(z + e, why), minus = stride(z - e, why);
-    if (!plus || !minus) return std::nullopt;
-    J.col(j) = (*plus - *minus) / (2 * options_.difference_step);
+    std::array<Section, 2> central;
+    for (int k = 0; k < 2; ++k) {
+      Section e = Section::Zero();
+      e(j) = h / (1 + k);
+      const auto plus = stride(z + e, why), minus = stride(z - e, why);
+      if (!plus || !minus) return std::nullopt;
+      central[k] = (*plus - *minus) / (2 * e(j));
+    }
+    J.col(j) = (4 * central[1] - central[0]) / 3;
   }
   return J;
 }

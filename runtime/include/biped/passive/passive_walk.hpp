@@ -12,7 +12,7 @@
 // x = (q, q') of single_support; the constraint (the swing foot on the slope) fixes the last
 // coordinate (th_sw) from the others, so the stride map is taken on the reduced state
 // z = (q without its last coordinate, q'): 3-D for the compass gait. The period-one gait is
-// Newton's solution of P(z) - z = 0 with dP/dz by central differences of P.
+// Newton's solution of P(z) - z = 0 with dP/dz by central differences of P (Richardson-extrapolated).
 #include <Eigen/Core>
 #include <array>
 #include <complex>
@@ -41,7 +41,7 @@ struct Options {
   double atol = 1e-12;              // and absolute (rad, rad/s)
   double newton_tolerance = 1e-10;  // max |P(z) - z| at the solution
   int newton_iterations = 30;
-  double difference_step = 1e-4;  // the central differences of P
+  double difference_step = 1e-4;  // the central differences of P (at h and h/2, Richardson-extrapolated)
 };
 
 // One step from a section state: the state before the impact, after it (the next section state),
