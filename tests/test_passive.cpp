@@ -71,7 +71,7 @@ TEST_CASE("biped passive: the simplest walking model's stable gait at gamma = 0.
 }
 
 // Garcia et al. report the period-one gait losing its stability at gamma ~ 0.0151 rad (a period
-// doubling follows), as we recall it; measured here (|eigenvalue| 0.9837 at 0.0150 rad, 1.0057 at
+// doubling follows), as we recall it; measured here (|eigenvalue| 0.9840 at 0.0150 rad, 1.0059 at
 // 0.0151 rad, docs/passive.md): at about 0.01507 rad. The sweep 0.014, 0.015, 0.016 rad brackets it.
 TEST_CASE("biped passive --slope-sweep: the simplest walker's gait loses stability near gamma = 0.0151 (Garcia et al. 1998)", "[passive]") {
   const auto out = test::fresh_dir("bipedgen_passive_garcia_sweep");
