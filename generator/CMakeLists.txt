@@ -42,12 +42,15 @@ add_library(bipedgen_generator
   src/codegen/mjcf_emitter.cpp
   src/mjcf_tree.cpp
   src/mjcf_file.cpp
+  src/urdf_import.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
 )
 target_include_directories(bipedgen_generator PUBLIC include)
 target_link_libraries(bipedgen_generator PUBLIC bipedgen_common PkgConfig::GINAC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 # Eigen: the physics check's eigenvalues and the linear solves of its simulation
 target_link_libraries(bipedgen_generator PRIVATE Eigen3::Eigen)
+# URDF import (bipedgen import-urdf): Debian's urdfdom
+target_link_libraries(bipedgen_generator PRIVATE urdfdom::urdfdom_model)
 target_compile_definitions(bipedgen_generator PRIVATE BIPEDGEN_VERSION="${PROJECT_VERSION}")
 # -Wno-restrict: a known false positive of GCC 12 in std::string concatenation
 target_compile_options(bipedgen_generator PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

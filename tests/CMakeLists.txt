@@ -67,6 +67,15 @@ if(TARGET biped_mujoco)
                                                          BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
   catch_discover_tests(impact_mujoco_tests ${catch_discovery})
 
+  if(TARGET bipedgen_generator)
+    # bipedgen import-urdf: the imported model's dynamics against MuJoCo's on the same URDF
+    add_executable(urdf_tests test_urdf_import.cpp)
+    target_link_libraries(urdf_tests PRIVATE bipedgen_test_main bipedgen_generator biped_mujoco)
+    target_compile_definitions(urdf_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
+    add_dependencies(urdf_tests bipedgen)
+    catch_discover_tests(urdf_tests ${catch_discovery})
+  endif()
+
   add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp
                              test_double_support_mujoco.cpp)
   target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize)

@@ -1,8 +1,9 @@
 // bipedgen: the generator's command line. `verify` checks the paper's printed
 // formulas against the derivation, and the physics of any model; `emit` writes the C++
-// headers; `mjcf` a view's MJCF.
+// headers; `mjcf` a view's MJCF; `import-urdf` a planar URDF as a model file.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "bipedgen/paper_check.hpp"
 #include "bipedgen/physics_check.hpp"
 #include "bipedgen/printed_formulas.hpp"
+#include "bipedgen/urdf_import.hpp"
 #include "bipedgen/verify_report.hpp"
 
 #ifndef BIPEDGEN_DATA_DIR
@@ -119,6 +121,37 @@ int run_mjcf(const std::string& model_path, const std::string& view, const std::
   return 0;
 }
 
+// Writes MODEL.yaml and MODEL_params.yaml (both or neither), after the model file is read back.
+int run_import_urdf(const std::string& urdf_path, const std::vector<std::string>& contact_options, const std::string& root,
+                    const std::string& out) {
+  const std::filesystem::path model_path(out);
+  if (model_path.extension() != ".yaml") throw bipedgen::InputError(out, "--out", 0, "the model file's name must end in .yaml");
+  const std::filesystem::path folder = model_path.has_parent_path() ? model_path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(folder)) throw bipedgen::InputError(folder.string(), "--out", 0, "not a directory");
+  bipedgen::UrdfImportOptions options;
+  options.root = root;
+  options.name = model_path.stem().string();
+  for (const std::string& c : contact_options) options.contacts.push_back(bipedgen::parse_urdf_contact(c));
+  const std::filesystem::path params_path = folder / (options.name + "_params.yaml");
+  const bipedgen::UrdfImport imported = bipedgen::import_urdf(urdf_path, options, params_path.filename().string());
+  // read back as any model file is (a name that is no C++ identifier is refused there), before anything is written
+  const std::filesystem::path check = std::filesystem::temp_directory_path() / ("bipedgen_import_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(check);
+  const std::filesystem::path check_model = check / model_path.filename(), check_params = check / params_path.filename();
+  bipedgen::write_files_atomically({{check_model, imported.model_file}, {check_params, imported.parameter_file}});
+  try {
+    const bipedgen::RobotDescription robot = bipedgen::load_robot(check_model.string());
+    (void)bipedgen::load_parameter_values(check_params.string(), robot);
+  } catch (const bipedgen::InputError& e) {
+    std::filesystem::remove_all(check);
+    throw bipedgen::InternalError(std::string("import-urdf wrote a model file it cannot read back: ") + e.what());
+  }
+  std::filesystem::remove_all(check);
+  bipedgen::write_files_atomically({{model_path, imported.model_file}, {params_path, imported.parameter_file}});
+  std::cout << "wrote " << model_path.string() << "\nwrote " << params_path.string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 namespace {
@@ -151,7 +184,16 @@ int bipedgen_main(int argc, char** argv) {
   mjcf->add_option("--view", view, "the model (view) to write")->required();
   mjcf->add_option("--params", params, "parameter file (YAML)")->required();
   mjcf->add_option("--out", out_dir, "output directory")->required();
+  std::string urdf_path, root, model_out;
+  std::vector<std::string> contacts;
+  CLI::App* import_urdf =
+      app.add_subcommand("import-urdf", "write a planar URDF as MODEL.yaml and its values as MODEL_params.yaml (docs/urdf.md)");
+  import_urdf->add_option("urdf", urdf_path, "the URDF file")->required();
+  import_urdf->add_option("--contact", contacts, "LINK:point or LINK:flat:LENGTH, optionally @X,Y,Z in the link's frame (repeatable)");
+  import_urdf->add_option("--root", root, "the link held fixed (default: the URDF's root)");
+  import_urdf->add_option("--out", model_out, "the model file to write (MODEL.yaml)")->required();
   return bipedgen::run_command_line(app, argc, argv, [&] {
+    if (import_urdf->parsed()) return run_import_urdf(urdf_path, contacts, root, model_out);
     if (verify->parsed()) {
       request.model = model;
       request.printed_given = printed->count() > 0;
