@@ -43,6 +43,7 @@ add_library(bipedgen_generator
   src/mjcf_tree.cpp
   src/mjcf_file.cpp
   src/urdf_import.cpp
+  src/urdf_export.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
 )
 target_include_directories(bipedgen_generator PUBLIC include)

@@ -69,11 +69,18 @@ if(TARGET biped_mujoco)
 
   if(TARGET bipedgen_generator)
     # bipedgen import-urdf: the imported model's dynamics against MuJoCo's on the same URDF
-    add_executable(urdf_tests test_urdf_import.cpp)
-    target_link_libraries(urdf_tests PRIVATE bipedgen_test_main bipedgen_generator biped_mujoco)
-    target_compile_definitions(urdf_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
-    add_dependencies(urdf_tests bipedgen)
-    catch_discover_tests(urdf_tests ${catch_discovery})
+    # and bipedgen urdf: the written URDF through urdfdom's check_urdf and MuJoCo's parser
+    find_program(CHECK_URDF check_urdf)
+    bipedgen_require(CHECK_URDF PACKAGE liburdfdom-tools WHAT "check_urdf not found: the URDF tests are left out")
+    if(CHECK_URDF)
+      add_executable(urdf_tests test_urdf_import.cpp test_urdf_export.cpp)
+      target_link_libraries(urdf_tests PRIVATE bipedgen_test_main bipedgen_generator biped_mujoco nlohmann_json::nlohmann_json)
+      target_compile_definitions(urdf_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>"
+                                 BIPEDGEN_MODELS="${PROJECT_SOURCE_DIR}/generator/models" CHECK_URDF="${CHECK_URDF}"
+                                 BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml")
+      add_dependencies(urdf_tests bipedgen)
+      catch_discover_tests(urdf_tests ${catch_discovery})
+    endif()
   endif()
 
   add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp

@@ -12,10 +12,7 @@
 #include <regex>
 #include <sstream>
 
-#include "bipedgen/compiled_expressions.hpp"
-#include "bipedgen/lagrange.hpp"
-#include "bipedgen/mjcf_file.hpp"
-#include "bipedgen/model_file.hpp"
+#include "derived_dynamics.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -62,21 +59,9 @@ TEST_CASE("an imported URDF's H, c and G equal MuJoCo's on the same URDF", "[urd
   INFO(r.err);
   REQUIRE(r.status == 0);
 
-  const bipedgen::RobotDescription robot = bipedgen::load_robot((dir / "rabbit.yaml").string());
-  const std::map<std::string, double> values = bipedgen::load_parameter_values((dir / "rabbit_params.yaml").string(), robot);
-  const bipedgen::TrigRing ring = robot.ring();
-  const bipedgen::Mechanics mech = bipedgen::derive_mechanics(bipedgen::build_kinematics(robot, "fixed_torso", ring));
-  const size_t n = mech.dof();
+  const test::DerivedDynamics derived((dir / "rabbit.yaml").string(), "fixed_torso", (dir / "rabbit_params.yaml").string());
+  const size_t n = derived.dof();
   REQUIRE(n == 4);
-  std::vector<GiNaC::symbol> inputs;
-  for (const bipedgen::Parameter& p : robot.parameters) inputs.push_back(p.symbol);
-  for (const bipedgen::Coordinate& c : mech.kinematics.q) inputs.push_back(c.q);
-  for (const bipedgen::Coordinate& c : mech.kinematics.q) inputs.push_back(c.qd);
-  std::vector<GiNaC::ex> outputs;
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) outputs.push_back(ring.to_trig(mech.H(i, j)));
-  for (size_t i = 0; i < n; ++i) outputs.push_back(ring.to_trig(mech.c(i, 0) + mech.G(i, 0)));
-  const bipedgen::CompiledExpressions derived(outputs, inputs);
 
   char error[1000] = "";
   mjModel* m = mj_loadXML(mujoco_copy(dir).string().c_str(), nullptr, error, sizeof(error));
@@ -85,7 +70,7 @@ TEST_CASE("an imported URDF's H, c and G equal MuJoCo's on the same URDF", "[urd
   REQUIRE(m->nv == static_cast<int>(n));  // the torso is MuJoCo's fixed root: the legs' four joints
   mjData* d = mj_makeData(m);
   std::vector<int> dof;  // MuJoCo's dof of each of the view's coordinates, by the URDF joint's name
-  for (const bipedgen::Coordinate& c : mech.kinematics.q) {
+  for (const bipedgen::Coordinate& c : derived.coordinates()) {
     const int j = mj_name2id(m, mjOBJ_JOINT, c.name.c_str());
     REQUIRE(j >= 0);
     dof.push_back(m->jnt_dofadr[j]);
@@ -94,14 +79,10 @@ TEST_CASE("an imported URDF's H, c and G equal MuJoCo's on the same URDF", "[urd
   std::uniform_real_distribution<double> angle(-3, 3), rate(-4, 4);
   double worst_H = 0, worst_bias = 0;
   for (int sample = 0; sample < 20; ++sample) {
-    std::vector<double> in;
-    for (const bipedgen::Parameter& p : robot.parameters) in.push_back(values.at(p.name));
     std::vector<double> q(n), qd(n);
     for (size_t i = 0; i < n; ++i) q[i] = angle(rng);
     for (size_t i = 0; i < n; ++i) qd[i] = rate(rng);
-    in.insert(in.end(), q.begin(), q.end());
-    in.insert(in.end(), qd.begin(), qd.end());
-    const std::vector<double>& ours = derived(in);
+    const std::vector<double> ours = derived(q, qd);
     for (size_t i = 0; i < n; ++i) d->qpos[m->jnt_qposadr[m->dof_jntid[dof[i]]]] = q[i], d->qvel[dof[i]] = qd[i];
     mj_forward(m, d);
     std::vector<mjtNum> dense(static_cast<size_t>(m->nv * m->nv));

@@ -18,6 +18,7 @@
 #include "bipedgen/paper_check.hpp"
 #include "bipedgen/physics_check.hpp"
 #include "bipedgen/printed_formulas.hpp"
+#include "bipedgen/urdf_export.hpp"
 #include "bipedgen/urdf_import.hpp"
 #include "bipedgen/verify_report.hpp"
 
@@ -121,6 +122,22 @@ int run_mjcf(const std::string& model_path, const std::string& view, const std::
   return 0;
 }
 
+// Writes <out>/<view>.urdf and <out>/<view>.qpos.json for one parameter file, both or neither.
+int run_urdf(const std::string& model_path, const std::string& view, const std::string& params_path, const std::string& out_dir) {
+  const bipedgen::RobotDescription robot = bipedgen::load_robot(model_path);
+  if (std::none_of(robot.models.begin(), robot.models.end(), [&](const bipedgen::ModelView& v) { return v.name == view; })) {
+    throw bipedgen::InputError(model_path, "models", 0, "no model named '" + view + "'");
+  }
+  const std::map<std::string, double> values = bipedgen::load_parameter_values(params_path, robot);
+  if (!std::filesystem::is_directory(out_dir)) throw bipedgen::InputError(out_dir, "--out", 0, "not a directory");
+  const bipedgen::TrigRing ring = robot.ring();
+  const bipedgen::MjcfTree tree = bipedgen::mjcf_tree(robot, bipedgen::build_kinematics(robot, view, ring));
+  const std::filesystem::path folder(out_dir);
+  bipedgen::write_files_atomically({{folder / (view + ".urdf"), bipedgen::urdf_text(tree, robot, values)},
+                                    {folder / (view + ".qpos.json"), bipedgen::qpos_json(tree, robot, values)}});
+  return 0;
+}
+
 // Writes MODEL.yaml and MODEL_params.yaml (both or neither), after the model file is read back.
 int run_import_urdf(const std::string& urdf_path, const std::vector<std::string>& contact_options, const std::string& root,
                     const std::string& out) {
@@ -184,6 +201,12 @@ int bipedgen_main(int argc, char** argv) {
   mjcf->add_option("--view", view, "the model (view) to write")->required();
   mjcf->add_option("--params", params, "parameter file (YAML)")->required();
   mjcf->add_option("--out", out_dir, "output directory")->required();
+  CLI::App* urdf = app.add_subcommand(
+      "urdf", "write <out>/<view>.urdf (URDF) and <out>/<view>.qpos.json (qpos = A q + b) for a parameter file (docs/urdf.md)");
+  urdf->add_option("--model", model, "model file (YAML)")->capture_default_str();
+  urdf->add_option("--view", view, "the model (view) to write")->required();
+  urdf->add_option("--params", params, "parameter file (YAML)")->required();
+  urdf->add_option("--out", out_dir, "output directory")->required();
   std::string urdf_path, root, model_out;
   std::vector<std::string> contacts;
   CLI::App* import_urdf =
@@ -194,6 +217,7 @@ int bipedgen_main(int argc, char** argv) {
   import_urdf->add_option("--out", model_out, "the model file to write (MODEL.yaml)")->required();
   return bipedgen::run_command_line(app, argc, argv, [&] {
     if (import_urdf->parsed()) return run_import_urdf(urdf_path, contacts, root, model_out);
+    if (urdf->parsed()) return run_urdf(model, view, params, out_dir);
     if (verify->parsed()) {
       request.model = model;
       request.printed_given = printed->count() > 0;
