@@ -106,8 +106,11 @@ int run_emit(const std::string& model_path, const std::string& out_dir, bool pla
   return 0;
 }
 
-// Writes <out>/<view>.xml and <out>/<view>.qpos.json for one parameter file, both or neither.
-int run_mjcf(const std::string& model_path, const std::string& view, const std::string& params_path, const std::string& out_dir) {
+// The simulator's description of one view for one parameter file: <out>/<view>.xml (MJCF) or
+// <out>/<view>.urdf, and <out>/<view>.qpos.json (qpos = A q + b), both or neither.
+enum class SimulatorFormat { mjcf, urdf };
+int run_view_files(SimulatorFormat format, const std::string& model_path, const std::string& view, const std::string& params_path,
+                   const std::string& out_dir) {
   const bipedgen::RobotDescription robot = bipedgen::load_robot(model_path);
   if (std::none_of(robot.models.begin(), robot.models.end(), [&](const bipedgen::ModelView& v) { return v.name == view; })) {
     throw bipedgen::InputError(model_path, "models", 0, "no model named '" + view + "'");
@@ -117,23 +120,9 @@ int run_mjcf(const std::string& model_path, const std::string& view, const std::
   const bipedgen::TrigRing ring = robot.ring();
   const bipedgen::MjcfTree tree = bipedgen::mjcf_tree(robot, bipedgen::build_kinematics(robot, view, ring));
   const std::filesystem::path folder(out_dir);
-  bipedgen::write_files_atomically({{folder / (view + ".xml"), bipedgen::mjcf_text(tree, robot, values)},
-                                    {folder / (view + ".qpos.json"), bipedgen::qpos_json(tree, robot, values)}});
-  return 0;
-}
-
-// Writes <out>/<view>.urdf and <out>/<view>.qpos.json for one parameter file, both or neither.
-int run_urdf(const std::string& model_path, const std::string& view, const std::string& params_path, const std::string& out_dir) {
-  const bipedgen::RobotDescription robot = bipedgen::load_robot(model_path);
-  if (std::none_of(robot.models.begin(), robot.models.end(), [&](const bipedgen::ModelView& v) { return v.name == view; })) {
-    throw bipedgen::InputError(model_path, "models", 0, "no model named '" + view + "'");
-  }
-  const std::map<std::string, double> values = bipedgen::load_parameter_values(params_path, robot);
-  if (!std::filesystem::is_directory(out_dir)) throw bipedgen::InputError(out_dir, "--out", 0, "not a directory");
-  const bipedgen::TrigRing ring = robot.ring();
-  const bipedgen::MjcfTree tree = bipedgen::mjcf_tree(robot, bipedgen::build_kinematics(robot, view, ring));
-  const std::filesystem::path folder(out_dir);
-  bipedgen::write_files_atomically({{folder / (view + ".urdf"), bipedgen::urdf_text(tree, robot, values)},
+  const bool mjcf = format == SimulatorFormat::mjcf;
+  bipedgen::write_files_atomically({{folder / (view + (mjcf ? ".xml" : ".urdf")),
+                                     mjcf ? bipedgen::mjcf_text(tree, robot, values) : bipedgen::urdf_text(tree, robot, values)},
                                     {folder / (view + ".qpos.json"), bipedgen::qpos_json(tree, robot, values)}});
   return 0;
 }
@@ -217,13 +206,13 @@ int bipedgen_main(int argc, char** argv) {
   import_urdf->add_option("--out", model_out, "the model file to write (MODEL.yaml)")->required();
   return bipedgen::run_command_line(app, argc, argv, [&] {
     if (import_urdf->parsed()) return run_import_urdf(urdf_path, contacts, root, model_out);
-    if (urdf->parsed()) return run_urdf(model, view, params, out_dir);
+    if (urdf->parsed()) return run_view_files(SimulatorFormat::urdf, model, view, params, out_dir);
     if (verify->parsed()) {
       request.model = model;
       request.printed_given = printed->count() > 0;
       return run_verify(request);
     }
-    if (mjcf->parsed()) return run_mjcf(model, view, params, out_dir);
+    if (mjcf->parsed()) return run_view_files(SimulatorFormat::mjcf, model, view, params, out_dir);
     return run_emit(model, out_dir, plain, models);
   });
 }
