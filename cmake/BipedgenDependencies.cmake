@@ -18,6 +18,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # biped passive integrates the compass gait's stance phase by CVODE (its root finding for heel strike):
 # Debian libsundials-dev (6.4). Required: without it the configure step fails.
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(urdfdom REQUIRED)  # bipedgen import-urdf: Debian liburdfdom-dev (check_urdf: liburdfdom-tools)
 # biped simulate --plan reads a gait.csv back: Debian libfccp-dev (fast-cpp-csv-parser, one header)
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h)
 if(NOT FCCP_INCLUDE_DIR)

@@ -16,6 +16,7 @@ packages=(cmake g++ make pkg-config
           python3-scipy                 # tests/passive_goswami.py: the passive walk by an independent route
           python3-matplotlib python3-pil   # examples/plot_walk.py and its test
           python3-distributed              # examples/design_sweep.py (dask.distributed)
+          liburdfdom-dev liburdfdom-tools  # bipedgen import-urdf (urdfdom), and check_urdf for its tests
           libosmesa6-dev)                  # biped simulate --video: MuJoCo offscreen, headless (the GIF by python3-pil)
 missing=()
 for p in "${packages[@]}"; do
