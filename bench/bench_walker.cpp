@@ -72,7 +72,7 @@ void walker_control_step(benchmark::State& state) {
 
 void walker_generated_control_step(benchmark::State& state) {
   WalkerBench b;
-  const biped::GeneratedController control(b.robot, b.gait, b.walker.sole_inertia(1));
+  const biped::GeneratedController control(b.robot, b.gait, {b.walker.sole_inertia(0), b.walker.sole_inertia(1)});
   size_t i = 0;
   for (auto _ : state) {
     const biped::WalkerState measured = b.measured(i);

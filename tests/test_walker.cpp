@@ -230,7 +230,7 @@ TEST_CASE("in single support the inverse dynamics at the plan is full_ss's torqu
 TEST_CASE("the generated control's forces equal the floating-base inverse dynamics in both phases", "[mujoco][walker]") {
   const Fixture f;
   FloatingInverseDynamics inverse(f.walker);
-  const GeneratedController generated(f.robot, f.gait, f.walker.sole_inertia(1));
+  const GeneratedController generated(f.robot, f.gait, {f.walker.sole_inertia(0), f.walker.sole_inertia(1)});
   const DataHandle d = make_data(f.walker.model());
   std::array<int, 2> phases = {0, 0};
   for (const WalkSample* s : f.samples()) {
@@ -257,7 +257,7 @@ TEST_CASE("off the plan too, the two controllers give the same forces", "[mujoco
   // kappa, the plan's or the commanded motion's, made a 2 N m difference in a first version.)
   const Fixture f;
   FloatingInverseDynamics inverse(f.walker);
-  const GeneratedController generated(f.robot, f.gait, f.walker.sole_inertia(1));
+  const GeneratedController generated(f.robot, f.gait, {f.walker.sole_inertia(0), f.walker.sole_inertia(1)});
   const TorqueModels tm = torque_models(f.robot);
   const DataHandle d = make_data(f.walker.model());
   std::mt19937 rng(5);
@@ -299,7 +299,7 @@ TEST_CASE("a turning swing sole: the generated tie force follows MuJoCo's in bot
   // the right stance's inertia the tie had no feedback there, and the replay diverged (560 rad/s^2).
   const Fixture f;
   FloatingInverseDynamics inverse(f.walker);
-  const GeneratedController generated(f.robot, f.gait, f.walker.sole_inertia(1));
+  const GeneratedController generated(f.robot, f.gait, {f.walker.sole_inertia(0), f.walker.sole_inertia(1)});
   const DataHandle d = make_data(f.walker.model());
   std::array<int, 2> stances = {0, 0};
   for (const WalkSample* s : f.samples()) {

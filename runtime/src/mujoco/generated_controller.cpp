@@ -7,7 +7,7 @@ namespace biped {
 static_assert(bipedgen::paper_biped::floating::kActuatedCoordinates[0] == kBaseCoordinates && Floating::actuated == Q::RowsAtCompileTime,
               "the walker's actuated coordinates are the paper's five, in order");
 
-GeneratedController::GeneratedController(const ParameterSet& robot, const GaitSpec& gait, double sole_inertia)
+GeneratedController::GeneratedController(const ParameterSet& robot, const GaitSpec& gait, std::array<double, 2> sole_inertia)
     : models_(torque_models(robot)), step_length_(gait.step_length), m0_(params_of(robot).m0), sole_inertia_(sole_inertia) {}
 
 WalkerForces GeneratedController::torques(const PlanState& plan, const Q& measured, const Q& rate, const Q& acceleration,
@@ -31,18 +31,18 @@ WalkerForces GeneratedController::torques(const PlanState& plan, const Q& measur
   const double front_moment = rear_alone ? 0 : moments, rear_moment = rear_alone ? moments : 0;
   // the right sole: the model's R (swing or rear) in left stance, its stance sole in right stance
   const double rack = measured(d1R);
-  double lift = 0, push = 0, moment = 0, turn = 0;
+  double lift = 0, push = 0, moment = 0;
   if (left) {
     lift = com_acc(1, fs::kBodies - 1) + rack * tie_acceleration;  // footR, and what the tie adds
     push = floor_on_other.y();
     moment = rear_moment;
-    turn = tie_acceleration;
   } else {
     push = fs::zmp_vertical_force(models_.full, tr, q, qd, qdd) + models_.foot_weight - floor_on_other.y();
     moment = front_moment;
-    turn = tie_acceleration;  // it turns the base, the left sole, back: the same inertia
   }
-  f(Q::RowsAtCompileTime) = m0_ * (lift + models_.g) * rack + sole_inertia_ * turn - push * rack - moment;
+  // the tie turns the swing sole: the right one in left stance, the base (the left sole) back in right stance
+  const double turning = sole_inertia_[left ? 1 : 0];
+  f(Q::RowsAtCompileTime) = m0_ * (lift + models_.g) * rack + turning * tie_acceleration - push * rack - moment;
   return f;
 }
 

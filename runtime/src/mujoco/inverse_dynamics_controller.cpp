@@ -30,7 +30,7 @@ std::unique_ptr<Controller> make_controller(ControllerKind kind, const FloatingW
       if (split == DoubleSupportSplit::plan)
         throw bipedgen::InputError(
             "the generated controller splits double support by the ZMP of the motion only: use --split motion, or the mujoco controller");
-      return std::make_unique<GeneratedController>(robot, gait, walker.sole_inertia(1));
+      return std::make_unique<GeneratedController>(robot, gait, std::array<double, 2>{walker.sole_inertia(0), walker.sole_inertia(1)});
   }
   throw bipedgen::InternalError("make_controller: unknown controller kind");
 }

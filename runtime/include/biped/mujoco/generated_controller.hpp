@@ -11,6 +11,8 @@
 // with y'' and a the right sole's vertical and angular accelerations, I its
 // inertia in the walker, (Fz, My) the floor's push and moment on it. It equals
 // the floating-base inverse dynamics in MuJoCo's model (a test).
+#include <array>
+
 #include "biped/mujoco/controller.hpp"
 #include "biped/planning/joint_torques.hpp"
 
@@ -18,8 +20,8 @@ namespace biped {
 
 class GeneratedController final : public Controller {
  public:
-  // sole_inertia: the right sole's in the walker (FloatingWalker::sole_inertia)
-  GeneratedController(const ParameterSet& robot, const GaitSpec& gait, double sole_inertia);
+  // sole_inertia: the left and the right sole's in the walker (FloatingWalker::sole_inertia)
+  GeneratedController(const ParameterSet& robot, const GaitSpec& gait, std::array<double, 2> sole_inertia);
   // the paper's coordinates of the physical legs: measured, their rates, the desired accelerations;
   // tie_acceleration: the desired one of the walker's tie
   [[nodiscard]] WalkerForces torques(const PlanState& plan, const Q& measured, const Q& rate, const Q& acceleration,
@@ -30,7 +32,8 @@ class GeneratedController final : public Controller {
 
  private:
   TorqueModels models_;
-  double step_length_, m0_, sole_inertia_;
+  double step_length_, m0_;
+  std::array<double, 2> sole_inertia_;
 };
 
 }  // namespace biped
