@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -132,6 +133,18 @@ std::string sweep_script(const std::vector<SweepPoint>& points, const std::files
   return script;
 }
 
+// The files (all or none), then one figure; the paths written, in that order.
+std::vector<std::string> write_with_figure(const std::filesystem::path& d, const std::vector<bipedgen::FileContent>& files,
+                                           const std::string& figure,
+                                           const std::function<std::string(const std::filesystem::path& stage)>& script) {
+  bipedgen::write_files_atomically(files);
+  std::vector<std::string> names;
+  names.reserve(files.size() + 2);
+  for (const auto& f : files) names.push_back(f.path.string());
+  for (std::string& f : render_figures(d, {figure}, script)) names.push_back(std::move(f));
+  return names;
+}
+
 }  // namespace
 
 Section load_guess(const std::string& path) {
@@ -185,15 +198,8 @@ std::string gait_csv(const Gait& g) {
 std::vector<std::string> write_gait(const Gait& g, const std::string& dir) {
   const std::filesystem::path d(dir);
   std::filesystem::create_directories(d);
-  const std::vector<bipedgen::FileContent> files = {{d / "summary.json", summary_json(g).dump(2) + "\n"}, {d / "gait.csv", gait_csv(g)}};
-  bipedgen::write_files_atomically(files);
-  std::vector<std::string> names;
-  names.reserve(files.size() + 2);
-  for (const auto& f : files) names.push_back(f.path.string());
-  for (std::string& f :
-       render_figures(d, {"limit_cycle"}, [&](const std::filesystem::path& stage) { return limit_cycle_script(g, stage); }))
-    names.push_back(std::move(f));
-  return names;
+  return write_with_figure(d, {{d / "summary.json", summary_json(g).dump(2) + "\n"}, {d / "gait.csv", gait_csv(g)}}, "limit_cycle",
+                           [&](const std::filesystem::path& stage) { return limit_cycle_script(g, stage); });
 }
 
 std::string sweep_csv(const std::vector<SweepPoint>& points) {
@@ -233,16 +239,9 @@ nlohmann::ordered_json sweep_summary_json(const std::vector<SweepPoint>& points,
 std::vector<std::string> write_sweep(const std::vector<SweepPoint>& points, const std::string& stopped, const std::string& dir) {
   const std::filesystem::path d(dir);
   std::filesystem::create_directories(d);
-  const std::vector<bipedgen::FileContent> files = {{d / "sweep.csv", sweep_csv(points)},
-                                                    {d / "sweep_summary.json", sweep_summary_json(points, stopped).dump(2) + "\n"}};
-  bipedgen::write_files_atomically(files);
-  std::vector<std::string> names;
-  names.reserve(files.size() + 2);
-  for (const auto& f : files) names.push_back(f.path.string());
-  for (std::string& f :
-       render_figures(d, {"sweep_eigenvalues"}, [&](const std::filesystem::path& stage) { return sweep_script(points, stage); }))
-    names.push_back(std::move(f));
-  return names;
+  return write_with_figure(
+      d, {{d / "sweep.csv", sweep_csv(points)}, {d / "sweep_summary.json", sweep_summary_json(points, stopped).dump(2) + "\n"}},
+      "sweep_eigenvalues", [&](const std::filesystem::path& stage) { return sweep_script(points, stage); });
 }
 
 }  // namespace biped::passive
