@@ -63,8 +63,6 @@ class Importer {
     points_ << "  " << point_of_[root->name] << ": {at: [0, 0]}   # the root link " << root->name << "'s frame, held fixed\n";
     walk(*root);
     for (const UrdfContact& c : options_.contacts) add_contact(c);
-    if (coordinate_names_.empty())
-      throw InputError(path_, "robot", 0, "no revolute or continuous joint below the root link '" + root_ + "'");
     if (view_bodies_.empty()) throw InputError(path_, "robot", 0, "no link with mass moves below the root link '" + root_ + "'");
     parameters_.push_back({"g", "acceleration", "gravity (the URDF has none; MuJoCo's default)", 9.81});
     return {model_text(parameter_file_name), parameter_text(), parameter_file_name};
