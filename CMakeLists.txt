@@ -27,8 +27,11 @@ set(BIPEDGEN_MODELS stance_torso swing full_ss floating)
 # The bundled passive walker (Goswami, Thuilot and Espiau 1998): its headers beside the paper's.
 set(BIPEDGEN_COMPASS_GAIT_FILE ${CMAKE_CURRENT_SOURCE_DIR}/generator/models/compass_gait.yaml)
 set(BIPEDGEN_COMPASS_GAIT_MODELS single_support floating)
+# RABBIT, the five-link point-foot biped (Chevallereau et al. 2003): the second walking robot.
+set(BIPEDGEN_RABBIT_FILE ${CMAKE_CURRENT_SOURCE_DIR}/generator/models/rabbit.yaml)
+set(BIPEDGEN_RABBIT_MODELS single_support floating)
 # Every bundled model file: generated/ holds what the generator writes from each (the freshness test).
-set(BIPEDGEN_BUNDLED_MODEL_FILES ${BIPEDGEN_MODEL_FILE} ${BIPEDGEN_COMPASS_GAIT_FILE})
+set(BIPEDGEN_BUNDLED_MODEL_FILES ${BIPEDGEN_MODEL_FILE} ${BIPEDGEN_COMPASS_GAIT_FILE} ${BIPEDGEN_RABBIT_FILE})
 
 add_subdirectory(common)
 if(GINAC_FOUND)
@@ -44,16 +47,20 @@ if(TARGET bipedgen::bipedgen)
   add_library(bipedgen_plain_models ALIAS bipedgen_built_models)
   bipedgen_generate(TARGET compass_gait_built_models MODEL ${BIPEDGEN_COMPASS_GAIT_FILE} MODELS ${BIPEDGEN_COMPASS_GAIT_MODELS}
                     OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  bipedgen_generate(TARGET rabbit_built_models MODEL ${BIPEDGEN_RABBIT_FILE} MODELS ${BIPEDGEN_RABBIT_MODELS}
+                    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 endif()
 if(BIPEDGEN_REGENERATE AND TARGET bipedgen::bipedgen)
   add_library(bipedgen_models ALIAS bipedgen_built_models)
   add_library(compass_gait_models ALIAS compass_gait_built_models)
+  add_library(rabbit_models ALIAS rabbit_built_models)
 else()
   message(STATUS "bipedgen: using the committed headers in generated/")
   add_library(bipedgen_models INTERFACE)
   target_include_directories(bipedgen_models INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/generated)
   target_link_libraries(bipedgen_models INTERFACE Eigen3::Eigen)
   add_library(compass_gait_models ALIAS bipedgen_models)
+  add_library(rabbit_models ALIAS bipedgen_models)
 endif()
 
 # Debian's interpreter (its python3-* packages), never the python3 first on PATH: the Python module
@@ -64,7 +71,7 @@ add_subdirectory(runtime)
 # What `make lint` builds before clang-tidy parses the sources: the generated headers.
 add_custom_target(bipedgen_lint_prerequisites)
 if(TARGET bipedgen_built_models_headers)
-  add_dependencies(bipedgen_lint_prerequisites bipedgen_built_models_headers compass_gait_built_models_headers)
+  add_dependencies(bipedgen_lint_prerequisites bipedgen_built_models_headers compass_gait_built_models_headers rabbit_built_models_headers)
 endif()
 
 enable_testing()

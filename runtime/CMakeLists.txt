@@ -62,6 +62,17 @@ target_include_directories(biped_optimize PUBLIC include)
 target_link_libraries(biped_optimize PUBLIC biped_runtime PkgConfig::IPOPT)
 target_compile_options(biped_optimize PRIVATE -Wall -Wextra)
 
+# The generic core's walker: one periodic step of any declared point-foot robot (biped optimize --robot NAME).
+add_library(biped_walker
+  src/walker/walk_problem.cpp
+  src/walker/walk_optimizer.cpp
+  src/walker/walk_output.cpp
+  src/walker/bundled_walkers.cpp
+)
+target_include_directories(biped_walker PUBLIC include)
+target_link_libraries(biped_walker PUBLIC biped_optimize rabbit_models)
+target_compile_options(biped_walker PRIVATE -Wall -Wextra)
+
 # biped passive: the compass gait's passive walk (CVODE with root finding, Newton on the stride map).
 add_library(biped_passive
   src/passive/passive_walk.cpp
@@ -73,7 +84,7 @@ target_link_libraries(biped_passive PUBLIC biped_runtime compass_gait_models
 target_compile_options(biped_passive PRIVATE -Wall -Wextra)
 
 add_executable(biped src/cli/biped_main.cpp)
-target_link_libraries(biped PRIVATE biped_runtime biped_optimize biped_passive CLI11::CLI11)
+target_link_libraries(biped PRIVATE biped_runtime biped_optimize biped_walker biped_passive CLI11::CLI11)
 target_compile_definitions(biped PRIVATE BIPED_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")  # the bundled robot and gait
 
 # MuJoCo as an independent engine (cross-check, replay, benchmark). Debian's
@@ -101,6 +112,12 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
   target_compile_options(biped_mujoco PRIVATE -Wall -Wextra)
   target_link_libraries(biped PRIVATE biped_mujoco)
   target_compile_definitions(biped PRIVATE BIPED_HAVE_MUJOCO)
+  # The generic walker's replay (biped optimize --robot NAME --replay N): virtual constraints on the generated MJCF.
+  add_library(biped_walker_mujoco src/walker/bundled_replays.cpp src/walker/walker_replay_output.cpp)
+  target_include_directories(biped_walker_mujoco PUBLIC include)
+  target_link_libraries(biped_walker_mujoco PUBLIC biped_walker biped_mujoco)
+  target_compile_options(biped_walker_mujoco PRIVATE -Wall -Wextra)
+  target_link_libraries(biped PRIVATE biped_walker_mujoco)
   # The animation (biped simulate --video): MuJoCo's renderer offscreen through OSMesa (headless), the GIF
   # by Pillow under Debian's interpreter (runtime/scripts/frames_to_gif.py).
   find_library(OSMESA_LIBRARY OSMesa)

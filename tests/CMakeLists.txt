@@ -52,6 +52,14 @@ target_compile_definitions(runtime_tests PRIVATE
 add_dependencies(runtime_tests biped)
 catch_discover_tests(runtime_tests ${catch_discovery})
 
+# The generic core's walker on RABBIT (tests/test_rabbit_walk.cpp): the NLP's derivatives, and
+# biped optimize --robot rabbit checked by hand-written mechanics.
+add_executable(walker_tests test_rabbit_walk.cpp)
+target_link_libraries(walker_tests PRIVATE bipedgen_test_main biped_walker)
+target_compile_definitions(walker_tests PRIVATE BIPED_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config" BIPED_EXE="$<TARGET_FILE:biped>")
+add_dependencies(walker_tests biped)
+catch_discover_tests(walker_tests ${catch_discovery})
+
 # The impact map of the floating views (tests/test_impact_map.cpp): the compass gait by hand, the paper's swap.
 add_executable(impact_tests test_impact_map.cpp)
 target_link_libraries(impact_tests PRIVATE bipedgen_test_main compass_gait_models bipedgen_models yaml-cpp)
@@ -107,7 +115,7 @@ if(TARGET biped_mujoco)
   endif()
 
   add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp
-                             test_double_support_mujoco.cpp)
+                             test_double_support_mujoco.cpp test_rabbit_replay.cpp)
   target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize)
   target_compile_definitions(mujoco_tests PRIVATE
     BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
@@ -122,9 +130,10 @@ if(TARGET biped_mujoco)
   if(TARGET bipedgen::bipedgen)
     bipedgen_generate(TARGET wheel_pogo_models MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/models/wheel_pogo.yaml MODELS whole upper
                       OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/wheel_pogo)
-    add_executable(mjcf_tests test_generated_mjcf.cpp)
-    target_link_libraries(mjcf_tests PRIVATE bipedgen_test_main biped_mujoco wheel_pogo_models nlohmann_json::nlohmann_json)
-    target_compile_definitions(mjcf_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>")
+    add_executable(mjcf_tests test_generated_mjcf.cpp test_rabbit_mujoco.cpp)
+    target_link_libraries(mjcf_tests PRIVATE bipedgen_test_main biped_mujoco wheel_pogo_models rabbit_models nlohmann_json::nlohmann_json)
+    target_compile_definitions(mjcf_tests PRIVATE BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" BIPEDGEN_EXE="$<TARGET_FILE:bipedgen>"
+                                              BIPED_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config")
     add_dependencies(mjcf_tests bipedgen)
     catch_discover_tests(mjcf_tests ${catch_discovery})
   endif()

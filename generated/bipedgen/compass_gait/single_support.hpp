@@ -61,6 +61,9 @@ template <class S> using ContactJacobian = Eigen::Matrix<S, 2 * kContacts, kDof>
 /// The leg swap at touch-down: the next step starts at q_next(i) = kSwapSign[i] * q(kSwapSource[i]) + swap_offsets(p)(i).
 inline constexpr std::array<int, kDof> kSwapSource = {1, 0};
 inline constexpr std::array<int, kDof> kSwapSign = {1, 1};
+/// The legs' contacts, as indices into kContactNames.
+inline constexpr int kStanceContact = 0;
+inline constexpr int kSwingContact = 1;
 
 /// Parameter-only subexpressions of every function below, computed once per geometry.
 template <class S>
@@ -1184,6 +1187,40 @@ struct Traits {
   template <class S> using Constants = single_support::Constants<S>;
   /// The constants of every function of this model, for one set of parameters.
   template <class S> static Constants<S> constants(const Params<S>& p) { return single_support::constants(p); }
+  /// The robot's parameters (parameters.hpp), for reading a parameter file into Parameters<S>.
+  template <class S> using Parameters = ::bipedgen::compass_gait::Params<S>;
+  static constexpr int parameter_count = ::bipedgen::compass_gait::kParameters;
+  static constexpr const char* const* parameter_names = ::bipedgen::compass_gait::kParameterNames;
+  static constexpr const char* const* parameter_kinds = ::bipedgen::compass_gait::kParameterKinds;
+  template <class S, class Lookup> static Parameters<S> make_parameters(Lookup&& value_of) {
+    return ::bipedgen::compass_gait::make_params<S>(value_of);
+  }
+  static constexpr int parameter_constraint_count = ::bipedgen::compass_gait::kParameterConstraints;
+  static constexpr const char* const* parameter_constraint_names = ::bipedgen::compass_gait::kParameterConstraintNames.data();
+  static constexpr const char* const* parameter_constraint_texts = ::bipedgen::compass_gait::kParameterConstraintTexts.data();
+  static constexpr const char* const* parameter_constraint_docs = ::bipedgen::compass_gait::kParameterConstraintDocs.data();
+  template <class S> static auto parameter_constraint_values(const Parameters<S>& p) {
+    return ::bipedgen::compass_gait::parameter_constraint_values(p);
+  }
+  /// The bodies' masses, in body_names order.
+  template <class S> static Eigen::Matrix<S, 1, kBodies> body_masses(const Parameters<S>& p) { return single_support::body_masses(p); }
+  /// The motors: their coordinates (indices into q) and the actuation matrix B (generalised forces B u).
+  static constexpr const int* actuated_coordinates = kActuatedCoordinates.data();
+  static constexpr const char* const* limit_names = kLimitNames.data();
+  /// The contacts' names (their MJCF geoms' too) and shapes.
+  static constexpr const char* const* contact_names = kContactNames.data();
+  static constexpr const char* const* contact_shapes = kContactShapes.data();
+  template <class S> static Eigen::Matrix<S, kDof, kActuated> actuation_matrix() { return single_support::actuation_matrix<S>(); }
+  /// The legs' contacts, as indices into kContactNames.
+  static constexpr int stance_contact = kStanceContact;
+  static constexpr int swing_contact = kSwingContact;
+  /// The leg swap at touch-down (a view with every coordinate, on the ground).
+  static constexpr const int* swap_source = kSwapSource.data();
+  static constexpr const int* swap_sign = kSwapSign.data();
+  template <class S>
+  static void swap_legs(const Params<S>& p, const Vector<S>& q, const Vector<S>& qd, Vector<S>& q_next, Vector<S>& qd_next) {
+    single_support::swap_legs(p, q, qd, q_next, qd_next);
+  }
   /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).
   static constexpr int qpos = kQpos;
   static constexpr const char* const* qpos_names = kQposNames.data();

@@ -830,7 +830,7 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
 /// Positions of the contacts (columns in kContactNames order).
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-ContactPoints<S> contact_positions(const Constants<S>& k, const Vector<S>& q) {
+ContactPoints<S> contact_positions([[maybe_unused]] const Constants<S>& k, [[maybe_unused]] const Vector<S>& q) {
   using std::cos;
   using std::sin;
   ContactPoints<S> out;
@@ -842,7 +842,7 @@ ContactPoints<S> contact_positions(const Constants<S>& k, const Vector<S>& q) {
 /// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y.
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Vector<S>& q) {
+ContactJacobian<S> contact_jacobians([[maybe_unused]] const Constants<S>& k, [[maybe_unused]] const Vector<S>& q) {
   using std::cos;
   using std::sin;
   ContactJacobian<S> out;
@@ -858,7 +858,7 @@ ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Vector<S>& q) 
 /// J'(q, q') q' of the contacts (rows as contact_jacobians).
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd) {
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd([[maybe_unused]] const Constants<S>& k, [[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 2 * kContacts, 1> out;
@@ -870,7 +870,7 @@ Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& 
 /// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order.
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians([[maybe_unused]] const Constants<S>& k, [[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
@@ -909,7 +909,7 @@ Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Vector<S>& q) {
 /// Jacobian of limits(q).
 /// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
 template <class S>
-Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Vector<S>& q) {
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, [[maybe_unused]] const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, kLimits, kDof> out;
@@ -1411,7 +1411,7 @@ Eigen::Matrix<S, 3, 3 * kDof> ground_reaction_jacobian(const Constants<S>& k, co
 /// Positions of the contacts (columns in kContactNames order). (The sines and cosines from trig(k, q).)
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-ContactPoints<S> contact_positions(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+ContactPoints<S> contact_positions([[maybe_unused]] const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   ContactPoints<S> out;
   out(0, 0) = S(0);
   out(1, 0) = S(0);
@@ -1421,7 +1421,7 @@ ContactPoints<S> contact_positions(const Constants<S>& k, const Trig<S>& tr, [[m
 /// Jacobians of the contacts: rows 2i, 2i + 1 are contact i's x and y. (The sines and cosines from trig(k, q).)
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
+ContactJacobian<S> contact_jacobians([[maybe_unused]] const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q) {
   ContactJacobian<S> out;
   out(0, 0) = S(0);
   out(0, 1) = S(0);
@@ -1435,7 +1435,7 @@ ContactJacobian<S> contact_jacobians(const Constants<S>& k, const Trig<S>& tr, [
 /// J'(q, q') q' of the contacts (rows as contact_jacobians). (The sines and cosines from trig(k, q).)
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd) {
+Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd([[maybe_unused]] const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd) {
   Eigen::Matrix<S, 2 * kContacts, 1> out;
   out(0) = S(0);
   out(1) = S(0);
@@ -1445,7 +1445,7 @@ Eigen::Matrix<S, 2 * kContacts, 1> contact_jacobians_dot_qd(const Constants<S>& 
 /// Jacobian of the contacts' accelerations J q'' + J' q' with respect to (q, q', q''), in that column order. (The sines and cosines from trig(k, q).)
 /// Operations: 0 add/sub, 0 mul, 0 div, 0 sin/cos (0 in all).
 template <class S>
-Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians(const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, const Vector<S>& qd, const Vector<S>& qdd) {
+Eigen::Matrix<S, 2 * kContacts, 3 * kDof> contact_acceleration_jacobians([[maybe_unused]] const Constants<S>& k, const Trig<S>& tr, [[maybe_unused]] const Vector<S>& q, [[maybe_unused]] const Vector<S>& qd, [[maybe_unused]] const Vector<S>& qdd) {
   Eigen::Matrix<S, 2 * kContacts, 3 * kDof> out;
   out(0, 0) = S(0);
   out(0, 1) = S(0);
@@ -1676,6 +1676,30 @@ struct Traits {
   template <class S> using Constants = stance_torso::Constants<S>;
   /// The constants of every function of this model, for one set of parameters.
   template <class S> static Constants<S> constants(const Params<S>& p) { return stance_torso::constants(p); }
+  /// The robot's parameters (parameters.hpp), for reading a parameter file into Parameters<S>.
+  template <class S> using Parameters = ::bipedgen::paper_biped::Params<S>;
+  static constexpr int parameter_count = ::bipedgen::paper_biped::kParameters;
+  static constexpr const char* const* parameter_names = ::bipedgen::paper_biped::kParameterNames;
+  static constexpr const char* const* parameter_kinds = ::bipedgen::paper_biped::kParameterKinds;
+  template <class S, class Lookup> static Parameters<S> make_parameters(Lookup&& value_of) {
+    return ::bipedgen::paper_biped::make_params<S>(value_of);
+  }
+  static constexpr int parameter_constraint_count = ::bipedgen::paper_biped::kParameterConstraints;
+  static constexpr const char* const* parameter_constraint_names = ::bipedgen::paper_biped::kParameterConstraintNames.data();
+  static constexpr const char* const* parameter_constraint_texts = ::bipedgen::paper_biped::kParameterConstraintTexts.data();
+  static constexpr const char* const* parameter_constraint_docs = ::bipedgen::paper_biped::kParameterConstraintDocs.data();
+  template <class S> static auto parameter_constraint_values(const Parameters<S>& p) {
+    return ::bipedgen::paper_biped::parameter_constraint_values(p);
+  }
+  /// The bodies' masses, in body_names order.
+  template <class S> static Eigen::Matrix<S, 1, kBodies> body_masses(const Parameters<S>& p) { return stance_torso::body_masses(p); }
+  /// The motors: their coordinates (indices into q) and the actuation matrix B (generalised forces B u).
+  static constexpr const int* actuated_coordinates = kActuatedCoordinates.data();
+  static constexpr const char* const* limit_names = kLimitNames.data();
+  /// The contacts' names (their MJCF geoms' too) and shapes.
+  static constexpr const char* const* contact_names = kContactNames.data();
+  static constexpr const char* const* contact_shapes = kContactShapes.data();
+  template <class S> static Eigen::Matrix<S, kDof, kActuated> actuation_matrix() { return stance_torso::actuation_matrix<S>(); }
   /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).
   static constexpr int qpos = kQpos;
   static constexpr const char* const* qpos_names = kQposNames.data();

@@ -535,7 +535,7 @@ Eigen::Matrix<S, kLimits, 1> limits(const Constants<S>& k, const Vector<S>& q) {
 /// Jacobian of limits(q).
 /// Operations: 1 add/sub, 0 mul, 0 div, 0 sin/cos (1 in all).
 template <class S>
-Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, const Vector<S>& q) {
+Eigen::Matrix<S, kLimits, kDof> limits_jacobian(const Constants<S>& k, [[maybe_unused]] const Vector<S>& q) {
   using std::cos;
   using std::sin;
   Eigen::Matrix<S, kLimits, kDof> out;
@@ -1051,6 +1051,30 @@ struct Traits {
   template <class S> using Constants = swing::Constants<S>;
   /// The constants of every function of this model, for one set of parameters.
   template <class S> static Constants<S> constants(const Params<S>& p) { return swing::constants(p); }
+  /// The robot's parameters (parameters.hpp), for reading a parameter file into Parameters<S>.
+  template <class S> using Parameters = ::bipedgen::paper_biped::Params<S>;
+  static constexpr int parameter_count = ::bipedgen::paper_biped::kParameters;
+  static constexpr const char* const* parameter_names = ::bipedgen::paper_biped::kParameterNames;
+  static constexpr const char* const* parameter_kinds = ::bipedgen::paper_biped::kParameterKinds;
+  template <class S, class Lookup> static Parameters<S> make_parameters(Lookup&& value_of) {
+    return ::bipedgen::paper_biped::make_params<S>(value_of);
+  }
+  static constexpr int parameter_constraint_count = ::bipedgen::paper_biped::kParameterConstraints;
+  static constexpr const char* const* parameter_constraint_names = ::bipedgen::paper_biped::kParameterConstraintNames.data();
+  static constexpr const char* const* parameter_constraint_texts = ::bipedgen::paper_biped::kParameterConstraintTexts.data();
+  static constexpr const char* const* parameter_constraint_docs = ::bipedgen::paper_biped::kParameterConstraintDocs.data();
+  template <class S> static auto parameter_constraint_values(const Parameters<S>& p) {
+    return ::bipedgen::paper_biped::parameter_constraint_values(p);
+  }
+  /// The bodies' masses, in body_names order.
+  template <class S> static Eigen::Matrix<S, 1, kBodies> body_masses(const Parameters<S>& p) { return swing::body_masses(p); }
+  /// The motors: their coordinates (indices into q) and the actuation matrix B (generalised forces B u).
+  static constexpr const int* actuated_coordinates = kActuatedCoordinates.data();
+  static constexpr const char* const* limit_names = kLimitNames.data();
+  /// The contacts' names (their MJCF geoms' too) and shapes.
+  static constexpr const char* const* contact_names = kContactNames.data();
+  static constexpr const char* const* contact_shapes = kContactShapes.data();
+  template <class S> static Eigen::Matrix<S, kDof, kActuated> actuation_matrix() { return swing::actuation_matrix<S>(); }
   /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).
   static constexpr int qpos = kQpos;
   static constexpr const char* const* qpos_names = kQposNames.data();

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <map>
 #include <optional>
+#include <regex>
 
 #include "bipedgen/codegen/constant_pool.hpp"
 #include "bipedgen/codegen/cpp_expression.hpp"
@@ -216,8 +217,8 @@ class HeaderWriter {
             ? ""
             : fmt::format("  template <class S> using Constants = {0}::Constants<S>;\n"
                           "  /// The constants of every function of this model, for one set of parameters.\n"
-                          "  template <class S> static Constants<S> constants(const Params<S>& p) {{ return {0}::constants(p); }}\n{1}",
-                          model_name(),
+                          "  template <class S> static Constants<S> constants(const Params<S>& p) {{ return {0}::constants(p); }}\n{1}{2}",
+                          model_name(), walking_role_traits(),
                           mjcf_tree_ ? fmt::format("  /// The MJCF of this model and its qpos map (mjcf(), qpos_map()).\n"
                                                    "  static constexpr int qpos = kQpos;\n"
                                                    "  static constexpr const char* const* qpos_names = kQposNames.data();\n"
@@ -228,6 +229,56 @@ class HeaderWriter {
                                      : ""),
         has_swap() || floating_swap() ? "true" : "false", mjcf_tree_ ? "true" : "false",
         robot_.model(k_.model).base.empty() ? "false" : "true", base_count(), has_impact() ? "true" : "false");
+  }
+
+  // The Traits' walking roles: what generic code cannot reach by argument-dependent lookup.
+  [[nodiscard]] std::string walking_role_traits() const {
+    std::string out = fmt::format(
+        "  /// The robot's parameters (parameters.hpp), for reading a parameter file into Parameters<S>.\n"
+        "  template <class S> using Parameters = ::bipedgen::{0}::Params<S>;\n"
+        "  static constexpr int parameter_count = ::bipedgen::{0}::kParameters;\n"
+        "  static constexpr const char* const* parameter_names = ::bipedgen::{0}::kParameterNames;\n"
+        "  static constexpr const char* const* parameter_kinds = ::bipedgen::{0}::kParameterKinds;\n"
+        "  template <class S, class Lookup> static Parameters<S> make_parameters(Lookup&& value_of) {{\n"
+        "    return ::bipedgen::{0}::make_params<S>(value_of);\n"
+        "  }}\n"
+        "  static constexpr int parameter_constraint_count = ::bipedgen::{0}::kParameterConstraints;\n"
+        "  static constexpr const char* const* parameter_constraint_names = ::bipedgen::{0}::kParameterConstraintNames.data();\n"
+        "  static constexpr const char* const* parameter_constraint_texts = ::bipedgen::{0}::kParameterConstraintTexts.data();\n"
+        "  static constexpr const char* const* parameter_constraint_docs = ::bipedgen::{0}::kParameterConstraintDocs.data();\n"
+        "  template <class S> static auto parameter_constraint_values(const Parameters<S>& p) {{\n"
+        "    return ::bipedgen::{0}::parameter_constraint_values(p);\n"
+        "  }}\n",
+        robot_ns_);
+    out += fmt::format(
+        "  /// The bodies' masses, in body_names order.\n"
+        "  template <class S> static Eigen::Matrix<S, 1, kBodies> body_masses(const Parameters<S>& p) {{ return {0}::body_masses(p); }}\n"
+        "  /// The motors: their coordinates (indices into q) and the actuation matrix B (generalised forces B u).\n"
+        "  static constexpr const int* actuated_coordinates = kActuatedCoordinates.data();\n"
+        "  static constexpr const char* const* limit_names = kLimitNames.data();\n"
+        "  /// The contacts' names (their MJCF geoms' too) and shapes.\n"
+        "  static constexpr const char* const* contact_names = kContactNames.data();\n"
+        "  static constexpr const char* const* contact_shapes = kContactShapes.data();\n"
+        "  template <class S> static Eigen::Matrix<S, kDof, kActuated> actuation_matrix() {{ return {0}::actuation_matrix<S>(); }}\n",
+        model_name());
+    if (has_leg_contacts()) {
+      out += fmt::format(
+          "  /// The legs' contacts, as indices into kContactNames.\n"
+          "  static constexpr int stance_contact = kStanceContact;\n"
+          "  static constexpr int swing_contact = kSwingContact;\n");
+    }
+    if (has_swap()) {
+      out += fmt::format(
+          "  /// The leg swap at touch-down (a view with every coordinate, on the ground).\n"
+          "  static constexpr const int* swap_source = kSwapSource.data();\n"
+          "  static constexpr const int* swap_sign = kSwapSign.data();\n"
+          "  template <class S>\n"
+          "  static void swap_legs(const Params<S>& p, const Vector<S>& q, const Vector<S>& qd, Vector<S>& q_next, Vector<S>& qd_next) {{\n"
+          "    {0}::swap_legs(p, q, qd, q_next, qd_next);\n"
+          "  }}\n",
+          model_name());
+    }
+    return out;
   }
 
   // ---- walking roles ----------------------------------------------------------
@@ -252,6 +303,11 @@ class HeaderWriter {
   [[nodiscard]] bool floating_swap() const {
     return robot_.legs.has_value() && base_count() > 0 && robot_.model(k_.model).base == robot_.legs->stance &&
            n() == base_count() + robot_.coordinates.size() && contact_index(robot_.legs->swing) < k_.contacts.size();
+  }
+  // Both legs' contacts move with this model (and it swaps legs): kStanceContact, kSwingContact.
+  [[nodiscard]] bool has_leg_contacts() const {
+    return (has_swap() || floating_swap()) && contact_index(robot_.legs->stance) < k_.contacts.size() &&
+           contact_index(robot_.legs->swing) < k_.contacts.size();
   }
   [[nodiscard]] size_t contact_index(const std::string& name) const {
     for (size_t i = 0; i < k_.contacts.size(); ++i) {
@@ -302,9 +358,11 @@ class HeaderWriter {
           "inline constexpr std::array<int, kDof> kSwapSource = {{{}}};\n"
           "inline constexpr std::array<int, kDof> kSwapSign = {{{}}};\n",
           base_note, fmt::join(sources, ", "), fmt::join(signs, ", "));
-      if (floating_swap()) {
-        out += fmt::format("inline constexpr int kStanceContact = {};\ninline constexpr int kSwingContact = {};\n",
-                           contact_index(robot_.legs->stance), contact_index(robot_.legs->swing));
+      if (has_leg_contacts()) {
+        out += fmt::format(
+            "/// The legs' contacts, as indices into kContactNames.\n"
+            "inline constexpr int kStanceContact = {};\ninline constexpr int kSwingContact = {};\n",
+            contact_index(robot_.legs->stance), contact_index(robot_.legs->swing));
       }
     }
     if (base_count() > 0)
@@ -576,16 +634,25 @@ class HeaderWriter {
                        ops.total());
   }
 
-  [[nodiscard]] std::string signature(const FunctionSpec& f, bool with_trig = false) const {
-    std::string args = first_argument() + (with_trig ? ", const Trig<S>& tr" : "");
+  // body: the function's text, to mark an argument it never reads [[maybe_unused]] (e.g. limits
+  // linear in q with no parameter: no warning then).
+  [[nodiscard]] std::string signature(const FunctionSpec& f, bool with_trig = false, const std::string& body = "") const {
+    const auto unused = [&](const std::string& argument) {
+      const std::string name = argument.substr(argument.find_last_of(" &") + 1);
+      return !body.empty() && !std::regex_search(body, std::regex("\\b" + name + "\\b"));
+    };
+    const auto mark = [&](const std::string& argument) { return unused(argument) ? "[[maybe_unused]] " + argument : argument; };
+    std::string args = mark(first_argument()) + (with_trig ? ", const Trig<S>& tr" : "");
     // with the sines and cosines given, q may be needed for nothing else (e.g. G): no warning then
-    for (const std::string& a : f.arguments) args += ", " + (with_trig && a == "const Vector<S>& q" ? "[[maybe_unused]] " + a : a);
+    for (const std::string& a : f.arguments) args += ", " + (with_trig && a == "const Vector<S>& q" ? "[[maybe_unused]] " + a : mark(a));
     return fmt::format("template <class S>\n{} {}({})", f.return_type.empty() ? "void" : f.return_type, f.name, args);
   }
 
   std::string assemble(const FunctionSpec& f, const std::vector<std::string>& lines, const OpCount& ops, bool with_trig = false) {
     const std::string doc = with_trig ? f.doc + " (The sines and cosines from trig(k, q).)" : f.doc;
-    std::string out = "/// " + doc + "\n" + ops_comment(ops) + signature(f, with_trig) + " {\n" +
+    std::string body = f.local;
+    for (const std::string& l : lines) body += "\n" + l;
+    std::string out = "/// " + doc + "\n" + ops_comment(ops) + signature(f, with_trig, body) + " {\n" +
                       (with_trig ? std::string() : std::string("  using std::cos;\n  using std::sin;\n"));
     if (!f.local.empty()) out += "  " + f.local + "\n";
     for (const std::string& l : lines) out += "  " + l + "\n";

@@ -1,7 +1,7 @@
 // biped: the runtime's command line.
 //   biped eval --model NAME --params FILE --q v,.. --qd v,.. [--qdd v,..]
 //   biped gait [--params FILE] [--gait FILE] --out DIR        (the bundled robot and gait when omitted)
-//   biped optimize [--params FILE] [--problem FILE] [--sweep FROM:TO:STEP] [--from-scripted [--gait FILE]] --out DIR
+//   biped optimize [--robot NAME] [--params FILE] [--problem FILE] [--sweep FROM:TO:STEP] [--from-scripted [--gait FILE]] --out DIR
 //                  (bundled robot and problem when omitted)
 //   biped simulate [--params FILE] [--gait FILE] [--plan DIR] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--split motion|plan] [--true-params FILE] [--push T,F[,D]]
@@ -32,6 +32,12 @@
 #include "biped/optimize/paper_lower_body.hpp"
 #include "biped/optimize/scripted_start.hpp"
 #include "biped/planning/walk.hpp"
+#include "biped/walker/bundled_walkers.hpp"
+#ifdef BIPED_HAVE_MUJOCO
+#include "biped/walker/bundled_replays.hpp"
+#include "biped/walker/walker_replay_output.hpp"
+#endif
+#include "biped/walker/walk_output.hpp"
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
 #ifdef BIPED_HAVE_MUJOCO
@@ -56,6 +62,50 @@ void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo
 #endif
 
 namespace {
+// biped optimize --robot NAME for a robot of the generic core (docs/walker.md).
+int optimize_walker(const std::string& robot, std::string params, std::string problem, bool paper_options, int replay_steps,
+                    const std::string& out) {
+  const biped::BundledWalker* walker = biped::find_bundled_walker(robot);
+  if (walker == nullptr) {
+    std::string known = "paper_biped";
+    for (const biped::BundledWalker& w : biped::bundled_walkers()) known += ", " + w.name;
+    throw bipedgen::InputError(fmt::format("--robot {}: no such robot (known: {})", robot, known));
+  }
+  if (paper_options)
+    throw bipedgen::InputError(fmt::format("--robot {}: --sweep and --from-scripted are the paper robot's options", robot));
+  const auto bundled = [](std::string& file, const std::string& name, const char* what) {
+    if (!file.empty()) return;
+    file = std::string(BIPED_CONFIG_DIR) + "/" + name;
+    std::cerr << "biped: using the bundled " << what << " " << file << "\n";
+  };
+  bundled(params, walker->parameter_file, "robot");
+  bundled(problem, walker->problem_file, "problem");
+  const biped::WalkSolution step = walker->optimize(params, problem, [&] {
+    std::filesystem::create_directories(out);
+    const std::string log = (std::filesystem::path(out) / "ipopt.log").string();
+    std::cerr << "biped: IPOPT's output goes to " << log << "\n";
+    return log;
+  });
+  nlohmann::ordered_json summary = biped::walk_summary_json(step);
+  std::vector<std::string> files;
+  if (replay_steps > 0) {
+#ifdef BIPED_HAVE_MUJOCO
+    biped::WalkerReplayOptions options;
+    options.steps = replay_steps;
+    options.friction = step.friction;
+    const biped::WalkerReplay replay = biped::replay_bundled_walker(robot, params, step, options);
+    summary["replay"] = biped::walker_replay_summary_json(replay, options);
+    files = biped::write_walker_replay(replay, options, out);
+#else
+    throw bipedgen::InputError("--replay: this biped was built without MuJoCo");
+#endif
+  }
+  for (const std::string& f : biped::write_walk_solution(step, summary, out)) files.push_back(f);
+  std::cout << summary.dump(2) << "\n";
+  for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+  return 0;
+}
+
 // biped passive (docs/passive.md): everything solved before anything is written.
 int passive_command(const std::string& robot, std::string params, bool params_given, bool slope_given, double slope_deg,
                     const std::string& guess_file, const std::string& sweep, const std::string& out) {
@@ -168,6 +218,18 @@ int biped_main(int argc, char** argv) {
       optimize->add_option("--params", params, "parameter file (YAML, the paper's symbols; default: the bundled robot)");
   CLI::Option* opt_problem = optimize->add_option("--problem", problem_file, "problem file (YAML; default: the bundled optimize.yaml)");
   optimize->add_option("--out", opt_out, "output directory (gait.csv, summary.json, ipopt.log)")->required();
+  std::string opt_robot = "paper_biped";
+  optimize
+      ->add_option("--robot", opt_robot,
+                   "the robot: paper_biped (the paper's, with every option below) or a robot of the generic core (rabbit), with "
+                   "its bundled <robot>.yaml parameters and <robot>_walk.yaml problem unless --params, --problem")
+      ->capture_default_str();
+  int replay_steps = 0;
+  optimize
+      ->add_option("--replay", replay_steps,
+                   "a robot of the generic core: replay the step N times in MuJoCo, legs swapped, on virtual constraints "
+                   "(simulation.csv, simulation_summary.json; summary.json's replay)")
+      ->check(CLI::Range(1, 1000));
   std::string sweep_range;
   optimize->add_option("--sweep", sweep_range,
                        "FROM:TO:STEP (m/s): solve at each speed, warm-started from the last feasible one; DIR gets sweep.csv, "
@@ -277,6 +339,12 @@ int biped_main(int argc, char** argv) {
       std::cout << biped::summary_json(walk).dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
+    if (optimize->parsed() && opt_robot != "paper_biped")
+      return optimize_walker(opt_robot, opt_params->count() > 0 ? params : "", opt_problem->count() > 0 ? problem_file : "",
+                             !sweep_range.empty() || from_scripted, replay_steps, opt_out);
+    if (optimize->parsed() && replay_steps > 0)
+      throw bipedgen::InputError(
+          "--replay: for a robot of the generic core (--robot); the paper's step replays with biped simulate --plan");
     if (optimize->parsed()) {
       bundled(params, opt_params, "robot.yaml", "robot");
       bundled(problem_file, opt_problem, "optimize.yaml", "problem");
