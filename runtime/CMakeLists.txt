@@ -66,6 +66,7 @@ target_compile_options(biped_optimize PRIVATE -Wall -Wextra)
 add_library(biped_passive
   src/passive/passive_walk.cpp
   src/io/passive_output.cpp
+  src/io/passive_plan_file.cpp
 )
 target_include_directories(biped_passive PUBLIC include)
 target_link_libraries(biped_passive PUBLIC biped_runtime compass_gait_models
@@ -95,9 +96,12 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
     src/mujoco/walking_simulation.cpp
     src/mujoco/walk_replay.cpp
     src/io/simulation_output.cpp
+    src/mujoco/passive_mujoco_model.cpp
+    src/mujoco/passive_replay.cpp
+    src/io/passive_simulation_output.cpp
   )
   target_include_directories(biped_mujoco PUBLIC include ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(biped_mujoco PUBLIC biped_runtime ${MUJOCO_LIBRARY})
+  target_link_libraries(biped_mujoco PUBLIC biped_runtime compass_gait_models ${MUJOCO_LIBRARY})
   target_compile_options(biped_mujoco PRIVATE -Wall -Wextra)
   target_link_libraries(biped PRIVATE biped_mujoco)
   target_compile_definitions(biped PRIVATE BIPED_HAVE_MUJOCO)

@@ -107,9 +107,10 @@ if(TARGET biped_mujoco)
   endif()
 
   add_executable(mujoco_tests test_mujoco_crosscheck.cpp test_walker.cpp test_simulate.cpp test_optimised_gait_mujoco.cpp
-                             test_double_support_mujoco.cpp)
-  target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize)
+                             test_double_support_mujoco.cpp test_passive_mujoco.cpp)
+  target_link_libraries(mujoco_tests PRIVATE bipedgen_test_main biped_mujoco biped_optimize biped_passive)
   target_compile_definitions(mujoco_tests PRIVATE
+    BIPEDGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     BIPED_ROBOT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/robot.yaml"
     BIPED_GAIT_FILE="${PROJECT_SOURCE_DIR}/runtime/config/gait.yaml"
     BIPED_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config"

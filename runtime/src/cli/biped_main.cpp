@@ -5,6 +5,7 @@
 //                  (bundled robot and problem when omitted)
 //   biped simulate [--params FILE] [--gait FILE] [--plan DIR] --out DIR [--steps N] [--bandwidth W] [--timestep H]
 //                  [--contact-timeconst T] [--controller mujoco|generated] [--split motion|plan] [--true-params FILE] [--push T,F[,D]]
+//   biped simulate --plan DIR --passive [--params FILE] --out DIR [--steps N] [--timestep H] [--contact-timeconst T]
 //   biped passive [--robot compass_gait] [--params FILE] --slope DEG [--guess FILE] | --slope-sweep FROM:TO:STEP [--guess FILE] --out DIR
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -37,7 +38,10 @@
 #ifdef BIPED_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
 
+#include "biped/io/passive_plan_file.hpp"
+#include "biped/io/passive_simulation_output.hpp"
 #include "biped/io/simulation_output.hpp"
+#include "biped/mujoco/passive_replay.hpp"
 #include "biped/mujoco/walk_replay.hpp"
 #ifdef BIPED_HAVE_VIDEO
 #include "biped/mujoco/walk_video.hpp"
@@ -51,6 +55,27 @@ void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo
 [[noreturn]] void mujoco_error_to_stderr(const char* message) {
   std::cerr << "biped: MuJoCo error: " << message << "\n";
   std::exit(bipedgen::kExitFailure);
+}
+
+// biped simulate --passive (docs/passive.md#the-mujoco-replay): biped passive's gait in MuJoCo, no torque.
+int simulate_passive(const std::string& plan_dir, const std::string& params, int steps, const CLI::Option* timestep, double timestep_value,
+                     const CLI::Option* timeconst, double timeconst_value, const std::string& out) {
+  namespace pw = biped::passive;
+  const pw::PassivePlan plan = pw::load_passive_plan(plan_dir);
+  const pw::Params p = pw::load_compass_parameters(params);
+  pw::check_plan_matches_robot(plan, p, params);
+  pw::ReplayOptions options;
+  options.steps = steps;
+  if (timestep->count() > 0) options.timestep = timestep_value;
+  if (timeconst->count() > 0) options.contact_timeconst = timeconst_value;
+  const pw::PassiveReplay replay = pw::replay_passive(p, plan.slope_deg * std::numbers::pi / 180, plan.fixed_point, options);
+  const auto files = pw::write_passive_simulation(plan, options, replay, out);
+  std::cout << pw::passive_simulation_summary(plan, options, replay).dump(2) << "\n";
+  if (replay.fell)
+    std::cerr << fmt::format("biped: the passive walker fell after {} of {} steps, at {:.3f} s: {}\n", replay.steps.size(), steps,
+                             replay.fell_at, replay.fell_why);
+  for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
+  return 0;
 }
 }  // namespace
 #endif
@@ -195,6 +220,10 @@ int biped_main(int argc, char** argv) {
   simulate->add_option("--plan", plan_dir,
                        "replay the step in DIR/gait.csv (of biped gait or biped optimize), legs swapped every step, instead of "
                        "planning one; the gait file then gives only the sole length and the sample period");
+  bool sim_passive = false;
+  simulate->add_flag("--passive", sim_passive,
+                     "with --plan DIR of biped passive: replay its passive gait (the compass gait) from its fixed point with no "
+                     "torque, on the slope; --params is then the compass gait's (default: the bundled compass_gait.yaml)");
   simulate->add_option("--steps", sim_steps, "steps to walk")->capture_default_str()->check(CLI::Range(1, 1000));
   simulate->add_option("--bandwidth", sim_options.gains.omega, "tracking bandwidth (rad/s): the error dynamics' natural frequency")
       ->capture_default_str()
@@ -215,11 +244,12 @@ int biped_main(int argc, char** argv) {
                        "(default with --gait and with the generated controller), or as the plan's kappa column says: which soles carry and "
                        "their shares of the horizontal force (default with --plan; the mujoco controller only)")
           ->transform(CLI::CheckedTransformer(splits, CLI::ignore_case));
-  simulate
-      ->add_option("--contact-timeconst", sim_options.contact.contact_timeconst,
-                   "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps)")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-4, 0.1));
+  CLI::Option* sim_timeconst =
+      simulate
+          ->add_option("--contact-timeconst", sim_options.contact.contact_timeconst,
+                       "the soles' contact stiffness as MuJoCo's solref time constant (s; at least 2 timesteps; --passive: 5e-4)")
+          ->capture_default_str()
+          ->check(CLI::Range(1e-4, 0.1));
   std::vector<double> push;
   simulate->add_option("--push", push, "a push: time (s), horizontal force on the torso (N, + forward), duration (s; 0.1 if left out)")
       ->delimiter(',')
@@ -232,9 +262,9 @@ int biped_main(int argc, char** argv) {
   biped::VideoOptions video;
   simulate->add_option("--video", video_file, "also write an animation of the replay (GIF: MuJoCo's scene, offscreen)");
 #endif
-  simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s)")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-5, 2e-3));
+  CLI::Option* sim_timestep = simulate->add_option("--timestep", sim_options.contact.timestep, "MuJoCo timestep (s; --passive: 5e-5)")
+                                  ->capture_default_str()
+                                  ->check(CLI::Range(1e-5, 2e-3));
 #endif
   std::string passive_robot = "compass_gait", passive_guess, passive_sweep, passive_out;
   double passive_slope = 0;
@@ -339,6 +369,17 @@ int biped_main(int argc, char** argv) {
       return passive_command(passive_robot, params, passive_params->count() > 0, passive_slope_option->count() > 0, passive_slope,
                              passive_guess, passive_sweep, passive_out);
 #ifdef BIPED_HAVE_MUJOCO
+    if (simulate->parsed() && sim_passive) {
+      if (plan_dir.empty()) throw bipedgen::InputError("--passive: give --plan DIR (the output of biped passive --slope DEG --out DIR)");
+      for (const char* other : {"--gait", "--bandwidth", "--controller", "--split", "--push", "--true-params", "--video"})
+        if (const CLI::Option* given = simulate->get_option_no_throw(other); given != nullptr && given->count() > 0)
+          throw bipedgen::InputError(fmt::format("{}: not with --passive (no motor, no controller: the walk is passive)", other));
+      bundled(params, sim_params, "compass_gait.yaml", "compass gait");
+      mju_user_warning = mujoco_warning_to_stderr;
+      mju_user_error = mujoco_error_to_stderr;
+      return simulate_passive(plan_dir, params, sim_steps, sim_timestep, sim_options.contact.timestep, sim_timeconst,
+                              sim_options.contact.contact_timeconst, sim_out);
+    }
     if (simulate->parsed()) {
       bundled(params, sim_params, "robot.yaml", "robot");
       bundled(gait_file, sim_gait, "gait.yaml", "gait");
