@@ -22,7 +22,7 @@
 
 namespace {
 
-std::string biped(const std::string& args) { return std::string(BIPED_EXE) + " " + args; }
+std::string biped_command(const std::string& args) { return std::string(BIPED_EXE) + " " + args; }
 
 nlohmann::json read_json(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -32,7 +32,7 @@ nlohmann::json read_json(const std::filesystem::path& file) {
 // biped passive's gait at a slope, in a fresh folder.
 std::filesystem::path passive_gait(const std::string& slope_deg, const std::string& name) {
   const auto dir = test::fresh_dir(name);
-  const auto r = test::run_command(biped("passive --slope " + slope_deg + " --out " + dir.string()));
+  const auto r = test::run_command(biped_command("passive --slope " + slope_deg + " --out " + dir.string()));
   INFO(r.err);
   REQUIRE(r.status == 0);
   return dir;
@@ -44,7 +44,7 @@ TEST_CASE("biped simulate --passive: the compass gait walks 20 steps down 3 degr
           "[passive][mujoco]") {
   const auto plan = passive_gait("3", "bipedgen_passive_replay_plan3");
   const auto out = test::fresh_dir("bipedgen_passive_replay3");
-  const auto r = test::run_command(biped("simulate --plan " + plan.string() + " --passive --steps 20 --out " + out.string()));
+  const auto r = test::run_command(biped_command("simulate --plan " + plan.string() + " --passive --steps 20 --out " + out.string()));
   INFO(r.err);
   REQUIRE(r.status == 0);
   const nlohmann::json s = read_json(out / "simulation_summary.json");
@@ -80,7 +80,7 @@ TEST_CASE("biped simulate --passive: the compass gait walks 20 steps down 3 degr
 TEST_CASE("biped simulate --passive: at 5 degrees, past the period doubling, the walk leaves the period-one gait", "[passive][mujoco]") {
   const auto plan = passive_gait("5", "bipedgen_passive_replay_plan5");
   const auto out = test::fresh_dir("bipedgen_passive_replay5");
-  const auto r = test::run_command(biped("simulate --plan " + plan.string() + " --passive --steps 30 --out " + out.string()));
+  const auto r = test::run_command(biped_command("simulate --plan " + plan.string() + " --passive --steps 30 --out " + out.string()));
   INFO(r.err);
   REQUIRE(r.status == 0);
   REQUIRE_FALSE(read_json(plan / "summary.json")["stable"].get<bool>());
@@ -150,7 +150,7 @@ TEST_CASE("biped simulate --passive: bad plans and options exit 2, name the file
   };
   for (const Case& c : cases) {
     INFO(c.args);
-    const auto r = test::run_command(biped("simulate " + c.args + " --out " + out.string()));
+    const auto r = test::run_command(biped_command("simulate " + c.args + " --out " + out.string()));
     INFO(r.err);
     CHECK(r.status == 2);
     CHECK(r.err.find(c.expected) != std::string::npos);
