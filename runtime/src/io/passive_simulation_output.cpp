@@ -73,6 +73,7 @@ nlohmann::ordered_json passive_simulation_summary(const PassivePlan& plan, const
   j["errors"] =
       "relative: simulated / fixed point's - 1 (the mean and max of their moduli); after_error_max: largest |after - fixed_point|";
   j["stance_slip_max"] = r.stance_slip_max;
+  j["stance_airborne_max"] = r.stance_airborne_max;
   j["scuff_depth_max"] = r.scuff_depth_max;
   j["armed_clearance_min"] = r.armed_clearance_min;
   j["steps"] = steps;

@@ -94,11 +94,12 @@ PassiveReplay replay_passive(const Params& p, double slope_rad, const State& fix
   set_foot_contact(pm, 1 - stance, !o.gate_swing_contact);
   double last_strike = 0, strike_speed = 0;
   bool impact_open = false;
+  double airborne_from = -1;
   std::array<double, 2> previous_above{};
   OnSlope stance_start = on_slope(Eigen::Vector2d::Zero());
   const double timeout = 3 * std::sqrt(leg / p.g) * 2 * M_PI;  // no heel strike in this long: stopped
   const int sample_every = std::max(1, static_cast<int>(std::lround(o.sample_period / o.timestep)));
-  out.samples.reserve(static_cast<size_t>(o.steps * 2 * timeout / o.sample_period) + 2);
+  out.samples.reserve(static_cast<size_t>(o.steps * (timeout / 3) / o.sample_period) + 2);  // a step a pendulum period
   out.steps.reserve(static_cast<size_t>(o.steps));
   out.armed_clearance_min = leg;
   mj_forward(m, d);
@@ -153,11 +154,17 @@ PassiveReplay replay_passive(const Params& p, double slope_rad, const State& fix
       armed = true;
       set_foot_contact(pm, now_swing, true);
     }
+    if (!touching(stance)) {  // the stance foot off the ground: the robot in the air
+      if (airborne_from < 0) airborne_from = t;
+      out.stance_airborne_max = std::max(out.stance_airborne_max, t - airborne_from);
+    } else {
+      airborne_from = -1;
+    }
     if (!impact_open)
       out.stance_slip_max = std::max(out.stance_slip_max, std::abs(feet[static_cast<size_t>(stance)].along - stance_start.along));
     const State x = model_state(stance);
-    // the hip: from the stance foot point along the stance leg
-    const double hip_above = st.above + leg * std::cos(x(0) - slope_rad);
+    // the hip: from the (current) stance foot point along the stance leg
+    const double hip_above = feet[static_cast<size_t>(stance)].above + leg * std::cos(x(0) - slope_rad);
     if (n % sample_every == 0) {
       ReplaySample r;
       r.t = t;

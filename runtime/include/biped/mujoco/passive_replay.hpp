@@ -55,6 +55,7 @@ struct PassiveReplay {
   double fell_at = 0;
   std::string fell_why;
   double stance_slip_max = 0;      // m along the slope: how far a stance foot moved while it was the stance foot
+  double stance_airborne_max = 0;  // s: the longest the stance foot was off the ground (the hop after a heel strike)
   double scuff_depth_max = 0;      // m: the deepest the (contact-less) swing foot went below the slope
   double armed_clearance_min = 0;  // m: the least clearance of the armed swing foot before its heel strike
 };
