@@ -31,7 +31,7 @@ nlohmann::json read_json(const std::filesystem::path& file) {
 
 // biped passive's gait at a slope, in a fresh folder.
 std::filesystem::path passive_gait(const std::string& slope_deg, const std::string& name) {
-  const auto dir = test::fresh_dir(name);
+  auto dir = test::fresh_dir(name);
   const auto r = test::run_command(biped_command("passive --slope " + slope_deg + " --out " + dir.string()));
   INFO(r.err);
   REQUIRE(r.status == 0);

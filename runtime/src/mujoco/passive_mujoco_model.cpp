@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 #include "biped/mujoco/passive_replay.hpp"
@@ -20,7 +21,7 @@ int geom_id(const mjModel* m, const char* name) {
 // The heel strike close to plastic: damped (solref's dampratio), stiff (the time constant
 // at least 2 timesteps, MuJoCo's floor), and an impedance near 1 from the first micrometre of
 // penetration on.
-void tune_contact(mjModel* m, int g, const ReplayOptions& o) {
+void tune_contact(mjModel* m, std::ptrdiff_t g, const ReplayOptions& o) {
   m->geom_solref[mjNREF * g] = std::max(o.contact_timeconst, 2 * o.timestep);
   m->geom_solref[mjNREF * g + 1] = o.contact_dampratio;
   m->geom_solimp[mjNIMP * g] = 0.99;
@@ -39,14 +40,15 @@ PassiveMujocoModel passive_mujoco_model(const Params& p, double slope_rad, const
   m->opt.timestep = o.timestep;
   pm.floor = geom_id(m, "floor");
   // the floor turned by the slope about +y: its normal (sin, 0, cos), descending towards +x
-  m->geom_quat[4 * pm.floor] = std::cos(slope_rad / 2);
-  m->geom_quat[4 * pm.floor + 1] = 0;
-  m->geom_quat[4 * pm.floor + 2] = std::sin(slope_rad / 2);
-  m->geom_quat[4 * pm.floor + 3] = 0;
+  const std::ptrdiff_t floor = pm.floor;
+  m->geom_quat[4 * floor] = std::cos(slope_rad / 2);
+  m->geom_quat[4 * floor + 1] = 0;
+  m->geom_quat[4 * floor + 2] = std::sin(slope_rad / 2);
+  m->geom_quat[4 * floor + 3] = 0;
   m->geom_sameframe[pm.floor] = 0;  // the compiler marked it as its body's frame: MuJoCo would skip the turn
   tune_contact(m, pm.floor, o);
   for (int c = 0; c < impact_view::kContacts; ++c) {
-    const int g = geom_id(m, impact_view::kContactNames[static_cast<size_t>(c)]);
+    const std::ptrdiff_t g = geom_id(m, impact_view::kContactNames[static_cast<size_t>(c)]);
     if (m->geom_type[g] != mjGEOM_SPHERE) throw bipedgen::InternalError("a point foot of the generated MJCF is not a sphere");
     // the sphere's centre is its radius above the foot point along the leg: keep the foot point
     const double generated = m->geom_size[3 * g];
@@ -55,7 +57,7 @@ PassiveMujocoModel passive_mujoco_model(const Params& p, double slope_rad, const
     m->geom_pos[3 * g + 2] += o.foot_radius - generated;
     m->geom_sameframe[g] = 0;
     tune_contact(m, g, o);
-    pm.feet[static_cast<size_t>(c)] = g;
+    pm.feet[static_cast<size_t>(c)] = static_cast<int>(g);
     pm.contype[static_cast<size_t>(c)] = m->geom_contype[g];
   }
   pm.foot_radius = o.foot_radius;
@@ -71,7 +73,7 @@ void set_foot_contact(const PassiveMujocoModel& pm, int foot, bool on) {
 }
 
 Eigen::Vector2d foot_point(const PassiveMujocoModel& pm, const mjData* d, int foot) {
-  const int g = pm.feet[static_cast<size_t>(foot)];
+  const std::ptrdiff_t g = pm.feet[static_cast<size_t>(foot)];
   const mjtNum* centre = d->geom_xpos + 3 * g;
   const mjtNum* axes = d->geom_xmat + 9 * g;  // row-major: column 2 is the geom's z axis, along the leg
   return {centre[0] - pm.foot_radius * axes[2], centre[2] - pm.foot_radius * axes[8]};
