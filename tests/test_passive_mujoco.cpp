@@ -130,6 +130,8 @@ TEST_CASE("biped simulate --passive: bad plans and options exit 2, name the file
     return d.string();
   };
   std::filesystem::create_directories(dir / "empty");
+  const auto motors_plan = dir / "biped_gait";  // a real plan of the robot with motors
+  REQUIRE(test::run_command(biped_command("gait --out " + motors_plan.string())).status == 0);
   nlohmann::json no_rate = read_json(plan / "summary.json");
   no_rate["fixed_point"].erase("th_sw_dot");
   nlohmann::json no_fixed_point = read_json(plan / "summary.json");
@@ -140,6 +142,7 @@ TEST_CASE("biped simulate --passive: bad plans and options exit 2, name the file
   const std::vector<Case> cases = {
       {"--plan " + (dir / "empty").string() + " --passive", "summary.json"},
       {"--plan " + make_plan("motors", R"({"robot": "paper_biped", "step_period": 0.8})") + " --passive", "key 'robot'"},
+      {"--plan " + motors_plan.string() + " --passive", "biped_gait/summary.json: key 'robot'"},
       {"--plan " + make_plan("no_fixed_point", no_fixed_point.dump()) + " --passive", "key 'fixed_point'"},
       {"--plan " + make_plan("no_rate", no_rate.dump()) + " --passive", "key 'fixed_point.th_sw_dot'"},
       {"--plan " + make_plan("text", "not json") + " --passive", "summary.json"},
