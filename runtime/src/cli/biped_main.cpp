@@ -58,16 +58,17 @@ void mujoco_warning_to_stderr(const char* message) { std::cerr << "biped: MuJoCo
 }
 
 // biped simulate --passive (docs/passive.md#the-mujoco-replay): biped passive's gait in MuJoCo, no torque.
-int simulate_passive(const std::string& plan_dir, const std::string& params, int steps, const CLI::Option* timestep, double timestep_value,
-                     const CLI::Option* timeconst, double timeconst_value, const std::string& out) {
+// The timestep and contact time constant when given (the replay's own defaults otherwise).
+int simulate_passive(const std::string& plan_dir, const std::string& params, int steps, std::optional<double> timestep,
+                     std::optional<double> timeconst, const std::string& out) {
   namespace pw = biped::passive;
   const pw::PassivePlan plan = pw::load_passive_plan(plan_dir);
   const pw::Params p = pw::load_compass_parameters(params);
   pw::check_plan_matches_robot(plan, p, params);
   pw::ReplayOptions options;
   options.steps = steps;
-  if (timestep->count() > 0) options.timestep = timestep_value;
-  if (timeconst->count() > 0) options.contact_timeconst = timeconst_value;
+  options.timestep = timestep.value_or(options.timestep);
+  options.contact_timeconst = timeconst.value_or(options.contact_timeconst);
   const pw::PassiveReplay replay = pw::replay_passive(p, plan.slope_deg * std::numbers::pi / 180, plan.fixed_point, options);
   const auto files = pw::write_passive_simulation(plan, options, replay, out);
   std::cout << pw::passive_simulation_summary(plan, options, replay).dump(2) << "\n";
@@ -377,8 +378,9 @@ int biped_main(int argc, char** argv) {
       bundled(params, sim_params, "compass_gait.yaml", "compass gait");
       mju_user_warning = mujoco_warning_to_stderr;
       mju_user_error = mujoco_error_to_stderr;
-      return simulate_passive(plan_dir, params, sim_steps, sim_timestep, sim_options.contact.timestep, sim_timeconst,
-                              sim_options.contact.contact_timeconst, sim_out);
+      const auto given = [](const CLI::Option* o, double v) { return o->count() > 0 ? std::optional<double>(v) : std::nullopt; };
+      return simulate_passive(plan_dir, params, sim_steps, given(sim_timestep, sim_options.contact.timestep),
+                              given(sim_timeconst, sim_options.contact.contact_timeconst), sim_out);
     }
     if (simulate->parsed()) {
       bundled(params, sim_params, "robot.yaml", "robot");
