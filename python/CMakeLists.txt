@@ -1,6 +1,6 @@
 # The Python module `bipedgen` (pybind11): the generated models, the walk, the
-# MuJoCo replay and the paper check, as NumPy arrays and dicts. Built against
-# Debian's interpreter, /usr/bin/python3, named explicitly (the python3 first
+# optimizer, the passive walker, the MuJoCo replay and the paper check, as NumPy
+# arrays and dicts. Built against Debian's interpreter, /usr/bin/python3, named explicitly (the python3 first
 # on PATH may be another one, without Debian's numpy, pybind11 and pytest);
 # BIPEDGEN_PYTHON overrides it. Not built in the sanitizer and fuzz builds (an
 # instrumented module cannot be loaded into an uninstrumented interpreter).
@@ -24,8 +24,9 @@ endif()
 message(STATUS "bipedgen: Python module for ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
 
 # The static libraries the module links must be position-independent.
-set(module_libraries bipedgen_common biped_runtime)
-set(module_sources src/bipedgen_module.cpp src/python_inputs.cpp src/parameter_bindings.cpp src/model_bindings.cpp src/walk_bindings.cpp)
+set(module_libraries bipedgen_common biped_runtime biped_optimize biped_passive)
+set(module_sources src/bipedgen_module.cpp src/python_inputs.cpp src/python_outputs.cpp src/parameter_bindings.cpp src/model_bindings.cpp
+                   src/walk_bindings.cpp src/optimize_bindings.cpp src/passive_bindings.cpp)
 set(module_definitions BIPEDGEN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config")
 if(TARGET biped_mujoco)
   list(APPEND module_libraries biped_mujoco)

@@ -55,6 +55,7 @@ add_library(biped_optimize
   src/optimize/gait_optimizer.cpp
   src/optimize/speed_sweep.cpp
   src/optimize/scripted_start.cpp
+  src/optimize/optimize_step.cpp
   src/optimize/paper_lower_body.cpp
   src/io/sweep_output.cpp
 )
@@ -65,6 +66,7 @@ target_compile_options(biped_optimize PRIVATE -Wall -Wextra)
 # biped passive: the compass gait's passive walk (CVODE with root finding, Newton on the stride map).
 add_library(biped_passive
   src/passive/passive_walk.cpp
+  src/passive/gait_search.cpp
   src/io/passive_output.cpp
 )
 target_include_directories(biped_passive PUBLIC include)

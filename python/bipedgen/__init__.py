@@ -4,6 +4,9 @@
     H, c, G = bipedgen.models.full_ss.dynamics(None, q, qd)   # None: the bundled robot
     walk = bipedgen.plan_gait()                               # dict of NumPy columns (gait.csv's)
     summary = bipedgen.simulate(steps=2)                      # the MuJoCo replay
+    step, result = bipedgen.optimize()                        # the optimized step (IPOPT), its summary
+    replay = bipedgen.simulate(plan=step, steps=2)            # that step replayed in MuJoCo
+    trajectory, gait = bipedgen.passive(slope=3.0)            # the compass gait's passive walk
     table = bipedgen.verify()                                 # the paper check, a list of dicts
 
 Parameters and gaits are read by the C++ runtime's own readers: a path, a dict of the file's keys, or

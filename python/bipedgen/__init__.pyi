@@ -21,6 +21,11 @@ class Parameters:
 
 ParamsLike = Union[None, str, os.PathLike[str], Mapping[str, float], Parameters]
 GaitLike = Union[None, str, os.PathLike[str], Mapping[str, Any]]
+ProblemLike = Union[None, str, os.PathLike[str], Mapping[str, Any]]
+CompassParamsLike = Union[None, str, os.PathLike[str], Mapping[str, float]]
+GuessLike = Union[None, str, os.PathLike[str], Mapping[str, Any]]
+Columns = dict[str, npt.NDArray[Any]]
+PlanLike = Union[str, os.PathLike[str], Mapping[str, Any]]
 
 parameter_names: list[str]
 parameter_kinds: list[str]
@@ -29,8 +34,16 @@ bundled_gait: str
 has_mujoco: bool
 
 def load_parameters(source: ParamsLike = None) -> Parameters: ...
-def plan_gait(params: ParamsLike = None, gait: GaitLike = None) -> dict[str, npt.NDArray[Any]]: ...
+def plan_gait(params: ParamsLike = None, gait: GaitLike = None) -> Columns: ...
 def gait_summary(params: ParamsLike = None, gait: GaitLike = None) -> dict[str, Any]: ...
+def optimize(
+    problem: ProblemLike = None,
+    robot: str = "paper_biped",
+    params: ParamsLike = None,
+    gait: GaitLike = None,
+    from_scripted: bool = False,
+) -> tuple[Columns, dict[str, Any]]: ...
+def passive(slope: float, params: CompassParamsLike = None, guess: GuessLike = None) -> tuple[Columns, dict[str, Any]]: ...
 def simulate(
     params: ParamsLike = None,
     gait: GaitLike = None,
@@ -42,5 +55,7 @@ def simulate(
     timestep: Optional[float] = None,
     out: Optional[str] = None,
     video: Optional[str] = None,
+    plan: Optional[PlanLike] = None,
+    split: Optional[str] = None,
 ) -> dict[str, Any]: ...
 def verify(model: Optional[str] = None, printed: Optional[str] = None) -> list[dict[str, Any]]: ...

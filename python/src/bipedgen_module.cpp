@@ -11,6 +11,8 @@ PYBIND11_MODULE(_bipedgen, m) {
   bipedgen_python::bind_parameters(m);
   bipedgen_python::bind_models(m);
   bipedgen_python::bind_walk(m);
+  bipedgen_python::bind_optimize(m);
+  bipedgen_python::bind_passive(m);
 #ifdef BIPEDGEN_HAVE_MUJOCO
   bipedgen_python::bind_simulation(m);
 #endif

@@ -4,14 +4,11 @@
 
 #include "biped/io/gait_file.hpp"
 #include "biped/io/parameter_file.hpp"
+#include "biped/io/problem_file.hpp"
 #include "bipedgen/common/number_format.hpp"
 
 namespace bipedgen_python {
 namespace {
-
-bool is_path(const py::handle& value) { return py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__"); }
-
-std::string path_of(const py::handle& value) { return py::str(py::module_::import("os").attr("fspath")(value)); }
 
 // One value of the mapping as YAML; numbers keep every digit (round_trip), so the reader sees the same double.
 void emit(YAML::Emitter& out, const py::handle& value, const std::string& key) {
@@ -37,34 +34,36 @@ void emit(YAML::Emitter& out, const py::handle& value, const std::string& key) {
   }
 }
 
+}  // namespace
+
+bool is_path(const py::handle& value) { return py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__"); }
+
+std::string path_of(const py::handle& value) { return py::str(py::module_::import("os").attr("fspath")(value)); }
+
 std::string yaml_text_of(const py::handle& mapping) {
   YAML::Emitter out;
   emit(out, mapping, "");
   return std::string(out.c_str()) + "\n";
 }
 
-[[noreturn]] void unsupported(const char* what, const py::handle& value) {
+void unsupported(const char* what, const py::handle& value) {
   throw py::type_error(std::string(what) + ": expected None (the bundled file), a path or a dict, got " +
                        std::string(py::str(py::type::of(value).attr("__name__"))));
 }
-
-}  // namespace
 
 std::string bundled_file(const char* name) { return std::string(BIPEDGEN_CONFIG_DIR) + "/" + name; }
 
 biped::ParameterSet parameters_from(const py::handle& params) {
   if (py::isinstance<biped::ParameterSet>(params)) return params.cast<biped::ParameterSet>();
-  if (params.is_none()) return biped::load_parameters(bundled_file("robot.yaml"));
-  if (is_path(params)) return biped::load_parameters(path_of(params));
-  if (py::isinstance<py::dict>(params)) return biped::parse_parameters(yaml_text_of(params), "parameters dict");
-  unsupported("params", params);
+  return input_from(params, "params", "robot.yaml", "parameters dict", biped::load_parameters, biped::parse_parameters);
 }
 
 biped::GaitSpec gait_from(const py::handle& gait) {
-  if (gait.is_none()) return biped::load_gait(bundled_file("gait.yaml"));
-  if (is_path(gait)) return biped::load_gait(path_of(gait));
-  if (py::isinstance<py::dict>(gait)) return biped::parse_gait(yaml_text_of(gait), "gait dict");
-  unsupported("gait", gait);
+  return input_from(gait, "gait", "gait.yaml", "gait dict", biped::load_gait, biped::parse_gait);
+}
+
+biped::ProblemSpec problem_from(const py::handle& problem) {
+  return input_from(problem, "problem", "optimize.yaml", "problem dict", biped::load_problem, biped::parse_problem);
 }
 
 py::object python_of(const nlohmann::ordered_json& document) { return py::module_::import("json").attr("loads")(document.dump()); }

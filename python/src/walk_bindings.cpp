@@ -9,6 +9,7 @@
 #include "biped/planning/support_polygon.hpp"
 #include "biped/planning/walk.hpp"
 #include "python_inputs.hpp"
+#include "python_outputs.hpp"
 
 namespace bipedgen_python {
 namespace {
@@ -20,13 +21,8 @@ biped::Walk plan(const py::object& params, const py::object& gait) {
   return biped::plan_walk(robot, spec);
 }
 
-py::array_t<double> array_of(const std::vector<double>& v) { return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data()); }
-
 py::dict columns_of(const biped::Walk& walk) {
-  py::dict out;
-  for (const biped::GaitColumn& c : biped::gait_columns(walk)) {
-    out[py::str(c.name)] = c.is_text() ? py::array(py::cast(c.labels)) : py::array(array_of(c.numbers));
-  }
+  py::dict out = columns_dict(biped::gait_columns(walk));
   std::vector<double> back, front;
   for (const biped::WalkSample& s : walk.samples) {
     const biped::SupportPolygon polygon = biped::support_polygon(walk.gait, s.stance_x, s.phase == biped::Phase::double_support);

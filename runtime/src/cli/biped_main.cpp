@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <numbers>
 #include <optional>
 
 #include "biped/cli/eval_command.hpp"
@@ -29,8 +28,8 @@
 #include "biped/io/plan_file.hpp"
 #include "biped/io/problem_file.hpp"
 #include "biped/io/sweep_output.hpp"
-#include "biped/optimize/paper_lower_body.hpp"
-#include "biped/optimize/scripted_start.hpp"
+#include "biped/optimize/optimize_step.hpp"
+#include "biped/passive/gait_search.hpp"
 #include "biped/planning/walk.hpp"
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
@@ -75,39 +74,19 @@ int passive_command(const std::string& robot, std::string params, bool params_gi
   std::optional<pw::Section> guess;
   if (!guess_file.empty()) guess = pw::load_guess(guess_file);
   const std::vector<double> slopes = sweep.empty() ? std::vector<double>{} : pw::sweep_slopes(sweep, "--slope-sweep");
-  if (sweep.empty() && !(slope_deg >= 0 && slope_deg < 45))
-    throw bipedgen::InputError(fmt::format("--slope {}: expected a slope in [0, 45) degrees", slope_deg));
-  constexpr double kRad = std::numbers::pi / 180;
-  // one gait: from the guess, or from the default guesses in turn
-  const auto solve = [&](double deg, const std::optional<pw::Section>& start, std::string& why) -> std::optional<pw::Gait> {
-    const pw::Walker walker(p, deg * kRad);
-    const auto in_degrees = [&](std::optional<pw::Gait> g) {
-      if (g) g->slope_deg = deg;
-      return g;
-    };
-    if (start) return in_degrees(walker.solve(*start, &why));
-    for (const pw::Section& z : walker.default_guesses())
-      if (auto g = walker.solve(z, &why)) return in_degrees(std::move(g));
-    why = "none of the default guesses converges (the last: " + why + "); give one with --guess";
-    return std::nullopt;
-  };
   const auto clock = std::chrono::steady_clock::now;
   if (sweep.empty()) {
-    std::string why;
     const auto t0 = clock();
-    const auto gait = solve(slope_deg, guess, why);
+    const pw::Gait gait = pw::passive_gait(p, slope_deg, guess, guess_file);
     const double seconds = std::chrono::duration<double>(clock() - t0).count();
-    if (!gait)
-      throw bipedgen::InputError(fmt::format("biped passive: no period-one gait at slope {} deg from {}: {}", slope_deg,
-                                             guess_file.empty() ? "the default guesses" : guess_file, why));
-    std::cerr << fmt::format("biped: period-one gait at {} deg in {} Newton iterations, {:.2f} s\n", slope_deg, gait->iterations, seconds);
-    if (gait->step.liftoff_speed < 0 || gait->step.impulse_normal <= 0)
+    std::cerr << fmt::format("biped: period-one gait at {} deg in {} Newton iterations, {:.2f} s\n", slope_deg, gait.iterations, seconds);
+    if (gait.step.liftoff_speed < 0 || gait.step.impulse_normal <= 0)
       std::cerr << fmt::format(
           "biped: warning: at heel strike the slope pulls (impulse {:.3g} N s along its normal) or the old stance "
           "foot moves into it ({:.3g} m/s): not a physical gait of this model\n",
-          gait->step.impulse_normal, gait->step.liftoff_speed);
-    const auto files = pw::write_gait(*gait, out);
-    std::cout << pw::summary_json(*gait).dump(2) << "\n";
+          gait.step.impulse_normal, gait.step.liftoff_speed);
+    const auto files = pw::write_gait(gait, out);
+    std::cout << pw::summary_json(gait).dump(2) << "\n";
     for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     return 0;
   }
@@ -117,7 +96,7 @@ int passive_command(const std::string& robot, std::string params, bool params_gi
   for (size_t i = 0; i < slopes.size(); ++i) {
     std::string why;
     const auto t0 = clock();
-    auto gait = solve(slopes[i], start, why);
+    auto gait = pw::find_gait(p, slopes[i], start, why);
     const double seconds = std::chrono::duration<double>(clock() - t0).count();
     if (!gait) {
       stopped = fmt::format("no period-one gait at {:g} deg (continued from {}): {}", slopes[i],
@@ -309,29 +288,21 @@ int biped_main(int argc, char** argv) {
         std::cerr << "wrote " << files.size() << " files in " << opt_out << "\n";
         return 0;
       }
-      const biped::StanceModel model = biped::stance_model_of(robot);
-      std::optional<biped::Walk> scripted;
-      biped::NlpPoint start;
-      if (from_scripted || problem.paper.lower_body) {  // checked before anything is written
+      std::optional<biped::GaitSpec> scripted_gait;
+      if (biped::needs_scripted_gait(problem, from_scripted)) {
         bundled(gait_file, opt_gait, "gait.yaml", from_scripted ? "gait (the scripted start)" : "gait (the scripted lower body)");
-        scripted = biped::plan_walk(robot, biped::load_gait(gait_file));
-        const biped::NlpPoint on_scripted = biped::scripted_start(*scripted, problem, model);
-        if (problem.paper.lower_body) problem.pins = biped::paper_lower_body_pins(on_scripted, biped::Transcription(problem));
-        if (from_scripted) start = on_scripted;
+        scripted_gait = biped::load_gait(gait_file);
       }
-      std::filesystem::create_directories(opt_out);
-      const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
-      std::cerr << "biped: IPOPT's output goes to " << log << "\n";
-      const biped::OptimisedGait gait = biped::optimise_gait(robot, problem, log, start);
-      nlohmann::ordered_json summary = biped::optimised_summary_json(gait);
-      if (scripted) {  // where the scripted gait stands under the same objective
-        const double scripted_cost = biped::scripted_step_cost(*scripted, problem, model);
-        if (from_scripted) summary["start"] = "scripted gait";
-        summary["scripted_cost"] = scripted_cost;
-        summary["cost_ratio_to_scripted"] = gait.cost / scripted_cost;
-      }
+      const biped::OptimizedStep step = biped::optimize_step(robot, problem, scripted_gait, from_scripted, [&] {
+        std::filesystem::create_directories(opt_out);
+        const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
+        std::cerr << "biped: IPOPT's output goes to " << log << "\n";
+        return log;
+      });
+      const biped::OptimisedGait& gait = step.gait;
+      const nlohmann::ordered_json& summary = step.summary;
       std::vector<std::string> files = biped::write_optimised_gait(gait, summary, opt_out);
-      for (std::string& f : biped::render_optimised_plots(gait, model.k, opt_out)) files.push_back(std::move(f));
+      for (std::string& f : biped::render_optimised_plots(gait, biped::stance_model_of(robot).k, opt_out)) files.push_back(std::move(f));
       std::cout << summary.dump(2) << "\n";
       for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
     }
@@ -352,8 +323,7 @@ int biped_main(int argc, char** argv) {
         planned = biped::walk_from_step(
             biped::read_planned_step((std::filesystem::path(plan_dir) / "gait.csv").string(), biped::PlanLimits(robot, spec.sole_length)),
             spec, sim_steps);
-      if (planned && sim_split->count() == 0 && sim_options.controller == biped::ControllerKind::mujoco_inverse_dynamics)
-        sim_options.split = biped::DoubleSupportSplit::plan;
+      if (planned) sim_options = biped::options_for_plan(sim_options, sim_split->count() > 0);
       const double step_period = planned ? planned->gait.step_period : spec.step_period;
       if (!push.empty()) sim_options.push = biped::push_from(push, sim_steps, step_period, "--push");
 #ifdef BIPED_HAVE_VIDEO

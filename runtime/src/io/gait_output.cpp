@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -63,11 +64,13 @@ nlohmann::ordered_json summary_json(const Walk& w) {
   return j;
 }
 
-std::string gait_csv(const Walk& w) {
-  const std::vector<GaitColumn> columns = gait_columns(w);
+std::string gait_csv(const Walk& w) { return columns_csv(gait_columns(w)); }
+
+std::string columns_csv(const std::vector<GaitColumn>& columns) {
   std::ostringstream out;
   out << gait_csv_header(columns);
-  for (size_t row = 0; row < w.samples.size(); ++row) {
+  const size_t rows = columns.empty() ? 0 : std::max(columns.front().numbers.size(), columns.front().labels.size());
+  for (size_t row = 0; row < rows; ++row) {
     for (size_t c = 0; c < columns.size(); ++c) {
       const GaitColumn& column = columns[c];
       out << (c == 0 ? "" : ",") << (column.is_text() ? column.labels[row] : number(column.numbers[row]));

@@ -54,12 +54,14 @@ nlohmann::ordered_json optimised_summary_json(const OptimisedGait& g) {
   return j;
 }
 
-std::string optimised_gait_csv(const OptimisedGait& g) {
+Walk optimised_walk(const OptimisedGait& g) {
   Walk walk;
   walk.samples.reserve(g.nodes.size());
   for (size_t k = 0; k < g.nodes.size(); ++k) walk.samples.push_back(walk_sample(g, k));
-  return gait_csv(walk);
+  return walk;
 }
+
+std::string optimised_gait_csv(const OptimisedGait& g) { return gait_csv(optimised_walk(g)); }
 
 std::vector<std::string> write_optimised_gait(const OptimisedGait& g, const nlohmann::ordered_json& summary, const std::string& directory) {
   const std::filesystem::path dir(directory);

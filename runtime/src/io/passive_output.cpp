@@ -147,14 +147,18 @@ std::vector<std::string> write_with_figure(const std::filesystem::path& d, const
 
 }  // namespace
 
-Section load_guess(const std::string& path) {
-  const std::string text = bipedgen::read_text_file(path, "guess file");
-  return bipedgen::read_yaml(text, path, [&](const YAML::Node& root) { return GuessReader(path).read(root); });
+Section load_guess(const std::string& path) { return parse_guess(bipedgen::read_text_file(path, "guess file"), path); }
+
+Section parse_guess(const std::string& text, const std::string& file) {
+  return bipedgen::read_yaml(text, file, [&](const YAML::Node& root) { return GuessReader(file).read(root); });
 }
 
 Params load_compass_parameters(const std::string& path) {
-  const std::string text = bipedgen::read_text_file(path, "parameter file");
-  return bipedgen::read_yaml(text, path, [&](const YAML::Node& root) { return CompassParameterReader(path).read(root); });
+  return parse_compass_parameters(bipedgen::read_text_file(path, "parameter file"), path);
+}
+
+Params parse_compass_parameters(const std::string& text, const std::string& file) {
+  return bipedgen::read_yaml(text, file, [&](const YAML::Node& root) { return CompassParameterReader(file).read(root); });
 }
 
 nlohmann::ordered_json summary_json(const Gait& g) {

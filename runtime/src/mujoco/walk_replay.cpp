@@ -25,6 +25,11 @@ WalkReplay replay_planned_walk(const ParameterSet& robot, Walk walk, const Simul
   return replay;
 }
 
+SimulationOptions options_for_plan(SimulationOptions options, bool split_given) {
+  if (!split_given && options.controller == ControllerKind::mujoco_inverse_dynamics) options.split = DoubleSupportSplit::plan;
+  return options;
+}
+
 SimulationOptions::Push push_from(const std::vector<double>& values, int steps, double step_period, const char* option) {
   const double walk_time = steps * step_period;
   const bool finite = std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });

@@ -149,8 +149,9 @@ OptimisedGait solve(const StanceModel& model, const ProblemSpec& problem, const 
   return out;
 }
 
-// IPOPT's log for the least-effort step solved first: ipopt.log -> ipopt_least_effort.log.
+// IPOPT's log for the least-effort step solved first: ipopt.log -> ipopt_least_effort.log (none without a log).
 std::string least_effort_log(const std::string& log_file) {
+  if (log_file.empty()) return "";
   std::filesystem::path p(log_file);
   return (p.parent_path() / (p.stem().string() + "_least_effort" + p.extension().string())).string();
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "biped/optimize/gait_optimizer.hpp"
+#include "biped/planning/walk.hpp"
 
 namespace biped {
 
@@ -17,6 +18,8 @@ nlohmann::ordered_json optimised_summary_json(const OptimisedGait& gait);
 // reference), kappa the front sole's share of the normal force (1 in single support),
 // tau_decoupled and tau_coupled both the closed chain's torques (nothing is decoupled).
 std::string optimised_gait_csv(const OptimisedGait& gait);
+// Those rows as the samples of a walk (gait_columns() gives gait.csv's columns of it).
+Walk optimised_walk(const OptimisedGait& gait);
 // gait.csv and `summary` (optimised_summary_json, with what the caller adds) as summary.json.
 std::vector<std::string> write_optimised_gait(const OptimisedGait& gait, const nlohmann::ordered_json& summary,
                                               const std::string& directory);

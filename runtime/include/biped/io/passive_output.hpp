@@ -14,9 +14,12 @@ namespace biped::passive {
 // strike by coordinate name, under `fixed_point` or at the top. The constrained coordinate (th_sw)
 // may be given and is then recomputed from the feet on the slope. InputError naming file and key.
 Section load_guess(const std::string& path);
+// The same from the file's text (`file` names it in messages).
+Section parse_guess(const std::string& text, const std::string& file);
 
 // A robot's parameter file read against the compass gait's declared parameters (parameters.hpp).
 Params load_compass_parameters(const std::string& path);
+Params parse_compass_parameters(const std::string& text, const std::string& file);
 
 nlohmann::ordered_json summary_json(const Gait& g);
 std::string gait_csv(const Gait& g);

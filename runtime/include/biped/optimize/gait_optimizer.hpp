@@ -49,6 +49,7 @@ enum class KktOrdering { amd = 0, mumps_automatic = 7 };
 // multipliers, if it has them: IPOPT's warm start). With no start and an objective other than
 // torque_squared, the least-effort step is solved first (its log beside log_file, named
 // *_least_effort.log) and the objective from there; solve_time_s and iterations count both.
+// An empty log_file: IPOPT writes no log.
 OptimisedGait optimise_gait(const ParameterSet& robot, const ProblemSpec& problem, const std::string& log_file,
                             const NlpPoint& start_point = {}, KktOrdering ordering = KktOrdering::amd);
 
