@@ -15,7 +15,7 @@ packages=(cmake g++ make pkg-config
           python3-dev python3-pybind11 python3-numpy python3-pytest python3-yaml  # import bipedgen (python/) and its tests
           python3-scipy                 # tests/passive_goswami.py: the passive walk by an independent route
           python3-matplotlib python3-pil   # examples/plot_walk.py and its test
-          python3-distributed              # examples/design_sweep.py (dask.distributed)
+          python3-distributed              # examples/design_sweep.py, gait_library.py (dask.distributed)
           liburdfdom-dev liburdfdom-tools  # bipedgen import-urdf (urdfdom), and check_urdf for its tests
           libosmesa6-dev)                  # biped simulate --video: MuJoCo offscreen, headless (the GIF by python3-pil)
 missing=()

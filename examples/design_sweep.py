@@ -13,7 +13,6 @@ progress on stderr. On a real cluster every worker must import bipedgen (the sam
 """
 import argparse
 import contextlib
-import csv
 import itertools
 import math
 import os
@@ -24,9 +23,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
-from dask.distributed import Client, LocalCluster, progress  # noqa: E402
+from dask.distributed import progress  # noqa: E402
 
 import bipedgen  # noqa: E402
+from grid_runs import add_cluster_options, cluster_client, numbers, write_table  # noqa: E402
 
 COLUMNS = ["torso_mass", "leg_scale", "sole_length", "step_length", "step_period", "feasible", "zmp_margin_min",
            "theta3_min", "theta3_max", "knee_flexion_min", "swing_clearance_min", "problem"]
@@ -69,14 +69,6 @@ def run_sweep(client, grid, steps):
     return client.gather(futures)
 
 
-def write_table(rows, path):
-    with open(path + ".tmp", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=COLUMNS, restval="")
-        writer.writeheader()
-        writer.writerows(rows)
-    os.replace(path + ".tmp", path)
-
-
 def plot_sweep(rows, path):
     """The torso's swing (the ZMP's price) against torso mass: a line per leg scale, a panel per sole length,
     for the first gait setting; infeasible points are left out."""
@@ -98,15 +90,9 @@ def plot_sweep(rows, path):
     os.replace(path + ".tmp.png", path)
 
 
-def numbers(text):
-    return [float(v) for v in text.split(",")]
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", required=True, help="directory for sweep.csv and sweep.png")
-    parser.add_argument("--scheduler", help="a dask scheduler's address (default: a LocalCluster on this machine)")
-    parser.add_argument("--workers", type=int, default=2, help="LocalCluster workers (default 2)")
+    add_cluster_options(parser, "directory for sweep.csv and sweep.png")
     parser.add_argument("--torso-mass", type=numbers, default=[6.0, 9.0, 12.0, 15.0], help="kg, comma-separated")
     parser.add_argument("--leg-scale", type=numbers, default=[0.9, 1.0, 1.1], help="factors on the legs' lengths")
     parser.add_argument("--sole-length", type=numbers, default=[0.16, 0.20], help="m")
@@ -116,16 +102,11 @@ def main():
     args = parser.parse_args()
     grid = list(itertools.product(args.torso_mass, args.leg_scale, args.sole_length, args.step_length, args.step_period))
     os.makedirs(args.out, exist_ok=True)
-    if args.scheduler:
-        client = Client(args.scheduler)
-    else:
-        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(cluster)
-    with client:
+    with cluster_client(args) as client:
         print(f"design_sweep: {len(grid)} points on {len(client.scheduler_info()['workers'])} workers ({client.scheduler.address})",
               file=sys.stderr)
         rows = run_sweep(client, grid, args.steps)
-    write_table(rows, os.path.join(args.out, "sweep.csv"))
+    write_table(rows, COLUMNS, os.path.join(args.out, "sweep.csv"))
     plot_sweep(rows, os.path.join(args.out, "sweep.png"))
     feasible = sum(1 for r in rows if r["feasible"])
     print(f"{len(rows)} points, {feasible} feasible; wrote {args.out}/sweep.csv and sweep.png")

@@ -77,6 +77,10 @@ add_test(NAME example_design_sweep
          COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                  ${PROJECT_SOURCE_DIR}/examples/tests/test_design_sweep.py)
 set_tests_properties(example_design_sweep PROPERTIES TIMEOUT 120)
+add_test(NAME example_gait_library
+         COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${PROJECT_SOURCE_DIR}/examples/tests/test_gait_library.py)
+set_tests_properties(example_gait_library PROPERTIES TIMEOUT 240)
 
 # biped simulate --video (runtime/src/mujoco/walk_video.cpp, with MuJoCo and OSMesa), its GIF read back with Pillow.
 if(BIPED_HAVE_VIDEO)

@@ -19,6 +19,9 @@ class Parameters:
     def values(self) -> dict[str, float]: ...
     def __getitem__(self, name: str) -> float: ...
 
+class StepSolution:
+    """The optimizer's variables and multipliers at a solved step (a step's 'solution'): optimize(start=...)."""
+
 ParamsLike = Union[None, str, os.PathLike[str], Mapping[str, float], Parameters]
 GaitLike = Union[None, str, os.PathLike[str], Mapping[str, Any]]
 ProblemLike = Union[None, str, os.PathLike[str], Mapping[str, Any]]
@@ -42,7 +45,8 @@ def optimize(
     params: ParamsLike = None,
     gait: GaitLike = None,
     from_scripted: bool = False,
-) -> tuple[Columns, dict[str, Any]]: ...
+    start: Union[None, Mapping[str, Any], StepSolution] = None,
+) -> tuple[dict[str, Any], dict[str, Any]]: ...
 def passive(slope: float, params: CompassParamsLike = None, guess: GuessLike = None) -> tuple[Columns, dict[str, Any]]: ...
 def simulate(
     params: ParamsLike = None,

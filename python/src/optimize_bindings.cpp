@@ -31,11 +31,31 @@ py::dict step_columns(const biped::OptimisedGait& gait) {
     for (size_t k = 0; k < gait.rear_force.size(); ++k) force.numbers[k] = gait.rear_force[k](i);
     columns.push_back(std::move(force));
   }
-  return columns_dict(columns);
+  py::dict out = columns_dict(columns);
+  out["solution"] = gait;  // a bipedgen.StepSolution: the next solve's warm start
+  return out;
+}
+
+// The warm start of `problem` from `start` (a step of optimize, or its "solution"): its path in the new
+// time, its multipliers (warm_start()); only from a step of the same nodes, step length and double support.
+biped::NlpPoint start_from(const py::handle& start, const biped::ProblemSpec& problem) {
+  const py::handle solution = py::isinstance<py::dict>(start) && start.contains("solution") ? start["solution"] : start;
+  if (!py::isinstance<biped::OptimisedGait>(solution))
+    throw py::type_error("start: expected a step of bipedgen.optimize (or its 'solution'), got " +
+                         std::string(py::str(py::type::of(solution).attr("__name__"))));
+  const auto& neighbour = solution.cast<const biped::OptimisedGait&>();
+  const biped::ProblemSpec& before = neighbour.problem;
+  if (before.nodes != problem.nodes || before.step_length != problem.step_length ||
+      before.double_support_intervals() != problem.double_support_intervals())
+    throw bipedgen::InputError("start: a step of " + std::to_string(before.nodes) + " nodes, step length " +
+                               std::to_string(before.step_length) + " m and " + std::to_string(before.double_support_intervals()) +
+                               " double-support intervals cannot warm-start one of " + std::to_string(problem.nodes) + ", " +
+                               std::to_string(problem.step_length) + " m and " + std::to_string(problem.double_support_intervals()));
+  return biped::warm_start(neighbour, problem);
 }
 
 py::tuple optimize(const py::object& problem_source, const std::string& robot, const py::object& params, const py::object& gait,
-                   bool from_scripted) {
+                   bool from_scripted, const py::object& start) {
   if (robot != biped::FullSingleSupport::robot)
     throw bipedgen::InputError("robot '" + robot + "': biped optimize solves the step of " + biped::FullSingleSupport::robot +
                                " (its generated full_ss model)");
@@ -43,11 +63,17 @@ py::tuple optimize(const py::object& problem_source, const std::string& robot, c
   const biped::ProblemSpec problem = problem_from(problem_source);
   std::optional<biped::GaitSpec> scripted_gait;
   if (biped::needs_scripted_gait(problem, from_scripted)) scripted_gait = gait_from(gait);
+  biped::NlpPoint warm;
+  if (!start.is_none()) {
+    if (from_scripted) throw bipedgen::InputError("start: one start, a warm start or from_scripted, not both");
+    warm = start_from(start, problem);
+  }
   std::optional<biped::OptimizedStep> step;
   {
     const py::gil_scoped_release unlocked;
     const std::lock_guard<std::mutex> one_at_a_time(solver);
-    step = biped::optimize_step(parameters, problem, scripted_gait, from_scripted, [] { return std::string(); });
+    step = biped::optimize_step(
+        parameters, problem, scripted_gait, from_scripted, [] { return std::string(); }, warm);
   }
   return py::make_tuple(step_columns(step->gait), python_of(step->summary));
 }
@@ -55,14 +81,19 @@ py::tuple optimize(const py::object& problem_source, const std::string& robot, c
 }  // namespace
 
 void bind_optimize(py::module_& m) {
+  (void)py::class_<biped::OptimisedGait>(m, "StepSolution",
+                                         "The optimizer's variables and multipliers at a solved step, with its problem: what "
+                                         "optimize(start=...) warm-starts from (a step's 'solution').");
   m.def("optimize", &optimize, py::arg("problem") = py::none(), py::arg("robot") = "paper_biped", py::arg("params") = py::none(),
-        py::arg("gait") = py::none(), py::arg("from_scripted") = false,
+        py::arg("gait") = py::none(), py::arg("from_scripted") = false, py::arg("start") = py::none(),
         "Solves the least-effort periodic step as `biped optimize` (one step, IPOPT on the generated model) and returns "
         "(step, summary): step, a dict of NumPy columns, one value per node: gait.csv's (time s, step, phase 'DS'/'SS', "
         "q_*, qd_*, qdd_* of the five joints [d1L th2L th3 d1R th2R], x_zmp and zmp_reference (the whole reaction's centre "
         "of pressure, m), kappa (the front sole's share of the load), tau_decoupled_* = tau_coupled_* (the joint forces and "
         "torques, N and N m), swing_x, swing_y) and rear_fx, rear_fy, rear_moment (N, N m: the ground's force on the rear "
-        "sole in double support, 0 after lift-off); summary, summary.json of biped optimize as a dict. Nothing is written "
+        "sole in double support, 0 after lift-off), and 'solution' (a StepSolution); summary, summary.json of biped optimize as a "
+        "dict. start: a step solved before (or its 'solution') of the same nodes, step length and double support, at another "
+        "speed: IPOPT's warm start from it, as biped optimize --sweep does (its path in the new time, its multipliers). Nothing is written "
         "(no ipopt.log). problem: None (the bundled optimize.yaml), a path or a dict of its keys; robot: the generated "
         "robot (paper_biped); params: as load_parameters; gait and from_scripted: as --gait and --from-scripted (gait None: "
         "the bundled gait). An infeasible problem or bad input raises InputError with the CLI's message. The GIL is "

@@ -64,7 +64,8 @@ def test_the_step_is_gait_csv(optimized, cli_step):
     rows = read_csv(cli_step / "gait.csv")
     header = list(rows[0])
     assert list(step)[: len(header)] == header
-    assert list(step)[len(header):] == ["rear_fx", "rear_fy", "rear_moment"]
+    assert list(step)[len(header):] == ["rear_fx", "rear_fy", "rear_moment", "solution"]
+    assert isinstance(step["solution"], bipedgen.StepSolution)
     assert len(step["time"]) == len(rows) == json.loads((cli_step / "summary.json").read_text())["nodes"] + 1
     for name in header:
         if name == "phase":
@@ -130,6 +131,21 @@ def test_a_problem_dict_solves_as_its_file(optimized):
     _, summary = optimized
     _, again = bipedgen.optimize(problem=yaml.safe_load(open(PROBLEM)))
     assert again["cost"] == pytest.approx(summary["cost"], rel=1e-9)
+
+
+def test_a_warm_start_from_a_neighbour_reaches_the_same_step_in_fewer_iterations(optimized):
+    step, summary = optimized
+    problem = yaml.safe_load(open(PROBLEM))
+    _, cold = bipedgen.optimize(problem=dict(problem, speed=0.75))
+    _, warm = bipedgen.optimize(problem=dict(problem, speed=0.75), start=step)
+    assert warm["cost"] == pytest.approx(cold["cost"], rel=1e-6)
+    assert warm["iterations"] < cold["iterations"]
+    _, again = bipedgen.optimize(problem=dict(problem, speed=0.75), start=step["solution"])
+    assert again["cost"] == warm["cost"]
+    with pytest.raises(bipedgen.InputError, match="start: a step of 40 nodes, step length 0.4.* cannot warm-start"):
+        bipedgen.optimize(problem=dict(problem, step_length=0.3), start=step)
+    with pytest.raises(TypeError, match="start: expected a step of bipedgen.optimize"):
+        bipedgen.optimize(start=summary)
 
 
 def test_optimizing_releases_the_gil():
