@@ -108,7 +108,7 @@ def counted(n, noun):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     add_cluster_options(parser, "directory for gait_library.csv and gait_library.png")
-    parser.add_argument("--problem", default=bipedgen.bundled_robot.replace("robot.yaml", "optimize.yaml"),
+    parser.add_argument("--problem", default=bipedgen.bundled_problem,
                         help="problem file (default: the bundled optimize.yaml)")
     parser.add_argument("--speeds", type=numbers, default=[0.3, 0.5, 0.7, 0.9, 1.1, 1.3], help="m/s, comma-separated")
     parser.add_argument("--step-lengths", type=numbers, default=[0.2, 0.3, 0.4, 0.5], help="m, comma-separated")

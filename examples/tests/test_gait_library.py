@@ -18,7 +18,7 @@ SCRIPT = pathlib.Path(__file__).parents[1] / "gait_library.py"
 sys.path.insert(0, str(SCRIPT.parent))
 import gait_library  # noqa: E402
 
-PROBLEM = yaml.safe_load(open(bipedgen.bundled_robot.replace("robot.yaml", "optimize.yaml")))
+PROBLEM = yaml.safe_load(open(bipedgen.bundled_problem))
 
 
 @pytest.fixture(scope="module")

@@ -34,6 +34,7 @@ parameter_names: list[str]
 parameter_kinds: list[str]
 bundled_robot: str
 bundled_gait: str
+bundled_problem: str
 has_mujoco: bool
 
 def load_parameters(source: ParamsLike = None) -> Parameters: ...

@@ -27,6 +27,7 @@ void bind_parameters(py::module_& m) {
   m.attr("parameter_kinds") = kinds;
   m.attr("bundled_robot") = bundled_file("robot.yaml");
   m.attr("bundled_gait") = bundled_file("gait.yaml");
+  m.attr("bundled_problem") = bundled_file("optimize.yaml");
 }
 
 }  // namespace bipedgen_python

@@ -3,6 +3,7 @@ on the bundled problem: the same cost to 1e-9, the same step, the same replay su
 the CLI's messages, the GIL released while solving."""
 import csv
 import json
+import os
 import subprocess
 
 import numpy as np
@@ -12,13 +13,11 @@ import yaml
 import bipedgen
 from gil_probe import longest_pause
 
-PROBLEM = bipedgen.bundled_robot.replace("robot.yaml", "optimize.yaml")
+PROBLEM = bipedgen.bundled_problem
 
 
 @pytest.fixture(scope="module")
 def optimized(tmp_path_factory):
-    import os
-
     here = os.getcwd()
     empty = tmp_path_factory.mktemp("cwd")
     os.chdir(empty)  # IPOPT writes no log: nothing appears in the working directory either
