@@ -64,6 +64,18 @@ if(TARGET bipedgen)
   list(APPEND test_env BIPEDGEN_GENERATOR=$<TARGET_FILE:bipedgen>)
 endif()
 set(BIPEDGEN_PYTHON_TEST_ENV ${test_env} PARENT_SCOPE)
+# What the tests and the examples import besides the module: a missing one is a configure error with
+# BIPEDGEN_REQUIRE_ALL (make test), not a test that fails or skips.
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy, yaml, matplotlib, PIL, dask.distributed"
+                RESULT_VARIABLE test_imports OUTPUT_QUIET ERROR_QUIET)
+if(test_imports EQUAL 0)
+  set(PYTHON_TEST_MODULES_FOUND TRUE)
+endif()
+bipedgen_require(PYTHON_TEST_MODULES_FOUND PACKAGE python3-pytest python3-numpy python3-yaml python3-matplotlib python3-pil python3-distributed
+                 WHAT "pytest, numpy, yaml, matplotlib, PIL or dask.distributed not found for ${Python_EXECUTABLE}: the module's and the examples' tests are left out")
+if(NOT PYTHON_TEST_MODULES_FOUND)
+  return()
+endif()
 add_test(NAME python_module_pytest
          COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python_module_pytest PROPERTIES TIMEOUT 120)
