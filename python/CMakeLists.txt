@@ -64,15 +64,17 @@ if(TARGET bipedgen)
   list(APPEND test_env BIPEDGEN_GENERATOR=$<TARGET_FILE:bipedgen>)
 endif()
 set(BIPEDGEN_PYTHON_TEST_ENV ${test_env} PARENT_SCOPE)
-# What the tests and the examples import besides the module: a missing one is a configure error with
+# What the tests import besides the module, checked here: a missing one is a configure error with
 # BIPEDGEN_REQUIRE_ALL (make test), not a test that fails or skips.
-execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy, yaml, matplotlib, PIL, dask.distributed"
-                RESULT_VARIABLE test_imports OUTPUT_QUIET ERROR_QUIET)
-if(test_imports EQUAL 0)
-  set(PYTHON_TEST_MODULES_FOUND TRUE)
-endif()
-bipedgen_require(PYTHON_TEST_MODULES_FOUND PACKAGE python3-pytest python3-numpy python3-yaml python3-matplotlib python3-pil python3-distributed
-                 WHAT "pytest, numpy, yaml, matplotlib, PIL or dask.distributed not found for ${Python_EXECUTABLE}: the module's and the examples' tests are left out")
+function(python_imports found modules)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import ${modules}" RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
+  if(status EQUAL 0)
+    set(${found} TRUE PARENT_SCOPE)
+  endif()
+endfunction()
+python_imports(PYTHON_TEST_MODULES_FOUND "pytest, numpy, yaml, PIL")
+bipedgen_require(PYTHON_TEST_MODULES_FOUND PACKAGE python3-pytest python3-numpy python3-yaml python3-pil
+                 WHAT "pytest, numpy, yaml or PIL not found for ${Python_EXECUTABLE}: the module's tests are left out")
 if(NOT PYTHON_TEST_MODULES_FOUND)
   return()
 endif()
@@ -80,19 +82,25 @@ add_test(NAME python_module_pytest
          COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python_module_pytest PROPERTIES TIMEOUT 120)
 
-# The examples (examples/), headless, each its own ctest.
-add_test(NAME example_plot_walk
-         COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                 ${PROJECT_SOURCE_DIR}/examples/tests/test_plot_walk.py)
-set_tests_properties(example_plot_walk PROPERTIES TIMEOUT 60)
-add_test(NAME example_design_sweep
-         COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                 ${PROJECT_SOURCE_DIR}/examples/tests/test_design_sweep.py)
-set_tests_properties(example_design_sweep PROPERTIES TIMEOUT 120)
-add_test(NAME example_gait_library
-         COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                 ${PROJECT_SOURCE_DIR}/examples/tests/test_gait_library.py)
-set_tests_properties(example_gait_library PROPERTIES TIMEOUT 240)
+# The examples (examples/), headless, each its own ctest; matplotlib for the figures, dask.distributed
+# for the grids (design_sweep.py, gait_library.py).
+python_imports(EXAMPLE_MODULES_FOUND "matplotlib, dask.distributed")
+bipedgen_require(EXAMPLE_MODULES_FOUND PACKAGE python3-matplotlib python3-distributed
+                 WHAT "matplotlib or dask.distributed not found for ${Python_EXECUTABLE}: the examples' tests are left out")
+if(EXAMPLE_MODULES_FOUND)
+  add_test(NAME example_plot_walk
+           COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/examples/tests/test_plot_walk.py)
+  set_tests_properties(example_plot_walk PROPERTIES TIMEOUT 60)
+  add_test(NAME example_design_sweep
+           COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/examples/tests/test_design_sweep.py)
+  set_tests_properties(example_design_sweep PROPERTIES TIMEOUT 120)
+  add_test(NAME example_gait_library
+           COMMAND ${CMAKE_COMMAND} -E env ${test_env} ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/examples/tests/test_gait_library.py)
+  set_tests_properties(example_gait_library PROPERTIES TIMEOUT 240)
+endif()
 
 # biped simulate --video (runtime/src/mujoco/walk_video.cpp, with MuJoCo and OSMesa), its GIF read back with Pillow.
 if(BIPED_HAVE_VIDEO)
