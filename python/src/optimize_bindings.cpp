@@ -2,6 +2,7 @@
 // columns and its summary.json as a dict; nothing is written. A solve takes seconds: the GIL is released.
 #include <pybind11/stl.h>
 
+#include <array>
 #include <mutex>
 #include <optional>
 
@@ -19,15 +20,18 @@ namespace {
 
 // IPOPT's linear solver (MUMPS, Debian's sequential build) keeps process-wide state: one solve at a
 // time in a process, whatever Python threads ask; processes (dask's workers) solve in parallel.
-std::mutex solver;
+std::mutex& solver() {
+  static std::mutex one;
+  return one;
+}
 
 // gait.csv's columns of the step, and the rear sole's force (double_support.csv's columns; 0 where
 // that sole is off the ground).
 py::dict step_columns(const biped::OptimisedGait& gait) {
   std::vector<biped::GaitColumn> columns = biped::gait_columns(biped::optimised_walk(gait));
-  const char* const names[] = {"rear_fx", "rear_fy", "rear_moment"};
+  const std::array<const char*, 3> names = {"rear_fx", "rear_fy", "rear_moment"};
   for (int i = 0; i < 3; ++i) {
-    biped::GaitColumn force{names[i], std::vector<double>(gait.nodes.size(), 0.0), {}};
+    biped::GaitColumn force{names[static_cast<size_t>(i)], std::vector<double>(gait.nodes.size(), 0.0), {}};
     for (size_t k = 0; k < gait.rear_force.size(); ++k) force.numbers[k] = gait.rear_force[k](i);
     columns.push_back(std::move(force));
   }
@@ -71,7 +75,7 @@ py::tuple optimize(const py::object& problem_source, const std::string& robot, c
   std::optional<biped::OptimizedStep> step;
   {
     const py::gil_scoped_release unlocked;
-    const std::lock_guard<std::mutex> one_at_a_time(solver);
+    const std::lock_guard<std::mutex> one_at_a_time(solver());
     step = biped::optimize_step(
         parameters, problem, scripted_gait, from_scripted, [] { return std::string(); }, warm);
   }

@@ -295,7 +295,7 @@ int biped_main(int argc, char** argv) {
       }
       const biped::OptimizedStep step = biped::optimize_step(robot, problem, scripted_gait, from_scripted, [&] {
         std::filesystem::create_directories(opt_out);
-        const std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
+        std::string log = (std::filesystem::path(opt_out) / "ipopt.log").string();
         std::cerr << "biped: IPOPT's output goes to " << log << "\n";
         return log;
       });
