@@ -24,7 +24,7 @@ endif()
 message(STATUS "bipedgen: Python module for ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
 
 # The static libraries the module links must be position-independent.
-set(module_libraries bipedgen_common biped_runtime biped_optimize biped_passive)
+set(module_libraries bipedgen_common biped_runtime biped_optimize biped_walker biped_passive)
 set(module_sources src/bipedgen_module.cpp src/python_inputs.cpp src/python_outputs.cpp src/parameter_bindings.cpp src/model_bindings.cpp
                    src/walk_bindings.cpp src/optimize_bindings.cpp src/passive_bindings.cpp)
 set(module_definitions BIPEDGEN_CONFIG_DIR="${PROJECT_SOURCE_DIR}/runtime/config")

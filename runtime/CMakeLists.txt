@@ -71,7 +71,7 @@ add_library(biped_walker
   src/walker/bundled_walkers.cpp
 )
 target_include_directories(biped_walker PUBLIC include)
-target_link_libraries(biped_walker PUBLIC biped_optimize rabbit_models)
+target_link_libraries(biped_walker PUBLIC biped_runtime rabbit_models PkgConfig::IPOPT)
 target_compile_options(biped_walker PRIVATE -Wall -Wextra)
 
 # biped passive: the compass gait's passive walk (CVODE with root finding, Newton on the stride map).

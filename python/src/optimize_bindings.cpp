@@ -11,7 +11,10 @@
 #include "biped/io/optimised_gait_output.hpp"
 #include "biped/optimize/optimize_step.hpp"
 #include "biped/planning/generated_models.hpp"
+#include "biped/walker/bundled_walkers.hpp"
+#include "biped/walker/walk_output.hpp"
 #include "bipedgen/common/input_error.hpp"
+#include "bipedgen/common/yaml_reader.hpp"
 #include "python_inputs.hpp"
 #include "python_outputs.hpp"
 
@@ -58,11 +61,41 @@ biped::NlpPoint start_from(const py::handle& start, const biped::ProblemSpec& pr
   return biped::warm_start(neighbour, problem);
 }
 
+// One input of a robot of the generic core: None (its bundled file), a path, or a dict of its keys.
+biped::InputText input_text(const py::handle& value, const char* what, const std::string& bundled) {
+  if (value.is_none() || is_path(value)) {
+    const std::string path = value.is_none() ? bundled_file(bundled.c_str()) : path_of(value);
+    return {bipedgen::read_text_file(path, what), path};
+  }
+  if (py::isinstance<py::dict>(value)) return {yaml_text_of(value), std::string(what) + " dict"};
+  unsupported(what, value);
+}
+
+// The step of a robot of the generic core (`biped optimize --robot NAME`): gait.csv's columns, summary.json.
+py::tuple optimize_walker(const biped::BundledWalker& walker, const py::object& problem, const py::object& params, const py::object& gait,
+                          bool from_scripted, const py::object& start) {
+  if (!gait.is_none() || from_scripted || !start.is_none())
+    throw bipedgen::InputError("robot '" + walker.name + "': gait, from_scripted and start are the paper robot's (paper_biped)");
+  const biped::InputText parameters = input_text(params, "parameter file", walker.parameter_file),
+                         problem_text = input_text(problem, "problem file", walker.problem_file);
+  std::optional<biped::WalkSolution> step;
+  {
+    const py::gil_scoped_release unlocked;
+    const std::lock_guard<std::mutex> one_at_a_time(solver());
+    step = walker.optimize(parameters, problem_text, [] { return std::string(); });
+  }
+  py::dict columns;
+  for (const biped::WalkColumn& c : biped::walk_columns(*step)) columns[py::str(c.name)] = array_of(c.values);
+  return py::make_tuple(columns, python_of(biped::walk_summary_json(*step)));
+}
+
 py::tuple optimize(const py::object& problem_source, const std::string& robot, const py::object& params, const py::object& gait,
                    bool from_scripted, const py::object& start) {
+  if (const biped::BundledWalker* walker = biped::find_bundled_walker(robot))
+    return optimize_walker(*walker, problem_source, params, gait, from_scripted, start);
   if (robot != biped::FullSingleSupport::robot)
     throw bipedgen::InputError("robot '" + robot + "': biped optimize solves the step of " + biped::FullSingleSupport::robot +
-                               " (its generated full_ss model)");
+                               " (its generated full_ss model) or of a robot of the generic core (rabbit)");
   const biped::ParameterSet parameters = parameters_from(params);
   const biped::ProblemSpec problem = problem_from(problem_source);
   std::optional<biped::GaitSpec> scripted_gait;
@@ -99,7 +132,9 @@ void bind_optimize(py::module_& m) {
         "dict. start: a step solved before (or its 'solution') of the same nodes, step length and double support, at another "
         "speed: IPOPT's warm start from it, as biped optimize --sweep does (its path in the new time, its multipliers). Nothing is written "
         "(no ipopt.log). problem: None (the bundled optimize.yaml), a path or a dict of its keys; robot: the generated "
-        "robot (paper_biped); params: as load_parameters; gait and from_scripted: as --gait and --from-scripted (gait None: "
+        "robot (paper_biped; or rabbit, a robot of the generic core: step is then gait.csv's columns of biped optimize --robot "
+        "rabbit, its problem and params the bundled rabbit_walk.yaml and rabbit.yaml unless given, no gait, from_scripted or start); "
+        "params: as load_parameters; gait and from_scripted: as --gait and --from-scripted (gait None: "
         "the bundled gait). An infeasible problem or bad input raises InputError with the CLI's message. The GIL is "
         "released while IPOPT solves; solves in one process run one at a time.");
 }

@@ -40,6 +40,7 @@
 #include "biped/walker/walk_output.hpp"
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
+#include "bipedgen/common/yaml_reader.hpp"
 #ifdef BIPED_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
 
@@ -105,7 +106,9 @@ int optimize_walker(const std::string& robot, std::string params, std::string pr
   };
   bundled(params, walker->parameter_file, "robot");
   bundled(problem, walker->problem_file, "problem");
-  const biped::WalkSolution step = walker->optimize(params, problem, [&] {
+  const biped::InputText parameters{bipedgen::read_text_file(params, "parameter file"), params},
+      problem_text{bipedgen::read_text_file(problem, "problem file"), problem};
+  const biped::WalkSolution step = walker->optimize(parameters, problem_text, [&] {
     std::filesystem::create_directories(out);
     const std::string log = (std::filesystem::path(out) / "ipopt.log").string();
     std::cerr << "biped: IPOPT's output goes to " << log << "\n";

@@ -10,10 +10,10 @@ namespace {
 template <class View>
 BundledWalker walker_of(std::string parameter_file, std::string problem_file) {
   return {View::robot, std::move(parameter_file), std::move(problem_file),
-          [](const std::string& parameters, const std::string& problem, const std::function<std::string()>& log_file) {
-            const Robot<View> robot = load_robot<View>(parameters);
+          [](const InputText& parameters, const InputText& problem, const std::function<std::string()>& log_file) {
+            const Robot<View> robot = parse_robot<View>(parameters.text, parameters.name);
             const std::vector<std::string> names(View::coordinate_names, View::coordinate_names + View::dof);
-            const WalkProblem spec = load_walk_problem(problem, names);
+            const WalkProblem spec = parse_walk_problem(problem.text, problem.name, names);
             return optimize_walk(robot, spec, log_file());
           }};
 }

@@ -7,15 +7,17 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "biped/optimize/gait_optimizer.hpp"
+#include "biped/optimize/ipopt_solve.hpp"
 
 namespace biped {
 
 IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const std::string& log_file) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);  // nothing on stdout
-  app->Options()->SetStringValue("output_file", log_file);
-  app->Options()->SetIntegerValue("file_print_level", 5);
+  if (!log_file.empty()) {
+    app->Options()->SetStringValue("output_file", log_file);
+    app->Options()->SetIntegerValue("file_print_level", 5);
+  }
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetIntegerValue("mumps_pivot_order", static_cast<int>(KktOrdering::amd));
   app->Options()->SetNumericValue("tol", 1e-6);

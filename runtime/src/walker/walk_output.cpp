@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <filesystem>
+#include <utility>
 
 #include "bipedgen/common/atomic_file.hpp"
 
@@ -13,19 +15,34 @@ namespace {
 std::string number(double v) { return fmt::format("{}", v); }
 }  // namespace
 
+std::vector<WalkColumn> walk_columns(const WalkSolution& s) {
+  std::vector<WalkColumn> out = {{"t", s.time}};
+  const auto add = [&](const std::string& name, const auto& value_at) {
+    WalkColumn c{name, {}};
+    for (size_t k = 0; k < s.time.size(); ++k) c.values.push_back(value_at(k));
+    out.push_back(std::move(c));
+  };
+  const std::array<std::pair<const std::vector<Eigen::VectorXd>*, const char*>, 3> states = {
+      {{&s.q, ""}, {&s.qd, "_dot"}, {&s.qdd, "_ddot"}}};
+  for (const auto& [column, suffix] : states)
+    for (size_t i = 0; i < s.coordinates.size(); ++i)
+      add(s.coordinates[i] + suffix, [&, column = column](size_t k) { return (*column)[k](static_cast<Eigen::Index>(i)); });
+  for (size_t j = 0; j < s.motors.size(); ++j) add("u_" + s.motors[j], [&](size_t k) { return s.u[k](static_cast<Eigen::Index>(j)); });
+  add("Fx", [&](size_t k) { return s.reaction[k](0); });
+  add("Fy", [&](size_t k) { return s.reaction[k](1); });
+  add("swing_x", [&](size_t k) { return s.swing_foot[k](0); });
+  add("swing_y", [&](size_t k) { return s.swing_foot[k](1); });
+  return out;
+}
+
 std::string walk_csv(const WalkSolution& s) {
-  std::string out = "t";
-  for (const std::string& c : s.coordinates) out += "," + c;
-  for (const std::string& c : s.coordinates) out += "," + c + "_dot";
-  for (const std::string& c : s.coordinates) out += "," + c + "_ddot";
-  for (const std::string& m : s.motors) out += ",u_" + m;
-  out += ",Fx,Fy,swing_x,swing_y\n";
+  const std::vector<WalkColumn> columns = walk_columns(s);
+  std::string out;
+  for (size_t c = 0; c < columns.size(); ++c) out += (c > 0 ? "," : "") + columns[c].name;
+  out += "\n";
   for (size_t k = 0; k < s.time.size(); ++k) {
-    out += number(s.time[k]);
-    for (const auto* column : {&s.q, &s.qd, &s.qdd, &s.u})
-      for (Eigen::Index i = 0; i < (*column)[k].size(); ++i) out += "," + number((*column)[k](i));
-    out += "," + number(s.reaction[k](0)) + "," + number(s.reaction[k](1)) + "," + number(s.swing_foot[k](0)) + "," +
-           number(s.swing_foot[k](1)) + "\n";
+    for (size_t c = 0; c < columns.size(); ++c) out += (c > 0 ? "," : "") + number(columns[c].values[k]);
+    out += "\n";
   }
   return out;
 }

@@ -50,8 +50,11 @@ class WalkProblemReader : bipedgen::YamlReader {
 }  // namespace
 
 WalkProblem load_walk_problem(const std::string& path, const std::vector<std::string>& coordinates) {
-  const std::string text = bipedgen::read_text_file(path, "problem file");
-  return bipedgen::read_yaml(text, path, [&](const YAML::Node& root) { return WalkProblemReader(path, coordinates).read(root); });
+  return parse_walk_problem(bipedgen::read_text_file(path, "problem file"), path, coordinates);
+}
+
+WalkProblem parse_walk_problem(const std::string& text, const std::string& name, const std::vector<std::string>& coordinates) {
+  return bipedgen::read_yaml(text, name, [&](const YAML::Node& root) { return WalkProblemReader(name, coordinates).read(root); });
 }
 
 }  // namespace biped

@@ -58,10 +58,15 @@ class RobotParameterReader : bipedgen::YamlReader {
   }
 };
 
+// The text of a parameter file (name: the file's, or what it came from).
+template <class View>
+Robot<View> parse_robot(const std::string& text, const std::string& name) {
+  return bipedgen::read_yaml(text, name, [&](const YAML::Node& root) { return RobotParameterReader<View>(name).read(root); });
+}
+
 template <class View>
 Robot<View> load_robot(const std::string& path) {
-  const std::string text = bipedgen::read_text_file(path, "parameter file");
-  return bipedgen::read_yaml(text, path, [&](const YAML::Node& root) { return RobotParameterReader<View>(path).read(root); });
+  return parse_robot<View>(bipedgen::read_text_file(path, "parameter file"), path);
 }
 
 }  // namespace biped

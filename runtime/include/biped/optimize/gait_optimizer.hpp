@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "biped/optimize/ipopt_solve.hpp"
 #include "biped/optimize/node_constraints.hpp"
-#include "bipedgen/common/input_error.hpp"
 
 namespace biped {
 
@@ -31,19 +31,6 @@ struct OptimisedGait {
   int iterations = 0;
   NlpPoint solution;  // the NLP's variables (q, q', q'' per node) and multipliers: a neighbour's warm start
 };
-
-// The problem has no solution IPOPT could find: the message names the constraint violated most at
-// IPOPT's last point and by how much. The problem file asks for too much, so it is bad input (exit 2),
-// as an unreachable gait is for `biped gait`.
-class InfeasibleProblem : public bipedgen::InputError {
- public:
-  explicit InfeasibleProblem(const std::string& message) : InputError(message) {}
-};
-
-// MUMPS's fill-reducing ordering of IPOPT's KKT systems (its option mumps_pivot_order). The
-// KKT systems of one step are banded (node after node); measured in bench/bench_optimize.cpp,
-// AMD factors them faster than the ordering MUMPS picks by itself.
-enum class KktOrdering { amd = 0, mumps_automatic = 7 };
 
 // From the cold-start guess (initial_guess.hpp), or from `start_point` when given (with its
 // multipliers, if it has them: IPOPT's warm start). With no start and an objective other than

@@ -10,13 +10,17 @@
 
 namespace biped {
 
+// An input file's text and the name its messages give it (its path, or what it came from).
+struct InputText {
+  std::string text, name;
+};
+
 struct BundledWalker {
   std::string name;
   std::string parameter_file, problem_file;  // the bundled ones, under the config directory
-  // Reads both files (InputError naming file and key), then asks log_file() where IPOPT's log goes
-  // (nothing is written before the input is read) and solves the step.
-  std::function<WalkSolution(const std::string& parameters, const std::string& problem, const std::function<std::string()>& log_file)>
-      optimize;
+  // Reads both (InputError naming file and key), then asks log_file() where IPOPT's log goes ("":
+  // none; nothing is written before the input is read) and solves the step.
+  std::function<WalkSolution(const InputText& parameters, const InputText& problem, const std::function<std::string()>& log_file)> optimize;
 };
 
 const std::vector<BundledWalker>& bundled_walkers();

@@ -250,7 +250,10 @@ class WalkNlp : public Ipopt::TNLP {
     int r = (row - node_row(0)) % kNodeRows;
     std::string what;
     if (r < kPassive) {
-      what = fmt::format("the unactuated generalised force {} = 0", r);
+      Eigen::Index i = 0;
+      const double largest = passive_.row(r).cwiseAbs().maxCoeff(&i);  // a coordinate no motor turns: its row is a unit vector
+      what = largest > 1 - 1e-12 ? "no force on " + name(static_cast<int>(i)) + " (no motor)"
+                                 : fmt::format("the generalised force no motor gives, {}, = 0", r);
     } else if ((r -= kPassive) < kMotors) {
       what = "torque of " + name(View::actuated_coordinates[r]);
     } else if ((r -= kMotors) < 3) {

@@ -19,7 +19,7 @@ struct IpoptRun {
   int iterations = 0;
   double seconds = 0;
 };
-// IPOPT on nlp with the project's options, its log in log_file (nothing on stdout).
+// IPOPT on nlp with the project's options, its log in log_file ("": none; nothing on stdout).
 IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const std::string& log_file);
 
 // The guess: the start pose moved (least squares, Gauss-Newton) until the swing foot is on the

@@ -11,6 +11,12 @@
 
 namespace biped {
 
+struct WalkColumn {
+  std::string name;
+  std::vector<double> values;  // one per node
+};
+// gait.csv's columns, in its order.
+std::vector<WalkColumn> walk_columns(const WalkSolution& s);
 std::string walk_csv(const WalkSolution& s);
 nlohmann::ordered_json walk_summary_json(const WalkSolution& s);
 // gait.csv and summary (walk_summary_json, perhaps with more keys); the paths written.

@@ -24,7 +24,8 @@ struct WalkProblem {
 };
 
 // Reads and checks a problem file for a robot with these coordinates (InputError naming the
-// file, key and problem).
+// file, key and problem); parse_walk_problem reads the text of one (name: the file's, or what it came from).
 WalkProblem load_walk_problem(const std::string& path, const std::vector<std::string>& coordinates);
+WalkProblem parse_walk_problem(const std::string& text, const std::string& name, const std::vector<std::string>& coordinates);
 
 }  // namespace biped
