@@ -68,6 +68,7 @@ add_library(biped_walker
   src/walker/walk_problem.cpp
   src/walker/walk_optimizer.cpp
   src/walker/walk_output.cpp
+  src/walker/walk_plots.cpp
   src/walker/bundled_walkers.cpp
 )
 target_include_directories(biped_walker PUBLIC include)

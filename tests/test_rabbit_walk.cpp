@@ -24,6 +24,7 @@
 #include "biped/walker/walk_nlp.hpp"
 #include "biped/walker/walk_optimizer.hpp"
 #include "bipedgen/rabbit/models.hpp"
+#include "figure_check.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -177,6 +178,7 @@ TEST_CASE("biped optimize --robot rabbit: a periodic walk at 0.75 m/s, checked b
   CHECK(summary["cost"].get<double>() == Approx(400.0).epsilon(0.05));
   CHECK(summary["torque_max"].get<double>() == Approx(78.5).epsilon(0.05));
   CHECK(summary["friction_needed"].get<double>() == Approx(0.508).epsilon(0.05));
+  test::check_figures(out, {"walk_joints", "walk_torques", "walk_forces", "walk_swing_path"});
   const Table t = read_csv(out / "gait.csv");
   REQUIRE(t.rows.size() == 25);
   const Rabbit rabbit;

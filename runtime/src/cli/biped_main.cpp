@@ -38,6 +38,7 @@
 #include "biped/walker/walker_replay_output.hpp"
 #endif
 #include "biped/walker/walk_output.hpp"
+#include "biped/walker/walk_plots.hpp"
 #include "bipedgen/common/exit_policy.hpp"
 #include "bipedgen/common/input_error.hpp"
 #include "bipedgen/common/yaml_reader.hpp"
@@ -129,6 +130,7 @@ int optimize_walker(const std::string& robot, std::string params, std::string pr
 #endif
   }
   for (const std::string& f : biped::write_walk_solution(step, summary, out)) files.push_back(f);
+  for (std::string& f : biped::render_walk_plots(step, out)) files.push_back(std::move(f));
   std::cout << summary.dump(2) << "\n";
   for (const std::string& f : files) std::cerr << "wrote " << f << "\n";
   return 0;

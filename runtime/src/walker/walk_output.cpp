@@ -57,6 +57,7 @@ nlohmann::ordered_json walk_summary_json(const WalkSolution& s) {
   j["step_length"] = s.step_length;
   j["step_period"] = s.step_period;
   j["friction"] = s.friction;
+  j["torque_limit"] = s.torque_limit;
   j["nodes"] = s.time.size();
   j["objective"] = "integral of |u|^2 over the step";
   j["cost"] = s.cost;

@@ -63,6 +63,7 @@ WalkSolution measure_walk(const Robot<View>& r, const WalkProblem& problem, cons
   out.step_length = problem.step_length;
   out.step_period = problem.step_period();
   out.friction = problem.friction;
+  out.torque_limit = problem.torque_limit;
   out.cost = nlp.objective(x.data());
   out.normal_force_min = std::numeric_limits<double>::infinity();
   for (int k = 0; k < nlp.nodes(); ++k) {

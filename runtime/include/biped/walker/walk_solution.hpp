@@ -12,7 +12,8 @@ struct WalkSolution {
   std::string robot, model, problem_file, parameter_file;
   std::vector<std::string> coordinates, motors;  // the view's coordinates; the actuated ones, in u's order
   double speed = 0, step_length = 0, step_period = 0;
-  double friction = 0;  // the problem's, of the stance foot on the floor
+  double friction = 0;      // the problem's, of the stance foot on the floor
+  double torque_limit = 0;  // the problem's, every motor (N m)
   std::vector<double> time;
   std::vector<Eigen::VectorXd> q, qd, qdd, u;
   std::vector<Eigen::Vector3d> reaction;    // the floor's force on the stance foot: Fx, Fy, moment about it
