@@ -180,16 +180,11 @@ class WalkNlp : public Ipopt::TNLP {
     return v;
   }
 
-  // The leg swap as a linear map: the next step's coordinate i is swap_sign[i] q(swap_source[i]) + offset(i).
-  [[nodiscard]] Vector swapped(const Vector& q, bool with_offsets) const {
+  // The inverse of the emitted leg swap (swap_legs: q_next(i) = swap_sign[i] q(swap_source[i]) + offset(i)):
+  // the pose at touch-down that the swap turns into q_next.
+  [[nodiscard]] Vector unswapped(const Vector& q_next) const {
     Vector out;
-    for (int i = 0; i < kDof; ++i) out(i) = View::swap_sign[i] * q(View::swap_source[i]) + (with_offsets ? swap_offsets_(i) : 0);
-    return out;
-  }
-  // Its inverse: the state at touch-down that the swap turns into q_next.
-  [[nodiscard]] Vector unswapped(const Vector& q_next, bool with_offsets) const {
-    Vector out;
-    for (int i = 0; i < kDof; ++i) out(View::swap_source[i]) = View::swap_sign[i] * (q_next(i) - (with_offsets ? swap_offsets_(i) : 0));
+    for (int i = 0; i < kDof; ++i) out(View::swap_source[i]) = View::swap_sign[i] * (q_next(i) - swap_offsets_(i));
     return out;
   }
 
@@ -209,7 +204,8 @@ class WalkNlp : public Ipopt::TNLP {
       }
     }
     const State first = state(x, 0), last = state(x, intervals_);
-    const Vector q_next = swapped(last.q, true), qd_next = swapped(last.qd, false);
+    Vector q_next, qd_next;
+    View::swap_legs(r_.p, last.q, last.qd, q_next, qd_next);
     for (int i = 0; i < kDof; ++i) {
       g[periodicity_row() + i] = first.q(i) - q_next(i);
       g[periodicity_row() + kDof + i] = first.qd(i) - qd_next(i);

@@ -38,7 +38,7 @@ std::vector<double> walk_guess(const Robot<View>& r, const WalkProblem& problem,
     const Eigen::Matrix<double, 2, View::dof> J = contact_jacobians(r.k, q0).template middleRows<2>(2 * View::swing_contact);
     q0 -= J.transpose() * (J * J.transpose()).ldlt().solve(e);
   }
-  const Vector qN = nlp.unswapped(q0, true);
+  const Vector qN = nlp.unswapped(q0);
   const double T = problem.step_period();
   std::vector<double> x(static_cast<size_t>(nlp.variables()));
   for (int k = 0; k < nlp.nodes(); ++k) {

@@ -29,13 +29,15 @@ template <class Pinned>
 class LegRelabelling {
  public:
   using Vector = typename Pinned::template Vector<double>;
-  explicit LegRelabelling(const typename Pinned::template Parameters<double>& p) {
-    const Vector zero = Vector::Zero();
-    Vector unused;
-    Pinned::swap_legs(p, zero, zero, offsets_, unused);
+  explicit LegRelabelling(const typename Pinned::template Parameters<double>& p) : p_(p) {}
+  // (q, q') of the pinned view: the floating view's own, or through the emitted leg swap.
+  void state(const Vector& q, const Vector& qd, bool swapped, Vector& q_pinned, Vector& qd_pinned) const {
+    if (swapped) {
+      Pinned::swap_legs(p_, q, qd, q_pinned, qd_pinned);
+    } else {
+      q_pinned = q, qd_pinned = qd;
+    }
   }
-  [[nodiscard]] Vector position(const Vector& q, bool swapped) const { return swapped ? permuted(q) + offsets_ : q; }
-  [[nodiscard]] Vector rate(const Vector& qd, bool swapped) const { return swapped ? permuted(qd) : qd; }
   // tau on the floating view's coordinates from tau on the pinned view's (the transpose of the map).
   [[nodiscard]] Vector force(const Vector& tau, bool swapped) const {
     if (!swapped) return tau;
@@ -45,12 +47,7 @@ class LegRelabelling {
   }
 
  private:
-  [[nodiscard]] static Vector permuted(const Vector& q) {
-    Vector out;
-    for (int i = 0; i < Pinned::dof; ++i) out(i) = Pinned::swap_sign[i] * q(Pinned::swap_source[i]);
-    return out;
-  }
-  Vector offsets_;
+  typename Pinned::template Parameters<double> p_;
 };
 
 template <class Pinned, class Floating>
@@ -105,7 +102,8 @@ WalkerReplay replay_walk(const Robot<Pinned>& r, const WalkSolution& plan, const
   while (d->time < duration) {
     q = A_inv * (Eigen::Map<const Eigen::Matrix<double, nf, 1>>(d->qpos) - b);
     qd = A_inv * Eigen::Map<const Eigen::Matrix<double, nf, 1>>(d->qvel);
-    const VectorP qp = legs.position(q.template tail<n>(), swapped), qdp = legs.rate(qd.template tail<n>(), swapped);
+    VectorP qp, qdp;
+    legs.state(q.template tail<n>(), qd.template tail<n>(), swapped, qp, qdp);
     const auto cmd = control.command(qp, qdp);
     // touch-down: the swing foot on the floor past mid-step
     if (cmd.s > 0.5 && touching(foot[swapped ? 0 : 1])) {
